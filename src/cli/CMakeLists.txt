@@ -1,0 +1,1 @@
+# The quartic-report command.

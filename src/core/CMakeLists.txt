@@ -1,0 +1,13 @@
+# The mathematics: Boost only (no Cairo, no YAML, no I/O).
+add_library(quartic_core STATIC
+  elliptic.cpp
+  taxonomy.cpp
+  spectral.cpp
+  series.cpp
+  separatrix.cpp
+  motion.cpp
+  rk4.cpp
+  rigid_body.cpp
+)
+target_include_directories(quartic_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(quartic_core PUBLIC Boost::headers)

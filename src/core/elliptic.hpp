@@ -1,0 +1,21 @@
+#pragma once
+// Complete and incomplete elliptic integrals of the first kind, taken from k² and
+// k'² = 1 - k² as the caller computed them (never by forming 1 - k² here), through
+// Carlson's symmetric integral R_F (boost::math::ellint_rf).
+
+namespace quartic::core {
+
+// Re K(k) for any k² >= 0 given with its k'² = 1 - k² (negative when k > 1).
+// k < 1: K = R_F(0, k'², 1) (DLMF 19.25.1); k > 1: Re K(k) = K(1/k)/k = R_F(0, -k'², k²)
+// by the homogeneity of R_F (DLMF 19.20.1). Infinite at k = 1.
+double complete_K(double k2, double kp2);
+
+// K'(k) = K(k') = R_F(0, k², 1) for k < 1; for k > 1 the analytic continuation
+// K(sqrt(1 - 1/k²))/k equals the same R_F(0, k², 1). Infinite at k = 0.
+double complete_K_prime(double k2);
+
+// F(φ, k) for k < 1 and any real φ: sinφ R_F(cos²φ, cos²φ + k'² sin²φ, 1) on
+// |φ| <= π/2 (DLMF 19.25.5), extended by F(φ + mπ) = F(φ) + 2mK (DLMF 19.2.10).
+double incomplete_F(double phi, double k2, double kp2);
+
+}  // namespace quartic::core

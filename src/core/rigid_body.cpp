@@ -1,0 +1,1 @@
+#include "core/rigid_body.hpp"

@@ -1,0 +1,1 @@
+#include "core/rk4.hpp"

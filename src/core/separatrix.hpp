@@ -1,0 +1,32 @@
+#pragma once
+// The two separatrices as the continuum limit of the series (eq:spectral_sep,
+// eq:proof_sep_transform): (+1,-1) at E = 0, x = sqrt(A1) sech(Ω_L t); (-1,+1) at
+// E = c2²/(4|c4|), x = sqrt(A1) tanh(Ω_L t) (DLMF 22.5(ii)). κ = π/2 there.
+#include <memory>
+
+#include "core/spectral.hpp"
+
+namespace quartic::core {
+
+// The closed form. p must be a separatrix (p.kind.regime == Regime::separatrix).
+double separatrix_closed_form(const SpectralParams& p, double t);
+double separatrix_closed_form_derivative(const SpectralParams& p, double t);
+
+// x(t) = ∫0^∞ C(Ω) cos(Ωt) dΩ  or  ∫0^∞ S(Ω) sin(Ωt) dΩ, with C = 1/(ζ cosh(κΩ/Ω_L)),
+// S = 1/(ζ sinh(κΩ/Ω_L)) (eq:spectral_sep), by Boost's Ooura Fourier quadrature.
+// Holds its own integrator, whose integrate() mutates state: one object per thread.
+class ContinuumIntegral {
+public:
+    explicit ContinuumIntegral(const SpectralParams& p);
+    ~ContinuumIntegral();
+    ContinuumIntegral(ContinuumIntegral&&) noexcept;
+    ContinuumIntegral& operator=(ContinuumIntegral&&) noexcept;
+
+    double value(double t);
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace quartic::core

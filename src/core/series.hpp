@@ -1,0 +1,35 @@
+#pragma once
+// The Fourier series of eq:spectral_osc, summed by Clenshaw's recurrence.
+#include <vector>
+
+#include "core/spectral.hpp"
+
+namespace quartic::core {
+
+// q(t) = dc + Σ a_n cos(nΩ0 t) or Σ b_n sin(nΩ0 t), from the paper's canonical
+// initial condition (class 1: (sqrt A1, 0); class 2: (0, sqrt(2E))). The number of
+// harmonics follows from tol: the neglected tail is below tol times the amplitude.
+class SpectralSeries {
+public:
+    SpectralSeries(const SpectralParams& p, double tol = 1e-16);
+
+    double value(double t) const;       // q(t)
+    double derivative(double t) const;  // dq/dt
+
+    double Omega0() const { return omega0_; }
+    double dc() const { return dc_; }
+    const std::vector<Harmonic>& terms() const { return terms_; }
+
+private:
+    double omega0_ = 0;
+    double period_ = 0;
+    double dc_ = 0;
+    std::vector<Harmonic> terms_;
+    // Coefficients laid out for the recurrence (implementation detail).
+    std::vector<double> a_;
+    std::vector<double> da_;
+    bool odd_ = true;
+    bool sine_ = false;
+};
+
+}  // namespace quartic::core

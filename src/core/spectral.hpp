@@ -1,0 +1,57 @@
+#pragma once
+// Spectral parameters and Fourier coefficients of the bound motions
+// (eq:roots_physical, eq:spectral_scale, eq:spectral_params, eq:spectral_osc).
+#include <vector>
+
+#include "core/taxonomy.hpp"
+
+namespace quartic::core {
+
+// (dx/dt)^2 = A0 (x² - A1)(x² - A2), A0 = -2 c4, A1,2 = (-c2 ± sqrt(c2² + 4 c4 E))/(2 c4)
+// (eq:roots_physical). The root of larger magnitude is formed first and the other from
+// A1 A2 = -E/c4; A1 - A2 = sqrt(c2² + 4 c4 E)/c4 is kept as computed, never by
+// subtracting the roots (design.md §2). Requires c4 != 0 and c2² + 4 c4 E >= 0.
+struct Amplitudes {
+    double A0 = 0;
+    double A1 = 0;
+    double A2 = 0;
+    double A1_minus_A2 = 0;
+};
+Amplitudes amplitudes(const Quartic& u, double E);
+
+// Every parameter of eq:spectral_scale and eq:spectral_params, in the units of u.
+// Values that do not apply to the regime (unbound motion, an equilibrium, T at a
+// separatrix) are NaN or +inf; callers print every non-finite value as null.
+struct SpectralParams {
+    Quartic quartic;
+    double energy = 0;
+    Classification kind;
+    double A0 = 0, A1 = 0, A2 = 0;
+    double zeta = 0;      // sqrt|A0|
+    double Omega_L = 0;   // class 1: ζ sqrt(A1 - A2); class 2: ζ sqrt(A2)
+    double k = 0;         // ζ sqrt(A1)/Ω_L
+    double k2 = 0;        // k², from the amplitudes
+    double kp2 = 0;       // k'² = 1 - k², from the amplitudes (negative when k > 1)
+    double T = 0;         // 4 Re K(k)/Ω_L; +inf at a separatrix
+    double Omega0 = 0;    // 2π/T; 0 at a separatrix
+    double kappa = 0;     // K'(k)
+    double decay = 0;     // κ Ω0/Ω_L = π K'/(2 Re K): the exponent per harmonic
+    double dc = 0;        // c0/2 = Ω0/ζ on the even_dc branch, else 0
+};
+SpectralParams spectral_params(const Quartic& u, double E);
+
+enum class Kind { cos, sin };
+struct Harmonic {
+    int n = 0;  // n >= 1, multiple of Ω0
+    Kind kind = Kind::cos;
+    double coefficient = 0;
+};
+
+// c_n = 2Ω0/(ζ cosh(κ n Ω0/Ω_L)), s_n = 2Ω0/(ζ sinh(κ n Ω0/Ω_L)), evaluated through
+// exp(-x) so nothing overflows; n odd (odd regime) or even (even_dc). The harmonic
+// archetype has the single term n = 1. Returns every term whose magnitude is at least
+// tol times the largest of |dc| and the terms; empty for a separatrix, equilibrium or
+// unbound motion.
+std::vector<Harmonic> harmonics(const SpectralParams& p, double tol = 1e-16);
+
+}  // namespace quartic::core

@@ -1,0 +1,57 @@
+#pragma once
+// The nine archetypes of the quartic backbone and the regimes of bound motion
+// (paper Section 2, eq:quartic_backbone, eq:quartic_physical, Appendix A).
+#include <string_view>
+
+namespace quartic::core {
+
+// U(x) = c4 x^4 + c2 x^2, (dx/dt)^2 = 2E - 2U(x)  (eq:quartic_physical).
+struct Quartic {
+    double c4 = 0;
+    double c2 = 0;
+};
+
+// (σ, γ) ∈ {-1, 0, +1}²: V(q) = σ q^4/2 + γ q^2  (eq:quartic_backbone).
+struct Archetype {
+    int sigma = 0;
+    int gamma = 0;
+    friend bool operator==(Archetype, Archetype) = default;
+};
+
+// q = ξ x, τ = λ t, ε = ν E  (eq:unit_scaling, constants of eq:nontrivial_scaling).
+struct Scaling {
+    double xi = 1;
+    double lambda = 1;
+    double nu = 1;
+};
+
+double potential(const Quartic& u, double x);        // U(x)
+double force(const Quartic& u, double x);            // -U'(x)
+double energy(const Quartic& u, double x, double v); // v²/2 + U(x)
+
+Archetype archetype_of(const Quartic& u);             // (sign c4, sign c2)
+Scaling scaling_of(const Quartic& u);                 // Appendix A
+Quartic backbone_quartic(Archetype a);                // c4 = σ/2, c2 = γ
+double backbone_energy(const Quartic& u, double E);   // ε = ν E
+double physical_energy(const Quartic& u, double eps); // E = ε / ν
+
+// The lowest value of U (-inf when U is unbounded below).
+double potential_minimum(const Quartic& u);
+
+enum class Regime { odd, even_dc, separatrix, harmonic, equilibrium, unbound };
+std::string_view to_string(Regime r);
+
+// Spectral class of eq:spectral_osc: 1 (c4 > 0, cosine), 2 (c4 < 0, sine),
+// 0 for the harmonic archetype (c4 = 0, c2 > 0).
+struct Classification {
+    Archetype archetype;
+    int spectral_class = 0;
+    Regime regime = Regime::unbound;
+};
+
+// What the energy E alone says about the motion (the paper's canonical initial
+// condition). Throws DomainError when E lies below the potential minimum (no motion
+// exists) or is not finite. Unbound energies are classified, not refused.
+Classification classify(const Quartic& u, double E);
+
+}  // namespace quartic::core

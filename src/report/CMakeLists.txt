@@ -1,0 +1,1 @@
+# Experiments: YAML, figure builders, writers, report assembly.

@@ -1,0 +1,13 @@
+add_executable(core_tests
+  test_elliptic.cpp
+  test_taxonomy.cpp
+  test_spectral.cpp
+  test_series.cpp
+  test_separatrix.cpp
+  test_motion.cpp
+  test_rk4.cpp
+  test_rigid_body.cpp
+)
+target_link_libraries(core_tests PRIVATE quartic_core catch_main Catch2::Catch2)
+target_compile_definitions(core_tests PRIVATE QUARTIC_TEST_DATA="${QUARTIC_TEST_DATA}")
+catch_discover_tests(core_tests)

@@ -1,1 +1,6 @@
-# Experiments: YAML, figure builders, writers, report assembly.
+# Experiments: YAML loading and validation, figure builders, writers, report assembly.
+add_library(quartic_report STATIC
+  json.cpp
+)
+target_include_directories(quartic_report PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(quartic_report PUBLIC quartic_core fmt::fmt yaml-cpp)

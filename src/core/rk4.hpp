@@ -12,6 +12,8 @@ struct Trajectory1D {
     std::vector<double> t, x, v;  // at the requested times, in the order given
     double dt = 0;                // the step used (magnitude)
     double energy_drift = 0;      // max |E(t) - E(0)| over the samples
+    bool compensated = false;     // the state update used compensated summation
+                                  // (within 0.1 of the barrier height of a separatrix)
 };
 
 // x'' = -U'(x) from (x0, v0) at t = 0, sampled at `times` (any order, negative times

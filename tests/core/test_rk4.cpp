@@ -1,1 +1,223 @@
+// RK4 references (core/rk4.hpp) against closed forms and the mpmath Jacobi-function
+// table tests/data/rk4/quartic_jacobi.csv (make_quartic_table.py).
 #include <catch2/catch.hpp>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "core/errors.hpp"
+#include "core/rk4.hpp"
+#include "reference_table.hpp"
+
+using quartic::core::DomainError;
+using quartic::core::Quartic;
+using quartic::core::default_rk4_step;
+using quartic::core::rk4_quartic;
+
+namespace {
+
+// U = c2 x² with c2 = 2: x(t) = x0 cos 2t + (v0/2) sin 2t.
+const Quartic harmonic{0, 2};
+constexpr double hx0 = 0.8, hv0 = -0.6;
+double harmonic_x(double t) { return hx0 * std::cos(2 * t) + hv0 / 2 * std::sin(2 * t); }
+
+double max_error_harmonic(const std::vector<double>& times, double dt)
+{
+    const auto tr = rk4_quartic(harmonic, hx0, hv0, times, dt);
+    double err = 0;
+    for (std::size_t i = 0; i < times.size(); ++i)
+        err = std::max(err, std::abs(tr.x[i] - harmonic_x(times[i])));
+    return err;
+}
+
+// One case of the mpmath table: the quartic, its canonical start and the exact x(t).
+struct TableCase {
+    std::string name;
+    Quartic u;
+    double k = 0;
+    double x0 = 0, v0 = 0, amplitude = 0;
+    std::vector<double> t, x;
+};
+
+std::vector<TableCase> table_cases()
+{
+    const quartic::test::ReferenceTable tab("rk4/quartic_jacobi.csv");
+    std::vector<TableCase> out;
+    for (const std::string& name : tab.distinct("case")) {
+        TableCase c;
+        c.name = name;
+        const auto rows = tab.rows_where("case", name);
+        c.u = {tab.number(rows[0], "c4"), tab.number(rows[0], "c2")};
+        c.k = tab.number(rows[0], "k");
+        for (std::size_t r : rows) {
+            c.t.push_back(tab.number(r, "t"));
+            c.x.push_back(tab.number(r, "x"));
+            c.amplitude = std::max(c.amplitude, std::abs(c.x.back()));
+            if (c.t.back() == 0) {
+                c.x0 = c.x.back();
+                c.v0 = tab.number(r, "v");
+            }
+        }
+        out.push_back(std::move(c));
+    }
+    return out;
+}
+
+double max_error_table(const TableCase& c, double dt)
+{
+    const auto tr = rk4_quartic(c.u, c.x0, c.v0, c.t, dt);
+    double err = 0;
+    for (std::size_t i = 0; i < c.t.size(); ++i) err = std::max(err, std::abs(tr.x[i] - c.x[i]));
+    return err;
+}
+
+const TableCase& find_case(const std::vector<TableCase>& cases, const std::string& name)
+{
+    for (const auto& c : cases)
+        if (c.name == name) return c;
+    throw std::runtime_error("no table case " + name);
+}
+
+}  // namespace
+
+// The observed order log2(e(h)/e(h/2)): 4 for RK4, i.e. the error falls ~16-fold.
+double observed_order(double e_h, double e_half) { return std::log2(e_h / e_half); }
+
+TEST_CASE("RK4 error falls 16-fold when the step halves", "[rk4]")
+{
+    SECTION("harmonic closed form")
+    {
+        const std::vector<double> times{7.3, -13.1, 20.0};
+        const double e1 = max_error_harmonic(times, 0.02);
+        const double e2 = max_error_harmonic(times, 0.01);
+        const double e3 = max_error_harmonic(times, 0.005);
+        INFO("errors " << e1 << " " << e2 << " " << e3);
+        CHECK(observed_order(e1, e2) == Approx(4).margin(0.05));
+        CHECK(observed_order(e2, e3) == Approx(4).margin(0.05));
+    }
+    SECTION("Jacobi cn and sn motions from the mpmath table, over ten periods")
+    {
+        // The steps are small enough for the h^5 term to be minor and large enough for
+        // round-off to be negligible (errors 5e-12 to 5e-11 at h = 0.001).
+        const auto cases = table_cases();
+        for (const std::string name : {"p1p1", "p1m1_crossing", "physical_class2"}) {
+            const TableCase& c = find_case(cases, name);
+            const double e1 = max_error_table(c, 0.002);
+            const double e2 = max_error_table(c, 0.001);
+            INFO(name << ": errors " << e1 << " " << e2);
+            CHECK(observed_order(e1, e2) == Approx(4).margin(0.15));
+        }
+    }
+}
+
+TEST_CASE("The default step keeps RK4 within 1e-9 of the amplitude over ten periods", "[rk4]")
+{
+    double worst = 0;
+    for (const TableCase& c : table_cases()) {
+        REQUIRE(std::abs(1 - c.k) >= 1e-3 * (1 - 1e-12));
+        const double dt = default_rk4_step(c.u, c.x0, c.v0);
+        const auto tr = rk4_quartic(c.u, c.x0, c.v0, c.t, dt);
+        double err = 0;
+        for (std::size_t i = 0; i < c.t.size(); ++i)
+            err = std::max(err, std::abs(tr.x[i] - c.x[i]));
+        INFO(c.name << ": k = " << c.k << ", dt = " << dt << ", error/amplitude = "
+                    << err / c.amplitude << ", energy drift = " << tr.energy_drift);
+        CHECK(err <= 1e-9 * c.amplitude);
+        CHECK(tr.energy_drift <= 1e-9 * c.amplitude * c.amplitude);
+        worst = std::max(worst, err / c.amplitude);
+    }
+    WARN("worst RK4 error at the default step, ten periods: " << worst << " of the amplitude");
+}
+
+TEST_CASE("The default step keeps the harmonic motion within 1e-9 over ten periods", "[rk4]")
+{
+    const double period = std::numbers::pi;  // 2π/2
+    std::vector<double> times;
+    for (int j = 1; j <= 40; ++j) times.push_back(j * period / 4);
+    const double amplitude = std::hypot(hx0, hv0 / 2);
+    const double err = max_error_harmonic(times, default_rk4_step(harmonic, hx0, hv0));
+    INFO("error/amplitude = " << err / amplitude);
+    CHECK(err < 1e-9 * amplitude);
+}
+
+TEST_CASE("RK4 lands exactly on every sample time, in any order", "[rk4]")
+{
+    const double dt = 1e-3;
+    // None of these is a multiple of dt; a sample one partial step short would be off by
+    // about |v| times the remainder, ~1e-4.
+    const std::vector<double> times{3.14159, 0.123456, -2.71828, 10.0000001, 0.0004, -0.0007};
+    const auto tr = rk4_quartic(harmonic, hx0, hv0, times, dt);
+    REQUIRE(tr.t == times);
+    for (std::size_t i = 0; i < times.size(); ++i) {
+        INFO("t = " << times[i]);
+        CHECK(std::abs(tr.x[i] - harmonic_x(times[i])) < 1e-11);
+        CHECK(std::abs(tr.v[i] - (-2 * hx0 * std::sin(2 * times[i]) + hv0 * std::cos(2 * times[i])))
+              < 1e-11);
+    }
+
+    SECTION("t = 0 returns the initial state")
+    {
+        const std::vector<double> zero{0.0};
+        const auto z = rk4_quartic(harmonic, hx0, hv0, zero, dt);
+        CHECK(z.x[0] == hx0);
+        CHECK(z.v[0] == hv0);
+    }
+    SECTION("a sample does not depend on the other requested times")
+    {
+        for (std::size_t i = 0; i < times.size(); ++i) {
+            const std::vector<double> alone{times[i]};
+            const auto one = rk4_quartic(harmonic, hx0, hv0, alone, dt);
+            CHECK(one.x[0] == tr.x[i]);
+            CHECK(one.v[0] == tr.v[i]);
+        }
+    }
+    SECTION("backward integration of an odd motion (class 2, sn) mirrors the forward one")
+    {
+        const Quartic u{-0.5, 1.0};
+        const std::vector<double> pm{4.2, -4.2};
+        const auto s = rk4_quartic(u, 0.0, 0.7, pm, dt);
+        CHECK(s.x[1] == Approx(-s.x[0]).margin(1e-13));
+        CHECK(s.v[1] == Approx(s.v[0]).margin(1e-13));
+    }
+}
+
+TEST_CASE("The reported energy drift is the largest over the samples", "[rk4]")
+{
+    const Quartic u{0.5, -1.0};
+    for (const double x0 : {1.3, 1.4128}) {  // plain double, then compensated (near E = 0)
+        std::vector<double> times;
+        for (int j = -20; j <= 40; ++j) times.push_back(0.37 * j);
+        const auto tr = rk4_quartic(u, x0, 0.0, times, 0.01);
+        const auto E = [&](double x, double v) { return v * v / 2 + (u.c4 * x * x + u.c2) * x * x; };
+        double drift = 0;
+        for (std::size_t i = 0; i < times.size(); ++i)
+            drift = std::max(drift, std::abs(E(tr.x[i], tr.v[i]) - E(x0, 0.0)));
+        INFO("x0 = " << x0 << ", compensated = " << tr.compensated);
+        CHECK(tr.compensated == (x0 > 1.41));
+        CHECK(tr.energy_drift > 0);
+        CHECK(tr.energy_drift == Approx(drift).margin(1e-15));
+        CHECK(tr.dt == 0.01);
+    }
+}
+
+TEST_CASE("RK4 refuses bad steps, times and unbound motions", "[rk4]")
+{
+    const std::vector<double> times{1.0};
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double inf = std::numeric_limits<double>::infinity();
+    for (const double dt : {0.0, -1e-3, nan, inf})
+        CHECK_THROWS_AS(rk4_quartic(harmonic, 1, 0, times, dt), DomainError);
+    const std::vector<double> bad_times{1.0, nan};
+    CHECK_THROWS_AS(rk4_quartic(harmonic, 1, 0, bad_times, 1e-3), DomainError);
+
+    CHECK_THROWS_AS(default_rk4_step(Quartic{-0.5, 1.0}, 0.0, 1.2), DomainError);  // above the barrier
+    CHECK_THROWS_AS(default_rk4_step(Quartic{-0.5, 1.0}, 1.5, 0.0), DomainError);  // outside it
+    CHECK_THROWS_AS(default_rk4_step(Quartic{-0.5, -1.0}, 0.1, 0.0), DomainError);
+    CHECK_THROWS_AS(default_rk4_step(Quartic{0, -1.0}, 0.1, 0.0), DomainError);
+    CHECK_THROWS_AS(default_rk4_step(Quartic{0.5, 0.0}, 0.0, 0.0), DomainError);     // rest, no scale
+    CHECK_THROWS_AS(default_rk4_step(harmonic, nan, 0.0), DomainError);
+    CHECK_NOTHROW(default_rk4_step(Quartic{0.5, -1.0}, 0.0, 0.0));  // the barrier top
+}

@@ -1,1 +1,15 @@
-# tests for src/cli
+# tests for src/cli: drive the built quartic-report binary and check its exit status,
+# stdout and stderr.
+add_executable(cli_tests
+  run_binary.cpp
+  output_reader.cpp
+  test_help.cpp
+  test_bad_input.cpp
+  test_params.cpp
+  test_solve.cpp
+  test_spacecraft.cpp
+)
+target_link_libraries(cli_tests PRIVATE catch_main Catch2::Catch2 yaml-cpp Boost::headers)
+target_compile_definitions(cli_tests PRIVATE QUARTIC_REPORT_BIN="$<TARGET_FILE:quartic-report>")
+add_dependencies(cli_tests quartic-report)
+catch_discover_tests(cli_tests)

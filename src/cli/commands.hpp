@@ -1,0 +1,23 @@
+#pragma once
+// The subcommands of quartic-report. Each add_* registers its flags on the app and
+// returns the function that runs it once the command line is parsed; main() maps what
+// it throws to an exit status (design.md §3: UsageError and core::DomainError -> 2,
+// anything else -> 1).
+#include <functional>
+
+namespace CLI {
+class App;
+}  // namespace CLI
+
+namespace quartic::cli {
+
+struct Subcommand {
+    CLI::App* app = nullptr;
+    std::function<void()> run;
+};
+
+Subcommand add_params(CLI::App& app);      // params.cpp
+Subcommand add_solve(CLI::App& app);       // solve.cpp
+Subcommand add_spacecraft(CLI::App& app);  // spacecraft.cpp
+
+}  // namespace quartic::cli

@@ -1,0 +1,118 @@
+// quartic-report: the command line (design.md §3). Exit status 0 on success, 2 for bad
+// input (a malformed flag or value, or values outside the physics), 1 for an internal
+// or I/O failure; diagnostics go to stderr as one line, data to stdout.
+#include <algorithm>
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "cli/arguments.hpp"
+#include "cli/commands.hpp"
+#include "cli/flags.hpp"
+#include "core/errors.hpp"
+
+namespace {
+
+namespace cli = quartic::cli;
+
+constexpr int exit_bad_input = 2;
+constexpr int exit_failure = 1;
+
+// CLI11 takes the argument after a value flag as its value whatever it looks like, so
+// "--sigma --gamma 0" would set σ to "--gamma" and then complain about a stray "0".
+// No value of ours starts with "--": report the missing value against its flag.
+void check_values_present(const std::vector<std::string>& args,
+                          const std::vector<std::string>& value_flags) {
+    for (std::size_t i = 0; i + 1 < args.size(); ++i) {
+        const bool takes_value =
+            std::find(value_flags.begin(), value_flags.end(), args[i]) != value_flags.end();
+        if (takes_value && args[i + 1].starts_with("--"))
+            throw cli::UsageError(
+                fmt::format("{}: expected a value, got the flag '{}'", args[i], args[i + 1]));
+    }
+}
+
+// The message on one line: newlines of multi-line CLI11 texts become spaces.
+std::string one_line(std::string_view text) {
+    std::string line(text);
+    std::replace(line.begin(), line.end(), '\n', ' ');
+    while (!line.empty() && line.back() == ' ') line.pop_back();
+    return line;
+}
+
+int fail(std::string_view where, std::string_view message, int status) {
+    fmt::print(stderr, "{}: {}\n", where, one_line(message));
+    return status;
+}
+
+// CLI11's parse errors: help and version go to stdout with status 0; every other one
+// is bad input, reported on one line.
+int parse_error(CLI::App& app, const CLI::ParseError& e) {
+    if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);
+    if (app.get_subcommands().empty() && dynamic_cast<const CLI::RequiredError*>(&e)) {
+        const auto stray = app.remaining();
+        const std::string what =
+            stray.empty() ? "a subcommand is required"
+                          : fmt::format("'{}' is neither a subcommand nor a flag", stray.front());
+        return fail(app.get_name(),
+                    fmt::format("{}: expected params, solve or spacecraft (see --help)", what),
+                    exit_bad_input);
+    }
+    return fail(app.get_name(), e.what(), exit_bad_input);
+}
+
+int run(const cli::Subcommand& sub, const std::string& where) {
+    try {
+        sub.run();
+        return 0;
+    } catch (const cli::UsageError& e) {
+        return fail(where, e.what(), exit_bad_input);
+    } catch (const quartic::core::DomainError& e) {
+        return fail(where, e.what(), exit_bad_input);
+    } catch (const std::exception& e) {
+        return fail(where, fmt::format("internal error: {}", e.what()), exit_failure);
+    } catch (...) {
+        return fail(where, "internal error", exit_failure);
+    }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"Spectral taxonomy of the quartic oscillator: parameters, solutions and "
+                 "spacecraft rotation.",
+                 "quartic-report"};
+    app.set_version_flag("--version", "quartic-report " QUARTIC_REPORT_VERSION,
+                         "print the version and exit");
+    app.require_subcommand(1);
+    app.footer("Exit status: 0 success, 2 bad input, 1 internal or I/O failure.");
+
+    const std::vector<cli::Subcommand> subs{cli::add_params(app), cli::add_solve(app),
+                                            cli::add_spacecraft(app)};
+    std::vector<std::string> value_flags;
+    for (const auto& sub : subs) {
+        const auto names = cli::value_flag_names(*sub.app);
+        value_flags.insert(value_flags.end(), names.begin(), names.end());
+    }
+
+    std::vector<std::string> args(argv + 1, argv + argc);
+    try {
+        check_values_present(args, value_flags);
+    } catch (const cli::UsageError& e) {
+        return fail(app.get_name(), e.what(), exit_bad_input);
+    }
+    std::reverse(args.begin(), args.end());  // CLI11 takes the arguments last first
+    try {
+        app.parse(args);
+    } catch (const CLI::ParseError& e) {
+        return parse_error(app, e);
+    }
+    for (const auto& sub : subs)
+        if (sub.app->parsed()) return run(sub, app.get_name() + " " + sub.app->get_name());
+    return fail(app.get_name(), "a subcommand is required (see --help)", exit_bad_input);
+}

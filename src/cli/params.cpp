@@ -1,0 +1,54 @@
+// quartic-report params: the spectral parameters of one motion as a JSON object
+// (eq:spectral_scale, eq:spectral_params, eq:spectral_osc).
+#include <memory>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "cli/arguments.hpp"
+#include "cli/commands.hpp"
+#include "cli/flags.hpp"
+#include "cli/output.hpp"
+#include "core/spectral.hpp"
+#include "report/json.hpp"
+
+namespace quartic::cli {
+
+namespace {
+
+struct ParamsFlags {
+    EquationFlags equation;
+    Flag tol;
+};
+
+// The relative size below which harmonics are dropped: in (0, 1), default 1e-16.
+double read_tol(const Flag& tol) {
+    if (!tol.given()) return 1e-16;
+    const double x = parse_finite(tol.name, tol.text);
+    if (!(x > 0 && x < 1))
+        throw UsageError(
+            fmt::format("{}: expected a number in (0, 1), got '{}'", tol.name, tol.text));
+    return x;
+}
+
+void run_params(const ParamsFlags& f) {
+    const Equation eq = read_equation(f.equation);
+    const double tol = read_tol(f.tol);
+    const core::SpectralParams p = core::spectral_params(eq.u, *eq.energy);
+    const auto terms = core::harmonics(p, tol);
+    write_stdout(report::dump(report::spectral_params_json(p, terms)) + "\n");
+}
+
+}  // namespace
+
+Subcommand add_params(CLI::App& app) {
+    auto flags = std::make_shared<ParamsFlags>();
+    CLI::App* sub = app.add_subcommand(
+        "params", "Print the spectral parameters and harmonics of one motion as JSON");
+    add_equation_flags(*sub, flags->equation, false);
+    add_value_flag(*sub, flags->tol, "--tol", "X",
+                   "list harmonics down to this size relative to the largest (default 1e-16)");
+    return {sub, [flags] { run_params(*flags); }};
+}
+
+}  // namespace quartic::cli

@@ -1,0 +1,250 @@
+// quartic-report params against closed forms the core does not produce: the harmonic
+// archetype (eq:simple_harmonic_sols), the lemniscatic (+1,0) case where k = 1/sqrt(2)
+// and K(1/sqrt 2) = Γ(1/4)²/(4 sqrt π), the (+1,-1) separatrix, the turning points
+// sqrt(A1), sqrt(A2) of eq:roots_backbone that the series must sum to, and the scalings
+// of eq:nontrivial_scaling.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "output_reader.hpp"
+#include "run_binary.hpp"
+
+namespace {
+
+using namespace quartic::cli::test;
+using Args = std::vector<std::string>;
+using std::numbers::pi;
+
+YAML::Node params_json(const Args& flags) {
+    Args args = {"params"};
+    args.insert(args.end(), flags.begin(), flags.end());
+    const auto r = run(args);
+    INFO("stderr: " << r.err);
+    REQUIRE(r.status == 0);
+    REQUIRE(r.err.empty());
+    REQUIRE(r.out.ends_with("}\n"));
+    return parse_json(r.out);
+}
+
+YAML::Node backbone(int sigma, int gamma, const std::string& eps, Args extra = {}) {
+    Args flags = {"--sigma", std::to_string(sigma), "--gamma", std::to_string(gamma),
+                  "--epsilon", eps};
+    flags.insert(flags.end(), extra.begin(), extra.end());
+    return params_json(flags);
+}
+
+// |got - want| <= rel |want|
+bool near(double got, double want, double rel) {
+    return std::abs(got - want) <= rel * std::abs(want);
+}
+
+std::vector<int> orders(const YAML::Node& harmonics) {
+    std::vector<int> ns;
+    for (const auto& h : harmonics) ns.push_back(static_cast<int>(integer(h["n"])));
+    return ns;
+}
+
+// Σ w(n) c_n over the listed harmonics.
+template <class Weight>
+double weighted_sum(const YAML::Node& harmonics, Weight w) {
+    double sum = 0;
+    for (const auto& h : harmonics) sum += w(static_cast<int>(integer(h["n"]))) * number(h["coefficient"]);
+    return sum;
+}
+
+}  // namespace
+
+TEST_CASE("params prints every field of design.md §3, in order", "[cli][params]") {
+    const auto j = backbone(1, 1, "0.3");
+    REQUIRE(j.IsMap());
+    std::vector<std::string> keys;
+    for (const auto& kv : j) keys.push_back(kv.first.Scalar());
+    CHECK(keys == std::vector<std::string>{"archetype", "class", "regime", "A0", "A1", "A2",
+                                           "zeta", "Omega_L", "k", "T", "Omega0", "kappa", "dc",
+                                           "harmonics"});
+    CHECK(integer(j["archetype"]["sigma"]) == 1);
+    CHECK(integer(j["archetype"]["gamma"]) == 1);
+    CHECK(integer(j["class"]) == 1);
+    CHECK(string(j["regime"]) == "odd");
+    for (const char* key : {"A0", "A1", "A2", "zeta", "Omega_L", "k", "T", "Omega0", "kappa", "dc"})
+        CHECK_NOTHROW(number(j[key]));
+    for (const auto& h : j["harmonics"]) {
+        CHECK(integer(h["n"]) >= 1);
+        CHECK(string(h["kind"]) == "cos");
+        CHECK_NOTHROW(number(h["coefficient"]));
+    }
+}
+
+TEST_CASE("params: harmonic archetype (0,+1)", "[cli][params]") {
+    // q = sqrt(ε) cos(sqrt 2 τ): Ω0 = sqrt 2, T = π sqrt 2, one cosine harmonic.
+    const auto j = backbone(0, 1, "0.7");
+    CHECK(integer(j["class"]) == 0);
+    CHECK(string(j["regime"]) == "harmonic");
+    CHECK(near(number(j["Omega0"]), std::sqrt(2.0), 4e-16));
+    CHECK(near(number(j["T"]), pi * std::sqrt(2.0), 4e-16));
+    CHECK(number(j["dc"]) == 0);
+    REQUIRE(j["harmonics"].size() == 1);
+    CHECK(integer(j["harmonics"][0]["n"]) == 1);
+    CHECK(string(j["harmonics"][0]["kind"]) == "cos");
+    CHECK(near(number(j["harmonics"][0]["coefficient"]), std::sqrt(0.7), 4e-16));
+}
+
+TEST_CASE("params: harmonic archetype in physical units", "[cli][params]") {
+    // U = 2 x²: x = sqrt(E/2) cos(2t), Ω0 = sqrt(2 c2) = 2, T = π.
+    const auto j = params_json({"--c4", "0", "--c2", "2", "--energy", "3"});
+    CHECK(string(j["regime"]) == "harmonic");
+    CHECK(near(number(j["Omega0"]), 2.0, 4e-16));
+    CHECK(near(number(j["T"]), pi, 4e-16));
+    REQUIRE(j["harmonics"].size() == 1);
+    CHECK(near(number(j["harmonics"][0]["coefficient"]), std::sqrt(1.5), 4e-16));
+}
+
+TEST_CASE("params: (+1,0) is lemniscatic, k = 1/sqrt 2", "[cli][params]") {
+    // ε = 1/2: A1 = 1, A2 = -1, ζ = 1, Ω_L = sqrt 2, T = 4K(1/sqrt 2)/sqrt 2, κ = K'(k) = K(k),
+    // so κ n Ω0/Ω_L = n π/2 and c_n = 2Ω0/cosh(n π/2).
+    const double K = std::pow(std::tgamma(0.25), 2) / (4 * std::sqrt(pi));
+    const double T = 4 * K / std::sqrt(2.0);
+    const double Omega0 = 2 * pi / T;
+    const auto j = backbone(1, 0, "0.5");
+    CHECK(string(j["regime"]) == "odd");
+    CHECK(near(number(j["A0"]), -1.0, 0));
+    CHECK(near(number(j["A1"]), 1.0, 4e-16));
+    CHECK(near(number(j["A2"]), -1.0, 4e-16));
+    CHECK(near(number(j["zeta"]), 1.0, 0));
+    CHECK(near(number(j["Omega_L"]), std::sqrt(2.0), 4e-16));
+    CHECK(near(number(j["k"]), 1 / std::sqrt(2.0), 4e-16));
+    CHECK(near(number(j["T"]), T, 1e-15));
+    CHECK(near(number(j["Omega0"]), Omega0, 1e-15));
+    CHECK(near(number(j["kappa"]), K, 1e-15));
+    CHECK(number(j["dc"]) == 0);
+
+    const auto hs = j["harmonics"];
+    // c_n / c_1 = cosh(π/2)/cosh(nπ/2) >= 1e-16 for odd n <= 23 (by a factor 10 at n = 23,
+    // and 0.44 at n = 25).
+    CHECK(orders(hs) == std::vector<int>{1, 3, 5, 7, 9, 11, 13, 15, 17, 19, 21, 23});
+    for (const auto& h : hs) {
+        const int n = static_cast<int>(integer(h["n"]));
+        CHECK(string(h["kind"]) == "cos");
+        // The exponent n π/2 carries the relative error of κΩ0/Ω_L times n.
+        CHECK(near(number(h["coefficient"]), 2 * Omega0 / std::cosh(n * pi / 2), 1e-15 * (1 + n)));
+    }
+    CHECK(near(weighted_sum(hs, [](int) { return 1.0; }), 1.0, 1e-15));  // q(0) = sqrt A1
+
+    // Another energy, the same modulus.
+    CHECK(near(number(backbone(1, 0, "3")["k"]), 1 / std::sqrt(2.0), 4e-16));
+}
+
+TEST_CASE("params: --tol truncates where the closed-form coefficients fall below it",
+          "[cli][params]") {
+    CHECK(orders(backbone(1, 0, "0.5", {"--tol", "1e-3"})["harmonics"]) == std::vector<int>{1, 3, 5});
+    CHECK(orders(backbone(1, 0, "0.5", {"--tol", "1e-10"})["harmonics"]) ==
+          std::vector<int>{1, 3, 5, 7, 9, 11, 13, 15});
+}
+
+TEST_CASE("params: the (+1,-1) separatrix at ε = 0", "[cli][params]") {
+    // q = sqrt 2 sech(sqrt 2 τ): A1 = 2, A2 = 0, Ω_L = sqrt 2, k = 1, T infinite (null),
+    // κ = K'(1) = π/2, no discrete harmonics.
+    const auto j = backbone(1, -1, "0");
+    CHECK(string(j["regime"]) == "separatrix");
+    CHECK(integer(j["class"]) == 1);
+    CHECK(is_null(j["T"]));
+    CHECK(number(j["Omega0"]) == 0);
+    CHECK(near(number(j["A1"]), 2.0, 4e-16));
+    CHECK(number(j["A2"]) == 0);
+    CHECK(near(number(j["Omega_L"]), std::sqrt(2.0), 4e-16));
+    CHECK(near(number(j["k"]), 1.0, 4e-16));
+    CHECK(near(number(j["kappa"]), pi / 2, 4e-16));
+    CHECK(j["harmonics"].IsSequence());
+    CHECK(j["harmonics"].size() == 0);
+}
+
+TEST_CASE("params: unbound motion prints nulls", "[cli][params]") {
+    for (const auto& [sigma, gamma, eps] : std::vector<std::tuple<int, int, std::string>>{
+             {-1, 1, "0.7"}, {-1, 1, "-0.1"}, {0, -1, "1"}, {-1, -1, "2"}, {-1, 0, "0.1"},
+             {0, 0, "0.5"}}) {
+        INFO("(" << sigma << "," << gamma << ") at " << eps);
+        const auto j = backbone(sigma, gamma, eps);
+        CHECK(string(j["regime"]) == "unbound");
+        CHECK(integer(j["archetype"]["sigma"]) == sigma);
+        CHECK(integer(j["archetype"]["gamma"]) == gamma);
+        for (const char* key : {"class", "Omega_L", "k", "T", "Omega0", "kappa", "dc", "harmonics"})
+            CHECK(is_null(j[key]));
+    }
+}
+
+TEST_CASE("params: the resting state at the bottom of a (+1,-1) well", "[cli][params]") {
+    const auto j = backbone(1, -1, "-0.5");
+    CHECK(string(j["regime"]) == "equilibrium");
+    CHECK(j["harmonics"].IsSequence());
+    CHECK(j["harmonics"].size() == 0);
+}
+
+TEST_CASE("params: the series sums to the turning points of eq:roots_backbone",
+          "[cli][params]") {
+    SECTION("(+1,-1) trapped, k > 1: even cosines and a DC term") {
+        // A1,2 = 1 ± sqrt(1 + 2ε): q(0) = sqrt A1, q(T/4) = sqrt A2.
+        const double eps = -0.3, root = std::sqrt(1 + 2 * eps);
+        const auto j = backbone(1, -1, "-0.3");
+        CHECK(string(j["regime"]) == "even_dc");
+        CHECK(number(j["k"]) > 1);
+        const double dc = number(j["dc"]);
+        CHECK(dc > 0);
+        for (const int n : orders(j["harmonics"])) CHECK(n % 2 == 0);
+        const auto hs = j["harmonics"];
+        CHECK(near(dc + weighted_sum(hs, [](int) { return 1.0; }), std::sqrt(1 + root), 1e-15));
+        CHECK(near(dc + weighted_sum(hs, [](int n) { return (n / 2) % 2 ? -1.0 : 1.0; }),
+                   std::sqrt(1 - root), 1e-14));
+    }
+    SECTION("(+1,-1) above the barrier and (+1,+1): odd cosines") {
+        CHECK(near(weighted_sum(backbone(1, -1, "0.3")["harmonics"], [](int) { return 1.0; }),
+                   std::sqrt(1 + std::sqrt(1.6)), 1e-15));
+        const auto j = backbone(1, 1, "0.3");
+        for (const int n : orders(j["harmonics"])) CHECK(n % 2 == 1);
+        CHECK(near(weighted_sum(j["harmonics"], [](int) { return 1.0; }),
+                   std::sqrt(std::sqrt(1.6) - 1), 1e-15));
+    }
+    SECTION("(-1,+1), class 2: odd sines from (0, sqrt(2ε))") {
+        const auto j = backbone(-1, 1, "0.3");
+        CHECK(integer(j["class"]) == 2);
+        CHECK(string(j["regime"]) == "odd");
+        const double Omega0 = number(j["Omega0"]);
+        for (const auto& h : j["harmonics"]) CHECK(string(h["kind"]) == "sin");
+        // q(T/4) = sqrt A1 = sqrt(1 - sqrt(1 - 2ε)), q'(0) = sqrt(2ε). The weights n of
+        // q'(0) amplify the round-off of the high harmonics (each ~n 1e-16 relative, from
+        // the exponent n κΩ0/Ω_L): a few 1e-16 more than the plain sum.
+        CHECK(near(weighted_sum(j["harmonics"], [](int n) { return (n / 2) % 2 ? -1.0 : 1.0; }),
+                   std::sqrt(1 - std::sqrt(0.4)), 1e-15));
+        CHECK(near(weighted_sum(j["harmonics"], [&](int n) { return n * Omega0; }),
+                   std::sqrt(0.6), 3e-15));
+    }
+}
+
+TEST_CASE("params: physical units follow eq:nontrivial_scaling", "[cli][params]") {
+    // U = 2x^4 + 3x²: λ = sqrt 3, ξ = 2/sqrt 3, ν = ξ²/λ² = 4/9. E = 0.9 is ε = 0.4.
+    const double lambda = std::sqrt(3.0), xi = 2 / std::sqrt(3.0);
+    const auto phys = params_json({"--c4", "2", "--c2", "3", "--energy", "0.9"});
+    const auto bb = backbone(1, 1, "0.4");
+    CHECK(near(number(phys["T"]) * lambda, number(bb["T"]), 1e-15));
+    CHECK(near(number(phys["Omega0"]) / lambda, number(bb["Omega0"]), 1e-15));
+    CHECK(near(number(phys["A1"]) * xi * xi, number(bb["A1"]), 1e-15));
+    CHECK(near(number(phys["k"]), number(bb["k"]), 1e-15));
+    CHECK(near(number(phys["zeta"]), 2.0, 4e-16));  // sqrt(2|c4|)
+    REQUIRE(phys["harmonics"].size() == bb["harmonics"].size());
+    for (std::size_t i = 0; i < bb["harmonics"].size(); ++i)
+        CHECK(near(number(phys["harmonics"][i]["coefficient"]) * xi,
+                   number(bb["harmonics"][i]["coefficient"]), 1e-14));
+}
+
+TEST_CASE("params: numbers carry 17 significant digits", "[cli][params]") {
+    const auto r = run({"params", "--sigma", "1", "--gamma", "0", "--epsilon", "0.5"});
+    REQUIRE(r.status == 0);
+    // Ω_L = sqrt 2 printed with "{:.17g}".
+    CHECK(r.out.find("\"Omega_L\": 1.4142135623730951") != std::string::npos);
+    CHECK(r.out.find("nan") == std::string::npos);
+    CHECK(r.out.find("inf") == std::string::npos);
+}

@@ -1,6 +1,13 @@
 # Experiments: YAML loading and validation, figure builders, writers, report assembly.
 add_library(quartic_report STATIC
   json.cpp
+  diagnostics.cpp
+  yaml_text.cpp
+  yaml_node.cpp
+  yaml_tree.cpp
+  schema.cpp
+  experiment.cpp
+  experiment_cases.cpp
 )
 target_include_directories(quartic_report PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(quartic_report PUBLIC quartic_core fmt::fmt yaml-cpp)

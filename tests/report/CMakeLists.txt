@@ -1,6 +1,13 @@
 add_executable(report_tests
   test_json.cpp
+  test_yaml_tree.cpp
+  test_schema.cpp
+  test_experiment.cpp
 )
 target_link_libraries(report_tests PRIVATE quartic_report catch_main Catch2::Catch2)
 target_compile_definitions(report_tests PRIVATE QUARTIC_TEST_DATA="${QUARTIC_TEST_DATA}")
+# The bad-input corpus (bad/), good experiments (good/) and the starter templates.
+target_compile_definitions(report_tests PRIVATE
+  QUARTIC_REPORT_TESTS="${CMAKE_CURRENT_SOURCE_DIR}"
+  QUARTIC_TEMPLATES="${PROJECT_SOURCE_DIR}/templates")
 catch_discover_tests(report_tests)

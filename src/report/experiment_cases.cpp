@@ -1,0 +1,265 @@
+#include "report/experiment_cases.hpp"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "core/errors.hpp"
+
+namespace quartic::report::detail {
+
+namespace {
+
+std::string signed_unit(int s) { return s > 0 ? "+1" : s < 0 ? "-1" : "0"; }
+
+std::string archetype_name(core::Archetype a) {
+    return fmt::format("({},{})", signed_unit(a.sigma), signed_unit(a.gamma));
+}
+
+// The potential of a case, given by backbone signs or physical coefficients.
+struct CaseQuartic {
+    core::Quartic quartic;
+    bool backbone = false;
+};
+
+// {sigma, gamma} or {c4, c2}: exactly one of the two pairs.
+std::optional<CaseQuartic> read_quartic(MapReader& r, const std::string& owner) {
+    const bool signs = r.has("sigma") || r.has("gamma");
+    const bool physical = r.has("c4") || r.has("c2");
+    if (signs == physical) {
+        r.diagnostics().error(
+            r.position(),
+            fmt::format("expected either sigma, gamma (backbone) or c4, c2 (physical) in {}, "
+                        "got {}",
+                        owner, signs ? "both" : "neither"));
+        return std::nullopt;
+    }
+    if (signs) {
+        const auto sigma = r.required_sign("sigma");
+        const auto gamma = r.required_sign("gamma");
+        if (!sigma || !gamma) return std::nullopt;
+        return CaseQuartic{core::backbone_quartic({*sigma, *gamma}), true};
+    }
+    const auto c4 = r.required_number("c4", Bounds::any());
+    const auto c2 = r.required_number("c2", Bounds::any());
+    if (!c4 || !c2) return std::nullopt;
+    return CaseQuartic{core::Quartic{*c4, *c2}, false};
+}
+
+// Reads 'cases' as a list of 1..most mappings, each through `read` with its name
+// ("case 3"); the cases that read well are returned.
+template <class Case, class Read>
+std::vector<Case> read_cases(MapReader& top, std::size_t most, std::string_view example,
+                             Read read) {
+    std::vector<Case> cases;
+    const std::string shape = fmt::format("a list of 1 to {} cases", most);
+    const auto f = top.required("cases", shape);
+    if (!f) return cases;
+    const std::size_t n = f->node->items.size();
+    if (!f->node->is_sequence() || n < 1 || n > most) {
+        top.diagnostics().error(
+            f->at, fmt::format("expected {} to be {}, got {}", f->subject, shape, describe(*f->node)));
+        return cases;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        const YamlNode& item = f->node->items[i];
+        const std::string owner = fmt::format("case {}", i + 1);
+        if (!item.is_mapping()) {
+            top.diagnostics().error(item.position,
+                                    fmt::format("expected {} to be a mapping such as {}, got {}",
+                                                owner, example, describe(item)));
+        } else if (std::optional<Case> c = read(item, owner, top.diagnostics())) {
+            cases.push_back(std::move(*c));
+        }
+    }
+    return cases;
+}
+
+// ----- validation: the motion must be bound and periodic -------------------------------
+
+// The barrier of (-1,+1): U' = 0 at x_b² = -c2/(2 c4), U(x_b) = -c2²/(4 c4).
+struct Barrier {
+    double x = 0;
+    double energy = 0;
+};
+Barrier barrier_of(const core::Quartic& u) {
+    return {std::sqrt(-u.c2 / (2 * u.c4)), -u.c2 * u.c2 / (4 * u.c4)};
+}
+
+// Why an energy of the archetype gives unbound motion.
+std::string unbound_reason(const core::Quartic& u, double E, const std::string& energy_name) {
+    const core::Archetype a = core::archetype_of(u);
+    if (a == core::Archetype{-1, 1}) {
+        const Barrier b = barrier_of(u);
+        if (E > b.energy)
+            return fmt::format("(-1,+1) above the barrier energy {} ({} = {})", b.energy,
+                               energy_name, E);
+        return fmt::format("(-1,+1) at negative energy, outside the barriers ({} = {})",
+                           energy_name, E);
+    }
+    return fmt::format("{} has no bound motion", archetype_name(a));
+}
+
+// The classification of a periodic motion, or nullopt after reporting why it is not.
+std::optional<core::Classification> periodic_motion(const CaseQuartic& q, double E,
+                                                    const std::optional<State>& start,
+                                                    Position at, const std::string& owner,
+                                                    Diagnostics& diag) {
+    const std::string energy_name = q.backbone ? "epsilon" : "E";
+    const double minimum = core::potential_minimum(q.quartic);
+    const auto refuse = [&](const std::string& expected, const std::string& got) {
+        diag.error(at, fmt::format("expected {} to {}, got {}", owner, expected, got));
+        return std::nullopt;
+    };
+    if (!std::isfinite(E))
+        return refuse("have a finite energy", fmt::format("{} = {}", energy_name, E));
+    if (E < minimum)
+        return refuse(fmt::format("have an energy at least the minimum of U, {}", minimum),
+                      fmt::format("{} = {} (below the minimum: no motion has it)", energy_name, E));
+    core::Classification c;
+    try {
+        c = core::classify(q.quartic, E);
+    } catch (const core::DomainError& e) {
+        return refuse("be a motion the physics allows", e.what());
+    }
+    const core::Archetype a = c.archetype;
+    switch (c.regime) {
+    case core::Regime::unbound:
+        return refuse("be a bound periodic motion",
+                      "unbound motion: " + unbound_reason(q.quartic, E, energy_name));
+    case core::Regime::separatrix:
+        return refuse("be a periodic motion",
+                      fmt::format("the separatrix of {} at {} = {} (not periodic: use kind "
+                                  "'separatrix')",
+                                  archetype_name(a), energy_name, E));
+    case core::Regime::equilibrium:
+        return refuse("be a periodic motion",
+                      fmt::format("the resting equilibrium at the minimum of U, {} = {}",
+                                  energy_name, E));
+    case core::Regime::odd:
+    case core::Regime::even_dc:
+    case core::Regime::harmonic: break;
+    }
+    if (start && a == core::Archetype{-1, 1}) {
+        const Barrier b = barrier_of(q.quartic);
+        if (std::abs(start->x0) > b.x)
+            return refuse("be a bound periodic motion",
+                          fmt::format("unbound motion: x0 = {} lies outside the barriers of "
+                                      "(-1,+1) at ±{}",
+                                      start->x0, b.x));
+    }
+    return c;
+}
+
+// The start of a case: an energy (canonical initial condition) or a state (x0, v0).
+struct CaseStart {
+    double energy = 0;
+    std::optional<State> state;
+    Position at;
+};
+
+std::optional<CaseStart> read_start(MapReader& r, const CaseQuartic& q, const std::string& owner) {
+    const std::string key = q.backbone ? "epsilon" : "energy";
+    const std::string other = q.backbone ? "energy" : "epsilon";
+    const std::string pair = q.backbone ? "sigma, gamma" : "c4, c2";
+    if (r.field(other)) {
+        r.diagnostics().error(r.key_position(other),
+                              fmt::format("expected '{}' with {} in {}, got '{}'", key, pair,
+                                          owner, other));
+        return std::nullopt;
+    }
+    const bool state = r.has("x0") || r.has("v0");
+    if (state && r.has(key)) {
+        r.diagnostics().error(r.position(),
+                              fmt::format("expected either '{}' or x0, v0 in {}, got both", key,
+                                          owner));
+        return std::nullopt;
+    }
+    if (state) {
+        const auto x0 = r.required_number("x0", Bounds::any());
+        const auto v0 = r.required_number("v0", Bounds::any());
+        if (!x0 || !v0) return std::nullopt;
+        const auto f = r.field("x0");
+        return CaseStart{core::energy(q.quartic, *x0, *v0), State{*x0, *v0}, f->at};
+    }
+    const auto f = r.required(key, "or x0 and v0");
+    if (!f) return std::nullopt;
+    const auto E = read_number(*f, Bounds::any(), r.diagnostics());
+    if (!E) return std::nullopt;
+    return CaseStart{*E, std::nullopt, f->at};
+}
+
+std::optional<ValidationCase> read_validation_case(const YamlNode& item, const std::string& owner,
+                                                   Diagnostics& diag) {
+    MapReader r(item, diag, owner);
+    for (const char* key : {"label", "sigma", "gamma", "epsilon", "c4", "c2", "energy", "x0", "v0"})
+        r.allow(key);
+    if (!r.reject_unknown("a validation case")) return std::nullopt;
+    ValidationCase c;
+    c.label = r.text("label", "");
+    c.position = item.position;
+    const auto q = read_quartic(r, owner);
+    if (!q) return std::nullopt;
+    const auto start = read_start(r, *q, owner);
+    if (!start) return std::nullopt;
+    const auto kind = periodic_motion(*q, start->energy, start->state, start->at, owner, diag);
+    if (!kind) return std::nullopt;
+    c.quartic = q->quartic;
+    c.backbone = q->backbone;
+    c.energy = start->energy;
+    c.start = start->state;
+    c.kind = *kind;
+    return c;
+}
+
+// ----- separatrix: the archetype must have one ------------------------------------------
+
+std::optional<SeparatrixCase> read_separatrix_case(const YamlNode& item, const std::string& owner,
+                                                   Diagnostics& diag) {
+    MapReader r(item, diag, owner);
+    for (const char* key : {"label", "sigma", "gamma", "c4", "c2"}) r.allow(key);
+    if (!r.reject_unknown("a separatrix case")) return std::nullopt;
+    SeparatrixCase c;
+    c.label = r.text("label", "");
+    c.position = item.position;
+    const auto q = read_quartic(r, owner);
+    if (!q) return std::nullopt;
+    const core::Archetype a = core::archetype_of(q->quartic);
+    if (a != core::Archetype{1, -1} && a != core::Archetype{-1, 1}) {
+        diag.error(item.position,
+                   fmt::format("expected an archetype with a separatrix, (+1,-1) or (-1,+1), in "
+                               "{}, got {}",
+                               owner, archetype_name(a)));
+        return std::nullopt;
+    }
+    c.quartic = q->quartic;
+    c.backbone = q->backbone;
+    c.archetype = a;
+    return c;
+}
+
+}  // namespace
+
+ValidationSpec read_validation(MapReader& top) {
+    ValidationSpec spec;
+    spec.cases = read_cases<ValidationCase>(top, 48, "{sigma: 1, gamma: -1, epsilon: -0.25}",
+                                            read_validation_case);
+    spec.periods = top.number("periods", spec.periods, Bounds::above_up_to(0, 100));
+    spec.samples = read_count(top, "samples", spec.samples, samples_bounds);
+    spec.markers = read_count(top, "markers", spec.markers, markers_bounds);
+    spec.dt = top.optional_number("dt", dt_bounds);
+    spec.columns = read_count(top, "columns", spec.columns, Bounds::closed(1, 8));
+    return spec;
+}
+
+SeparatrixSpec read_separatrix(MapReader& top) {
+    SeparatrixSpec spec;
+    spec.cases = read_cases<SeparatrixCase>(top, 8, "{sigma: 1, gamma: -1}", read_separatrix_case);
+    spec.t_end = top.number("t_end", spec.t_end, Bounds::above_up_to(0, 1000));
+    spec.samples = read_count(top, "samples", spec.samples, samples_bounds);
+    spec.markers = read_count(top, "markers", spec.markers, markers_bounds);
+    spec.dt = top.optional_number("dt", dt_bounds);
+    return spec;
+}
+
+}  // namespace quartic::report::detail

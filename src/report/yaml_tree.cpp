@@ -1,0 +1,289 @@
+#include "report/yaml_tree.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <unordered_map>
+
+#include <fmt/format.h>
+#include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/exceptions.h>
+#include <yaml-cpp/mark.h>
+#include <yaml-cpp/parser.h>
+
+#include "report/yaml_text.hpp"
+
+namespace quartic::report {
+
+namespace {
+
+constexpr std::string_view unclosed_quote =
+    "a quoted string that is not closed (it runs to the end of the file)";
+
+// Thrown by the builder to end the parse early (too deep, too many errors, a second
+// document); the reason is already in the diagnostics.
+struct StopParse {};
+
+// "tag:yaml.org,2002:float" is written "!!float" in the file.
+std::string written_tag(const std::string& tag) {
+    constexpr std::string_view core = "tag:yaml.org,2002:";
+    if (tag.rfind(core, 0) == 0) return "!!" + tag.substr(core.size());
+    return tag;
+}
+
+// Builds a YamlNode tree from yaml-cpp's parse events, reporting what the tree must
+// not contain. A stack of open containers; a mapping alternates key, value.
+class TreeBuilder final : public YAML::EventHandler {
+public:
+    TreeBuilder(std::string_view text, const detail::LineIndex& lines, Diagnostics& diag,
+                int max_depth)
+        : text_(text), lines_(lines), diag_(diag), max_depth_(max_depth) {}
+
+    int documents() const { return documents_; }
+    std::optional<YamlNode>& root() { return root_; }
+
+    void OnDocumentStart(const YAML::Mark& mark) override {
+        if (++documents_ > 1) {
+            error(mark, "expected one YAML document, got a second one");
+            throw StopParse{};
+        }
+    }
+    void OnDocumentEnd() override {}
+
+    void OnNull(const YAML::Mark& mark, YAML::anchor_t) override {
+        add(YamlNode{YamlNode::Type::null, at(mark), {}, true, {}, {}});
+    }
+    void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+        const std::string name =
+            anchor >= 1 && anchor <= anchors_.size() ? anchors_[anchor - 1] : "?";
+        error(mark, fmt::format("expected plain values (no anchors or aliases), got "
+                                "alias '*{}'",
+                                name));
+        add(YamlNode{YamlNode::Type::null, at(mark), {}, true, {}, {}});
+    }
+    void OnAnchor(const YAML::Mark& mark, const std::string& name) override {
+        anchors_.push_back(name);
+        error(mark, fmt::format("expected plain values (no anchors or aliases), got "
+                                "anchor '&{}'",
+                                name));
+    }
+    void OnScalar(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t,
+                  const std::string& value) override {
+        check_tag(mark, tag);
+        if (tag == "!" && !detail::quote_is_closed(text_, lines_.offset_of_mark(mark.line, mark.column)))
+            error(mark, fmt::format("expected valid YAML, got {}", unclosed_quote));
+        add(YamlNode{YamlNode::Type::scalar, at(mark), value, tag == "?", {}, {}});
+    }
+    void OnSequenceStart(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t,
+                         YAML::EmitterStyle::value) override {
+        open(mark, tag, YamlNode::Type::sequence);
+    }
+    void OnSequenceEnd() override { close(); }
+    void OnMapStart(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t,
+                    YAML::EmitterStyle::value) override {
+        open(mark, tag, YamlNode::Type::mapping);
+    }
+    void OnMapEnd() override { close(); }
+
+private:
+    struct Open {
+        YamlNode node;
+        std::optional<YamlNode> key;  // a mapping's key awaiting its value
+        std::unordered_map<std::string, Position> seen;
+    };
+
+    Position at(const YAML::Mark& mark) const { return lines_.at_mark(mark.line, mark.column); }
+
+    void error(const YAML::Mark& mark, std::string message) {
+        diag_.error(at(mark), std::move(message));
+        if (diag_.full()) throw StopParse{};
+    }
+
+    void check_tag(const YAML::Mark& mark, const std::string& tag) {
+        if (tag != "?" && tag != "!" && !tag.empty())
+            error(mark, fmt::format("expected an untagged value, got tag '{}'", written_tag(tag)));
+    }
+
+    void open(const YAML::Mark& mark, const std::string& tag, YamlNode::Type type) {
+        check_tag(mark, tag);
+        if (static_cast<int>(stack_.size()) >= max_depth_) {
+            error(mark, fmt::format("expected at most {} levels of nesting, got nesting deeper "
+                                    "than {} levels",
+                                    max_depth_, max_depth_));
+            throw StopParse{};
+        }
+        Open o;
+        o.node.type = type;
+        o.node.position = at(mark);
+        stack_.push_back(std::move(o));
+    }
+
+    void close() {
+        YamlNode done = std::move(stack_.back().node);
+        stack_.pop_back();
+        add(std::move(done));
+    }
+
+    void add(YamlNode node) {
+        if (stack_.empty()) {
+            root_ = std::move(node);
+            return;
+        }
+        Open& top = stack_.back();
+        if (top.node.is_sequence()) {
+            top.node.items.push_back(std::move(node));
+        } else if (!top.key) {
+            top.key = std::move(node);
+        } else {
+            add_entry(top, std::move(*top.key), std::move(node));
+            top.key.reset();
+        }
+    }
+
+    void add_entry(Open& map, YamlNode key, YamlNode value) {
+        if (!key.is_scalar()) {
+            diag_.error(key.position, fmt::format("expected a key (a name), got {}", describe(key)));
+            if (diag_.full()) throw StopParse{};
+            return;
+        }
+        const auto [first, fresh] = map.seen.emplace(key.text, key.position);
+        if (!fresh) {
+            diag_.error(key.position,
+                        fmt::format("expected each key once, got '{}' again (first given at "
+                                    "line {})",
+                                    key.text, first->second.line));
+            if (diag_.full()) throw StopParse{};
+            return;
+        }
+        map.node.entries.push_back({std::move(key.text), key.position, std::move(value)});
+    }
+
+    std::string_view text_;
+    const detail::LineIndex& lines_;
+    Diagnostics& diag_;
+    int max_depth_;
+    int documents_ = 0;
+    std::vector<std::string> anchors_;
+    std::vector<Open> stack_;
+    std::optional<YamlNode> root_;
+};
+
+// yaml-cpp's parser messages, said as what was found.
+std::string syntax_error(const std::string& msg) {
+    static const std::pair<std::string_view, std::string_view> said[] = {
+        {"end of sequence flow not found", "a [ list that is not closed with ']'"},
+        {"end of map flow not found", "a { mapping that is not closed with '}'"},
+        {"end of map not found", "text where a key or the end of the mapping should be "
+                                 "(check the indentation)"},
+        {"end of sequence not found", "text where a '- ' item or the end of the list should be "
+                                      "(check the indentation)"},
+        {"unknown token", "a character that cannot start a value ('@' and '`' are reserved)"},
+        {"illegal map value", "a ':' where no value can start (check the indentation)"},
+        {"illegal map key", "a key where none can start"},
+        {"illegal block entry", "a '- ' list item where none can start (check the "
+                                "indentation)"},
+        {"illegal EOF in scalar", unclosed_quote},
+        {"illegal flow end", "a ']' or '}' that closes nothing"},
+        {"the referenced anchor is not defined", "an alias to an undefined anchor"},
+    };
+    for (const auto& [raw, text] : said)
+        if (msg == raw) return fmt::format("expected valid YAML, got {}", text);
+    return fmt::format("expected valid YAML, got a syntax error ({})", msg);
+}
+
+void run_parser(std::string_view text, TreeBuilder& builder, const detail::LineIndex& lines,
+                Diagnostics& diag) {
+    std::istringstream in{std::string(text)};
+    try {
+        YAML::Parser parser(in);
+        // A second document is refused by the builder as soon as it starts.
+        if (parser.HandleNextDocument(builder)) parser.HandleNextDocument(builder);
+    } catch (const StopParse&) {
+    } catch (const YAML::DeepRecursion& e) {
+        // Its own message reads "bad file".
+        diag.error(lines.at_mark(e.mark.line, e.mark.column),
+                   fmt::format("expected at most {} levels of nesting, got nesting deeper than "
+                               "{} levels",
+                               e.depth() - 1, e.depth() - 1));
+    } catch (const YAML::ParserException& e) {
+        diag.error(lines.at_mark(e.mark.line, e.mark.column), syntax_error(e.msg));
+    }
+}
+
+// Refusals that need only the bytes; true when the text may be parsed.
+bool check_text(std::string_view text, const detail::LineIndex& lines,
+                const YamlReadOptions& options, Diagnostics& diag) {
+    if (text.size() > options.max_bytes) {
+        diag.error(fmt::format("expected a file of at most {} bytes (experiment files are at "
+                               "most 1 MiB), got {} bytes",
+                               options.max_bytes, text.size()));
+        return false;
+    }
+    if (detail::is_blank(text)) {
+        diag.error(fmt::format("expected {}, got an empty file", options.expected_root));
+        return false;
+    }
+    if (const auto bad = detail::find_binary(text)) {
+        diag.error(lines.at_offset(bad->offset),
+                   fmt::format("expected YAML text (UTF-8), got binary data ({})", bad->what));
+        return false;
+    }
+    for (const std::size_t tab : detail::indentation_tabs(text))
+        diag.error(lines.at_offset(tab), "expected spaces for indentation, got a tab");
+    return diag.empty();
+}
+
+}  // namespace
+
+YamlNode parse_yaml(std::string_view text, const std::string& file,
+                    const YamlReadOptions& options) {
+    Diagnostics diag(file, options.max_errors);
+    const detail::LineIndex lines(text);
+    if (!check_text(text, lines, options, diag)) diag.throw_if_any();
+
+    TreeBuilder builder(text, lines, diag, options.max_depth);
+    run_parser(text, builder, lines, diag);
+    diag.throw_if_any();
+    if (builder.documents() == 0)
+        diag.error(fmt::format("expected {}, got only comments (no YAML document)",
+                               options.expected_root));
+    diag.throw_if_any();
+    return std::move(*builder.root());
+}
+
+YamlNode read_yaml_file(const std::filesystem::path& path, const YamlReadOptions& options) {
+    namespace fs = std::filesystem;
+    Diagnostics diag(path.string(), options.max_errors);
+    std::error_code ec;
+    const fs::file_status status = fs::status(path, ec);
+    if (!fs::exists(status)) {
+        diag.error("expected a YAML file, got no such file or directory");
+    } else if (fs::is_directory(status)) {
+        diag.error("expected a YAML file, got a directory");
+    } else if (!fs::is_regular_file(status)) {
+        diag.error("expected a YAML file, got a special file (not a regular file)");
+    } else if (const auto size = fs::file_size(path, ec); !ec && size > options.max_bytes) {
+        diag.error(fmt::format("expected a file of at most {} bytes (experiment files are at "
+                               "most 1 MiB), got {} bytes",
+                               options.max_bytes, size));
+    }
+    diag.throw_if_any();
+
+    std::ifstream in(path, std::ios::binary);
+    if (!in) diag.error(fmt::format("expected a readable file, got {}", std::strerror(errno)));
+    diag.throw_if_any();
+    std::string text;
+    {
+        // Read at most one byte past the limit: the file may have grown.
+        text.resize(static_cast<std::size_t>(options.max_bytes) + 1);
+        in.read(text.data(), static_cast<std::streamsize>(text.size()));
+        text.resize(static_cast<std::size_t>(in.gcount()));
+    }
+    if (in.bad()) diag.error("expected a readable file, got an error reading it");
+    diag.throw_if_any();
+    return parse_yaml(text, path.string(), options);
+}
+
+}  // namespace quartic::report

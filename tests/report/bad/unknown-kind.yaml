@@ -1,0 +1,2 @@
+# expect: 2:7: expected 'kind' to be one of archetypes, validation, separatrix, wick, got unknown kind 'spacecraft'
+kind: spacecraft

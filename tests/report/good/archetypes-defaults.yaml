@@ -1,0 +1,2 @@
+# Only the kind: every other key takes its default.
+kind: archetypes

@@ -1,1 +1,23 @@
 # The 2D figure model and its Cairo/Pango renderer: knows nothing of physics.
+add_library(quartic_plot STATIC
+  color.cpp
+  style.cpp
+  markup.cpp
+  ticks.cpp
+  range.cpp
+  figure.cpp
+  layout.cpp
+  png.cpp
+  file.cpp
+  render.cpp
+  text_page.cpp
+  detail/text.cpp
+  detail/clip.cpp
+  detail/draw_axes.cpp
+  detail/draw_artists.cpp
+  detail/draw_legend.cpp
+)
+target_include_directories(quartic_plot PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(quartic_plot
+  PUBLIC fmt::fmt
+  PRIVATE PkgConfig::CAIRO PkgConfig::PANGOCAIRO PkgConfig::LIBPNG)

@@ -1,0 +1,152 @@
+#include <cmath>
+#include <numbers>
+
+#include "plot/detail/draw.hpp"
+#include "plot/detail/legend.hpp"
+
+namespace quartic::plot::detail {
+namespace {
+
+void stroke_line(cairo_t* cr, double x0, double y0, double x1, double y1) {
+    cairo_move_to(cr, x0, y0);
+    cairo_line_to(cr, x1, y1);
+}
+
+bool on_edge(double f) { return std::abs(f) < 1e-9 || std::abs(f - 1) < 1e-9; }
+
+void draw_grid(cairo_t* cr, const Axes& a, const PanelLayout& pl, const Style& st) {
+    if (!a.decorations || !a.grid.value_or(st.axes.grid)) return;
+    const Rect& b = pl.box;
+    for (double v : pl.x.major) {
+        const double f = pl.x.fraction(v);
+        if (!on_edge(f)) stroke_line(cr, b.x + f * b.w, b.y, b.x + f * b.w, b.bottom());
+    }
+    for (double v : pl.y.major) {
+        const double f = pl.y.fraction(v);
+        if (!on_edge(f)) stroke_line(cr, b.x, b.y + (1 - f) * b.h, b.right(), b.y + (1 - f) * b.h);
+    }
+    cairo_set_line_width(cr, st.axes.grid_width);
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
+    set_source(cr, st.axes.grid_color);
+    cairo_stroke(cr);
+}
+
+void draw_ref_lines(cairo_t* cr, const Axes& a, const PanelLayout& pl, const Style& st) {
+    const Rect& b = pl.box;
+    for (const RefLine& ref : a.ref_lines) {
+        const bool horizontal = ref.orientation == Orientation::horizontal;
+        const double f = horizontal ? pl.y.fraction(ref.value) : pl.x.fraction(ref.value);
+        if (!std::isfinite(f) || f < 0 || f > 1) continue;
+        if (horizontal)
+            stroke_line(cr, b.x, b.y + (1 - f) * b.h, b.right(), b.y + (1 - f) * b.h);
+        else
+            stroke_line(cr, b.x + f * b.w, b.y, b.x + f * b.w, b.bottom());
+        const double w = ref.width > 0 ? ref.width : st.axes.ref_width;
+        cairo_set_line_width(cr, w);
+        cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
+        set_dash(cr, ref.dash, w);
+        set_source(cr, ref.color.value_or(st.axes.ref_color));
+        cairo_stroke(cr);
+        set_dash(cr, {}, w);
+    }
+}
+
+void draw_ticks(cairo_t* cr, const PanelLayout& pl, const Style& st) {
+    const Rect& b = pl.box;
+    const double sign = st.axes.tick_direction == TickDirection::out ? 1 : -1;
+    auto ticks = [&](const std::vector<double>& values, double length) {
+        for (double v : values) {
+            const double fx = pl.x.fraction(v);
+            if (std::isfinite(fx)) stroke_line(cr, b.x + fx * b.w, b.bottom(), b.x + fx * b.w, b.bottom() + sign * length);
+        }
+    };
+    auto yticks = [&](const std::vector<double>& values, double length) {
+        for (double v : values) {
+            const double fy = pl.y.fraction(v);
+            if (std::isfinite(fy)) stroke_line(cr, b.x, b.y + (1 - fy) * b.h, b.x - sign * length, b.y + (1 - fy) * b.h);
+        }
+    };
+    ticks(pl.x.major, st.axes.tick_major);
+    yticks(pl.y.major, st.axes.tick_major);
+    ticks(pl.x.minor, st.axes.tick_minor);
+    yticks(pl.y.minor, st.axes.tick_minor);
+    cairo_set_line_width(cr, st.axes.tick_width);
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
+    set_source(cr, st.axes.edge);
+    cairo_stroke(cr);
+}
+
+void draw_tick_labels(cairo_t* cr, const AxisLayout& axis, const Style& st, TextEngine& text) {
+    for (std::size_t i = 0; i < axis.label_boxes.size(); ++i) {
+        PangoLayout* layout = text.layout({axis.labels[i], st.font.family, st.font.tick});
+        TextEngine::draw(cr, layout, axis.label_boxes[i].x, axis.label_boxes[i].y, st.text);
+    }
+}
+
+void draw_labels(cairo_t* cr, const Axes& a, const PanelLayout& pl, const Style& st, TextEngine& text) {
+    if (!pl.title.empty()) {
+        PangoLayout* l = text.layout({a.title, st.font.family, st.font.title, pl.title_wrap, TextAlign::center});
+        TextEngine::draw(cr, l, pl.title.x, pl.title.y, st.text);
+    }
+    if (!pl.x_label.empty()) {
+        PangoLayout* l = text.layout({a.x.label, st.font.family, st.font.label, pl.x_label_wrap, TextAlign::center});
+        TextEngine::draw(cr, l, pl.x_label.x, pl.x_label.y, st.text);
+    }
+    if (!pl.y_label.empty()) {
+        PangoLayout* l = text.layout({a.y.label, st.font.family, st.font.label, pl.y_label_wrap, TextAlign::center});
+        cairo_save(cr);
+        cairo_translate(cr, pl.y_label.x, pl.y_label.bottom());
+        cairo_rotate(cr, -std::numbers::pi / 2);
+        TextEngine::draw(cr, l, 0, 0, st.text);
+        cairo_restore(cr);
+    }
+}
+
+}  // namespace
+
+void draw_axes_under(cairo_t* cr, const Axes& a, const PanelLayout& pl, const Style& st) {
+    cairo_rectangle(cr, pl.box.x, pl.box.y, pl.box.w, pl.box.h);
+    set_source(cr, a.background.value_or(st.axes.background));
+    cairo_fill(cr);
+    draw_grid(cr, a, pl, st);
+    cairo_save(cr);
+    clip_to_box(cr, pl.box);
+    draw_ref_lines(cr, a, pl, st);
+    cairo_restore(cr);
+}
+
+void draw_axes_over(cairo_t* cr, const Axes& a, const PanelLayout& pl, const Style& st, TextEngine& text) {
+    if (a.decorations) {
+        cairo_rectangle(cr, pl.box.x, pl.box.y, pl.box.w, pl.box.h);
+        cairo_set_line_width(cr, st.axes.edge_width);
+        cairo_set_line_join(cr, CAIRO_LINE_JOIN_MITER);
+        set_source(cr, st.axes.edge);
+        cairo_stroke(cr);
+        draw_ticks(cr, pl, st);
+        draw_tick_labels(cr, pl.x, st, text);
+        draw_tick_labels(cr, pl.y, st, text);
+    }
+    draw_labels(cr, a, pl, st, text);
+}
+
+void draw_figure(cairo_t* cr, const Figure& fig, const FigureLayout& layout, TextEngine& text) {
+    const Style& st = fig.style;
+    cairo_rectangle(cr, 0, 0, layout.width, layout.height);
+    set_source(cr, st.background);
+    cairo_fill(cr);
+    if (!layout.suptitle.empty()) {
+        PangoLayout* l = text.layout({fig.suptitle, st.font.family, st.font.suptitle, layout.suptitle_wrap, TextAlign::center});
+        TextEngine::draw(cr, l, layout.suptitle.x, layout.suptitle.y, st.text);
+    }
+    for (std::size_t p = 0; p < fig.panels.size(); ++p) {
+        const Axes& a = fig.panels[p];
+        const PanelLayout& pl = layout.panels[p];
+        if (!a.visible) continue;
+        draw_axes_under(cr, a, pl, st);
+        draw_artists(cr, a, pl, st, text);
+        draw_axes_over(cr, a, pl, st, text);
+        draw_legend(cr, a, pl, legend_geometry(a, st, text, pl.legend_columns), st);
+    }
+}
+
+}  // namespace quartic::plot::detail

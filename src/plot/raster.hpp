@@ -1,0 +1,30 @@
+#pragma once
+// A pixel image in Cairo's ARGB32 layout: one native-endian 32-bit word per pixel,
+// alpha in the top byte, colour premultiplied by alpha, rows top to bottom with no
+// padding (stride = 4 × width). The renderer draws into it; RasterImage artists carry
+// one (e.g. an off-screen 3D view); encode_png writes one.
+#include <cstdint>
+#include <vector>
+
+namespace quartic::plot {
+
+struct Raster {
+    int width = 0;
+    int height = 0;
+    std::vector<std::uint32_t> pixels;  // width × height
+
+    Raster() = default;
+    Raster(int w, int h, std::uint32_t fill = 0) : width(w), height(h), pixels(std::size_t(w) * h, fill) {}
+
+    std::uint32_t at(int x, int y) const { return pixels[std::size_t(y) * width + x]; }
+    std::uint32_t& at(int x, int y) { return pixels[std::size_t(y) * width + x]; }
+    int stride() const { return 4 * width; }
+};
+
+// 0xAARRGGBB from 8-bit straight (unpremultiplied) channels.
+constexpr std::uint32_t argb32(unsigned r, unsigned g, unsigned b, unsigned a = 255) {
+    return (std::uint32_t(a) << 24) | (std::uint32_t(r * a / 255) << 16) |
+           (std::uint32_t(g * a / 255) << 8) | std::uint32_t(b * a / 255);
+}
+
+}  // namespace quartic::plot

@@ -1,0 +1,126 @@
+#include "plot/render.hpp"
+
+#include <cairo-pdf.h>
+
+#include <cmath>
+#include <fmt/format.h>
+
+#include "plot/detail/cairo_ptr.hpp"
+#include "plot/detail/draw.hpp"
+#include "plot/detail/layout.hpp"
+#include "plot/detail/text_page.hpp"
+#include "plot/error.hpp"
+#include "plot/file.hpp"
+
+namespace quartic::plot {
+namespace {
+
+void check_status(cairo_status_t status, const char* who) {
+    if (status != CAIRO_STATUS_SUCCESS)
+        throw Error(fmt::format("plot::{}: cairo: {}", who, cairo_status_to_string(status)));
+}
+
+cairo_status_t append_bytes(void* closure, const unsigned char* data, unsigned int length) {
+    static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+    return CAIRO_STATUS_SUCCESS;
+}
+
+void set_metadata(cairo_surface_t* pdf, const PdfMetadata& m) {
+    const std::pair<cairo_pdf_metadata_t, const std::string*> fields[] = {
+        {CAIRO_PDF_METADATA_TITLE, &m.title},
+        {CAIRO_PDF_METADATA_AUTHOR, &m.author},
+        {CAIRO_PDF_METADATA_SUBJECT, &m.subject},
+        {CAIRO_PDF_METADATA_KEYWORDS, &m.keywords},
+        {CAIRO_PDF_METADATA_CREATOR, &m.creator},
+        // Without these Cairo 1.16 stamps the current time (design.md §4).
+        {CAIRO_PDF_METADATA_CREATE_DATE, &m.date},
+        {CAIRO_PDF_METADATA_MOD_DATE, &m.date},
+    };
+    for (const auto& [key, value] : fields)
+        if (!value->empty()) cairo_pdf_surface_set_metadata(pdf, key, value->c_str());
+}
+
+struct PageSize {
+    double w, h;  // points
+};
+
+PageSize size_of(const Page& page) {
+    return std::visit([](const auto& p) { return PageSize{p.width_in * 72, p.height_in * 72}; }, page);
+}
+
+void draw_page(cairo_t* cr, cairo_surface_t* pdf, const Page& page, detail::TextEngine& text) {
+    const PageSize size = size_of(page);
+    cairo_pdf_surface_set_size(pdf, size.w, size.h);
+    if (const Figure* fig = std::get_if<Figure>(&page)) {
+        const FigureLayout layout = detail::layout_figure(*fig, text, 1.0);
+        detail::draw_figure(cr, *fig, layout, text);
+        cairo_show_page(cr);
+    } else {
+        detail::draw_text_page(cr, pdf, std::get<TextPage>(page), text);
+    }
+}
+
+}  // namespace
+
+Raster render_raster(const Figure& fig) {
+    validate(fig);
+    const int w = static_cast<int>(std::lround(fig.width_in * fig.dpi));
+    const int h = static_cast<int>(std::lround(fig.height_in * fig.dpi));
+    if (w < 1 || h < 1) throw Error(fmt::format("plot::render_raster: figure of {}x{} pixels", w, h));
+    Raster raster(w, h);
+    const detail::SurfacePtr surface(cairo_image_surface_create_for_data(
+        reinterpret_cast<unsigned char*>(raster.pixels.data()), CAIRO_FORMAT_ARGB32, w, h, raster.stride()));
+    check_status(cairo_surface_status(surface.get()), "render_raster");
+    {
+        const detail::ContextPtr cr(cairo_create(surface.get()));
+        const double scale = fig.dpi / 72;
+        cairo_scale(cr.get(), scale, scale);
+        detail::TextEngine text(cr.get());
+        const FigureLayout layout = detail::layout_figure(fig, text, scale);
+        detail::draw_figure(cr.get(), fig, layout, text);
+        check_status(cairo_status(cr.get()), "render_raster");
+    }
+    cairo_surface_flush(surface.get());
+    return raster;
+}
+
+std::string render_png_bytes(const Figure& fig, const PngOptions& options) {
+    return encode_png(render_raster(fig), fig.dpi, options);
+}
+
+std::string render_pdf_bytes(const std::vector<Page>& pages, const PdfMetadata& meta) {
+    if (pages.empty()) throw Error("plot::render_pdf_bytes: no pages");
+    for (const Page& page : pages) std::visit([](const auto& p) { validate(p); }, page);
+    std::string bytes;
+    const PageSize first = size_of(pages.front());
+    const detail::SurfacePtr pdf(cairo_pdf_surface_create_for_stream(append_bytes, &bytes, first.w, first.h));
+    check_status(cairo_surface_status(pdf.get()), "render_pdf_bytes");
+    set_metadata(pdf.get(), meta);
+    {
+        const detail::ContextPtr cr(cairo_create(pdf.get()));
+        detail::TextEngine text(cr.get());
+        for (const Page& page : pages) draw_page(cr.get(), pdf.get(), page, text);
+        check_status(cairo_status(cr.get()), "render_pdf_bytes");
+    }
+    cairo_surface_finish(pdf.get());
+    check_status(cairo_surface_status(pdf.get()), "render_pdf_bytes");
+    return bytes;
+}
+
+std::string render_pdf_bytes(const Figure& fig, const PdfMetadata& meta) {
+    return render_pdf_bytes(std::vector<Page>{fig}, meta);
+}
+
+void write_png(const std::string& path, const Figure& fig, const PngOptions& options) {
+    write_file_atomic(path, render_png_bytes(fig, options));
+}
+
+void write_pdf(const std::string& path, const Figure& fig, const PdfMetadata& meta) {
+    write_file_atomic(path, render_pdf_bytes(fig, meta));
+}
+
+void write_pdf(const std::string& path, const std::vector<Page>& pages, const PdfMetadata& meta) {
+    write_file_atomic(path, render_pdf_bytes(pages, meta));
+}
+
+}  // namespace quartic::plot

@@ -1,0 +1,46 @@
+#pragma once
+// Rendering figures and documents to bytes and to files.
+//
+//   std::string png = plot::render_png_bytes(fig);          // fig.dpi, libpng level 3 + SUB
+//   std::string pdf = plot::render_pdf_bytes(fig);           // PdfMetadata{} dates fixed
+//   plot::write_pdf("report.pdf", pages, meta);              // several pages, atomically
+//
+// PNG: figure points are scaled by dpi/72; the size is round(width_in·dpi) ×
+// round(height_in·dpi) pixels. PDF: vector output, 1 pt = 1 PDF unit, fonts embedded as
+// subsets. Both are byte-identical from run to run (the PDF dates come from the
+// metadata, never the clock). For benchmarks, render_raster and encode_png time the
+// drawing and the encoding apart.
+#include <string>
+#include <vector>
+
+#include "plot/figure.hpp"
+#include "plot/png.hpp"
+#include "plot/raster.hpp"
+#include "plot/text_page.hpp"
+
+namespace quartic::plot {
+
+struct PdfMetadata {
+    std::string title;
+    std::string author;
+    std::string subject;
+    std::string keywords;
+    std::string creator = "quartic-report";
+    // Creation and modification date, "YYYY-MM-DDThh:mm:ss" with an optional
+    // "Z" or "+hh:mm"; fixed so that output does not change between runs.
+    std::string date = "2000-01-01T00:00:00Z";
+};
+
+// Draws the figure at fig.dpi into a new ARGB32 raster.
+Raster render_raster(const Figure& fig);
+
+std::string render_png_bytes(const Figure& fig, const PngOptions& options = {});
+std::string render_pdf_bytes(const Figure& fig, const PdfMetadata& meta = {});
+std::string render_pdf_bytes(const std::vector<Page>& pages, const PdfMetadata& meta = {});
+
+// The same, written with write_file_atomic (file.hpp).
+void write_png(const std::string& path, const Figure& fig, const PngOptions& options = {});
+void write_pdf(const std::string& path, const Figure& fig, const PdfMetadata& meta = {});
+void write_pdf(const std::string& path, const std::vector<Page>& pages, const PdfMetadata& meta = {});
+
+}  // namespace quartic::plot

@@ -14,6 +14,7 @@
 #include "cli/arguments.hpp"
 #include "cli/commands.hpp"
 #include "cli/flags.hpp"
+#include "cli/output.hpp"
 #include "core/errors.hpp"
 
 namespace {
@@ -74,6 +75,8 @@ int run(const cli::Subcommand& sub, const std::string& where) {
         return fail(where, e.what(), exit_bad_input);
     } catch (const quartic::core::DomainError& e) {
         return fail(where, e.what(), exit_bad_input);
+    } catch (const cli::OutputError& e) {
+        return fail(where, e.what(), exit_failure);
     } catch (const std::exception& e) {
         return fail(where, fmt::format("internal error: {}", e.what()), exit_failure);
     } catch (...) {

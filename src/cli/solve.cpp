@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <optional>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -13,6 +15,7 @@
 #include "cli/commands.hpp"
 #include "cli/flags.hpp"
 #include "cli/output.hpp"
+#include "core/errors.hpp"
 #include "core/motion.hpp"
 #include "core/rk4.hpp"
 
@@ -55,6 +58,26 @@ std::array<double, 2> canonical_state(const core::SpectralParams& p) {
     }
 }
 
+// The series and the RK4 reference at the times, printed.
+void solve_and_print(const SolveFlags& f, const Equation& eq, const std::vector<double>& times,
+                     std::optional<double> step) {
+    const core::Motion motion = eq.state
+                                    ? core::Motion::from_state(eq.u, (*eq.state)[0], (*eq.state)[1])
+                                    : core::Motion::canonical(eq.u, *eq.energy);
+    const auto [x0, v0] = eq.state.value_or(canonical_state(motion.params()));
+    const double dt = step ? *step : core::default_rk4_step(eq.u, x0, v0);
+    check_step_count(f.times, times, dt);
+    const core::Trajectory1D rk4 = core::rk4_quartic(eq.u, x0, v0, times, dt);
+
+    std::string csv = "t,q_spectral,q_rk4\n";
+    for (std::size_t i = 0; i < times.size(); ++i)
+        append_csv_row(csv, std::array{times[i], motion.position(times[i]), rk4.x[i]});
+    write_stdout(csv);
+    if (!f.quiet)
+        fmt::print(stderr, "rk4: dt={:.6g} energy drift={:.3g} (max |E(t) - E(0)|)\n", rk4.dt,
+                   rk4.energy_drift);
+}
+
 void run_solve(const SolveFlags& f) {
     const Equation eq = read_equation(f.equation);
     const auto times = read_times(f.times);
@@ -62,23 +85,12 @@ void run_solve(const SolveFlags& f) {
         throw UsageError("--t: required: give --t T1,T2,... or --t-end T --samples N");
     const std::optional<double> step = read_dt(f.times);
     refuse_unbound(eq);
-    const core::Motion motion = eq.state
-                                    ? core::Motion::from_state(eq.u, (*eq.state)[0], (*eq.state)[1])
-                                    : core::Motion::canonical(eq.u, *eq.energy);
-    const auto [x0, v0] = eq.state.value_or(canonical_state(motion.params()));
-    const double dt = step ? *step : core::default_rk4_step(eq.u, x0, v0);
-    check_step_count(f.times, *times, dt);
-    const core::Trajectory1D rk4 = core::rk4_quartic(eq.u, x0, v0, *times, dt);
-
-    std::string csv = "t,q_spectral,q_rk4\n";
-    for (std::size_t i = 0; i < times->size(); ++i) {
-        const double t = (*times)[i];
-        append_csv_row(csv, std::array{t, motion.position(t), rk4.x[i]});
+    try {
+        solve_and_print(f, eq, *times, step);
+    } catch (const core::DomainError& e) {
+        // What the core refuses about the motion is reported against the flag that set it.
+        throw UsageError(fmt::format("{}: {}", eq.state ? eq.state_flag : eq.energy_flag, e.what()));
     }
-    write_stdout(csv);
-    if (!f.quiet)
-        fmt::print(stderr, "rk4: dt={:.6g} energy drift={:.3g} (max |E(t) - E(0)|)\n", rk4.dt,
-                   rk4.energy_drift);
 }
 
 }  // namespace
@@ -87,6 +99,10 @@ Subcommand add_solve(CLI::App& app) {
     auto flags = std::make_shared<SolveFlags>();
     CLI::App* sub = app.add_subcommand(
         "solve", "Print the spectral solution and an RK4 reference at the given times as CSV");
+    sub->footer("Give the backbone form --sigma S --gamma G or the physical form --c4 A --c2 B, "
+                "with the energy (--epsilon E or --energy E: the paper's canonical start) or "
+                "an initial state --x0 X --v0 V, and the times --t T1,T2,... or --t-end T "
+                "--samples N. RK4 step and energy drift go to stderr.");
     add_equation_flags(*sub, flags->equation, true);
     add_time_flags(*sub, flags->times);
     sub->add_flag("--quiet", flags->quiet, "no RK4 diagnostics on stderr");

@@ -99,6 +99,8 @@ Subcommand add_spacecraft(CLI::App& app) {
         "spacecraft",
         "Torque-free rigid body: clock, branch and per-axis spectra as JSON, or with times "
         "the rates as CSV");
+    sub->footer("Without times: JSON of E, L2, C1, C3, T, Omega0, branch and the three axes. "
+                "With --t or --t-end/--samples: CSV of the spectral and RK4 rates.");
     add_value_flag(*sub, flags->inertia, "--inertia", "I1,I2,I3", "principal moments, any order");
     add_value_flag(*sub, flags->omega, "--omega", "W1,W2,W3", "angular velocity at t = 0");
     add_time_flags(*sub, flags->times);

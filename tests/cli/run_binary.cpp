@@ -59,7 +59,7 @@ void drain(int out_fd, int err_fd, std::string& out, std::string& err) {
 
 }  // namespace
 
-Result run(const std::vector<std::string>& args) {
+Result run(const std::vector<std::string>& args, const std::string& stdout_path) {
     std::vector<std::string> argv_text{QUARTIC_REPORT_BIN};
     argv_text.insert(argv_text.end(), args.begin(), args.end());
     std::vector<char*> argv;
@@ -70,7 +70,10 @@ Result run(const std::vector<std::string>& args) {
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-    posix_spawn_file_actions_adddup2(&actions, out.write, STDOUT_FILENO);
+    if (stdout_path.empty())
+        posix_spawn_file_actions_adddup2(&actions, out.write, STDOUT_FILENO);
+    else
+        posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, stdout_path.c_str(), O_WRONLY, 0);
     posix_spawn_file_actions_adddup2(&actions, err.write, STDERR_FILENO);
     pid_t pid = 0;
     const int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);

@@ -12,7 +12,8 @@ struct Result {
     std::string err;
 };
 
-Result run(const std::vector<std::string>& args);
+// With `stdout_path`, stdout goes to that file instead (Result::out stays empty).
+Result run(const std::vector<std::string>& args, const std::string& stdout_path = "");
 
 // The lines of a text ending in '\n' (an unterminated last line counts as one).
 std::vector<std::string> lines(const std::string& text);

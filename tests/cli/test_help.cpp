@@ -1,4 +1,5 @@
-// --help and --version: text on stdout, exit status 0, nothing on stderr.
+// --help and --version: text on stdout, exit status 0, nothing on stderr; and the
+// status 1 of an output failure.
 #include <catch2/catch.hpp>
 
 #include <string>
@@ -38,4 +39,11 @@ TEST_CASE("each subcommand's --help lists its flags", "[cli]") {
     CHECK(body.status == 0);
     for (const char* flag : {"--inertia", "--omega", "--t-end", "--samples"})
         CHECK(body.out.find(flag) != std::string::npos);
+}
+
+TEST_CASE("a full stdout is an I/O failure: exit status 1, one line", "[cli]") {
+    const auto r = run({"params", "--sigma", "1", "--gamma", "1", "--epsilon", "1"}, "/dev/full");
+    CHECK(r.status == 1);
+    CHECK(quartic::cli::test::lines(r.err).size() == 1);
+    CHECK(r.err.find("cannot write to standard output") != std::string::npos);
 }

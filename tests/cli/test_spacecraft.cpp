@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <numeric>
 #include <string>
@@ -64,7 +65,9 @@ Reference reference(const Body& b) {
     r.C1 = (I1 - I2) / (I1 * I2 * I3) * l2_minus;
     r.C3 = (I2 - I3) / (I1 * I2 * I3) * minus_l2;
     const double cmin = std::min(r.C1, r.C3), cmax = std::max(r.C1, r.C3);
-    r.T = 4 * boost::math::ellint_1(std::sqrt(cmin / cmax)) / std::sqrt(cmax);  // eq:Dzhanibekov_period
+    // eq:Dzhanibekov_period; infinite on the separatrix (Boost's K(1) throws).
+    r.T = cmin < cmax ? 4 * boost::math::ellint_1(std::sqrt(cmin / cmax)) / std::sqrt(cmax)
+                      : std::numeric_limits<double>::infinity();
     r.scale = {std::sqrt((I1 - I3) * (I1 - I2) / (I2 * I3)),
                std::sqrt((I2 - I3) * (I1 - I2) / (I1 * I3)),
                std::sqrt((I2 - I3) * (I1 - I3) / (I1 * I2))};
@@ -149,6 +152,14 @@ TEST_CASE("spacecraft: on the Dzhanibekov separatrix E = L²/(2 I2)", "[cli][spa
     const auto j = body_json(b);
     CHECK(string(j["branch"]) == "separatrix");
     CHECK(is_null(j["T"]));
+    CHECK(number(j["Omega0"]) == 0);
+    // Every axis is at its separatrix (y1: (+1,-1) at E = C1(C3 - C1)/2 = 0; y3 the
+    // same; y2: (-1,+1) at its barrier top): a continuum, no discrete harmonics.
+    for (const auto& axis : j["axes"]) {
+        INFO("axis " << integer(axis["axis"]));
+        CHECK(string(axis["regime"]) == "separatrix");
+        CHECK(axis["harmonics"].size() == 0);
+    }
 }
 
 TEST_CASE("spacecraft: the symmetric top rotates (ω1, ω2) at a constant rate", "[cli][spacecraft]") {

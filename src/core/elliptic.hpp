@@ -18,4 +18,10 @@ double complete_K_prime(double k2);
 // |φ| <= π/2 (DLMF 19.25.5), extended by F(φ + mπ) = F(φ) + 2mK (DLMF 19.2.10).
 double incomplete_F(double phi, double k2, double kp2);
 
+// F(φ, k) for φ in [-π, π] given by its sine and cosine (s² + c² = 1), so that no
+// digits are lost to rounding φ itself near ±π/2 where F is steep (k' small):
+// s R_F(c², c² + k'² s², 1) for c >= 0, and ±2K - s R_F(c², c² + k'² s², 1) for c < 0
+// (DLMF 19.25.5, 19.2.10). This is what a time shift from a state (x0, v0) needs.
+double incomplete_F_at(double s, double c, double k2, double kp2);
+
 }  // namespace quartic::core

@@ -8,7 +8,10 @@ namespace quartic::core {
 
 // q(t) = dc + Σ a_n cos(nΩ0 t) or Σ b_n sin(nΩ0 t), from the paper's canonical
 // initial condition (class 1: (sqrt A1, 0); class 2: (0, sqrt(2E))). The number of
-// harmonics follows from tol: the neglected tail is below tol times the amplitude.
+// harmonics follows from tol (>= 0): the neglected tail is below tol times the
+// amplitude, sqrt(A1), or on the even_dc branch half the swing (sqrt A1 - sqrt A2)/2
+// about the dc term. An equilibrium gives the constant series dc; a separatrix or an
+// unbound motion has no series (DomainError).
 class SpectralSeries {
 public:
     SpectralSeries(const SpectralParams& p, double tol = 1e-16);

@@ -52,6 +52,20 @@ struct Harmonic {
 // archetype has the single term n = 1. Returns every term whose magnitude is at least
 // tol times the largest of |dc| and the terms; empty for a separatrix, equilibrium or
 // unbound motion.
+// tol must be >= 0 (0: every term until the coefficients underflow).
 std::vector<Harmonic> harmonics(const SpectralParams& p, double tol = 1e-16);
+
+// The coefficient of cos(nΩ0 t) or sin(nΩ0 t), n >= 1, in the regime of p: c_n, s_n,
+// or the single harmonic amplitude; 0 for the harmonics of the other parity and for
+// regimes without a series.
+double harmonic_coefficient(const SpectralParams& p, int n);
+
+// The kind (cos or sin) of p's harmonics: sin for class 2, cos otherwise.
+Kind harmonic_kind(const SpectralParams& p);
+
+// A bound on the sum of |coefficient| over the harmonics n, n + 2, n + 4, ... of p,
+// from 1/cosh(x) <= 2e^{-x} and the geometric decay e^{-2 decay} between them
+// (1/sinh(x) <= 2e^{-x}/(1 - e^{-2 decay}) for x >= decay); 0 past the single harmonic.
+double tail_bound(const SpectralParams& p, int n);
 
 }  // namespace quartic::core

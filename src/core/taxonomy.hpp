@@ -27,7 +27,7 @@ struct Scaling {
 
 double potential(const Quartic& u, double x);        // U(x)
 double force(const Quartic& u, double x);            // -U'(x)
-double energy(const Quartic& u, double x, double v); // v²/2 + U(x)
+double energy(const Quartic& u, double x, double v); // v²/2 + U(x), rounded once
 
 Archetype archetype_of(const Quartic& u);             // (sign c4, sign c2)
 Scaling scaling_of(const Quartic& u);                 // Appendix A
@@ -35,8 +35,13 @@ Quartic backbone_quartic(Archetype a);                // c4 = σ/2, c2 = γ
 double backbone_energy(const Quartic& u, double E);   // ε = ν E
 double physical_energy(const Quartic& u, double eps); // E = ε / ν
 
-// The lowest value of U (-inf when U is unbounded below).
+// The lowest value of U (-inf when U is unbounded below); the well bottom of (+1,-1)
+// is -c2²/(4 c4), rounded once from the exact value.
 double potential_minimum(const Quartic& u);
+
+// The energy of the separatrix: 0 for (+1,-1), the barrier top c2²/(4|c4|) for (-1,+1)
+// (rounded once from the exact value); NaN for the archetypes without one.
+double separatrix_energy(const Quartic& u);
 
 enum class Regime { odd, even_dc, separatrix, harmonic, equilibrium, unbound };
 std::string_view to_string(Regime r);
@@ -52,6 +57,14 @@ struct Classification {
 // What the energy E alone says about the motion (the paper's canonical initial
 // condition). Throws DomainError when E lies below the potential minimum (no motion
 // exists) or is not finite. Unbound energies are classified, not refused.
+//   c4 > 0: E = min U equilibrium (x = 0, or the bottom of a (+1,-1) well);
+//           (+1,-1) E < 0 even_dc, E = 0 separatrix; E > 0 odd (class 1).
+//   c4 < 0, c2 > 0: E = 0 equilibrium; 0 < E < separatrix_energy odd (class 2);
+//           E = separatrix_energy separatrix; E < 0 or above it unbound.
+//   c4 < 0, c2 <= 0: unbound (class 2).   c4 = 0: class 0; c2 > 0: E = 0 equilibrium,
+//           E > 0 harmonic; c2 = 0: E = 0 equilibrium, E > 0 unbound; c2 < 0 unbound.
+// The energies compared with are the doubles potential_minimum and separatrix_energy;
+// every other energy is placed by the exact sign of c2² + 4 c4 E.
 Classification classify(const Quartic& u, double E);
 
 }  // namespace quartic::core

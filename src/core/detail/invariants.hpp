@@ -1,0 +1,24 @@
+#pragma once
+// Exact invariants of the quartic (internal to the core layer): each is a polynomial in
+// the double inputs, evaluated exactly (detail/exact.hpp) and rounded once, so that
+// energies near a separatrix or a well bottom keep their relative accuracy.
+#include "core/taxonomy.hpp"
+
+namespace quartic::core::detail {
+
+// Throws DomainError unless c4 and c2 are finite.
+void check_quartic(const char* fn, const Quartic& u);
+
+// D = c2² + 4 c4 E, the discriminant of eq:roots_physical.
+double discriminant(const Quartic& u, double E);
+
+// For a state (x, v): E = v²/2 + U(x), w = c2 + 2 c4 x² (U'(x) = 2xw) and
+// D = w² + 2 c4 v² (= c2² + 4 c4 E, but without the cancellation of that form).
+struct StateInvariants {
+    double E = 0;
+    double D = 0;
+    double w = 0;
+};
+StateInvariants state_invariants(const Quartic& u, double x, double v);
+
+}  // namespace quartic::core::detail

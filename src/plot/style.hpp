@@ -54,7 +54,7 @@ struct AxesStyle {
 };
 
 struct LegendStyle {
-    Color background = rgb(0xffffff, 0.88);
+    Color background = rgb(0xffffff, 224.0 / 255);  // "#ffffffe0"
     Color edge = rgb(0xc8c8c8);
     double edge_width = 0.6;
     double padding = 4;        // inside the frame

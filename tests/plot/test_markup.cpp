@@ -1,0 +1,36 @@
+#include <catch2/catch.hpp>
+
+#include "plot/markup.hpp"
+
+using namespace quartic::plot;
+
+TEST_CASE("escape_markup protects the five markup characters", "[markup]") {
+    CHECK(escape_markup("a < b & c > \"d\" 'e'") == "a &lt; b &amp; c &gt; &quot;d&quot; &apos;e&apos;");
+    CHECK(escape_markup("σ = 1") == "σ = 1");
+    CHECK_FALSE(markup_error(escape_markup("<not a tag> & more")));
+}
+
+TEST_CASE("sup and sub are rise spans scaled by the font size", "[markup]") {
+    // 0.4 em up and 0.2 em down: 4 pt and -2 pt at 10 pt.
+    CHECK(sup("4", 10) == "<span rise='4.00pt' size='smaller'>4</span>");
+    CHECK(sub("0", 10) == "<span rise='-2.00pt' size='smaller'>0</span>");
+    CHECK(sup("2", 12) == "<span rise='4.80pt' size='smaller'>2</span>");
+    CHECK_FALSE(markup_error("Ω" + sub("0") + " = √2"));
+    CHECK(italic("σ") == "<i>σ</i>");
+}
+
+TEST_CASE("with_minus_signs replaces hyphens that start numbers", "[markup]") {
+    CHECK(with_minus_signs("(-1, +1)") == "(\u22121, +1)");
+    CHECK(with_minus_signs("-0.5 and -.5") == "\u22120.5 and \u2212.5");
+    CHECK(with_minus_signs("well-known x-1") == "well-known x\u22121");
+    CHECK(with_minus_signs("a - b") == "a - b");
+}
+
+TEST_CASE("markup_error explains invalid markup", "[markup]") {
+    CHECK_FALSE(markup_error("<i>ε</i> = 0.5"));
+    CHECK_FALSE(markup_error(""));
+    REQUIRE(markup_error("<i>ε = 0.5"));
+    CHECK_FALSE(markup_error("<i>ε = 0.5")->empty());
+    CHECK(markup_error("<span rise='0.4em'>x</span>"));  // em is not a unit Pango takes here
+    CHECK(markup_error("a & b"));
+}

@@ -1,0 +1,168 @@
+// Rasterized and PDF output: sizes, ink where the layout puts panels, a line at the
+// pixel its data coordinate names, pages and embedded fonts as poppler sees them,
+// byte-identical repeats.
+#include <catch2/catch.hpp>
+
+#include <thread>
+
+#include "demo_figure.hpp"
+#include "helpers.hpp"
+#include "plot/layout.hpp"
+#include "plot/render.hpp"
+
+using namespace quartic::plot;
+using namespace plot_test;
+
+namespace {
+
+// One panel on [0,1]², no grid, no margins, a pure red horizontal line at y = 0.25 and a
+// pure blue vertical one at x = 0.8.
+Figure crosshair() {
+    Figure fig(1, 1, 4, 3);
+    fig.dpi = 100;
+    Axes& ax = fig.panel(0, 0);
+    ax.grid = false;
+    ax.x.min = 0;
+    ax.x.max = 1;
+    ax.y.min = 0;
+    ax.y.max = 1;
+    auto& h = ax.line({0, 1}, {0.25, 0.25});
+    h.color = rgb(0xff0000);
+    h.width = 2;
+    auto& v = ax.line({0.8, 0.8}, {0, 1});
+    v.color = rgb(0x0000ff);
+    v.width = 2;
+    return fig;
+}
+
+// The frame (#262626, antialiased over one or two pixels) is grey; the lines are not.
+bool grey(std::uint32_t p) {
+    return red(p) < 200 && std::abs(red(p) - green(p)) < 8 && std::abs(green(p) - blue(p)) < 8;
+}
+
+}  // namespace
+
+TEST_CASE("PNG size is round(inches x dpi)", "[render]") {
+    Figure fig = crosshair();
+    CHECK(png_size(render_png_bytes(fig)) == std::pair<std::uint32_t, std::uint32_t>{400, 300});
+    fig.width_in = 3.3;
+    fig.height_in = 2.1;
+    fig.dpi = 150;
+    CHECK(png_size(render_png_bytes(fig)) == std::pair<std::uint32_t, std::uint32_t>{495, 315});
+    const Raster r = render_raster(demo::grid_3x3());
+    CHECK(r.width == 1500);
+    CHECK(r.height == 900);
+}
+
+TEST_CASE("a line drawn at a data coordinate lands on its pixel", "[render]") {
+    ScratchDir dir;
+    write_png(dir.file("cross.png"), crosshair());
+    const Decoded img(dir.file("cross.png"));
+    REQUIRE(img.ok());
+    // Find the frame from the pixels alone: walk from inside the box outwards to the
+    // first grey pixels in each direction and take the middle of that grey run.
+    const int cx = img.width() / 2 - 37, cy = img.height() / 2 + 11;
+    auto walk = [&](int x, int y, int dx, int dy) {
+        auto inside = [&] { return x >= 0 && y >= 0 && x < img.width() && y < img.height(); };
+        while (inside() && !grey(img.at(x, y))) x += dx, y += dy;
+        const int first = dx ? x : y;
+        while (inside() && grey(img.at(x, y))) x += dx, y += dy;
+        REQUIRE(inside());
+        return 0.5 * (first + (dx ? x : y) - (dx + dy));
+    };
+    const double left = walk(cx, cy, -1, 0), right = walk(cx, cy, 1, 0);
+    const double top = walk(cx, cy, 0, -1), bottom = walk(cx, cy, 0, 1);
+    REQUIRE(right - left > 200);
+    REQUIRE(bottom - top > 150);
+    // y = 0.25 is a quarter of the way up from the bottom frame line; x = 0.8 is 80 % across.
+    const int row = static_cast<int>(std::lround(bottom - 0.25 * (bottom - top)));
+    const int col = static_cast<int>(std::lround(left + 0.8 * (right - left)));
+    const std::uint32_t on_h = img.at(cx, row);
+    CHECK(red(on_h) > 240);
+    CHECK(green(on_h) < 15);
+    const std::uint32_t on_v = img.at(col, cy);
+    CHECK(blue(on_v) > 240);
+    CHECK(red(on_v) < 15);
+    // A 2 pt line is 2.8 px at 100 dpi: 4 px away is background.
+    CHECK(is_white(img.at(cx, row - 4)));
+    CHECK(is_white(img.at(cx, row + 4)));
+    CHECK(is_white(img.at(col - 4, cy)));
+    CHECK(is_white(img.at(col + 4, cy)));
+}
+
+TEST_CASE("every panel of the demo has ink inside its box", "[render]") {
+    const Figure fig = demo::grid_3x3();
+    const FigureLayout L = compute_layout(fig);
+    const Raster r = render_raster(fig);
+    for (std::size_t p = 0; p < L.panels.size(); ++p) {
+        INFO("panel " << p);
+        const Rect b = L.panels[p].box;
+        // Inside the frame by 3 px, in pixels.
+        const int x0 = int(b.x * L.scale) + 3, x1 = int(b.right() * L.scale) - 3;
+        const int y0 = int(b.y * L.scale) + 3, y1 = int(b.bottom() * L.scale) - 3;
+        long ink = 0, light = 0;
+        for (int y = y0; y < y1; ++y)
+            for (int x = x0; x < x1; ++x) {
+                const std::uint32_t px = r.at(x, y);
+                if (red(px) < 200 || blue(px) < 200) ++ink;  // curves, fills, markers (not the light grid)
+                if (!is_white(px)) ++light;
+            }
+        const long area = long(x1 - x0) * (y1 - y0);
+        CHECK(ink > area / 50);
+        CHECK(light < area);  // and not a solid block
+    }
+}
+
+TEST_CASE("rendering twice gives identical bytes, also from two threads", "[render]") {
+    const Figure fig = demo::grid_3x3();
+    const std::string png = render_png_bytes(fig);
+    const std::string pdf = render_pdf_bytes(fig);
+    CHECK(render_png_bytes(fig) == png);
+    CHECK(render_pdf_bytes(fig) == pdf);
+    std::string png2, pdf2;
+    std::thread t([&] {
+        png2 = render_png_bytes(fig);
+        pdf2 = render_pdf_bytes(fig);
+    });
+    const std::string png3 = render_png_bytes(fig);
+    t.join();
+    CHECK(png2 == png);
+    CHECK(png3 == png);
+    CHECK(pdf2 == pdf);
+}
+
+TEST_CASE("a multi-page PDF: pages, sizes, metadata and embedded DejaVu fonts", "[render]") {
+    ScratchDir dir;
+    TextPage page;
+    page.title = "Parameters";
+    page.blocks.push_back(Paragraph{"<i>σ</i> = +1, <i>γ</i> = −1, <i>ε</i> = −0.25, <i>Ω</i>₀ ≈ 1.2"});
+    std::vector<Page> pages{demo::grid_3x3(), crosshair(), page};
+    PdfMetadata meta;
+    meta.title = "quartic test";
+    meta.author = "plot_tests";
+    meta.date = "2024-05-06T07:08:09Z";
+    const std::string path = dir.file("doc.pdf");
+    write_pdf(path, pages, meta);
+    const std::string info = run("pdfinfo " + path);
+    CHECK_THAT(info, Catch::Contains("Pages:           3"));
+    CHECK_THAT(info, Catch::Contains("Title:           quartic test"));
+    CHECK_THAT(info, Catch::Contains("Author:          plot_tests"));
+    CHECK_THAT(info, Catch::Contains("CreationDate:    Mon May  6 07:08:09 2024 UTC"));
+    const std::string sizes = run("pdfinfo -f 1 -l 3 " + path);
+    CHECK_THAT(sizes, Catch::Contains("Page    1 size:  720 x 432 pts"));
+    CHECK_THAT(sizes, Catch::Contains("Page    2 size:  288 x 216 pts"));
+    CHECK_THAT(sizes, Catch::Contains("Page    3 size:  595.44 x 841.68 pts"));
+    // Every font is an embedded DejaVu Serif subset: Greek, ₀ and − caused no fallback.
+    std::istringstream fonts(run("pdffonts " + path));
+    std::string line;
+    int n = 0;
+    std::getline(fonts, line);
+    std::getline(fonts, line);
+    while (std::getline(fonts, line)) {
+        INFO(line);
+        CHECK_THAT(line, Catch::Contains("+DejaVuSerif"));
+        CHECK_THAT(line, Catch::Contains(" yes yes "));  // embedded, subset
+        ++n;
+    }
+    CHECK(n >= 2);  // upright and italic at least
+}

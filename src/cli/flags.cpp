@@ -70,7 +70,13 @@ void read_energy_or_state(const EquationFlags& f, const Flag& energy, Equation& 
         if (f.x0.given() || f.v0.given()) {
             require(f.x0, f.v0);
             require(f.v0, f.x0);
-            eq.state = {parse_finite(f.x0.name, f.x0.text), parse_finite(f.v0.name, f.v0.text)};
+            const double x0 = parse_finite(f.x0.name, f.x0.text);
+            const double v0 = parse_finite(f.v0.name, f.v0.text);
+            if (!std::isfinite(core::energy(eq.u, x0, v0)))
+                throw UsageError(fmt::format("{}: the energy of (x0, v0) = ({}, {}) overflows a "
+                                             "double",
+                                             f.x0.name, x0, v0));
+            eq.state = {x0, v0};
             return;
         }
     }

@@ -17,6 +17,10 @@ public:
 // Writes and flushes; throws OutputError when that fails.
 void write_stdout(std::string_view text);
 
+// A computed row must be finite: a NaN or infinity there is an internal failure
+// (std::runtime_error naming the column of `header` and the time), never data.
+void require_finite(std::span<const double> row, std::string_view header);
+
 // One CSV line: the values with 17 significant digits (as the JSON numbers), then '\n'.
 void append_csv_row(std::string& out, std::span<const double> values);
 

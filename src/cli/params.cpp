@@ -9,6 +9,7 @@
 #include "cli/commands.hpp"
 #include "cli/flags.hpp"
 #include "cli/output.hpp"
+#include "core/errors.hpp"
 #include "core/spectral.hpp"
 #include "report/json.hpp"
 
@@ -34,9 +35,14 @@ double read_tol(const Flag& tol) {
 void run_params(const ParamsFlags& f) {
     const Equation eq = read_equation(f.equation);
     const double tol = read_tol(f.tol);
-    const core::SpectralParams p = core::spectral_params(eq.u, *eq.energy);
-    const auto terms = core::harmonics(p, tol);
-    write_stdout(report::dump(report::spectral_params_json(p, terms)) + "\n");
+    try {
+        const core::SpectralParams p = core::spectral_params(eq.u, *eq.energy);
+        const auto terms = core::harmonics(p, tol);
+        write_stdout(report::dump(report::spectral_params_json(p, terms)) + "\n");
+    } catch (const core::DomainError& e) {
+        // What the core refuses about the motion is reported against its energy flag.
+        throw UsageError(fmt::format("{}: {}", eq.energy_flag, e.what()));
+    }
 }
 
 }  // namespace

@@ -70,8 +70,11 @@ void solve_and_print(const SolveFlags& f, const Equation& eq, const std::vector<
     const core::Trajectory1D rk4 = core::rk4_quartic(eq.u, x0, v0, times, dt);
 
     std::string csv = "t,q_spectral,q_rk4\n";
-    for (std::size_t i = 0; i < times.size(); ++i)
-        append_csv_row(csv, std::array{times[i], motion.position(times[i]), rk4.x[i]});
+    for (std::size_t i = 0; i < times.size(); ++i) {
+        const std::array row{times[i], motion.position(times[i]), rk4.x[i]};
+        require_finite(row, "t,q_spectral,q_rk4");
+        append_csv_row(csv, row);
+    }
     write_stdout(csv);
     if (!f.quiet)
         fmt::print(stderr, "rk4: dt={:.6g} energy drift={:.3g} (max |E(t) - E(0)|)\n", rk4.dt,
@@ -84,8 +87,8 @@ void run_solve(const SolveFlags& f) {
     if (!times)
         throw UsageError("--t: required: give --t T1,T2,... or --t-end T --samples N");
     const std::optional<double> step = read_dt(f.times);
-    refuse_unbound(eq);
     try {
+        refuse_unbound(eq);
         solve_and_print(f, eq, *times, step);
     } catch (const core::DomainError& e) {
         // What the core refuses about the motion is reported against the flag that set it.

@@ -5,6 +5,8 @@
 #include <array>
 #include <cstdio>
 #include <memory>
+#include <optional>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -13,6 +15,7 @@
 #include "cli/commands.hpp"
 #include "cli/flags.hpp"
 #include "cli/output.hpp"
+#include "core/errors.hpp"
 #include "core/rigid_body.hpp"
 #include "report/json.hpp"
 
@@ -62,21 +65,16 @@ std::string omega_csv(const core::TorqueFreeBody& body, const core::TrajectoryBo
         const double t = rk4.t[i];
         const core::Vec3 w = body.omega(t);
         const core::Vec3& r = rk4.omega[i];
-        append_csv_row(csv, std::array{t, w[0], w[1], w[2], r[0], r[1], r[2]});
+        const std::array row{t, w[0], w[1], w[2], r[0], r[1], r[2]};
+        require_finite(row, "t,w1_spectral,w2_spectral,w3_spectral,w1_rk4,w2_rk4,w3_rk4");
+        append_csv_row(csv, row);
     }
     return csv;
 }
 
-void run_spacecraft(const SpacecraftFlags& f) {
-    require_given(f.inertia);
-    require_given(f.omega);
-    const core::Vec3 I = read_inertia(f.inertia);
-    const core::Vec3 w0 = read_omega(f.omega);
-    const auto times = read_times(f.times);
-    const std::optional<double> step = read_dt(f.times);
-    if (!times && step)
-        throw UsageError(fmt::format("{}: needs sample times (--t, or --t-end and --samples)",
-                                     f.times.dt.name));
+// The JSON of the body, or with times the CSV of its rates beside RK4.
+void solve_and_print(const SpacecraftFlags& f, const core::Vec3& I, const core::Vec3& w0,
+                     const std::optional<std::vector<double>>& times, std::optional<double> step) {
     const core::TorqueFreeBody body(I, w0);
     if (!times) {
         write_stdout(report::dump(report::body_json(body)) + "\n");
@@ -89,6 +87,24 @@ void run_spacecraft(const SpacecraftFlags& f) {
     if (!f.quiet)
         fmt::print(stderr, "rk4: dt={:.6g} energy drift={:.3g} L2 drift={:.3g} (relative)\n",
                    rk4.dt, rk4.energy_drift, rk4.momentum_drift);
+}
+
+void run_spacecraft(const SpacecraftFlags& f) {
+    require_given(f.inertia);
+    require_given(f.omega);
+    const core::Vec3 I = read_inertia(f.inertia);
+    const core::Vec3 w0 = read_omega(f.omega);
+    const auto times = read_times(f.times);
+    const std::optional<double> step = read_dt(f.times);
+    if (!times && step)
+        throw UsageError(fmt::format("{}: needs sample times (--t, or --t-end and --samples)",
+                                     f.times.dt.name));
+    try {
+        solve_and_print(f, I, w0, times, step);
+    } catch (const core::DomainError& e) {
+        // What the core refuses about the body is reported against the flags that set it.
+        throw UsageError(fmt::format("{}, {}: {}", f.inertia.name, f.omega.name, e.what()));
+    }
 }
 
 }  // namespace

@@ -199,3 +199,35 @@ TEST_CASE("values that start with a minus sign are values, not flags", "[cli][ba
     check_refused(params("1", "1", "-inf"), "--epsilon: expected a finite number, got '-inf'");
     check_refused(params("1", "1", "-x"), "--epsilon");
 }
+
+TEST_CASE("extreme values: a result without NaN, or a refusal on one line", "[cli][bad]") {
+    const std::vector<Args> cases = {
+        {"params", "--c4", "1e300", "--c2", "1e300", "--energy", "1e300"},
+        {"params", "--c4", "1e-300", "--c2", "1e-300", "--energy", "1e300"},
+        {"params", "--sigma", "1", "--gamma", "1", "--epsilon", "1e300"},
+        {"params", "--sigma", "1", "--gamma", "1", "--epsilon", "5e-324"},
+        {"params", "--sigma", "1", "--gamma", "-1", "--epsilon", "-1e-300"},
+        {"params", "--sigma", "-1", "--gamma", "1", "--epsilon", "0.49999999999999994"},
+        {"solve", "--c4", "1e300", "--c2", "1", "--x0", "1e100", "--v0", "0", "--t", "1"},
+        {"solve", "--sigma", "1", "--gamma", "1", "--x0", "1e-300", "--v0", "0", "--t", "1"},
+        {"spacecraft", "--inertia", "1e300,1,1e-300", "--omega", "1,1,1"},
+        {"spacecraft", "--inertia", "3,2,1", "--omega", "1e200,1e200,1e200"},
+        {"spacecraft", "--inertia", "3,2,1", "--omega", "1e-200,0,0"},
+    };
+    for (const auto& args : cases) {
+        std::string text;
+        for (const auto& a : args) text += a + " ";
+        INFO(text);
+        const auto r = run(args);
+        INFO("stderr: " << r.err);
+        if (r.status == 0) {
+            CHECK(r.out.find("nan") == std::string::npos);
+            CHECK(r.out.find("inf") == std::string::npos);
+        } else {
+            CHECK(r.status == 2);
+            CHECK(r.out.empty());
+            CHECK(lines(r.err).size() == 1);
+            CHECK(r.err.find(" --") != std::string::npos);
+        }
+    }
+}

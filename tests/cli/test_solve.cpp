@@ -162,3 +162,22 @@ TEST_CASE("solve: RK4 diagnostics on one stderr line, or none with --quiet", "[c
     CHECK(q.err.empty());
     CHECK(lines(q.out).size() == 3);
 }
+
+TEST_CASE("solve: a tiny amplitude is the harmonic limit", "[cli][solve]") {
+    // (+1,+1) from (x0, 0): the quartic term shifts the frequency by O(x0²), so
+    // q = x0 cos(sqrt2 t) to round-off. At these amplitudes k ~ x0/sqrt2 and the
+    // exponent κΩ0/Ω_L ~ ln(4/k) reaches 350, which multiplies its own round-off in
+    // c_1 = 2Ω0/(ζ cosh(κΩ0/Ω_L)) by as much: hence 1e-13, not a few 1e-16.
+    for (const std::string x0 : {"1e-20", "1e-100", "1e-150"}) {
+        INFO("x0 = " << x0);
+        const double a = std::stod(x0);
+        const auto csv = solve({"--sigma", "1", "--gamma", "1", "--x0", x0, "--v0", "0", "--t",
+                                "0,0.5,1,3"});
+        CHECK(max_error(csv, 1, [&](double t) { return a * std::cos(std::sqrt(2.0) * t); }) <
+              1e-13 * a);
+    }
+    // The canonical start at ε: sqrt A1 = sqrt(sqrt(1 + 2ε) - 1) = sqrt(ε) (1 - ε/4 ...).
+    const auto csv = solve({"--sigma", "1", "--gamma", "1", "--epsilon", "1e-300", "--t", "0,2"});
+    CHECK(max_error(csv, 1, [](double t) { return 1e-150 * std::cos(std::sqrt(2.0) * t); }) <
+          1e-13 * 1e-150);
+}

@@ -8,14 +8,14 @@
 
 using quartic::cli::test::run;
 
-TEST_CASE("--version prints the name and version", "[cli]") {
+TEST_CASE("version: the flag prints the name and version", "[cli]") {
     const auto r = run({"--version"});
     CHECK(r.status == 0);
     CHECK(r.out == "quartic-report 0.1.0\n");
     CHECK(r.err.empty());
 }
 
-TEST_CASE("--help lists the subcommands", "[cli]") {
+TEST_CASE("help: the flag lists the subcommands", "[cli]") {
     const auto r = run({"--help"});
     CHECK(r.status == 0);
     CHECK(r.err.empty());
@@ -23,7 +23,7 @@ TEST_CASE("--help lists the subcommands", "[cli]") {
         CHECK(r.out.find(word) != std::string::npos);
 }
 
-TEST_CASE("each subcommand's --help lists its flags", "[cli]") {
+TEST_CASE("help: each subcommand lists its flags", "[cli]") {
     const auto params = run({"params", "--help"});
     CHECK(params.status == 0);
     CHECK(params.err.empty());

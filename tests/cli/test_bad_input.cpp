@@ -103,7 +103,7 @@ TEST_CASE("an energy below the potential minimum", "[cli][bad]") {
                   "--energy");
 }
 
-TEST_CASE("--tol outside (0, 1)", "[cli][bad]") {
+TEST_CASE("tol: outside (0, 1) is refused", "[cli][bad]") {
     for (const std::string bad : {"0", "1", "1.5", "-1e-3", "nan", "inf", "x"}) {
         INFO("value '" << bad << "'");
         auto args = params("1", "1", "0.5");

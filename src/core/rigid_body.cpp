@@ -1,1 +1,427 @@
 #include "core/rigid_body.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "core/detail/messages.hpp"
+#include "core/detail/spectral_build.hpp"
+#include "core/elliptic.hpp"
+#include "core/rk4_grid.hpp"
+#include "core/separatrix.hpp"
+
+namespace quartic::core {
+
+std::string_view to_string(Branch b)
+{
+    switch (b) {
+    case Branch::c1_greater: return "C1>C3";
+    case Branch::c3_greater: return "C3>C1";
+    case Branch::separatrix: return "separatrix";
+    }
+    return "separatrix";
+}
+
+namespace {
+
+constexpr const char* body_fn = "quartic::core::TorqueFreeBody";
+constexpr double inf = std::numeric_limits<double>::infinity();
+
+// Throws DomainError unless every moment is positive and finite and ω(0) is a finite,
+// nonzero vector.
+void check_body(const char* fn, const Vec3& I, const Vec3& w)
+{
+    for (double m : I)
+        if (!(m > 0) || !std::isfinite(m))
+            throw detail::domain_error(fn, "needs positive finite moments of inertia; got I = (",
+                                       I[0], ",", I[1], ",", I[2], ")");
+    for (double c : w)
+        if (!std::isfinite(c))
+            throw detail::domain_error(fn, "needs a finite angular velocity; got omega = (", w[0],
+                                       ",", w[1], ",", w[2], ")");
+    if (w[0] == 0 && w[1] == 0 && w[2] == 0)
+        throw detail::domain_error(fn, "needs a nonzero angular velocity: omega(0) = 0 is a "
+                                       "body at rest, with no motion to solve");
+}
+
+// user[p]: the user axis of principal axis p (0 major, 1 intermediate, 2 minor).
+std::array<int, 3> principal_axes(const Vec3& I)
+{
+    std::array<int, 3> user{0, 1, 2};
+    std::stable_sort(user.begin(), user.end(), [&](int a, int b) { return I[a] > I[b]; });
+    return user;
+}
+
+// The scaled rates of eq:asym_euler for sorted moments I1 >= I2 >= I3 and the
+// constants C1 = y1² + y2², C3 = y2² + y3² (Method, sec:method_spacecraft). The
+// difference C1 - C3 = (|y1| - |y3|)(|y1| + |y3|) is formed without cancellation.
+struct ScaledRates {
+    Vec3 scale{}, y{};
+    double C1 = 0, C3 = 0, C1_minus_C3 = 0;
+};
+ScaledRates scaled_rates(const Vec3& I, const Vec3& w)
+{
+    ScaledRates s;
+    s.scale = {std::sqrt((I[0] - I[2]) * (I[0] - I[1]) / (I[1] * I[2])),
+               -std::sqrt((I[1] - I[2]) * (I[0] - I[1]) / (I[0] * I[2])),
+               std::sqrt((I[1] - I[2]) * (I[0] - I[2]) / (I[0] * I[1]))};
+    for (int p = 0; p < 3; ++p) s.y[p] = s.scale[p] * w[p];
+    const auto [y1, y2, y3] = s.y;
+    s.C1 = std::fma(y1, y1, y2 * y2);
+    s.C3 = std::fma(y3, y3, y2 * y2);
+    s.C1_minus_C3 = (std::abs(y1) - std::abs(y3)) * (std::abs(y1) + std::abs(y3));
+    return s;
+}
+
+// eq:Dzhanibekov_period, T = 4 K(sqrt(Cmin/Cmax))/sqrt(Cmax), with k'² = |C1 - C3|/Cmax
+// taken from the difference itself; +inf at the separatrix C1 = C3.
+double dzhanibekov_period(double C1, double C3, double C1_minus_C3)
+{
+    if (C1_minus_C3 == 0) return inf;
+    const double cmax = std::max(C1, C3), cmin = std::min(C1, C3);
+    return 4 * complete_K(cmin / cmax, std::abs(C1_minus_C3) / cmax) / std::sqrt(cmax);
+}
+
+// The three physical quartics of the Method (eq:proof_space_class): c4 = ±1/2 and
+// the energy ℰ of each scaled rate, with C3 - C1 taken from the difference.
+struct AxisQuartic {
+    Quartic u;
+    double energy = 0;
+};
+std::array<AxisQuartic, 3> axis_quartics(const ScaledRates& s)
+{
+    const double d = s.C1_minus_C3;
+    return {AxisQuartic{{0.5, (-d - s.C1) / 2}, s.C1 * -d / 2},
+            AxisQuartic{{-0.5, (s.C1 + s.C3) / 2}, s.C1 * s.C3 / 2},
+            AxisQuartic{{0.5, (d - s.C3) / 2}, s.C3 * d / 2}};
+}
+
+// dy/dt of eq:asym_euler: (-y2 y3, +y3 y1, -y1 y2).
+Vec3 scaled_rate_derivative(const Vec3& y)
+{
+    return {-y[1] * y[2], y[2] * y[0], -y[0] * y[1]};
+}
+
+// dc and harmonics of ω = (sign/scale) · canonical series, in units of ω.
+void fill_spectrum(BodyAxis& a, const Motion& m, double omega_per_y)
+{
+    a.params = m.params();
+    a.odd_parity = m.regime() != Regime::even_dc;
+    a.harmonics.clear();
+    a.dc = 0;
+    if (m.regime() == Regime::equilibrium) {
+        a.dc = m.position(0) * omega_per_y;
+        return;
+    }
+    if (!m.series()) return;  // separatrix: a continuum, no lines
+    const double f = m.sign() * omega_per_y;
+    a.dc = m.series()->dc() * f;
+    for (Harmonic h : m.series()->terms()) {
+        h.coefficient *= f;
+        a.harmonics.push_back(h);
+    }
+}
+
+// The same from parameters alone (the intermediate axis, the separatrix): the
+// canonical series of p, resting value `rest` for an equilibrium.
+void fill_spectrum(BodyAxis& a, const SpectralParams& p, double omega_per_y, double rest,
+                   double tol)
+{
+    a.params = p;
+    a.odd_parity = p.kind.regime != Regime::even_dc;
+    a.dc = p.kind.regime == Regime::equilibrium ? rest * omega_per_y
+           : p.kind.regime == Regime::even_dc   ? p.dc * omega_per_y
+                                                : 0.0;
+    a.harmonics = harmonics(p, tol);
+    for (Harmonic& h : a.harmonics) h.coefficient *= omega_per_y;
+}
+
+// The intermediate axis (class 2) from the amplitudes of eq:proof_space_class,
+// A1 = Cmin, A2 = Cmax, i.e. with its discriminant D = c2² - 2ℰ = ((C1 - C3)/2)² taken
+// from C1 - C3. Near the separatrix that D is a difference of nearly equal numbers that
+// the rounded c2 and ℰ cannot carry: a state-based Motion loses its digits there
+// (measured: T wrong by 1e-5 relative at C1/C3 = 1 + 2e-6).
+SpectralParams intermediate_axis_params(const AxisQuartic& q, const ScaledRates& s,
+                                        double y2)
+{
+    const double half_gap = s.C1_minus_C3 / 2;
+    const double D = half_gap * half_gap;
+    Classification kind{{-1, 1}, 2, Regime::odd};
+    if (s.C1_minus_C3 == 0) kind.regime = Regime::separatrix;
+    if (std::min(s.C1, s.C3) == 0 || (kind.regime == Regime::separatrix && s.y[0] == 0)) {
+        kind.regime = Regime::equilibrium;
+        return detail::equilibrium_params(q.u, q.energy, D, kind, y2);
+    }
+    return detail::spectral_params(q.u, q.energy, D, kind);
+}
+
+// The fastest local frequency of the motion: the largest sqrt|U''| of the three axis
+// quartics on their orbits, sqrt(4 Cmax + Cmin) (U'' = 6y1² + C3 - 2C1 with y1² <= C1,
+// and likewise); for a symmetric top (C = 0, Ω²) it is 2|Ω|.
+double fastest_frequency(double C1, double C3)
+{
+    return std::sqrt(4 * std::max(C1, C3) + std::min(C1, C3));
+}
+
+// eq:C1C3 from E and L² for sorted moments (exact for equal moments, where the scaled
+// rates degenerate).
+std::array<double, 2> C1_C3_from_invariants(const Vec3& I, double E, double L2)
+{
+    const double J = I[0] * I[1] * I[2];
+    return {std::max(0.0, (I[0] - I[1]) / J * (L2 - 2 * E * I[2])),
+            std::max(0.0, (I[1] - I[2]) / J * (2 * E * I[0] - L2))};
+}
+
+Vec3 sorted(const Vec3& v, const std::array<int, 3>& user)
+{
+    return {v[user[0]], v[user[1]], v[user[2]]};
+}
+
+// +1 when sorting the moments is a cyclic relabelling of the user's axes, -1 when it is
+// odd (a reflection). ω is a pseudovector: in a reflected frame Euler's equations read
+// I ω' = -(Iω) × ω, so the principal-frame motion is that of -ω (eq:asym_euler holds
+// for ω_principal = parity · ω_user).
+double handedness(const std::array<int, 3>& user)
+{
+    const int inversions = (user[0] > user[1]) + (user[0] > user[2]) + (user[1] > user[2]);
+    return inversions % 2 == 0 ? 1.0 : -1.0;
+}
+
+// ω in the principal frame (major, intermediate, minor), right-handed.
+Vec3 principal_omega(const Vec3& w, const std::array<int, 3>& user)
+{
+    const double h = handedness(user);
+    return {h * w[user[0]], h * w[user[1]], h * w[user[2]]};
+}
+
+}  // namespace
+
+TorqueFreeBody::TorqueFreeBody(const Vec3& inertia, const Vec3& omega0, double tol)
+    : inertia_(inertia), omega0_(omega0)
+{
+    check_body(body_fn, inertia, omega0);
+    for (int i = 0; i < 3; ++i) {
+        E_ += inertia[i] * omega0[i] * omega0[i] / 2;
+        L2_ += inertia[i] * inertia[i] * omega0[i] * omega0[i];
+    }
+    const std::array<int, 3> user = principal_axes(inertia);
+    for (int p = 0; p < 3; ++p) order_[user[p]] = p;
+    for (int i = 0; i < 3; ++i) {
+        axes_[i].axis = i + 1;
+        axes_[i].principal = order_[i] + 1;
+    }
+    const Vec3 I = sorted(inertia, user);
+    if (I[0] == I[1] || I[1] == I[2])
+        solve_symmetric(tol);
+    else
+        solve_asymmetric(tol);
+}
+
+void TorqueFreeBody::solve_asymmetric(double tol)
+{
+    const std::array<int, 3> user = principal_axes(inertia_);
+    handedness_ = handedness(user);
+    const ScaledRates s = scaled_rates(sorted(inertia_, user), principal_omega(omega0_, user));
+    y0_ = s.y;
+    C1_ = s.C1;
+    C3_ = s.C3;
+    branch_ = s.C1_minus_C3 > 0   ? Branch::c1_greater
+              : s.C1_minus_C3 < 0 ? Branch::c3_greater
+                                  : Branch::separatrix;
+    T_ = dzhanibekov_period(s.C1, s.C3, s.C1_minus_C3);
+    Omega0_ = std::isfinite(T_) ? 2 * std::numbers::pi / T_ : 0.0;
+
+    const std::array<AxisQuartic, 3> q = axis_quartics(s);
+    for (int p = 0; p < 3; ++p) {
+        BodyAxis& a = axes_[user[p]];
+        a.scale = s.scale[p];
+        a.quartic = q[p].u;
+        a.energy = q[p].energy;
+    }
+    BodyAxis& middle = axes_[user[1]];
+    fill_spectrum(middle, intermediate_axis_params(q[1], s, s.y[1]), handedness_ / s.scale[1],
+                  s.y[1], tol);
+    if (branch_ == Branch::separatrix) return solve_separatrix(tol);
+
+    // Principal axes 1 and 3 from their states (Appendix B: a time shift and a sign).
+    const Vec3 dy = scaled_rate_derivative(s.y);
+    motions_.clear();
+    for (int p : {0, 2}) {
+        motions_.push_back(Motion::from_state(q[p].u, s.y[p], dy[p], tol));
+        fill_spectrum(axes_[user[p]], motions_.back(), handedness_ / s.scale[p]);
+    }
+}
+
+// C1 = C3 = C (eq:spectral_sep in the scaled rates): with u = u0 + sqrt(C) t,
+// y1 = σ1 sqrt(C) sech u, y2 = σ1 σ3 sqrt(C) tanh u, y3 = σ3 sqrt(C) sech u, which
+// solves eq:asym_euler; sinh u0 = σ1 σ3 y2(0)/|y1(0)|. y1 = y3 = 0 is the rest on the
+// intermediate axis.
+void TorqueFreeBody::solve_separatrix(double tol)
+{
+    const std::array<int, 3> user = principal_axes(inertia_);
+    const double C = C1_;
+    sep_rate_ = std::sqrt(C);
+    const bool resting = y0_[0] == 0;
+    if (!resting)
+        sep_phase_ = std::asinh(std::copysign(1.0, y0_[0] * y0_[2]) * y0_[1] / std::abs(y0_[0]));
+    for (int p : {0, 2}) {
+        BodyAxis& a = axes_[user[p]];
+        const SpectralParams params = resting ? Motion::from_state(a.quartic, 0, 0, tol).params()
+                                              : spectral_params(a.quartic, a.energy);
+        fill_spectrum(a, params, handedness_ / a.scale, 0.0, tol);
+    }
+}
+
+void TorqueFreeBody::solve_symmetric(double tol)
+{
+    const std::array<int, 3> user = principal_axes(inertia_);
+    const Vec3 I = sorted(inertia_, user);
+    const auto [C1, C3] = C1_C3_from_invariants(I, E_, L2_);
+    C1_ = C1;
+    C3_ = C3;
+    // The odd moment (the symmetric axis); -1 when all three are equal.
+    symmetric_axis_ = I[0] == I[2] ? -1 : I[0] == I[1] ? user[2] : user[0];
+    if (symmetric_axis_ >= 0) {
+        const int s = symmetric_axis_, a = (s + 1) % 3;
+        precession_ = (inertia_[a] - inertia_[s]) * omega0_[s] / inertia_[a];
+    }
+    const bool rotating = precession_ != 0;
+    branch_ = !rotating ? Branch::separatrix : C1 > C3 ? Branch::c1_greater : Branch::c3_greater;
+    T_ = rotating ? 2 * std::numbers::pi / std::abs(precession_) : inf;
+    Omega0_ = rotating ? std::abs(precession_) : 0.0;
+
+    // Each component as a harmonic quartic in units of ω: the pair rotates at the
+    // precession rate (x'' = -Ω² x), the symmetric component is constant.
+    const Vec3 sorted_scale = {std::sqrt((I[0] - I[2]) * (I[0] - I[1]) / (I[1] * I[2])),
+                               -std::sqrt((I[1] - I[2]) * (I[0] - I[1]) / (I[0] * I[2])),
+                               std::sqrt((I[1] - I[2]) * (I[0] - I[2]) / (I[0] * I[1]))};
+    for (int i = 0; i < 3; ++i) {
+        BodyAxis& ax = axes_[i];
+        ax.scale = sorted_scale[order_[i]];
+        const bool pair = symmetric_axis_ >= 0 && i != symmetric_axis_;
+        ax.quartic = {0, pair ? precession_ * precession_ / 2 : 0.0};
+        // ω_i' = Ω ω_{i+1} for the first of the pair, -Ω ω_{i-1} for the second.
+        double v0 = 0;
+        if (pair)
+            v0 = (i == (symmetric_axis_ + 1) % 3) ? precession_ * omega0_[(i + 1) % 3]
+                                                  : -precession_ * omega0_[(i + 2) % 3];
+        const Motion m = Motion::from_state(ax.quartic, omega0_[i], v0, tol);
+        ax.energy = energy(ax.quartic, omega0_[i], v0);
+        fill_spectrum(ax, m, 1.0);
+    }
+}
+
+Vec3 TorqueFreeBody::omega(double t) const
+{
+    Vec3 w = omega0_;
+    if (symmetric_axis_ >= 0 && precession_ != 0) {
+        // Symmetric top: (ω_a, ω_b) rotate rigidly at Ω, a = s + 1, b = s + 2 (cyclic).
+        const int s = symmetric_axis_, a = (s + 1) % 3, b = (s + 2) % 3;
+        const double c = std::cos(precession_ * t), sn = std::sin(precession_ * t);
+        w[a] = omega0_[a] * c + omega0_[b] * sn;
+        w[b] = omega0_[b] * c - omega0_[a] * sn;
+        return w;
+    }
+    Vec3 y = y0_;
+    if (!motions_.empty()) {
+        // y2 from eq:asym_euler through the axis that never vanishes on this branch:
+        // y3' = -y1 y2 with y1² >= C1 - C3 (C1 > C3), y1' = -y2 y3 with y3² >= C3 - C1.
+        y[0] = motions_[0].position(t);
+        y[2] = motions_[1].position(t);
+        y[1] = branch_ == Branch::c1_greater ? -motions_[1].velocity(t) / y[0]
+                                             : -motions_[0].velocity(t) / y[2];
+    } else if (branch_ == Branch::separatrix && y0_[0] != 0) {
+        const double u = sep_phase_ + sep_rate_ * t;
+        const double sech = 1 / std::cosh(u);
+        y[0] = std::copysign(sep_rate_, y0_[0]) * sech;
+        y[2] = std::copysign(sep_rate_, y0_[2]) * sech;
+        y[1] = std::copysign(sep_rate_, y0_[0] * y0_[2]) * std::tanh(u);
+    } else {
+        return w;  // at rest in the body frame: three equal moments, or a principal axis
+    }
+    const std::array<int, 3> user = principal_axes(inertia_);
+    for (int p = 0; p < 3; ++p) w[user[p]] = handedness_ * y[p] / axes_[user[p]].scale;
+    return w;
+}
+
+namespace {
+
+// Euler's equations I ω' = (Iω) × ω: ω_i' = (I_j - I_k)/I_i ω_j ω_k, (i, j, k) cyclic.
+struct EulerSystem {
+    Vec3 alpha;
+    explicit EulerSystem(const Vec3& I)
+        : alpha{(I[1] - I[2]) / I[0], (I[2] - I[0]) / I[1], (I[0] - I[1]) / I[2]}
+    {
+    }
+    void operator()(const Vec3& w, Vec3& dw) const
+    {
+        dw[0] = alpha[0] * w[1] * w[2];
+        dw[1] = alpha[1] * w[2] * w[0];
+        dw[2] = alpha[2] * w[0] * w[1];
+    }
+};
+
+std::array<double, 2> energy_and_momentum(const Vec3& I, const Vec3& w)
+{
+    double E = 0, L2 = 0;
+    for (int i = 0; i < 3; ++i) {
+        E += I[i] * w[i] * w[i] / 2;
+        L2 += I[i] * I[i] * w[i] * w[i];
+    }
+    return {E, L2};
+}
+
+}  // namespace
+
+TrajectoryBody rk4_rigid_body(const Vec3& inertia, const Vec3& omega0,
+                              std::span<const double> times, double dt)
+{
+    check_body("quartic::core::rk4_rigid_body", inertia, omega0);
+    detail::require_step(dt, "rk4_rigid_body");
+    const auto [E0, L0] = energy_and_momentum(inertia, omega0);
+    TrajectoryBody out;
+    out.t.assign(times.begin(), times.end());
+    out.omega.resize(times.size());
+    out.dt = dt;
+    // Compensated always: near the Dzhanibekov separatrix a plain double update has the
+    // round-off floor of rk4_grid.hpp, and the rigid body is not on a hot path.
+    detail::sample_rk4<detail::CompensatedRK4<Vec3>>(
+        EulerSystem(inertia), omega0, times, dt, [&](std::size_t i, const Vec3& w) {
+            out.omega[i] = w;
+            const auto [E, L2] = energy_and_momentum(inertia, w);
+            out.energy_drift = std::max(out.energy_drift, std::abs(E - E0) / E0);
+            out.momentum_drift = std::max(out.momentum_drift, std::abs(L2 - L0) / L0);
+        });
+    return out;
+}
+
+double default_rk4_step(const Vec3& inertia, const Vec3& omega0)
+{
+    check_body("quartic::core::default_rk4_step", inertia, omega0);
+    const std::array<int, 3> user = principal_axes(inertia);
+    const Vec3 I = sorted(inertia, user);
+    const auto [E, L2] = energy_and_momentum(inertia, omega0);
+    double C1, C3, delta = 1;
+    if (I[0] == I[1] || I[1] == I[2]) {
+        const std::array<double, 2> c = C1_C3_from_invariants(I, E, L2);
+        C1 = c[0];
+        C3 = c[1];
+    } else {
+        const ScaledRates s = scaled_rates(I, principal_omega(omega0, user));
+        C1 = s.C1;
+        C3 = s.C3;
+        delta = std::abs(s.C1_minus_C3) / std::max(C1, C3);
+    }
+    double nu = fastest_frequency(C1, C3);
+    if (!(nu > 0)) return 1.0;  // three equal moments (or no precession): ω is constant
+    // Calibrated by measurement against RK4 at a quarter of the step over ten periods:
+    // ~1e-10 of |ω| for C1/C3 - 1 from 1e-1 to 1e-6 (1e-9 at 1e-7). As for the quartic
+    // (rk4.cpp) the phase error near the separatrix grows like 1/δ, δ = |C1 - C3|/Cmax,
+    // so the step shrinks like δ^(1/4) below δ0.
+    constexpr double step_per_radian = 0.007;
+    constexpr double delta0 = 1e-2;
+    return step_per_radian * std::min(1.0, std::pow(delta / delta0, 0.25)) / nu;
+}
+
+}  // namespace quartic::core

@@ -3,6 +3,7 @@
 // Method: eq:asym_euler, eq:C1C3, eq:proof_space_class, eq:Dzhanibekov_period).
 #include <array>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "core/motion.hpp"
@@ -18,19 +19,28 @@ std::string_view to_string(Branch b);
 struct BodyAxis {
     int axis = 0;              // 1, 2, 3 in the user's order
     int principal = 0;         // 1 (major), 2 (intermediate), 3 (minor) after sorting
-    double scale = 1;          // y = scale * ω (eq:asym_euler scalings, signed)
-    Quartic quartic;           // c4 = ±1/2 and c2 of the Method
+    double scale = 1;          // y = scale * ω (eq:asym_euler scalings, signed; 0 for
+                               // the equal pair of a symmetric top)
+    Quartic quartic;           // c4 = ±1/2 and c2 of the Method (symmetric top: the
+                               // harmonic c4 = 0, c2 = Ω²/2 in units of ω)
     double energy = 0;         // the Method's ℰ
     SpectralParams params;
     bool odd_parity = true;    // false on the even_dc branch
-    double dc = 0;             // in units of ω
+    double dc = 0;             // in units of ω (an equilibrium: its constant value)
     std::vector<Harmonic> harmonics;  // canonical-phase coefficients in units of ω
 };
 
 // The exact motion for moments in any order and any ω(0) != 0. I1 > I2 > I3 after
-// sorting; two equal moments give the symmetric top, solved exactly (one harmonic at
-// the precession rate); three equal moments give a constant ω. Throws DomainError for
-// non-positive or non-finite moments, or ω(0) = 0.
+// sorting; when that sorting is an odd permutation of the user's axes the principal
+// frame is left-handed and ω is negated there, since eq:asym_euler holds in a
+// right-handed frame only. Principal axes 1 and 3 are Motion::from_state of their
+// quartic; axis 2 follows from them by eq:asym_euler (y2 = -y3'/y1 when C1 > C3,
+// -y1'/y3 when C3 > C1) and its parameters from eq:proof_space_class, because its
+// energy sits (C1 - C3)²/8 below the barrier top, a gap the rounded c2 and ℰ cannot
+// carry near the separatrix. C1 = C3 is the sech/tanh separatrix in closed form. Two
+// equal moments give the symmetric top, solved exactly (one harmonic at the precession
+// rate); three equal moments give a constant ω. Throws DomainError for non-positive or
+// non-finite moments, or ω(0) = 0 or not finite.
 class TorqueFreeBody {
 public:
     TorqueFreeBody(const Vec3& inertia, const Vec3& omega0, double tol = 1e-16);
@@ -46,16 +56,29 @@ public:
 
     Vec3 omega(double t) const;  // ω(t), in the user's order
 
+    // Symmetric top (two equal moments): the user axis of the odd moment, else -1.
+    int symmetric_axis() const { return symmetric_axis_; }
+    // Symmetric top: the rate (I - I_s) ω_s / I at which the other two components rotate.
+    double precession_rate() const { return precession_; }
+
 private:
-    // Implementation state (per-axis motions, permutation, symmetric-top data).
-    struct State;
+    void solve_asymmetric(double tol);
+    void solve_separatrix(double tol);
+    void solve_symmetric(double tol);
+
     Vec3 inertia_{}, omega0_{};
     double E_ = 0, L2_ = 0, C1_ = 0, C3_ = 0, T_ = 0, Omega0_ = 0;
     Branch branch_ = Branch::separatrix;
     std::array<BodyAxis, 3> axes_{};
-    std::vector<Motion> motions_;     // one per principal axis, when asymmetric
-    std::array<int, 3> order_{};      // principal index of each user axis
-    double precession_ = 0;           // symmetric top: rate of (ω1, ω2) rotation
+    // Asymmetric, C1 != C3: the motions of principal axes 1 and 3 (Motion::from_state);
+    // axis 2 follows from them by eq:asym_euler.
+    std::vector<Motion> motions_;
+    std::array<int, 3> order_{};      // principal index (0, 1, 2) of each user axis
+    double handedness_ = 1;           // -1 when sorting the moments reflects the frame
+    Vec3 y0_{};                       // scaled rates at t = 0 (principal order)
+    double sep_rate_ = 0;             // separatrix: sqrt(C1) = sqrt(C3)
+    double sep_phase_ = 0;            // separatrix: the phase u0 of the sech/tanh at t = 0
+    double precession_ = 0;           // symmetric top: rate of the pair's rotation
     int symmetric_axis_ = -1;         // symmetric top: the user axis of the odd moment
 };
 
@@ -67,9 +90,14 @@ struct TrajectoryBody {
     double momentum_drift = 0;    // max |L²(t) - L²(0)| / L²(0)
 };
 
-// Euler's equations I ω' = (Iω) × ω with RK4, sampled at `times` (any order).
+// Euler's equations I ω' = (Iω) × ω with RK4 (compensated summation, rk4_grid.hpp),
+// sampled at `times` (any order, negative backwards, each hit exactly). Throws
+// DomainError for a bad body (as TorqueFreeBody) or a non-positive or non-finite dt.
 TrajectoryBody rk4_rigid_body(const Vec3& inertia, const Vec3& omega0,
                               std::span<const double> times, double dt);
+// A step keeping the RK4 error near 1e-10 of |ω| over ten periods: 0.007/ν with
+// ν = sqrt(4 Cmax + Cmin) the fastest local frequency, shrunk like δ^(1/4) within
+// δ = |C1 - C3|/Cmax < 0.01 of the separatrix. 1 for a constant ω (any step is exact).
 double default_rk4_step(const Vec3& inertia, const Vec3& omega0);
 
 }  // namespace quartic::core

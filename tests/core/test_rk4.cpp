@@ -154,8 +154,8 @@ TEST_CASE("RK4 lands exactly on every sample time, in any order", "[rk4]")
     for (std::size_t i = 0; i < times.size(); ++i) {
         INFO("t = " << times[i]);
         CHECK(std::abs(tr.x[i] - harmonic_x(times[i])) < 1e-11);
-        CHECK(std::abs(tr.v[i] - (-2 * hx0 * std::sin(2 * times[i]) + hv0 * std::cos(2 * times[i])))
-              < 1e-11);
+        const double v = -2 * hx0 * std::sin(2 * times[i]) + hv0 * std::cos(2 * times[i]);
+        CHECK(std::abs(tr.v[i] - v) < 1e-11);
     }
 
     SECTION("t = 0 returns the initial state")
@@ -191,7 +191,9 @@ TEST_CASE("The reported energy drift is the largest over the samples", "[rk4]")
         std::vector<double> times;
         for (int j = -20; j <= 40; ++j) times.push_back(0.37 * j);
         const auto tr = rk4_quartic(u, x0, 0.0, times, 0.01);
-        const auto E = [&](double x, double v) { return v * v / 2 + (u.c4 * x * x + u.c2) * x * x; };
+        const auto E = [&](double x, double v) {
+            return v * v / 2 + (u.c4 * x * x + u.c2) * x * x;
+        };
         double drift = 0;
         for (std::size_t i = 0; i < times.size(); ++i)
             drift = std::max(drift, std::abs(E(tr.x[i], tr.v[i]) - E(x0, 0.0)));
@@ -213,11 +215,12 @@ TEST_CASE("RK4 refuses bad steps, times and unbound motions", "[rk4]")
     const std::vector<double> bad_times{1.0, nan};
     CHECK_THROWS_AS(rk4_quartic(harmonic, 1, 0, bad_times, 1e-3), DomainError);
 
-    CHECK_THROWS_AS(default_rk4_step(Quartic{-0.5, 1.0}, 0.0, 1.2), DomainError);  // above the barrier
-    CHECK_THROWS_AS(default_rk4_step(Quartic{-0.5, 1.0}, 1.5, 0.0), DomainError);  // outside it
+    // above the barrier, then outside it
+    CHECK_THROWS_AS(default_rk4_step(Quartic{-0.5, 1.0}, 0.0, 1.2), DomainError);
+    CHECK_THROWS_AS(default_rk4_step(Quartic{-0.5, 1.0}, 1.5, 0.0), DomainError);
     CHECK_THROWS_AS(default_rk4_step(Quartic{-0.5, -1.0}, 0.1, 0.0), DomainError);
     CHECK_THROWS_AS(default_rk4_step(Quartic{0, -1.0}, 0.1, 0.0), DomainError);
-    CHECK_THROWS_AS(default_rk4_step(Quartic{0.5, 0.0}, 0.0, 0.0), DomainError);     // rest, no scale
+    CHECK_THROWS_AS(default_rk4_step(Quartic{0.5, 0.0}, 0.0, 0.0), DomainError);  // no scale
     CHECK_THROWS_AS(default_rk4_step(harmonic, nan, 0.0), DomainError);
     CHECK_NOTHROW(default_rk4_step(Quartic{0.5, -1.0}, 0.0, 0.0));  // the barrier top
 }

@@ -100,7 +100,9 @@ struct Text {
 };
 
 // A pixel image drawn into the data rectangle `extent` = {x0, x1, y0, y1} (its first row
-// at y1), or filling the whole axes box when no extent is given.
+// at y1), or filling the whole axes box when no extent is given. A box-filling image of
+// exactly pixel_box(layout, panel) pixels (layout.hpp) is copied 1:1 into the PNG: render
+// a 3D view at that size for a sharp result.
 struct RasterImage {
     Raster image;
     std::optional<std::array<double, 4>> extent;

@@ -24,6 +24,14 @@ Point PanelLayout::to_figure(double xv, double yv) const {
     return {box.x + x.fraction(xv) * box.w, box.y + (1 - y.fraction(yv)) * box.h};
 }
 
+PixelBox pixel_box(const FigureLayout& layout, std::size_t panel) {
+    const Rect& b = layout.panels.at(panel).box;
+    const double s = layout.scale;
+    const int x0 = int(std::lround(b.x * s)), y0 = int(std::lround(b.y * s));
+    const int x1 = int(std::lround(b.right() * s)), y1 = int(std::lround(b.bottom() * s));
+    return {x0, y0, x1 - x0, y1 - y0};
+}
+
 FigureLayout compute_layout(const Figure& fig) {
     const double scale = fig.dpi / 72;
     detail::TextEngine text(scale);

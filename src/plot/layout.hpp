@@ -48,6 +48,14 @@ struct FigureLayout {
     std::vector<PanelLayout> panels;  // parallel to Figure::panels
 };
 
+// The axes box of a panel in whole PNG pixels (the box scaled by dpi/72, its edges
+// rounded): where the PNG renderer clips the panel and puts a box-filling RasterImage.
+struct PixelBox {
+    int x = 0, y = 0, width = 0, height = 0;
+    bool operator==(const PixelBox&) const = default;
+};
+PixelBox pixel_box(const FigureLayout& layout, std::size_t panel);
+
 // The layout the PNG renderer uses for `fig`. Throws Error for an invalid figure
 // (validate in figure.hpp).
 FigureLayout compute_layout(const Figure& fig);

@@ -100,4 +100,8 @@ void set_style_list(Style& style, std::string_view key, const std::vector<std::s
 // Every scalar key set_style_value accepts, in the order of the struct.
 std::vector<std::string> style_keys();
 
+// Whether fontconfig knows the family (case-insensitive). Pango silently substitutes a
+// missing family, so the report layer should check font.family with this.
+bool font_available(std::string_view family);
+
 }  // namespace quartic::plot

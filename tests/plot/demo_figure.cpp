@@ -105,6 +105,77 @@ Figure grid_3x3() {
     return fig;
 }
 
+Figure two_rows() {
+    Figure fig(2, 3, 10, 4);
+    fig.share_y = true;
+    const double periods[3] = {8, 16, 32};
+    for (int c = 0; c < 3; ++c) {
+        const double T = periods[c];
+        Axes& top = fig.panel(0, c);
+        const auto t = linspace(0, T, 400);
+        const double sharp = 1 + 2 * c;
+        const auto w1 = map(t, [&](double x) { return 0.8 * std::cos(2 * std::numbers::pi * x / T); });
+        const auto w2 = map(t, [&](double x) { return std::tanh(sharp * std::sin(2 * std::numbers::pi * x / T)) / std::tanh(sharp); });
+        const auto w3 = map(t, [&](double x) { return 0.6 + 0.4 * std::cos(4 * std::numbers::pi * x / T); });
+        const char* names[3] = {"<i>ω</i>₁", "<i>ω</i>₂", "<i>ω</i>₃"};
+        const std::vector<double>* ws[3] = {&w1, &w2, &w3};
+        for (int k = 0; k < 3; ++k) {
+            top.line(t, *ws[k], names[k]).color = fig.style.cycle[k];
+            auto& m = top.markers(t, *ws[k], names[k]);
+            m.every = 12;
+            m.size = 3.5;
+            m.color = fig.style.cycle[k];
+        }
+        top.x.min = 0;
+        top.x.max = T;
+        top.x.ticks = {0, T / 2, T};
+        top.vline(T / 2);
+        top.hline(0);
+        top.legend.show = c == 0;
+        top.legend.columns = 3;
+        top.legend.position = LegendPos::lower_center;
+        if (c == 0) top.y.label = "angular velocity";
+        top.x.label = "time (<i>T</i> = " + std::to_string(int(T)) + ")";
+
+        Axes& bottom = fig.panel(1, c);
+        bottom.y.scale = Scale::log;
+        bottom.y.min = 1e-3;
+        bottom.y.max = 10;
+        bottom.x.min = 0;
+        bottom.x.max = 4;
+        const double d = 2 * std::numbers::pi / T;
+        std::vector<double> f1, a1, f3, a3, f2, a2;
+        for (int n = 0; d * n <= 4; ++n) {
+            const double f = d * n, weight = 2 * d / std::cosh(T * f / 8);
+            (n % 2 ? f3 : f1).push_back(f);
+            (n % 2 ? a3 : a1).push_back(weight);
+            if (n % 2) {
+                f2.push_back(f);
+                a2.push_back(1.2 * weight);
+            }
+        }
+        auto& b1 = bottom.bars(f1, a1, 0.6 * d, "axis 1");
+        b1.color = fig.style.cycle[1];
+        b1.alpha = 0.45;
+        auto& b3 = bottom.bars(f3, a3, 0.6 * d, "axis 3");
+        b3.color = fig.style.cycle[0];
+        b3.alpha = 0.45;
+        auto& r = bottom.markers(f2, a2, "axis 2");
+        r.shape = MarkerShape::ring;
+        r.size = 6;
+        r.color = fig.style.cycle[2];
+        const auto f = linspace(0.02, 4, 100);
+        auto& e = bottom.line(f, map(f, [&](double x) { return 2 * d / std::sinh(T * x / 8); }), "Δ<i>Ω</i>/sinh(⋯)");
+        e.dash = dash::dashed();
+        e.width = 1.1;
+        e.color = fig.style.cycle[3];
+        bottom.legend.show = c == 0 || c == 2;
+        if (c == 0) bottom.y.label = "spectral weight";
+        bottom.x.label = "frequency";
+    }
+    return fig;
+}
+
 Figure grid_12(int points) {
     Figure fig(3, 4, 10, 6);
     fig.suptitle = "Validation: one period, spectral line against RK4 dots";

@@ -9,6 +9,11 @@ namespace quartic::plot::demo {
 // Greek and sub/superscript labels, a raster image, text annotations.
 Figure grid_3x3();
 
+// 2 × 3 panels like the paper's spacecraft figure: three curves with markers over one
+// period (explicit ticks 0, T/2, T, a vertical reference at T/2, shared y), and below
+// bars on a log axis with rings and dashed envelopes, a legend in the first and last.
+Figure two_rows();
+
 // 3 × 4 panels of 1000-point lines with markers and areas (the benchmark figure).
 Figure grid_12(int points = 1000);
 

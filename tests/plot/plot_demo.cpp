@@ -1,5 +1,5 @@
 // Renders the demo figures for looking at them: plot_demo DIR writes DIR/demo-3x3.png,
-// DIR/demo-3x3.pdf, DIR/demo-12.png and DIR/demo-doc.pdf (figures and a text page).
+// DIR/demo-3x3.pdf, DIR/demo-12.png, DIR/demo-rows.png and DIR/demo-doc.pdf (figures and a text page).
 #include <cstdio>
 #include <string>
 
@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
         meta.title = "demo";
         write_pdf(dir + "/demo-3x3.pdf", a, meta);
         write_png(dir + "/demo-12.png", demo::grid_12());
+        write_png(dir + "/demo-rows.png", demo::two_rows());
         TextPage page;
         page.title = "Spectral parameters of the demo";
         page.footer = "quartic-report demo";

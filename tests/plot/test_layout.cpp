@@ -221,3 +221,18 @@ TEST_CASE("the best legend position avoids the data", "[layout]") {
     CHECK(ul.legend.x == Approx(ul.box.x + fig.style.legend.inset));
     CHECK(ul.legend.y == Approx(ul.box.y + fig.style.legend.inset));
 }
+
+TEST_CASE("an invisible panel leaves its cell empty and takes no decoration", "[layout]") {
+    Figure fig(2, 2, 6, 4);
+    for (auto& p : fig.panels) p.line({0, 1}, {0, 1});
+    fig.panel(1, 1).visible = false;
+    fig.panel(1, 1).y.label = "a label that would need room";
+    const FigureLayout L = compute_layout(fig);
+    CHECK_FALSE(L.panels[3].visible);
+    CHECK(L.panels[3].extent.empty());
+    CHECK(L.panels[3].y_label.empty());
+    // The box keeps its grid cell.
+    CHECK(L.panels[3].box.x == Approx(L.panels[1].box.x));
+    CHECK(L.panels[3].box.y == Approx(L.panels[2].box.y));
+    check_no_overlaps(L);
+}

@@ -166,3 +166,72 @@ TEST_CASE("a multi-page PDF: pages, sizes, metadata and embedded DejaVu fonts", 
     }
     CHECK(n >= 2);  // upright and italic at least
 }
+
+TEST_CASE("a box-filling image of pixel_box size is copied 1:1", "[render]") {
+    Figure fig(1, 2, 6, 3);
+    fig.dpi = 120;
+    fig.panel(0, 1).line({0, 1}, {0, 1});
+    Axes& view = fig.panel(0, 0);
+    view.decorations = false;
+    view.title = "3D view";
+    const FigureLayout L = compute_layout(fig);
+    const PixelBox pb = pixel_box(L, 0);
+    REQUIRE(pb.width > 100);
+    Raster checker(pb.width, pb.height);
+    for (int y = 0; y < pb.height; ++y)
+        for (int x = 0; x < pb.width; ++x)
+            checker.at(x, y) = (x + y) % 2 ? argb32(255, 0, 0) : argb32(0, 0, 255);
+    view.image(checker);
+    const Raster r = render_raster(fig);
+    for (int y = 0; y < pb.height; ++y)
+        for (int x = 0; x < pb.width; ++x) REQUIRE(r.at(pb.x + x, pb.y + y) == checker.at(x, y));
+    // Nothing of it outside the box: the pixel rows just above and below are background.
+    for (int x = 0; x < pb.width; ++x) {
+        REQUIRE(is_white(r.at(pb.x + x, pb.y - 1)));
+        REQUIRE(is_white(r.at(pb.x + x, pb.y + pb.height)));
+    }
+    // No decorations: no tick labels in the layout.
+    CHECK(L.panels[0].x.label_boxes.empty());
+    CHECK(L.panels[0].y.label_boxes.empty());
+}
+
+TEST_CASE("curves running far off the axes are clipped to the box", "[render]") {
+    Figure fig(1, 2, 6, 3);
+    fig.dpi = 100;
+    for (int c = 0; c < 2; ++c) {
+        Axes& ax = fig.panel(0, c);
+        ax.grid = false;
+        ax.legend.show = false;
+        ax.y.min = c ? 1e-3 : -1;
+        ax.y.max = c ? 10 : 1;
+        ax.y.scale = c ? Scale::log : Scale::linear;
+        // A quartic that leaves the box, an overflowing value, a NaN gap, a negative
+        // value on the log axis, an infinite one.
+        std::vector<double> x, y;
+        for (int i = 0; i <= 200; ++i) {
+            const double q = -3 + 6.0 * i / 200;
+            x.push_back(q);
+            y.push_back(i == 50 ? 1e300 : i == 100 ? NAN : i == 120 ? -5 : i == 150 ? INFINITY : q * q * q * q / 2);
+        }
+        ax.x.min = -1.5;
+        ax.x.max = 1.5;
+        ax.line(x, y).color = rgb(0xff0000);
+        auto& area = ax.area(x, y, c ? 1e-3 : 0.0);
+        area.color = rgb(0xff0000);
+    }
+    const FigureLayout L = compute_layout(fig);
+    const Raster r = render_raster(fig);
+    std::vector<PixelBox> boxes{pixel_box(L, 0), pixel_box(L, 1)};
+    long red_inside = 0;
+    for (int y = 0; y < r.height; ++y)
+        for (int x = 0; x < r.width; ++x) {
+            const std::uint32_t p = r.at(x, y);
+            const bool reddish = red(p) > green(p) + 40;
+            bool inside = false;
+            for (const PixelBox& b : boxes)
+                inside = inside || (x >= b.x && x < b.x + b.width && y >= b.y && y < b.y + b.height);
+            if (reddish && !inside) FAIL("red outside the boxes at " << x << ", " << y);
+            red_inside += reddish && inside;
+        }
+    CHECK(red_inside > 1000);
+}

@@ -80,3 +80,12 @@ TEST_CASE("set_style_value names the key in every refusal", "[style]") {
     const Style defaults;
     CHECK(s == defaults);  // nothing changed by a refused value
 }
+
+TEST_CASE("font_available knows the installed DejaVu families only", "[style]") {
+    CHECK(font_available("DejaVu Serif"));
+    CHECK(font_available("dejavu serif"));
+    CHECK(font_available("DejaVu Sans Mono"));
+    CHECK_FALSE(font_available("No Such Font Family"));
+    const Style defaults;
+    CHECK(font_available(defaults.font.family));
+}

@@ -177,8 +177,20 @@ void draw_text(cairo_t* cr, const Text& t, const PanelLayout& pl, const Style& s
     cairo_restore(cr);
 }
 
+// The box on whole device pixels of a raster target (as clip_to_box clips it).
+Rect device_aligned(cairo_t* cr, const Rect& box) {
+    if (cairo_surface_get_type(cairo_get_target(cr)) != CAIRO_SURFACE_TYPE_IMAGE) return box;
+    double x0 = box.x, y0 = box.y, x1 = box.right(), y1 = box.bottom();
+    cairo_user_to_device(cr, &x0, &y0);
+    cairo_user_to_device(cr, &x1, &y1);
+    x0 = std::round(x0), y0 = std::round(y0), x1 = std::round(x1), y1 = std::round(y1);
+    cairo_device_to_user(cr, &x0, &y0);
+    cairo_device_to_user(cr, &x1, &y1);
+    return {x0, y0, x1 - x0, y1 - y0};
+}
+
 void draw_image(cairo_t* cr, const RasterImage& im, const PanelLayout& pl) {
-    Rect dest = pl.box;
+    Rect dest = device_aligned(cr, pl.box);
     if (im.extent) {
         const auto& e = *im.extent;
         const Point a = pl.to_figure(e[0], e[3]), b = pl.to_figure(e[1], e[2]);
@@ -211,16 +223,9 @@ void clip_to(cairo_t* cr, const Rect& r) {
 }  // namespace
 
 void clip_to_box(cairo_t* cr, const Rect& box) {
-    if (cairo_surface_get_type(cairo_get_target(cr)) != CAIRO_SURFACE_TYPE_IMAGE) return clip_to(cr, box);
-    // On pixels, a clip on whole device pixels is a region Cairo composites quickly; any
-    // other rectangle becomes a mask that slows every later operation several times.
-    double x0 = box.x, y0 = box.y, x1 = box.right(), y1 = box.bottom();
-    cairo_user_to_device(cr, &x0, &y0);
-    cairo_user_to_device(cr, &x1, &y1);
-    x0 = std::round(x0), y0 = std::round(y0), x1 = std::round(x1), y1 = std::round(y1);
-    cairo_device_to_user(cr, &x0, &y0);
-    cairo_device_to_user(cr, &x1, &y1);
-    clip_to(cr, {x0, y0, x1 - x0, y1 - y0});
+    // On pixels, a clip on whole device pixels is a region Cairo composites quickly (any
+    // other rectangle becomes a mask), and box-filling images land on it 1:1.
+    clip_to(cr, device_aligned(cr, box));
 }
 
 void draw_artists(cairo_t* cr, const Axes& a, const PanelLayout& pl, const Style& st, TextEngine& text) {

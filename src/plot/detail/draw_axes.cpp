@@ -12,18 +12,49 @@ void stroke_line(cairo_t* cr, double x0, double y0, double x1, double y1) {
     cairo_line_to(cr, x1, y1);
 }
 
+// Axis-parallel lines of a raster (frame, grid, ticks, reference lines) are moved by
+// under half a pixel so that they cover whole pixels and stay crisp: lines an odd
+// number of pixels wide centred on a pixel centre, even ones on a pixel edge. Vector
+// output is left exactly where it is.
+class Snap {
+public:
+    Snap(cairo_t* cr, double width) : cr_(cr) {
+        raster_ = cairo_surface_get_type(cairo_get_target(cr)) == CAIRO_SURFACE_TYPE_IMAGE;
+        double dx = width, dy = 0;
+        cairo_user_to_device_distance(cr, &dx, &dy);
+        odd_ = std::max(1L, std::lround(std::hypot(dx, dy))) % 2 == 1;
+    }
+    double x(double v) const { return snap(v, true); }
+    double y(double v) const { return snap(v, false); }
+
+private:
+    double snap(double v, bool is_x) const {
+        if (!raster_) return v;
+        double dx = is_x ? v : 0, dy = is_x ? 0 : v;
+        cairo_user_to_device(cr_, &dx, &dy);
+        double& d = is_x ? dx : dy;
+        d = odd_ ? std::floor(d) + 0.5 : std::round(d);
+        cairo_device_to_user(cr_, &dx, &dy);
+        return is_x ? dx : dy;
+    }
+    cairo_t* cr_;
+    bool raster_ = false;
+    bool odd_ = true;
+};
+
 bool on_edge(double f) { return std::abs(f) < 1e-9 || std::abs(f - 1) < 1e-9; }
 
 void draw_grid(cairo_t* cr, const Axes& a, const PanelLayout& pl, const Style& st) {
     if (!a.decorations || !a.grid.value_or(st.axes.grid)) return;
     const Rect& b = pl.box;
+    const Snap snap(cr, st.axes.grid_width);
     for (double v : pl.x.major) {
-        const double f = pl.x.fraction(v);
-        if (!on_edge(f)) stroke_line(cr, b.x + f * b.w, b.y, b.x + f * b.w, b.bottom());
+        const double f = pl.x.fraction(v), x = snap.x(b.x + f * b.w);
+        if (!on_edge(f)) stroke_line(cr, x, b.y, x, b.bottom());
     }
     for (double v : pl.y.major) {
-        const double f = pl.y.fraction(v);
-        if (!on_edge(f)) stroke_line(cr, b.x, b.y + (1 - f) * b.h, b.right(), b.y + (1 - f) * b.h);
+        const double f = pl.y.fraction(v), y = snap.y(b.y + (1 - f) * b.h);
+        if (!on_edge(f)) stroke_line(cr, b.x, y, b.right(), y);
     }
     cairo_set_line_width(cr, st.axes.grid_width);
     cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
@@ -37,11 +68,15 @@ void draw_ref_lines(cairo_t* cr, const Axes& a, const PanelLayout& pl, const Sty
         const bool horizontal = ref.orientation == Orientation::horizontal;
         const double f = horizontal ? pl.y.fraction(ref.value) : pl.x.fraction(ref.value);
         if (!std::isfinite(f) || f < 0 || f > 1) continue;
-        if (horizontal)
-            stroke_line(cr, b.x, b.y + (1 - f) * b.h, b.right(), b.y + (1 - f) * b.h);
-        else
-            stroke_line(cr, b.x + f * b.w, b.y, b.x + f * b.w, b.bottom());
         const double w = ref.width > 0 ? ref.width : st.axes.ref_width;
+        const Snap snap(cr, w);
+        if (horizontal) {
+            const double y = snap.y(b.y + (1 - f) * b.h);
+            stroke_line(cr, b.x, y, b.right(), y);
+        } else {
+            const double x = snap.x(b.x + f * b.w);
+            stroke_line(cr, x, b.y, x, b.bottom());
+        }
         cairo_set_line_width(cr, w);
         cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
         set_dash(cr, ref.dash, w);
@@ -54,16 +89,19 @@ void draw_ref_lines(cairo_t* cr, const Axes& a, const PanelLayout& pl, const Sty
 void draw_ticks(cairo_t* cr, const PanelLayout& pl, const Style& st) {
     const Rect& b = pl.box;
     const double sign = st.axes.tick_direction == TickDirection::out ? 1 : -1;
+    const Snap snap(cr, st.axes.tick_width);
+    const Snap edge(cr, st.axes.edge_width);
+    const double bottom = edge.y(b.bottom()), left = edge.x(b.x);
     auto ticks = [&](const std::vector<double>& values, double length) {
         for (double v : values) {
-            const double fx = pl.x.fraction(v);
-            if (std::isfinite(fx)) stroke_line(cr, b.x + fx * b.w, b.bottom(), b.x + fx * b.w, b.bottom() + sign * length);
+            const double fx = pl.x.fraction(v), x = snap.x(b.x + fx * b.w);
+            if (std::isfinite(fx)) stroke_line(cr, x, bottom, x, bottom + sign * length);
         }
     };
     auto yticks = [&](const std::vector<double>& values, double length) {
         for (double v : values) {
-            const double fy = pl.y.fraction(v);
-            if (std::isfinite(fy)) stroke_line(cr, b.x, b.y + (1 - fy) * b.h, b.x - sign * length, b.y + (1 - fy) * b.h);
+            const double fy = pl.y.fraction(v), y = snap.y(b.y + (1 - fy) * b.h);
+            if (std::isfinite(fy)) stroke_line(cr, left, y, left - sign * length, y);
         }
     };
     ticks(pl.x.major, st.axes.tick_major);
@@ -117,7 +155,10 @@ void draw_axes_under(cairo_t* cr, const Axes& a, const PanelLayout& pl, const St
 
 void draw_axes_over(cairo_t* cr, const Axes& a, const PanelLayout& pl, const Style& st, TextEngine& text) {
     if (a.decorations) {
-        cairo_rectangle(cr, pl.box.x, pl.box.y, pl.box.w, pl.box.h);
+        const Snap snap(cr, st.axes.edge_width);
+        const double x0 = snap.x(pl.box.x), x1 = snap.x(pl.box.right());
+        const double y0 = snap.y(pl.box.y), y1 = snap.y(pl.box.bottom());
+        cairo_rectangle(cr, x0, y0, x1 - x0, y1 - y0);
         cairo_set_line_width(cr, st.axes.edge_width);
         cairo_set_line_join(cr, CAIRO_LINE_JOIN_MITER);
         set_source(cr, st.axes.edge);

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "plot/error.hpp"
+#include "plot/style.hpp"
 
 namespace quartic::plot::detail {
 
@@ -103,3 +104,19 @@ void set_source(cairo_t* cr, Color c, double alpha) {
 }
 
 }  // namespace quartic::plot::detail
+
+namespace quartic::plot {
+
+bool font_available(std::string_view family) {
+    PangoFontFamily** families = nullptr;
+    int n = 0;
+    pango_font_map_list_families(pango_cairo_font_map_get_default(), &families, &n);
+    const std::string wanted(family);
+    bool found = false;
+    for (int i = 0; i < n && !found; ++i)
+        found = g_ascii_strcasecmp(pango_font_family_get_name(families[i]), wanted.c_str()) == 0;
+    g_free(families);
+    return found;
+}
+
+}  // namespace quartic::plot

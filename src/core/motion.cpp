@@ -15,6 +15,9 @@ namespace {
 constexpr const char* from_state_fn = "quartic::core::Motion::from_state";
 
 int sgn(double a) { return (a > 0) - (a < 0); }
+// The direction of a velocity for a phase: at a turning point (v = 0) either branch
+// names the same state, but a zero would erase the amplitude of the phase point.
+int direction(double v) { return v < 0 ? -1 : 1; }
 
 // At rest where U' = 2x (c2 + 2 c4 x²) vanishes: the constant x(t) = x0 is the motion.
 bool rests_at_stationary_point(const Quartic& u, const detail::StateInvariants& s, double x0,
@@ -148,16 +151,16 @@ Motion Motion::from_state(const Quartic& u, double x0, double v0, double tol)
             // x = sign sqrt(A1) dn(k Ω_L (t + t0), 1/k) (eq:jacobi_sols) with sign = sgn x0:
             // sin²ψ = -d1/(A1 - A2), cos²ψ = d2/(A1 - A2), ψ = am(k Ω_L t0, 1/k).
             m.sign_ = sgn(x0);
-            const double spsi = -sgn(x0 * v0) * root(-d.d1);
+            const double spsi = -sgn(x0) * direction(v0) * root(-d.d1);
             const double F = F_at_point(spsi, root(d.d2), (p.A1 - p.A2) / p.A1, p.A2 / p.A1);
             m.shift_ = F / (p.zeta * std::sqrt(p.A1));
         } else if (kind.spectral_class == 1) {
             // x = sqrt(A1) cn(Ω_L (t + t0), k): cos φ ∝ x0, sin φ ∝ -sgn(v0) sqrt(A1 - x0²).
-            const double F = F_at_point(-sgn(v0) * root(-d.d1), x0, p.k2, p.kp2);
+            const double F = F_at_point(-direction(v0) * root(-d.d1), x0, p.k2, p.kp2);
             m.shift_ = F / p.Omega_L;
         } else {
             // x = sqrt(A1) sn(Ω_L (t + t0), k): sin φ ∝ x0, cos φ ∝ sgn(v0) sqrt(A1 - x0²).
-            const double F = F_at_point(x0, sgn(v0) * root(-d.d1), p.k2, p.kp2);
+            const double F = F_at_point(x0, direction(v0) * root(-d.d1), p.k2, p.kp2);
             m.shift_ = F / p.Omega_L;
         }
     }

@@ -16,26 +16,10 @@
 #include "reference_table.hpp"
 
 using namespace quartic::core;
+using quartic::test::bb;
 using quartic::test::ReferenceTable;
-using quartic::test::label_and_time;
+using quartic::test::Trajectory;
 using quartic::test::WorstError;
-
-namespace {
-
-Quartic bb(int sigma, int gamma) { return backbone_quartic({sigma, gamma}); }
-
-// The largest |v| among a label's samples: the scale of velocity errors.
-std::map<std::string, double> velocity_scales(const ReferenceTable& t)
-{
-    std::map<std::string, double> out;
-    for (std::size_t i = 0; i < t.size(); ++i) {
-        double& s = out[t.text(i, "label")];
-        s = std::max(s, std::abs(t.number(i, "v")));
-    }
-    return out;
-}
-
-}  // namespace
 
 TEST_CASE("the series equals the Jacobi solution to 1e-13 of the amplitude", "[series]")
 {
@@ -43,36 +27,14 @@ TEST_CASE("the series equals the Jacobi solution to 1e-13 of the amplitude", "[s
     // energy from 0 to 20.3 periods, θ near 0 and π included, for every bound archetype
     // with 1 - k and k - 1 down to 1e-15 at (+1,-1) and 1.05e-8 at (-1,+1).
     const ReferenceTable t("core/motion_canonical.csv");
-    const auto vscale = velocity_scales(t);
-    // Errors within three periods, and at 20.3 periods where the rounding of T itself
-    // (relative ~1e-16) has turned into a phase error ~20 times larger.
-    WorstError x_near, v_near, x_far, v_far;
-    std::string last;
-    std::optional<SpectralSeries> s;
-    double T = 0;
-    for (std::size_t i = 0; i < t.size(); ++i) {
-        if (t.text(i, "label") != last) {
-            last = t.text(i, "label");
-            const SpectralParams p =
-                spectral_params({t.number(i, "c4"), t.number(i, "c2")}, t.number(i, "E"));
-            s.emplace(p);
-            T = p.T;
-        }
-        const double tt = t.number(i, "t");
-        const bool near = std::abs(tt) <= 3 * T;
-        (near ? x_near : x_far)
-            .update(std::abs(s->value(tt) - t.number(i, "x")) / t.number(i, "amplitude"),
-                    label_and_time(t, i));
-        (near ? v_near : v_far)
-            .update(std::abs(s->derivative(tt) - t.number(i, "v")) / vscale.at(last),
-                    label_and_time(t, i));
-    }
-    INFO("x within 3 T: " << x_near.describe() << "; v: " << v_near.describe());
-    INFO("x at 20.3 T: " << x_far.describe() << "; v: " << v_far.describe());
-    CHECK(x_near.value <= 1e-13);
-    CHECK(v_near.value <= 1e-13);
-    CHECK(x_far.value <= 1e-13);
-    CHECK(v_far.value <= 1e-13);
+    const auto e = compare_trajectories(t, [](const ReferenceTable& t, std::size_t i) {
+        const SpectralParams p =
+            spectral_params({t.number(i, "c4"), t.number(i, "c2")}, t.number(i, "E"));
+        const SpectralSeries s(p);
+        return Trajectory{[s](double t) { return s.value(t); },
+                          [s](double t) { return s.derivative(t); }, p.T};
+    });
+    check_trajectory_errors(e, 1e-13);
 }
 
 TEST_CASE("the number of harmonics follows tol through the tail bound", "[series]")

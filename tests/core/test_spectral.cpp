@@ -11,6 +11,7 @@
 #include "reference_table.hpp"
 
 using namespace quartic::core;
+using quartic::test::bb;
 using quartic::test::ReferenceTable;
 using quartic::test::relative_error;
 using quartic::test::WorstError;
@@ -18,8 +19,6 @@ using quartic::test::WorstError;
 namespace {
 
 constexpr double inf = std::numeric_limits<double>::infinity();
-Quartic bb(int sigma, int gamma) { return backbone_quartic({sigma, gamma}); }
-
 struct SpectralErrors {
     WorstError amplitudes, modulus, period, omega0, kappa, dc, coefficients;
 };

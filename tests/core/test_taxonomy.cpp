@@ -10,6 +10,7 @@
 #include "reference_table.hpp"
 
 using namespace quartic::core;
+using quartic::test::bb;
 using quartic::test::ReferenceTable;
 using quartic::test::relative_error;
 
@@ -18,8 +19,6 @@ namespace {
 constexpr double inf = std::numeric_limits<double>::infinity();
 
 Regime regime_of(Quartic u, double E) { return classify(u, E).regime; }
-Quartic bb(int sigma, int gamma) { return backbone_quartic({sigma, gamma}); }
-
 }  // namespace
 
 TEST_CASE("archetype is (sign c4, sign c2) and the backbone has c4 = sigma/2, c2 = gamma",

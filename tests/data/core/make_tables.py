@@ -213,6 +213,14 @@ class Orbit:
         return a * sn, a * self.Omega_L * cn * dn
 
 
+def max_speed(c4, c2, E):
+    """max |v| on the bound orbit at energy E: sqrt(2(E - min U)), the minimum of U on
+    the orbit being the well bottom -c2^2/(4 c4) for (+1,-1) and U(0) = 0 otherwise."""
+    c4, c2, E = mp.mpf(c4), mp.mpf(c2), mp.mpf(E)
+    lowest = -c2 ** 2 / (4 * c4) if (c4 > 0 and c2 < 0) else mp.mpf(0)
+    return mp.sqrt(2 * (E - lowest))
+
+
 def state_energy(c4, c2, x0, v0):
     x0, v0 = mp.mpf(x0), mp.mpf(v0)
     return v0 ** 2 / 2 + mp.mpf(c4) * x0 ** 4 + mp.mpf(c2) * x0 ** 2
@@ -240,8 +248,11 @@ class StateMotion:
             phi = mp.atan2(x0, mp.sign(v0) * mp.sqrt(o.A1 - x0 ** 2))
             self.shift = mp.ellipf(phi, o.k2) / o.Omega_L
         else:
+            # at a turning point (v0 = 0) either direction names the state
             self.sign = int(mp.sign(x0))
-            psi = mp.atan2(-mp.sign(x0 * v0) * mp.sqrt(o.A1 - x0 ** 2), mp.sqrt(x0 ** 2 - o.A2))
+            direction = -1 if v0 < 0 else 1
+            psi = mp.atan2(-self.sign * direction * mp.sqrt(o.A1 - x0 ** 2),
+                           mp.sqrt(x0 ** 2 - o.A2))
             self.shift = mp.ellipf(psi, 1 / o.k2) / (mp.sqrt(o.k2) * o.Omega_L)
         self.check_start()
 
@@ -359,6 +370,8 @@ STATES = [
     ("pm_cross_nearsep2", *backbone(1, -1), 1.3, None),  # v0 below: E ~ 4e-11
     ("pm_well_a", *backbone(1, -1), 1.2, 0.3), ("pm_well_left", *backbone(1, -1), -0.8, -0.1),
     ("pm_well_tiny", *backbone(1, -1), 1.0 + 1e-8, 0.0),
+    ("pm_well_inner_turn", *backbone(1, -1), 0.5, 0.0),
+    ("pm_well_outer_turn", *backbone(1, -1), -1.3, 0.0),
     ("pm_well_nearsep", *backbone(1, -1), 1.0, 1.0 - 2e-11),
     ("pm_well_nearsep_left", *backbone(1, -1), -1.0, -(1.0 - 2e-11)),
     ("mp_a", *backbone(-1, 1), 0.2, 0.5), ("mp_b", *backbone(-1, 1), -0.6, -0.3),
@@ -434,8 +447,9 @@ def canonical_motion_table():
         o = Orbit(c4, c2, E)
         for t in sample_times(o.T):
             x, v = o.canonical(t)
-            rows.append((label, c4, c2, E, t, x, v, mp.sqrt(o.A1)))
-    write("motion_canonical.csv", ["label", "c4", "c2", "E", "t", "x", "v", "amplitude"], rows)
+            rows.append((label, c4, c2, E, t, x, v, mp.sqrt(o.A1), max_speed(c4, c2, E)))
+    write("motion_canonical.csv",
+          ["label", "c4", "c2", "E", "t", "x", "v", "amplitude", "vmax"], rows)
 
 
 def state_motion_table():
@@ -451,9 +465,9 @@ def state_motion_table():
         E = state_energy(c4, c2, x0, v0)
         for t in times:
             x, v = m(t)
-            rows.append((label, c4, c2, x0, v0, E, t, x, v, amplitude))
+            rows.append((label, c4, c2, x0, v0, E, t, x, v, amplitude, max_speed(c4, c2, E)))
     write("motion_state.csv",
-          ["label", "c4", "c2", "x0", "v0", "E", "t", "x", "v", "amplitude"], rows)
+          ["label", "c4", "c2", "x0", "v0", "E", "t", "x", "v", "amplitude", "vmax"], rows)
 
 
 def separatrix_table():

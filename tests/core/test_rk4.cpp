@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/errors.hpp"
+#include "core/motion.hpp"
 #include "core/rk4.hpp"
 #include "reference_table.hpp"
 
@@ -181,6 +182,32 @@ TEST_CASE("RK4 lands exactly on every sample time, in any order", "[rk4]")
         const auto s = rk4_quartic(u, 0.0, 0.7, pm, dt);
         CHECK(s.x[1] == Approx(-s.x[0]).margin(1e-13));
         CHECK(s.v[1] == Approx(s.v[0]).margin(1e-13));
+    }
+}
+
+TEST_CASE("Near a separatrix compensated RK4 has no double round-off floor", "[rk4]")
+{
+    // 1e-8 of the barrier height from each separatrix, ten periods at dt = 5e-5, against
+    // the spectral motion through the same double start state. A plain double update
+    // is off by 5e-5 (+1,-1) and 2e-5 (-1,+1) of the amplitude here (measured); the
+    // compensated one by 6e-9 and 4e-10.
+    struct Near {
+        Quartic u;
+        double x0, v0;
+    };
+    for (const Near c : {Near{{0.5, -1.0}, std::sqrt(1 + std::sqrt(1 - 1e-8)), 0.0},
+                         Near{{-0.5, 1.0}, 0.0, std::sqrt(1 - 1e-8)}}) {
+        const auto m = quartic::core::Motion::from_state(c.u, c.x0, c.v0);
+        const double period = m.params().T, amplitude = std::sqrt(m.params().A1);
+        std::vector<double> times;
+        for (int j = 1; j <= 200; ++j) times.push_back(j * 10 * period / 200);
+        const auto tr = rk4_quartic(c.u, c.x0, c.v0, times, 5e-5);
+        double err = 0;
+        for (std::size_t i = 0; i < times.size(); ++i)
+            err = std::max(err, std::abs(tr.x[i] - m.position(times[i])));
+        INFO("c2 = " << c.u.c2 << ": T = " << period << ", error/amplitude = " << err / amplitude);
+        CHECK(tr.compensated);
+        CHECK(err <= 2e-8 * amplitude);
     }
 }
 

@@ -189,8 +189,8 @@ TEST_CASE("Near a separatrix compensated RK4 has no double round-off floor", "[r
 {
     // 1e-8 of the barrier height from each separatrix, ten periods at dt = 5e-5, against
     // the spectral motion through the same double start state. A plain double update
-    // is off by 5e-5 (+1,-1) and 2e-5 (-1,+1) of the amplitude here (measured); the
-    // compensated one by 6e-9 and 4e-10.
+    // is off by ~5e-5 (+1,-1) and ~2e-5 (-1,+1) of the amplitude there (measured at
+    // 2e-8); the compensated one by 9e-10 and 1.7e-9.
     struct Near {
         Quartic u;
         double x0, v0;

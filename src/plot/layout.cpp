@@ -206,11 +206,13 @@ std::vector<double> filtered(const std::vector<double>& v, Range r) {
 
 void label_ticks(TickSet& t, Scale s, const Style& st, TextEngine& text) {
     const double step = smallest_gap(t.major);
-    t.labels.clear();
     t.sizes.clear();
-    for (double v : t.major)
-        t.labels.push_back(s == Scale::log ? format_log_tick(v, st.font.tick)
-                                           : format_linear_tick(v, step, st.font.tick));
+    if (s == Scale::log) {
+        t.labels.clear();
+        for (double v : t.major) t.labels.push_back(format_log_tick(v, st.font.tick));
+    } else {
+        t.labels = format_linear_ticks(t.major, step, st.font.tick);
+    }
     for (const auto& l : t.labels) t.sizes.push_back(text.measure({l, st.font.family, st.font.tick}));
 }
 

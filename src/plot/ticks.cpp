@@ -191,16 +191,46 @@ int tick_decimals(double step) {
     return 20;
 }
 
+namespace {
+
+bool is_zero_tick(double value, double step) { return value == 0 || std::abs(value) <= slack * std::abs(step); }
+
+bool plain_form(double largest, double step) { return largest < 1e6 && tick_decimals(step) <= 4; }
+
+// The mantissa of value = m × 10^k, with the decimals the step needs.
+std::string mantissa(double value, double step, int k) {
+    return fixed(value / decimal(1, k), std::min(tick_decimals(step / decimal(1, k)), 6));
+}
+
+std::string scientific(double value, double step, int k, double font_pt) {
+    return mantissa(value, step, k) + "\u00d7" + power_of_ten(k, font_pt);
+}
+
+}  // namespace
+
 std::string format_linear_tick(double value, double step, double font_pt) {
-    if (std::abs(value) <= slack * std::abs(step) || value == 0) return "0";
-    const int decimals = tick_decimals(step);
-    if (std::abs(value) < 1e6 && decimals <= 4) return fixed(value, decimals);
+    if (is_zero_tick(value, step)) return "0";
+    if (plain_form(std::abs(value), step)) return fixed(value, tick_decimals(step));
     const int k = floor_log10(std::abs(value));
-    const double mantissa = value / decimal(1, k);
-    const std::string m = fixed(mantissa, std::min(tick_decimals(step / decimal(1, k)), 6));
+    const std::string m = mantissa(value, step, k);
     if (m == "1") return power_of_ten(k, font_pt);
     if (m == minus_sign + "1") return minus_sign + power_of_ten(k, font_pt);
-    return m + "\u00d7" + power_of_ten(k, font_pt);
+    return scientific(value, step, k, font_pt);
+}
+
+std::vector<std::string> format_linear_ticks(const std::vector<double>& ticks, double step, double font_pt) {
+    double largest = 0;
+    for (double v : ticks) largest = std::max(largest, std::abs(v));
+    std::vector<std::string> out;
+    const bool plain = largest == 0 || plain_form(largest, step);
+    const int k = plain ? 0 : floor_log10(largest);
+    for (double v : ticks) {
+        if (is_zero_tick(v, step))
+            out.emplace_back("0");
+        else
+            out.push_back(plain ? fixed(v, tick_decimals(step)) : scientific(v, step, k, font_pt));
+    }
+    return out;
 }
 
 std::string format_log_tick(double value, double font_pt) {

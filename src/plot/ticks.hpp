@@ -54,6 +54,12 @@ int tick_decimals(double step);
 // superscript span sized for font_pt.
 std::string format_linear_tick(double value, double step, double font_pt = 10);
 
+// Labels for all the ticks of a linear axis, as format_linear_tick writes each when the
+// plain form serves; when it does not, every label uses the exponent of the largest tick,
+// "m×10^k" with the same k (1×10⁻⁵, 0.5×10⁻⁵, 0, ...), so that the labels line up.
+std::vector<std::string> format_linear_ticks(const std::vector<double>& ticks, double step,
+                                             double font_pt = 10);
+
 // A log-axis tick: exact powers of ten as "10" + superscript exponent (10⁰, 10¹,
 // 10⁻³), other values as the shortest decimal.
 std::string format_log_tick(double value, double font_pt = 10);

@@ -110,6 +110,21 @@ TEST_CASE("linear tick labels: shortest decimal and U+2212", "[ticks]") {
     CHECK(format_linear_tick(1e-5, 1e-5, 10) == "10<span rise='4.00pt' size='smaller'>" + m + "5</span>");
 }
 
+TEST_CASE("an axis of small or large ticks shares one exponent", "[ticks]") {
+    const std::string m = "\u2212";
+    const std::string e5 = "\u00d710<span rise='3.60pt' size='smaller'>" + m + "5</span>";
+    // Ticks -1e-5 .. 1e-5 by 5e-6: the largest is 1e-5, so k = -5 for all; step/1e-5 = 0.5
+    // needs one decimal.
+    CHECK(format_linear_ticks({-1e-5, -5e-6, 0, 5e-6, 1e-5}, 5e-6, 9) ==
+          std::vector<std::string>{m + "1" + e5, m + "0.5" + e5, "0", "0.5" + e5, "1" + e5});
+    // 2e6 .. 6e6 by 2e6: k = 6.
+    const std::string e6 = "\u00d710<span rise='4.00pt' size='smaller'>6</span>";
+    CHECK(format_linear_ticks({0, 2e6, 4e6, 6e6}, 2e6, 10) ==
+          std::vector<std::string>{"0", "2" + e6, "4" + e6, "6" + e6});
+    // Plain ticks stay plain, with the step's decimals.
+    CHECK(format_linear_ticks({0, 0.25, 0.5}, 0.25) == std::vector<std::string>{"0", "0.25", "0.5"});
+}
+
 TEST_CASE("log tick labels: powers of ten as 10 with a raised exponent", "[ticks]") {
     const std::string m = "\u2212";
     CHECK(format_log_tick(1e-3, 9) == "10<span rise='3.60pt' size='smaller'>" + m + "3</span>");

@@ -20,8 +20,24 @@ public:
     // (trapped k > 1 branch: sign(x0) picks the well). Separatrix energies give the
     // sech/tanh closed forms; resting states give an equilibrium. Throws DomainError
     // for unbound motion (including a start outside the (-1,+1) barriers).
+    //
+    // The regime is that of the state itself, from its exact invariants E = v0²/2 + U(x0)
+    // and D = (c2 + 2 c4 x0²)² + 2 c4 v0² (each rounded once), never from a rounded
+    // energy: a state 1e-22 below the (-1,+1) barrier is the periodic motion it is.
+    //   v0 = 0 at a stationary point (x0 = 0, x0² = -c2/(2 c4) exactly, any x0 when
+    //     c4 = c2 = 0): equilibrium, x(t) = x0, for every archetype (also the unstable
+    //     barrier tops and the origin of the runaway archetypes).
+    //   c4 > 0: E > 0 odd (cn, sign +1); E = 0 separatrix (sech, sign = sgn x0);
+    //     E < 0 even_dc (dn, sign = sgn x0).
+    //   c4 < 0, c2 > 0, inside the barriers (x0² < c2/(2|c4|)): D > 0 odd (sn, sign +1),
+    //     D = 0 separatrix (tanh, sign = sgn v0), D < 0 unbound; outside: unbound.
+    //   c4 = 0, c2 > 0: harmonic (cos, sign +1).   Every other case: unbound.
+    // The periodic time shift lies in [-T/2, T/2].
     static Motion from_state(const Quartic& u, double x0, double v0, double tol = 1e-16);
 
+    // Accuracy (tests/core/test_motion.cpp): within 1e-13 of the amplitude, and velocity
+    // within 1e-13 of max |v|, up to 20 periods; the rounding of T to a double makes the
+    // error grow in proportion to t/T beyond that.
     double position(double t) const;
     double velocity(double t) const;
 

@@ -21,7 +21,15 @@ Amplitudes amplitudes(const Quartic& u, double E);
 
 // Every parameter of eq:spectral_scale and eq:spectral_params, in the units of u.
 // Values that do not apply to the regime (unbound motion, an equilibrium, T at a
-// separatrix) are NaN or +inf; callers print every non-finite value as null.
+// separatrix) are NaN or +inf; callers print every non-finite value as null:
+//   odd, even_dc: all finite (k > 1 on even_dc, k'² < 0 there).
+//   separatrix: k = k² = 1, k'² = 0, T = +inf, Ω0 = 0, κ = π/2, decay = 0, dc = 0.
+//   harmonic (c4 = 0, c2 > 0): A0 = ζ = 0, A1 = E/c2 (squared amplitude), A2 = NaN,
+//     Ω_L = Ω0 = sqrt(2 c2), k = 0, k'² = 1, κ = decay = +inf, dc = 0.
+//   equilibrium: A0, ζ, and A1, A2 where c4 != 0 (A1 = A2 at a well bottom); dc = the
+//     rest position (canonical: the bottom of the right (+1,-1) well, else 0); the
+//     rest (Ω_L, k, k², k'², T, Ω0, κ, decay) NaN.
+//   unbound: A0, ζ, and A1, A2 when c4 != 0 and c2² + 4 c4 E >= 0; the rest NaN.
 struct SpectralParams {
     Quartic quartic;
     double energy = 0;

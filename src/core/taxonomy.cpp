@@ -39,18 +39,33 @@ double discriminant(const Quartic& u, double E)
     return d.value();
 }
 
+namespace {
+
+// v²/2 + c4 x⁴ + c2 x², exactly.
+Expansion energy_expansion(const Quartic& u, const Expansion& x2, const Expansion& v2)
+{
+    Expansion e = v2 * 0.5;
+    e.add(x2 * x2 * u.c4);
+    e.add(x2 * u.c2);
+    return e;
+}
+
+}  // namespace
+
+double exact_energy(const Quartic& u, double x, double v)
+{
+    return energy_expansion(u, exact_square(x), exact_square(v)).value();
+}
+
 StateInvariants state_invariants(const Quartic& u, double x, double v)
 {
     const Expansion x2 = exact_square(x);
     const Expansion v2 = exact_square(v);
-    Expansion e = v2 * 0.5;
-    e.add(x2 * x2 * u.c4);
-    e.add(x2 * u.c2);
     Expansion w = x2 * (2 * u.c4);
     w.add(u.c2);
     Expansion d = w * w;
     d.add(v2 * (2 * u.c4));
-    return {e.value(), d.value(), w.value()};
+    return {energy_expansion(u, x2, v2).value(), d.value(), w.value()};
 }
 
 }  // namespace detail
@@ -67,10 +82,7 @@ double force(const Quartic& u, double x)
     return -2 * x * std::fma(2 * u.c4, x * x, u.c2);
 }
 
-double energy(const Quartic& u, double x, double v)
-{
-    return detail::state_invariants(u, x, v).E;
-}
+double energy(const Quartic& u, double x, double v) { return detail::exact_energy(u, x, v); }
 
 Archetype archetype_of(const Quartic& u)
 {

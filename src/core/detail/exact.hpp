@@ -4,8 +4,10 @@
 // a value is held as a sum of non-overlapping doubles of increasing magnitude, so
 // polynomials in the inputs (energies, discriminants) are evaluated without any
 // rounding and rounded once at the end. Internal to the core layer.
+#include <array>
 #include <cmath>
-#include <vector>
+#include <cstddef>
+#include <stdexcept>
 
 namespace quartic::core::detail {
 
@@ -32,28 +34,30 @@ inline TwoTerm two_prod(double a, double b)
 
 class Expansion {
 public:
+    // Room for the parts of every polynomial the core evaluates (the discriminant of a
+    // state, the largest, adds at most 54 doubles; each add makes at most one part).
+    static constexpr std::size_t capacity = 64;
+
     Expansion() = default;
     explicit Expansion(double a) { add(a); }
-    explicit Expansion(TwoTerm t)
-    {
-        add(t.lo);
-        add(t.hi);
-    }
+    explicit Expansion(TwoTerm t) { add(t); }
 
-    // Shewchuk's Grow-Expansion with zero elimination: exact.
+    // Shewchuk's Grow-Expansion with zero elimination, in place: exact.
     void add(double b)
     {
         if (b == 0) return;
-        std::vector<double> out;
-        out.reserve(parts_.size() + 1);
         double q = b;
-        for (double e : parts_) {
-            const TwoTerm t = two_sum(q, e);
+        std::size_t kept = 0;
+        for (std::size_t i = 0; i < size_; ++i) {
+            const TwoTerm t = two_sum(q, parts_[i]);
             q = t.hi;
-            if (t.lo != 0) out.push_back(t.lo);
+            if (t.lo != 0) parts_[kept++] = t.lo;
         }
-        if (q != 0) out.push_back(q);
-        parts_ = std::move(out);
+        if (q != 0) {
+            if (kept == capacity) throw std::length_error("quartic::core::detail::Expansion: full");
+            parts_[kept++] = q;
+        }
+        size_ = kept;
     }
     void add(TwoTerm t)
     {
@@ -62,7 +66,7 @@ public:
     }
     void add(const Expansion& e)
     {
-        for (double p : e.parts_) add(p);
+        for (std::size_t i = 0; i < e.size_; ++i) add(e.parts_[i]);
     }
 
     // The value rounded to double: the parts summed from the smallest, which for a
@@ -70,32 +74,33 @@ public:
     double value() const
     {
         double s = 0;
-        for (double p : parts_) s += p;
+        for (std::size_t i = 0; i < size_; ++i) s += parts_[i];
         return s;
     }
     // The exact sign (that of the largest part).
     int sign() const
     {
-        if (parts_.empty()) return 0;
-        return parts_.back() > 0 ? 1 : -1;
+        if (size_ == 0) return 0;
+        return parts_[size_ - 1] > 0 ? 1 : -1;
     }
 
     friend Expansion operator*(const Expansion& e, double b)
     {
         Expansion r;
-        for (double p : e.parts_) r.add(two_prod(p, b));
+        for (std::size_t i = 0; i < e.size_; ++i) r.add(two_prod(e.parts_[i], b));
         return r;
     }
     friend Expansion operator*(const Expansion& a, const Expansion& b)
     {
         Expansion r;
-        for (double p : a.parts_)
-            for (double q : b.parts_) r.add(two_prod(p, q));
+        for (std::size_t i = 0; i < a.size_; ++i)
+            for (std::size_t j = 0; j < b.size_; ++j) r.add(two_prod(a.parts_[i], b.parts_[j]));
         return r;
     }
 
 private:
-    std::vector<double> parts_;  // non-overlapping, increasing magnitude, no zeros
+    std::array<double, capacity> parts_;  // non-overlapping, increasing magnitude,
+    std::size_t size_ = 0;                // no zeros (only the first size_ are set)
 };
 
 inline Expansion exact_square(double a) { return Expansion(two_prod(a, a)); }

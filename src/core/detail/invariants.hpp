@@ -12,6 +12,9 @@ void check_quartic(const char* fn, const Quartic& u);
 // D = c2² + 4 c4 E, the discriminant of eq:roots_physical.
 double discriminant(const Quartic& u, double E);
 
+// v²/2 + U(x) for a state (x, v).
+double exact_energy(const Quartic& u, double x, double v);
+
 // For a state (x, v): E = v²/2 + U(x), w = c2 + 2 c4 x² (U'(x) = 2xw) and
 // D = w² + 2 c4 v² (= c2² + 4 c4 E, but without the cancellation of that form).
 struct StateInvariants {

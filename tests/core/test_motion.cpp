@@ -4,6 +4,7 @@
 #include <map>
 #include <numbers>
 #include <optional>
+#include <random>
 #include <string>
 
 #include "accuracy.hpp"
@@ -176,4 +177,41 @@ TEST_CASE("energy is conserved along motions from a state", "[motion]")
         INFO("worst |E(t) - E0| = " << worst);
         CHECK(worst <= 1e-14);
     }
+}
+
+TEST_CASE("random states: the start is reproduced and the flow composes", "[motion]")
+{
+    // For states drawn across every bound archetype (physical units too): x(0), v(0)
+    // give back (x0, v0), and the motion through (x(s), v(s)) is x(t + s).
+    std::mt19937_64 rng(20240611);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    quartic::test::WorstError start, flow;
+    for (const Quartic u : {bb(1, 1), bb(1, 0), bb(1, -1), bb(-1, 1), Quartic{0.3, -2.1},
+                            Quartic{-0.3, 2.1}, Quartic{0, 1.7}}) {
+        for (int n = 0; n < 400; ++n) {
+            const double x0 = 1.9 * unit(rng), v0 = 1.9 * unit(rng);
+            if (classify(u, energy(u, x0, v0)).regime == Regime::unbound) continue;
+            Motion m = [&] {
+                try {
+                    return Motion::from_state(u, x0, v0);
+                } catch (const DomainError&) {  // (-1,+1) outside the barriers
+                    return Motion::canonical(u, 0.0);
+                }
+            }();
+            if (m.regime() == Regime::equilibrium) continue;
+            const double scale = std::hypot(std::sqrt(m.params().A1), std::abs(v0));
+            std::string at = "c4=" + std::to_string(u.c4);
+            at.append(" x0=").append(std::to_string(x0)).append(" v0=").append(std::to_string(v0));
+            start.update(std::max(std::abs(m.position(0) - x0), std::abs(m.velocity(0) - v0)) /
+                             scale,
+                         at);
+            const double s = 3.7 * unit(rng);
+            const Motion later = Motion::from_state(u, m.position(s), m.velocity(s));
+            for (double t : {0.0, 0.9, -2.3})
+                flow.update(std::abs(later.position(t) - m.position(t + s)) / scale, at);
+        }
+    }
+    INFO("start: " << start.describe() << "; flow: " << flow.describe());
+    CHECK(start.value <= 1e-14);
+    CHECK(flow.value <= 1e-13);
 }

@@ -200,6 +200,8 @@ void validate(const Figure& fig) {
         fig.width_in * fig.dpi > 20000 || fig.height_in * fig.dpi > 20000)
         throw Error(fmt::format("plot::validate: unusable size {} x {} in at {} dpi",
                                 fig.width_in, fig.height_in, fig.dpi));
+    if (auto err = markup_error(fig.caption))
+        throw Error(fmt::format("plot::validate: caption: invalid markup \"{}\": {}", fig.caption, *err));
     if (auto err = markup_error(fig.suptitle))
         throw Error(fmt::format("plot::validate: suptitle: invalid markup \"{}\": {}", fig.suptitle, *err));
     for (std::size_t p = 0; p < fig.panels.size(); ++p) {

@@ -177,6 +177,8 @@ struct Figure {
     double height_in = 4.8;
     double dpi = 150;
     std::string suptitle;
+    // Markup set below the panels across the figure's width (e.g. a report caption).
+    std::string caption;
     Style style;
     int rows = 1;
     int cols = 1;

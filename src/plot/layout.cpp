@@ -436,12 +436,12 @@ double sum(const std::vector<double>& v) {
 
 constexpr double min_box = 12;  // points; boxes never shrink below this
 
-std::vector<Rect> place_boxes(const Figure& fig, const Bands& b, double top) {
+std::vector<Rect> place_boxes(const Figure& fig, const Bands& b, double top, double bottom) {
     const LayoutStyle& ls = fig.style.layout;
     const double W = fig.width_in * 72, H = fig.height_in * 72;
     const double aw = std::max(min_box, (W - 2 * ls.outer_pad - sum(b.left) - sum(b.right) -
                                          (fig.cols - 1) * ls.wspace) / fig.cols);
-    const double ah = std::max(min_box, (H - top - ls.outer_pad - sum(b.top) - sum(b.bottom) -
+    const double ah = std::max(min_box, (H - top - bottom - sum(b.top) - sum(b.bottom) -
                                          (fig.rows - 1) * ls.hspace) / fig.rows);
     std::vector<double> xs(fig.cols), ys(fig.rows);
     double x = ls.outer_pad;
@@ -627,6 +627,15 @@ FigureLayout layout_figure(const Figure& fig, TextEngine& text, double scale) {
         top += s.height + st.layout.suptitle_pad;
     }
 
+    double bottom = st.layout.outer_pad;
+    if (!fig.caption.empty()) {
+        const double wrap = out.width - 2 * st.layout.outer_pad;
+        const TextSize s = text.measure({fig.caption, st.font.family, st.font.label, wrap, TextAlign::left});
+        out.caption = {st.layout.outer_pad, out.height - st.layout.outer_pad - s.height, s.width, s.height};
+        out.caption_wrap = wrap;
+        bottom += s.height + st.layout.suptitle_pad;
+    }
+
     const std::vector<Resolved> ranges = resolve_ranges(fig);
     std::vector<PanelWork> work(fig.panels.size());
     for (std::size_t p = 0; p < work.size(); ++p) {
@@ -635,7 +644,7 @@ FigureLayout layout_figure(const Figure& fig, TextEngine& text, double scale) {
     }
     // Ticks depend on the box lengths and the boxes on the tick labels: start from boxes
     // with no decorations and settle in two more rounds.
-    std::vector<Rect> boxes = place_boxes(fig, bands(fig, work), top);
+    std::vector<Rect> boxes = place_boxes(fig, bands(fig, work), top, bottom);
     Bands b;
     for (int round = 0; round < 3; ++round) {
         for (std::size_t p = 0; p < work.size(); ++p) {
@@ -646,7 +655,7 @@ FigureLayout layout_figure(const Figure& fig, TextEngine& text, double scale) {
             w.decor = decorations(fig, p, w, boxes[p], text);
         }
         b = bands(fig, work);
-        boxes = place_boxes(fig, b, top);
+        boxes = place_boxes(fig, b, top, bottom);
     }
     for (std::size_t p = 0; p < work.size(); ++p)
         out.panels.push_back(finish_panel(fig, p, work[p], boxes[p], b));

@@ -45,6 +45,8 @@ struct FigureLayout {
     double scale = 1;              // PNG pixels per point (dpi / 72)
     Rect suptitle;                 // empty when absent
     double suptitle_wrap = -1;
+    Rect caption;                  // empty when absent
+    double caption_wrap = -1;
     std::vector<PanelLayout> panels;  // parallel to Figure::panels
 };
 

@@ -30,6 +30,7 @@ void check_inside_figure(const FigureLayout& L) {
         for (const Rect& r : pl.y.label_boxes) CHECK(pl.extent.contains(r));
     }
     if (!L.suptitle.empty()) CHECK(page.contains(L.suptitle));
+    if (!L.caption.empty()) CHECK(page.contains(L.caption));
 }
 
 void check_no_overlaps(const FigureLayout& L) {
@@ -235,4 +236,19 @@ TEST_CASE("an invisible panel leaves its cell empty and takes no decoration", "[
     CHECK(L.panels[3].box.x == Approx(L.panels[1].box.x));
     CHECK(L.panels[3].box.y == Approx(L.panels[2].box.y));
     check_no_overlaps(L);
+}
+
+TEST_CASE("a caption sits below every panel and takes room from the boxes", "[layout]") {
+    Figure fig = one_panel();
+    fig.panel(0, 0).x.label = "time";
+    const FigureLayout plain = compute_layout(fig);
+    for (int i = 0; i < 12; ++i) fig.caption += "Spectral lines against numerical dots. ";
+    const FigureLayout captioned = compute_layout(fig);
+    check_inside_figure(captioned);
+    REQUIRE_FALSE(captioned.caption.empty());
+    CHECK(captioned.panels[0].extent.bottom() <= captioned.caption.y);
+    CHECK_FALSE(captioned.panels[0].extent.overlaps(captioned.caption));
+    // The long caption wraps to the figure's width and so needs more than one line.
+    CHECK(captioned.caption.w <= captioned.width);
+    CHECK(captioned.panels[0].box.h < plain.panels[0].box.h - captioned.caption.h);
 }

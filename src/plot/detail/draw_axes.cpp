@@ -179,6 +179,10 @@ void draw_figure(cairo_t* cr, const Figure& fig, const FigureLayout& layout, Tex
         PangoLayout* l = text.layout({fig.suptitle, st.font.family, st.font.suptitle, layout.suptitle_wrap, TextAlign::center});
         TextEngine::draw(cr, l, layout.suptitle.x, layout.suptitle.y, st.text);
     }
+    if (!layout.caption.empty()) {
+        PangoLayout* l = text.layout({fig.caption, st.font.family, st.font.label, layout.caption_wrap, TextAlign::left});
+        TextEngine::draw(cr, l, layout.caption.x, layout.caption.y, st.text);
+    }
     for (std::size_t p = 0; p < fig.panels.size(); ++p) {
         const Axes& a = fig.panels[p];
         const PanelLayout& pl = layout.panels[p];

@@ -85,6 +85,64 @@ double F_at_point(double s, double c, double k2, double kp2)
     return incomplete_F_at(s / r, c / r, k2, kp2);
 }
 
+// Where a state sits on the canonical motion: x(t) = sign * canonical(t + shift).
+struct Placement {
+    double shift = 0;
+    int sign = 1;
+};
+
+// x = a cos(Ω0 (t + t0)): cos(Ω0 t0) ∝ x0, sin(Ω0 t0) ∝ -v0/Ω0.
+Placement place_harmonic(const SpectralParams& p, double x0, double v0)
+{
+    return {std::atan2(-v0 / p.Omega0, x0) / p.Omega0, 1};
+}
+
+// The asinh forms, well conditioned from the top of the sech to the ends of the tanh.
+Placement place_on_separatrix(const SpectralParams& p, double x0, double v0)
+{
+    const double a = std::sqrt(p.A1);
+    if (p.kind.spectral_class == 1) {
+        // x = sign sqrt(A1) sech(Ω_L (t + t0)), sign = sgn x0:
+        // sinh(Ω_L t0) = -sign v0 sqrt(A1)/(Ω_L x0²).
+        const int sign = sgn(x0);
+        return {std::asinh(-sign * v0 * a / (p.Omega_L * x0 * x0)) / p.Omega_L, sign};
+    }
+    // x = sign sqrt(A1) tanh(Ω_L (t + t0)), sign = sgn v0: sech² = |v0|/(sqrt(A1) Ω_L),
+    // sinh(Ω_L t0) = sign x0 sqrt(Ω_L/(sqrt(A1) |v0|)).
+    const int sign = sgn(v0);
+    return {std::asinh(sign * x0 * std::sqrt(p.Omega_L / (a * std::abs(v0)))) / p.Omega_L, sign};
+}
+
+// Ω_L t0 = F(φ, k) with φ = am(Ω_L t0) from the stable differences d1, d2.
+Placement place_periodic(const Quartic& u, const detail::StateInvariants& s,
+                         const SpectralParams& p, double x0, double v0)
+{
+    const Differences d = differences(u, s, v0);
+    if (p.kind.regime == Regime::even_dc) {
+        // x = sign sqrt(A1) dn(k Ω_L (t + t0), 1/k) (eq:jacobi_sols) with sign = sgn x0:
+        // sin²ψ = -d1/(A1 - A2), cos²ψ = d2/(A1 - A2), ψ = am(k Ω_L t0, 1/k).
+        const double spsi = -sgn(x0) * direction(v0) * root(-d.d1);
+        const double F = F_at_point(spsi, root(d.d2), (p.A1 - p.A2) / p.A1, p.A2 / p.A1);
+        return {F / (p.zeta * std::sqrt(p.A1)), sgn(x0)};
+    }
+    if (p.kind.spectral_class == 1) {
+        // x = sqrt(A1) cn(Ω_L (t + t0), k): cos φ ∝ x0, sin φ ∝ -sgn(v0) sqrt(A1 - x0²).
+        return {F_at_point(-direction(v0) * root(-d.d1), x0, p.k2, p.kp2) / p.Omega_L, 1};
+    }
+    // x = sqrt(A1) sn(Ω_L (t + t0), k): sin φ ∝ x0, cos φ ∝ sgn(v0) sqrt(A1 - x0²).
+    return {F_at_point(x0, direction(v0) * root(-d.d1), p.k2, p.kp2) / p.Omega_L, 1};
+}
+
+Placement place(const Quartic& u, const detail::StateInvariants& s, const SpectralParams& p,
+                double x0, double v0)
+{
+    switch (p.kind.regime) {
+    case Regime::harmonic: return place_harmonic(p, x0, v0);
+    case Regime::separatrix: return place_on_separatrix(p, x0, v0);
+    default: return place_periodic(u, s, p, x0, v0);
+    }
+}
+
 }  // namespace
 
 Motion Motion::canonical(const Quartic& u, double E, double tol)
@@ -128,43 +186,10 @@ Motion Motion::from_state(const Quartic& u, double x0, double v0, double tol)
     default: break;
     }
     m.params_ = detail::spectral_params(u, s.E, s.D, kind);
-    const SpectralParams& p = m.params_;
-    if (kind.regime == Regime::harmonic) {
-        // x = a cos(Ω0 (t + t0)): cos(Ω0 t0) ∝ x0, sin(Ω0 t0) ∝ -v0/Ω0.
-        m.shift_ = std::atan2(-v0 / p.Omega0, x0) / p.Omega0;
-    } else if (kind.regime == Regime::separatrix) {
-        const double a = std::sqrt(p.A1);
-        if (kind.spectral_class == 1) {
-            // x = sign sqrt(A1) sech(Ω_L (t + t0)): sinh(Ω_L t0) = -sign v0 sqrt(A1)/(Ω_L x0²).
-            m.sign_ = sgn(x0);
-            m.shift_ = std::asinh(-m.sign_ * v0 * a / (p.Omega_L * x0 * x0)) / p.Omega_L;
-        } else {
-            // x = sign sqrt(A1) tanh(Ω_L (t + t0)), sign = sgn v0: sech² = |v0|/(sqrt(A1) Ω_L),
-            // sinh(Ω_L t0) = sign x0 sqrt(Ω_L/(sqrt(A1) |v0|)).
-            m.sign_ = sgn(v0);
-            m.shift_ =
-                std::asinh(m.sign_ * x0 * std::sqrt(p.Omega_L / (a * std::abs(v0)))) / p.Omega_L;
-        }
-    } else {
-        const Differences d = differences(u, s, v0);
-        if (kind.regime == Regime::even_dc) {
-            // x = sign sqrt(A1) dn(k Ω_L (t + t0), 1/k) (eq:jacobi_sols) with sign = sgn x0:
-            // sin²ψ = -d1/(A1 - A2), cos²ψ = d2/(A1 - A2), ψ = am(k Ω_L t0, 1/k).
-            m.sign_ = sgn(x0);
-            const double spsi = -sgn(x0) * direction(v0) * root(-d.d1);
-            const double F = F_at_point(spsi, root(d.d2), (p.A1 - p.A2) / p.A1, p.A2 / p.A1);
-            m.shift_ = F / (p.zeta * std::sqrt(p.A1));
-        } else if (kind.spectral_class == 1) {
-            // x = sqrt(A1) cn(Ω_L (t + t0), k): cos φ ∝ x0, sin φ ∝ -sgn(v0) sqrt(A1 - x0²).
-            const double F = F_at_point(-direction(v0) * root(-d.d1), x0, p.k2, p.kp2);
-            m.shift_ = F / p.Omega_L;
-        } else {
-            // x = sqrt(A1) sn(Ω_L (t + t0), k): sin φ ∝ x0, cos φ ∝ sgn(v0) sqrt(A1 - x0²).
-            const double F = F_at_point(x0, direction(v0) * root(-d.d1), p.k2, p.kp2);
-            m.shift_ = F / p.Omega_L;
-        }
-    }
-    if (kind.regime != Regime::separatrix) m.series_.emplace(p, tol);
+    const Placement at = place(u, s, m.params_, x0, v0);
+    m.shift_ = at.shift;
+    m.sign_ = at.sign;
+    if (kind.regime != Regime::separatrix) m.series_.emplace(m.params_, tol);
     return m;
 }
 

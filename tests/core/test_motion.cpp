@@ -55,9 +55,10 @@ TEST_CASE("motions from arbitrary (x0, v0) match mpmath to 1e-13", "[motion]")
 
 TEST_CASE("from_state is the canonical motion shifted and signed", "[motion]")
 {
-    for (const auto& [u, x0, v0] : {std::tuple{bb(1, 1), 0.3, -0.7}, std::tuple{bb(1, -1), -1.2, 0.3},
-                                    std::tuple{bb(1, -1), 0.4, -0.9}, std::tuple{bb(-1, 1), -0.2, -0.5},
-                                    std::tuple{Quartic{0, 1.7}, 0.3, -0.8}}) {
+    for (const auto& [u, x0, v0] :
+         {std::tuple{bb(1, 1), 0.3, -0.7}, std::tuple{bb(1, -1), -1.2, 0.3},
+          std::tuple{bb(1, -1), 0.4, -0.9}, std::tuple{bb(-1, 1), -0.2, -0.5},
+          std::tuple{Quartic{0, 1.7}, 0.3, -0.8}}) {
         const Motion m = Motion::from_state(u, x0, v0);
         const Motion c = Motion::canonical(u, energy(u, x0, v0));
         INFO("x0 = " << x0 << ", v0 = " << v0);
@@ -167,8 +168,9 @@ TEST_CASE("the harmonic archetype from any state is x0 cos wt + (v0/w) sin wt", 
 
 TEST_CASE("energy is conserved along motions from a state", "[motion]")
 {
-    for (const auto& [u, x0, v0] : {std::tuple{bb(1, -1), 1.3, -0.7238}, std::tuple{bb(-1, 1), 0.3, 0.9},
-                                    std::tuple{Quartic{0.3, -2.1}, -2.0, 0.0}}) {
+    for (const auto& [u, x0, v0] :
+         {std::tuple{bb(1, -1), 1.3, -0.7238}, std::tuple{bb(-1, 1), 0.3, 0.9},
+          std::tuple{Quartic{0.3, -2.1}, -2.0, 0.0}}) {
         const Motion m = Motion::from_state(u, x0, v0);
         const double E0 = energy(u, x0, v0);
         double worst = 0;

@@ -33,7 +33,8 @@ TEST_CASE("sech and tanh closed forms match mpmath", "[separatrix]")
         const SpectralParams p = separatrix_of({t.number(i, "c4"), t.number(i, "c2")});
         REQUIRE(p.kind.regime == Regime::separatrix);
         const double tt = t.number(i, "t"), a = t.number(i, "amplitude");
-        x_err.update(std::abs(separatrix_closed_form(p, tt) - t.number(i, "x")) / a, label_and_time(t, i));
+        x_err.update(std::abs(separatrix_closed_form(p, tt) - t.number(i, "x")) / a,
+                     label_and_time(t, i));
         v_err.update(std::abs(separatrix_closed_form_derivative(p, tt) - t.number(i, "v")) /
                          (a * p.Omega_L),
                      label_and_time(t, i));
@@ -57,7 +58,8 @@ TEST_CASE("the continuum integrals equal sech and tanh for |Omega_L t| <= 10", "
         if (it == integrals.end()) it = integrals.emplace(label, ContinuumIntegral(p)).first;
         const double tt = t.number(i, "t");
         const double e = std::abs(it->second.value(tt) - t.number(i, "x"));
-        (std::abs(p.Omega_L * tt) <= 10 * (1 + 1e-15) ? err : beyond).update(e, label_and_time(t, i));
+        const bool inside = std::abs(p.Omega_L * tt) <= 10 * (1 + 1e-15);
+        (inside ? err : beyond).update(e, label_and_time(t, i));
     }
     INFO("absolute error |Omega_L t| <= 10: " << err.describe() << "; at 25: "
                                                << beyond.describe());

@@ -45,7 +45,8 @@ TEST_CASE("Appendix A scalings take U to the backbone and back", "[taxonomy]")
         const Archetype a = archetype_of(u);
         const Scaling s = scaling_of(u);
         INFO("c4 = " << u.c4 << ", c2 = " << u.c2);
-        if (u.c4 != 0) CHECK(u.c4 / (s.xi * s.xi * s.lambda * s.lambda) == Approx(a.sigma / 2.0).epsilon(1e-15));
+        const double xl2 = s.xi * s.xi * s.lambda * s.lambda;
+        if (u.c4 != 0) CHECK(u.c4 / xl2 == Approx(a.sigma / 2.0).epsilon(1e-15));
         else CHECK(s.xi == 1);
         if (u.c2 != 0) CHECK(u.c2 / (s.lambda * s.lambda) == Approx(a.gamma).epsilon(1e-15));
         else CHECK(s.lambda == 1);

@@ -9,7 +9,6 @@
 #include "core/detail/spectral_build.hpp"
 #include "core/elliptic.hpp"
 #include "core/rk4_grid.hpp"
-#include "core/separatrix.hpp"
 
 namespace quartic::core {
 
@@ -43,6 +42,40 @@ void check_body(const char* fn, const Vec3& I, const Vec3& w)
     if (w[0] == 0 && w[1] == 0 && w[2] == 0)
         throw detail::domain_error(fn, "needs a nonzero angular velocity: omega(0) = 0 is a "
                                        "body at rest, with no motion to solve");
+}
+
+// A body in units where its largest moment and its largest |ω| lie in [1, 2): both
+// divided by powers of two, so nothing is rounded. Euler's equations do not change when
+// all moments are scaled, and ω(t) = rate ω̂(rate t).
+struct Normalized {
+    Vec3 I{}, w{};
+    double rate = 1;
+};
+Normalized normalized(const Vec3& I, const Vec3& w)
+{
+    const auto power_of_two = [](const Vec3& v) {
+        return std::ldexp(1.0, std::ilogb(std::max({std::abs(v[0]), std::abs(v[1]),
+                                                    std::abs(v[2])})));
+    };
+    const double m = power_of_two(I);
+    Normalized n;
+    n.rate = power_of_two(w);
+    for (int i = 0; i < 3; ++i) {
+        n.I[i] = I[i] / m;
+        n.w[i] = w[i] / n.rate;
+    }
+    return n;
+}
+
+// The kinetic energy ½ Σ I ω² and L² = Σ I² ω².
+std::array<double, 2> energy_and_momentum(const Vec3& I, const Vec3& w)
+{
+    double E = 0, L2 = 0;
+    for (int i = 0; i < 3; ++i) {
+        E += I[i] * w[i] * w[i] / 2;
+        L2 += I[i] * I[i] * w[i] * w[i];
+    }
+    return {E, L2};
 }
 
 // user[p]: the user axis of principal axis p (0 major, 1 intermediate, 2 minor).
@@ -198,24 +231,55 @@ Vec3 principal_omega(const Vec3& w, const std::array<int, 3>& user)
 }  // namespace
 
 TorqueFreeBody::TorqueFreeBody(const Vec3& inertia, const Vec3& omega0, double tol)
-    : inertia_(inertia), omega0_(omega0)
 {
     check_body(body_fn, inertia, omega0);
-    for (int i = 0; i < 3; ++i) {
-        E_ += inertia[i] * omega0[i] * omega0[i] / 2;
-        L2_ += inertia[i] * inertia[i] * omega0[i] * omega0[i];
-    }
-    const std::array<int, 3> user = principal_axes(inertia);
+    const auto [E, L2] = energy_and_momentum(inertia, omega0);
+    E_ = E;
+    L2_ = L2;
+    // Solved in normalized units (products of moments and squares of rates stay clear
+    // of underflow and overflow), then scaled back by rescale_outputs.
+    const Normalized n = normalized(inertia, omega0);
+    inertia_ = n.I;
+    omega0_ = n.w;
+    rate_ = n.rate;
+    const std::array<int, 3> user = principal_axes(inertia_);
     for (int p = 0; p < 3; ++p) order_[user[p]] = p;
     for (int i = 0; i < 3; ++i) {
         axes_[i].axis = i + 1;
         axes_[i].principal = order_[i] + 1;
     }
-    const Vec3 I = sorted(inertia, user);
+    const Vec3 I = sorted(inertia_, user);
     if (I[0] == I[1] || I[1] == I[2])
         solve_symmetric(tol);
     else
         solve_asymmetric(tol);
+    rescale_outputs();
+}
+
+// The reported values in the user's units: rates scale like r, times like 1/r, the
+// constants C and the squared amplitudes like r², the quartic energies like r⁴.
+void TorqueFreeBody::rescale_outputs()
+{
+    const double r = rate_, r2 = r * r;
+    C1_ *= r2;
+    C3_ *= r2;
+    T_ /= r;
+    Omega0_ *= r;
+    for (BodyAxis& a : axes_) {
+        a.quartic.c2 *= r2;
+        a.energy *= r2 * r2;
+        a.dc *= r;
+        for (Harmonic& h : a.harmonics) h.coefficient *= r;
+        SpectralParams& p = a.params;
+        p.quartic = a.quartic;
+        p.energy *= r2 * r2;
+        p.A1 *= r2;
+        p.A2 *= r2;
+        p.Omega_L *= r;
+        p.T /= r;
+        p.Omega0 *= r;
+        p.dc *= r;
+    }
 }
 
 void TorqueFreeBody::solve_asymmetric(double tol)
@@ -277,7 +341,8 @@ void TorqueFreeBody::solve_symmetric(double tol)
 {
     const std::array<int, 3> user = principal_axes(inertia_);
     const Vec3 I = sorted(inertia_, user);
-    const auto [C1, C3] = C1_C3_from_invariants(I, E_, L2_);
+    const auto [E, L2] = energy_and_momentum(inertia_, omega0_);  // normalized units
+    const auto [C1, C3] = C1_C3_from_invariants(I, E, L2);
     C1_ = C1;
     C3_ = C3;
     // The odd moment (the symmetric axis); -1 when all three are equal.
@@ -313,6 +378,15 @@ void TorqueFreeBody::solve_symmetric(double tol)
 }
 
 Vec3 TorqueFreeBody::omega(double t) const
+{
+    Vec3 w = scaled_omega(rate_ * t);
+    for (double& c : w) c *= rate_;
+    return w;
+}
+
+double TorqueFreeBody::precession_rate() const { return precession_ * rate_; }
+
+Vec3 TorqueFreeBody::scaled_omega(double t) const
 {
     Vec3 w = omega0_;
     if (symmetric_axis_ >= 0 && precession_ != 0) {
@@ -362,16 +436,6 @@ struct EulerSystem {
     }
 };
 
-std::array<double, 2> energy_and_momentum(const Vec3& I, const Vec3& w)
-{
-    double E = 0, L2 = 0;
-    for (int i = 0; i < 3; ++i) {
-        E += I[i] * w[i] * w[i] / 2;
-        L2 += I[i] * I[i] * w[i] * w[i];
-    }
-    return {E, L2};
-}
-
 }  // namespace
 
 TrajectoryBody rk4_rigid_body(const Vec3& inertia, const Vec3& omega0,
@@ -399,29 +463,32 @@ TrajectoryBody rk4_rigid_body(const Vec3& inertia, const Vec3& omega0,
 double default_rk4_step(const Vec3& inertia, const Vec3& omega0)
 {
     check_body("quartic::core::default_rk4_step", inertia, omega0);
-    const std::array<int, 3> user = principal_axes(inertia);
-    const Vec3 I = sorted(inertia, user);
-    const auto [E, L2] = energy_and_momentum(inertia, omega0);
+    const Normalized n = normalized(inertia, omega0);
+    const std::array<int, 3> user = principal_axes(n.I);
+    const Vec3 I = sorted(n.I, user);
+    const auto [E, L2] = energy_and_momentum(n.I, n.w);
     double C1, C3, delta = 1;
     if (I[0] == I[1] || I[1] == I[2]) {
         const std::array<double, 2> c = C1_C3_from_invariants(I, E, L2);
         C1 = c[0];
         C3 = c[1];
     } else {
-        const ScaledRates s = scaled_rates(I, principal_omega(omega0, user));
+        const ScaledRates s = scaled_rates(I, principal_omega(n.w, user));
         C1 = s.C1;
         C3 = s.C3;
         delta = std::abs(s.C1_minus_C3) / std::max(C1, C3);
     }
-    double nu = fastest_frequency(C1, C3);
-    if (!(nu > 0)) return 1.0;  // three equal moments (or no precession): ω is constant
+    const double nu = fastest_frequency(C1, C3);
+    if (!(nu > 0)) return 1.0 / n.rate;  // equal moments without precession: ω constant
     // Calibrated by measurement against RK4 at a quarter of the step over ten periods:
     // ~1e-10 of |ω| for C1/C3 - 1 from 1e-1 to 1e-6 (1e-9 at 1e-7). As for the quartic
     // (rk4.cpp) the phase error near the separatrix grows like 1/δ, δ = |C1 - C3|/Cmax,
     // so the step shrinks like δ^(1/4) below δ0.
+    // On the separatrix itself (δ = 0) the step stays that of δ = 1e-10.
     constexpr double step_per_radian = 0.007;
     constexpr double delta0 = 1e-2;
-    return step_per_radian * std::min(1.0, std::pow(delta / delta0, 0.25)) / nu;
+    const double near = std::pow(std::clamp(delta, 1e-10, delta0) / delta0, 0.25);
+    return step_per_radian * near / nu / n.rate;
 }
 
 }  // namespace quartic::core

@@ -59,14 +59,19 @@ public:
     // Symmetric top (two equal moments): the user axis of the odd moment, else -1.
     int symmetric_axis() const { return symmetric_axis_; }
     // Symmetric top: the rate (I - I_s) ω_s / I at which the other two components rotate.
-    double precession_rate() const { return precession_; }
+    double precession_rate() const;
 
 private:
     void solve_asymmetric(double tol);
     void solve_separatrix(double tol);
     void solve_symmetric(double tol);
+    void rescale_outputs();
+    Vec3 scaled_omega(double t) const;  // ω̂ at scaled time, in the scaled units
 
+    // Moments and ω(0) divided by powers of two that bring their largest into [1, 2);
+    // rate_ is the divisor of ω, so ω(t) = rate_ ω̂(rate_ t).
     Vec3 inertia_{}, omega0_{};
+    double rate_ = 1;
     double E_ = 0, L2_ = 0, C1_ = 0, C3_ = 0, T_ = 0, Omega0_ = 0;
     Branch branch_ = Branch::separatrix;
     std::array<BodyAxis, 3> axes_{};
@@ -97,7 +102,8 @@ TrajectoryBody rk4_rigid_body(const Vec3& inertia, const Vec3& omega0,
                               std::span<const double> times, double dt);
 // A step keeping the RK4 error near 1e-10 of |ω| over ten periods: 0.007/ν with
 // ν = sqrt(4 Cmax + Cmin) the fastest local frequency, shrunk like δ^(1/4) within
-// δ = |C1 - C3|/Cmax < 0.01 of the separatrix. 1 for a constant ω (any step is exact).
+// δ = |C1 - C3|/Cmax < 0.01 of the separatrix (δ = 1e-10 on it). For a constant ω
+// (any step is exact) 1/max|ω|.
 double default_rk4_step(const Vec3& inertia, const Vec3& omega0);
 
 }  // namespace quartic::core

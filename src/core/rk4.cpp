@@ -122,9 +122,11 @@ double default_rk4_step(const Quartic& u, double x0, double v0)
     // one the phase error grows like T/δ (δ: separatrix_distance; the energy error
     // feeds the period through dT/dE ∝ 1/δ), so the step shrinks like δ^(1/4) below
     // δ0 = 0.2: (+1,-1) then stays near 1e-10, (-1,+1) near 1e-11.
+    // On a separatrix itself (δ = 0) the step stays that of δ = 1e-10.
     constexpr double step_per_radian = 0.0045;
     constexpr double delta0 = 0.2;
-    const double near = std::min(1.0, std::pow(separatrix_distance(u, E) / delta0, 0.25));
+    const double delta = std::clamp(separatrix_distance(u, E), 1e-10, delta0);
+    const double near = std::pow(delta / delta0, 0.25);
     return step_per_radian * near / std::sqrt(curvature);
 }
 

@@ -333,6 +333,25 @@ TEST_CASE("Equal moments: the symmetric top in closed form, a sphere at rest", "
         CHECK(b.axes()[2].dc == 1.5);
         CHECK(b.axes()[2].harmonics.empty());
     }
+    SECTION("an oblate top, the odd moment given second")
+    {
+        // I0 = I2 = 1.5 < I1 = 4: Euler gives ω2' = Ω ω0, ω0' = -Ω ω2, Ω = (1.5 - 4) ω1/1.5.
+        const Vec3 w0{-0.6, 0.9, 0.25};
+        const TorqueFreeBody b({1.5, 4, 1.5}, w0);
+        const double Omega = (1.5 - 4) * 0.9 / 1.5;
+        CHECK(b.symmetric_axis() == 1);
+        CHECK(b.precession_rate() == Approx(Omega).epsilon(1e-15));
+        CHECK(b.branch() == Branch::c1_greater);  // eq:C1C3: C1 = Ω², C3 = 0
+        CHECK(b.C1() == Approx(Omega * Omega).epsilon(1e-14));
+        CHECK(b.C3() == 0);
+        for (double t : {-3.0, 0.7, 11.0}) {
+            const Vec3 w = b.omega(t);
+            const double c = std::cos(Omega * t), sn = std::sin(Omega * t);
+            CHECK(w[2] == Approx(w0[2] * c + w0[0] * sn).margin(1e-15));
+            CHECK(w[0] == Approx(w0[0] * c - w0[2] * sn).margin(1e-15));
+            CHECK(w[1] == w0[1]);
+        }
+    }
     SECTION("a sphere keeps omega constant, with nothing infinite or NaN but T")
     {
         const TorqueFreeBody b({2, 2, 2}, {0.1, -0.2, 0.3});
@@ -344,6 +363,33 @@ TEST_CASE("Equal moments: the symmetric top in closed form, a sphere at rest", "
             CHECK(std::isfinite(a.dc));
             CHECK(std::isfinite(a.energy));
         }
+    }
+}
+
+TEST_CASE("Scaling omega by r scales time by 1/r; scaling the moments changes nothing",
+          "[rigid_body]")
+{
+    // Far outside the range where squares of rates or products of moments are finite.
+    const Vec3 I{3, 2, 1}, w0{1.0, 0.5, -0.7};
+    const TorqueFreeBody ref(I, w0);
+    for (const double r : {1e-200, 3e150}) {
+        const TorqueFreeBody b({I[0] * 1e-300, I[1] * 1e-300, I[2] * 1e-300},
+                               {r * w0[0], r * w0[1], r * w0[2]});
+        INFO("r = " << r);
+        CHECK(b.T() == Approx(ref.T() / r).epsilon(1e-14));
+        CHECK(b.branch() == ref.branch());
+        if (std::isnormal(r * r))  // C1 itself underflows at r = 1e-200
+            CHECK(b.C1() / (r * r) == Approx(ref.C1()).epsilon(1e-14));
+        for (double t : {0.3, 4.1}) {
+            const Vec3 w = b.omega(t / r), wr = ref.omega(t);
+            for (int i = 0; i < 3; ++i) CHECK(w[i] / r == Approx(wr[i]).margin(1e-14));
+        }
+        for (int i = 0; i < 3; ++i) {
+            CHECK(b.axes()[i].dc / r == Approx(ref.axes()[i].dc).margin(1e-14));
+            CHECK(b.axes()[i].params.Omega0 / r == Approx(ref.axes()[i].params.Omega0));
+        }
+        CHECK(quartic::core::default_rk4_step(I, {r * w0[0], r * w0[1], r * w0[2]}) ==
+              Approx(quartic::core::default_rk4_step(I, w0) / r));
     }
 }
 
@@ -369,7 +415,7 @@ TEST_CASE("RK4 on Euler's equations agrees with the spectral solution", "[rigid_
     double worst = 0, worst_drift = 0;
     for (const std::string name : {"generic_unordered", "intermediate_first", "close_moments",
                                    "near_separatrix_C1_gt", "near_separatrix_C3_gt",
-                                   "symmetric_middle", "spacecraft_T8"}) {
+                                   "symmetric_oblate_middle", "spacecraft_T8"}) {
         const BodyCase& c = find_case(cases, name);
         const TorqueFreeBody b(c.I, c.w0);
         std::vector<double> times;

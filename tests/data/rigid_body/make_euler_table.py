@@ -109,10 +109,11 @@ def cases():
     # y = (0.6, 0.8, 0.6) is exact; once as given, once with the frame reflected.
     yield 'separatrix', SPACECRAFT, omega_from_y(SPACECRAFT, (0.6, 0.8, 0.6))
     yield 'separatrix_reflected', (5.0, 8.0, 3.0), omega_from_y((5.0, 8.0, 3.0), (0.6, 0.8, 0.6))
-    # Symmetric tops (two equal moments) and a sphere.
-    yield 'symmetric_oblate', (2.0, 2.0, 1.0), (0.3, -0.4, 1.5)
-    yield 'symmetric_prolate', (1.0, 3.0, 3.0), (2.0, 0.5, -0.2)
-    yield 'symmetric_middle', (4.0, 1.5, 4.0), (-0.6, 0.9, 0.25)
+    # Symmetric tops (two equal moments: prolate I1 = I2 > I3, oblate I1 > I2 = I3) and
+    # a sphere.
+    yield 'symmetric_prolate', (2.0, 2.0, 1.0), (0.3, -0.4, 1.5)
+    yield 'symmetric_prolate_first', (1.0, 3.0, 3.0), (2.0, 0.5, -0.2)
+    yield 'symmetric_oblate_middle', (1.5, 4.0, 1.5), (-0.6, 0.9, 0.25)
     yield 'sphere', (2.0, 2.0, 2.0), (0.1, -0.2, 0.3)
     for T, k in spacecraft():
         yield 'spacecraft_T%d' % T, SPACECRAFT, omega_from_y(SPACECRAFT, (1, 0, float(k)))

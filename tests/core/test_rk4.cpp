@@ -250,4 +250,10 @@ TEST_CASE("RK4 refuses bad steps, times and unbound motions", "[rk4]")
     CHECK_THROWS_AS(default_rk4_step(Quartic{0.5, 0.0}, 0.0, 0.0), DomainError);  // no scale
     CHECK_THROWS_AS(default_rk4_step(harmonic, nan, 0.0), DomainError);
     CHECK_NOTHROW(default_rk4_step(Quartic{0.5, -1.0}, 0.0, 0.0));  // the barrier top
+    // on the separatrices themselves the step stays positive and finite
+    for (const double dt : {default_rk4_step(Quartic{0.5, -1.0}, 0.0, 0.0),
+                            default_rk4_step(Quartic{-0.5, 1.0}, 0.0, 1.0)}) {
+        CHECK(dt > 0);
+        CHECK(std::isfinite(dt));
+    }
 }

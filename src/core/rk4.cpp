@@ -79,9 +79,10 @@ double largest_x2(const Quartic& u, double x0, double E)
         const double s = std::sqrt(std::max(disc, 0.0));
         return u.c2 > 0 ? 2 * E / (u.c2 + s) : (s - u.c2) / (2 * u.c4);
     }
-    // c4 < 0: bound only inside the barriers x² < c2/(2|c4|), below their top.
+    // c4 < 0: bound only inside the barriers x² < c2/(2|c4|), up to their top (the
+    // separatrix, disc = 0).
     const double barrier = u.c2 / (-2 * u.c4);
-    if (!(u.c2 > 0) || !(disc > 0) || !(x0 * x0 < barrier)) throw unbound();
+    if (!(u.c2 > 0) || !(disc >= 0) || !(x0 * x0 < barrier)) throw unbound();
     return 2 * E / (u.c2 + std::sqrt(disc));
 }
 

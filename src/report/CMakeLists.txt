@@ -8,6 +8,13 @@ add_library(quartic_report STATIC
   schema.cpp
   experiment.cpp
   experiment_cases.cpp
+  style_file.cpp
+  pipeline.cpp
+  figures/builders.cpp
+  figures/archetypes.cpp
+  figures/validation.cpp
+  figures/separatrix.cpp
+  figures/wick.cpp
 )
 target_include_directories(quartic_report PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(quartic_report PUBLIC quartic_core fmt::fmt yaml-cpp)
+target_link_libraries(quartic_report PUBLIC quartic_core quartic_plot fmt::fmt yaml-cpp)

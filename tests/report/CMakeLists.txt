@@ -3,6 +3,10 @@ add_executable(report_tests
   test_yaml_tree.cpp
   test_schema.cpp
   test_experiment.cpp
+  figures/test_archetypes.cpp
+  figures/test_validation.cpp
+  figures/test_separatrix.cpp
+  figures/test_wick.cpp
 )
 target_link_libraries(report_tests PRIVATE quartic_report catch_main Catch2::Catch2)
 target_compile_definitions(report_tests PRIVATE QUARTIC_TEST_DATA="${QUARTIC_TEST_DATA}")

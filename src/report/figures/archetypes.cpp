@@ -1,0 +1,1 @@
+#include "report/figures/builders.hpp"

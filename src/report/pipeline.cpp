@@ -1,0 +1,135 @@
+#include "report/pipeline.hpp"
+
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "plot/file.hpp"
+#include "plot/markup.hpp"
+#include "plot/render.hpp"
+#include "report/figures/builders.hpp"
+#include "report/style_file.hpp"
+
+namespace quartic::report {
+namespace {
+
+plot::PdfMetadata metadata(const std::string& title, const std::string& author) {
+    plot::PdfMetadata meta;
+    meta.title = title;
+    meta.author = author;
+    return meta;
+}
+
+Json metric_json(const Metric& m) {
+    return Json::object({{"name", m.name},
+                         {"value", m.value},
+                         {"tolerance", m.tolerance},
+                         {"energy_drift", m.energy_drift},
+                         {"passed", m.passed()}});
+}
+
+// Numbers in the report's table: three significant digits, "—" where none applies.
+std::string short_number(double x) {
+    return x == 0 ? std::string("0") : plot::with_minus_signs(fmt::format("{:.3g}", x));
+}
+
+plot::TextPage metrics_page(const std::vector<Rendered>& figures) {
+    plot::TextPage page;
+    page.title = "quartic-report: validation";
+    page.blocks.push_back(plot::Paragraph{
+        "Every figure that compares the spectral solutions with a numerical reference "
+        "lists its measurements here: the largest disagreement over the samples drawn, "
+        "the energy drift of the RK4 reference beside it, and the verdict against the "
+        "tolerance its experiment file states. Figures follow, one per page."});
+    plot::Table table;
+    table.header = {"figure", "case", "max error", "RK4 energy drift", "tolerance", "result"};
+    std::size_t failed = 0;
+    for (const Rendered& r : figures)
+        for (const Metric& m : r.built.metrics) {
+            failed += m.passed() ? 0 : 1;
+            table.rows.push_back({plot::escape_markup(r.experiment.name), m.name, short_number(m.value),
+                                  m.energy_drift == 0 ? "—" : short_number(m.energy_drift),
+                                  short_number(m.tolerance), m.passed() ? "pass" : "<b>FAIL</b>"});
+        }
+    if (table.rows.empty()) {
+        page.blocks.push_back(plot::Paragraph{"No figure in this report carries a validation metric."});
+    } else {
+        page.blocks.push_back(plot::Paragraph{fmt::format("{} of {} comparisons within tolerance.",
+                                                          table.rows.size() - failed, table.rows.size())});
+        page.blocks.push_back(std::move(table));
+    }
+    return page;
+}
+
+}  // namespace
+
+Formats parse_formats(const std::string& text) {
+    Formats f{false, false};
+    std::size_t start = 0;
+    while (start <= text.size()) {
+        const std::size_t comma = std::min(text.find(',', start), text.size());
+        const std::string item = text.substr(start, comma - start);
+        if (item == "png") f.png = true;
+        else if (item == "pdf") f.pdf = true;
+        else throw std::invalid_argument(fmt::format("expected png, pdf or png,pdf, got '{}'", text));
+        start = comma + 1;
+    }
+    return f;
+}
+
+Rendered build_experiment(const Experiment& e) {
+    plot::Style style;  // the paper style
+    if (e.figure.style) style = load_style(*e.figure.style);
+    Rendered r{e, build_figure(e, style)};
+    plot::Figure& fig = r.built.figure;
+    fig.style = style;
+    fig.width_in = e.figure.width_in;
+    fig.height_in = e.figure.height_in;
+    fig.dpi = e.figure.dpi;
+    return r;
+}
+
+std::string figure_json(const Rendered& r) {
+    Json metrics = Json::array();
+    for (const Metric& m : r.built.metrics) metrics.push_back(metric_json(m));
+    Json doc = Json::object({{"name", r.experiment.name},
+                             {"kind", std::string(to_string(r.experiment.kind))},
+                             {"title", r.experiment.figure.title},
+                             {"data", r.built.data},
+                             {"metrics", std::move(metrics)}});
+    return dump(doc) + "\n";
+}
+
+std::vector<OutputFile> render_outputs(const Rendered& r, Formats formats) {
+    const Experiment& e = r.experiment;
+    std::vector<OutputFile> files;
+    if (formats.png) files.push_back({e.name + ".png", plot::render_png_bytes(r.built.figure)});
+    if (formats.pdf)
+        files.push_back({e.name + ".pdf",
+                         plot::render_pdf_bytes(r.built.figure, metadata(e.figure.title, e.figure.author))});
+    files.push_back({e.name + ".json", figure_json(r)});
+    return files;
+}
+
+void write_files(const std::vector<OutputFile>& files, const std::filesystem::path& dir) {
+    for (const OutputFile& f : files) plot::write_file_atomic((dir / f.name).string(), f.bytes);
+}
+
+void write_report_pdf(const std::vector<Rendered>& figures, const std::filesystem::path& file) {
+    std::vector<plot::Page> pages{metrics_page(figures)};
+    for (const Rendered& r : figures) {
+        plot::Figure fig = r.built.figure;
+        const FigureSettings& s = r.experiment.figure;
+        std::string caption = s.title.empty() ? "" : "<b>" + plot::escape_markup(s.title) + ".</b> ";
+        caption += plot::escape_markup(s.caption);
+        if (!caption.empty()) {
+            fig.caption = caption;
+            fig.height_in += 0.9;  // room for the caption below the panels
+        }
+        pages.push_back(std::move(fig));
+    }
+    const std::string author = figures.empty() ? std::string() : figures.front().experiment.figure.author;
+    plot::write_pdf(file.string(), pages, metadata("quartic-report: figures and validation", author));
+}
+
+}  // namespace quartic::report

@@ -1,0 +1,51 @@
+#pragma once
+// From an experiment file to its outputs: build the figure, render it, write
+// NAME.png, NAME.pdf and NAME.json (design.md §1: the report layer composes core and
+// plot), and assemble several of them into one report PDF.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "report/experiment.hpp"
+#include "report/figures/built_figure.hpp"
+
+namespace quartic::report {
+
+struct Formats {
+    bool png = true;
+    bool pdf = true;
+};
+
+// Parses "png,pdf", "png" or "pdf"; throws std::invalid_argument naming what was wrong.
+Formats parse_formats(const std::string& text);
+
+struct Rendered {
+    Experiment experiment;
+    BuiltFigure built;
+};
+
+// The figure of one experiment, drawn in its style sheet (the paper style when the
+// experiment names none) at its size and dpi. Throws InputError for a bad style sheet.
+Rendered build_experiment(const Experiment& e);
+
+// NAME.json: the experiment's identity, the figure's data and its metrics.
+std::string figure_json(const Rendered& r);
+
+struct OutputFile {
+    std::string name;   // NAME.png, NAME.pdf, NAME.json
+    std::string bytes;
+};
+
+// Every requested file of one figure, rendered in memory: nothing is written yet, so a
+// failure while rendering leaves no partial output.
+std::vector<OutputFile> render_outputs(const Rendered& r, Formats formats);
+
+// Writes each file into dir atomically (a temporary file renamed into place).
+void write_files(const std::vector<OutputFile>& files, const std::filesystem::path& dir);
+
+// The report: a first page with every validation metric (case, max error, energy
+// drift, pass/fail against the experiment's tolerance), then one page per figure with
+// its caption. Written atomically.
+void write_report_pdf(const std::vector<Rendered>& figures, const std::filesystem::path& file);
+
+}  // namespace quartic::report

@@ -8,6 +8,12 @@ add_library(quartic_core STATIC
   motion.cpp
   rk4.cpp
   rigid_body.cpp
+  spectrum_fit.cpp
+  spacecraft_setup.cpp
+  body_spectrum.cpp
+  body_family.cpp
+  harmonic_map.cpp
+  flip_timing.cpp
 )
 target_include_directories(quartic_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(quartic_core PUBLIC Boost::headers)

@@ -7,6 +7,12 @@ add_executable(core_tests
   test_motion.cpp
   test_rk4.cpp
   test_rigid_body.cpp
+  test_spectrum_fit.cpp
+  test_spacecraft_setup.cpp
+  test_body_spectrum.cpp
+  test_body_family.cpp
+  test_harmonic_map.cpp
+  test_flip_timing.cpp
 )
 target_link_libraries(core_tests PRIVATE quartic_core catch_main Catch2::Catch2)
 target_compile_definitions(core_tests PRIVATE QUARTIC_TEST_DATA="${QUARTIC_TEST_DATA}")

@@ -112,6 +112,8 @@ double default_rk4_step(const Quartic& u, double x0, double v0)
     if (!std::isfinite(x0) || !std::isfinite(v0))
         throw DomainError("default_rk4_step: the initial state must be finite");
     const double E = v0 * v0 / 2 + (u.c4 * x0 * x0 + u.c2) * x0 * x0;
+    if (!std::isfinite(E))
+        throw DomainError("default_rk4_step: the energy of the initial state overflows");
     const double x2 = std::max(largest_x2(u, x0, E), x0 * x0);
     // |U''| = |12 c4 x² + 2 c2| is linear in x²: its largest value on the orbit is at
     // x² = 0 or at the largest x².

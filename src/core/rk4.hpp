@@ -17,12 +17,18 @@ struct Trajectory1D {
 };
 
 // x'' = -U'(x) from (x0, v0) at t = 0, sampled at `times` (any order, negative times
-// integrated backwards). dt > 0. Throws DomainError for a non-positive or non-finite dt.
+// integrated backwards, each sample time hit exactly by a last partial step from the
+// grid ±n·dt, so a sample does not depend on the other times). dt > 0. Throws
+// DomainError for a non-positive or non-finite dt, a non-finite time or start, or a
+// solution that leaves the doubles (an unbound motion running off to infinity).
 Trajectory1D rk4_quartic(const Quartic& u, double x0, double v0,
                          std::span<const double> times, double dt);
 
 // A step that keeps the RK4 global error near 1e-10 of the amplitude over ten periods
-// of the motion through (x0, v0), from the fastest local frequency on the orbit.
+// of the motion through (x0, v0), from the fastest local frequency on the orbit,
+// sqrt(max |U''|), shrunk like δ^(1/4) within δ < 0.2 of a separatrix (δ = |E - E_sep|
+// over the barrier height; δ = 1e-10 on it). Throws DomainError for unbound motion, a
+// rest at x = 0 of U = c4 x^4 (no time scale), or a non-finite state or energy.
 double default_rk4_step(const Quartic& u, double x0, double v0);
 
 }  // namespace quartic::core

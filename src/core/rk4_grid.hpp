@@ -135,9 +135,21 @@ private:
     PlainRK4<State> inner_;
 };
 
+// Throws DomainError unless every component of s is finite (an unbound motion that
+// runs off to infinity, or an overflow).
+template <class State>
+void require_finite(const State& s, double t)
+{
+    for (double v : s)
+        if (!std::isfinite(v))
+            throw DomainError("rk4: the solution is not finite at t = " + std::to_string(t) +
+                              " (an unbound motion, or beyond the range of doubles)");
+}
+
 // Integrates d(state)/dt = system(state) from `start` at t = 0 with a Stepper
 // (PlainRK4<State> or CompensatedRK4<State>) and calls visit(i, state at times[i]) once
-// per sample, in order of |t| per direction. Throws DomainError for a non-finite time.
+// per sample, in order of |t| per direction. Throws DomainError for a non-finite time,
+// start state or sample.
 template <class Stepper, class State, class System, class Visit>
 void sample_rk4(const System& system, const State& start, std::span<const double> times,
                 double dt, Visit&& visit)
@@ -148,6 +160,7 @@ void sample_rk4(const System& system, const State& start, std::span<const double
         if (!std::isfinite(t))
             throw DomainError("rk4: sample times must be finite, got t = " +
                               std::to_string(t));
+    require_finite(start, 0.0);
     auto rhs = [&system](const State& s, State& ds, double) { system(s, ds); };
     for (bool forward : {true, false}) {
         const double h = forward ? dt : -dt;
@@ -164,7 +177,9 @@ void sample_rk4(const System& system, const State& start, std::span<const double
             if (g.remainder > 0)
                 stepper.do_step(rhs, out, double(done) * h,
                                 forward ? g.remainder : -g.remainder);
-            visit(i, value_of(out));
+            const State v = value_of(out);
+            require_finite(v, times[i]);
+            visit(i, v);
         }
     }
 }

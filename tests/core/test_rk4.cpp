@@ -241,6 +241,12 @@ TEST_CASE("RK4 refuses bad steps, times and unbound motions", "[rk4]")
         CHECK_THROWS_AS(rk4_quartic(harmonic, 1, 0, times, dt), DomainError);
     const std::vector<double> bad_times{1.0, nan};
     CHECK_THROWS_AS(rk4_quartic(harmonic, 1, 0, bad_times, 1e-3), DomainError);
+    // (-1,+1) above the barrier runs off to infinity in finite time (~2.3 here)
+    const std::vector<double> late{1.0, 5.0};
+    CHECK_THROWS_WITH(rk4_quartic(Quartic{-0.5, 1.0}, 0.0, 1.5, late, 1e-3),
+                      Catch::Contains("not finite"));
+    CHECK_THROWS_AS(rk4_quartic(harmonic, inf, 0, times, 1e-3), DomainError);
+    CHECK_THROWS_AS(default_rk4_step(Quartic{0.5, 1.0}, 1e200, 0.0), DomainError);
 
     // above the barrier, then outside it
     CHECK_THROWS_AS(default_rk4_step(Quartic{-0.5, 1.0}, 0.0, 1.2), DomainError);

@@ -8,6 +8,8 @@ add_library(quartic_report STATIC
   schema.cpp
   experiment.cpp
   experiment_cases.cpp
+  experiment_spacecraft.cpp
+  experiment_harmonic_map.cpp
   style_file.cpp
   pipeline.cpp
   figures/builders.cpp

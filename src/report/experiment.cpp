@@ -1,5 +1,6 @@
 #include "report/experiment.hpp"
 
+#include <algorithm>
 #include <array>
 
 #include <fmt/format.h>
@@ -15,10 +16,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr std::array<ExperimentKind, 4> all_kinds{ExperimentKind::archetypes,
-                                                  ExperimentKind::validation,
-                                                  ExperimentKind::separatrix,
-                                                  ExperimentKind::wick};
+constexpr std::array<ExperimentKind, 7> all_kinds{
+    ExperimentKind::archetypes,   ExperimentKind::validation,   ExperimentKind::separatrix,
+    ExperimentKind::wick,         ExperimentKind::spacecraft,   ExperimentKind::harmonic_map,
+    ExperimentKind::flip_timing};
 
 // The size of the reference figure of each kind (reference-figures/ at 150 dpi).
 std::array<double, 2> default_size(ExperimentKind kind) {
@@ -27,6 +28,9 @@ std::array<double, 2> default_size(ExperimentKind kind) {
     case ExperimentKind::validation: return {10, 6};
     case ExperimentKind::separatrix: return {6, 4};
     case ExperimentKind::wick: return {10, 5};
+    case ExperimentKind::spacecraft: return {10, 4};
+    case ExperimentKind::harmonic_map: return {8, 5};
+    case ExperimentKind::flip_timing: return {8, 4.5};
     }
     return {10, 6};
 }
@@ -114,6 +118,9 @@ ExperimentSpec read_spec(ExperimentKind kind, MapReader& top) {
     case ExperimentKind::validation: return detail::read_validation(top);
     case ExperimentKind::separatrix: return detail::read_separatrix(top);
     case ExperimentKind::wick: return read_wick(top);
+    case ExperimentKind::spacecraft: return detail::read_spacecraft(top);
+    case ExperimentKind::harmonic_map: return detail::read_harmonic_map(top);
+    case ExperimentKind::flip_timing: return detail::read_flip_timing(top);
     }
     return ArchetypesSpec{};
 }
@@ -134,6 +141,54 @@ int read_count(MapReader& top, std::string_view key, int fallback, const Bounds&
     return static_cast<int>(top.integer(key, fallback, b));
 }
 
+bool read_flag(MapReader& r, std::string_view key, bool fallback) {
+    const auto f = r.field(key);
+    if (!f) return fallback;
+    if (!f->node->is_scalar() || scalar_kind(*f->node) != ScalarKind::boolean) {
+        r.diagnostics().error(f->at, fmt::format("expected {} to be true or false, got {}",
+                                                 f->subject, describe(*f->node)));
+        return fallback;
+    }
+    return f->node->text[0] == 't' || f->node->text[0] == 'T';
+}
+
+std::optional<core::Vec3> read_vec3(MapReader& r, std::string_view key,
+                                    const std::vector<std::string>& names, const Bounds& b) {
+    const auto f = r.field(key);
+    if (!f) return std::nullopt;
+    const auto v = read_numbers(*f, names, b, false, r.diagnostics());
+    if (!v) return std::nullopt;
+    return core::Vec3{(*v)[0], (*v)[1], (*v)[2]};
+}
+
+std::optional<core::Vec3> read_moments(MapReader& r, std::string_view key, bool sorted) {
+    const auto I = read_vec3(r, key, {"I1", "I2", "I3"}, Bounds::above(0));
+    if (I && sorted && !((*I)[0] > (*I)[1] && (*I)[1] > (*I)[2])) {
+        const auto f = r.field(key);
+        r.diagnostics().error(
+            f->at, fmt::format("expected {} to be decreasing [I1 > I2 > I3] (the principal order "
+                               "of the normalized form), got [{}, {}, {}]",
+                               f->subject, (*I)[0], (*I)[1], (*I)[2]));
+        return std::nullopt;
+    }
+    return I;
+}
+
+std::optional<std::string> read_choice(MapReader& r, std::string_view key,
+                                       const std::vector<std::string>& names, bool required) {
+    const std::string list = fmt::format("one of {}", fmt::join(names, ", "));
+    const auto f = required ? r.required(key, list) : r.field(key);
+    if (!f) return std::nullopt;
+    const auto text = read_text(*f, r.diagnostics());
+    if (!text) return std::nullopt;
+    if (std::find(names.begin(), names.end(), *text) != names.end()) return text;
+    const auto near = closest_name(*text, names);
+    r.diagnostics().error(f->at, fmt::format("expected {} to be {}, got '{}'{}", f->subject, list,
+                                             *text,
+                                             near ? fmt::format(" (did you mean '{}'?)", *near) : ""));
+    return std::nullopt;
+}
+
 }  // namespace detail
 
 std::string_view to_string(ExperimentKind kind) {
@@ -142,6 +197,9 @@ std::string_view to_string(ExperimentKind kind) {
     case ExperimentKind::validation: return "validation";
     case ExperimentKind::separatrix: return "separatrix";
     case ExperimentKind::wick: return "wick";
+    case ExperimentKind::spacecraft: return "spacecraft";
+    case ExperimentKind::harmonic_map: return "harmonic_map";
+    case ExperimentKind::flip_timing: return "flip_timing";
     }
     return "?";
 }

@@ -13,6 +13,9 @@
 #include <variant>
 #include <vector>
 
+#include "core/body_family.hpp"
+#include "core/harmonic_map.hpp"
+#include "core/rigid_body.hpp"
 #include "core/taxonomy.hpp"
 #include "report/diagnostics.hpp"
 
@@ -20,7 +23,15 @@ namespace quartic::report {
 
 struct YamlNode;
 
-enum class ExperimentKind { archetypes, validation, separatrix, wick };
+enum class ExperimentKind {
+    archetypes,
+    validation,
+    separatrix,
+    wick,
+    spacecraft,
+    harmonic_map,
+    flip_timing,
+};
 std::string_view to_string(ExperimentKind kind);
 
 struct Interval {
@@ -101,7 +112,84 @@ struct WickSpec {
     int markers = 33;
 };
 
-using ExperimentSpec = std::variant<ArchetypesSpec, ValidationSpec, SeparatrixSpec, WickSpec>;
+// ----- kind: spacecraft (Fig. 2, sec:spacecraft) ----------------------------------------
+
+enum class SpacecraftRow { time, spectrum };
+std::string_view to_string(SpacecraftRow row);
+
+// One torque-free body, a column of the figure. Either the paper's normalized form
+// (C1 and the period T, C3 < C1 from the root finder: y(0) = (√C1, 0, √C3), drawn in the
+// scaled rates y of eq:asym_euler) or moments and ω(0) (drawn in ω). Either way
+// `inertia` and `omega0` are the body to solve and integrate.
+struct SpacecraftColumn {
+    std::string label;
+    bool normalized = false;
+    double C1 = 0;           // normalized: as given
+    double C3 = 0;           // normalized: C1 k²
+    double k = 0;            // normalized: sqrt(C3/C1)
+    double T = 0;            // the body's period (eq:Dzhanibekov_period)
+    core::Vec3 inertia{};    // as given (normalized: I1 > I2 > I3, default (8, 5, 3))
+    core::Vec3 omega0{};
+    core::Branch branch = core::Branch::c1_greater;
+    Position position;       // of the column in the file
+};
+
+struct SpacecraftSpec {
+    std::vector<SpacecraftColumn> columns;  // 1..6
+    std::vector<SpacecraftRow> rows{SpacecraftRow::time, SpacecraftRow::spectrum};
+    bool envelopes = true;           // the continuum kernels through the lines
+    bool numerical_spectrum = true;  // RK4's Fourier coefficients over the lines
+    Interval frequency_range{0, 4};  // the spectrum panels' frequency axis
+    Interval weight_range{1e-3, 10}; // the spectrum panels' (logarithmic) weight axis
+    double periods = 1;              // time panels: periods drawn
+    int samples = 400;               // time panels: line points
+    int markers = 33;                // time panels: RK4 dots
+    int fourier_samples = 512;       // RK4 samples per period for the Fourier projection
+    long rk4_steps = 32768;          // RK4 steps per period
+    double relative_tolerance = 1e-6;  // relative agreement of the significant harmonics
+};
+
+// ----- kind: harmonic_map (sec:spacecraft, parity selection) ---------------------------
+
+// A family of bodies swept over one parameter (core/body_family.hpp).
+struct FamilySpec {
+    core::Sweep sweep = core::Sweep::moving_mass;
+    core::Vec3 moments{};   // the base body (energy_ratio: the body)
+    int axis = 3;           // moving_mass, rods, tip_masses: the body axis 1..3
+    double mass = 0;        // the point mass, or each rod / tip mass
+    double hub_radius = 0;  // rods, tip_masses
+    core::SpinHold hold = core::SpinHold::momentum;
+    core::Vec3 spin{};      // ω (hold omega) or h = I ω (hold momentum)
+    double momentum = 1;    // energy_ratio: |L|
+    Interval range;         // distance, length, or energy ratio 2 E I2 / L²
+    Position position;
+
+    core::BodyFamily family() const;
+};
+
+struct HarmonicMapSpec {
+    FamilySpec family;
+    int samples = 201;  // parameter grid points
+    std::vector<core::StructuralMode> modes;  // 0..32
+    int max_harmonic = 15;
+    double threshold = 1e-3;  // crossing weight relative to the member's largest
+    std::optional<Interval> frequency_range;  // absent: from the lines drawn
+};
+
+// ----- kind: flip_timing -----------------------------------------------------------------
+
+struct FlipTimingSpec {
+    double C1 = 1;
+    core::Vec3 moments{8, 5, 3};
+    Interval distance_range{1e-8, 0.5};  // δ = 1 - C3/C1, on a log grid
+    int samples = 25;
+    double level = 0.9;  // the plateau: |ω2| >= level · max|ω2|
+    bool rk4 = true;
+    long rk4_steps = 16384;  // per period
+};
+
+using ExperimentSpec = std::variant<ArchetypesSpec, ValidationSpec, SeparatrixSpec, WickSpec,
+                                    SpacecraftSpec, HarmonicMapSpec, FlipTimingSpec>;
 
 struct Experiment {
     ExperimentKind kind = ExperimentKind::archetypes;

@@ -46,35 +46,6 @@ std::optional<CaseQuartic> read_quartic(MapReader& r, const std::string& owner) 
     return CaseQuartic{core::Quartic{*c4, *c2}, false};
 }
 
-// Reads 'cases' as a list of 1..most mappings, each through `read` with its name
-// ("case 3"); the cases that read well are returned.
-template <class Case, class Read>
-std::vector<Case> read_cases(MapReader& top, std::size_t most, std::string_view example,
-                             Read read) {
-    std::vector<Case> cases;
-    const std::string shape = fmt::format("a list of 1 to {} cases", most);
-    const auto f = top.required("cases", shape);
-    if (!f) return cases;
-    const std::size_t n = f->node->items.size();
-    if (!f->node->is_sequence() || n < 1 || n > most) {
-        top.diagnostics().error(
-            f->at, fmt::format("expected {} to be {}, got {}", f->subject, shape, describe(*f->node)));
-        return cases;
-    }
-    for (std::size_t i = 0; i < n; ++i) {
-        const YamlNode& item = f->node->items[i];
-        const std::string owner = fmt::format("case {}", i + 1);
-        if (!item.is_mapping()) {
-            top.diagnostics().error(item.position,
-                                    fmt::format("expected {} to be a mapping such as {}, got {}",
-                                                owner, example, describe(item)));
-        } else if (std::optional<Case> c = read(item, owner, top.diagnostics())) {
-            cases.push_back(std::move(*c));
-        }
-    }
-    return cases;
-}
-
 // ----- validation: the motion must be bound and periodic -------------------------------
 
 // The barrier of (-1,+1): U' = 0 at x_b² = -c2/(2 c4), U(x_b) = -c2²/(4 c4).
@@ -242,7 +213,8 @@ std::optional<SeparatrixCase> read_separatrix_case(const YamlNode& item, const s
 
 ValidationSpec read_validation(MapReader& top) {
     ValidationSpec spec;
-    spec.cases = read_cases<ValidationCase>(top, 48, "{sigma: 1, gamma: -1, epsilon: -0.25}",
+    spec.cases = read_items<ValidationCase>(top, "cases", "case", 1, 48,
+                                            "{sigma: 1, gamma: -1, epsilon: -0.25}", true,
                                             read_validation_case);
     spec.periods = top.number("periods", spec.periods, Bounds::above_up_to(0, 100));
     spec.samples = read_count(top, "samples", spec.samples, samples_bounds);
@@ -254,7 +226,8 @@ ValidationSpec read_validation(MapReader& top) {
 
 SeparatrixSpec read_separatrix(MapReader& top) {
     SeparatrixSpec spec;
-    spec.cases = read_cases<SeparatrixCase>(top, 8, "{sigma: 1, gamma: -1}", read_separatrix_case);
+    spec.cases = read_items<SeparatrixCase>(top, "cases", "case", 1, 8, "{sigma: 1, gamma: -1}",
+                                            true, read_separatrix_case);
     spec.t_end = top.number("t_end", spec.t_end, Bounds::above_up_to(0, 1000));
     spec.samples = read_count(top, "samples", spec.samples, samples_bounds);
     spec.markers = read_count(top, "markers", spec.markers, markers_bounds);

@@ -1,6 +1,15 @@
 #pragma once
-// The kinds whose experiments list cases (validation, separatrix), read and checked
-// against the physics. Internal to the experiment loader.
+// Readers of the experiment kinds beyond the top-level keys, checked against the physics.
+// Internal to the experiment loader: experiment_cases.cpp (validation, separatrix),
+// experiment_spacecraft.cpp (spacecraft, flip_timing), experiment_harmonic_map.cpp.
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <fmt/format.h>
+
 #include "report/experiment.hpp"
 #include "report/schema.hpp"
 
@@ -15,7 +24,58 @@ inline const Bounds dt_bounds = Bounds::closed(1e-6, 0.1);
 Interval read_interval(MapReader& top, std::string_view key, Interval fallback);
 int read_count(MapReader& top, std::string_view key, int fallback, const Bounds& b);
 
+// true or false (YAML 1.2 core schema); the fallback when absent or wrong.
+bool read_flag(MapReader& r, std::string_view key, bool fallback);
+
+// A list of three numbers [names...] within b; nullopt when absent (not reported) or
+// wrong (reported).
+std::optional<core::Vec3> read_vec3(MapReader& r, std::string_view key,
+                                    const std::vector<std::string>& names, const Bounds& b);
+
+// Moments [I1, I2, I3], each positive; with `sorted`, strictly decreasing as well (the
+// principal order of the paper's normalized form), reported at the key's value.
+std::optional<core::Vec3> read_moments(MapReader& r, std::string_view key, bool sorted);
+
+// One of `names`, with a did-you-mean suggestion for a near miss.
+std::optional<std::string> read_choice(MapReader& r, std::string_view key,
+                                       const std::vector<std::string>& names, bool required);
+
+// Reads `key` as a list of least..most mappings ("a list of 1 to 48 cases"), each through
+// read(item, owner, diag) with owner "<noun> <i>"; returns the items that read well. An
+// absent key is reported when `required`, else gives an empty list.
+template <class Item, class Read>
+std::vector<Item> read_items(MapReader& top, std::string_view key, std::string_view noun,
+                             std::size_t least, std::size_t most, std::string_view example,
+                             bool required, Read read)
+{
+    std::vector<Item> items;
+    const std::string shape = fmt::format("a list of {} to {} {}s", least, most, noun);
+    const auto f = required ? top.required(key, shape) : top.field(key);
+    if (!f) return items;
+    const std::size_t n = f->node->items.size();
+    if (!f->node->is_sequence() || n < least || n > most) {
+        top.diagnostics().error(
+            f->at, fmt::format("expected {} to be {}, got {}", f->subject, shape, describe(*f->node)));
+        return items;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        const YamlNode& item = f->node->items[i];
+        const std::string owner = fmt::format("{} {}", noun, i + 1);
+        if (!item.is_mapping()) {
+            top.diagnostics().error(item.position,
+                                    fmt::format("expected {} to be a mapping such as {}, got {}",
+                                                owner, example, describe(item)));
+        } else if (std::optional<Item> c = read(item, owner, top.diagnostics())) {
+            items.push_back(std::move(*c));
+        }
+    }
+    return items;
+}
+
 ValidationSpec read_validation(MapReader& top);
 SeparatrixSpec read_separatrix(MapReader& top);
+SpacecraftSpec read_spacecraft(MapReader& top);
+FlipTimingSpec read_flip_timing(MapReader& top);
+HarmonicMapSpec read_harmonic_map(MapReader& top);
 
 }  // namespace quartic::report::detail

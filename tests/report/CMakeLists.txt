@@ -3,6 +3,7 @@ add_executable(report_tests
   test_yaml_tree.cpp
   test_schema.cpp
   test_experiment.cpp
+  test_experiment_spacecraft.cpp
   test_style_file.cpp
   figures/test_archetypes.cpp
   figures/test_validation.cpp

@@ -300,7 +300,7 @@ TEST_CASE("the good files and the starter templates load cleanly", "[experiment]
             files.push_back(f);
             ++count;
         }
-    CHECK(count == 4);
+    CHECK(count == 7);
     for (const auto& f : files) {
         INFO(f.string());
         CHECK_NOTHROW(load_experiment(f));
@@ -312,6 +312,12 @@ TEST_CASE("the good files and the starter templates load cleanly", "[experiment]
     CHECK(load_experiment(templates_dir / "starter-separatrix.yaml").kind ==
           ExperimentKind::separatrix);
     CHECK(load_experiment(templates_dir / "starter-wick.yaml").kind == ExperimentKind::wick);
+    CHECK(load_experiment(templates_dir / "starter-spacecraft.yaml").kind ==
+          ExperimentKind::spacecraft);
+    CHECK(load_experiment(templates_dir / "starter-harmonic_map.yaml").kind ==
+          ExperimentKind::harmonic_map);
+    CHECK(load_experiment(templates_dir / "starter-flip_timing.yaml").kind ==
+          ExperimentKind::flip_timing);
 }
 
 TEST_CASE("InputError::what lists every diagnostic, one per line", "[experiment]") {

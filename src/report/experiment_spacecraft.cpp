@@ -1,0 +1,226 @@
+// kind: spacecraft (the paper's Fig. 2) and kind: flip_timing, read and checked against
+// the physics of the torque-free body (templates/SCHEMA.md).
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <fmt/format.h>
+
+#include "core/errors.hpp"
+#include "core/rigid_body.hpp"
+#include "core/spacecraft_setup.hpp"
+#include "report/experiment_cases.hpp"
+
+namespace quartic::report {
+
+std::string_view to_string(SpacecraftRow row) {
+    return row == SpacecraftRow::time ? "time" : "spectrum";
+}
+
+namespace detail {
+
+namespace {
+
+// The normalized form {C1, T, moments?}: C3 < C1 from the root finder (eq:Dzhanibekov_period).
+bool read_normalized(MapReader& r, SpacecraftColumn& c) {
+    const auto C1 = r.required_number("C1", Bounds::above(0));
+    const auto T = r.required_number("T", Bounds::above(0));
+    const std::optional<core::Vec3> given = r.has("moments")
+                                                ? read_moments(r, "moments", true)
+                                                : std::optional<core::Vec3>(core::normalized_moments);
+    if (!C1 || !T || !given) return false;
+    const double shortest = 2 * std::numbers::pi / std::sqrt(*C1);
+    if (!(*T > shortest)) {
+        r.diagnostics().error(
+            r.field("T")->at,
+            fmt::format("expected {} to be above 2π/√C1 = {:.6g} (the shortest clock of the "
+                        "normalized form, C3 -> 0), got {}",
+                        r.subject("T"), shortest, *T));
+        return false;
+    }
+    core::NormalizedBody b;
+    try {
+        b = core::normalized_body(*C1, *T, *given);
+    } catch (const core::DomainError& e) {
+        r.diagnostics().error(r.field("T")->at,
+                              fmt::format("expected {} to be a period the normalized form can "
+                                          "reach, got {} ({})",
+                                          r.subject("T"), *T, e.what()));
+        return false;
+    }
+    c.normalized = true;
+    c.C1 = b.C1;
+    c.C3 = b.C3;
+    c.k = b.k;
+    c.inertia = b.inertia;
+    c.omega0 = b.omega0;
+    return true;
+}
+
+// {moments, omega}: any body, any ω(0).
+bool read_body(MapReader& r, SpacecraftColumn& c) {
+    r.required("moments", "a list of 3 positive numbers [I1, I2, I3]");
+    const auto I = read_moments(r, "moments", false);
+    r.required("omega", "a list of 3 numbers [w1, w2, w3]");
+    const auto w = read_vec3(r, "omega", {"w1", "w2", "w3"}, Bounds::any());
+    if (!I || !w) return false;
+    if ((*w)[0] == 0 && (*w)[1] == 0 && (*w)[2] == 0) {
+        r.diagnostics().error(r.field("omega")->at,
+                              fmt::format("expected {} to be a nonzero angular velocity, got "
+                                          "[0, 0, 0] (a body at rest)",
+                                          r.subject("omega")));
+        return false;
+    }
+    c.inertia = *I;
+    c.omega0 = *w;
+    return true;
+}
+
+// The column must have a finite period: the separatrix has a continuum, not lines.
+bool check_periodic(SpacecraftColumn& c, Position at, const std::string& owner, Diagnostics& diag) {
+    try {
+        const core::TorqueFreeBody body(c.inertia, c.omega0);
+        c.T = body.T();
+        c.branch = body.branch();
+    } catch (const core::DomainError& e) {
+        diag.error(at, fmt::format("expected {} to be a torque-free body the core can solve, got {}",
+                                   owner, e.what()));
+        return false;
+    }
+    if (std::isfinite(c.T) && c.T > 0) return true;
+    const bool sphere = c.inertia[0] == c.inertia[1] && c.inertia[1] == c.inertia[2];
+    diag.error(at, fmt::format("expected {} to be a periodic motion, got {}", owner,
+                               sphere ? "a constant ω (three equal moments)"
+                                      : "the Dzhanibekov separatrix C1 = C3 (E = L²/(2 I2)): it "
+                                        "has no period and no lines"));
+    return false;
+}
+
+std::optional<SpacecraftColumn> read_column(const YamlNode& item, const std::string& owner,
+                                            Diagnostics& diag) {
+    MapReader r(item, diag, owner);
+    for (const char* key : {"label", "C1", "T", "moments", "omega"}) r.allow(key);
+    if (!r.reject_unknown("a spacecraft column")) return std::nullopt;
+    SpacecraftColumn c;
+    c.label = r.text("label", "");
+    c.position = item.position;
+    const bool normalized = r.has("C1") || r.has("T");
+    const bool body = r.has("omega");
+    if (normalized == body) {
+        diag.error(item.position,
+                   fmt::format("expected either C1, T (the paper's normalized form) or moments, "
+                               "omega in {}, got {}",
+                               owner, normalized ? "both" : "neither"));
+        return std::nullopt;
+    }
+    if (!(normalized ? read_normalized(r, c) : read_body(r, c))) return std::nullopt;
+    if (!check_periodic(c, item.position, owner, diag)) return std::nullopt;
+    return c;
+}
+
+// rows: a list of 1 or 2 distinct names from {time, spectrum}.
+std::vector<SpacecraftRow> read_rows(MapReader& top, std::vector<SpacecraftRow> fallback) {
+    const auto f = top.field("rows");
+    if (!f) return fallback;
+    const std::vector<std::string> names{"time", "spectrum"};
+    const std::size_t n = f->node->items.size();
+    if (!f->node->is_sequence() || n < 1 || n > 2) {
+        top.diagnostics().error(f->at, fmt::format("expected {} to be a list of 1 or 2 of time, "
+                                                   "spectrum, got {}",
+                                                   f->subject, describe(*f->node)));
+        return fallback;
+    }
+    std::vector<SpacecraftRow> rows;
+    for (const YamlNode& item : f->node->items) {
+        const Field element{&item, item.position, fmt::format("a row of {}", f->subject)};
+        const auto text = read_text(element, top.diagnostics());
+        if (!text) return fallback;
+        const auto it = std::find(names.begin(), names.end(), *text);
+        if (it == names.end()) {
+            const auto near = closest_name(*text, names);
+            top.diagnostics().error(item.position,
+                                    fmt::format("expected {} to be time or spectrum, got '{}'{}",
+                                                element.subject, *text,
+                                                near ? fmt::format(" (did you mean '{}'?)", *near)
+                                                     : ""));
+            return fallback;
+        }
+        const SpacecraftRow row = it == names.begin() ? SpacecraftRow::time : SpacecraftRow::spectrum;
+        if (std::find(rows.begin(), rows.end(), row) != rows.end()) {
+            top.diagnostics().error(item.position,
+                                    fmt::format("expected {} to name each row once, got '{}' twice",
+                                                f->subject, *text));
+            return fallback;
+        }
+        rows.push_back(row);
+    }
+    return rows;
+}
+
+// A [min, max] range with min < max and both ends within b.
+Interval read_bounded_interval(MapReader& top, std::string_view key, Interval fallback,
+                               const Bounds& b) {
+    const auto v = top.pair(key, {fallback.lo, fallback.hi}, {"min", "max"}, b, true);
+    return {v[0], v[1]};
+}
+
+// The spectrum's overlay projects RK4 onto the harmonics in the frequency range: they
+// must lie below the Nyquist limit of the Fourier samples.
+void check_fourier_samples(MapReader& top, const SpacecraftSpec& spec) {
+    if (!spec.numerical_spectrum) return;
+    for (std::size_t i = 0; i < spec.columns.size(); ++i) {
+        const double Omega0 = 2 * std::numbers::pi / spec.columns[i].T;
+        const double n = std::ceil(spec.frequency_range.hi / Omega0);
+        if (2 * n < spec.fourier_samples) continue;
+        top.diagnostics().error(
+            top.has("fourier_samples") ? top.field("fourier_samples")->at : top.position(),
+            fmt::format("expected 'fourier_samples' above {} (twice the highest harmonic, n = {}, "
+                        "that column {} shows up to frequency {}), got {}",
+                        2 * n, n, i + 1, spec.frequency_range.hi, spec.fourier_samples));
+        return;
+    }
+}
+
+}  // namespace
+
+SpacecraftSpec read_spacecraft(MapReader& top) {
+    SpacecraftSpec spec;
+    spec.columns = read_items<SpacecraftColumn>(top, "columns", "column", 1, 6, "{C1: 1, T: 8}",
+                                                true, read_column);
+    spec.rows = read_rows(top, spec.rows);
+    spec.envelopes = read_flag(top, "envelopes", spec.envelopes);
+    spec.numerical_spectrum = read_flag(top, "numerical_spectrum", spec.numerical_spectrum);
+    spec.frequency_range =
+        read_bounded_interval(top, "frequency_range", spec.frequency_range, Bounds::closed(0, 1e6));
+    spec.weight_range =
+        read_bounded_interval(top, "weight_range", spec.weight_range, Bounds::above_up_to(0, 1e12));
+    spec.periods = top.number("periods", spec.periods, Bounds::above_up_to(0, 100));
+    spec.samples = read_count(top, "samples", spec.samples, samples_bounds);
+    spec.markers = read_count(top, "markers", spec.markers, markers_bounds);
+    spec.fourier_samples =
+        read_count(top, "fourier_samples", spec.fourier_samples, Bounds::closed(16, 65536));
+    spec.rk4_steps = top.integer("rk4_steps", spec.rk4_steps, Bounds::closed(256, 1e7));
+    spec.relative_tolerance =
+        top.number("relative_tolerance", spec.relative_tolerance, Bounds::above_up_to(0, 1));
+    check_fourier_samples(top, spec);
+    return spec;
+}
+
+FlipTimingSpec read_flip_timing(MapReader& top) {
+    FlipTimingSpec spec;
+    spec.C1 = top.number("C1", spec.C1, Bounds::above_up_to(0, 1e12));
+    if (top.has("moments"))
+        if (const auto I = read_moments(top, "moments", true)) spec.moments = *I;
+    // δ = 1 - C3/C1 in (0, 1); below 1e-12 a double state no longer resolves the gap well
+    // enough for RK4.
+    spec.distance_range = read_bounded_interval(top, "distance_range", spec.distance_range,
+                                                Bounds{1e-12, 1, false, true});
+    spec.samples = read_count(top, "samples", spec.samples, Bounds::closed(2, 1000));
+    spec.level = top.number("plateau_level", spec.level, Bounds{0, 1, true, true});
+    spec.rk4 = read_flag(top, "rk4", spec.rk4);
+    spec.rk4_steps = top.integer("rk4_steps", spec.rk4_steps, Bounds::closed(256, 1e7));
+    return spec;
+}
+
+}  // namespace detail
+}  // namespace quartic::report

@@ -290,6 +290,7 @@ void TorqueFreeBody::solve_asymmetric(double tol)
     y0_ = s.y;
     C1_ = s.C1;
     C3_ = s.C3;
+    C1_minus_C3_ = s.C1_minus_C3;
     branch_ = s.C1_minus_C3 > 0   ? Branch::c1_greater
               : s.C1_minus_C3 < 0 ? Branch::c3_greater
                                   : Branch::separatrix;
@@ -307,13 +308,36 @@ void TorqueFreeBody::solve_asymmetric(double tol)
     fill_spectrum(middle, intermediate_axis_params(q[1], s, s.y[1]), handedness_ / s.scale[1],
                   s.y[1], tol);
     if (branch_ == Branch::separatrix) return solve_separatrix(tol);
+    if (s.y[1] == 0 && (s.y[0] == 0 || s.y[2] == 0)) {
+        // Steady spin about the major or minor axis: every scaled rate is at rest, the
+        // spinning one at the bottom of its (+1,-1) well (D = 0 there).
+        for (int p : {0, 2}) {
+            const Classification kind{archetype_of(q[p].u), 1, Regime::equilibrium};
+            const SpectralParams params =
+                s.y[p] == 0 ? Motion::from_state(q[p].u, 0, 0, tol).params()
+                            : detail::equilibrium_params(q[p].u, q[p].energy, 0.0, kind, s.y[p]);
+            fill_spectrum(axes_[user[p]], params, handedness_ / s.scale[p], s.y[p], tol);
+        }
+        return;
+    }
 
-    // Principal axes 1 and 3 from their states (Appendix B: a time shift and a sign).
+    // The stable axis of the odd branch (3 when C1 > C3, 1 when C3 > C1) is the one
+    // motion solved from its state (Appendix B: a time shift and a sign). The other
+    // two follow from the invariants and eq:asym_euler (see scaled_omega), which also
+    // keeps from_state away from the even_dc axis: near a steady spin that axis sits
+    // at the bottom of its well, where a state-based placement loses its modulus.
+    const int odd = branch_ == Branch::c1_greater ? 2 : 0, even = 2 - odd;
     const Vec3 dy = scaled_rate_derivative(s.y);
-    motions_.clear();
-    for (int p : {0, 2}) {
-        motions_.push_back(Motion::from_state(q[p].u, s.y[p], dy[p], tol));
-        fill_spectrum(axes_[user[p]], motions_.back(), handedness_ / s.scale[p]);
+    motions_.assign(1, Motion::from_state(q[odd].u, s.y[odd], dy[odd], tol));
+    // Spectra from the exact invariants: ℰ and D = c2² + 2ℰ = (C3/2)² (axis 1) or
+    // (C1/2)² (axis 3), eq:proof_space_class.
+    const Vec3 D = {s.C3 * s.C3 / 4, 0.0, s.C1 * s.C1 / 4};
+    for (int p : {odd, even}) {
+        const Classification kind{archetype_of(q[p].u), 1,
+                                  p == odd ? Regime::odd : Regime::even_dc};
+        const double sign = p == odd ? motions_[0].sign() : std::copysign(1.0, s.y[p]);
+        fill_spectrum(axes_[user[p]], detail::spectral_params(q[p].u, q[p].energy, D[p], kind),
+                      sign * handedness_ / s.scale[p], s.y[p], tol);
     }
 }
 
@@ -399,12 +423,14 @@ Vec3 TorqueFreeBody::scaled_omega(double t) const
     }
     Vec3 y = y0_;
     if (!motions_.empty()) {
-        // y2 from eq:asym_euler through the axis that never vanishes on this branch:
-        // y3' = -y1 y2 with y1² >= C1 - C3 (C1 > C3), y1' = -y2 y3 with y3² >= C3 - C1.
-        y[0] = motions_[0].position(t);
-        y[2] = motions_[1].position(t);
-        y[1] = branch_ == Branch::c1_greater ? -motions_[1].velocity(t) / y[0]
-                                             : -motions_[0].velocity(t) / y[2];
+        // With y_o the odd stable axis and y_e the even_dc one (o, e = 3, 1 when C1 > C3,
+        // 1, 3 when C3 > C1): y_e² = |C1 - C3| + y_o² (C1 = y1² + y2², C3 = y2² + y3²),
+        // y_e keeps its sign, and y2 = -y_o'/y_e by eq:asym_euler (y3' = -y1 y2,
+        // y1' = -y2 y3); y_e² >= |C1 - C3| > 0, so nothing is divided by zero.
+        const int odd = branch_ == Branch::c1_greater ? 2 : 0, even = 2 - odd;
+        y[odd] = motions_[0].position(t);
+        y[even] = std::copysign(std::sqrt(std::abs(C1_minus_C3_) + y[odd] * y[odd]), y0_[even]);
+        y[1] = -motions_[0].velocity(t) / y[even];
     } else if (branch_ == Branch::separatrix && y0_[0] != 0) {
         const double u = sep_phase_ + sep_rate_ * t;
         const double sech = 1 / std::cosh(u);

@@ -33,11 +33,14 @@ struct BodyAxis {
 // The exact motion for moments in any order and any ω(0) != 0. I1 > I2 > I3 after
 // sorting; when that sorting is an odd permutation of the user's axes the principal
 // frame is left-handed and ω is negated there, since eq:asym_euler holds in a
-// right-handed frame only. Principal axes 1 and 3 are Motion::from_state of their
-// quartic; axis 2 follows from them by eq:asym_euler (y2 = -y3'/y1 when C1 > C3,
-// -y1'/y3 when C3 > C1) and its parameters from eq:proof_space_class, because its
-// energy sits (C1 - C3)²/8 below the barrier top, a gap the rounded c2 and ℰ cannot
-// carry near the separatrix. C1 = C3 is the sech/tanh separatrix in closed form. Two
+// right-handed frame only. The stable axis on the odd branch (3 when C1 > C3, 1 when
+// C3 > C1) is Motion::from_state of its quartic; the even_dc axis follows from
+// y_e² = |C1 - C3| + y_o² and the intermediate one from eq:asym_euler (y2 = -y_o'/y_e).
+// Every axis's parameters come from the exact invariants of eq:proof_space_class
+// (ℰ and D = c2² + 2ℰ from C1, C3 and C1 - C3), not from a state: the intermediate
+// axis's energy sits (C1 - C3)²/8 below its barrier top, a gap the rounded c2 and ℰ
+// cannot carry near the separatrix. C1 = C3 is the sech/tanh separatrix in closed
+// form; a steady spin about the major or minor axis is constant. Two
 // equal moments give the symmetric top, solved exactly (one harmonic at the precession
 // rate); three equal moments give a constant ω. Throws DomainError for non-positive or
 // non-finite moments, or ω(0) = 0 or not finite.
@@ -75,9 +78,10 @@ private:
     double E_ = 0, L2_ = 0, C1_ = 0, C3_ = 0, T_ = 0, Omega0_ = 0;
     Branch branch_ = Branch::separatrix;
     std::array<BodyAxis, 3> axes_{};
-    // Asymmetric, C1 != C3: the motions of principal axes 1 and 3 (Motion::from_state);
-    // axis 2 follows from them by eq:asym_euler.
+    // Asymmetric, C1 != C3: the motion of the odd stable axis (Motion::from_state); the
+    // other two follow from it, C1 - C3 and eq:asym_euler.
     std::vector<Motion> motions_;
+    double C1_minus_C3_ = 0;          // (|y1| - |y3|)(|y1| + |y3|), scaled units
     std::array<int, 3> order_{};      // principal index (0, 1, 2) of each user axis
     double handedness_ = 1;           // -1 when sorting the moments reflects the frame
     Vec3 y0_{};                       // scaled rates at t = 0 (principal order)

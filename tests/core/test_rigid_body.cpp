@@ -12,6 +12,7 @@
 #include <limits>
 #include <numbers>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/errors.hpp"
@@ -292,6 +293,44 @@ TEST_CASE("The separatrix C1 = C3 has an infinite period and the sech/tanh motio
             if (i != middle) CHECK(std::abs(w[i]) < 1e-300);
         CHECK(std::abs(w[middle]) ==  // |y2| -> sqrt(C)
               Approx(std::sqrt(b.C1()) / std::abs(principal(b, 2).scale)).epsilon(1e-14));
+    }
+    SECTION("steady spin about the major or the minor axis")
+    {
+        for (const Vec3 w0 : {Vec3{0.81204122158762315, 0, 0}, Vec3{0, 0, -0.90272544129497279}}) {
+            const TorqueFreeBody b({8.2858537965560082, 2.9805442763974686, 1.2970110249889786}, w0);
+            CHECK(b.branch() == (w0[0] != 0 ? Branch::c1_greater : Branch::c3_greater));
+            CHECK(b.omega(3.7) == w0);
+            for (const auto& a : b.axes()) {
+                CHECK(a.params.kind.regime == Regime::equilibrium);
+                CHECK(a.dc == Approx(w0[a.axis - 1]).epsilon(1e-15));
+            }
+            // the period of the small oscillations about the spin axis: 2π/sqrt(Cmax)
+            CHECK(b.T() == Approx(2 * std::numbers::pi / std::sqrt(std::max(b.C1(), b.C3())))
+                               .epsilon(1e-15));
+        }
+    }
+    SECTION("spins perturbed by 1e-15 to 1e-18 about the minor axis")
+    {
+        // The even_dc axis sits at the bottom of its well to within rounding here; RK4 on
+        // Euler's equations is the reference.
+        const Vec3 I1{1.9035761066304011, 9.1623861111539018, 3.7577959765591173};
+        const Vec3 w1{-0.059523931551255016, -8.7943803218477918e-16, 7.333704414761213e-16};
+        const Vec3 I2{6.6822965168710979, 8.3734104227463568, 7.1319721151670183};
+        const Vec3 w2{-0.95359439348771924, 3.2183604885165366e-18, 0};
+        for (const auto& [I, w0] : {std::pair{I1, w1}, std::pair{I2, w2}}) {
+            const TorqueFreeBody b(I, w0);
+            const std::vector<double> times{1.0, -5.0, 20.0};
+            const auto tr = quartic::core::rk4_rigid_body(I, w0, times, 1e-3);
+            for (std::size_t j = 0; j < times.size(); ++j) {
+                const Vec3 w = b.omega(times[j]);
+                for (int i = 0; i < 3; ++i)
+                    CHECK(w[i] == Approx(tr.omega[j][i]).margin(1e-13 * norm(w0)));
+            }
+            for (const auto& a : b.axes()) {
+                CHECK(std::isfinite(a.dc));
+                for (const auto& h : a.harmonics) CHECK(std::isfinite(h.coefficient));
+            }
+        }
     }
     SECTION("rest about the intermediate axis")
     {

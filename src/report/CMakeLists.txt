@@ -13,6 +13,7 @@ add_library(quartic_report STATIC
   style_file.cpp
   pipeline.cpp
   figures/builders.cpp
+  figures/common.cpp
   figures/archetypes.cpp
   figures/validation.cpp
   figures/separatrix.cpp

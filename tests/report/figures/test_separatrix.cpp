@@ -1,1 +1,141 @@
 #include <catch2/catch.hpp>
+
+#include <cmath>
+#include <string>
+
+#include "figure_checks.hpp"
+#include "plot/style.hpp"
+
+using namespace quartic;
+using namespace quartic::report;
+using quartic::report::test::artists_of;
+using quartic::report::test::for_each_case;
+using quartic::report::test::minus;
+using quartic::report::test::build;
+using quartic::report::test::line_labelled;
+
+namespace {
+
+
+// The separatrices (eq:proof_sep_transform, DLMF 22.5(ii)) for U = c4 x⁴ + c2 x²:
+//   c4 > 0 > c2 at E = 0:        x = sqrt(-c2/c4) sech(sqrt(-2 c2) t)
+//   c4 < 0 < c2 at E = c2²/4|c4|: x = sqrt(c2/(2|c4|)) tanh(sqrt(c2) t)
+// (backbone: sqrt2 sech(sqrt2 τ) and tanh τ), written out here from the roots
+// A1 = -c2/c4 (double root A2 = 0) and A1 = A2 = c2/(2|c4|).
+struct ClosedForm {
+    bool sech;
+    double amplitude, rate;
+    ClosedForm(double c4, double c2)
+        : sech(c4 > 0),
+          amplitude(c4 > 0 ? std::sqrt(-c2 / c4) : std::sqrt(c2 / (-2 * c4))),
+          rate(c4 > 0 ? std::sqrt(-2 * c2) : std::sqrt(c2)) {}
+    double operator()(double t) const {
+        return sech ? amplitude / std::cosh(rate * t) : amplitude * std::tanh(rate * t);
+    }
+};
+
+}  // namespace
+
+TEST_CASE("separatrix: the paper's two panels, titled and with their legend", "[report][separatrix]") {
+    const auto [e, b] = build(report::test::paper_experiment("validation-separatrix"));
+    REQUIRE(b.figure.panels.size() == 2);
+    CHECK(b.figure.panels[0].title == "Separatrix: (<i>σ</i>, <i>γ</i>) = (+1, " + minus + "1), <i>ε</i> = 0");
+    CHECK(b.figure.panels[1].title == "Separatrix: (<i>σ</i>, <i>γ</i>) = (" + minus + "1, +1), <i>ε</i> = ½");
+    CHECK(b.figure.panels[0].legend.show);
+    const auto entries = plot::legend_entries(b.figure.panels[0]);
+    REQUIRE(entries.size() == 3);
+    CHECK(entries[0].label == "Spectral");
+    CHECK(entries[1].label == "Closed form");
+    CHECK(entries[2].label == "Numerical");
+    const plot::Line* cf = line_labelled(b.figure.panels[0], "Closed form");
+    REQUIRE(cf != nullptr);
+    CHECK_FALSE(cf->dash.empty());
+    CHECK(cf->width < line_labelled(b.figure.panels[0], "Spectral")->width);
+}
+
+TEST_CASE("separatrix: the continuum integral is the closed form to 1e-12 for |Ω_L t| <= 10", "[report][separatrix]") {
+    const auto [e, b] = build(report::test::paper_experiment("validation-separatrix"));
+    const auto& spec = std::get<SeparatrixSpec>(e.spec);
+    for_each_case(b, spec, [&](const plot::Axes& ax, const SeparatrixCase& c, std::size_t) {
+        const ClosedForm x(c.quartic.c4, c.quartic.c2);
+        const plot::Line* integral = line_labelled(ax, "Spectral");
+        const plot::Line* closed = line_labelled(ax, "Closed form");
+        REQUIRE(integral != nullptr);
+        REQUIRE(closed != nullptr);
+        REQUIRE(integral->x.size() == std::size_t(spec.samples));
+        CHECK(integral->x.back() == spec.t_end);
+        double worst = 0, worst_closed = 0;
+        for (std::size_t j = 0; j < integral->x.size(); ++j) {
+            const double t = integral->x[j];
+            worst_closed = std::max(worst_closed, std::abs(closed->y[j] - x(t)));
+            if (x.rate * t <= 10) worst = std::max(worst, std::abs(integral->y[j] - x(t)));
+        }
+        CHECK(worst < 1e-12);
+        CHECK(worst_closed < 1e-15);
+        // The area under the line, to zero.
+        const auto areas = artists_of<plot::Area>(ax);
+        REQUIRE(areas.size() == 1);
+        CHECK(areas.front()->y == integral->y);
+        CHECK(areas.front()->baseline == 0);
+    });
+    REQUIRE(b.metrics.size() == 4);
+    CHECK(b.metrics[0].value < 1e-12);
+    CHECK(b.metrics[2].value < 1e-12);
+}
+
+TEST_CASE("separatrix: RK4 from the closed form's state at t = 0 follows it to t = 8", "[report][separatrix]") {
+    const auto [e, b] = build(report::test::paper_experiment("validation-separatrix"));
+    const auto& spec = std::get<SeparatrixSpec>(e.spec);
+    for_each_case(b, spec, [&](const plot::Axes& ax, const SeparatrixCase& c, std::size_t i) {
+        const ClosedForm x(c.quartic.c4, c.quartic.c2);
+        const auto dots = artists_of<plot::Markers>(ax);
+        REQUIRE(dots.size() == 1);
+        REQUIRE(dots.front()->x.size() == std::size_t(spec.markers));
+        CHECK(dots.front()->x.front() == 0);
+        CHECK(dots.front()->y.front() == x(0));  // (sqrt2, 0) or (0, 1)
+        for (std::size_t j = 0; j < dots.front()->x.size(); ++j)
+            CHECK(dots.front()->y[j] == Approx(x(dots.front()->x[j])).margin(1e-10));
+        const Metric& m = b.metrics[2 * i + 1];
+        INFO(m.name << ": " << m.value << ", drift " << m.energy_drift);
+        CHECK(m.passed());
+        CHECK(m.energy_drift < 1e-14);
+    });
+}
+
+TEST_CASE("separatrix: over a long time round-off carries RK4 off the separatrix, and the metric says so", "[report][separatrix]") {
+    report::test::TempDir dir;
+    const auto [e, b] = build(report::test::experiment_from_text(dir, "long", R"yaml(kind: separatrix
+t_end: 40
+samples: 800
+cases:
+  - {sigma: 1, gamma: -1}
+  - {c4: -0.25, c2: 2, label: "physical (−1, +1)"}
+)yaml"));
+    REQUIRE(b.metrics.size() == 4);
+    CHECK(b.metrics[0].passed());  // the integral has no such drift
+    CHECK(b.metrics[2].passed());
+    CHECK_FALSE(b.metrics[1].passed());
+    CHECK_FALSE(b.metrics[3].passed());
+    CHECK(b.figure.panels[1].title == "physical (−1, +1)");
+    const auto& cases = std::get<Json::Array>(b.data.find("cases")->variant());
+    // A deviation δ from the separatrix grows like δ e^{Ω_L t} (Ω_L = √2 in both). With δ
+    // between a fraction of an ulp of the start and the truncation error of the RK4 steps
+    // (1e-17 to 1e-12), it passes 1e-9 at Ω_L t between ln(1e3) ≈ 6.9 and ln(1e8) ≈ 18.4.
+    for (const Json& c : cases) {
+        const double departs = std::get<double>(c.find("rk4_departs_after")->variant());
+        CHECK(departs * std::sqrt(2) > std::log(1e-9 / 1e-12));
+        CHECK(departs * std::sqrt(2) < std::log(1e-9 / 1e-17));
+    }
+    // (+1,-1) stays bounded (it falls into a well or crosses); (-1,+1) runs away.
+    CHECK(std::isnan(std::get<double>(cases[0].find("rk4_runaway_after")->variant())));  // written null
+    CHECK(std::get<double>(cases[1].find("rk4_runaway_after")->variant()) < 40);
+    // The y range is the separatrix's: runaway dots are clipped, not autoscaled.
+    CHECK(b.figure.panels[1].y.max.value() < 2.5);
+}
+
+TEST_CASE("separatrix: the PNG has the experiment's size and every panel its line and dots", "[report][separatrix][raster]") {
+    const auto [e, b] = build(report::test::paper_experiment("validation-separatrix"));
+    const plot::Raster r = report::test::rasterize_checked(e, b.figure);
+    report::test::check_ink(b.figure, r, b.figure.style.cycle[0], 100);
+    report::test::check_ink(b.figure, r, b.figure.style.cycle[3], 50);
+}

@@ -85,17 +85,21 @@ void shade_bound_region(plot::Axes& ax, const ArchetypeFacts& f, const Archetype
     area.label = "potential well";
 }
 
-void mark_separatrix(plot::Axes& ax, const ArchetypeFacts& f, const plot::Style& style) {
+void mark_separatrix(plot::Axes& ax, const ArchetypeFacts& f, const ArchetypesSpec& spec,
+                     const plot::Style& style) {
     const std::vector<double> at(f.saddles_q.size(), *f.separatrix);
     auto& m = ax.markers(f.saddles_q, at);
     m.color = style.text;
     m.size = 0.9 * style.lines.marker_size;
+    // Above the barrier top, or below it when it is near the top of the box.
+    const double span = spec.v_range.hi - spec.v_range.lo;
+    const bool above = *f.separatrix < spec.v_range.hi - 0.25 * span;
     const bool right = f.saddles_q.size() == 1;  // (+1,-1): beside the dashed segment
-    auto& t = ax.text(right ? 0.08 : 0, *f.separatrix,
+    auto& t = ax.text(right ? 0.03 * (spec.q_range.hi - spec.q_range.lo) : 0,
+                      *f.separatrix + (above ? 0.04 : -0.04) * span,
                       "separatrix " + plot::italic("ε") + " = " + energy_text(*f.separatrix));
     t.halign = right ? plot::HAlign::left : plot::HAlign::center;
-    t.valign = plot::VAlign::bottom;
-    t.y += 0.04;  // clear of the line it labels
+    t.valign = above ? plot::VAlign::bottom : plot::VAlign::top;
 }
 
 Json facts_json(const ArchetypeFacts& f) {
@@ -124,7 +128,11 @@ void draw_archetype(plot::Axes& ax, const ArchetypeFacts& f, const ArchetypesSpe
         range.color = style.cycle[1];
         range.dash = plot::dash::dashed();
     }
-    if (f.separatrix) mark_separatrix(ax, f, style);
+    // Text is not clipped to the box: mark only a separatrix inside it (its label sits
+    // near q = 0).
+    const bool inside = f.separatrix && *f.separatrix > spec.v_range.lo && *f.separatrix < spec.v_range.hi &&
+                        spec.q_range.lo < 0 && spec.q_range.hi > 0;
+    if (inside) mark_separatrix(ax, f, spec, style);
     ax.hline(0);
     ax.x.min = spec.q_range.lo;
     ax.x.max = spec.q_range.hi;

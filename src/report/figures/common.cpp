@@ -49,7 +49,7 @@ std::string superscript(int n) {
 
 std::string number_text(double x, bool plus_sign) {
     if (x == 0) return "0";
-    std::string s = fmt::format("{:.6g}", std::abs(x));
+    std::string s = fmt::format("{}", std::abs(x));  // the shortest text that reads back as x
     if (const auto e = s.find('e'); e != std::string::npos) {
         const std::string mantissa = s.substr(0, e);
         const int exponent = std::stoi(s.substr(e + 1));

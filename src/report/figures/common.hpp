@@ -25,9 +25,11 @@ std::vector<double> merged(std::vector<double> a, const std::vector<double>& b);
 std::vector<double> sampled(const std::vector<double>& x, const std::function<double(double)>& f);
 
 // Text that is both valid Pango markup and plain Unicode (metric names, JSON) unless it
-// says otherwise. Numbers use U+2212 for minus and ×10ⁿ for exponents:
+// says otherwise. Numbers are the shortest text that reads back as the double, with
+// U+2212 for minus and ×10ⁿ for exponents:
 //   number_text(-0.25) == "−0.25", number_text(0.5, true) == "+0.5",
-//   number_text(1e-8) == "1×10⁻⁸".
+//   number_text(0.4999999) == "0.4999999", number_text(-2.5e-8) == "−2.5×10⁻⁸",
+//   number_text(1e-8) == "10⁻⁸".
 std::string number_text(double x, bool plus_sign = false);
 std::string sign_text(int s);                 // "+1", "−1", "0"
 std::string archetype_text(core::Archetype a);  // "(+1, −1)"

@@ -188,11 +188,15 @@ cases:
   - {sigma: 1, gamma: -1, x0: -1.2, v0: 0.3}
   - {c4: 0, c2: 3, energy: 2}
   - {sigma: 1, gamma: 1, epsilon: 0.2}
+  - {sigma: 1, gamma: -1, epsilon: -2.5e-8}
+  - {sigma: -1, gamma: 1, epsilon: 0.49999}
 )yaml"));
-    CHECK(b.figure.rows == 3);
+    CHECK(b.figure.rows == 4);
     CHECK(b.figure.cols == 2);
-    CHECK(b.figure.panels[4].visible);
-    CHECK_FALSE(b.figure.panels[5].visible);
+    CHECK(b.figure.panels[6].visible);
+    CHECK_FALSE(b.figure.panels[7].visible);
+    CHECK(b.figure.panels[5].title == "(+1, " + minus + "1): <i>ε</i> = " + minus + "2.5×10⁻⁸");
+    CHECK(b.figure.panels[6].title == "(" + minus + "1, +1): <i>ε</i> = +0.49999");
     const double pt = b.figure.style.font.title;
     const auto sub = [pt](const char* x, const char* i) { return "<i>" + std::string(x) + "</i>" + plot::sub(i, pt); };
     CHECK(b.figure.panels[0].title == sub("c", "4") + " = 2, " + sub("c", "2") + " = " + minus + "3: <i>E</i> = " + minus + "0.5");
@@ -200,13 +204,16 @@ cases:
     CHECK(b.figure.panels[2].title == "(+1, " + minus + "1): " + sub("x", "0") + " = " + minus + "1.2, " + sub("v", "0") + " = 0.3");
     CHECK(b.metrics[2].name == "(+1, " + minus + "1): x₀ = " + minus + "1.2, v₀ = 0.3: spectral " + minus + " RK4");
     CHECK(b.figure.panels[4].title == "(+1, +1): <i>ε</i> = +0.2");
-    REQUIRE(b.metrics.size() == 5);
+    REQUIRE(b.metrics.size() == 7);
     for (const Metric& m : b.metrics) {
         INFO(m.name << ": " << m.value);
         CHECK(m.passed());
     }
     const auto& spec = std::get<ValidationSpec>(e.spec);
-    for (std::size_t i : {0u, 1u, 3u, 4u}) {  // canonical starts: the Jacobi forms above
+    // Canonical starts: the Jacobi forms above. Not case 5: at ε = -2.5e-8 Boost's Jacobi
+    // functions, which form k' from k, lose 1e-8 of k'² and so of the period (the core's
+    // series there is tested against mpmath in tests/core).
+    for (std::size_t i : {0u, 1u, 3u, 4u, 6u}) {
         const ValidationCase& c = spec.cases[i];
         const Jacobi x(c.quartic.c4, c.quartic.c2, c.energy);
         const plot::Line* line = line_labelled(b.figure.panels[i], "Spectral series");
@@ -216,6 +223,7 @@ cases:
         CHECK(max_error(*line, x) < 1e-12);
         CHECK(has_dc_line(b.figure.panels[i]) == (i == 0));
     }
+    CHECK(has_dc_line(b.figure.panels[5]));
     // The state (-1.2, 0.3) lies in the left well of (+1,-1): the curve starts there and
     // its mean is minus the DC term of its energy.
     const ValidationCase& s = spec.cases[2];

@@ -4,6 +4,7 @@
 // it throws to an exit status (design.md §3: UsageError and core::DomainError -> 2,
 // anything else -> 1).
 #include <functional>
+#include <stdexcept>
 
 namespace CLI {
 class App;
@@ -16,8 +17,18 @@ struct Subcommand {
     std::function<void()> run;
 };
 
+// Diagnostics of experiment files, one per line, each naming FILE:LINE:COL: printed as
+// they are, exit status 2.
+class InputProblems : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
 Subcommand add_params(CLI::App& app);      // params.cpp
 Subcommand add_solve(CLI::App& app);       // solve.cpp
 Subcommand add_spacecraft(CLI::App& app);  // spacecraft.cpp
+Subcommand add_run(CLI::App& app);         // experiments.cpp
+Subcommand add_check(CLI::App& app);       // experiments.cpp
+Subcommand add_new(CLI::App& app);         // experiments.cpp
 
 }  // namespace quartic::cli

@@ -61,7 +61,7 @@ int parse_error(CLI::App& app, const CLI::ParseError& e) {
             stray.empty() ? "a subcommand is required"
                           : fmt::format("'{}' is neither a subcommand nor a flag", stray.front());
         return fail(app.get_name(),
-                    fmt::format("{}: expected params, solve or spacecraft (see --help)", what),
+                    fmt::format("{}: expected params, solve, spacecraft, run, check or new (see --help)", what),
                     exit_bad_input);
     }
     return fail(app.get_name(), e.what(), exit_bad_input);
@@ -73,6 +73,9 @@ int run(const cli::Subcommand& sub, const std::string& where) {
         return 0;
     } catch (const cli::UsageError& e) {
         return fail(where, e.what(), exit_bad_input);
+    } catch (const cli::InputProblems& e) {
+        fmt::print(stderr, "{}", e.what());
+        return exit_bad_input;
     } catch (const quartic::core::DomainError& e) {
         return fail(where, e.what(), exit_bad_input);
     } catch (const cli::OutputError& e) {
@@ -96,7 +99,8 @@ int main(int argc, char** argv) {
     app.footer("Exit status: 0 success, 2 bad input, 1 internal or I/O failure.");
 
     const std::vector<cli::Subcommand> subs{cli::add_params(app), cli::add_solve(app),
-                                            cli::add_spacecraft(app)};
+                                            cli::add_spacecraft(app), cli::add_run(app),
+                                            cli::add_check(app), cli::add_new(app)};
     std::vector<std::string> value_flags;
     for (const auto& sub : subs) {
         const auto names = cli::value_flag_names(*sub.app);

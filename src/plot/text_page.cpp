@@ -143,17 +143,29 @@ public:
         : pager_(pager), t_(t), st_(st), text_(text) {
         std::size_t n = t.header.size();
         for (const auto& row : t.rows) n = std::max(n, row.size());
+        // Natural widths (no wrapping) and least widths (the widest word): columns take
+        // their natural width when the table fits, and otherwise share what is left
+        // above their least width in proportion to how much they would wrap.
         widths_.assign(n, 0);
-        auto natural = [&](const std::vector<std::string>& row) {
-            for (std::size_t c = 0; c < row.size(); ++c)
+        std::vector<double> least(n, 0);
+        auto measure = [&](const std::vector<std::string>& row) {
+            for (std::size_t c = 0; c < row.size(); ++c) {
                 widths_[c] = std::max(widths_[c], text_.measure(spec(row[c], -1, c)).width + 2 * hpad_);
+                least[c] = std::max(least[c], text_.measure(spec(row[c], 1, c)).width + 2 * hpad_);
+            }
         };
-        natural(t.header);
-        for (const auto& row : t.rows) natural(row);
-        double total = 0;
-        for (double w : widths_) total += w;
-        if (total > pager.width)
-            for (double& w : widths_) w *= pager.width / total;
+        measure(t.header);
+        for (const auto& row : t.rows) measure(row);
+        double total = 0, least_total = 0;
+        for (std::size_t c = 0; c < n; ++c) {
+            total += widths_[c];
+            least_total += least[c];
+        }
+        if (total > pager.width) {
+            const double spare = std::max(0.0, pager.width - least_total);
+            for (std::size_t c = 0; c < n; ++c)
+                widths_[c] = least[c] + (total > least_total ? spare * (widths_[c] - least[c]) / (total - least_total) : 0);
+        }
     }
 
     void draw() {

@@ -37,27 +37,34 @@ plot::TextPage metrics_page(const std::vector<Rendered>& figures) {
     plot::TextPage page;
     page.title = "quartic-report: validation";
     page.blocks.push_back(plot::Paragraph{
-        "Every figure that compares the spectral solutions with a numerical reference "
-        "lists its measurements here: the largest disagreement over the samples drawn, "
-        "the energy drift of the RK4 reference beside it, and the verdict against the "
-        "tolerance its experiment file states. Figures follow, one per page."});
-    plot::Table table;
-    table.header = {"figure", "case", "max error", "RK4 energy drift", "tolerance", "result"};
-    std::size_t failed = 0;
-    for (const Rendered& r : figures)
+        "Every figure that compares the spectral solutions with a reference lists its "
+        "measurements here: the largest disagreement over the samples drawn, the energy "
+        "drift of the RK4 reference beside it, and the verdict against the tolerance its "
+        "experiment file states. The figures follow, one per page."});
+    std::size_t count = 0, failed = 0;
+    std::vector<plot::Block> tables;
+    for (const Rendered& r : figures) {
+        if (r.built.metrics.empty()) continue;
+        plot::Table table;
+        table.header = {"case", "max error", "RK4 energy drift", "tolerance", "result"};
+        table.align = {plot::ColumnAlign::left, plot::ColumnAlign::right, plot::ColumnAlign::right,
+                       plot::ColumnAlign::right, plot::ColumnAlign::center};
         for (const Metric& m : r.built.metrics) {
+            ++count;
             failed += m.passed() ? 0 : 1;
-            table.rows.push_back({plot::escape_markup(r.experiment.name), m.name, short_number(m.value),
+            table.rows.push_back({m.name, short_number(m.value),
                                   m.energy_drift == 0 ? "—" : short_number(m.energy_drift),
                                   short_number(m.tolerance), m.passed() ? "pass" : "<b>FAIL</b>"});
         }
-    if (table.rows.empty()) {
-        page.blocks.push_back(plot::Paragraph{"No figure in this report carries a validation metric."});
-    } else {
-        page.blocks.push_back(plot::Paragraph{fmt::format("{} of {} comparisons within tolerance.",
-                                                          table.rows.size() - failed, table.rows.size())});
-        page.blocks.push_back(std::move(table));
+        tables.push_back(plot::Heading{plot::escape_markup(r.experiment.name)});
+        tables.push_back(std::move(table));
     }
+    if (count == 0) {
+        page.blocks.push_back(plot::Paragraph{"No figure in this report carries a validation metric."});
+        return page;
+    }
+    page.blocks.push_back(plot::Paragraph{fmt::format("{} of {} comparisons within tolerance.", count - failed, count)});
+    for (auto& block : tables) page.blocks.push_back(std::move(block));
     return page;
 }
 

@@ -8,8 +8,11 @@ add_executable(cli_tests
   test_params.cpp
   test_solve.cpp
   test_spacecraft.cpp
+  test_run.cpp
 )
 target_link_libraries(cli_tests PRIVATE catch_main Catch2::Catch2 yaml-cpp Boost::headers)
-target_compile_definitions(cli_tests PRIVATE QUARTIC_REPORT_BIN="$<TARGET_FILE:quartic-report>")
+target_compile_definitions(cli_tests PRIVATE QUARTIC_REPORT_BIN="$<TARGET_FILE:quartic-report>"
+  QUARTIC_FIGURES="${PROJECT_SOURCE_DIR}/figures"
+  QUARTIC_REPORT_TESTS="${PROJECT_SOURCE_DIR}/tests/report")
 add_dependencies(cli_tests quartic-report)
 catch_discover_tests(cli_tests)

@@ -95,7 +95,8 @@ CaseOutcome draw_case(plot::Axes& ax, const SeparatrixCase& c, const SeparatrixS
     ax.y.min = std::min(0.0, *lo);
     ax.y.max = std::max(0.0, *hi) + 0.08 * (std::max(0.0, *hi) - std::min(0.0, *lo));
 
-    const std::string name = case_text(c, E, false, 0);
+    // The metric's name without the "Separatrix: " of the title (the table names the figure).
+    const std::string name = case_text(c, E, false, 0).substr(std::string("Separatrix: ").size());
     CaseOutcome out;
     out.metrics.push_back({name + ": continuum integral − closed form", integral_error, tolerance, 0});
     out.metrics.push_back({name + ": RK4 − closed form", rk4.max_error, tolerance, rk4.rk4.energy_drift});

@@ -149,7 +149,7 @@ BuiltFigure build_wick(const Experiment& e, const WickSpec& spec, const plot::St
         auto& dots = right.markers(c.dots_t, c.dots_q, "RK4 on " + inverted);
         dots.color = style.text;
         dots.size = 0.75 * style.lines.marker_size;
-        out.metrics.push_back({"Wick (0, −1) " + b->name + ": |RK4 − closed form| / max(|q|, √ε)",
+        out.metrics.push_back({"(0, −1) " + b->name + ": RK4 − closed form, relative to max(|q|, √ε)",
                                c.max_relative_error, e.figure.tolerance, c.rk4.energy_drift});
         branches.push_back(Json::object({{"branch", b->name},
                                          {"energy", b->energy},

@@ -79,6 +79,8 @@ TEST_CASE("separatrix: the continuum integral is the closed form to 1e-12 for |�
         CHECK(areas.front()->baseline == 0);
     });
     REQUIRE(b.metrics.size() == 4);
+    CHECK(b.metrics[0].name == "(σ, γ) = (+1, " + minus + "1), ε = 0: continuum integral " + minus + " closed form");
+    CHECK(b.metrics[3].name == "(σ, γ) = (" + minus + "1, +1), ε = ½: RK4 " + minus + " closed form");
     CHECK(b.metrics[0].value < 1e-12);
     CHECK(b.metrics[2].value < 1e-12);
 }

@@ -124,6 +124,8 @@ TEST_CASE("wick: RK4 on U = -x² lies on the bounce and transit, forward and bac
         CHECK(after);
     }
     REQUIRE(b.metrics.size() == 2);
+    CHECK(b.metrics[0].name.find("(0, " + minus + "1) bounce: RK4 " + minus + " closed form") == 0);
+    CHECK(b.metrics[1].name.find("(0, " + minus + "1) transit") == 0);
     for (const Metric& m : b.metrics) {
         INFO(m.name << ": " << m.value << ", drift " << m.energy_drift);
         CHECK(m.passed());

@@ -127,10 +127,9 @@ void write_report_pdf(const std::vector<Rendered>& figures, const std::filesyste
     for (const Rendered& r : figures) {
         plot::Figure fig = r.built.figure;
         const FigureSettings& s = r.experiment.figure;
-        std::string caption = s.title.empty() ? "" : "<b>" + plot::escape_markup(s.title) + ".</b> ";
-        caption += plot::escape_markup(s.caption);
-        if (!caption.empty()) {
-            fig.caption = caption;
+        // The title is the figure's suptitle already; the caption goes below the panels.
+        if (!s.caption.empty()) {
+            fig.caption = plot::escape_markup(s.caption);
             fig.height_in += 0.9;  // room for the caption below the panels
         }
         pages.push_back(std::move(fig));

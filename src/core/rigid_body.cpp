@@ -5,6 +5,7 @@
 #include <limits>
 #include <numbers>
 
+#include "core/detail/exact.hpp"
 #include "core/detail/messages.hpp"
 #include "core/detail/spectral_build.hpp"
 #include "core/elliptic.hpp"
@@ -86,9 +87,24 @@ std::array<int, 3> principal_axes(const Vec3& I)
     return user;
 }
 
-// The scaled rates of eq:asym_euler for sorted moments I1 >= I2 >= I3 and the
-// constants C1 = y1² + y2², C3 = y2² + y3² (Method, sec:method_spacecraft). The
-// difference C1 - C3 = (|y1| - |y3|)(|y1| + |y3|) is formed without cancellation.
+// C1 - C3 = a²ω1² - c²ω3² = (I1 - I3)/(I1 I2 I3) · [I1 (I1 - I2) ω1² - I3 (I2 - I3) ω3²]
+// (the scalings of eq:asym_euler), the bracket a polynomial in the doubles evaluated
+// exactly (detail/exact.hpp) and rounded once: the difference keeps its relative
+// accuracy, and its exact sign, however close to the separatrix. (From the rounded
+// scaled rates it would carry an error ~1e-16 C/|C1 - C3|, which feeds T.)
+double exact_C1_minus_C3(const Vec3& I, const Vec3& w)
+{
+    const detail::Expansion w1 = detail::exact_square(w[0]), w3 = detail::exact_square(w[2]);
+    detail::Expansion bracket = w1 * I[0] * I[0];
+    bracket.add(w1 * I[0] * -I[1]);
+    bracket.add(w3 * I[2] * I[2]);
+    bracket.add(w3 * I[1] * -I[2]);
+    return bracket.value() * ((I[0] - I[2]) / (I[0] * I[1] * I[2]));
+}
+
+// The scaled rates of eq:asym_euler for sorted moments I1 > I2 > I3 and the
+// constants C1 = y1² + y2², C3 = y2² + y3² (Method, sec:method_spacecraft), with
+// C1 - C3 exact to rounding.
 struct ScaledRates {
     Vec3 scale{}, y{};
     double C1 = 0, C3 = 0, C1_minus_C3 = 0;
@@ -103,7 +119,10 @@ ScaledRates scaled_rates(const Vec3& I, const Vec3& w)
     const auto [y1, y2, y3] = s.y;
     s.C1 = std::fma(y1, y1, y2 * y2);
     s.C3 = std::fma(y3, y3, y2 * y2);
-    s.C1_minus_C3 = (std::abs(y1) - std::abs(y3)) * (std::abs(y1) + std::abs(y3));
+    // |C1 - C3| <= Cmax, which the separately rounded C may break by an ulp near a
+    // steady spin (Cmin ~ 0).
+    const double d = exact_C1_minus_C3(I, w);
+    s.C1_minus_C3 = std::copysign(std::min(std::abs(d), std::max(s.C1, s.C3)), d);
     return s;
 }
 
@@ -328,17 +347,39 @@ void TorqueFreeBody::solve_asymmetric(double tol)
     // at the bottom of its well, where a state-based placement loses its modulus.
     const int odd = branch_ == Branch::c1_greater ? 2 : 0, even = 2 - odd;
     const Vec3 dy = scaled_rate_derivative(s.y);
-    motions_.assign(1, Motion::from_state(q[odd].u, s.y[odd], dy[odd], tol));
+    // The state places the phase: y_o(t) = sign · canonical(t + shift). The canonical
+    // motion itself is built from the exact ℰ (Motion::canonical): near the separatrix
+    // ℰ = C3 (C1 - C3)/2 is far smaller than the terms of v²/2 + U(x) at the state, so
+    // the energy recomputed from a rounded c2 and state would carry a relative error
+    // ~1e-16 |U(x0)|/ℰ into T, and with it an error growing with t.
+    const Motion placed = Motion::from_state(q[odd].u, s.y[odd], dy[odd], tol);
+    odd_sign_ = placed.sign();
+    odd_shift_ = placed.time_shift();
+    motions_.assign(1, Motion::canonical(q[odd].u, q[odd].energy, tol));
+    refine_shift(q[odd].u, s.y[odd], dy[odd]);
     // Spectra from the exact invariants: ℰ and D = c2² + 2ℰ = (C3/2)² (axis 1) or
     // (C1/2)² (axis 3), eq:proof_space_class.
     const Vec3 D = {s.C3 * s.C3 / 4, 0.0, s.C1 * s.C1 / 4};
     for (int p : {odd, even}) {
         const Classification kind{archetype_of(q[p].u), 1,
                                   p == odd ? Regime::odd : Regime::even_dc};
-        const double sign = p == odd ? motions_[0].sign() : std::copysign(1.0, s.y[p]);
+        const double sign = p == odd ? odd_sign_ : std::copysign(1.0, s.y[p]);
         fill_spectrum(axes_[user[p]], detail::spectral_params(q[p].u, q[p].energy, D[p], kind),
                       sign * handedness_ / s.scale[p], s.y[p], tol);
     }
+}
+
+// The state's own shift came with the modulus of its rounded energy. One Gauss-Newton
+// step along the accurate orbit, whose tangent in the phase plane is (v, -U'(x)), moves
+// sign · canonical(shift) onto the state (x0, v0).
+void TorqueFreeBody::refine_shift(const Quartic& u, double x0, double v0)
+{
+    const Motion& m = motions_[0];
+    const double x = odd_sign_ * m.position(odd_shift_);
+    const double v = odd_sign_ * m.velocity(odd_shift_);
+    const double a = force(u, x);
+    const double norm2 = v * v + a * a;
+    if (norm2 > 0) odd_shift_ += ((x0 - x) * v + (v0 - v) * a) / norm2;
 }
 
 // C1 = C3 = C (eq:spectral_sep in the scaled rates): with u = u0 + sqrt(C) t,
@@ -428,9 +469,9 @@ Vec3 TorqueFreeBody::scaled_omega(double t) const
         // y_e keeps its sign, and y2 = -y_o'/y_e by eq:asym_euler (y3' = -y1 y2,
         // y1' = -y2 y3); y_e² >= |C1 - C3| > 0, so nothing is divided by zero.
         const int odd = branch_ == Branch::c1_greater ? 2 : 0, even = 2 - odd;
-        y[odd] = motions_[0].position(t);
+        y[odd] = odd_sign_ * motions_[0].position(t + odd_shift_);
         y[even] = std::copysign(std::sqrt(std::abs(C1_minus_C3_) + y[odd] * y[odd]), y0_[even]);
-        y[1] = -motions_[0].velocity(t) / y[even];
+        y[1] = -odd_sign_ * motions_[0].velocity(t + odd_shift_) / y[even];
     } else if (branch_ == Branch::separatrix && y0_[0] != 0) {
         const double u = sep_phase_ + sep_rate_ * t;
         const double sech = 1 / std::cosh(u);

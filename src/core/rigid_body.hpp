@@ -34,7 +34,8 @@ struct BodyAxis {
 // sorting; when that sorting is an odd permutation of the user's axes the principal
 // frame is left-handed and ω is negated there, since eq:asym_euler holds in a
 // right-handed frame only. The stable axis on the odd branch (3 when C1 > C3, 1 when
-// C3 > C1) is Motion::from_state of its quartic; the even_dc axis follows from
+// C3 > C1) is Motion::canonical of its quartic at the exact ℰ, placed by the sign and
+// time shift of Motion::from_state; the even_dc axis follows from
 // y_e² = |C1 - C3| + y_o² and the intermediate one from eq:asym_euler (y2 = -y_o'/y_e).
 // Every axis's parameters come from the exact invariants of eq:proof_space_class
 // (ℰ and D = c2² + 2ℰ from C1, C3 and C1 - C3), not from a state: the intermediate
@@ -69,6 +70,7 @@ private:
     void solve_separatrix(double tol);
     void solve_symmetric(double tol);
     void rescale_outputs();
+    void refine_shift(const Quartic& u, double x0, double v0);
     Vec3 scaled_omega(double t) const;  // ω̂ at scaled time, in the scaled units
 
     // Moments and ω(0) divided by powers of two that bring their largest into [1, 2);
@@ -78,10 +80,13 @@ private:
     double E_ = 0, L2_ = 0, C1_ = 0, C3_ = 0, T_ = 0, Omega0_ = 0;
     Branch branch_ = Branch::separatrix;
     std::array<BodyAxis, 3> axes_{};
-    // Asymmetric, C1 != C3: the motion of the odd stable axis (Motion::from_state); the
-    // other two follow from it, C1 - C3 and eq:asym_euler.
+    // Asymmetric, C1 != C3: the canonical motion of the odd stable axis at its exact ℰ,
+    // placed by the sign and time shift of Motion::from_state; the other two follow
+    // from it, C1 - C3 and eq:asym_euler.
     std::vector<Motion> motions_;
-    double C1_minus_C3_ = 0;          // (|y1| - |y3|)(|y1| + |y3|), scaled units
+    int odd_sign_ = 1;
+    double odd_shift_ = 0;
+    double C1_minus_C3_ = 0;          // exact to rounding, scaled units
     std::array<int, 3> order_{};      // principal index (0, 1, 2) of each user axis
     double handedness_ = 1;           // -1 when sorting the moments reflects the frame
     Vec3 y0_{};                       // scaled rates at t = 0 (principal order)

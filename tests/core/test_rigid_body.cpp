@@ -165,21 +165,16 @@ TEST_CASE("omega(t) matches mpmath's integration of Euler's equations", "[rigid_
             scale = std::max(scale, norm(c.w[j]));
             for (int i = 0; i < 3; ++i) err = std::max(err, std::abs(w[i] - c.w[j][i]));
         }
-        // spacecraft_T32 sits at C1/C3 - 1 = 1.8e-6: there T depends on C1 - C3 = 1 - k²,
-        // which one rounding of ω3 moves by 1.1e-10 relative (the problem's own condition
-        // number, not the method's), i.e. ~1e-10 of |ω| over the sampled 3 periods.
-        const double tol = c.name == "spacecraft_T32" ? 1e-9 : 1e-12;
         INFO(c.name << ": branch " << to_string(b.branch()) << ", max error / |omega| = "
                     << err / scale);
-        CHECK(err <= tol * scale);
-        if (c.name != "spacecraft_T32") worst = std::max(worst, err / scale);
+        CHECK(err <= 1e-12 * scale);
+        worst = std::max(worst, err / scale);
         if (std::isfinite(c.T))
             CHECK(b.T() == Approx(c.T).epsilon(1e-12));
         else
             CHECK(b.T() == std::numeric_limits<double>::infinity());
     }
-    WARN("worst spectral omega(t) error against mpmath (|C1/C3 - 1| >= 1e-4): " << worst
-                                                                              << " of |omega|");
+    WARN("worst spectral omega(t) error against mpmath: " << worst << " of |omega|");
 }
 
 TEST_CASE("The paper's spacecraft set-up y(0) = (1, 0, k) gives T = 8, 16, 32", "[rigid_body]")
@@ -211,10 +206,7 @@ TEST_CASE("The paper's spacecraft set-up y(0) = (1, 0, k) gives T = 8, 16, 32", 
         CHECK(std::abs(b.T() - T) <= T * (1e-12 + conditioning));
         // ... and to 1e-12 of the period of that state itself (40-digit K).
         CHECK(b.T() == Approx(double(4 * boost::math::ellint_1(kl))).epsilon(1e-12));
-        // Axes 1 and 3 take their energy from their state (Motion::from_state), where
-        // c2 = (C3 - 2 C1)/2 is rounded: their T is that of a state one ulp away.
-        for (const auto& a : b.axes())
-            CHECK(std::abs(a.params.T - b.T()) <= b.T() * (1e-12 + conditioning));
+        for (const auto& a : b.axes()) CHECK(a.params.T == Approx(b.T()).epsilon(1e-12));
     }
 }
 
@@ -454,6 +446,7 @@ TEST_CASE("RK4 on Euler's equations agrees with the spectral solution", "[rigid_
     double worst = 0, worst_drift = 0;
     for (const std::string name : {"generic_unordered", "intermediate_first", "close_moments",
                                    "near_separatrix_C1_gt", "near_separatrix_C3_gt",
+                                   "near_separatrix_generic_C1_gt",
                                    "symmetric_oblate_middle", "spacecraft_T8"}) {
         const BodyCase& c = find_case(cases, name);
         const TorqueFreeBody b(c.I, c.w0);

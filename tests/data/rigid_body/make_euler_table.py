@@ -105,6 +105,13 @@ def cases():
         C1 = y1 ** 2 + y2 ** 2
         y3 = mp.sqrt(C1 / ratio - y2 ** 2)
         yield name, I, omega_from_y(I, (y1, y2, y3))
+    # Near the separatrix with every rate of order one: the terms of each axis's energy
+    # are then ~1e4 to 1e6 times the energy itself.
+    for name, I, ratio in (('near_separatrix_generic_C1_gt', (2.5, 1.5, 4.0), 1 + mp.mpf('1e-6')),
+                           ('near_separatrix_generic_C3_gt', (7.0, 2.0, 4.0), 1 - mp.mpf('1e-5'))):
+        y1, y2 = mp.mpf('0.6'), mp.mpf('0.5')
+        y3 = mp.sqrt((y1 ** 2 + y2 ** 2) / ratio - y2 ** 2)
+        yield name, I, omega_from_y(I, (y1, y2, y3))
     # C1 = C3 exactly in doubles: the scalings of SPACECRAFT are powers of two, so
     # y = (0.6, 0.8, 0.6) is exact; once as given, once with the frame reflected.
     yield 'separatrix', SPACECRAFT, omega_from_y(SPACECRAFT, (0.6, 0.8, 0.6))

@@ -510,7 +510,12 @@ TrajectoryBody rk4_rigid_body(const Vec3& inertia, const Vec3& omega0,
 {
     check_body("quartic::core::rk4_rigid_body", inertia, omega0);
     detail::require_step(dt, "rk4_rigid_body");
-    const auto [E0, L0] = energy_and_momentum(inertia, omega0);
+    // In the normalized units of TorqueFreeBody (ω̂ = ω/r at τ = r t, exact powers of
+    // two), so that products of rates cannot overflow or underflow.
+    const Normalized n = normalized(inertia, omega0);
+    const auto [E0, L0] = energy_and_momentum(n.I, n.w);
+    std::vector<double> scaled_times(times.begin(), times.end());
+    for (double& t : scaled_times) t *= n.rate;
     TrajectoryBody out;
     out.t.assign(times.begin(), times.end());
     out.omega.resize(times.size());
@@ -518,9 +523,9 @@ TrajectoryBody rk4_rigid_body(const Vec3& inertia, const Vec3& omega0,
     // Compensated always: near the Dzhanibekov separatrix a plain double update has the
     // round-off floor of rk4_grid.hpp, and the rigid body is not on a hot path.
     detail::sample_rk4<detail::CompensatedRK4<Vec3>>(
-        EulerSystem(inertia), omega0, times, dt, [&](std::size_t i, const Vec3& w) {
-            out.omega[i] = w;
-            const auto [E, L2] = energy_and_momentum(inertia, w);
+        EulerSystem(n.I), n.w, scaled_times, dt * n.rate, [&](std::size_t i, const Vec3& w) {
+            for (int j = 0; j < 3; ++j) out.omega[i][j] = w[j] * n.rate;
+            const auto [E, L2] = energy_and_momentum(n.I, w);
             out.energy_drift = std::max(out.energy_drift, std::abs(E - E0) / E0);
             out.momentum_drift = std::max(out.momentum_drift, std::abs(L2 - L0) / L0);
         });

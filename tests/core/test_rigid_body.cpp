@@ -419,8 +419,15 @@ TEST_CASE("Scaling omega by r scales time by 1/r; scaling the moments changes no
             CHECK(b.axes()[i].dc / r == Approx(ref.axes()[i].dc).margin(1e-14));
             CHECK(b.axes()[i].params.Omega0 / r == Approx(ref.axes()[i].params.Omega0));
         }
-        CHECK(quartic::core::default_rk4_step(I, {r * w0[0], r * w0[1], r * w0[2]}) ==
-              Approx(quartic::core::default_rk4_step(I, w0) / r));
+        const Vec3 w_r{r * w0[0], r * w0[1], r * w0[2]};
+        const double dt = quartic::core::default_rk4_step(I, w_r);
+        CHECK(dt == Approx(quartic::core::default_rk4_step(I, w0) / r));
+        // RK4 too (at r = 1e-200 the products of rates would underflow to 0)
+        const std::vector<double> times{3.0 / r, -7.0 / r};
+        const auto tr = quartic::core::rk4_rigid_body(I, w_r, times, dt);
+        for (std::size_t j = 0; j < times.size(); ++j)
+            for (int i = 0; i < 3; ++i)
+                CHECK(tr.omega[j][i] / r == Approx(b.omega(times[j])[i] / r).margin(1e-10));
     }
 }
 

@@ -9,7 +9,7 @@ author: quartic-report
 caption: >-
   Left: the flip interval T/2 against δ = 1 − C3/C1 (C1 = 1). Right: the fraction of the
   period with |ω2| ≥ 0.9 max|ω2|, 1 − F(arcsin 0.9, k)/K(k). Lines: spectral; dots: RK4
-  with 16384 steps per period.
+  with 16384 steps per period; dashed: the separatrix asymptote 2 ln(4/√δ)/√C1.
 size: [8, 4.5]
 dpi: 150
 C1: 1

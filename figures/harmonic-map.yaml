@@ -8,11 +8,12 @@ kind: harmonic_map
 title: Harmonic map of a mass moved along the minor axis
 author: quartic-report
 caption: >-
-  Allowed lines n Ω0 of each axis in their parity channels (odd sine, odd cosine, even
-  cosine + DC), shaded by spectral weight, against the distance of a moving mass;
-  horizontal lines: structural modes; circles: resonant crossings of lines above 1e-3 of
-  the largest weight; dashed: the separatrix, where the DC branch changes axis.
-size: [8, 5]
+  Allowed lines n Ω0 of each body axis (one panel each) in their parity channels (odd
+  sine, odd cosine, even cosine + DC), shaded by spectral weight and hidden below 1e-3 of
+  the largest, against the distance of a moving mass; dotted horizontal lines: structural
+  modes; circles: resonant crossings; vertical dashed line: the separatrix, where every
+  line falls to zero frequency and the DC branch moves from axis 1 to axis 3.
+size: [10, 5]
 dpi: 150
 family:
   sweep: moving_mass

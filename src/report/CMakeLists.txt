@@ -18,6 +18,10 @@ add_library(quartic_report STATIC
   figures/validation.cpp
   figures/separatrix.cpp
   figures/wick.cpp
+  figures/spacecraft.cpp
+  figures/spacecraft_column.cpp
+  figures/harmonic_map.cpp
+  figures/flip_timing.cpp
 )
 target_include_directories(quartic_report PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(quartic_report PUBLIC quartic_core quartic_plot fmt::fmt yaml-cpp)

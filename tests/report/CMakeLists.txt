@@ -9,6 +9,9 @@ add_executable(report_tests
   figures/test_validation.cpp
   figures/test_separatrix.cpp
   figures/test_wick.cpp
+  figures/test_spacecraft.cpp
+  figures/test_harmonic_map.cpp
+  figures/test_flip_timing.cpp
 )
 target_link_libraries(report_tests PRIVATE quartic_report catch_main Catch2::Catch2)
 target_compile_definitions(report_tests PRIVATE QUARTIC_TEST_DATA="${QUARTIC_TEST_DATA}")

@@ -15,6 +15,9 @@ BuiltFigure build_figure(const Experiment& e, const plot::Style& style) {
             else if constexpr (std::is_same_v<Spec, ValidationSpec>) return build_validation(e, spec, style);
             else if constexpr (std::is_same_v<Spec, SeparatrixSpec>) return build_separatrix(e, spec, style);
             else if constexpr (std::is_same_v<Spec, WickSpec>) return build_wick(e, spec, style);
+            else if constexpr (std::is_same_v<Spec, SpacecraftSpec>) return build_spacecraft(e, spec, style);
+            else if constexpr (std::is_same_v<Spec, HarmonicMapSpec>) return build_harmonic_map(e, spec, style);
+            else if constexpr (std::is_same_v<Spec, FlipTimingSpec>) return build_flip_timing(e, spec, style);
             else throw std::logic_error("build_figure: no builder for kind " + std::string(to_string(e.kind)));
         },
         e.spec);

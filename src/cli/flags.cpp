@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "cli/arguments.hpp"
+#include "core/errors.hpp"
 
 namespace quartic::cli {
 
@@ -72,10 +73,13 @@ void read_energy_or_state(const EquationFlags& f, const Flag& energy, Equation& 
             require(f.v0, f.x0);
             const double x0 = parse_finite(f.x0.name, f.x0.text);
             const double v0 = parse_finite(f.v0.name, f.v0.text);
-            if (!std::isfinite(core::energy(eq.u, x0, v0)))
+            try {
+                (void)core::energy(eq.u, x0, v0);  // refuses an energy beyond the doubles
+            } catch (const core::DomainError&) {
                 throw UsageError(fmt::format("{}: the energy of (x0, v0) = ({}, {}) overflows a "
                                              "double",
                                              f.x0.name, x0, v0));
+            }
             eq.state = {x0, v0};
             return;
         }

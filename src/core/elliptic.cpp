@@ -61,6 +61,22 @@ double incomplete_F_at(double s, double c, double k2, double kp2)
     return std::copysign(2 * complete_K(k2, kp2), s) - part;
 }
 
+Nome small_modulus_nome(double k2, double kp2)
+{
+    check_modulus("quartic::core::small_modulus_nome", k2, kp2);
+    if (k2 > kp2)
+        throw detail::domain_error("quartic::core::small_modulus_nome",
+                                   "needs k^2 <= k'^2 (k <= 1/sqrt 2); got k^2 =", k2,
+                                   "and k'^2 =", kp2);
+    // A&S 17.3.21: ε = (1 - sqrt k')/(2(1 + sqrt k')); 1 - sqrt k' = k²/((1 + k')(1 + sqrt k')).
+    const double kp = std::sqrt(kp2);
+    const double rho = 1 / (std::sqrt(2 * (1 + kp)) * (1 + std::sqrt(kp)));
+    const double eps = k2 * rho * rho;
+    const double e4 = (eps * eps) * (eps * eps);
+    const double series = 1 + e4 * (2 + e4 * (15 + e4 * (150 + e4 * 1707)));  // q/ε
+    return {eps * series, rho * std::sqrt(series)};
+}
+
 double incomplete_F(double phi, double k2, double kp2)
 {
     if (!std::isfinite(phi))

@@ -24,4 +24,17 @@ double incomplete_F(double phi, double k2, double kp2);
 // (DLMF 19.25.5, 19.2.10). This is what a time shift from a state (x0, v0) needs.
 double incomplete_F_at(double s, double c, double k2, double kp2);
 
+// The nome q = exp(-πK'/K) of a modulus k <= 1/sqrt2 (k² <= k'², both given), and
+// sqrt(q)/k, which tends to 1/4 as k -> 0 and stays accurate where q underflows.
+// With ε = (1 - sqrt k')/(2(1 + sqrt k')) = k² ρ², ρ = 1/(sqrt(2(1 + k')) (1 + sqrt k'))
+// (formed without cancellation), q = ε (1 + 2ε⁴ + 15ε⁸ + 150ε¹² + 1707ε¹⁶ + ...)
+// (A&S 17.3.21): ε <= 0.0433 here, so the series is exact to 1e-23 relative, and each
+// result errs by a few units in the last place. (exp(-πK'/(2K)) would multiply the
+// rounding of its exponent by the exponent itself, ln(4/k): 690 at k = 1e-300.)
+struct Nome {
+    double q = 0;           // exp(-πK'/K)
+    double root_over_k = 0; // sqrt(q)/k
+};
+Nome small_modulus_nome(double k2, double kp2);
+
 }  // namespace quartic::core

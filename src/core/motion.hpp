@@ -8,6 +8,10 @@
 
 namespace quartic::core {
 
+namespace detail {
+struct UnitParams;
+}
+
 class Motion {
 public:
     // The paper's canonical initial condition at energy E: class 1 (sqrt A1, 0),
@@ -51,7 +55,12 @@ public:
 
 private:
     Motion() = default;
+    // Parameters, series and checks from parameters built in power-of-two units.
+    void assemble(const detail::UnitParams& built, double tol);
     SpectralParams params_;
+    SpectralParams normalized_;  // the same motion in units x = 2^es_ y, t = 2^-el_ τ
+    int es_ = 0;
+    int el_ = 0;
     std::optional<SpectralSeries> series_;
     double shift_ = 0;
     int sign_ = 1;

@@ -79,11 +79,13 @@ double largest_x2(const Quartic& u, double x0, double E)
         const double s = std::sqrt(std::max(disc, 0.0));
         return u.c2 > 0 ? 2 * E / (u.c2 + s) : (s - u.c2) / (2 * u.c4);
     }
-    // c4 < 0: bound only inside the barriers x² < c2/(2|c4|), up to their top (the
-    // separatrix, disc = 0).
+    // c4 < 0: bound only inside the barriers x² <= c2/(2|c4|), up to their top (the
+    // separatrix, disc = 0, also where E rounds a few ulps above the barrier height,
+    // and the state resting on the top).
     const double barrier = u.c2 / (-2 * u.c4);
-    if (!(u.c2 > 0) || !(disc >= 0) || !(x0 * x0 < barrier)) throw unbound();
-    return 2 * E / (u.c2 + std::sqrt(disc));
+    const double rounding = 8 * std::numeric_limits<double>::epsilon() * u.c2 * u.c2;
+    if (!(u.c2 > 0) || !(disc >= -rounding) || !(x0 * x0 <= barrier)) throw unbound();
+    return 2 * E / (u.c2 + std::sqrt(std::max(disc, 0.0)));
 }
 
 // Within this distance of a separatrix the state update is compensated: a double

@@ -4,6 +4,7 @@
 
 #include "core/detail/clenshaw.hpp"
 #include "core/detail/messages.hpp"
+#include "core/detail/spectral_build.hpp"
 
 namespace quartic::core {
 namespace {
@@ -39,8 +40,8 @@ SpectralSeries::SpectralSeries(const SpectralParams& p, double tol)
     // Keep harmonics until the bound on everything left falls below tol x amplitude:
     // sqrt(A1), or on the even_dc branch half the swing sqrt(A1) - sqrt(A2) about dc
     // (A1 - A2 = A1/k², free of cancellation near a well bottom).
-    const double amplitude =
-        odd_ ? std::sqrt(p.A1) : p.A1 / p.k2 / (2 * (std::sqrt(p.A1) + std::sqrt(p.A2)));
+    const double amplitude = odd_ ? detail::amplitude(p)
+                                  : p.A1 / p.k2 / (2 * (std::sqrt(p.A1) + std::sqrt(p.A2)));
     for (int n = odd_ ? 1 : 2; tail_bound(p, n) >= tol * amplitude && tail_bound(p, n) > 0;
          n += 2) {
         const double c = harmonic_coefficient(p, n);
@@ -48,6 +49,18 @@ SpectralSeries::SpectralSeries(const SpectralParams& p, double tol)
         a_.push_back(c);
         da_.push_back(n * omega0_ * c);
     }
+}
+
+SpectralSeries SpectralSeries::rescaled(int ex, int et) const
+{
+    SpectralSeries s = *this;
+    s.omega0_ = std::ldexp(omega0_, et);
+    s.period_ = std::ldexp(period_, -et);
+    s.dc_ = std::ldexp(dc_, ex);
+    for (Harmonic& h : s.terms_) h.coefficient = std::ldexp(h.coefficient, ex);
+    for (double& a : s.a_) a = std::ldexp(a, ex);
+    for (double& a : s.da_) a = std::ldexp(a, ex + et);
+    return s;
 }
 
 namespace {

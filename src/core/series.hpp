@@ -23,6 +23,10 @@ public:
     double dc() const { return dc_; }
     const std::vector<Harmonic>& terms() const { return terms_; }
 
+    // The same series in the units x = 2^ex y, t = 2^-et τ: coefficients times 2^ex,
+    // Ω0 times 2^et; exact while the results are normal doubles.
+    SpectralSeries rescaled(int ex, int et) const;
+
 private:
     double omega0_ = 0;
     double period_ = 0;

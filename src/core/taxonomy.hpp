@@ -27,7 +27,9 @@ struct Scaling {
 
 double potential(const Quartic& u, double x);        // U(x)
 double force(const Quartic& u, double x);            // -U'(x)
-double energy(const Quartic& u, double x, double v); // v²/2 + U(x), rounded once
+// v²/2 + U(x), rounded once (twice when it is subnormal). Throws DomainError for a
+// non-finite input and when the energy overflows a double, naming the state.
+double energy(const Quartic& u, double x, double v);
 
 Archetype archetype_of(const Quartic& u);             // (sign c4, sign c2)
 Scaling scaling_of(const Quartic& u);                 // Appendix A

@@ -258,7 +258,11 @@ TEST_CASE("RK4 refuses bad steps, times and unbound motions", "[rk4]")
     CHECK_NOTHROW(default_rk4_step(Quartic{0.5, -1.0}, 0.0, 0.0));  // the barrier top
     // on the separatrices themselves the step stays positive and finite
     for (const double dt : {default_rk4_step(Quartic{0.5, -1.0}, 0.0, 0.0),
-                            default_rk4_step(Quartic{-0.5, 1.0}, 0.0, 1.0)}) {
+                            default_rk4_step(Quartic{-0.5, 1.0}, 0.0, 1.0),
+                            // (-1,+1) resting on a barrier top, E = 1/2 exactly
+                            default_rk4_step(Quartic{-0.5, 1.0}, -1.0, 0.0),
+                            // v0 = 1 + 1 ulp: E rounds above the barrier height
+                            default_rk4_step(Quartic{-0.5, 1.0}, 0.0, std::nextafter(1.0, 2.0))}) {
         CHECK(dt > 0);
         CHECK(std::isfinite(dt));
     }

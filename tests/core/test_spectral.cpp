@@ -92,8 +92,12 @@ TEST_CASE("decay is kappa Omega0 / Omega_L and the coefficients are its exponent
     CHECK(p.dc == Approx(p.Omega0 / p.zeta).epsilon(1e-16));
     const SpectralParams s = spectral_params(bb(-1, 1), 0.3);
     CHECK(harmonic_coefficient(s, 2) == 0);
+    // The closed form carries the rounding of decay amplified by n decay coth(n decay)
+    // (about 10 ulp here); the coefficient itself comes from the nome (DLMF 22.11).
+    const double conditioning = 5 * s.decay / std::tanh(5 * s.decay) + 4;
     CHECK(harmonic_coefficient(s, 5) ==
-          Approx(2 * s.Omega0 / (s.zeta * std::sinh(5 * s.decay))).epsilon(1e-15));
+          Approx(2 * s.Omega0 / (s.zeta * std::sinh(5 * s.decay)))
+              .epsilon(conditioning * std::numeric_limits<double>::epsilon()));
     CHECK(harmonic_kind(s) == Kind::sin);
     CHECK(harmonic_kind(p) == Kind::cos);
     // Far down the comb cosh would overflow; the e^{-x} form underflows gracefully.

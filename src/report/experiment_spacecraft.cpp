@@ -40,7 +40,11 @@ bool read_normalized(MapReader& r, SpacecraftColumn& c) {
     }
     core::NormalizedBody b;
     try {
-        b = core::normalized_body(*C1, *T, *given);
+        // The plateau start (sqrt(k'²), k, 0) carries the orbit by k'², the small number
+        // near the separatrix, so the period is the one asked for to round-off; the
+        // paper's start (1, 0, k) would round k and miss T = 32 by 3e-12 relative. Both
+        // lie on the same orbit, and the figure is drawn from its canonical phase.
+        b = core::normalized_body(*C1, *T, *given, core::StartPhase::plateau);
     } catch (const core::DomainError& e) {
         r.diagnostics().error(r.field("T")->at,
                               fmt::format("expected {} to be a period the normalized form can "

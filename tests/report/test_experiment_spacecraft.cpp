@@ -35,9 +35,13 @@ TEST_CASE("figures/fig2-spacecraft.yaml: the paper's three normalized bodies", "
         INFO("column " << i + 1);
         CHECK(c.normalized);
         CHECK(c.C1 == 1);
-        // y(0) = (1, 0, k) with the moments (8, 5, 3): ω(0) = (1, 0, 2k), 4K(k) = T.
+        // The plateau start y(0) = (k', k, 0) with the moments (8, 5, 3), where
+        // y = (ω1, -ω2/2, ω3/2): ω(0) = (k', -2k, 0) on the orbit y1² + y2² = C1, 4K(k) = T.
         CHECK(c.inertia == core::Vec3{8, 5, 3});
-        CHECK(c.omega0 == core::Vec3{1, 0, 2 * c.k});
+        CHECK(c.omega0[1] == -2 * c.k);
+        CHECK(c.omega0[2] == 0);
+        CHECK(c.omega0[0] > 0);
+        CHECK(c.omega0[0] * c.omega0[0] + c.k * c.k == Approx(c.C1).epsilon(1e-15));
         CHECK(c.C3 == c.k * c.k);
         CHECK(4 * boost::math::ellint_1(c.k) == Approx(periods[i]).epsilon(4e-12));
         CHECK(c.T == Approx(periods[i]).epsilon(4e-12));

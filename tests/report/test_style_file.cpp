@@ -29,7 +29,8 @@ std::string diagnostic_of(const std::filesystem::path& file) {
 
 TEST_CASE("the paper style sheet equals the built-in paper style", "[style_file]") {
     const plot::Style sheet = report::load_style(QUARTIC_TEMPLATES "/paper-style.yaml");
-    CHECK(sheet == plot::Style{});
+    const plot::Style paper;
+    CHECK(sheet == paper);
 }
 
 TEST_CASE("a sheet changes only the keys it names", "[style_file]") {

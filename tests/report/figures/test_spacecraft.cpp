@@ -165,19 +165,17 @@ TEST_CASE("spacecraft: the paper's Fig. 2, clocks, coefficients and their agreem
         INFO("T = " << asked[c]);
         const Json& col = columns[c];
         const double k = number(col, "k"), T = number(col, "T");
-        CHECK(number(col, "C1") == 1);
+        // C1 and k of the state drawn, (k', k, 0) rounded: the paper's values to round-off.
+        CHECK(number(col, "C1") == Approx(1).epsilon(1e-15));
         CHECK(number(col, "C3") == Approx(k * k).epsilon(1e-15));
         CHECK(text(col, "branch") == "C1>C3");
         CHECK(number(col, "Omega0") == Approx(2 * std::numbers::pi / T).epsilon(1e-15));
-        // The JSON's T is the period of the state drawn, y(0) = (1, 0, k) with k a double:
-        // 4K(k) to round-off.
-        CHECK(T == Approx(4 * K_of(k)).epsilon(1e-14));
-        // That state's period is the one asked for as closely as a double k allows: within
-        // half the step in T between neighbouring doubles k. At T = 8 and 16 that is far
-        // below 1e-12; at T = 32 (1 - k = 9e-7) a step of k moves T by 2.2e-10.
+        // The JSON's T is the period of the state drawn, the plateau start
+        // (sqrt(k'²), k, 0), whose orbit is fixed by k'² exactly: 4K(k) to the rounding
+        // of k, and the period asked for to 1e-12.
         const double step = std::abs(4 * K_of(std::nextafter(k, 2.0)) - 4 * K_of(k));
-        CHECK(std::abs(T - asked[c]) <= step / 2 + 4 * asked[c] * 1e-16);
-        if (c < 2) CHECK(std::abs(T - asked[c]) <= 1e-12 * asked[c]);
+        CHECK(std::abs(T - 4 * K_of(k)) <= step + 4 * asked[c] * 1e-16);
+        CHECK(std::abs(T - asked[c]) <= 1e-12 * asked[c]);
         // The three axes and their channels (eq:proof_space_class, C1 > C3).
         const auto& axes = items(member(col, "axes"));
         REQUIRE(axes.size() == 3);
@@ -198,7 +196,7 @@ TEST_CASE("spacecraft: the paper's Fig. 2, clocks, coefficients and their agreem
         }
         // Heights against DLMF 22.11 (the figure draws y = (ω1, -ω2/2, ω3/2)).
         const Clock clock = clock_of(spec.columns[c].inertia, spec.columns[c].omega0);
-        CHECK(clock.k == k);
+        CHECK(clock.k == Approx(k).epsilon(1e-15));
         check_parity(b.figure.panel(1, int(c)), clock, 4);
         check_weights(b.figure.panel(1, int(c)), clock);
         CHECK(number(col, "max_error") <= e.figure.tolerance);

@@ -53,6 +53,32 @@ TEST_CASE("motions from arbitrary (x0, v0) match mpmath to 1e-13", "[motion]")
     check_trajectory_errors(e, 1e-13);
 }
 
+TEST_CASE("motions of amplitude 2^-600 to 2^300: the table rescaled (Appendix A)", "[motion]")
+{
+    // X = λ x, T = τ t with λ, τ powers of two: c4' = c4/(λ²τ²), c2' = c2/τ²,
+    // (X0, V0) = (λ x0, λ v0/τ), and X(T) = λ x(T/τ), exactly. Amplitudes, rates and
+    // energies from 2^-1800 (below the doubles' normal range) to 2^1000.
+    const ReferenceTable t("core/motion_state.csv");
+    for (const auto& [ls, ts] : {std::pair{-500, 0}, std::pair{-600, 300}, std::pair{300, -200},
+                                 std::pair{0, 400}, std::pair{0, -400}}) {
+        INFO("lambda = 2^" << ls << ", tau = 2^" << ts);
+        const auto e = compare_trajectories(t, [ls, ts](const ReferenceTable& t, std::size_t i) {
+            const Quartic u{std::ldexp(t.number(i, "c4"), -2 * ls - 2 * ts),
+                            std::ldexp(t.number(i, "c2"), -2 * ts)};
+            const Motion m = Motion::from_state(u, std::ldexp(t.number(i, "x0"), ls),
+                                                std::ldexp(t.number(i, "v0"), ls - ts));
+            return Trajectory{[m, ls, ts](double tt) {
+                                  return std::ldexp(m.position(std::ldexp(tt, ts)), -ls);
+                              },
+                              [m, ls, ts](double tt) {
+                                  return std::ldexp(m.velocity(std::ldexp(tt, ts)), ts - ls);
+                              },
+                              std::ldexp(m.params().T, -ts)};
+        });
+        check_trajectory_errors(e, 1e-13);
+    }
+}
+
 TEST_CASE("from_state is the canonical motion shifted and signed", "[motion]")
 {
     for (const auto& [u, x0, v0] :

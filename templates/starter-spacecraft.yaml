@@ -31,8 +31,8 @@ numerical_spectrum: true # RK4's Fourier coefficients over the lines
 frequency_range: [0, 4]  # the spectrum panels' frequency axis
 weight_range: [1e-3, 10] # the spectrum panels' logarithmic weight axis
 periods: 1               # time panels: periods drawn
-samples: 400             # time panels: line points
-markers: 33              # time panels: RK4 dots
+samples: 400             # time panels: points of the RK4 lines
+markers: 33              # time panels: spectral-series dots
 fourier_samples: 512     # RK4 samples per period for the Fourier projection
 rk4_steps: 32768         # RK4 steps per period
 relative_tolerance: 1e-6 # relative agreement of every harmonic above 1e-6 of the largest

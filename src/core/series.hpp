@@ -1,5 +1,6 @@
 #pragma once
 // The Fourier series of eq:spectral_osc, summed by Clenshaw's recurrence.
+#include <span>
 #include <vector>
 
 #include "core/spectral.hpp"
@@ -18,6 +19,11 @@ public:
 
     double value(double t) const;       // q(t)
     double derivative(double t) const;  // dq/dt
+
+    // q and dq/dt at many times, out[i] at t[i] (equal sizes): the same numbers as
+    // value and derivative, several times per recurrence for throughput.
+    void values(std::span<const double> t, std::span<double> out) const;
+    void derivatives(std::span<const double> t, std::span<double> out) const;
 
     double Omega0() const { return omega0_; }
     double dc() const { return dc_; }

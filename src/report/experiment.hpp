@@ -142,8 +142,8 @@ struct SpacecraftSpec {
     Interval frequency_range{0, 4};  // the spectrum panels' frequency axis
     Interval weight_range{1e-3, 10}; // the spectrum panels' (logarithmic) weight axis
     double periods = 1;              // time panels: periods drawn
-    int samples = 400;               // time panels: line points
-    int markers = 33;                // time panels: RK4 dots
+    int samples = 400;               // time panels: points of the RK4 lines
+    int markers = 33;                // time panels: spectral dots
     int fourier_samples = 512;       // RK4 samples per period for the Fourier projection
     long rk4_steps = 32768;          // RK4 steps per period
     double relative_tolerance = 1e-6;  // relative agreement of the significant harmonics

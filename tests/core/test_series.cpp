@@ -6,6 +6,7 @@
 #include <map>
 #include <numbers>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,44 @@ TEST_CASE("the series equals the Jacobi solution to 1e-13 of the amplitude", "[s
                           [s](double t) { return s.derivative(t); }, p.T};
     });
     check_trajectory_errors(e, 1e-13);
+}
+
+TEST_CASE("values and derivatives at many times: the Jacobi table, and value() bit for bit",
+          "[series]")
+{
+    // Per motion of motion_canonical.csv all its times at once (lanes of four and a
+    // remainder), against mpmath and against the one-point evaluation.
+    const ReferenceTable t("core/motion_canonical.csv");
+    WorstError x_err, v_err;
+    int differing = 0;
+    for (std::size_t i = 0; i < t.size();) {
+        std::size_t j = i;
+        while (j < t.size() && t.text(j, "label") == t.text(i, "label")) ++j;
+        const SpectralParams p =
+            spectral_params({t.number(i, "c4"), t.number(i, "c2")}, t.number(i, "E"));
+        const SpectralSeries s(p);
+        std::vector<double> times;
+        for (std::size_t r = i; r < j; ++r) times.push_back(t.number(r, "t"));
+        std::vector<double> x(times.size()), v(times.size());
+        s.values(times, x);
+        s.derivatives(times, v);
+        for (std::size_t r = i; r < j; ++r) {
+            const std::size_t n = r - i;
+            const std::string at = quartic::test::label_and_time(t, r);
+            x_err.update(std::abs(x[n] - t.number(r, "x")) / t.number(r, "amplitude"), at);
+            v_err.update(std::abs(v[n] - t.number(r, "v")) / t.number(r, "vmax"), at);
+            differing += x[n] != s.value(times[n]) || v[n] != s.derivative(times[n]);
+        }
+        i = j;
+    }
+    INFO("x: " << x_err.describe());
+    INFO("v: " << v_err.describe());
+    CHECK(x_err.value <= 1e-13);
+    CHECK(v_err.value <= 1e-13);
+    CHECK(differing == 0);
+    const SpectralSeries s(spectral_params(bb(1, 1), 1.0));
+    std::vector<double> two(2), three(3);
+    CHECK_THROWS_AS(s.values(two, three), std::invalid_argument);
 }
 
 TEST_CASE("the number of harmonics follows tol through the tail bound", "[series]")

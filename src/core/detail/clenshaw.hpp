@@ -34,29 +34,37 @@ inline CosSinSums clenshaw_plain(std::span<const double> a, HalfAngle h)
     return {a0 + b1 * cphi - b2, b1 * sphi};
 }
 
+// Reinsch's recurrence for L angles at once (the lanes are independent chains, so
+// they overlap in the pipeline). Both branches are one recurrence with σ = ±1:
+//   cosφ >= 0: σ = +1, λ = -4 sin²θ;  cosφ < 0: σ = -1, λ = 4 cos²θ;
+//   d_k = a_k + λ b_{k+1} + σ d_{k+1},  b_k = d_k + σ b_{k+1},
+//   C = a_0 + σ d_1 + (λ/2) b_1,  S = b_1 sinφ.
+template <std::size_t L>
+inline void clenshaw_reinsch_lanes(std::span<const double> a, const HalfAngle* h, CosSinSums* out)
+{
+    double lambda[L], sigma[L], b[L], d[L];
+    for (std::size_t i = 0; i < L; ++i) {
+        const bool near_zero = h[i].c * h[i].c >= h[i].s * h[i].s;
+        sigma[i] = near_zero ? 1.0 : -1.0;
+        lambda[i] = near_zero ? -4 * h[i].s * h[i].s : 4 * h[i].c * h[i].c;
+        b[i] = d[i] = 0;
+    }
+    for (std::size_t k = a.size(); k-- > 1;) {
+        for (std::size_t i = 0; i < L; ++i) {
+            d[i] = a[k] + lambda[i] * b[i] + sigma[i] * d[i];
+            b[i] = d[i] + sigma[i] * b[i];
+        }
+    }
+    const double a0 = a.empty() ? 0.0 : a[0];
+    for (std::size_t i = 0; i < L; ++i)
+        out[i] = {a0 + sigma[i] * d[i] + 0.5 * lambda[i] * b[i], b[i] * (2 * h[i].s * h[i].c)};
+}
+
 inline CosSinSums clenshaw_reinsch(std::span<const double> a, HalfAngle h)
 {
-    const double sphi = 2 * h.s * h.c;
-    const double a0 = a.empty() ? 0.0 : a[0];
-    double b = 0, d = 0;  // b_{k+1}, and d_{k+1} = b_{k+1} ∓ b_{k+2}
-    if (h.c * h.c >= h.s * h.s) {
-        // cosφ >= 0: d_k = a_k + λ b_{k+1} + d_{k+1}, b_k = d_k + b_{k+1}, λ = -4 sin²θ;
-        // C = a_0 + d_1 + (λ/2) b_1.
-        const double lambda = -4 * h.s * h.s;
-        for (std::size_t k = a.size(); k-- > 1;) {
-            d = a[k] + lambda * b + d;
-            b = d + b;
-        }
-        return {a0 + d + 0.5 * lambda * b, b * sphi};
-    }
-    // cosφ < 0: e_k = a_k + μ b_{k+1} - e_{k+1}, b_k = e_k - b_{k+1}, μ = 4 cos²θ;
-    // C = a_0 - e_1 + (μ/2) b_1.
-    const double mu = 4 * h.c * h.c;
-    for (std::size_t k = a.size(); k-- > 1;) {
-        d = a[k] + mu * b - d;
-        b = d - b;
-    }
-    return {a0 - d + 0.5 * mu * b, b * sphi};
+    CosSinSums out;
+    clenshaw_reinsch_lanes<1>(a, &h, &out);
+    return out;
 }
 
 }  // namespace quartic::core::detail

@@ -47,6 +47,7 @@ reports: build
 
 bench: build
 	$(BUILD_DIR)/bench/quartic-bench
+	$(BUILD_DIR)/bench/quartic-bench-run
 
 clean:
 	rm -rf $(BUILD_DIR)

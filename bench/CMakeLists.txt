@@ -1,4 +1,4 @@
-# Benchmarks (Google Benchmark); `make bench` runs quartic-bench.
+# Benchmarks (Google Benchmark); `make bench` runs quartic-bench and quartic-bench-run.
 add_executable(quartic-bench
   bench_series.cpp
   bench_rk4.cpp
@@ -7,3 +7,12 @@ add_executable(quartic-bench
 )
 target_link_libraries(quartic-bench PRIVATE quartic_core quartic_report benchmark::benchmark_main)
 target_compile_definitions(quartic-bench PRIVATE QUARTIC_FIGURES="${PROJECT_SOURCE_DIR}/figures")
+
+# The command as users run it, in a process of its own: a parent of a few MB, so that the
+# child's peak memory (wait4, which also counts the parent's peak at the spawn) is the
+# command's own.
+add_executable(quartic-bench-run bench_run.cpp)
+target_link_libraries(quartic-bench-run PRIVATE benchmark::benchmark_main)
+target_compile_definitions(quartic-bench-run PRIVATE QUARTIC_FIGURES="${PROJECT_SOURCE_DIR}/figures"
+                                                    QUARTIC_CLI="$<TARGET_FILE:quartic-report>")
+add_dependencies(quartic-bench-run quartic-report)

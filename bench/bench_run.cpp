@@ -1,0 +1,64 @@
+// The command users run: `quartic-report run` on the five paper figures (PNG at 150 dpi,
+// PDF and JSON written to a temporary folder), spawned as its own process so that its
+// peak resident memory is its own (counter peak_rss_MB, from wait4; target 40 MB). This
+// binary holds nothing else: wait4 also counts the parent's own peak at the spawn.
+#include <benchmark/benchmark.h>
+
+#include <spawn.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "paper_figures.hpp"
+
+extern char** environ;
+
+namespace {
+
+using quartic::bench::paper_figures;
+
+// Runs the command and returns its peak resident set in MB.
+double run_command(std::vector<std::string> args)
+{
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    pid_t pid = 0;
+    if (posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ) != 0)
+        throw std::runtime_error("cannot start " + args[0]);
+    int status = 0;
+    rusage usage{};
+    wait4(pid, &status, 0, &usage);
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+        throw std::runtime_error(args[0] + " failed");
+    return usage.ru_maxrss / 1024.0;  // KiB on Linux
+}
+
+void BM_RunCommand(benchmark::State& state)
+{
+    const auto out = std::filesystem::temp_directory_path() / "quartic-bench-run";
+    std::filesystem::create_directories(out);
+    std::vector<std::string> args{QUARTIC_CLI, "run"};
+    args.insert(args.end(), paper_figures.begin(), paper_figures.end());
+    for (const char* a : {"-o", out.c_str(), "--format", "png,pdf", "--quiet", "--jobs"})
+        args.emplace_back(a);
+    args.push_back(std::to_string(state.range(0)));
+    double peak = 0;
+    for (auto _ : state) peak = std::max(peak, run_command(args));
+    std::filesystem::remove_all(out);
+    state.counters["figures"] = double(paper_figures.size());
+    state.counters["peak_rss_MB"] = peak;
+}
+BENCHMARK(BM_RunCommand)
+    ->ArgName("jobs")
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+}  // namespace

@@ -31,17 +31,6 @@ std::string case_text(const SeparatrixCase& c, double energy, bool markup, doubl
     return "Separatrix: " + head + ", " + symbol(c.backbone ? "ε" : "E", markup) + " = " + value;
 }
 
-// The core's step for the start state. The rounded energy of a (-1,+1) start can lie an
-// ulp above the barrier, where default_rk4_step sees unbound motion: the state one ulp
-// slower is the same orbit to the step's purpose.
-double separatrix_step(const core::Quartic& u, double x0, double v0) {
-    try {
-        return core::default_rk4_step(u, x0, v0);
-    } catch (const core::DomainError&) {
-        return core::default_rk4_step(u, x0, std::nextafter(v0, 0.0));
-    }
-}
-
 // The first time at which RK4 is further than `tolerance` from the closed form (round-off
 // at the barrier top grows like e^{Ω_L t} until the motion leaves the separatrix); NaN
 // when it stays within.
@@ -63,7 +52,7 @@ CaseOutcome draw_case(plot::Axes& ax, const SeparatrixCase& c, const SeparatrixS
     const auto closed = [&p](double t) { return core::separatrix_closed_form(p, t); };
     // The closed form's state at t = 0: (sqrt A1, 0) for sech, (0, sqrt(A1) Ω_L) for tanh.
     const double x0 = closed(0), v0 = core::separatrix_closed_form_derivative(p, 0);
-    const double dt = spec.dt.value_or(separatrix_step(c.quartic, x0, v0));
+    const double dt = spec.dt.value_or(core::default_rk4_step(c.quartic, x0, v0));
 
     const auto line_t = detail::linspace(0, spec.t_end, spec.samples);
     const auto marker_t = detail::linspace(0, spec.t_end, spec.markers);

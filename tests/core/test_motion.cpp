@@ -130,6 +130,24 @@ TEST_CASE("from_state: resting states are equilibria, exactly", "[motion]")
     }
     // A hair off the well bottom is a (tiny) oscillation, not an equilibrium.
     CHECK(Motion::from_state(bb(1, -1), 1.0 + 1e-8, 0.0).regime() == Regime::even_dc);
+    // ... also a hair off it in x0 and v0 both, below the rounding of x (a state from
+    // the rigid body's even_dc axis): the small oscillation of the linearized well,
+    // v(t) = v0 cos ωt - δ ω sin ωt, with ω² = U''(x_b) = -4 c2 at the bottom
+    // x_b² = -c2/(2 c4) and δ = x0 - x_b = (x0² - x_b²)/(x0 + x_b), the numerator by fma
+    // (exact to one rounding).
+    const Quartic well{0.5, -1.5487009744333986};
+    const double x0 = 1.2444681492241569, v0 = -5.6536977690878063e-18;
+    const Motion tiny = Motion::from_state(well, x0, v0);
+    CHECK(tiny.regime() == Regime::even_dc);
+    const double bottom2 = -well.c2 / (2 * well.c4);  // exact: c4 = 1/2
+    const double delta = std::fma(x0, x0, -bottom2) / (x0 + std::sqrt(bottom2));
+    const double omega = std::sqrt(-4 * well.c2);
+    for (double t : {0.0, 0.3, 1.7, 25.0}) {
+        INFO("t = " << t);
+        CHECK(tiny.position(t) == Approx(x0).epsilon(1e-16));
+        const double v = v0 * std::cos(omega * t) - delta * omega * std::sin(omega * t);
+        CHECK(tiny.velocity(t) == Approx(v).epsilon(1e-9));
+    }
     // Canonical equilibria rest at the canonical start.
     CHECK(Motion::canonical({0.3, -2.1}, potential_minimum({0.3, -2.1})).position(1.0) ==
           Approx(std::sqrt(3.5)).epsilon(1e-15));

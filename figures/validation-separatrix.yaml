@@ -10,6 +10,10 @@ caption: >-
 size: [6, 4]
 dpi: 150
 t_end: 8
+# RK4 step: at 2.5e-4 RK4 sits on its round-off floor here (2.7e-12 and 1.3e-13 of the
+# amplitude over τ ≤ 8, measured); the core's near-separatrix default, 7e-6 to 1e-5, gives
+# the same numbers with 30 times the steps.
+dt: 2.5e-4
 cases:
   - {sigma: 1, gamma: -1}
   - {sigma: -1, gamma: 1}

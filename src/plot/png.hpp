@@ -9,7 +9,9 @@
 namespace quartic::plot {
 
 struct PngOptions {
-    int compression = 3;    // zlib level 0..9
+    // zlib level 0..9: on the paper figures level 1 writes files 3% larger than level 3
+    // in about half the encoding time.
+    int compression = 1;
     bool sub_filter = true; // PNG_FILTER_SUB only; false: libpng's adaptive choice of all five
 };
 

@@ -10,7 +10,7 @@ namespace quartic::plot {
 
 struct PngOptions {
     // zlib level 0..9: on the paper figures level 1 writes files 3% larger than level 3
-    // in about half the encoding time.
+    // and takes a tenth off `quartic-report run` (measured with bench/bench_run.cpp).
     int compression = 1;
     bool sub_filter = true; // PNG_FILTER_SUB only; false: libpng's adaptive choice of all five
 };

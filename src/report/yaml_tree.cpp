@@ -1,5 +1,6 @@
 #include "report/yaml_tree.hpp"
 
+#include <array>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -274,13 +275,14 @@ YamlNode read_yaml_file(const std::filesystem::path& path, const YamlReadOptions
     std::ifstream in(path, std::ios::binary);
     if (!in) diag.error(fmt::format("expected a readable file, got {}", std::strerror(errno)));
     diag.throw_if_any();
+    // Read in blocks up to one past the limit (the file may have grown since its size
+    // was checked), not into a buffer of the limit's size: zeroing 1 MiB per file costs
+    // more than parsing one.
     std::string text;
-    {
-        // Read at most one byte past the limit: the file may have grown.
-        text.resize(static_cast<std::size_t>(options.max_bytes) + 1);
-        in.read(text.data(), static_cast<std::streamsize>(text.size()));
-        text.resize(static_cast<std::size_t>(in.gcount()));
-    }
+    std::array<char, 1 << 16> block;
+    while (text.size() <= options.max_bytes &&
+           (in.read(block.data(), block.size()) || in.gcount() > 0))
+        text.append(block.data(), static_cast<std::size_t>(in.gcount()));
     if (in.bad()) diag.error("expected a readable file, got an error reading it");
     diag.throw_if_any();
     return parse_yaml(text, path.string(), options);

@@ -8,6 +8,7 @@ add_library(quartic_plot STATIC
   figure.cpp
   layout.cpp
   png.cpp
+  raster.cpp
   file.cpp
   render.cpp
   text_page.cpp

@@ -14,7 +14,9 @@ struct Raster {
     std::vector<std::uint32_t> pixels;  // width × height
 
     Raster() = default;
-    Raster(int w, int h, std::uint32_t fill = 0) : width(w), height(h), pixels(std::size_t(w) * h, fill) {}
+    // The storage is asked for huge pages before its first touch (a figure at 150 dpi
+    // is a few MB: with 4 KiB pages its first-touch faults cost more than drawing it).
+    Raster(int w, int h, std::uint32_t fill = 0);
 
     std::uint32_t at(int x, int y) const { return pixels[std::size_t(y) * width + x]; }
     std::uint32_t& at(int x, int y) { return pixels[std::size_t(y) * width + x]; }

@@ -100,10 +100,32 @@ void make_directory(const fs::path& dir, const std::string& flag) {
                                       ec ? ec.message() : "a file of that name exists"));
 }
 
+// The nearest part of `path` that exists must be a directory, or nothing could be written
+// below it: refused with the flag before anything is rendered.
+void refuse_file_in_the_way(const fs::path& path, const std::string& flag) {
+    std::error_code ec;
+    fs::path p = path;
+    while (!p.empty() && !fs::exists(p, ec)) p = p.parent_path();
+    if (!p.empty() && !fs::is_directory(p, ec))
+        throw UsageError(fmt::format("{}: expected a directory at '{}', got a file", flag, p.string()));
+}
+
+void check_destinations(const RunFlags& f, const fs::path& dir) {
+    refuse_file_in_the_way(dir, f.output.given() ? f.output.name : "-o");
+    if (!f.paper.given()) return;
+    const fs::path paper(f.paper.text);
+    std::error_code ec;
+    if (fs::is_directory(paper, ec))
+        throw UsageError(fmt::format("{}: expected a PDF file name, got the directory '{}'", f.paper.name,
+                                     paper.string()));
+    refuse_file_in_the_way(paper.parent_path(), f.paper.name);
+}
+
 void run_experiments(const RunFlags& f) {
     const fs::path dir = f.output.given() ? fs::path(f.output.text) : fs::path(".");
     const report::Formats formats = read_formats(f.format);
     const unsigned jobs = read_jobs(f.jobs);
+    check_destinations(f, dir);
     const std::vector<report::Experiment> experiments = load_all(f.files);
 
     struct Result {

@@ -176,7 +176,15 @@ TEST_CASE("run: bad flags exit 2 with one line naming the flag", "[run]") {
         {{"run", paper_figures[0], "-o", dir.path().string(), "--jobs", "two"}, "--jobs"},
         {{"run", "-o", dir.path().string()}, "files"},
         {{"new", "bogus"}, "KIND"},
+        // a file where a directory must be, and a directory where the report must be
+        {{"run", paper_figures[0], "-o", dir / "a-file"}, "-o"},
+        {{"run", paper_figures[0], "-o", (fs::path(dir / "a-file") / "sub").string()}, "-o"},
+        {{"run", paper_figures[0], "-o", dir / "out", "--paper", dir.path().string()}, "--paper"},
+        {{"run", paper_figures[0], "-o", dir / "out", "--paper",
+          (fs::path(dir / "a-file") / "paper.pdf").string()},
+         "--paper"},
     };
+    std::ofstream(dir / "a-file") << "not a directory\n";
     for (const Case& c : cases) {
         const auto r = run(c.args);
         INFO(r.err);
@@ -185,7 +193,8 @@ TEST_CASE("run: bad flags exit 2 with one line naming the flag", "[run]") {
         CHECK(lines(r.err).size() == 1);
         CHECK(r.err.find(c.flag) != std::string::npos);
     }
-    CHECK(empty_dir(dir.path()));
+    // nothing written: the folder holds only the file put there
+    CHECK(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator{}) == 1);
 }
 
 TEST_CASE("check passes the paper's figures; new prints starters that check accepts", "[run]") {

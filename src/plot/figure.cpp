@@ -5,6 +5,7 @@
 #include <utility>
 #include <fmt/format.h>
 
+#include "plot/detail/overloaded.hpp"
 #include "plot/error.hpp"
 #include "plot/markup.hpp"
 
@@ -58,6 +59,13 @@ RasterImage& Axes::image(Raster image) {
     return std::get<RasterImage>(artists.emplace_back(std::move(r)));
 }
 
+ImageSource& Axes::image_source(std::function<Raster(int, int)> render, std::string label) {
+    ImageSource src;
+    src.render = std::move(render);
+    src.label = std::move(label);
+    return std::get<ImageSource>(artists.emplace_back(std::move(src)));
+}
+
 RefLine& Axes::hline(double y) {
     return ref_lines.emplace_back(RefLine{Orientation::horizontal, y, {}, 0, {}});
 }
@@ -86,35 +94,45 @@ const Axes& Figure::panel(int row, int col) const {
 
 namespace {
 
-const std::optional<Color>* own_color(const Artist& a) {
-    if (auto* l = std::get_if<Line>(&a)) return &l->color;
-    if (auto* m = std::get_if<Markers>(&a)) return &m->color;
-    if (auto* r = std::get_if<Area>(&a)) return &r->color;
-    if (auto* b = std::get_if<Bars>(&a)) return &b->color;
-    return nullptr;
+// An artist's own colour (an image's legend swatch), and whether it takes the next
+// colour of the cycle when it has none (else style.text).
+struct OwnColor {
+    const std::optional<Color>* color;
+    bool cycles;
+};
+
+OwnColor own_color(const Artist& a) {
+    return std::visit(detail::overloaded{
+                          [](const Line& x) { return OwnColor{&x.color, true}; },
+                          [](const Markers& x) { return OwnColor{&x.color, true}; },
+                          [](const Area& x) { return OwnColor{&x.color, true}; },
+                          [](const Bars& x) { return OwnColor{&x.color, true}; },
+                          [](const Text& x) { return OwnColor{&x.color, false}; },
+                          [](const RasterImage& x) { return OwnColor{&x.swatch, false}; },
+                          [](const ImageSource& x) { return OwnColor{&x.swatch, false}; },
+                      },
+                      a);
 }
 
+// The legend label; Text has none (a type without a label field needs its own case).
 const std::string* label_of(const Artist& a) {
-    return std::visit(
-        [](const auto& x) -> const std::string* {
-            if constexpr (requires { x.label; })
-                return &x.label;
-            else
-                return nullptr;
-        },
-        a);
+    return std::visit(detail::overloaded{
+                          [](const Text&) -> const std::string* { return nullptr; },
+                          [](const auto& x) -> const std::string* { return &x.label; },
+                      },
+                      a);
 }
 
 }  // namespace
 
 Color artist_color(const Axes& axes, std::size_t artist_index, const Style& style) {
-    const auto* own = own_color(axes.artists.at(artist_index));
-    if (own && *own) return **own;
-    if (style.cycle.empty()) return style.text;
+    const OwnColor own = own_color(axes.artists.at(artist_index));
+    if (*own.color) return **own.color;
+    if (!own.cycles || style.cycle.empty()) return style.text;
     std::size_t n = 0;
     for (std::size_t i = 0; i < artist_index; ++i) {
-        const auto* c = own_color(axes.artists[i]);
-        if (c && !*c) ++n;
+        const OwnColor c = own_color(axes.artists[i]);
+        if (c.cycles && !*c.color) ++n;
     }
     return style.cycle[n % style.cycle.size()];
 }
@@ -152,27 +170,34 @@ void check_lengths(std::size_t panel, std::size_t artist, std::string_view kind,
         invalid(panel, fmt::format("artist {} ({}): x has {} values, y has {}", artist, kind, nx, ny));
 }
 
+void check_image(std::size_t p, std::size_t i, const Raster& im) {
+    if (im.width < 1 || im.height < 1 || im.pixels.size() != std::size_t(im.width) * im.height)
+        invalid(p, fmt::format("artist {} (image): {}x{} with {} pixels", i, im.width, im.height,
+                               im.pixels.size()));
+}
+
 void check_artist(std::size_t p, std::size_t i, const Artist& a) {
-    if (auto* l = std::get_if<Line>(&a)) check_lengths(p, i, "line", l->x.size(), l->y.size());
-    if (auto* m = std::get_if<Markers>(&a)) {
-        check_lengths(p, i, "markers", m->x.size(), m->y.size());
-        if (m->every < 1) invalid(p, fmt::format("artist {} (markers): every = {} < 1", i, m->every));
-    }
-    if (auto* r = std::get_if<Area>(&a)) {
-        check_lengths(p, i, "area", r->x.size(), r->y.size());
-        if (!r->y2.empty()) check_lengths(p, i, "area y2", r->x.size(), r->y2.size());
-    }
-    if (auto* b = std::get_if<Bars>(&a)) {
-        check_lengths(p, i, "bars", b->x.size(), b->height.size());
-        if (!(b->width > 0)) invalid(p, fmt::format("artist {} (bars): width {} <= 0", i, b->width));
-    }
-    if (auto* t = std::get_if<Text>(&a)) check_markup(p, fmt::format("artist {} (text)", i), t->markup);
-    if (auto* r = std::get_if<RasterImage>(&a)) {
-        const Raster& im = r->image;
-        if (im.width < 1 || im.height < 1 || im.pixels.size() != std::size_t(im.width) * im.height)
-            invalid(p, fmt::format("artist {} (image): {}x{} with {} pixels", i, im.width,
-                                   im.height, im.pixels.size()));
-    }
+    std::visit(detail::overloaded{
+                   [&](const Line& l) { check_lengths(p, i, "line", l.x.size(), l.y.size()); },
+                   [&](const Markers& m) {
+                       check_lengths(p, i, "markers", m.x.size(), m.y.size());
+                       if (m.every < 1) invalid(p, fmt::format("artist {} (markers): every = {} < 1", i, m.every));
+                   },
+                   [&](const Area& r) {
+                       check_lengths(p, i, "area", r.x.size(), r.y.size());
+                       if (!r.y2.empty()) check_lengths(p, i, "area y2", r.x.size(), r.y2.size());
+                   },
+                   [&](const Bars& b) {
+                       check_lengths(p, i, "bars", b.x.size(), b.height.size());
+                       if (!(b.width > 0)) invalid(p, fmt::format("artist {} (bars): width {} <= 0", i, b.width));
+                   },
+                   [&](const Text& t) { check_markup(p, fmt::format("artist {} (text)", i), t.markup); },
+                   [&](const RasterImage& r) { check_image(p, i, r.image); },
+                   [&](const ImageSource& src) {
+                       if (!src.render) invalid(p, fmt::format("artist {} (image source): no render function", i));
+                   },
+               },
+               a);
     if (const std::string* label = label_of(a)) check_markup(p, fmt::format("artist {} label", i), *label);
 }
 
@@ -200,6 +225,9 @@ void validate(const Figure& fig) {
         fig.width_in * fig.dpi > 20000 || fig.height_in * fig.dpi > 20000)
         throw Error(fmt::format("plot::validate: unusable size {} x {} in at {} dpi",
                                 fig.width_in, fig.height_in, fig.dpi));
+    if (!(fig.print_dpi > 0) || fig.width_in * fig.print_dpi > 20000 || fig.height_in * fig.print_dpi > 20000)
+        throw Error(fmt::format("plot::validate: unusable print_dpi {} for {} x {} in", fig.print_dpi,
+                                fig.width_in, fig.height_in));
     if (auto err = markup_error(fig.caption))
         throw Error(fmt::format("plot::validate: caption: invalid markup \"{}\": {}", fig.caption, *err));
     if (auto err = markup_error(fig.suptitle))
@@ -210,6 +238,8 @@ void validate(const Figure& fig) {
         check_axis(p, 'x', ax.x);
         check_axis(p, 'y', ax.y);
         if (ax.legend.columns < 1) invalid(p, "legend columns < 1");
+        if (ax.box_aspect && !(*ax.box_aspect > 0 && std::isfinite(*ax.box_aspect)))
+            invalid(p, fmt::format("box_aspect {} is not a positive width / height", *ax.box_aspect));
         for (std::size_t i = 0; i < ax.artists.size(); ++i) check_artist(p, i, ax.artists[i]);
     }
 }

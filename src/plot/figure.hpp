@@ -15,6 +15,7 @@
 // value from the figure's Style".
 #include <array>
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
 #include <variant>
@@ -101,15 +102,33 @@ struct Text {
 
 // A pixel image drawn into the data rectangle `extent` = {x0, x1, y0, y1} (its first row
 // at y1), or filling the whole axes box when no extent is given. A box-filling image of
-// exactly pixel_box(layout, panel) pixels (layout.hpp) is copied 1:1 into the PNG: render
-// a 3D view at that size for a sharp result.
+// exactly pixel_box(layout, panel) pixels (layout.hpp) is copied 1:1 into the PNG; an
+// ImageSource (below) gets that size for each output by itself.
 struct RasterImage {
     Raster image;
     std::optional<std::array<double, 4>> extent;
     bool smooth = true;  // bilinear filtering when scaled
+    std::string label;            // a legend entry with a swatch of this colour:
+    std::optional<Color> swatch;  // unset: style.text
 };
 
-using Artist = std::variant<Line, Markers, Area, Bars, Text, RasterImage>;
+// An image made when the figure is drawn, at the output's own resolution (matplotlib's
+// make_image), filling the axes box: the renderer calls render(w, h) with the box in
+// pixels, pixel_box(layout, panel) for a PNG at fig.dpi, pixel_box(layout, panel,
+// fig.print_dpi) of the PDF's layout for a PDF, and draws the result into the box (1:1 on
+// a PNG; transparent pixels show the axes background). render must return exactly w × h
+// pixels; it is called once each time the figure is rendered, on the rendering thread,
+// never by compute_layout. This is the seam for a 3D view; Axes::box_aspect keeps its shape.
+//
+//   ax.image_source([&](int w, int h) { return view.render(w, h); }, "body");
+struct ImageSource {
+    std::function<Raster(int width_px, int height_px)> render;
+    bool smooth = true;  // bilinear filtering when scaled (into a PDF)
+    std::string label;            // a legend entry with a swatch of this colour:
+    std::optional<Color> swatch;  // unset: style.text
+};
+
+using Artist = std::variant<Line, Markers, Area, Bars, Text, RasterImage, ImageSource>;
 
 enum class Orientation { horizontal, vertical };
 
@@ -159,6 +178,9 @@ struct Axes {
     bool visible = true;        // false: the grid cell stays empty
     bool decorations = true;    // false: no frame, ticks, tick labels (e.g. a 3D view)
     std::optional<Color> background;
+    // Width / height of the axes box: the box shrinks to it, centred in its grid cell (a
+    // 3D view that must not be stretched). Unset: the box fills its cell.
+    std::optional<double> box_aspect;
 
     // Add an artist and return it for further settings; the reference is valid until
     // the next artist is added.
@@ -168,6 +190,8 @@ struct Axes {
     Bars& bars(std::vector<double> x, std::vector<double> height, double width, std::string label = {});
     Text& text(double x, double y, std::string markup, Coords coords = Coords::data);
     RasterImage& image(Raster image);
+    ImageSource& image_source(std::function<Raster(int width_px, int height_px)> render,
+                              std::string label = {});
     RefLine& hline(double y);
     RefLine& vline(double x);
 };
@@ -175,7 +199,8 @@ struct Axes {
 struct Figure {
     double width_in = 6.4;
     double height_in = 4.8;
-    double dpi = 150;
+    double dpi = 150;        // PNG resolution
+    double print_dpi = 300;  // resolution of ImageSource rasters in a PDF
     std::string suptitle;
     // Markup set below the panels across the figure's width (e.g. a report caption).
     std::string caption;
@@ -193,8 +218,9 @@ struct Figure {
     const Axes& panel(int row, int col) const;
 };
 
-// The colour an artist is drawn with: its own, or the next of style.cycle among the
-// panel's Line, Markers, Area and Bars artists without one (in insertion order).
+// The colour an artist is drawn with: its own (an image's legend swatch); without one,
+// for Line, Markers, Area and Bars the next of style.cycle among the panel's artists of
+// those kinds without one (in insertion order), for the others style.text.
 Color artist_color(const Axes& axes, std::size_t artist_index, const Style& style);
 
 // One legend row: its label and the artists (indices into Axes::artists) drawn as its
@@ -207,7 +233,8 @@ std::vector<LegendEntry> legend_entries(const Axes& axes);
 
 // Throws Error naming the panel and artist for data that cannot be drawn: x/y length
 // mismatches, an empty grid, a panel count other than rows × cols, non-positive sizes,
-// invalid markup, an image whose pixel count is not width × height.
+// invalid markup, an image whose pixel count is not width × height, an ImageSource
+// without a render function, a box_aspect that is not a positive number.
 void validate(const Figure& fig);
 
 }  // namespace quartic::plot

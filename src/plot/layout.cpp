@@ -7,6 +7,7 @@
 #include "plot/detail/clip.hpp"
 #include "plot/detail/layout.hpp"
 #include "plot/detail/legend.hpp"
+#include "plot/detail/overloaded.hpp"
 #include "plot/error.hpp"
 #include "plot/ticks.hpp"
 
@@ -25,11 +26,20 @@ Point PanelLayout::to_figure(double xv, double yv) const {
 }
 
 PixelBox pixel_box(const FigureLayout& layout, std::size_t panel) {
-    const Rect& b = layout.panels.at(panel).box;
-    const double s = layout.scale;
-    const int x0 = int(std::lround(b.x * s)), y0 = int(std::lround(b.y * s));
-    const int x1 = int(std::lround(b.right() * s)), y1 = int(std::lround(b.bottom() * s));
-    return {x0, y0, x1 - x0, y1 - y0};
+    return detail::pixels_of(layout.panels.at(panel).box, layout.scale);
+}
+
+PixelBox pixel_box(const FigureLayout& layout, std::size_t panel, double dpi) {
+    return detail::pixels_of(layout.panels.at(panel).box, dpi / 72);
+}
+
+Rect fit_aspect(const Rect& cell, double aspect) {
+    if (cell.w > cell.h * aspect) {
+        const double w = cell.h * aspect;
+        return {cell.x + (cell.w - w) / 2, cell.y, w, cell.h};
+    }
+    const double h = cell.w / aspect;
+    return {cell.x, cell.y + (cell.h - h) / 2, cell.w, h};
 }
 
 FigureLayout compute_layout(const Figure& fig) {
@@ -39,6 +49,13 @@ FigureLayout compute_layout(const Figure& fig) {
 }
 
 namespace detail {
+
+PixelBox pixels_of(const Rect& b, double s) {
+    const int x0 = int(std::lround(b.x * s)), y0 = int(std::lround(b.y * s));
+    const int x1 = int(std::lround(b.right() * s)), y1 = int(std::lround(b.bottom() * s));
+    return {x0, y0, x1 - x0, y1 - y0};
+}
+
 namespace {
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
@@ -78,30 +95,37 @@ void include_bars(PanelData& d, const Bars& b, Scale xs, Scale ys) {
 PanelData data_of(const Axes& a) {
     PanelData d;
     const Scale xs = a.x.scale, ys = a.y.scale;
-    for (const Artist& art : a.artists) {
-        if (auto* l = std::get_if<Line>(&art)) {
-            d.x.include(l->x, xs);
-            d.y.include(l->y, ys);
-        } else if (auto* m = std::get_if<Markers>(&art)) {
-            d.x.include(m->x, xs);
-            d.y.include(m->y, ys);
-        } else if (auto* r = std::get_if<Area>(&art)) {
-            d.x.include(r->x, xs);
-            d.y.include(r->y, ys);
-            if (r->y2.empty())
-                d.y.stick(r->baseline, ys);
-            else
-                d.y.include(r->y2, ys);
-        } else if (auto* b = std::get_if<Bars>(&art)) {
-            include_bars(d, *b, xs, ys);
-        } else if (auto* im = std::get_if<RasterImage>(&art); im && im->extent) {
-            const auto& e = *im->extent;
-            d.x.stick(e[0], xs);
-            d.x.stick(e[1], xs);
-            d.y.stick(e[2], ys);
-            d.y.stick(e[3], ys);
-        }
-    }
+    for (const Artist& art : a.artists)
+        std::visit(overloaded{
+                       [&](const Line& l) {
+                           d.x.include(l.x, xs);
+                           d.y.include(l.y, ys);
+                       },
+                       [&](const Markers& m) {
+                           d.x.include(m.x, xs);
+                           d.y.include(m.y, ys);
+                       },
+                       [&](const Area& r) {
+                           d.x.include(r.x, xs);
+                           d.y.include(r.y, ys);
+                           if (r.y2.empty())
+                               d.y.stick(r.baseline, ys);
+                           else
+                               d.y.include(r.y2, ys);
+                       },
+                       [&](const Bars& b) { include_bars(d, b, xs, ys); },
+                       [](const Text&) {},  // annotations do not widen the range
+                       [&](const RasterImage& im) {
+                           if (!im.extent) return;  // fills the box, whatever the range
+                           const auto& e = *im.extent;
+                           d.x.stick(e[0], xs);
+                           d.x.stick(e[1], xs);
+                           d.y.stick(e[2], ys);
+                           d.y.stick(e[3], ys);
+                       },
+                       [](const ImageSource&) {},  // fills the box
+                   },
+                   art);
     for (const RefLine& ref : a.ref_lines) {
         if (ref.orientation == Orientation::horizontal)
             d.y.extent.include(ref.value, ys);
@@ -455,8 +479,11 @@ std::vector<Rect> place_boxes(const Figure& fig, const Bands& b, double top, dou
         y = ys[r] + ah + b.bottom[r] + ls.hspace;
     }
     std::vector<Rect> boxes;
-    for (std::size_t p = 0; p < fig.panels.size(); ++p)
-        boxes.push_back({xs[int(p) % fig.cols], ys[int(p) / fig.cols], aw, ah});
+    for (std::size_t p = 0; p < fig.panels.size(); ++p) {
+        const Rect cell{xs[int(p) % fig.cols], ys[int(p) / fig.cols], aw, ah};
+        const std::optional<double>& aspect = fig.panels[p].box_aspect;
+        boxes.push_back(aspect ? fit_aspect(cell, *aspect) : cell);
+    }
     return boxes;
 }
 
@@ -476,29 +503,38 @@ double legend_badness(const Axes& a, const PanelLayout& pl, const Rect& r) {
             prev = p;
         }
     };
-    for (const Artist& art : a.artists) {
-        if (auto* l = std::get_if<Line>(&art)) polyline(l->x, l->y);
-        if (auto* ar = std::get_if<Area>(&art)) {
-            polyline(ar->x, ar->y);
-            // Hiding the fill is half as bad as hiding a vertex: sample ~100 verticals.
-            const std::size_t stride = std::max<std::size_t>(1, ar->x.size() / 100);
-            for (std::size_t i = 0; i < ar->x.size(); i += stride) {
-                const double lower = ar->y2.empty() ? ar->baseline : ar->y2[i];
-                Point top = pl.to_figure(ar->x[i], ar->y[i]), bottom = pl.to_figure(ar->x[i], lower);
-                if (!std::isfinite(bottom.y)) bottom.y = pl.box.bottom();
-                if (std::isfinite(top.x) && std::isfinite(top.y) && clip_segment(top, bottom, r)) bad += 0.5;
-            }
+    auto area = [&](const Area& ar) {
+        polyline(ar.x, ar.y);
+        // Hiding the fill is half as bad as hiding a vertex: sample ~100 verticals.
+        const std::size_t stride = std::max<std::size_t>(1, ar.x.size() / 100);
+        for (std::size_t i = 0; i < ar.x.size(); i += stride) {
+            const double lower = ar.y2.empty() ? ar.baseline : ar.y2[i];
+            Point top = pl.to_figure(ar.x[i], ar.y[i]), bottom = pl.to_figure(ar.x[i], lower);
+            if (!std::isfinite(bottom.y)) bottom.y = pl.box.bottom();
+            if (std::isfinite(top.x) && std::isfinite(top.y) && clip_segment(top, bottom, r)) bad += 0.5;
         }
-        if (auto* m = std::get_if<Markers>(&art))
-            for (std::size_t i = 0; i < m->x.size(); ++i) bad += r.contains(pl.to_figure(m->x[i], m->y[i]));
-        if (auto* b = std::get_if<Bars>(&art))
-            for (std::size_t i = 0; i < b->x.size(); ++i) {
-                const Point p0 = pl.to_figure(b->x[i] - b->width / 2, b->bottom.value_or(pl.y.range.lo) + b->height[i]);
-                const Point p1 = pl.to_figure(b->x[i] + b->width / 2, b->bottom.value_or(pl.y.range.lo));
-                const Rect bar{p0.x, std::min(p0.y, p1.y), p1.x - p0.x, std::abs(p1.y - p0.y)};
-                bad += bar.overlaps(r) ? 3 : 0;
-            }
-    }
+    };
+    auto bars = [&](const Bars& b) {
+        for (std::size_t i = 0; i < b.x.size(); ++i) {
+            const Point p0 = pl.to_figure(b.x[i] - b.width / 2, b.bottom.value_or(pl.y.range.lo) + b.height[i]);
+            const Point p1 = pl.to_figure(b.x[i] + b.width / 2, b.bottom.value_or(pl.y.range.lo));
+            const Rect bar{p0.x, std::min(p0.y, p1.y), p1.x - p0.x, std::abs(p1.y - p0.y)};
+            bad += bar.overlaps(r) ? 3 : 0;
+        }
+    };
+    for (const Artist& art : a.artists)
+        std::visit(overloaded{
+                       [&](const Line& l) { polyline(l.x, l.y); },
+                       [&](const Markers& m) {
+                           for (std::size_t i = 0; i < m.x.size(); ++i) bad += r.contains(pl.to_figure(m.x[i], m.y[i]));
+                       },
+                       area,
+                       bars,
+                       [](const Text&) {},         // a legend may cover annotations
+                       [](const RasterImage&) {},  // and images
+                       [](const ImageSource&) {},
+                   },
+                   art);
     return bad;
 }
 

@@ -57,6 +57,14 @@ struct PixelBox {
     bool operator==(const PixelBox&) const = default;
 };
 PixelBox pixel_box(const FigureLayout& layout, std::size_t panel);
+// The same at `dpi` (edges rounded at dpi/72 pixels a point): the size an ImageSource is
+// asked for, at fig.dpi in a PNG and at fig.print_dpi in a PDF (whose own layout, made
+// at 1 unit a point, can differ from compute_layout's by about 0.001 pt: rarely a pixel).
+PixelBox pixel_box(const FigureLayout& layout, std::size_t panel, double dpi);
+
+// The largest box of width / height `aspect` inside `cell`, centred in it (where a panel
+// with Axes::box_aspect goes).
+Rect fit_aspect(const Rect& cell, double aspect);
 
 // The layout the PNG renderer uses for `fig`. Throws Error for an invalid figure
 // (validate in figure.hpp).

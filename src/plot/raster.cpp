@@ -4,6 +4,9 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <fmt/format.h>
+
+#include "plot/error.hpp"
 
 namespace quartic::plot {
 namespace {
@@ -23,6 +26,9 @@ void advise_huge_pages(void* p, std::size_t bytes)
 #endif
 }
 
+// round(c · a / 255) (a·c/255 is never halfway: 255 is odd).
+std::uint32_t premultiply(std::uint32_t c, std::uint32_t a) { return (c * a + 127) / 255; }
+
 }  // namespace
 
 Raster::Raster(int w, int h, std::uint32_t fill) : width(w), height(h)
@@ -31,6 +37,22 @@ Raster::Raster(int w, int h, std::uint32_t fill) : width(w), height(h)
     pixels.reserve(n);
     advise_huge_pages(pixels.data(), n * sizeof(std::uint32_t));
     pixels.assign(n, fill);
+}
+
+Raster raster_from_gl_rgba(std::span<const std::uint8_t> rgba, int width, int height) {
+    if (width < 0 || height < 0 || rgba.size() != 4 * std::size_t(width) * std::size_t(height))
+        throw Error(fmt::format("plot::raster_from_gl_rgba: {} bytes for {}x{} pixels", rgba.size(),
+                                width, height));
+    Raster r(width, height);
+    for (int y = 0; y < height; ++y) {
+        const std::uint8_t* src = rgba.data() + 4 * std::size_t(height - 1 - y) * std::size_t(width);
+        for (int x = 0; x < width; ++x, src += 4) {
+            const std::uint32_t a = src[3];
+            r.at(x, y) = (a << 24) | (premultiply(src[0], a) << 16) | (premultiply(src[1], a) << 8) |
+                         premultiply(src[2], a);
+        }
+    }
+    return r;
 }
 
 }  // namespace quartic::plot

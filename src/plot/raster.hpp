@@ -2,8 +2,9 @@
 // A pixel image in Cairo's ARGB32 layout: one native-endian 32-bit word per pixel,
 // alpha in the top byte, colour premultiplied by alpha, rows top to bottom with no
 // padding (stride = 4 × width). The renderer draws into it; RasterImage artists carry
-// one (e.g. an off-screen 3D view); encode_png writes one.
+// one (e.g. an off-screen 3D view, raster_from_gl_rgba below); encode_png writes one.
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace quartic::plot {
@@ -22,6 +23,13 @@ struct Raster {
     std::uint32_t& at(int x, int y) { return pixels[std::size_t(y) * width + x]; }
     int stride() const { return 4 * width; }
 };
+
+// A Raster from pixels as OpenGL reads them back (glReadPixels with GL_RGBA and
+// GL_UNSIGNED_BYTE, an OSMesa buffer in OSMESA_RGBA): 4 bytes a pixel R, G, B, A with
+// straight alpha, rows bottom to top, tightly packed (rgba.size() = 4 × width × height).
+// Colours are premultiplied rounding to nearest, as Cairo's PNG reader does. Throws Error
+// for a negative size or a buffer of another length.
+Raster raster_from_gl_rgba(std::span<const std::uint8_t> rgba, int width, int height);
 
 // 0xAARRGGBB from 8-bit straight (unpremultiplied) channels.
 constexpr std::uint32_t argb32(unsigned r, unsigned g, unsigned b, unsigned a = 255) {

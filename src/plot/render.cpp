@@ -8,6 +8,7 @@
 #include "plot/detail/cairo_ptr.hpp"
 #include "plot/detail/draw.hpp"
 #include "plot/detail/layout.hpp"
+#include "plot/detail/overloaded.hpp"
 #include "plot/detail/text_page.hpp"
 #include "plot/error.hpp"
 #include "plot/file.hpp"
@@ -51,13 +52,15 @@ PageSize size_of(const Page& page) {
 void draw_page(cairo_t* cr, cairo_surface_t* pdf, const Page& page, detail::TextEngine& text) {
     const PageSize size = size_of(page);
     cairo_pdf_surface_set_size(pdf, size.w, size.h);
-    if (const Figure* fig = std::get_if<Figure>(&page)) {
-        const FigureLayout layout = detail::layout_figure(*fig, text, 1.0);
-        detail::draw_figure(cr, *fig, layout, text);
-        cairo_show_page(cr);
-    } else {
-        detail::draw_text_page(cr, pdf, std::get<TextPage>(page), text);
-    }
+    std::visit(detail::overloaded{
+                   [&](const Figure& fig) {
+                       const FigureLayout layout = detail::layout_figure(fig, text, 1.0);
+                       detail::draw_figure(cr, fig, layout, text);
+                       cairo_show_page(cr);
+                   },
+                   [&](const TextPage& p) { detail::draw_text_page(cr, pdf, p, text); },
+               },
+               page);
 }
 
 }  // namespace

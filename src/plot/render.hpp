@@ -7,8 +7,9 @@
 //
 // PNG: figure points are scaled by dpi/72; the size is round(width_in·dpi) ×
 // round(height_in·dpi) pixels. PDF: vector output, 1 pt = 1 PDF unit, fonts embedded as
-// subsets. Both are byte-identical from run to run (the PDF dates come from the
-// metadata, never the clock). For benchmarks, render_raster and encode_png time the
+// subsets, ImageSource artists made at fig.print_dpi (in a PNG at fig.dpi, 1:1). Both are
+// byte-identical from run to run (the PDF dates come from the metadata, never the clock)
+// when the image sources are. For benchmarks, render_raster and encode_png time the
 // drawing and the encoding apart.
 #include <string>
 #include <vector>

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "plot/detail/overloaded.hpp"
 #include "plot/detail/text.hpp"
 #include "plot/detail/text_page.hpp"
 #include "plot/error.hpp"
@@ -30,19 +31,22 @@ void validate(const TextPage& page) {
     check("footer", page.footer);
     for (std::size_t b = 0; b < page.blocks.size(); ++b) {
         const std::string where = fmt::format("block {}", b);
-        if (auto* h = std::get_if<Heading>(&page.blocks[b])) check(where, h->markup);
-        if (auto* p = std::get_if<Paragraph>(&page.blocks[b])) check(where, p->markup);
-        if (auto* t = std::get_if<Table>(&page.blocks[b])) {
-            check(where + " caption", t->caption);
-            for (const auto& cell : t->header) check(where + " header", cell);
-            const std::size_t n = column_count(*t);
-            for (std::size_t r = 0; r < t->rows.size(); ++r) {
-                if (t->rows[r].size() > n)
-                    throw Error(fmt::format("plot::validate(TextPage): {} row {}: {} cells for {} columns",
-                                            where, r, t->rows[r].size(), n));
-                for (const auto& cell : t->rows[r]) check(where + " cell", cell);
-            }
-        }
+        std::visit(detail::overloaded{
+                       [&](const Heading& h) { check(where, h.markup); },
+                       [&](const Paragraph& p) { check(where, p.markup); },
+                       [&](const Table& t) {
+                           check(where + " caption", t.caption);
+                           for (const auto& cell : t.header) check(where + " header", cell);
+                           const std::size_t n = column_count(t);
+                           for (std::size_t r = 0; r < t.rows.size(); ++r) {
+                               if (t.rows[r].size() > n)
+                                   throw Error(fmt::format("plot::validate(TextPage): {} row {}: {} cells for {} columns",
+                                                           where, r, t.rows[r].size(), n));
+                               for (const auto& cell : t.rows[r]) check(where + " cell", cell);
+                           }
+                       },
+                   },
+                   page.blocks[b]);
     }
 }
 
@@ -250,24 +254,29 @@ int draw_text_page(cairo_t* cr, cairo_surface_t*, const TextPage& page, TextEngi
         pager.y += 0.8 * body;
     }
     for (const Block& block : page.blocks) {
-        if (auto* h = std::get_if<Heading>(&block)) {
-            PangoLayout* l = text.layout({"<b>" + h->markup + "</b>", st.font.family, st.font.title, pager.width});
-            space(pager, 0.8 * body);
-            pager.need(TextEngine::size_of(l).height + 2.5 * body);  // keep with what follows
-            flow(pager, l, st.text);
-            pager.y += 0.3 * body;
-        } else if (auto* p = std::get_if<Paragraph>(&block)) {
-            const std::string_view family = p->monospace ? mono_family : std::string_view(st.font.family);
-            flow(pager, text.layout({p->markup, family, p->monospace ? 0.9 * body : body, pager.width}), st.text);
-            pager.y += 0.6 * body;
-        } else if (auto* t = std::get_if<Table>(&block)) {
-            if (!t->caption.empty()) {
-                flow(pager, text.layout({t->caption, st.font.family, body, pager.width}), st.text);
-                pager.y += 0.3 * body;
-            }
-            TableDrawer(pager, *t, st, text).draw();
-            pager.y += 0.8 * body;
-        }
+        std::visit(overloaded{
+                       [&](const Heading& h) {
+                           PangoLayout* l = text.layout({"<b>" + h.markup + "</b>", st.font.family, st.font.title, pager.width});
+                           space(pager, 0.8 * body);
+                           pager.need(TextEngine::size_of(l).height + 2.5 * body);  // keep with what follows
+                           flow(pager, l, st.text);
+                           pager.y += 0.3 * body;
+                       },
+                       [&](const Paragraph& p) {
+                           const std::string_view family = p.monospace ? mono_family : std::string_view(st.font.family);
+                           flow(pager, text.layout({p.markup, family, p.monospace ? 0.9 * body : body, pager.width}), st.text);
+                           pager.y += 0.6 * body;
+                       },
+                       [&](const Table& t) {
+                           if (!t.caption.empty()) {
+                               flow(pager, text.layout({t.caption, st.font.family, body, pager.width}), st.text);
+                               pager.y += 0.3 * body;
+                           }
+                           TableDrawer(pager, t, st, text).draw();
+                           pager.y += 0.8 * body;
+                       },
+                   },
+                   block);
     }
     pager.close();
     return pager.pages();

@@ -15,6 +15,8 @@ add_executable(plot_tests
   test_render.cpp
   test_text_page.cpp
   test_file.cpp
+  test_raster.cpp
+  test_image_source.cpp
 )
 # Cairo reads PNGs back (an independent decoder); yaml-cpp reads templates/paper-style.yaml.
 target_link_libraries(plot_tests PRIVATE quartic_plot plot_demo_figures catch_main Catch2::Catch2

@@ -1,7 +1,10 @@
 #include "demo_figure.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
+#include <vector>
 
 #include "plot/markup.hpp"
 
@@ -26,6 +29,26 @@ Raster gradient(int w, int h) {
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) r.at(x, y) = argb32(40 + 200 * x / w, 80, 40 + 200 * y / h);
     return r;
+}
+
+// A lit orange ball on a transparent ground, as an OpenGL read-back would give it:
+// bottom-up straight-alpha RGBA bytes, at whatever size the renderer asks for.
+Raster ball(int w, int h) {
+    std::vector<std::uint8_t> rgba(4 * std::size_t(w) * std::size_t(h));
+    const double r = 0.8 * std::min(w, h) / 2;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const double u = (x + 0.5 - w / 2.0) / r, v = (y + 0.5 - h / 2.0) / r;  // v up
+            const double zz = 1 - u * u - v * v;
+            if (zz <= 0) continue;
+            const double lit = std::clamp(0.2 + 0.8 * (-0.4 * u + 0.5 * v + 0.77 * std::sqrt(zz)), 0.0, 1.0);
+            std::uint8_t* p = &rgba[4 * (std::size_t(y) * w + x)];
+            p[0] = std::uint8_t(224 * lit);
+            p[1] = std::uint8_t(138 * lit);
+            p[2] = 0;
+            p[3] = 255;
+        }
+    return raster_from_gl_rgba(rgba, w, h);
 }
 
 std::string fmt_title(const char* s, const char* g) { return std::string("(") + s + ", " + g + ")"; }
@@ -190,6 +213,22 @@ Figure grid_12(int points) {
         ax.markers(t, y, "RK4").every = std::max(1, points / 30);
         ax.legend.show = p == 0;
     }
+    return fig;
+}
+
+Figure image_panels() {
+    Figure fig(1, 2, 8, 3.5);
+    Axes& view = fig.panel(0, 0);
+    view.title = "3D view (an ImageSource)";
+    view.decorations = false;
+    view.box_aspect = 1;
+    view.background = rgb(0xeef2f7);
+    view.image_source(ball, "body").swatch = rgb(0xe08a00);
+    view.legend.position = LegendPos::lower_right;
+    Axes& plot = fig.panel(0, 1);
+    const auto t = linspace(0, 2 * std::numbers::pi, 200);
+    plot.line(t, map(t, [](double x) { return std::sin(x); }), "<i>ω</i>₁");
+    plot.x.label = "time";
     return fig;
 }
 

@@ -17,4 +17,8 @@ Figure two_rows();
 // 3 × 4 panels of 1000-point lines with markers and areas (the benchmark figure).
 Figure grid_12(int points = 1000);
 
+// 1 × 2 panels: a square 3D-like view drawn at render time (an ImageSource made from
+// OpenGL-style RGBA rows, box_aspect 1, a legend swatch) beside a line plot.
+Figure image_panels();
+
 }  // namespace quartic::plot::demo

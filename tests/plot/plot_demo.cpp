@@ -1,5 +1,6 @@
 // Renders the demo figures for looking at them: plot_demo DIR writes DIR/demo-3x3.png,
-// DIR/demo-3x3.pdf, DIR/demo-12.png, DIR/demo-rows.png and DIR/demo-doc.pdf (figures and a text page).
+// DIR/demo-3x3.pdf, DIR/demo-12.png, DIR/demo-rows.png, DIR/demo-images.png and .pdf, and
+// DIR/demo-doc.pdf (figures and a text page).
 #include <cstdio>
 #include <string>
 
@@ -18,6 +19,8 @@ int main(int argc, char** argv) {
         write_pdf(dir + "/demo-3x3.pdf", a, meta);
         write_png(dir + "/demo-12.png", demo::grid_12());
         write_png(dir + "/demo-rows.png", demo::two_rows());
+        write_png(dir + "/demo-images.png", demo::image_panels());
+        write_pdf(dir + "/demo-images.pdf", demo::image_panels(), meta);
         TextPage page;
         page.title = "Spectral parameters of the demo";
         page.footer = "quartic-report demo";

@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
 #include "plot/error.hpp"
 #include "plot/figure.hpp"
 
@@ -17,6 +19,7 @@ TEST_CASE("artists without a colour take the cycle in turn", "[figure]") {
     CHECK(artist_color(ax, 1, st) == rgb(0x123456));
     CHECK(artist_color(ax, 3, st) == st.cycle[1]);
     CHECK(artist_color(ax, 4, st) == st.cycle[2]);
+    CHECK(artist_color(ax, 2, st) == st.text);  // text without a colour
     st.cycle = {rgb(0xff0000), rgb(0x00ff00)};
     CHECK(artist_color(ax, 4, st) == rgb(0xff0000));  // wraps around
 }
@@ -33,6 +36,24 @@ TEST_CASE("legend entries merge artists sharing a label, in order", "[figure]") 
     CHECK(entries[0].artists == std::vector<std::size_t>{0, 3});
     CHECK(entries[1].label == "RK4");
     CHECK(entries[1].artists == std::vector<std::size_t>{1});
+}
+
+TEST_CASE("images take no cycle colour; a label gives them a legend entry", "[figure]") {
+    Style st;
+    Axes ax;
+    ax.image(Raster(2, 2)).label = "photo";
+    ax.image_source([](int w, int h) { return Raster(w, h); }, "3D view").swatch = rgb(0xff8800);
+    ax.image_source([](int w, int h) { return Raster(w, h); });  // no label: no entry
+    ax.line({0, 1}, {0, 1}, "curve");
+    CHECK(artist_color(ax, 0, st) == st.text);  // no swatch colour
+    CHECK(artist_color(ax, 1, st) == rgb(0xff8800));
+    CHECK(artist_color(ax, 3, st) == st.cycle[0]);  // the images did not advance the cycle
+    const auto entries = legend_entries(ax);
+    REQUIRE(entries.size() == 3);
+    CHECK(entries[0].label == "photo");
+    CHECK(entries[1].label == "3D view");
+    CHECK(entries[1].artists == std::vector<std::size_t>{1});
+    CHECK(entries[2].label == "curve");
 }
 
 TEST_CASE("a figure is a row-major grid of panels", "[figure]") {
@@ -69,6 +90,22 @@ TEST_CASE("validate names the panel and the problem", "[figure]") {
     r.pixels.pop_back();
     im.panel(0, 0).image(r);
     CHECK_THROWS_WITH(validate(im), Catch::Contains("image"));
+
+    Figure src(1, 1, 6, 3);
+    src.panel(0, 0).image_source({});
+    CHECK_THROWS_WITH(validate(src), Catch::Contains("image source") && Catch::Contains("no render function"));
+
+    Figure aspect(1, 1, 6, 3);
+    aspect.panel(0, 0).box_aspect = 0;
+    CHECK_THROWS_WITH(validate(aspect), Catch::Contains("panel 0") && Catch::Contains("box_aspect 0"));
+    aspect.panel(0, 0).box_aspect = INFINITY;
+    CHECK_THROWS_WITH(validate(aspect), Catch::Contains("box_aspect inf"));
+
+    Figure print(1, 1, 6, 3);
+    print.print_dpi = 0;
+    CHECK_THROWS_WITH(validate(print), Catch::Contains("print_dpi 0"));
+    print.print_dpi = 5000;  // 30000 pixels across
+    CHECK_THROWS_WITH(validate(print), Catch::Contains("print_dpi"));
 
     Figure big(1, 1, 200, 3);
     CHECK_THROWS_WITH(validate(big), Catch::Contains("unusable size"));

@@ -252,3 +252,62 @@ TEST_CASE("a caption sits below every panel and takes room from the boxes", "[la
     CHECK(captioned.caption.w <= captioned.width);
     CHECK(captioned.panels[0].box.h < plain.panels[0].box.h - captioned.caption.h);
 }
+
+namespace {
+
+bool same(const Rect& a, const Rect& b) { return a.x == b.x && a.y == b.y && a.w == b.w && a.h == b.h; }
+
+// One undecorated 4 × 3 in panel with 12 pt outer padding: its cell is {12, 12, 264, 192}.
+Figure bare_view() {
+    Figure fig(1, 1, 4, 3);
+    fig.style.layout.outer_pad = 12;
+    fig.panel(0, 0).decorations = false;
+    return fig;
+}
+
+}  // namespace
+
+TEST_CASE("fit_aspect: the largest box of the aspect, centred in the cell", "[layout]") {
+    CHECK(same(fit_aspect({10, 20, 300, 100}, 2), {60, 20, 200, 100}));   // too wide: narrower
+    CHECK(same(fit_aspect({10, 20, 100, 300}, 0.5), {10, 70, 100, 200}));  // too tall: lower
+    CHECK(same(fit_aspect({10, 20, 300, 150}, 2), {10, 20, 300, 150}));    // exact already
+}
+
+TEST_CASE("box_aspect shrinks the box and centres it in its cell", "[layout]") {
+    Figure fig = bare_view();
+    CHECK(same(compute_layout(fig).panels[0].box, {12, 12, 264, 192}));
+    fig.panel(0, 0).box_aspect = 1;
+    CHECK(same(compute_layout(fig).panels[0].box, {48, 12, 192, 192}));
+    fig.panel(0, 0).box_aspect = 4;
+    CHECK(same(compute_layout(fig).panels[0].box, {12, 75, 264, 66}));
+}
+
+TEST_CASE("box_aspect in a grid: decorations follow the box, neighbours keep theirs", "[layout]") {
+    Figure fig(1, 2, 8, 3);
+    fig.panel(0, 0).decorations = false;
+    fig.panel(0, 0).title = "3D view";
+    fig.panel(0, 1).line({0, 1}, {0, 1});
+    fig.panel(0, 1).y.label = "<i>ω</i>";
+    const FigureLayout free = compute_layout(fig);
+    fig.panel(0, 0).box_aspect = 0.8;
+    const FigureLayout L = compute_layout(fig);
+    const Rect cell = free.panels[0].box, box = L.panels[0].box;
+    REQUIRE(cell.w > cell.h * 0.8);  // so the box gets narrower, keeping its height
+    CHECK(box.w / box.h == Approx(0.8));
+    CHECK(box.h == Approx(cell.h));
+    CHECK(box.x + box.w / 2 == Approx(cell.x + cell.w / 2));
+    CHECK(same(L.panels[1].box, free.panels[1].box));
+    const Rect& title = L.panels[0].title;
+    CHECK(title.x + title.w / 2 == Approx(box.x + box.w / 2));
+    CHECK(title.bottom() == Approx(box.y - fig.style.axes.title_pad));
+    check_inside_figure(L);
+    check_no_overlaps(L);
+}
+
+TEST_CASE("pixel_box at a dpi: the box on whole pixels at that resolution", "[layout]") {
+    const FigureLayout L = compute_layout(bare_view());  // 150 dpi
+    CHECK(pixel_box(L, 0) == PixelBox{25, 25, 550, 400});
+    CHECK(pixel_box(L, 0, 150) == PixelBox{25, 25, 550, 400});
+    CHECK(pixel_box(L, 0, 300) == PixelBox{50, 50, 1100, 800});
+    CHECK(pixel_box(L, 0, 100) == PixelBox{17, 17, 366, 266});  // 16.7 → 17, 383.3 → 383, 283.3 → 283
+}

@@ -1,8 +1,12 @@
 #include <cmath>
+#include <fmt/format.h>
 #include <numbers>
 
 #include "plot/detail/clip.hpp"
 #include "plot/detail/draw.hpp"
+#include "plot/detail/layout.hpp"
+#include "plot/detail/overloaded.hpp"
+#include "plot/error.hpp"
 
 namespace quartic::plot::detail {
 
@@ -177,9 +181,13 @@ void draw_text(cairo_t* cr, const Text& t, const PanelLayout& pl, const Style& s
     cairo_restore(cr);
 }
 
+bool raster_target(cairo_t* cr) {
+    return cairo_surface_get_type(cairo_get_target(cr)) == CAIRO_SURFACE_TYPE_IMAGE;
+}
+
 // The box on whole device pixels of a raster target (as clip_to_box clips it).
 Rect device_aligned(cairo_t* cr, const Rect& box) {
-    if (cairo_surface_get_type(cairo_get_target(cr)) != CAIRO_SURFACE_TYPE_IMAGE) return box;
+    if (!raster_target(cr)) return box;
     double x0 = box.x, y0 = box.y, x1 = box.right(), y1 = box.bottom();
     cairo_user_to_device(cr, &x0, &y0);
     cairo_user_to_device(cr, &x1, &y1);
@@ -187,6 +195,24 @@ Rect device_aligned(cairo_t* cr, const Rect& box) {
     cairo_device_to_user(cr, &x0, &y0);
     cairo_device_to_user(cr, &x1, &y1);
     return {x0, y0, x1 - x0, y1 - y0};
+}
+
+// The raster scaled into `dest`; `pad` extends its edge pixels (else nothing lies beyond).
+void draw_raster(cairo_t* cr, const Raster& r, const Rect& dest, bool smooth, bool pad = true) {
+    cairo_surface_t* surface = cairo_image_surface_create_for_data(
+        reinterpret_cast<unsigned char*>(const_cast<std::uint32_t*>(r.pixels.data())),
+        CAIRO_FORMAT_ARGB32, r.width, r.height, r.stride());
+    cairo_save(cr);
+    cairo_translate(cr, dest.x, dest.y);
+    cairo_scale(cr, dest.w / r.width, dest.h / r.height);
+    cairo_set_source_surface(cr, surface, 0, 0);
+    cairo_pattern_t* pattern = cairo_get_source(cr);
+    cairo_pattern_set_filter(pattern, smooth ? CAIRO_FILTER_GOOD : CAIRO_FILTER_NEAREST);
+    cairo_pattern_set_extend(pattern, pad ? CAIRO_EXTEND_PAD : CAIRO_EXTEND_NONE);
+    cairo_rectangle(cr, 0, 0, r.width, r.height);
+    cairo_fill(cr);
+    cairo_restore(cr);
+    cairo_surface_destroy(surface);
 }
 
 void draw_image(cairo_t* cr, const RasterImage& im, const PanelLayout& pl) {
@@ -198,21 +224,21 @@ void draw_image(cairo_t* cr, const RasterImage& im, const PanelLayout& pl) {
         dest = {std::min(a.x, b.x), std::min(a.y, b.y), std::abs(b.x - a.x), std::abs(b.y - a.y)};
     }
     if (dest.empty()) return;
-    const Raster& r = im.image;
-    cairo_surface_t* surface = cairo_image_surface_create_for_data(
-        reinterpret_cast<unsigned char*>(const_cast<std::uint32_t*>(r.pixels.data())),
-        CAIRO_FORMAT_ARGB32, r.width, r.height, r.stride());
-    cairo_save(cr);
-    cairo_translate(cr, dest.x, dest.y);
-    cairo_scale(cr, dest.w / r.width, dest.h / r.height);
-    cairo_set_source_surface(cr, surface, 0, 0);
-    cairo_pattern_t* pattern = cairo_get_source(cr);
-    cairo_pattern_set_filter(pattern, im.smooth ? CAIRO_FILTER_GOOD : CAIRO_FILTER_NEAREST);
-    cairo_pattern_set_extend(pattern, CAIRO_EXTEND_PAD);
-    cairo_rectangle(cr, 0, 0, r.width, r.height);
-    cairo_fill(cr);
-    cairo_restore(cr);
-    cairo_surface_destroy(surface);
+    draw_raster(cr, im.image, dest, im.smooth);
+}
+
+// Asks for the box in pixels at image_scale pixels a point and draws the answer into it:
+// on a raster target onto the box's device pixels, 1:1; in a PDF without padding, which
+// would make Cairo embed a padded copy a few pixels larger than the box.
+void draw_image_source(cairo_t* cr, const ImageSource& src, const PanelLayout& pl, double image_scale) {
+    const PixelBox px = pixels_of(pl.box, image_scale);
+    if (px.width < 1 || px.height < 1) return;
+    const Raster r = src.render(px.width, px.height);
+    if (r.width != px.width || r.height != px.height || r.pixels.size() != std::size_t(r.width) * r.height)
+        throw Error(fmt::format("plot::render: an image source asked for {}x{} pixels returned {}x{} ({} pixels)",
+                                px.width, px.height, r.width, r.height, r.pixels.size()));
+    const bool raster = raster_target(cr);
+    draw_raster(cr, r, raster ? device_aligned(cr, pl.box) : pl.box, src.smooth, raster);
 }
 
 void clip_to(cairo_t* cr, const Rect& r) {
@@ -228,36 +254,36 @@ void clip_to_box(cairo_t* cr, const Rect& box) {
     clip_to(cr, device_aligned(cr, box));
 }
 
-void draw_artists(cairo_t* cr, const Axes& a, const PanelLayout& pl, const Style& st, TextEngine& text) {
+void draw_artists(cairo_t* cr, const Axes& a, const PanelLayout& pl, const Style& st, TextEngine& text,
+                  double image_scale) {
     cairo_save(cr);
     clip_to_box(cr, pl.box);
     for (std::size_t i = 0; i < a.artists.size(); ++i) {
-        const Artist& art = a.artists[i];
-        if (auto* t = std::get_if<Text>(&art)) {
-            // Text is not clipped: annotations may sit on the frame.
-            cairo_save(cr);
-            cairo_reset_clip(cr);
-            draw_text(cr, *t, pl, st, text);
-            cairo_restore(cr);
-            continue;
-        }
-        if (auto* im = std::get_if<RasterImage>(&art)) {
-            draw_image(cr, *im, pl);
-            continue;
-        }
-        const Color c = artist_color(a, i, st);
-        if (auto* l = std::get_if<Line>(&art)) draw_line(cr, *l, c, pl, st);
-        if (auto* ar = std::get_if<Area>(&art)) draw_area(cr, *ar, c, pl, st);
-        if (auto* b = std::get_if<Bars>(&art)) draw_bars(cr, *b, c, pl);
-        if (auto* m = std::get_if<Markers>(&art)) {
-            // Markers centred in the box are drawn whole, also on its edge.
-            cairo_save(cr);
-            cairo_reset_clip(cr);
-            const double d = m->size > 0 ? m->size : st.lines.marker_size;
-            clip_to_box(cr, pl.box.inflated(d / 2 + st.lines.ring_width));
-            draw_markers(cr, *m, c, pl, st);
-            cairo_restore(cr);
-        }
+        const auto color = [&] { return artist_color(a, i, st); };
+        std::visit(overloaded{
+                       [&](const Line& l) { draw_line(cr, l, color(), pl, st); },
+                       [&](const Markers& m) {
+                           // Markers centred in the box are drawn whole, also on its edge.
+                           cairo_save(cr);
+                           cairo_reset_clip(cr);
+                           const double d = m.size > 0 ? m.size : st.lines.marker_size;
+                           clip_to_box(cr, pl.box.inflated(d / 2 + st.lines.ring_width));
+                           draw_markers(cr, m, color(), pl, st);
+                           cairo_restore(cr);
+                       },
+                       [&](const Area& ar) { draw_area(cr, ar, color(), pl, st); },
+                       [&](const Bars& b) { draw_bars(cr, b, color(), pl); },
+                       [&](const Text& t) {
+                           // Text is not clipped: annotations may sit on the frame.
+                           cairo_save(cr);
+                           cairo_reset_clip(cr);
+                           draw_text(cr, t, pl, st, text);
+                           cairo_restore(cr);
+                       },
+                       [&](const RasterImage& im) { draw_image(cr, im, pl); },
+                       [&](const ImageSource& src) { draw_image_source(cr, src, pl, image_scale); },
+                   },
+                   a.artists[i]);
     }
     cairo_restore(cr);
 }

@@ -183,12 +183,14 @@ void draw_figure(cairo_t* cr, const Figure& fig, const FigureLayout& layout, Tex
         PangoLayout* l = text.layout({fig.caption, st.font.family, st.font.label, layout.caption_wrap, TextAlign::left});
         TextEngine::draw(cr, l, layout.caption.x, layout.caption.y, st.text);
     }
+    const bool raster = cairo_surface_get_type(cairo_get_target(cr)) == CAIRO_SURFACE_TYPE_IMAGE;
+    const double image_scale = raster ? layout.scale : fig.print_dpi / 72;
     for (std::size_t p = 0; p < fig.panels.size(); ++p) {
         const Axes& a = fig.panels[p];
         const PanelLayout& pl = layout.panels[p];
         if (!a.visible) continue;
         draw_axes_under(cr, a, pl, st);
-        draw_artists(cr, a, pl, st, text);
+        draw_artists(cr, a, pl, st, text, image_scale);
         draw_axes_over(cr, a, pl, st, text);
         draw_legend(cr, a, pl, legend_geometry(a, st, text, pl.legend_columns), st);
     }

@@ -2,6 +2,7 @@
 
 #include "plot/detail/draw.hpp"
 #include "plot/detail/legend.hpp"
+#include "plot/detail/overloaded.hpp"
 
 namespace quartic::plot::detail {
 
@@ -50,31 +51,50 @@ LegendGeometry legend_geometry(const Axes& a, const Style& st, TextEngine& text,
 
 namespace {
 
+// A filled patch across the handle, for artists that fill regions.
+void draw_patch(cairo_t* cr, const Rect& h, Color c, double alpha, const Style& st) {
+    const double ph = std::min(h.h, 0.75 * st.font.legend);
+    cairo_rectangle(cr, h.x, h.y + h.h / 2 - ph / 2, h.w, ph);
+    set_source(cr, c, alpha);
+    cairo_fill(cr);
+}
+
+// A small framed square of an image's swatch colour.
+void draw_swatch(cairo_t* cr, const Rect& h, Color c, const Style& st) {
+    const double side = std::min(h.h, 0.75 * st.font.legend);
+    cairo_rectangle(cr, h.x + (h.w - side) / 2, h.y + (h.h - side) / 2, side, side);
+    set_source(cr, c);
+    cairo_fill_preserve(cr);
+    cairo_set_line_width(cr, st.legend.edge_width);
+    set_source(cr, st.axes.edge);
+    cairo_stroke(cr);
+}
+
 void draw_handle(cairo_t* cr, const Axes& a, std::size_t index, const Rect& h, const Style& st) {
-    const Artist& art = a.artists[index];
     const Color c = artist_color(a, index, st);
     const double cy = h.y + h.h / 2;
-    if (auto* l = std::get_if<Line>(&art)) {
-        const double w = l->width > 0 ? l->width : st.lines.width;
-        cairo_move_to(cr, h.x, cy);
-        cairo_line_to(cr, h.right(), cy);
-        cairo_set_line_width(cr, w);
-        set_dash(cr, l->dash, w);
-        set_source(cr, c, l->alpha);
-        cairo_stroke(cr);
-        set_dash(cr, {}, w);
-    } else if (auto* m = std::get_if<Markers>(&art)) {
-        add_marker_path(cr, m->shape, h.x + h.w / 2, cy, m->size > 0 ? m->size : st.lines.marker_size);
-        paint_markers(cr, m->shape, with_alpha(c, c.a * m->alpha), st.lines.ring_width);
-    } else {
-        double alpha = 1;
-        if (auto* ar = std::get_if<Area>(&art)) alpha = ar->alpha >= 0 ? ar->alpha : st.lines.area_alpha;
-        if (auto* b = std::get_if<Bars>(&art)) alpha = b->alpha;
-        const double ph = std::min(h.h, 0.75 * st.font.legend);
-        cairo_rectangle(cr, h.x, cy - ph / 2, h.w, ph);
-        set_source(cr, c, alpha);
-        cairo_fill(cr);
-    }
+    std::visit(overloaded{
+                   [&](const Line& l) {
+                       const double w = l.width > 0 ? l.width : st.lines.width;
+                       cairo_move_to(cr, h.x, cy);
+                       cairo_line_to(cr, h.right(), cy);
+                       cairo_set_line_width(cr, w);
+                       set_dash(cr, l.dash, w);
+                       set_source(cr, c, l.alpha);
+                       cairo_stroke(cr);
+                       set_dash(cr, {}, w);
+                   },
+                   [&](const Markers& m) {
+                       add_marker_path(cr, m.shape, h.x + h.w / 2, cy, m.size > 0 ? m.size : st.lines.marker_size);
+                       paint_markers(cr, m.shape, with_alpha(c, c.a * m.alpha), st.lines.ring_width);
+                   },
+                   [&](const Area& ar) { draw_patch(cr, h, c, ar.alpha >= 0 ? ar.alpha : st.lines.area_alpha, st); },
+                   [&](const Bars& b) { draw_patch(cr, h, c, b.alpha, st); },
+                   [](const Text&) {},  // never in a legend: no label
+                   [&](const RasterImage&) { draw_swatch(cr, h, c, st); },
+                   [&](const ImageSource&) { draw_swatch(cr, h, c, st); },
+               },
+               a.artists[index]);
 }
 
 }  // namespace

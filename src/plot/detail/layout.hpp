@@ -7,4 +7,7 @@ namespace quartic::plot::detail {
 
 FigureLayout layout_figure(const Figure& fig, TextEngine& text, double scale);
 
+// A rectangle in points on whole pixels at `scale` pixels a point (edges rounded).
+PixelBox pixels_of(const Rect& box, double scale);
+
 }  // namespace quartic::plot::detail

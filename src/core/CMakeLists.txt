@@ -14,6 +14,8 @@ add_library(quartic_core STATIC
   body_family.cpp
   harmonic_map.cpp
   flip_timing.cpp
+  attitude.cpp
+  shapes.cpp
 )
 target_include_directories(quartic_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(quartic_core PUBLIC Boost::headers)

@@ -5,6 +5,7 @@
 #include <limits>
 #include <numbers>
 
+#include "core/detail/body_checks.hpp"
 #include "core/detail/exact.hpp"
 #include "core/detail/messages.hpp"
 #include "core/detail/spectral_build.hpp"
@@ -28,22 +29,6 @@ namespace {
 constexpr const char* body_fn = "quartic::core::TorqueFreeBody";
 constexpr double inf = std::numeric_limits<double>::infinity();
 
-// Throws DomainError unless every moment is positive and finite and ω(0) is a finite,
-// nonzero vector.
-void check_body(const char* fn, const Vec3& I, const Vec3& w)
-{
-    for (double m : I)
-        if (!(m > 0) || !std::isfinite(m))
-            throw detail::domain_error(fn, "needs positive finite moments of inertia; got I = (",
-                                       I[0], ",", I[1], ",", I[2], ")");
-    for (double c : w)
-        if (!std::isfinite(c))
-            throw detail::domain_error(fn, "needs a finite angular velocity; got omega = (", w[0],
-                                       ",", w[1], ",", w[2], ")");
-    if (w[0] == 0 && w[1] == 0 && w[2] == 0)
-        throw detail::domain_error(fn, "needs a nonzero angular velocity: omega(0) = 0 is a "
-                                       "body at rest, with no motion to solve");
-}
 
 // A body in units where its largest moment and its largest |ω| lie in [1, 2): both
 // divided by powers of two, so nothing is rounded. Euler's equations do not change when
@@ -251,7 +236,7 @@ Vec3 principal_omega(const Vec3& w, const std::array<int, 3>& user)
 
 TorqueFreeBody::TorqueFreeBody(const Vec3& inertia, const Vec3& omega0, double tol)
 {
-    check_body(body_fn, inertia, omega0);
+    detail::check_body(body_fn, inertia, omega0);
     const auto [E, L2] = energy_and_momentum(inertia, omega0);
     E_ = E;
     L2_ = L2;
@@ -508,7 +493,7 @@ struct EulerSystem {
 TrajectoryBody rk4_rigid_body(const Vec3& inertia, const Vec3& omega0,
                               std::span<const double> times, double dt)
 {
-    check_body("quartic::core::rk4_rigid_body", inertia, omega0);
+    detail::check_body("quartic::core::rk4_rigid_body", inertia, omega0);
     detail::require_step(dt, "rk4_rigid_body");
     // In the normalized units of TorqueFreeBody (ω̂ = ω/r at τ = r t, exact powers of
     // two), so that products of rates cannot overflow or underflow.
@@ -534,7 +519,7 @@ TrajectoryBody rk4_rigid_body(const Vec3& inertia, const Vec3& omega0,
 
 double default_rk4_step(const Vec3& inertia, const Vec3& omega0)
 {
-    check_body("quartic::core::default_rk4_step", inertia, omega0);
+    detail::check_body("quartic::core::default_rk4_step", inertia, omega0);
     const Normalized n = normalized(inertia, omega0);
     const std::array<int, 3> user = principal_axes(n.I);
     const Vec3 I = sorted(n.I, user);
@@ -564,3 +549,22 @@ double default_rk4_step(const Vec3& inertia, const Vec3& omega0)
 }
 
 }  // namespace quartic::core
+
+namespace quartic::core::detail {
+
+void check_body(const char* fn, const Vec3& I, const Vec3& w)
+{
+    for (double m : I)
+        if (!(m > 0) || !std::isfinite(m))
+            throw detail::domain_error(fn, "needs positive finite moments of inertia; got I = (",
+                                       I[0], ",", I[1], ",", I[2], ")");
+    for (double c : w)
+        if (!std::isfinite(c))
+            throw detail::domain_error(fn, "needs a finite angular velocity; got omega = (", w[0],
+                                       ",", w[1], ",", w[2], ")");
+    if (w[0] == 0 && w[1] == 0 && w[2] == 0)
+        throw detail::domain_error(fn, "needs a nonzero angular velocity: omega(0) = 0 is a "
+                                       "body at rest, with no motion to solve");
+}
+
+}  // namespace quartic::core::detail

@@ -13,6 +13,8 @@ add_executable(core_tests
   test_body_family.cpp
   test_harmonic_map.cpp
   test_flip_timing.cpp
+  test_attitude.cpp
+  test_shapes.cpp
 )
 target_link_libraries(core_tests PRIVATE quartic_core catch_main Catch2::Catch2)
 target_compile_definitions(core_tests PRIVATE QUARTIC_TEST_DATA="${QUARTIC_TEST_DATA}")

@@ -22,6 +22,7 @@ pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
 # Layers, one direction of dependency: cli -> report -> {core, plot}.
 add_subdirectory(src/core)
 add_subdirectory(src/plot)
+add_subdirectory(src/render3d)
 add_subdirectory(src/report)
 add_subdirectory(src/cli)
 

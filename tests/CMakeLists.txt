@@ -6,5 +6,6 @@ set(QUARTIC_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
 add_subdirectory(core)
 add_subdirectory(plot)
+add_subdirectory(render3d)
 add_subdirectory(report)
 add_subdirectory(cli)

@@ -1,0 +1,48 @@
+# The 3D layer, in two parts so that a 2D-only run never links libOSMesa:
+#   quartic_render3d     scene description, meshes, camera and projection math, and the
+#                        loader that dlopen()s the module on first render (no OpenGL);
+#   quartic_render3d_gl  the OSMesa renderer, a MODULE exporting one C factory.
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+
+add_library(quartic_render3d_gl MODULE
+  gl/gl_functions.cpp
+  gl/shaders.cpp
+  gl/context.cpp
+  gl/draw.cpp
+  gl/module.cpp
+)
+target_include_directories(quartic_render3d_gl PRIVATE ${PROJECT_SOURCE_DIR}/src)
+# libOSMesa alone (it exports the GL entry points); never libGL.
+target_link_libraries(quartic_render3d_gl PRIVATE PkgConfig::OSMESA)
+target_link_options(quartic_render3d_gl PRIVATE -Wl,--no-undefined)
+set_target_properties(quartic_render3d_gl PROPERTIES
+  PREFIX ""
+  CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON)
+
+add_library(quartic_render3d STATIC
+  linalg.cpp
+  transform.cpp
+  mesh.cpp
+  shapes.cpp
+  tube.cpp
+  camera.cpp
+  scene.cpp
+  image.cpp
+  renderer.cpp
+  detail/environment.cpp
+  detail/frame.cpp
+  detail/module_loader.cpp
+)
+target_include_directories(quartic_render3d PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(quartic_render3d PRIVATE ${CMAKE_DL_LIBS})
+set_target_properties(quartic_render3d PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# The build tree's module is the loader's last resort (after the override and the
+# executable's directory); building anything that links the loader builds the module.
+target_compile_definitions(quartic_render3d PRIVATE
+  QUARTIC_RENDER3D_BUILD_MODULE="$<TARGET_FILE:quartic_render3d_gl>")
+add_dependencies(quartic_render3d quartic_render3d_gl)
+
+# Installed beside the executable, where the loader looks first (after the override).
+include(GNUInstallDirs)
+install(TARGETS quartic_render3d_gl LIBRARY DESTINATION ${CMAKE_INSTALL_BINDIR})

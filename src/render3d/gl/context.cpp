@@ -1,0 +1,206 @@
+#include "render3d/gl/context.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+
+namespace quartic::render3d::gl {
+namespace {
+
+// Mesa crashes in context creation on an unknown GALLIUM_DRIVER; the loader sanitizes
+// the environment, but refuse here too in case it was changed since.
+void check_gallium_driver() {
+    const char* value = std::getenv("GALLIUM_DRIVER");
+    if (value != nullptr && std::string(value) != "llvmpipe" && std::string(value) != "softpipe")
+        throw std::runtime_error(std::string("GALLIUM_DRIVER=") + value +
+                                 " is not llvmpipe or softpipe; refusing to create a context");
+}
+
+OSMesaContext create_core_context() {
+    const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA,
+                              OSMESA_DEPTH_BITS, 24,
+                              OSMESA_STENCIL_BITS, 0,
+                              OSMESA_ACCUM_BITS, 0,
+                              OSMESA_PROFILE, OSMESA_CORE_PROFILE,
+                              OSMESA_CONTEXT_MAJOR_VERSION, 3,
+                              OSMESA_CONTEXT_MINOR_VERSION, 3,
+                              0};
+    OSMesaContext c = ::OSMesaCreateContextAttribs(attributes, nullptr);
+    if (c == nullptr)
+        throw std::runtime_error("OSMesaCreateContextAttribs failed to give an OpenGL 3.3 "
+                                 "core context");
+    return c;
+}
+
+}  // namespace
+
+Context::Context() {
+    check_gallium_driver();
+    context_ = create_core_context();
+    try {
+        make_current();
+        gl_ = load_functions();
+        GLint major = 0, minor = 0;
+        gl_.GetIntegerv(GL_MAJOR_VERSION, &major);
+        gl_.GetIntegerv(GL_MINOR_VERSION, &minor);
+        if (major * 10 + minor < 33)
+            throw std::runtime_error("OpenGL " + std::to_string(major) + "." +
+                                     std::to_string(minor) + " is below 3.3");
+        check_clear_reaches_buffer();
+        gl_.GetIntegerv(GL_MAX_SAMPLES, &max_samples_);
+        gl_.GetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size_);
+        gl_.GenVertexArrays(1, &vertex_array_);
+        gl_.GenBuffers(1, &vertex_buffer_);
+        gl_.GenBuffers(1, &index_buffer_);
+        gl_.BindVertexArray(vertex_array_);
+        gl_.BindBuffer(GL_ARRAY_BUFFER, vertex_buffer_);
+        gl_.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, index_buffer_);  // recorded in the VAO
+        const GLsizei stride = 6 * sizeof(float);
+        gl_.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, nullptr);
+        gl_.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride,
+                                reinterpret_cast<const void*>(3 * sizeof(float)));
+        gl_.EnableVertexAttribArray(0);
+        gl_.EnableVertexAttribArray(1);
+        if (GLenum e = gl_.GetError(); e != GL_NO_ERROR)
+            throw std::runtime_error("GL error " + std::to_string(e) + " setting up the context");
+    } catch (...) {
+        ::OSMesaDestroyContext(context_);
+        throw;
+    }
+}
+
+Context::~Context() {
+    // At thread exit: free the GL objects if the context can still be made current.
+    if (!::OSMesaMakeCurrent(context_, dummy_buffer_, GL_UNSIGNED_BYTE, 4, 4)) {
+        ::OSMesaDestroyContext(context_);
+        return;
+    }
+    release_targets();
+    gl_.DeleteBuffers(1, &vertex_buffer_);
+    gl_.DeleteBuffers(1, &index_buffer_);
+    gl_.DeleteVertexArrays(1, &vertex_array_);
+    for (const Program& p : programs_)
+        if (p.id != 0) gl_.DeleteProgram(p.id);
+    ::OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+    ::OSMesaDestroyContext(context_);
+}
+
+const Program& Context::program(int light_count) {
+    if (light_count < 0 || light_count > QR3D_MAX_LIGHTS)
+        throw std::runtime_error(std::to_string(light_count) + " lights, at most " +
+                                 std::to_string(QR3D_MAX_LIGHTS));
+    Program& p = programs_[light_count];
+    if (p.id == 0) p = build_program(gl_, light_count);
+    return p;
+}
+
+// GL calls that reach some other library (a libGL loaded first) draw nothing and
+// return blank images; clearing OSMesa's own buffer and reading it back catches that.
+void Context::check_clear_reaches_buffer() {
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
+    gl_.ClearColor(0.0f, 1.0f, 0.0f, 1.0f);
+    gl_.Clear(GL_COLOR_BUFFER_BIT);
+    gl_.Finish();
+    const unsigned char* p = dummy_buffer_;
+    if (p[0] != 0 || p[1] != 255 || p[2] != 0 || p[3] != 255)
+        throw std::runtime_error("OSMesa context self-test failed: a clear did not reach its "
+                                 "buffer (is another GL library interposing?)");
+}
+
+void Context::make_current() {
+    if (::OSMesaGetCurrentContext() == context_) return;
+    if (!::OSMesaMakeCurrent(context_, dummy_buffer_, GL_UNSIGNED_BYTE, 4, 4))
+        throw std::runtime_error("OSMesaMakeCurrent failed");
+}
+
+void Context::release_targets() {
+    if (draw_fbo_ == 0) return;
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
+    gl_.DeleteFramebuffers(1, &draw_fbo_);
+    gl_.DeleteFramebuffers(1, &read_fbo_);
+    GLuint buffers[] = {draw_color_, draw_depth_, read_color_};
+    gl_.DeleteRenderbuffers(3, buffers);
+    draw_fbo_ = read_fbo_ = draw_color_ = draw_depth_ = read_color_ = 0;
+    width_ = height_ = samples_ = 0;
+}
+
+void Context::bind_targets(int width, int height, int samples) {
+    if (samples > 1 && samples > max_samples_)
+        throw std::runtime_error(std::to_string(samples) + " samples requested, the driver "
+                                 "offers at most " + std::to_string(max_samples_));
+    if (width > max_size_ || height > max_size_)
+        throw std::runtime_error("image size " + std::to_string(width) + "x" +
+                                 std::to_string(height) + " exceeds the driver's limit " +
+                                 std::to_string(max_size_));
+    if (draw_fbo_ == 0 || width != width_ || height != height_ || samples != samples_) {
+        release_targets();
+        GLsizei ms = samples > 1 ? samples : 0;
+        GLuint buffers[3];
+        gl_.GenRenderbuffers(3, buffers);
+        draw_color_ = buffers[0];
+        draw_depth_ = buffers[1];
+        read_color_ = buffers[2];
+        gl_.BindRenderbuffer(GL_RENDERBUFFER, draw_color_);
+        gl_.RenderbufferStorageMultisample(GL_RENDERBUFFER, ms, GL_RGBA8, width, height);
+        gl_.BindRenderbuffer(GL_RENDERBUFFER, draw_depth_);
+        gl_.RenderbufferStorageMultisample(GL_RENDERBUFFER, ms, GL_DEPTH_COMPONENT24, width,
+                                           height);
+        gl_.BindRenderbuffer(GL_RENDERBUFFER, read_color_);
+        gl_.RenderbufferStorageMultisample(GL_RENDERBUFFER, 0, GL_RGBA8, width, height);
+        gl_.GenFramebuffers(1, &draw_fbo_);
+        gl_.BindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
+        gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                                    draw_color_);
+        gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
+                                    draw_depth_);
+        GLenum draw_status = gl_.CheckFramebufferStatus(GL_FRAMEBUFFER);
+        gl_.GenFramebuffers(1, &read_fbo_);
+        gl_.BindFramebuffer(GL_FRAMEBUFFER, read_fbo_);
+        gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                                    read_color_);
+        GLenum read_status = gl_.CheckFramebufferStatus(GL_FRAMEBUFFER);
+        width_ = width;
+        height_ = height;
+        samples_ = samples;
+        if (draw_status != GL_FRAMEBUFFER_COMPLETE || read_status != GL_FRAMEBUFFER_COMPLETE) {
+            release_targets();
+            throw std::runtime_error("incomplete framebuffer for " + std::to_string(width) +
+                                     "x" + std::to_string(height) + " with " +
+                                     std::to_string(samples) + " samples");
+        }
+    }
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
+    gl_.Viewport(0, 0, width, height);
+}
+
+void Context::resolve(const int32_t region[4]) {
+    gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_);
+    gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, read_fbo_);
+    gl_.Clear(GL_COLOR_BUFFER_BIT);
+    int x0 = region[0], y0 = region[1], x1 = x0 + region[2], y1 = y0 + region[3];
+    if (x1 > x0 && y1 > y0)
+        gl_.BlitFramebuffer(x0, y0, x1, y1, x0, y0, x1, y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, read_fbo_);
+}
+
+void Context::reserve_buffers(std::size_t vertex_bytes, std::size_t index_bytes) {
+    auto grow = [&](GLenum target, std::size_t need, std::size_t& capacity) {
+        if (need <= capacity) return;
+        capacity = std::max(need, capacity + capacity / 2);
+        gl_.BufferData(target, GLsizeiptr(capacity), nullptr, GL_DYNAMIC_DRAW);
+    };
+    gl_.BindVertexArray(vertex_array_);
+    gl_.BindBuffer(GL_ARRAY_BUFFER, vertex_buffer_);
+    grow(GL_ARRAY_BUFFER, vertex_bytes, vertex_capacity_);
+    grow(GL_ELEMENT_ARRAY_BUFFER, index_bytes, index_capacity_);
+}
+
+Context& thread_context() {
+    thread_local std::unique_ptr<Context> context;
+    if (!context) context = std::make_unique<Context>();
+    context->make_current();
+    return *context;
+}
+
+}  // namespace quartic::render3d::gl

@@ -1,0 +1,59 @@
+#pragma once
+// One OSMesa OpenGL 3.3 core context per thread, with its shader program, vertex
+// buffers and render targets, created on the thread's first frame and kept until the
+// thread ends (creating and destroying contexts leaks inside Mesa).
+#include "render3d/gl/gl_functions.hpp"
+#include "render3d/gl/shaders.hpp"
+#include "render3d/module_abi.h"
+
+#include <cstddef>
+#include <memory>
+
+namespace quartic::render3d::gl {
+
+class Context {
+public:
+    // Throws std::runtime_error if OSMesa cannot give a 3.3 core context.
+    Context();
+    ~Context();
+    Context(const Context&) = delete;
+    Context& operator=(const Context&) = delete;
+
+    // Makes this context current again if something else took the thread.
+    void make_current();
+    const Functions& gl() const { return gl_; }
+    // The program for that many lights (0..QR3D_MAX_LIGHTS), compiled on first use.
+    const Program& program(int light_count);
+    GLint max_samples() const { return max_samples_; }
+
+    // A samples-times multisampled colour (RGBA8) + depth (24-bit) target of the size,
+    // bound for drawing, and its single-sampled resolve target; reallocated on change.
+    void bind_targets(int width, int height, int samples);
+    // Clears the resolve target (to the current clear colour), blits the region
+    // {x, y, width, height} of the multisampled target into it and binds it for reading.
+    void resolve(const int32_t region[4]);
+
+    // Makes the vertex and index buffers (bound to the vertex array) hold at least the
+    // given byte counts, growing them geometrically; contents are undefined after growth.
+    void reserve_buffers(std::size_t vertex_bytes, std::size_t index_bytes);
+
+private:
+    void release_targets();
+    void check_clear_reaches_buffer();
+
+    OSMesaContext context_ = nullptr;
+    unsigned char dummy_buffer_[4 * 4 * 4] = {};  // OSMesa needs one; we draw to FBOs
+    Functions gl_;
+    Program programs_[QR3D_MAX_LIGHTS + 1];
+    GLint max_samples_ = 0, max_size_ = 0;
+    GLuint vertex_array_ = 0, vertex_buffer_ = 0, index_buffer_ = 0;
+    std::size_t vertex_capacity_ = 0, index_capacity_ = 0;
+    GLuint draw_fbo_ = 0, draw_color_ = 0, draw_depth_ = 0, read_fbo_ = 0, read_color_ = 0;
+    int width_ = 0, height_ = 0, samples_ = 0;
+};
+
+// This thread's context, created on first use. Throws std::runtime_error if that fails
+// (and tries again on the next call).
+Context& thread_context();
+
+}  // namespace quartic::render3d::gl

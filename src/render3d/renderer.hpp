@@ -1,0 +1,35 @@
+#pragma once
+// Off-screen rendering of a Scene with OpenGL 3.3 core on OSMesa (llvmpipe).
+//
+// The OpenGL code lives in a separate module, quartic_render3d_gl.so, dlopen()ed on the
+// first call, so programs that never render 3D do not pay libOSMesa's start-up cost
+// (~60 ms, 40 MB). The module is looked for, in order:
+//   1. $QUARTIC_RENDER3D_MODULE if set (then only there);
+//   2. next to the running executable (the directory of /proc/self/exe);
+//   3. where the build tree put it (a path compiled in).
+// Before loading it, GALLIUM_DRIVER is sanitized: Mesa crashes on an unknown value, so
+// any value other than llvmpipe or softpipe is replaced by llvmpipe (unset stays unset:
+// Mesa then picks llvmpipe).
+//
+// Each thread gets one OpenGL context, created on its first render and reused until the
+// thread ends. Output is deterministic: the same scene and options give the same bytes.
+#include "render3d/image.hpp"
+#include "render3d/scene.hpp"
+
+#include <string>
+
+namespace quartic::render3d {
+
+// Renders with multisampling into an Image (bottom-up rows, straight alpha; see
+// image.hpp). Throws Error for a bad scene or a GL failure, ModuleError when the module
+// cannot be loaded; never returns a blank image for a failure.
+Image render(const Scene& scene, const RenderOptions& options = {});
+
+// The GL renderer and version strings of this thread's context, e.g.
+// "llvmpipe (LLVM 15.0.6, 256 bits); 4.5 (Core Profile) Mesa 22.3.6".
+std::string renderer_description();
+
+// The path of the loaded module (loading it if needed). Throws ModuleError.
+std::string module_path();
+
+}  // namespace quartic::render3d

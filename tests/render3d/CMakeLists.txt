@@ -1,0 +1,25 @@
+# Scenes shared by the tests and the probe.
+add_library(render3d_test_scenes STATIC sample_scene.cpp)
+target_link_libraries(render3d_test_scenes PUBLIC quartic_render3d)
+
+# A tiny helper the tests run as a child process (fresh environment, fresh process):
+# render3d_probe hash | time FRAMES | module | maps.
+add_executable(render3d_probe probe.cpp)
+target_link_libraries(render3d_probe PRIVATE render3d_test_scenes)
+
+add_executable(render3d_tests
+  test_linalg.cpp
+  test_shapes.cpp
+  test_tube.cpp
+  test_camera.cpp
+  test_frame.cpp
+  test_render.cpp
+  test_process.cpp
+  test_memory.cpp
+)
+target_link_libraries(render3d_tests PRIVATE render3d_test_scenes catch_main Catch2::Catch2)
+target_compile_definitions(render3d_tests PRIVATE
+  RENDER3D_PROBE="$<TARGET_FILE:render3d_probe>"
+  RENDER3D_MODULE="$<TARGET_FILE:quartic_render3d_gl>")
+add_dependencies(render3d_tests render3d_probe)
+catch_discover_tests(render3d_tests)

@@ -1,0 +1,90 @@
+// Child processes: determinism across processes, the GALLIUM_DRIVER trap, module lookup,
+// and that linking the loader does not load libOSMesa.
+#include "helpers.hpp"
+#include "sample_scene.hpp"
+
+#include "render3d/renderer.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cinttypes>
+#include <cstdio>
+#include <filesystem>
+
+using render3d_test::run_command;
+
+namespace {
+
+const std::string probe = RENDER3D_PROBE;
+
+std::string in_process_hash() {
+    quartic::render3d::Image image =
+        quartic::render3d::render(render3d_test::sample_scene(), {320, 240, 4});
+    char text[64];
+    std::snprintf(text, sizeof text, "320x240 %016" PRIx64 "\n", render3d_test::image_hash(image));
+    return text;
+}
+
+}  // namespace
+
+TEST_CASE("two processes render the same bytes as this one", "[render3d][process]") {
+    auto first = run_command(probe + " hash");
+    auto second = run_command(probe + " hash");
+    INFO(first.output);
+    REQUIRE(first.exit_code == 0);
+    REQUIRE(second.exit_code == 0);
+    REQUIRE(first.output == second.output);
+    REQUIRE(first.output == in_process_hash());
+    // llvmpipe's tiles are independent: its thread count does not change a byte.
+    for (std::string threads : {"0", "1", "3"}) {
+        auto r = run_command("env LP_NUM_THREADS=" + threads + " " + probe + " hash");
+        INFO("LP_NUM_THREADS=" << threads << ": " << r.output);
+        REQUIRE(r.output == first.output);
+    }
+}
+
+TEST_CASE("context creation survives GALLIUM_DRIVER unset or unknown", "[render3d][process]") {
+    std::string expected = in_process_hash();
+    for (std::string env : {"env -u GALLIUM_DRIVER", "env GALLIUM_DRIVER=no-such-driver",
+                            "env GALLIUM_DRIVER=", "env GALLIUM_DRIVER=llvmpipe"}) {
+        auto r = run_command(env + " " + probe + " hash");
+        INFO(env << ": " << r.output);
+        REQUIRE(r.exit_code == 0);
+        REQUIRE(r.output == expected);
+    }
+}
+
+TEST_CASE("a missing module is a clear error", "[render3d][process]") {
+    auto r = run_command("env QUARTIC_RENDER3D_MODULE=/no/such/dir/x.so " + probe + " hash");
+    INFO(r.output);
+    REQUIRE(r.exit_code == 1);
+    REQUIRE(r.output.find("cannot load the 3D module") != std::string::npos);
+    REQUIRE(r.output.find("/no/such/dir/x.so: no such file") != std::string::npos);
+    auto junk = run_command("env QUARTIC_RENDER3D_MODULE=" + probe + " " + probe + " hash");
+    INFO(junk.output);
+    REQUIRE(junk.exit_code == 1);
+    REQUIRE(junk.output.find("cannot load the 3D module") != std::string::npos);
+}
+
+TEST_CASE("the module beside the executable comes before the build tree's",
+          "[render3d][process]") {
+    namespace fs = std::filesystem;
+    fs::path dir = fs::temp_directory_path() / ("render3d-test-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    fs::copy_file(probe, dir / "render3d_probe", fs::copy_options::overwrite_existing);
+    fs::copy_file(RENDER3D_MODULE, dir / "quartic_render3d_gl.so",
+                  fs::copy_options::overwrite_existing);
+    auto r = run_command("env -u QUARTIC_RENDER3D_MODULE " + (dir / "render3d_probe").string() +
+                         " module");
+    fs::remove_all(dir);
+    INFO(r.output);
+    REQUIRE(r.exit_code == 0);
+    REQUIRE(r.output == (dir / "quartic_render3d_gl.so").string() + "\n");
+}
+
+TEST_CASE("libOSMesa is loaded only on the first render", "[render3d][process]") {
+    auto r = run_command(probe + " maps");
+    INFO(r.output);
+    REQUIRE(r.exit_code == 0);
+    REQUIRE(r.output == "before no after yes\n");
+}

@@ -1,0 +1,193 @@
+// Rendering through the GL module in this process.
+#include "helpers.hpp"
+#include "sample_scene.hpp"
+
+#include "render3d/error.hpp"
+#include "render3d/renderer.hpp"
+#include "render3d/shapes.hpp"
+#include "render3d/transform.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <thread>
+
+using namespace quartic::render3d;
+using render3d_test::ink_centroid;
+
+namespace {
+
+using Pixel = std::array<std::uint8_t, 4>;
+
+Scene single(Mesh mesh, Vec3 at, Rgba color, Rgba background) {
+    Scene s;
+    s.background = background;
+    s.camera.eye = {3, -4, 2.5};
+    s.camera.target = at;
+    s.camera.up = {0, 0, 1};
+    s.add(std::move(mesh), translation(at), {color});
+    return s;
+}
+
+}  // namespace
+
+TEST_CASE("the module reports llvmpipe with OpenGL 3.3 core or later", "[render3d][gl]") {
+    std::string text = renderer_description();
+    INFO(text);
+    REQUIRE(text.find("llvmpipe") != std::string::npos);
+    REQUIRE(text.find("Core Profile") != std::string::npos);
+    REQUIRE(module_path() == RENDER3D_MODULE);
+}
+
+TEST_CASE("a box has ink at its projected centre and background in the corners",
+          "[render3d][gl]") {
+    Rgba bg{1, 1, 1, 1};
+    Scene s = single(box({1, 1, 1}), {0.5, 0.2, 0}, rgba(0x1f77b4), bg);
+    Image image = render(s, {160, 120, 4});
+    REQUIRE(image.width == 160);
+    REQUIRE(image.height == 120);
+    REQUIRE(image.rgba.size() == 160 * 120 * 4);
+    ImagePoint c = project(s.camera, 160, 120, {0.5, 0.2, 0});
+    Pixel centre = image.pixel(int(c.x), int(c.y));
+    REQUIRE(centre[3] == 255);
+    REQUIRE(centre[2] > centre[0]);  // blue, lit
+    REQUIRE(centre != Pixel{255, 255, 255, 255});
+    for (auto [x, y] : {std::pair{0, 0}, {159, 0}, {0, 119}, {159, 119}})
+        REQUIRE(image.pixel(x, y) == Pixel{255, 255, 255, 255});
+}
+
+TEST_CASE("a transparent background stays transparent, ink is straight alpha",
+          "[render3d][gl]") {
+    Scene s = single(sphere(0.8), {0, 0, 0}, {1, 0, 0, 1}, transparent);
+    Image image = render(s, {100, 100, 4});
+    REQUIRE(image.pixel(0, 0) == Pixel{0, 0, 0, 0});
+    Pixel centre = image.pixel(50, 50);
+    REQUIRE(centre[3] == 255);
+    REQUIRE(centre[0] > 100);
+    REQUIRE(centre[1] == centre[2]);  // pure red material: no green or blue but specular
+    // Multisampling gives partly covered edge pixels; straight alpha keeps their red
+    // full rather than darkened towards the transparent black around.
+    auto partial_pixels = [](const Image& im) {
+        int n = 0;
+        for (int y = 0; y < im.height; ++y)
+            for (int x = 0; x < im.width; ++x) {
+                Pixel p = im.pixel(x, y);
+                if (p[3] > 0 && p[3] < 255) {
+                    ++n;
+                    REQUIRE(p[0] > 60);
+                }
+            }
+        return n;
+    };
+    REQUIRE(partial_pixels(image) > 50);
+    REQUIRE(partial_pixels(render(s, {100, 100, 1})) == 0);
+}
+
+TEST_CASE("a small sphere's ink is centred on its projection", "[render3d][gl]") {
+    for (Vec3 at : {Vec3{0.8, 0.4, -0.3}, Vec3{-1.1, 0.2, 0.6}, Vec3{0.3, -0.9, 0.9}}) {
+        for (Projection lens : {Projection::perspective, Projection::orthographic}) {
+            Scene s;
+            s.camera.eye = {2, -6, 3};
+            s.camera.up = {0, 0, 1};
+            s.camera.projection = lens;
+            s.camera.ortho_height = 3;
+            s.add(sphere(0.08, 24, 12), translation(at), {rgba(0x808080)});
+            Image image = render(s, {240, 180, 4});
+            auto ink = ink_centroid(image);
+            ImagePoint p = project(s.camera, 240, 180, at);
+            CAPTURE(at.x, at.y, at.z, int(lens), ink.x, ink.y, p.x, p.y);
+            REQUIRE(ink.weight > 0);
+            REQUIRE(std::abs(ink.x - p.x) < 1.0);
+            REQUIRE(std::abs(ink.y - p.y) < 1.0);
+        }
+    }
+}
+
+TEST_CASE("the nearer of two boxes hides the farther one", "[render3d][gl]") {
+    Scene s;
+    s.camera.eye = {0, 0, 10};
+    s.add(box({2, 2, 0.2}), translation({0, 0, -1}), {{0, 1, 0, 1}, 0});
+    s.add(box({1, 1, 0.2}), translation({0, 0, 1}), {{1, 0, 0, 1}, 0});
+    Image image = render(s, {64, 64, 4});
+    Pixel centre = image.pixel(32, 32);
+    REQUIRE(centre[0] > 0);
+    REQUIRE(centre[1] == 0);
+    // Translucent: the farther one shows through.
+    s.objects[1].material.color.a = 0.5;
+    Pixel mixed = render(s, {64, 64, 4}).pixel(32, 32);
+    REQUIRE(mixed[0] > 0);
+    REQUIRE(mixed[1] > 0);
+    REQUIRE(mixed[3] == 255);
+}
+
+TEST_CASE("back faces: culled for closed meshes, lit from behind for open ones",
+          "[render3d][gl]") {
+    // One triangle facing away from the camera (its front is -z, the camera at +z).
+    Mesh tri;
+    tri.add_vertex({-1, -1, 0}, {0, 0, -1});
+    tri.add_vertex({0, 1, 0}, {0, 0, -1});
+    tri.add_vertex({1, -1, 0}, {0, 0, -1});
+    tri.add_triangle(0, 1, 2);
+    Scene s;
+    s.camera.eye = {0, 0, 4};
+    s.add(tri);
+    REQUIRE(render(s, {32, 32, 4}).pixel(16, 18)[3] == 255);
+    tri.closed = true;
+    s.objects.clear();
+    s.add(tri);
+    REQUIRE(render(s, {32, 32, 4}).pixel(16, 18)[3] == 0);
+}
+
+TEST_CASE("a mirroring transform draws a symmetric box unchanged", "[render3d][gl]") {
+    Scene plain = single(box({1, 1, 1}), {0, 0, 0}, rgba(0x2ca02c), transparent);
+    Scene mirrored = plain;
+    mirrored.objects[0].transform = scaling(Vec3{-1, 1, 1});
+    REQUIRE(render(mirrored, {64, 64, 4}).rgba == render(plain, {64, 64, 4}).rgba);
+}
+
+TEST_CASE("resolving part of the image changes no pixel of it", "[render3d][gl]") {
+    // Alone, the sphere's region is small; a speck in a corner widens it to the image.
+    Scene alone;
+    alone.camera.eye = {0, 0, 6};
+    alone.background = {0.9, 0.8, 0.7, 1};
+    alone.add(sphere(0.7), {}, {rgba(0x9467bd)});
+    Scene wide = alone;
+    wide.add(sphere(0.01), translation({-2, 1.5, 0}), {rgba(0x000000)});
+    Image a = render(alone, {200, 150, 4}), b = render(wide, {200, 150, 4});
+    ImagePoint speck = project(wide.camera, 200, 150, {-2, 1.5, 0});
+    int differing = 0;
+    for (int y = 0; y < 150; ++y)
+        for (int x = 0; x < 200; ++x)
+            if (a.pixel(x, y) != b.pixel(x, y)) {
+                ++differing;
+                REQUIRE(std::abs(x + 0.5 - speck.x) < 3);
+                REQUIRE(std::abs(y + 0.5 - speck.y) < 3);
+            }
+    REQUIRE(differing > 0);
+}
+
+TEST_CASE("the same scene gives the same bytes twice, on other threads too",
+          "[render3d][gl]") {
+    Scene s = render3d_test::sample_scene();
+    Image a = render(s, {320, 240, 4});
+    Image b = render(s, {320, 240, 4});
+    REQUIRE(a.rgba == b.rgba);
+    Image other_size = render(s, {100, 80, 1});  // reallocates the targets
+    REQUIRE(render(s, {320, 240, 4}).rgba == a.rgba);
+    Image c, d;
+    std::thread t1([&] { c = render(s, {320, 240, 4}); });
+    std::thread t2([&] { d = render(s, {320, 240, 4}); });
+    t1.join();
+    t2.join();
+    REQUIRE(c.rgba == a.rgba);
+    REQUIRE(d.rgba == a.rgba);
+}
+
+TEST_CASE("render errors are exceptions, not blank images", "[render3d][gl]") {
+    Scene s = render3d_test::sample_scene();
+    REQUIRE_THROWS_AS(render(s, {10, 10, 16}), Error);
+    REQUIRE_THROWS_WITH(render(s, {10, 10, 8}), Catch::Contains("the driver offers at most 4"));
+    REQUIRE_THROWS_WITH(render(s, {20000, 10, 4}), Catch::Contains("not in 1..16384"));
+    Scene empty;
+    Image blank = render(empty, {8, 8, 4});  // no objects is a valid, empty picture
+    REQUIRE(blank.pixel(4, 4) == Pixel{0, 0, 0, 0});
+}

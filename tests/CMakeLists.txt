@@ -4,6 +4,7 @@ target_link_libraries(catch_main PUBLIC Catch2::Catch2)
 
 set(QUARTIC_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
+add_subdirectory(support)
 add_subdirectory(core)
 add_subdirectory(plot)
 add_subdirectory(render3d)

@@ -14,12 +14,12 @@
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "cli/arguments.hpp"
 #include "cli/commands.hpp"
 #include "cli/flags.hpp"
 #include "cli/output.hpp"
-#include "cli/starters.hpp"
 #include "report/diagnostics.hpp"
 #include "report/pipeline.hpp"
 #include "report/style_file.hpp"
@@ -183,7 +183,7 @@ void check_experiments(const std::vector<std::string>& files, bool quiet) {
     if (!problems.empty()) throw InputProblems(problems);
     if (!quiet)
         for (const report::Experiment& e : experiments)
-            fmt::print(stderr, "{}: ok ({})\n", e.file.string(), report::to_string(e.kind));
+            fmt::print(stderr, "{}: ok ({})\n", e.file.string(), e.kind());
 }
 
 }  // namespace
@@ -215,11 +215,11 @@ Subcommand add_new(CLI::App& app) {
     auto kind = std::make_shared<std::string>();
     CLI::App* sub = app.add_subcommand("new", "Print a commented starter experiment of one kind");
     sub->add_option("kind", *kind, "the figure kind")->required()->type_name("KIND");
-    sub->footer("Kinds: " + starter_kinds() + ".");
-    return {sub, [kind] {
-                const std::string* text = find_starter(*kind);
-                if (!text)
-                    throw UsageError(fmt::format("KIND: expected one of {}, got '{}'", starter_kinds(), *kind));
+    const std::string kinds = fmt::format("{}", fmt::join(report::kind_names(), ", "));
+    sub->footer("Kinds: " + kinds + ".");
+    return {sub, [kind, kinds] {
+                const auto text = report::starter_text(*kind);
+                if (!text) throw UsageError(fmt::format("KIND: expected one of {}, got '{}'", kinds, *kind));
                 write_stdout(*text);
             }};
 }

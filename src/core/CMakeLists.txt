@@ -14,6 +14,7 @@ add_library(quartic_core STATIC
   body_family.cpp
   harmonic_map.cpp
   flip_timing.cpp
+  grid.cpp
   attitude.cpp
   shapes.cpp
 )

@@ -205,27 +205,4 @@ HarmonicMap harmonic_map(const BodyFamily& family, const std::vector<double>& gr
     return map;
 }
 
-std::vector<double> linear_grid(double lo, double hi, int n)
-{
-    if (n < 2 || !(lo < hi) || !std::isfinite(lo) || !std::isfinite(hi))
-        throw detail::domain_error("quartic::core::linear_grid",
-                                   "needs n >= 2 and finite lo < hi; got n =",
-                                   static_cast<double>(n), "lo =", lo, "hi =", hi);
-    std::vector<double> g(static_cast<std::size_t>(n));
-    for (int i = 0; i < n; ++i) g[i] = lo + (hi - lo) * i / (n - 1);
-    g.back() = hi;
-    return g;
-}
-
-std::vector<double> log_grid(double lo, double hi, int n)
-{
-    if (!(lo > 0))
-        throw detail::domain_error("quartic::core::log_grid", "needs lo > 0; got", lo);
-    std::vector<double> g = linear_grid(std::log(lo), std::log(hi), n);
-    for (double& x : g) x = std::exp(x);
-    g.front() = lo;
-    g.back() = hi;
-    return g;
-}
-
 }  // namespace quartic::core

@@ -91,8 +91,4 @@ HarmonicMap harmonic_map(const BodyFamily& family, const std::vector<double>& gr
 // The member at one parameter value (what harmonic_map samples).
 MapMember map_member(const BodyFamily& family, double parameter, int max_harmonic);
 
-// n evenly spaced values from lo to hi inclusive, and n values evenly spaced in log.
-std::vector<double> linear_grid(double lo, double hi, int n);
-std::vector<double> log_grid(double lo, double hi, int n);
-
 }  // namespace quartic::core

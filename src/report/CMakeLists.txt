@@ -1,17 +1,40 @@
-# Experiments: YAML loading and validation, figure builders, writers, report assembly.
+# Experiments: YAML loading and validation, the figure kinds, figure builders, writers,
+# report assembly.
+
+# The starter experiments, compiled in; regenerated whenever one of them changes.
+file(GLOB QUARTIC_STARTERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/templates/starter-*.yaml)
+list(SORT QUARTIC_STARTERS)
+set(QUARTIC_STARTERS_CPP ${CMAKE_CURRENT_BINARY_DIR}/starters.cpp)
+add_custom_command(
+  OUTPUT ${QUARTIC_STARTERS_CPP}
+  COMMAND ${CMAKE_COMMAND} "-DSTARTERS=${QUARTIC_STARTERS}" -DOUTPUT=${QUARTIC_STARTERS_CPP}
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_starters.cmake
+  DEPENDS ${QUARTIC_STARTERS} ${PROJECT_SOURCE_DIR}/cmake/embed_starters.cmake
+  COMMENT "Embedding the starter experiments"
+  VERBATIM)
+
 add_library(quartic_report STATIC
   json.cpp
   diagnostics.cpp
   yaml_text.cpp
   yaml_node.cpp
   yaml_tree.cpp
-  schema.cpp
+  map_reader.cpp
   experiment.cpp
-  experiment_cases.cpp
-  experiment_spacecraft.cpp
-  experiment_harmonic_map.cpp
   style_file.cpp
   pipeline.cpp
+  kinds/readers.cpp
+  kinds/key_table.cpp
+  kinds/quartic_case.cpp
+  kinds/registry.cpp
+  kinds/archetypes.cpp
+  kinds/validation.cpp
+  kinds/separatrix.cpp
+  kinds/wick.cpp
+  kinds/spacecraft.cpp
+  kinds/harmonic_map.cpp
+  kinds/flip_timing.cpp
+  ${QUARTIC_STARTERS_CPP}
   figures/builders.cpp
   figures/common.cpp
   figures/archetypes.cpp

@@ -1,4 +1,4 @@
-#include "report/schema.hpp"
+#include "report/map_reader.hpp"
 
 #include <algorithm>
 #include <cctype>

@@ -87,20 +87,15 @@ Formats parse_formats(const std::string& text) {
 Rendered build_experiment(const Experiment& e) {
     plot::Style style;  // the paper style
     if (e.figure.style) style = load_style(*e.figure.style);
-    Rendered r{e, build_figure(e, style)};
-    plot::Figure& fig = r.built.figure;
-    fig.style = style;
-    fig.width_in = e.figure.width_in;
-    fig.height_in = e.figure.height_in;
-    fig.dpi = e.figure.dpi;
-    return r;
+    // The figure's size, dpi and style are set by the builder (detail::make_figure).
+    return Rendered{e, build_figure(e, style)};
 }
 
 std::string figure_json(const Rendered& r) {
     Json metrics = Json::array();
     for (const Metric& m : r.built.metrics) metrics.push_back(metric_json(m));
     Json doc = Json::object({{"name", r.experiment.name},
-                             {"kind", std::string(to_string(r.experiment.kind))},
+                             {"kind", std::string(r.experiment.kind())},
                              {"title", r.experiment.figure.title},
                              {"data", r.built.data},
                              {"metrics", std::move(metrics)}});

@@ -7,7 +7,7 @@
 #include <fmt/format.h>
 
 #include "plot/error.hpp"
-#include "report/schema.hpp"
+#include "report/map_reader.hpp"
 #include "report/yaml_tree.hpp"
 
 namespace quartic::report {

@@ -10,9 +10,10 @@ add_executable(cli_tests
   test_spacecraft.cpp
   test_run.cpp
 )
-target_link_libraries(cli_tests PRIVATE catch_main Catch2::Catch2 yaml-cpp Boost::headers)
+target_link_libraries(cli_tests PRIVATE quartic_test_support catch_main Catch2::Catch2 yaml-cpp Boost::headers)
 target_compile_definitions(cli_tests PRIVATE QUARTIC_REPORT_BIN="$<TARGET_FILE:quartic-report>"
   QUARTIC_FIGURES="${PROJECT_SOURCE_DIR}/figures"
-  QUARTIC_REPORT_TESTS="${PROJECT_SOURCE_DIR}/tests/report")
+  QUARTIC_REPORT_TESTS="${PROJECT_SOURCE_DIR}/tests/report"
+  QUARTIC_TEMPLATES="${PROJECT_SOURCE_DIR}/templates")
 add_dependencies(cli_tests quartic-report)
 catch_discover_tests(cli_tests)

@@ -3,15 +3,18 @@
 // bad experiment files write nothing and exit 2.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "run_binary.hpp"
+#include "temp_dir.hpp"
 
 namespace fs = std::filesystem;
 using quartic::cli::test::lines;
@@ -26,28 +29,9 @@ const std::vector<std::string> paper_figures = {
     QUARTIC_FIGURES "/figS1-wick.yaml",
 };
 
-class TempDir {
-public:
-    TempDir() {
-        std::string pattern = (fs::temp_directory_path() / "quartic-run-XXXXXX").string();
-        REQUIRE(mkdtemp(pattern.data()) != nullptr);
-        path_ = pattern;
-    }
-    ~TempDir() {
-        std::error_code ec;
-        fs::remove_all(path_, ec);
-    }
-    const fs::path& path() const { return path_; }
-    std::string operator/(const std::string& name) const { return (path_ / name).string(); }
+using quartic::test::TempDir;
 
-private:
-    fs::path path_;
-};
-
-std::string slurp(const fs::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+std::string slurp(const fs::path& file) { return quartic::test::read_file(file); }
 
 std::string shell(const std::string& command) {
     std::string out;
@@ -197,13 +181,48 @@ TEST_CASE("run: bad flags exit 2 with one line naming the flag", "[run]") {
     CHECK(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator{}) == 1);
 }
 
+namespace {
+
+// The kinds `new` offers, from its refusal of an unknown one: "KIND: expected one of a, b, got 'x'".
+std::vector<std::string> kinds_of_new() {
+    const auto r = run({"new", "no-such-kind"});
+    REQUIRE(r.status == 2);
+    const std::string lead = "expected one of ", tail = ", got";
+    const auto a = r.err.find(lead), b = r.err.find(tail);
+    REQUIRE(a != std::string::npos);
+    REQUIRE(b != std::string::npos);
+    std::vector<std::string> kinds;
+    std::stringstream list(r.err.substr(a + lead.size(), b - a - lead.size()));
+    for (std::string k; std::getline(list, k, ',');) kinds.push_back(k.substr(k.find_first_not_of(' ')));
+    return kinds;
+}
+
+// The kinds of templates/starter-KIND.yaml, sorted as `new` lists them (the registry's order
+// is not the files'): compared as sets.
+std::vector<std::string> starter_file_kinds() {
+    std::vector<std::string> kinds;
+    for (const auto& f : fs::directory_iterator(QUARTIC_TEMPLATES)) {
+        const std::string name = f.path().stem().string();
+        if (name.rfind("starter-", 0) == 0) kinds.push_back(name.substr(8));
+    }
+    const std::vector<std::string> listed = kinds_of_new();
+    std::sort(kinds.begin(), kinds.end(), [&](const std::string& x, const std::string& y) {
+        return std::find(listed.begin(), listed.end(), x) < std::find(listed.begin(), listed.end(), y);
+    });
+    return kinds;
+}
+
+}  // namespace
+
 TEST_CASE("check passes the paper's figures; new prints starters that check accepts", "[run]") {
     std::vector<std::string> args{"check", "--quiet"};
     args.insert(args.end(), paper_figures.begin(), paper_figures.end());
     const auto r = run(args);
     CHECK(r.status == 0);
     CHECK(r.out.empty());
-    for (const char* kind : {"archetypes", "validation", "separatrix", "wick", "spacecraft", "harmonic_map", "flip_timing"}) {
+    const std::vector<std::string> kinds = kinds_of_new();
+    CHECK(kinds == starter_file_kinds());
+    for (const std::string& kind : kinds) {
         INFO(kind);
         TempDir dir;
         const std::string file = dir / (std::string("my-") + kind + ".yaml");

@@ -13,6 +13,7 @@ add_executable(core_tests
   test_body_family.cpp
   test_harmonic_map.cpp
   test_flip_timing.cpp
+  test_grid.cpp
   test_attitude.cpp
   test_shapes.cpp
 )

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <vector>
 
+#include "core/grid.hpp"
 #include "core/errors.hpp"
 #include "core/harmonic_map.hpp"
 
@@ -180,10 +181,5 @@ TEST_CASE("Grids and modes the map cannot use are refused", "[harmonic_map]")
     CHECK_THROWS_AS(harmonic_map(f, {0.9, 0.8}, {}), DomainError);
     CHECK_THROWS_AS(harmonic_map(f, {0.9, 1.1}, {{"m", 0.0, {}}}), DomainError);
     CHECK_THROWS_AS(harmonic_map(f, {0.5, 1.1}, {}), DomainError);  // below I2/I1
-    CHECK(linear_grid(0, 1, 5) == std::vector<double>{0, 0.25, 0.5, 0.75, 1});
-    const auto g = log_grid(1e-8, 1, 9);
-    CHECK(g.front() == 1e-8);
-    CHECK(g[1] == Approx(1e-7).epsilon(1e-14));
-    CHECK(g.back() == 1);
     CHECK(to_string(Channel::even_cosine) == "even cosine + DC");
 }

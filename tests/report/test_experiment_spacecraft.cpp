@@ -8,6 +8,7 @@
 
 #include <cmath>
 
+#include "core/grid.hpp"
 #include "core/rigid_body.hpp"
 #include "report/experiment.hpp"
 #include "support.hpp"
@@ -24,7 +25,7 @@ const fs::path figures_dir = fs::path(QUARTIC_TEMPLATES).parent_path() / "figure
 TEST_CASE("figures/fig2-spacecraft.yaml: the paper's three normalized bodies", "[experiment]")
 {
     const Experiment e = load_experiment(figures_dir / "fig2-spacecraft.yaml");
-    CHECK(e.kind == ExperimentKind::spacecraft);
+    CHECK(e.kind() == "spacecraft");
     CHECK(e.figure.width_in == 10);
     CHECK(e.figure.height_in == 4);
     const auto& spec = std::get<SpacecraftSpec>(e.spec);
@@ -91,7 +92,7 @@ TEST_CASE("A spacecraft file with both column forms and every key", "[experiment
 TEST_CASE("figures/harmonic-map.yaml: a moving mass across the separatrix", "[experiment]")
 {
     const Experiment e = load_experiment(figures_dir / "harmonic-map.yaml");
-    CHECK(e.kind == ExperimentKind::harmonic_map);
+    CHECK(e.kind() == "harmonic_map");
     const auto& spec = std::get<HarmonicMapSpec>(e.spec);
     const FamilySpec& f = spec.family;
     CHECK(f.sweep == core::Sweep::moving_mass);
@@ -148,5 +149,5 @@ TEST_CASE("Harmonic map defaults, a rod family holding ω, and flip timing defau
     CHECK(flip.rk4);
     CHECK(flip.rk4_steps == 16384);
     CHECK(t.figure.height_in == 4.5);
-    CHECK(load_experiment(figures_dir / "flip-timing.yaml").kind == ExperimentKind::flip_timing);
+    CHECK(load_experiment(figures_dir / "flip-timing.yaml").kind() == "flip_timing");
 }

@@ -1,6 +1,6 @@
 #include <catch2/catch.hpp>
 
-#include "report/schema.hpp"
+#include "report/map_reader.hpp"
 #include "support.hpp"
 
 using namespace quartic::report;

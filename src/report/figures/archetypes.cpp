@@ -77,7 +77,7 @@ void half_ticks(plot::Axis& axis, Interval r, bool ends) {
 void shade_bound_region(plot::Axes& ax, const ArchetypeFacts& f, const ArchetypesSpec& spec,
                         const core::Quartic& u, const plot::Style& style) {
     const double top = std::min(f.highest, spec.v_range.hi);
-    const auto q = detail::linspace(std::max(spec.q_range.lo, -f.q_bound),
+    const auto q = core::linear_grid(std::max(spec.q_range.lo, -f.q_bound),
                                     std::min(spec.q_range.hi, f.q_bound), spec.samples);
     auto& area = ax.area(q, detail::sampled(q, [&](double x) { return std::min(core::potential(u, x), top); }));
     area.y2.assign(q.size(), top);
@@ -119,7 +119,7 @@ void draw_archetype(plot::Axes& ax, const ArchetypeFacts& f, const ArchetypesSpe
     const core::Quartic u = core::backbone_quartic(f.archetype);
     ax.title = detail::archetype_text(f.archetype);
     if (f.bound) shade_bound_region(ax, f, spec, u, style);
-    const auto q = detail::linspace(spec.q_range.lo, spec.q_range.hi, spec.samples);
+    const auto q = core::linear_grid(spec.q_range.lo, spec.q_range.hi, spec.samples);
     // Unlabelled: the y axis names it.
     ax.line(q, detail::sampled(q, [&](double x) { return core::potential(u, x); })).color = style.cycle[0];
     if (f.bound) {
@@ -147,7 +147,7 @@ void draw_archetype(plot::Axes& ax, const ArchetypeFacts& f, const ArchetypesSpe
 
 }  // namespace
 
-BuiltFigure build_archetypes(const Experiment& e, const ArchetypesSpec& spec, const plot::Style& style) {
+BuiltFigure build_figure(const Experiment& e, const ArchetypesSpec& spec, const plot::Style& style) {
     BuiltFigure out;
     out.figure = detail::make_figure(e, style, 3, 3, 9);
     out.figure.share_x = true;

@@ -12,15 +12,6 @@
 
 namespace quartic::report::detail {
 
-std::vector<double> linspace(double a, double b, int n) {
-    std::vector<double> v;
-    if (n <= 0) return v;
-    if (n == 1) return {a};
-    v.reserve(std::size_t(n));
-    for (int i = 0; i < n; ++i) v.push_back(i == n - 1 ? b : a + (b - a) * i / (n - 1));
-    return v;
-}
-
 std::vector<double> merged(std::vector<double> a, const std::vector<double>& b) {
     a.insert(a.end(), b.begin(), b.end());
     std::sort(a.begin(), a.end());

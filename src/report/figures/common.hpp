@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/grid.hpp"
 #include "core/rk4.hpp"
 #include "core/taxonomy.hpp"
 #include "plot/figure.hpp"
@@ -14,9 +15,6 @@
 #include "report/figures/built_figure.hpp"
 
 namespace quartic::report::detail {
-
-// n points from a to b, both ends included (n >= 2; n = 1 gives {a}, n = 0 nothing).
-std::vector<double> linspace(double a, double b, int n);
 
 // The union of two sample grids, sorted, without repeats.
 std::vector<double> merged(std::vector<double> a, const std::vector<double>& b);

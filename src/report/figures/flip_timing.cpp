@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "core/grid.hpp"
 #include "core/flip_timing.hpp"
 #include "core/harmonic_map.hpp"
 #include "plot/markup.hpp"
@@ -107,7 +108,7 @@ Json line_json(const Curves& c) {
 
 }  // namespace
 
-BuiltFigure build_flip_timing(const Experiment& e, const FlipTimingSpec& spec, const plot::Style& style) {
+BuiltFigure build_figure(const Experiment& e, const FlipTimingSpec& spec, const plot::Style& style) {
     core::FlipTimingOptions options;
     options.C1 = spec.C1;
     options.moments = spec.moments;

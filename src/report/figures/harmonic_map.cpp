@@ -14,6 +14,7 @@
 
 #include <fmt/format.h>
 
+#include "core/grid.hpp"
 #include "core/harmonic_map.hpp"
 #include "plot/markup.hpp"
 #include "report/figures/builders.hpp"
@@ -330,7 +331,7 @@ CrossingsOut crossings_json(const core::HarmonicMap& map, const core::BodyFamily
 
 }  // namespace
 
-BuiltFigure build_harmonic_map(const Experiment& e, const HarmonicMapSpec& spec, const plot::Style& style) {
+BuiltFigure build_figure(const Experiment& e, const HarmonicMapSpec& spec, const plot::Style& style) {
     const core::BodyFamily family = spec.family.family();
     const std::vector<double> grid = core::linear_grid(spec.family.range.lo, spec.family.range.hi, spec.samples);
     const core::HarmonicMap map = core::harmonic_map(family, grid, spec.modes, {spec.max_harmonic, spec.threshold});

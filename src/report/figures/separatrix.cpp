@@ -54,8 +54,8 @@ CaseOutcome draw_case(plot::Axes& ax, const SeparatrixCase& c, const SeparatrixS
     const double x0 = closed(0), v0 = core::separatrix_closed_form_derivative(p, 0);
     const double dt = spec.dt.value_or(core::default_rk4_step(c.quartic, x0, v0));
 
-    const auto line_t = detail::linspace(0, spec.t_end, spec.samples);
-    const auto marker_t = detail::linspace(0, spec.t_end, spec.markers);
+    const auto line_t = core::linear_grid(0, spec.t_end, spec.samples);
+    const auto marker_t = core::linear_grid(0, spec.t_end, spec.markers);
     core::ContinuumIntegral integral(p);
     const auto q_integral = detail::sampled(line_t, [&integral](double t) { return integral.value(t); });
     const auto q_closed = detail::sampled(line_t, closed);
@@ -107,7 +107,7 @@ CaseOutcome draw_case(plot::Axes& ax, const SeparatrixCase& c, const SeparatrixS
 
 }  // namespace
 
-BuiltFigure build_separatrix(const Experiment& e, const SeparatrixSpec& spec, const plot::Style& style) {
+BuiltFigure build_figure(const Experiment& e, const SeparatrixSpec& spec, const plot::Style& style) {
     const int n = int(spec.cases.size());
     BuiltFigure out;
     out.figure = detail::make_figure(e, style, n, 1, n);

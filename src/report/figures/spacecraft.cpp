@@ -156,7 +156,7 @@ void draw_lines(plot::Axes& ax, const SpacecraftSolution& s, const std::vector<i
 // ΔΩ/sinh(κΩ/Ω_L) through the intermediate axis, ΔΩ/cosh(κΩ/Ω_L) through each stable axis.
 void draw_envelopes(plot::Axes& ax, const SpacecraftSolution& s, Interval range, bool labelled,
                     const plot::Style& style) {
-    const auto f = detail::linspace(range.lo, range.hi, 400);
+    const auto f = core::linear_grid(range.lo, range.hi, 400);
     const auto kernel = [&](const char* name) {
         return labelled ? "Δ" + Omega + "/" + name + "(" + plot::italic("κΩ") + "/" + Omega +
                               plot::sub("L", style.font.legend) + ")"
@@ -221,7 +221,7 @@ bool same_amplitudes(const SpacecraftSpec& spec) {
 
 }  // namespace
 
-BuiltFigure build_spacecraft(const Experiment& e, const SpacecraftSpec& spec, const plot::Style& style) {
+BuiltFigure build_figure(const Experiment& e, const SpacecraftSpec& spec, const plot::Style& style) {
     const int cols = int(spec.columns.size()), rows = int(spec.rows.size());
     BuiltFigure out;
     out.figure = detail::make_figure(e, style, rows, cols, rows * cols);

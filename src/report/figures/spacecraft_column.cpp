@@ -68,8 +68,8 @@ SpacecraftSolution solve_column(const SpacecraftColumn& c, const SpacecraftSpec&
 TimeSamples time_samples(const SpacecraftSolution& s, const SpacecraftSpec& spec) {
     TimeSamples out;
     const double span = spec.periods * s.body.T();
-    out.line_t = linspace(0, span, spec.samples);
-    out.dot_t = linspace(0, span, spec.markers);
+    out.line_t = core::linear_grid(0, span, spec.samples);
+    out.dot_t = core::linear_grid(0, span, spec.markers);
     std::vector<double> tau = merged(out.line_t, out.dot_t), t = tau;
     for (double& v : t) v += s.origin;
     const core::TrajectoryBody rk4 = core::rk4_rigid_body(s.column->inertia, s.column->omega0, t, s.dt);

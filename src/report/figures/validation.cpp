@@ -85,8 +85,8 @@ CaseOutcome draw_case(plot::Axes& ax, const ValidationCase& c, const ValidationS
     const State s = start_of(c, p);
     const double T = p.T, span = spec.periods * T;
     const double dt = spec.dt.value_or(core::default_rk4_step(c.quartic, s.x0, s.v0));
-    const auto line_t = detail::linspace(0, span, spec.samples);
-    const auto marker_t = detail::linspace(0, span, spec.markers);
+    const auto line_t = core::linear_grid(0, span, spec.samples);
+    const auto marker_t = core::linear_grid(0, span, spec.markers);
     const auto position = [&m](double t) { return m.position(t); };
     const detail::Comparison cmp = detail::compare_with_rk4(
         c.quartic, s.x0, s.v0, detail::merged(line_t, marker_t), dt, position);
@@ -132,7 +132,7 @@ CaseOutcome draw_case(plot::Axes& ax, const ValidationCase& c, const ValidationS
 
 }  // namespace
 
-BuiltFigure build_validation(const Experiment& e, const ValidationSpec& spec, const plot::Style& style) {
+BuiltFigure build_figure(const Experiment& e, const ValidationSpec& spec, const plot::Style& style) {
     const int n = int(spec.cases.size());
     const detail::Grid g = detail::grid_for(n, spec.columns);
     BuiltFigure out;

@@ -91,13 +91,13 @@ void frame(plot::Axes& ax, const WickSpec& spec, const std::string& title) {
 
 }  // namespace
 
-BuiltFigure build_wick(const Experiment& e, const WickSpec& spec, const plot::Style& style) {
+BuiltFigure build_figure(const Experiment& e, const WickSpec& spec, const plot::Style& style) {
     const double eps = spec.energy;
     const double a = std::sqrt(eps);
     // Ω0 = sqrt(2 c2) of (0,+1) (Discussion: Ω0 = √2).
     const double w = core::spectral_params(core::backbone_quartic({0, 1}), eps).Omega0;
-    const auto t = detail::linspace(spec.t_range.lo, spec.t_range.hi, spec.samples);
-    const auto marker_t = detail::linspace(spec.t_range.lo, spec.t_range.hi, spec.markers);
+    const auto t = core::linear_grid(spec.t_range.lo, spec.t_range.hi, spec.samples);
+    const auto marker_t = core::linear_grid(spec.t_range.lo, spec.t_range.hi, spec.markers);
     const auto times = detail::merged(t, marker_t);
     const auto cos_q = [a, w](double s) { return a * std::cos(w * s); };
     const auto sin_q = [a, w](double s) { return a * std::sin(w * s); };

@@ -7,7 +7,7 @@
 #include <fmt/ranges.h>
 
 #include "core/errors.hpp"
-#include "report/experiment_cases.hpp"
+#include "report/kinds/harmonic_map.hpp"
 
 namespace quartic::report {
 
@@ -190,24 +190,37 @@ std::optional<core::StructuralMode> read_mode(const YamlNode& item, const std::s
 
 }  // namespace
 
-HarmonicMapSpec read_harmonic_map(MapReader& top) {
-    HarmonicMapSpec spec;
-    if (auto f = read_family(top)) spec.family = *f;
-    spec.samples = read_count(top, "samples", spec.samples, Bounds::closed(2, 10001));
-    spec.modes = read_items<core::StructuralMode>(top, "modes", "mode", 0, 32,
-                                                  "{name: panel, frequency: 0.5}", false, read_mode);
-    spec.max_harmonic = read_count(top, "max_harmonic", spec.max_harmonic, Bounds::closed(1, 200));
-    spec.threshold = top.number("threshold", spec.threshold, Bounds::closed(0, 1));
+}  // namespace detail
+
+const KeyTable<HarmonicMapSpec>& HarmonicMapSpec::keys() {
+    using S = HarmonicMapSpec;
+    static const KeyTable<S> table{
+        {"family", {}, Bounds::any(), "below", "mapping", "(required)"},
+        {"samples", &S::samples, Bounds::closed(2, 10001), "parameter grid points over `range`"},
+        {"modes", {}, Bounds::any(), "0 to 32 modes, below", "list of modes", "none"},
+        {"max_harmonic", &S::max_harmonic, Bounds::closed(1, 200), "the highest n"},
+        {"threshold", &S::threshold, Bounds::closed(0, 1),
+         "a crossing is reported when the line's weight is at least this times the largest "
+         "coefficient (DC included) of the body there"},
+        {"frequency_range", {}, Bounds::any(), "0 ≤ min < max", "`[min, max]`",
+         "from the lines drawn"},
+    };
+    return table;
+}
+
+void read_spec(MapReader& top, HarmonicMapSpec& spec) {
+    if (auto f = detail::read_family(top)) spec.family = *f;
+    spec.modes = detail::read_items<core::StructuralMode>(
+        top, "modes", "mode", 0, 32, "{name: panel, frequency: 0.5}", false, detail::read_mode);
+    read_keys(top, HarmonicMapSpec::keys(), spec);
     if (top.has("frequency_range"))
-        spec.frequency_range = read_interval(top, "frequency_range", {0, 1});
+        spec.frequency_range = detail::read_interval(top, "frequency_range", {0, 1});
     if (spec.frequency_range && spec.frequency_range->lo < 0) {
         top.diagnostics().error(top.field("frequency_range")->at,
                                 fmt::format("expected 'frequency_range' to be frequencies at least "
                                             "0, got [{}, {}]",
                                             spec.frequency_range->lo, spec.frequency_range->hi));
     }
-    return spec;
 }
 
-}  // namespace detail
 }  // namespace quartic::report

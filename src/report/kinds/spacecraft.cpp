@@ -1,5 +1,5 @@
-// kind: spacecraft (the paper's Fig. 2) and kind: flip_timing, read and checked against
-// the physics of the torque-free body (templates/SCHEMA.md).
+// kind: spacecraft (the paper's Fig. 2), read and checked against the physics of the
+// torque-free body (templates/SCHEMA.md).
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -9,7 +9,7 @@
 #include "core/errors.hpp"
 #include "core/rigid_body.hpp"
 #include "core/spacecraft_setup.hpp"
-#include "report/experiment_cases.hpp"
+#include "report/kinds/spacecraft.hpp"
 
 namespace quartic::report {
 
@@ -161,13 +161,6 @@ std::vector<SpacecraftRow> read_rows(MapReader& top, std::vector<SpacecraftRow> 
     return rows;
 }
 
-// A [min, max] range with min < max and both ends within b.
-Interval read_bounded_interval(MapReader& top, std::string_view key, Interval fallback,
-                               const Bounds& b) {
-    const auto v = top.pair(key, {fallback.lo, fallback.hi}, {"min", "max"}, b, true);
-    return {v[0], v[1]};
-}
-
 // The spectrum's overlay projects RK4 onto the harmonics in the frequency range: they
 // must lie below the Nyquist limit of the Fourier samples.
 void check_fourier_samples(MapReader& top, const SpacecraftSpec& spec) {
@@ -187,44 +180,43 @@ void check_fourier_samples(MapReader& top, const SpacecraftSpec& spec) {
 
 }  // namespace
 
-SpacecraftSpec read_spacecraft(MapReader& top) {
-    SpacecraftSpec spec;
-    spec.columns = read_items<SpacecraftColumn>(top, "columns", "column", 1, 6, "{C1: 1, T: 8}",
-                                                true, read_column);
-    spec.rows = read_rows(top, spec.rows);
-    spec.envelopes = read_flag(top, "envelopes", spec.envelopes);
-    spec.numerical_spectrum = read_flag(top, "numerical_spectrum", spec.numerical_spectrum);
-    spec.frequency_range =
-        read_bounded_interval(top, "frequency_range", spec.frequency_range, Bounds::closed(0, 1e6));
-    spec.weight_range =
-        read_bounded_interval(top, "weight_range", spec.weight_range, Bounds::above_up_to(0, 1e12));
-    spec.periods = top.number("periods", spec.periods, Bounds::above_up_to(0, 100));
-    spec.samples = read_count(top, "samples", spec.samples, samples_bounds);
-    spec.markers = read_count(top, "markers", spec.markers, markers_bounds);
-    spec.fourier_samples =
-        read_count(top, "fourier_samples", spec.fourier_samples, Bounds::closed(16, 65536));
-    spec.rk4_steps = top.integer("rk4_steps", spec.rk4_steps, Bounds::closed(256, 1e7));
-    spec.relative_tolerance =
-        top.number("relative_tolerance", spec.relative_tolerance, Bounds::above_up_to(0, 1));
-    check_fourier_samples(top, spec);
-    return spec;
-}
-
-FlipTimingSpec read_flip_timing(MapReader& top) {
-    FlipTimingSpec spec;
-    spec.C1 = top.number("C1", spec.C1, Bounds::above_up_to(0, 1e12));
-    if (top.has("moments"))
-        if (const auto I = read_moments(top, "moments", true)) spec.moments = *I;
-    // δ = 1 - C3/C1 in (0, 1); below 1e-12 a double state no longer resolves the gap well
-    // enough for RK4.
-    spec.distance_range = read_bounded_interval(top, "distance_range", spec.distance_range,
-                                                Bounds{1e-12, 1, false, true});
-    spec.samples = read_count(top, "samples", spec.samples, Bounds::closed(2, 1000));
-    spec.level = top.number("plateau_level", spec.level, Bounds{0, 1, true, true});
-    spec.rk4 = read_flag(top, "rk4", spec.rk4);
-    spec.rk4_steps = top.integer("rk4_steps", spec.rk4_steps, Bounds::closed(256, 1e7));
-    return spec;
-}
-
 }  // namespace detail
+
+const KeyTable<SpacecraftSpec>& SpacecraftSpec::keys() {
+    using S = SpacecraftSpec;
+    static const KeyTable<S> table{
+        {"columns", {}, Bounds::any(), "1 to 6 columns, forms below", "list of columns", "(required)"},
+        {"rows", {}, Bounds::any(), "1 or 2 distinct of `time`, `spectrum`", "list of names",
+         "`[time, spectrum]`"},
+        {"envelopes", &S::envelopes, Bounds::any(),
+         "the kernels 2Ω0/(ζ cosh(κΩ/Ω_L)), 2Ω0/(ζ sinh(κΩ/Ω_L)) through the lines "
+         "(eq:spectral_sep times the spacing ΔΩ = 2Ω0)"},
+        {"numerical_spectrum", &S::numerical_spectrum, Bounds::any(),
+         "RK4's Fourier coefficients over one period, drawn over the lines"},
+        {"frequency_range", &S::frequency_range, Bounds::closed(0, 1e6),
+         "the spectrum panels' frequency axis (rad per unit time)"},
+        {"weight_range", &S::weight_range, Bounds::above_up_to(0, 1e12),
+         "the spectrum panels' logarithmic weight axis"},
+        {"periods", &S::periods, Bounds::above_up_to(0, 100), "periods per time panel"},
+        {"samples", &S::samples, detail::samples_bounds, "points of the RK4 lines per time panel"},
+        {"markers", &S::markers, detail::markers_bounds,
+         "spectral-series dots per time panel (the paper's Fig. 2: numerical lines, spectral dots)"},
+        {"fourier_samples", &S::fourier_samples, Bounds::closed(16, 65536),
+         "RK4 samples per period for the Fourier projection; must exceed twice the highest "
+         "harmonic in `frequency_range` of every column"},
+        {"rk4_steps", &S::rk4_steps, Bounds::closed(256, 1e7), "RK4 steps per period"},
+        {"relative_tolerance", &S::relative_tolerance, Bounds::above_up_to(0, 1),
+         "the largest relative \\|analytic − RK4\\| of every harmonic above 1e-6 of the largest"},
+    };
+    return table;
+}
+
+void read_spec(MapReader& top, SpacecraftSpec& spec) {
+    spec.columns = detail::read_items<SpacecraftColumn>(top, "columns", "column", 1, 6,
+                                                        "{C1: 1, T: 8}", true, detail::read_column);
+    spec.rows = detail::read_rows(top, spec.rows);
+    read_keys(top, SpacecraftSpec::keys(), spec);
+    detail::check_fourier_samples(top, spec);
+}
+
 }  // namespace quartic::report

@@ -1,52 +1,20 @@
-#include "report/experiment_cases.hpp"
+// kind: validation, read and checked against the physics: every case must be a bound
+// periodic motion (templates/SCHEMA.md).
+#include "report/kinds/validation.hpp"
 
 #include <cmath>
 
 #include <fmt/format.h>
 
 #include "core/errors.hpp"
+#include "report/kinds/quartic_case.hpp"
 
-namespace quartic::report::detail {
-
+namespace quartic::report {
 namespace {
 
-std::string signed_unit(int s) { return s > 0 ? "+1" : s < 0 ? "-1" : "0"; }
-
-std::string archetype_name(core::Archetype a) {
-    return fmt::format("({},{})", signed_unit(a.sigma), signed_unit(a.gamma));
-}
-
-// The potential of a case, given by backbone signs or physical coefficients.
-struct CaseQuartic {
-    core::Quartic quartic;
-    bool backbone = false;
-};
-
-// {sigma, gamma} or {c4, c2}: exactly one of the two pairs.
-std::optional<CaseQuartic> read_quartic(MapReader& r, const std::string& owner) {
-    const bool signs = r.has("sigma") || r.has("gamma");
-    const bool physical = r.has("c4") || r.has("c2");
-    if (signs == physical) {
-        r.diagnostics().error(
-            r.position(),
-            fmt::format("expected either sigma, gamma (backbone) or c4, c2 (physical) in {}, "
-                        "got {}",
-                        owner, signs ? "both" : "neither"));
-        return std::nullopt;
-    }
-    if (signs) {
-        const auto sigma = r.required_sign("sigma");
-        const auto gamma = r.required_sign("gamma");
-        if (!sigma || !gamma) return std::nullopt;
-        return CaseQuartic{core::backbone_quartic({*sigma, *gamma}), true};
-    }
-    const auto c4 = r.required_number("c4", Bounds::any());
-    const auto c2 = r.required_number("c2", Bounds::any());
-    if (!c4 || !c2) return std::nullopt;
-    return CaseQuartic{core::Quartic{*c4, *c2}, false};
-}
-
-// ----- validation: the motion must be bound and periodic -------------------------------
+using detail::archetype_name;
+using detail::CaseQuartic;
+using detail::read_quartic;
 
 // The barrier of (-1,+1): U' = 0 at x_b² = -c2/(2 c4), U(x_b) = -c2²/(4 c4).
 struct Barrier {
@@ -183,56 +151,25 @@ std::optional<ValidationCase> read_validation_case(const YamlNode& item, const s
     return c;
 }
 
-// ----- separatrix: the archetype must have one ------------------------------------------
-
-std::optional<SeparatrixCase> read_separatrix_case(const YamlNode& item, const std::string& owner,
-                                                   Diagnostics& diag) {
-    MapReader r(item, diag, owner);
-    for (const char* key : {"label", "sigma", "gamma", "c4", "c2"}) r.allow(key);
-    if (!r.reject_unknown("a separatrix case")) return std::nullopt;
-    SeparatrixCase c;
-    c.label = r.text("label", "");
-    c.position = item.position;
-    const auto q = read_quartic(r, owner);
-    if (!q) return std::nullopt;
-    const core::Archetype a = core::archetype_of(q->quartic);
-    if (a != core::Archetype{1, -1} && a != core::Archetype{-1, 1}) {
-        diag.error(item.position,
-                   fmt::format("expected an archetype with a separatrix, (+1,-1) or (-1,+1), in "
-                               "{}, got {}",
-                               owner, archetype_name(a)));
-        return std::nullopt;
-    }
-    c.quartic = q->quartic;
-    c.backbone = q->backbone;
-    c.archetype = a;
-    return c;
-}
-
 }  // namespace
 
-ValidationSpec read_validation(MapReader& top) {
-    ValidationSpec spec;
-    spec.cases = read_items<ValidationCase>(top, "cases", "case", 1, 48,
-                                            "{sigma: 1, gamma: -1, epsilon: -0.25}", true,
-                                            read_validation_case);
-    spec.periods = top.number("periods", spec.periods, Bounds::above_up_to(0, 100));
-    spec.samples = read_count(top, "samples", spec.samples, samples_bounds);
-    spec.markers = read_count(top, "markers", spec.markers, markers_bounds);
-    spec.dt = top.optional_number("dt", dt_bounds);
-    spec.columns = read_count(top, "columns", spec.columns, Bounds::closed(1, 8));
-    return spec;
+const KeyTable<ValidationSpec>& ValidationSpec::keys() {
+    static const KeyTable<ValidationSpec> table{
+        {"cases", {}, Bounds::any(), "1 to 48 cases, forms below", "list of cases", "(required)"},
+        {"periods", &ValidationSpec::periods, Bounds::above_up_to(0, 100), "periods drawn per panel"},
+        {"samples", &ValidationSpec::samples, detail::samples_bounds, "line points per panel"},
+        {"markers", &ValidationSpec::markers, detail::markers_bounds, "RK4 dots per panel"},
+        {"dt", &ValidationSpec::dt, detail::dt_bounds, "the RK4 step", {}, "the core's choice"},
+        {"columns", &ValidationSpec::columns, Bounds::closed(1, 8), "panels per row"},
+    };
+    return table;
 }
 
-SeparatrixSpec read_separatrix(MapReader& top) {
-    SeparatrixSpec spec;
-    spec.cases = read_items<SeparatrixCase>(top, "cases", "case", 1, 8, "{sigma: 1, gamma: -1}",
-                                            true, read_separatrix_case);
-    spec.t_end = top.number("t_end", spec.t_end, Bounds::above_up_to(0, 1000));
-    spec.samples = read_count(top, "samples", spec.samples, samples_bounds);
-    spec.markers = read_count(top, "markers", spec.markers, markers_bounds);
-    spec.dt = top.optional_number("dt", dt_bounds);
-    return spec;
+void read_spec(MapReader& top, ValidationSpec& spec) {
+    spec.cases = detail::read_items<ValidationCase>(top, "cases", "case", 1, 48,
+                                                    "{sigma: 1, gamma: -1, epsilon: -0.25}", true,
+                                                    read_validation_case);
+    read_keys(top, ValidationSpec::keys(), spec);
 }
 
-}  // namespace quartic::report::detail
+}  // namespace quartic::report

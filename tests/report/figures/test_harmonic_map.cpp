@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "core/grid.hpp"
 #include "core/harmonic_map.hpp"
 #include "figure_checks.hpp"
 #include "spacecraft_checks.hpp"

@@ -1,0 +1,16 @@
+#include "report/kinds/archetypes.hpp"
+
+namespace quartic::report {
+
+const KeyTable<ArchetypesSpec>& ArchetypesSpec::keys() {
+    static const KeyTable<ArchetypesSpec> table{
+        {"q_range", &ArchetypesSpec::q_range, Bounds::any(), "the q axis"},
+        {"v_range", &ArchetypesSpec::v_range, Bounds::any(), "the vertical range of V"},
+        {"samples", &ArchetypesSpec::samples, detail::samples_bounds, "points per curve"},
+    };
+    return table;
+}
+
+void read_spec(MapReader& top, ArchetypesSpec& spec) { read_keys(top, ArchetypesSpec::keys(), spec); }
+
+}  // namespace quartic::report

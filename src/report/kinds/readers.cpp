@@ -1,0 +1,66 @@
+#include "report/kinds/readers.hpp"
+
+#include <algorithm>
+
+#include <fmt/ranges.h>
+
+namespace quartic::report::detail {
+
+Interval read_interval(MapReader& top, std::string_view key, Interval fallback, const Bounds& b) {
+    const auto v = top.pair(key, {fallback.lo, fallback.hi}, {"min", "max"}, b, true);
+    return {v[0], v[1]};
+}
+
+int read_count(MapReader& top, std::string_view key, int fallback, const Bounds& b) {
+    return static_cast<int>(top.integer(key, fallback, b));
+}
+
+bool read_flag(MapReader& r, std::string_view key, bool fallback) {
+    const auto f = r.field(key);
+    if (!f) return fallback;
+    if (!f->node->is_scalar() || scalar_kind(*f->node) != ScalarKind::boolean) {
+        r.diagnostics().error(f->at, fmt::format("expected {} to be true or false, got {}",
+                                                 f->subject, describe(*f->node)));
+        return fallback;
+    }
+    return f->node->text[0] == 't' || f->node->text[0] == 'T';
+}
+
+std::optional<core::Vec3> read_vec3(MapReader& r, std::string_view key,
+                                    const std::vector<std::string>& names, const Bounds& b) {
+    const auto f = r.field(key);
+    if (!f) return std::nullopt;
+    const auto v = read_numbers(*f, names, b, false, r.diagnostics());
+    if (!v) return std::nullopt;
+    return core::Vec3{(*v)[0], (*v)[1], (*v)[2]};
+}
+
+std::optional<core::Vec3> read_moments(MapReader& r, std::string_view key, bool sorted) {
+    const auto I = read_vec3(r, key, {"I1", "I2", "I3"}, Bounds::above(0));
+    if (I && sorted && !((*I)[0] > (*I)[1] && (*I)[1] > (*I)[2])) {
+        const auto f = r.field(key);
+        r.diagnostics().error(
+            f->at, fmt::format("expected {} to be decreasing [I1 > I2 > I3] (the principal order "
+                               "of the normalized form), got [{}, {}, {}]",
+                               f->subject, (*I)[0], (*I)[1], (*I)[2]));
+        return std::nullopt;
+    }
+    return I;
+}
+
+std::optional<std::string> read_choice(MapReader& r, std::string_view key,
+                                       const std::vector<std::string>& names, bool required) {
+    const std::string list = fmt::format("one of {}", fmt::join(names, ", "));
+    const auto f = required ? r.required(key, list) : r.field(key);
+    if (!f) return std::nullopt;
+    const auto text = read_text(*f, r.diagnostics());
+    if (!text) return std::nullopt;
+    if (std::find(names.begin(), names.end(), *text) != names.end()) return text;
+    const auto near = closest_name(*text, names);
+    r.diagnostics().error(f->at, fmt::format("expected {} to be {}, got '{}'{}", f->subject, list,
+                                             *text,
+                                             near ? fmt::format(" (did you mean '{}'?)", *near) : ""));
+    return std::nullopt;
+}
+
+}  // namespace quartic::report::detail

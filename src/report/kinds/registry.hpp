@@ -1,0 +1,44 @@
+#pragma once
+// The figure kinds: one entry each (kind.hpp says what an entry provides). Every list of
+// kinds (the 'kind' key's choices, `quartic-report new`, the schema, the tests) is read
+// from ExperimentSpec; a kind is added by adding its spec here.
+#include <optional>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "report/kinds/archetypes.hpp"
+#include "report/kinds/flip_timing.hpp"
+#include "report/kinds/harmonic_map.hpp"
+#include "report/kinds/separatrix.hpp"
+#include "report/kinds/spacecraft.hpp"
+#include "report/kinds/validation.hpp"
+#include "report/kinds/wick.hpp"
+
+namespace quartic::report {
+
+using ExperimentSpec = std::variant<ArchetypesSpec, ValidationSpec, SeparatrixSpec, WickSpec,
+                                    SpacecraftSpec, HarmonicMapSpec, FlipTimingSpec>;
+
+// The names of the kinds, in the order of ExperimentSpec.
+const std::vector<std::string>& kind_names();
+
+// The kind of a spec: kind_name(WickSpec{}) == "wick".
+std::string_view kind_name(const ExperimentSpec& spec);
+
+// The spec of a kind with every default, or nullopt for an unknown name.
+std::optional<ExperimentSpec> default_spec(std::string_view name);
+
+FigureSize default_size(const ExperimentSpec& spec);
+
+// Reads the kind's keys into spec (its alternative chooses the reader).
+void read_spec(MapReader& top, ExperimentSpec& spec);
+
+// The rows of the kind's key table in templates/SCHEMA.md.
+std::vector<SchemaRow> kind_schema_rows(const ExperimentSpec& spec);
+
+// The text of templates/starter-NAME.yaml, compiled in; nullopt for an unknown kind.
+std::optional<std::string_view> starter_text(std::string_view name);
+
+}  // namespace quartic::report

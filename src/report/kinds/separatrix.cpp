@@ -1,0 +1,59 @@
+// kind: separatrix, read and checked: only (+1,-1) and (-1,+1) have one
+// (templates/SCHEMA.md).
+#include "report/kinds/separatrix.hpp"
+
+#include <fmt/format.h>
+
+#include "report/kinds/quartic_case.hpp"
+
+namespace quartic::report {
+namespace {
+
+using detail::archetype_name;
+using detail::read_quartic;
+
+std::optional<SeparatrixCase> read_separatrix_case(const YamlNode& item, const std::string& owner,
+                                                   Diagnostics& diag) {
+    MapReader r(item, diag, owner);
+    for (const char* key : {"label", "sigma", "gamma", "c4", "c2"}) r.allow(key);
+    if (!r.reject_unknown("a separatrix case")) return std::nullopt;
+    SeparatrixCase c;
+    c.label = r.text("label", "");
+    c.position = item.position;
+    const auto q = read_quartic(r, owner);
+    if (!q) return std::nullopt;
+    const core::Archetype a = core::archetype_of(q->quartic);
+    if (a != core::Archetype{1, -1} && a != core::Archetype{-1, 1}) {
+        diag.error(item.position,
+                   fmt::format("expected an archetype with a separatrix, (+1,-1) or (-1,+1), in "
+                               "{}, got {}",
+                               owner, archetype_name(a)));
+        return std::nullopt;
+    }
+    c.quartic = q->quartic;
+    c.backbone = q->backbone;
+    c.archetype = a;
+    return c;
+}
+
+}  // namespace
+
+const KeyTable<SeparatrixSpec>& SeparatrixSpec::keys() {
+    static const KeyTable<SeparatrixSpec> table{
+        {"cases", {}, Bounds::any(), "1 to 8 cases", "list of cases", "(required)"},
+        {"t_end", &SeparatrixSpec::t_end, Bounds::above_up_to(0, 1000), "the end of the time axis"},
+        {"samples", &SeparatrixSpec::samples, detail::samples_bounds, "line points per panel"},
+        {"markers", &SeparatrixSpec::markers, detail::markers_bounds, "RK4 dots per panel"},
+        {"dt", &SeparatrixSpec::dt, detail::dt_bounds, "the RK4 step", {}, "the core's choice"},
+    };
+    return table;
+}
+
+void read_spec(MapReader& top, SeparatrixSpec& spec) {
+    spec.cases = detail::read_items<SeparatrixCase>(top, "cases", "case", 1, 8,
+                                                    "{sigma: 1, gamma: -1}", true,
+                                                    read_separatrix_case);
+    read_keys(top, SeparatrixSpec::keys(), spec);
+}
+
+}  // namespace quartic::report

@@ -1,0 +1,56 @@
+#pragma once
+// kind: spacecraft (Fig. 2, sec:spacecraft): torque-free bodies, one column each, their
+// rates over time and their parity-selected spectra.
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/rigid_body.hpp"
+#include "report/diagnostics.hpp"
+#include "report/kinds/kind.hpp"
+
+namespace quartic::report {
+
+enum class SpacecraftRow { time, spectrum };
+std::string_view to_string(SpacecraftRow row);
+
+// One torque-free body, a column of the figure. Either the paper's normalized form
+// (C1 and the period T, C3 < C1 from the root finder: y(0) = (√C1, 0, √C3), drawn in the
+// scaled rates y of eq:asym_euler) or moments and ω(0) (drawn in ω). Either way
+// `inertia` and `omega0` are the body to solve and integrate.
+struct SpacecraftColumn {
+    std::string label;
+    bool normalized = false;
+    double C1 = 0;           // normalized: as given
+    double C3 = 0;           // normalized: C1 k²
+    double k = 0;            // normalized: sqrt(C3/C1)
+    double T = 0;            // the body's period (eq:Dzhanibekov_period)
+    core::Vec3 inertia{};    // as given (normalized: I1 > I2 > I3, default (8, 5, 3))
+    core::Vec3 omega0{};
+    core::Branch branch = core::Branch::c1_greater;
+    Position position;       // of the column in the file
+};
+
+struct SpacecraftSpec {
+    static constexpr std::string_view name = "spacecraft";
+    static constexpr FigureSize default_size{10, 4};
+    static const KeyTable<SpacecraftSpec>& keys();
+
+    std::vector<SpacecraftColumn> columns;  // 1..6
+    std::vector<SpacecraftRow> rows{SpacecraftRow::time, SpacecraftRow::spectrum};
+    bool envelopes = true;           // the continuum kernels through the lines
+    bool numerical_spectrum = true;  // RK4's Fourier coefficients over the lines
+    Interval frequency_range{0, 4};  // the spectrum panels' frequency axis
+    Interval weight_range{1e-3, 10}; // the spectrum panels' (logarithmic) weight axis
+    double periods = 1;              // time panels: periods drawn
+    int samples = 400;               // time panels: points of the RK4 lines
+    int markers = 33;                // time panels: spectral dots
+    int fourier_samples = 512;       // RK4 samples per period for the Fourier projection
+    long rk4_steps = 32768;          // RK4 steps per period
+    double relative_tolerance = 1e-6;  // relative agreement of the significant harmonics
+};
+
+void read_spec(MapReader& top, SpacecraftSpec& spec);
+BuiltFigure build_figure(const Experiment& e, const SpacecraftSpec& spec, const plot::Style& style);
+
+}  // namespace quartic::report

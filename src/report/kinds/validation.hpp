@@ -1,0 +1,45 @@
+#pragma once
+// kind: validation: the spectral series against RK4, one panel per periodic motion.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/taxonomy.hpp"
+#include "report/diagnostics.hpp"
+#include "report/kinds/kind.hpp"
+
+namespace quartic::report {
+
+struct State {
+    double x0 = 0;
+    double v0 = 0;
+};
+
+// One periodic motion to compare, spectral series against RK4.
+struct ValidationCase {
+    std::string label;       // empty unless given
+    core::Quartic quartic;   // given by (sigma, gamma): c4 = σ/2, c2 = γ
+    bool backbone = false;   // given by (sigma, gamma); energy is then ε
+    double energy = 0;       // E (ε for a backbone case)
+    std::optional<State> start;  // absent: the paper's canonical initial condition
+    core::Classification kind;   // a bound periodic regime: odd, even_dc or harmonic
+    Position position;           // of the case in the file
+};
+
+struct ValidationSpec {
+    static constexpr std::string_view name = "validation";
+    static constexpr FigureSize default_size{10, 6};
+    static const KeyTable<ValidationSpec>& keys();
+
+    std::vector<ValidationCase> cases;  // 1..48
+    double periods = 1;
+    int samples = 400;  // line points per panel
+    int markers = 33;   // RK4 dots per panel
+    std::optional<double> dt;  // RK4 step; absent: the core's default
+    int columns = 3;
+};
+
+void read_spec(MapReader& top, ValidationSpec& spec);
+BuiltFigure build_figure(const Experiment& e, const ValidationSpec& spec, const plot::Style& style);
+
+}  // namespace quartic::report

@@ -1,0 +1,3 @@
+# What every test executable shares: temporary directories, reading files back.
+add_library(quartic_test_support STATIC temp_dir.cpp)
+target_include_directories(quartic_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

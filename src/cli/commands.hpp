@@ -1,7 +1,7 @@
 #pragma once
 // The subcommands of quartic-report. Each add_* registers its flags on the app and
 // returns the function that runs it once the command line is parsed; main() maps what
-// it throws to an exit status (design.md §3: UsageError and core::DomainError -> 2,
+// it throws to an exit status (docs/design.md §3: UsageError and core::DomainError -> 2,
 // anything else -> 1).
 #include <functional>
 #include <stdexcept>

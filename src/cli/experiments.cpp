@@ -1,5 +1,5 @@
 // quartic-report run | check | new: YAML experiments in, figures and reports out
-// (design.md §3). Every file is read and checked before anything is written, and every
+// (docs/design.md §3). Every file is read and checked before anything is written, and every
 // output is rendered in memory before it is written, so bad input leaves no output.
 #include <algorithm>
 #include <atomic>

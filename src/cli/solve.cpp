@@ -1,5 +1,5 @@
 // quartic-report solve: the spectral solution next to an RK4 reference, as CSV
-// t,q_spectral,q_rk4 (design.md §3).
+// t,q_spectral,q_rk4 (docs/design.md §3).
 #include <algorithm>
 #include <array>
 #include <cmath>

@@ -11,7 +11,7 @@
 #include "core/detail/clenshaw.hpp"
 #include "core/detail/messages.hpp"
 #include "core/detail/trapezoid_fourier.hpp"
-#include "core/rk4_grid.hpp"
+#include "core/detail/rk4_grid.hpp"
 
 namespace quartic::core {
 

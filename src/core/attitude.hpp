@@ -2,7 +2,7 @@
 // The attitude of a torque-free body (Landau & Lifshitz, Mechanics §37): the rotation
 // R(t) carrying body coordinates to inertial ones, exact from the spectral ω(t) of
 // TorqueFreeBody, and an RK4 reference integrating Euler's equations together with the
-// orientation quaternion (design.md §2, "Attitude of a torque-free body").
+// orientation quaternion (docs/design.md §2, "Attitude of a torque-free body").
 //
 //   const TorqueFreeAttitude a({8, 5, 3}, {1, 0.05, 0.6});
 //   Matrix3 R = a.rotation(2.5);     // R · (I ω(2.5)) = |L| e_Z

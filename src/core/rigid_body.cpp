@@ -10,7 +10,7 @@
 #include "core/detail/messages.hpp"
 #include "core/detail/spectral_build.hpp"
 #include "core/elliptic.hpp"
-#include "core/rk4_grid.hpp"
+#include "core/detail/rk4_grid.hpp"
 
 namespace quartic::core {
 

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "core/errors.hpp"
-#include "core/rk4_grid.hpp"
+#include "core/detail/rk4_grid.hpp"
 
 namespace quartic::core {
 namespace {

@@ -1,6 +1,6 @@
 #pragma once
 // Numerical references: classical fourth-order Runge-Kutta with fixed steps
-// (Boost.Odeint runge_kutta4, integrate_n_steps; design.md §2).
+// (Boost.Odeint runge_kutta4, integrate_n_steps; docs/design.md §2).
 #include <span>
 #include <vector>
 

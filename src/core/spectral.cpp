@@ -40,7 +40,7 @@ SpectralParams blank(const Quartic& u, double E, Classification kind)
 // eq:roots_physical in the units n (v = n.quartic(u), E normalized), free of
 // cancellation: with r = sqrt D, the root of larger magnitude is (-c2 ∓ r)/(2 c4) and the
 // other 2E/(c2 + r) (c2 >= 0) or -2E/(r - c2) (c2 < 0), from A1 A2 = -E/c4; and
-// A1 - A2 = r/c4 (design.md §2). The roots that grow like 1/c4 are num/c4' here, which
+// A1 - A2 = r/c4 (docs/design.md §2). The roots that grow like 1/c4 are num/c4' here, which
 // is infinite where c4' underflows (an amplitude far below sqrt|c2/c4|), and
 // num 2^2el/c4 in physical units, which is not.
 struct Roots {
@@ -89,7 +89,7 @@ double frequency_scale(const SpectralParams& q, double r)
     return q.kind.spectral_class == 1 ? std::sqrt(2 * r) : std::sqrt(q.quartic.c2 + r);
 }
 
-// k² and k'² of eq:spectral_params from the roots' numerators (never 1 - k², design.md
+// k² and k'² of eq:spectral_params from the roots' numerators (never 1 - k², docs/design.md
 // §2): class 1 A1/(A1 - A2) and -A2/(A1 - A2), class 2 A1/A2 and (A2 - A1)/A2. A factor
 // c4' of k² is applied last, as an exact scaling of the physical c4, so that k² is
 // rounded once even where it is subnormal.

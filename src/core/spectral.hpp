@@ -10,7 +10,7 @@ namespace quartic::core {
 // (dx/dt)^2 = A0 (x² - A1)(x² - A2), A0 = -2 c4, A1,2 = (-c2 ± sqrt(c2² + 4 c4 E))/(2 c4)
 // (eq:roots_physical). The root of larger magnitude is formed first and the other from
 // A1 A2 = -E/c4; A1 - A2 = sqrt(c2² + 4 c4 E)/c4 is kept as computed, never by
-// subtracting the roots (design.md §2). Requires c4 != 0 and c2² + 4 c4 E >= 0.
+// subtracting the roots (docs/design.md §2). Requires c4 != 0 and c2² + 4 c4 E >= 0.
 struct Amplitudes {
     double A0 = 0;
     double A1 = 0;

@@ -5,7 +5,7 @@
 //   "Ω" + sub("0", 10)                         Ω with a subscript 0 (or just "Ω₀")
 //   "10" + sup(minus_sign + "3", 9)            10⁻³ for a 9 pt tick label
 // sub/sup use <span rise=... size='smaller'>, never <sub>/<sup>, which Pango draws too
-// large under a Cairo scale (design.md §4).
+// large under a Cairo scale (docs/design.md §4).
 #include <optional>
 #include <string>
 #include <string_view>

@@ -1,6 +1,6 @@
 #pragma once
 // PNG encoding with libpng, settings chosen for speed: the encoder is the largest cost of
-// a figure (design.md §4: Cairo's own writer, zlib's default level, ~34 ms for 1500×900;
+// a figure (docs/design.md §4: Cairo's own writer, zlib's default level, ~34 ms for 1500×900;
 // level 3 with the SUB filter ~9 ms, 26 % larger). Output is deterministic: no time chunk.
 #include <string>
 

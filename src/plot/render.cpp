@@ -33,7 +33,7 @@ void set_metadata(cairo_surface_t* pdf, const PdfMetadata& m) {
         {CAIRO_PDF_METADATA_SUBJECT, &m.subject},
         {CAIRO_PDF_METADATA_KEYWORDS, &m.keywords},
         {CAIRO_PDF_METADATA_CREATOR, &m.creator},
-        // Without these Cairo 1.16 stamps the current time (design.md §4).
+        // Without these Cairo 1.16 stamps the current time (docs/design.md §4).
         {CAIRO_PDF_METADATA_CREATE_DATE, &m.date},
         {CAIRO_PDF_METADATA_MOD_DATE, &m.date},
     };

@@ -1,7 +1,7 @@
 #pragma once
 // Rendering figures and documents to bytes and to files.
 //
-//   std::string png = plot::render_png_bytes(fig);          // fig.dpi, libpng level 3 + SUB
+//   std::string png = plot::render_png_bytes(fig);          // fig.dpi, libpng zlib level 1 + SUB (png.hpp)
 //   std::string pdf = plot::render_pdf_bytes(fig);           // PdfMetadata{} dates fixed
 //   plot::write_pdf("report.pdf", pages, meta);              // several pages, atomically
 //

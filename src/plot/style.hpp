@@ -15,7 +15,7 @@ namespace quartic::plot {
 enum class TickDirection { out, in };
 
 struct FontStyle {
-    std::string family = "DejaVu Serif";  // covers Greek, ₀, −, ∂, ∫ (design.md §4)
+    std::string family = "DejaVu Serif";  // covers Greek, ₀, −, ∂, ∫ (docs/design.md §4)
     double suptitle = 14;
     double title = 11;
     double label = 10;

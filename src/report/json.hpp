@@ -1,5 +1,5 @@
 #pragma once
-// A small JSON value and writer (design.md §3): numbers with 17 significant digits,
+// A small JSON value and writer (docs/design.md §3): numbers with 17 significant digits,
 // every non-finite number written as null (JSON has no NaN or infinity), strings
 // escaped per RFC 8259 §7, object members kept in insertion order.
 //
@@ -69,7 +69,7 @@ std::string quote(std::string_view s);
 // one holding containers puts each member on its own line, indented by `indent`.
 std::string dump(const Json& doc, int indent = 2);
 
-// --- Core results as JSON (the shapes of design.md §3) ---
+// --- Core results as JSON (the shapes of docs/design.md §3) ---
 
 // {n, kind ("cos"/"sin"), coefficient}.
 Json harmonic_json(const core::Harmonic& h);

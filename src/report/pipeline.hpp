@@ -1,6 +1,6 @@
 #pragma once
 // From an experiment file to its outputs: build the figure, render it, write
-// NAME.png, NAME.pdf and NAME.json (design.md §1: the report layer composes core and
+// NAME.png, NAME.pdf and NAME.json (docs/design.md §1: the report layer composes core and
 // plot), and assemble several of them into one report PDF.
 #include <filesystem>
 #include <string>

@@ -1,5 +1,5 @@
 // Every malformed flag or value ends with exit status 2, exactly one line on stderr
-// that names the flag, and nothing on stdout (design.md §3).
+// that names the flag, and nothing on stdout (docs/design.md §3).
 #include <catch2/catch.hpp>
 
 #include <string>

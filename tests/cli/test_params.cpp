@@ -59,7 +59,7 @@ double weighted_sum(const YAML::Node& harmonics, Weight w) {
 
 }  // namespace
 
-TEST_CASE("params prints every field of design.md §3, in order", "[cli][params]") {
+TEST_CASE("params prints every field of docs/design.md §3, in order", "[cli][params]") {
     const auto j = backbone(1, 1, "0.3");
     REQUIRE(j.IsMap());
     std::vector<std::string> keys;

@@ -179,7 +179,7 @@ TEST_CASE("the oscillatory validation figure: twelve cases and their regimes", "
     CHECK(spec.markers == 33);
     CHECK(spec.columns == 3);
     CHECK_FALSE(spec.dt);
-    // design.md §2: the regimes of the bound archetypes by energy.
+    // docs/design.md §2: the regimes of the bound archetypes by energy.
     struct Want {
         int sigma, gamma;
         double eps;

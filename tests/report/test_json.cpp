@@ -1,6 +1,6 @@
 // The JSON writer: 17 significant digits that read back to the same double, null for
 // every non-finite number, RFC 8259 string escapes, the layout of dump(), and the shapes
-// of the core results (design.md §3).
+// of the core results (docs/design.md §3).
 #include <catch2/catch.hpp>
 
 #include <charconv>

@@ -29,7 +29,7 @@ struct TextSpec {
     TextAlign align = TextAlign::left;
 };
 
-// One PangoContext at resolution 72 (1 pt = 1 user unit, design.md §4), with unhinted
+// One PangoContext at resolution 72 (1 pt = 1 user unit, docs/design.md §4), with unhinted
 // metrics and unrounded glyph positions so that sizes do not depend on the device
 // scale; layouts are cached by their spec for the engine's lifetime.
 class TextEngine {

@@ -48,7 +48,7 @@ inline std::string text(const Json& j, std::string_view key) {
 }
 
 // The clock of a body from first principles: the scaled rates of eq:asym_euler for the
-// sorted moments I1 > I2 > I3 (design.md §2), C1 = y1² + y2², C3 = y2² + y3², and
+// sorted moments I1 > I2 > I3 (docs/design.md §2), C1 = y1² + y2², C3 = y2² + y3², and
 // T = 4K(√(Cmin/Cmax))/√Cmax (eq:Dzhanibekov_period) with Boost's K.
 struct Clock {
     double C1 = 0, C3 = 0, k = 0, T = 0, Omega0 = 0;

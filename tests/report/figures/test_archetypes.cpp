@@ -21,7 +21,7 @@ namespace {
 
 constexpr double inf = std::numeric_limits<double>::infinity();
 
-// Section 2 of the paper (and design.md §2): the bound archetypes and their energies of
+// Section 2 of the paper (and docs/design.md §2): the bound archetypes and their energies of
 // oscillatory motion, lowest < ε < highest; the separatrix energies.
 struct Expected {
     bool bound;

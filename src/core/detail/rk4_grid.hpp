@@ -1,7 +1,7 @@
 #pragma once
-// Internal to rk4.cpp and rigid_body.cpp (not installed, not included by any public
+// Internal to rk4.cpp, rigid_body.cpp and attitude.cpp (not installed, not included by any public
 // header): fixed-step RK4 on the grid t = ±n·dt with an exact landing on each sample
-// time (design.md §2, "RK4").
+// time (docs/design.md §2, "RK4").
 //
 // The trajectory runs on the grid from t = 0 in each direction; a sample at t is taken
 // by one extra partial step of length |t| - n·dt from the last grid point n·dt <= |t|,
@@ -24,7 +24,7 @@
 #include <vector>
 
 // g++ 12 at -O2 can warn -Wmaybe-uninitialized inside odeint's runge_kutta4 with a
-// std::array state (design.md §2); the warning is false (odeint writes every element of
+// std::array state (docs/design.md §2); the warning is false (odeint writes every element of
 // its stage arrays before reading it). Silenced here only, around odeint.
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"

@@ -23,8 +23,7 @@ const BodyCase cases[] = {
     {"symmetric_top", {2, 2, 1}, {0.3, -0.4, 1.5}},
 };
 
-void BM_BodyOmega(benchmark::State& state)
-{
+void BM_BodyOmega(benchmark::State& state) {
     const BodyCase& c = cases[state.range(0)];
     const TorqueFreeBody body(c.I, c.w0);
     constexpr int points = 1024;
@@ -37,14 +36,12 @@ void BM_BodyOmega(benchmark::State& state)
     for (const auto& a : body.axes()) harmonics += a.harmonics.size();
     state.SetLabel(c.name);
     state.counters["harmonics"] = double(harmonics);
-    state.counters["per_point"] =
-        benchmark::Counter(points, benchmark::Counter::kIsIterationInvariantRate |
-                                       benchmark::Counter::kInvert);
+    state.counters["per_point"] = benchmark::Counter(
+        points, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_BodyOmega)->DenseRange(0, 3);
 
-void BM_BodyConstruct(benchmark::State& state)
-{
+void BM_BodyConstruct(benchmark::State& state) {
     const BodyCase& c = cases[state.range(0)];
     for (auto _ : state) benchmark::DoNotOptimize(TorqueFreeBody(c.I, c.w0).T());
     state.SetLabel(c.name);

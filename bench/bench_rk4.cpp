@@ -11,8 +11,7 @@ namespace {
 
 using quartic::core::Quartic;
 
-void run_quartic(benchmark::State& state, const Quartic& u, double x0)
-{
+void run_quartic(benchmark::State& state, const Quartic& u, double x0) {
     constexpr double dt = 1e-3;
     constexpr double steps = 1e6;
     const std::vector<double> times{steps * dt};
@@ -34,8 +33,7 @@ void BM_RK4QuarticCompensated(benchmark::State& state) { run_quartic(state, {0.5
 BENCHMARK(BM_RK4QuarticPlain)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RK4QuarticCompensated)->Unit(benchmark::kMillisecond);
 
-void BM_RK4RigidBody(benchmark::State& state)
-{
+void BM_RK4RigidBody(benchmark::State& state) {
     constexpr double dt = 1e-3;
     constexpr double steps = 1e6;
     const std::vector<double> times{steps * dt};

@@ -23,8 +23,7 @@ namespace {
 using quartic::bench::paper_figures;
 
 // Runs the command and returns its peak resident set in MB.
-double run_command(std::vector<std::string> args)
-{
+double run_command(std::vector<std::string> args) {
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
@@ -39,8 +38,7 @@ double run_command(std::vector<std::string> args)
     return usage.ru_maxrss / 1024.0;  // KiB on Linux
 }
 
-void BM_RunCommand(benchmark::State& state)
-{
+void BM_RunCommand(benchmark::State& state) {
     const auto out = std::filesystem::temp_directory_path() / "quartic-bench-run";
     std::filesystem::create_directories(out);
     std::vector<std::string> args{QUARTIC_CLI, "run"};

@@ -27,15 +27,13 @@ const SeriesCase cases[] = {
 
 constexpr int points = 1024;
 
-std::vector<double> sample_times()
-{
+std::vector<double> sample_times() {
     std::vector<double> t(points);
     for (int i = 0; i < points; ++i) t[i] = -50.0 + 100.0 * i / points;
     return t;
 }
 
-void label(benchmark::State& state, const SeriesCase& c, const SpectralSeries& series)
-{
+void label(benchmark::State& state, const SeriesCase& c, const SpectralSeries& series) {
     const double harmonics = double(series.terms().size());
     state.SetLabel(c.name);
     state.counters["harmonics"] = harmonics;
@@ -45,8 +43,7 @@ void label(benchmark::State& state, const SeriesCase& c, const SpectralSeries& s
 }
 
 // One point per call (SpectralSeries::value): the latency of one recurrence.
-void BM_SeriesValue(benchmark::State& state)
-{
+void BM_SeriesValue(benchmark::State& state) {
     const SeriesCase& c = cases[state.range(0)];
     const SpectralSeries series(quartic::core::spectral_params(c.u, c.E), 1e-16);
     const std::vector<double> t = sample_times();
@@ -59,8 +56,7 @@ BENCHMARK(BM_SeriesValue)->DenseRange(0, 3);
 
 // The same points through SpectralSeries::values (four per recurrence), as the figures
 // sample their lines.
-void BM_SeriesValues(benchmark::State& state)
-{
+void BM_SeriesValues(benchmark::State& state) {
     const SeriesCase& c = cases[state.range(0)];
     const SpectralSeries series(quartic::core::spectral_params(c.u, c.E), 1e-16);
     const std::vector<double> t = sample_times();

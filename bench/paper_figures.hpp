@@ -7,10 +7,8 @@
 namespace quartic::bench {
 
 inline const std::vector<std::string> paper_figures = {
-    QUARTIC_FIGURES "/fig1-archetypes.yaml",
-    QUARTIC_FIGURES "/validation-oscillatory.yaml",
-    QUARTIC_FIGURES "/validation-separatrix.yaml",
-    QUARTIC_FIGURES "/figS1-wick.yaml",
+    QUARTIC_FIGURES "/fig1-archetypes.yaml",       QUARTIC_FIGURES "/validation-oscillatory.yaml",
+    QUARTIC_FIGURES "/validation-separatrix.yaml", QUARTIC_FIGURES "/figS1-wick.yaml",
     QUARTIC_FIGURES "/fig2-spacecraft.yaml",
 };
 

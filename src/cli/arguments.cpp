@@ -13,14 +13,14 @@ namespace {
 
 // std::from_chars takes no leading '+'; accept one in front of a digit or a point.
 std::string_view drop_plus(std::string_view text) {
-    if (text.size() > 1 && text[0] == '+' && (std::isdigit(static_cast<unsigned char>(text[1])) ||
-                                              text[1] == '.'))
+    if (text.size() > 1 && text[0] == '+' &&
+        (std::isdigit(static_cast<unsigned char>(text[1])) || text[1] == '.'))
         text.remove_prefix(1);
     return text;
 }
 
-[[noreturn]] void refuse(std::string_view flag, std::string_view expected,
-                         std::string_view text, std::string_view why = "") {
+[[noreturn]] void refuse(std::string_view flag, std::string_view expected, std::string_view text,
+                         std::string_view why = "") {
     throw UsageError(fmt::format("{}: expected {}, got '{}'{}", flag, expected, text, why));
 }
 
@@ -58,8 +58,7 @@ long long parse_integer(std::string_view flag, std::string_view text) {
     const std::string_view digits = drop_plus(text);
     long long n = 0;
     const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), n);
-    if (ec != std::errc() || end != digits.data() + digits.size())
-        refuse(flag, "an integer", text);
+    if (ec != std::errc() || end != digits.data() + digits.size()) refuse(flag, "an integer", text);
     return n;
 }
 

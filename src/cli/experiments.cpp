@@ -56,7 +56,8 @@ unsigned read_jobs(const Flag& jobs) {
     if (!jobs.given()) return std::max(1u, std::thread::hardware_concurrency());
     const long long n = parse_integer(jobs.name, jobs.text);
     if (n < 1 || n > 256)
-        throw UsageError(fmt::format("{}: expected a whole number from 1 to 256, got '{}'", jobs.name, jobs.text));
+        throw UsageError(fmt::format("{}: expected a whole number from 1 to 256, got '{}'",
+                                     jobs.name, jobs.text));
     return static_cast<unsigned>(n);
 }
 
@@ -96,7 +97,8 @@ void make_directory(const fs::path& dir, const std::string& flag) {
     std::error_code ec;
     fs::create_directories(dir, ec);
     if (ec || !fs::is_directory(dir))
-        throw OutputError(fmt::format("{}: cannot create the directory '{}': {}", flag, dir.string(),
+        throw OutputError(fmt::format("{}: cannot create the directory '{}': {}", flag,
+                                      dir.string(),
                                       ec ? ec.message() : "a file of that name exists"));
 }
 
@@ -107,7 +109,8 @@ void refuse_file_in_the_way(const fs::path& path, const std::string& flag) {
     fs::path p = path;
     while (!p.empty() && !fs::exists(p, ec)) p = p.parent_path();
     if (!p.empty() && !fs::is_directory(p, ec))
-        throw UsageError(fmt::format("{}: expected a directory at '{}', got a file", flag, p.string()));
+        throw UsageError(
+            fmt::format("{}: expected a directory at '{}', got a file", flag, p.string()));
 }
 
 void check_destinations(const RunFlags& f, const fs::path& dir) {
@@ -116,8 +119,8 @@ void check_destinations(const RunFlags& f, const fs::path& dir) {
     const fs::path paper(f.paper.text);
     std::error_code ec;
     if (fs::is_directory(paper, ec))
-        throw UsageError(fmt::format("{}: expected a PDF file name, got the directory '{}'", f.paper.name,
-                                     paper.string()));
+        throw UsageError(fmt::format("{}: expected a PDF file name, got the directory '{}'",
+                                     f.paper.name, paper.string()));
     refuse_file_in_the_way(paper.parent_path(), f.paper.name);
 }
 
@@ -146,7 +149,8 @@ void run_experiments(const RunFlags& f) {
             return;
         }
         results[i].files = report::render_outputs(*results[i].rendered, formats);
-        results[i].seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        results[i].seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     });
     if (!problems.empty()) throw InputProblems(problems);
 
@@ -156,9 +160,10 @@ void run_experiments(const RunFlags& f) {
         report::write_files(results[i].files, dir);
         if (!f.quiet) {
             std::string names;
-            for (const auto& file : results[i].files) names += (names.empty() ? "" : ", ") + file.name;
-            fmt::print(stderr, "rendered {} -> {}/{{{}}} in {:.2f} s\n", f.files[i], dir.string(), names,
-                       results[i].seconds);
+            for (const auto& file : results[i].files)
+                names += (names.empty() ? "" : ", ") + file.name;
+            fmt::print(stderr, "rendered {} -> {}/{{{}}} in {:.2f} s\n", f.files[i], dir.string(),
+                       names, results[i].seconds);
         }
         rendered.push_back(std::move(*results[i].rendered));
     }
@@ -166,7 +171,8 @@ void run_experiments(const RunFlags& f) {
         const fs::path paper(f.paper.text);
         if (paper.has_parent_path()) make_directory(paper.parent_path(), f.paper.name);
         report::write_report_pdf(rendered, paper);
-        if (!f.quiet) fmt::print(stderr, "assembled {} ({} figures)\n", paper.string(), rendered.size());
+        if (!f.quiet)
+            fmt::print(stderr, "assembled {} ({} figures)\n", paper.string(), rendered.size());
     }
 }
 
@@ -190,23 +196,34 @@ void check_experiments(const std::vector<std::string>& files, bool quiet) {
 
 Subcommand add_run(CLI::App& app) {
     auto flags = std::make_shared<RunFlags>();
-    CLI::App* sub = app.add_subcommand("run", "Render experiment files to NAME.png, NAME.pdf and NAME.json");
-    sub->add_option("files", flags->files, "experiment files (YAML)")->required()->type_name("FILE.yaml...");
-    add_value_flag(*sub, flags->output, "-o", "DIR", "write into DIR (default: the current directory)");
-    add_value_flag(*sub, flags->format, "--format", "png,pdf", "which figure files to write (default png,pdf)");
-    add_value_flag(*sub, flags->jobs, "--jobs", "N", "render N files at once (default: the number of cores)");
-    add_value_flag(*sub, flags->paper, "--paper", "FILE.pdf",
-                   "also assemble every figure into one report: a validation table, then a page per figure");
+    CLI::App* sub =
+        app.add_subcommand("run", "Render experiment files to NAME.png, NAME.pdf and NAME.json");
+    sub->add_option("files", flags->files, "experiment files (YAML)")
+        ->required()
+        ->type_name("FILE.yaml...");
+    add_value_flag(*sub, flags->output, "-o", "DIR",
+                   "write into DIR (default: the current directory)");
+    add_value_flag(*sub, flags->format, "--format", "png,pdf",
+                   "which figure files to write (default png,pdf)");
+    add_value_flag(*sub, flags->jobs, "--jobs", "N",
+                   "render N files at once (default: the number of cores)");
+    add_value_flag(
+        *sub, flags->paper, "--paper", "FILE.pdf",
+        "also assemble every figure into one report: a validation table, then a page per figure");
     sub->add_flag("--quiet", flags->quiet, "no progress lines");
-    sub->footer("Every file is checked before anything is written; bad input writes nothing (exit 2).");
+    sub->footer(
+        "Every file is checked before anything is written; bad input writes nothing (exit 2).");
     return {sub, [flags] { run_experiments(*flags); }};
 }
 
 Subcommand add_check(CLI::App& app) {
     auto files = std::make_shared<std::vector<std::string>>();
     auto quiet = std::make_shared<bool>(false);
-    CLI::App* sub = app.add_subcommand("check", "Validate experiment files without writing anything");
-    sub->add_option("files", *files, "experiment files (YAML)")->required()->type_name("FILE.yaml...");
+    CLI::App* sub =
+        app.add_subcommand("check", "Validate experiment files without writing anything");
+    sub->add_option("files", *files, "experiment files (YAML)")
+        ->required()
+        ->type_name("FILE.yaml...");
     sub->add_flag("--quiet", *quiet, "print nothing for good files");
     return {sub, [files, quiet] { check_experiments(*files, *quiet); }};
 }
@@ -217,11 +234,13 @@ Subcommand add_new(CLI::App& app) {
     sub->add_option("kind", *kind, "the figure kind")->required()->type_name("KIND");
     const std::string kinds = fmt::format("{}", fmt::join(report::kind_names(), ", "));
     sub->footer("Kinds: " + kinds + ".");
-    return {sub, [kind, kinds] {
-                const auto text = report::starter_text(*kind);
-                if (!text) throw UsageError(fmt::format("KIND: expected one of {}, got '{}'", kinds, *kind));
-                write_stdout(*text);
-            }};
+    return {
+        sub, [kind, kinds] {
+            const auto text = report::starter_text(*kind);
+            if (!text)
+                throw UsageError(fmt::format("KIND: expected one of {}, got '{}'", kinds, *kind));
+            write_stdout(*text);
+        }};
 }
 
 }  // namespace quartic::cli

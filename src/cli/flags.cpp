@@ -32,7 +32,8 @@ std::vector<std::string> value_flag_names(const CLI::App& app) {
 void add_equation_flags(CLI::App& app, EquationFlags& f, bool with_state) {
     f.with_state = with_state;
     add_value_flag(app, f.sigma, "--sigma", "S", "backbone: sign of the quartic term, -1, 0 or 1");
-    add_value_flag(app, f.gamma, "--gamma", "G", "backbone: sign of the quadratic term, -1, 0 or 1");
+    add_value_flag(app, f.gamma, "--gamma", "G",
+                   "backbone: sign of the quadratic term, -1, 0 or 1");
     add_value_flag(app, f.epsilon, "--epsilon", "E", "backbone: energy epsilon");
     add_value_flag(app, f.c4, "--c4", "A", "physical: U = c4 x^4 + c2 x^2");
     add_value_flag(app, f.c2, "--c2", "B", "physical: U = c4 x^4 + c2 x^2");
@@ -76,9 +77,10 @@ void read_energy_or_state(const EquationFlags& f, const Flag& energy, Equation& 
             try {
                 (void)core::energy(eq.u, x0, v0);  // refuses an energy beyond the doubles
             } catch (const core::DomainError&) {
-                throw UsageError(fmt::format("{}: the energy of (x0, v0) = ({}, {}) overflows a "
-                                             "double",
-                                             f.x0.name, x0, v0));
+                throw UsageError(
+                    fmt::format("{}: the energy of (x0, v0) = ({}, {}) overflows a "
+                                "double",
+                                f.x0.name, x0, v0));
             }
             eq.state = {x0, v0};
             return;
@@ -90,9 +92,10 @@ void read_energy_or_state(const EquationFlags& f, const Flag& energy, Equation& 
     const double E = parse_finite(energy.name, energy.text);
     const double minimum = core::potential_minimum(eq.u);
     if (E < minimum)
-        throw UsageError(fmt::format("{}: {} is below the potential minimum {}, where no motion "
-                                     "exists",
-                                     energy.name, E, minimum));
+        throw UsageError(
+            fmt::format("{}: {} is below the potential minimum {}, where no motion "
+                        "exists",
+                        energy.name, E, minimum));
     eq.energy = E;
 }
 
@@ -132,8 +135,10 @@ Equation read_equation(const EquationFlags& f) {
 void add_time_flags(CLI::App& app, TimeFlags& f) {
     add_value_flag(app, f.t, "--t", "T1,T2,...", "sample times, comma-separated");
     add_value_flag(app, f.t_end, "--t-end", "T", "sample from 0 to T inclusive (with --samples)");
-    add_value_flag(app, f.samples, "--samples", "N", "number of samples, at least 2 (with --t-end)");
-    add_value_flag(app, f.dt, "--dt", "H", "RK4 step (default: one that keeps the error near 1e-10)");
+    add_value_flag(app, f.samples, "--samples", "N",
+                   "number of samples, at least 2 (with --t-end)");
+    add_value_flag(app, f.dt, "--dt", "H",
+                   "RK4 step (default: one that keeps the error near 1e-10)");
 }
 
 namespace {
@@ -147,8 +152,8 @@ long long read_samples(const Flag& samples) {
         n = 0;
     }
     if (n < 2 || n > max_samples)
-        throw UsageError(fmt::format("{}: expected {}, got '{}'", samples.name, expected,
-                                     samples.text));
+        throw UsageError(
+            fmt::format("{}: expected {}, got '{}'", samples.name, expected, samples.text));
     return n;
 }
 
@@ -192,9 +197,10 @@ void check_step_count(const TimeFlags& f, const std::vector<double>& times, doub
     const double steps = reach / dt;
     if (steps <= max_rk4_steps) return;
     const Flag& blame = f.dt.given() ? f.dt : (f.t.given() ? f.t : f.t_end);
-    throw UsageError(fmt::format("{}: reaching |t| = {} with the RK4 step {} takes {:.3g} steps, "
-                                 "more than {:.0e}",
-                                 blame.name, reach, dt, steps, max_rk4_steps));
+    throw UsageError(
+        fmt::format("{}: reaching |t| = {} with the RK4 step {} takes {:.3g} steps, "
+                    "more than {:.0e}",
+                    blame.name, reach, dt, steps, max_rk4_steps));
 }
 
 }  // namespace quartic::cli

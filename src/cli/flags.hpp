@@ -39,9 +39,9 @@ void add_equation_flags(CLI::App& app, EquationFlags& f, bool with_state);
 struct Equation {
     core::Quartic u;
     bool backbone = false;
-    std::optional<double> energy;                 // E; the backbone's ε maps to E = ε
-    std::optional<std::array<double, 2>> state;   // (x0, v0)
-    std::string energy_flag;                      // "--epsilon" or "--energy"
+    std::optional<double> energy;                // E; the backbone's ε maps to E = ε
+    std::optional<std::array<double, 2>> state;  // (x0, v0)
+    std::string energy_flag;                     // "--epsilon" or "--energy"
     std::string state_flag = "--x0";
 };
 // Throws UsageError for a missing, mixed or malformed flag and for an energy below the

@@ -60,9 +60,11 @@ int parse_error(CLI::App& app, const CLI::ParseError& e) {
         const std::string what =
             stray.empty() ? "a subcommand is required"
                           : fmt::format("'{}' is neither a subcommand nor a flag", stray.front());
-        return fail(app.get_name(),
-                    fmt::format("{}: expected params, solve, spacecraft, run, check or new (see --help)", what),
-                    exit_bad_input);
+        return fail(
+            app.get_name(),
+            fmt::format("{}: expected params, solve, spacecraft, run, check or new (see --help)",
+                        what),
+            exit_bad_input);
     }
     return fail(app.get_name(), e.what(), exit_bad_input);
 }
@@ -90,17 +92,18 @@ int run(const cli::Subcommand& sub, const std::string& where) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    CLI::App app{"Spectral taxonomy of the quartic oscillator: parameters, solutions and "
-                 "spacecraft rotation.",
-                 "quartic-report"};
+    CLI::App app{
+        "Spectral taxonomy of the quartic oscillator: parameters, solutions and "
+        "spacecraft rotation.",
+        "quartic-report"};
     app.set_version_flag("--version", "quartic-report " QUARTIC_REPORT_VERSION,
                          "print the version and exit");
     app.require_subcommand(1);
     app.footer("Exit status: 0 success, 2 bad input, 1 internal or I/O failure.");
 
-    const std::vector<cli::Subcommand> subs{cli::add_params(app), cli::add_solve(app),
+    const std::vector<cli::Subcommand> subs{cli::add_params(app),     cli::add_solve(app),
                                             cli::add_spacecraft(app), cli::add_run(app),
-                                            cli::add_check(app), cli::add_new(app)};
+                                            cli::add_check(app),      cli::add_new(app)};
     std::vector<std::string> value_flags;
     for (const auto& sub : subs) {
         const auto names = cli::value_flag_names(*sub.app);

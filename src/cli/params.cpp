@@ -51,8 +51,9 @@ Subcommand add_params(CLI::App& app) {
     auto flags = std::make_shared<ParamsFlags>();
     CLI::App* sub = app.add_subcommand(
         "params", "Print the spectral parameters and harmonics of one motion as JSON");
-    sub->footer("Give the backbone form --sigma S --gamma G --epsilon E (S, G in {-1, 0, 1}) or "
-                "the physical form --c4 A --c2 B --energy E.");
+    sub->footer(
+        "Give the backbone form --sigma S --gamma G --epsilon E (S, G in {-1, 0, 1}) or "
+        "the physical form --c4 A --c2 B --energy E.");
     add_equation_flags(*sub, flags->equation, false);
     add_value_flag(*sub, flags->tol, "--tol", "X",
                    "list harmonics down to this size relative to the largest (default 1e-16)");

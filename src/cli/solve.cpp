@@ -43,9 +43,10 @@ void refuse_unbound(const Equation& eq) {
                          (eq.state && outside_barriers(eq.u, x0));
     if (!unbound) return;
     const std::string& flag = eq.state ? eq.state_flag : eq.energy_flag;
-    throw UsageError(fmt::format("{}: the motion at energy {} is unbound (it runs away to "
-                                 "infinity); solve needs a bound motion",
-                                 flag, E));
+    throw UsageError(
+        fmt::format("{}: the motion at energy {} is unbound (it runs away to "
+                    "infinity); solve needs a bound motion",
+                    flag, E));
 }
 
 // The paper's canonical initial condition (Section 3, Appendix B): class 1 (sqrt A1, 0),
@@ -84,15 +85,15 @@ void solve_and_print(const SolveFlags& f, const Equation& eq, const std::vector<
 void run_solve(const SolveFlags& f) {
     const Equation eq = read_equation(f.equation);
     const auto times = read_times(f.times);
-    if (!times)
-        throw UsageError("--t: required: give --t T1,T2,... or --t-end T --samples N");
+    if (!times) throw UsageError("--t: required: give --t T1,T2,... or --t-end T --samples N");
     const std::optional<double> step = read_dt(f.times);
     try {
         refuse_unbound(eq);
         solve_and_print(f, eq, *times, step);
     } catch (const core::DomainError& e) {
         // What the core refuses about the motion is reported against the flag that set it.
-        throw UsageError(fmt::format("{}: {}", eq.state ? eq.state_flag : eq.energy_flag, e.what()));
+        throw UsageError(
+            fmt::format("{}: {}", eq.state ? eq.state_flag : eq.energy_flag, e.what()));
     }
 }
 
@@ -102,10 +103,11 @@ Subcommand add_solve(CLI::App& app) {
     auto flags = std::make_shared<SolveFlags>();
     CLI::App* sub = app.add_subcommand(
         "solve", "Print the spectral solution and an RK4 reference at the given times as CSV");
-    sub->footer("Give the backbone form --sigma S --gamma G or the physical form --c4 A --c2 B, "
-                "with the energy (--epsilon E or --energy E: the paper's canonical start) or "
-                "an initial state --x0 X --v0 V, and the times --t T1,T2,... or --t-end T "
-                "--samples N. RK4 step and energy drift go to stderr.");
+    sub->footer(
+        "Give the backbone form --sigma S --gamma G or the physical form --c4 A --c2 B, "
+        "with the energy (--epsilon E or --energy E: the paper's canonical start) or "
+        "an initial state --x0 X --v0 V, and the times --t T1,T2,... or --t-end T "
+        "--samples N. RK4 step and energy drift go to stderr.");
     add_equation_flags(*sub, flags->equation, true);
     add_time_flags(*sub, flags->times);
     sub->add_flag("--quiet", flags->quiet, "no RK4 diagnostics on stderr");

@@ -49,9 +49,9 @@ core::Vec3 read_inertia(const Flag& flag) {
 core::Vec3 read_omega(const Flag& flag) {
     const core::Vec3 w = read_vec3(flag, "three rates W1,W2,W3");
     if (std::all_of(w.begin(), w.end(), [](double x) { return x == 0; }))
-        throw UsageError(fmt::format(
-            "{}: expected a nonzero angular velocity, got '{}' (a body at rest)", flag.name,
-            flag.text));
+        throw UsageError(
+            fmt::format("{}: expected a nonzero angular velocity, got '{}' (a body at rest)",
+                        flag.name, flag.text));
     return w;
 }
 
@@ -97,8 +97,8 @@ void run_spacecraft(const SpacecraftFlags& f) {
     const auto times = read_times(f.times);
     const std::optional<double> step = read_dt(f.times);
     if (!times && step)
-        throw UsageError(fmt::format("{}: needs sample times (--t, or --t-end and --samples)",
-                                     f.times.dt.name));
+        throw UsageError(
+            fmt::format("{}: needs sample times (--t, or --t-end and --samples)", f.times.dt.name));
     try {
         solve_and_print(f, I, w0, times, step);
     } catch (const core::DomainError& e) {
@@ -115,8 +115,9 @@ Subcommand add_spacecraft(CLI::App& app) {
         "spacecraft",
         "Torque-free rigid body: clock, branch and per-axis spectra as JSON, or with times "
         "the rates as CSV");
-    sub->footer("Without times: JSON of E, L2, C1, C3, T, Omega0, branch and the three axes. "
-                "With --t or --t-end/--samples: CSV of the spectral and RK4 rates.");
+    sub->footer(
+        "Without times: JSON of E, L2, C1, C3, T, Omega0, branch and the three axes. "
+        "With --t or --t-end/--samples: CSV of the spectral and RK4 rates.");
     add_value_flag(*sub, flags->inertia, "--inertia", "I1,I2,I3", "principal moments, any order");
     add_value_flag(*sub, flags->omega, "--omega", "W1,W2,W3", "angular velocity at t = 0");
     add_time_flags(*sub, flags->times);

@@ -17,8 +17,7 @@ namespace quartic::core {
 
 // ---- small rotation algebra ------------------------------------------------------------
 
-Matrix3 rotation_matrix(const Quaternion& q)
-{
+Matrix3 rotation_matrix(const Quaternion& q) {
     const double n = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
     const double w = q.w / n, x = q.x / n, y = q.y / n, z = q.z / n;
     return {Vec3{1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)},
@@ -29,8 +28,7 @@ Matrix3 rotation_matrix(const Quaternion& q)
 // Shepperd, J. Guidance and Control 1 (1978) 223: the largest of 4w², 4x², 4y², 4z²
 // (from the trace and the diagonal) is taken by a square root, the others from the
 // off-diagonal sums and differences.
-Quaternion quaternion_of(const Matrix3& r)
-{
+Quaternion quaternion_of(const Matrix3& r) {
     const double tr = r[0][0] + r[1][1] + r[2][2];
     const std::array<double, 4> big = {1 + tr, 1 + r[0][0] - r[1][1] - r[2][2],
                                        1 - r[0][0] + r[1][1] - r[2][2],
@@ -39,40 +37,43 @@ Quaternion quaternion_of(const Matrix3& r)
     const double s = 2 * std::sqrt(big[k]);  // 4 |component k|
     Quaternion q;
     switch (k) {
-    case 0: q = {s / 4, (r[2][1] - r[1][2]) / s, (r[0][2] - r[2][0]) / s, (r[1][0] - r[0][1]) / s}; break;
-    case 1: q = {(r[2][1] - r[1][2]) / s, s / 4, (r[0][1] + r[1][0]) / s, (r[0][2] + r[2][0]) / s}; break;
-    case 2: q = {(r[0][2] - r[2][0]) / s, (r[0][1] + r[1][0]) / s, s / 4, (r[1][2] + r[2][1]) / s}; break;
+    case 0:
+        q = {s / 4, (r[2][1] - r[1][2]) / s, (r[0][2] - r[2][0]) / s, (r[1][0] - r[0][1]) / s};
+        break;
+    case 1:
+        q = {(r[2][1] - r[1][2]) / s, s / 4, (r[0][1] + r[1][0]) / s, (r[0][2] + r[2][0]) / s};
+        break;
+    case 2:
+        q = {(r[0][2] - r[2][0]) / s, (r[0][1] + r[1][0]) / s, s / 4, (r[1][2] + r[2][1]) / s};
+        break;
     default: q = {(r[1][0] - r[0][1]) / s, (r[0][2] + r[2][0]) / s, (r[1][2] + r[2][1]) / s, s / 4};
     }
     if (q.w < 0) q = {-q.w, -q.x, -q.y, -q.z};
     return q;
 }
 
-Vec3 multiply(const Matrix3& m, const Vec3& v)
-{
+Vec3 multiply(const Matrix3& m, const Vec3& v) {
     Vec3 out{};
     for (int i = 0; i < 3; ++i) out[i] = m[i][0] * v[0] + m[i][1] * v[1] + m[i][2] * v[2];
     return out;
 }
 
-Matrix3 multiply(const Matrix3& a, const Matrix3& b)
-{
+Matrix3 multiply(const Matrix3& a, const Matrix3& b) {
     Matrix3 out{};
     for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) out[i][j] = a[i][0] * b[0][j] + a[i][1] * b[1][j] + a[i][2] * b[2][j];
+        for (int j = 0; j < 3; ++j)
+            out[i][j] = a[i][0] * b[0][j] + a[i][1] * b[1][j] + a[i][2] * b[2][j];
     return out;
 }
 
-Matrix3 transpose(const Matrix3& m)
-{
+Matrix3 transpose(const Matrix3& m) {
     Matrix3 out{};
     for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j) out[i][j] = m[j][i];
     return out;
 }
 
-double rotation_angle(const Matrix3& a, const Matrix3& b)
-{
+double rotation_angle(const Matrix3& a, const Matrix3& b) {
     const Matrix3 m = multiply(transpose(a), b);
     // M = cos α 1 + sin α [u]× + (1 - cos α) u uᵀ: the axial vector of (M - Mᵀ)/2 is
     // sin α u, and (tr M - 1)/2 = cos α.
@@ -98,8 +99,7 @@ double power_of_two_below(double x) { return std::ldexp(1.0, std::ilogb(x)); }
 
 // ω is constant in the body when (Iω) × ω = 0, i.e. every (I_j - I_k) ω_j ω_k vanishes
 // (Euler's equations, L&L §36); decided from the factors exactly.
-bool steady_rotation(const Vec3& I, const Vec3& w)
-{
+bool steady_rotation(const Vec3& I, const Vec3& w) {
     for (int i = 0; i < 3; ++i) {
         const int j = (i + 1) % 3, k = (i + 2) % 3;
         if (!(I[j] == I[k] || w[j] == 0 || w[k] == 0)) return false;
@@ -108,8 +108,7 @@ bool steady_rotation(const Vec3& I, const Vec3& w)
 }
 
 // The user axis of principal axis p (1 major, 2 intermediate, 3 minor).
-int user_axis_of(const TorqueFreeBody& b, int p)
-{
+int user_axis_of(const TorqueFreeBody& b, int p) {
     for (const BodyAxis& a : b.axes())
         if (a.principal == p) return a.axis - 1;
     return p - 1;
@@ -120,8 +119,7 @@ int user_axis_of(const TorqueFreeBody& b, int p)
 // ---- the exact attitude -----------------------------------------------------------------
 
 TorqueFreeAttitude::TorqueFreeAttitude(const Vec3& inertia, const Vec3& omega0, double tol)
-    : body_(inertia, omega0, tol), inertia_(inertia)
-{
+    : body_(inertia, omega0, tol), inertia_(inertia) {
     const Vec3 L{inertia[0] * omega0[0], inertia[1] * omega0[1], inertia[2] * omega0[2]};
     L_unit_ = power_of_two_below(std::max({std::abs(L[0]), std::abs(L[1]), std::abs(L[2])}));
     L_ = L_unit_ * std::hypot(L[0] / L_unit_, L[1] / L_unit_, L[2] / L_unit_);
@@ -174,8 +172,7 @@ TorqueFreeAttitude::TorqueFreeAttitude(const Vec3& inertia, const Vec3& omega0, 
 
 // L&L eq. 37.15 with x3 -> a: |L| (I_b ω_b² + I_c ω_c²)/(I_b² ω_b² + I_c² ω_c²)
 // = |l| (l_b ω_b + l_c ω_c)/(l_b² + l_c²) with l = L / L_unit (no overflow in I² ω²).
-double TorqueFreeAttitude::rate_from_omega(const Vec3& w) const
-{
+double TorqueFreeAttitude::rate_from_omega(const Vec3& w) const {
     const int b = (ref_ + 1) % 3, c = (ref_ + 2) % 3;
     const double lb = inertia_[b] * w[b] / L_unit_, lc = inertia_[c] * w[c] / L_unit_;
     return (L_ / L_unit_) * (lb * w[b] + lc * w[c]) / (lb * lb + lc * lc);
@@ -183,8 +180,7 @@ double TorqueFreeAttitude::rate_from_omega(const Vec3& w) const
 
 // Trapezoid sums of dφ/dt over one period P = T/2 at N = 32, 64, ... points, each
 // doubling reusing the previous samples (the even ones).
-void TorqueFreeAttitude::fit_rate_series()
-{
+void TorqueFreeAttitude::fit_rate_series() {
     const double P = rate_period_;
     const auto sample = [&](int j, int N) { return rate_from_omega(body_.omega(P * j / N)); };
     std::vector<double> f(first_samples);
@@ -203,9 +199,10 @@ void TorqueFreeAttitude::fit_rate_series()
             return;
         }
         if (N >= max_samples)
-            throw detail::domain_error(attitude_fn, "the trapezoid sums of the precession rate "
-                                                    "did not converge with", double(N),
-                                       "points per period; T =", body_.T());
+            throw detail::domain_error(attitude_fn,
+                                       "the trapezoid sums of the precession rate "
+                                       "did not converge with",
+                                       double(N), "points per period; T =", body_.T());
         std::vector<double> g(2 * f.size());
         for (int j = 0; j < N; ++j) {
             g[2 * j] = f[j];
@@ -215,19 +212,21 @@ void TorqueFreeAttitude::fit_rate_series()
     }
 }
 
-double TorqueFreeAttitude::precession_rate(double t) const { return rate_from_omega(body_.omega(t)); }
+double TorqueFreeAttitude::precession_rate(double t) const {
+    return rate_from_omega(body_.omega(t));
+}
 
 // The separatrix closed form (see attitude.hpp): from C1 = C3, E = L²/(2 I2) and
 // Σ L_i² = L², L_a² (1/I_a - 1/I2) + L_e² (1/I_e - 1/I2) = 0, so L_a² = (1 - p)(1 - v²) L²,
 // L_e² = p (1 - v²) L² with p as below; v = ±tanh(√C t + u0) (the sech/tanh of
 // eq:spectral_sep) and dv/dt = s √C (1 - v²), s = sign(dL_2/dt) (L&L §36).
-void TorqueFreeAttitude::solve_separatrix()
-{
+void TorqueFreeAttitude::solve_separatrix() {
     separatrix_ = true;
     middle_ = user_axis_of(body_, 2);
     const int major = user_axis_of(body_, 1), minor = user_axis_of(body_, 3);
     const double inv2 = 1 / inertia_[middle_];
-    const double p_major = (inv2 - 1 / inertia_[major]) / (1 / inertia_[minor] - 1 / inertia_[major]);
+    const double p_major =
+        (inv2 - 1 / inertia_[major]) / (1 / inertia_[minor] - 1 / inertia_[major]);
     // sin²θ = 1 - L_a²/L² >= p: the reference with the larger p.
     ref_ = p_major >= 0.5 ? major : minor;
     const int e = ref_ == major ? minor : major;
@@ -243,13 +242,11 @@ void TorqueFreeAttitude::solve_separatrix()
 }
 
 // v = L_2/|L|, formed from l = L / L_unit (no overflow in I ω).
-double TorqueFreeAttitude::along_middle(const Vec3& w) const
-{
+double TorqueFreeAttitude::along_middle(const Vec3& w) const {
     return (inertia_[middle_] * w[middle_] / L_unit_) / (L_ / L_unit_);
 }
 
-double TorqueFreeAttitude::separatrix_G(double v) const
-{
+double TorqueFreeAttitude::separatrix_G(double v) const {
     const double p = sep_p_, q = 1 - p;
     return std::atan(std::clamp(v, -1.0, 1.0) * std::sqrt(q / p)) / std::sqrt(p * q);
 }
@@ -257,8 +254,7 @@ double TorqueFreeAttitude::separatrix_G(double v) const
 namespace {
 
 // θ = Ω r with r = t reduced to [0, P) by one fma, as a half angle for Clenshaw.
-detail::HalfAngle half_angle(double t, double P)
-{
+detail::HalfAngle half_angle(double t, double P) {
     const double m = std::floor(t / P);
     const double r = std::fma(-m, P, t);
     const double half = std::numbers::pi * (r / P);
@@ -267,8 +263,7 @@ detail::HalfAngle half_angle(double t, double P)
 
 }  // namespace
 
-double TorqueFreeAttitude::precession_rate_series(double t) const
-{
+double TorqueFreeAttitude::precession_rate_series(double t) const {
     if (separatrix_) return precession_rate(t);  // the closed form has no series
     if (rate_cos_.size() < 2) return mean_rate_;
     const detail::HalfAngle h = half_angle(t, rate_period_);
@@ -276,25 +271,20 @@ double TorqueFreeAttitude::precession_rate_series(double t) const
            detail::clenshaw_reinsch(rate_sin_, h).S;
 }
 
-double TorqueFreeAttitude::phi(double t) const
-{
+double TorqueFreeAttitude::phi(double t) const {
     return separatrix_ ? phi_at(t, body_.omega(t)) : phi_at(t, Vec3{});
 }
 
 // φ at t, with ω(t) (used on the separatrix only).
-double TorqueFreeAttitude::phi_at(double t, const Vec3& w) const
-{
-    if (separatrix_)
-        return mean_rate_ * t +
-               sep_gain_ * (separatrix_G(along_middle(w)) - sep_G0_);
+double TorqueFreeAttitude::phi_at(double t, const Vec3& w) const {
+    if (separatrix_) return mean_rate_ * t + sep_gain_ * (separatrix_G(along_middle(w)) - sep_G0_);
     if (phi_sin_.size() < 2) return mean_rate_ * t;
     const detail::HalfAngle h = half_angle(t, rate_period_);
     return mean_rate_ * t + detail::clenshaw_reinsch(phi_sin_, h).S -
            detail::clenshaw_reinsch(phi_cos_, h).C + phi_offset_;
 }
 
-EulerAngles TorqueFreeAttitude::euler_angles(double t) const
-{
+EulerAngles TorqueFreeAttitude::euler_angles(double t) const {
     const Vec3 w = body_.omega(t);
     const int a = ref_, b = (ref_ + 1) % 3, c = (ref_ + 2) % 3;
     const double la = inertia_[a] * w[a] / L_unit_, lb = inertia_[b] * w[b] / L_unit_,
@@ -307,8 +297,7 @@ EulerAngles TorqueFreeAttitude::euler_angles(double t) const
 //   (n2/ρ, -n1/ρ, 0), (n3 n1/ρ, n3 n2/ρ, -ρ), (n1, n2, n3)
 // with n = (L_b, L_c, L_a)/|L| and ρ = sin θ = |(n1, n2)| (sin ψ = n1/ρ, cos ψ = n2/ρ,
 // cos θ = n3), so A n = e_Z: the body's L goes to |L| e_Z whatever φ is.
-Matrix3 TorqueFreeAttitude::rotation_from(const Vec3& w, double phi) const
-{
+Matrix3 TorqueFreeAttitude::rotation_from(const Vec3& w, double phi) const {
     const int a = ref_, b = (ref_ + 1) % 3, c = (ref_ + 2) % 3;
     const double la = inertia_[a] * w[a] / L_unit_, lb = inertia_[b] * w[b] / L_unit_,
                  lc = inertia_[c] * w[c] / L_unit_;
@@ -327,18 +316,16 @@ Matrix3 TorqueFreeAttitude::rotation_from(const Vec3& w, double phi) const
     return R;
 }
 
-Matrix3 TorqueFreeAttitude::rotation(double t) const
-{
+Matrix3 TorqueFreeAttitude::rotation(double t) const {
     const Vec3 w = body_.omega(t);
     return rotation_from(w, phi_at(t, w));
 }
 
-void TorqueFreeAttitude::rotations(std::span<const double> t, std::span<Matrix3> out) const
-{
+void TorqueFreeAttitude::rotations(std::span<const double> t, std::span<Matrix3> out) const {
     if (t.size() != out.size())
-        throw std::invalid_argument("quartic::core::TorqueFreeAttitude::rotations: " +
-                                    std::to_string(t.size()) + " times for " +
-                                    std::to_string(out.size()) + " outputs");
+        throw std::invalid_argument(
+            "quartic::core::TorqueFreeAttitude::rotations: " + std::to_string(t.size()) +
+            " times for " + std::to_string(out.size()) + " outputs");
     for (std::size_t i = 0; i < t.size(); ++i) out[i] = rotation(t[i]);
 }
 
@@ -353,11 +340,8 @@ using AttitudeState = std::array<double, 7>;  // ω1, ω2, ω3, q.w, q.x, q.y, q
 struct AttitudeSystem {
     Vec3 alpha;
     explicit AttitudeSystem(const Vec3& I)
-        : alpha{(I[1] - I[2]) / I[0], (I[2] - I[0]) / I[1], (I[0] - I[1]) / I[2]}
-    {
-    }
-    void operator()(const AttitudeState& s, AttitudeState& ds) const
-    {
+        : alpha{(I[1] - I[2]) / I[0], (I[2] - I[0]) / I[1], (I[0] - I[1]) / I[2]} {}
+    void operator()(const AttitudeState& s, AttitudeState& ds) const {
         const double w1 = s[0], w2 = s[1], w3 = s[2];
         ds[0] = alpha[0] * w2 * w3;
         ds[1] = alpha[1] * w3 * w1;
@@ -370,8 +354,7 @@ struct AttitudeSystem {
     }
 };
 
-void check_attitude_body(const char* fn, const Vec3& I, const Vec3& w, const Quaternion& q)
-{
+void check_attitude_body(const char* fn, const Vec3& I, const Vec3& w, const Quaternion& q) {
     detail::check_body(fn, I, w);
     const double n2 = q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
     if (!std::isfinite(n2) || !(n2 > 0))
@@ -384,8 +367,7 @@ double norm3(const Vec3& v) { return std::hypot(v[0], v[1], v[2]); }
 }  // namespace
 
 AttitudeTrajectory rk4_attitude(const Vec3& inertia, const Vec3& omega0, const Quaternion& q0,
-                                std::span<const double> times, double dt)
-{
+                                std::span<const double> times, double dt) {
     constexpr const char* fn = "quartic::core::rk4_attitude";
     check_attitude_body(fn, inertia, omega0, q0);
     detail::require_step(dt, "rk4_attitude");
@@ -396,8 +378,8 @@ AttitudeTrajectory rk4_attitude(const Vec3& inertia, const Vec3& omega0, const Q
         std::max({std::abs(omega0[0]), std::abs(omega0[1]), std::abs(omega0[2])}));
     const Vec3 I{inertia[0] / m, inertia[1] / m, inertia[2] / m};
     const double qn = std::sqrt(q0.w * q0.w + q0.x * q0.x + q0.y * q0.y + q0.z * q0.z);
-    const AttitudeState start{omega0[0] / r, omega0[1] / r, omega0[2] / r,
-                              q0.w / qn,     q0.x / qn,     q0.y / qn, q0.z / qn};
+    const AttitudeState start{omega0[0] / r, omega0[1] / r, omega0[2] / r, q0.w / qn,
+                              q0.x / qn,     q0.y / qn,     q0.z / qn};
     const auto inertial_L = [&](const AttitudeState& s) {
         const Matrix3 R = rotation_matrix({s[3], s[4], s[5], s[6]});
         return multiply(R, Vec3{I[0] * s[0], I[1] * s[1], I[2] * s[2]});
@@ -421,16 +403,14 @@ AttitudeTrajectory rk4_attitude(const Vec3& inertia, const Vec3& omega0, const Q
             out.orientation[i] = {s[3] / n, s[4] / n, s[5] / n, s[6] / n};
             out.norm_drift = std::max(out.norm_drift, std::abs(n - 1));
             const Vec3 L = inertial_L(s);
-            const double drift =
-                norm3({L[0] - L0[0], L[1] - L0[1], L[2] - L0[2]}) / L0_norm;
+            const double drift = norm3({L[0] - L0[0], L[1] - L0[1], L[2] - L0[2]}) / L0_norm;
             out.momentum_drift = std::max(out.momentum_drift, drift);
         });
     return out;
 }
 
 AttitudeTrajectory rk4_attitude(const Vec3& inertia, const Vec3& omega0,
-                                std::span<const double> times, double dt)
-{
+                                std::span<const double> times, double dt) {
     const TorqueFreeAttitude exact(inertia, omega0);
     return rk4_attitude(inertia, omega0, exact.orientation(0), times, dt);
 }

@@ -95,7 +95,7 @@ public:
 
     const TorqueFreeBody& body() const { return body_; }
     const Vec3& inertia() const { return inertia_; }
-    double angular_momentum() const { return L_; }  // |L|
+    double angular_momentum() const { return L_; }   // |L|
     int reference_axis() const { return ref_ + 1; }  // the user's axis a, 1..3
 
     double mean_rate() const { return mean_rate_; }      // <dφ/dt>
@@ -124,9 +124,9 @@ private:
 
     TorqueFreeBody body_;
     Vec3 inertia_{};
-    double L_ = 0;         // |L|
-    double L_unit_ = 1;    // a power of two near |L|: l = L / L_unit_ is of order one
-    int ref_ = 2;          // reference axis a (0-based user axis); b = a+1, c = a+2 mod 3
+    double L_ = 0;       // |L|
+    double L_unit_ = 1;  // a power of two near |L|: l = L / L_unit_ is of order one
+    int ref_ = 2;        // reference axis a (0-based user axis); b = a+1, c = a+2 mod 3
     double mean_rate_ = 0;
     double rate_period_ = 0;
     int samples_ = 0;
@@ -145,8 +145,8 @@ private:
 
 struct AttitudeTrajectory {
     std::vector<double> t;
-    std::vector<Vec3> omega;               // in the user's order
-    std::vector<Quaternion> orientation;   // body -> inertial, normalized on output
+    std::vector<Vec3> omega;              // in the user's order
+    std::vector<Quaternion> orientation;  // body -> inertial, normalized on output
     double dt = 0;
     double momentum_drift = 0;  // max |R(t) I ω(t) - L(0)| / |L| over the samples
     double norm_drift = 0;      // max | |q(t)| - 1 | of the integrated (unnormalized) q
@@ -160,9 +160,8 @@ struct AttitudeTrajectory {
 // O(dt⁴), the order of the method's own error), and renormalizing would hide that; the
 // orientation is reported as q/|q| (the nearest rotation). Throws DomainError for a bad
 // body (as TorqueFreeBody), a non-finite or zero q0, or a bad step.
-AttitudeTrajectory rk4_attitude(const Vec3& inertia, const Vec3& omega0,
-                                const Quaternion& q0, std::span<const double> times,
-                                double dt);
+AttitudeTrajectory rk4_attitude(const Vec3& inertia, const Vec3& omega0, const Quaternion& q0,
+                                std::span<const double> times, double dt);
 // The same from the exact attitude's start, R(0) with L along Z.
 AttitudeTrajectory rk4_attitude(const Vec3& inertia, const Vec3& omega0,
                                 std::span<const double> times, double dt);

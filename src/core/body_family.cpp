@@ -12,29 +12,25 @@ namespace {
 
 constexpr const char* family_fn = "quartic::core::BodyFamily";
 
-void check_axis(const char* fn, int axis)
-{
+void check_axis(const char* fn, int axis) {
     if (axis < 1 || axis > 3)
         throw detail::domain_error(fn, "needs a body axis 1, 2 or 3; got",
                                    static_cast<double>(axis));
 }
 
-void check_nonnegative(const char* fn, const char* what, double x)
-{
+void check_nonnegative(const char* fn, const char* what, double x) {
     if (!(x >= 0) || !std::isfinite(x))
         throw detail::domain_error(fn, "needs a finite non-negative", what, "; got", x);
 }
 
-void check_appendage(const char* fn, int axis, double mass, double hub_radius, double length)
-{
+void check_appendage(const char* fn, int axis, double mass, double hub_radius, double length) {
     check_axis(fn, axis);
     check_nonnegative(fn, "mass", mass);
     check_nonnegative(fn, "hub radius", hub_radius);
     check_nonnegative(fn, "length", length);
 }
 
-void check_moments(const char* fn, const Vec3& I)
-{
+void check_moments(const char* fn, const Vec3& I) {
     for (double m : I)
         if (!(m > 0) || !std::isfinite(m))
             throw detail::domain_error(fn, "needs positive finite moments; got I = (", I[0], ",",
@@ -42,8 +38,7 @@ void check_moments(const char* fn, const Vec3& I)
 }
 
 // `added` on the two moments other than `axis` (1-based).
-Vec3 add_off_axis(Vec3 I, int axis, double added)
-{
+Vec3 add_off_axis(Vec3 I, int axis, double added) {
     for (int i = 0; i < 3; ++i)
         if (i != axis - 1) I[i] += added;
     return I;
@@ -53,8 +48,7 @@ Vec3 add_off_axis(Vec3 I, int axis, double added)
 struct Ranked {
     int major = 0, middle = 1, minor = 2;
 };
-Ranked rank(const Vec3& I)
-{
+Ranked rank(const Vec3& I) {
     std::array<int, 3> idx{0, 1, 2};
     std::stable_sort(idx.begin(), idx.end(), [&](int a, int b) { return I[a] > I[b]; });
     return {idx[0], idx[1], idx[2]};
@@ -62,33 +56,30 @@ Ranked rank(const Vec3& I)
 
 }  // namespace
 
-Vec3 with_point_mass(const Vec3& moments, int axis, double mass, double distance)
-{
+Vec3 with_point_mass(const Vec3& moments, int axis, double mass, double distance) {
     constexpr const char* fn = "quartic::core::with_point_mass";
     check_axis(fn, axis);
     check_nonnegative(fn, "mass", mass);
-    if (!std::isfinite(distance)) throw detail::domain_error(fn, "needs a finite distance; got", distance);
+    if (!std::isfinite(distance))
+        throw detail::domain_error(fn, "needs a finite distance; got", distance);
     return add_off_axis(moments, axis, mass * distance * distance);
 }
 
 Vec3 with_rod_pair(const Vec3& moments, int axis, double rod_mass, double hub_radius,
-                   double length)
-{
+                   double length) {
     check_appendage("quartic::core::with_rod_pair", axis, rod_mass, hub_radius, length);
     const double r0 = hub_radius, L = length;
     return add_off_axis(moments, axis, 2 * rod_mass * (r0 * r0 + r0 * L + L * L / 3));
 }
 
 Vec3 with_tip_mass_pair(const Vec3& moments, int axis, double mass, double hub_radius,
-                        double length)
-{
+                        double length) {
     check_appendage("quartic::core::with_tip_mass_pair", axis, mass, hub_radius, length);
     const double r = hub_radius + length;
     return add_off_axis(moments, axis, 2 * mass * r * r);
 }
 
-Vec3 omega_for_energy_ratio(const Vec3& moments, double ratio, double momentum)
-{
+Vec3 omega_for_energy_ratio(const Vec3& moments, double ratio, double momentum) {
     constexpr const char* fn = "quartic::core::omega_for_energy_ratio";
     check_moments(fn, moments);
     if (!(momentum > 0) || !std::isfinite(momentum))
@@ -106,8 +97,7 @@ Vec3 omega_for_energy_ratio(const Vec3& moments, double ratio, double momentum)
     return w;
 }
 
-double energy_ratio(const Vec3& moments, const Vec3& omega)
-{
+double energy_ratio(const Vec3& moments, const Vec3& omega) {
     double twoE = 0, L2 = 0;
     for (int i = 0; i < 3; ++i) {
         twoE += moments[i] * omega[i] * omega[i];
@@ -116,8 +106,7 @@ double energy_ratio(const Vec3& moments, const Vec3& omega)
     return twoE * moments[rank(moments).middle] / L2;
 }
 
-std::string_view to_string(Sweep s)
-{
+std::string_view to_string(Sweep s) {
     switch (s) {
     case Sweep::moving_mass: return "moving_mass";
     case Sweep::rod_pair: return "rods";
@@ -127,20 +116,15 @@ std::string_view to_string(Sweep s)
     return "?";
 }
 
-std::string_view to_string(SpinHold h)
-{
-    return h == SpinHold::omega ? "omega" : "momentum";
-}
+std::string_view to_string(SpinHold h) { return h == SpinHold::omega ? "omega" : "momentum"; }
 
 BodyFamily BodyFamily::moving_mass(const Vec3& base, int axis, double mass, SpinHold hold,
-                                   const Vec3& spin)
-{
+                                   const Vec3& spin) {
     return appendage(Sweep::moving_mass, base, axis, mass, 0.0, hold, spin);
 }
 
 BodyFamily BodyFamily::appendage(Sweep shape, const Vec3& base, int axis, double mass,
-                                 double hub_radius, SpinHold hold, const Vec3& spin)
-{
+                                 double hub_radius, SpinHold hold, const Vec3& spin) {
     check_moments(family_fn, base);
     check_axis(family_fn, axis);
     check_nonnegative(family_fn, "mass", mass);
@@ -162,8 +146,7 @@ BodyFamily BodyFamily::appendage(Sweep shape, const Vec3& base, int axis, double
     return f;
 }
 
-BodyFamily BodyFamily::energy_sweep(const Vec3& moments, double momentum)
-{
+BodyFamily BodyFamily::energy_sweep(const Vec3& moments, double momentum) {
     check_moments(family_fn, moments);
     if (!(momentum > 0) || !std::isfinite(momentum))
         throw detail::domain_error(family_fn, "needs a positive finite |L|; got", momentum);
@@ -174,8 +157,7 @@ BodyFamily BodyFamily::energy_sweep(const Vec3& moments, double momentum)
     return f;
 }
 
-std::string_view BodyFamily::parameter_name() const
-{
+std::string_view BodyFamily::parameter_name() const {
     switch (sweep_) {
     case Sweep::moving_mass: return "distance";
     case Sweep::rod_pair:
@@ -185,8 +167,7 @@ std::string_view BodyFamily::parameter_name() const
     return "?";
 }
 
-Vec3 BodyFamily::moments_at(double p) const
-{
+Vec3 BodyFamily::moments_at(double p) const {
     switch (sweep_) {
     case Sweep::moving_mass: return with_point_mass(base_, axis_, mass_, p);
     case Sweep::rod_pair: return with_rod_pair(base_, axis_, mass_, hub_, p);
@@ -196,8 +177,7 @@ Vec3 BodyFamily::moments_at(double p) const
     return base_;
 }
 
-FamilyMember BodyFamily::at(double p) const
-{
+FamilyMember BodyFamily::at(double p) const {
     FamilyMember m;
     m.parameter = p;
     m.inertia = moments_at(p);

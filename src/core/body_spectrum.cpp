@@ -12,8 +12,7 @@ namespace quartic::core {
 namespace {
 
 // The body, refusing a motion without a finite period: the spectrum is over one period.
-TorqueFreeBody periodic_body(const char* fn, const Vec3& inertia, const Vec3& omega0)
-{
+TorqueFreeBody periodic_body(const char* fn, const Vec3& inertia, const Vec3& omega0) {
     TorqueFreeBody body(inertia, omega0);
     if (!std::isfinite(body.T()) || !(body.T() > 0))
         throw detail::domain_error(fn, "needs a periodic motion; the body with omega(0) = (",
@@ -23,15 +22,13 @@ TorqueFreeBody periodic_body(const char* fn, const Vec3& inertia, const Vec3& om
 }
 
 // Euler's equations I ω' = (Iω) × ω: ω_i' = (I_j - I_k)/I_i ω_j ω_k, (i, j, k) cyclic.
-Vec3 euler_rate(const Vec3& I, const Vec3& w)
-{
+Vec3 euler_rate(const Vec3& I, const Vec3& w) {
     return {(I[1] - I[2]) / I[0] * w[1] * w[2], (I[2] - I[0]) / I[1] * w[2] * w[0],
             (I[0] - I[1]) / I[2] * w[0] * w[1]};
 }
 
 // The user axis of the intermediate principal moment.
-int intermediate_axis(const TorqueFreeBody& body)
-{
+int intermediate_axis(const TorqueFreeBody& body) {
     for (const BodyAxis& a : body.axes())
         if (a.principal == 2) return a.axis - 1;
     return 1;
@@ -41,8 +38,7 @@ double sign_of(double x) { return x < 0 ? -1.0 : 1.0; }
 
 // The first zero of ω_mid(t) after t = 0, bracketed on a grid of T/128 and refined by
 // TOMS 748 (zeros of the class-2 axis are T/2 apart, so one lies in (0, T/2]).
-double first_zero(const TorqueFreeBody& body, int mid, double w_mid0)
-{
+double first_zero(const TorqueFreeBody& body, int mid, double w_mid0) {
     const double step = body.T() / 128;
     auto f = [&](double t) { return body.omega(t)[mid]; };
     double a = 0, fa = w_mid0;
@@ -53,20 +49,18 @@ double first_zero(const TorqueFreeBody& body, int mid, double w_mid0)
         a = b;
         fa = fb;
     }
-    throw detail::domain_error("quartic::core::spectral_epoch",
-                               "found no zero of the intermediate-axis rate within 0.62 T; T =",
-                               body.T());
+    throw detail::domain_error(
+        "quartic::core::spectral_epoch",
+        "found no zero of the intermediate-axis rate within 0.62 T; T =", body.T());
 }
 
-double epoch_of(const TorqueFreeBody& body, const Vec3& omega0)
-{
+double epoch_of(const TorqueFreeBody& body, const Vec3& omega0) {
     if (body.symmetric_axis() >= 0) return 0;
     const int mid = intermediate_axis(body);
     return omega0[mid] == 0 ? 0.0 : first_zero(body, mid, omega0[mid]);
 }
 
-BodySpectrum empty_spectrum(double period, double epoch, int n_max)
-{
+BodySpectrum empty_spectrum(double period, double epoch, int n_max) {
     BodySpectrum s;
     s.period = period;
     s.epoch = epoch;
@@ -76,8 +70,7 @@ BodySpectrum empty_spectrum(double period, double epoch, int n_max)
 
 // Symmetric top: ω_a = ω_a(0) cos Ωt + ω_b(0) sin Ωt, ω_b = ω_b(0) cos Ωt - ω_a(0) sin Ωt
 // (a = s + 1, b = s + 2 cyclic, Ω the signed precession rate), ω_s constant.
-void symmetric_spectrum(BodySpectrum& s, const TorqueFreeBody& body, const Vec3& w0)
-{
+void symmetric_spectrum(BodySpectrum& s, const TorqueFreeBody& body, const Vec3& w0) {
     const int sym = body.symmetric_axis(), a = (sym + 1) % 3, b = (sym + 2) % 3;
     const double turn = sign_of(body.precession_rate());
     s.axes[sym].dc = w0[sym];
@@ -90,8 +83,7 @@ void symmetric_spectrum(BodySpectrum& s, const TorqueFreeBody& body, const Vec3&
 
 // The BodyAxis terms with the signs of the state (w, dw) at the epoch.
 void asymmetric_spectrum(BodySpectrum& s, const TorqueFreeBody& body, const Vec3& w,
-                         const Vec3& dw)
-{
+                         const Vec3& dw) {
     for (int i = 0; i < 3; ++i) {
         const BodyAxis& ax = body.axes()[i];
         const bool sine = ax.principal == 2;
@@ -106,13 +98,11 @@ void asymmetric_spectrum(BodySpectrum& s, const TorqueFreeBody& body, const Vec3
 
 }  // namespace
 
-double spectral_epoch(const Vec3& inertia, const Vec3& omega0)
-{
+double spectral_epoch(const Vec3& inertia, const Vec3& omega0) {
     return epoch_of(periodic_body("quartic::core::spectral_epoch", inertia, omega0), omega0);
 }
 
-BodySpectrum analytic_spectrum(const Vec3& inertia, const Vec3& omega0, int n_max)
-{
+BodySpectrum analytic_spectrum(const Vec3& inertia, const Vec3& omega0, int n_max) {
     const TorqueFreeBody body = periodic_body("quartic::core::analytic_spectrum", inertia, omega0);
     const double epoch = epoch_of(body, omega0);
     BodySpectrum s = empty_spectrum(body.T(), epoch, std::max(n_max, 0));
@@ -125,9 +115,8 @@ BodySpectrum analytic_spectrum(const Vec3& inertia, const Vec3& omega0, int n_ma
     return s;
 }
 
-NumericalSpectrum rk4_spectrum(const Vec3& inertia, const Vec3& omega0, double period,
-                               double epoch, int n_max, const RK4SpectrumOptions& options)
-{
+NumericalSpectrum rk4_spectrum(const Vec3& inertia, const Vec3& omega0, double period, double epoch,
+                               int n_max, const RK4SpectrumOptions& options) {
     if (options.steps_per_period < 1)
         throw detail::domain_error("quartic::core::rk4_spectrum",
                                    "needs at least one RK4 step per period; got",
@@ -148,15 +137,13 @@ NumericalSpectrum rk4_spectrum(const Vec3& inertia, const Vec3& omega0, double p
     return out;
 }
 
-double SpectrumCheck::max_error() const
-{
+double SpectrumCheck::max_error() const {
     double m = 0;
     for (const SpectrumAgreement& a : agreement) m = std::max(m, a.max_error);
     return m;
 }
 
-double SpectrumCheck::max_relative() const
-{
+double SpectrumCheck::max_relative() const {
     double m = 0;
     for (const SpectrumAgreement& a : agreement) m = std::max(m, a.max_relative);
     return m;
@@ -164,8 +151,7 @@ double SpectrumCheck::max_relative() const
 
 SpectrumCheck check_body_spectrum(const Vec3& inertia, const Vec3& omega0,
                                   const RK4SpectrumOptions& options, double significant,
-                                  int n_max)
-{
+                                  int n_max) {
     const int n = n_max < 0 ? (options.samples - 1) / 2 : n_max;
     SpectrumCheck c;
     c.analytic = analytic_spectrum(inertia, omega0, n);
@@ -176,8 +162,7 @@ SpectrumCheck check_body_spectrum(const Vec3& inertia, const Vec3& omega0,
     return c;
 }
 
-double line_envelope(const BodyAxis& axis, double frequency)
-{
+double line_envelope(const BodyAxis& axis, double frequency) {
     const SpectralParams& p = axis.params;
     const Regime r = p.kind.regime;
     const int cls = p.kind.spectral_class;

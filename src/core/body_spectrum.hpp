@@ -44,14 +44,14 @@ struct RK4SpectrumOptions {
 struct NumericalSpectrum {
     BodySpectrum spectrum;
     double dt = 0;
-    double energy_drift = 0;    // as rk4_rigid_body reports them, over the samples
+    double energy_drift = 0;  // as rk4_rigid_body reports them, over the samples
     double momentum_drift = 0;
 };
 
 // fourier_fit of rk4_rigid_body(inertia, omega0) sampled at epoch + j·period/N,
 // j = 0 .. N-1 (one period), per axis. n_max < N/2.
-NumericalSpectrum rk4_spectrum(const Vec3& inertia, const Vec3& omega0, double period,
-                               double epoch, int n_max, const RK4SpectrumOptions& options = {});
+NumericalSpectrum rk4_spectrum(const Vec3& inertia, const Vec3& omega0, double period, double epoch,
+                               int n_max, const RK4SpectrumOptions& options = {});
 
 // Both, with the body's own period and epoch, and their agreement per axis
 // (compare_spectra with the analytic spectrum as the reference). n_max < 0: N/2 - 1.
@@ -63,8 +63,8 @@ struct SpectrumCheck {
     double max_relative() const;  // the worst axis
 };
 SpectrumCheck check_body_spectrum(const Vec3& inertia, const Vec3& omega0,
-                                  const RK4SpectrumOptions& options = {},
-                                  double significant = 1e-6, int n_max = -1);
+                                  const RK4SpectrumOptions& options = {}, double significant = 1e-6,
+                                  int n_max = -1);
 
 // The continuous kernel through an axis's lines, eq:spectral_sep's density times the
 // line spacing ΔΩ = 2Ω0: 2Ω0/(ζ cosh(κΩ/Ω_L)) (class 1) or 2Ω0/(ζ sinh(κΩ/Ω_L))

@@ -14,17 +14,15 @@ namespace {
 constexpr double inf = std::numeric_limits<double>::infinity();
 
 // The modulus pair must be real and finite, with k² >= 0 (k'² may be negative: k > 1).
-void check_modulus(const char* fn, double k2, double kp2)
-{
+void check_modulus(const char* fn, double k2, double kp2) {
     if (!std::isfinite(k2) || !std::isfinite(kp2) || k2 < 0 || kp2 > 1)
-        throw detail::domain_error(fn, "needs 0 <= k^2 and k'^2 <= 1, both finite; got k^2 =",
-                                   k2, "and k'^2 =", kp2);
+        throw detail::domain_error(fn, "needs 0 <= k^2 and k'^2 <= 1, both finite; got k^2 =", k2,
+                                   "and k'^2 =", kp2);
 }
 
 }  // namespace
 
-double complete_K(double k2, double kp2)
-{
+double complete_K(double k2, double kp2) {
     check_modulus("quartic::core::complete_K", k2, kp2);
     if (kp2 > 0) return boost::math::ellint_rf(0.0, kp2, 1.0);  // DLMF 19.25.1
     if (kp2 == 0) return inf;
@@ -33,8 +31,7 @@ double complete_K(double k2, double kp2)
     return boost::math::ellint_rf(0.0, -kp2, k2);
 }
 
-double complete_K_prime(double k2)
-{
+double complete_K_prime(double k2) {
     if (!std::isfinite(k2) || k2 < 0)
         throw detail::domain_error("quartic::core::complete_K_prime",
                                    "needs a finite k^2 >= 0; got k^2 =", k2);
@@ -44,8 +41,7 @@ double complete_K_prime(double k2)
     return boost::math::ellint_rf(0.0, k2, 1.0);
 }
 
-double incomplete_F_at(double s, double c, double k2, double kp2)
-{
+double incomplete_F_at(double s, double c, double k2, double kp2) {
     check_modulus("quartic::core::incomplete_F_at", k2, kp2);
     if (kp2 < 0)
         throw detail::domain_error("quartic::core::incomplete_F_at",
@@ -61,8 +57,7 @@ double incomplete_F_at(double s, double c, double k2, double kp2)
     return std::copysign(2 * complete_K(k2, kp2), s) - part;
 }
 
-Nome small_modulus_nome(double k2, double kp2)
-{
+Nome small_modulus_nome(double k2, double kp2) {
     check_modulus("quartic::core::small_modulus_nome", k2, kp2);
     if (k2 > kp2)
         throw detail::domain_error("quartic::core::small_modulus_nome",
@@ -77,15 +72,12 @@ Nome small_modulus_nome(double k2, double kp2)
     return {eps * series, rho * std::sqrt(series)};
 }
 
-double incomplete_F(double phi, double k2, double kp2)
-{
+double incomplete_F(double phi, double k2, double kp2) {
     if (!std::isfinite(phi))
-        throw detail::domain_error("quartic::core::incomplete_F", "needs a finite phi; got",
-                                   phi);
+        throw detail::domain_error("quartic::core::incomplete_F", "needs a finite phi; got", phi);
     check_modulus("quartic::core::incomplete_F", k2, kp2);
     if (kp2 < 0)
-        throw detail::domain_error("quartic::core::incomplete_F", "needs k <= 1; got k'^2 =",
-                                   kp2);
+        throw detail::domain_error("quartic::core::incomplete_F", "needs k <= 1; got k'^2 =", kp2);
     // φ = mπ + ψ with |ψ| <= π/2 (Cody-Waite reduction with a two-part π);
     // F(mπ + ψ) = 2mK + F(ψ) (DLMF 19.2.10).
     constexpr double pi_hi = std::numbers::pi;

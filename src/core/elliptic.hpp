@@ -32,8 +32,8 @@ double incomplete_F_at(double s, double c, double k2, double kp2);
 // result errs by a few units in the last place. (exp(-πK'/(2K)) would multiply the
 // rounding of its exponent by the exponent itself, ln(4/k): 690 at k = 1e-300.)
 struct Nome {
-    double q = 0;           // exp(-πK'/K)
-    double root_over_k = 0; // sqrt(q)/k
+    double q = 0;            // exp(-πK'/K)
+    double root_over_k = 0;  // sqrt(q)/k
 };
 Nome small_modulus_nome(double k2, double kp2);
 

@@ -13,21 +13,21 @@ namespace quartic::core {
 
 namespace {
 
-void check_level(const char* fn, double level)
-{
+void check_level(const char* fn, double level) {
     if (!(level > 0 && level < 1))
         throw detail::domain_error(fn, "needs a plateau level strictly between 0 and 1; got",
                                    level);
 }
 
 // The user axis of the intermediate moment of an asymmetric body (DomainError otherwise).
-int intermediate_axis(const char* fn, const Vec3& I)
-{
+int intermediate_axis(const char* fn, const Vec3& I) {
     std::array<int, 3> idx{0, 1, 2};
     std::sort(idx.begin(), idx.end(), [&](int a, int b) { return I[a] > I[b]; });
     if (!(I[idx[0]] > I[idx[1]] && I[idx[1]] > I[idx[2]]))
-        throw detail::domain_error(fn, "needs three distinct moments (a symmetric top has no "
-                                   "intermediate axis); got I = (", I[0], ",", I[1], ",", I[2], ")");
+        throw detail::domain_error(fn,
+                                   "needs three distinct moments (a symmetric top has no "
+                                   "intermediate axis); got I = (",
+                                   I[0], ",", I[1], ",", I[2], ")");
     return idx[1];
 }
 
@@ -37,16 +37,14 @@ struct Sample {
 };
 
 // Cubic Hermite interpolation between two samples, s ∈ [0, 1].
-double hermite(const Sample& a, const Sample& b, double s)
-{
+double hermite(const Sample& a, const Sample& b, double s) {
     const double h = b.t - a.t, s2 = s * s, s3 = s2 * s;
-    return (2 * s3 - 3 * s2 + 1) * a.w + (s3 - 2 * s2 + s) * h * a.dw +
-           (-2 * s3 + 3 * s2) * b.w + (s3 - s2) * h * b.dw;
+    return (2 * s3 - 3 * s2 + 1) * a.w + (s3 - 2 * s2 + s) * h * a.dw + (-2 * s3 + 3 * s2) * b.w +
+           (s3 - s2) * h * b.dw;
 }
 
 // The time in [a.t, b.t] where σ·(interpolant) = target, given a sign change there.
-double crossing(const Sample& a, const Sample& b, double sigma, double target)
-{
+double crossing(const Sample& a, const Sample& b, double sigma, double target) {
     auto f = [&](double s) { return sigma * hermite(a, b, s) - target; };
     const double fa = sigma * a.w - target, fb = sigma * b.w - target;
     if (fa == 0) return a.t;
@@ -55,8 +53,7 @@ double crossing(const Sample& a, const Sample& b, double sigma, double target)
 }
 
 std::vector<Sample> rk4_samples(const Vec3& I, const Vec3& w0, double dt, double t_end, int mid,
-                                FlipTiming& out)
-{
+                                FlipTiming& out) {
     const std::size_t n = static_cast<std::size_t>(std::floor(t_end / dt));
     std::vector<double> t(n + 1);
     for (std::size_t j = 0; j <= n; ++j) t[j] = static_cast<double>(j) * dt;
@@ -74,16 +71,17 @@ std::vector<Sample> rk4_samples(const Vec3& I, const Vec3& w0, double dt, double
 
 }  // namespace
 
-FlipTiming spectral_flip_timing(const Vec3& inertia, const Vec3& omega0, double level)
-{
+FlipTiming spectral_flip_timing(const Vec3& inertia, const Vec3& omega0, double level) {
     constexpr const char* fn = "quartic::core::spectral_flip_timing";
     check_level(fn, level);
     const int mid = intermediate_axis(fn, inertia);
     const TorqueFreeBody body(inertia, omega0);
     const SpectralParams& p = body.axes()[mid].params;
     if (!std::isfinite(body.T()) || p.kind.regime != Regime::odd)
-        throw detail::domain_error(fn, "needs a periodic motion that flips; the intermediate axis "
-                                   "is in the", to_string(p.kind.regime), "regime, T =", body.T());
+        throw detail::domain_error(fn,
+                                   "needs a periodic motion that flips; the intermediate axis "
+                                   "is in the",
+                                   to_string(p.kind.regime), "regime, T =", body.T());
     // The class-2 series from its canonical start (0, +): rising on [0, T/4] to its top.
     const SpectralSeries y2(p);
     const double quarter = body.T() / 4;
@@ -97,8 +95,7 @@ FlipTiming spectral_flip_timing(const Vec3& inertia, const Vec3& omega0, double 
 }
 
 FlipTiming rk4_flip_timing(const Vec3& inertia, const Vec3& omega0, double dt, double t_end,
-                           double level)
-{
+                           double level) {
     constexpr const char* fn = "quartic::core::rk4_flip_timing";
     check_level(fn, level);
     const int mid = intermediate_axis(fn, inertia);
@@ -143,8 +140,7 @@ FlipTiming rk4_flip_timing(const Vec3& inertia, const Vec3& omega0, double dt, d
 }
 
 std::vector<FlipTimingPoint> flip_timing_curve(std::span<const double> distances,
-                                               const FlipTimingOptions& options)
-{
+                                               const FlipTimingOptions& options) {
     std::vector<FlipTimingPoint> out;
     for (double delta : distances) {
         const NormalizedBody b =

@@ -46,7 +46,7 @@ struct FlipTimingPoint {
     double distance = 0;  // δ
     double T = 0;
     FlipTiming spectral;
-    FlipTiming rk4;       // zero when not asked for
+    FlipTiming rk4;  // zero when not asked for
 };
 
 struct FlipTimingOptions {

@@ -13,24 +13,19 @@ namespace {
 
 constexpr const char* map_fn = "quartic::core::harmonic_map";
 
-Channel channel_of(const TorqueFreeBody& b, const BodyAxis& a)
-{
+Channel channel_of(const TorqueFreeBody& b, const BodyAxis& a) {
     if (b.symmetric_axis() >= 0)
         return a.axis - 1 == b.symmetric_axis() ? Channel::even_cosine : Channel::odd_cosine;
     if (a.principal == 2) return Channel::odd_sine;
     return a.odd_parity ? Channel::odd_cosine : Channel::even_cosine;
 }
 
-bool parity_allows(Channel c, int n)
-{
-    return c == Channel::even_cosine ? n % 2 == 0 : n % 2 == 1;
-}
+bool parity_allows(Channel c, int n) { return c == Channel::even_cosine ? n % 2 == 0 : n % 2 == 1; }
 
 // (L² - 2E I_mid)/L² = Σ I_i (I_i - I_mid) ω_i² / Σ I_i² ω_i²: zero on the Dzhanibekov
 // separatrix E = L²/(2 I2), positive on the C1 > C3 branch (eq:C1C3: C1 - C3 =
 // (I1 - I3)(L² - 2 E I2)/(I1 I2 I3)). The I_mid term drops out exactly.
-double separatrix_function(const FamilyMember& m)
-{
+double separatrix_function(const FamilyMember& m) {
     const Vec3& I = m.inertia;
     const Vec3& w = m.omega0;
     Vec3 sorted = I;
@@ -44,8 +39,7 @@ double separatrix_function(const FamilyMember& m)
     return g / L2;
 }
 
-void check_grid(const std::vector<double>& grid)
-{
+void check_grid(const std::vector<double>& grid) {
     if (grid.size() < 2)
         throw detail::domain_error(map_fn, "needs a parameter grid of at least 2 points; got",
                                    static_cast<double>(grid.size()));
@@ -55,8 +49,7 @@ void check_grid(const std::vector<double>& grid)
                                        grid[i], "then", grid[i + 1]);
 }
 
-std::vector<double> find_separatrix(const BodyFamily& f, const std::vector<double>& grid)
-{
+std::vector<double> find_separatrix(const BodyFamily& f, const std::vector<double>& grid) {
     std::vector<double> roots;
     auto g = [&](double p) { return separatrix_function(f.at(p)); };
     double ga = g(grid[0]);
@@ -81,8 +74,7 @@ struct End {
 };
 
 // The channel a line (axis, n) has on the whole interval, if it is allowed there.
-std::optional<Channel> interval_channel(const End& a, const End& b, int axis, int n)
-{
+std::optional<Channel> interval_channel(const End& a, const End& b, int axis, int n) {
     std::optional<Channel> c;
     for (const End* e : {&a, &b}) {
         if (!e->member || !std::isfinite(e->member->T)) continue;
@@ -94,15 +86,13 @@ std::optional<Channel> interval_channel(const End& a, const End& b, int axis, in
     return c;
 }
 
-double line_weight(const MapMember& m, int axis, int n)
-{
+double line_weight(const MapMember& m, int axis, int n) {
     for (const MapLine& l : m.lines)
         if (l.axis == axis + 1 && l.n == n) return l.weight;
     return 0;
 }
 
-bool couples(const StructuralMode& mode, int axis)
-{
+bool couples(const StructuralMode& mode, int axis) {
     return mode.axes.empty() ||
            std::find(mode.axes.begin(), mode.axes.end(), axis + 1) != mode.axes.end();
 }
@@ -110,8 +100,7 @@ bool couples(const StructuralMode& mode, int axis)
 // The crossings of line (axis, n) with one mode on [a, b].
 void cross_interval(const BodyFamily& f, const End& a, const End& b, int axis, int n,
                     const StructuralMode& mode, int mode_index, const HarmonicMapOptions& opt,
-                    bool last, std::vector<Crossing>& out)
-{
+                    bool last, std::vector<Crossing>& out) {
     const auto channel = interval_channel(a, b, axis, n);
     if (!channel) return;
     auto excess = [&](double p) {
@@ -137,8 +126,7 @@ void cross_interval(const BodyFamily& f, const End& a, const End& b, int axis, i
 
 }  // namespace
 
-std::string_view to_string(Channel c)
-{
+std::string_view to_string(Channel c) {
     switch (c) {
     case Channel::odd_sine: return "odd sine";
     case Channel::odd_cosine: return "odd cosine";
@@ -147,8 +135,7 @@ std::string_view to_string(Channel c)
     return "?";
 }
 
-MapMember map_member(const BodyFamily& family, double parameter, int max_harmonic)
-{
+MapMember map_member(const BodyFamily& family, double parameter, int max_harmonic) {
     MapMember m;
     m.body = family.at(parameter);
     const TorqueFreeBody b(m.body.inertia, m.body.omega0);
@@ -163,8 +150,8 @@ MapMember map_member(const BodyFamily& family, double parameter, int max_harmoni
         for (const Harmonic& h : a.harmonics) {
             m.largest_weight = std::max(m.largest_weight, std::abs(h.coefficient));
             if (h.n <= max_harmonic && std::isfinite(m.T))
-                m.lines.push_back({a.axis, h.n, m.channels[i], h.n * m.Omega0,
-                                   std::abs(h.coefficient)});
+                m.lines.push_back(
+                    {a.axis, h.n, m.channels[i], h.n * m.Omega0, std::abs(h.coefficient)});
         }
     }
     return m;
@@ -172,8 +159,7 @@ MapMember map_member(const BodyFamily& family, double parameter, int max_harmoni
 
 HarmonicMap harmonic_map(const BodyFamily& family, const std::vector<double>& grid,
                          const std::vector<StructuralMode>& modes,
-                         const HarmonicMapOptions& options)
-{
+                         const HarmonicMapOptions& options) {
     check_grid(grid);
     for (const StructuralMode& mode : modes)
         if (!(mode.frequency > 0) || !std::isfinite(mode.frequency))
@@ -200,8 +186,9 @@ HarmonicMap harmonic_map(const BodyFamily& family, const std::vector<double>& gr
                         cross_interval(family, ends[e], ends[e + 1], axis, n, modes[k],
                                        static_cast<int>(k), options, e + 2 == ends.size(),
                                        map.crossings);
-    std::stable_sort(map.crossings.begin(), map.crossings.end(),
-                     [](const Crossing& a, const Crossing& b) { return a.parameter < b.parameter; });
+    std::stable_sort(
+        map.crossings.begin(), map.crossings.end(),
+        [](const Crossing& a, const Crossing& b) { return a.parameter < b.parameter; });
     return map;
 }
 

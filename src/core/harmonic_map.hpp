@@ -41,9 +41,9 @@ struct MapMember {
     double T = 0;       // eq:Dzhanibekov_period (+inf on the separatrix)
     double Omega0 = 0;  // 2π/T
     Branch branch = Branch::separatrix;
-    int dc_axis = 0;    // the body axis carrying the DC term, 0 if none
+    int dc_axis = 0;  // the body axis carrying the DC term, 0 if none
     std::array<Channel, 3> channels{};
-    double largest_weight = 0;  // the largest |coefficient| of the three axes, DC included
+    double largest_weight = 0;   // the largest |coefficient| of the three axes, DC included
     std::vector<MapLine> lines;  // n <= max_harmonic, allowed channels only
 };
 
@@ -64,7 +64,7 @@ struct Crossing {
     Channel channel = Channel::odd_cosine;
     double frequency = 0;  // the mode's
     double weight = 0;
-    int mode = 0;          // index into the modes given
+    int mode = 0;  // index into the modes given
 };
 
 struct HarmonicMapOptions {
@@ -73,9 +73,9 @@ struct HarmonicMapOptions {
 };
 
 struct HarmonicMap {
-    std::vector<MapMember> members;     // one per grid parameter, in grid order
-    std::vector<Crossing> crossings;    // ordered by parameter
-    std::vector<double> separatrix;     // parameters with L² = 2 E I2 (C1 = C3)
+    std::vector<MapMember> members;   // one per grid parameter, in grid order
+    std::vector<Crossing> crossings;  // ordered by parameter
+    std::vector<double> separatrix;   // parameters with L² = 2 E I2 (C1 = C3)
 };
 
 // The map over an increasing parameter grid. Members whose motion has no period (on

@@ -21,8 +21,7 @@ int direction(double v) { return v < 0 ? -1 : 1; }
 
 // At rest where U' = 2x (c2 + 2 c4 x²) vanishes: the constant x(t) = x0 is the motion.
 bool rests_at_stationary_point(const Quartic& u, const detail::StateInvariants& s, double x0,
-                               double v0)
-{
+                               double v0) {
     if (v0 != 0) return false;
     if (x0 == 0) return true;
     if (u.c4 == 0) return u.c2 == 0;  // U = 0: every point
@@ -32,8 +31,7 @@ bool rests_at_stationary_point(const Quartic& u, const detail::StateInvariants& 
 // The regime of the motion through a state, from the signs of u and the exact
 // invariants of the state (in normalized units): the state says exactly which side of
 // a separatrix it is on, so nothing is rounded to one.
-Regime state_regime(const Quartic& u, const detail::StateInvariants& s, double x0, double v0)
-{
+Regime state_regime(const Quartic& u, const detail::StateInvariants& s, double x0, double v0) {
     if (rests_at_stationary_point(u, s, x0, v0)) return Regime::equilibrium;
     if (u.c4 == 0) return u.c2 > 0 ? Regime::harmonic : Regime::unbound;
     if (u.c4 > 0) {
@@ -46,8 +44,7 @@ Regime state_regime(const Quartic& u, const detail::StateInvariants& s, double x
 }
 
 [[noreturn]] void throw_unbound(const Quartic& u, const detail::StateInvariants& s, double E,
-                                double x0, double v0)
-{
+                                double x0, double v0) {
     const bool outside = u.c4 < 0 && u.c2 > 0 && s.w <= 0 && s.D_sign >= 0;
     throw detail::domain_error(from_state_fn, "the motion through (x0, v0) = (", x0, ",", v0,
                                ") is unbound", outside ? "(it starts outside the barriers)" : "",
@@ -66,8 +63,7 @@ struct Differences {
 };
 
 Differences differences(const Quartic& v, const detail::StateInvariants& s, double w0,
-                        bool need_d2)
-{
+                        bool need_d2) {
     const double r = s.root_D;
     Differences d;
     if (s.w >= 0) {
@@ -83,8 +79,7 @@ Differences differences(const Quartic& v, const detail::StateInvariants& s, doub
 double root(double a) { return std::sqrt(std::max(a, 0.0)); }
 
 // F at the point (c, s) of a circle of radius hypot(s, c).
-double F_at_point(double s, double c, double k2, double kp2)
-{
+double F_at_point(double s, double c, double k2, double kp2) {
     const double r = std::hypot(s, c);
     return incomplete_F_at(s / r, c / r, k2, kp2);
 }
@@ -96,23 +91,20 @@ struct Placement {
 };
 
 // x = a cos(Ω0 (t + t0)): cos(Ω0 t0) ∝ x0, sin(Ω0 t0) ∝ -v0/Ω0.
-Placement place_harmonic(const SpectralParams& p, double x0, double v0)
-{
+Placement place_harmonic(const SpectralParams& p, double x0, double v0) {
     return {std::atan2(-v0 / p.Omega0, x0) / p.Omega0, 1};
 }
 
 // asinh(a b) for a product that may overflow: ln(2|ab|) = ln 2|a| + ln|b| beyond 1e150,
 // where asinh z = ln 2z to double precision.
-double asinh_of_product(double a, double b)
-{
+double asinh_of_product(double a, double b) {
     const double z = a * b;
     if (std::abs(z) < 1e150) return std::asinh(z);
     return std::copysign(std::log(2 * std::abs(a)) + std::log(std::abs(b)), z);
 }
 
 // The asinh forms, well conditioned from the top of the sech to the ends of the tanh.
-Placement place_on_separatrix(const SpectralParams& p, double x0, double v0)
-{
+Placement place_on_separatrix(const SpectralParams& p, double x0, double v0) {
     const double a = std::sqrt(p.A1);
     if (p.kind.spectral_class == 1) {
         // x = sign sqrt(A1) sech(Ω_L (t + t0)), sign = sgn x0:
@@ -123,15 +115,14 @@ Placement place_on_separatrix(const SpectralParams& p, double x0, double v0)
     // x = sign sqrt(A1) tanh(Ω_L (t + t0)), sign = sgn v0: sech² = |v0|/(sqrt(A1) Ω_L),
     // sinh(Ω_L t0) = sign x0 sqrt(Ω_L/(sqrt(A1) |v0|)).
     const int sign = sgn(v0);
-    return {asinh_of_product(sign * x0, std::sqrt(p.Omega_L / a) / std::sqrt(std::abs(v0))) /
-                p.Omega_L,
-            sign};
+    return {
+        asinh_of_product(sign * x0, std::sqrt(p.Omega_L / a) / std::sqrt(std::abs(v0))) / p.Omega_L,
+        sign};
 }
 
 // Ω_L t0 = F(φ, k) with φ = am(Ω_L t0) from the stable differences d1, d2.
 Placement place_periodic(const Quartic& v, const detail::StateInvariants& s,
-                         const SpectralParams& p, double x0, double v0)
-{
+                         const SpectralParams& p, double x0, double v0) {
     const bool even = p.kind.regime == Regime::even_dc;
     const Differences d = differences(v, s, v0, even);
     if (even) {
@@ -152,8 +143,7 @@ Placement place_periodic(const Quartic& v, const detail::StateInvariants& s,
 
 // In normalized units (v, s, p, y0, w0 all normalized).
 Placement place(const Quartic& v, const detail::StateInvariants& s, const SpectralParams& p,
-                double y0, double w0)
-{
+                double y0, double w0) {
     switch (p.kind.regime) {
     case Regime::harmonic: return place_harmonic(p, y0, w0);
     case Regime::separatrix: return place_on_separatrix(p, y0, w0);
@@ -166,8 +156,7 @@ bool finite_positive(double a) { return std::isfinite(a) && a > 0; }
 // The motion must fit the doubles in physical units: a finite period and rate, a
 // finite series and velocity series (or a finite separatrix amplitude and speed).
 bool representable(const SpectralParams& p, const std::optional<SpectralSeries>& series,
-                   double amplitude)
-{
+                   double amplitude) {
     if (p.kind.regime == Regime::separatrix)
         return finite_positive(p.Omega_L) && std::isfinite(amplitude * p.Omega_L);
     if (!finite_positive(p.T) || !finite_positive(p.Omega0) || !series) return false;
@@ -182,8 +171,7 @@ bool representable(const SpectralParams& p, const std::optional<SpectralSeries>&
 
 }  // namespace
 
-void Motion::assemble(const detail::UnitParams& built, double tol)
-{
+void Motion::assemble(const detail::UnitParams& built, double tol) {
     params_ = built.physical;
     normalized_ = built.normalized;
     es_ = built.units.es;
@@ -196,15 +184,13 @@ void Motion::assemble(const detail::UnitParams& built, double tol)
         series_.emplace(SpectralSeries(normalized_, tol).rescaled(es_, el_));
     const double amplitude = std::ldexp(std::sqrt(normalized_.A1), es_);
     if (!representable(params_, series_, amplitude))
-        throw detail::domain_error(
-            "quartic::core::Motion", "the motion at E =", params_.energy,
-            "for U = c4 x^4 + c2 x^2 with c4 =", params_.quartic.c4, "and c2 =",
-            params_.quartic.c2, "leaves the doubles: amplitude", amplitude, ", period",
-            params_.T, ", rate", params_.Omega_L);
+        throw detail::domain_error("quartic::core::Motion", "the motion at E =", params_.energy,
+                                   "for U = c4 x^4 + c2 x^2 with c4 =", params_.quartic.c4,
+                                   "and c2 =", params_.quartic.c2, "leaves the doubles: amplitude",
+                                   amplitude, ", period", params_.T, ", rate", params_.Omega_L);
 }
 
-Motion Motion::canonical(const Quartic& u, double E, double tol)
-{
+Motion Motion::canonical(const Quartic& u, double E, double tol) {
     const detail::UnitParams built = detail::canonical_params(u, E);
     if (built.physical.kind.regime == Regime::unbound)
         throw detail::domain_error("quartic::core::Motion::canonical", "the motion at E =", E,
@@ -215,12 +201,11 @@ Motion Motion::canonical(const Quartic& u, double E, double tol)
     return m;
 }
 
-Motion Motion::from_state(const Quartic& u, double x0, double v0, double tol)
-{
+Motion Motion::from_state(const Quartic& u, double x0, double v0, double tol) {
     detail::check_quartic(from_state_fn, u);
     if (!std::isfinite(x0) || !std::isfinite(v0))
-        throw detail::domain_error(from_state_fn, "needs a finite state; got (x0, v0) = (", x0,
-                                   ",", v0, ")");
+        throw detail::domain_error(from_state_fn, "needs a finite state; got (x0, v0) = (", x0, ",",
+                                   v0, ")");
     // Everything in power-of-two units where the motion has amplitude and rate of order
     // one (detail/units.hpp); the state's invariants there are exact.
     const detail::Units n = detail::units_of_state(u, x0, v0);
@@ -239,7 +224,8 @@ Motion Motion::from_state(const Quartic& u, double x0, double v0, double tol)
     if (u.c4 > 0 && s.E == 0 && s.E_sign != 0)
         throw detail::domain_error(from_state_fn, "the state (x0, v0) = (", x0, ",", v0,
                                    ") lies closer to the separatrix E = 0 than doubles resolve "
-                                   "(its energy, of sign", double(s.E_sign), ", underflows)");
+                                   "(its energy, of sign",
+                                   double(s.E_sign), ", underflows)");
 
     Motion m;
     switch (kind.regime) {
@@ -260,8 +246,7 @@ Motion Motion::from_state(const Quartic& u, double x0, double v0, double tol)
     return m;
 }
 
-double Motion::position(double t) const
-{
+double Motion::position(double t) const {
     switch (regime()) {
     case Regime::equilibrium: return rest_;
     case Regime::separatrix: {
@@ -273,14 +258,12 @@ double Motion::position(double t) const
     }
 }
 
-double Motion::velocity(double t) const
-{
+double Motion::velocity(double t) const {
     switch (regime()) {
     case Regime::equilibrium: return 0.0;
     case Regime::separatrix: {
         const double tau = std::ldexp(t + shift_, el_);
-        return sign_ *
-               std::ldexp(separatrix_closed_form_derivative(normalized_, tau), es_ + el_);
+        return sign_ * std::ldexp(separatrix_closed_form_derivative(normalized_, tau), es_ + el_);
     }
     default: return sign_ * series_->derivative(std::remainder(t, params_.T) + shift_);
     }

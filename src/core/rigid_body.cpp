@@ -14,8 +14,7 @@
 
 namespace quartic::core {
 
-std::string_view to_string(Branch b)
-{
+std::string_view to_string(Branch b) {
     switch (b) {
     case Branch::c1_greater: return "C1>C3";
     case Branch::c3_greater: return "C3>C1";
@@ -29,7 +28,6 @@ namespace {
 constexpr const char* body_fn = "quartic::core::TorqueFreeBody";
 constexpr double inf = std::numeric_limits<double>::infinity();
 
-
 // A body in units where its largest moment and its largest |ω| lie in [1, 2): both
 // divided by powers of two, so nothing is rounded. Euler's equations do not change when
 // all moments are scaled, and ω(t) = rate ω̂(rate t).
@@ -37,11 +35,10 @@ struct Normalized {
     Vec3 I{}, w{};
     double rate = 1;
 };
-Normalized normalized(const Vec3& I, const Vec3& w)
-{
+Normalized normalized(const Vec3& I, const Vec3& w) {
     const auto power_of_two = [](const Vec3& v) {
-        return std::ldexp(1.0, std::ilogb(std::max({std::abs(v[0]), std::abs(v[1]),
-                                                    std::abs(v[2])})));
+        return std::ldexp(1.0,
+                          std::ilogb(std::max({std::abs(v[0]), std::abs(v[1]), std::abs(v[2])})));
     };
     const double m = power_of_two(I);
     Normalized n;
@@ -54,8 +51,7 @@ Normalized normalized(const Vec3& I, const Vec3& w)
 }
 
 // The kinetic energy ½ Σ I ω² and L² = Σ I² ω².
-std::array<double, 2> energy_and_momentum(const Vec3& I, const Vec3& w)
-{
+std::array<double, 2> energy_and_momentum(const Vec3& I, const Vec3& w) {
     double E = 0, L2 = 0;
     for (int i = 0; i < 3; ++i) {
         E += I[i] * w[i] * w[i] / 2;
@@ -65,8 +61,7 @@ std::array<double, 2> energy_and_momentum(const Vec3& I, const Vec3& w)
 }
 
 // user[p]: the user axis of principal axis p (0 major, 1 intermediate, 2 minor).
-std::array<int, 3> principal_axes(const Vec3& I)
-{
+std::array<int, 3> principal_axes(const Vec3& I) {
     std::array<int, 3> user{0, 1, 2};
     std::stable_sort(user.begin(), user.end(), [&](int a, int b) { return I[a] > I[b]; });
     return user;
@@ -77,8 +72,7 @@ std::array<int, 3> principal_axes(const Vec3& I)
 // exactly (detail/exact.hpp) and rounded once: the difference keeps its relative
 // accuracy, and its exact sign, however close to the separatrix. (From the rounded
 // scaled rates it would carry an error ~1e-16 C/|C1 - C3|, which feeds T.)
-double exact_C1_minus_C3(const Vec3& I, const Vec3& w)
-{
+double exact_C1_minus_C3(const Vec3& I, const Vec3& w) {
     const detail::Expansion w1 = detail::exact_square(w[0]), w3 = detail::exact_square(w[2]);
     detail::Expansion bracket = w1 * I[0] * I[0];
     bracket.add(w1 * I[0] * -I[1]);
@@ -94,8 +88,7 @@ struct ScaledRates {
     Vec3 scale{}, y{};
     double C1 = 0, C3 = 0, C1_minus_C3 = 0;
 };
-ScaledRates scaled_rates(const Vec3& I, const Vec3& w)
-{
+ScaledRates scaled_rates(const Vec3& I, const Vec3& w) {
     ScaledRates s;
     s.scale = {std::sqrt((I[0] - I[2]) * (I[0] - I[1]) / (I[1] * I[2])),
                -std::sqrt((I[1] - I[2]) * (I[0] - I[1]) / (I[0] * I[2])),
@@ -113,8 +106,7 @@ ScaledRates scaled_rates(const Vec3& I, const Vec3& w)
 
 // eq:Dzhanibekov_period, T = 4 K(sqrt(Cmin/Cmax))/sqrt(Cmax), with k'² = |C1 - C3|/Cmax
 // taken from the difference itself; +inf at the separatrix C1 = C3.
-double dzhanibekov_period(double C1, double C3, double C1_minus_C3)
-{
+double dzhanibekov_period(double C1, double C3, double C1_minus_C3) {
     if (C1_minus_C3 == 0) return inf;
     const double cmax = std::max(C1, C3), cmin = std::min(C1, C3);
     return 4 * complete_K(cmin / cmax, std::abs(C1_minus_C3) / cmax) / std::sqrt(cmax);
@@ -126,8 +118,7 @@ struct AxisQuartic {
     Quartic u;
     double energy = 0;
 };
-std::array<AxisQuartic, 3> axis_quartics(const ScaledRates& s)
-{
+std::array<AxisQuartic, 3> axis_quartics(const ScaledRates& s) {
     const double d = s.C1_minus_C3;
     return {AxisQuartic{{0.5, (-d - s.C1) / 2}, s.C1 * -d / 2},
             AxisQuartic{{-0.5, (s.C1 + s.C3) / 2}, s.C1 * s.C3 / 2},
@@ -135,14 +126,10 @@ std::array<AxisQuartic, 3> axis_quartics(const ScaledRates& s)
 }
 
 // dy/dt of eq:asym_euler: (-y2 y3, +y3 y1, -y1 y2).
-Vec3 scaled_rate_derivative(const Vec3& y)
-{
-    return {-y[1] * y[2], y[2] * y[0], -y[0] * y[1]};
-}
+Vec3 scaled_rate_derivative(const Vec3& y) { return {-y[1] * y[2], y[2] * y[0], -y[0] * y[1]}; }
 
 // dc and harmonics of ω = (sign/scale) · canonical series, in units of ω.
-void fill_spectrum(BodyAxis& a, const Motion& m, double omega_per_y)
-{
+void fill_spectrum(BodyAxis& a, const Motion& m, double omega_per_y) {
     a.params = m.params();
     a.odd_parity = m.regime() != Regime::even_dc;
     a.harmonics.clear();
@@ -163,8 +150,7 @@ void fill_spectrum(BodyAxis& a, const Motion& m, double omega_per_y)
 // The same from parameters alone (the intermediate axis, the separatrix): the
 // canonical series of p, resting value `rest` for an equilibrium.
 void fill_spectrum(BodyAxis& a, const SpectralParams& p, double omega_per_y, double rest,
-                   double tol)
-{
+                   double tol) {
     a.params = p;
     a.odd_parity = p.kind.regime != Regime::even_dc;
     a.dc = p.kind.regime == Regime::equilibrium ? rest * omega_per_y
@@ -179,9 +165,7 @@ void fill_spectrum(BodyAxis& a, const SpectralParams& p, double omega_per_y, dou
 // from C1 - C3. Near the separatrix that D is a difference of nearly equal numbers that
 // the rounded c2 and ℰ cannot carry: a state-based Motion loses its digits there
 // (measured: T wrong by 1e-5 relative at C1/C3 = 1 + 2e-6).
-SpectralParams intermediate_axis_params(const AxisQuartic& q, const ScaledRates& s,
-                                        double y2)
-{
+SpectralParams intermediate_axis_params(const AxisQuartic& q, const ScaledRates& s, double y2) {
     const double half_gap = s.C1_minus_C3 / 2;
     const double D = half_gap * half_gap;
     Classification kind{{-1, 1}, 2, Regime::odd};
@@ -196,22 +180,19 @@ SpectralParams intermediate_axis_params(const AxisQuartic& q, const ScaledRates&
 // The fastest local frequency of the motion: the largest sqrt|U''| of the three axis
 // quartics on their orbits, sqrt(4 Cmax + Cmin) (U'' = 6y1² + C3 - 2C1 with y1² <= C1,
 // and likewise); for a symmetric top (C = 0, Ω²) it is 2|Ω|.
-double fastest_frequency(double C1, double C3)
-{
+double fastest_frequency(double C1, double C3) {
     return std::sqrt(4 * std::max(C1, C3) + std::min(C1, C3));
 }
 
 // eq:C1C3 from E and L² for sorted moments (exact for equal moments, where the scaled
 // rates degenerate).
-std::array<double, 2> C1_C3_from_invariants(const Vec3& I, double E, double L2)
-{
+std::array<double, 2> C1_C3_from_invariants(const Vec3& I, double E, double L2) {
     const double J = I[0] * I[1] * I[2];
     return {std::max(0.0, (I[0] - I[1]) / J * (L2 - 2 * E * I[2])),
             std::max(0.0, (I[1] - I[2]) / J * (2 * E * I[0] - L2))};
 }
 
-Vec3 sorted(const Vec3& v, const std::array<int, 3>& user)
-{
+Vec3 sorted(const Vec3& v, const std::array<int, 3>& user) {
     return {v[user[0]], v[user[1]], v[user[2]]};
 }
 
@@ -219,23 +200,20 @@ Vec3 sorted(const Vec3& v, const std::array<int, 3>& user)
 // odd (a reflection). ω is a pseudovector: in a reflected frame Euler's equations read
 // I ω' = -(Iω) × ω, so the principal-frame motion is that of -ω (eq:asym_euler holds
 // for ω_principal = parity · ω_user).
-double handedness(const std::array<int, 3>& user)
-{
+double handedness(const std::array<int, 3>& user) {
     const int inversions = (user[0] > user[1]) + (user[0] > user[2]) + (user[1] > user[2]);
     return inversions % 2 == 0 ? 1.0 : -1.0;
 }
 
 // ω in the principal frame (major, intermediate, minor), right-handed.
-Vec3 principal_omega(const Vec3& w, const std::array<int, 3>& user)
-{
+Vec3 principal_omega(const Vec3& w, const std::array<int, 3>& user) {
     const double h = handedness(user);
     return {h * w[user[0]], h * w[user[1]], h * w[user[2]]};
 }
 
 }  // namespace
 
-TorqueFreeBody::TorqueFreeBody(const Vec3& inertia, const Vec3& omega0, double tol)
-{
+TorqueFreeBody::TorqueFreeBody(const Vec3& inertia, const Vec3& omega0, double tol) {
     detail::check_body(body_fn, inertia, omega0);
     const auto [E, L2] = energy_and_momentum(inertia, omega0);
     E_ = E;
@@ -262,8 +240,7 @@ TorqueFreeBody::TorqueFreeBody(const Vec3& inertia, const Vec3& omega0, double t
 
 // The reported values in the user's units: rates scale like r, times like 1/r, the
 // constants C and the squared amplitudes like r², the quartic energies like r⁴.
-void TorqueFreeBody::rescale_outputs()
-{
+void TorqueFreeBody::rescale_outputs() {
     const double r = rate_, r2 = r * r;
     C1_ *= r2;
     C3_ *= r2;
@@ -286,8 +263,7 @@ void TorqueFreeBody::rescale_outputs()
     }
 }
 
-void TorqueFreeBody::solve_asymmetric(double tol)
-{
+void TorqueFreeBody::solve_asymmetric(double tol) {
     const std::array<int, 3> user = principal_axes(inertia_);
     handedness_ = handedness(user);
     const ScaledRates s = scaled_rates(sorted(inertia_, user), principal_omega(omega0_, user));
@@ -357,8 +333,7 @@ void TorqueFreeBody::solve_asymmetric(double tol)
 // The state's own shift came with the modulus of its rounded energy. One Gauss-Newton
 // step along the accurate orbit, whose tangent in the phase plane is (v, -U'(x)), moves
 // sign · canonical(shift) onto the state (x0, v0).
-void TorqueFreeBody::refine_shift(const Quartic& u, double x0, double v0)
-{
+void TorqueFreeBody::refine_shift(const Quartic& u, double x0, double v0) {
     const Motion& m = motions_[0];
     const double x = odd_sign_ * m.position(odd_shift_);
     const double v = odd_sign_ * m.velocity(odd_shift_);
@@ -371,8 +346,7 @@ void TorqueFreeBody::refine_shift(const Quartic& u, double x0, double v0)
 // y1 = σ1 sqrt(C) sech u, y2 = σ1 σ3 sqrt(C) tanh u, y3 = σ3 sqrt(C) sech u, which
 // solves eq:asym_euler; sinh u0 = σ1 σ3 y2(0)/|y1(0)|. y1 = y3 = 0 is the rest on the
 // intermediate axis.
-void TorqueFreeBody::solve_separatrix(double tol)
-{
+void TorqueFreeBody::solve_separatrix(double tol) {
     const std::array<int, 3> user = principal_axes(inertia_);
     const double C = C1_;
     sep_rate_ = std::sqrt(C);
@@ -387,8 +361,7 @@ void TorqueFreeBody::solve_separatrix(double tol)
     }
 }
 
-void TorqueFreeBody::solve_symmetric(double tol)
-{
+void TorqueFreeBody::solve_symmetric(double tol) {
     const std::array<int, 3> user = principal_axes(inertia_);
     const Vec3 I = sorted(inertia_, user);
     const auto [E, L2] = energy_and_momentum(inertia_, omega0_);  // normalized units
@@ -427,8 +400,7 @@ void TorqueFreeBody::solve_symmetric(double tol)
     }
 }
 
-Vec3 TorqueFreeBody::omega(double t) const
-{
+Vec3 TorqueFreeBody::omega(double t) const {
     Vec3 w = scaled_omega(rate_ * t);
     for (double& c : w) c *= rate_;
     return w;
@@ -436,8 +408,7 @@ Vec3 TorqueFreeBody::omega(double t) const
 
 double TorqueFreeBody::precession_rate() const { return precession_ * rate_; }
 
-Vec3 TorqueFreeBody::scaled_omega(double t) const
-{
+Vec3 TorqueFreeBody::scaled_omega(double t) const {
     Vec3 w = omega0_;
     if (symmetric_axis_ >= 0 && precession_ != 0) {
         // Symmetric top: (ω_a, ω_b) rotate rigidly at Ω, a = s + 1, b = s + 2 (cyclic).
@@ -477,11 +448,8 @@ namespace {
 struct EulerSystem {
     Vec3 alpha;
     explicit EulerSystem(const Vec3& I)
-        : alpha{(I[1] - I[2]) / I[0], (I[2] - I[0]) / I[1], (I[0] - I[1]) / I[2]}
-    {
-    }
-    void operator()(const Vec3& w, Vec3& dw) const
-    {
+        : alpha{(I[1] - I[2]) / I[0], (I[2] - I[0]) / I[1], (I[0] - I[1]) / I[2]} {}
+    void operator()(const Vec3& w, Vec3& dw) const {
         dw[0] = alpha[0] * w[1] * w[2];
         dw[1] = alpha[1] * w[2] * w[0];
         dw[2] = alpha[2] * w[0] * w[1];
@@ -491,8 +459,7 @@ struct EulerSystem {
 }  // namespace
 
 TrajectoryBody rk4_rigid_body(const Vec3& inertia, const Vec3& omega0,
-                              std::span<const double> times, double dt)
-{
+                              std::span<const double> times, double dt) {
     detail::check_body("quartic::core::rk4_rigid_body", inertia, omega0);
     detail::require_step(dt, "rk4_rigid_body");
     // In the normalized units of TorqueFreeBody (ω̂ = ω/r at τ = r t, exact powers of
@@ -517,8 +484,7 @@ TrajectoryBody rk4_rigid_body(const Vec3& inertia, const Vec3& omega0,
     return out;
 }
 
-double default_rk4_step(const Vec3& inertia, const Vec3& omega0)
-{
+double default_rk4_step(const Vec3& inertia, const Vec3& omega0) {
     detail::check_body("quartic::core::default_rk4_step", inertia, omega0);
     const Normalized n = normalized(inertia, omega0);
     const std::array<int, 3> user = principal_axes(n.I);
@@ -552,8 +518,7 @@ double default_rk4_step(const Vec3& inertia, const Vec3& omega0)
 
 namespace quartic::core::detail {
 
-void check_body(const char* fn, const Vec3& I, const Vec3& w)
-{
+void check_body(const char* fn, const Vec3& I, const Vec3& w) {
     for (double m : I)
         if (!(m > 0) || !std::isfinite(m))
             throw detail::domain_error(fn, "needs positive finite moments of inertia; got I = (",
@@ -563,8 +528,9 @@ void check_body(const char* fn, const Vec3& I, const Vec3& w)
             throw detail::domain_error(fn, "needs a finite angular velocity; got omega = (", w[0],
                                        ",", w[1], ",", w[2], ")");
     if (w[0] == 0 && w[1] == 0 && w[2] == 0)
-        throw detail::domain_error(fn, "needs a nonzero angular velocity: omega(0) = 0 is a "
-                                       "body at rest, with no motion to solve");
+        throw detail::domain_error(fn,
+                                   "needs a nonzero angular velocity: omega(0) = 0 is a "
+                                   "body at rest, with no motion to solve");
 }
 
 }  // namespace quartic::core::detail

@@ -17,16 +17,16 @@ std::string_view to_string(Branch b);
 
 // One body axis, in the order the user gave the moments.
 struct BodyAxis {
-    int axis = 0;              // 1, 2, 3 in the user's order
-    int principal = 0;         // 1 (major), 2 (intermediate), 3 (minor) after sorting
-    double scale = 1;          // y = scale * ω (eq:asym_euler scalings, signed; 0 for
-                               // the equal pair of a symmetric top)
-    Quartic quartic;           // c4 = ±1/2 and c2 of the Method (symmetric top: the
-                               // harmonic c4 = 0, c2 = Ω²/2 in units of ω)
-    double energy = 0;         // the Method's ℰ
+    int axis = 0;       // 1, 2, 3 in the user's order
+    int principal = 0;  // 1 (major), 2 (intermediate), 3 (minor) after sorting
+    double scale = 1;   // y = scale * ω (eq:asym_euler scalings, signed; 0 for
+                        // the equal pair of a symmetric top)
+    Quartic quartic;    // c4 = ±1/2 and c2 of the Method (symmetric top: the
+                        // harmonic c4 = 0, c2 = Ω²/2 in units of ω)
+    double energy = 0;  // the Method's ℰ
     SpectralParams params;
-    bool odd_parity = true;    // false on the even_dc branch
-    double dc = 0;             // in units of ω (an equilibrium: its constant value)
+    bool odd_parity = true;           // false on the even_dc branch
+    double dc = 0;                    // in units of ω (an equilibrium: its constant value)
     std::vector<Harmonic> harmonics;  // canonical-phase coefficients in units of ω
 };
 
@@ -86,22 +86,22 @@ private:
     std::vector<Motion> motions_;
     int odd_sign_ = 1;
     double odd_shift_ = 0;
-    double C1_minus_C3_ = 0;          // exact to rounding, scaled units
-    std::array<int, 3> order_{};      // principal index (0, 1, 2) of each user axis
-    double handedness_ = 1;           // -1 when sorting the moments reflects the frame
-    Vec3 y0_{};                       // scaled rates at t = 0 (principal order)
-    double sep_rate_ = 0;             // separatrix: sqrt(C1) = sqrt(C3)
-    double sep_phase_ = 0;            // separatrix: the phase u0 of the sech/tanh at t = 0
-    double precession_ = 0;           // symmetric top: rate of the pair's rotation
-    int symmetric_axis_ = -1;         // symmetric top: the user axis of the odd moment
+    double C1_minus_C3_ = 0;      // exact to rounding, scaled units
+    std::array<int, 3> order_{};  // principal index (0, 1, 2) of each user axis
+    double handedness_ = 1;       // -1 when sorting the moments reflects the frame
+    Vec3 y0_{};                   // scaled rates at t = 0 (principal order)
+    double sep_rate_ = 0;         // separatrix: sqrt(C1) = sqrt(C3)
+    double sep_phase_ = 0;        // separatrix: the phase u0 of the sech/tanh at t = 0
+    double precession_ = 0;       // symmetric top: rate of the pair's rotation
+    int symmetric_axis_ = -1;     // symmetric top: the user axis of the odd moment
 };
 
 struct TrajectoryBody {
     std::vector<double> t;
-    std::vector<Vec3> omega;      // in the user's order
+    std::vector<Vec3> omega;  // in the user's order
     double dt = 0;
-    double energy_drift = 0;      // max |E(t) - E(0)| / E(0)
-    double momentum_drift = 0;    // max |L²(t) - L²(0)| / L²(0)
+    double energy_drift = 0;    // max |E(t) - E(0)| / E(0)
+    double momentum_drift = 0;  // max |L²(t) - L²(0)| / L²(0)
 };
 
 // Euler's equations I ω' = (Iω) × ω with RK4 (compensated summation, rk4_grid.hpp),

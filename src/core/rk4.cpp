@@ -16,23 +16,20 @@ namespace {
 // inline here so the stepper's inner loop is not a call into another unit.
 struct QuarticSystem {
     double c4, c2;
-    void operator()(const std::array<double, 2>& s, std::array<double, 2>& ds) const
-    {
+    void operator()(const std::array<double, 2>& s, std::array<double, 2>& ds) const {
         const double x = s[0];
         ds[0] = s[1];
         ds[1] = -x * (4 * c4 * x * x + 2 * c2);
     }
-    double energy(const std::array<double, 2>& s) const
-    {
+    double energy(const std::array<double, 2>& s) const {
         const double x2 = s[0] * s[0];
         return s[1] * s[1] / 2 + (c4 * x2 + c2) * x2;
     }
 };
 
 template <class Stepper>
-Trajectory1D integrate(const Quartic& u, double x0, double v0,
-                       std::span<const double> times, double dt)
-{
+Trajectory1D integrate(const Quartic& u, double x0, double v0, std::span<const double> times,
+                       double dt) {
     const QuarticSystem system{u.c4, u.c2};
     const std::array<double, 2> start{x0, v0};
     const double e0 = system.energy(start);
@@ -53,8 +50,7 @@ Trajectory1D integrate(const Quartic& u, double x0, double v0,
 
 // |E - E_sep| in units of the barrier height c2²/(4|c4|): (+1,-1) has its separatrix at
 // E = 0, (-1,+1) at the barrier top E = c2²/(4|c4|); +inf for the other archetypes.
-double separatrix_distance(const Quartic& u, double E)
-{
+double separatrix_distance(const Quartic& u, double E) {
     const double barrier = u.c2 * u.c2 / (4 * std::abs(u.c4));
     if (u.c4 > 0 && u.c2 < 0) return std::abs(E) / barrier;
     if (u.c4 < 0 && u.c2 > 0) return std::abs(E - barrier) / barrier;
@@ -64,8 +60,7 @@ double separatrix_distance(const Quartic& u, double E)
 // The largest x² on the bound orbit of energy E: the turning point of eq:roots_physical
 // that the motion reaches, in the form without cancellation. Throws DomainError when
 // the motion is unbound.
-double largest_x2(const Quartic& u, double x0, double E)
-{
+double largest_x2(const Quartic& u, double x0, double E) {
     const auto unbound = [&] {
         return DomainError("default_rk4_step: the motion through x0 = " + std::to_string(x0) +
                            " at E = " + std::to_string(E) + " is unbound");
@@ -95,9 +90,8 @@ constexpr double compensate_within = 0.1;
 
 }  // namespace
 
-Trajectory1D rk4_quartic(const Quartic& u, double x0, double v0,
-                         std::span<const double> times, double dt)
-{
+Trajectory1D rk4_quartic(const Quartic& u, double x0, double v0, std::span<const double> times,
+                         double dt) {
     detail::require_step(dt, "rk4_quartic");
     const std::array<double, 2> start{x0, v0};
     if (separatrix_distance(u, QuarticSystem{u.c4, u.c2}.energy(start)) < compensate_within) {
@@ -109,8 +103,7 @@ Trajectory1D rk4_quartic(const Quartic& u, double x0, double v0,
     return integrate<detail::PlainRK4<std::array<double, 2>>>(u, x0, v0, times, dt);
 }
 
-double default_rk4_step(const Quartic& u, double x0, double v0)
-{
+double default_rk4_step(const Quartic& u, double x0, double v0) {
     if (!std::isfinite(x0) || !std::isfinite(v0))
         throw DomainError("default_rk4_step: the initial state must be finite");
     const double E = v0 * v0 / 2 + (u.c4 * x0 * x0 + u.c2) * x0 * x0;

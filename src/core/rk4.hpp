@@ -21,8 +21,8 @@ struct Trajectory1D {
 // grid ±n·dt, so a sample does not depend on the other times). dt > 0. Throws
 // DomainError for a non-positive or non-finite dt, a non-finite time or start, or a
 // solution that leaves the doubles (an unbound motion running off to infinity).
-Trajectory1D rk4_quartic(const Quartic& u, double x0, double v0,
-                         std::span<const double> times, double dt);
+Trajectory1D rk4_quartic(const Quartic& u, double x0, double v0, std::span<const double> times,
+                         double dt);
 
 // A step that keeps the RK4 global error near 1e-10 of the amplitude over ten periods
 // of the motion through (x0, v0), from the fastest local frequency on the orbit,

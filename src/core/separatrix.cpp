@@ -12,16 +12,14 @@
 namespace quartic::core {
 namespace {
 
-void require_separatrix(const char* fn, const SpectralParams& p)
-{
+void require_separatrix(const char* fn, const SpectralParams& p) {
     if (p.kind.regime != Regime::separatrix)
         throw detail::domain_error(fn, "needs a separatrix; the motion at E =", p.energy, "is",
                                    to_string(p.kind.regime));
 }
 
 // sech x = 2e^{-|x|}/(1 + e^{-2|x|}), finite for every x.
-double sech(double x)
-{
+double sech(double x) {
     const double e = std::exp(-std::abs(x));
     return 2 * e / (1 + e * e);
 }
@@ -30,16 +28,14 @@ double sech(double x)
 
 // (+1,-1): x = sqrt(A1) sech(Ω_L t); (-1,+1): x = sqrt(A1) tanh(Ω_L t)
 // (eq:proof_sep_transform, DLMF 22.5(ii)).
-double separatrix_closed_form(const SpectralParams& p, double t)
-{
+double separatrix_closed_form(const SpectralParams& p, double t) {
     require_separatrix("quartic::core::separatrix_closed_form", p);
     const double x = p.Omega_L * t;
     const double amplitude = std::sqrt(p.A1);
     return p.kind.spectral_class == 1 ? amplitude * sech(x) : amplitude * std::tanh(x);
 }
 
-double separatrix_closed_form_derivative(const SpectralParams& p, double t)
-{
+double separatrix_closed_form_derivative(const SpectralParams& p, double t) {
     require_separatrix("quartic::core::separatrix_closed_form_derivative", p);
     const double x = p.Omega_L * t;
     const double scale = std::sqrt(p.A1) * p.Omega_L;
@@ -48,17 +44,16 @@ double separatrix_closed_form_derivative(const SpectralParams& p, double t)
 }
 
 struct ContinuumIntegral::Impl {
-    bool cosine = true;      // class 1: C(Ω) cos(Ωt); class 2: S(Ω) sin(Ωt)
+    bool cosine = true;  // class 1: C(Ω) cos(Ωt); class 2: S(Ω) sin(Ωt)
     double zeta = 1;
-    double rate = 1;         // κ/Ω_L
+    double rate = 1;  // κ/Ω_L
     std::optional<boost::math::quadrature::ooura_fourier_cos<double>> cos_rule;
     std::optional<boost::math::quadrature::ooura_fourier_sin<double>> sin_rule;
     std::optional<boost::math::quadrature::exp_sinh<double>> plain_rule;  // t = 0
 
     // C(Ω) = 1/(ζ cosh(κΩ/Ω_L)), S(Ω) = 1/(ζ sinh(κΩ/Ω_L)) (eq:spectral_sep), through
     // e^{-x} so that neither overflows.
-    double density(double omega) const
-    {
+    double density(double omega) const {
         const double x = rate * omega;
         const double e = std::exp(-x);
         return cosine ? 2 * e / (zeta * (1 + e * e)) : 2 * e / (zeta * -std::expm1(-2 * x));
@@ -78,8 +73,7 @@ constexpr std::size_t ooura_levels = 3;
 
 }  // namespace
 
-ContinuumIntegral::ContinuumIntegral(const SpectralParams& p) : impl_(std::make_unique<Impl>())
-{
+ContinuumIntegral::ContinuumIntegral(const SpectralParams& p) : impl_(std::make_unique<Impl>()) {
     require_separatrix("quartic::core::ContinuumIntegral", p);
     impl_->cosine = p.kind.spectral_class == 1;
     impl_->zeta = p.zeta;
@@ -96,8 +90,7 @@ ContinuumIntegral::~ContinuumIntegral() = default;
 ContinuumIntegral::ContinuumIntegral(ContinuumIntegral&&) noexcept = default;
 ContinuumIntegral& ContinuumIntegral::operator=(ContinuumIntegral&&) noexcept = default;
 
-double ContinuumIntegral::value(double t)
-{
+double ContinuumIntegral::value(double t) {
     Impl& m = *impl_;
     auto f = [&m](double omega) { return m.density(omega); };
     if (m.cosine) {

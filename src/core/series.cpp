@@ -12,16 +12,14 @@
 namespace quartic::core {
 namespace {
 
-bool has_series(Regime r)
-{
+bool has_series(Regime r) {
     return r == Regime::odd || r == Regime::even_dc || r == Regime::harmonic ||
            r == Regime::equilibrium;
 }
 
 }  // namespace
 
-SpectralSeries::SpectralSeries(const SpectralParams& p, double tol)
-{
+SpectralSeries::SpectralSeries(const SpectralParams& p, double tol) {
     if (!(tol >= 0) || !std::isfinite(tol))
         throw detail::domain_error("quartic::core::SpectralSeries", "needs a finite tol >= 0; got",
                                    tol);
@@ -43,8 +41,8 @@ SpectralSeries::SpectralSeries(const SpectralParams& p, double tol)
     // Keep harmonics until the bound on everything left falls below tol x amplitude:
     // sqrt(A1), or on the even_dc branch half the swing sqrt(A1) - sqrt(A2) about dc
     // (A1 - A2 = A1/k², free of cancellation near a well bottom).
-    const double amplitude = odd_ ? detail::amplitude(p)
-                                  : p.A1 / p.k2 / (2 * (std::sqrt(p.A1) + std::sqrt(p.A2)));
+    const double amplitude =
+        odd_ ? detail::amplitude(p) : p.A1 / p.k2 / (2 * (std::sqrt(p.A1) + std::sqrt(p.A2)));
     for (int n = odd_ ? 1 : 2; tail_bound(p, n) >= tol * amplitude && tail_bound(p, n) > 0;
          n += 2) {
         const double c = harmonic_coefficient(p, n);
@@ -54,8 +52,7 @@ SpectralSeries::SpectralSeries(const SpectralParams& p, double tol)
     }
 }
 
-SpectralSeries SpectralSeries::rescaled(int ex, int et) const
-{
+SpectralSeries SpectralSeries::rescaled(int ex, int et) const {
     SpectralSeries s = *this;
     s.omega0_ = std::ldexp(omega0_, et);
     s.period_ = std::ldexp(period_, -et);
@@ -75,8 +72,7 @@ struct Phase {
 // t reduced by whole periods: t - nT with one rounding (fma), the exact remainder
 // wherever n is the nearest integer to t/T, within an ulp of T/2 at the ties. Three
 // times faster than std::remainder, which is the per-point cost of short series.
-Phase phase(double t, double period, double omega0)
-{
+Phase phase(double t, double period, double omega0) {
     const double n = std::nearbyint(t / period);
     const double theta = omega0 * std::fma(-n, period, t);
     return {{std::sin(theta), std::cos(theta)}};
@@ -88,22 +84,19 @@ struct Combine {
     bool odd = true;
     bool sine = false;
 
-    double value(detail::HalfAngle h, detail::CosSinSums cs) const
-    {
+    double value(detail::HalfAngle h, detail::CosSinSums cs) const {
         if (!odd) return cs.C;
         if (sine) return h.s * cs.C + h.c * cs.S;
         return h.c * cs.C - h.s * cs.S;
     }
-    double derivative(detail::HalfAngle h, detail::CosSinSums cs) const
-    {
+    double derivative(detail::HalfAngle h, detail::CosSinSums cs) const {
         if (!odd) return -cs.S;
         if (sine) return h.c * cs.C - h.s * cs.S;
         return -(h.s * cs.C + h.c * cs.S);
     }
 };
 
-void check_sizes(std::span<const double> t, std::span<double> out)
-{
+void check_sizes(std::span<const double> t, std::span<double> out) {
     if (t.size() != out.size())
         throw std::invalid_argument("quartic::core::SpectralSeries: " + std::to_string(t.size()) +
                                     " times for " + std::to_string(out.size()) + " outputs");
@@ -112,8 +105,7 @@ void check_sizes(std::span<const double> t, std::span<double> out)
 // Four times per recurrence, then the rest one by one.
 template <class Finish>
 void batch(std::span<const double> a, double period, double omega0, std::span<const double> t,
-           std::span<double> out, Finish finish)
-{
+           std::span<double> out, Finish finish) {
     constexpr std::size_t lanes = 4;
     std::size_t i = 0;
     for (; i + lanes <= t.size(); i += lanes) {
@@ -134,22 +126,19 @@ void batch(std::span<const double> a, double period, double omega0, std::span<co
 // Summed with Reinsch's form of Clenshaw's recurrence: on a 138-term near-separatrix
 // comb at θ within 1e-9 of 0 and π the plain recurrence erred 4.2e-15 of Σ|a_n|, the
 // modified one 1.9e-16 (test_series.cpp measures both).
-double SpectralSeries::value(double t) const
-{
+double SpectralSeries::value(double t) const {
     if (a_.empty()) return dc_;
     const auto [h] = phase(t, period_, omega0_);
     return Combine{odd_, sine_}.value(h, detail::clenshaw_reinsch(a_, h));
 }
 
-double SpectralSeries::derivative(double t) const
-{
+double SpectralSeries::derivative(double t) const {
     if (a_.empty()) return 0.0;
     const auto [h] = phase(t, period_, omega0_);
     return Combine{odd_, sine_}.derivative(h, detail::clenshaw_reinsch(da_, h));
 }
 
-void SpectralSeries::values(std::span<const double> t, std::span<double> out) const
-{
+void SpectralSeries::values(std::span<const double> t, std::span<double> out) const {
     check_sizes(t, out);
     if (a_.empty()) {
         std::fill(out.begin(), out.end(), dc_);
@@ -160,8 +149,7 @@ void SpectralSeries::values(std::span<const double> t, std::span<double> out) co
           [c](detail::HalfAngle h, detail::CosSinSums cs) { return c.value(h, cs); });
 }
 
-void SpectralSeries::derivatives(std::span<const double> t, std::span<double> out) const
-{
+void SpectralSeries::derivatives(std::span<const double> t, std::span<double> out) const {
     check_sizes(t, out);
     if (a_.empty()) {
         std::fill(out.begin(), out.end(), 0.0);

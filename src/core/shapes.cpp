@@ -7,21 +7,16 @@
 
 namespace quartic::core {
 
-std::string_view to_string(SolidKind k)
-{
-    return k == SolidKind::cylinder ? "cylinder" : "box";
-}
+std::string_view to_string(SolidKind k) { return k == SolidKind::cylinder ? "cylinder" : "box"; }
 
-bool ShapeBody::symmetric_top() const
-{
+bool ShapeBody::symmetric_top() const {
     return inertia[0] == inertia[1] || inertia[1] == inertia[2] || inertia[0] == inertia[2];
 }
 
 namespace {
 
 // Throws DomainError naming `what` unless value is positive and finite.
-void require_positive(std::string_view fn, std::string_view what, double value)
-{
+void require_positive(std::string_view fn, std::string_view what, double value) {
     if (!(value > 0) || !std::isfinite(value))
         throw detail::domain_error(fn, std::string(what) + " must be positive and finite; got",
                                    value);
@@ -29,24 +24,21 @@ void require_positive(std::string_view fn, std::string_view what, double value)
 
 // Box of mass m, edges (a, b, c): m(b² + c²)/12, m(c² + a²)/12, m(a² + b²)/12
 // (L&L §32, problem 2).
-Vec3 box_moments(double m, const Vec3& e)
-{
+Vec3 box_moments(double m, const Vec3& e) {
     const double a2 = e[0] * e[0], b2 = e[1] * e[1], c2 = e[2] * e[2];
     return {m * (b2 + c2) / 12, m * (c2 + a2) / 12, m * (a2 + b2) / 12};
 }
 
 // Cylinder of mass m, radius r, length ℓ along `axis`: m r²/2 about the axis,
 // m(3r² + ℓ²)/12 about a diameter through the centre (L&L §32, problem 2).
-Vec3 cylinder_moments(double m, double r, double l, int axis)
-{
+Vec3 cylinder_moments(double m, double r, double l, int axis) {
     const double transverse = m * (3 * r * r + l * l) / 12;
     Vec3 out{transverse, transverse, transverse};
     out[axis] = m * r * r / 2;
     return out;
 }
 
-Solid box_solid(std::string name, double mass, const Vec3& size, const Vec3& centre)
-{
+Solid box_solid(std::string name, double mass, const Vec3& size, const Vec3& centre) {
     Solid s;
     s.name = std::move(name);
     s.kind = SolidKind::box;
@@ -56,8 +48,7 @@ Solid box_solid(std::string name, double mass, const Vec3& size, const Vec3& cen
     return s;
 }
 
-Solid cylinder_solid(std::string name, const CylinderSpec& c, int axis, const Vec3& centre)
-{
+Solid cylinder_solid(std::string name, const CylinderSpec& c, int axis, const Vec3& centre) {
     Solid s;
     s.name = std::move(name);
     s.kind = SolidKind::cylinder;
@@ -75,8 +66,7 @@ Solid cylinder_solid(std::string name, const CylinderSpec& c, int axis, const Ve
 // about it: Σ [I_s + m_s (|d|² - d_k²)] along each axis k (parallel axes, L&L §32). The
 // off-diagonal terms -m_s d_j d_k vanish because every centre lies on one body axis and
 // the solids are aligned with the axes (asserted by the callers' placements).
-ShapeBody assemble(std::vector<Solid> solids)
-{
+ShapeBody assemble(std::vector<Solid> solids) {
     ShapeBody body;
     Vec3 moment{};
     for (const Solid& s : solids) {
@@ -97,14 +87,12 @@ ShapeBody assemble(std::vector<Solid> solids)
 
 }  // namespace
 
-Vec3 solid_moments(const Solid& s)
-{
+Vec3 solid_moments(const Solid& s) {
     if (s.kind == SolidKind::cylinder) return cylinder_moments(s.mass, s.radius, s.length, s.axis);
     return box_moments(s.mass, s.size);
 }
 
-ShapeBody box_body(double mass, double a, double b, double c)
-{
+ShapeBody box_body(double mass, double a, double b, double c) {
     constexpr std::string_view fn = "quartic::core::box_body";
     require_positive(fn, "the mass", mass);
     require_positive(fn, "the edge a (along x)", a);
@@ -113,8 +101,7 @@ ShapeBody box_body(double mass, double a, double b, double c)
     return assemble({box_solid("box", mass, {a, b, c}, {0, 0, 0})});
 }
 
-ShapeBody t_handle(const CylinderSpec& handle, const CylinderSpec& shaft)
-{
+ShapeBody t_handle(const CylinderSpec& handle, const CylinderSpec& shaft) {
     constexpr std::string_view fn = "quartic::core::t_handle";
     require_positive(fn, "the handle mass", handle.mass);
     require_positive(fn, "the handle radius", handle.radius);
@@ -130,8 +117,7 @@ ShapeBody t_handle(const CylinderSpec& handle, const CylinderSpec& shaft)
                      cylinder_solid("shaft", shaft, 2, {0, 0, handle.radius + shaft.length / 2})});
 }
 
-ShapeBody spacecraft_body(const BoxSpec& bus, const PanelSpec& panels)
-{
+ShapeBody spacecraft_body(const BoxSpec& bus, const PanelSpec& panels) {
     constexpr std::string_view fn = "quartic::core::spacecraft_body";
     require_positive(fn, "the bus mass", bus.mass);
     require_positive(fn, "the bus edge along x", bus.size[0]);

@@ -32,13 +32,13 @@ std::string_view to_string(SolidKind k);  // "box", "cylinder"
 // A uniform solid placed in the body frame (axes x, y, z = 0, 1, 2; origin at the body's
 // centre of mass), aligned with the body axes.
 struct Solid {
-    std::string name;                 // "box", "handle", "shaft", "bus", "panel -y", ...
+    std::string name;  // "box", "handle", "shaft", "bus", "panel -y", ...
     SolidKind kind = SolidKind::box;
     double mass = 0;
-    Vec3 centre{};                    // the solid's own centre of mass
-    Vec3 size{};                      // extent along x, y, z (a cylinder: 2r, 2r and ℓ)
-    int axis = -1;                    // cylinder: the body axis along its length; box: -1
-    double radius = 0, length = 0;    // cylinder
+    Vec3 centre{};                  // the solid's own centre of mass
+    Vec3 size{};                    // extent along x, y, z (a cylinder: 2r, 2r and ℓ)
+    int axis = -1;                  // cylinder: the body axis along its length; box: -1
+    double radius = 0, length = 0;  // cylinder
 };
 
 struct ShapeBody {

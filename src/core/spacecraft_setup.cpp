@@ -15,14 +15,12 @@ namespace {
 
 constexpr const char* setup_fn = "quartic::core::normalized_body";
 
-void check_C1(const char* fn, double C1)
-{
+void check_C1(const char* fn, double C1) {
     if (!(C1 > 0) || !std::isfinite(C1))
         throw detail::domain_error(fn, "needs a positive finite C1; got", C1);
 }
 
-void check_moments(const Vec3& I)
-{
+void check_moments(const Vec3& I) {
     for (double m : I)
         if (!(m > 0) || !std::isfinite(m))
             throw detail::domain_error(setup_fn, "needs positive finite moments; got I = (", I[0],
@@ -34,13 +32,9 @@ void check_moments(const Vec3& I)
 
 // k = sqrt(1 - k'²) as 1 - k'²/(1 + sqrt(1 - k'²)): one rounding at the end, so k near 1
 // is the double nearest the exact value (to within an ulp).
-double modulus_from_gap(double kp2)
-{
-    return 1 - kp2 / (1 + std::sqrt(1 - kp2));
-}
+double modulus_from_gap(double kp2) { return 1 - kp2 / (1 + std::sqrt(1 - kp2)); }
 
-NormalizedBody build(double C1, double kp2, double T, const Vec3& moments, StartPhase phase)
-{
+NormalizedBody build(double C1, double kp2, double T, const Vec3& moments, StartPhase phase) {
     check_moments(moments);
     NormalizedBody b;
     b.C1 = C1;
@@ -58,15 +52,13 @@ NormalizedBody build(double C1, double kp2, double T, const Vec3& moments, Start
 
 }  // namespace
 
-Vec3 scaled_rate_factors(const Vec3& I)
-{
+Vec3 scaled_rate_factors(const Vec3& I) {
     return {std::sqrt((I[0] - I[2]) * (I[0] - I[1]) / (I[1] * I[2])),
             -std::sqrt((I[1] - I[2]) * (I[0] - I[1]) / (I[0] * I[2])),
             std::sqrt((I[1] - I[2]) * (I[0] - I[2]) / (I[0] * I[1]))};
 }
 
-double dzhanibekov_gap(double C1, double T)
-{
+double dzhanibekov_gap(double C1, double T) {
     constexpr const char* fn = "quartic::core::dzhanibekov_gap";
     check_C1(fn, C1);
     const double shortest = 2 * std::numbers::pi / std::sqrt(C1);
@@ -88,18 +80,15 @@ double dzhanibekov_gap(double C1, double T)
     return a + (b - a) / 2;
 }
 
-NormalizedBody normalized_body(double C1, double T, const Vec3& moments, StartPhase phase)
-{
+NormalizedBody normalized_body(double C1, double T, const Vec3& moments, StartPhase phase) {
     return build(C1, dzhanibekov_gap(C1, T), T, moments, phase);
 }
 
 NormalizedBody normalized_body_at_gap(double C1, double kp2, const Vec3& moments,
-                                      StartPhase phase)
-{
+                                      StartPhase phase) {
     constexpr const char* fn = "quartic::core::normalized_body_at_gap";
     check_C1(fn, C1);
-    if (!(kp2 > 0 && kp2 < 1))
-        throw detail::domain_error(fn, "needs 0 < 1 - C3/C1 < 1; got", kp2);
+    if (!(kp2 > 0 && kp2 < 1)) throw detail::domain_error(fn, "needs 0 < 1 - C3/C1 < 1; got", kp2);
     const double T = 4 * complete_K(1 - kp2, kp2) / std::sqrt(C1);
     return build(C1, kp2, T, moments, phase);
 }

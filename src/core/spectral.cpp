@@ -24,8 +24,7 @@ constexpr double smallest_normal = std::numeric_limits<double>::min();
 using detail::Discriminant;
 using detail::Units;
 
-SpectralParams blank(const Quartic& u, double E, Classification kind)
-{
+SpectralParams blank(const Quartic& u, double E, Classification kind) {
     SpectralParams p;
     p.quartic = u;
     p.energy = E;
@@ -48,8 +47,7 @@ struct Roots {
     Amplitudes physical;
 };
 
-Roots roots(const Quartic& u, const Units& n, const Quartic& v, double E, double r)
-{
+Roots roots(const Quartic& u, const Units& n, const Quartic& v, double E, double r) {
     Roots R;
     const auto over_c4 = [&](double num, double Amplitudes::*field) {
         R.normalized.*field = num / v.c4;
@@ -76,16 +74,14 @@ Roots roots(const Quartic& u, const Units& n, const Quartic& v, double E, double
     return R;
 }
 
-void set_amplitudes(SpectralParams& q, const Roots& R)
-{
+void set_amplitudes(SpectralParams& q, const Roots& R) {
     q.A1 = R.normalized.A1;
     q.A2 = R.normalized.A2;
 }
 
 // Ω_L of eq:spectral_scale: ζ sqrt(A1 - A2) = sqrt(2r) (class 1), ζ sqrt(A2) = sqrt(c2 + r)
 // (class 2).
-double frequency_scale(const SpectralParams& q, double r)
-{
+double frequency_scale(const SpectralParams& q, double r) {
     return q.kind.spectral_class == 1 ? std::sqrt(2 * r) : std::sqrt(q.quartic.c2 + r);
 }
 
@@ -98,8 +94,7 @@ struct Modulus {
     double kp2 = 0;
 };
 
-Modulus raw_modulus(const Quartic& u, const Units& n, const SpectralParams& q, double r)
-{
+Modulus raw_modulus(const Quartic& u, const Units& n, const SpectralParams& q, double r) {
     const Quartic& v = q.quartic;
     const int c4_scale = 2 * n.es - 2 * n.el;  // c4' = c4 2^c4_scale
     if (u.c4 > 0) {
@@ -114,20 +109,20 @@ Modulus raw_modulus(const Quartic& u, const Units& n, const SpectralParams& q, d
 
 // For k < 1 the smaller of k², k'² from the amplitudes and the other as 1 minus it,
 // which is well conditioned there and keeps the pair in [0, 1] summing to 1.
-Modulus modulus(const Quartic& u, const Units& n, const SpectralParams& q, double r)
-{
+Modulus modulus(const Quartic& u, const Units& n, const SpectralParams& q, double r) {
     Modulus m = raw_modulus(u, n, q, r);
     if (q.kind.regime != Regime::odd) return m;
-    if (m.k2 <= m.kp2) m.kp2 = 1 - m.k2;
-    else m.k2 = 1 - m.kp2;
+    if (m.k2 <= m.kp2)
+        m.kp2 = 1 - m.k2;
+    else
+        m.k2 = 1 - m.kp2;
     return m;
 }
 
 // K'(k) = R_F(0, k², 1); below k² = 2^-60 it is ln(4/k) to within k²/4 relative
 // (DLMF 19.12.1 with k and k' exchanged), which needs k, not k² (that may underflow):
 // ln k = ln ζ + ln sqrt(A1) - ln Ω_L in the physical units.
-double complementary_K(const Quartic& u, const Units& n, const SpectralParams& q)
-{
+double complementary_K(const Quartic& u, const Units& n, const SpectralParams& q) {
     if (q.k2 >= 0x1p-60) return complete_K_prime(q.k2);
     const double log_k = q.k >= smallest_normal
                              ? std::log(q.k)
@@ -141,8 +136,7 @@ double complementary_K(const Quartic& u, const Units& n, const SpectralParams& q
 // (k > 1), by the homogeneity of R_F (DLMF 19.20.1 context, as in elliptic.hpp), with
 // Ω_L² k'² and Ω_L² k² straight from the roots' numerators: no division by Ω_L and no
 // rounding of k² and k'² on the way.
-double quarter_period(const SpectralParams& q, double r)
-{
+double quarter_period(const SpectralParams& q, double r) {
     const Quartic& v = q.quartic;
     using boost::math::ellint_rf;
     if (q.kind.spectral_class == 2) return ellint_rf(0.0, 2 * r, v.c2 + r);
@@ -154,8 +148,7 @@ double quarter_period(const SpectralParams& q, double r)
 
 // eq:spectral_params for a periodic class-1 or class-2 motion, in the units n.
 void set_periodic(SpectralParams& q, const Quartic& u, const Units& n, const Roots& R, double r,
-                  double E_phys)
-{
+                  double E_phys) {
     set_amplitudes(q, R);
     q.Omega_L = frequency_scale(q, r);
     const Modulus m = modulus(u, n, q, r);
@@ -167,13 +160,12 @@ void set_periodic(SpectralParams& q, const Quartic& u, const Units& n, const Roo
         throw detail::domain_error(
             "quartic::core::spectral_params", "the motion at E =", E_phys,
             "for U = c4 x^4 + c2 x^2 with c4 =", u.c4, "and c2 =", u.c2,
-            "lies closer to its separatrix than doubles resolve: k'^2 =", q.kp2,
-            "underflows");
+            "lies closer to its separatrix than doubles resolve: k'^2 =", q.kp2, "underflows");
     // k = ζ sqrt(A1)/Ω_L where k² underflows, the factor 2^(es - el) of ζ applied last.
-    q.k = q.k2 >= smallest_normal
-              ? std::sqrt(q.k2)
-              : std::ldexp(std::sqrt(2 * std::abs(u.c4)) * std::sqrt(q.A1) / q.Omega_L,
-                           n.es - n.el);
+    q.k =
+        q.k2 >= smallest_normal
+            ? std::sqrt(q.k2)
+            : std::ldexp(std::sqrt(2 * std::abs(u.c4)) * std::sqrt(q.A1) / q.Omega_L, n.es - n.el);
     const double K = complete_K(q.k2, q.kp2);
     q.kappa = complementary_K(u, n, q);
     q.T = 4 * quarter_period(q, r);
@@ -183,8 +175,7 @@ void set_periodic(SpectralParams& q, const Quartic& u, const Units& n, const Roo
 }
 
 // The continuum limit k = 1 (eq:spectral_sep): T infinite, κ = K'(1) = π/2.
-void set_separatrix(SpectralParams& q, const Roots& R, double r)
-{
+void set_separatrix(SpectralParams& q, const Roots& R, double r) {
     set_amplitudes(q, R);
     q.Omega_L = frequency_scale(q, r);
     q.k = q.k2 = 1;
@@ -197,8 +188,7 @@ void set_separatrix(SpectralParams& q, const Roots& R, double r)
 }
 
 // (0,+1): x = sqrt(E/c2) cos(sqrt(2 c2) t), one harmonic; A1 is the squared amplitude.
-void set_harmonic(SpectralParams& q)
-{
+void set_harmonic(SpectralParams& q) {
     const double c2 = q.quartic.c2;
     q.A1 = q.energy / c2;
     q.Omega_L = q.Omega0 = std::sqrt(2 * c2);
@@ -212,9 +202,8 @@ void set_harmonic(SpectralParams& q)
 // The normalized parameters q scaled back to the physical units of u: amplitudes from
 // R where there are roots, frequencies by 2^el, times by 2^-el, positions by 2^es; k,
 // k², k'², κ and the decay are pure numbers.
-SpectralParams to_physical(const SpectralParams& q, const std::optional<Roots>& R,
-                           const Quartic& u, const Units& n, double E_phys)
-{
+SpectralParams to_physical(const SpectralParams& q, const std::optional<Roots>& R, const Quartic& u,
+                           const Units& n, double E_phys) {
     SpectralParams p = q;
     p.quartic = u;
     p.energy = E_phys;
@@ -235,23 +224,20 @@ SpectralParams to_physical(const SpectralParams& q, const std::optional<Roots>& 
 
 // e^{-x}/(1 + e^{-2x}) = 1/(2 cosh x) and e^{-x}/(1 - e^{-2x}) = 1/(2 sinh x), which
 // neither overflow nor lose digits for large x.
-double half_sech(double x)
-{
+double half_sech(double x) {
     const double e = std::exp(-x);
     return e / (1 + e * e);
 }
 double half_csch(double x) { return std::exp(-x) / -std::expm1(-2 * x); }
 
-bool periodic_series(const SpectralParams& p)
-{
+bool periodic_series(const SpectralParams& p) {
     return p.kind.regime == Regime::odd || p.kind.regime == Regime::even_dc;
 }
 
 int first_harmonic(const SpectralParams& p) { return p.kind.regime == Regime::even_dc ? 2 : 1; }
 
 // a b^j for 0 <= b < 1 and a > 0, without b^j underflowing before the product does.
-double times_power(double a, double b, int j)
-{
+double times_power(double a, double b, int j) {
     const double p = std::pow(b, j);
     if (p >= smallest_normal || b == 0) return a * p;
     return static_cast<double>(a * std::pow(static_cast<long double>(b), j));
@@ -260,14 +246,12 @@ double times_power(double a, double b, int j)
 // Where the coefficients come from the nome: k <= 1/sqrt2 on the odd branch, 1/k <=
 // 1/sqrt2 on even_dc. There exp(-n decay) would multiply the rounding of decay by
 // n decay (690 for n = 1 at k = 1e-300); above, decay <= π/2.
-bool nome_branch(const SpectralParams& p)
-{
+bool nome_branch(const SpectralParams& p) {
     return p.kind.regime == Regime::even_dc ? p.kp2 <= -1 : p.k2 <= p.kp2;
 }
 
 // The nome of k (odd) or of 1/k (even_dc).
-Nome comb_nome(const SpectralParams& p)
-{
+Nome comb_nome(const SpectralParams& p) {
     if (p.kind.regime != Regime::even_dc) return small_modulus_nome(p.k2, p.kp2);
     const auto [m2, mp2] = detail::reciprocal_modulus(p);
     return small_modulus_nome(m2, mp2);
@@ -276,8 +260,7 @@ Nome comb_nome(const SpectralParams& p)
 // Harmonic n's coefficient without its denominator 1 ± q^n: 4Ω0/ζ q^(n/2), on the odd
 // branch as 4 a (Ω0/Ω_L) (sqrt(q)/k) q^((n-1)/2) with the amplitude a (4Ω0/ζ = 2πa/(K k)),
 // which stays accurate where k and q underflow.
-double nome_numerator(const SpectralParams& p, const Nome& q, int n)
-{
+double nome_numerator(const SpectralParams& p, const Nome& q, int n) {
     if (p.kind.regime == Regime::even_dc) return times_power(4 * p.Omega0 / p.zeta, q.q, n / 2);
     const double first = 4 * detail::amplitude(p) * (p.Omega0 / p.Omega_L) * q.root_over_k;
     return times_power(first, q.q, (n - 1) / 2);
@@ -288,10 +271,8 @@ double nome_numerator(const SpectralParams& p, const Nome& q, int n)
 namespace detail {
 
 UnitParams build_params(const Quartic& u, const Units& n, double E, const Discriminant& d,
-                        Classification kind, double E_phys)
-{
-    if (kind.regime == Regime::equilibrium)
-        return build_equilibrium(u, n, E, d, kind, E_phys, 0.0);
+                        Classification kind, double E_phys) {
+    if (kind.regime == Regime::equilibrium) return build_equilibrium(u, n, E, d, kind, E_phys, 0.0);
     const Quartic v = n.quartic(u);
     SpectralParams q = blank(v, E, kind);
     // ζ' = sqrt(2|c4'|), from the physical ζ (c4' may be subnormal).
@@ -311,8 +292,7 @@ UnitParams build_params(const Quartic& u, const Units& n, double E, const Discri
 }
 
 UnitParams build_equilibrium(const Quartic& u, const Units& n, double E, const Discriminant& d,
-                             Classification kind, double E_phys, double x_rest)
-{
+                             Classification kind, double E_phys, double x_rest) {
     const Quartic v = n.quartic(u);
     SpectralParams q = blank(v, E, kind);
     q.kind.regime = Regime::equilibrium;
@@ -330,8 +310,7 @@ UnitParams build_equilibrium(const Quartic& u, const Units& n, double E, const D
     return {n, p, q};
 }
 
-UnitParams canonical_params(const Quartic& u, double E)
-{
+UnitParams canonical_params(const Quartic& u, double E) {
     const Classification kind = classify(u, E);
     const Units n = units_of_energy(u, E);
     const Quartic v = n.quartic(u);
@@ -351,36 +330,31 @@ UnitParams canonical_params(const Quartic& u, double E)
 namespace {
 
 // D given in physical units, moved to the units of E.
-Discriminant scaled_discriminant(const Units& n, double D)
-{
+Discriminant scaled_discriminant(const Units& n, double D) {
     const double value = std::ldexp(D, -4 * n.el);
     return {(D > 0) - (D < 0), value, std::sqrt(std::abs(value))};
 }
 
 }  // namespace
 
-SpectralParams spectral_params(const Quartic& u, double E, double D, Classification kind)
-{
+SpectralParams spectral_params(const Quartic& u, double E, double D, Classification kind) {
     const Units n = units_of_energy(u, E);
     return build_params(u, n, n.energy(E), scaled_discriminant(n, D), kind, E).physical;
 }
 
 SpectralParams equilibrium_params(const Quartic& u, double E, double D, Classification kind,
-                                  double x_rest)
-{
+                                  double x_rest) {
     const Units n = units_of_energy(u, E);
     return build_equilibrium(u, n, n.energy(E), scaled_discriminant(n, D), kind, E, x_rest)
         .physical;
 }
 
-ModulusPair reciprocal_modulus(const SpectralParams& p)
-{
+ModulusPair reciprocal_modulus(const SpectralParams& p) {
     const double m2 = 1 / p.k2;
     return {m2, m2 <= 0.5 ? 1 - m2 : -p.kp2 / p.k2};
 }
 
-double amplitude(const SpectralParams& p)
-{
+double amplitude(const SpectralParams& p) {
     if (p.A1 >= smallest_normal) return std::sqrt(p.A1);
     if (p.kind.regime == Regime::harmonic)
         return std::sqrt(std::max(p.energy, 0.0)) / std::sqrt(p.quartic.c2);
@@ -390,8 +364,7 @@ double amplitude(const SpectralParams& p)
 
 }  // namespace detail
 
-Amplitudes amplitudes(const Quartic& u, double E)
-{
+Amplitudes amplitudes(const Quartic& u, double E) {
     detail::check_quartic("quartic::core::amplitudes", u);
     const auto refuse = [&](const char* why) {
         return detail::domain_error("quartic::core::amplitudes", why, "; got c4 =", u.c4,
@@ -408,21 +381,18 @@ Amplitudes amplitudes(const Quartic& u, double E)
     return a;
 }
 
-SpectralParams spectral_params(const Quartic& u, double E)
-{
+SpectralParams spectral_params(const Quartic& u, double E) {
     return detail::canonical_params(u, E).physical;
 }
 
-Kind harmonic_kind(const SpectralParams& p)
-{
+Kind harmonic_kind(const SpectralParams& p) {
     return p.kind.spectral_class == 2 ? Kind::sin : Kind::cos;
 }
 
-double harmonic_coefficient(const SpectralParams& p, int n)
-{
+double harmonic_coefficient(const SpectralParams& p, int n) {
     if (n < 1)
-        throw detail::domain_error("quartic::core::harmonic_coefficient", "needs n >= 1; got n =",
-                                   double(n));
+        throw detail::domain_error("quartic::core::harmonic_coefficient",
+                                   "needs n >= 1; got n =", double(n));
     if (p.kind.regime == Regime::harmonic) return n == 1 ? detail::amplitude(p) : 0.0;
     if (!periodic_series(p) || (n - first_harmonic(p)) % 2 != 0) return 0.0;
     // eq:proof_freq_sols: c_n = 2Ω0/(ζ cosh(n decay)), s_n = 2Ω0/(ζ sinh(n decay)), i.e.
@@ -437,8 +407,7 @@ double harmonic_coefficient(const SpectralParams& p, int n)
     return nome_numerator(p, q, n) / (sine ? 1 - qn : 1 + qn);
 }
 
-double tail_bound(const SpectralParams& p, int n)
-{
+double tail_bound(const SpectralParams& p, int n) {
     if (p.kind.regime == Regime::harmonic) return n <= 1 ? detail::amplitude(p) : 0.0;
     if (!periodic_series(p)) return 0.0;
     n = std::max(n, first_harmonic(p));
@@ -462,11 +431,9 @@ double tail_bound(const SpectralParams& p, int n)
     return bound * (1 + 1e-12);
 }
 
-std::vector<Harmonic> harmonics(const SpectralParams& p, double tol)
-{
+std::vector<Harmonic> harmonics(const SpectralParams& p, double tol) {
     if (!(tol >= 0) || !std::isfinite(tol))
-        throw detail::domain_error("quartic::core::harmonics", "needs a finite tol >= 0; got",
-                                   tol);
+        throw detail::domain_error("quartic::core::harmonics", "needs a finite tol >= 0; got", tol);
     std::vector<Harmonic> out;
     if (p.kind.regime != Regime::harmonic && !periodic_series(p)) return out;
     const int n0 = first_harmonic(p);

@@ -35,16 +35,16 @@ struct SpectralParams {
     double energy = 0;
     Classification kind;
     double A0 = 0, A1 = 0, A2 = 0;
-    double zeta = 0;      // sqrt|A0|
-    double Omega_L = 0;   // class 1: ζ sqrt(A1 - A2); class 2: ζ sqrt(A2)
-    double k = 0;         // ζ sqrt(A1)/Ω_L
-    double k2 = 0;        // k², from the amplitudes
-    double kp2 = 0;       // k'² = 1 - k², from the amplitudes (negative when k > 1)
-    double T = 0;         // 4 Re K(k)/Ω_L; +inf at a separatrix
-    double Omega0 = 0;    // 2π/T; 0 at a separatrix
-    double kappa = 0;     // K'(k)
-    double decay = 0;     // κ Ω0/Ω_L = π K'/(2 Re K): the exponent per harmonic
-    double dc = 0;        // c0/2 = Ω0/ζ on the even_dc branch, else 0
+    double zeta = 0;     // sqrt|A0|
+    double Omega_L = 0;  // class 1: ζ sqrt(A1 - A2); class 2: ζ sqrt(A2)
+    double k = 0;        // ζ sqrt(A1)/Ω_L
+    double k2 = 0;       // k², from the amplitudes
+    double kp2 = 0;      // k'² = 1 - k², from the amplitudes (negative when k > 1)
+    double T = 0;        // 4 Re K(k)/Ω_L; +inf at a separatrix
+    double Omega0 = 0;   // 2π/T; 0 at a separatrix
+    double kappa = 0;    // K'(k)
+    double decay = 0;    // κ Ω0/Ω_L = π K'/(2 Re K): the exponent per harmonic
+    double dc = 0;       // c0/2 = Ω0/ζ on the even_dc branch, else 0
 };
 SpectralParams spectral_params(const Quartic& u, double E);
 

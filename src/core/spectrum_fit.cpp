@@ -18,8 +18,7 @@ constexpr const char* fit_fn = "quartic::core::fourier_fit";
 // Neumaier's compensated sum: the running sum and the rounding errors it dropped.
 class CompensatedSum {
 public:
-    void add(double x)
-    {
+    void add(double x) {
         const double t = sum_ + x;
         lost_ += std::abs(sum_) >= std::abs(x) ? (sum_ - t) + x : (x - t) + sum_;
         sum_ = t;
@@ -35,8 +34,7 @@ private:
 // 2m/N (no rounding of 2π).
 struct UnitRoots {
     std::vector<double> c, s;
-    explicit UnitRoots(std::size_t N) : c(N), s(N)
-    {
+    explicit UnitRoots(std::size_t N) : c(N), s(N) {
         for (std::size_t m = 0; m < N; ++m) {
             const double x = 2.0 * static_cast<double>(m) / static_cast<double>(N);
             c[m] = boost::math::cos_pi(x);
@@ -45,8 +43,7 @@ struct UnitRoots {
     }
 };
 
-void check_fit(std::size_t N, double period, int n_max)
-{
+void check_fit(std::size_t N, double period, int n_max) {
     if (N < 3)
         throw detail::domain_error(fit_fn, "needs at least 3 samples per period; got",
                                    static_cast<double>(N));
@@ -65,8 +62,7 @@ struct TermPair {
 
 }  // namespace
 
-FourierCoefficients FourierCoefficients::zeros(double period, int n_max)
-{
+FourierCoefficients FourierCoefficients::zeros(double period, int n_max) {
     FourierCoefficients c;
     c.period = period;
     c.cos_part.assign(static_cast<std::size_t>(n_max) + 1, 0.0);
@@ -74,30 +70,26 @@ FourierCoefficients FourierCoefficients::zeros(double period, int n_max)
     return c;
 }
 
-double FourierCoefficients::amplitude(int n) const
-{
+double FourierCoefficients::amplitude(int n) const {
     if (n == 0) return std::abs(dc);
     return std::hypot(cos_part.at(n), sin_part.at(n));
 }
 
-double FourierCoefficients::largest() const
-{
+double FourierCoefficients::largest() const {
     double m = std::abs(dc);
     for (std::size_t n = 1; n < cos_part.size(); ++n)
         m = std::max({m, std::abs(cos_part[n]), std::abs(sin_part[n])});
     return m;
 }
 
-std::vector<double> periodic_grid(double period, int samples, double t0)
-{
+std::vector<double> periodic_grid(double period, int samples, double t0) {
     std::vector<double> t(static_cast<std::size_t>(std::max(samples, 0)));
     for (std::size_t j = 0; j < t.size(); ++j)
         t[j] = t0 + period * static_cast<double>(j) / static_cast<double>(samples);
     return t;
 }
 
-FourierCoefficients fourier_fit(std::span<const double> samples, double period, int n_max)
-{
+FourierCoefficients fourier_fit(std::span<const double> samples, double period, int n_max) {
     const std::size_t N = samples.size();
     check_fit(N, period, n_max);
     const UnitRoots roots(N);
@@ -121,8 +113,7 @@ FourierCoefficients fourier_fit(std::span<const double> samples, double period, 
 }
 
 SpectrumAgreement compare_spectra(const FourierCoefficients& reference,
-                                  const FourierCoefficients& got, double significant)
-{
+                                  const FourierCoefficients& got, double significant) {
     SpectrumAgreement a;
     a.largest = reference.largest();
     const int n_max = std::min(reference.n_max(), got.n_max());

@@ -48,7 +48,7 @@ FourierCoefficients fourier_fit(std::span<const double> samples, double period, 
 struct SpectrumAgreement {
     double largest = 0;
     double max_error = 0;
-    int worst_error_n = 0;     // the harmonic of max_error (0: the dc term)
+    int worst_error_n = 0;  // the harmonic of max_error (0: the dc term)
     double max_relative = 0;
     int worst_relative_n = 0;  // the harmonic of max_relative
     int significant_terms = 0;

@@ -21,8 +21,7 @@ int sign_of(double a) { return (a > 0) - (a < 0); }
 // (-1,+1) barriers. Formed from the mantissas of c2 and c4 and scaled back by their
 // exponents, so that c2² neither overflows nor underflows on the way (an infinite
 // result is a depth beyond the doubles).
-double quarter_c2sq_over_c4(const Quartic& u)
-{
+double quarter_c2sq_over_c4(const Quartic& u) {
     int e2 = 0, e4 = 0;
     const double m2 = std::frexp(u.c2, &e2);
     const double m4 = std::frexp(std::abs(u.c4), &e4);
@@ -33,8 +32,7 @@ double quarter_c2sq_over_c4(const Quartic& u)
 
 namespace detail {
 
-void check_quartic(const char* fn, const Quartic& u)
-{
+void check_quartic(const char* fn, const Quartic& u) {
     if (!std::isfinite(u.c4) || !std::isfinite(u.c2))
         throw domain_error(fn, "needs finite coefficients; got c4 =", u.c4, "and c2 =", u.c2);
 }
@@ -46,8 +44,7 @@ constexpr double none = -inf;  // the binary logarithm of 0
 double log2_of(double a) { return a == 0 ? none : double(std::ilogb(a)); }
 
 // es = log2 of the amplitude, rounded; 2 el = log2 max(|c2|, |c4| 2^2es), halved down.
-Units units_for_amplitude(const Quartic& u, double log2_amplitude)
-{
+Units units_for_amplitude(const Quartic& u, double log2_amplitude) {
     Units n;
     n.es = std::isfinite(log2_amplitude) ? int(std::lround(log2_amplitude)) : 0;
     double l = none;
@@ -58,23 +55,20 @@ Units units_for_amplitude(const Quartic& u, double log2_amplitude)
 }
 
 // log2 sqrt|c2/c4|, where the quadratic and quartic terms are equal.
-double log2_crossover(const Quartic& u)
-{
+double log2_crossover(const Quartic& u) {
     return u.c2 != 0 && u.c4 != 0 ? (log2_of(u.c2) - log2_of(u.c4)) / 2 : none;
 }
 
 // An estimate within a few octaves of the amplitude, or for a resting state the
 // crossover (every amplitude is fine there).
-Units finish(const Quartic& u, double la)
-{
+Units finish(const Quartic& u, double la) {
     if (!std::isfinite(la)) la = log2_crossover(u);
     return units_for_amplitude(u, la);
 }
 
 }  // namespace
 
-Units units_of_state(const Quartic& u, double x0, double v0)
-{
+Units units_of_state(const Quartic& u, double x0, double v0) {
     // The amplitude from the state: |x0|; the speed |v0| reached from rest in the
     // quadratic term, |v0|/sqrt(2|c2|), or in the quartic one, (v0²/(2|c4|))^(1/4); and
     // for (+1,-1) no less than the crossover (the wells and the barrier lie there).
@@ -82,23 +76,29 @@ Units units_of_state(const Quartic& u, double x0, double v0)
     const double vh = u.c2 != 0 ? lv - (log2_of(u.c2) + 1) / 2 : inf;
     const double vq = u.c4 != 0 ? (2 * lv - log2_of(u.c4) - 1) / 4 : inf;
     double la = 0;
-    if (u.c4 > 0 && u.c2 < 0) la = std::max({lx, log2_crossover(u), vq});
-    else if (u.c4 < 0 && u.c2 > 0) la = std::max(lx, vh);
-    else if (u.c4 != 0 || u.c2 != 0) la = std::max(lx, std::min(vh, vq));
-    else la = std::max(lx, lv);
+    if (u.c4 > 0 && u.c2 < 0)
+        la = std::max({lx, log2_crossover(u), vq});
+    else if (u.c4 < 0 && u.c2 > 0)
+        la = std::max(lx, vh);
+    else if (u.c4 != 0 || u.c2 != 0)
+        la = std::max(lx, std::min(vh, vq));
+    else
+        la = std::max(lx, lv);
     return finish(u, la);
 }
 
-Units units_of_energy(const Quartic& u, double E)
-{
+Units units_of_energy(const Quartic& u, double E) {
     // sqrt(|E/c2|), (|E/c4|)^(1/4), and the crossover for (+1,-1) and (-1,+1).
     const double le = log2_of(E);
     const double eh = u.c2 != 0 ? (le - log2_of(u.c2)) / 2 : inf;
     const double eq = u.c4 != 0 ? (le - log2_of(u.c4)) / 4 : inf;
     double la = 0;
-    if (u.c4 > 0 && u.c2 < 0) la = std::max(log2_crossover(u), eq);
-    else if (u.c4 < 0 && u.c2 > 0) la = std::min(eh, log2_crossover(u));
-    else if (u.c4 != 0 || u.c2 != 0) la = std::min(eh, eq);
+    if (u.c4 > 0 && u.c2 < 0)
+        la = std::max(log2_crossover(u), eq);
+    else if (u.c4 < 0 && u.c2 > 0)
+        la = std::min(eh, log2_crossover(u));
+    else if (u.c4 != 0 || u.c2 != 0)
+        la = std::min(eh, eq);
     Units n = finish(u, la);
     // Near a separatrix E is far below the scale of the quartic; a slower clock (el
     // lowered, which multiplies c4', c2' and E' alike) keeps E' clear of the subnormals,
@@ -111,8 +111,7 @@ Units units_of_energy(const Quartic& u, double E)
     return n;
 }
 
-Discriminant discriminant(const Quartic& u, double E)
-{
+Discriminant discriminant(const Quartic& u, double E) {
     Expansion d = exact_square(u.c2);
     d.add(two_prod(4 * u.c4, E));
     const double value = d.value();
@@ -122,8 +121,7 @@ Discriminant discriminant(const Quartic& u, double E)
 namespace {
 
 // v²/2 + c4 x⁴ + c2 x², exactly.
-Expansion energy_expansion(const Quartic& u, const Expansion& x2, const Expansion& v2)
-{
+Expansion energy_expansion(const Quartic& u, const Expansion& x2, const Expansion& v2) {
     Expansion e = v2 * 0.5;
     e.add(x2 * x2 * u.c4);
     e.add(x2 * u.c2);
@@ -132,8 +130,7 @@ Expansion energy_expansion(const Quartic& u, const Expansion& x2, const Expansio
 
 }  // namespace
 
-double exact_energy(const Quartic& u, double x, double v)
-{
+double exact_energy(const Quartic& u, double x, double v) {
     return energy_expansion(u, exact_square(x), exact_square(v)).value();
 }
 
@@ -144,8 +141,7 @@ namespace {
 // power-of-two scale (it is homogeneous): a nonzero Q is a multiple of 2^-170 of that
 // scale, far above the quartic term (x⁴ < 2^-500 x²), so Q's sign is E's; Q = 0 leaves
 // the sign of c4 x⁴.
-int energy_sign(const Quartic& u, double x, double v, const Expansion& e)
-{
+int energy_sign(const Quartic& u, double x, double v, const Expansion& e) {
     constexpr double safe = 0x1p-250;  // x⁴ and v² stay normal above it
     if ((x == 0 || std::abs(x) >= safe) && (v == 0 || std::abs(v) >= safe)) return e.sign();
     const int m = std::ilogb(std::max(std::abs(x), std::abs(v)));
@@ -158,8 +154,7 @@ int energy_sign(const Quartic& u, double x, double v, const Expansion& e)
 
 }  // namespace
 
-StateInvariants state_invariants(const Quartic& u, double x, double v)
-{
+StateInvariants state_invariants(const Quartic& u, double x, double v) {
     const Expansion x2 = exact_square(x);
     Expansion w = x2 * (2 * u.c4);
     w.add(u.c2);
@@ -185,20 +180,17 @@ StateInvariants state_invariants(const Quartic& u, double x, double v)
 
 }  // namespace detail
 
-double potential(const Quartic& u, double x)
-{
+double potential(const Quartic& u, double x) {
     const double x2 = x * x;
     return x2 * std::fma(u.c4, x2, u.c2);
 }
 
-double force(const Quartic& u, double x)
-{
+double force(const Quartic& u, double x) {
     // -U'(x) = -2x (2 c4 x² + c2)
     return -2 * x * std::fma(2 * u.c4, x * x, u.c2);
 }
 
-double energy(const Quartic& u, double x, double v)
-{
+double energy(const Quartic& u, double x, double v) {
     detail::check_quartic("quartic::core::energy", u);
     if (!std::isfinite(x) || !std::isfinite(v))
         throw detail::domain_error("quartic::core::energy", "needs a finite state; got (x, v) = (",
@@ -214,14 +206,12 @@ double energy(const Quartic& u, double x, double v)
     return E;
 }
 
-Archetype archetype_of(const Quartic& u)
-{
+Archetype archetype_of(const Quartic& u) {
     detail::check_quartic("quartic::core::archetype_of", u);
     return {sign_of(u.c4), sign_of(u.c2)};
 }
 
-Scaling scaling_of(const Quartic& u)
-{
+Scaling scaling_of(const Quartic& u) {
     detail::check_quartic("quartic::core::scaling_of", u);
     // eq:nontrivial_scaling: λ = sqrt|c2| (1 when c2 = 0), ξ = sqrt(2|c4|)/λ (1 when
     // c4 = 0), ν = ξ²/λ².
@@ -232,8 +222,7 @@ Scaling scaling_of(const Quartic& u)
     return s;
 }
 
-Quartic backbone_quartic(Archetype a)
-{
+Quartic backbone_quartic(Archetype a) {
     if (std::abs(a.sigma) > 1 || std::abs(a.gamma) > 1)
         throw detail::domain_error("quartic::core::backbone_quartic",
                                    "needs sigma, gamma in {-1, 0, +1}; got sigma =",
@@ -245,8 +234,7 @@ double backbone_energy(const Quartic& u, double E) { return scaling_of(u).nu * E
 
 double physical_energy(const Quartic& u, double eps) { return eps / scaling_of(u).nu; }
 
-double potential_minimum(const Quartic& u)
-{
+double potential_minimum(const Quartic& u) {
     detail::check_quartic("quartic::core::potential_minimum", u);
     if (u.c4 < 0) return -inf;
     if (u.c2 >= 0) return 0;
@@ -254,16 +242,14 @@ double potential_minimum(const Quartic& u)
     return -quarter_c2sq_over_c4(u);  // the bottom of the (+1,-1) wells
 }
 
-double separatrix_energy(const Quartic& u)
-{
+double separatrix_energy(const Quartic& u) {
     detail::check_quartic("quartic::core::separatrix_energy", u);
     if (u.c4 > 0 && u.c2 < 0) return 0;
     if (u.c4 < 0 && u.c2 > 0) return quarter_c2sq_over_c4(u);
     return nan;
 }
 
-std::string_view to_string(Regime r)
-{
+std::string_view to_string(Regime r) {
     switch (r) {
     case Regime::odd: return "odd";
     case Regime::even_dc: return "even_dc";
@@ -278,8 +264,7 @@ std::string_view to_string(Regime r)
 namespace {
 
 // c4 > 0: the minimum was checked, so E >= min U.
-Regime regime_class1(const Quartic& u, double E)
-{
+Regime regime_class1(const Quartic& u, double E) {
     if (E == potential_minimum(u)) return Regime::equilibrium;
     if (E > 0) return Regime::odd;
     if (E == 0) return Regime::separatrix;  // c2 < 0 here: E = 0 > min U
@@ -287,19 +272,16 @@ Regime regime_class1(const Quartic& u, double E)
 }
 
 // c4 < 0: bound only inside the (-1,+1) barriers.
-Regime regime_class2(const Quartic& u, double E)
-{
+Regime regime_class2(const Quartic& u, double E) {
     if (u.c2 <= 0 || E < 0) return Regime::unbound;
     if (E == 0) return Regime::equilibrium;
     if (E == separatrix_energy(u)) return Regime::separatrix;
     // The sign of c2² + 4 c4 E, exact, in units where neither term overflows.
     const detail::Units n = detail::units_of_energy(u, E);
-    return detail::discriminant(n.quartic(u), n.energy(E)).sign > 0 ? Regime::odd
-                                                                    : Regime::unbound;
+    return detail::discriminant(n.quartic(u), n.energy(E)).sign > 0 ? Regime::odd : Regime::unbound;
 }
 
-Regime regime_harmonic(const Quartic& u, double E)
-{
+Regime regime_harmonic(const Quartic& u, double E) {
     if (u.c2 < 0) return Regime::unbound;
     if (E == 0) return Regime::equilibrium;
     return u.c2 > 0 ? Regime::harmonic : Regime::unbound;
@@ -307,18 +289,15 @@ Regime regime_harmonic(const Quartic& u, double E)
 
 }  // namespace
 
-Classification classify(const Quartic& u, double E)
-{
+Classification classify(const Quartic& u, double E) {
     detail::check_quartic("quartic::core::classify", u);
     if (!std::isfinite(E))
-        throw detail::domain_error("quartic::core::classify", "needs a finite energy; got E =",
-                                   E);
+        throw detail::domain_error("quartic::core::classify", "needs a finite energy; got E =", E);
     const double lowest = potential_minimum(u);
     if (E < lowest)
-        throw detail::domain_error("quartic::core::classify", "energy E =", E,
-                                   "lies below the potential minimum", lowest,
-                                   "of U = c4 x^4 + c2 x^2 with c4 =", u.c4, "and c2 =", u.c2,
-                                   "(no motion exists)");
+        throw detail::domain_error(
+            "quartic::core::classify", "energy E =", E, "lies below the potential minimum", lowest,
+            "of U = c4 x^4 + c2 x^2 with c4 =", u.c4, "and c2 =", u.c2, "(no motion exists)");
     Classification c;
     c.archetype = archetype_of(u);
     if (u.c4 > 0) {

@@ -25,17 +25,17 @@ struct Scaling {
     double nu = 1;
 };
 
-double potential(const Quartic& u, double x);        // U(x)
-double force(const Quartic& u, double x);            // -U'(x)
+double potential(const Quartic& u, double x);  // U(x)
+double force(const Quartic& u, double x);      // -U'(x)
 // v²/2 + U(x), rounded once (twice when it is subnormal). Throws DomainError for a
 // non-finite input and when the energy overflows a double, naming the state.
 double energy(const Quartic& u, double x, double v);
 
-Archetype archetype_of(const Quartic& u);             // (sign c4, sign c2)
-Scaling scaling_of(const Quartic& u);                 // Appendix A
-Quartic backbone_quartic(Archetype a);                // c4 = σ/2, c2 = γ
-double backbone_energy(const Quartic& u, double E);   // ε = ν E
-double physical_energy(const Quartic& u, double eps); // E = ε / ν
+Archetype archetype_of(const Quartic& u);              // (sign c4, sign c2)
+Scaling scaling_of(const Quartic& u);                  // Appendix A
+Quartic backbone_quartic(Archetype a);                 // c4 = σ/2, c2 = γ
+double backbone_energy(const Quartic& u, double E);    // ε = ν E
+double physical_energy(const Quartic& u, double eps);  // E = ε / ν
 
 // The lowest value of U (-inf when U is unbounded below); the well bottom of (+1,-1)
 // is -c2²/(4 c4), rounded once from the exact value.

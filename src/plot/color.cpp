@@ -19,9 +19,10 @@ int hex_digit(char c) {
 }
 
 [[noreturn]] void bad_colour(std::string_view text) {
-    throw Error(fmt::format("plot::parse_color: bad colour \"{}\" (want #rrggbb, "
-                            "#rrggbbaa, #rgb or a basic name)",
-                            text));
+    throw Error(
+        fmt::format("plot::parse_color: bad colour \"{}\" (want #rrggbb, "
+                    "#rrggbbaa, #rgb or a basic name)",
+                    text));
 }
 
 Color parse_hex(std::string_view text) {
@@ -65,8 +66,11 @@ Color parse_color(std::string_view text) {
 }
 
 std::string to_hex(Color c) {
-    auto byte = [](double v) { return static_cast<int>(std::lround(std::clamp(v, 0.0, 1.0) * 255)); };
-    if (byte(c.a) == 255) return fmt::format("#{:02x}{:02x}{:02x}", byte(c.r), byte(c.g), byte(c.b));
+    auto byte = [](double v) {
+        return static_cast<int>(std::lround(std::clamp(v, 0.0, 1.0) * 255));
+    };
+    if (byte(c.a) == 255)
+        return fmt::format("#{:02x}{:02x}{:02x}", byte(c.r), byte(c.g), byte(c.b));
     return fmt::format("#{:02x}{:02x}{:02x}{:02x}", byte(c.r), byte(c.g), byte(c.b), byte(c.a));
 }
 

@@ -13,8 +13,7 @@ struct Color {
 
 // rgb(0x1f77b4) is #1f77b4, opaque unless alpha is given.
 constexpr Color rgb(std::uint32_t hex, double alpha = 1.0) {
-    return {((hex >> 16) & 0xff) / 255.0, ((hex >> 8) & 0xff) / 255.0, (hex & 0xff) / 255.0,
-            alpha};
+    return {((hex >> 16) & 0xff) / 255.0, ((hex >> 8) & 0xff) / 255.0, (hex & 0xff) / 255.0, alpha};
 }
 
 constexpr Color with_alpha(Color c, double alpha) {

@@ -35,7 +35,8 @@ Area& Axes::area(std::vector<double> x, std::vector<double> y, double baseline) 
     return std::get<Area>(artists.emplace_back(std::move(a)));
 }
 
-Bars& Axes::bars(std::vector<double> x, std::vector<double> height, double width, std::string label) {
+Bars& Axes::bars(std::vector<double> x, std::vector<double> height, double width,
+                 std::string label) {
     Bars b;
     b.x = std::move(x);
     b.height = std::move(height);
@@ -87,8 +88,8 @@ Axes& Figure::panel(int row, int col) {
 
 const Axes& Figure::panel(int row, int col) const {
     if (row < 0 || row >= rows || col < 0 || col >= cols)
-        throw Error(fmt::format("plot::Figure::panel: ({}, {}) is outside the {}x{} grid", row,
-                                col, rows, cols));
+        throw Error(fmt::format("plot::Figure::panel: ({}, {}) is outside the {}x{} grid", row, col,
+                                rows, cols));
     return panels.at(std::size_t(row) * cols + col);
 }
 
@@ -103,13 +104,27 @@ struct OwnColor {
 
 OwnColor own_color(const Artist& a) {
     return std::visit(detail::overloaded{
-                          [](const Line& x) { return OwnColor{&x.color, true}; },
-                          [](const Markers& x) { return OwnColor{&x.color, true}; },
-                          [](const Area& x) { return OwnColor{&x.color, true}; },
-                          [](const Bars& x) { return OwnColor{&x.color, true}; },
-                          [](const Text& x) { return OwnColor{&x.color, false}; },
-                          [](const RasterImage& x) { return OwnColor{&x.swatch, false}; },
-                          [](const ImageSource& x) { return OwnColor{&x.swatch, false}; },
+                          [](const Line& x) {
+                              return OwnColor{&x.color, true};
+                          },
+                          [](const Markers& x) {
+                              return OwnColor{&x.color, true};
+                          },
+                          [](const Area& x) {
+                              return OwnColor{&x.color, true};
+                          },
+                          [](const Bars& x) {
+                              return OwnColor{&x.color, true};
+                          },
+                          [](const Text& x) {
+                              return OwnColor{&x.color, false};
+                          },
+                          [](const RasterImage& x) {
+                              return OwnColor{&x.swatch, false};
+                          },
+                          [](const ImageSource& x) {
+                              return OwnColor{&x.swatch, false};
+                          },
                       },
                       a);
 }
@@ -164,10 +179,11 @@ void check_markup(std::size_t panel, std::string_view where, const std::string& 
         invalid(panel, fmt::format("{}: invalid markup \"{}\": {}", where, markup, *err));
 }
 
-void check_lengths(std::size_t panel, std::size_t artist, std::string_view kind,
-                   std::size_t nx, std::size_t ny) {
+void check_lengths(std::size_t panel, std::size_t artist, std::string_view kind, std::size_t nx,
+                   std::size_t ny) {
     if (nx != ny)
-        invalid(panel, fmt::format("artist {} ({}): x has {} values, y has {}", artist, kind, nx, ny));
+        invalid(panel,
+                fmt::format("artist {} ({}): x has {} values, y has {}", artist, kind, nx, ny));
 }
 
 void check_image(std::size_t p, std::size_t i, const Raster& im) {
@@ -177,28 +193,33 @@ void check_image(std::size_t p, std::size_t i, const Raster& im) {
 }
 
 void check_artist(std::size_t p, std::size_t i, const Artist& a) {
-    std::visit(detail::overloaded{
-                   [&](const Line& l) { check_lengths(p, i, "line", l.x.size(), l.y.size()); },
-                   [&](const Markers& m) {
-                       check_lengths(p, i, "markers", m.x.size(), m.y.size());
-                       if (m.every < 1) invalid(p, fmt::format("artist {} (markers): every = {} < 1", i, m.every));
-                   },
-                   [&](const Area& r) {
-                       check_lengths(p, i, "area", r.x.size(), r.y.size());
-                       if (!r.y2.empty()) check_lengths(p, i, "area y2", r.x.size(), r.y2.size());
-                   },
-                   [&](const Bars& b) {
-                       check_lengths(p, i, "bars", b.x.size(), b.height.size());
-                       if (!(b.width > 0)) invalid(p, fmt::format("artist {} (bars): width {} <= 0", i, b.width));
-                   },
-                   [&](const Text& t) { check_markup(p, fmt::format("artist {} (text)", i), t.markup); },
-                   [&](const RasterImage& r) { check_image(p, i, r.image); },
-                   [&](const ImageSource& src) {
-                       if (!src.render) invalid(p, fmt::format("artist {} (image source): no render function", i));
-                   },
-               },
-               a);
-    if (const std::string* label = label_of(a)) check_markup(p, fmt::format("artist {} label", i), *label);
+    std::visit(
+        detail::overloaded{
+            [&](const Line& l) { check_lengths(p, i, "line", l.x.size(), l.y.size()); },
+            [&](const Markers& m) {
+                check_lengths(p, i, "markers", m.x.size(), m.y.size());
+                if (m.every < 1)
+                    invalid(p, fmt::format("artist {} (markers): every = {} < 1", i, m.every));
+            },
+            [&](const Area& r) {
+                check_lengths(p, i, "area", r.x.size(), r.y.size());
+                if (!r.y2.empty()) check_lengths(p, i, "area y2", r.x.size(), r.y2.size());
+            },
+            [&](const Bars& b) {
+                check_lengths(p, i, "bars", b.x.size(), b.height.size());
+                if (!(b.width > 0))
+                    invalid(p, fmt::format("artist {} (bars): width {} <= 0", i, b.width));
+            },
+            [&](const Text& t) { check_markup(p, fmt::format("artist {} (text)", i), t.markup); },
+            [&](const RasterImage& r) { check_image(p, i, r.image); },
+            [&](const ImageSource& src) {
+                if (!src.render)
+                    invalid(p, fmt::format("artist {} (image source): no render function", i));
+            },
+        },
+        a);
+    if (const std::string* label = label_of(a))
+        check_markup(p, fmt::format("artist {} label", i), *label);
 }
 
 void check_axis(std::size_t p, char name, const Axis& axis) {
@@ -209,7 +230,8 @@ void check_axis(std::size_t p, char name, const Axis& axis) {
     for (const auto& t : axis.tick_labels) check_markup(p, fmt::format("{} tick label", name), t);
     if (axis.min && axis.max && !(*axis.min < *axis.max))
         invalid(p, fmt::format("{} axis: min {} is not below max {}", name, *axis.min, *axis.max));
-    if (axis.scale == Scale::log && ((axis.min && !(*axis.min > 0)) || (axis.max && !(*axis.max > 0))))
+    if (axis.scale == Scale::log &&
+        ((axis.min && !(*axis.min > 0)) || (axis.max && !(*axis.max > 0))))
         invalid(p, fmt::format("{} axis: a log axis needs positive limits", name));
 }
 
@@ -223,15 +245,18 @@ void validate(const Figure& fig) {
                                 fig.rows, fig.cols));
     if (!(fig.width_in > 0) || !(fig.height_in > 0) || !(fig.dpi > 0) ||
         fig.width_in * fig.dpi > 20000 || fig.height_in * fig.dpi > 20000)
-        throw Error(fmt::format("plot::validate: unusable size {} x {} in at {} dpi",
-                                fig.width_in, fig.height_in, fig.dpi));
-    if (!(fig.print_dpi > 0) || fig.width_in * fig.print_dpi > 20000 || fig.height_in * fig.print_dpi > 20000)
-        throw Error(fmt::format("plot::validate: unusable print_dpi {} for {} x {} in", fig.print_dpi,
-                                fig.width_in, fig.height_in));
+        throw Error(fmt::format("plot::validate: unusable size {} x {} in at {} dpi", fig.width_in,
+                                fig.height_in, fig.dpi));
+    if (!(fig.print_dpi > 0) || fig.width_in * fig.print_dpi > 20000 ||
+        fig.height_in * fig.print_dpi > 20000)
+        throw Error(fmt::format("plot::validate: unusable print_dpi {} for {} x {} in",
+                                fig.print_dpi, fig.width_in, fig.height_in));
     if (auto err = markup_error(fig.caption))
-        throw Error(fmt::format("plot::validate: caption: invalid markup \"{}\": {}", fig.caption, *err));
+        throw Error(
+            fmt::format("plot::validate: caption: invalid markup \"{}\": {}", fig.caption, *err));
     if (auto err = markup_error(fig.suptitle))
-        throw Error(fmt::format("plot::validate: suptitle: invalid markup \"{}\": {}", fig.suptitle, *err));
+        throw Error(
+            fmt::format("plot::validate: suptitle: invalid markup \"{}\": {}", fig.suptitle, *err));
     for (std::size_t p = 0; p < fig.panels.size(); ++p) {
         const Axes& ax = fig.panels[p];
         check_markup(p, "title", ax.title);
@@ -239,7 +264,8 @@ void validate(const Figure& fig) {
         check_axis(p, 'y', ax.y);
         if (ax.legend.columns < 1) invalid(p, "legend columns < 1");
         if (ax.box_aspect && !(*ax.box_aspect > 0 && std::isfinite(*ax.box_aspect)))
-            invalid(p, fmt::format("box_aspect {} is not a positive width / height", *ax.box_aspect));
+            invalid(p,
+                    fmt::format("box_aspect {} is not a positive width / height", *ax.box_aspect));
         for (std::size_t i = 0; i < ax.artists.size(); ++i) check_artist(p, i, ax.artists[i]);
     }
 }

@@ -107,7 +107,7 @@ struct Text {
 struct RasterImage {
     Raster image;
     std::optional<std::array<double, 4>> extent;
-    bool smooth = true;  // bilinear filtering when scaled
+    bool smooth = true;           // bilinear filtering when scaled
     std::string label;            // a legend entry with a swatch of this colour:
     std::optional<Color> swatch;  // unset: style.text
 };
@@ -123,7 +123,7 @@ struct RasterImage {
 //   ax.image_source([&](int w, int h) { return view.render(w, h); }, "body");
 struct ImageSource {
     std::function<Raster(int width_px, int height_px)> render;
-    bool smooth = true;  // bilinear filtering when scaled (into a PDF)
+    bool smooth = true;           // bilinear filtering when scaled (into a PDF)
     std::string label;            // a legend entry with a swatch of this colour:
     std::optional<Color> swatch;  // unset: style.text
 };
@@ -143,8 +143,16 @@ struct RefLine {
 };
 
 enum class LegendPos {
-    best, upper_right, upper_left, lower_left, lower_right,
-    center_left, center_right, lower_center, upper_center, center,
+    best,
+    upper_right,
+    upper_left,
+    lower_left,
+    lower_right,
+    center_left,
+    center_right,
+    lower_center,
+    upper_center,
+    center,
     outside_right  // beside the axes box, right of it; the layout makes room
 };
 
@@ -161,11 +169,11 @@ struct Axis {
     std::string label;
     std::optional<double> min, max;  // fixed ends; an unset end follows the data
     Scale scale = Scale::linear;
-    double margin = -1;              // < 0: style.axes.margin
-    std::vector<double> ticks;       // explicit major ticks (empty: automatic)
+    double margin = -1;                    // < 0: style.axes.margin
+    std::vector<double> ticks;             // explicit major ticks (empty: automatic)
     std::vector<std::string> tick_labels;  // markup for explicit ticks (empty: formatted)
     bool tick_labels_shown = true;
-    bool minor_ticks = false;        // linear axes; log axes always get their minors
+    bool minor_ticks = false;  // linear axes; log axes always get their minors
 };
 
 struct Axes {
@@ -175,8 +183,8 @@ struct Axes {
     Legend legend;
     std::vector<RefLine> ref_lines;
     std::vector<Artist> artists;
-    bool visible = true;        // false: the grid cell stays empty
-    bool decorations = true;    // false: no frame, ticks, tick labels (e.g. a 3D view)
+    bool visible = true;      // false: the grid cell stays empty
+    bool decorations = true;  // false: no frame, ticks, tick labels (e.g. a 3D view)
     std::optional<Color> background;
     // Width / height of the axes box: the box shrinks to it, centred in its grid cell (a
     // 3D view that must not be stretched). Unset: the box fills its cell.
@@ -187,7 +195,8 @@ struct Axes {
     Line& line(std::vector<double> x, std::vector<double> y, std::string label = {});
     Markers& markers(std::vector<double> x, std::vector<double> y, std::string label = {});
     Area& area(std::vector<double> x, std::vector<double> y, double baseline = 0);
-    Bars& bars(std::vector<double> x, std::vector<double> height, double width, std::string label = {});
+    Bars& bars(std::vector<double> x, std::vector<double> height, double width,
+               std::string label = {});
     Text& text(double x, double y, std::string markup, Coords coords = Coords::data);
     RasterImage& image(Raster image);
     ImageSource& image_source(std::function<Raster(int width_px, int height_px)> render,
@@ -207,8 +216,8 @@ struct Figure {
     Style style;
     int rows = 1;
     int cols = 1;
-    bool share_x = false;  // one x range per column; only the bottom row labels x
-    bool share_y = false;  // one y range per row; only the left column labels y
+    bool share_x = false;      // one x range per column; only the bottom row labels x
+    bool share_y = false;      // one y range per row; only the left column labels y
     std::vector<Axes> panels;  // rows × cols, row-major
 
     Figure() : panels(1) {}

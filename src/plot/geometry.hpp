@@ -25,7 +25,9 @@ struct Rect {
         return o.x >= x - tol && o.y >= y - tol && o.right() <= right() + tol &&
                o.bottom() <= bottom() + tol;
     }
-    bool contains(Point p) const { return p.x >= x && p.x <= right() && p.y >= y && p.y <= bottom(); }
+    bool contains(Point p) const {
+        return p.x >= x && p.x <= right() && p.y >= y && p.y <= bottom();
+    }
 };
 
 }  // namespace quartic::plot

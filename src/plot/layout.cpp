@@ -16,7 +16,8 @@ namespace quartic::plot {
 double AxisLayout::fraction(double v) const {
     if (scale == Scale::log) {
         if (!(v > 0)) return std::numeric_limits<double>::quiet_NaN();
-        return (std::log10(v) - std::log10(range.lo)) / (std::log10(range.hi) - std::log10(range.lo));
+        return (std::log10(v) - std::log10(range.lo)) /
+               (std::log10(range.hi) - std::log10(range.lo));
     }
     return (v - range.lo) / (range.hi - range.lo);
 }
@@ -237,13 +238,15 @@ void label_ticks(TickSet& t, Scale s, const Style& st, TextEngine& text) {
     } else {
         t.labels = format_linear_ticks(t.major, step, st.font.tick);
     }
-    for (const auto& l : t.labels) t.sizes.push_back(text.measure({l, st.font.family, st.font.tick}));
+    for (const auto& l : t.labels)
+        t.sizes.push_back(text.measure({l, st.font.family, st.font.tick}));
 }
 
 // Neighbouring labels need a gap of `gap` points along an axis of `length` points.
 bool crowded(const TickSet& t, const AxisLayout& geom, double length, bool horizontal, double gap) {
     for (std::size_t i = 1; i < t.major.size(); ++i) {
-        const double d = std::abs(geom.fraction(t.major[i]) - geom.fraction(t.major[i - 1])) * length;
+        const double d =
+            std::abs(geom.fraction(t.major[i]) - geom.fraction(t.major[i - 1])) * length;
         const double need = horizontal ? (t.sizes[i].width + t.sizes[i - 1].width) / 2
                                        : (t.sizes[i].height + t.sizes[i - 1].height) / 2;
         if (d < need + gap) return true;
@@ -267,7 +270,8 @@ TickSet make_ticks(const Axis& axis, Range r, Scale s, double length, bool horiz
         if (axis.tick_labels.empty())
             label_ticks(t, s, st, text);
         else
-            for (const auto& l : t.labels) t.sizes.push_back(text.measure({l, st.font.family, font}));
+            for (const auto& l : t.labels)
+                t.sizes.push_back(text.measure({l, st.font.family, font}));
     } else {
         // About one tick per 4 em across and 2.5 em up (labels are wider than tall).
         const double per_tick = horizontal ? 4.0 * font : 2.5 * font;
@@ -275,7 +279,8 @@ TickSet make_ticks(const Axis& axis, Range r, Scale s, double length, bool horiz
         for (;; --max_ticks) {
             t.major = filtered(auto_major(r, s, max_ticks), r);
             label_ticks(t, s, st, text);
-            if (max_ticks <= 2 || !crowded(t, geom, length, horizontal, horizontal ? 0.8 * font : 0.25 * font))
+            if (max_ticks <= 2 ||
+                !crowded(t, geom, length, horizontal, horizontal ? 0.8 * font : 0.25 * font))
                 break;
         }
     }
@@ -318,10 +323,10 @@ Shown shown_parts(const Figure& fig, std::size_t p) {
 
 // Space each panel needs around its box, split into parts that neighbours align.
 struct Decor {
-    double top = 0;          // title
+    double top = 0;  // title
     double bottom_ticks = 0, bottom_label = 0;
     double left_ticks = 0, left_label = 0;
-    double right = 0;        // outside legend
+    double right = 0;  // outside legend
     // Tick labels sticking out past the box ends.
     double over_left = 0, over_right = 0, over_top = 0, over_bottom = 0;
     TextSize title, x_label, y_label;
@@ -388,7 +393,8 @@ Decor decorations(const Figure& fig, std::size_t p, PanelWork& w, Rect box, Text
     }
     if (w.shown.x_label) {
         d.x_label_wrap = box.w;
-        d.x_label = text.measure({a.x.label, st.font.family, st.font.label, box.w, TextAlign::center});
+        d.x_label =
+            text.measure({a.x.label, st.font.family, st.font.label, box.w, TextAlign::center});
         d.bottom_label = st.axes.label_pad + d.x_label.height;
     }
     d.left_ticks = out;
@@ -400,7 +406,8 @@ Decor decorations(const Figure& fig, std::size_t p, PanelWork& w, Rect box, Text
     }
     if (w.shown.y_label) {
         d.y_label_wrap = box.h;
-        d.y_label = text.measure({a.y.label, st.font.family, st.font.label, box.h, TextAlign::center});
+        d.y_label =
+            text.measure({a.y.label, st.font.family, st.font.label, box.h, TextAlign::center});
         d.left_label = st.axes.label_pad + d.y_label.height;
     }
     // A legend inside the box loses columns until it fits across it.
@@ -418,8 +425,8 @@ Decor decorations(const Figure& fig, std::size_t p, PanelWork& w, Rect box, Text
 // ---------------------------------------------------------------- the grid
 
 struct Bands {
-    std::vector<double> left_ticks, left_label, left, right;    // per column
-    std::vector<double> top, bottom_ticks, bottom_label, bottom; // per row
+    std::vector<double> left_ticks, left_label, left, right;      // per column
+    std::vector<double> top, bottom_ticks, bottom_label, bottom;  // per row
 };
 
 Bands bands(const Figure& fig, const std::vector<PanelWork>& work) {
@@ -446,7 +453,8 @@ Bands bands(const Figure& fig, const std::vector<PanelWork>& work) {
         b.bottom_label[r] = std::max(b.bottom_label[r], d.bottom_label);
         over_bottom[r] = std::max(over_bottom[r], d.over_bottom);
     }
-    for (int c = 0; c < fig.cols; ++c) b.left[c] = std::max(b.left_ticks[c] + b.left_label[c], over_left[c]);
+    for (int c = 0; c < fig.cols; ++c)
+        b.left[c] = std::max(b.left_ticks[c] + b.left_label[c], over_left[c]);
     for (int r = 0; r < fig.rows; ++r)
         b.bottom[r] = std::max(b.bottom_ticks[r] + b.bottom_label[r], over_bottom[r]);
     return b;
@@ -463,10 +471,12 @@ constexpr double min_box = 12;  // points; boxes never shrink below this
 std::vector<Rect> place_boxes(const Figure& fig, const Bands& b, double top, double bottom) {
     const LayoutStyle& ls = fig.style.layout;
     const double W = fig.width_in * 72, H = fig.height_in * 72;
-    const double aw = std::max(min_box, (W - 2 * ls.outer_pad - sum(b.left) - sum(b.right) -
-                                         (fig.cols - 1) * ls.wspace) / fig.cols);
-    const double ah = std::max(min_box, (H - top - bottom - sum(b.top) - sum(b.bottom) -
-                                         (fig.rows - 1) * ls.hspace) / fig.rows);
+    const double aw = std::max(
+        min_box, (W - 2 * ls.outer_pad - sum(b.left) - sum(b.right) - (fig.cols - 1) * ls.wspace) /
+                     fig.cols);
+    const double ah = std::max(
+        min_box,
+        (H - top - bottom - sum(b.top) - sum(b.bottom) - (fig.rows - 1) * ls.hspace) / fig.rows);
     std::vector<double> xs(fig.cols), ys(fig.rows);
     double x = ls.outer_pad;
     for (int c = 0; c < fig.cols; ++c) {
@@ -511,12 +521,14 @@ double legend_badness(const Axes& a, const PanelLayout& pl, const Rect& r) {
             const double lower = ar.y2.empty() ? ar.baseline : ar.y2[i];
             Point top = pl.to_figure(ar.x[i], ar.y[i]), bottom = pl.to_figure(ar.x[i], lower);
             if (!std::isfinite(bottom.y)) bottom.y = pl.box.bottom();
-            if (std::isfinite(top.x) && std::isfinite(top.y) && clip_segment(top, bottom, r)) bad += 0.5;
+            if (std::isfinite(top.x) && std::isfinite(top.y) && clip_segment(top, bottom, r))
+                bad += 0.5;
         }
     };
     auto bars = [&](const Bars& b) {
         for (std::size_t i = 0; i < b.x.size(); ++i) {
-            const Point p0 = pl.to_figure(b.x[i] - b.width / 2, b.bottom.value_or(pl.y.range.lo) + b.height[i]);
+            const Point p0 =
+                pl.to_figure(b.x[i] - b.width / 2, b.bottom.value_or(pl.y.range.lo) + b.height[i]);
             const Point p1 = pl.to_figure(b.x[i] + b.width / 2, b.bottom.value_or(pl.y.range.lo));
             const Rect bar{p0.x, std::min(p0.y, p1.y), p1.x - p0.x, std::abs(p1.y - p0.y)};
             bad += bar.overlaps(r) ? 3 : 0;
@@ -526,7 +538,8 @@ double legend_badness(const Axes& a, const PanelLayout& pl, const Rect& r) {
         std::visit(overloaded{
                        [&](const Line& l) { polyline(l.x, l.y); },
                        [&](const Markers& m) {
-                           for (std::size_t i = 0; i < m.x.size(); ++i) bad += r.contains(pl.to_figure(m.x[i], m.y[i]));
+                           for (std::size_t i = 0; i < m.x.size(); ++i)
+                               bad += r.contains(pl.to_figure(m.x[i], m.y[i]));
                        },
                        area,
                        bars,
@@ -539,20 +552,22 @@ double legend_badness(const Axes& a, const PanelLayout& pl, const Rect& r) {
 }
 
 Rect legend_at(LegendPos pos, const Rect& box, double w, double h, double inset) {
-    const double left = box.x + inset, right = box.right() - inset - w, cx = box.x + (box.w - w) / 2;
-    const double top = box.y + inset, bottom = box.bottom() - inset - h, cy = box.y + (box.h - h) / 2;
+    const double left = box.x + inset, right = box.right() - inset - w,
+                 cx = box.x + (box.w - w) / 2;
+    const double top = box.y + inset, bottom = box.bottom() - inset - h,
+                 cy = box.y + (box.h - h) / 2;
     switch (pos) {
-        case LegendPos::upper_left: return {left, top, w, h};
-        case LegendPos::lower_left: return {left, bottom, w, h};
-        case LegendPos::lower_right: return {right, bottom, w, h};
-        case LegendPos::center_left: return {left, cy, w, h};
-        case LegendPos::center_right: return {right, cy, w, h};
-        case LegendPos::lower_center: return {cx, bottom, w, h};
-        case LegendPos::upper_center: return {cx, top, w, h};
-        case LegendPos::center: return {cx, cy, w, h};
-        case LegendPos::outside_right: return {box.right() + inset, box.y, w, h};
-        case LegendPos::upper_right:
-        case LegendPos::best: break;
+    case LegendPos::upper_left: return {left, top, w, h};
+    case LegendPos::lower_left: return {left, bottom, w, h};
+    case LegendPos::lower_right: return {right, bottom, w, h};
+    case LegendPos::center_left: return {left, cy, w, h};
+    case LegendPos::center_right: return {right, cy, w, h};
+    case LegendPos::lower_center: return {cx, bottom, w, h};
+    case LegendPos::upper_center: return {cx, top, w, h};
+    case LegendPos::center: return {cx, cy, w, h};
+    case LegendPos::outside_right: return {box.right() + inset, box.y, w, h};
+    case LegendPos::upper_right:
+    case LegendPos::best: break;
     }
     return {right, top, w, h};
 }
@@ -561,8 +576,8 @@ Rect place_legend(const Axes& a, const PanelLayout& pl, const LegendGeometry& g,
     if (a.legend.position != LegendPos::best)
         return legend_at(a.legend.position, pl.box, g.width, g.height, st.legend.inset);
     static constexpr LegendPos order[] = {
-        LegendPos::upper_right, LegendPos::upper_left, LegendPos::lower_left,
-        LegendPos::lower_right, LegendPos::center_right, LegendPos::center_left,
+        LegendPos::upper_right,  LegendPos::upper_left,   LegendPos::lower_left,
+        LegendPos::lower_right,  LegendPos::center_right, LegendPos::center_left,
         LegendPos::lower_center, LegendPos::upper_center, LegendPos::center};
     Rect best;
     double least = std::numeric_limits<double>::infinity();
@@ -613,14 +628,16 @@ PanelLayout finish_panel(const Figure& fig, std::size_t p, const PanelWork& w, R
         for (std::size_t i = 0; i < pl.x.major.size(); ++i) {
             const TextSize& s = w.xt.sizes[i];
             const double cx = box.x + pl.x.fraction(pl.x.major[i]) * box.w;
-            pl.x.label_boxes.push_back({cx - s.width / 2, box.bottom() + out + st.axes.tick_pad, s.width, s.height});
+            pl.x.label_boxes.push_back(
+                {cx - s.width / 2, box.bottom() + out + st.axes.tick_pad, s.width, s.height});
             extent = bounding(extent, pl.x.label_boxes.back());
         }
     if (pl.y.tick_labels_shown)
         for (std::size_t i = 0; i < pl.y.major.size(); ++i) {
             const TextSize& s = w.yt.sizes[i];
             const double cy = box.y + (1 - pl.y.fraction(pl.y.major[i])) * box.h;
-            pl.y.label_boxes.push_back({box.x - out - st.axes.tick_pad - s.width, cy - s.height / 2, s.width, s.height});
+            pl.y.label_boxes.push_back(
+                {box.x - out - st.axes.tick_pad - s.width, cy - s.height / 2, s.width, s.height});
             extent = bounding(extent, pl.y.label_boxes.back());
         }
     const Decor& d = w.decor;
@@ -639,7 +656,8 @@ PanelLayout finish_panel(const Figure& fig, std::size_t p, const PanelWork& w, R
         pl.y_label = {box.x - b.left_ticks[c] - st.axes.label_pad - d.y_label.height,
                       box.y + (box.h - d.y_label.width) / 2, d.y_label.height, d.y_label.width};
     if (!d.legend.empty()) pl.legend = place_legend(a, pl, d.legend, st);
-    for (const Rect& e : {pl.title, pl.x_label, pl.y_label, pl.legend}) extent = bounding(extent, e);
+    for (const Rect& e : {pl.title, pl.x_label, pl.y_label, pl.legend})
+        extent = bounding(extent, e);
     pl.extent = extent;
     return pl;
 }
@@ -657,7 +675,8 @@ FigureLayout layout_figure(const Figure& fig, TextEngine& text, double scale) {
     double top = st.layout.outer_pad;
     if (!fig.suptitle.empty()) {
         const double wrap = out.width - 2 * st.layout.outer_pad;
-        const TextSize s = text.measure({fig.suptitle, st.font.family, st.font.suptitle, wrap, TextAlign::center});
+        const TextSize s =
+            text.measure({fig.suptitle, st.font.family, st.font.suptitle, wrap, TextAlign::center});
         out.suptitle = {(out.width - s.width) / 2, st.layout.outer_pad, s.width, s.height};
         out.suptitle_wrap = wrap;
         top += s.height + st.layout.suptitle_pad;
@@ -666,8 +685,10 @@ FigureLayout layout_figure(const Figure& fig, TextEngine& text, double scale) {
     double bottom = st.layout.outer_pad;
     if (!fig.caption.empty()) {
         const double wrap = out.width - 2 * st.layout.outer_pad;
-        const TextSize s = text.measure({fig.caption, st.font.family, st.font.label, wrap, TextAlign::left});
-        out.caption = {st.layout.outer_pad, out.height - st.layout.outer_pad - s.height, s.width, s.height};
+        const TextSize s =
+            text.measure({fig.caption, st.font.family, st.font.label, wrap, TextAlign::left});
+        out.caption = {st.layout.outer_pad, out.height - st.layout.outer_pad - s.height, s.width,
+                       s.height};
         out.caption_wrap = wrap;
         bottom += s.height + st.layout.suptitle_pad;
     }

@@ -27,8 +27,8 @@ struct AxisLayout {
 
 struct PanelLayout {
     bool visible = true;
-    Rect box;     // the axes rectangle; artists are clipped to it
-    Rect extent;  // the box and every decoration drawn around it
+    Rect box;                              // the axes rectangle; artists are clipped to it
+    Rect extent;                           // the box and every decoration drawn around it
     Rect title, x_label, y_label, legend;  // empty when absent; y_label is the rotated text's box
     AxisLayout x, y;
     // The widths the title and axis labels were wrapped to (the renderer lays them out
@@ -45,7 +45,7 @@ struct FigureLayout {
     double scale = 1;              // PNG pixels per point (dpi / 72)
     Rect suptitle;                 // empty when absent
     double suptitle_wrap = -1;
-    Rect caption;                  // empty when absent
+    Rect caption;  // empty when absent
     double caption_wrap = -1;
     std::vector<PanelLayout> panels;  // parallel to Figure::panels
 };

@@ -11,12 +11,12 @@ std::string escape_markup(std::string_view text) {
     out.reserve(text.size());
     for (char c : text) {
         switch (c) {
-            case '&': out += "&amp;"; break;
-            case '<': out += "&lt;"; break;
-            case '>': out += "&gt;"; break;
-            case '\'': out += "&apos;"; break;
-            case '"': out += "&quot;"; break;
-            default: out += c;
+        case '&': out += "&amp;"; break;
+        case '<': out += "&lt;"; break;
+        case '>': out += "&gt;"; break;
+        case '\'': out += "&apos;"; break;
+        case '"': out += "&quot;"; break;
+        default: out += c;
         }
     }
     return out;
@@ -38,9 +38,9 @@ std::string with_minus_signs(std::string_view text) {
     std::string out;
     out.reserve(text.size() + 8);
     for (std::size_t i = 0; i < text.size(); ++i) {
-        const bool starts_number = text[i] == '-' && i + 1 < text.size() &&
-                                   (std::isdigit(static_cast<unsigned char>(text[i + 1])) ||
-                                    text[i + 1] == '.');
+        const bool starts_number =
+            text[i] == '-' && i + 1 < text.size() &&
+            (std::isdigit(static_cast<unsigned char>(text[i + 1])) || text[i + 1] == '.');
         if (starts_number)
             out += minus_sign;
         else

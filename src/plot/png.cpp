@@ -65,7 +65,8 @@ bool encode(png_structp png, png_infop info, const Job& job) {
         png_set_pHYs(png, info, ppm, ppm, PNG_RESOLUTION_METER);
     }
     png_set_compression_level(png, job.options.compression);
-    png_set_filter(png, PNG_FILTER_TYPE_BASE, job.options.sub_filter ? PNG_FILTER_SUB : PNG_ALL_FILTERS);
+    png_set_filter(png, PNG_FILTER_TYPE_BASE,
+                   job.options.sub_filter ? PNG_FILTER_SUB : PNG_ALL_FILTERS);
     png_write_info(png, info);
     for (int y = 0; y < r.height; ++y) {
         convert_row(&r.pixels[std::size_t(y) * r.width], r.width, job.alpha, job.row->data());
@@ -83,7 +84,8 @@ std::string encode_png(const Raster& raster, double dpi, const PngOptions& optio
         throw Error(fmt::format("plot::encode_png: bad raster {}x{} with {} pixels", raster.width,
                                 raster.height, raster.pixels.size()));
     if (options.compression < 0 || options.compression > 9)
-        throw Error(fmt::format("plot::encode_png: zlib level {} is not in 0..9", options.compression));
+        throw Error(
+            fmt::format("plot::encode_png: zlib level {} is not in 0..9", options.compression));
     const bool alpha = !opaque(raster);
     std::vector<png_byte> row(std::size_t(raster.width) * (alpha ? 4 : 3));
     std::string out;

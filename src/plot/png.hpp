@@ -12,7 +12,7 @@ struct PngOptions {
     // zlib level 0..9: on the paper figures level 1 writes files 3% larger than level 3
     // and takes a tenth off `quartic-report run` (measured with bench/bench_run.cpp).
     int compression = 1;
-    bool sub_filter = true; // PNG_FILTER_SUB only; false: libpng's adaptive choice of all five
+    bool sub_filter = true;  // PNG_FILTER_SUB only; false: libpng's adaptive choice of all five
 };
 
 // Unpremultiplies the ARGB32 raster into 8-bit RGB (when every pixel is opaque) or RGBA

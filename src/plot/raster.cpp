@@ -13,8 +13,7 @@ namespace {
 
 // madvise(MADV_HUGEPAGE) on the 2 MiB-aligned part of [p, p + bytes): transparent huge
 // pages where the kernel offers them on request; a hint only, ignored where it fails.
-void advise_huge_pages(void* p, std::size_t bytes)
-{
+void advise_huge_pages(void* p, std::size_t bytes) {
 #ifdef MADV_HUGEPAGE
     constexpr std::uintptr_t huge = std::uintptr_t{1} << 21;
     const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(p) + huge - 1) & ~(huge - 1);
@@ -31,8 +30,7 @@ std::uint32_t premultiply(std::uint32_t c, std::uint32_t a) { return (c * a + 12
 
 }  // namespace
 
-Raster::Raster(int w, int h, std::uint32_t fill) : width(w), height(h)
-{
+Raster::Raster(int w, int h, std::uint32_t fill) : width(w), height(h) {
     const std::size_t n = std::size_t(w) * std::size_t(h);
     pixels.reserve(n);
     advise_huge_pages(pixels.data(), n * sizeof(std::uint32_t));
@@ -45,11 +43,12 @@ Raster raster_from_gl_rgba(std::span<const std::uint8_t> rgba, int width, int he
                                 width, height));
     Raster r(width, height);
     for (int y = 0; y < height; ++y) {
-        const std::uint8_t* src = rgba.data() + 4 * std::size_t(height - 1 - y) * std::size_t(width);
+        const std::uint8_t* src =
+            rgba.data() + 4 * std::size_t(height - 1 - y) * std::size_t(width);
         for (int x = 0; x < width; ++x, src += 4) {
             const std::uint32_t a = src[3];
-            r.at(x, y) = (a << 24) | (premultiply(src[0], a) << 16) | (premultiply(src[1], a) << 8) |
-                         premultiply(src[2], a);
+            r.at(x, y) = (a << 24) | (premultiply(src[0], a) << 16) |
+                         (premultiply(src[1], a) << 8) | premultiply(src[2], a);
         }
     }
     return r;

@@ -46,7 +46,11 @@ struct PageSize {
 };
 
 PageSize size_of(const Page& page) {
-    return std::visit([](const auto& p) { return PageSize{p.width_in * 72, p.height_in * 72}; }, page);
+    return std::visit(
+        [](const auto& p) {
+            return PageSize{p.width_in * 72, p.height_in * 72};
+        },
+        page);
 }
 
 void draw_page(cairo_t* cr, cairo_surface_t* pdf, const Page& page, detail::TextEngine& text) {
@@ -69,10 +73,12 @@ Raster render_raster(const Figure& fig) {
     validate(fig);
     const int w = static_cast<int>(std::lround(fig.width_in * fig.dpi));
     const int h = static_cast<int>(std::lround(fig.height_in * fig.dpi));
-    if (w < 1 || h < 1) throw Error(fmt::format("plot::render_raster: figure of {}x{} pixels", w, h));
+    if (w < 1 || h < 1)
+        throw Error(fmt::format("plot::render_raster: figure of {}x{} pixels", w, h));
     Raster raster(w, h);
-    const detail::SurfacePtr surface(cairo_image_surface_create_for_data(
-        reinterpret_cast<unsigned char*>(raster.pixels.data()), CAIRO_FORMAT_ARGB32, w, h, raster.stride()));
+    const detail::SurfacePtr surface(
+        cairo_image_surface_create_for_data(reinterpret_cast<unsigned char*>(raster.pixels.data()),
+                                            CAIRO_FORMAT_ARGB32, w, h, raster.stride()));
     check_status(cairo_surface_status(surface.get()), "render_raster");
     {
         const detail::ContextPtr cr(cairo_create(surface.get()));
@@ -96,7 +102,8 @@ std::string render_pdf_bytes(const std::vector<Page>& pages, const PdfMetadata& 
     for (const Page& page : pages) std::visit([](const auto& p) { validate(p); }, page);
     std::string bytes;
     const PageSize first = size_of(pages.front());
-    const detail::SurfacePtr pdf(cairo_pdf_surface_create_for_stream(append_bytes, &bytes, first.w, first.h));
+    const detail::SurfacePtr pdf(
+        cairo_pdf_surface_create_for_stream(append_bytes, &bytes, first.w, first.h));
     check_status(cairo_surface_status(pdf.get()), "render_pdf_bytes");
     set_metadata(pdf.get(), meta);
     {

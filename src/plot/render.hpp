@@ -42,6 +42,7 @@ std::string render_pdf_bytes(const std::vector<Page>& pages, const PdfMetadata& 
 // The same, written with write_file_atomic (file.hpp).
 void write_png(const std::string& path, const Figure& fig, const PngOptions& options = {});
 void write_pdf(const std::string& path, const Figure& fig, const PdfMetadata& meta = {});
-void write_pdf(const std::string& path, const std::vector<Page>& pages, const PdfMetadata& meta = {});
+void write_pdf(const std::string& path, const std::vector<Page>& pages,
+               const PdfMetadata& meta = {});
 
 }  // namespace quartic::plot

@@ -11,8 +11,8 @@ namespace quartic::plot {
 namespace {
 
 [[noreturn]] void bad_value(std::string_view key, std::string_view value, std::string_view want) {
-    throw Error(fmt::format("plot::set_style_value: {}: bad value \"{}\" (want {})", key,
-                            value, want));
+    throw Error(
+        fmt::format("plot::set_style_value: {}: bad value \"{}\" (want {})", key, value, want));
 }
 
 template <class T>

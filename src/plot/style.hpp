@@ -57,20 +57,20 @@ struct LegendStyle {
     Color background = rgb(0xffffff, 224.0 / 255);  // "#ffffffe0"
     Color edge = rgb(0xc8c8c8);
     double edge_width = 0.6;
-    double padding = 4;        // inside the frame
-    double inset = 5;          // frame to axes edge
-    double handle_length = 20; // width of the sample line
-    double handle_gap = 5;     // sample to text
+    double padding = 4;         // inside the frame
+    double inset = 5;           // frame to axes edge
+    double handle_length = 20;  // width of the sample line
+    double handle_gap = 5;      // sample to text
     double row_gap = 2;
     double column_gap = 12;
     bool operator==(const LegendStyle&) const = default;
 };
 
 struct LayoutStyle {
-    double outer_pad = 6;    // figure edge to the outermost decoration
-    double wspace = 12;      // between the decorations of neighbouring columns
-    double hspace = 10;      // between neighbouring rows
-    double suptitle_pad = 8; // suptitle to the panels below it
+    double outer_pad = 6;     // figure edge to the outermost decoration
+    double wspace = 12;       // between the decorations of neighbouring columns
+    double hspace = 10;       // between neighbouring rows
+    double suptitle_pad = 8;  // suptitle to the panels below it
     bool operator==(const LayoutStyle&) const = default;
 };
 

@@ -14,7 +14,8 @@ namespace {
 
 void check(std::string_view where, const std::string& markup) {
     if (auto err = markup_error(markup))
-        throw Error(fmt::format("plot::validate(TextPage): {}: invalid markup \"{}\": {}", where, markup, *err));
+        throw Error(fmt::format("plot::validate(TextPage): {}: invalid markup \"{}\": {}", where,
+                                markup, *err));
 }
 
 std::size_t column_count(const Table& t) {
@@ -24,29 +25,33 @@ std::size_t column_count(const Table& t) {
 }  // namespace
 
 void validate(const TextPage& page) {
-    if (!(page.width_in > 2 * page.margin_in) || !(page.height_in > 2 * page.margin_in) || page.margin_in < 0)
-        throw Error(fmt::format("plot::validate(TextPage): unusable page {} x {} in with margin {} in",
-                                page.width_in, page.height_in, page.margin_in));
+    if (!(page.width_in > 2 * page.margin_in) || !(page.height_in > 2 * page.margin_in) ||
+        page.margin_in < 0)
+        throw Error(
+            fmt::format("plot::validate(TextPage): unusable page {} x {} in with margin {} in",
+                        page.width_in, page.height_in, page.margin_in));
     check("title", page.title);
     check("footer", page.footer);
     for (std::size_t b = 0; b < page.blocks.size(); ++b) {
         const std::string where = fmt::format("block {}", b);
-        std::visit(detail::overloaded{
-                       [&](const Heading& h) { check(where, h.markup); },
-                       [&](const Paragraph& p) { check(where, p.markup); },
-                       [&](const Table& t) {
-                           check(where + " caption", t.caption);
-                           for (const auto& cell : t.header) check(where + " header", cell);
-                           const std::size_t n = column_count(t);
-                           for (std::size_t r = 0; r < t.rows.size(); ++r) {
-                               if (t.rows[r].size() > n)
-                                   throw Error(fmt::format("plot::validate(TextPage): {} row {}: {} cells for {} columns",
-                                                           where, r, t.rows[r].size(), n));
-                               for (const auto& cell : t.rows[r]) check(where + " cell", cell);
-                           }
-                       },
-                   },
-                   page.blocks[b]);
+        std::visit(
+            detail::overloaded{
+                [&](const Heading& h) { check(where, h.markup); },
+                [&](const Paragraph& p) { check(where, p.markup); },
+                [&](const Table& t) {
+                    check(where + " caption", t.caption);
+                    for (const auto& cell : t.header) check(where + " header", cell);
+                    const std::size_t n = column_count(t);
+                    for (std::size_t r = 0; r < t.rows.size(); ++r) {
+                        if (t.rows[r].size() > n)
+                            throw Error(fmt::format(
+                                "plot::validate(TextPage): {} row {}: {} cells for {} columns",
+                                where, r, t.rows[r].size(), n));
+                        for (const auto& cell : t.rows[r]) check(where + " cell", cell);
+                    }
+                },
+            },
+            page.blocks[b]);
     }
 }
 
@@ -65,8 +70,12 @@ class Pager {
 
 public:
     Pager(cairo_t* cr, const TextPage& page, TextEngine& text)
-        : cr_(cr), page_(page), text_(text), left(page.margin_in * 72),
-          width((page.width_in - 2 * page.margin_in) * 72), top(page.margin_in * 72),
+        : cr_(cr),
+          page_(page),
+          text_(text),
+          left(page.margin_in * 72),
+          width((page.width_in - 2 * page.margin_in) * 72),
+          top(page.margin_in * 72),
           bottom((page.height_in - page.margin_in) * 72) {}
 
     cairo_t* cr() const { return cr_; }
@@ -107,9 +116,11 @@ private:
     void draw_footer() {
         if (page_.footer.empty()) return;
         const Style& st = page_.style;
-        PangoLayout* l = text_.layout({page_.footer, st.font.family, st.font.annotation, width, TextAlign::center});
+        PangoLayout* l = text_.layout(
+            {page_.footer, st.font.family, st.font.annotation, width, TextAlign::center});
         const TextSize s = TextEngine::size_of(l);
-        TextEngine::draw_origin(cr_, l, left, bottom + (page_.margin_in * 72 - s.height) / 2, st.text);
+        TextEngine::draw_origin(cr_, l, left, bottom + (page_.margin_in * 72 - s.height) / 2,
+                                st.text);
     }
 };
 
@@ -137,8 +148,11 @@ void space(Pager& pager, double h) {
 }
 
 TextAlign align_of(const Table& t, std::size_t c) {
-    const ColumnAlign a = c < t.align.size() ? t.align[c] : (c == 0 ? ColumnAlign::left : ColumnAlign::right);
-    return a == ColumnAlign::left ? TextAlign::left : a == ColumnAlign::center ? TextAlign::center : TextAlign::right;
+    const ColumnAlign a =
+        c < t.align.size() ? t.align[c] : (c == 0 ? ColumnAlign::left : ColumnAlign::right);
+    return a == ColumnAlign::left     ? TextAlign::left
+           : a == ColumnAlign::center ? TextAlign::center
+                                      : TextAlign::right;
 }
 
 class TableDrawer {
@@ -154,7 +168,8 @@ public:
         std::vector<double> least(n, 0);
         auto measure = [&](const std::vector<std::string>& row) {
             for (std::size_t c = 0; c < row.size(); ++c) {
-                widths_[c] = std::max(widths_[c], text_.measure(spec(row[c], -1, c)).width + 2 * hpad_);
+                widths_[c] =
+                    std::max(widths_[c], text_.measure(spec(row[c], -1, c)).width + 2 * hpad_);
                 least[c] = std::max(least[c], text_.measure(spec(row[c], 1, c)).width + 2 * hpad_);
             }
         };
@@ -168,7 +183,9 @@ public:
         if (total > pager.width) {
             const double spare = std::max(0.0, pager.width - least_total);
             for (std::size_t c = 0; c < n; ++c)
-                widths_[c] = least[c] + (total > least_total ? spare * (widths_[c] - least[c]) / (total - least_total) : 0);
+                widths_[c] = least[c] + (total > least_total ? spare * (widths_[c] - least[c]) /
+                                                                   (total - least_total)
+                                                             : 0);
         }
     }
 
@@ -203,7 +220,8 @@ private:
     void cells(const std::vector<std::string>& row) {
         double x = pager_.left;
         for (std::size_t c = 0; c < row.size(); ++c) {
-            TextEngine::draw_origin(pager_.cr(), cell_layout(row[c], c), x + hpad_, pager_.y + vpad_, st_.text);
+            TextEngine::draw_origin(pager_.cr(), cell_layout(row[c], c), x + hpad_,
+                                    pager_.y + vpad_, st_.text);
             x += widths_[c];
         }
     }
@@ -250,26 +268,35 @@ int draw_text_page(cairo_t* cr, cairo_surface_t*, const TextPage& page, TextEngi
     pager.open();
     const double body = st.font.label;
     if (!page.title.empty()) {
-        flow(pager, text.layout({page.title, st.font.family, st.font.suptitle, pager.width}), st.text);
+        flow(pager, text.layout({page.title, st.font.family, st.font.suptitle, pager.width}),
+             st.text);
         pager.y += 0.8 * body;
     }
     for (const Block& block : page.blocks) {
         std::visit(overloaded{
                        [&](const Heading& h) {
-                           PangoLayout* l = text.layout({"<b>" + h.markup + "</b>", st.font.family, st.font.title, pager.width});
+                           PangoLayout* l = text.layout({"<b>" + h.markup + "</b>", st.font.family,
+                                                         st.font.title, pager.width});
                            space(pager, 0.8 * body);
-                           pager.need(TextEngine::size_of(l).height + 2.5 * body);  // keep with what follows
+                           pager.need(TextEngine::size_of(l).height +
+                                      2.5 * body);  // keep with what follows
                            flow(pager, l, st.text);
                            pager.y += 0.3 * body;
                        },
                        [&](const Paragraph& p) {
-                           const std::string_view family = p.monospace ? mono_family : std::string_view(st.font.family);
-                           flow(pager, text.layout({p.markup, family, p.monospace ? 0.9 * body : body, pager.width}), st.text);
+                           const std::string_view family =
+                               p.monospace ? mono_family : std::string_view(st.font.family);
+                           flow(pager,
+                                text.layout({p.markup, family, p.monospace ? 0.9 * body : body,
+                                             pager.width}),
+                                st.text);
                            pager.y += 0.6 * body;
                        },
                        [&](const Table& t) {
                            if (!t.caption.empty()) {
-                               flow(pager, text.layout({t.caption, st.font.family, body, pager.width}), st.text);
+                               flow(pager,
+                                    text.layout({t.caption, st.font.family, body, pager.width}),
+                                    st.text);
                                pager.y += 0.3 * body;
                            }
                            TableDrawer(pager, t, st, text).draw();

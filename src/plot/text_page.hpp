@@ -42,13 +42,13 @@ struct Table {
 using Block = std::variant<Heading, Paragraph, Table>;
 
 struct TextPage {
-    double width_in = 8.27;   // A4
+    double width_in = 8.27;  // A4
     double height_in = 11.69;
     double margin_in = 0.9;
     std::string title;
     std::vector<Block> blocks;
-    std::string footer;       // markup, centred at the foot of every page it fills
-    Style style;              // fonts and colours; body text is style.font.label
+    std::string footer;  // markup, centred at the foot of every page it fills
+    Style style;         // fonts and colours; body text is style.font.label
 };
 
 // One entry of a multi-page PDF: a figure (one page of its own size) or a text page

@@ -79,8 +79,9 @@ double TickStep::multiple(long i) const { return decimal(i * mantissa, exponent)
 TickStep nice_step(double lo, double hi, int max_ticks) {
     check_range("nice_step", lo, hi);
     if (max_ticks < 2 || !(lo < hi))
-        throw Error(fmt::format("plot::nice_step: need lo < hi and max_ticks >= 2, got [{}, {}], {}",
-                                lo, hi, max_ticks));
+        throw Error(
+            fmt::format("plot::nice_step: need lo < hi and max_ticks >= 2, got [{}, {}], {}", lo,
+                        hi, max_ticks));
     static constexpr std::array<long, 4> mantissas{10, 20, 25, 50};
     // Start a decade below any step that could give max_ticks ticks, then widen.
     for (int e = floor_log10((hi - lo) / max_ticks) - 2;; ++e) {
@@ -124,7 +125,8 @@ long stride_count(IndexRange decades, long stride) {
 void check_log_range(const char* who, double lo, double hi) {
     check_range(who, lo, hi);
     if (!(lo > 0) || !(lo < hi))
-        throw Error(fmt::format("plot::{}: a log axis needs 0 < lo < hi, got [{}, {}]", who, lo, hi));
+        throw Error(
+            fmt::format("plot::{}: a log axis needs 0 < lo < hi, got [{}, {}]", who, lo, hi));
 }
 }  // namespace
 
@@ -193,7 +195,9 @@ int tick_decimals(double step) {
 
 namespace {
 
-bool is_zero_tick(double value, double step) { return value == 0 || std::abs(value) <= slack * std::abs(step); }
+bool is_zero_tick(double value, double step) {
+    return value == 0 || std::abs(value) <= slack * std::abs(step);
+}
 
 bool plain_form(double largest, double step) { return largest < 1e6 && tick_decimals(step) <= 4; }
 
@@ -218,7 +222,8 @@ std::string format_linear_tick(double value, double step, double font_pt) {
     return scientific(value, step, k, font_pt);
 }
 
-std::vector<std::string> format_linear_ticks(const std::vector<double>& ticks, double step, double font_pt) {
+std::vector<std::string> format_linear_ticks(const std::vector<double>& ticks, double step,
+                                             double font_pt) {
     double largest = 0;
     for (double v : ticks) largest = std::max(largest, std::abs(v));
     std::vector<std::string> out;

@@ -14,8 +14,8 @@ Camera orbit_camera(Vec3 target, double distance, double azimuth_degrees,
     double el = elevation_degrees * std::numbers::pi / 180;
     Camera c;
     c.target = target;
-    c.eye = target + Vec3{std::cos(el) * std::cos(az), std::cos(el) * std::sin(az),
-                          std::sin(el)} * distance;
+    c.eye = target +
+            Vec3{std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)} * distance;
     c.up = {0, 0, 1};
     return c;
 }
@@ -29,10 +29,9 @@ void check_camera(const Camera& c, const char* caller) {
     if (length(cross(normalize(forward), normalize(c.up))) < 1e-9)
         throw Error(where + "up is zero or parallel to the view direction");
     if (!(c.z_near > 0 && c.z_far > c.z_near && std::isfinite(c.z_far)))
-        throw Error(where + "needs 0 < z_near < z_far, got " + std::to_string(c.z_near) +
-                    ", " + std::to_string(c.z_far));
-    if (c.projection == Projection::perspective &&
-        !(c.fov_y_degrees > 0 && c.fov_y_degrees < 180))
+        throw Error(where + "needs 0 < z_near < z_far, got " + std::to_string(c.z_near) + ", " +
+                    std::to_string(c.z_far));
+    if (c.projection == Projection::perspective && !(c.fov_y_degrees > 0 && c.fov_y_degrees < 180))
         throw Error(where + "fov_y_degrees " + std::to_string(c.fov_y_degrees) +
                     " is not in (0, 180)");
     if (c.projection == Projection::orthographic &&

@@ -20,8 +20,7 @@ struct Camera {
 
 // A camera at `distance` from target, seen from azimuth (about +z, from +x) and
 // elevation (above the xy plane) in degrees, with +z up on screen.
-Camera orbit_camera(Vec3 target, double distance, double azimuth_degrees,
-                    double elevation_degrees);
+Camera orbit_camera(Vec3 target, double distance, double azimuth_degrees, double elevation_degrees);
 
 // Throws Error naming caller for a degenerate camera (eye on target, up parallel to the
 // view direction, bad angle, height or clipping distances).

@@ -14,8 +14,7 @@ struct Rgba {
 
 // 0xrrggbb as a colour, opaque unless alpha is given.
 constexpr Rgba rgba(unsigned hex, double alpha = 1.0) {
-    return {((hex >> 16) & 0xff) / 255.0, ((hex >> 8) & 0xff) / 255.0, (hex & 0xff) / 255.0,
-            alpha};
+    return {((hex >> 16) & 0xff) / 255.0, ((hex >> 8) & 0xff) / 255.0, (hex & 0xff) / 255.0, alpha};
 }
 
 inline constexpr Rgba transparent{0, 0, 0, 0};

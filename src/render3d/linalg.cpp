@@ -68,8 +68,7 @@ double determinant(const Mat3& a) {
 Mat3 inverse(const Mat3& a) {
     double det = determinant(a);
     if (!std::isfinite(det) || std::abs(det) < 1e-300)
-        throw Error("render3d::inverse: singular matrix (determinant " + std::to_string(det) +
-                    ")");
+        throw Error("render3d::inverse: singular matrix (determinant " + std::to_string(det) + ")");
     Mat3 r;
     r(0, 0) = (a(1, 1) * a(2, 2) - a(1, 2) * a(2, 1)) / det;
     r(0, 1) = (a(0, 2) * a(2, 1) - a(0, 1) * a(2, 2)) / det;

@@ -20,7 +20,8 @@ Vec3 Mesh::normal(std::uint32_t i) const {
 
 std::uint32_t Mesh::add_vertex(Vec3 p, Vec3 n) {
     n = normalize(n);
-    vertices.push_back({{float(p.x), float(p.y), float(p.z)}, {float(n.x), float(n.y), float(n.z)}});
+    vertices.push_back(
+        {{float(p.x), float(p.y), float(p.z)}, {float(n.x), float(n.y), float(n.z)}});
     return std::uint32_t(vertices.size() - 1);
 }
 
@@ -51,8 +52,7 @@ Mesh transformed(const Mesh& mesh, const Mat4& a) {
 
 void check_mesh(const Mesh& mesh, const char* caller) {
     std::string where = std::string(caller) + ": ";
-    if (mesh.vertices.empty() || mesh.indices.empty())
-        throw Error(where + "empty mesh");
+    if (mesh.vertices.empty() || mesh.indices.empty()) throw Error(where + "empty mesh");
     if (mesh.indices.size() % 3 != 0)
         throw Error(where + "index count " + std::to_string(mesh.indices.size()) +
                     " is not a multiple of 3");

@@ -17,7 +17,7 @@ extern "C" {
 
 /* One mesh to draw, already in eye coordinates through model_view. */
 typedef struct qr3d_draw {
-    const float* vertices;  /* vertex_count * 6: position xyz, normal xyz */
+    const float* vertices; /* vertex_count * 6: position xyz, normal xyz */
     uint32_t vertex_count;
     const uint32_t* indices; /* index_count, three per triangle */
     uint32_t index_count;
@@ -26,23 +26,23 @@ typedef struct qr3d_draw {
     float color[4];         /* straight RGBA */
     float specular;
     float shininess;
-    int32_t translucent;    /* blended, no depth writes, back faces first */
-    int32_t mirrored;       /* model_view has det < 0: clockwise is the front */
-    int32_t closed;         /* a closed surface: back faces may be culled */
+    int32_t translucent; /* blended, no depth writes, back faces first */
+    int32_t mirrored;    /* model_view has det < 0: clockwise is the front */
+    int32_t closed;      /* a closed surface: back faces may be culled */
 } qr3d_draw;
 
 typedef struct qr3d_light {
-    float direction[3];     /* eye coordinates, unit, towards the light */
+    float direction[3]; /* eye coordinates, unit, towards the light */
     float color[3];
 } qr3d_light;
 
 typedef struct qr3d_frame {
-    uint32_t abi_version;   /* QR3D_ABI_VERSION */
+    uint32_t abi_version; /* QR3D_ABI_VERSION */
     int32_t width, height;
-    int32_t samples;        /* 1: no multisampling */
-    float projection[16];   /* eye -> clip */
-    int32_t orthographic;   /* the view direction is constant */
-    float background[4];    /* straight RGBA */
+    int32_t samples;      /* 1: no multisampling */
+    float projection[16]; /* eye -> clip */
+    int32_t orthographic; /* the view direction is constant */
+    float background[4];  /* straight RGBA */
     float ambient[3];
     int32_t light_count;
     qr3d_light lights[QR3D_MAX_LIGHTS];

@@ -51,9 +51,9 @@ struct Scene {
 };
 
 struct RenderOptions {
-    int width = 800;   // pixels, 1..16384
+    int width = 800;  // pixels, 1..16384
     int height = 600;
-    int samples = 4;   // multisampling: 1 (off), 2, 4 or 8, within what the driver offers
+    int samples = 4;  // multisampling: 1 (off), 2, 4 or 8, within what the driver offers
 };
 
 }  // namespace quartic::render3d

@@ -23,8 +23,8 @@ void require_length(double v, const char* caller, const char* name) {
 
 void require_count(int n, int least, const char* caller, const char* name) {
     require(n >= least && n <= 4096, caller,
-            std::string(name) + " " + std::to_string(n) + " is not in " +
-                std::to_string(least) + "..4096");
+            std::string(name) + " " + std::to_string(n) + " is not in " + std::to_string(least) +
+                "..4096");
 }
 
 // One face of a box: normal n, in-plane axes u, v with u x v = n.

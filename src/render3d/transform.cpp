@@ -36,8 +36,7 @@ Mat4 rotation(Vec3 axis, double angle) { return affine(rotation3(axis, angle)); 
 
 Mat3 rotation_between(Vec3 from, Vec3 to) {
     Vec3 a = normalize(from), b = normalize(to);
-    if (length(a) == 0 || length(b) == 0)
-        throw Error("render3d::rotation_between: zero direction");
+    if (length(a) == 0 || length(b) == 0) throw Error("render3d::rotation_between: zero direction");
     Vec3 axis = cross(a, b);
     double s = length(axis), c = dot(a, b);
     if (s > 1e-12) return rotation3(axis, std::atan2(s, c));

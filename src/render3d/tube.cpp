@@ -39,8 +39,8 @@ std::vector<PathFrame> transport_frames(const std::vector<Vec3>& path) {
     }
     frames[0].normal = perpendicular(frames[0].tangent);
     for (std::size_t i = 1; i < n; ++i) {
-        Vec3 carried = rotation_between(frames[i - 1].tangent, frames[i].tangent) *
-                       frames[i - 1].normal;
+        Vec3 carried =
+            rotation_between(frames[i - 1].tangent, frames[i].tangent) * frames[i - 1].normal;
         // Remove the drift so the frame stays orthonormal.
         Vec3 t = frames[i].tangent;
         frames[i].normal = normalize(carried - t * dot(carried, t));
@@ -54,11 +54,9 @@ std::vector<PathFrame> transport_frames(const std::vector<Vec3>& path) {
 // binormal x tangent = normal.
 Mesh tube(const std::vector<Vec3>& path, double radius, int segments, bool caps) {
     if (!(std::isfinite(radius) && radius > 0))
-        throw Error("render3d::tube: radius " + std::to_string(radius) +
-                    " must be finite and > 0");
+        throw Error("render3d::tube: radius " + std::to_string(radius) + " must be finite and > 0");
     if (segments < 3 || segments > 4096)
-        throw Error("render3d::tube: segments " + std::to_string(segments) +
-                    " is not in 3..4096");
+        throw Error("render3d::tube: segments " + std::to_string(segments) + " is not in 3..4096");
     std::vector<PathFrame> frames = transport_frames(path);
     const double two_pi = 2 * std::numbers::pi;
     Mesh m;
@@ -83,7 +81,8 @@ Mesh tube(const std::vector<Vec3>& path, double radius, int segments, bool caps)
             Vec3 n = end ? f.tangent : -f.tangent;
             std::uint32_t centre = m.add_vertex(f.point, n);
             std::uint32_t first = std::uint32_t(m.vertices.size());
-            for (int j = 0; j < segments; ++j) m.add_vertex(f.point + ring_offset(f, j) * radius, n);
+            for (int j = 0; j < segments; ++j)
+                m.add_vertex(f.point + ring_offset(f, j) * radius, n);
             for (int j = 0; j < segments; ++j) {
                 std::uint32_t a = first + j, b = first + (j + 1) % segments;
                 if (end)

@@ -66,8 +66,7 @@ FigureSettings read_figure(MapReader& top, const std::optional<ExperimentSpec>& 
     return s;
 }
 
-const YamlReadOptions experiment_yaml{std::uintmax_t{1} << 20, 64, 20,
-                                      "a mapping with 'kind'"};
+const YamlReadOptions experiment_yaml{std::uintmax_t{1} << 20, 64, 20, "a mapping with 'kind'"};
 
 }  // namespace
 
@@ -84,12 +83,18 @@ const KeyTable<FigureSettings>& FigureSettings::keys() {
         {"caption", &S::caption, Bounds::any(),
          "set below the figure on its page of the report (`--paper`)"},
         {"author", &S::author, Bounds::any(), "PDF metadata"},
-        {"size", {}, Bounds::any(),
-         "each 1 to 40 inches; at most 16384 pixels per side at `dpi`", "`[width_in, height_in]`",
+        {"size",
+         {},
+         Bounds::any(),
+         "each 1 to 40 inches; at most 16384 pixels per side at `dpi`",
+         "`[width_in, height_in]`",
          "per kind, below"},
         {"dpi", &S::dpi, Bounds::closed(30, 600)},
-        {"style", {}, Bounds::any(),
-         "a style sheet file, relative to the experiment file's directory; it must exist", "path",
+        {"style",
+         {},
+         Bounds::any(),
+         "a style sheet file, relative to the experiment file's directory; it must exist",
+         "path",
          "none"},
         {"tolerance", &S::tolerance, Bounds::above_up_to(0, 1),
          "the pass/fail threshold of numerical checks (series against RK4; for `spacecraft`, "
@@ -101,8 +106,8 @@ const KeyTable<FigureSettings>& FigureSettings::keys() {
 Experiment experiment_from_yaml(const YamlNode& root, const fs::path& file) {
     Diagnostics diag(file.string(), experiment_yaml.max_errors);
     if (!root.is_mapping()) {
-        diag.error(root.position,
-                   fmt::format("expected {}, got {}", experiment_yaml.expected_root, describe(root)));
+        diag.error(root.position, fmt::format("expected {}, got {}", experiment_yaml.expected_root,
+                                              describe(root)));
         diag.throw_if_any();
     }
     Experiment e;

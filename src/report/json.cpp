@@ -98,8 +98,8 @@ void write(std::string& out, const Json& j, int indent, int depth);
 // One container: inline when its members are scalars, one member a line otherwise.
 // `item` writes the i-th member.
 template <class Items, class WriteItem>
-void write_container(std::string& out, const Items& items, char open, char close,
-                     int indent, int depth, WriteItem item) {
+void write_container(std::string& out, const Items& items, char open, char close, int indent,
+                     int depth, WriteItem item) {
     out += open;
     if (items.empty()) {
         out += close;
@@ -167,8 +167,7 @@ Json harmonics_json(const std::vector<core::Harmonic>& hs) {
     return list;
 }
 
-Json spectral_params_json(const core::SpectralParams& p,
-                          const std::vector<core::Harmonic>& hs) {
+Json spectral_params_json(const core::SpectralParams& p, const std::vector<core::Harmonic>& hs) {
     const bool bound = p.kind.regime != core::Regime::unbound;
     // A value of the motion's spectrum: null where there is no motion.
     auto spectral = [bound](double x) { return bound ? Json(x) : Json(); };

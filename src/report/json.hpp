@@ -31,8 +31,8 @@ public:
     Json(std::nullptr_t) {}
     Json(bool b) : value_(b) {}
     template <class I>
-        requires(std::is_integral_v<I> && !std::is_same_v<I, bool>)
-    Json(I i) : value_(static_cast<std::int64_t>(i)) {}
+    requires(std::is_integral_v<I> && !std::is_same_v<I, bool>) Json(I i)
+        : value_(static_cast<std::int64_t>(i)) {}
     Json(double d) : value_(d) {}
     Json(std::string s) : value_(std::move(s)) {}
     Json(std::string_view s) : value_(std::string(s)) {}
@@ -53,8 +53,7 @@ public:
     const auto& variant() const { return value_; }
 
 private:
-    std::variant<std::nullptr_t, bool, std::int64_t, double, std::string, Array, Object>
-        value_;
+    std::variant<std::nullptr_t, bool, std::int64_t, double, std::string, Array, Object> value_;
 };
 
 // "{:.17g}", or "null" for NaN and ±inf: enough digits that reading it back gives the
@@ -79,8 +78,7 @@ Json harmonics_json(const std::vector<core::Harmonic>& hs);
 // zeta, Omega_L, k, T, Omega0, kappa, dc, harmonics. In the unbound regime, where no
 // motion and so no spectrum exists, class, Omega_L, k, T, Omega0, kappa, dc and
 // harmonics are null.
-Json spectral_params_json(const core::SpectralParams& p,
-                          const std::vector<core::Harmonic>& hs);
+Json spectral_params_json(const core::SpectralParams& p, const std::vector<core::Harmonic>& hs);
 
 // The object `quartic-report spacecraft` prints: E, L2, C1, C3, T, Omega0, branch, and
 // axes in the user's order, each {axis, class, regime, parity, dc, harmonics}.

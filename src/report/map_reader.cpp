@@ -144,8 +144,7 @@ std::optional<std::vector<double>> read_numbers(const Field& f,
     std::vector<double> values;
     for (std::size_t i = 0; i < names.size(); ++i) {
         const YamlNode& item = f.node->items[i];
-        const Field element{&item, item.position,
-                            fmt::format("the {} in {}", names[i], f.subject)};
+        const Field element{&item, item.position, fmt::format("the {} in {}", names[i], f.subject)};
         if (const auto v = read_number(element, b, diag)) values.push_back(*v);
     }
     if (values.size() != names.size()) return std::nullopt;

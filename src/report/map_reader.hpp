@@ -30,7 +30,9 @@ struct Bounds {
 
     static Bounds any() { return {}; }
     static Bounds closed(double lo, double hi) { return {lo, hi, false, false}; }
-    static Bounds above(double lo) { return {lo, std::numeric_limits<double>::infinity(), true, false}; }
+    static Bounds above(double lo) {
+        return {lo, std::numeric_limits<double>::infinity(), true, false};
+    }
     // lo < x <= hi
     static Bounds above_up_to(double lo, double hi) { return {lo, hi, true, false}; }
 

@@ -60,10 +60,12 @@ plot::TextPage metrics_page(const std::vector<Rendered>& figures) {
         tables.push_back(std::move(table));
     }
     if (count == 0) {
-        page.blocks.push_back(plot::Paragraph{"No figure in this report carries a validation metric."});
+        page.blocks.push_back(
+            plot::Paragraph{"No figure in this report carries a validation metric."});
         return page;
     }
-    page.blocks.push_back(plot::Paragraph{fmt::format("{} of {} comparisons within tolerance.", count - failed, count)});
+    page.blocks.push_back(plot::Paragraph{
+        fmt::format("{} of {} comparisons within tolerance.", count - failed, count)});
     for (auto& block : tables) page.blocks.push_back(std::move(block));
     return page;
 }
@@ -76,9 +78,13 @@ Formats parse_formats(const std::string& text) {
     while (start <= text.size()) {
         const std::size_t comma = std::min(text.find(',', start), text.size());
         const std::string item = text.substr(start, comma - start);
-        if (item == "png") f.png = true;
-        else if (item == "pdf") f.pdf = true;
-        else throw std::invalid_argument(fmt::format("expected png, pdf or png,pdf, got '{}'", text));
+        if (item == "png")
+            f.png = true;
+        else if (item == "pdf")
+            f.pdf = true;
+        else
+            throw std::invalid_argument(
+                fmt::format("expected png, pdf or png,pdf, got '{}'", text));
         start = comma + 1;
     }
     return f;
@@ -107,8 +113,9 @@ std::vector<OutputFile> render_outputs(const Rendered& r, Formats formats) {
     std::vector<OutputFile> files;
     if (formats.png) files.push_back({e.name + ".png", plot::render_png_bytes(r.built.figure)});
     if (formats.pdf)
-        files.push_back({e.name + ".pdf",
-                         plot::render_pdf_bytes(r.built.figure, metadata(e.figure.title, e.figure.author))});
+        files.push_back(
+            {e.name + ".pdf",
+             plot::render_pdf_bytes(r.built.figure, metadata(e.figure.title, e.figure.author))});
     files.push_back({e.name + ".json", figure_json(r)});
     return files;
 }
@@ -129,8 +136,10 @@ void write_report_pdf(const std::vector<Rendered>& figures, const std::filesyste
         }
         pages.push_back(std::move(fig));
     }
-    const std::string author = figures.empty() ? std::string() : figures.front().experiment.figure.author;
-    plot::write_pdf(file.string(), pages, metadata("quartic-report: figures and validation", author));
+    const std::string author =
+        figures.empty() ? std::string() : figures.front().experiment.figure.author;
+    plot::write_pdf(file.string(), pages,
+                    metadata("quartic-report: figures and validation", author));
 }
 
 }  // namespace quartic::report

@@ -32,7 +32,7 @@ Rendered build_experiment(const Experiment& e);
 std::string figure_json(const Rendered& r);
 
 struct OutputFile {
-    std::string name;   // NAME.png, NAME.pdf, NAME.json
+    std::string name;  // NAME.png, NAME.pdf, NAME.json
     std::string bytes;
 };
 

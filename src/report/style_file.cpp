@@ -27,13 +27,16 @@ std::vector<std::string> known_keys(bool groups) {
 
 std::string unknown_key_message(const std::string& key, const std::vector<std::string>& allowed) {
     if (auto near = closest_name(key, allowed))
-        return fmt::format("expected a style key, got unknown key '{}' (did you mean '{}'?)", key, *near);
+        return fmt::format("expected a style key, got unknown key '{}' (did you mean '{}'?)", key,
+                           *near);
     return fmt::format("expected a style key, got unknown key '{}'", key);
 }
 
-void apply_scalar(plot::Style& style, const std::string& key, const YamlNode& value, Diagnostics& diag) {
+void apply_scalar(plot::Style& style, const std::string& key, const YamlNode& value,
+                  Diagnostics& diag) {
     if (!value.is_scalar()) {
-        diag.error(value.position, fmt::format("expected a value for '{}', got {}", key, describe(value)));
+        diag.error(value.position,
+                   fmt::format("expected a value for '{}', got {}", key, describe(value)));
         return;
     }
     try {
@@ -54,13 +57,15 @@ void apply_cycle(plot::Style& style, const YamlNode& value, Diagnostics& diag) {
         colours.push_back(item.text);
     }
     if (!value.is_sequence() || colours.empty()) {
-        diag.error(value.position, fmt::format("expected a list of colours for 'cycle', got {}", describe(value)));
+        diag.error(value.position,
+                   fmt::format("expected a list of colours for 'cycle', got {}", describe(value)));
         return;
     }
     try {
         plot::set_style_list(style, "cycle", colours);
     } catch (const plot::Error& e) {
-        diag.error(value.position, fmt::format("expected a list of colours for 'cycle' ({})", e.what()));
+        diag.error(value.position,
+                   fmt::format("expected a list of colours for 'cycle' ({})", e.what()));
     }
 }
 
@@ -71,7 +76,8 @@ void apply_group(plot::Style& style, const YamlEntry& group, Diagnostics& diag) 
         if (std::find(keys.begin(), keys.end(), key) == keys.end()) {
             std::vector<std::string> members;
             for (const std::string& k : keys)
-                if (k.starts_with(group.key + ".")) members.push_back(k.substr(group.key.size() + 1));
+                if (k.starts_with(group.key + "."))
+                    members.push_back(k.substr(group.key.size() + 1));
             diag.error(entry.key_position, unknown_key_message(entry.key, members));
             continue;
         }
@@ -88,15 +94,21 @@ plot::Style load_style(const std::filesystem::path& file) {
     Diagnostics diag(file.string());
     plot::Style style;
     if (!root.is_mapping()) {
-        diag.error(root.position, fmt::format("expected a mapping of style keys, got {}", describe(root)));
+        diag.error(root.position,
+                   fmt::format("expected a mapping of style keys, got {}", describe(root)));
         diag.throw_if_any();
     }
     const std::vector<std::string> groups = known_keys(true);
     for (const YamlEntry& entry : root.entries) {
-        if (entry.key == "cycle") apply_cycle(style, entry.value, diag);
+        if (entry.key == "cycle")
+            apply_cycle(style, entry.value, diag);
         else if (std::find(groups.begin(), groups.end(), entry.key) != groups.end()) {
-            if (entry.value.is_mapping()) apply_group(style, entry, diag);
-            else diag.error(entry.value.position, fmt::format("expected a mapping under '{}', got {}", entry.key, describe(entry.value)));
+            if (entry.value.is_mapping())
+                apply_group(style, entry, diag);
+            else
+                diag.error(entry.value.position,
+                           fmt::format("expected a mapping under '{}', got {}", entry.key,
+                                       describe(entry.value)));
         } else if (entry.key == "background" || entry.key == "text") {
             apply_scalar(style, entry.key, entry.value, diag);
         } else {
@@ -109,7 +121,8 @@ plot::Style load_style(const std::filesystem::path& file) {
         const YamlNode* font = root.find("font");
         const YamlNode* family = font ? font->find("family") : nullptr;
         diag.error(family ? family->position : Position{},
-                   fmt::format("expected a font family installed on this machine, got '{}'", style.font.family));
+                   fmt::format("expected a font family installed on this machine, got '{}'",
+                               style.font.family));
     }
     diag.throw_if_any();
     return style;

@@ -22,7 +22,8 @@ std::size_t utf8_length(std::string_view text, std::size_t i) {
     unsigned lo = 0x80, hi = 0xBF;  // the allowed range of the second byte
     std::size_t n = 0;
     if (c < 0x80) return 1;
-    if (c >= 0xC2 && c <= 0xDF) n = 2;
+    if (c >= 0xC2 && c <= 0xDF)
+        n = 2;
     else if (c >= 0xE0 && c <= 0xEF) {
         n = 3;
         if (c == 0xE0) lo = 0xA0;  // overlong
@@ -72,8 +73,8 @@ Position LineIndex::at_mark(int line, int byte_column) const {
 std::size_t LineIndex::offset_of_mark(int line, int byte_column) const {
     if (line < 0 || byte_column < 0 || static_cast<std::size_t>(line) >= starts_.size())
         return text_.size();
-    return std::min(text_.size(),
-                    starts_[static_cast<std::size_t>(line)] + static_cast<std::size_t>(byte_column));
+    return std::min(text_.size(), starts_[static_cast<std::size_t>(line)] +
+                                      static_cast<std::size_t>(byte_column));
 }
 
 bool quote_is_closed(std::string_view text, std::size_t open) {

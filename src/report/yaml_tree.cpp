@@ -73,7 +73,8 @@ public:
     void OnScalar(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t,
                   const std::string& value) override {
         check_tag(mark, tag);
-        if (tag == "!" && !detail::quote_is_closed(text_, lines_.offset_of_mark(mark.line, mark.column)))
+        if (tag == "!" &&
+            !detail::quote_is_closed(text_, lines_.offset_of_mark(mark.line, mark.column)))
             error(mark, fmt::format("expected valid YAML, got {}", unclosed_quote));
         add(YamlNode{YamlNode::Type::scalar, at(mark), value, tag == "?", {}, {}});
     }
@@ -145,7 +146,8 @@ private:
 
     void add_entry(Open& map, YamlNode key, YamlNode value) {
         if (!key.is_scalar()) {
-            diag_.error(key.position, fmt::format("expected a key (a name), got {}", describe(key)));
+            diag_.error(key.position,
+                        fmt::format("expected a key (a name), got {}", describe(key)));
             if (diag_.full()) throw StopParse{};
             return;
         }
@@ -176,15 +178,18 @@ std::string syntax_error(const std::string& msg) {
     static const std::pair<std::string_view, std::string_view> said[] = {
         {"end of sequence flow not found", "a [ list that is not closed with ']'"},
         {"end of map flow not found", "a { mapping that is not closed with '}'"},
-        {"end of map not found", "text where a key or the end of the mapping should be "
-                                 "(check the indentation)"},
-        {"end of sequence not found", "text where a '- ' item or the end of the list should be "
-                                      "(check the indentation)"},
+        {"end of map not found",
+         "text where a key or the end of the mapping should be "
+         "(check the indentation)"},
+        {"end of sequence not found",
+         "text where a '- ' item or the end of the list should be "
+         "(check the indentation)"},
         {"unknown token", "a character that cannot start a value ('@' and '`' are reserved)"},
         {"illegal map value", "a ':' where no value can start (check the indentation)"},
         {"illegal map key", "a key where none can start"},
-        {"illegal block entry", "a '- ' list item where none can start (check the "
-                                "indentation)"},
+        {"illegal block entry",
+         "a '- ' list item where none can start (check the "
+         "indentation)"},
         {"illegal EOF in scalar", unclosed_quote},
         {"illegal flow end", "a ']' or '}' that closes nothing"},
         {"the referenced anchor is not defined", "an alias to an undefined anchor"},
@@ -217,9 +222,10 @@ void run_parser(std::string_view text, TreeBuilder& builder, const detail::LineI
 bool check_text(std::string_view text, const detail::LineIndex& lines,
                 const YamlReadOptions& options, Diagnostics& diag) {
     if (text.size() > options.max_bytes) {
-        diag.error(fmt::format("expected a file of at most {} bytes (experiment files are at "
-                               "most 1 MiB), got {} bytes",
-                               options.max_bytes, text.size()));
+        diag.error(
+            fmt::format("expected a file of at most {} bytes (experiment files are at "
+                        "most 1 MiB), got {} bytes",
+                        options.max_bytes, text.size()));
         return false;
     }
     if (detail::is_blank(text)) {
@@ -266,9 +272,10 @@ YamlNode read_yaml_file(const std::filesystem::path& path, const YamlReadOptions
     } else if (!fs::is_regular_file(status)) {
         diag.error("expected a YAML file, got a special file (not a regular file)");
     } else if (const auto size = fs::file_size(path, ec); !ec && size > options.max_bytes) {
-        diag.error(fmt::format("expected a file of at most {} bytes (experiment files are at "
-                               "most 1 MiB), got {} bytes",
-                               options.max_bytes, size));
+        diag.error(
+            fmt::format("expected a file of at most {} bytes (experiment files are at "
+                        "most 1 MiB), got {} bytes",
+                        options.max_bytes, size));
     }
     diag.throw_if_any();
 

@@ -24,9 +24,9 @@ struct YamlNode {
     enum class Type { null, scalar, sequence, mapping };
 
     Type type = Type::null;
-    Position position;       // where the node starts (for a null value: the next token)
-    std::string text;        // scalar content
-    bool plain = true;       // scalar written without quotes (and not a block scalar)
+    Position position;               // where the node starts (for a null value: the next token)
+    std::string text;                // scalar content
+    bool plain = true;               // scalar written without quotes (and not a block scalar)
     std::vector<YamlNode> items;     // sequence
     std::vector<YamlEntry> entries;  // mapping, in file order, keys unique
 
@@ -59,8 +59,8 @@ std::string describe(const YamlNode& node);
 
 struct YamlReadOptions {
     std::uintmax_t max_bytes = std::uintmax_t{1} << 20;  // files are at most 1 MiB
-    int max_depth = 64;            // nesting levels of lists and mappings
-    std::size_t max_errors = 20;   // diagnostics per file
+    int max_depth = 64;                                  // nesting levels of lists and mappings
+    std::size_t max_errors = 20;                         // diagnostics per file
     // What the document must be, for the "empty file" messages.
     std::string expected_root = "a YAML mapping";
 };
@@ -71,7 +71,6 @@ YamlNode parse_yaml(std::string_view text, const std::string& file,
                     const YamlReadOptions& options = {});
 
 // Checks the path (exists, regular file, size), reads it and parses it.
-YamlNode read_yaml_file(const std::filesystem::path& path,
-                        const YamlReadOptions& options = {});
+YamlNode read_yaml_file(const std::filesystem::path& path, const YamlReadOptions& options = {});
 
 }  // namespace quartic::report

@@ -47,7 +47,8 @@ Csv parse_csv(const std::string& text) {
     if (start == std::string::npos || !text.ends_with('\n'))
         throw std::runtime_error("CSV without complete lines");
     csv.header = text.substr(0, start);
-    const auto width = static_cast<std::size_t>(std::count(csv.header.begin(), csv.header.end(), ',')) + 1;
+    const auto width =
+        static_cast<std::size_t>(std::count(csv.header.begin(), csv.header.end(), ',')) + 1;
     for (++start; start < text.size();) {
         const std::size_t end = text.find('\n', start);
         std::vector<double> row;

@@ -61,9 +61,9 @@ TEST_CASE("a flag given twice", "[cli][bad]") {
 }
 
 TEST_CASE("numbers that are not finite doubles", "[cli][bad]") {
-    for (const std::string bad : {"abc", "nan", "NaN", "inf", "-inf", "infinity", "1e999",
-                                  "-1e999", "1e-999", "1.5x", " 1", "1 ", "", "0x10", "1,2",
-                                  "--1", "++1", "1e", "."}) {
+    for (const std::string bad :
+         {"abc", "nan", "NaN", "inf", "-inf", "infinity", "1e999", "-1e999", "1e-999", "1.5x", " 1",
+          "1 ", "", "0x10", "1,2", "--1", "++1", "1e", "."}) {
         INFO("value '" << bad << "'");
         check_refused(params("1", "1", bad), "--epsilon");
         check_refused({"params", "--c4", bad, "--c2", "1", "--energy", "1"}, "--c4");
@@ -86,8 +86,8 @@ TEST_CASE("the backbone and the physical form at once", "[cli][bad]") {
                   "--c4");
     check_refused({"params", "--c4", "1", "--c2", "1", "--energy", "1", "--epsilon", "1"},
                   "--energy");
-    check_refused({"solve", "--sigma", "1", "--gamma", "0", "--c2", "1", "--x0", "1", "--v0",
-                   "0", "--t", "1"},
+    check_refused({"solve", "--sigma", "1", "--gamma", "0", "--c2", "1", "--x0", "1", "--v0", "0",
+                   "--t", "1"},
                   "--c2");
 }
 
@@ -99,8 +99,7 @@ TEST_CASE("an energy below the potential minimum", "[cli][bad]") {
     check_refused(params("0", "1", "-0.1"), "--epsilon");
     // U = x^4 - 2x^2: minimum -1 at x = ±1.
     check_refused({"params", "--c4", "1", "--c2", "-2", "--energy", "-1.5"}, "--energy");
-    check_refused({"solve", "--c4", "1", "--c2", "-2", "--energy", "-1.5", "--t", "1"},
-                  "--energy");
+    check_refused({"solve", "--c4", "1", "--c2", "-2", "--energy", "-1.5", "--t", "1"}, "--energy");
 }
 
 TEST_CASE("tol: outside (0, 1) is refused", "[cli][bad]") {
@@ -144,8 +143,8 @@ TEST_CASE("solve without times, with bad times, sample counts or steps", "[cli][
     // The initial state needs both halves, and excludes the energy.
     check_refused({"solve", "--sigma", "1", "--gamma", "1", "--x0", "1", "--t", "1"}, "--v0");
     check_refused({"solve", "--sigma", "1", "--gamma", "1", "--v0", "1", "--t", "1"}, "--x0");
-    check_refused({"solve", "--sigma", "1", "--gamma", "1", "--epsilon", "1", "--x0", "1",
-                   "--v0", "0", "--t", "1"},
+    check_refused({"solve", "--sigma", "1", "--gamma", "1", "--epsilon", "1", "--x0", "1", "--v0",
+                   "0", "--t", "1"},
                   "--x0");
 }
 
@@ -156,9 +155,11 @@ TEST_CASE("solve refuses unbound motion and says so", "[cli][bad]") {
         CHECK(r.err.find("unbound") != std::string::npos);
     };
     // (-1,+1) above the barrier top 1/2, and the runaway archetypes.
-    unbound({"solve", "--sigma", "-1", "--gamma", "1", "--epsilon", "0.7", "--t", "1"}, "--epsilon");
+    unbound({"solve", "--sigma", "-1", "--gamma", "1", "--epsilon", "0.7", "--t", "1"},
+            "--epsilon");
     unbound({"solve", "--sigma", "0", "--gamma", "-1", "--epsilon", "1", "--t", "1"}, "--epsilon");
-    unbound({"solve", "--sigma", "-1", "--gamma", "-1", "--epsilon", "-1", "--t", "1"}, "--epsilon");
+    unbound({"solve", "--sigma", "-1", "--gamma", "-1", "--epsilon", "-1", "--t", "1"},
+            "--epsilon");
     unbound({"solve", "--c4", "-0.5", "--c2", "1", "--energy", "0.7", "--t", "1"}, "--energy");
     // Below the barrier top but outside the barriers at q = ±1.
     unbound({"solve", "--sigma", "-1", "--gamma", "1", "--x0", "1.5", "--v0", "0", "--t", "1"},

@@ -27,7 +27,8 @@ TEST_CASE("help: each subcommand lists its flags", "[cli]") {
     const auto params = run({"params", "--help"});
     CHECK(params.status == 0);
     CHECK(params.err.empty());
-    for (const char* flag : {"--sigma", "--gamma", "--epsilon", "--c4", "--c2", "--energy", "--tol"})
+    for (const char* flag :
+         {"--sigma", "--gamma", "--epsilon", "--c4", "--c2", "--energy", "--tol"})
         CHECK(params.out.find(flag) != std::string::npos);
 
     const auto solve = run({"solve", "--help"});

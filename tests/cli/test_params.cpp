@@ -32,8 +32,8 @@ YAML::Node params_json(const Args& flags) {
 }
 
 YAML::Node backbone(int sigma, int gamma, const std::string& eps, Args extra = {}) {
-    Args flags = {"--sigma", std::to_string(sigma), "--gamma", std::to_string(gamma),
-                  "--epsilon", eps};
+    Args flags = {"--sigma", std::to_string(sigma), "--gamma", std::to_string(gamma), "--epsilon",
+                  eps};
     flags.insert(flags.end(), extra.begin(), extra.end());
     return params_json(flags);
 }
@@ -53,7 +53,8 @@ std::vector<int> orders(const YAML::Node& harmonics) {
 template <class Weight>
 double weighted_sum(const YAML::Node& harmonics, Weight w) {
     double sum = 0;
-    for (const auto& h : harmonics) sum += w(static_cast<int>(integer(h["n"]))) * number(h["coefficient"]);
+    for (const auto& h : harmonics)
+        sum += w(static_cast<int>(integer(h["n"]))) * number(h["coefficient"]);
     return sum;
 }
 
@@ -64,8 +65,8 @@ TEST_CASE("params prints every field of docs/design.md §3, in order", "[cli][pa
     REQUIRE(j.IsMap());
     std::vector<std::string> keys;
     for (const auto& kv : j) keys.push_back(kv.first.Scalar());
-    CHECK(keys == std::vector<std::string>{"archetype", "class", "regime", "A0", "A1", "A2",
-                                           "zeta", "Omega_L", "k", "T", "Omega0", "kappa", "dc",
+    CHECK(keys == std::vector<std::string>{"archetype", "class", "regime", "A0", "A1", "A2", "zeta",
+                                           "Omega_L", "k", "T", "Omega0", "kappa", "dc",
                                            "harmonics"});
     CHECK(integer(j["archetype"]["sigma"]) == 1);
     CHECK(integer(j["archetype"]["gamma"]) == 1);
@@ -141,7 +142,8 @@ TEST_CASE("params: (+1,0) is lemniscatic, k = 1/sqrt 2", "[cli][params]") {
 
 TEST_CASE("params: --tol truncates where the closed-form coefficients fall below it",
           "[cli][params]") {
-    CHECK(orders(backbone(1, 0, "0.5", {"--tol", "1e-3"})["harmonics"]) == std::vector<int>{1, 3, 5});
+    CHECK(orders(backbone(1, 0, "0.5", {"--tol", "1e-3"})["harmonics"]) ==
+          std::vector<int>{1, 3, 5});
     CHECK(orders(backbone(1, 0, "0.5", {"--tol", "1e-10"})["harmonics"]) ==
           std::vector<int>{1, 3, 5, 7, 9, 11, 13, 15});
 }
@@ -164,9 +166,13 @@ TEST_CASE("params: the (+1,-1) separatrix at ε = 0", "[cli][params]") {
 }
 
 TEST_CASE("params: unbound motion prints nulls", "[cli][params]") {
-    for (const auto& [sigma, gamma, eps] : std::vector<std::tuple<int, int, std::string>>{
-             {-1, 1, "0.7"}, {-1, 1, "-0.1"}, {0, -1, "1"}, {-1, -1, "2"}, {-1, 0, "0.1"},
-             {0, 0, "0.5"}}) {
+    for (const auto& [sigma, gamma, eps] :
+         std::vector<std::tuple<int, int, std::string>>{{-1, 1, "0.7"},
+                                                        {-1, 1, "-0.1"},
+                                                        {0, -1, "1"},
+                                                        {-1, -1, "2"},
+                                                        {-1, 0, "0.1"},
+                                                        {0, 0, "0.5"}}) {
         INFO("(" << sigma << "," << gamma << ") at " << eps);
         const auto j = backbone(sigma, gamma, eps);
         CHECK(string(j["regime"]) == "unbound");
@@ -184,8 +190,7 @@ TEST_CASE("params: the resting state at the bottom of a (+1,-1) well", "[cli][pa
     CHECK(j["harmonics"].size() == 0);
 }
 
-TEST_CASE("params: the series sums to the turning points of eq:roots_backbone",
-          "[cli][params]") {
+TEST_CASE("params: the series sums to the turning points of eq:roots_backbone", "[cli][params]") {
     SECTION("(+1,-1) trapped, k > 1: even cosines and a DC term") {
         // A1,2 = 1 ± sqrt(1 + 2ε): q(0) = sqrt A1, q(T/4) = sqrt A2.
         const double eps = -0.3, root = std::sqrt(1 + 2 * eps);
@@ -219,8 +224,8 @@ TEST_CASE("params: the series sums to the turning points of eq:roots_backbone",
         // the exponent n κΩ0/Ω_L): a few 1e-16 more than the plain sum.
         CHECK(near(weighted_sum(j["harmonics"], [](int n) { return (n / 2) % 2 ? -1.0 : 1.0; }),
                    std::sqrt(1 - std::sqrt(0.4)), 1e-15));
-        CHECK(near(weighted_sum(j["harmonics"], [&](int n) { return n * Omega0; }),
-                   std::sqrt(0.6), 3e-15));
+        CHECK(near(weighted_sum(j["harmonics"], [&](int n) { return n * Omega0; }), std::sqrt(0.6),
+                   3e-15));
     }
 }
 

@@ -90,10 +90,11 @@ TEST_CASE("run: PNG size from size and dpi, PDF pages and embedded fonts", "[run
     // figS1-wick.yaml asks for 10 x 5 in at 150 dpi.
     CHECK(png_size(slurp(dir / "figS1-wick.png")) == std::pair<unsigned, unsigned>{1500, 750});
     const std::string info = shell("pdfinfo '" + dir / "paper.pdf" + "'");
-    CHECK(info.find("Pages:           5") != std::string::npos);  // the table, then 4 figures
+    CHECK(info.find("Pages:           5") != std::string::npos);        // the table, then 4 figures
     CHECK(info.find("Sat Jan  1 00:00:00 2000") != std::string::npos);  // fixed dates
     const std::string fig_info = shell("pdfinfo '" + dir / "fig1-archetypes.pdf" + "'");
-    CHECK(fig_info.find("Title:           Nine irreducible quartic archetypes") != std::string::npos);
+    CHECK(fig_info.find("Title:           Nine irreducible quartic archetypes") !=
+          std::string::npos);
     CHECK(fig_info.find("Author:          quartic-report") != std::string::npos);
     // pdffonts: two header lines, then one line per font whose "emb" column is "yes".
     for (const char* pdf : {"paper.pdf", "validation-oscillatory.pdf"}) {
@@ -121,7 +122,7 @@ TEST_CASE("run and check: every broken experiment file exits 2 and writes nothin
     std::vector<std::string> bad;
     for (const auto& entry : fs::directory_iterator(QUARTIC_REPORT_TESTS "/bad"))
         if (entry.path().extension() == ".yaml") bad.push_back(entry.path().string());
-    bad.push_back(QUARTIC_REPORT_TESTS "/bad");               // a directory
+    bad.push_back(QUARTIC_REPORT_TESTS "/bad");                // a directory
     bad.push_back(QUARTIC_REPORT_TESTS "/no-such-file.yaml");  // a missing path
     REQUIRE(bad.size() >= 25);
     for (const std::string& file : bad) {
@@ -193,7 +194,8 @@ std::vector<std::string> kinds_of_new() {
     REQUIRE(b != std::string::npos);
     std::vector<std::string> kinds;
     std::stringstream list(r.err.substr(a + lead.size(), b - a - lead.size()));
-    for (std::string k; std::getline(list, k, ',');) kinds.push_back(k.substr(k.find_first_not_of(' ')));
+    for (std::string k; std::getline(list, k, ',');)
+        kinds.push_back(k.substr(k.find_first_not_of(' ')));
     return kinds;
 }
 
@@ -207,7 +209,8 @@ std::vector<std::string> starter_file_kinds() {
     }
     const std::vector<std::string> listed = kinds_of_new();
     std::sort(kinds.begin(), kinds.end(), [&](const std::string& x, const std::string& y) {
-        return std::find(listed.begin(), listed.end(), x) < std::find(listed.begin(), listed.end(), y);
+        return std::find(listed.begin(), listed.end(), x) <
+               std::find(listed.begin(), listed.end(), y);
     });
     return kinds;
 }
@@ -251,8 +254,9 @@ TEST_CASE("run: huge, deeply nested and alias-bomb files are refused without a c
         std::ofstream f(bomb);
         f << "a: &a [x, x, x, x, x, x, x, x, x]\n";
         for (char c = 'b'; c <= 'k'; ++c)
-            f << c << ": &" << c << " [*" << char(c - 1) << ", *" << char(c - 1) << ", *" << char(c - 1)
-              << ", *" << char(c - 1) << ", *" << char(c - 1) << ", *" << char(c - 1) << "]\n";
+            f << c << ": &" << c << " [*" << char(c - 1) << ", *" << char(c - 1) << ", *"
+              << char(c - 1) << ", *" << char(c - 1) << ", *" << char(c - 1) << ", *" << char(c - 1)
+              << "]\n";
         f << "kind: archetypes\n";
     }
     for (const std::string& file : {big, deep, bomb}) {

@@ -53,8 +53,8 @@ double amplitude(const Csv& csv) {
 
 TEST_CASE("solve: the harmonic archetype from the canonical state", "[cli][solve]") {
     // (0,+1): q = sqrt(ε) cos(sqrt2 τ) (eq:simple_harmonic_sols); times kept as given.
-    const auto csv = solve({"--sigma", "0", "--gamma", "1", "--epsilon", "0.7", "--t",
-                            "0,0.5,1,2,10,-3"});
+    const auto csv =
+        solve({"--sigma", "0", "--gamma", "1", "--epsilon", "0.7", "--t", "0,0.5,1,2,10,-3"});
     REQUIRE(csv.rows.size() == 6);
     const std::vector<double> t = {0, 0.5, 1, 2, 10, -3};
     for (std::size_t i = 0; i < t.size(); ++i) CHECK(csv.rows[i][0] == t[i]);
@@ -64,12 +64,12 @@ TEST_CASE("solve: the harmonic archetype from the canonical state", "[cli][solve
 }
 
 TEST_CASE("solve: --t-end T --samples N gives N points from 0 to T", "[cli][solve]") {
-    const auto csv = solve({"--sigma", "0", "--gamma", "1", "--epsilon", "1", "--t-end", "10",
-                            "--samples", "11"});
+    const auto csv = solve(
+        {"--sigma", "0", "--gamma", "1", "--epsilon", "1", "--t-end", "10", "--samples", "11"});
     REQUIRE(csv.rows.size() == 11);
     for (std::size_t i = 0; i < 11; ++i) CHECK(csv.rows[i][0] == static_cast<double>(i));
-    const auto two = solve({"--sigma", "0", "--gamma", "1", "--epsilon", "1", "--t-end", "-0.3",
-                            "--samples", "2"});
+    const auto two = solve(
+        {"--sigma", "0", "--gamma", "1", "--epsilon", "1", "--t-end", "-0.3", "--samples", "2"});
     REQUIRE(two.rows.size() == 2);
     CHECK(two.rows[0][0] == 0);
     CHECK(two.rows[1][0] == -0.3);
@@ -77,8 +77,8 @@ TEST_CASE("solve: --t-end T --samples N gives N points from 0 to T", "[cli][solv
 
 TEST_CASE("solve: the harmonic oscillator from (x0, v0) in physical units", "[cli][solve]") {
     // U = 2x²: x = x0 cos 2t + (v0/2) sin 2t.
-    const auto csv = solve({"--c4", "0", "--c2", "2", "--x0", "0.3", "--v0", "-0.4", "--t-end",
-                            "5", "--samples", "51"});
+    const auto csv = solve({"--c4", "0", "--c2", "2", "--x0", "0.3", "--v0", "-0.4", "--t-end", "5",
+                            "--samples", "51"});
     REQUIRE(csv.rows.size() == 51);
     auto x = [](double t) { return 0.3 * std::cos(2 * t) - 0.2 * std::sin(2 * t); };
     CHECK(max_error(csv, 1, x) < 1e-14);
@@ -87,8 +87,8 @@ TEST_CASE("solve: the harmonic oscillator from (x0, v0) in physical units", "[cl
 
 TEST_CASE("solve: the separatrices are sech and tanh", "[cli][solve]") {
     SECTION("(+1,-1) at ε = 0: q = sqrt2 sech(sqrt2 τ)") {
-        const auto csv = solve({"--sigma", "1", "--gamma", "-1", "--epsilon", "0", "--t-end", "4",
-                                "--samples", "41"});
+        const auto csv = solve(
+            {"--sigma", "1", "--gamma", "-1", "--epsilon", "0", "--t-end", "4", "--samples", "41"});
         auto q = [](double t) { return std::sqrt(2.0) / std::cosh(std::sqrt(2.0) * t); };
         CHECK(max_error(csv, 1, q) < 1e-14);
         // The RK4 reference is held to the design's 1e-10 target with a margin of 10.
@@ -140,8 +140,8 @@ TEST_CASE("solve: the series agrees with RK4 in every bound regime", "[cli][solv
 
 TEST_CASE("solve: a trapped start stays in its well", "[cli][solve]") {
     // (+1,-1) from q = -1.2 at rest: ε = V(-1.2) < 0, the left well.
-    const auto csv = solve({"--sigma", "1", "--gamma", "-1", "--x0", "-1.2", "--v0", "0",
-                            "--t-end", "15", "--samples", "151"});
+    const auto csv = solve({"--sigma", "1", "--gamma", "-1", "--x0", "-1.2", "--v0", "0", "--t-end",
+                            "15", "--samples", "151"});
     CHECK(csv.rows[0][1] == Approx(-1.2).epsilon(1e-15));
     for (const auto& row : csv.rows) CHECK(row[1] < 0);
     CHECK(max_gap(csv) < 1e-9 * amplitude(csv));
@@ -171,8 +171,8 @@ TEST_CASE("solve: a tiny amplitude is the harmonic limit", "[cli][solve]") {
     for (const std::string x0 : {"1e-20", "1e-100", "1e-150"}) {
         INFO("x0 = " << x0);
         const double a = std::stod(x0);
-        const auto csv = solve({"--sigma", "1", "--gamma", "1", "--x0", x0, "--v0", "0", "--t",
-                                "0,0.5,1,3"});
+        const auto csv =
+            solve({"--sigma", "1", "--gamma", "1", "--x0", x0, "--v0", "0", "--t", "0,0.5,1,3"});
         CHECK(max_error(csv, 1, [&](double t) { return a * std::cos(std::sqrt(2.0) * t); }) <
               1e-13 * a);
     }

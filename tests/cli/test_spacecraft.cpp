@@ -54,7 +54,8 @@ struct Reference {
 Reference reference(const Body& b) {
     Reference r{};
     std::iota(r.by_moment.begin(), r.by_moment.end(), 0);
-    std::sort(r.by_moment.begin(), r.by_moment.end(), [&](int i, int j) { return b.I[i] > b.I[j]; });
+    std::sort(r.by_moment.begin(), r.by_moment.end(),
+              [&](int i, int j) { return b.I[i] > b.I[j]; });
     const double I1 = b.I[r.by_moment[0]], I2 = b.I[r.by_moment[1]], I3 = b.I[r.by_moment[2]];
     const double w1 = b.w[r.by_moment[0]], w2 = b.w[r.by_moment[1]], w3 = b.w[r.by_moment[2]];
     r.E = kinetic_energy(b.I, b.w);
@@ -162,7 +163,8 @@ TEST_CASE("spacecraft: on the Dzhanibekov separatrix E = L²/(2 I2)", "[cli][spa
     }
 }
 
-TEST_CASE("spacecraft: the symmetric top rotates (ω1, ω2) at a constant rate", "[cli][spacecraft]") {
+TEST_CASE("spacecraft: the symmetric top rotates (ω1, ω2) at a constant rate",
+          "[cli][spacecraft]") {
     // I1 = I2 = 2, I3 = 1: ω1' = ω2 ω3 (I2 - I3)/I1 = ω2/2, ω2' = -ω1/2, ω3 = 1, so
     // ω1 = 0.3 cos(t/2) + 0.4 sin(t/2), ω2 = 0.4 cos(t/2) - 0.3 sin(t/2); period 4π.
     const Body b{"2,2,1", "0.3,0.4,1", {2, 2, 1}, {0.3, 0.4, 1}};

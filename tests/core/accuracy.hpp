@@ -15,8 +15,7 @@
 namespace quartic::test {
 
 // "<label> t=<t>": where in a motion table a comparison was made.
-inline std::string label_and_time(const ReferenceTable& t, std::size_t row)
-{
+inline std::string label_and_time(const ReferenceTable& t, std::size_t row) {
     std::string w = t.text(row, "label");
     w.append(" t=").append(t.text(row, "t"));
     return w;
@@ -25,16 +24,14 @@ inline std::string label_and_time(const ReferenceTable& t, std::size_t row)
 struct WorstError {
     double value = 0;
     std::string where;
-    void update(double err, const std::string& at)
-    {
+    void update(double err, const std::string& at) {
         if (!(err <= value)) {  // a NaN counts as the worst
             value = std::isnan(err) ? std::numeric_limits<double>::infinity() : err;
             where = at;
         }
     }
     // "worst 1.2e-16 at <row>", for INFO (Catch prints doubles in fixed notation).
-    std::string describe() const
-    {
+    std::string describe() const {
         std::ostringstream os;
         os.precision(3);
         os << "worst " << value;
@@ -43,17 +40,13 @@ struct WorstError {
     }
 };
 
-inline double relative_error(double got, double want)
-{
+inline double relative_error(double got, double want) {
     if (got == want) return 0;  // also equal infinities
     return std::abs(got - want) / std::abs(want);
 }
 
 // The backbone quartic of archetype (σ, γ): c4 = σ/2, c2 = γ.
-inline core::Quartic bb(int sigma, int gamma)
-{
-    return core::backbone_quartic({sigma, gamma});
-}
+inline core::Quartic bb(int sigma, int gamma) { return core::backbone_quartic({sigma, gamma}); }
 
 // A motion under test: position and velocity at t, and its period (inf if none).
 struct Trajectory {
@@ -70,8 +63,7 @@ struct TrajectoryErrors {
 };
 
 template <class Make>
-TrajectoryErrors compare_trajectories(const ReferenceTable& t, Make make)
-{
+TrajectoryErrors compare_trajectories(const ReferenceTable& t, Make make) {
     TrajectoryErrors e;
     Trajectory traj;
     std::string last;
@@ -91,8 +83,7 @@ TrajectoryErrors compare_trajectories(const ReferenceTable& t, Make make)
     return e;
 }
 
-inline void check_trajectory_errors(const TrajectoryErrors& e, double tol)
-{
+inline void check_trajectory_errors(const TrajectoryErrors& e, double tol) {
     INFO("x within 3 T: " << e.x_near.describe());
     INFO("v within 3 T: " << e.v_near.describe());
     INFO("x at 20.3 T: " << e.x_far.describe());

@@ -13,8 +13,7 @@ namespace quartic::test {
 
 class ReferenceTable {
 public:
-    explicit ReferenceTable(const std::string& relative_path)
-    {
+    explicit ReferenceTable(const std::string& relative_path) {
         const std::string path = std::string(QUARTIC_TEST_DATA) + "/" + relative_path;
         std::ifstream in(path);
         if (!in) throw std::runtime_error("cannot open reference table " + path);
@@ -33,25 +32,21 @@ public:
     }
 
     std::size_t size() const { return rows_.size(); }
-    const std::string& text(std::size_t row, const std::string& column) const
-    {
+    const std::string& text(std::size_t row, const std::string& column) const {
         return rows_.at(row).at(column_.at(column));
     }
-    double number(std::size_t row, const std::string& column) const
-    {
+    double number(std::size_t row, const std::string& column) const {
         return std::stod(text(row, column));
     }
     // The rows whose `column` holds `value`, in file order.
-    std::vector<std::size_t> rows_where(const std::string& column, const std::string& value) const
-    {
+    std::vector<std::size_t> rows_where(const std::string& column, const std::string& value) const {
         std::vector<std::size_t> out;
         for (std::size_t r = 0; r < rows_.size(); ++r)
             if (text(r, column) == value) out.push_back(r);
         return out;
     }
     // The distinct values of `column`, in order of first appearance.
-    std::vector<std::string> distinct(const std::string& column) const
-    {
+    std::vector<std::string> distinct(const std::string& column) const {
         std::vector<std::string> out;
         for (std::size_t r = 0; r < rows_.size(); ++r)
             if (std::find(out.begin(), out.end(), text(r, column)) == out.end())
@@ -60,8 +55,7 @@ public:
     }
 
 private:
-    static std::vector<std::string> split(const std::string& line)
-    {
+    static std::vector<std::string> split(const std::string& line) {
         std::vector<std::string> cells;
         std::stringstream ss(line);
         std::string cell;

@@ -37,8 +37,7 @@ struct Body {
 
 // I = (8, 5, 3) has the scalings y = (ω1, -ω2/2, ω3/2) (eq:asym_euler, exact in binary):
 // y1 = 0.6, y2 = 0.5 and y3 from C1/C3 = ratio. ratio > 1: the polhode circles axis 1.
-Body near_separatrix(const std::string& name, double ratio)
-{
+Body near_separatrix(const std::string& name, double ratio) {
     const double y1 = 0.6, y2 = 0.5;
     const double y3 = std::sqrt((y1 * y1 + y2 * y2) / ratio - y2 * y2);
     return {name, {8, 5, 3}, {y1, -2 * y2, 2 * y3}};
@@ -46,8 +45,7 @@ Body near_separatrix(const std::string& name, double ratio)
 
 // Bodies of both branches, far from and near the separatrix, moments in the user's order
 // (sorted, unsorted, and a reflection of the principal frame).
-std::vector<Body> branch_bodies()
-{
+std::vector<Body> branch_bodies() {
     return {{"generic C1>C3", {3, 2, 1}, {1, 0.5, -0.7}},
             {"generic unordered", {1, 5, 2.5}, {0.3, -1.2, 0.8}},
             {"C3>C1", {8, 5, 3}, {0.1, 0.4, 1.2}},
@@ -58,21 +56,18 @@ std::vector<Body> branch_bodies()
             near_separatrix("C3>C1 1e-6", 1 - 1e-6)};
 }
 
-double separatrix_distance(const TorqueFreeAttitude& a)
-{
+double separatrix_distance(const TorqueFreeAttitude& a) {
     return std::abs(1 - a.body().C3() / a.body().C1());
 }
 
-Matrix3 rotation_z(double angle)
-{
+Matrix3 rotation_z(double angle) {
     const double c = std::cos(angle), s = std::sin(angle);
     return {Vec3{c, -s, 0}, Vec3{s, c, 0}, Vec3{0, 0, 1}};
 }
 
 }  // namespace
 
-TEST_CASE("Rotation helpers: quaternion and matrix agree, small angles resolved", "[attitude]")
-{
+TEST_CASE("Rotation helpers: quaternion and matrix agree, small angles resolved", "[attitude]") {
     const Quaternion q{0.3, -0.5, 0.7, 0.2};
     const Matrix3 R = quartic::core::rotation_matrix(q);
     const Matrix3 RtR = quartic::core::multiply(quartic::core::transpose(R), R);
@@ -91,17 +86,16 @@ TEST_CASE("Rotation helpers: quaternion and matrix agree, small angles resolved"
 }
 
 TEST_CASE("The inertial angular momentum R(t) I ω(t) stays |L| e_Z over ten periods",
-          "[attitude]")
-{
+          "[attitude]") {
     // Measured worst: 6.7e-16 relative far from the separatrix, 2.0e-14 at 1e-3 and
     // 5.1e-13 at 1e-6 from it: R is algebraic in L/|L| and orthogonal to 7.8e-16, so what
     // remains is |L(t)| of the spectral ω itself.
     for (const Body& c : branch_bodies()) {
         const TorqueFreeAttitude a(c.I, c.w);
         const double T = a.body().T();
-        INFO(c.name << ": reference axis " << a.reference_axis() << ", |1 - C3/C1| = "
-                    << separatrix_distance(a) << ", " << a.samples() << " samples, "
-                    << a.rate_harmonics().size() << " harmonics");
+        INFO(c.name << ": reference axis " << a.reference_axis()
+                    << ", |1 - C3/C1| = " << separatrix_distance(a) << ", " << a.samples()
+                    << " samples, " << a.rate_harmonics().size() << " harmonics");
         // The reference axis is the stable axis the polhode does not circle.
         const int principal_ref = a.body().axes()[a.reference_axis() - 1].principal;
         CHECK(principal_ref == (a.body().branch() == Branch::c1_greater ? 3 : 1));
@@ -113,7 +107,8 @@ TEST_CASE("The inertial angular momentum R(t) I ω(t) stays |L| e_Z over ten per
         a.rotations(t, R);
         for (int i = 0; i < n; ++i) {
             const Vec3 w = a.body().omega(t[i]);
-            const Vec3 L = quartic::core::multiply(R[i], Vec3{c.I[0] * w[0], c.I[1] * w[1], c.I[2] * w[2]});
+            const Vec3 L =
+                quartic::core::multiply(R[i], Vec3{c.I[0] * w[0], c.I[1] * w[1], c.I[2] * w[2]});
             const double Ln = a.angular_momentum();
             L_err.update(norm({L[0] / Ln, L[1] / Ln, L[2] / Ln - 1}), "t=" + std::to_string(t[i]));
             const Matrix3 RtR = quartic::core::multiply(quartic::core::transpose(R[i]), R[i]);
@@ -132,9 +127,10 @@ TEST_CASE("The inertial angular momentum R(t) I ω(t) stays |L| e_Z over ten per
     }
 }
 
-TEST_CASE("The precession rate's series reproduces L&L eq. 37.15 and R(0) is the documented "
-          "frame", "[attitude]")
-{
+TEST_CASE(
+    "The precession rate's series reproduces L&L eq. 37.15 and R(0) is the documented "
+    "frame",
+    "[attitude]") {
     // Measured worst: 2.4e-15 of the mean rate (C3>C1 at 1e-6 from the separatrix).
     for (const Body& c : branch_bodies()) {
         const TorqueFreeAttitude a(c.I, c.w);
@@ -175,8 +171,7 @@ TEST_CASE("The precession rate's series reproduces L&L eq. 37.15 and R(0) is the
     }
 }
 
-TEST_CASE("Exact and RK4 orientations agree to 1e-8 over one period", "[attitude]")
-{
+TEST_CASE("Exact and RK4 orientations agree to 1e-8 over one period", "[attitude]") {
     // Where |1 - C3/C1| >= 1e-3, RK4 (compensated, the rigid body's default step) over one
     // period at 97 times. Measured worst angle of R_exactᵀ R_rk4: 2.1e-11 (C3>C1); L drift
     // of the RK4 path at most 5.2e-12, | |q| - 1 | at most 1.3e-13.
@@ -190,8 +185,8 @@ TEST_CASE("Exact and RK4 orientations agree to 1e-8 over one period", "[attitude
         const AttitudeTrajectory rk = quartic::core::rk4_attitude(c.I, c.w, t, dt);
         WorstError angle;
         for (std::size_t i = 0; i < t.size(); ++i)
-            angle.update(quartic::core::rotation_angle(a.rotation(t[i]),
-                                                       quartic::core::rotation_matrix(rk.orientation[i])),
+            angle.update(quartic::core::rotation_angle(
+                             a.rotation(t[i]), quartic::core::rotation_matrix(rk.orientation[i])),
                          "t=" + std::to_string(t[i]));
         INFO(c.name << ": dt = " << dt << ", angle " << angle.describe() << ", L drift "
                     << rk.momentum_drift << ", norm drift " << rk.norm_drift);
@@ -201,8 +196,7 @@ TEST_CASE("Exact and RK4 orientations agree to 1e-8 over one period", "[attitude
     }
 }
 
-TEST_CASE("RK4 attitude: order four, drift reported, any start quaternion", "[attitude]")
-{
+TEST_CASE("RK4 attitude: order four, drift reported, any start quaternion", "[attitude]") {
     const Vec3 I{3, 2, 1}, w{1, 0.5, -0.7};
     const TorqueFreeAttitude a(I, w);
     const double T = a.body().T();
@@ -225,14 +219,14 @@ TEST_CASE("RK4 attitude: order four, drift reported, any start quaternion", "[at
     }
     INFO("errors at T/200, T/400: " << err[0] << ", " << err[1]);
     CHECK(err[0] / err[1] == Approx(16).epsilon(0.15));
-    CHECK_THROWS_AS(quartic::core::rk4_attitude(I, w, Quaternion{0, 0, 0, 0}, t, 0.01), DomainError);
+    CHECK_THROWS_AS(quartic::core::rk4_attitude(I, w, Quaternion{0, 0, 0, 0}, t, 0.01),
+                    DomainError);
     CHECK_THROWS_AS(quartic::core::rk4_attitude(I, w, q0, t, 0.0), DomainError);
     CHECK_THROWS_AS(quartic::core::rk4_attitude({3, -2, 1}, w, q0, t, 0.01), DomainError);
 }
 
 TEST_CASE("Near the separatrix axis 2's component along L flips sign between plateaus",
-          "[attitude]")
-{
+          "[attitude]") {
     // |1 - C3/C1| = 1e-6: over two periods, four plateaus where the intermediate axis
     // lies along ±L (|R_Z2| > 0.99), alternating in sign: the Dzhanibekov flip.
     for (double ratio : {1 + 1e-6, 1 - 1e-6}) {
@@ -261,8 +255,7 @@ TEST_CASE("Near the separatrix axis 2's component along L flips sign between pla
     }
 }
 
-TEST_CASE("The exact attitude agrees with mpmath's integration of the quaternion", "[attitude]")
-{
+TEST_CASE("The exact attitude agrees with mpmath's integration of the quaternion", "[attitude]") {
     // The table's R_mp(t) starts at the identity: the attitude in our frame is
     // R(0) R_mp(t). Measured worst angle of R_exactᵀ R(0) R_mp: 4.1e-14
     // (near_separatrix_1e-6_C1_gt at t = 2.1 T = 89.2); the tolerance is 1e-12. A mean
@@ -282,7 +275,8 @@ TEST_CASE("The exact attitude agrees with mpmath's integration of the quaternion
         for (std::size_t r : rows) {
             const double t = tab.number(r, "t");
             Matrix3 mp{};
-            const char* cols[3][3] = {{"r11", "r12", "r13"}, {"r21", "r22", "r23"}, {"r31", "r32", "r33"}};
+            const char* cols[3][3] = {
+                {"r11", "r12", "r13"}, {"r21", "r22", "r23"}, {"r31", "r32", "r33"}};
             for (int i = 0; i < 3; ++i)
                 for (int j = 0; j < 3; ++j) mp[i][j] = tab.number(r, cols[i][j]);
             const Matrix3 reference = quartic::core::multiply(R0, mp);
@@ -291,13 +285,15 @@ TEST_CASE("The exact attitude agrees with mpmath's integration of the quaternion
                          name + " t=" + tab.text(r, "t"));
             const Vec3 w = a.body().omega(t);
             omega_worst.update(norm({w[0] - tab.number(r, "w1"), w[1] - tab.number(r, "w2"),
-                                     w[2] - tab.number(r, "w3")}) / norm(w0), name);
+                                     w[2] - tab.number(r, "w3")}) /
+                                   norm(w0),
+                               name);
             // The same comparison with the mean precession rate off by 1e-10 relative:
             // the attitude turns by 1e-10 · mean_rate · t more about L.
             const Matrix3 perturbed =
                 quartic::core::multiply(rotation_z(1e-10 * a.mean_rate() * t), exact);
-            case_detection = std::max(case_detection,
-                                      quartic::core::rotation_angle(perturbed, reference));
+            case_detection =
+                std::max(case_detection, quartic::core::rotation_angle(perturbed, reference));
         }
         weakest_detection = std::min(weakest_detection, case_detection);
     }
@@ -309,10 +305,8 @@ TEST_CASE("The exact attitude agrees with mpmath's integration of the quaternion
 }
 
 TEST_CASE("Symmetric tops and steady spins precess uniformly; the separatrix is refused",
-          "[attitude]")
-{
-    SECTION("symmetric top: reference on the symmetric axis, dφ/dt = |L|/I⊥ (L&L §33)")
-    {
+          "[attitude]") {
+    SECTION("symmetric top: reference on the symmetric axis, dφ/dt = |L|/I⊥ (L&L §33)") {
         const Vec3 I{2, 2, 1}, w{0.3, -0.4, 1.5};
         const TorqueFreeAttitude a(I, w);
         CHECK(a.reference_axis() == 3);
@@ -326,24 +320,22 @@ TEST_CASE("Symmetric tops and steady spins precess uniformly; the separatrix is 
             CHECK(quartic::core::rotation_angle(
                       a.rotation(t[i]), quartic::core::rotation_matrix(rk.orientation[i])) < 1e-8);
     }
-    SECTION("steady spin about a principal axis: a rotation by |ω| t about L")
-    {
+    SECTION("steady spin about a principal axis: a rotation by |ω| t about L") {
         for (const Vec3 w : {Vec3{0, 1.5, 0}, Vec3{0.7, 0, 0}, Vec3{0, 0, -2}}) {
             const TorqueFreeAttitude a({8, 5, 3}, w);
             CHECK(a.mean_rate() == Approx(norm(w)).epsilon(1e-15));
             const double t = 3.3;
-            const Matrix3 expected = quartic::core::multiply(rotation_z(norm(w) * t), a.rotation(0));
+            const Matrix3 expected =
+                quartic::core::multiply(rotation_z(norm(w) * t), a.rotation(0));
             CHECK(quartic::core::rotation_angle(a.rotation(t), expected) < 1e-14);
         }
     }
-    SECTION("a body at rest is refused")
-    {
+    SECTION("a body at rest is refused") {
         CHECK_THROWS_AS(TorqueFreeAttitude({8, 5, 3}, {0, 0, 0}), DomainError);
     }
 }
 
-TEST_CASE("On the separatrix C1 = C3 the closed form holds L on Z and matches RK4", "[attitude]")
-{
+TEST_CASE("On the separatrix C1 = C3 the closed form holds L on Z and matches RK4", "[attitude]") {
     // y = (0.6, 0.8, 0.6) in the exact scalings of (8, 5, 3): C1 = C3 = 1; once as given,
     // once with the frame reflected. RK4 over |t| <= 12: the one flip is at
     // t = -asinh(4/3) = -1.10, after which L approaches axis 2 like sech(t). Measured worst: L 4.4e-16, RK4 angle
@@ -360,21 +352,23 @@ TEST_CASE("On the separatrix C1 = C3 the closed form holds L on Z and matches RK
         WorstError L_err, rate_err;
         for (double s : t) {
             const Vec3 w = a.body().omega(s);
-            const Vec3 L = quartic::core::multiply(a.rotation(s), Vec3{c.I[0] * w[0], c.I[1] * w[1], c.I[2] * w[2]});
+            const Vec3 L = quartic::core::multiply(
+                a.rotation(s), Vec3{c.I[0] * w[0], c.I[1] * w[1], c.I[2] * w[2]});
             const double Ln = a.angular_momentum();
             L_err.update(norm({L[0] / Ln, L[1] / Ln, L[2] / Ln - 1}), "t=" + std::to_string(s));
             // dφ/dt of the closed form against eq. 37.15, by a central difference
             const double h = 1e-4;
-            rate_err.update(std::abs((a.phi(s + h) - a.phi(s - h)) / (2 * h) - a.precession_rate(s)) /
-                                a.mean_rate(),
-                            "t=" + std::to_string(s));
+            rate_err.update(
+                std::abs((a.phi(s + h) - a.phi(s - h)) / (2 * h) - a.precession_rate(s)) /
+                    a.mean_rate(),
+                "t=" + std::to_string(s));
         }
         const AttitudeTrajectory rk =
             quartic::core::rk4_attitude(c.I, c.w, t, quartic::core::default_rk4_step(c.I, c.w));
         WorstError angle;
         for (std::size_t i = 0; i < t.size(); ++i)
-            angle.update(quartic::core::rotation_angle(a.rotation(t[i]),
-                                                       quartic::core::rotation_matrix(rk.orientation[i])),
+            angle.update(quartic::core::rotation_angle(
+                             a.rotation(t[i]), quartic::core::rotation_matrix(rk.orientation[i])),
                          "t=" + std::to_string(t[i]));
         INFO(c.name << ": L " << L_err.describe() << "; rate " << rate_err.describe() << "; RK4 "
                     << angle.describe());
@@ -384,14 +378,14 @@ TEST_CASE("On the separatrix C1 = C3 the closed form holds L on Z and matches RK
     }
 }
 
-TEST_CASE("Moments and rates far from one: the attitude rescales exactly", "[attitude]")
-{
+TEST_CASE("Moments and rates far from one: the attitude rescales exactly", "[attitude]") {
     // Moments times 2^300 and ω times 2^-200 is the same motion at times t 2^200; nothing
     // overflows in I² ω² or underflows. Measured: bit for bit the same rotations.
     const Vec3 I{3, 2, 1}, w{1, 0.5, -0.7};
     const TorqueFreeAttitude a(I, w);
     const double si = std::ldexp(1.0, 300), sw = std::ldexp(1.0, -200);
-    const TorqueFreeAttitude big({I[0] * si, I[1] * si, I[2] * si}, {w[0] * sw, w[1] * sw, w[2] * sw});
+    const TorqueFreeAttitude big({I[0] * si, I[1] * si, I[2] * si},
+                                 {w[0] * sw, w[1] * sw, w[2] * sw});
     CHECK(big.mean_rate() == Approx(a.mean_rate() * sw).epsilon(1e-15));
     for (double t : {0.0, 1.3, -4.2, 25.0})
         CHECK(quartic::core::rotation_angle(a.rotation(t), big.rotation(t / sw)) < 1e-14);
@@ -399,6 +393,7 @@ TEST_CASE("Moments and rates far from one: the attitude rescales exactly", "[att
     const AttitudeTrajectory rk = quartic::core::rk4_attitude(
         {I[0] * si, I[1] * si, I[2] * si}, {w[0] * sw, w[1] * sw, w[2] * sw}, times,
         quartic::core::default_rk4_step(I, w) / sw);
-    CHECK(quartic::core::rotation_angle(a.rotation(3.0), quartic::core::rotation_matrix(rk.orientation[0])) < 1e-9);
+    CHECK(quartic::core::rotation_angle(a.rotation(3.0),
+                                        quartic::core::rotation_matrix(rk.orientation[0])) < 1e-9);
     CHECK(std::isfinite(rk.momentum_drift));
 }

@@ -9,8 +9,7 @@
 
 using namespace quartic::core;
 
-TEST_CASE("A point mass adds m d² to the two moments off its axis", "[body_family]")
-{
+TEST_CASE("A point mass adds m d² to the two moments off its axis", "[body_family]") {
     // 0.2 at d = 1.5 on axis 3: 0.2 · 2.25 = 0.45 on I1 and I2.
     const Vec3 I = with_point_mass({3, 2, 1}, 3, 0.2, 1.5);
     CHECK(I[0] == Approx(3.45).epsilon(1e-15));
@@ -23,8 +22,7 @@ TEST_CASE("A point mass adds m d² to the two moments off its axis", "[body_fami
     CHECK(J[2] == 3);
 }
 
-TEST_CASE("A pair of rods adds 2 m (r0² + r0 L + L²/3)", "[body_family]")
-{
+TEST_CASE("A pair of rods adds 2 m (r0² + r0 L + L²/3)", "[body_family]") {
     // Rods of 0.5 each on axis 1, from r0 = 0.5 to 2.5: ∫_{0.5}^{2.5} (0.5/2) r² dr
     // = 0.25 (2.5³ - 0.5³)/3 = 0.25 · 15.5/3 = 1.291666..., twice: 2.583333...
     const Vec3 I = with_rod_pair({3, 2, 1}, 1, 0.5, 0.5, 2.0);
@@ -37,16 +35,14 @@ TEST_CASE("A pair of rods adds 2 m (r0² + r0 L + L²/3)", "[body_family]")
     CHECK(J[1] == 1);
 }
 
-TEST_CASE("A pair of tip masses adds 2 m (r0 + L)²", "[body_family]")
-{
+TEST_CASE("A pair of tip masses adds 2 m (r0 + L)²", "[body_family]") {
     const Vec3 I = with_tip_mass_pair({3, 2, 1}, 2, 0.1, 0.5, 1.5);  // 2 · 0.1 · 4 = 0.8
     CHECK(I[0] == Approx(3.8).epsilon(1e-15));
     CHECK(I[1] == 2);
     CHECK(I[2] == Approx(1.8).epsilon(1e-15));
 }
 
-TEST_CASE("The energy-ratio state has |L| and 2 E I2 / L² as asked", "[body_family]")
-{
+TEST_CASE("The energy-ratio state has |L| and 2 E I2 / L² as asked", "[body_family]") {
     // I = (3, 2, 1), ratio 1, |L| = 1 by hand: ω1² = (1 - 1/2)/(3·2) = 1/12,
     // ω3² = (3/2 - 1)/(1·2) = 1/4; L² = 9/12 + 1/4 = 1, 2E = 3/12 + 1/4 = 1/2 = L²/I2.
     const Vec3 w = omega_for_energy_ratio({3, 2, 1}, 1.0, 1.0);
@@ -65,8 +61,7 @@ TEST_CASE("The energy-ratio state has |L| and 2 E I2 / L² as asked", "[body_fam
     CHECK_THROWS_AS(omega_for_energy_ratio({3, 2, 1}, 2.0, 1.0), DomainError);
 }
 
-TEST_CASE("Family members: the geometry, and what is held fixed", "[body_family]")
-{
+TEST_CASE("Family members: the geometry, and what is held fixed", "[body_family]") {
     const BodyFamily held_h =
         BodyFamily::moving_mass({3, 2, 1}, 3, 0.2, SpinHold::momentum, {1.0, 0.0, 0.5});
     const FamilyMember m = held_h.at(1.5);

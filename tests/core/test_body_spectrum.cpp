@@ -26,16 +26,14 @@ namespace {
 // moments (8, 5, 3): ω = (y1, -2 y2, 2 y3). Evaluated in long double from k'² exact.
 struct JacobiSeries {
     long double K, q;
-    explicit JacobiSeries(double k)
-    {
+    explicit JacobiSeries(double k) {
         const long double kl = k, kp2 = (1 - kl) * (1 + kl);
         K = boost::math::ellint_rf(0.0L, kp2, 1.0L);
         const long double Kp = boost::math::ellint_rf(0.0L, kl * kl, 1.0L);
         q = std::exp(-std::numbers::pi_v<long double> * Kp / K);
     }
     // The coefficient of harmonic n of ω_axis (axis 0, 1, 2), in units of ω.
-    long double omega(int axis, int n) const
-    {
+    long double omega(int axis, int n) const {
         const long double pi = std::numbers::pi_v<long double>;
         const long double qn2 = std::pow(q, n / 2.0L), qn = std::pow(q, (long double)n);
         switch (axis) {
@@ -49,8 +47,7 @@ struct JacobiSeries {
 }  // namespace
 
 TEST_CASE("Fig. 2: the analytic coefficients are the Jacobi functions' Fourier series",
-          "[body_spectrum]")
-{
+          "[body_spectrum]") {
     for (const double T : {8.0, 16.0, 32.0}) {
         const NormalizedBody nb = normalized_body(1.0, T);
         const BodySpectrum s = analytic_spectrum(nb.inertia, nb.omega0, 200);
@@ -68,7 +65,8 @@ TEST_CASE("Fig. 2: the analytic coefficients are the Jacobi functions' Fourier s
                 const double other = axis == 1 ? c.cos_part[n] : c.sin_part[n];
                 worst = std::max({worst, std::abs(got - want), std::abs(other)});
             }
-            INFO("axis " << axis + 1 << ": worst |analytic - DLMF| / largest = " << worst / largest);
+            INFO("axis " << axis + 1
+                         << ": worst |analytic - DLMF| / largest = " << worst / largest);
             // Principal axes 1 and 3 come from TorqueFreeBody's state-based motions, whose k'²
             // near the separatrix carries ~6e-11 relative (T = 32): 3e-12 of the largest.
             CHECK(worst <= 1e-11 * largest);
@@ -76,8 +74,7 @@ TEST_CASE("Fig. 2: the analytic coefficients are the Jacobi functions' Fourier s
     }
 }
 
-TEST_CASE("Fig. 2: RK4's Fourier coefficients agree with the analytic ones", "[body_spectrum]")
-{
+TEST_CASE("Fig. 2: RK4's Fourier coefficients agree with the analytic ones", "[body_spectrum]") {
     // 2^15 RK4 steps per period (H2's compensated RK4 with the exact moments (8, 5, 3)),
     // 512 samples per period (aliasing below 1e-30 at T = 32), every harmonic n <= 255.
     const RK4SpectrumOptions options{512, 32768};
@@ -94,29 +91,26 @@ TEST_CASE("Fig. 2: RK4's Fourier coefficients agree with the analytic ones", "[b
     }
 }
 
-TEST_CASE("A coarse RK4 fails the same bar (the check can fail)", "[body_spectrum]")
-{
+TEST_CASE("A coarse RK4 fails the same bar (the check can fail)", "[body_spectrum]") {
     const NormalizedBody nb = normalized_body(1.0, 32.0);
     const SpectrumCheck c = check_body_spectrum(nb.inertia, nb.omega0, {512, 2048});
     INFO("2048 steps: " << c.max_error() << ", " << c.max_relative());
     CHECK(c.max_relative() > 1e-6);
 }
 
-TEST_CASE("Any state: the epoch puts every axis at its canonical phase", "[body_spectrum]")
-{
+TEST_CASE("Any state: the epoch puts every axis at its canonical phase", "[body_spectrum]") {
     struct Body {
         Vec3 I, w;
     };
     // Moments in any order, ω(0) with a component on the intermediate axis, and both
     // branches C1 > C3 and C3 > C1.
-    for (const Body& b : {Body{{1.0, 5.0, 2.5}, {0.3, -1.2, 0.8}},
-                          Body{{3, 2, 1}, {1.0, 0.5, -0.7}},
-                          Body{{2, 3, 1}, {-0.4, 0.9, 1.1}},
-                          Body{{1.3, 1.001, 1.0}, {0.7, 0.2, -0.5}}}) {
+    for (const Body& b :
+         {Body{{1.0, 5.0, 2.5}, {0.3, -1.2, 0.8}}, Body{{3, 2, 1}, {1.0, 0.5, -0.7}},
+          Body{{2, 3, 1}, {-0.4, 0.9, 1.1}}, Body{{1.3, 1.001, 1.0}, {0.7, 0.2, -0.5}}}) {
         const TorqueFreeBody body(b.I, b.w);
         const double epoch = spectral_epoch(b.I, b.w);
-        INFO("I = (" << b.I[0] << "," << b.I[1] << "," << b.I[2] << "), epoch " << epoch
-                     << ", T " << body.T());
+        INFO("I = (" << b.I[0] << "," << b.I[1] << "," << b.I[2] << "), epoch " << epoch << ", T "
+                     << body.T());
         CHECK(epoch > 0);
         CHECK(epoch <= body.T() / 2);
         int mid = 0;
@@ -130,8 +124,7 @@ TEST_CASE("Any state: the epoch puts every axis at its canonical phase", "[body_
     }
 }
 
-TEST_CASE("Symmetric tops: the rotating pair in closed form", "[body_spectrum]")
-{
+TEST_CASE("Symmetric tops: the rotating pair in closed form", "[body_spectrum]") {
     // I = (2, 2, 1), ω = (0.3, -0.4, 1.5): Ω = (I - I3) ω3 / I = 0.75 about axis 3, so
     // ω1 = 0.3 cos Ωt - 0.4 sin Ωt, ω2 = -0.4 cos Ωt - 0.3 sin Ωt.
     const BodySpectrum s = analytic_spectrum({2, 2, 1}, {0.3, -0.4, 1.5}, 4);
@@ -146,9 +139,7 @@ TEST_CASE("Symmetric tops: the rotating pair in closed form", "[body_spectrum]")
     CHECK(c.max_error() <= 1e-13);
 }
 
-TEST_CASE("line_envelope passes through the lines and follows 1/sinh, 1/cosh",
-          "[body_spectrum]")
-{
+TEST_CASE("line_envelope passes through the lines and follows 1/sinh, 1/cosh", "[body_spectrum]") {
     const NormalizedBody nb = normalized_body(1.0, 32.0);
     const TorqueFreeBody body(nb.inertia, nb.omega0);
     const JacobiSeries ref(nb.k);
@@ -174,8 +165,7 @@ TEST_CASE("line_envelope passes through the lines and follows 1/sinh, 1/cosh",
     CHECK(line_envelope(top.axes()[0], 1.0) == 0);
 }
 
-TEST_CASE("A motion without a period has no spectrum", "[body_spectrum]")
-{
+TEST_CASE("A motion without a period has no spectrum", "[body_spectrum]") {
     // The separatrix of (8, 5, 3): y = (0.6, 0.8, 0.6) exactly, ω = (0.6, -1.6, 1.2).
     CHECK_THROWS_AS(analytic_spectrum({8, 5, 3}, {0.6, -1.6, 1.2}, 8), DomainError);
     CHECK_THROWS_AS(spectral_epoch({2, 2, 2}, {0.1, 0.2, 0.3}), DomainError);

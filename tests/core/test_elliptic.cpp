@@ -16,14 +16,12 @@ using quartic::test::relative_error;
 using quartic::test::WorstError;
 
 namespace {
-std::string at_row(const ReferenceTable& t, std::size_t i, const char* a, const char* b)
-{
+std::string at_row(const ReferenceTable& t, std::size_t i, const char* a, const char* b) {
     return std::string(a) + "=" + t.text(i, a) + " " + b + "=" + t.text(i, b);
 }
 }  // namespace
 
-TEST_CASE("K and K' match mpmath for k < 1 and k > 1", "[elliptic]")
-{
+TEST_CASE("K and K' match mpmath for k < 1 and k > 1", "[elliptic]") {
     // elliptic.csv: K from k'^2 alone for k < 1 (so k'^2 = 2^-60 is exercised although
     // 1 - 2^-60 rounds to 1), Re K(k) = K(1/k)/k and K'(k) = K(sqrt(1 - 1/k^2))/k for
     // k > 1, the identities R_F(0, -k'^2, k^2) and R_F(0, k^2, 1) stand for.
@@ -40,8 +38,7 @@ TEST_CASE("K and K' match mpmath for k < 1 and k > 1", "[elliptic]")
     CHECK(Kp.value <= 4e-16);
 }
 
-TEST_CASE("K and K' at the ends of the modulus range", "[elliptic]")
-{
+TEST_CASE("K and K' at the ends of the modulus range", "[elliptic]") {
     constexpr double inf = std::numeric_limits<double>::infinity();
     CHECK(complete_K(1.0, 0.0) == inf);
     CHECK(complete_K_prime(0.0) == inf);
@@ -49,8 +46,7 @@ TEST_CASE("K and K' at the ends of the modulus range", "[elliptic]")
     CHECK(complete_K_prime(1.0) == Approx(std::numbers::pi / 2).epsilon(1e-16));
 }
 
-TEST_CASE("incomplete F(phi, k) matches mpmath.ellipf for any real phi", "[elliptic]")
-{
+TEST_CASE("incomplete F(phi, k) matches mpmath.ellipf for any real phi", "[elliptic]") {
     const ReferenceTable t("core/ellipf.csv");
     WorstError F;
     for (std::size_t i = 0; i < t.size(); ++i) {
@@ -63,8 +59,7 @@ TEST_CASE("incomplete F(phi, k) matches mpmath.ellipf for any real phi", "[ellip
     CHECK(F.value <= 1e-15);
 }
 
-TEST_CASE("incomplete F at a point (sin, cos) keeps its digits near phi = pi/2", "[elliptic]")
-{
+TEST_CASE("incomplete F at a point (sin, cos) keeps its digits near phi = pi/2", "[elliptic]") {
     // (1, 1e-10) with k'^2 = 2^-36 or 2^-60: F is steep in phi there, and a phi rounded to
     // a double would lose ~1e-6 relative; the point form loses nothing.
     const ReferenceTable t("core/ellipf_at.csv");
@@ -81,13 +76,12 @@ TEST_CASE("incomplete F at a point (sin, cos) keeps its digits near phi = pi/2",
     CHECK(F.value <= 1e-15);
 }
 
-TEST_CASE("elliptic integrals refuse moduli outside their domain", "[elliptic]")
-{
+TEST_CASE("elliptic integrals refuse moduli outside their domain", "[elliptic]") {
     CHECK_THROWS_AS(complete_K(-0.1, 1.1), DomainError);
     CHECK_THROWS_AS(complete_K(std::nan(""), 0.5), DomainError);
     CHECK_THROWS_AS(complete_K_prime(-1.0), DomainError);
     CHECK_THROWS_AS(incomplete_F(0.3, 2.0, -1.0), DomainError);
     CHECK_THROWS_AS(incomplete_F(INFINITY, 0.5, 0.5), DomainError);
-    CHECK_THROWS_WITH(complete_K_prime(-1.0), Catch::Contains("complete_K_prime") &&
-                                                  Catch::Contains("-1"));
+    CHECK_THROWS_WITH(complete_K_prime(-1.0),
+                      Catch::Contains("complete_K_prime") && Catch::Contains("-1"));
 }

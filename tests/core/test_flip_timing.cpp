@@ -14,8 +14,7 @@
 
 using namespace quartic::core;
 
-TEST_CASE("Spectral flip interval T/2 and plateau fraction match mpmath", "[flip_timing]")
-{
+TEST_CASE("Spectral flip interval T/2 and plateau fraction match mpmath", "[flip_timing]") {
     const quartic::test::ReferenceTable tab("spacecraft/flip.csv");
     REQUIRE(tab.size() == 10);
     std::vector<double> delta;
@@ -37,8 +36,7 @@ TEST_CASE("Spectral flip interval T/2 and plateau fraction match mpmath", "[flip
     CHECK(curve.back().spectral.plateau_fraction > 0.86);
 }
 
-TEST_CASE("RK4's flip interval agrees with T/2 to RK4's own accuracy", "[flip_timing]")
-{
+TEST_CASE("RK4's flip interval agrees with T/2 to RK4's own accuracy", "[flip_timing]") {
     for (const double delta : {0.5, 1e-2, 1e-4, 1e-6}) {
         const NormalizedBody b =
             normalized_body_at_gap(1.0, delta, normalized_moments, StartPhase::plateau);
@@ -59,22 +57,19 @@ TEST_CASE("RK4's flip interval agrees with T/2 to RK4's own accuracy", "[flip_ti
     }
 }
 
-TEST_CASE("A wrong clock would be caught: RK4 measures the period it integrates",
-          "[flip_timing]")
-{
+TEST_CASE("A wrong clock would be caught: RK4 measures the period it integrates", "[flip_timing]") {
     // The same body started with C3 one part in 1e-6 off: its own T/2 differs from the
     // first body's by far more than RK4's error.
-    const NormalizedBody a = normalized_body_at_gap(1.0, 1e-3, normalized_moments,
-                                                    StartPhase::plateau);
-    const NormalizedBody b = normalized_body_at_gap(1.0, 1e-3 * (1 + 1e-6), normalized_moments,
-                                                    StartPhase::plateau);
+    const NormalizedBody a =
+        normalized_body_at_gap(1.0, 1e-3, normalized_moments, StartPhase::plateau);
+    const NormalizedBody b =
+        normalized_body_at_gap(1.0, 1e-3 * (1 + 1e-6), normalized_moments, StartPhase::plateau);
     const FlipTiming ra = rk4_flip_timing(a.inertia, a.omega0, a.T / 8192, 1.4 * a.T);
     CHECK(std::abs(ra.flip_interval - a.T / 2) < 1e-11 * a.T);
     CHECK(std::abs(ra.flip_interval - b.T / 2) > 1e-8 * a.T);
 }
 
-TEST_CASE("Flip timing needs a flipping body and a level in (0, 1)", "[flip_timing]")
-{
+TEST_CASE("Flip timing needs a flipping body and a level in (0, 1)", "[flip_timing]") {
     CHECK_THROWS_AS(spectral_flip_timing({2, 2, 1}, {0.3, -0.4, 1.5}), DomainError);
     CHECK_THROWS_AS(spectral_flip_timing({8, 5, 3}, {0.6, -1.6, 1.2}), DomainError);  // C1 = C3
     const NormalizedBody b = normalized_body(1.0, 16.0);

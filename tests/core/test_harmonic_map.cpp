@@ -18,16 +18,14 @@ namespace {
 
 // The family: base (3, 2, 1), 0.2 moved along axis 3 to distance d, body-frame angular
 // momentum h = (1, 0, 0.5) held.
-TorqueFreeBody brute_body(double d)
-{
+TorqueFreeBody brute_body(double d) {
     const Vec3 I{3 + 0.2 * d * d, 2 + 0.2 * d * d, 1};
     const Vec3 h{1.0, 0.0, 0.5};
     return TorqueFreeBody(I, {h[0] / I[0], h[1] / I[1], h[2] / I[2]});
 }
 
 // 0 odd sine, 1 odd cosine, 2 even cosine; -1 without a period.
-int brute_channel(const TorqueFreeBody& b, int axis)
-{
+int brute_channel(const TorqueFreeBody& b, int axis) {
     if (!std::isfinite(b.T())) return -1;
     const BodyAxis& a = b.axes()[axis];
     if (a.principal == 2) return 0;
@@ -45,8 +43,7 @@ struct BruteScan {
 };
 
 BruteScan brute_scan(double lo, double hi, int points, const std::vector<double>& freqs,
-                     const std::vector<std::vector<int>>& mode_axes, int max_n)
-{
+                     const std::vector<std::vector<int>>& mode_axes, int max_n) {
     BruteScan out;
     std::vector<double> p(points);
     std::vector<TorqueFreeBody> bodies;
@@ -57,7 +54,8 @@ BruteScan brute_scan(double lo, double hi, int points, const std::vector<double>
     for (int i = 0; i + 1 < points; ++i) {
         const TorqueFreeBody &a = bodies[i], &b = bodies[i + 1];
         const double ga = a.C1() - a.C3(), gb = b.C1() - b.C3();
-        if ((ga < 0) != (gb < 0)) out.separatrix.push_back(p[i] + (p[i + 1] - p[i]) * ga / (ga - gb));
+        if ((ga < 0) != (gb < 0))
+            out.separatrix.push_back(p[i] + (p[i + 1] - p[i]) * ga / (ga - gb));
         for (int axis = 0; axis < 3; ++axis) {
             const int ca = brute_channel(a, axis), cb = brute_channel(b, axis);
             if (ca < 0 || ca != cb) continue;
@@ -65,7 +63,8 @@ BruteScan brute_scan(double lo, double hi, int points, const std::vector<double>
                 if ((ca == 2) != (n % 2 == 0)) continue;
                 for (std::size_t k = 0; k < freqs.size(); ++k) {
                     const auto& ax = mode_axes[k];
-                    if (!ax.empty() && std::find(ax.begin(), ax.end(), axis + 1) == ax.end()) continue;
+                    if (!ax.empty() && std::find(ax.begin(), ax.end(), axis + 1) == ax.end())
+                        continue;
                     const double fa = n * a.Omega0() - freqs[k], fb = n * b.Omega0() - freqs[k];
                     if ((fa < 0) != (fb < 0))
                         out.crossings.push_back({p[i] + (p[i + 1] - p[i]) * fa / (fa - fb),
@@ -80,8 +79,7 @@ BruteScan brute_scan(double lo, double hi, int points, const std::vector<double>
 }  // namespace
 
 TEST_CASE("Crossings and the separatrix agree with an independent brute-force scan",
-          "[harmonic_map]")
-{
+          "[harmonic_map]") {
     const BodyFamily f =
         BodyFamily::moving_mass({3, 2, 1}, 3, 0.2, SpinHold::momentum, {1.0, 0.0, 0.5});
     const std::vector<StructuralMode> modes{{"panel", 0.5, {}}, {"boom", 1.3, {1, 3}}};
@@ -98,12 +96,11 @@ TEST_CASE("Crossings and the separatrix agree with an independent brute-force sc
     for (const Crossing& c : map.crossings) {
         INFO("crossing at " << c.parameter << ": axis " << c.axis << ", n " << c.n << ", mode "
                             << c.mode);
-        const auto match = std::find_if(brute.crossings.begin(), brute.crossings.end(),
-                                        [&](const BruteCrossing& b) {
-                                            return b.axis == c.axis && b.n == c.n &&
-                                                   b.mode == c.mode &&
-                                                   std::abs(b.p - c.parameter) < 1e-6;
-                                        });
+        const auto match = std::find_if(
+            brute.crossings.begin(), brute.crossings.end(), [&](const BruteCrossing& b) {
+                return b.axis == c.axis && b.n == c.n && b.mode == c.mode &&
+                       std::abs(b.p - c.parameter) < 1e-6;
+            });
         CHECK(match != brute.crossings.end());
         // The line is where the mode is, with its weight from the body there.
         const TorqueFreeBody b = brute_body(c.parameter);
@@ -114,12 +111,12 @@ TEST_CASE("Crossings and the separatrix agree with an independent brute-force sc
             if (h.n == c.n) w = std::abs(h.coefficient);
         CHECK(c.weight == Approx(w).epsilon(1e-9));
     }
-    CHECK(std::is_sorted(map.crossings.begin(), map.crossings.end(),
-                         [](const Crossing& a, const Crossing& b) { return a.parameter < b.parameter; }));
+    CHECK(std::is_sorted(
+        map.crossings.begin(), map.crossings.end(),
+        [](const Crossing& a, const Crossing& b) { return a.parameter < b.parameter; }));
 }
 
-TEST_CASE("Members carry the allowed lines in their parity channels", "[harmonic_map]")
-{
+TEST_CASE("Members carry the allowed lines in their parity channels", "[harmonic_map]") {
     const BodyFamily f = BodyFamily::energy_sweep({3, 2, 1}, 1.0);
     const HarmonicMap map = harmonic_map(f, linear_grid(0.8, 1.2, 41), {}, {9, 1e-3});
     // The Dzhanibekov condition E = L²/(2 I2) is ratio 1.
@@ -153,8 +150,7 @@ TEST_CASE("Members carry the allowed lines in their parity channels", "[harmonic
     }
 }
 
-TEST_CASE("The weight threshold and the mode's axes select crossings", "[harmonic_map]")
-{
+TEST_CASE("The weight threshold and the mode's axes select crossings", "[harmonic_map]") {
     const BodyFamily f =
         BodyFamily::moving_mass({3, 2, 1}, 3, 0.2, SpinHold::momentum, {1.0, 0.0, 0.5});
     const auto grid = linear_grid(0, 3, 61);
@@ -174,8 +170,7 @@ TEST_CASE("The weight threshold and the mode's axes select crossings", "[harmoni
     }
 }
 
-TEST_CASE("Grids and modes the map cannot use are refused", "[harmonic_map]")
-{
+TEST_CASE("Grids and modes the map cannot use are refused", "[harmonic_map]") {
     const BodyFamily f = BodyFamily::energy_sweep({3, 2, 1}, 1.0);
     CHECK_THROWS_AS(harmonic_map(f, {0.9}, {}), DomainError);
     CHECK_THROWS_AS(harmonic_map(f, {0.9, 0.8}, {}), DomainError);

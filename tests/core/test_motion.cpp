@@ -19,16 +19,14 @@ using quartic::test::Trajectory;
 
 namespace {
 
-Trajectory trajectory(const Motion& m)
-{
+Trajectory trajectory(const Motion& m) {
     return {[m](double t) { return m.position(t); }, [m](double t) { return m.velocity(t); },
             m.params().T};
 }
 
 }  // namespace
 
-TEST_CASE("canonical motions match the Jacobi solutions to 1e-13", "[motion]")
-{
+TEST_CASE("canonical motions match the Jacobi solutions to 1e-13", "[motion]") {
     // The series itself is checked on this table in test_series; here through Motion.
     const ReferenceTable t("core/motion_canonical.csv");
     const auto e = compare_trajectories(t, [](const ReferenceTable& t, std::size_t i) {
@@ -38,8 +36,7 @@ TEST_CASE("canonical motions match the Jacobi solutions to 1e-13", "[motion]")
     check_trajectory_errors(e, 1e-13);
 }
 
-TEST_CASE("motions from arbitrary (x0, v0) match mpmath to 1e-13", "[motion]")
-{
+TEST_CASE("motions from arbitrary (x0, v0) match mpmath to 1e-13", "[motion]") {
     // motion_state.csv: every bound archetype and regime, left and right wells, turning
     // points, physical units, states exactly on both separatrices, near-separatrix states
     // with 1 - k ~ 1e-12 (crossing), k - 1 ~ 1e-12 (trapped) and, for (-1,+1), a state
@@ -53,8 +50,7 @@ TEST_CASE("motions from arbitrary (x0, v0) match mpmath to 1e-13", "[motion]")
     check_trajectory_errors(e, 1e-13);
 }
 
-TEST_CASE("motions of amplitude 2^-600 to 2^300: the table rescaled (Appendix A)", "[motion]")
-{
+TEST_CASE("motions of amplitude 2^-600 to 2^300: the table rescaled (Appendix A)", "[motion]") {
     // X = λ x, T = τ t with λ, τ powers of two: c4' = c4/(λ²τ²), c2' = c2/τ²,
     // (X0, V0) = (λ x0, λ v0/τ), and X(T) = λ x(T/τ), exactly. Amplitudes, rates and
     // energies from 2^-1800 (below the doubles' normal range) to 2^1000.
@@ -67,20 +63,18 @@ TEST_CASE("motions of amplitude 2^-600 to 2^300: the table rescaled (Appendix A)
                             std::ldexp(t.number(i, "c2"), -2 * ts)};
             const Motion m = Motion::from_state(u, std::ldexp(t.number(i, "x0"), ls),
                                                 std::ldexp(t.number(i, "v0"), ls - ts));
-            return Trajectory{[m, ls, ts](double tt) {
-                                  return std::ldexp(m.position(std::ldexp(tt, ts)), -ls);
-                              },
-                              [m, ls, ts](double tt) {
-                                  return std::ldexp(m.velocity(std::ldexp(tt, ts)), ts - ls);
-                              },
-                              std::ldexp(m.params().T, -ts)};
+            return Trajectory{
+                [m, ls, ts](double tt) { return std::ldexp(m.position(std::ldexp(tt, ts)), -ls); },
+                [m, ls, ts](double tt) {
+                    return std::ldexp(m.velocity(std::ldexp(tt, ts)), ts - ls);
+                },
+                std::ldexp(m.params().T, -ts)};
         });
         check_trajectory_errors(e, 1e-13);
     }
 }
 
-TEST_CASE("from_state is the canonical motion shifted and signed", "[motion]")
-{
+TEST_CASE("from_state is the canonical motion shifted and signed", "[motion]") {
     for (const auto& [u, x0, v0] :
          {std::tuple{bb(1, 1), 0.3, -0.7}, std::tuple{bb(1, -1), -1.2, 0.3},
           std::tuple{bb(1, -1), 0.4, -0.9}, std::tuple{bb(-1, 1), -0.2, -0.5},
@@ -92,8 +86,7 @@ TEST_CASE("from_state is the canonical motion shifted and signed", "[motion]")
         CHECK(m.velocity(0) == Approx(v0).margin(1e-15));
         CHECK(m.regime() == c.regime());
         for (double t : {0.0, 0.4, 3.3})
-            CHECK(m.position(t) ==
-                  Approx(m.sign() * c.position(t + m.time_shift())).margin(1e-14));
+            CHECK(m.position(t) == Approx(m.sign() * c.position(t + m.time_shift())).margin(1e-14));
         CHECK(std::abs(m.time_shift()) <= m.params().T / 2);
     }
     // Trapped in the left well: sign -1, and the motion never leaves x < 0.
@@ -110,16 +103,15 @@ TEST_CASE("from_state is the canonical motion shifted and signed", "[motion]")
     CHECK(sd.position(50.0) == Approx(-1.0).margin(1e-15));
 }
 
-TEST_CASE("from_state: resting states are equilibria, exactly", "[motion]")
-{
+TEST_CASE("from_state: resting states are equilibria, exactly", "[motion]") {
     struct Rest {
         Quartic u;
         double x0;
     };
-    for (const Rest& r : {Rest{bb(1, -1), 1.0}, Rest{bb(1, -1), -1.0}, Rest{bb(-1, 1), 1.0},
-                          Rest{bb(-1, 1), -1.0}, Rest{bb(1, 1), 0.0}, Rest{bb(-1, -1), 0.0},
-                          Rest{bb(0, 1), 0.0}, Rest{bb(0, 0), 3.5}, Rest{bb(0, -1), 0.0},
-                          Rest{Quartic{0.5, -0.25}, 0.5}}) {
+    for (const Rest& r :
+         {Rest{bb(1, -1), 1.0}, Rest{bb(1, -1), -1.0}, Rest{bb(-1, 1), 1.0}, Rest{bb(-1, 1), -1.0},
+          Rest{bb(1, 1), 0.0}, Rest{bb(-1, -1), 0.0}, Rest{bb(0, 1), 0.0}, Rest{bb(0, 0), 3.5},
+          Rest{bb(0, -1), 0.0}, Rest{Quartic{0.5, -0.25}, 0.5}}) {
         const Motion m = Motion::from_state(r.u, r.x0, 0.0);
         INFO("c4 = " << r.u.c4 << ", c2 = " << r.u.c2 << ", x0 = " << r.x0);
         CHECK(m.regime() == Regime::equilibrium);
@@ -154,14 +146,12 @@ TEST_CASE("from_state: resting states are equilibria, exactly", "[motion]")
     CHECK(Motion::canonical(bb(-1, 1), 0.0).position(1.0) == 0);
 }
 
-TEST_CASE("from_state and canonical refuse unbound motion", "[motion]")
-{
+TEST_CASE("from_state and canonical refuse unbound motion", "[motion]") {
     // (-1,+1) outside the barriers, above them, and the lower-right archetypes.
     CHECK_THROWS_WITH(Motion::from_state(bb(-1, 1), 2.0, 0.0),
                       Catch::Contains("from_state") && Catch::Contains("unbound") &&
                           Catch::Contains("outside the barriers"));
-    CHECK_THROWS_WITH(Motion::from_state(bb(-1, 1), 1.5, -3.0),
-                      Catch::Contains("unbound"));
+    CHECK_THROWS_WITH(Motion::from_state(bb(-1, 1), 1.5, -3.0), Catch::Contains("unbound"));
     CHECK_THROWS_AS(Motion::from_state(bb(-1, 1), 0.0, 1.1), DomainError);
     CHECK_THROWS_AS(Motion::from_state(bb(-1, 1), 1.0, 1e-9), DomainError);  // off the top
     CHECK_THROWS_AS(Motion::from_state(bb(-1, -1), 0.1, 0.0), DomainError);
@@ -175,19 +165,16 @@ TEST_CASE("from_state and canonical refuse unbound motion", "[motion]")
     CHECK_THROWS_AS(Motion::canonical(bb(1, 1), -1.0), DomainError);  // below the minimum
 }
 
-TEST_CASE("physical motion is the backbone motion rescaled (Appendix A)", "[motion]")
-{
+TEST_CASE("physical motion is the backbone motion rescaled (Appendix A)", "[motion]") {
     // x(t) = q(λt)/ξ with q from (ξ x0, (ξ/λ) v0) in the backbone (σ, γ) = archetype.
-    for (const auto& [u, x0, v0] : {std::tuple{Quartic{0.3, -2.1}, 1.0, 0.5},
-                                    std::tuple{Quartic{0.3, -2.1}, 0.1, 3.0},
-                                    std::tuple{Quartic{-0.3, 2.1}, 0.5, 1.0},
-                                    std::tuple{Quartic{0.7, 1.3}, 0.4, -2.0},
-                                    std::tuple{Quartic{2.5, 0}, -0.3, 0.2},
-                                    std::tuple{Quartic{0, 1.7}, 0.3, -0.8}}) {
+    for (const auto& [u, x0, v0] :
+         {std::tuple{Quartic{0.3, -2.1}, 1.0, 0.5}, std::tuple{Quartic{0.3, -2.1}, 0.1, 3.0},
+          std::tuple{Quartic{-0.3, 2.1}, 0.5, 1.0}, std::tuple{Quartic{0.7, 1.3}, 0.4, -2.0},
+          std::tuple{Quartic{2.5, 0}, -0.3, 0.2}, std::tuple{Quartic{0, 1.7}, 0.3, -0.8}}) {
         const Scaling s = scaling_of(u);
         const Motion phys = Motion::from_state(u, x0, v0);
-        const Motion back = Motion::from_state(backbone_quartic(archetype_of(u)), s.xi * x0,
-                                               s.xi / s.lambda * v0);
+        const Motion back =
+            Motion::from_state(backbone_quartic(archetype_of(u)), s.xi * x0, s.xi / s.lambda * v0);
         INFO("c4 = " << u.c4 << ", c2 = " << u.c2);
         CHECK(phys.regime() == back.regime());
         CHECK(phys.params().T == Approx(back.params().T / s.lambda).epsilon(1e-14));
@@ -196,8 +183,7 @@ TEST_CASE("physical motion is the backbone motion rescaled (Appendix A)", "[moti
     }
 }
 
-TEST_CASE("the harmonic archetype from any state is x0 cos wt + (v0/w) sin wt", "[motion]")
-{
+TEST_CASE("the harmonic archetype from any state is x0 cos wt + (v0/w) sin wt", "[motion]") {
     const Quartic u{0, 1.7};
     const double w = std::sqrt(3.4);
     for (const auto& [x0, v0] : {std::pair{0.3, -0.8}, std::pair{-2.0, 0.0}, std::pair{0.0, 5.0}}) {
@@ -210,8 +196,7 @@ TEST_CASE("the harmonic archetype from any state is x0 cos wt + (v0/w) sin wt", 
     }
 }
 
-TEST_CASE("energy is conserved along motions from a state", "[motion]")
-{
+TEST_CASE("energy is conserved along motions from a state", "[motion]") {
     for (const auto& [u, x0, v0] :
          {std::tuple{bb(1, -1), 1.3, -0.7238}, std::tuple{bb(-1, 1), 0.3, 0.9},
           std::tuple{Quartic{0.3, -2.1}, -2.0, 0.0}}) {
@@ -225,8 +210,7 @@ TEST_CASE("energy is conserved along motions from a state", "[motion]")
     }
 }
 
-TEST_CASE("random states: the start is reproduced and the flow composes", "[motion]")
-{
+TEST_CASE("random states: the start is reproduced and the flow composes", "[motion]") {
     // For states drawn across every bound archetype (physical units too): x(0), v(0)
     // give back (x0, v0), and the motion through (x(s), v(s)) is x(t + s).
     std::mt19937_64 rng(20240611);
@@ -248,9 +232,8 @@ TEST_CASE("random states: the start is reproduced and the flow composes", "[moti
             const double scale = std::hypot(std::sqrt(m.params().A1), std::abs(v0));
             std::string at = "c4=" + std::to_string(u.c4);
             at.append(" x0=").append(std::to_string(x0)).append(" v0=").append(std::to_string(v0));
-            start.update(std::max(std::abs(m.position(0) - x0), std::abs(m.velocity(0) - v0)) /
-                             scale,
-                         at);
+            start.update(
+                std::max(std::abs(m.position(0) - x0), std::abs(m.velocity(0) - v0)) / scale, at);
             const double s = 3.7 * unit(rng);
             const Motion later = Motion::from_state(u, m.position(s), m.velocity(s));
             for (double t : {0.0, 0.9, -2.3})

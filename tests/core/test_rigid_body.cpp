@@ -29,8 +29,7 @@ using quartic::core::Vec3;
 namespace {
 
 // Euler's equations I ω' = (Iω) × ω, written out as a cross product.
-Vec3 euler_rhs(const Vec3& I, const Vec3& w)
-{
+Vec3 euler_rhs(const Vec3& I, const Vec3& w) {
     const Vec3 L{I[0] * w[0], I[1] * w[1], I[2] * w[2]};
     const Vec3 cross{L[1] * w[2] - L[2] * w[1], L[2] * w[0] - L[0] * w[2],
                      L[0] * w[1] - L[1] * w[0]};
@@ -47,8 +46,7 @@ struct BodyCase {
     std::vector<Vec3> w;
 };
 
-std::vector<BodyCase> body_cases()
-{
+std::vector<BodyCase> body_cases() {
     const quartic::test::ReferenceTable tab("rigid_body/euler_mpmath.csv");
     std::vector<BodyCase> out;
     for (const std::string& name : tab.distinct("case")) {
@@ -69,16 +67,14 @@ std::vector<BodyCase> body_cases()
     return out;
 }
 
-const BodyCase& find_case(const std::vector<BodyCase>& cases, const std::string& name)
-{
+const BodyCase& find_case(const std::vector<BodyCase>& cases, const std::string& name) {
     for (const auto& c : cases)
         if (c.name == name) return c;
     throw std::runtime_error("no table case " + name);
 }
 
 // The user axis holding principal axis p (1 major, 2 intermediate, 3 minor).
-const quartic::core::BodyAxis& principal(const TorqueFreeBody& b, int p)
-{
+const quartic::core::BodyAxis& principal(const TorqueFreeBody& b, int p) {
     for (const auto& a : b.axes())
         if (a.principal == p) return a;
     throw std::runtime_error("no principal axis");
@@ -86,8 +82,7 @@ const quartic::core::BodyAxis& principal(const TorqueFreeBody& b, int p)
 
 }  // namespace
 
-TEST_CASE("The scaled rates obey eq:asym_euler in a right-handed principal frame", "[rigid_body]")
-{
+TEST_CASE("The scaled rates obey eq:asym_euler in a right-handed principal frame", "[rigid_body]") {
     // Moments already sorted (a right-handed principal frame): the paper's signs hold.
     for (const Vec3 I : {Vec3{3, 2, 1}, Vec3{8, 5, 3}, Vec3{1.3, 1.001, 1.0}}) {
         const Vec3 w{0.7, -0.45, 1.1};
@@ -108,8 +103,7 @@ TEST_CASE("The scaled rates obey eq:asym_euler in a right-handed principal frame
         CHECK(dy[1] == Approx(+y[2] * y[0]).margin(margin[1]));
         CHECK(dy[2] == Approx(-y[0] * y[1]).margin(margin[2]));
     }
-    SECTION("moments given in an odd order reflect the frame: the signs flip")
-    {
+    SECTION("moments given in an odd order reflect the frame: the signs flip") {
         // (I2, I1, I3) is a transposition of the sorted order: with y = scale ω taken
         // in sorted order, dy/dt = +(y2 y3, -y3 y1, y1 y2). Hence the body negates ω in
         // such frames (ω is a pseudovector).
@@ -130,8 +124,7 @@ TEST_CASE("The scaled rates obey eq:asym_euler in a right-handed principal frame
     }
 }
 
-TEST_CASE("C1 and C3 from the scaled rates agree with eq:C1C3 in E and L2", "[rigid_body]")
-{
+TEST_CASE("C1 and C3 from the scaled rates agree with eq:C1C3 in E and L2", "[rigid_body]") {
     for (const BodyCase& c : body_cases()) {
         const TorqueFreeBody b(c.I, c.w0);
         // eq:C1C3 in long double, with the moments sorted by the test.
@@ -154,8 +147,7 @@ TEST_CASE("C1 and C3 from the scaled rates agree with eq:C1C3 in E and L2", "[ri
     }
 }
 
-TEST_CASE("omega(t) matches mpmath's integration of Euler's equations", "[rigid_body]")
-{
+TEST_CASE("omega(t) matches mpmath's integration of Euler's equations", "[rigid_body]") {
     double worst = 0;
     for (const BodyCase& c : body_cases()) {
         const TorqueFreeBody b(c.I, c.w0);
@@ -165,8 +157,8 @@ TEST_CASE("omega(t) matches mpmath's integration of Euler's equations", "[rigid_
             scale = std::max(scale, norm(c.w[j]));
             for (int i = 0; i < 3; ++i) err = std::max(err, std::abs(w[i] - c.w[j][i]));
         }
-        INFO(c.name << ": branch " << to_string(b.branch()) << ", max error / |omega| = "
-                    << err / scale);
+        INFO(c.name << ": branch " << to_string(b.branch())
+                    << ", max error / |omega| = " << err / scale);
         CHECK(err <= 1e-12 * scale);
         worst = std::max(worst, err / scale);
         if (std::isfinite(c.T))
@@ -177,8 +169,7 @@ TEST_CASE("omega(t) matches mpmath's integration of Euler's equations", "[rigid_
     WARN("worst spectral omega(t) error against mpmath: " << worst << " of |omega|");
 }
 
-TEST_CASE("The paper's spacecraft set-up y(0) = (1, 0, k) gives T = 8, 16, 32", "[rigid_body]")
-{
+TEST_CASE("The paper's spacecraft set-up y(0) = (1, 0, k) gives T = 8, 16, 32", "[rigid_body]") {
     // I = (8, 5, 3) has the exact scalings y = (ω1, -ω2/2, ω3/2): ω(0) = (1, 0, 2k).
     const quartic::test::ReferenceTable sc("rigid_body/spacecraft.csv");
     for (std::size_t r = 0; r < sc.size(); ++r) {
@@ -200,8 +191,8 @@ TEST_CASE("The paper's spacecraft set-up y(0) = (1, 0, k) gives T = 8, 16, 32", 
         // The double k fixes T only to |dT/dk| ulp(k): dK/dk = (E - k'²K)/(k k'²)
         // (DLMF 19.4.1), 8e-12 relative at T = 32.
         const long double kl = k, kp2 = 1 - kl * kl;
-        const long double dK = (boost::math::ellint_2(kl) - kp2 * boost::math::ellint_1(kl)) /
-                               (kl * kp2);
+        const long double dK =
+            (boost::math::ellint_2(kl) - kp2 * boost::math::ellint_1(kl)) / (kl * kp2);
         const double conditioning = double(4 * dK / T) * std::numeric_limits<double>::epsilon();
         CHECK(std::abs(b.T() - T) <= T * (1e-12 + conditioning));
         // ... and to 1e-12 of the period of that state itself (40-digit K).
@@ -210,10 +201,9 @@ TEST_CASE("The paper's spacecraft set-up y(0) = (1, 0, k) gives T = 8, 16, 32", 
     }
 }
 
-TEST_CASE("Parity: the even_dc branch moves from axis 1 to axis 3 across C1 = C3", "[rigid_body]")
-{
-    const auto check_axis = [](const quartic::core::BodyAxis& a, int cls, Regime regime,
-                               Kind kind, int parity) {
+TEST_CASE("Parity: the even_dc branch moves from axis 1 to axis 3 across C1 = C3", "[rigid_body]") {
+    const auto check_axis = [](const quartic::core::BodyAxis& a, int cls, Regime regime, Kind kind,
+                               int parity) {
         INFO("principal axis " << a.principal);
         CHECK(a.params.kind.spectral_class == cls);
         CHECK(a.params.kind.regime == regime);
@@ -249,8 +239,7 @@ TEST_CASE("Parity: the even_dc branch moves from axis 1 to axis 3 across C1 = C3
         check_axis(principal(b, 2), 2, Regime::odd, Kind::sin, 1);
         check_axis(principal(b, 3), 1, e.axis3, Kind::cos, e.axis3 == Regime::odd);
     }
-    SECTION("the DC term is the time average of omega over a period")
-    {
+    SECTION("the DC term is the time average of omega over a period") {
         const BodyCase& c = find_case(cases, "generic_ordered");
         const TorqueFreeBody b(c.I, c.w0);
         const int n = 4096;
@@ -263,8 +252,8 @@ TEST_CASE("Parity: the even_dc branch moves from axis 1 to axis 3 across C1 = C3
     }
 }
 
-TEST_CASE("The separatrix C1 = C3 has an infinite period and the sech/tanh motion", "[rigid_body]")
-{
+TEST_CASE("The separatrix C1 = C3 has an infinite period and the sech/tanh motion",
+          "[rigid_body]") {
     const auto cases = body_cases();
     for (const std::string name : {"separatrix", "separatrix_reflected"}) {
         const BodyCase& c = find_case(cases, name);
@@ -286,10 +275,10 @@ TEST_CASE("The separatrix C1 = C3 has an infinite period and the sech/tanh motio
         CHECK(std::abs(w[middle]) ==  // |y2| -> sqrt(C)
               Approx(std::sqrt(b.C1()) / std::abs(principal(b, 2).scale)).epsilon(1e-14));
     }
-    SECTION("steady spin about the major or the minor axis")
-    {
+    SECTION("steady spin about the major or the minor axis") {
         for (const Vec3 w0 : {Vec3{0.81204122158762315, 0, 0}, Vec3{0, 0, -0.90272544129497279}}) {
-            const TorqueFreeBody b({8.2858537965560082, 2.9805442763974686, 1.2970110249889786}, w0);
+            const TorqueFreeBody b({8.2858537965560082, 2.9805442763974686, 1.2970110249889786},
+                                   w0);
             CHECK(b.branch() == (w0[0] != 0 ? Branch::c1_greater : Branch::c3_greater));
             CHECK(b.omega(3.7) == w0);
             for (const auto& a : b.axes()) {
@@ -297,12 +286,12 @@ TEST_CASE("The separatrix C1 = C3 has an infinite period and the sech/tanh motio
                 CHECK(a.dc == Approx(w0[a.axis - 1]).epsilon(1e-15));
             }
             // the period of the small oscillations about the spin axis: 2π/sqrt(Cmax)
-            CHECK(b.T() == Approx(2 * std::numbers::pi / std::sqrt(std::max(b.C1(), b.C3())))
-                               .epsilon(1e-15));
+            CHECK(
+                b.T() ==
+                Approx(2 * std::numbers::pi / std::sqrt(std::max(b.C1(), b.C3()))).epsilon(1e-15));
         }
     }
-    SECTION("spins perturbed by 1e-15 to 1e-18 about the minor axis")
-    {
+    SECTION("spins perturbed by 1e-15 to 1e-18 about the minor axis") {
         // The even_dc axis sits at the bottom of its well to within rounding here; RK4 on
         // Euler's equations is the reference.
         const Vec3 I1{1.9035761066304011, 9.1623861111539018, 3.7577959765591173};
@@ -324,8 +313,7 @@ TEST_CASE("The separatrix C1 = C3 has an infinite period and the sech/tanh motio
             }
         }
     }
-    SECTION("rest about the intermediate axis")
-    {
+    SECTION("rest about the intermediate axis") {
         const TorqueFreeBody b({3, 2, 1}, {0, 1.5, 0});
         CHECK(b.branch() == Branch::separatrix);
         for (const auto& a : b.axes()) CHECK(a.params.kind.regime == Regime::equilibrium);
@@ -334,10 +322,8 @@ TEST_CASE("The separatrix C1 = C3 has an infinite period and the sech/tanh motio
     }
 }
 
-TEST_CASE("Equal moments: the symmetric top in closed form, a sphere at rest", "[rigid_body]")
-{
-    SECTION("closed form with the precession rate (I - I3) omega3 / I")
-    {
+TEST_CASE("Equal moments: the symmetric top in closed form, a sphere at rest", "[rigid_body]") {
+    SECTION("closed form with the precession rate (I - I3) omega3 / I") {
         const Vec3 I{2, 2, 1}, w0{0.3, -0.4, 1.5};
         const TorqueFreeBody b(I, w0);
         const double Omega = (2 - 1) * 1.5 / 2;
@@ -364,8 +350,7 @@ TEST_CASE("Equal moments: the symmetric top in closed form, a sphere at rest", "
         CHECK(b.axes()[2].dc == 1.5);
         CHECK(b.axes()[2].harmonics.empty());
     }
-    SECTION("an oblate top, the odd moment given second")
-    {
+    SECTION("an oblate top, the odd moment given second") {
         // I0 = I2 = 1.5 < I1 = 4: Euler gives ω2' = Ω ω0, ω0' = -Ω ω2, Ω = (1.5 - 4) ω1/1.5.
         const Vec3 w0{-0.6, 0.9, 0.25};
         const TorqueFreeBody b({1.5, 4, 1.5}, w0);
@@ -383,8 +368,7 @@ TEST_CASE("Equal moments: the symmetric top in closed form, a sphere at rest", "
             CHECK(w[1] == w0[1]);
         }
     }
-    SECTION("a sphere keeps omega constant, with nothing infinite or NaN but T")
-    {
+    SECTION("a sphere keeps omega constant, with nothing infinite or NaN but T") {
         const TorqueFreeBody b({2, 2, 2}, {0.1, -0.2, 0.3});
         CHECK(b.omega(5.0) == Vec3{0.1, -0.2, 0.3});
         CHECK(b.T() == std::numeric_limits<double>::infinity());
@@ -398,8 +382,7 @@ TEST_CASE("Equal moments: the symmetric top in closed form, a sphere at rest", "
 }
 
 TEST_CASE("Scaling omega by r scales time by 1/r; scaling the moments changes nothing",
-          "[rigid_body]")
-{
+          "[rigid_body]") {
     // Far outside the range where squares of rates or products of moments are finite.
     const Vec3 I{3, 2, 1}, w0{1.0, 0.5, -0.7};
     const TorqueFreeBody ref(I, w0);
@@ -431,8 +414,7 @@ TEST_CASE("Scaling omega by r scales time by 1/r; scaling the moments changes no
     }
 }
 
-TEST_CASE("Bad moments or a body at rest are refused with a clear message", "[rigid_body]")
-{
+TEST_CASE("Bad moments or a body at rest are refused with a clear message", "[rigid_body]") {
     const double nan = std::numeric_limits<double>::quiet_NaN();
     const double inf = std::numeric_limits<double>::infinity();
     for (const Vec3 I : {Vec3{0, 1, 2}, Vec3{-1, 1, 2}, Vec3{nan, 1, 2}, Vec3{inf, 1, 2}}) {
@@ -447,14 +429,13 @@ TEST_CASE("Bad moments or a body at rest are refused with a clear message", "[ri
     CHECK_THROWS_AS(quartic::core::rk4_rigid_body({3, 2, 1}, {0, 0, 0}, times, 1e-3), DomainError);
 }
 
-TEST_CASE("RK4 on Euler's equations agrees with the spectral solution", "[rigid_body]")
-{
+TEST_CASE("RK4 on Euler's equations agrees with the spectral solution", "[rigid_body]") {
     const auto cases = body_cases();
     double worst = 0, worst_drift = 0;
-    for (const std::string name : {"generic_unordered", "intermediate_first", "close_moments",
-                                   "near_separatrix_C1_gt", "near_separatrix_C3_gt",
-                                   "near_separatrix_generic_C1_gt",
-                                   "symmetric_oblate_middle", "spacecraft_T8"}) {
+    for (const std::string name :
+         {"generic_unordered", "intermediate_first", "close_moments", "near_separatrix_C1_gt",
+          "near_separatrix_C3_gt", "near_separatrix_generic_C1_gt", "symmetric_oblate_middle",
+          "spacecraft_T8"}) {
         const BodyCase& c = find_case(cases, name);
         const TorqueFreeBody b(c.I, c.w0);
         std::vector<double> times;
@@ -478,5 +459,5 @@ TEST_CASE("RK4 on Euler's equations agrees with the spectral solution", "[rigid_
         worst_drift = std::max({worst_drift, tr.energy_drift, tr.momentum_drift});
     }
     WARN("RK4 (default step, 14 periods) vs spectral: worst " << worst << " of |omega|, drift "
-                                                               << worst_drift);
+                                                              << worst_drift);
 }

@@ -13,9 +13,9 @@
 #include "core/rk4.hpp"
 #include "reference_table.hpp"
 
+using quartic::core::default_rk4_step;
 using quartic::core::DomainError;
 using quartic::core::Quartic;
-using quartic::core::default_rk4_step;
 using quartic::core::rk4_quartic;
 
 namespace {
@@ -25,8 +25,7 @@ const Quartic harmonic{0, 2};
 constexpr double hx0 = 0.8, hv0 = -0.6;
 double harmonic_x(double t) { return hx0 * std::cos(2 * t) + hv0 / 2 * std::sin(2 * t); }
 
-double max_error_harmonic(const std::vector<double>& times, double dt)
-{
+double max_error_harmonic(const std::vector<double>& times, double dt) {
     const auto tr = rk4_quartic(harmonic, hx0, hv0, times, dt);
     double err = 0;
     for (std::size_t i = 0; i < times.size(); ++i)
@@ -43,8 +42,7 @@ struct TableCase {
     std::vector<double> t, x;
 };
 
-std::vector<TableCase> table_cases()
-{
+std::vector<TableCase> table_cases() {
     const quartic::test::ReferenceTable tab("rk4/quartic_jacobi.csv");
     std::vector<TableCase> out;
     for (const std::string& name : tab.distinct("case")) {
@@ -67,16 +65,14 @@ std::vector<TableCase> table_cases()
     return out;
 }
 
-double max_error_table(const TableCase& c, double dt)
-{
+double max_error_table(const TableCase& c, double dt) {
     const auto tr = rk4_quartic(c.u, c.x0, c.v0, c.t, dt);
     double err = 0;
     for (std::size_t i = 0; i < c.t.size(); ++i) err = std::max(err, std::abs(tr.x[i] - c.x[i]));
     return err;
 }
 
-const TableCase& find_case(const std::vector<TableCase>& cases, const std::string& name)
-{
+const TableCase& find_case(const std::vector<TableCase>& cases, const std::string& name) {
     for (const auto& c : cases)
         if (c.name == name) return c;
     throw std::runtime_error("no table case " + name);
@@ -87,10 +83,8 @@ const TableCase& find_case(const std::vector<TableCase>& cases, const std::strin
 // The observed order log2(e(h)/e(h/2)): 4 for RK4, i.e. the error falls ~16-fold.
 double observed_order(double e_h, double e_half) { return std::log2(e_h / e_half); }
 
-TEST_CASE("RK4 error falls 16-fold when the step halves", "[rk4]")
-{
-    SECTION("harmonic closed form")
-    {
+TEST_CASE("RK4 error falls 16-fold when the step halves", "[rk4]") {
+    SECTION("harmonic closed form") {
         const std::vector<double> times{7.3, -13.1, 20.0};
         const double e1 = max_error_harmonic(times, 0.02);
         const double e2 = max_error_harmonic(times, 0.01);
@@ -99,8 +93,7 @@ TEST_CASE("RK4 error falls 16-fold when the step halves", "[rk4]")
         CHECK(observed_order(e1, e2) == Approx(4).margin(0.05));
         CHECK(observed_order(e2, e3) == Approx(4).margin(0.05));
     }
-    SECTION("Jacobi cn and sn motions from the mpmath table, over ten periods")
-    {
+    SECTION("Jacobi cn and sn motions from the mpmath table, over ten periods") {
         // The steps are small enough for the h^5 term to be minor and large enough for
         // round-off to be negligible (errors 5e-12 to 5e-11 at h = 0.001).
         const auto cases = table_cases();
@@ -114,8 +107,7 @@ TEST_CASE("RK4 error falls 16-fold when the step halves", "[rk4]")
     }
 }
 
-TEST_CASE("The default step keeps RK4 within 1e-9 of the amplitude over ten periods", "[rk4]")
-{
+TEST_CASE("The default step keeps RK4 within 1e-9 of the amplitude over ten periods", "[rk4]") {
     double worst = 0;
     for (const TableCase& c : table_cases()) {
         REQUIRE(std::abs(1 - c.k) >= 1e-3 * (1 - 1e-12));
@@ -133,8 +125,7 @@ TEST_CASE("The default step keeps RK4 within 1e-9 of the amplitude over ten peri
     WARN("worst RK4 error at the default step, ten periods: " << worst << " of the amplitude");
 }
 
-TEST_CASE("The default step keeps the harmonic motion within 1e-9 over ten periods", "[rk4]")
-{
+TEST_CASE("The default step keeps the harmonic motion within 1e-9 over ten periods", "[rk4]") {
     const double period = std::numbers::pi;  // 2π/2
     std::vector<double> times;
     for (int j = 1; j <= 40; ++j) times.push_back(j * period / 4);
@@ -144,8 +135,7 @@ TEST_CASE("The default step keeps the harmonic motion within 1e-9 over ten perio
     CHECK(err < 1e-9 * amplitude);
 }
 
-TEST_CASE("RK4 lands exactly on every sample time, in any order", "[rk4]")
-{
+TEST_CASE("RK4 lands exactly on every sample time, in any order", "[rk4]") {
     const double dt = 1e-3;
     // None of these is a multiple of dt; a sample one partial step short would be off by
     // about |v| times the remainder, ~1e-4.
@@ -159,15 +149,13 @@ TEST_CASE("RK4 lands exactly on every sample time, in any order", "[rk4]")
         CHECK(std::abs(tr.v[i] - v) < 1e-11);
     }
 
-    SECTION("t = 0 returns the initial state")
-    {
+    SECTION("t = 0 returns the initial state") {
         const std::vector<double> zero{0.0};
         const auto z = rk4_quartic(harmonic, hx0, hv0, zero, dt);
         CHECK(z.x[0] == hx0);
         CHECK(z.v[0] == hv0);
     }
-    SECTION("a sample does not depend on the other requested times")
-    {
+    SECTION("a sample does not depend on the other requested times") {
         for (std::size_t i = 0; i < times.size(); ++i) {
             const std::vector<double> alone{times[i]};
             const auto one = rk4_quartic(harmonic, hx0, hv0, alone, dt);
@@ -175,8 +163,7 @@ TEST_CASE("RK4 lands exactly on every sample time, in any order", "[rk4]")
             CHECK(one.v[0] == tr.v[i]);
         }
     }
-    SECTION("backward integration of an odd motion (class 2, sn) mirrors the forward one")
-    {
+    SECTION("backward integration of an odd motion (class 2, sn) mirrors the forward one") {
         const Quartic u{-0.5, 1.0};
         const std::vector<double> pm{4.2, -4.2};
         const auto s = rk4_quartic(u, 0.0, 0.7, pm, dt);
@@ -185,8 +172,7 @@ TEST_CASE("RK4 lands exactly on every sample time, in any order", "[rk4]")
     }
 }
 
-TEST_CASE("Near a separatrix compensated RK4 has no double round-off floor", "[rk4]")
-{
+TEST_CASE("Near a separatrix compensated RK4 has no double round-off floor", "[rk4]") {
     // 1e-8 of the barrier height from each separatrix, ten periods at dt = 5e-5, against
     // the spectral motion through the same double start state. A plain double update
     // is off by ~5e-5 (+1,-1) and ~2e-5 (-1,+1) of the amplitude there (measured at
@@ -211,8 +197,7 @@ TEST_CASE("Near a separatrix compensated RK4 has no double round-off floor", "[r
     }
 }
 
-TEST_CASE("The reported energy drift is the largest over the samples", "[rk4]")
-{
+TEST_CASE("The reported energy drift is the largest over the samples", "[rk4]") {
     const Quartic u{0.5, -1.0};
     for (const double x0 : {1.3, 1.4128}) {  // plain double, then compensated (near E = 0)
         std::vector<double> times;
@@ -232,8 +217,7 @@ TEST_CASE("The reported energy drift is the largest over the samples", "[rk4]")
     }
 }
 
-TEST_CASE("RK4 refuses bad steps, times and unbound motions", "[rk4]")
-{
+TEST_CASE("RK4 refuses bad steps, times and unbound motions", "[rk4]") {
     const std::vector<double> times{1.0};
     const double nan = std::numeric_limits<double>::quiet_NaN();
     const double inf = std::numeric_limits<double>::infinity();

@@ -10,23 +10,19 @@
 #include "reference_table.hpp"
 
 using namespace quartic::core;
-using quartic::test::ReferenceTable;
 using quartic::test::label_and_time;
+using quartic::test::ReferenceTable;
 using quartic::test::WorstError;
 
 namespace {
 
 // The separatrix of each quartic in separatrix.csv: E = 0 for (+1,-1), the barrier
 // energy for (-1,+1) (its roots are taken to meet exactly there).
-SpectralParams separatrix_of(const Quartic& u)
-{
-    return spectral_params(u, separatrix_energy(u));
-}
+SpectralParams separatrix_of(const Quartic& u) { return spectral_params(u, separatrix_energy(u)); }
 
 }  // namespace
 
-TEST_CASE("sech and tanh closed forms match mpmath", "[separatrix]")
-{
+TEST_CASE("sech and tanh closed forms match mpmath", "[separatrix]") {
     const ReferenceTable t("core/separatrix.csv");
     WorstError x_err, v_err;
     for (std::size_t i = 0; i < t.size(); ++i) {
@@ -35,17 +31,16 @@ TEST_CASE("sech and tanh closed forms match mpmath", "[separatrix]")
         const double tt = t.number(i, "t"), a = t.number(i, "amplitude");
         x_err.update(std::abs(separatrix_closed_form(p, tt) - t.number(i, "x")) / a,
                      label_and_time(t, i));
-        v_err.update(std::abs(separatrix_closed_form_derivative(p, tt) - t.number(i, "v")) /
-                         (a * p.Omega_L),
-                     label_and_time(t, i));
+        v_err.update(
+            std::abs(separatrix_closed_form_derivative(p, tt) - t.number(i, "v")) / (a * p.Omega_L),
+            label_and_time(t, i));
     }
     INFO("x: " << x_err.describe() << "; v: " << v_err.describe());
     CHECK(x_err.value <= 1e-15);
     CHECK(v_err.value <= 1e-15);
 }
 
-TEST_CASE("the continuum integrals equal sech and tanh for |Omega_L t| <= 10", "[separatrix]")
-{
+TEST_CASE("the continuum integrals equal sech and tanh for |Omega_L t| <= 10", "[separatrix]") {
     // eq:spectral_sep: ∫0^∞ cos(Ωt)/(ζ cosh(κΩ/Ω_L)) dΩ and the sine one with sinh,
     // κ = π/2, by Ooura's quadrature (and ∫C dΩ by exp-sinh at t = 0).
     const ReferenceTable t("core/separatrix.csv");
@@ -61,13 +56,12 @@ TEST_CASE("the continuum integrals equal sech and tanh for |Omega_L t| <= 10", "
         const bool inside = std::abs(p.Omega_L * tt) <= 10 * (1 + 1e-15);
         (inside ? err : beyond).update(e, label_and_time(t, i));
     }
-    INFO("absolute error |Omega_L t| <= 10: " << err.describe() << "; at 25: "
-                                               << beyond.describe());
+    INFO("absolute error |Omega_L t| <= 10: " << err.describe()
+                                              << "; at 25: " << beyond.describe());
     CHECK(err.value <= 1e-14);
 }
 
-TEST_CASE("continuum integrals: parity, t = 0, moves and refusals", "[separatrix]")
-{
+TEST_CASE("continuum integrals: parity, t = 0, moves and refusals", "[separatrix]") {
     ContinuumIntegral sech(separatrix_of({0.5, -1.0}));
     CHECK(sech.value(-1.3) == sech.value(1.3));
     CHECK(sech.value(0.0) == Approx(std::sqrt(2.0)).epsilon(1e-15));
@@ -77,6 +71,5 @@ TEST_CASE("continuum integrals: parity, t = 0, moves and refusals", "[separatrix
     ContinuumIntegral moved(std::move(tanh));
     CHECK(moved.value(0.8) == Approx(std::tanh(0.8)).margin(1e-14));
     CHECK_THROWS_AS(ContinuumIntegral(spectral_params({0.5, -1.0}, 0.1)), DomainError);
-    CHECK_THROWS_AS(separatrix_closed_form(spectral_params({0.5, -1.0}, -0.1), 0.0),
-                    DomainError);
+    CHECK_THROWS_AS(separatrix_closed_form(spectral_params({0.5, -1.0}, -0.1), 0.0), DomainError);
 }

@@ -22,8 +22,7 @@ using quartic::test::ReferenceTable;
 using quartic::test::Trajectory;
 using quartic::test::WorstError;
 
-TEST_CASE("the series equals the Jacobi solution to 1e-13 of the amplitude", "[series]")
-{
+TEST_CASE("the series equals the Jacobi solution to 1e-13 of the amplitude", "[series]") {
     // motion_canonical.csv: sqrt(A1) cn / dn / sn (mpmath, 60 digits) at 18 times per
     // energy from 0 to 20.3 periods, θ near 0 and π included, for every bound archetype
     // with 1 - k and k - 1 down to 1e-15 at (+1,-1) and 1.05e-8 at (-1,+1).
@@ -39,8 +38,7 @@ TEST_CASE("the series equals the Jacobi solution to 1e-13 of the amplitude", "[s
 }
 
 TEST_CASE("values and derivatives at many times: the Jacobi table, and value() bit for bit",
-          "[series]")
-{
+          "[series]") {
     // Per motion of motion_canonical.csv all its times at once (lanes of four and a
     // remainder), against mpmath and against the one-point evaluation.
     const ReferenceTable t("core/motion_canonical.csv");
@@ -76,8 +74,7 @@ TEST_CASE("values and derivatives at many times: the Jacobi table, and value() b
     CHECK_THROWS_AS(s.values(two, three), std::invalid_argument);
 }
 
-TEST_CASE("the number of harmonics follows tol through the tail bound", "[series]")
-{
+TEST_CASE("the number of harmonics follows tol through the tail bound", "[series]") {
     for (const auto& [u, E] : {std::pair{bb(1, -1), 4e-11}, std::pair{bb(1, -1), -4e-11},
                                std::pair{bb(-1, 1), 0.3}, std::pair{bb(1, 1), 5.0}}) {
         const SpectralParams p = spectral_params(u, E);
@@ -99,8 +96,7 @@ TEST_CASE("the number of harmonics follows tol through the tail bound", "[series
     CHECK(SpectralSeries(spectral_params(bb(1, 1), 1.0)).terms().size() < 20);
 }
 
-TEST_CASE("Clenshaw near phi = 0 and pi: the plain recurrence against Reinsch's", "[series]")
-{
+TEST_CASE("Clenshaw near phi = 0 and pi: the plain recurrence against Reinsch's", "[series]") {
     // The coefficients of a near-separatrix series (1 - k = 1e-15: slow decay, ~600
     // terms), summed at φ within 1e-9 of 0 and π; the reference is a long double
     // term-by-term sum. Measured: the plain recurrence errs ~1e-13 of Σ|a_j| here, the
@@ -133,14 +129,13 @@ TEST_CASE("Clenshaw near phi = 0 and pi: the plain recurrence against Reinsch's"
     CHECK(reinsch.value <= plain.value);
 }
 
-TEST_CASE("the series agrees with Boost's Jacobi functions for moderate k", "[series]")
-{
+TEST_CASE("the series agrees with Boost's Jacobi functions for moderate k", "[series]") {
     // cn and sn from Boost directly; dn as sqrt(k'² + k² cn²) (Boost 1.74's dn errs near
     // (2n+1)K). Class 1 k < 1 (cn), k > 1 (dn with modulus 1/k), class 2 (sn).
     WorstError err;
-    for (const auto& [u, E] : {std::pair{bb(1, 1), 0.7}, std::pair{bb(1, -1), 0.2},
-                               std::pair{bb(1, -1), -0.2}, std::pair{bb(-1, 1), 0.35},
-                               std::pair{Quartic{0.3, -2.1}, -2.0}}) {
+    for (const auto& [u, E] :
+         {std::pair{bb(1, 1), 0.7}, std::pair{bb(1, -1), 0.2}, std::pair{bb(1, -1), -0.2},
+          std::pair{bb(-1, 1), 0.35}, std::pair{Quartic{0.3, -2.1}, -2.0}}) {
         const SpectralParams p = spectral_params(u, E);
         const SpectralSeries s(p);
         const double a = std::sqrt(p.A1);
@@ -163,8 +158,7 @@ TEST_CASE("the series agrees with Boost's Jacobi functions for moderate k", "[se
     CHECK(err.value <= 2e-15);
 }
 
-TEST_CASE("series: periodicity, equilibria and refusals", "[series]")
-{
+TEST_CASE("series: periodicity, equilibria and refusals", "[series]") {
     const SpectralParams p = spectral_params({0.7, 1.3}, 5.0);
     const SpectralSeries s(p);
     for (double t : {0.1, 1.3, -2.2})

@@ -36,24 +36,21 @@ namespace {
 
 using Triangle = std::array<Vec3, 3>;  // counter-clockwise seen from outside
 
-Vec3 axis_vector(int k, double length)
-{
+Vec3 axis_vector(int k, double length) {
     Vec3 v{};
     v[k] = length;
     return v;
 }
 Vec3 add(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
 Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-Vec3 cross(const Vec3& a, const Vec3& b)
-{
+Vec3 cross(const Vec3& a, const Vec3& b) {
     return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
 
 // Twelve triangles: on the face x_k = c_k ± e_k/2 the two in-face axes i = k+1, j = k+2
 // (cyclic) satisfy e_i × e_j = e_k, which orients the + face outward; the - face is
 // reversed.
-std::vector<Triangle> box_mesh(const Vec3& centre, const Vec3& size)
-{
+std::vector<Triangle> box_mesh(const Vec3& centre, const Vec3& size) {
     std::vector<Triangle> mesh;
     for (int k = 0; k < 3; ++k) {
         const int i = (k + 1) % 3, j = (k + 2) % 3;
@@ -80,8 +77,8 @@ std::vector<Triangle> box_mesh(const Vec3& centre, const Vec3& size)
 
 // A regular n-gon prism inscribed in the cylinder: side quads as two triangles, caps as
 // fans from the cap centres.
-std::vector<Triangle> cylinder_mesh(const Vec3& centre, double radius, double length, int axis, int n)
-{
+std::vector<Triangle> cylinder_mesh(const Vec3& centre, double radius, double length, int axis,
+                                    int n) {
     const int i = (axis + 1) % 3, j = (axis + 2) % 3;
     const auto rim = [&](int m, int side) {
         const double a = 2 * std::numbers::pi * (m % n) / n;
@@ -105,15 +102,14 @@ std::vector<Triangle> cylinder_mesh(const Vec3& centre, double radius, double le
 
 struct VolumeMoments {
     double volume = 0;
-    Vec3 first{};                                // ∫ x_k dV
+    Vec3 first{};                                   // ∫ x_k dV
     std::array<std::array<double, 3>, 3> second{};  // ∫ x_i x_j dV
 };
 
 // The divergence theorem over the mesh: ∫_V ∂_i F dV = ∮ F n_i dS with F = x_i, x_i²/2,
 // x_i³/3, x_i² x_j/2. Per triangle, n dS integrates to N = ½ (b - a) × (c - a) times the
 // average of F by the cubic rule.
-VolumeMoments mesh_moments(const std::vector<Triangle>& mesh)
-{
+VolumeMoments mesh_moments(const std::vector<Triangle>& mesh) {
     VolumeMoments out;
     for (const Triangle& t : mesh) {
         const Vec3 N = cross(sub(t[1], t[0]), sub(t[2], t[0]));
@@ -159,8 +155,7 @@ struct MeshInertia {
     Vec3 mass_moment{};
     double mass = 0;
 };
-MeshInertia mesh_inertia(const ShapeBody& body, int sides)
-{
+MeshInertia mesh_inertia(const ShapeBody& body, int sides) {
     MeshInertia out;
     for (const Solid& s : body.solids) {
         const std::vector<Triangle> mesh =
@@ -180,8 +175,7 @@ MeshInertia mesh_inertia(const ShapeBody& body, int sides)
 }
 
 // Richardson over n, 2n, 4n for a quantity with an even error series in 1/n.
-double richardson(double f1, double f2, double f4)
-{
+double richardson(double f1, double f2, double f4) {
     const double r12 = (4 * f2 - f1) / 3, r24 = (4 * f4 - f2) / 3;
     return (16 * r24 - r12) / 15;
 }
@@ -195,8 +189,7 @@ struct MeshCheck {
     double moments = 0, products = 0, centre = 0;
 };
 MeshCheck compare(const ShapeBody& b, const std::array<std::array<double, 3>, 3>& tensor,
-                  const Vec3& mass_moment, double extent)
-{
+                  const Vec3& mass_moment, double extent) {
     MeshCheck c;
     const double scale = max_abs(b.inertia);
     for (int a = 0; a < 3; ++a) {
@@ -210,9 +203,9 @@ MeshCheck compare(const ShapeBody& b, const std::array<std::array<double, 3>, 3>
 
 // The cylinder error check: the raw tessellation at 4n sides within a bound of the
 // leading term (2π/n)²/6 relative, and the Richardson value to `tol`.
-MeshCheck compare_extrapolated(const ShapeBody& b, int n, double extent)
-{
-    const MeshInertia m1 = mesh_inertia(b, n), m2 = mesh_inertia(b, 2 * n), m4 = mesh_inertia(b, 4 * n);
+MeshCheck compare_extrapolated(const ShapeBody& b, int n, double extent) {
+    const MeshInertia m1 = mesh_inertia(b, n), m2 = mesh_inertia(b, 2 * n),
+                      m4 = mesh_inertia(b, 4 * n);
     std::array<std::array<double, 3>, 3> tensor{};
     Vec3 moment{};
     for (int a = 0; a < 3; ++a) {
@@ -223,8 +216,7 @@ MeshCheck compare_extrapolated(const ShapeBody& b, int n, double extent)
     return compare(b, tensor, moment, extent);
 }
 
-double extent_of(const ShapeBody& b)
-{
+double extent_of(const ShapeBody& b) {
     double e = 0;
     for (const Solid& s : b.solids) e = std::max(e, max_abs(s.centre) + max_abs(s.size));
     return e;
@@ -232,8 +224,7 @@ double extent_of(const ShapeBody& b)
 
 }  // namespace
 
-TEST_CASE("The mesh integrator: a unit cube and a unit-radius cylinder", "[shapes]")
-{
+TEST_CASE("The mesh integrator: a unit cube and a unit-radius cylinder", "[shapes]") {
     const VolumeMoments cube = mesh_moments(box_mesh({0.5, 0.5, 0.5}, {1, 1, 1}));
     CHECK(cube.volume == Approx(1).epsilon(1e-15));
     CHECK(cube.first[1] == Approx(0.5).epsilon(1e-15));
@@ -245,8 +236,7 @@ TEST_CASE("The mesh integrator: a unit cube and a unit-radius cylinder", "[shape
     CHECK(std::abs(hex.first[0]) < 1e-15);
 }
 
-TEST_CASE("A box: m(b² + c²)/12 and cyclically, exact on its mesh", "[shapes]")
-{
+TEST_CASE("A box: m(b² + c²)/12 and cyclically, exact on its mesh", "[shapes]") {
     // Measured worst: 2.2e-16 against the closed form, 4.4e-16 against the mesh.
     const ShapeBody b = quartic::core::box_body(2.5, 0.3, 1.1, 0.7);
     CHECK(b.mass == 2.5);
@@ -266,8 +256,7 @@ TEST_CASE("A box: m(b² + c²)/12 and cyclically, exact on its mesh", "[shapes]"
     CHECK(quartic::core::box_body(1, 2, 2, 3).symmetric_top());
 }
 
-TEST_CASE("A T-handle: cylinders, combined centre of mass and parallel axes", "[shapes]")
-{
+TEST_CASE("A T-handle: cylinders, combined centre of mass and parallel axes", "[shapes]") {
     // Dzhanibekov's wing nut, roughly: a heavy handle and a lighter shaft.
     const CylinderSpec handle{0.2, 0.01, 0.08}, shaft{0.1, 0.006, 0.05};
     const ShapeBody b = quartic::core::t_handle(handle, shaft);
@@ -293,7 +282,8 @@ TEST_CASE("A T-handle: cylinders, combined centre of mass and parallel axes", "[
         return c.mass * (3 * c.radius * c.radius + c.length * c.length) / 12;
     };
     CHECK(b.inertia[0] == Approx(axial(handle) + transverse(shaft) + mu * z * z).epsilon(1e-14));
-    CHECK(b.inertia[1] == Approx(transverse(handle) + transverse(shaft) + mu * z * z).epsilon(1e-14));
+    CHECK(b.inertia[1] ==
+          Approx(transverse(handle) + transverse(shaft) + mu * z * z).epsilon(1e-14));
     CHECK(b.inertia[2] == Approx(transverse(handle) + axial(shaft)).epsilon(1e-14));
     // Against the meshes of the placed solids. Measured: raw, 4n = 512 sides, 2.4e-6 of the
     // moments (the bound is the leading relative error of an n-gon's area, (2π/4n)²/6 =
@@ -317,8 +307,7 @@ TEST_CASE("A T-handle: cylinders, combined centre of mass and parallel axes", "[
     CHECK(std::isfinite(body.T()));
 }
 
-TEST_CASE("A spacecraft: a bus and two thin panels at ±offset", "[shapes]")
-{
+TEST_CASE("A spacecraft: a bus and two thin panels at ±offset", "[shapes]") {
     const BoxSpec bus{500, {1.2, 1.5, 1.8}};
     const PanelSpec panels{20, 1.0, 4.0, 0.03, 3.0, 1};
     const ShapeBody b = quartic::core::spacecraft_body(bus, panels);
@@ -331,17 +320,18 @@ TEST_CASE("A spacecraft: a bus and two thin panels at ±offset", "[shapes]")
     CHECK(b.solids[1].size[2] == 0.03);  // thickness along z
     const auto box = [](double m, double p, double q) { return m * (p * p + q * q) / 12; };
     const double m = panels.mass, d = panels.offset;
-    CHECK(b.inertia[0] == Approx(box(500, 1.5, 1.8) + 2 * (box(m, 4.0, 0.03) + m * d * d)).epsilon(1e-15));
+    CHECK(b.inertia[0] ==
+          Approx(box(500, 1.5, 1.8) + 2 * (box(m, 4.0, 0.03) + m * d * d)).epsilon(1e-15));
     CHECK(b.inertia[1] == Approx(box(500, 1.8, 1.2) + 2 * box(m, 0.03, 1.0)).epsilon(1e-15));
-    CHECK(b.inertia[2] == Approx(box(500, 1.2, 1.5) + 2 * (box(m, 1.0, 4.0) + m * d * d)).epsilon(1e-15));
+    CHECK(b.inertia[2] ==
+          Approx(box(500, 1.2, 1.5) + 2 * (box(m, 1.0, 4.0) + m * d * d)).epsilon(1e-15));
     const MeshInertia mesh = mesh_inertia(b, 0);
     const MeshCheck c = compare(b, mesh.tensor, mesh.mass_moment, extent_of(b));
     INFO("moments " << c.moments << ", products " << c.products << ", centre " << c.centre);
     CHECK(c.moments < 1e-12);
     CHECK(c.products < 1e-14);
     CHECK(c.centre < 1e-15);
-    SECTION("panels along another axis follow the cyclic rule")
-    {
+    SECTION("panels along another axis follow the cyclic rule") {
         const ShapeBody z = quartic::core::spacecraft_body(bus, {20, 1.0, 4.0, 0.03, 3.0, 2});
         CHECK(z.solids[2].centre[2] == 3.0);
         CHECK(z.solids[2].size[2] == 4.0);   // length along z
@@ -353,8 +343,7 @@ TEST_CASE("A spacecraft: a bus and two thin panels at ±offset", "[shapes]")
 }
 
 TEST_CASE("Shapes refuse non-positive or non-finite dimensions and masses, naming them",
-          "[shapes]")
-{
+          "[shapes]") {
     const double bad[] = {0.0, -1.0, std::numeric_limits<double>::quiet_NaN(),
                           std::numeric_limits<double>::infinity()};
     for (double x : bad) {

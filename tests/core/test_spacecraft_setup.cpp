@@ -16,8 +16,7 @@
 
 using namespace quartic::core;
 
-TEST_CASE("The root finder's k'2 and k match mpmath for T = 8, 16, 32", "[spacecraft_setup]")
-{
+TEST_CASE("The root finder's k'2 and k match mpmath for T = 8, 16, 32", "[spacecraft_setup]") {
     const quartic::test::ReferenceTable tab("spacecraft/normalized.csv");
     REQUIRE(tab.size() == 6);
     for (std::size_t r = 0; r < tab.size(); ++r) {
@@ -36,8 +35,7 @@ TEST_CASE("The root finder's k'2 and k match mpmath for T = 8, 16, 32", "[spacec
     }
 }
 
-TEST_CASE("4K(k)/sqrt(C1) = T at the k found, by Boost's ellint_1", "[spacecraft_setup]")
-{
+TEST_CASE("4K(k)/sqrt(C1) = T at the k found, by Boost's ellint_1", "[spacecraft_setup]") {
     const quartic::test::ReferenceTable tab("spacecraft/normalized.csv");
     for (std::size_t r = 0; r < tab.size(); ++r) {
         const double C1 = tab.number(r, "C1"), T = tab.number(r, "T");
@@ -60,8 +58,7 @@ TEST_CASE("4K(k)/sqrt(C1) = T at the k found, by Boost's ellint_1", "[spacecraft
 }
 
 TEST_CASE("The normalized body starts at y(0) = (1, 0, k) and keeps the clock",
-          "[spacecraft_setup]")
-{
+          "[spacecraft_setup]") {
     for (const double T : {8.0, 16.0, 32.0}) {
         const NormalizedBody nb = normalized_body(1.0, T);
         INFO("T = " << T);
@@ -86,11 +83,10 @@ TEST_CASE("The normalized body starts at y(0) = (1, 0, k) and keeps the clock",
     CHECK(body.T() == Approx(16).epsilon(1e-14));
 }
 
-TEST_CASE("Other moments: ω(0) follows the scalings of eq:asym_euler", "[spacecraft_setup]")
-{
+TEST_CASE("Other moments: ω(0) follows the scalings of eq:asym_euler", "[spacecraft_setup]") {
     const Vec3 I{3, 2, 1};
     const Vec3 s = scaled_rate_factors(I);
-    CHECK(s[0] == Approx(1).epsilon(1e-16));                 // sqrt(2·1/(2·1))
+    CHECK(s[0] == Approx(1).epsilon(1e-16));                    // sqrt(2·1/(2·1))
     CHECK(s[1] == Approx(-std::sqrt(1.0 / 3)).epsilon(1e-15));  // -sqrt(1·1/(3·1))
     CHECK(s[2] == Approx(std::sqrt(1.0 / 3)).epsilon(1e-15));   // sqrt(1·2/(3·2))
     const NormalizedBody b = normalized_body(2.0, 10.0, I);
@@ -99,8 +95,7 @@ TEST_CASE("Other moments: ω(0) follows the scalings of eq:asym_euler", "[spacec
     CHECK(body.T() == Approx(10).epsilon(1e-13));
 }
 
-TEST_CASE("Periods the family does not have are refused", "[spacecraft_setup]")
-{
+TEST_CASE("Periods the family does not have are refused", "[spacecraft_setup]") {
     // The shortest clock is 2π/√C1 (C3 -> 0).
     CHECK_THROWS_AS(dzhanibekov_gap(1.0, 2 * std::numbers::pi), DomainError);
     CHECK_THROWS_AS(dzhanibekov_gap(4.0, 3.1), DomainError);

@@ -23,8 +23,7 @@ struct SpectralErrors {
     WorstError amplitudes, modulus, period, omega0, kappa, dc, coefficients;
 };
 
-void compare_row(const ReferenceTable& t, std::size_t i, SpectralErrors& e)
-{
+void compare_row(const ReferenceTable& t, std::size_t i, SpectralErrors& e) {
     const std::string label = t.text(i, "label");
     const Quartic u{t.number(i, "c4"), t.number(i, "c2")};
     const SpectralParams p = spectral_params(u, t.number(i, "E"));
@@ -56,8 +55,7 @@ void compare_row(const ReferenceTable& t, std::size_t i, SpectralErrors& e)
 
 }  // namespace
 
-TEST_CASE("spectral parameters and the first ten coefficients match mpmath", "[spectral]")
-{
+TEST_CASE("spectral parameters and the first ten coefficients match mpmath", "[spectral]") {
     // spectral.csv: every bound archetype, 1 - k and k - 1 from 0.3 down to 1e-15 on both
     // sides of the (+1,-1) separatrix, (-1,+1) up to the double closest to 1/2
     // (1 - k = 1.05e-8), physical units. Coefficients in the nome form (DLMF 22.11).
@@ -81,8 +79,7 @@ TEST_CASE("spectral parameters and the first ten coefficients match mpmath", "[s
 }
 
 TEST_CASE("decay is kappa Omega0 / Omega_L and the coefficients are its exponentials",
-          "[spectral]")
-{
+          "[spectral]") {
     const SpectralParams p = spectral_params(bb(1, -1), -0.25);
     REQUIRE(p.kind.regime == Regime::even_dc);
     CHECK(p.decay == Approx(p.kappa * p.Omega0 / p.Omega_L).epsilon(1e-15));
@@ -106,8 +103,7 @@ TEST_CASE("decay is kappa Omega0 / Omega_L and the coefficients are its exponent
     CHECK_THROWS_AS(harmonic_coefficient(s, 0), DomainError);
 }
 
-TEST_CASE("harmonics(p, tol): every term down to tol times the largest", "[spectral]")
-{
+TEST_CASE("harmonics(p, tol): every term down to tol times the largest", "[spectral]") {
     for (const auto& [u, E] : {std::pair{bb(1, 1), 1.0}, std::pair{bb(1, -1), -1e-8},
                                std::pair{bb(-1, 1), 0.49}, std::pair{Quartic{0.3, -2.1}, 2.0}}) {
         const SpectralParams p = spectral_params(u, E);
@@ -137,8 +133,7 @@ TEST_CASE("harmonics(p, tol): every term down to tol times the largest", "[spect
     CHECK(harmonics(spectral_params(bb(1, 1), 0.0)).empty());
 }
 
-TEST_CASE("tail_bound bounds what the harmonics from n on add up to", "[spectral]")
-{
+TEST_CASE("tail_bound bounds what the harmonics from n on add up to", "[spectral]") {
     for (const auto& [u, E] : {std::pair{bb(1, -1), 4e-11}, std::pair{bb(1, -1), -4e-11},
                                std::pair{bb(-1, 1), 0.5 - 1e-12}, std::pair{bb(1, 1), 2.0}}) {
         const SpectralParams p = spectral_params(u, E);
@@ -154,8 +149,7 @@ TEST_CASE("tail_bound bounds what the harmonics from n on add up to", "[spectral
     }
 }
 
-TEST_CASE("fields that do not apply are NaN or infinite", "[spectral]")
-{
+TEST_CASE("fields that do not apply are NaN or infinite", "[spectral]") {
     // (+1,-1) separatrix: x = sqrt(2) sech(sqrt(2) τ), κ = π/2, T infinite.
     const SpectralParams s = spectral_params(bb(1, -1), 0.0);
     CHECK(s.kind.regime == Regime::separatrix);
@@ -200,8 +194,7 @@ TEST_CASE("fields that do not apply are NaN or infinite", "[spectral]")
     CHECK(h.zeta == 0);
 }
 
-TEST_CASE("amplitudes keep their digits near the separatrix", "[spectral]")
-{
+TEST_CASE("amplitudes keep their digits near the separatrix", "[spectral]") {
     // E = 1e-20 in (+1,-1): A2 = -E/(c4 A1) ~ -5e-21 survives; the textbook
     // (-c2 - sqrt D)/(2 c4) would give exactly 0.
     const Amplitudes a = amplitudes(bb(1, -1), 1e-20);

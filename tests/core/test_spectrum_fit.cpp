@@ -22,8 +22,7 @@ namespace {
 // dc + Σ a_n cos(nΩ0 τ) + b_n sin(nΩ0 τ) at the grid point τ = j·T/N, summed in long
 // double with the angle 2π (nj mod N)/N reduced exactly (a rounded τ would move the
 // sample by τ·eps, far more than the projection's own error for a steep polynomial).
-double trig_poly(const FourierCoefficients& c, int j, int N)
-{
+double trig_poly(const FourierCoefficients& c, int j, int N) {
     long double s = c.dc;
     for (int n = 1; n <= c.n_max(); ++n) {
         const long double x = 2 * std::numbers::pi_v<long double> * ((n * j) % N) / N;
@@ -32,8 +31,7 @@ double trig_poly(const FourierCoefficients& c, int j, int N)
     return static_cast<double>(s);
 }
 
-FourierCoefficients random_poly(double period, int n_max, unsigned seed)
-{
+FourierCoefficients random_poly(double period, int n_max, unsigned seed) {
     std::mt19937 gen(seed);
     std::uniform_real_distribution<double> u(-1, 1);
     FourierCoefficients c = FourierCoefficients::zeros(period, n_max);
@@ -47,8 +45,7 @@ FourierCoefficients random_poly(double period, int n_max, unsigned seed)
 
 }  // namespace
 
-TEST_CASE("periodic_grid is uniform over one period, the end excluded", "[spectrum_fit]")
-{
+TEST_CASE("periodic_grid is uniform over one period, the end excluded", "[spectrum_fit]") {
     const auto t = periodic_grid(8, 4, 1.5);
     REQUIRE(t.size() == 4);
     CHECK(t[0] == 1.5);
@@ -56,8 +53,7 @@ TEST_CASE("periodic_grid is uniform over one period, the end excluded", "[spectr
     CHECK(t[3] == 7.5);
 }
 
-TEST_CASE("A trigonometric polynomial is recovered to round-off", "[spectrum_fit]")
-{
+TEST_CASE("A trigonometric polynomial is recovered to round-off", "[spectrum_fit]") {
     for (const int N : {16, 64, 257}) {
         const int degree = (N - 1) / 2;
         const double period = 7.25;
@@ -84,20 +80,20 @@ TEST_CASE("A trigonometric polynomial is recovered to round-off", "[spectrum_fit
     }
 }
 
-TEST_CASE("The projection is taken from the first sample's time", "[spectrum_fit]")
-{
+TEST_CASE("The projection is taken from the first sample's time", "[spectrum_fit]") {
     // x(t) = cos(Ω0 t): sampled from t0 = T/4 it reads cos(Ω0 τ + π/2) = -sin(Ω0 τ).
     const double T = 3;
     std::vector<double> f;
-    for (double t : periodic_grid(T, 32, T / 4)) f.push_back(std::cos(2 * std::numbers::pi * t / T));
+    for (double t : periodic_grid(T, 32, T / 4))
+        f.push_back(std::cos(2 * std::numbers::pi * t / T));
     const auto c = fourier_fit(f, T, 5);
     CHECK(c.cos_part[1] == Approx(0).margin(1e-15));
     CHECK(c.sin_part[1] == Approx(-1).epsilon(1e-15));
     CHECK(c.amplitude(1) == Approx(1).epsilon(1e-15));
 }
 
-TEST_CASE("A term above N/2 aliases onto N - n (the discrete Fourier transform)", "[spectrum_fit]")
-{
+TEST_CASE("A term above N/2 aliases onto N - n (the discrete Fourier transform)",
+          "[spectrum_fit]") {
     // cos((N - 3) 2πj/N) = cos(3·2πj/N) and sin((N - 3)·) = -sin(3·) on the grid.
     const int N = 24;
     std::vector<double> f;
@@ -111,10 +107,9 @@ TEST_CASE("A term above N/2 aliases onto N - n (the discrete Fourier transform)"
 }
 
 TEST_CASE("compare_spectra: absolute error over the largest, relative over significant terms",
-          "[spectrum_fit]")
-{
+          "[spectrum_fit]") {
     FourierCoefficients ref = FourierCoefficients::zeros(1, 4), got = ref;
-    ref.dc = 2;            // the largest
+    ref.dc = 2;  // the largest
     ref.cos_part[1] = 1e-3;
     ref.sin_part[2] = 1e-7;  // below 1e-6 of the largest: not significant
     got = ref;
@@ -130,8 +125,7 @@ TEST_CASE("compare_spectra: absolute error over the largest, relative over signi
     CHECK(a.worst_relative_n == 1);
 }
 
-TEST_CASE("fourier_fit refuses what it cannot project", "[spectrum_fit]")
-{
+TEST_CASE("fourier_fit refuses what it cannot project", "[spectrum_fit]") {
     const std::vector<double> f(8, 1.0);
     CHECK_THROWS_AS(fourier_fit(f, 1.0, 4), DomainError);  // n_max = N/2: the Nyquist term
     CHECK_THROWS_AS(fourier_fit(f, 0.0, 1), DomainError);

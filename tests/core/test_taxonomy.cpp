@@ -22,8 +22,7 @@ Regime regime_of(Quartic u, double E) { return classify(u, E).regime; }
 }  // namespace
 
 TEST_CASE("archetype is (sign c4, sign c2) and the backbone has c4 = sigma/2, c2 = gamma",
-          "[taxonomy]")
-{
+          "[taxonomy]") {
     for (int s = -1; s <= 1; ++s)
         for (int g = -1; g <= 1; ++g) {
             const Quartic u = bb(s, g);
@@ -36,20 +35,23 @@ TEST_CASE("archetype is (sign c4, sign c2) and the backbone has c4 = sigma/2, c2
     CHECK_THROWS_AS(archetype_of({std::nan(""), 1}), DomainError);
 }
 
-TEST_CASE("Appendix A scalings take U to the backbone and back", "[taxonomy]")
-{
+TEST_CASE("Appendix A scalings take U to the backbone and back", "[taxonomy]") {
     // q = ξx, τ = λt, ε = νE turn U into σq⁴/2 + γq²: c4/(ξ²λ²) = σ/2, c2/λ² = γ.
-    for (const Quartic u : {Quartic{0.3, -2.1}, Quartic{-0.3, 2.1}, Quartic{0.7, 1.3},
-                            Quartic{2.5, 0}, Quartic{0, 1.7}, Quartic{0, -4}, Quartic{0, 0},
-                            Quartic{-1e-3, -50}}) {
+    for (const Quartic u :
+         {Quartic{0.3, -2.1}, Quartic{-0.3, 2.1}, Quartic{0.7, 1.3}, Quartic{2.5, 0},
+          Quartic{0, 1.7}, Quartic{0, -4}, Quartic{0, 0}, Quartic{-1e-3, -50}}) {
         const Archetype a = archetype_of(u);
         const Scaling s = scaling_of(u);
         INFO("c4 = " << u.c4 << ", c2 = " << u.c2);
         const double xl2 = s.xi * s.xi * s.lambda * s.lambda;
-        if (u.c4 != 0) CHECK(u.c4 / xl2 == Approx(a.sigma / 2.0).epsilon(1e-15));
-        else CHECK(s.xi == 1);
-        if (u.c2 != 0) CHECK(u.c2 / (s.lambda * s.lambda) == Approx(a.gamma).epsilon(1e-15));
-        else CHECK(s.lambda == 1);
+        if (u.c4 != 0)
+            CHECK(u.c4 / xl2 == Approx(a.sigma / 2.0).epsilon(1e-15));
+        else
+            CHECK(s.xi == 1);
+        if (u.c2 != 0)
+            CHECK(u.c2 / (s.lambda * s.lambda) == Approx(a.gamma).epsilon(1e-15));
+        else
+            CHECK(s.lambda == 1);
         CHECK(s.nu == Approx(s.xi * s.xi / (s.lambda * s.lambda)).epsilon(1e-16));
         for (double E : {-3.0, 0.0, 1e-9, 2.5}) {
             CHECK(relative_error(physical_energy(u, backbone_energy(u, E)), E) <= 2.3e-16);
@@ -61,8 +63,7 @@ TEST_CASE("Appendix A scalings take U to the backbone and back", "[taxonomy]")
     CHECK(s.xi * s.lambda == Approx(std::sqrt(0.6)).epsilon(1e-15));
 }
 
-TEST_CASE("potential, force and an exactly rounded energy", "[taxonomy]")
-{
+TEST_CASE("potential, force and an exactly rounded energy", "[taxonomy]") {
     const Quartic u{0.3, -2.1};
     CHECK(potential(u, 2.0) == Approx(0.3 * 16 - 2.1 * 4).epsilon(1e-15));
     CHECK(force(u, 2.0) == Approx(-(4 * 0.3 * 8 - 2 * 2.1 * 2)).epsilon(1e-15));
@@ -80,8 +81,7 @@ TEST_CASE("potential, force and an exactly rounded energy", "[taxonomy]")
     CHECK(err.value <= 2.3e-16);
 }
 
-TEST_CASE("well bottoms and barrier tops are rounded once from the exact value", "[taxonomy]")
-{
+TEST_CASE("well bottoms and barrier tops are rounded once from the exact value", "[taxonomy]") {
     const ReferenceTable t("core/energies.csv");
     for (std::size_t i = 0; i < t.size(); ++i) {
         const Quartic u{t.number(i, "c4"), t.number(i, "c2")};
@@ -98,8 +98,7 @@ TEST_CASE("well bottoms and barrier tops are rounded once from the exact value",
     CHECK(std::isnan(separatrix_energy(bb(-1, -1))));
 }
 
-TEST_CASE("classify: every archetype and energy class of the taxonomy", "[taxonomy]")
-{
+TEST_CASE("classify: every archetype and energy class of the taxonomy", "[taxonomy]") {
     // (+1,+1) and (+1,0): odd above the equilibrium at E = 0.
     for (int g : {1, 0}) {
         CHECK(regime_of(bb(1, g), 0.0) == Regime::equilibrium);
@@ -138,8 +137,7 @@ TEST_CASE("classify: every archetype and energy class of the taxonomy", "[taxono
     CHECK(classify(bb(0, 1), 3.0).spectral_class == 0);
 }
 
-TEST_CASE("classify in physical units uses the rounded barrier energy", "[taxonomy]")
-{
+TEST_CASE("classify in physical units uses the rounded barrier energy", "[taxonomy]") {
     const Quartic u{-0.3, 2.1};  // E_sep = 2.1²/1.2 = 3.675 (not a double)
     const double top = separatrix_energy(u);
     CHECK(regime_of(u, top) == Regime::separatrix);
@@ -153,8 +151,7 @@ TEST_CASE("classify in physical units uses the rounded barrier energy", "[taxono
     CHECK(classify(w, -1.0).archetype == Archetype{1, -1});
 }
 
-TEST_CASE("classify refuses energies below the minimum and non-finite input", "[taxonomy]")
-{
+TEST_CASE("classify refuses energies below the minimum and non-finite input", "[taxonomy]") {
     CHECK_THROWS_AS(classify(bb(1, 1), -1e-300), DomainError);
     CHECK_THROWS_WITH(classify(bb(1, -1), -0.75),
                       Catch::Contains("quartic::core::classify") && Catch::Contains("-0.75") &&
@@ -167,8 +164,7 @@ TEST_CASE("classify refuses energies below the minimum and non-finite input", "[
     CHECK_NOTHROW(classify(bb(-1, 1), -1e300));  // unbound, not refused
 }
 
-TEST_CASE("regime names", "[taxonomy]")
-{
+TEST_CASE("regime names", "[taxonomy]") {
     CHECK(to_string(Regime::odd) == "odd");
     CHECK(to_string(Regime::even_dc) == "even_dc");
     CHECK(to_string(Regime::separatrix) == "separatrix");

@@ -41,7 +41,8 @@ Raster ball(int w, int h) {
             const double u = (x + 0.5 - w / 2.0) / r, v = (y + 0.5 - h / 2.0) / r;  // v up
             const double zz = 1 - u * u - v * v;
             if (zz <= 0) continue;
-            const double lit = std::clamp(0.2 + 0.8 * (-0.4 * u + 0.5 * v + 0.77 * std::sqrt(zz)), 0.0, 1.0);
+            const double lit =
+                std::clamp(0.2 + 0.8 * (-0.4 * u + 0.5 * v + 0.77 * std::sqrt(zz)), 0.0, 1.0);
             std::uint8_t* p = &rgba[4 * (std::size_t(y) * w + x)];
             p[0] = std::uint8_t(224 * lit);
             p[1] = std::uint8_t(138 * lit);
@@ -51,7 +52,9 @@ Raster ball(int w, int h) {
     return raster_from_gl_rgba(rgba, w, h);
 }
 
-std::string fmt_title(const char* s, const char* g) { return std::string("(") + s + ", " + g + ")"; }
+std::string fmt_title(const char* s, const char* g) {
+    return std::string("(") + s + ", " + g + ")";
+}
 
 }  // namespace
 
@@ -80,7 +83,9 @@ Figure grid_3x3() {
             ax.line(q, V, "<i>V</i>(<i>q</i>)").color = rgb(0x0b5fa5);
             ax.hline(0);
             if (r == 2) ax.x.label = "<i>q</i>";
-            if (c == 0) ax.y.label = "<i>V</i>(<i>q</i>) = <i>σq</i>" + sup("4", 10) + "/2 + <i>γq</i>" + sup("2", 10);
+            if (c == 0)
+                ax.y.label = "<i>V</i>(<i>q</i>) = <i>σq</i>" + sup("4", 10) + "/2 + <i>γq</i>" +
+                             sup("2", 10);
         }
     }
     // Extra content in a few panels.
@@ -110,7 +115,8 @@ Figure grid_3x3() {
 
     Axes& dots = fig.panel(0, 2);
     const auto t = linspace(-1.6, 1.6, 65);
-    auto& mk = dots.markers(t, map(t, [](double x) { return 0.3 * std::cos(4 * x); }), "RK4, every 4th");
+    auto& mk =
+        dots.markers(t, map(t, [](double x) { return 0.3 * std::cos(4 * x); }), "RK4, every 4th");
     mk.every = 4;
     mk.color = rgb(0xe08a00);
     auto& dl = dots.line(t, map(t, [](double x) { return 0.3 * std::cos(4 * x); }), "series");
@@ -137,9 +143,13 @@ Figure two_rows() {
         Axes& top = fig.panel(0, c);
         const auto t = linspace(0, T, 400);
         const double sharp = 1 + 2 * c;
-        const auto w1 = map(t, [&](double x) { return 0.8 * std::cos(2 * std::numbers::pi * x / T); });
-        const auto w2 = map(t, [&](double x) { return std::tanh(sharp * std::sin(2 * std::numbers::pi * x / T)) / std::tanh(sharp); });
-        const auto w3 = map(t, [&](double x) { return 0.6 + 0.4 * std::cos(4 * std::numbers::pi * x / T); });
+        const auto w1 =
+            map(t, [&](double x) { return 0.8 * std::cos(2 * std::numbers::pi * x / T); });
+        const auto w2 = map(t, [&](double x) {
+            return std::tanh(sharp * std::sin(2 * std::numbers::pi * x / T)) / std::tanh(sharp);
+        });
+        const auto w3 =
+            map(t, [&](double x) { return 0.6 + 0.4 * std::cos(4 * std::numbers::pi * x / T); });
         const char* names[3] = {"<i>ω</i>₁", "<i>ω</i>₂", "<i>ω</i>₃"};
         const std::vector<double>* ws[3] = {&w1, &w2, &w3};
         for (int k = 0; k < 3; ++k) {
@@ -188,7 +198,8 @@ Figure two_rows() {
         r.size = 6;
         r.color = fig.style.cycle[2];
         const auto f = linspace(0.02, 4, 100);
-        auto& e = bottom.line(f, map(f, [&](double x) { return 2 * d / std::sinh(T * x / 8); }), "Δ<i>Ω</i>/sinh(⋯)");
+        auto& e = bottom.line(f, map(f, [&](double x) { return 2 * d / std::sinh(T * x / 8); }),
+                              "Δ<i>Ω</i>/sinh(⋯)");
         e.dash = dash::dashed();
         e.width = 1.1;
         e.color = fig.style.cycle[3];
@@ -207,7 +218,8 @@ Figure grid_12(int points) {
         Axes& ax = fig.panels[p];
         const double e = 0.1 + 0.08 * p;
         ax.title = "(+1, " + minus_sign + "1): <i>ε</i> = " + std::to_string(e).substr(0, 4);
-        const auto y = map(t, [&](double x) { return e * std::cos(x) + 0.2 * e * std::cos(3 * x); });
+        const auto y =
+            map(t, [&](double x) { return e * std::cos(x) + 0.2 * e * std::cos(3 * x); });
         ax.area(t, y, 0).color = rgb(0x2a9d3b);
         ax.line(t, y, "spectral");
         ax.markers(t, y, "RK4").every = std::max(1, points / 30);

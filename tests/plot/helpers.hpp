@@ -18,7 +18,8 @@ namespace plot_test {
 struct ScratchDir {
     std::filesystem::path path;
     ScratchDir() {
-        std::string pattern = (std::filesystem::temp_directory_path() / "plot-test-XXXXXX").string();
+        std::string pattern =
+            (std::filesystem::temp_directory_path() / "plot-test-XXXXXX").string();
         path = ::mkdtemp(pattern.data());
     }
     ~ScratchDir() { std::filesystem::remove_all(path); }
@@ -48,8 +49,10 @@ inline std::string run(const std::string& command) {
 // Width and height from the IHDR chunk (bytes 16..23, big-endian).
 inline std::pair<std::uint32_t, std::uint32_t> png_size(const std::string& png) {
     auto be32 = [&](std::size_t at) {
-        return (std::uint32_t(std::uint8_t(png[at])) << 24) | (std::uint32_t(std::uint8_t(png[at + 1])) << 16) |
-               (std::uint32_t(std::uint8_t(png[at + 2])) << 8) | std::uint32_t(std::uint8_t(png[at + 3]));
+        return (std::uint32_t(std::uint8_t(png[at])) << 24) |
+               (std::uint32_t(std::uint8_t(png[at + 1])) << 16) |
+               (std::uint32_t(std::uint8_t(png[at + 2])) << 8) |
+               std::uint32_t(std::uint8_t(png[at + 3]));
     };
     return {be32(16), be32(20)};
 }
@@ -57,7 +60,8 @@ inline std::pair<std::uint32_t, std::uint32_t> png_size(const std::string& png) 
 // A PNG decoded by Cairo (cairo_image_surface_create_from_png).
 class Decoded {
 public:
-    explicit Decoded(const std::string& path) : s_(cairo_image_surface_create_from_png(path.c_str())) {}
+    explicit Decoded(const std::string& path)
+        : s_(cairo_image_surface_create_from_png(path.c_str())) {}
     ~Decoded() { cairo_surface_destroy(s_); }
     Decoded(const Decoded&) = delete;
     Decoded& operator=(const Decoded&) = delete;
@@ -65,7 +69,8 @@ public:
     int width() const { return cairo_image_surface_get_width(s_); }
     int height() const { return cairo_image_surface_get_height(s_); }
     std::uint32_t at(int x, int y) const {
-        const unsigned char* row = cairo_image_surface_get_data(s_) + std::size_t(y) * cairo_image_surface_get_stride(s_);
+        const unsigned char* row =
+            cairo_image_surface_get_data(s_) + std::size_t(y) * cairo_image_surface_get_stride(s_);
         return reinterpret_cast<const std::uint32_t*>(row)[x];
     }
 

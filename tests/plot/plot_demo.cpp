@@ -25,13 +25,15 @@ int main(int argc, char** argv) {
         page.title = "Spectral parameters of the demo";
         page.footer = "quartic-report demo";
         page.blocks.push_back(Heading{"Archetype (+1, \u22121)"});
-        page.blocks.push_back(Paragraph{"Energies below zero trap the motion in one well: "
-                                        "<i>k</i> &gt; 1, even cosine harmonics and a DC term "
-                                        "<i>c</i>₀/2 = <i>Ω</i>₀/<i>ζ</i>."});
+        page.blocks.push_back(
+            Paragraph{"Energies below zero trap the motion in one well: "
+                      "<i>k</i> &gt; 1, even cosine harmonics and a DC term "
+                      "<i>c</i>₀/2 = <i>Ω</i>₀/<i>ζ</i>."});
         Table t;
         t.caption = "<i>Table 1.</i> Harmonic coefficients.";
         t.header = {"<i>n</i>", "kind", "coefficient"};
-        for (int n = 1; n <= 60; ++n) t.rows.push_back({std::to_string(n), n % 2 ? "cos" : "sin", std::to_string(1.0 / n)});
+        for (int n = 1; n <= 60; ++n)
+            t.rows.push_back({std::to_string(n), n % 2 ? "cos" : "sin", std::to_string(1.0 / n)});
         page.blocks.push_back(t);
         meta.title = "demo document";
         write_pdf(dir + "/demo-doc.pdf", std::vector<Page>{a, page}, meta);

@@ -35,12 +35,12 @@ TEST_CASE("clip_polyline splits at the box and at non-finite points", "[clip]") 
     const std::vector<Point> zig{{1, 5}, {3, -5}, {5, 5}, {6, 6}, {7, NAN}, {8, 5}, {9, 6}};
     const auto pieces = clip_polyline(zig, r);
     REQUIRE(pieces.size() == 3);
-    CHECK(pieces[0].size() == 2);                      // (1,5) -> (2,0)
+    CHECK(pieces[0].size() == 2);  // (1,5) -> (2,0)
     CHECK(pieces[0][1].x == Approx(2));
     CHECK(pieces[0][1].y == Approx(0));
-    CHECK(pieces[1].size() == 3);                      // (4,0) -> (5,5) -> (6,6)
+    CHECK(pieces[1].size() == 3);  // (4,0) -> (5,5) -> (6,6)
     CHECK(pieces[1][0].x == Approx(4));
-    CHECK(pieces[2].size() == 2);                      // (8,5) -> (9,6)
+    CHECK(pieces[2].size() == 2);  // (8,5) -> (9,6)
 }
 
 TEST_CASE("clip_polygon cuts to the box", "[clip]") {

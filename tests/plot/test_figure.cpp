@@ -10,11 +10,11 @@ using namespace quartic::plot;
 TEST_CASE("artists without a colour take the cycle in turn", "[figure]") {
     Style st;
     Axes ax;
-    ax.line({0, 1}, {0, 1});                       // cycle[0]
+    ax.line({0, 1}, {0, 1});                        // cycle[0]
     ax.line({0, 1}, {1, 0}).color = rgb(0x123456);  // own colour, does not advance
-    ax.text(0, 0, "a");                            // takes no colour
-    ax.markers({0}, {0});                          // cycle[1]
-    ax.bars({0}, {1}, 0.5);                        // cycle[2]
+    ax.text(0, 0, "a");                             // takes no colour
+    ax.markers({0}, {0});                           // cycle[1]
+    ax.bars({0}, {1}, 0.5);                         // cycle[2]
     CHECK(artist_color(ax, 0, st) == st.cycle[0]);
     CHECK(artist_color(ax, 1, st) == rgb(0x123456));
     CHECK(artist_color(ax, 3, st) == st.cycle[1]);
@@ -69,7 +69,8 @@ TEST_CASE("a figure is a row-major grid of panels", "[figure]") {
 TEST_CASE("validate names the panel and the problem", "[figure]") {
     Figure fig(1, 2, 6, 3);
     fig.panel(0, 1).line({0, 1, 2}, {0, 1});
-    CHECK_THROWS_WITH(validate(fig), Catch::Contains("panel 1") && Catch::Contains("x has 3 values, y has 2"));
+    CHECK_THROWS_WITH(validate(fig),
+                      Catch::Contains("panel 1") && Catch::Contains("x has 3 values, y has 2"));
 
     Figure m(1, 1, 6, 3);
     m.panel(0, 0).title = "<i>ε = 0.5";
@@ -93,11 +94,13 @@ TEST_CASE("validate names the panel and the problem", "[figure]") {
 
     Figure src(1, 1, 6, 3);
     src.panel(0, 0).image_source({});
-    CHECK_THROWS_WITH(validate(src), Catch::Contains("image source") && Catch::Contains("no render function"));
+    CHECK_THROWS_WITH(validate(src),
+                      Catch::Contains("image source") && Catch::Contains("no render function"));
 
     Figure aspect(1, 1, 6, 3);
     aspect.panel(0, 0).box_aspect = 0;
-    CHECK_THROWS_WITH(validate(aspect), Catch::Contains("panel 0") && Catch::Contains("box_aspect 0"));
+    CHECK_THROWS_WITH(validate(aspect),
+                      Catch::Contains("panel 0") && Catch::Contains("box_aspect 0"));
     aspect.panel(0, 0).box_aspect = INFINITY;
     CHECK_THROWS_WITH(validate(aspect), Catch::Contains("box_aspect inf"));
 

@@ -37,7 +37,9 @@ ImageSource& recording_source(Axes& ax, std::vector<Request>& calls) {
         Raster r(w, h);
         for (int y = 0; y < h; ++y)
             for (int x = 0; x < w; ++x)
-                r.at(x, y) = (x + y) % 2 ? argb32(0, 255, 0) : x < w / 2 ? argb32(255, 0, 0) : argb32(0, 0, 255);
+                r.at(x, y) = (x + y) % 2 ? argb32(0, 255, 0)
+                             : x < w / 2 ? argb32(255, 0, 0)
+                                         : argb32(0, 0, 255);
         return r;
     });
 }
@@ -74,7 +76,9 @@ TEST_CASE("a PNG at 150 dpi asks for the box's pixels and copies them 1:1", "[im
     CHECK(calls[0].height == 400);
     for (int y = 0; y < 400; ++y)
         for (int x = 0; x < 550; ++x) {
-            const std::uint32_t want = (x + y) % 2 ? argb32(0, 255, 0) : x < 275 ? argb32(255, 0, 0) : argb32(0, 0, 255);
+            const std::uint32_t want = (x + y) % 2 ? argb32(0, 255, 0)
+                                       : x < 275   ? argb32(255, 0, 0)
+                                                   : argb32(0, 0, 255);
             REQUIRE(r.at(25 + x, 25 + y) == want);
         }
     for (int x = 25; x < 575; ++x) {  // and nothing of it outside the box
@@ -141,7 +145,8 @@ TEST_CASE("a PDF asks at print_dpi and carries the image at that resolution", "[
 TEST_CASE("an image source must answer with the size it was asked for", "[image_source]") {
     Figure fig = view_figure();
     fig.panel(0, 0).image_source([](int, int) { return Raster(10, 10); });
-    CHECK_THROWS_WITH(render_png_bytes(fig), Catch::Contains("asked for 550x400") && Catch::Contains("10x10"));
+    CHECK_THROWS_WITH(render_png_bytes(fig),
+                      Catch::Contains("asked for 550x400") && Catch::Contains("10x10"));
     CHECK_THROWS_AS(render_pdf_bytes(fig), Error);
 }
 
@@ -149,7 +154,8 @@ TEST_CASE("a labelled image shows a legend entry with its swatch", "[image_sourc
     Figure fig = view_figure();
     Axes& ax = fig.panel(0, 0);
     ax.legend.position = LegendPos::upper_left;
-    auto& src = ax.image_source([](int w, int h) { return Raster(w, h, argb32(0, 0, 255)); }, "body");
+    auto& src =
+        ax.image_source([](int w, int h) { return Raster(w, h, argb32(0, 0, 255)); }, "body");
     src.swatch = rgb(0xff0000);
     const FigureLayout L = compute_layout(fig);
     const Rect& legend = L.panels[0].legend;

@@ -43,7 +43,8 @@ void check_no_overlaps(const FigureLayout& L) {
         CHECK_FALSE(pl.extent.overlaps(L.suptitle));
         // Tick labels of one axis never touch each other.
         for (const auto* boxes : {&pl.x.label_boxes, &pl.y.label_boxes})
-            for (std::size_t i = 1; i < boxes->size(); ++i) CHECK_FALSE((*boxes)[i - 1].overlaps((*boxes)[i]));
+            for (std::size_t i = 1; i < boxes->size(); ++i)
+                CHECK_FALSE((*boxes)[i - 1].overlaps((*boxes)[i]));
         // Tick labels stay off the axes box and the title.
         for (const Rect& r : pl.x.label_boxes) CHECK_FALSE(r.overlaps(pl.box));
         for (const Rect& r : pl.y.label_boxes) CHECK_FALSE(r.overlaps(pl.box));
@@ -255,7 +256,9 @@ TEST_CASE("a caption sits below every panel and takes room from the boxes", "[la
 
 namespace {
 
-bool same(const Rect& a, const Rect& b) { return a.x == b.x && a.y == b.y && a.w == b.w && a.h == b.h; }
+bool same(const Rect& a, const Rect& b) {
+    return a.x == b.x && a.y == b.y && a.w == b.w && a.h == b.h;
+}
 
 // One undecorated 4 × 3 in panel with 12 pt outer padding: its cell is {12, 12, 264, 192}.
 Figure bare_view() {
@@ -268,7 +271,7 @@ Figure bare_view() {
 }  // namespace
 
 TEST_CASE("fit_aspect: the largest box of the aspect, centred in the cell", "[layout]") {
-    CHECK(same(fit_aspect({10, 20, 300, 100}, 2), {60, 20, 200, 100}));   // too wide: narrower
+    CHECK(same(fit_aspect({10, 20, 300, 100}, 2), {60, 20, 200, 100}));    // too wide: narrower
     CHECK(same(fit_aspect({10, 20, 100, 300}, 0.5), {10, 70, 100, 200}));  // too tall: lower
     CHECK(same(fit_aspect({10, 20, 300, 150}, 2), {10, 20, 300, 150}));    // exact already
 }
@@ -309,5 +312,6 @@ TEST_CASE("pixel_box at a dpi: the box on whole pixels at that resolution", "[la
     CHECK(pixel_box(L, 0) == PixelBox{25, 25, 550, 400});
     CHECK(pixel_box(L, 0, 150) == PixelBox{25, 25, 550, 400});
     CHECK(pixel_box(L, 0, 300) == PixelBox{50, 50, 1100, 800});
-    CHECK(pixel_box(L, 0, 100) == PixelBox{17, 17, 366, 266});  // 16.7 → 17, 383.3 → 383, 283.3 → 283
+    CHECK(pixel_box(L, 0, 100) ==
+          PixelBox{17, 17, 366, 266});  // 16.7 → 17, 383.3 → 383, 283.3 → 283
 }

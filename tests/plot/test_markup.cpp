@@ -5,7 +5,8 @@
 using namespace quartic::plot;
 
 TEST_CASE("escape_markup protects the five markup characters", "[markup]") {
-    CHECK(escape_markup("a < b & c > \"d\" 'e'") == "a &lt; b &amp; c &gt; &quot;d&quot; &apos;e&apos;");
+    CHECK(escape_markup("a < b & c > \"d\" 'e'") ==
+          "a &lt; b &amp; c &gt; &quot;d&quot; &apos;e&apos;");
     CHECK(escape_markup("σ = 1") == "σ = 1");
     CHECK_FALSE(markup_error(escape_markup("<not a tag> & more")));
 }

@@ -14,7 +14,8 @@ Raster test_pattern(bool translucent) {
     Raster r(37, 11);
     for (int y = 0; y < r.height; ++y)
         for (int x = 0; x < r.width; ++x)
-            r.at(x, y) = argb32(7 * x % 256, 23 * y % 256, (x * y) % 256, translucent && x % 3 == 0 ? 128 : 255);
+            r.at(x, y) = argb32(7 * x % 256, 23 * y % 256, (x * y) % 256,
+                                translucent && x % 3 == 0 ? 128 : 255);
     return r;
 }
 

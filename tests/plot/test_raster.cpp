@@ -14,9 +14,9 @@ using namespace quartic::plot;
 TEST_CASE("raster_from_gl_rgba flips the rows and premultiplies", "[raster]") {
     // 2 × 3 pixels; OpenGL's first row is the bottom one.
     const std::vector<std::uint8_t> gl = {
-        255, 0, 0, 255,     200, 100, 50, 0,    // bottom: opaque red, fully transparent
+        255, 0,   0,   255, 200, 100, 50, 0,    // bottom: opaque red, fully transparent
         255, 255, 255, 128, 100, 200, 50, 128,  // middle: half-transparent
-        10, 20, 30, 255,    1, 2, 3, 128,       // top
+        10,  20,  30,  255, 1,   2,   3,  128,  // top
     };
     const Raster r = raster_from_gl_rgba(gl, 2, 3);
     REQUIRE(r.width == 2);
@@ -41,7 +41,8 @@ TEST_CASE("raster_from_gl_rgba rounds every channel and alpha to nearest", "[ras
     for (int i = 0; i < 256 * 256; ++i) {
         const int c = i % 256, a = i / 256;
         const auto pm = [&](int v) { return std::uint32_t(std::lround(v * a / 255.0)); };
-        const std::uint32_t want = (std::uint32_t(a) << 24) | (pm(c) << 16) | (pm(255 - c) << 8) | pm(c);
+        const std::uint32_t want =
+            (std::uint32_t(a) << 24) | (pm(c) << 16) | (pm(255 - c) << 8) | pm(c);
         INFO("c = " << c << ", a = " << a);
         REQUIRE(r.at(i, 0) == want);
     }
@@ -66,8 +67,8 @@ TEST_CASE("raster_from_gl_rgba undoes an unpremultiply by round(255 c / a) exact
 TEST_CASE("raster_from_gl_rgba refuses a buffer of the wrong length", "[raster]") {
     const std::vector<std::uint8_t> gl(4 * 2 * 3 - 1);
     CHECK_THROWS_AS(raster_from_gl_rgba(gl, 2, 3), Error);
-    CHECK_THROWS_WITH(raster_from_gl_rgba(gl, 2, 3),
-                      Catch::Contains("raster_from_gl_rgba") && Catch::Contains("23 bytes for 2x3"));
+    CHECK_THROWS_WITH(raster_from_gl_rgba(gl, 2, 3), Catch::Contains("raster_from_gl_rgba") &&
+                                                         Catch::Contains("23 bytes for 2x3"));
     CHECK_THROWS_AS(raster_from_gl_rgba({}, -1, 0), Error);
     CHECK(raster_from_gl_rgba({}, 0, 0).pixels.empty());
 }

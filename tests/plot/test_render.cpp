@@ -104,7 +104,8 @@ TEST_CASE("every panel of the demo has ink inside its box", "[render]") {
         for (int y = y0; y < y1; ++y)
             for (int x = x0; x < x1; ++x) {
                 const std::uint32_t px = r.at(x, y);
-                if (red(px) < 200 || blue(px) < 200) ++ink;  // curves, fills, markers (not the light grid)
+                if (red(px) < 200 || blue(px) < 200)
+                    ++ink;  // curves, fills, markers (not the light grid)
                 if (!is_white(px)) ++light;
             }
         const long area = long(x1 - x0) * (y1 - y0);
@@ -135,7 +136,8 @@ TEST_CASE("a multi-page PDF: pages, sizes, metadata and embedded DejaVu fonts", 
     ScratchDir dir;
     TextPage page;
     page.title = "Parameters";
-    page.blocks.push_back(Paragraph{"<i>σ</i> = +1, <i>γ</i> = −1, <i>ε</i> = −0.25, <i>Ω</i>₀ ≈ 1.2"});
+    page.blocks.push_back(
+        Paragraph{"<i>σ</i> = +1, <i>γ</i> = −1, <i>ε</i> = −0.25, <i>Ω</i>₀ ≈ 1.2"});
     std::vector<Page> pages{demo::grid_3x3(), crosshair(), page};
     PdfMetadata meta;
     meta.title = "quartic test";
@@ -211,7 +213,11 @@ TEST_CASE("curves running far off the axes are clipped to the box", "[render]") 
         for (int i = 0; i <= 200; ++i) {
             const double q = -3 + 6.0 * i / 200;
             x.push_back(q);
-            y.push_back(i == 50 ? 1e300 : i == 100 ? NAN : i == 120 ? -5 : i == 150 ? INFINITY : q * q * q * q / 2);
+            y.push_back(i == 50    ? 1e300
+                        : i == 100 ? NAN
+                        : i == 120 ? -5
+                        : i == 150 ? INFINITY
+                                   : q * q * q * q / 2);
         }
         ax.x.min = -1.5;
         ax.x.max = 1.5;
@@ -229,7 +235,8 @@ TEST_CASE("curves running far off the axes are clipped to the box", "[render]") 
             const bool reddish = red(p) > green(p) + 40;
             bool inside = false;
             for (const PixelBox& b : boxes)
-                inside = inside || (x >= b.x && x < b.x + b.width && y >= b.y && y < b.y + b.height);
+                inside =
+                    inside || (x >= b.x && x < b.x + b.width && y >= b.y && y < b.y + b.height);
             if (reddish && !inside) FAIL("red outside the boxes at " << x << ", " << y);
             red_inside += reddish && inside;
         }

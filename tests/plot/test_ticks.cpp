@@ -54,7 +54,8 @@ TEST_CASE("linear minor ticks subdivide by 5, or by 4 for a step of 2", "[ticks]
     // step 2 -> minors every 0.5 on [0, 4]: 0.5 1 1.5 2.5 3 3.5.
     CHECK(linear_minor_ticks(0, 4, TickStep{20, -1}) == V{0.5, 1, 1.5, 2.5, 3, 3.5});
     // step 0.25 on [0, 0.5] -> minors every 0.05.
-    CHECK(linear_minor_ticks(0, 0.5, TickStep{25, -2}) == V{0.05, 0.1, 0.15, 0.2, 0.3, 0.35, 0.4, 0.45});
+    CHECK(linear_minor_ticks(0, 0.5, TickStep{25, -2}) ==
+          V{0.05, 0.1, 0.15, 0.2, 0.3, 0.35, 0.4, 0.45});
 }
 
 TEST_CASE("log ticks: decades, strides, and the 1-2-5 fallback", "[ticks]") {
@@ -72,9 +73,9 @@ TEST_CASE("log ticks: decades, strides, and the 1-2-5 fallback", "[ticks]") {
 }
 
 TEST_CASE("log minor ticks: 2..9 per decade, or the skipped decades", "[ticks]") {
-    CHECK(log_minor_ticks(1e-3, 1e-1, {1e-3, 1e-2, 1e-1}) ==
-          V{2e-3, 3e-3, 4e-3, 5e-3, 6e-3, 7e-3, 8e-3, 9e-3,
-            2e-2, 3e-2, 4e-2, 5e-2, 6e-2, 7e-2, 8e-2, 9e-2});
+    CHECK(log_minor_ticks(1e-3, 1e-1, {1e-3, 1e-2, 1e-1}) == V{2e-3, 3e-3, 4e-3, 5e-3, 6e-3, 7e-3,
+                                                               8e-3, 9e-3, 2e-2, 3e-2, 4e-2, 5e-2,
+                                                               6e-2, 7e-2, 8e-2, 9e-2});
     CHECK(log_minor_ticks(1e-4, 1, {1e-4, 1e-2, 1}) == V{1e-3, 1e-1});
     // [0.5, 3]: majors 0.5, 1, 2 (the 1-2-5 fallback); minors {2..9} × 10^-1 and
     // {2..9} × 1 inside the range, majors left out: 0.6 0.7 0.8 0.9 and 3.
@@ -104,10 +105,12 @@ TEST_CASE("linear tick labels: shortest decimal and U+2212", "[ticks]") {
     CHECK(format_linear_tick(0.3, 0.05) == "0.3");
     CHECK(format_linear_tick(300000, 100000) == "300000");
     // Beyond the plain range: m×10^k with a superscript exponent span (rise 0.4 em).
-    CHECK(format_linear_tick(2e6, 1e6, 10) == "2\u00d710<span rise='4.00pt' size='smaller'>6</span>");
+    CHECK(format_linear_tick(2e6, 1e6, 10) ==
+          "2\u00d710<span rise='4.00pt' size='smaller'>6</span>");
     CHECK(format_linear_tick(-5e-5, 5e-5, 10) ==
           m + "5\u00d710<span rise='4.00pt' size='smaller'>" + m + "5</span>");
-    CHECK(format_linear_tick(1e-5, 1e-5, 10) == "10<span rise='4.00pt' size='smaller'>" + m + "5</span>");
+    CHECK(format_linear_tick(1e-5, 1e-5, 10) ==
+          "10<span rise='4.00pt' size='smaller'>" + m + "5</span>");
 }
 
 TEST_CASE("an axis of small or large ticks shares one exponent", "[ticks]") {
@@ -122,7 +125,8 @@ TEST_CASE("an axis of small or large ticks shares one exponent", "[ticks]") {
     CHECK(format_linear_ticks({0, 2e6, 4e6, 6e6}, 2e6, 10) ==
           std::vector<std::string>{"0", "2" + e6, "4" + e6, "6" + e6});
     // Plain ticks stay plain, with the step's decimals.
-    CHECK(format_linear_ticks({0, 0.25, 0.5}, 0.25) == std::vector<std::string>{"0", "0.25", "0.5"});
+    CHECK(format_linear_ticks({0, 0.25, 0.5}, 0.25) ==
+          std::vector<std::string>{"0", "0.25", "0.5"});
 }
 
 TEST_CASE("log tick labels: powers of ten as 10 with a raised exponent", "[ticks]") {

@@ -45,24 +45,26 @@ int time_frames(int frames, const std::string& which) {
     RenderOptions options{800, 600, 4};
     auto t0 = std::chrono::steady_clock::now();
     render(scene, options);  // loads the module, creates the context, compiles shaders
-    double first = std::chrono::duration<double, std::milli>(
-                       std::chrono::steady_clock::now() - t0).count();
+    double first =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     for (int i = 0; i < 5; ++i) render(scene, options);  // warm-up
     std::vector<double> ms;
     double cpu0 = cpu_ms();
     for (int i = 0; i < frames; ++i) {
         auto t0 = std::chrono::steady_clock::now();
         render(scene, options);
-        ms.push_back(std::chrono::duration<double, std::milli>(
-                         std::chrono::steady_clock::now() - t0).count());
+        ms.push_back(
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                .count());
     }
     double cpu = (cpu_ms() - cpu0) / frames;
     std::sort(ms.begin(), ms.end());
     double sum = 0;
     for (double v : ms) sum += v;
-    std::printf("%s scene, 800x600 4x MSAA, %d frames: wall mean %.2f ms, median %.2f ms, min %.2f ms; "
-                "CPU (all threads) %.2f ms a frame\n",
-                which.c_str(), frames, sum / frames, ms[ms.size() / 2], ms.front(), cpu);
+    std::printf(
+        "%s scene, 800x600 4x MSAA, %d frames: wall mean %.2f ms, median %.2f ms, min %.2f ms; "
+        "CPU (all threads) %.2f ms a frame\n",
+        which.c_str(), frames, sum / frames, ms[ms.size() / 2], ms.front(), cpu);
     std::printf("first frame (module load, context, shaders) %.1f ms\n", first);
     std::printf("renderer: %s\n", renderer_description().c_str());
     return 0;

@@ -66,8 +66,7 @@ TEST_CASE("a missing module is a clear error", "[render3d][process]") {
     REQUIRE(junk.output.find("cannot load the 3D module") != std::string::npos);
 }
 
-TEST_CASE("the module beside the executable comes before the build tree's",
-          "[render3d][process]") {
+TEST_CASE("the module beside the executable comes before the build tree's", "[render3d][process]") {
     namespace fs = std::filesystem;
     fs::path dir = fs::temp_directory_path() / ("render3d-test-" + std::to_string(::getpid()));
     fs::create_directories(dir);

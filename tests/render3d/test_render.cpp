@@ -38,8 +38,7 @@ TEST_CASE("the module reports llvmpipe with OpenGL 3.3 core or later", "[render3
     REQUIRE(module_path() == RENDER3D_MODULE);
 }
 
-TEST_CASE("a box has ink at its projected centre and background in the corners",
-          "[render3d][gl]") {
+TEST_CASE("a box has ink at its projected centre and background in the corners", "[render3d][gl]") {
     Rgba bg{1, 1, 1, 1};
     Scene s = single(box({1, 1, 1}), {0.5, 0.2, 0}, rgba(0x1f77b4), bg);
     Image image = render(s, {160, 120, 4});
@@ -55,8 +54,7 @@ TEST_CASE("a box has ink at its projected centre and background in the corners",
         REQUIRE(image.pixel(x, y) == Pixel{255, 255, 255, 255});
 }
 
-TEST_CASE("a transparent background stays transparent, ink is straight alpha",
-          "[render3d][gl]") {
+TEST_CASE("a transparent background stays transparent, ink is straight alpha", "[render3d][gl]") {
     Scene s = single(sphere(0.8), {0, 0, 0}, {1, 0, 0, 1}, transparent);
     Image image = render(s, {100, 100, 4});
     REQUIRE(image.pixel(0, 0) == Pixel{0, 0, 0, 0});
@@ -119,8 +117,7 @@ TEST_CASE("the nearer of two boxes hides the farther one", "[render3d][gl]") {
     REQUIRE(mixed[3] == 255);
 }
 
-TEST_CASE("back faces: culled for closed meshes, lit from behind for open ones",
-          "[render3d][gl]") {
+TEST_CASE("back faces: culled for closed meshes, lit from behind for open ones", "[render3d][gl]") {
     // One triangle facing away from the camera (its front is -z, the camera at +z).
     Mesh tri;
     tri.add_vertex({-1, -1, 0}, {0, 0, -1});
@@ -165,8 +162,7 @@ TEST_CASE("resolving part of the image changes no pixel of it", "[render3d][gl]"
     REQUIRE(differing > 0);
 }
 
-TEST_CASE("the same scene gives the same bytes twice, on other threads too",
-          "[render3d][gl]") {
+TEST_CASE("the same scene gives the same bytes twice, on other threads too", "[render3d][gl]") {
     Scene s = render3d_test::sample_scene();
     Image a = render(s, {320, 240, 4});
     Image b = render(s, {320, 240, 4});

@@ -38,8 +38,7 @@ TEST_CASE("transport frames are orthonormal and do not twist on a plane curve",
     }
 }
 
-TEST_CASE("transport frames drop repeated points and refuse a single point",
-          "[render3d][tube]") {
+TEST_CASE("transport frames drop repeated points and refuse a single point", "[render3d][tube]") {
     REQUIRE(transport_frames({{0, 0, 0}, {0, 0, 0}, {1, 0, 0}}).size() == 2);
     REQUIRE_THROWS_WITH(transport_frames({{1, 1, 1}, {1, 1, 1}}),
                         Catch::Contains("two distinct points"));

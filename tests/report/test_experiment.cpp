@@ -39,8 +39,8 @@ std::vector<Expectation> expectations(const fs::path& file) {
     std::smatch m;
     while (std::getline(in, line))
         if (std::regex_match(line, m, line_re))
-            out.push_back({m[1].matched ? Position{std::stoi(m[1]), std::stoi(m[2])} : Position{},
-                           m[3]});
+            out.push_back(
+                {m[1].matched ? Position{std::stoi(m[1]), std::stoi(m[2])} : Position{}, m[3]});
     return out;
 }
 
@@ -112,8 +112,8 @@ TEST_CASE("huge and odd inputs generated at test time are refused", "[experiment
                                  text.size()));
     }
     SECTION("100 000 nested brackets") {
-        const auto file = dir.write("deep.yaml", "kind: archetypes\nsamples: " +
-                                                     std::string(100000, '[') + "\n");
+        const auto file =
+            dir.write("deep.yaml", "kind: archetypes\nsamples: " + std::string(100000, '[') + "\n");
         // Level 1 is the top mapping; yaml-cpp reads each unclosed '[' after the first as
         // a list and a compact mapping (two levels), so level 65 opens at column 10 + 32.
         check_single(file, {2, 42}, "expected at most 64 levels of nesting");
@@ -187,12 +187,12 @@ TEST_CASE("the oscillatory validation figure: twelve cases and their regimes", "
         core::Regime regime;
     };
     const Want want[] = {
-        {1, 1, 0.1, 1, core::Regime::odd},        {1, 1, 0.5, 1, core::Regime::odd},
-        {1, 1, 1, 1, core::Regime::odd},          {1, -1, -0.25, 1, core::Regime::even_dc},
+        {1, 1, 0.1, 1, core::Regime::odd},         {1, 1, 0.5, 1, core::Regime::odd},
+        {1, 1, 1, 1, core::Regime::odd},           {1, -1, -0.25, 1, core::Regime::even_dc},
         {1, -1, -0.001, 1, core::Regime::even_dc}, {1, -1, 0.001, 1, core::Regime::odd},
-        {1, 0, 0.1, 1, core::Regime::odd},        {1, 0, 0.5, 1, core::Regime::odd},
-        {1, 0, 1, 1, core::Regime::odd},          {-1, 1, 0.25, 2, core::Regime::odd},
-        {-1, 1, 0.49, 2, core::Regime::odd},      {-1, 1, 0.499, 2, core::Regime::odd},
+        {1, 0, 0.1, 1, core::Regime::odd},         {1, 0, 0.5, 1, core::Regime::odd},
+        {1, 0, 1, 1, core::Regime::odd},           {-1, 1, 0.25, 2, core::Regime::odd},
+        {-1, 1, 0.49, 2, core::Regime::odd},       {-1, 1, 0.499, 2, core::Regime::odd},
     };
     for (std::size_t i = 0; i < 12; ++i) {
         const ValidationCase& c = spec.cases[i];
@@ -282,8 +282,9 @@ TEST_CASE("separatrix and wick experiments", "[experiment]") {
 
 TEST_CASE("CRLF line ends, a byte-order mark and UTF-8 text load", "[experiment]") {
     const TempDir dir;
-    const auto file = dir.write("crlf.yaml", "\xEF\xBB\xBFkind: wick\r\ntitle: \"Ω0 = √2\"\r\n"
-                                             "energy: 2\r\n");
+    const auto file = dir.write("crlf.yaml",
+                                "\xEF\xBB\xBFkind: wick\r\ntitle: \"Ω0 = √2\"\r\n"
+                                "energy: 2\r\n");
     const Experiment e = load_experiment(file);
     CHECK(e.figure.title == "Ω0 = √2");
     CHECK(std::get<WickSpec>(e.spec).energy == 2);

@@ -22,8 +22,7 @@ const fs::path tests_dir = QUARTIC_REPORT_TESTS;
 const fs::path figures_dir = fs::path(QUARTIC_TEMPLATES).parent_path() / "figures";
 }  // namespace
 
-TEST_CASE("figures/fig2-spacecraft.yaml: the paper's three normalized bodies", "[experiment]")
-{
+TEST_CASE("figures/fig2-spacecraft.yaml: the paper's three normalized bodies", "[experiment]") {
     const Experiment e = load_experiment(figures_dir / "fig2-spacecraft.yaml");
     CHECK(e.kind() == "spacecraft");
     CHECK(e.figure.width_in == 10);
@@ -60,8 +59,7 @@ TEST_CASE("figures/fig2-spacecraft.yaml: the paper's three normalized bodies", "
     CHECK(e.figure.tolerance == 1e-9);
 }
 
-TEST_CASE("A spacecraft file with both column forms and every key", "[experiment]")
-{
+TEST_CASE("A spacecraft file with both column forms and every key", "[experiment]") {
     const Experiment e = load_experiment(tests_dir / "good" / "spacecraft.yaml");
     const auto& spec = std::get<SpacecraftSpec>(e.spec);
     REQUIRE(spec.columns.size() == 2);
@@ -89,8 +87,7 @@ TEST_CASE("A spacecraft file with both column forms and every key", "[experiment
     CHECK(spec.relative_tolerance == 1e-5);
 }
 
-TEST_CASE("figures/harmonic-map.yaml: a moving mass across the separatrix", "[experiment]")
-{
+TEST_CASE("figures/harmonic-map.yaml: a moving mass across the separatrix", "[experiment]") {
     const Experiment e = load_experiment(figures_dir / "harmonic-map.yaml");
     CHECK(e.kind() == "harmonic_map");
     const auto& spec = std::get<HarmonicMapSpec>(e.spec);
@@ -111,15 +108,15 @@ TEST_CASE("figures/harmonic-map.yaml: a moving mass across the separatrix", "[ex
     REQUIRE(spec.frequency_range);
     CHECK(*spec.frequency_range == Interval{0, 2});
     // The family it describes crosses the separatrix and meets the modes.
-    const auto map = core::harmonic_map(f.family(), core::linear_grid(f.range.lo, f.range.hi, spec.samples),
-                                        spec.modes, {spec.max_harmonic, spec.threshold});
+    const auto map =
+        core::harmonic_map(f.family(), core::linear_grid(f.range.lo, f.range.hi, spec.samples),
+                           spec.modes, {spec.max_harmonic, spec.threshold});
     CHECK(map.separatrix.size() == 1);
     CHECK(map.crossings.size() >= 2);
 }
 
 TEST_CASE("Harmonic map defaults, a rod family holding ω, and flip timing defaults",
-          "[experiment]")
-{
+          "[experiment]") {
     const Experiment e = load_experiment(tests_dir / "good" / "harmonic-map-rods.yaml");
     const auto& spec = std::get<HarmonicMapSpec>(e.spec);
     CHECK(spec.family.sweep == core::Sweep::rod_pair);

@@ -43,10 +43,22 @@ TEST_CASE("format_number: 17 significant digits", "[report][json]") {
 
 TEST_CASE("format_number round-trips every double exactly", "[report][json]") {
     using L = std::numeric_limits<double>;
-    const std::vector<double> values = {0.1,       1.0 / 3,     std::numbers::pi, std::sqrt(2.0),
-                                        1e-300,    L::denorm_min(), L::min(),     -L::min(),
-                                        L::max(),  -L::max(),   L::epsilon(),    1 + L::epsilon(),
-                                        123456789012345678.0, -0.0, 5e-324 * 3, 0.30000000000000004};
+    const std::vector<double> values = {0.1,
+                                        1.0 / 3,
+                                        std::numbers::pi,
+                                        std::sqrt(2.0),
+                                        1e-300,
+                                        L::denorm_min(),
+                                        L::min(),
+                                        -L::min(),
+                                        L::max(),
+                                        -L::max(),
+                                        L::epsilon(),
+                                        1 + L::epsilon(),
+                                        123456789012345678.0,
+                                        -0.0,
+                                        5e-324 * 3,
+                                        0.30000000000000004};
     for (const double x : values) {
         INFO(format_number(x));
         CHECK(same_bits(read_back(format_number(x)), x));
@@ -95,8 +107,7 @@ TEST_CASE("scalars of every kind", "[report][json]") {
     CHECK(dump(Json(std::string_view("view"))) == R"("view")");
 }
 
-TEST_CASE("dump: scalar-only containers inline, nested ones one member a line",
-          "[report][json]") {
+TEST_CASE("dump: scalar-only containers inline, nested ones one member a line", "[report][json]") {
     CHECK(dump(Json::array()) == "[]");
     CHECK(dump(Json::object()) == "{}");
     CHECK(dump(Json::array({1, 2.5, "x", nullptr})) == R"([1, 2.5, "x", null])");

@@ -52,13 +52,14 @@ TEST_CASE("did-you-mean picks a close name or none", "[schema]") {
 }
 
 TEST_CASE("a map reader takes defaults, checks types and ranges", "[schema]") {
-    const YamlNode root = parse_yaml("dpi: 300\nsamples: 12.5\ntitle: 42\nsize: [4, 3]\n"
-                                     "lo: -0.5\nname: [a]\nempty:\n",
-                                     "s.yaml");
+    const YamlNode root = parse_yaml(
+        "dpi: 300\nsamples: 12.5\ntitle: 42\nsize: [4, 3]\n"
+        "lo: -0.5\nname: [a]\nempty:\n",
+        "s.yaml");
     Diagnostics diag("s.yaml");
     MapReader r(root, diag);
     CHECK(r.integer("dpi", 150, Bounds::closed(30, 600)) == 300);
-    CHECK(r.integer("markers", 33, Bounds::closed(0, 100)) == 33);  // absent: the default
+    CHECK(r.integer("markers", 33, Bounds::closed(0, 100)) == 33);     // absent: the default
     CHECK(r.integer("samples", 400, Bounds::closed(2, 1000)) == 400);  // wrong: the default
     CHECK(r.text("title", "") == "42");  // a plain number is text where text is asked
     CHECK(r.pair("size", {10, 6}, {"width_in", "height_in"}, Bounds::closed(1, 40), false) ==

@@ -59,12 +59,15 @@ TEST_CASE("bad style sheets name the file, line and column", "[style_file]") {
         const char* expect;
     };
     const Bad cases[] = {
-        {"font:\n  titel: 12\n", ":2:3: error: expected a style key, got unknown key 'titel' (did you mean 'title'?)"},
-        {"fonts: {title: 12}\n", ":1:1: error: expected a style key, got unknown key 'fonts' (did you mean 'font'?)"},
+        {"font:\n  titel: 12\n",
+         ":2:3: error: expected a style key, got unknown key 'titel' (did you mean 'title'?)"},
+        {"fonts: {title: 12}\n",
+         ":1:1: error: expected a style key, got unknown key 'fonts' (did you mean 'font'?)"},
         {"lines: {width: wide}\n", ":1:16: error: expected a valid value for 'lines.width'"},
         {"font: 12\n", ":1:7: error: expected a mapping under 'font'"},
         {"cycle: red\n", ":1:8: error: expected a list of colours for 'cycle'"},
-        {"font: {family: No Such Font Family}\n", ":1:16: error: expected a font family installed on this machine"},
+        {"font: {family: No Such Font Family}\n",
+         ":1:16: error: expected a font family installed on this machine"},
         {"- font\n", ":1:1: error: expected a mapping of style keys"},
     };
     int i = 0;

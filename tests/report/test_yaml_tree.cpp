@@ -43,9 +43,10 @@ YamlNode scalar(std::string text, bool plain = true) {
 }  // namespace
 
 TEST_CASE("the tree keeps every node with its 1-based position", "[yaml_tree]") {
-    const YamlNode root = parse_yaml("kind: validation\ncases:\n  - {sigma: 1, gamma: -1}\n"
-                                     "  - label: \"two\"\n    sigma: 0\n",
-                                     "t.yaml");
+    const YamlNode root = parse_yaml(
+        "kind: validation\ncases:\n  - {sigma: 1, gamma: -1}\n"
+        "  - label: \"two\"\n    sigma: 0\n",
+        "t.yaml");
     REQUIRE(root.is_mapping());
     REQUIRE(root.entries.size() == 2);
     CHECK(root.entries[0].key == "kind");
@@ -150,7 +151,8 @@ TEST_CASE("nesting is limited, by our guard and by yaml-cpp's", "[yaml_tree]") {
     // yaml-cpp's DeepRecursion ("bad file") said as what it is.
     CHECK(errors[0].message.find("bad file") == std::string::npos);
     CHECK(errors[0].message.rfind("expected at most ", 0) == 0);
-    CHECK(errors[0].message.find("levels of nesting, got nesting deeper than") != std::string::npos);
+    CHECK(errors[0].message.find("levels of nesting, got nesting deeper than") !=
+          std::string::npos);
     CHECK(errors[0].position.line == 1);
     // 63 levels inside the mapping are fine.
     const std::string ok = "a: " + std::string(63, '[') + "1" + std::string(63, ']') + "\n";
@@ -164,7 +166,8 @@ TEST_CASE("syntax errors carry yaml-cpp's position, said as what was found", "[y
     CHECK(errors[0].position.line >= 1);
     errors = errors_of("a: \"x\\qy\"\n");
     REQUIRE(errors.size() == 1);
-    CHECK(errors[0].message == "expected valid YAML, got a syntax error (unknown escape character: q)");
+    CHECK(errors[0].message ==
+          "expected valid YAML, got a syntax error (unknown escape character: q)");
     CHECK(errors[0].position == Position{1, 8});  // yaml-cpp's mark: just after the escape
 }
 
@@ -238,7 +241,8 @@ TEST_CASE("binary data and invalid UTF-8 are refused at the first bad byte", "[y
         CHECK(errors[0].message == "expected YAML text (UTF-8), got binary data (" + c.what + ")");
     }
     // Every well-formed sequence passes: 1 to 4 bytes, the largest code point, tabs, CRLF.
-    CHECK_FALSE(detail::find_binary("a: \x24 \xc2\xa2 \xe2\x82\xac \xf0\x90\x8d\x88 \xf4\x8f\xbf\xbf\t\r\n"));
+    CHECK_FALSE(detail::find_binary(
+        "a: \x24 \xc2\xa2 \xe2\x82\xac \xf0\x90\x8d\x88 \xf4\x8f\xbf\xbf\t\r\n"));
 }
 
 TEST_CASE("tabs in indentation are reported on every line", "[yaml_tree]") {
@@ -291,8 +295,9 @@ TEST_CASE("files: missing, directories, the 1 MiB limit", "[yaml_tree]") {
     CHECK(read_yaml_file(dir.write("mib.yaml", text)).find("a")->text == "1");
     errors = file_errors_of(dir.write("over.yaml", text + " "));
     REQUIRE(errors.size() == 1);
-    CHECK(errors[0].message == "expected a file of at most 1048576 bytes (experiment files are at "
-                               "most 1 MiB), got 1048577 bytes");
+    CHECK(errors[0].message ==
+          "expected a file of at most 1048576 bytes (experiment files are at "
+          "most 1 MiB), got 1048577 bytes");
 }
 
 TEST_CASE("scalars under the YAML 1.2 core schema", "[yaml_tree]") {
@@ -300,9 +305,9 @@ TEST_CASE("scalars under the YAML 1.2 core schema", "[yaml_tree]") {
         const char* text;
         double value;
     };
-    const Number numbers[] = {{"0", 0},       {"-1", -1},     {"+2", 2},       {"1.5", 1.5},
-                              {".5", 0.5},    {"5.", 5},      {"1e-9", 1e-9},  {"-2.5E+3", -2500},
-                              {"1e-400", 0},  {"007", 7}};
+    const Number numbers[] = {{"0", 0},      {"-1", -1}, {"+2", 2},      {"1.5", 1.5},
+                              {".5", 0.5},   {"5.", 5},  {"1e-9", 1e-9}, {"-2.5E+3", -2500},
+                              {"1e-400", 0}, {"007", 7}};
     for (const auto& n : numbers) {
         const auto v = number_value(scalar(n.text));
         REQUIRE(v);

@@ -9,8 +9,7 @@
 namespace quartic::core::detail {
 
 template <class F>
-double bracketed_root(F f, double a, double b, double fa, double fb, int bits = 52)
-{
+double bracketed_root(F f, double a, double b, double fa, double fb, int bits = 52) {
     std::uintmax_t iterations = 100;
     const auto [lo, hi] = boost::math::tools::toms748_solve(
         f, a, b, fa, fb, boost::math::tools::eps_tolerance<double>(bits), iterations);

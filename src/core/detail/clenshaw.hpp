@@ -20,8 +20,7 @@ struct HalfAngle {
     double c = 1;  // cos θ
 };
 
-inline CosSinSums clenshaw_plain(std::span<const double> a, HalfAngle h)
-{
+inline CosSinSums clenshaw_plain(std::span<const double> a, HalfAngle h) {
     const double cphi = (h.c - h.s) * (h.c + h.s);
     const double sphi = 2 * h.s * h.c;
     double b1 = 0, b2 = 0;
@@ -40,8 +39,7 @@ inline CosSinSums clenshaw_plain(std::span<const double> a, HalfAngle h)
 //   d_k = a_k + λ b_{k+1} + σ d_{k+1},  b_k = d_k + σ b_{k+1},
 //   C = a_0 + σ d_1 + (λ/2) b_1,  S = b_1 sinφ.
 template <std::size_t L>
-inline void clenshaw_reinsch_lanes(std::span<const double> a, const HalfAngle* h, CosSinSums* out)
-{
+inline void clenshaw_reinsch_lanes(std::span<const double> a, const HalfAngle* h, CosSinSums* out) {
     double lambda[L], sigma[L], b[L], d[L];
     for (std::size_t i = 0; i < L; ++i) {
         const bool near_zero = h[i].c * h[i].c >= h[i].s * h[i].s;
@@ -60,8 +58,7 @@ inline void clenshaw_reinsch_lanes(std::span<const double> a, const HalfAngle* h
         out[i] = {a0 + sigma[i] * d[i] + 0.5 * lambda[i] * b[i], b[i] * (2 * h[i].s * h[i].c)};
 }
 
-inline CosSinSums clenshaw_reinsch(std::span<const double> a, HalfAngle h)
-{
+inline CosSinSums clenshaw_reinsch(std::span<const double> a, HalfAngle h) {
     CosSinSums out;
     clenshaw_reinsch_lanes<1>(a, &h, &out);
     return out;

@@ -17,8 +17,7 @@ struct TwoTerm {
 };
 
 // a + b exactly (Knuth's TwoSum; no assumption on magnitudes).
-inline TwoTerm two_sum(double a, double b)
-{
+inline TwoTerm two_sum(double a, double b) {
     const double s = a + b;
     const double bb = s - a;
     const double err = (a - (s - bb)) + (b - bb);
@@ -26,8 +25,7 @@ inline TwoTerm two_sum(double a, double b)
 }
 
 // a * b exactly, through the fused multiply-add.
-inline TwoTerm two_prod(double a, double b)
-{
+inline TwoTerm two_prod(double a, double b) {
     const double p = a * b;
     return {p, std::fma(a, b, -p)};
 }
@@ -43,8 +41,7 @@ public:
     explicit Expansion(TwoTerm t) { add(t); }
 
     // Shewchuk's Grow-Expansion with zero elimination, in place: exact.
-    void add(double b)
-    {
+    void add(double b) {
         if (b == 0) return;
         double q = b;
         std::size_t kept = 0;
@@ -59,39 +56,33 @@ public:
         }
         size_ = kept;
     }
-    void add(TwoTerm t)
-    {
+    void add(TwoTerm t) {
         add(t.lo);
         add(t.hi);
     }
-    void add(const Expansion& e)
-    {
+    void add(const Expansion& e) {
         for (std::size_t i = 0; i < e.size_; ++i) add(e.parts_[i]);
     }
 
     // The value rounded to double: the parts summed from the smallest, which for a
     // non-overlapping expansion errs by at most about one unit in the last place.
-    double value() const
-    {
+    double value() const {
         double s = 0;
         for (std::size_t i = 0; i < size_; ++i) s += parts_[i];
         return s;
     }
     // The exact sign (that of the largest part).
-    int sign() const
-    {
+    int sign() const {
         if (size_ == 0) return 0;
         return parts_[size_ - 1] > 0 ? 1 : -1;
     }
 
-    friend Expansion operator*(const Expansion& e, double b)
-    {
+    friend Expansion operator*(const Expansion& e, double b) {
         Expansion r;
         for (std::size_t i = 0; i < e.size_; ++i) r.add(two_prod(e.parts_[i], b));
         return r;
     }
-    friend Expansion operator*(const Expansion& a, const Expansion& b)
-    {
+    friend Expansion operator*(const Expansion& a, const Expansion& b) {
         Expansion r;
         for (std::size_t i = 0; i < a.size_; ++i)
             for (std::size_t j = 0; j < b.size_; ++j) r.add(two_prod(a.parts_[i], b.parts_[j]));
@@ -107,8 +98,7 @@ inline Expansion exact_square(double a) { return Expansion(two_prod(a, a)); }
 
 // (hi + lo) / d, faithfully rounded: the exact remainder of the first quotient is
 // formed with fma (exact for a division) and divided once more.
-inline double divide(TwoTerm n, double d)
-{
+inline double divide(TwoTerm n, double d) {
     const double q = n.hi / d;
     const double r = std::fma(-q, d, n.hi) + n.lo;
     return q + r / d;

@@ -11,8 +11,7 @@ namespace quartic::core::detail {
 
 inline void append_part(std::string& out, std::string_view text) { out += text; }
 
-inline void append_part(std::string& out, double value)
-{
+inline void append_part(std::string& out, double value) {
     char buf[40];
     std::snprintf(buf, sizeof buf, "%.17g", value);
     out += buf;
@@ -20,8 +19,7 @@ inline void append_part(std::string& out, double value)
 
 // DomainError("fn: part part ..."), the parts separated by spaces.
 template <class... Parts>
-DomainError domain_error(std::string_view fn, const Parts&... parts)
-{
+DomainError domain_error(std::string_view fn, const Parts&... parts) {
     std::string msg(fn);
     msg += ':';
     ((msg += ' ', append_part(msg, parts)), ...);

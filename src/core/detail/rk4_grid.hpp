@@ -36,18 +36,17 @@
 namespace quartic::core::detail {
 
 // Throws DomainError unless dt is a positive finite step.
-inline void require_step(double dt, const char* function)
-{
+inline void require_step(double dt, const char* function) {
     if (!(dt > 0) || !std::isfinite(dt))
-        throw DomainError(std::string(function) + ": the RK4 step must be positive and "
-                          "finite, got dt = " + std::to_string(dt));
+        throw DomainError(std::string(function) +
+                          ": the RK4 step must be positive and "
+                          "finite, got dt = " +
+                          std::to_string(dt));
 }
 
 // Indices of the samples taken in one direction (t >= 0 forward, t < 0 backward),
 // ordered by |t|.
-inline std::vector<std::size_t> samples_in_direction(std::span<const double> times,
-                                                     bool forward)
-{
+inline std::vector<std::size_t> samples_in_direction(std::span<const double> times, bool forward) {
     std::vector<std::size_t> idx;
     for (std::size_t i = 0; i < times.size(); ++i)
         if ((times[i] >= 0) == forward) idx.push_back(i);
@@ -63,8 +62,7 @@ struct GridPoint {
     std::size_t steps = 0;
     double remainder = 0;
 };
-inline GridPoint grid_point(double a, double dt)
-{
+inline GridPoint grid_point(double a, double dt) {
     double n = std::floor(a / dt);
     double r = std::fma(-n, dt, a);
     if (r < 0) {  // a/dt rounded up onto an integer
@@ -85,18 +83,23 @@ struct Compensated {
 };
 
 template <class State>
-State value_of(const State& s) { return s; }
+State value_of(const State& s) {
+    return s;
+}
 template <class State>
-State value_of(const Compensated<State>& s)
-{
+State value_of(const Compensated<State>& s) {
     State v;
     for (std::size_t j = 0; j < v.size(); ++j) v[j] = s.hi[j] + s.lo[j];
     return v;
 }
 template <class State>
-void assign(State& s, const State& v) { s = v; }
+void assign(State& s, const State& v) {
+    s = v;
+}
 template <class State>
-void assign(Compensated<State>& s, const State& v) { s = {v, State{}}; }
+void assign(Compensated<State>& s, const State& v) {
+    s = {v, State{}};
+}
 
 // RK4 with compensated summation of the state update, as an odeint stepper (so
 // integrate_n_steps drives it like runge_kutta4).
@@ -112,8 +115,7 @@ public:
     static constexpr order_type order() { return 4; }
 
     template <class System>
-    void do_step(System system, Compensated<State>& s, double t, double dt)
-    {
+    void do_step(System system, Compensated<State>& s, double t, double dt) {
         // The increment y is stepped from 0; the stages are evaluated at hi + (lo + y).
         auto deviation = [&](const State& y, State& dy, double tt) {
             State p;
@@ -138,8 +140,7 @@ private:
 // Throws DomainError unless every component of s is finite (an unbound motion that
 // runs off to infinity, or an overflow).
 template <class State>
-void require_finite(const State& s, double t)
-{
+void require_finite(const State& s, double t) {
     for (double v : s)
         if (!std::isfinite(v))
             throw DomainError("rk4: the solution is not finite at t = " + std::to_string(t) +
@@ -151,15 +152,13 @@ void require_finite(const State& s, double t)
 // per sample, in order of |t| per direction. Throws DomainError for a non-finite time,
 // start state or sample.
 template <class Stepper, class State, class System, class Visit>
-void sample_rk4(const System& system, const State& start, std::span<const double> times,
-                double dt, Visit&& visit)
-{
+void sample_rk4(const System& system, const State& start, std::span<const double> times, double dt,
+                Visit&& visit) {
     namespace odeint = boost::numeric::odeint;
     using Held = typename Stepper::state_type;
     for (double t : times)
         if (!std::isfinite(t))
-            throw DomainError("rk4: sample times must be finite, got t = " +
-                              std::to_string(t));
+            throw DomainError("rk4: sample times must be finite, got t = " + std::to_string(t));
     require_finite(start, 0.0);
     auto rhs = [&system](const State& s, State& ds, double) { system(s, ds); };
     for (bool forward : {true, false}) {
@@ -175,8 +174,7 @@ void sample_rk4(const System& system, const State& start, std::span<const double
             done = g.steps;
             Held out = s;
             if (g.remainder > 0)
-                stepper.do_step(rhs, out, double(done) * h,
-                                forward ? g.remainder : -g.remainder);
+                stepper.do_step(rhs, out, double(done) * h, forward ? g.remainder : -g.remainder);
             const State v = value_of(out);
             require_finite(v, times[i]);
             visit(i, v);

@@ -19,8 +19,7 @@ struct TrapezoidCoefficients {
 
 // Bit-reversed, in-place Cooley-Tukey, X_n = Σ x_j e^{-2πinj/N}. The twiddles come from
 // cos and sin directly (no recurrence), so each carries one rounding.
-inline void fft_in_place(std::vector<std::complex<double>>& x)
-{
+inline void fft_in_place(std::vector<std::complex<double>>& x) {
     const std::size_t n = x.size();
     for (std::size_t i = 1, j = 0; i < n; ++i) {
         std::size_t bit = n >> 1;
@@ -44,8 +43,7 @@ inline void fft_in_place(std::vector<std::complex<double>>& x)
     }
 }
 
-inline TrapezoidCoefficients trapezoid_coefficients(const std::vector<double>& f)
-{
+inline TrapezoidCoefficients trapezoid_coefficients(const std::vector<double>& f) {
     const std::size_t n = f.size();
     std::vector<std::complex<double>> x(f.begin(), f.end());
     fft_in_place(x);

@@ -19,8 +19,7 @@ struct Units {
     int es = 0;  // x = 2^es y
     int el = 0;  // t = 2^-el τ
 
-    Quartic quartic(const Quartic& u) const
-    {
+    Quartic quartic(const Quartic& u) const {
         return {std::ldexp(u.c4, 2 * es - 2 * el), std::ldexp(u.c2, -2 * el)};
     }
     // physical -> normalized

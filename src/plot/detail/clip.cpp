@@ -85,10 +85,16 @@ Point at_y(Point a, Point b, double y) { return {a.x + (b.x - a.x) * (y - a.y) /
 
 std::vector<Point> clip_polygon(std::span<const Point> polygon, const Rect& r) {
     std::vector<Point> p(polygon.begin(), polygon.end());
-    p = clip_edge(p, [&](Point q) { return q.x >= r.x; }, [&](Point a, Point b) { return at_x(a, b, r.x); });
-    p = clip_edge(p, [&](Point q) { return q.x <= r.right(); }, [&](Point a, Point b) { return at_x(a, b, r.right()); });
-    p = clip_edge(p, [&](Point q) { return q.y >= r.y; }, [&](Point a, Point b) { return at_y(a, b, r.y); });
-    p = clip_edge(p, [&](Point q) { return q.y <= r.bottom(); }, [&](Point a, Point b) { return at_y(a, b, r.bottom()); });
+    p = clip_edge(
+        p, [&](Point q) { return q.x >= r.x; }, [&](Point a, Point b) { return at_x(a, b, r.x); });
+    p = clip_edge(
+        p, [&](Point q) { return q.x <= r.right(); },
+        [&](Point a, Point b) { return at_x(a, b, r.right()); });
+    p = clip_edge(
+        p, [&](Point q) { return q.y >= r.y; }, [&](Point a, Point b) { return at_y(a, b, r.y); });
+    p = clip_edge(
+        p, [&](Point q) { return q.y <= r.bottom(); },
+        [&](Point a, Point b) { return at_y(a, b, r.bottom()); });
     return p;
 }
 

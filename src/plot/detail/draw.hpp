@@ -14,11 +14,13 @@ namespace quartic::plot::detail {
 void draw_figure(cairo_t* cr, const Figure& fig, const FigureLayout& layout, TextEngine& text);
 
 // Pieces of a panel, in drawing order.
-void draw_axes_under(cairo_t* cr, const Axes& axes, const PanelLayout& pl, const Style& st);  // background, grid, reference lines
+void draw_axes_under(cairo_t* cr, const Axes& axes, const PanelLayout& pl,
+                     const Style& st);  // background, grid, reference lines
 // ImageSource rasters are made at image_scale pixels a point.
-void draw_artists(cairo_t* cr, const Axes& axes, const PanelLayout& pl, const Style& st, TextEngine& text,
-                  double image_scale);
-void draw_axes_over(cairo_t* cr, const Axes& axes, const PanelLayout& pl, const Style& st, TextEngine& text);  // frame, ticks, labels, title
+void draw_artists(cairo_t* cr, const Axes& axes, const PanelLayout& pl, const Style& st,
+                  TextEngine& text, double image_scale);
+void draw_axes_over(cairo_t* cr, const Axes& axes, const PanelLayout& pl, const Style& st,
+                    TextEngine& text);  // frame, ticks, labels, title
 
 // A marker of `diameter` points centred at (x, y); rings are stroked with ring_width.
 void add_marker_path(cairo_t* cr, MarkerShape shape, double x, double y, double diameter);

@@ -20,16 +20,16 @@ void add_marker_path(cairo_t* cr, MarkerShape shape, double x, double y, double 
     const double r = d / 2;
     cairo_new_sub_path(cr);
     switch (shape) {
-        case MarkerShape::circle:
-        case MarkerShape::ring: cairo_arc(cr, x, y, r, 0, 2 * std::numbers::pi); break;
-        case MarkerShape::square: cairo_rectangle(cr, x - r, y - r, d, d); break;
-        case MarkerShape::diamond:
-            cairo_move_to(cr, x, y - r * 1.25);
-            cairo_line_to(cr, x + r, y);
-            cairo_line_to(cr, x, y + r * 1.25);
-            cairo_line_to(cr, x - r, y);
-            cairo_close_path(cr);
-            break;
+    case MarkerShape::circle:
+    case MarkerShape::ring: cairo_arc(cr, x, y, r, 0, 2 * std::numbers::pi); break;
+    case MarkerShape::square: cairo_rectangle(cr, x - r, y - r, d, d); break;
+    case MarkerShape::diamond:
+        cairo_move_to(cr, x, y - r * 1.25);
+        cairo_line_to(cr, x + r, y);
+        cairo_line_to(cr, x, y + r * 1.25);
+        cairo_line_to(cr, x - r, y);
+        cairo_close_path(cr);
+        break;
     }
 }
 
@@ -45,7 +45,8 @@ void paint_markers(cairo_t* cr, MarkerShape shape, Color color, double ring_widt
 
 namespace {
 
-std::vector<Point> to_figure(const PanelLayout& pl, const std::vector<double>& x, const std::vector<double>& y) {
+std::vector<Point> to_figure(const PanelLayout& pl, const std::vector<double>& x,
+                             const std::vector<double>& y) {
     std::vector<Point> pts(x.size());
     for (std::size_t i = 0; i < x.size(); ++i) pts[i] = pl.to_figure(x[i], y[i]);
     return pts;
@@ -97,9 +98,11 @@ void draw_line(cairo_t* cr, const Line& l, Color c, const PanelLayout& pl, const
 void draw_markers(cairo_t* cr, const Markers& m, Color c, const PanelLayout& pl, const Style& st) {
     const double d = m.size > 0 ? m.size : st.lines.marker_size;
     const Rect keep = pl.box.inflated(0.01);  // a centre in the box: drawn whole
-    for (std::size_t i = std::size_t(std::max(m.offset, 0)); i < m.x.size(); i += std::size_t(m.every)) {
+    for (std::size_t i = std::size_t(std::max(m.offset, 0)); i < m.x.size();
+         i += std::size_t(m.every)) {
         const Point p = pl.to_figure(m.x[i], m.y[i]);
-        if (std::isfinite(p.x) && std::isfinite(p.y) && keep.contains(p)) add_marker_path(cr, m.shape, p.x, p.y, d);
+        if (std::isfinite(p.x) && std::isfinite(p.y) && keep.contains(p))
+            add_marker_path(cr, m.shape, p.x, p.y, d);
     }
     paint_markers(cr, m.shape, with_alpha(c, c.a * m.alpha), st.lines.ring_width);
 }
@@ -165,15 +168,21 @@ void draw_bars(cairo_t* cr, const Bars& b, Color c, const PanelLayout& pl) {
     }
 }
 
-void draw_text(cairo_t* cr, const Text& t, const PanelLayout& pl, const Style& st, TextEngine& text) {
+void draw_text(cairo_t* cr, const Text& t, const PanelLayout& pl, const Style& st,
+               TextEngine& text) {
     const Point anchor = t.coords == Coords::data
                              ? pl.to_figure(t.x, t.y)
                              : Point{pl.box.x + t.x * pl.box.w, pl.box.y + (1 - t.y) * pl.box.h};
     if (!std::isfinite(anchor.x) || !std::isfinite(anchor.y) || t.markup.empty()) return;
-    PangoLayout* layout = text.layout({t.markup, st.font.family, t.size > 0 ? t.size : st.font.annotation});
+    PangoLayout* layout =
+        text.layout({t.markup, st.font.family, t.size > 0 ? t.size : st.font.annotation});
     const TextSize s = TextEngine::size_of(layout);
-    const double dx = t.halign == HAlign::left ? 0 : t.halign == HAlign::center ? -s.width / 2 : -s.width;
-    const double dy = t.valign == VAlign::top ? 0 : t.valign == VAlign::center ? -s.height / 2 : -s.height;
+    const double dx = t.halign == HAlign::left     ? 0
+                      : t.halign == HAlign::center ? -s.width / 2
+                                                   : -s.width;
+    const double dy = t.valign == VAlign::top      ? 0
+                      : t.valign == VAlign::center ? -s.height / 2
+                                                   : -s.height;
     cairo_save(cr);
     cairo_translate(cr, anchor.x, anchor.y);
     cairo_rotate(cr, -t.rotation * std::numbers::pi / 180);
@@ -220,7 +229,9 @@ void draw_image(cairo_t* cr, const RasterImage& im, const PanelLayout& pl) {
     if (im.extent) {
         const auto& e = *im.extent;
         const Point a = pl.to_figure(e[0], e[3]), b = pl.to_figure(e[1], e[2]);
-        if (!std::isfinite(a.x) || !std::isfinite(a.y) || !std::isfinite(b.x) || !std::isfinite(b.y)) return;
+        if (!std::isfinite(a.x) || !std::isfinite(a.y) || !std::isfinite(b.x) ||
+            !std::isfinite(b.y))
+            return;
         dest = {std::min(a.x, b.x), std::min(a.y, b.y), std::abs(b.x - a.x), std::abs(b.y - a.y)};
     }
     if (dest.empty()) return;
@@ -230,13 +241,16 @@ void draw_image(cairo_t* cr, const RasterImage& im, const PanelLayout& pl) {
 // Asks for the box in pixels at image_scale pixels a point and draws the answer into it:
 // on a raster target onto the box's device pixels, 1:1; in a PDF without padding, which
 // would make Cairo embed a padded copy a few pixels larger than the box.
-void draw_image_source(cairo_t* cr, const ImageSource& src, const PanelLayout& pl, double image_scale) {
+void draw_image_source(cairo_t* cr, const ImageSource& src, const PanelLayout& pl,
+                       double image_scale) {
     const PixelBox px = pixels_of(pl.box, image_scale);
     if (px.width < 1 || px.height < 1) return;
     const Raster r = src.render(px.width, px.height);
-    if (r.width != px.width || r.height != px.height || r.pixels.size() != std::size_t(r.width) * r.height)
-        throw Error(fmt::format("plot::render: an image source asked for {}x{} pixels returned {}x{} ({} pixels)",
-                                px.width, px.height, r.width, r.height, r.pixels.size()));
+    if (r.width != px.width || r.height != px.height ||
+        r.pixels.size() != std::size_t(r.width) * r.height)
+        throw Error(fmt::format(
+            "plot::render: an image source asked for {}x{} pixels returned {}x{} ({} pixels)",
+            px.width, px.height, r.width, r.height, r.pixels.size()));
     const bool raster = raster_target(cr);
     draw_raster(cr, r, raster ? device_aligned(cr, pl.box) : pl.box, src.smooth, raster);
 }
@@ -254,8 +268,8 @@ void clip_to_box(cairo_t* cr, const Rect& box) {
     clip_to(cr, device_aligned(cr, box));
 }
 
-void draw_artists(cairo_t* cr, const Axes& a, const PanelLayout& pl, const Style& st, TextEngine& text,
-                  double image_scale) {
+void draw_artists(cairo_t* cr, const Axes& a, const PanelLayout& pl, const Style& st,
+                  TextEngine& text, double image_scale) {
     cairo_save(cr);
     clip_to_box(cr, pl.box);
     for (std::size_t i = 0; i < a.artists.size(); ++i) {

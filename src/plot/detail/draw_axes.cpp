@@ -121,17 +121,21 @@ void draw_tick_labels(cairo_t* cr, const AxisLayout& axis, const Style& st, Text
     }
 }
 
-void draw_labels(cairo_t* cr, const Axes& a, const PanelLayout& pl, const Style& st, TextEngine& text) {
+void draw_labels(cairo_t* cr, const Axes& a, const PanelLayout& pl, const Style& st,
+                 TextEngine& text) {
     if (!pl.title.empty()) {
-        PangoLayout* l = text.layout({a.title, st.font.family, st.font.title, pl.title_wrap, TextAlign::center});
+        PangoLayout* l =
+            text.layout({a.title, st.font.family, st.font.title, pl.title_wrap, TextAlign::center});
         TextEngine::draw(cr, l, pl.title.x, pl.title.y, st.text);
     }
     if (!pl.x_label.empty()) {
-        PangoLayout* l = text.layout({a.x.label, st.font.family, st.font.label, pl.x_label_wrap, TextAlign::center});
+        PangoLayout* l = text.layout(
+            {a.x.label, st.font.family, st.font.label, pl.x_label_wrap, TextAlign::center});
         TextEngine::draw(cr, l, pl.x_label.x, pl.x_label.y, st.text);
     }
     if (!pl.y_label.empty()) {
-        PangoLayout* l = text.layout({a.y.label, st.font.family, st.font.label, pl.y_label_wrap, TextAlign::center});
+        PangoLayout* l = text.layout(
+            {a.y.label, st.font.family, st.font.label, pl.y_label_wrap, TextAlign::center});
         cairo_save(cr);
         cairo_translate(cr, pl.y_label.x, pl.y_label.bottom());
         cairo_rotate(cr, -std::numbers::pi / 2);
@@ -153,7 +157,8 @@ void draw_axes_under(cairo_t* cr, const Axes& a, const PanelLayout& pl, const St
     cairo_restore(cr);
 }
 
-void draw_axes_over(cairo_t* cr, const Axes& a, const PanelLayout& pl, const Style& st, TextEngine& text) {
+void draw_axes_over(cairo_t* cr, const Axes& a, const PanelLayout& pl, const Style& st,
+                    TextEngine& text) {
     if (a.decorations) {
         const Snap snap(cr, st.axes.edge_width);
         const double x0 = snap.x(pl.box.x), x1 = snap.x(pl.box.right());
@@ -176,11 +181,13 @@ void draw_figure(cairo_t* cr, const Figure& fig, const FigureLayout& layout, Tex
     set_source(cr, st.background);
     cairo_fill(cr);
     if (!layout.suptitle.empty()) {
-        PangoLayout* l = text.layout({fig.suptitle, st.font.family, st.font.suptitle, layout.suptitle_wrap, TextAlign::center});
+        PangoLayout* l = text.layout({fig.suptitle, st.font.family, st.font.suptitle,
+                                      layout.suptitle_wrap, TextAlign::center});
         TextEngine::draw(cr, l, layout.suptitle.x, layout.suptitle.y, st.text);
     }
     if (!layout.caption.empty()) {
-        PangoLayout* l = text.layout({fig.caption, st.font.family, st.font.label, layout.caption_wrap, TextAlign::left});
+        PangoLayout* l = text.layout(
+            {fig.caption, st.font.family, st.font.label, layout.caption_wrap, TextAlign::left});
         TextEngine::draw(cr, l, layout.caption.x, layout.caption.y, st.text);
     }
     const bool raster = cairo_surface_get_type(cairo_get_target(cr)) == CAIRO_SURFACE_TYPE_IMAGE;

@@ -42,7 +42,8 @@ LegendGeometry legend_geometry(const Axes& a, const Style& st, TextEngine& text,
         const std::size_t r = i % rows, c = i / rows;
         LegendCell& cell = g.cells[i];
         cell.handle = {col_x[c], row_y[r], ls.handle_length, row_h[r]};
-        cell.text = {col_x[c] + ls.handle_length + ls.handle_gap, row_y[r] + (row_h[r] - sizes[i].height) / 2};
+        cell.text = {col_x[c] + ls.handle_length + ls.handle_gap,
+                     row_y[r] + (row_h[r] - sizes[i].height) / 2};
     }
     g.width = x - ls.column_gap + ls.padding;
     g.height = y - ls.row_gap + ls.padding;
@@ -85,10 +86,14 @@ void draw_handle(cairo_t* cr, const Axes& a, std::size_t index, const Rect& h, c
                        set_dash(cr, {}, w);
                    },
                    [&](const Markers& m) {
-                       add_marker_path(cr, m.shape, h.x + h.w / 2, cy, m.size > 0 ? m.size : st.lines.marker_size);
-                       paint_markers(cr, m.shape, with_alpha(c, c.a * m.alpha), st.lines.ring_width);
+                       add_marker_path(cr, m.shape, h.x + h.w / 2, cy,
+                                       m.size > 0 ? m.size : st.lines.marker_size);
+                       paint_markers(cr, m.shape, with_alpha(c, c.a * m.alpha),
+                                     st.lines.ring_width);
                    },
-                   [&](const Area& ar) { draw_patch(cr, h, c, ar.alpha >= 0 ? ar.alpha : st.lines.area_alpha, st); },
+                   [&](const Area& ar) {
+                       draw_patch(cr, h, c, ar.alpha >= 0 ? ar.alpha : st.lines.area_alpha, st);
+                   },
                    [&](const Bars& b) { draw_patch(cr, h, c, b.alpha, st); },
                    [](const Text&) {},  // never in a legend: no label
                    [&](const RasterImage&) { draw_swatch(cr, h, c, st); },

@@ -13,8 +13,8 @@ namespace quartic::plot::detail {
 
 struct LegendCell {
     std::size_t entry = 0;
-    Rect handle;   // the sample, relative to the legend's top-left corner
-    Point text;    // top-left of the label, relative likewise
+    Rect handle;  // the sample, relative to the legend's top-left corner
+    Point text;   // top-left of the label, relative likewise
     PangoLayout* layout = nullptr;
 };
 

@@ -24,8 +24,8 @@ enum class TextAlign { left, center, right };
 struct TextSpec {
     std::string_view markup;
     std::string_view family;
-    double size = 10;         // points
-    double wrap_width = -1;   // points; < 0: one line per paragraph
+    double size = 10;        // points
+    double wrap_width = -1;  // points; < 0: one line per paragraph
     TextAlign align = TextAlign::left;
 };
 

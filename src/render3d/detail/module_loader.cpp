@@ -49,8 +49,7 @@ std::vector<std::string> module_candidates() {
     std::vector<std::string> paths;
     if (std::string dir = executable_directory(); !dir.empty())
         paths.push_back(dir + "/" + module_file_name);
-    if (std::string built = QUARTIC_RENDER3D_BUILD_MODULE; !built.empty())
-        paths.push_back(built);
+    if (std::string built = QUARTIC_RENDER3D_BUILD_MODULE; !built.empty()) paths.push_back(built);
     return paths;
 }
 

@@ -18,18 +18,26 @@ void check_gallium_driver() {
 }
 
 OSMesaContext create_core_context() {
-    const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA,
-                              OSMESA_DEPTH_BITS, 24,
-                              OSMESA_STENCIL_BITS, 0,
-                              OSMESA_ACCUM_BITS, 0,
-                              OSMESA_PROFILE, OSMESA_CORE_PROFILE,
-                              OSMESA_CONTEXT_MAJOR_VERSION, 3,
-                              OSMESA_CONTEXT_MINOR_VERSION, 3,
+    const int attributes[] = {OSMESA_FORMAT,
+                              OSMESA_RGBA,
+                              OSMESA_DEPTH_BITS,
+                              24,
+                              OSMESA_STENCIL_BITS,
+                              0,
+                              OSMESA_ACCUM_BITS,
+                              0,
+                              OSMESA_PROFILE,
+                              OSMESA_CORE_PROFILE,
+                              OSMESA_CONTEXT_MAJOR_VERSION,
+                              3,
+                              OSMESA_CONTEXT_MINOR_VERSION,
+                              3,
                               0};
     OSMesaContext c = ::OSMesaCreateContextAttribs(attributes, nullptr);
     if (c == nullptr)
-        throw std::runtime_error("OSMesaCreateContextAttribs failed to give an OpenGL 3.3 "
-                                 "core context");
+        throw std::runtime_error(
+            "OSMesaCreateContextAttribs failed to give an OpenGL 3.3 "
+            "core context");
     return c;
 }
 
@@ -104,8 +112,9 @@ void Context::check_clear_reaches_buffer() {
     gl_.Finish();
     const unsigned char* p = dummy_buffer_;
     if (p[0] != 0 || p[1] != 255 || p[2] != 0 || p[3] != 255)
-        throw std::runtime_error("OSMesa context self-test failed: a clear did not reach its "
-                                 "buffer (is another GL library interposing?)");
+        throw std::runtime_error(
+            "OSMesa context self-test failed: a clear did not reach its "
+            "buffer (is another GL library interposing?)");
 }
 
 void Context::make_current() {
@@ -127,8 +136,10 @@ void Context::release_targets() {
 
 void Context::bind_targets(int width, int height, int samples) {
     if (samples > 1 && samples > max_samples_)
-        throw std::runtime_error(std::to_string(samples) + " samples requested, the driver "
-                                 "offers at most " + std::to_string(max_samples_));
+        throw std::runtime_error(std::to_string(samples) +
+                                 " samples requested, the driver "
+                                 "offers at most " +
+                                 std::to_string(max_samples_));
     if (width > max_size_ || height > max_size_)
         throw std::runtime_error("image size " + std::to_string(width) + "x" +
                                  std::to_string(height) + " exceeds the driver's limit " +
@@ -165,9 +176,9 @@ void Context::bind_targets(int width, int height, int samples) {
         samples_ = samples;
         if (draw_status != GL_FRAMEBUFFER_COMPLETE || read_status != GL_FRAMEBUFFER_COMPLETE) {
             release_targets();
-            throw std::runtime_error("incomplete framebuffer for " + std::to_string(width) +
-                                     "x" + std::to_string(height) + " with " +
-                                     std::to_string(samples) + " samples");
+            throw std::runtime_error("incomplete framebuffer for " + std::to_string(width) + "x" +
+                                     std::to_string(height) + " with " + std::to_string(samples) +
+                                     " samples");
         }
     }
     gl_.BindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);

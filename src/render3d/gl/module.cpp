@@ -32,9 +32,8 @@ int render(const qr3d_frame* frame, uint8_t* rgba, char* error, size_t error_siz
     return guarded(error, error_size, [&] {
         if (frame == nullptr || rgba == nullptr) throw std::runtime_error("null argument");
         if (frame->abi_version != QR3D_ABI_VERSION)
-            throw std::runtime_error("frame of ABI version " +
-                                     std::to_string(frame->abi_version) + ", module has " +
-                                     std::to_string(QR3D_ABI_VERSION));
+            throw std::runtime_error("frame of ABI version " + std::to_string(frame->abi_version) +
+                                     ", module has " + std::to_string(QR3D_ABI_VERSION));
         draw_frame(thread_context(), *frame, rgba);
     });
 }

@@ -29,7 +29,7 @@ struct ArchetypeFacts {
     double lowest = 0, highest = 0;  // oscillation energies, lowest < ε < highest
     double q_bound = inf;            // bound motion needs |q| < q_bound
     std::optional<double> separatrix;
-    std::vector<double> saddles_q;   // where the separatrix leaves the barrier top
+    std::vector<double> saddles_q;  // where the separatrix leaves the barrier top
 };
 
 ArchetypeFacts facts_of(core::Archetype a) {
@@ -69,7 +69,8 @@ void half_ticks(plot::Axis& axis, Interval r, bool ends) {
     for (double h = first; h <= last; ++h) {
         if (!ends && (h / 2 == r.lo || h / 2 == r.hi)) continue;
         axis.ticks.push_back(h / 2);
-        const std::string s = std::fmod(h, 2) == 0 ? detail::number_text(h / 2) : energy_text(h / 2);
+        const std::string s =
+            std::fmod(h, 2) == 0 ? detail::number_text(h / 2) : energy_text(h / 2);
         axis.tick_labels.push_back(h > 0 ? "+" + s : s);
     }
 }
@@ -78,8 +79,9 @@ void shade_bound_region(plot::Axes& ax, const ArchetypeFacts& f, const Archetype
                         const core::Quartic& u, const plot::Style& style) {
     const double top = std::min(f.highest, spec.v_range.hi);
     const auto q = core::linear_grid(std::max(spec.q_range.lo, -f.q_bound),
-                                    std::min(spec.q_range.hi, f.q_bound), spec.samples);
-    auto& area = ax.area(q, detail::sampled(q, [&](double x) { return std::min(core::potential(u, x), top); }));
+                                     std::min(spec.q_range.hi, f.q_bound), spec.samples);
+    auto& area = ax.area(
+        q, detail::sampled(q, [&](double x) { return std::min(core::potential(u, x), top); }));
     area.y2.assign(q.size(), top);
     area.color = style.cycle[2];
     area.label = "potential well";
@@ -121,17 +123,20 @@ void draw_archetype(plot::Axes& ax, const ArchetypeFacts& f, const ArchetypesSpe
     if (f.bound) shade_bound_region(ax, f, spec, u, style);
     const auto q = core::linear_grid(spec.q_range.lo, spec.q_range.hi, spec.samples);
     // Unlabelled: the y axis names it.
-    ax.line(q, detail::sampled(q, [&](double x) { return core::potential(u, x); })).color = style.cycle[0];
+    ax.line(q, detail::sampled(q, [&](double x) { return core::potential(u, x); })).color =
+        style.cycle[0];
     if (f.bound) {
-        auto& range = ax.line({0, 0}, {std::max(f.lowest, spec.v_range.lo), std::min(f.highest, spec.v_range.hi)},
-                              "oscillation energies");
+        auto& range = ax.line(
+            {0, 0}, {std::max(f.lowest, spec.v_range.lo), std::min(f.highest, spec.v_range.hi)},
+            "oscillation energies");
         range.color = style.cycle[1];
         range.dash = plot::dash::dashed();
     }
     // Text is not clipped to the box: mark only a separatrix inside it (its label sits
     // near q = 0).
-    const bool inside = f.separatrix && *f.separatrix > spec.v_range.lo && *f.separatrix < spec.v_range.hi &&
-                        spec.q_range.lo < 0 && spec.q_range.hi > 0;
+    const bool inside = f.separatrix && *f.separatrix > spec.v_range.lo &&
+                        *f.separatrix < spec.v_range.hi && spec.q_range.lo < 0 &&
+                        spec.q_range.hi > 0;
     if (inside) mark_separatrix(ax, f, spec, style);
     ax.hline(0);
     ax.x.min = spec.q_range.lo;
@@ -147,7 +152,8 @@ void draw_archetype(plot::Axes& ax, const ArchetypeFacts& f, const ArchetypesSpe
 
 }  // namespace
 
-BuiltFigure build_figure(const Experiment& e, const ArchetypesSpec& spec, const plot::Style& style) {
+BuiltFigure build_figure(const Experiment& e, const ArchetypesSpec& spec,
+                         const plot::Style& style) {
     BuiltFigure out;
     out.figure = detail::make_figure(e, style, 3, 3, 9);
     out.figure.share_x = true;

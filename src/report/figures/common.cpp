@@ -56,7 +56,9 @@ std::string archetype_text(core::Archetype a) {
     return fmt::format("({}, {})", sign_text(a.sigma), sign_text(a.gamma));
 }
 
-std::string symbol(const std::string& name, bool markup) { return markup ? plot::italic(name) : name; }
+std::string symbol(const std::string& name, bool markup) {
+    return markup ? plot::italic(name) : name;
+}
 
 std::string indexed(const std::string& name, int index, bool markup, double font_pt) {
     static const char* subscripts[] = {"₀", "₁", "₂", "₃", "₄", "₅", "₆", "₇", "₈", "₉"};
@@ -124,10 +126,10 @@ core::Trajectory1D finite_rk4(const core::Quartic& u, double x0, double v0,
 
 }  // namespace
 
-Comparison compare_with_rk4(const core::Quartic& u, double x0, double v0,
-                            std::vector<double> times, double dt,
-                            const std::function<double(double)>& solution) {
-    std::sort(times.begin(), times.end(), [](double a, double b) { return std::abs(a) < std::abs(b); });
+Comparison compare_with_rk4(const core::Quartic& u, double x0, double v0, std::vector<double> times,
+                            double dt, const std::function<double(double)>& solution) {
+    std::sort(times.begin(), times.end(),
+              [](double a, double b) { return std::abs(a) < std::abs(b); });
     times.erase(std::unique(times.begin(), times.end()), times.end());
     Comparison c;
     c.rk4 = finite_rk4(u, x0, v0, times, dt);

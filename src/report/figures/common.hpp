@@ -29,7 +29,7 @@ std::vector<double> sampled(const std::vector<double>& x, const std::function<do
 //   number_text(0.4999999) == "0.4999999", number_text(-2.5e-8) == "−2.5×10⁻⁸",
 //   number_text(1e-8) == "10⁻⁸".
 std::string number_text(double x, bool plus_sign = false);
-std::string sign_text(int s);                 // "+1", "−1", "0"
+std::string sign_text(int s);                   // "+1", "−1", "0"
 std::string archetype_text(core::Archetype a);  // "(+1, −1)"
 
 // A symbol in italics for markup, plain for text: symbol("ε", true) == "<i>ε</i>".
@@ -70,9 +70,8 @@ struct Comparison {
 };
 
 // RK4 from (x0, v0) at every time of `times` (any order), compared with `solution`.
-Comparison compare_with_rk4(const core::Quartic& u, double x0, double v0,
-                            std::vector<double> times, double dt,
-                            const std::function<double(double)>& solution);
+Comparison compare_with_rk4(const core::Quartic& u, double x0, double v0, std::vector<double> times,
+                            double dt, const std::function<double(double)>& solution);
 
 // The RK4 values of `c` at those of `times` that it compared.
 struct Samples {

@@ -56,9 +56,13 @@ void draw(plot::Axes& ax, const std::vector<double>& x, const std::vector<double
 }
 
 // 2 ln(4/√δ)/√C1, the flip interval's logarithmic growth towards the separatrix.
-void draw_asymptote(plot::Axes& ax, const std::vector<double>& x, double C1, const plot::Style& style) {
-    auto& l = ax.line(x, detail::sampled(x, [C1](double d) { return 2 * std::log(4 / std::sqrt(d)) / std::sqrt(C1); }),
-                      "2 ln(4/√" + delta + ")/√" + plot::italic("C") + "₁");
+void draw_asymptote(plot::Axes& ax, const std::vector<double>& x, double C1,
+                    const plot::Style& style) {
+    auto& l =
+        ax.line(x,
+                detail::sampled(
+                    x, [C1](double d) { return 2 * std::log(4 / std::sqrt(d)) / std::sqrt(C1); }),
+                "2 ln(4/√" + delta + ")/√" + plot::italic("C") + "₁");
     l.color = style.text;
     l.width = 0.8 * style.lines.width;
     l.dash = plot::dash::dashed();
@@ -71,8 +75,10 @@ struct Errors {
 Errors rk4_errors(const std::vector<core::FlipTimingPoint>& pts) {
     Errors e;
     for (const core::FlipTimingPoint& p : pts) {
-        e.flip = std::max(e.flip, std::abs(p.rk4.flip_interval - p.spectral.flip_interval) / p.spectral.flip_interval);
-        e.plateau = std::max(e.plateau, std::abs(p.rk4.plateau_fraction - p.spectral.plateau_fraction));
+        e.flip = std::max(e.flip, std::abs(p.rk4.flip_interval - p.spectral.flip_interval) /
+                                      p.spectral.flip_interval);
+        e.plateau =
+            std::max(e.plateau, std::abs(p.rk4.plateau_fraction - p.spectral.plateau_fraction));
         e.drift = std::max(e.drift, p.rk4.energy_drift);
     }
     return e;
@@ -103,19 +109,24 @@ Json line_json(const Curves& c) {
         f.push_back(c.flip[i]);
         p.push_back(c.plateau[i]);
     }
-    return Json::object({{"distance", std::move(d)}, {"flip_interval", std::move(f)}, {"plateau_fraction", std::move(p)}});
+    return Json::object({{"distance", std::move(d)},
+                         {"flip_interval", std::move(f)},
+                         {"plateau_fraction", std::move(p)}});
 }
 
 }  // namespace
 
-BuiltFigure build_figure(const Experiment& e, const FlipTimingSpec& spec, const plot::Style& style) {
+BuiltFigure build_figure(const Experiment& e, const FlipTimingSpec& spec,
+                         const plot::Style& style) {
     core::FlipTimingOptions options;
     options.C1 = spec.C1;
     options.moments = spec.moments;
     options.level = spec.level;
     const Interval r = spec.distance_range;
-    const Curves line = curves_of(
-        core::flip_timing_curve(core::log_grid(r.lo, r.hi, line_density * (spec.samples - 1) + 1), options), false);
+    const Curves line =
+        curves_of(core::flip_timing_curve(
+                      core::log_grid(r.lo, r.hi, line_density * (spec.samples - 1) + 1), options),
+                  false);
     options.steps_per_period = spec.rk4 ? spec.rk4_steps : 0;
     const auto pts = core::flip_timing_curve(core::log_grid(r.lo, r.hi, spec.samples), options);
     const Curves rk4 = curves_of(pts, true);
@@ -133,22 +144,26 @@ BuiltFigure build_figure(const Experiment& e, const FlipTimingSpec& spec, const 
     plot::Axes& right = out.figure.panel(0, 1);
     frame(right, spec);
     right.title = "Plateau of the intermediate rate";
-    right.y.label = fmt::format("fraction of the period with |{}₂| ≥ {} max|{}₂|", plot::italic("ω"),
-                                detail::number_text(spec.level), plot::italic("ω"));
+    right.y.label =
+        fmt::format("fraction of the period with |{}₂| ≥ {} max|{}₂|", plot::italic("ω"),
+                    detail::number_text(spec.level), plot::italic("ω"));
     right.y.min = 0;
     right.y.max = 1;
     draw(right, line.distance, line.plateau, dots, rk4.plateau, style);
 
-    Json data = Json::object({{"C1", spec.C1},
-                              {"moments", Json::array({spec.moments[0], spec.moments[1], spec.moments[2]})},
-                              {"plateau_level", spec.level},
-                              {"rk4_steps", spec.rk4 ? spec.rk4_steps : 0},
-                              {"points", points_json(pts, spec.rk4)},
-                              {"spectral_line", line_json(line)}});
+    Json data =
+        Json::object({{"C1", spec.C1},
+                      {"moments", Json::array({spec.moments[0], spec.moments[1], spec.moments[2]})},
+                      {"plateau_level", spec.level},
+                      {"rk4_steps", spec.rk4 ? spec.rk4_steps : 0},
+                      {"points", points_json(pts, spec.rk4)},
+                      {"spectral_line", line_json(line)}});
     if (spec.rk4) {
         const Errors err = rk4_errors(pts);
-        out.metrics.push_back({"flip interval T/2: RK4 vs spectral, max relative", err.flip, e.figure.tolerance, err.drift});
-        out.metrics.push_back({"plateau fraction: RK4 − spectral, max", err.plateau, e.figure.tolerance, err.drift});
+        out.metrics.push_back({"flip interval T/2: RK4 vs spectral, max relative", err.flip,
+                               e.figure.tolerance, err.drift});
+        out.metrics.push_back(
+            {"plateau fraction: RK4 − spectral, max", err.plateau, e.figure.tolerance, err.drift});
         data.set("max_relative_flip_error", err.flip);
         data.set("max_plateau_error", err.plateau);
     }

@@ -33,9 +33,9 @@ struct ChannelLook {
 
 ChannelLook look_of(core::Channel c, const plot::Style& style) {
     switch (c) {
-        case core::Channel::odd_sine: return {style.cycle[2], plot::dash::dashed()};
-        case core::Channel::odd_cosine: return {style.cycle[0], plot::dash::solid()};
-        case core::Channel::even_cosine: break;
+    case core::Channel::odd_sine: return {style.cycle[2], plot::dash::dashed()};
+    case core::Channel::odd_cosine: return {style.cycle[0], plot::dash::solid()};
+    case core::Channel::even_cosine: break;
     }
     return {style.cycle[3], plot::dash::solid()};
 }
@@ -81,13 +81,15 @@ struct Sample {
 std::vector<Sample> samples_of(const core::BodyFamily& f, const std::vector<double>& grid,
                                const core::HarmonicMap& map, int max_harmonic) {
     std::vector<Sample> out;
-    for (double p : drawing_grid(grid, map)) out.push_back({p, false, core::map_member(f, p, max_harmonic)});
+    for (double p : drawing_grid(grid, map))
+        out.push_back({p, false, core::map_member(f, p, max_harmonic)});
     for (double s : map.separatrix) out.push_back({s, true, {}});
     std::sort(out.begin(), out.end(), [](const Sample& a, const Sample& b) { return a.p < b.p; });
     return out;
 }
 
-std::vector<LinePoint> line_points(const std::vector<Sample>& samples, int axis, int n, double threshold) {
+std::vector<LinePoint> line_points(const std::vector<Sample>& samples, int axis, int n,
+                                   double threshold) {
     std::vector<LinePoint> pts;
     for (const Sample& s : samples) {
         LinePoint q{s.p};
@@ -120,7 +122,8 @@ void draw_line(plot::Axes& ax, const std::vector<LinePoint>& pts, const plot::St
             y.push_back(pts[i - 1].f);
         }
         std::size_t j = i;
-        for (; j < pts.size() && pts[j].level == head.level && pts[j].channel == head.channel; ++j) {
+        for (; j < pts.size() && pts[j].level == head.level && pts[j].channel == head.channel;
+             ++j) {
             x.push_back(pts[j].p);
             y.push_back(pts[j].f);
         }
@@ -139,8 +142,8 @@ void draw_line(plot::Axes& ax, const std::vector<LinePoint>& pts, const plot::St
 }
 
 // A legend entry only: a line with no points.
-plot::Line& legend_sample(plot::Axes& ax, const std::string& label, plot::Color c, std::vector<double> dash,
-                          double width) {
+plot::Line& legend_sample(plot::Axes& ax, const std::string& label, plot::Color c,
+                          std::vector<double> dash, double width) {
     auto& l = ax.line({nan}, {nan}, label);
     l.color = c;
     l.dash = std::move(dash);
@@ -175,10 +178,12 @@ constexpr double mode_width = 1.3;
 
 // "panel bending, ω = 0.5" (and the axes it couples to, when not all three).
 std::string mode_text(const core::StructuralMode& m) {
-    std::string s = plot::escape_markup(m.name) + ", " + plot::italic("ω") + " = " + detail::number_text(m.frequency);
+    std::string s = plot::escape_markup(m.name) + ", " + plot::italic("ω") + " = " +
+                    detail::number_text(m.frequency);
     if (m.axes.empty() || m.axes.size() == 3) return s;
     s += m.axes.size() == 1 ? "; axis " : "; axes ";
-    for (std::size_t i = 0; i < m.axes.size(); ++i) s += (i ? ", " : "") + std::to_string(m.axes[i]);
+    for (std::size_t i = 0; i < m.axes.size(); ++i)
+        s += (i ? ", " : "") + std::to_string(m.axes[i]);
     return s;
 }
 
@@ -197,7 +202,8 @@ void draw_modes(plot::Axes& ax, const HarmonicMapSpec& spec, int axis, const plo
 
 void modes_legend(plot::Axes& ax, const HarmonicMapSpec& spec, const plot::Style& style) {
     for (std::size_t i = 0; i < spec.modes.size(); ++i)
-        legend_sample(ax, mode_text(spec.modes[i]), mode_colour(i, style), plot::dash::dotted(), mode_width);
+        legend_sample(ax, mode_text(spec.modes[i]), mode_colour(i, style), plot::dash::dotted(),
+                      mode_width);
 }
 
 // "separatrix (DC: axis 1 → 3)": the axis carrying the DC term on each side of it.
@@ -246,15 +252,18 @@ std::string axis_title(const core::HarmonicMap& map, int axis) {
 std::string parameter_text(const FamilySpec& f) {
     const std::string mass = detail::number_text(f.mass);
     switch (f.sweep) {
-        case core::Sweep::moving_mass:
-            return fmt::format("mass distance {} along axis {}", plot::italic("d"), f.axis);
-        case core::Sweep::rod_pair:
-            return fmt::format("length {} of the rod pair ({} each) along axis {}", plot::italic("L"), mass, f.axis);
-        case core::Sweep::tip_mass_pair:
-            return fmt::format("arm length {} of the tip masses ({} each) along axis {}", plot::italic("L"), mass, f.axis);
-        case core::Sweep::energy_ratio: break;
+    case core::Sweep::moving_mass:
+        return fmt::format("mass distance {} along axis {}", plot::italic("d"), f.axis);
+    case core::Sweep::rod_pair:
+        return fmt::format("length {} of the rod pair ({} each) along axis {}", plot::italic("L"),
+                           mass, f.axis);
+    case core::Sweep::tip_mass_pair:
+        return fmt::format("arm length {} of the tip masses ({} each) along axis {}",
+                           plot::italic("L"), mass, f.axis);
+    case core::Sweep::energy_ratio: break;
     }
-    return "energy ratio 2" + plot::italic("E") + plot::italic("I") + "₂/" + plot::italic("L") + "²";
+    return "energy ratio 2" + plot::italic("E") + plot::italic("I") + "₂/" + plot::italic("L") +
+           "²";
 }
 
 double crossing_residual(const core::BodyFamily& f, const core::Crossing& c) {
@@ -301,7 +310,8 @@ Json modes_json(const std::vector<core::StructuralMode>& modes) {
     for (const core::StructuralMode& m : modes) {
         Json axes = Json::array();
         for (int a : m.axes) axes.push_back(a);
-        out.push_back(Json::object({{"name", m.name}, {"frequency", m.frequency}, {"axes", std::move(axes)}}));
+        out.push_back(Json::object(
+            {{"name", m.name}, {"frequency", m.frequency}, {"axes", std::move(axes)}}));
     }
     return out;
 }
@@ -331,10 +341,13 @@ CrossingsOut crossings_json(const core::HarmonicMap& map, const core::BodyFamily
 
 }  // namespace
 
-BuiltFigure build_figure(const Experiment& e, const HarmonicMapSpec& spec, const plot::Style& style) {
+BuiltFigure build_figure(const Experiment& e, const HarmonicMapSpec& spec,
+                         const plot::Style& style) {
     const core::BodyFamily family = spec.family.family();
-    const std::vector<double> grid = core::linear_grid(spec.family.range.lo, spec.family.range.hi, spec.samples);
-    const core::HarmonicMap map = core::harmonic_map(family, grid, spec.modes, {spec.max_harmonic, spec.threshold});
+    const std::vector<double> grid =
+        core::linear_grid(spec.family.range.lo, spec.family.range.hi, spec.samples);
+    const core::HarmonicMap map =
+        core::harmonic_map(family, grid, spec.modes, {spec.max_harmonic, spec.threshold});
     const std::vector<Sample> samples = samples_of(family, grid, map, spec.max_harmonic);
 
     BuiltFigure out;
@@ -369,12 +382,14 @@ BuiltFigure build_figure(const Experiment& e, const HarmonicMapSpec& spec, const
     // One legend beside the last panel: channels, shades, crossings, the separatrix, modes.
     plot::Axes& last = out.figure.panel(0, 2);
     last.legend.position = plot::LegendPos::outside_right;
-    if (!map.separatrix.empty()) legend_sample(last, separatrix_text(map), style.axes.ref_color, plot::dash::dashed(), style.axes.ref_width);
+    if (!map.separatrix.empty())
+        legend_sample(last, separatrix_text(map), style.axes.ref_color, plot::dash::dashed(),
+                      style.axes.ref_width);
     modes_legend(last, spec, style);
     out.figure.panel(0, 0).y.label = "Frequency " + plot::italic("n") + Omega0;
     CrossingsOut crossings = crossings_json(map, family, spec.modes);
-    out.metrics.push_back({"harmonic map: |nΩ0 − mode| / mode at the crossings", crossings.worst_residual,
-                           e.figure.tolerance, 0});
+    out.metrics.push_back({"harmonic map: |nΩ0 − mode| / mode at the crossings",
+                           crossings.worst_residual, e.figure.tolerance, 0});
     Json separatrix = Json::array();
     for (double s : map.separatrix) separatrix.push_back(s);
     out.data = Json::object({{"sweep", core::to_string(family.sweep())},

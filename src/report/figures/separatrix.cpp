@@ -57,13 +57,15 @@ CaseOutcome draw_case(plot::Axes& ax, const SeparatrixCase& c, const SeparatrixS
     const auto line_t = core::linear_grid(0, spec.t_end, spec.samples);
     const auto marker_t = core::linear_grid(0, spec.t_end, spec.markers);
     core::ContinuumIntegral integral(p);
-    const auto q_integral = detail::sampled(line_t, [&integral](double t) { return integral.value(t); });
+    const auto q_integral =
+        detail::sampled(line_t, [&integral](double t) { return integral.value(t); });
     const auto q_closed = detail::sampled(line_t, closed);
     const double integral_error = detail::max_abs_difference(q_integral, q_closed);
     const detail::Comparison rk4 =
         detail::compare_with_rk4(c.quartic, x0, v0, detail::merged(line_t, marker_t), dt, closed);
 
-    ax.title = c.label.empty() ? case_text(c, E, true, style.font.title) : plot::escape_markup(c.label);
+    ax.title =
+        c.label.empty() ? case_text(c, E, true, style.font.title) : plot::escape_markup(c.label);
     ax.area(line_t, q_integral, 0).color = style.cycle[2];
     auto& spectral = ax.line(line_t, q_integral, "Spectral");
     spectral.color = style.cycle[0];
@@ -87,8 +89,10 @@ CaseOutcome draw_case(plot::Axes& ax, const SeparatrixCase& c, const SeparatrixS
     // The metric's name without the "Separatrix: " of the title (the table names the figure).
     const std::string name = case_text(c, E, false, 0).substr(std::string("Separatrix: ").size());
     CaseOutcome out;
-    out.metrics.push_back({name + ": continuum integral − closed form", integral_error, tolerance, 0});
-    out.metrics.push_back({name + ": RK4 − closed form", rk4.max_error, tolerance, rk4.rk4.energy_drift});
+    out.metrics.push_back(
+        {name + ": continuum integral − closed form", integral_error, tolerance, 0});
+    out.metrics.push_back(
+        {name + ": RK4 − closed form", rk4.max_error, tolerance, rk4.rk4.energy_drift});
     out.json = Json::object({{"label", c.label},
                              {"case", name},
                              {"energy", E},
@@ -107,17 +111,19 @@ CaseOutcome draw_case(plot::Axes& ax, const SeparatrixCase& c, const SeparatrixS
 
 }  // namespace
 
-BuiltFigure build_figure(const Experiment& e, const SeparatrixSpec& spec, const plot::Style& style) {
+BuiltFigure build_figure(const Experiment& e, const SeparatrixSpec& spec,
+                         const plot::Style& style) {
     const int n = int(spec.cases.size());
     BuiltFigure out;
     out.figure = detail::make_figure(e, style, n, 1, n);
     out.figure.share_x = true;
-    const bool backbone = std::all_of(spec.cases.begin(), spec.cases.end(), [](const SeparatrixCase& c) { return c.backbone; });
+    const bool backbone = std::all_of(spec.cases.begin(), spec.cases.end(),
+                                      [](const SeparatrixCase& c) { return c.backbone; });
     Json cases = Json::array();
     for (int i = 0; i < n; ++i) {
         out.figure.panels[std::size_t(i)].x.label = symbol(backbone ? "τ" : "t", true);
-        CaseOutcome r = draw_case(out.figure.panels[std::size_t(i)], spec.cases[std::size_t(i)], spec,
-                                  e.figure.tolerance, style);
+        CaseOutcome r = draw_case(out.figure.panels[std::size_t(i)], spec.cases[std::size_t(i)],
+                                  spec, e.figure.tolerance, style);
         out.figure.panels[std::size_t(i)].legend.show = i == 0;
         for (Metric& m : r.metrics) out.metrics.push_back(std::move(m));
         cases.push_back(std::move(r.json));

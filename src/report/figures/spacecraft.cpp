@@ -107,19 +107,22 @@ void draw_time(plot::Axes& ax, const TimeSamples& t, double T, const SpacecraftS
 // are Ω0 wide at most).
 std::vector<int> harmonics_in_range(double Omega0, Interval range) {
     std::vector<int> n;
-    for (int i = std::max(0, int(std::ceil(range.lo / Omega0 - 0.5))); i * Omega0 <= range.hi + Omega0 / 2; ++i)
+    for (int i = std::max(0, int(std::ceil(range.lo / Omega0 - 0.5)));
+         i * Omega0 <= range.hi + Omega0 / 2; ++i)
         n.push_back(i);
     return n;
 }
 
 // The lines principal axis p carries (eq:proof_space_class): its DC term and harmonics.
-std::vector<int> allowed_harmonics(const SpacecraftSolution& s, int p, const std::vector<int>& shown) {
+std::vector<int> allowed_harmonics(const SpacecraftSolution& s, int p,
+                                   const std::vector<int>& shown) {
     const core::BodyAxis& a = s.body.axes()[std::size_t(s.user_axis[std::size_t(p - 1)])];
     std::vector<int> n;
     for (int i : shown) {
-        const bool carried = i == 0 ? a.dc != 0
-                                    : std::any_of(a.harmonics.begin(), a.harmonics.end(),
-                                                  [i](const core::Harmonic& h) { return h.n == i; });
+        const bool carried = i == 0
+                                 ? a.dc != 0
+                                 : std::any_of(a.harmonics.begin(), a.harmonics.end(),
+                                               [i](const core::Harmonic& h) { return h.n == i; });
         if (carried) n.push_back(i);
     }
     return n;
@@ -163,8 +166,9 @@ void draw_envelopes(plot::Axes& ax, const SpacecraftSolution& s, Interval range,
                         : std::string();
     };
     for (int p : {2, 1, 3}) {
-        auto& l = ax.line(f, detail::sampled(f, [&](double v) { return detail::drawn_envelope(s, p, v); }),
-                          kernel(p == 2 ? "sinh" : "cosh"));
+        auto& l = ax.line(
+            f, detail::sampled(f, [&](double v) { return detail::drawn_envelope(s, p, v); }),
+            kernel(p == 2 ? "sinh" : "cosh"));
         l.color = style.text;
         l.width = 0.8 * style.lines.width;
         l.dash = p == 2 ? plot::dash::dashed() : plot::dash::dash_dot();
@@ -208,7 +212,9 @@ std::vector<Metric> column_metrics(const SpacecraftSolution& s, const TimeSample
         {title + ": coefficients, |analytic − RK4| / largest", s.max_error(), tolerance, drift},
         {title + ": coefficients above 1e-6 of the largest, relative", s.max_relative(),
          spec.relative_tolerance, drift}};
-    if (t) m.push_back({title + ": ω(t), |series − RK4| / max|ω|", t->max_error, tolerance, t->energy_drift});
+    if (t)
+        m.push_back(
+            {title + ": ω(t), |series − RK4| / max|ω|", t->max_error, tolerance, t->energy_drift});
     return m;
 }
 
@@ -221,7 +227,8 @@ bool same_amplitudes(const SpacecraftSpec& spec) {
 
 }  // namespace
 
-BuiltFigure build_figure(const Experiment& e, const SpacecraftSpec& spec, const plot::Style& style) {
+BuiltFigure build_figure(const Experiment& e, const SpacecraftSpec& spec,
+                         const plot::Style& style) {
     const int cols = int(spec.columns.size()), rows = int(spec.rows.size());
     BuiltFigure out;
     out.figure = detail::make_figure(e, style, rows, cols, rows * cols);
@@ -230,7 +237,8 @@ BuiltFigure build_figure(const Experiment& e, const SpacecraftSpec& spec, const 
         const auto it = std::find(spec.rows.begin(), spec.rows.end(), r);
         return it == spec.rows.end() ? -1 : int(it - spec.rows.begin());
     };
-    const int time_row = row_of(SpacecraftRow::time), spectrum_row = row_of(SpacecraftRow::spectrum);
+    const int time_row = row_of(SpacecraftRow::time),
+              spectrum_row = row_of(SpacecraftRow::spectrum);
     Json columns = Json::array();
     for (int c = 0; c < cols; ++c) {
         const SpacecraftColumn& col = spec.columns[std::size_t(c)];
@@ -266,14 +274,15 @@ BuiltFigure build_figure(const Experiment& e, const SpacecraftSpec& spec, const 
     }
     Json row_names = Json::array();
     for (SpacecraftRow r : spec.rows) row_names.push_back(to_string(r));
-    out.data = Json::object({{"rows", std::move(row_names)},
-                             {"frequency_range", Json::array({spec.frequency_range.lo, spec.frequency_range.hi})},
-                             {"weight_range", Json::array({spec.weight_range.lo, spec.weight_range.hi})},
-                             {"dc_drawn_as", "c0 = 2 DC at frequency 0"},
-                             {"tolerance", e.figure.tolerance},
-                             {"relative_tolerance", spec.relative_tolerance},
-                             {"significant", significant_harmonics},
-                             {"columns", std::move(columns)}});
+    out.data = Json::object(
+        {{"rows", std::move(row_names)},
+         {"frequency_range", Json::array({spec.frequency_range.lo, spec.frequency_range.hi})},
+         {"weight_range", Json::array({spec.weight_range.lo, spec.weight_range.hi})},
+         {"dc_drawn_as", "c0 = 2 DC at frequency 0"},
+         {"tolerance", e.figure.tolerance},
+         {"relative_tolerance", spec.relative_tolerance},
+         {"significant", significant_harmonics},
+         {"columns", std::move(columns)}});
     return out;
 }
 

@@ -47,7 +47,8 @@ double SpacecraftSolution::max_relative() const {
 SpacecraftSolution solve_column(const SpacecraftColumn& c, const SpacecraftSpec& spec,
                                 double significant) {
     SpacecraftSolution s(c);
-    for (const core::BodyAxis& a : s.body.axes()) s.user_axis[std::size_t(a.principal - 1)] = a.axis - 1;
+    for (const core::BodyAxis& a : s.body.axes())
+        s.user_axis[std::size_t(a.principal - 1)] = a.axis - 1;
     if (c.normalized) s.unit = core::scaled_rate_factors(c.inertia);
     const int n_max = (spec.fourier_samples - 1) / 2;
     s.analytic = core::analytic_spectrum(c.inertia, c.omega0, n_max);
@@ -61,7 +62,8 @@ SpacecraftSolution solve_column(const SpacecraftColumn& c, const SpacecraftSpec&
     s.numerical = core::rk4_spectrum(c.inertia, c.omega0, T, s.spectrum_origin, n_max,
                                      {spec.fourier_samples, spec.rk4_steps});
     for (std::size_t i = 0; i < 3; ++i)
-        s.agreement[i] = core::compare_spectra(s.analytic.axes[i], s.numerical.spectrum.axes[i], significant);
+        s.agreement[i] =
+            core::compare_spectra(s.analytic.axes[i], s.numerical.spectrum.axes[i], significant);
     return s;
 }
 
@@ -72,7 +74,8 @@ TimeSamples time_samples(const SpacecraftSolution& s, const SpacecraftSpec& spec
     out.dot_t = core::linear_grid(0, span, spec.markers);
     std::vector<double> tau = merged(out.line_t, out.dot_t), t = tau;
     for (double& v : t) v += s.origin;
-    const core::TrajectoryBody rk4 = core::rk4_rigid_body(s.column->inertia, s.column->omega0, t, s.dt);
+    const core::TrajectoryBody rk4 =
+        core::rk4_rigid_body(s.column->inertia, s.column->omega0, t, s.dt);
     out.energy_drift = rk4.energy_drift;
     double largest = 0, error = 0;
     for (std::size_t j = 0; j < t.size(); ++j) {
@@ -152,7 +155,8 @@ Json column_json(const SpacecraftSolution& s, const TimeSamples& t, int n_shown,
                  const SpacecraftSpec& spec, double tolerance) {
     const SpacecraftColumn& c = *s.column;
     const core::TorqueFreeBody& b = s.body;
-    const double k = c.normalized ? c.k : std::sqrt(std::min(b.C1(), b.C3()) / std::max(b.C1(), b.C3()));
+    const double k =
+        c.normalized ? c.k : std::sqrt(std::min(b.C1(), b.C3()) / std::max(b.C1(), b.C3()));
     const bool passed = s.max_error() <= tolerance && s.max_relative() <= spec.relative_tolerance;
     return Json::object({
         {"label", c.label},

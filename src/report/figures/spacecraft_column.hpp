@@ -15,7 +15,8 @@
 namespace quartic::report::detail {
 
 struct SpacecraftSolution {
-    explicit SpacecraftSolution(const SpacecraftColumn& c) : column(&c), body(c.inertia, c.omega0) {}
+    explicit SpacecraftSolution(const SpacecraftColumn& c)
+        : column(&c), body(c.inertia, c.omega0) {}
 
     const SpacecraftColumn* column;
     core::TorqueFreeBody body;
@@ -28,12 +29,12 @@ struct SpacecraftSolution {
     // The user axis (0..2) of principal axes 1, 2, 3; and y = unit[u] ω_u per user axis.
     std::array<int, 3> user_axis{};
     core::Vec3 unit{1, 1, 1};
-    core::BodySpectrum analytic;       // at spectrum_origin, in units of ω
-    core::NumericalSpectrum numerical;  // the same from RK4
+    core::BodySpectrum analytic;                         // at spectrum_origin, in units of ω
+    core::NumericalSpectrum numerical;                   // the same from RK4
     std::array<core::SpectrumAgreement, 3> agreement{};  // per user axis
-    double max_error() const;     // the worst axis
-    double max_relative() const;  // the worst axis
-    double dt = 0;                // RK4 step, T / rk4_steps
+    double max_error() const;                            // the worst axis
+    double max_relative() const;                         // the worst axis
+    double dt = 0;                                       // RK4 step, T / rk4_steps
 };
 
 // Solves a column: n_max harmonics for the agreement (all the Fourier projection

@@ -40,7 +40,8 @@ std::string case_text(const ValidationCase& c, bool markup, double font_pt) {
         return fmt::format("{}: {} = {}, {} = {}", u, detail::indexed("x", 0, markup, font_pt),
                            number_text(c.start->x0), detail::indexed("v", 0, markup, font_pt),
                            number_text(c.start->v0));
-    return fmt::format("{}: {} = {}", u, symbol(c.backbone ? "ε" : "E", markup), number_text(c.energy, c.backbone));
+    return fmt::format("{}: {} = {}", u, symbol(c.backbone ? "ε" : "E", markup),
+                       number_text(c.energy, c.backbone));
 }
 
 // Ticks at the half periods when they are few, else at whole periods, in units of T
@@ -50,11 +51,16 @@ void period_ticks(plot::Axis& x, double periods) {
     for (double v = 0; v <= periods * (1 + 1e-12); v += step) {
         x.ticks.push_back(v);
         const std::string T = plot::italic("T");
-        if (v == 0) x.tick_labels.push_back("0");
-        else if (v == 0.5) x.tick_labels.push_back(T + "/2");
-        else if (v == 1) x.tick_labels.push_back(T);
-        else if (std::floor(v) == v) x.tick_labels.push_back(number_text(v) + T);
-        else x.tick_labels.push_back(number_text(2 * v) + T + "/2");
+        if (v == 0)
+            x.tick_labels.push_back("0");
+        else if (v == 0.5)
+            x.tick_labels.push_back(T + "/2");
+        else if (v == 1)
+            x.tick_labels.push_back(T);
+        else if (std::floor(v) == v)
+            x.tick_labels.push_back(number_text(v) + T);
+        else
+            x.tick_labels.push_back(number_text(2 * v) + T + "/2");
     }
 }
 
@@ -67,7 +73,8 @@ void mark_dc(plot::Axes& ax, const std::vector<double>& x, const std::vector<dou
     line.dash = plot::dash::dotted();
     line.color = style.text;
     line.width = 0.8 * style.lines.width;
-    const auto low = dc > 0 ? std::min_element(q.begin(), q.end()) : std::max_element(q.begin(), q.end());
+    const auto low =
+        dc > 0 ? std::min_element(q.begin(), q.end()) : std::max_element(q.begin(), q.end());
     auto& t = ax.text(x[std::size_t(low - q.begin())], dc, "DC");
     t.halign = plot::HAlign::center;
     t.valign = dc > 0 ? plot::VAlign::bottom : plot::VAlign::top;
@@ -97,7 +104,8 @@ CaseOutcome draw_case(plot::Axes& ax, const ValidationCase& c, const ValidationS
     };
     const auto x_line = per_period(line_t);
     const auto q_line = detail::sampled(line_t, position);
-    ax.title = c.label.empty() ? case_text(c, true, style.font.title) : plot::escape_markup(c.label);
+    ax.title =
+        c.label.empty() ? case_text(c, true, style.font.title) : plot::escape_markup(c.label);
     ax.area(x_line, q_line, 0).color = style.cycle[2];
     ax.line(x_line, q_line, "Spectral series").color = style.cycle[0];
     const detail::Samples rk4 = detail::rk4_at(cmp, marker_t);
@@ -132,14 +140,16 @@ CaseOutcome draw_case(plot::Axes& ax, const ValidationCase& c, const ValidationS
 
 }  // namespace
 
-BuiltFigure build_figure(const Experiment& e, const ValidationSpec& spec, const plot::Style& style) {
+BuiltFigure build_figure(const Experiment& e, const ValidationSpec& spec,
+                         const plot::Style& style) {
     const int n = int(spec.cases.size());
     const detail::Grid g = detail::grid_for(n, spec.columns);
     BuiltFigure out;
     out.figure = detail::make_figure(e, style, g.rows, g.cols, n);
     out.figure.share_x = true;
     // Backbone time is τ (eq:unit_scaling); one label for the shared axis.
-    const bool backbone = std::all_of(spec.cases.begin(), spec.cases.end(), [](const ValidationCase& c) { return c.backbone; });
+    const bool backbone = std::all_of(spec.cases.begin(), spec.cases.end(),
+                                      [](const ValidationCase& c) { return c.backbone; });
     Json cases = Json::array();
     for (int i = 0; i < n; ++i) {
         plot::Axes& ax = out.figure.panels[std::size_t(i)];

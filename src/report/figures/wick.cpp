@@ -31,12 +31,12 @@ std::string omega0(double font_pt) { return detail::indexed("Ω", 0, true, font_
 
 // "cos(Ω₀τ)" with the amplitude in front when it is not 1, for a legend entry.
 std::string branch_text(double amplitude, const std::string& f, const plot::Style& style) {
-    return fmt::format("{}{}({}{})", amplitude == 1 ? std::string() : number_text(amplitude) + " ", f,
-                       omega0(style.font.legend), tau);
+    return fmt::format("{}{}({}{})", amplitude == 1 ? std::string() : number_text(amplitude) + " ",
+                       f, omega0(style.font.legend), tau);
 }
 
 struct Branch {
-    std::string name;  // JSON and metric name
+    std::string name;       // JSON and metric name
     double x0 = 0, v0 = 0;  // state at τ = 0 of (0,-1)
     double energy = 0;
     std::function<double(double)> q;
@@ -61,10 +61,12 @@ BranchCheck check_branch(const Branch& b, double amplitude, const std::vector<do
     std::vector<double> checked;
     for (double t : times)
         if (std::abs(b.q(t)) <= largest_checked * amplitude) checked.push_back(t);
-    const detail::Comparison cmp = detail::compare_with_rk4(inverted, b.x0, b.v0, checked, wick_rk4_step, b.q);
+    const detail::Comparison cmp =
+        detail::compare_with_rk4(inverted, b.x0, b.v0, checked, wick_rk4_step, b.q);
     for (std::size_t i = 0; i < cmp.t.size(); ++i) {
         const double scale = std::max(std::abs(cmp.reference[i]), amplitude);
-        c.max_relative_error = std::max(c.max_relative_error, std::abs(cmp.rk4.x[i] - cmp.reference[i]) / scale);
+        c.max_relative_error =
+            std::max(c.max_relative_error, std::abs(cmp.rk4.x[i] - cmp.reference[i]) / scale);
     }
     c.rk4 = cmp.rk4;
     const detail::Samples dots = detail::rk4_at(cmp, marker_t);
@@ -120,11 +122,14 @@ BuiltFigure build_figure(const Experiment& e, const WickSpec& spec, const plot::
         if (dashed) l.dash = plot::dash::dashed();
     };
     add(left, cos_q, blue, true, fmt::format("even: {}, real time", branch_text(a, "cos", style)));
-    add(left, cosh_q, blue, false, fmt::format("even: {}, imaginary time", branch_text(a, "cosh", style)));
+    add(left, cosh_q, blue, false,
+        fmt::format("even: {}, imaginary time", branch_text(a, "cosh", style)));
     add(left, sin_q, red, true, fmt::format("odd: {}, real time", branch_text(a, "sin", style)));
-    add(left, sinh_q, red, false, fmt::format("odd: {}, imaginary time", branch_text(a, "sinh", style)));
+    add(left, sinh_q, red, false,
+        fmt::format("odd: {}, imaginary time", branch_text(a, "sinh", style)));
     auto& note = left.text(0.03, 0.97,
-                           fmt::format("{} = √2, {} = {}", omega0(style.font.annotation), plot::italic("ε"), number_text(eps)),
+                           fmt::format("{} = √2, {} = {}", omega0(style.font.annotation),
+                                       plot::italic("ε"), number_text(eps)),
                            plot::Coords::axes);
     note.valign = plot::VAlign::top;
 
@@ -132,11 +137,14 @@ BuiltFigure build_figure(const Experiment& e, const WickSpec& spec, const plot::
     frame(right, spec, "Imaginary Time: " + inverted);
     const std::string eps_is = plot::italic("ε") + " = ";
     add(right, cosh_q, blue, false,
-        fmt::format("even, bounce ({}{}): {}", eps_is, number_text(-eps), branch_text(a, "cosh", style)));
+        fmt::format("even, bounce ({}{}): {}", eps_is, number_text(-eps),
+                    branch_text(a, "cosh", style)));
     add(right, sinh_q, red, false,
-        fmt::format("odd, transit ({}{}): {}", eps_is, number_text(eps), branch_text(a, "sinh", style)));
+        fmt::format("odd, transit ({}{}): {}", eps_is, number_text(eps),
+                    branch_text(a, "sinh", style)));
     // A Unicode ₀ inside the superscript: a sub() span would nest a rise in a rise.
-    const std::string exp_text = fmt::format("e{}", plot::sup(detail::indexed("Ω", 0, false, 0) + tau, style.font.legend));
+    const std::string exp_text =
+        fmt::format("e{}", plot::sup(detail::indexed("Ω", 0, false, 0) + tau, style.font.legend));
     add(right, sep_q, green, false,
         fmt::format("separatrix ({}0): {}", eps_is,
                     a == 1 ? exp_text + "/2" : number_text(a / 2) + " " + exp_text));
@@ -149,8 +157,9 @@ BuiltFigure build_figure(const Experiment& e, const WickSpec& spec, const plot::
         auto& dots = right.markers(c.dots_t, c.dots_q, "RK4 on " + inverted);
         dots.color = style.text;
         dots.size = 0.75 * style.lines.marker_size;
-        out.metrics.push_back({"(0, −1) " + b->name + ": RK4 − closed form, relative to max(|q|, √ε)",
-                               c.max_relative_error, e.figure.tolerance, c.rk4.energy_drift});
+        out.metrics.push_back(
+            {"(0, −1) " + b->name + ": RK4 − closed form, relative to max(|q|, √ε)",
+             c.max_relative_error, e.figure.tolerance, c.rk4.energy_drift});
         branches.push_back(Json::object({{"branch", b->name},
                                          {"energy", b->energy},
                                          {"start", detail::state_json(b->x0, b->v0)},
@@ -159,15 +168,18 @@ BuiltFigure build_figure(const Experiment& e, const WickSpec& spec, const plot::
                                          {"max_relative_error", c.max_relative_error},
                                          {"energy_drift", c.rk4.energy_drift}}));
     }
-    out.data = Json::object({{"energy", eps},
-                             {"amplitude", a},
-                             {"Omega0", w},
-                             {"real_time", "q = sqrt(epsilon) cos(Omega0 tau), sqrt(epsilon) sin(Omega0 tau); (0, +1)"},
-                             {"imaginary_time", "bounce sqrt(epsilon) cosh(Omega0 tau) at -epsilon, transit sqrt(epsilon) sinh(Omega0 tau) at +epsilon; (0, -1)"},
-                             {"separatrix", "sqrt(epsilon)/2 exp(Omega0 tau) at 0, the asymptote both branches share"},
-                             {"t_range", Json::array({spec.t_range.lo, spec.t_range.hi})},
-                             {"y_range", Json::array({spec.y_range.lo, spec.y_range.hi})},
-                             {"branches", std::move(branches)}});
+    out.data = Json::object(
+        {{"energy", eps},
+         {"amplitude", a},
+         {"Omega0", w},
+         {"real_time", "q = sqrt(epsilon) cos(Omega0 tau), sqrt(epsilon) sin(Omega0 tau); (0, +1)"},
+         {"imaginary_time",
+          "bounce sqrt(epsilon) cosh(Omega0 tau) at -epsilon, transit sqrt(epsilon) sinh(Omega0 "
+          "tau) at +epsilon; (0, -1)"},
+         {"separatrix", "sqrt(epsilon)/2 exp(Omega0 tau) at 0, the asymptote both branches share"},
+         {"t_range", Json::array({spec.t_range.lo, spec.t_range.hi})},
+         {"y_range", Json::array({spec.y_range.lo, spec.y_range.hi})},
+         {"branches", std::move(branches)}});
     return out;
 }
 

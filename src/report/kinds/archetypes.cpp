@@ -11,6 +11,8 @@ const KeyTable<ArchetypesSpec>& ArchetypesSpec::keys() {
     return table;
 }
 
-void read_spec(MapReader& top, ArchetypesSpec& spec) { read_keys(top, ArchetypesSpec::keys(), spec); }
+void read_spec(MapReader& top, ArchetypesSpec& spec) {
+    read_keys(top, ArchetypesSpec::keys(), spec);
+}
 
 }  // namespace quartic::report

@@ -21,6 +21,8 @@ const KeyTable<FlipTimingSpec>& FlipTimingSpec::keys() {
     return table;
 }
 
-void read_spec(MapReader& top, FlipTimingSpec& spec) { read_keys(top, FlipTimingSpec::keys(), spec); }
+void read_spec(MapReader& top, FlipTimingSpec& spec) {
+    read_keys(top, FlipTimingSpec::keys(), spec);
+}
 
 }  // namespace quartic::report

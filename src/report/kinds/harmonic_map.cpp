@@ -63,9 +63,10 @@ bool read_spin(MapReader& r, FamilySpec& f) {
                      : read_vec3(r, key, {"h1", "h2", "h3"}, Bounds::any());
     if (!v) return false;
     if ((*v)[0] == 0 && (*v)[1] == 0 && (*v)[2] == 0) {
-        r.diagnostics().error(r.field(key)->at, fmt::format("expected {} to be nonzero, got [0, 0, 0] "
-                                                            "(a body at rest)",
-                                                            r.subject(key)));
+        r.diagnostics().error(r.field(key)->at,
+                              fmt::format("expected {} to be nonzero, got [0, 0, 0] "
+                                          "(a body at rest)",
+                                          r.subject(key)));
         return false;
     }
     f.spin = *v;
@@ -77,9 +78,9 @@ bool read_spin(MapReader& r, FamilySpec& f) {
 bool check_range(MapReader& r, const FamilySpec& f) {
     const Position at = r.field("range")->at;
     const auto refuse = [&](const std::string& expected) {
-        r.diagnostics().error(at, fmt::format("expected 'range' of the family ({}) to {}, got [{}, {}]",
-                                              range_meaning(f.sweep), expected, f.range.lo,
-                                              f.range.hi));
+        r.diagnostics().error(
+            at, fmt::format("expected 'range' of the family ({}) to {}, got [{}, {}]",
+                            range_meaning(f.sweep), expected, f.range.lo, f.range.hi));
         return false;
     };
     if (f.sweep == core::Sweep::rod_pair || f.sweep == core::Sweep::tip_mass_pair) {
@@ -89,9 +90,10 @@ bool check_range(MapReader& r, const FamilySpec& f) {
         std::sort(I.begin(), I.end());
         const double lo = I[1] / I[2], hi = I[1] / I[0];
         if (!(f.range.lo > lo && f.range.hi < hi))
-            return refuse(fmt::format("lie strictly between I2/I1 = {:.6g} and I2/I3 = {:.6g} "
-                                      "(rotation about the major and about the minor axis)",
-                                      lo, hi));
+            return refuse(
+                fmt::format("lie strictly between I2/I1 = {:.6g} and I2/I3 = {:.6g} "
+                            "(rotation about the major and about the minor axis)",
+                            lo, hi));
     }
     return true;
 }
@@ -110,13 +112,15 @@ std::optional<FamilySpec> read_family(MapReader& top) {
     spec.position = f->at;
     const auto name = read_choice(r, "sweep", sweep_names, true);
     if (!name) {
-        for (const char* key : {"moments", "axis", "mass", "hub_radius", "omega", "momentum", "range"})
+        for (const char* key :
+             {"moments", "axis", "mass", "hub_radius", "omega", "momentum", "range"})
             r.allow(key);  // no sweep, no telling which keys belong: report only the sweep
         return std::nullopt;
     }
     spec.sweep = sweep_of(*name);
     const bool energy = spec.sweep == core::Sweep::energy_ratio;
-    const bool appendage = spec.sweep == core::Sweep::rod_pair || spec.sweep == core::Sweep::tip_mass_pair;
+    const bool appendage =
+        spec.sweep == core::Sweep::rod_pair || spec.sweep == core::Sweep::tip_mass_pair;
     r.required("moments", "a list of 3 positive numbers [I1, I2, I3]");
     const auto I = read_moments(r, "moments", false);
     r.required("range", "[min, max]");
@@ -202,7 +206,11 @@ const KeyTable<HarmonicMapSpec>& HarmonicMapSpec::keys() {
         {"threshold", &S::threshold, Bounds::closed(0, 1),
          "a crossing is reported when the line's weight is at least this times the largest "
          "coefficient (DC included) of the body there"},
-        {"frequency_range", {}, Bounds::any(), "0 ≤ min < max", "`[min, max]`",
+        {"frequency_range",
+         {},
+         Bounds::any(),
+         "0 ≤ min < max",
+         "`[min, max]`",
          "from the lines drawn"},
     };
     return table;

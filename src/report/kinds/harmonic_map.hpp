@@ -20,9 +20,9 @@ struct FamilySpec {
     double mass = 0;        // the point mass, or each rod / tip mass
     double hub_radius = 0;  // rods, tip_masses
     core::SpinHold hold = core::SpinHold::momentum;
-    core::Vec3 spin{};      // ω (hold omega) or h = I ω (hold momentum)
-    double momentum = 1;    // energy_ratio: |L|
-    Interval range;         // distance, length, or energy ratio 2 E I2 / L²
+    core::Vec3 spin{};    // ω (hold omega) or h = I ω (hold momentum)
+    double momentum = 1;  // energy_ratio: |L|
+    Interval range;       // distance, length, or energy ratio 2 E I2 / L²
     Position position;
 
     core::BodyFamily family() const;
@@ -34,14 +34,15 @@ struct HarmonicMapSpec {
     static const KeyTable<HarmonicMapSpec>& keys();
 
     FamilySpec family;
-    int samples = 201;  // parameter grid points
+    int samples = 201;                        // parameter grid points
     std::vector<core::StructuralMode> modes;  // 0..32
     int max_harmonic = 15;
-    double threshold = 1e-3;  // crossing weight relative to the member's largest
+    double threshold = 1e-3;                  // crossing weight relative to the member's largest
     std::optional<Interval> frequency_range;  // absent: from the lines drawn
 };
 
 void read_spec(MapReader& top, HarmonicMapSpec& spec);
-BuiltFigure build_figure(const Experiment& e, const HarmonicMapSpec& spec, const plot::Style& style);
+BuiltFigure build_figure(const Experiment& e, const HarmonicMapSpec& spec,
+                         const plot::Style& style);
 
 }  // namespace quartic::report

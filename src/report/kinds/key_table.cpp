@@ -65,7 +65,8 @@ namespace quartic::report {
 
 std::string schema_table(const std::vector<SchemaRow>& rows) {
     std::string out = "| key | type | default | allowed |\n|---|---|---|---|\n";
-    for (const SchemaRow& r : rows) out += fmt::format("| {} | {} | {} | {} |\n", r[0], r[1], r[2], r[3]);
+    for (const SchemaRow& r : rows)
+        out += fmt::format("| {} | {} | {} | {} |\n", r[0], r[1], r[2], r[3]);
     return out;
 }
 

@@ -95,7 +95,7 @@ std::string schema_number(double x);
 std::string bounds_text(const Bounds& b);
 // "<bounds>: <note>", either part alone when the other is empty.
 std::string allowed_text(const std::string& bounds, std::string_view note);
-std::string interval_text(Interval v);  // "`[-4, 4]`"
+std::string interval_text(Interval v);          // "`[-4, 4]`"
 std::string moments_text(const core::Vec3& v);  // "`[8, 5, 3]`"
 
 }  // namespace detail
@@ -108,31 +108,39 @@ SchemaRow schema_row(const Key<Spec>& k) {
     const std::string bounds = own_bounds ? bounds_text(k.bounds) : std::string();
     const auto row = std::visit(
         overloaded{
-            [&](std::monostate) { return SchemaRow{"", "", "", allowed_text("", k.note)}; },
+            [&](std::monostate) {
+                return SchemaRow{"", "", "", allowed_text("", k.note)};
+            },
             [&](double Spec::*m) {
-                return SchemaRow{"", "number", schema_number(defaults.*m), allowed_text(bounds, k.note)};
+                return SchemaRow{"", "number", schema_number(defaults.*m),
+                                 allowed_text(bounds, k.note)};
             },
             [&](int Spec::*m) {
-                return SchemaRow{"", "integer", schema_number(defaults.*m), allowed_text(bounds, k.note)};
+                return SchemaRow{"", "integer", schema_number(defaults.*m),
+                                 allowed_text(bounds, k.note)};
             },
             [&](long Spec::*m) {
                 return SchemaRow{"", "integer", schema_number(double(defaults.*m)),
                                  allowed_text(bounds, k.note)};
             },
             [&](bool Spec::*m) {
-                return SchemaRow{"", "boolean", defaults.*m ? "true" : "false", allowed_text("", k.note)};
+                return SchemaRow{"", "boolean", defaults.*m ? "true" : "false",
+                                 allowed_text("", k.note)};
             },
             [&](std::string Spec::*m) {
                 const std::string& d = defaults.*m;
                 return SchemaRow{"", "text", d.empty() ? "none" : d, allowed_text("", k.note)};
             },
             [&](Interval Spec::*m) {
-                const std::string b = own_bounds ? "min < max, each " + bounds : "finite, min < max";
-                return SchemaRow{"", "`[min, max]`", interval_text(defaults.*m), allowed_text(b, k.note)};
+                const std::string b =
+                    own_bounds ? "min < max, each " + bounds : "finite, min < max";
+                return SchemaRow{"", "`[min, max]`", interval_text(defaults.*m),
+                                 allowed_text(b, k.note)};
             },
             [&](std::optional<double> Spec::*m) {
                 const auto& d = defaults.*m;
-                return SchemaRow{"", "number", d ? schema_number(*d) : "none", allowed_text(bounds, k.note)};
+                return SchemaRow{"", "number", d ? schema_number(*d) : "none",
+                                 allowed_text(bounds, k.note)};
             },
             [&](core::Vec3 Spec::*m) {
                 return SchemaRow{"", "`[I1, I2, I3]`", moments_text(defaults.*m),

@@ -57,9 +57,9 @@ std::optional<std::string> read_choice(MapReader& r, std::string_view key,
     if (!text) return std::nullopt;
     if (std::find(names.begin(), names.end(), *text) != names.end()) return text;
     const auto near = closest_name(*text, names);
-    r.diagnostics().error(f->at, fmt::format("expected {} to be {}, got '{}'{}", f->subject, list,
-                                             *text,
-                                             near ? fmt::format(" (did you mean '{}'?)", *near) : ""));
+    r.diagnostics().error(f->at,
+                          fmt::format("expected {} to be {}, got '{}'{}", f->subject, list, *text,
+                                      near ? fmt::format(" (did you mean '{}'?)", *near) : ""));
     return std::nullopt;
 }
 

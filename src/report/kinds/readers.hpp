@@ -56,25 +56,24 @@ std::optional<std::string> read_choice(MapReader& r, std::string_view key,
 template <class Item, class Read>
 std::vector<Item> read_items(MapReader& top, std::string_view key, std::string_view noun,
                              std::size_t least, std::size_t most, std::string_view example,
-                             bool required, Read read)
-{
+                             bool required, Read read) {
     std::vector<Item> items;
     const std::string shape = fmt::format("a list of {} to {} {}s", least, most, noun);
     const auto f = required ? top.required(key, shape) : top.field(key);
     if (!f) return items;
     const std::size_t n = f->node->items.size();
     if (!f->node->is_sequence() || n < least || n > most) {
-        top.diagnostics().error(
-            f->at, fmt::format("expected {} to be {}, got {}", f->subject, shape, describe(*f->node)));
+        top.diagnostics().error(f->at, fmt::format("expected {} to be {}, got {}", f->subject,
+                                                   shape, describe(*f->node)));
         return items;
     }
     for (std::size_t i = 0; i < n; ++i) {
         const YamlNode& item = f->node->items[i];
         const std::string owner = fmt::format("{} {}", noun, i + 1);
         if (!item.is_mapping()) {
-            top.diagnostics().error(item.position,
-                                    fmt::format("expected {} to be a mapping such as {}, got {}",
-                                                owner, example, describe(item)));
+            top.diagnostics().error(
+                item.position, fmt::format("expected {} to be a mapping such as {}, got {}", owner,
+                                           example, describe(item)));
         } else if (std::optional<Item> c = read(item, owner, top.diagnostics())) {
             items.push_back(std::move(*c));
         }

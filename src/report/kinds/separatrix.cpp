@@ -50,9 +50,8 @@ const KeyTable<SeparatrixSpec>& SeparatrixSpec::keys() {
 }
 
 void read_spec(MapReader& top, SeparatrixSpec& spec) {
-    spec.cases = detail::read_items<SeparatrixCase>(top, "cases", "case", 1, 8,
-                                                    "{sigma: 1, gamma: -1}", true,
-                                                    read_separatrix_case);
+    spec.cases = detail::read_items<SeparatrixCase>(
+        top, "cases", "case", 1, 8, "{sigma: 1, gamma: -1}", true, read_separatrix_case);
     read_keys(top, SeparatrixSpec::keys(), spec);
 }
 

@@ -25,9 +25,9 @@ namespace {
 bool read_normalized(MapReader& r, SpacecraftColumn& c) {
     const auto C1 = r.required_number("C1", Bounds::above(0));
     const auto T = r.required_number("T", Bounds::above(0));
-    const std::optional<core::Vec3> given = r.has("moments")
-                                                ? read_moments(r, "moments", true)
-                                                : std::optional<core::Vec3>(core::normalized_moments);
+    const std::optional<core::Vec3> given =
+        r.has("moments") ? read_moments(r, "moments", true)
+                         : std::optional<core::Vec3>(core::normalized_moments);
     if (!C1 || !T || !given) return false;
     const double shortest = 2 * std::numbers::pi / std::sqrt(*C1);
     if (!(*T > shortest)) {
@@ -87,8 +87,9 @@ bool check_periodic(SpacecraftColumn& c, Position at, const std::string& owner, 
         c.T = body.T();
         c.branch = body.branch();
     } catch (const core::DomainError& e) {
-        diag.error(at, fmt::format("expected {} to be a torque-free body the core can solve, got {}",
-                                   owner, e.what()));
+        diag.error(at,
+                   fmt::format("expected {} to be a torque-free body the core can solve, got {}",
+                               owner, e.what()));
         return false;
     }
     if (std::isfinite(c.T) && c.T > 0) return true;
@@ -142,14 +143,14 @@ std::vector<SpacecraftRow> read_rows(MapReader& top, std::vector<SpacecraftRow> 
         const auto it = std::find(names.begin(), names.end(), *text);
         if (it == names.end()) {
             const auto near = closest_name(*text, names);
-            top.diagnostics().error(item.position,
-                                    fmt::format("expected {} to be time or spectrum, got '{}'{}",
-                                                element.subject, *text,
-                                                near ? fmt::format(" (did you mean '{}'?)", *near)
-                                                     : ""));
+            top.diagnostics().error(
+                item.position,
+                fmt::format("expected {} to be time or spectrum, got '{}'{}", element.subject,
+                            *text, near ? fmt::format(" (did you mean '{}'?)", *near) : ""));
             return fallback;
         }
-        const SpacecraftRow row = it == names.begin() ? SpacecraftRow::time : SpacecraftRow::spectrum;
+        const SpacecraftRow row =
+            it == names.begin() ? SpacecraftRow::time : SpacecraftRow::spectrum;
         if (std::find(rows.begin(), rows.end(), row) != rows.end()) {
             top.diagnostics().error(item.position,
                                     fmt::format("expected {} to name each row once, got '{}' twice",
@@ -185,8 +186,17 @@ void check_fourier_samples(MapReader& top, const SpacecraftSpec& spec) {
 const KeyTable<SpacecraftSpec>& SpacecraftSpec::keys() {
     using S = SpacecraftSpec;
     static const KeyTable<S> table{
-        {"columns", {}, Bounds::any(), "1 to 6 columns, forms below", "list of columns", "(required)"},
-        {"rows", {}, Bounds::any(), "1 or 2 distinct of `time`, `spectrum`", "list of names",
+        {"columns",
+         {},
+         Bounds::any(),
+         "1 to 6 columns, forms below",
+         "list of columns",
+         "(required)"},
+        {"rows",
+         {},
+         Bounds::any(),
+         "1 or 2 distinct of `time`, `spectrum`",
+         "list of names",
          "`[time, spectrum]`"},
         {"envelopes", &S::envelopes, Bounds::any(),
          "the kernels 2Ω0/(ζ cosh(κΩ/Ω_L)), 2Ω0/(ζ sinh(κΩ/Ω_L)) through the lines "
@@ -200,7 +210,8 @@ const KeyTable<SpacecraftSpec>& SpacecraftSpec::keys() {
         {"periods", &S::periods, Bounds::above_up_to(0, 100), "periods per time panel"},
         {"samples", &S::samples, detail::samples_bounds, "points of the RK4 lines per time panel"},
         {"markers", &S::markers, detail::markers_bounds,
-         "spectral-series dots per time panel (the paper's Fig. 2: numerical lines, spectral dots)"},
+         "spectral-series dots per time panel (the paper's Fig. 2: numerical lines, spectral "
+         "dots)"},
         {"fourier_samples", &S::fourier_samples, Bounds::closed(16, 65536),
          "RK4 samples per period for the Fourier projection; must exceed twice the highest "
          "harmonic in `frequency_range` of every column"},

@@ -21,14 +21,14 @@ std::string_view to_string(SpacecraftRow row);
 struct SpacecraftColumn {
     std::string label;
     bool normalized = false;
-    double C1 = 0;           // normalized: as given
-    double C3 = 0;           // normalized: C1 k²
-    double k = 0;            // normalized: sqrt(C3/C1)
-    double T = 0;            // the body's period (eq:Dzhanibekov_period)
-    core::Vec3 inertia{};    // as given (normalized: I1 > I2 > I3, default (8, 5, 3))
+    double C1 = 0;         // normalized: as given
+    double C3 = 0;         // normalized: C1 k²
+    double k = 0;          // normalized: sqrt(C3/C1)
+    double T = 0;          // the body's period (eq:Dzhanibekov_period)
+    core::Vec3 inertia{};  // as given (normalized: I1 > I2 > I3, default (8, 5, 3))
     core::Vec3 omega0{};
     core::Branch branch = core::Branch::c1_greater;
-    Position position;       // of the column in the file
+    Position position;  // of the column in the file
 };
 
 struct SpacecraftSpec {
@@ -38,15 +38,15 @@ struct SpacecraftSpec {
 
     std::vector<SpacecraftColumn> columns;  // 1..6
     std::vector<SpacecraftRow> rows{SpacecraftRow::time, SpacecraftRow::spectrum};
-    bool envelopes = true;           // the continuum kernels through the lines
-    bool numerical_spectrum = true;  // RK4's Fourier coefficients over the lines
-    Interval frequency_range{0, 4};  // the spectrum panels' frequency axis
-    Interval weight_range{1e-3, 10}; // the spectrum panels' (logarithmic) weight axis
-    double periods = 1;              // time panels: periods drawn
-    int samples = 400;               // time panels: points of the RK4 lines
-    int markers = 33;                // time panels: spectral dots
-    int fourier_samples = 512;       // RK4 samples per period for the Fourier projection
-    long rk4_steps = 32768;          // RK4 steps per period
+    bool envelopes = true;             // the continuum kernels through the lines
+    bool numerical_spectrum = true;    // RK4's Fourier coefficients over the lines
+    Interval frequency_range{0, 4};    // the spectrum panels' frequency axis
+    Interval weight_range{1e-3, 10};   // the spectrum panels' (logarithmic) weight axis
+    double periods = 1;                // time panels: periods drawn
+    int samples = 400;                 // time panels: points of the RK4 lines
+    int markers = 33;                  // time panels: spectral dots
+    int fourier_samples = 512;         // RK4 samples per period for the Fourier projection
+    long rk4_steps = 32768;            // RK4 steps per period
     double relative_tolerance = 1e-6;  // relative agreement of the significant harmonics
 };
 

@@ -41,9 +41,8 @@ std::string unbound_reason(const core::Quartic& u, double E, const std::string& 
 
 // The classification of a periodic motion, or nullopt after reporting why it is not.
 std::optional<core::Classification> periodic_motion(const CaseQuartic& q, double E,
-                                                    const std::optional<State>& start,
-                                                    Position at, const std::string& owner,
-                                                    Diagnostics& diag) {
+                                                    const std::optional<State>& start, Position at,
+                                                    const std::string& owner, Diagnostics& diag) {
     const std::string energy_name = q.backbone ? "epsilon" : "E";
     const double minimum = core::potential_minimum(q.quartic);
     const auto refuse = [&](const std::string& expected, const std::string& got) {
@@ -72,9 +71,9 @@ std::optional<core::Classification> periodic_motion(const CaseQuartic& q, double
                                   "'separatrix')",
                                   archetype_name(a), energy_name, E));
     case core::Regime::equilibrium:
-        return refuse("be a periodic motion",
-                      fmt::format("the resting equilibrium at the minimum of U, {} = {}",
-                                  energy_name, E));
+        return refuse(
+            "be a periodic motion",
+            fmt::format("the resting equilibrium at the minimum of U, {} = {}", energy_name, E));
     case core::Regime::odd:
     case core::Regime::even_dc:
     case core::Regime::harmonic: break;
@@ -102,16 +101,16 @@ std::optional<CaseStart> read_start(MapReader& r, const CaseQuartic& q, const st
     const std::string other = q.backbone ? "energy" : "epsilon";
     const std::string pair = q.backbone ? "sigma, gamma" : "c4, c2";
     if (r.field(other)) {
-        r.diagnostics().error(r.key_position(other),
-                              fmt::format("expected '{}' with {} in {}, got '{}'", key, pair,
-                                          owner, other));
+        r.diagnostics().error(
+            r.key_position(other),
+            fmt::format("expected '{}' with {} in {}, got '{}'", key, pair, owner, other));
         return std::nullopt;
     }
     const bool state = r.has("x0") || r.has("v0");
     if (state && r.has(key)) {
-        r.diagnostics().error(r.position(),
-                              fmt::format("expected either '{}' or x0, v0 in {}, got both", key,
-                                          owner));
+        r.diagnostics().error(
+            r.position(),
+            fmt::format("expected either '{}' or x0, v0 in {}, got both", key, owner));
         return std::nullopt;
     }
     if (state) {
@@ -156,7 +155,8 @@ std::optional<ValidationCase> read_validation_case(const YamlNode& item, const s
 const KeyTable<ValidationSpec>& ValidationSpec::keys() {
     static const KeyTable<ValidationSpec> table{
         {"cases", {}, Bounds::any(), "1 to 48 cases, forms below", "list of cases", "(required)"},
-        {"periods", &ValidationSpec::periods, Bounds::above_up_to(0, 100), "periods drawn per panel"},
+        {"periods", &ValidationSpec::periods, Bounds::above_up_to(0, 100),
+         "periods drawn per panel"},
         {"samples", &ValidationSpec::samples, detail::samples_bounds, "line points per panel"},
         {"markers", &ValidationSpec::markers, detail::markers_bounds, "RK4 dots per panel"},
         {"dt", &ValidationSpec::dt, detail::dt_bounds, "the RK4 step", {}, "the core's choice"},

@@ -17,10 +17,10 @@ struct State {
 
 // One periodic motion to compare, spectral series against RK4.
 struct ValidationCase {
-    std::string label;       // empty unless given
-    core::Quartic quartic;   // given by (sigma, gamma): c4 = σ/2, c2 = γ
-    bool backbone = false;   // given by (sigma, gamma); energy is then ε
-    double energy = 0;       // E (ε for a backbone case)
+    std::string label;           // empty unless given
+    core::Quartic quartic;       // given by (sigma, gamma): c4 = σ/2, c2 = γ
+    bool backbone = false;       // given by (sigma, gamma); energy is then ε
+    double energy = 0;           // E (ε for a backbone case)
     std::optional<State> start;  // absent: the paper's canonical initial condition
     core::Classification kind;   // a bound periodic regime: odd, even_dc or harmonic
     Position position;           // of the case in the file
@@ -33,8 +33,8 @@ struct ValidationSpec {
 
     std::vector<ValidationCase> cases;  // 1..48
     double periods = 1;
-    int samples = 400;  // line points per panel
-    int markers = 33;   // RK4 dots per panel
+    int samples = 400;         // line points per panel
+    int markers = 33;          // RK4 dots per panel
     std::optional<double> dt;  // RK4 step; absent: the core's default
     int columns = 3;
 };

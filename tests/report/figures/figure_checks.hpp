@@ -25,11 +25,13 @@ namespace quartic::report::test {
 
 // The experiment files of the paper's figures (figures/ in the repository).
 inline Experiment paper_experiment(const std::string& name) {
-    return load_experiment(std::filesystem::path(QUARTIC_TEMPLATES) / ".." / "figures" / (name + ".yaml"));
+    return load_experiment(std::filesystem::path(QUARTIC_TEMPLATES) / ".." / "figures" /
+                           (name + ".yaml"));
 }
 
 // An experiment from YAML text, written to a file of that name in `dir`.
-inline Experiment experiment_from_text(const TempDir& dir, const std::string& name, const std::string& yaml) {
+inline Experiment experiment_from_text(const TempDir& dir, const std::string& name,
+                                       const std::string& yaml) {
     const auto file = dir.path() / (name + ".yaml");
     std::ofstream(file) << yaml;
     return load_experiment(file);
@@ -87,9 +89,11 @@ inline std::pair<std::uint32_t, std::uint32_t> png_size(const std::string& png) 
 // Pixels of panel p (inside its axes box, 2 px in from the frame) within `tolerance`
 // (sum of channel differences) of the colour c as drawn over a white background at
 // opacity `alpha`.
-inline long count_colour(const plot::Raster& r, const plot::PixelBox& box, plot::Color c, double alpha = 1,
-                         int tolerance = 60) {
-    const auto channel = [alpha](double v) { return int(std::lround(255 * (alpha * v + (1 - alpha)))); };
+inline long count_colour(const plot::Raster& r, const plot::PixelBox& box, plot::Color c,
+                         double alpha = 1, int tolerance = 60) {
+    const auto channel = [alpha](double v) {
+        return int(std::lround(255 * (alpha * v + (1 - alpha))));
+    };
     const int R = channel(c.r), G = channel(c.g), B = channel(c.b);
     long n = 0;
     for (int y = box.y + 2; y < box.y + box.height - 2; ++y)
@@ -116,7 +120,8 @@ inline plot::Raster rasterize_checked(const Experiment& e, const plot::Figure& f
 }
 
 // Every visible panel shows at least `min_pixels` pixels of colour c.
-inline void check_ink(const plot::Figure& fig, const plot::Raster& r, plot::Color c, long min_pixels) {
+inline void check_ink(const plot::Figure& fig, const plot::Raster& r, plot::Color c,
+                      long min_pixels) {
     const plot::FigureLayout layout = plot::compute_layout(fig);
     for (std::size_t p = 0; p < fig.panels.size(); ++p) {
         if (!fig.panels[p].visible) continue;

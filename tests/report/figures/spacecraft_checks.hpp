@@ -56,8 +56,10 @@ struct Clock {
 
 inline Clock clock_of(std::array<double, 3> I, std::array<double, 3> w) {
     std::array<int, 3> order{0, 1, 2};
-    std::sort(order.begin(), order.end(), [&](int a, int b) { return I[std::size_t(a)] > I[std::size_t(b)]; });
-    const double I1 = I[std::size_t(order[0])], I2 = I[std::size_t(order[1])], I3 = I[std::size_t(order[2])];
+    std::sort(order.begin(), order.end(),
+              [&](int a, int b) { return I[std::size_t(a)] > I[std::size_t(b)]; });
+    const double I1 = I[std::size_t(order[0])], I2 = I[std::size_t(order[1])],
+                 I3 = I[std::size_t(order[2])];
     const double y1 = std::sqrt((I1 - I3) * (I1 - I2) / (I2 * I3)) * w[std::size_t(order[0])];
     const double y2 = std::sqrt((I2 - I3) * (I1 - I2) / (I1 * I3)) * w[std::size_t(order[1])];
     const double y3 = std::sqrt((I2 - I3) * (I1 - I3) / (I1 * I2)) * w[std::size_t(order[2])];

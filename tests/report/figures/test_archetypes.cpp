@@ -32,7 +32,7 @@ const std::map<std::pair<int, int>, Expected> expected = {
     {{+1, +1}, {true, 0, inf, {}}},
     {{+1, -1}, {true, -0.5, inf, 0.0}},  // the double-well floor V(±1) = -1/2
     {{+1, 0}, {true, 0, inf, {}}},
-    {{-1, +1}, {true, 0, 0.5, 0.5}},     // up to the barrier tops V(±1) = 1/2
+    {{-1, +1}, {true, 0, 0.5, 0.5}},  // up to the barrier tops V(±1) = 1/2
     {{-1, -1}, {false, 0, 0, {}}},
     {{-1, 0}, {false, 0, 0, {}}},
     {{0, +1}, {true, 0, inf, {}}},
@@ -45,7 +45,9 @@ constexpr int order[3] = {+1, -1, 0};
 
 std::string sign(int s) { return s > 0 ? "+1" : s < 0 ? minus + "1" : "0"; }
 
-report::test::Built paper_figure() { return report::test::build(report::test::paper_experiment("fig1-archetypes")); }
+report::test::Built paper_figure() {
+    return report::test::build(report::test::paper_experiment("fig1-archetypes"));
+}
 
 const plot::Line* dashed_line(const plot::Axes& ax) {
     for (const auto* l : artists_of<plot::Line>(ax))
@@ -55,7 +57,8 @@ const plot::Line* dashed_line(const plot::Axes& ax) {
 
 }  // namespace
 
-TEST_CASE("archetypes: the 3 x 3 grid in the order of Fig. 1, titled with real minus signs", "[report][archetypes]") {
+TEST_CASE("archetypes: the 3 x 3 grid in the order of Fig. 1, titled with real minus signs",
+          "[report][archetypes]") {
     const auto [e, b] = paper_figure();
     REQUIRE(b.figure.rows == 3);
     REQUIRE(b.figure.cols == 3);
@@ -69,7 +72,9 @@ TEST_CASE("archetypes: the 3 x 3 grid in the order of Fig. 1, titled with real m
     CHECK(b.metrics.empty());
 }
 
-TEST_CASE("archetypes: V(q) = σq⁴/2 + γq² over q_range in every panel, zero-energy line, fixed ranges", "[report][archetypes]") {
+TEST_CASE(
+    "archetypes: V(q) = σq⁴/2 + γq² over q_range in every panel, zero-energy line, fixed ranges",
+    "[report][archetypes]") {
     const auto [e, b] = paper_figure();
     const auto& spec = std::get<ArchetypesSpec>(e.spec);
     for (int r = 0; r < 3; ++r)
@@ -89,9 +94,10 @@ TEST_CASE("archetypes: V(q) = σq⁴/2 + γq² over q_range in every panel, zero
                 const double q = V.x[i];
                 CHECK(V.y[i] == Approx(s * q * q * q * q / 2 + g * q * q).margin(1e-15));
             }
-            const bool zero_line = std::any_of(ax.ref_lines.begin(), ax.ref_lines.end(), [](const plot::RefLine& l) {
-                return l.orientation == plot::Orientation::horizontal && l.value == 0;
-            });
+            const bool zero_line =
+                std::any_of(ax.ref_lines.begin(), ax.ref_lines.end(), [](const plot::RefLine& l) {
+                    return l.orientation == plot::Orientation::horizontal && l.value == 0;
+                });
             CHECK(zero_line);
             CHECK(ax.x.min == spec.q_range.lo);
             CHECK(ax.x.max == spec.q_range.hi);
@@ -100,7 +106,9 @@ TEST_CASE("archetypes: V(q) = σq⁴/2 + γq² over q_range in every panel, zero
         }
 }
 
-TEST_CASE("archetypes: exactly the bound archetypes are shaded, between V and the top of their energies", "[report][archetypes]") {
+TEST_CASE(
+    "archetypes: exactly the bound archetypes are shaded, between V and the top of their energies",
+    "[report][archetypes]") {
     const auto [e, b] = paper_figure();
     const auto& spec = std::get<ArchetypesSpec>(e.spec);
     int shaded = 0;
@@ -134,7 +142,8 @@ TEST_CASE("archetypes: exactly the bound archetypes are shaded, between V and th
     CHECK(shaded == 5);
 }
 
-TEST_CASE("archetypes: the dashed segment at q = 0 spans the oscillation energies", "[report][archetypes]") {
+TEST_CASE("archetypes: the dashed segment at q = 0 spans the oscillation energies",
+          "[report][archetypes]") {
     const auto [e, b] = paper_figure();
     const auto& spec = std::get<ArchetypesSpec>(e.spec);
     for (int r = 0; r < 3; ++r)
@@ -163,7 +172,8 @@ TEST_CASE("archetypes: the dashed segment at q = 0 spans the oscillation energie
     CHECK(pocket->y[1] == 0.5);
 }
 
-TEST_CASE("archetypes: separatrix energies marked and labelled at the barrier tops", "[report][archetypes]") {
+TEST_CASE("archetypes: separatrix energies marked and labelled at the barrier tops",
+          "[report][archetypes]") {
     const auto [e, b] = paper_figure();
     for (int r = 0; r < 3; ++r)
         for (int c = 0; c < 3; ++c) {
@@ -180,7 +190,8 @@ TEST_CASE("archetypes: separatrix energies marked and labelled at the barrier to
             REQUIRE(texts.size() == 1);
             CHECK(texts.front()->markup.find("separatrix") != std::string::npos);
             CHECK(texts.front()->markup.find("<i>ε</i>") != std::string::npos);
-            CHECK(texts.front()->markup.find(*x.separatrix == 0 ? "= 0" : "= ½") != std::string::npos);
+            CHECK(texts.front()->markup.find(*x.separatrix == 0 ? "= 0" : "= ½") !=
+                  std::string::npos);
             REQUIRE(marks.size() == 1);
             for (std::size_t i = 0; i < marks.front()->x.size(); ++i) {
                 const double q = marks.front()->x[i];
@@ -192,15 +203,18 @@ TEST_CASE("archetypes: separatrix energies marked and labelled at the barrier to
         }
 }
 
-TEST_CASE("archetypes: ticks ±1, ±1/2 and 0 on the outer panels, one legend", "[report][archetypes]") {
+TEST_CASE("archetypes: ticks ±1, ±1/2 and 0 on the outer panels, one legend",
+          "[report][archetypes]") {
     const auto [e, b] = paper_figure();
     CHECK(b.figure.share_x);
     CHECK(b.figure.share_y);
     const plot::Axes& corner = b.figure.panel(2, 0);
     CHECK(corner.x.ticks == std::vector<double>{-1, -0.5, 0, 0.5, 1});
-    CHECK(corner.x.tick_labels == std::vector<std::string>{minus + "1", minus + "½", "0", "+½", "+1"});
+    CHECK(corner.x.tick_labels ==
+          std::vector<std::string>{minus + "1", minus + "½", "0", "+½", "+1"});
     CHECK(corner.y.ticks == std::vector<double>{-1, -0.5, 0, 0.5, 1});
-    CHECK(corner.y.tick_labels == std::vector<std::string>{minus + "1", minus + "½", "0", "+½", "+1"});
+    CHECK(corner.y.tick_labels ==
+          std::vector<std::string>{minus + "1", minus + "½", "0", "+½", "+1"});
     // Only the bottom row and left column label (matplotlib's label_outer).
     const plot::FigureLayout layout = plot::compute_layout(b.figure);
     for (int p = 0; p < 9; ++p) {
@@ -217,7 +231,8 @@ TEST_CASE("archetypes: ticks ±1, ±1/2 and 0 on the outer panels, one legend", 
     CHECK(entries[1].label == "oscillation energies");
 }
 
-TEST_CASE("archetypes: the JSON lists each archetype's bound state and energies", "[report][archetypes]") {
+TEST_CASE("archetypes: the JSON lists each archetype's bound state and energies",
+          "[report][archetypes]") {
     const auto [e, b] = paper_figure();
     const Json* all = b.data.find("archetypes");
     REQUIRE(all != nullptr);
@@ -243,7 +258,9 @@ TEST_CASE("archetypes: the JSON lists each archetype's bound state and energies"
     }
 }
 
-TEST_CASE("archetypes: the PNG has the experiment's size, every panel its curve, only bound ones shade", "[report][archetypes][raster]") {
+TEST_CASE(
+    "archetypes: the PNG has the experiment's size, every panel its curve, only bound ones shade",
+    "[report][archetypes][raster]") {
     const auto [e, b] = paper_figure();
     const plot::Raster r = report::test::rasterize_checked(e, b.figure);
     const plot::Style& st = b.figure.style;
@@ -251,8 +268,8 @@ TEST_CASE("archetypes: the PNG has the experiment's size, every panel its curve,
     const plot::FigureLayout layout = plot::compute_layout(b.figure);
     for (int p = 0; p < 9; ++p) {
         const Expected& x = expected.at({order[p / 3], order[p % 3]});
-        const long shade = report::test::count_colour(r, plot::pixel_box(layout, std::size_t(p)), st.cycle[2],
-                                                      st.lines.area_alpha, 12);
+        const long shade = report::test::count_colour(r, plot::pixel_box(layout, std::size_t(p)),
+                                                      st.cycle[2], st.lines.area_alpha, 12);
         INFO(b.figure.panels[std::size_t(p)].title << ": " << shade << " shaded pixels");
         if (x.bound)
             CHECK(shade > 2000);

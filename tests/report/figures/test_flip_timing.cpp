@@ -22,7 +22,9 @@ namespace {
 // (eq:Dzhanibekov_period) with K(k) = R_F(0, δ, 1) (DLMF 19.25.1), and the plateau
 // fraction 1 - F(arcsin level, k)/K(k) of y2 = √C3 sn(√C1 t, k) (core/flip_timing.hpp),
 // both from Boost.
-double half_period(double delta, double C1) { return 2 * boost::math::ellint_rf(0.0, delta, 1.0) / std::sqrt(C1); }
+double half_period(double delta, double C1) {
+    return 2 * boost::math::ellint_rf(0.0, delta, 1.0) / std::sqrt(C1);
+}
 
 double plateau(double delta, double level) {
     const double k = std::sqrt(1 - delta);
@@ -46,9 +48,10 @@ TEST_CASE("flip timing: T/2 and the plateau against δ, spectral and RK4", "[rep
     for (std::size_t i = 0; i < points.size(); ++i) {
         const Json& p = points[i];
         const double d = number(p, "distance");
-        const double expected_d = std::pow(10.0, std::log10(spec.distance_range.lo) +
-                                                    double(i) / double(spec.samples - 1) *
-                                                        std::log10(spec.distance_range.hi / spec.distance_range.lo));
+        const double expected_d =
+            std::pow(10.0, std::log10(spec.distance_range.lo) +
+                               double(i) / double(spec.samples - 1) *
+                                   std::log10(spec.distance_range.hi / spec.distance_range.lo));
         CHECK(d == Approx(expected_d).epsilon(1e-12));
         INFO("δ = " << d);
         CHECK(number(p, "flip_interval") == Approx(half_period(d, spec.C1)).epsilon(1e-13));
@@ -56,7 +59,8 @@ TEST_CASE("flip timing: T/2 and the plateau against δ, spectral and RK4", "[rep
         CHECK(number(p, "plateau_fraction") == Approx(plateau(d, spec.level)).margin(1e-10));
         const Json& rk4 = member(p, "rk4");
         CHECK(number(rk4, "flip_interval") == Approx(number(p, "flip_interval")).epsilon(1e-9));
-        CHECK(number(rk4, "plateau_fraction") == Approx(number(p, "plateau_fraction")).margin(1e-9));
+        CHECK(number(rk4, "plateau_fraction") ==
+              Approx(number(p, "plateau_fraction")).margin(1e-9));
         CHECK(number(rk4, "zero_crossings") >= 3);
         delta.push_back(d);
         flip.push_back(number(p, "flip_interval"));
@@ -81,7 +85,8 @@ TEST_CASE("flip timing: T/2 and the plateau against δ, spectral and RK4", "[rep
     }
 }
 
-TEST_CASE("flip timing: two log panels, lines, dots and the separatrix asymptote", "[report][flip_timing]") {
+TEST_CASE("flip timing: two log panels, lines, dots and the separatrix asymptote",
+          "[report][flip_timing]") {
     const auto [e, b] = report::test::build(report::test::paper_experiment("flip-timing"));
     const auto& spec = std::get<FlipTimingSpec>(e.spec);
     REQUIRE(b.figure.cols == 2);
@@ -111,7 +116,8 @@ TEST_CASE("flip timing: two log panels, lines, dots and the separatrix asymptote
 
 TEST_CASE("flip timing: without RK4 there are no dots and no metrics", "[report][flip_timing]") {
     report::test::TempDir dir;
-    const auto [e, b] = report::test::build(report::test::experiment_from_text(dir, "spectral", R"yaml(kind: flip_timing
+    const auto [e, b] = report::test::build(
+        report::test::experiment_from_text(dir, "spectral", R"yaml(kind: flip_timing
 C1: 4
 distance_range: [1e-6, 0.1]
 samples: 6
@@ -131,7 +137,9 @@ TEST_CASE("flip timing: the rendered figure has its size and ink", "[report][fli
     const plot::FigureLayout layout = plot::compute_layout(b.figure);
     const plot::Style& st = b.figure.style;
     for (std::size_t p = 0; p < 2; ++p) {
-        CHECK(report::test::count_colour(r, plot::pixel_box(layout, p), st.cycle[0]) > 300);  // lines
-        CHECK(report::test::count_colour(r, plot::pixel_box(layout, p), st.cycle[3]) > 150);  // dots
+        CHECK(report::test::count_colour(r, plot::pixel_box(layout, p), st.cycle[0]) >
+              300);  // lines
+        CHECK(report::test::count_colour(r, plot::pixel_box(layout, p), st.cycle[3]) >
+              150);  // dots
     }
 }

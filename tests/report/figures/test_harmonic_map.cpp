@@ -24,9 +24,10 @@ const plot::Color odd_sine = paper_style.cycle[2], odd_cosine = paper_style.cycl
                   even_cosine = paper_style.cycle[3];
 
 core::HarmonicMap core_map(const HarmonicMapSpec& spec) {
-    return core::harmonic_map(spec.family.family(),
-                              core::linear_grid(spec.family.range.lo, spec.family.range.hi, spec.samples),
-                              spec.modes, {spec.max_harmonic, spec.threshold});
+    return core::harmonic_map(
+        spec.family.family(),
+        core::linear_grid(spec.family.range.lo, spec.family.range.hi, spec.samples), spec.modes,
+        {spec.max_harmonic, spec.threshold});
 }
 
 // The crossing rings of a panel (black rings with points; the legend has none).
@@ -45,7 +46,8 @@ const plot::Markers* crossing_rings(const plot::Axes& ax) {
 std::vector<const plot::Line*> map_lines(const plot::Axes& ax) {
     std::vector<const plot::Line*> out;
     for (const auto* l : artists_of<plot::Line>(ax))
-        if (l->x.size() > 1 && l->label.empty() && l->x.size() == l->y.size() && l->dash != plot::dash::dotted())
+        if (l->x.size() > 1 && l->label.empty() && l->x.size() == l->y.size() &&
+            l->dash != plot::dash::dotted())
             out.push_back(l);
     return out;
 }
@@ -64,7 +66,8 @@ const double separatrix_d = std::sqrt(5 * (std::sqrt(5.0) - 2));
 
 }  // namespace
 
-TEST_CASE("harmonic map: the crossings drawn and listed are core::harmonic_map's", "[report][harmonic_map]") {
+TEST_CASE("harmonic map: the crossings drawn and listed are core::harmonic_map's",
+          "[report][harmonic_map]") {
     const auto [e, b] = report::test::build(report::test::paper_experiment("harmonic-map"));
     const auto& spec = std::get<HarmonicMapSpec>(e.spec);
     const core::HarmonicMap map = core_map(spec);
@@ -101,7 +104,8 @@ TEST_CASE("harmonic map: the crossings drawn and listed are core::harmonic_map's
     CHECK(b.metrics[0].passed());
 }
 
-TEST_CASE("harmonic map: the separatrix, where the DC branch changes axis", "[report][harmonic_map]") {
+TEST_CASE("harmonic map: the separatrix, where the DC branch changes axis",
+          "[report][harmonic_map]") {
     const auto [e, b] = report::test::build(report::test::paper_experiment("harmonic-map"));
     const auto& sep = items(member(b.data, "separatrix"));
     REQUIRE(sep.size() == 1);
@@ -112,13 +116,15 @@ TEST_CASE("harmonic map: the separatrix, where the DC branch changes axis", "[re
             marked |= r.orientation == plot::Orientation::vertical && r.value == number(sep[0]);
         CHECK(marked);
     }
-    CHECK(report::test::line_labelled(b.figure.panel(0, 2), "separatrix (DC: axis 1 → 3)") != nullptr);
+    CHECK(report::test::line_labelled(b.figure.panel(0, 2), "separatrix (DC: axis 1 → 3)") !=
+          nullptr);
     const auto& members = items(member(b.data, "members"));
     CHECK(number(members.front(), "dc_axis") == 1);
     CHECK(number(members.back(), "dc_axis") == 3);
 }
 
-TEST_CASE("harmonic map: each line is n Ω0 of the body, in its axis's parity channel", "[report][harmonic_map]") {
+TEST_CASE("harmonic map: each line is n Ω0 of the body, in its axis's parity channel",
+          "[report][harmonic_map]") {
     const auto [e, b] = report::test::build(report::test::paper_experiment("harmonic-map"));
     const auto& spec = std::get<HarmonicMapSpec>(e.spec);
     long checked = 0;
@@ -178,7 +184,8 @@ TEST_CASE("harmonic map: lines below the weight threshold are hidden", "[report]
 
 TEST_CASE("harmonic map: an energy sweep through E = L²/(2 I2)", "[report][harmonic_map]") {
     report::test::TempDir dir;
-    const auto [e, b] = report::test::build(report::test::experiment_from_text(dir, "energy", R"yaml(kind: harmonic_map
+    const auto [e, b] = report::test::build(
+        report::test::experiment_from_text(dir, "energy", R"yaml(kind: harmonic_map
 family: {sweep: energy_ratio, moments: [3, 2, 1], range: [0.8, 1.25]}
 samples: 91
 max_harmonic: 5
@@ -201,7 +208,8 @@ modes:
     CHECK(*b.figure.panel(0, 0).y.max <= 1.1 * top);
 }
 
-TEST_CASE("harmonic map: the rendered map has its size and every channel's ink", "[report][harmonic_map]") {
+TEST_CASE("harmonic map: the rendered map has its size and every channel's ink",
+          "[report][harmonic_map]") {
     const auto [e, b] = report::test::build(report::test::paper_experiment("harmonic-map"));
     const plot::Raster r = report::test::rasterize_checked(e, b.figure);
     const plot::FigureLayout layout = plot::compute_layout(b.figure);

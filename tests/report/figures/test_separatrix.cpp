@@ -9,13 +9,12 @@
 using namespace quartic;
 using namespace quartic::report;
 using quartic::report::test::artists_of;
-using quartic::report::test::for_each_case;
-using quartic::report::test::minus;
 using quartic::report::test::build;
+using quartic::report::test::for_each_case;
 using quartic::report::test::line_labelled;
+using quartic::report::test::minus;
 
 namespace {
-
 
 // The separatrices (eq:proof_sep_transform, DLMF 22.5(ii)) for U = c4 x⁴ + c2 x²:
 //   c4 > 0 > c2 at E = 0:        x = sqrt(-c2/c4) sech(sqrt(-2 c2) t)
@@ -36,11 +35,14 @@ struct ClosedForm {
 
 }  // namespace
 
-TEST_CASE("separatrix: the paper's two panels, titled and with their legend", "[report][separatrix]") {
+TEST_CASE("separatrix: the paper's two panels, titled and with their legend",
+          "[report][separatrix]") {
     const auto [e, b] = build(report::test::paper_experiment("validation-separatrix"));
     REQUIRE(b.figure.panels.size() == 2);
-    CHECK(b.figure.panels[0].title == "Separatrix: (<i>σ</i>, <i>γ</i>) = (+1, " + minus + "1), <i>ε</i> = 0");
-    CHECK(b.figure.panels[1].title == "Separatrix: (<i>σ</i>, <i>γ</i>) = (" + minus + "1, +1), <i>ε</i> = ½");
+    CHECK(b.figure.panels[0].title ==
+          "Separatrix: (<i>σ</i>, <i>γ</i>) = (+1, " + minus + "1), <i>ε</i> = 0");
+    CHECK(b.figure.panels[1].title ==
+          "Separatrix: (<i>σ</i>, <i>γ</i>) = (" + minus + "1, +1), <i>ε</i> = ½");
     CHECK(b.figure.panels[0].legend.show);
     const auto entries = plot::legend_entries(b.figure.panels[0]);
     REQUIRE(entries.size() == 3);
@@ -53,7 +55,8 @@ TEST_CASE("separatrix: the paper's two panels, titled and with their legend", "[
     CHECK(cf->width < line_labelled(b.figure.panels[0], "Spectral")->width);
 }
 
-TEST_CASE("separatrix: the continuum integral is the closed form to 1e-12 for |Ω_L t| <= 10", "[report][separatrix]") {
+TEST_CASE("separatrix: the continuum integral is the closed form to 1e-12 for |Ω_L t| <= 10",
+          "[report][separatrix]") {
     const auto [e, b] = build(report::test::paper_experiment("validation-separatrix"));
     const auto& spec = std::get<SeparatrixSpec>(e.spec);
     for_each_case(b, spec, [&](const plot::Axes& ax, const SeparatrixCase& c, std::size_t) {
@@ -79,13 +82,16 @@ TEST_CASE("separatrix: the continuum integral is the closed form to 1e-12 for |�
         CHECK(areas.front()->baseline == 0);
     });
     REQUIRE(b.metrics.size() == 4);
-    CHECK(b.metrics[0].name == "(σ, γ) = (+1, " + minus + "1), ε = 0: continuum integral " + minus + " closed form");
-    CHECK(b.metrics[3].name == "(σ, γ) = (" + minus + "1, +1), ε = ½: RK4 " + minus + " closed form");
+    CHECK(b.metrics[0].name ==
+          "(σ, γ) = (+1, " + minus + "1), ε = 0: continuum integral " + minus + " closed form");
+    CHECK(b.metrics[3].name ==
+          "(σ, γ) = (" + minus + "1, +1), ε = ½: RK4 " + minus + " closed form");
     CHECK(b.metrics[0].value < 1e-12);
     CHECK(b.metrics[2].value < 1e-12);
 }
 
-TEST_CASE("separatrix: RK4 from the closed form's state at t = 0 follows it to t = 8", "[report][separatrix]") {
+TEST_CASE("separatrix: RK4 from the closed form's state at t = 0 follows it to t = 8",
+          "[report][separatrix]") {
     const auto [e, b] = build(report::test::paper_experiment("validation-separatrix"));
     const auto& spec = std::get<SeparatrixSpec>(e.spec);
     for_each_case(b, spec, [&](const plot::Axes& ax, const SeparatrixCase& c, std::size_t i) {
@@ -104,9 +110,12 @@ TEST_CASE("separatrix: RK4 from the closed form's state at t = 0 follows it to t
     });
 }
 
-TEST_CASE("separatrix: over a long time round-off carries RK4 off the separatrix, and the metric says so", "[report][separatrix]") {
+TEST_CASE(
+    "separatrix: over a long time round-off carries RK4 off the separatrix, and the metric says so",
+    "[report][separatrix]") {
     report::test::TempDir dir;
-    const auto [e, b] = build(report::test::experiment_from_text(dir, "long", R"yaml(kind: separatrix
+    const auto [e, b] =
+        build(report::test::experiment_from_text(dir, "long", R"yaml(kind: separatrix
 t_end: 40
 samples: 800
 cases:
@@ -129,13 +138,15 @@ cases:
         CHECK(departs * std::sqrt(2) < std::log(1e-9 / 1e-17));
     }
     // (+1,-1) stays bounded (it falls into a well or crosses); (-1,+1) runs away.
-    CHECK(std::isnan(std::get<double>(cases[0].find("rk4_runaway_after")->variant())));  // written null
+    CHECK(std::isnan(
+        std::get<double>(cases[0].find("rk4_runaway_after")->variant())));  // written null
     CHECK(std::get<double>(cases[1].find("rk4_runaway_after")->variant()) < 40);
     // The y range is the separatrix's: runaway dots are clipped, not autoscaled.
     CHECK(b.figure.panels[1].y.max.value() < 2.5);
 }
 
-TEST_CASE("separatrix: the PNG has the experiment's size and every panel its line and dots", "[report][separatrix][raster]") {
+TEST_CASE("separatrix: the PNG has the experiment's size and every panel its line and dots",
+          "[report][separatrix][raster]") {
     const auto [e, b] = build(report::test::paper_experiment("validation-separatrix"));
     const plot::Raster r = report::test::rasterize_checked(e, b.figure);
     report::test::check_ink(b.figure, r, b.figure.style.cycle[0], 100);

@@ -17,8 +17,8 @@ using namespace quartic::report;
 using report::test::artists_of;
 using report::test::Clock;
 using report::test::clock_of;
-using report::test::K_of;
 using report::test::items;
+using report::test::K_of;
 using report::test::member;
 using report::test::number;
 using report::test::text;
@@ -26,7 +26,8 @@ using report::test::text;
 namespace {
 
 const plot::Style paper_style;
-const plot::Color red = paper_style.cycle[1], green = paper_style.cycle[2], blue = paper_style.cycle[0];
+const plot::Color red = paper_style.cycle[1], green = paper_style.cycle[2],
+                  blue = paper_style.cycle[0];
 
 std::vector<const plot::Bars*> bars_coloured(const plot::Axes& ax, plot::Color c) {
     std::vector<const plot::Bars*> out;
@@ -39,7 +40,8 @@ std::vector<const plot::Bars*> bars_coloured(const plot::Axes& ax, plot::Color c
 const plot::Markers* rings_of(const plot::Axes& ax) {
     const plot::Markers* found = nullptr;
     for (const auto* m : artists_of<plot::Markers>(ax))
-        if (m->shape == plot::MarkerShape::ring && m->color == green && !m->x.empty() && std::isfinite(m->x[0])) {
+        if (m->shape == plot::MarkerShape::ring && m->color == green && !m->x.empty() &&
+            std::isfinite(m->x[0])) {
             REQUIRE(found == nullptr);
             found = m;
         }
@@ -125,7 +127,8 @@ frequency_range: [0, 5]
 
 TEST_CASE("spacecraft: parity selection on both sides of the separatrix", "[report][spacecraft]") {
     report::test::TempDir dir;
-    const auto [e, b] = report::test::build(report::test::experiment_from_text(dir, "branches", both_branches));
+    const auto [e, b] =
+        report::test::build(report::test::experiment_from_text(dir, "branches", both_branches));
     const auto& spec = std::get<SpacecraftSpec>(e.spec);
     REQUIRE(b.figure.rows == 2);
     REQUIRE(b.figure.cols == 3);
@@ -141,7 +144,8 @@ TEST_CASE("spacecraft: parity selection on both sides of the separatrix", "[repo
     for (int c = 0; c < 3; ++c) {
         INFO("column " << c);
         check_parity(b.figure.panel(1, c), clocks[std::size_t(c)], 5);
-        CHECK(number(columns[std::size_t(c)], "T") == Approx(clocks[std::size_t(c)].T).epsilon(1e-13));
+        CHECK(number(columns[std::size_t(c)], "T") ==
+              Approx(clocks[std::size_t(c)].T).epsilon(1e-13));
     }
     CHECK(text(columns[0], "branch") == "C1>C3");
     CHECK(text(columns[1], "branch") == "C3>C1");
@@ -154,7 +158,8 @@ TEST_CASE("spacecraft: parity selection on both sides of the separatrix", "[repo
     }
 }
 
-TEST_CASE("spacecraft: the paper's Fig. 2, clocks, coefficients and their agreement", "[report][spacecraft]") {
+TEST_CASE("spacecraft: the paper's Fig. 2, clocks, coefficients and their agreement",
+          "[report][spacecraft]") {
     const auto [e, b] = report::test::build(report::test::paper_experiment("fig2-spacecraft"));
     const auto& spec = std::get<SpacecraftSpec>(e.spec);
     REQUIRE(spec.columns.size() == 3);
@@ -191,7 +196,8 @@ TEST_CASE("spacecraft: the paper's Fig. 2, clocks, coefficients and their agreem
         for (const Json& a : axes) {
             CHECK(items(member(a, "harmonics")).size() >= 10);
             const Json& numerical = member(a, "numerical");
-            CHECK(items(member(numerical, "cos")).size() == std::size_t(4 / number(col, "Omega0")) + 1);
+            CHECK(items(member(numerical, "cos")).size() ==
+                  std::size_t(4 / number(col, "Omega0")) + 1);
             CHECK(number(member(a, "agreement"), "significant_terms") >= 5);
         }
         // Heights against DLMF 22.11 (the figure draws y = (ω1, -ω2/2, ω3/2)).
@@ -224,7 +230,8 @@ Experiment plateau_start(Experiment e) {
     const double asked[] = {8, 16, 32};
     for (std::size_t c = 0; c < spec.columns.size(); ++c) {
         SpacecraftColumn& col = spec.columns[c];
-        const core::NormalizedBody nb = core::normalized_body(col.C1, asked[c], col.inertia, core::StartPhase::plateau);
+        const core::NormalizedBody nb =
+            core::normalized_body(col.C1, asked[c], col.inertia, core::StartPhase::plateau);
         col.omega0 = nb.omega0;
         col.T = core::TorqueFreeBody(nb.inertia, nb.omega0).T();
     }
@@ -233,7 +240,8 @@ Experiment plateau_start(Experiment e) {
 
 }  // namespace
 
-TEST_CASE("spacecraft: a plateau start holds T exactly and is drawn from the canonical phase", "[report][spacecraft]") {
+TEST_CASE("spacecraft: a plateau start holds T exactly and is drawn from the canonical phase",
+          "[report][spacecraft]") {
     const auto [e0, paper] = report::test::build(report::test::paper_experiment("fig2-spacecraft"));
     const auto [e, b] = report::test::build(plateau_start(e0));
     const auto& columns = items(member(b.data, "columns"));
@@ -264,9 +272,11 @@ TEST_CASE("spacecraft: a plateau start holds T exactly and is drawn from the can
     }
 }
 
-TEST_CASE("spacecraft: rows, envelopes and the RK4 overlay follow the experiment", "[report][spacecraft]") {
+TEST_CASE("spacecraft: rows, envelopes and the RK4 overlay follow the experiment",
+          "[report][spacecraft]") {
     report::test::TempDir dir;
-    const auto [e, b] = report::test::build(report::test::experiment_from_text(dir, "bare", R"yaml(kind: spacecraft
+    const auto [e, b] =
+        report::test::build(report::test::experiment_from_text(dir, "bare", R"yaml(kind: spacecraft
 columns:
   - {C1: 2, T: 6}
 rows: [spectrum]
@@ -279,13 +289,14 @@ weight_range: [1e-4, 10]
     CHECK(ax.y.scale == plot::Scale::log);
     CHECK(ax.y.min == 1e-4);
     CHECK(ax.y.max == 10);
-    CHECK(artists_of<plot::Line>(ax).empty());  // no kernels
+    CHECK(artists_of<plot::Line>(ax).empty());                                     // no kernels
     for (const auto* m : artists_of<plot::Markers>(ax)) CHECK(m->color == green);  // no RK4 dots
     CHECK(b.metrics.size() == 2);  // no time row: no ω(t) comparison
     CHECK(ax.title == "<i>C</i>₁ = 2, <i>T</i> = 6");
 }
 
-TEST_CASE("spacecraft: the rendered Fig. 2 has its size and the axis colours in every panel", "[report][spacecraft]") {
+TEST_CASE("spacecraft: the rendered Fig. 2 has its size and the axis colours in every panel",
+          "[report][spacecraft]") {
     const auto [e, b] = report::test::build(report::test::paper_experiment("fig2-spacecraft"));
     const plot::Raster r = report::test::rasterize_checked(e, b.figure);
     const plot::FigureLayout layout = plot::compute_layout(b.figure);
@@ -293,7 +304,8 @@ TEST_CASE("spacecraft: the rendered Fig. 2 has its size and the axis colours in 
         INFO("column " << c);
         const plot::PixelBox time = plot::pixel_box(layout, std::size_t(c));
         const plot::PixelBox spectrum = plot::pixel_box(layout, std::size_t(3 + c));
-        for (plot::Color colour : {red, green, blue}) CHECK(report::test::count_colour(r, time, colour) > 150);
+        for (plot::Color colour : {red, green, blue})
+            CHECK(report::test::count_colour(r, time, colour) > 150);
         CHECK(report::test::count_colour(r, spectrum, red, 0.45) > 1000);
         CHECK(report::test::count_colour(r, spectrum, blue, 0.45) > 1000);
         CHECK(report::test::count_colour(r, spectrum, green) > 40);

@@ -14,13 +14,12 @@
 using namespace quartic;
 using namespace quartic::report;
 using quartic::report::test::artists_of;
-using quartic::report::test::for_each_case;
-using quartic::report::test::minus;
 using quartic::report::test::build;
+using quartic::report::test::for_each_case;
 using quartic::report::test::line_labelled;
+using quartic::report::test::minus;
 
 namespace {
-
 
 // An independent solution of (dx/dt)² = 2E - 2(c4 x⁴ + c2 x²) from the canonical start,
 // straight from the Jacobi functions (Boost.Math; the code under test sums Fourier series
@@ -70,13 +69,13 @@ struct Jacobi {
     double operator()(double t) const {
         const double u = rate * t;
         switch (kind) {
-            case cn: return amplitude * boost::math::jacobi_cn(k, u);
-            case sn: return amplitude * boost::math::jacobi_sn(k, u);
-            case dn: {  // dn = sqrt(k'² + k² cn²): Boost's own dn is unreliable near odd K
-                const double c = boost::math::jacobi_cn(k, u);
-                return amplitude * std::sqrt((1 - k * k) + k * k * c * c);
-            }
-            case harmonic: return amplitude * std::cos(u);
+        case cn: return amplitude * boost::math::jacobi_cn(k, u);
+        case sn: return amplitude * boost::math::jacobi_sn(k, u);
+        case dn: {  // dn = sqrt(k'² + k² cn²): Boost's own dn is unreliable near odd K
+            const double c = boost::math::jacobi_cn(k, u);
+            return amplitude * std::sqrt((1 - k * k) + k * k * c * c);
+        }
+        case harmonic: return amplitude * std::cos(u);
         }
         return 0;
     }
@@ -121,7 +120,8 @@ TEST_CASE("validation: the paper's 12 cases pass at 1e-9 against RK4", "[report]
         CHECK(m.tolerance == 1e-9);
         CHECK(m.energy_drift < 1e-11);
     }
-    CHECK(b.metrics[3].name == "(+1, " + minus + "1): ε = " + minus + "0.25: spectral " + minus + " RK4");
+    CHECK(b.metrics[3].name ==
+          "(+1, " + minus + "1): ε = " + minus + "0.25: spectral " + minus + " RK4");
     const auto& cases = std::get<Json::Array>(b.data.find("cases")->variant());
     REQUIRE(cases.size() == 12);
     for (const Json& c : cases) {
@@ -132,7 +132,8 @@ TEST_CASE("validation: the paper's 12 cases pass at 1e-9 against RK4", "[report]
     }
 }
 
-TEST_CASE("validation: each line is the Jacobi solution over one period T", "[report][validation]") {
+TEST_CASE("validation: each line is the Jacobi solution over one period T",
+          "[report][validation]") {
     const auto [e, b] = build(report::test::paper_experiment("validation-oscillatory"));
     const auto& spec = std::get<ValidationSpec>(e.spec);
     for_each_case(b, spec, [&](const plot::Axes& ax, const ValidationCase& c, std::size_t) {
@@ -173,13 +174,17 @@ TEST_CASE("validation: the DC offset appears exactly on the k > 1 branch", "[rep
     });
     CHECK(with_dc == 2);  // ε = -0.25 and -0.001
     // Values: π sqrt(A1)/(2K) at ε = -0.25 and -0.001 (mpmath, 30 digits).
-    CHECK(period_mean(*line_labelled(b.figure.panels[3], "Spectral series")) == Approx(0.881899883481242294924).epsilon(1e-13));
-    CHECK(period_mean(*line_labelled(b.figure.panels[4], "Spectral series")) == Approx(0.428182880711855409925).epsilon(1e-13));
+    CHECK(period_mean(*line_labelled(b.figure.panels[3], "Spectral series")) ==
+          Approx(0.881899883481242294924).epsilon(1e-13));
+    CHECK(period_mean(*line_labelled(b.figure.panels[4], "Spectral series")) ==
+          Approx(0.428182880711855409925).epsilon(1e-13));
 }
 
-TEST_CASE("validation: physical cases, states, several periods and a ragged grid", "[report][validation]") {
+TEST_CASE("validation: physical cases, states, several periods and a ragged grid",
+          "[report][validation]") {
     report::test::TempDir dir;
-    const auto [e, b] = build(report::test::experiment_from_text(dir, "mixed", R"yaml(kind: validation
+    const auto [e, b] =
+        build(report::test::experiment_from_text(dir, "mixed", R"yaml(kind: validation
 columns: 2
 periods: 2
 cases:
@@ -198,11 +203,16 @@ cases:
     CHECK(b.figure.panels[5].title == "(+1, " + minus + "1): <i>ε</i> = " + minus + "2.5×10⁻⁸");
     CHECK(b.figure.panels[6].title == "(" + minus + "1, +1): <i>ε</i> = +0.49999");
     const double pt = b.figure.style.font.title;
-    const auto sub = [pt](const char* x, const char* i) { return "<i>" + std::string(x) + "</i>" + plot::sub(i, pt); };
-    CHECK(b.figure.panels[0].title == sub("c", "4") + " = 2, " + sub("c", "2") + " = " + minus + "3: <i>E</i> = " + minus + "0.5");
+    const auto sub = [pt](const char* x, const char* i) {
+        return "<i>" + std::string(x) + "</i>" + plot::sub(i, pt);
+    };
+    CHECK(b.figure.panels[0].title == sub("c", "4") + " = 2, " + sub("c", "2") + " = " + minus +
+                                          "3: <i>E</i> = " + minus + "0.5");
     CHECK(b.figure.panels[1].title == "a (−1, +1) pocket");
-    CHECK(b.figure.panels[2].title == "(+1, " + minus + "1): " + sub("x", "0") + " = " + minus + "1.2, " + sub("v", "0") + " = 0.3");
-    CHECK(b.metrics[2].name == "(+1, " + minus + "1): x₀ = " + minus + "1.2, v₀ = 0.3: spectral " + minus + " RK4");
+    CHECK(b.figure.panels[2].title == "(+1, " + minus + "1): " + sub("x", "0") + " = " + minus +
+                                          "1.2, " + sub("v", "0") + " = 0.3");
+    CHECK(b.metrics[2].name ==
+          "(+1, " + minus + "1): x₀ = " + minus + "1.2, v₀ = 0.3: spectral " + minus + " RK4");
     CHECK(b.figure.panels[4].title == "(+1, +1): <i>ε</i> = +0.2");
     REQUIRE(b.metrics.size() == 7);
     for (const Metric& m : b.metrics) {
@@ -238,7 +248,8 @@ cases:
     CHECK(has_dc_line(b.figure.panels[2]));
 }
 
-TEST_CASE("validation: one legend beside the first row, a dotted DC line labelled DC", "[report][validation]") {
+TEST_CASE("validation: one legend beside the first row, a dotted DC line labelled DC",
+          "[report][validation]") {
     const auto [e, b] = build(report::test::paper_experiment("validation-oscillatory"));
     int legends = 0;
     for (const auto& ax : b.figure.panels) legends += ax.legend.show;
@@ -256,7 +267,8 @@ TEST_CASE("validation: one legend beside the first row, a dotted DC line labelle
     CHECK(texts.front()->y == Approx(0.881899883481242294924).epsilon(1e-13));
 }
 
-TEST_CASE("validation: the PNG has the experiment's size and every panel its line and dots", "[report][validation][raster]") {
+TEST_CASE("validation: the PNG has the experiment's size and every panel its line and dots",
+          "[report][validation][raster]") {
     const auto [e, b] = build(report::test::paper_experiment("validation-oscillatory"));
     const plot::Raster r = report::test::rasterize_checked(e, b.figure);
     report::test::check_ink(b.figure, r, b.figure.style.cycle[0], 100);  // spectral line

@@ -9,8 +9,8 @@
 using namespace quartic;
 using namespace quartic::report;
 using quartic::report::test::artists_of;
-using quartic::report::test::minus;
 using quartic::report::test::build;
+using quartic::report::test::minus;
 
 namespace {
 
@@ -46,7 +46,8 @@ void check_values(const plot::Line& l, double (*f)(double), double amplitude) {
 
 }  // namespace
 
-TEST_CASE("wick: real-time cos/sin of (0,+1) beside their imaginary-time cosh/sinh", "[report][wick]") {
+TEST_CASE("wick: real-time cos/sin of (0,+1) beside their imaginary-time cosh/sinh",
+          "[report][wick]") {
     const auto [e, b] = build(report::test::paper_experiment("figS1-wick"));
     REQUIRE(b.figure.rows == 1);
     REQUIRE(b.figure.cols == 2);
@@ -69,15 +70,20 @@ TEST_CASE("wick: real-time cos/sin of (0,+1) beside their imaginary-time cosh/si
     check_parity(ch, +1);
     check_parity(s, -1);
     check_parity(sh, -1);
-    check_values(c, [](double x) { return std::cos(x); }, 1);
-    check_values(s, [](double x) { return std::sin(x); }, 1);
-    check_values(ch, [](double x) { return std::cosh(x); }, 1);
-    check_values(sh, [](double x) { return std::sinh(x); }, 1);
+    check_values(
+        c, [](double x) { return std::cos(x); }, 1);
+    check_values(
+        s, [](double x) { return std::sin(x); }, 1);
+    check_values(
+        ch, [](double x) { return std::cosh(x); }, 1);
+    check_values(
+        sh, [](double x) { return std::sinh(x); }, 1);
     CHECK(c.label.find("even") == 0);
     CHECK(s.label.find("odd") == 0);
 }
 
-TEST_CASE("wick: bounce, transit and the separatrix e^{√2 t}/2 in imaginary time", "[report][wick]") {
+TEST_CASE("wick: bounce, transit and the separatrix e^{√2 t}/2 in imaginary time",
+          "[report][wick]") {
     const auto [e, b] = build(report::test::paper_experiment("figS1-wick"));
     const auto& spec = std::get<WickSpec>(e.spec);
     const plot::Axes& right = b.figure.panel(0, 1);
@@ -87,9 +93,12 @@ TEST_CASE("wick: bounce, transit and the separatrix e^{√2 t}/2 in imaginary ti
     const plot::Line& sep = line_with(right, "separatrix");
     check_parity(bounce, +1);
     check_parity(transit, -1);
-    check_values(bounce, [](double x) { return std::cosh(x); }, 1);
-    check_values(transit, [](double x) { return std::sinh(x); }, 1);
-    check_values(sep, [](double x) { return std::exp(x) / 2; }, 1);
+    check_values(
+        bounce, [](double x) { return std::cosh(x); }, 1);
+    check_values(
+        transit, [](double x) { return std::sinh(x); }, 1);
+    check_values(
+        sep, [](double x) { return std::exp(x) / 2; }, 1);
     CHECK(bounce.label.find("<i>ε</i> = " + minus + "1") != std::string::npos);
     CHECK(sep.label.find("/2") != std::string::npos);
     CHECK(sep.color != bounce.color);
@@ -103,12 +112,14 @@ TEST_CASE("wick: bounce, transit and the separatrix e^{√2 t}/2 in imaginary ti
     }
 }
 
-TEST_CASE("wick: RK4 on U = -x² lies on the bounce and transit, forward and backward", "[report][wick]") {
+TEST_CASE("wick: RK4 on U = -x² lies on the bounce and transit, forward and backward",
+          "[report][wick]") {
     const auto [e, b] = build(report::test::paper_experiment("figS1-wick"));
     const auto& spec = std::get<WickSpec>(e.spec);
     const auto dots = artists_of<plot::Markers>(b.figure.panel(0, 1));
     REQUIRE(dots.size() == 2);
-    double (*branch[2])(double) = {[](double x) { return std::cosh(x); }, [](double x) { return std::sinh(x); }};
+    double (*branch[2])(double) = {[](double x) { return std::cosh(x); },
+                                   [](double x) { return std::sinh(x); }};
     for (int k = 0; k < 2; ++k) {
         const plot::Markers& m = *dots[std::size_t(k)];
         REQUIRE(m.x.size() > 5);
@@ -148,22 +159,28 @@ markers: 17
 )yaml"));
     const plot::Axes& left = b.figure.panel(0, 0);
     const plot::Axes& right = b.figure.panel(0, 1);
-    check_values(line_with(left, "cos("), [](double x) { return std::cos(x); }, 2);
-    check_values(line_with(right, "bounce"), [](double x) { return std::cosh(x); }, 2);
-    check_values(line_with(right, "transit"), [](double x) { return std::sinh(x); }, 2);
+    check_values(
+        line_with(left, "cos("), [](double x) { return std::cos(x); }, 2);
+    check_values(
+        line_with(right, "bounce"), [](double x) { return std::cosh(x); }, 2);
+    check_values(
+        line_with(right, "transit"), [](double x) { return std::sinh(x); }, 2);
     // The separatrix drawn is the asymptote both branches approach: sqrt(ε) e^{√2 τ}/2.
-    check_values(line_with(right, "separatrix"), [](double x) { return std::exp(x) / 2; }, 2);
+    check_values(
+        line_with(right, "separatrix"), [](double x) { return std::exp(x) / 2; }, 2);
     CHECK(line_with(right, "bounce").label.find("2 cosh(") != std::string::npos);
     for (const Metric& m : b.metrics) CHECK(m.passed());
 }
 
-TEST_CASE("wick: the PNG has the experiment's size and both panels their curves", "[report][wick][raster]") {
+TEST_CASE("wick: the PNG has the experiment's size and both panels their curves",
+          "[report][wick][raster]") {
     const auto [e, b] = build(report::test::paper_experiment("figS1-wick"));
     const plot::Raster r = report::test::rasterize_checked(e, b.figure);
     const plot::Style& st = b.figure.style;
     report::test::check_ink(b.figure, r, st.cycle[0], 200);  // cos, cosh; bounce
     report::test::check_ink(b.figure, r, st.cycle[1], 200);  // sin, sinh; transit
     const plot::FigureLayout layout = plot::compute_layout(b.figure);
-    CHECK(report::test::count_colour(r, plot::pixel_box(layout, 1), st.cycle[2]) > 200);  // separatrix
+    CHECK(report::test::count_colour(r, plot::pixel_box(layout, 1), st.cycle[2]) >
+          200);  // separatrix
     CHECK(report::test::count_colour(r, plot::pixel_box(layout, 0), st.cycle[2]) == 0);
 }

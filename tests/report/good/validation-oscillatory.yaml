@@ -1,4 +1,4 @@
-# The oscillatory validation figure (reference-figures/validation-oscillatory.png):
+# The oscillatory validation figure (the layout of the paper notebook's validation figure):
 # four bound archetypes at three energies each, one period per panel.
 kind: validation
 title: Spectral series against RK4

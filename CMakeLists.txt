@@ -4,11 +4,36 @@ project(quartic-report VERSION 0.1.0 LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
-if(NOT CMAKE_BUILD_TYPE)
-  set(CMAKE_BUILD_TYPE Release)
+# Release unless chosen otherwise: a cache default, so the choice shows in the cache.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Debug, Release, RelWithDebInfo or MinSizeRel" FORCE)
 endif()
 
-add_compile_options(-Wall -Wextra -Wpedantic)
+# The project's warnings, for its own targets only (linked PRIVATE by each).
+add_library(quartic_warnings INTERFACE)
+add_library(quartic::warnings ALIAS quartic_warnings)
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(quartic_warnings INTERFACE -Wall -Wextra -Wpedantic)
+endif()
+
+# quartic_layer(TARGET LAYER): TARGET's headers are included as "LAYER/...", from an include
+# root holding only that layer (a link to src/LAYER in the build tree). Another layer's
+# headers are reachable only by linking its library, so the build enforces the direction
+# of dependency cli -> report -> {core, plot, render3d}.
+function(quartic_layer target layer)
+  set(root ${PROJECT_BINARY_DIR}/layers/${layer})
+  if(NOT EXISTS ${root}/${layer})
+    file(MAKE_DIRECTORY ${root})
+    file(CREATE_LINK ${PROJECT_SOURCE_DIR}/src/${layer} ${root}/${layer} SYMBOLIC)
+  endif()
+  get_target_property(type ${target} TYPE)
+  if(type STREQUAL "EXECUTABLE" OR type STREQUAL "MODULE_LIBRARY")
+    target_include_directories(${target} PRIVATE ${root})
+  else()
+    target_include_directories(${target} PUBLIC ${root})
+  endif()
+  target_link_libraries(${target} PRIVATE quartic::warnings)
+endfunction()
 
 find_package(Boost 1.74 REQUIRED)
 find_package(fmt REQUIRED)
@@ -19,10 +44,11 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-pdf cairo-png)
 pkg_check_modules(PANGOCAIRO REQUIRED IMPORTED_TARGET pangocairo)
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
 
-# Layers, one direction of dependency: cli -> report -> {core, plot}.
+# Layers, one direction of dependency: cli -> report -> {core, plot, render3d}.
 add_subdirectory(src/core)
 add_subdirectory(src/plot)
 add_subdirectory(src/render3d)
+add_subdirectory(src/video)
 add_subdirectory(src/report)
 add_subdirectory(src/cli)
 

@@ -5,7 +5,7 @@ add_executable(quartic-bench
   bench_rigid_body.cpp
   bench_figures.cpp
 )
-target_link_libraries(quartic-bench PRIVATE quartic_core quartic_report benchmark::benchmark_main)
+target_link_libraries(quartic-bench PRIVATE quartic::core quartic::report quartic::warnings benchmark::benchmark_main)
 target_compile_definitions(quartic-bench PRIVATE QUARTIC_FIGURES="${PROJECT_SOURCE_DIR}/figures")
 
 # The command as users run it, in a process of its own: a parent of a few MB, so that the
@@ -16,3 +16,8 @@ target_link_libraries(quartic-bench-run PRIVATE benchmark::benchmark_main)
 target_compile_definitions(quartic-bench-run PRIVATE QUARTIC_FIGURES="${PROJECT_SOURCE_DIR}/figures"
                                                     QUARTIC_CLI="$<TARGET_FILE:quartic-report>")
 add_dependencies(quartic-bench-run quartic-report)
+
+# Animation writers (bench_animation.cpp): GIF from the plot layer, MP4 through the loader
+# (the module is loaded on the first MP4, as in the command).
+target_sources(quartic-bench PRIVATE bench_animation.cpp)
+target_link_libraries(quartic-bench PRIVATE quartic_plot quartic_video)

@@ -10,8 +10,10 @@ add_executable(quartic-report
   experiments.cpp
 )
 set_target_properties(quartic-report PROPERTIES OUTPUT_NAME quartic-report)
-target_include_directories(quartic-report PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(quartic-report PRIVATE quartic_report CLI11::CLI11 fmt::fmt)
+quartic_layer(quartic-report cli)
+target_link_libraries(quartic-report PRIVATE quartic::report CLI11::CLI11 fmt::fmt)
+# CLI11 is header-only and costs seconds of compile in each of its six includers.
+target_precompile_headers(quartic-report PRIVATE <CLI/CLI.hpp>)
 target_compile_definitions(quartic-report PRIVATE QUARTIC_REPORT_VERSION="${PROJECT_VERSION}")
 
 include(GNUInstallDirs)

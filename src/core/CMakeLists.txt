@@ -17,6 +17,8 @@ add_library(quartic_core STATIC
   grid.cpp
   attitude.cpp
   shapes.cpp
+  wick.cpp
 )
-target_include_directories(quartic_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
+add_library(quartic::core ALIAS quartic_core)
+quartic_layer(quartic_core core)
 target_link_libraries(quartic_core PUBLIC Boost::headers)

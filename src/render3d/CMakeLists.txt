@@ -11,7 +11,7 @@ add_library(quartic_render3d_gl MODULE
   gl/draw.cpp
   gl/module.cpp
 )
-target_include_directories(quartic_render3d_gl PRIVATE ${PROJECT_SOURCE_DIR}/src)
+quartic_layer(quartic_render3d_gl render3d)
 # libOSMesa alone (it exports the GL entry points); never libGL.
 target_link_libraries(quartic_render3d_gl PRIVATE PkgConfig::OSMESA)
 target_link_options(quartic_render3d_gl PRIVATE -Wl,--no-undefined)
@@ -34,7 +34,8 @@ add_library(quartic_render3d STATIC
   detail/frame.cpp
   detail/module_loader.cpp
 )
-target_include_directories(quartic_render3d PUBLIC ${PROJECT_SOURCE_DIR}/src)
+add_library(quartic::render3d ALIAS quartic_render3d)
+quartic_layer(quartic_render3d render3d)
 target_link_libraries(quartic_render3d PRIVATE ${CMAKE_DL_LIBS})
 set_target_properties(quartic_render3d PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # The build tree's module is the loader's last resort (after the override and the

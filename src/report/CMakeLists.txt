@@ -31,9 +31,11 @@ add_library(quartic_report STATIC
   kinds/validation.cpp
   kinds/separatrix.cpp
   kinds/wick.cpp
+  kinds/wick_pairs.cpp
   kinds/spacecraft.cpp
   kinds/harmonic_map.cpp
   kinds/flip_timing.cpp
+  kinds/attitude.cpp
   ${QUARTIC_STARTERS_CPP}
   figures/builders.cpp
   figures/common.cpp
@@ -41,10 +43,16 @@ add_library(quartic_report STATIC
   figures/validation.cpp
   figures/separatrix.cpp
   figures/wick.cpp
+  figures/wick_pairs.cpp
   figures/spacecraft.cpp
   figures/spacecraft_column.cpp
   figures/harmonic_map.cpp
   figures/flip_timing.cpp
+  figures/attitude.cpp
+  figures/attitude_view.cpp
+  figures/attitude_animation.cpp
 )
-target_include_directories(quartic_report PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(quartic_report PUBLIC quartic_core quartic_plot fmt::fmt yaml-cpp)
+add_library(quartic::report ALIAS quartic_report)
+quartic_layer(quartic_report report)
+# fmt is in public headers (kinds/readers.hpp); yaml-cpp only in sources.
+target_link_libraries(quartic_report PUBLIC quartic::core quartic::plot quartic::render3d fmt::fmt PRIVATE yaml-cpp quartic::video)

@@ -9,6 +9,7 @@ add_executable(cli_tests
   test_solve.cpp
   test_spacecraft.cpp
   test_run.cpp
+  test_hardening.cpp
 )
 target_link_libraries(cli_tests PRIVATE quartic_test_support catch_main Catch2::Catch2 yaml-cpp Boost::headers)
 target_compile_definitions(cli_tests PRIVATE QUARTIC_REPORT_BIN="$<TARGET_FILE:quartic-report>"

@@ -16,6 +16,7 @@ add_executable(core_tests
   test_grid.cpp
   test_attitude.cpp
   test_shapes.cpp
+  test_wick.cpp
 )
 target_link_libraries(core_tests PRIVATE quartic_core catch_main Catch2::Catch2)
 target_compile_definitions(core_tests PRIVATE QUARTIC_TEST_DATA="${QUARTIC_TEST_DATA}")

@@ -10,9 +10,11 @@ add_executable(report_tests
   figures/test_validation.cpp
   figures/test_separatrix.cpp
   figures/test_wick.cpp
+  figures/test_wick_pairs.cpp
   figures/test_spacecraft.cpp
   figures/test_harmonic_map.cpp
   figures/test_flip_timing.cpp
+  figures/test_attitude.cpp
 )
 target_link_libraries(report_tests PRIVATE quartic_report quartic_test_support catch_main Catch2::Catch2)
 target_compile_definitions(report_tests PRIVATE QUARTIC_TEST_DATA="${QUARTIC_TEST_DATA}")

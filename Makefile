@@ -10,7 +10,7 @@ CMAKE_BUILD_TYPE ?= Release
 PACKAGES := build-essential cmake pkg-config \
             libboost-dev libboost-math-dev libfmt-dev libyaml-cpp-dev libcli11-dev \
             libcairo2-dev libpango1.0-dev libpng-dev fonts-dejavu-core \
-            libosmesa6-dev \
+            libosmesa6-dev libgif-dev libavformat-dev libavcodec-dev libavutil-dev ffmpeg \
             catch2 libbenchmark-dev poppler-utils python3-mpmath
 
 QR := $(BUILD_DIR)/src/cli/quartic-report

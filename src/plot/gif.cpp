@@ -1,0 +1,168 @@
+#include "plot/gif.hpp"
+
+#include <gif_lib.h>
+
+#include <utility>
+
+#include <fmt/format.h>
+
+#include "plot/detail/gif_frame.hpp"
+#include "plot/detail/gif_palette.hpp"
+#include "plot/error.hpp"
+
+namespace quartic::plot {
+namespace {
+
+// giflib's output callback: append to the std::string in UserData.
+int append(GifFileType* gif, const GifByteType* data, int length) {
+    static_cast<std::string*>(gif->UserData)->append(reinterpret_cast<const char*>(data), length);
+    return length;
+}
+
+[[noreturn]] void fail(const char* what, int code) {
+    throw Error(fmt::format("plot::GifEncoder: {} failed: {}", what,
+                            GifErrorString(code) ? GifErrorString(code) : "unknown giflib error"));
+}
+
+void check_range(const char* name, int value, int lo, int hi, const char* why = "") {
+    if (value < lo || value > hi)
+        throw Error(
+            fmt::format("plot::GifEncoder: {} {} is not in {}..{}{}", name, value, lo, hi, why));
+}
+
+// A giflib colour map of the palette, padded to a power of two (GifMakeMapObject
+// accepts nothing else; giflib's quantizer returns any count).
+struct ColorMap {
+    ColorMapObject* map;
+    explicit ColorMap(const std::vector<std::uint32_t>& palette) {
+        int size = 2;
+        while (size < int(palette.size())) size *= 2;
+        std::vector<GifColorType> colors(std::size_t(size), GifColorType{0, 0, 0});
+        for (std::size_t i = 0; i < palette.size(); ++i)
+            colors[i] = {GifByteType(palette[i] >> 16), GifByteType(palette[i] >> 8),
+                         GifByteType(palette[i])};
+        map = GifMakeMapObject(size, colors.data());
+        if (map == nullptr) throw Error("plot::GifEncoder: out of memory for a colour map");
+    }
+    ~ColorMap() { GifFreeMapObject(map); }
+    ColorMap(const ColorMap&) = delete;
+    ColorMap& operator=(const ColorMap&) = delete;
+};
+
+}  // namespace
+
+struct GifEncoder::State {
+    int width, height, delay;
+    GifOptions options;
+    std::string out;
+    GifFileType* gif = nullptr;
+    int frames = 0;
+    std::vector<std::uint32_t> previous, current;  // composited opaque pixels
+
+    ~State() {
+        if (gif != nullptr) EGifCloseFile(gif, nullptr);  // frees it whatever happens
+    }
+
+    void open() {
+        int code = 0;
+        gif = EGifOpen(&out, append, &code);
+        if (gif == nullptr) fail("EGifOpen", code);
+        EGifSetGifVersion(gif, true);  // GIF89a: needed for delays and the loop extension
+        // No global colour map: every frame carries its own. Colour resolution 8 bits.
+        if (EGifPutScreenDesc(gif, width, height, 8, 0, nullptr) == GIF_ERROR)
+            fail("EGifPutScreenDesc", gif->Error);
+        if (options.loop_count >= 0) put_loop();
+    }
+
+    // The Netscape 2.0 application extension: sub-block 1, loop count little-endian.
+    void put_loop() {
+        const GifByteType count[3] = {1, GifByteType(options.loop_count & 0xff),
+                                      GifByteType(options.loop_count >> 8)};
+        if (EGifPutExtensionLeader(gif, APPLICATION_EXT_FUNC_CODE) == GIF_ERROR ||
+            EGifPutExtensionBlock(gif, 11, "NETSCAPE2.0") == GIF_ERROR ||
+            EGifPutExtensionBlock(gif, 3, count) == GIF_ERROR ||
+            EGifPutExtensionTrailer(gif) == GIF_ERROR)
+            fail("writing the loop extension", gif->Error);
+    }
+
+    void put(const detail::IndexedImage& image, detail::PixelRect rect) {
+        GraphicsControlBlock gcb{};
+        gcb.DisposalMode = DISPOSE_DO_NOT;  // later frames draw over this one
+        gcb.UserInputFlag = false;
+        gcb.DelayTime = delay;
+        gcb.TransparentColor = NO_TRANSPARENT_COLOR;
+        GifByteType ext[4];
+        const std::size_t length = EGifGCBToExtension(&gcb, ext);
+        if (EGifPutExtension(gif, GRAPHICS_EXT_FUNC_CODE, int(length), ext) == GIF_ERROR)
+            fail("writing a graphics control block", gif->Error);
+        const ColorMap map(image.palette);
+        if (EGifPutImageDesc(gif, rect.x, rect.y, rect.width, rect.height, false, map.map) ==
+            GIF_ERROR)
+            fail("EGifPutImageDesc", gif->Error);
+        // One call for the whole rectangle: giflib counts pixels, not rows.
+        auto* pixels = const_cast<GifPixelType*>(image.indices.data());
+        if (EGifPutLine(gif, pixels, int(image.indices.size())) == GIF_ERROR)
+            fail("EGifPutLine", gif->Error);
+    }
+};
+
+GifEncoder::GifEncoder(int width, int height, int delay_centiseconds, const GifOptions& options) {
+    check_range("width", width, 1, 65535);
+    check_range("height", height, 1, 65535);
+    check_range("delay", delay_centiseconds, 2, 65535,
+                " centiseconds (browsers play delays under 2 cs as 10 cs)");
+    check_range("loop count", options.loop_count, -1, 65535);
+    state_ = std::make_unique<State>();
+    state_->width = width;
+    state_->height = height;
+    state_->delay = delay_centiseconds;
+    state_->options = options;
+    state_->open();
+}
+
+GifEncoder::~GifEncoder() = default;
+GifEncoder::GifEncoder(GifEncoder&&) noexcept = default;
+GifEncoder& GifEncoder::operator=(GifEncoder&&) noexcept = default;
+
+int GifEncoder::frame_count() const { return state_ ? state_->frames : 0; }
+
+void GifEncoder::add(const Raster& frame) {
+    if (!state_) throw Error("plot::GifEncoder::add: the encoder has finished");
+    State& s = *state_;
+    if (frame.width != s.width || frame.height != s.height ||
+        frame.pixels.size() != std::size_t(frame.width) * frame.height)
+        throw Error(fmt::format(
+            "plot::GifEncoder::add: frame {} is {}x{} with {} pixels, expected {}x{}", s.frames,
+            frame.width, frame.height, frame.pixels.size(), s.width, s.height));
+    detail::composite_opaque(frame, s.options.background, s.current);
+    detail::PixelRect rect{0, 0, s.width, s.height};
+    if (s.options.crop_unchanged && s.frames > 0) {
+        rect = detail::changed_rect(s.previous, s.current, s.width, s.height);
+        if (rect.empty()) rect = {0, 0, 1, 1};  // a GIF frame holds at least one pixel
+    }
+    s.put(detail::quantize(s.current, s.width, rect), rect);
+    std::swap(s.previous, s.current);
+    ++s.frames;
+}
+
+std::string GifEncoder::finish() {
+    if (!state_) throw Error("plot::GifEncoder::finish: the encoder has finished");
+    if (state_->frames == 0) throw Error("plot::GifEncoder::finish: no frames were added");
+    int code = 0;
+    GifFileType* gif = std::exchange(state_->gif, nullptr);
+    if (EGifCloseFile(gif, &code) == GIF_ERROR) fail("EGifCloseFile", code);
+    std::string out = std::move(state_->out);
+    state_.reset();
+    return out;
+}
+
+std::string encode_gif(const std::vector<Raster>& frames, int delay_centiseconds, int loop_count) {
+    if (frames.empty()) throw Error("plot::encode_gif: no frames");
+    GifOptions options;
+    options.loop_count = loop_count;
+    GifEncoder encoder(frames.front().width, frames.front().height, delay_centiseconds, options);
+    for (const Raster& frame : frames) encoder.add(frame);
+    return encoder.finish();
+}
+
+}  // namespace quartic::plot

@@ -1,0 +1,49 @@
+/* The plain C interface between quartic_video (the loader) and the dlopen()ed
+ * quartic_video_mp4 module, the only code linked to libavcodec/libavformat. Only these
+ * types cross it; bump QVID_ABI_VERSION on any change. */
+#ifndef QUARTIC_VIDEO_MODULE_ABI_H
+#define QUARTIC_VIDEO_MODULE_ABI_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define QVID_ABI_VERSION 1u
+#define QVID_FACTORY_SYMBOL "quartic_video_mp4_api"
+
+typedef struct qvid_params {
+    uint32_t abi_version;  /* QVID_ABI_VERSION */
+    int32_t width, height; /* even, checked by the loader */
+    int32_t fps;
+    int32_t crf;         /* x264 constant rate factor, 0..51 */
+    const char* preset;  /* x264 preset name, e.g. "veryfast" */
+    int32_t threads;     /* x264 threads, 1..16 */
+    uint32_t background; /* 0x..RRGGBB: translucent pixels are composited onto it */
+} qvid_params;
+
+typedef struct qvid_encoder qvid_encoder; /* opaque, owned by the module */
+
+typedef struct qvid_api {
+    uint32_t abi_version;
+    /* Each returns 0 on success; otherwise a message in error (NUL-terminated). */
+    int (*open)(const qvid_params* params, qvid_encoder** encoder, char* error, size_t error_size);
+    /* One frame: Cairo ARGB32 premultiplied, rows top-down, stride in bytes. */
+    int (*add)(qvid_encoder* encoder, const uint32_t* argb, ptrdiff_t stride, char* error,
+               size_t error_size);
+    /* Flushes and writes the file; *data, *size stay valid until close. */
+    int (*finish)(qvid_encoder* encoder, const uint8_t** data, size_t* size, char* error,
+                  size_t error_size);
+    void (*close)(qvid_encoder* encoder); /* accepts NULL */
+} qvid_api;
+
+/* The one symbol the module exports. */
+typedef const qvid_api* (*qvid_factory)(void);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

@@ -1,0 +1,103 @@
+#include "video/mp4.hpp"
+
+#include "video/detail/faststart.hpp"
+#include "video/detail/module_loader.hpp"
+#include "video/error.hpp"
+
+#include <string>
+
+namespace quartic::video {
+namespace {
+
+constexpr std::size_t error_size = 1024;
+
+void check_range(const char* name, long value, long lo, long hi) {
+    if (value < lo || value > hi)
+        throw Error("video::Mp4Encoder: " + std::string(name) + " " + std::to_string(value) +
+                    " is not in " + std::to_string(lo) + ".." + std::to_string(hi));
+}
+
+void check_even(const char* name, int value) {
+    if (value % 2 != 0)
+        throw Error("video::Mp4Encoder: " + std::string(name) + " " + std::to_string(value) +
+                    " is odd; yuv420p needs even sizes (pad the frame by a pixel)");
+}
+
+// x264's presets (x264.h, x264_preset_names), checked here: x264 itself prints to stderr
+// before libavcodec can route its log.
+void check_preset(const std::string& preset) {
+    static const char* const names[] = {"ultrafast", "superfast", "veryfast", "faster",
+                                        "fast",      "medium",    "slow",     "slower",
+                                        "veryslow",  "placebo"};
+    for (const char* name : names)
+        if (preset == name) return;
+    throw Error("video::Mp4Encoder: unknown x264 preset \"" + preset +
+                "\"; expected one of ultrafast, superfast, veryfast, faster, fast, medium, slow, "
+                "slower, veryslow, placebo");
+}
+
+}  // namespace
+
+struct Mp4Encoder::Handle {
+    const qvid_api* api = nullptr;
+    qvid_encoder* encoder = nullptr;
+    char error[error_size] = {};
+    ~Handle() {
+        if (api != nullptr) api->close(encoder);
+    }
+
+    void check(int code) {
+        if (code != 0) throw Error(error[0] ? error : "video::Mp4Encoder: the module failed");
+    }
+};
+
+Mp4Encoder::Mp4Encoder(int width, int height, int fps, const Mp4Options& options)
+    : width_(width), height_(height), faststart_(options.faststart) {
+    check_range("width", width, 2, 8192);
+    check_range("height", height, 2, 8192);
+    check_even("width", width);
+    check_even("height", height);
+    check_range("fps", fps, 1, 240);
+    check_range("crf", options.crf, 0, 51);
+    check_preset(options.preset);
+    check_range("threads", options.threads, 1, 16);
+    const qvid_params params{QVID_ABI_VERSION, width,
+                             height,           fps,
+                             options.crf,      options.preset.c_str(),
+                             options.threads,  options.background & 0xffffff};
+    auto handle = std::make_unique<Handle>();
+    handle->api = detail::load_module().api;
+    handle->check(handle->api->open(&params, &handle->encoder, handle->error, error_size));
+    handle_ = std::move(handle);
+}
+
+Mp4Encoder::~Mp4Encoder() = default;
+Mp4Encoder::Mp4Encoder(Mp4Encoder&&) noexcept = default;
+Mp4Encoder& Mp4Encoder::operator=(Mp4Encoder&&) noexcept = default;
+
+void Mp4Encoder::add(const std::uint32_t* argb_pixels, std::ptrdiff_t stride) {
+    if (!handle_) throw Error("video::Mp4Encoder::add: the encoder has finished");
+    if (argb_pixels == nullptr) throw Error("video::Mp4Encoder::add: null pixels");
+    if (stride < 4 * std::ptrdiff_t(width_))
+        throw Error("video::Mp4Encoder::add: stride " + std::to_string(stride) +
+                    " bytes is less than 4 x width " + std::to_string(width_));
+    handle_->check(
+        handle_->api->add(handle_->encoder, argb_pixels, stride, handle_->error, error_size));
+    ++frames_;
+}
+
+std::string Mp4Encoder::finish() {
+    if (!handle_) throw Error("video::Mp4Encoder::finish: the encoder has finished");
+    if (frames_ == 0) throw Error("video::Mp4Encoder::finish: no frames were added");
+    const std::uint8_t* data = nullptr;
+    std::size_t size = 0;
+    // The encoder is spent either way: libav* cannot resume after a failed trailer.
+    const std::unique_ptr<Handle> handle = std::move(handle_);
+    handle->check(handle->api->finish(handle->encoder, &data, &size, handle->error, error_size));
+    std::string bytes(reinterpret_cast<const char*>(data), size);
+    return faststart_ ? detail::faststart(bytes) : bytes;
+}
+
+std::string module_path() { return detail::load_module().path; }
+
+}  // namespace quartic::video

@@ -1,0 +1,67 @@
+#pragma once
+// H.264 MP4 encoding in memory, one frame at a time:
+//
+//     video::Mp4Encoder mp4(960, 540, 30);              // even sizes, 30 frames a second
+//     for (...) mp4.add(raster.pixels.data(), raster.stride());
+//     std::string bytes = mp4.finish();
+//
+// Frames are Cairo ARGB32 (premultiplied alpha, native endian, rows top-down), the layout
+// of plot::Raster; translucent pixels are composited onto an opaque background. Encoded
+// by libx264 through libavcodec as yuv420p (BT.709, limited range, tagged), High profile,
+// in an MP4 from libavformat. The libav* code is a module, quartic_video_mp4.so, loaded
+// with dlopen on the first encoder (linking libav* costs a program ~70 ms of start-up and
+// 17 MB even unused, docs/design.md §4): `$QUARTIC_VIDEO_MODULE` alone if set, else beside
+// the executable, else the build tree's copy. The same frames and options give the same
+// bytes: one x264 thread, bit-exact flags, no dates or version tags in the container.
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+namespace quartic::video {
+
+struct Mp4Options {
+    // x264 constant rate factor, 0 (lossless) .. 51; ~18 is visually lossless for plots.
+    int crf = 20;
+    // An x264 preset, "ultrafast" .. "placebo". veryfast: 120 busy 960x540 frames in about
+    // half the time of medium at a similar size (docs/design.md §4).
+    std::string preset = "veryfast";
+    // x264 threads, 1..16: a fixed number, never the machine's core count, because x264's
+    // output depends on it (each count is deterministic). 2: 120 busy 960x540 frames take
+    // about 0.6 of the time of 1 on two cores (docs/design.md §4).
+    int threads = 2;
+    // The index (moov) before the media data, so that players can start on a partial
+    // download (detail/faststart.hpp); false leaves it at the end, where the muxer wrote it.
+    bool faststart = true;
+    // Translucent pixels are composited onto this colour (0x..RRGGBB; the top byte is ignored).
+    std::uint32_t background = 0xffffffff;
+};
+
+class Mp4Encoder {
+public:
+    // width and height even (4:2:0 chroma covers 2x2 blocks) in 2..8192; fps in 1..240.
+    // Throws Error for anything else, ModuleError when the module cannot be loaded.
+    Mp4Encoder(int width, int height, int fps, const Mp4Options& options = {});
+    ~Mp4Encoder();
+    Mp4Encoder(Mp4Encoder&&) noexcept;
+    Mp4Encoder& operator=(Mp4Encoder&&) noexcept;
+
+    // One frame of the constructor's size: height rows of width pixels, stride bytes apart
+    // (stride >= 4 * width).
+    void add(const std::uint32_t* argb_pixels, std::ptrdiff_t stride);
+    // The MP4 file; throws Error when no frame was added. The encoder is spent after it.
+    std::string finish();
+
+    int frame_count() const { return frames_; }
+
+private:
+    struct Handle;
+    std::unique_ptr<Handle> handle_;  // the module's encoder; null once finished
+    int width_ = 0, height_ = 0, frames_ = 0;
+    bool faststart_ = true;
+};
+
+// The path of the module, loading it if needed (ModuleError when it cannot be loaded).
+std::string module_path();
+
+}  // namespace quartic::video

@@ -1,0 +1,221 @@
+// Our giflib encoder, read back by giflib's decoder (DGifSlurp) and by ffprobe.
+#include <catch2/catch.hpp>
+
+#include <gif_lib.h>
+
+#include <cstring>
+
+#include "helpers.hpp"
+#include "plot/error.hpp"
+#include "plot/gif.hpp"
+
+using namespace quartic::plot;
+using namespace plot_test;
+
+namespace {
+
+// A moving scene: a horizontal gradient, a flat band, a square walking right; opaque.
+Raster scene(int width, int height, int i) {
+    Raster r(width, height);
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x)
+            r.at(x, y) = argb32((x + 4 * i) * 255 / (width + 4 * i), y * 255 / height, 90);
+    for (int y = height - 8; y < height; ++y)
+        for (int x = 0; x < width; ++x) r.at(x, y) = argb32(0x1f, 0x77, 0xb4);  // #1f77b4
+    for (int y = 10; y < 20; ++y)
+        for (int x = 3 * i; x < 3 * i + 10; ++x) r.at(x, y) = argb32(255, 255, 255);
+    return r;
+}
+
+std::vector<Raster> clip(int frames, int width = 80, int height = 60) {
+    std::vector<Raster> out;
+    for (int i = 0; i < frames; ++i) out.push_back(scene(width, height, i));
+    return out;
+}
+
+// A GIF decoded by giflib from memory, every frame composited onto the canvas as a
+// browser does (disposal "do not dispose"): canvases[i] is 0x00RRGGBB after frame i.
+struct DecodedGif {
+    GifFileType* gif = nullptr;
+    std::vector<std::vector<std::uint32_t>> canvases;
+    std::vector<int> delays;
+
+    explicit DecodedGif(const std::string& bytes) : data(bytes) {
+        int error = 0;
+        gif = DGifOpen(this, read, &error);
+        REQUIRE(gif != nullptr);
+        REQUIRE(DGifSlurp(gif) == GIF_OK);
+        std::vector<std::uint32_t> canvas(std::size_t(gif->SWidth) * gif->SHeight, 0);
+        for (int i = 0; i < gif->ImageCount; ++i) {
+            const SavedImage& image = gif->SavedImages[i];
+            const GifImageDesc& d = image.ImageDesc;
+            const ColorMapObject* map = d.ColorMap ? d.ColorMap : gif->SColorMap;
+            REQUIRE(map != nullptr);
+            for (int y = 0; y < d.Height; ++y)
+                for (int x = 0; x < d.Width; ++x) {
+                    const GifColorType c = map->Colors[image.RasterBits[y * d.Width + x]];
+                    canvas[std::size_t(d.Top + y) * gif->SWidth + d.Left + x] =
+                        std::uint32_t(c.Red) << 16 | std::uint32_t(c.Green) << 8 | c.Blue;
+                }
+            canvases.push_back(canvas);
+            GraphicsControlBlock gcb{};
+            REQUIRE(DGifSavedExtensionToGCB(gif, i, &gcb) == GIF_OK);
+            delays.push_back(gcb.DelayTime);
+        }
+    }
+    ~DecodedGif() { DGifCloseFile(gif, nullptr); }
+    DecodedGif(const DecodedGif&) = delete;
+    DecodedGif& operator=(const DecodedGif&) = delete;
+
+private:
+    std::string data;
+    std::size_t position = 0;
+
+    static int read(GifFileType* gif, GifByteType* out, int length) {
+        auto* self = static_cast<DecodedGif*>(gif->UserData);
+        const std::size_t n = std::min(std::size_t(length), self->data.size() - self->position);
+        std::memcpy(out, self->data.data() + self->position, n);
+        self->position += n;
+        return int(n);
+    }
+};
+
+int channel_error(std::uint32_t a, std::uint32_t b) {
+    int worst = 0;
+    for (int shift : {16, 8, 0})
+        worst = std::max(worst, std::abs(int((a >> shift) & 0xff) - int((b >> shift) & 0xff)));
+    return worst;
+}
+
+std::string json_value(const std::string& json, const std::string& key) {
+    const auto at = json.find("\"" + key + "\":");
+    if (at == std::string::npos) return "";
+    const auto begin = json.find_first_not_of(" \"", at + key.size() + 3);
+    return json.substr(begin, json.find_first_of("\",\n}", begin) - begin);
+}
+
+}  // namespace
+
+TEST_CASE("encode_gif: giflib reads back the frames, delays and loop", "[gif]") {
+    const std::vector<Raster> frames = clip(12);
+    const std::string bytes = encode_gif(frames, 4, 0);
+    CHECK(bytes.substr(0, 6) == "GIF89a");
+    // The Netscape extension: "NETSCAPE2.0", sub-block of 3: 1, loop count 0 (forever).
+    CHECK(bytes.find(std::string("NETSCAPE2.0\x03\x01\x00\x00", 15)) != std::string::npos);
+    const DecodedGif gif(bytes);
+    CHECK(gif.gif->SWidth == 80);
+    CHECK(gif.gif->SHeight == 60);
+    REQUIRE(gif.gif->ImageCount == 12);
+    CHECK(gif.delays == std::vector<int>(12, 4));
+    for (int i = 0; i < 12; ++i) {
+        const Raster& source = frames[std::size_t(i)];
+        int worst = 0;
+        double sum = 0;
+        for (int y = 0; y < source.height; ++y)
+            for (int x = 0; x < source.width; ++x) {
+                const int e = channel_error(gif.canvases[i][std::size_t(y) * 80 + x],
+                                            source.at(x, y) & 0xffffff);
+                worst = std::max(worst, e);
+                sum += e;
+            }
+        INFO("frame " << i);
+        // A two-way gradient of ~4800 colours in 256. Measured: worst 11-12 levels (the
+        // largest channel error of a pixel); mean 5.3 on the gradient alone.
+        CHECK(worst <= 14);
+        CHECK(sum / (80 * 60) <= 6);
+        // Flat colours come back exact: the band and the square.
+        CHECK(gif.canvases[i][std::size_t(55) * 80 + 40] == 0x1f77b4);
+        CHECK(gif.canvases[i][std::size_t(15) * 80 + 3 * i + 5] == 0xffffff);
+    }
+}
+
+TEST_CASE("GifEncoder: only the changed rectangle is stored", "[gif]") {
+    Raster a(64, 32, argb32(10, 20, 30)), b = a, c = a;
+    for (int y = 5; y < 9; ++y)
+        for (int x = 40; x < 50; ++x) b.at(x, y) = argb32(200, 0, 0);
+    GifEncoder enc(64, 32, 10);
+    enc.add(a);
+    enc.add(b);
+    enc.add(b);  // unchanged: a one-pixel frame
+    enc.add(c);
+    CHECK(enc.frame_count() == 4);
+    const DecodedGif gif(enc.finish());
+    REQUIRE(gif.gif->ImageCount == 4);
+    auto rect = [&](int i) {
+        const GifImageDesc& d = gif.gif->SavedImages[i].ImageDesc;
+        return std::vector<int>{d.Left, d.Top, d.Width, d.Height};
+    };
+    CHECK(rect(0) == std::vector<int>{0, 0, 64, 32});
+    CHECK(rect(1) == std::vector<int>{40, 5, 10, 4});
+    CHECK(rect(2) == std::vector<int>{0, 0, 1, 1});
+    CHECK(rect(3) == std::vector<int>{40, 5, 10, 4});
+    for (int i = 0; i < 4; ++i) {
+        const Raster& source = i == 0 || i == 3 ? a : b;
+        for (int y = 0; y < 32; ++y)
+            for (int x = 0; x < 64; ++x)
+                REQUIRE(gif.canvases[i][std::size_t(y) * 64 + x] == (source.at(x, y) & 0xffffff));
+    }
+}
+
+TEST_CASE("GifEncoder: translucent pixels are composited onto the background", "[gif]") {
+    Raster r(4, 2, argb32(0, 0, 0, 0));
+    r.at(1, 0) = argb32(200, 100, 0, 128);  // premultiplied (100, 50, 0)
+    GifOptions options;
+    options.background = argb32(0, 0, 255);
+    options.loop_count = -1;
+    GifEncoder enc(4, 2, 5, options);
+    enc.add(r);
+    const std::string bytes = enc.finish();
+    CHECK(bytes.find("NETSCAPE2.0") == std::string::npos);  // plays once
+    const DecodedGif gif(bytes);
+    CHECK(gif.canvases[0][0] == 0x0000ff);
+    // 100 + 0, 50 + 0, 0 + 255 · 127 / 255.
+    CHECK(channel_error(gif.canvases[0][1], 0x64327f) <= 1);
+}
+
+TEST_CASE("encode_gif: the same frames give the same bytes", "[gif]") {
+    const std::vector<Raster> frames = clip(6);
+    const std::string first = encode_gif(frames, 3, 2);
+    CHECK(encode_gif(frames, 3, 2) == first);
+    GifEncoder enc(80, 60, 3, {2});
+    for (const Raster& f : frames) enc.add(f);
+    CHECK(enc.finish() == first);
+    CHECK(encode_gif(frames, 4, 2) != first);
+}
+
+TEST_CASE("encode_gif: ffprobe decodes the frames and size", "[gif]") {
+    ScratchDir dir;
+    write_bytes(dir.file("a.gif"), encode_gif(clip(9), 4));
+    const std::string json =
+        run("ffprobe -v error -count_frames -show_entries "
+            "stream=nb_read_frames,width,height,codec_name -of json '" +
+            dir.file("a.gif") + "' 2>&1");
+    INFO(json);
+    CHECK(json_value(json, "codec_name") == "gif");
+    CHECK(json_value(json, "width") == "80");
+    CHECK(json_value(json, "height") == "60");
+    CHECK(json_value(json, "nb_read_frames") == "9");
+}
+
+TEST_CASE("GifEncoder: bad input is refused with a clear message", "[gif]") {
+    using Catch::Matchers::Contains;
+    CHECK_THROWS_WITH(encode_gif({}, 4), Contains("plot::encode_gif: no frames"));
+    std::vector<Raster> mixed = clip(2);
+    mixed.push_back(Raster(81, 60));
+    CHECK_THROWS_WITH(encode_gif(mixed, 4),
+                      Contains("frame 2 is 81x60 with 4860 pixels, expected 80x60"));
+    CHECK_THROWS_WITH(GifEncoder(0, 10, 4), Contains("width 0 is not in 1..65535"));
+    CHECK_THROWS_WITH(GifEncoder(10, 70000, 4), Contains("height 70000 is not in 1..65535"));
+    CHECK_THROWS_WITH(GifEncoder(10, 10, 1), Contains("delay 1 is not in 2..65535"));
+    CHECK_THROWS_WITH(GifEncoder(10, 10, 4, {-2}), Contains("loop count -2"));
+    GifEncoder empty(10, 10, 4);
+    CHECK_THROWS_WITH(empty.finish(), Contains("no frames were added"));
+    GifEncoder done(10, 10, 4);
+    done.add(Raster(10, 10));
+    done.finish();
+    CHECK_THROWS_WITH(done.add(Raster(10, 10)), Contains("has finished"));
+    Raster broken(10, 10);
+    broken.pixels.pop_back();
+    GifEncoder enc(10, 10, 4);
+    CHECK_THROWS_AS(enc.add(broken), Error);
+}

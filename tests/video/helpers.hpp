@@ -1,0 +1,92 @@
+#pragma once
+// Test helpers: synthetic frames and clips, child processes, ffprobe, hashes.
+#include "plot/gif.hpp"
+#include "video/mp4.hpp"
+
+#include <cinttypes>
+#include <cstdint>
+#include <cstdio>
+#include <string>
+#include <sys/wait.h>
+#include <vector>
+
+namespace video_test {
+
+struct CommandResult {
+    int exit_code = -1;
+    std::string output;  // stdout and stderr together
+};
+
+// Runs a shell command line and collects what it printed.
+inline CommandResult run_command(const std::string& command) {
+    CommandResult r;
+    FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
+    if (pipe == nullptr) return r;
+    char buffer[512];
+    while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) r.output += buffer;
+    const int status = ::pclose(pipe);
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return r;
+}
+
+// Frame i of a moving pattern: ARGB32 opaque, a diagonal gradient sliding right and a
+// square walking across, stride 4 * width.
+inline std::vector<std::uint32_t> pattern_frame(int width, int height, int i) {
+    std::vector<std::uint32_t> px(std::size_t(width) * height);
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+            const unsigned r = unsigned(x + 3 * i) * 255 / unsigned(width + 3 * i);
+            const unsigned g = unsigned(y) * 255 / unsigned(height);
+            px[std::size_t(y) * width + x] = 0xff000000u | r << 16 | g << 8 | 0x40;
+        }
+    const int side = height / 4, x0 = (5 * i) % (width - side), y0 = height / 3;
+    for (int y = y0; y < y0 + side; ++y)
+        for (int x = x0; x < x0 + side; ++x) px[std::size_t(y) * width + x] = 0xffffffffu;
+    return px;
+}
+
+// The value of "key": N in ffprobe's JSON (first occurrence), or "" when absent.
+inline std::string json_value(const std::string& json, const std::string& key) {
+    const auto at = json.find("\"" + key + "\":");
+    if (at == std::string::npos) return "";
+    auto begin = json.find_first_not_of(" \"", at + key.size() + 3);
+    auto end = json.find_first_of("\",\n}", begin);
+    return json.substr(begin, end - begin);
+}
+
+// ffprobe's view of a file's first stream, decoding every frame.
+inline std::string ffprobe(const std::string& file) {
+    return run_command(
+               "ffprobe -v error -count_frames -show_entries "
+               "stream=nb_read_frames,width,height,codec_name,pix_fmt -of json '" +
+               file + "'")
+        .output;
+}
+
+// The clips the cross-process tests compare: 10 frames of 64x48.
+inline std::string mp4_clip() {
+    quartic::video::Mp4Encoder mp4(64, 48, 25);
+    for (int i = 0; i < 10; ++i) mp4.add(pattern_frame(64, 48, i).data(), 4 * 64);
+    return mp4.finish();
+}
+
+inline std::string gif_clip() {
+    quartic::plot::GifEncoder gif(64, 48, 4);
+    for (int i = 0; i < 10; ++i) {
+        quartic::plot::Raster frame(64, 48);
+        frame.pixels = pattern_frame(64, 48, i);
+        gif.add(frame);
+    }
+    return gif.finish();
+}
+
+// "SIZE HASH\n": the byte count and FNV-1a (64 bits) of bytes.
+inline std::string hash_line(const std::string& bytes) {
+    std::uint64_t h = 14695981039346656037ull;
+    for (unsigned char c : bytes) h = (h ^ c) * 1099511628211ull;
+    char text[64];
+    std::snprintf(text, sizeof text, "%zu %016" PRIx64 "\n", bytes.size(), h);
+    return text;
+}
+
+}  // namespace video_test

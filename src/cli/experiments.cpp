@@ -12,6 +12,8 @@
 #include <thread>
 #include <vector>
 
+#include <sys/stat.h>
+
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -20,6 +22,7 @@
 #include "cli/commands.hpp"
 #include "cli/flags.hpp"
 #include "cli/output.hpp"
+#include "core/errors.hpp"
 #include "report/diagnostics.hpp"
 #include "report/pipeline.hpp"
 #include "report/style_file.hpp"
@@ -33,6 +36,7 @@ struct RunFlags {
     std::vector<std::string> files;
     Flag output, format, jobs, paper;
     bool quiet = false;
+    bool no_fail = false;
 };
 
 // The experiments, all read and checked; every file's diagnostics are printed and
@@ -113,15 +117,175 @@ void refuse_file_in_the_way(const fs::path& path, const std::string& flag) {
             fmt::format("{}: expected a directory at '{}', got a file", flag, p.string()));
 }
 
+std::string flag_name(const Flag& flag, const char* fallback) {
+    return flag.given() ? flag.name : fallback;
+}
+
+// The flags that name files, checked before any experiment is read.
 void check_destinations(const RunFlags& f, const fs::path& dir) {
-    refuse_file_in_the_way(dir, f.output.given() ? f.output.name : "-o");
+    if (f.output.given() && f.output.text.empty())
+        throw UsageError(fmt::format("{}: expected a directory name, got ''", f.output.name));
+    refuse_file_in_the_way(dir, flag_name(f.output, "-o"));
     if (!f.paper.given()) return;
-    const fs::path paper(f.paper.text);
+    const std::string& text = f.paper.text;
+    if (text.empty())
+        throw UsageError(fmt::format("{}: expected a PDF file name, got ''", f.paper.name));
+    const fs::path paper(text);
     std::error_code ec;
-    if (fs::is_directory(paper, ec))
+    if (text.ends_with('/') || !paper.has_filename() || paper.filename() == "." ||
+        paper.filename() == ".." || fs::is_directory(paper, ec))
         throw UsageError(fmt::format("{}: expected a PDF file name, got the directory '{}'",
-                                     f.paper.name, paper.string()));
+                                     f.paper.name, text));
     refuse_file_in_the_way(paper.parent_path(), f.paper.name);
+}
+
+// Where a path leads: its canonical form and, when it exists, its device and inode (two
+// names of one file, through links, are one file).
+struct Identity {
+    fs::path canonical;
+    bool exists = false;
+    dev_t device = 0;
+    ino_t inode = 0;
+    mode_t mode = 0;
+};
+
+Identity identity(const fs::path& p) {
+    Identity id;
+    std::error_code ec;
+    id.canonical = fs::weakly_canonical(fs::absolute(p, ec), ec);
+    if (ec) id.canonical = fs::absolute(p).lexically_normal();
+    struct stat st {};
+    if (::stat(p.c_str(), &st) == 0) {
+        id.exists = true;
+        id.device = st.st_dev;
+        id.inode = st.st_ino;
+        id.mode = st.st_mode;
+    }
+    return id;
+}
+
+bool same_file(const Identity& a, const Identity& b) {
+    if (a.exists && b.exists) return a.device == b.device && a.inode == b.inode;
+    return a.canonical == b.canonical;
+}
+
+struct Planned {
+    fs::path path;
+    std::string flag;  // the flag that placed it: -o or --paper
+    std::string from;  // "the figure of FILE" or "the report"
+    Identity id;
+};
+
+// Refuses, before anything is rendered, an output that would replace an input (an
+// experiment or its style sheet), a special file or directory, or another output of the
+// same run: one line per clash, naming both, exit 2.
+void refuse_clashes(const RunFlags& f, const fs::path& dir, const report::Formats& formats,
+                    const std::vector<report::Experiment>& experiments) {
+    std::vector<Planned> outputs;
+    const std::string out_flag = flag_name(f.output, "-o");
+    for (std::size_t i = 0; i < experiments.size(); ++i) {
+        const auto& e = experiments[i];
+        std::vector<std::string> names;
+        if (formats.png) names.push_back(e.name + ".png");
+        if (formats.pdf) names.push_back(e.name + ".pdf");
+        names.push_back(e.name + ".json");
+        for (const auto& n : names)
+            outputs.push_back({dir / n, out_flag, fmt::format("the figure of {}", f.files[i]), {}});
+    }
+    if (f.paper.given())
+        outputs.push_back({fs::path(f.paper.text), f.paper.name, "the report", {}});
+    for (auto& o : outputs) o.id = identity(o.path);
+
+    std::vector<std::pair<fs::path, Identity>> inputs;
+    for (const auto& e : experiments) {
+        inputs.emplace_back(e.file, identity(e.file));
+        if (e.figure.style) inputs.emplace_back(*e.figure.style, identity(*e.figure.style));
+    }
+
+    std::string problems;
+    auto refuse = [&](const Planned& o, const std::string& what) {
+        problems += fmt::format("quartic-report run: {}: {} ({}) {}\n", o.flag, o.path.string(),
+                                o.from, what);
+    };
+    for (std::size_t i = 0; i < outputs.size(); ++i) {
+        const Planned& o = outputs[i];
+        if (o.id.exists && S_ISDIR(o.id.mode)) {
+            refuse(o, "is a directory, not a file it may replace");
+            continue;
+        }
+        if (o.id.exists && !S_ISREG(o.id.mode)) {
+            refuse(o, "is a special file (a device, FIFO or socket), not a file it may replace");
+            continue;
+        }
+        bool clash = false;
+        for (const auto& [in, in_id] : inputs)
+            if (!clash && same_file(o.id, in_id)) {
+                refuse(o, fmt::format("would overwrite the input {}", in.string()));
+                clash = true;
+            }
+        for (std::size_t j = 0; j < i && !clash; ++j)
+            if (same_file(o.id, outputs[j].id)) {
+                refuse(o, fmt::format("would overwrite {} ({}), written by the same run",
+                                      outputs[j].path.string(), outputs[j].from));
+                clash = true;
+            }
+    }
+    if (!problems.empty()) throw InputProblems(problems);
+}
+
+// A core refusal while building a figure, said against its file (the readers already
+// refuse what they can with FILE:LINE:COL; what is left is the figure as a whole).
+std::string build_problem(const report::Experiment& e, const std::exception& err) {
+    return report::Diagnostic{
+        e.file.string(), report::Position{},
+        fmt::format("expected a figure the core can compute, got {}", err.what())}
+        .to_string();
+}
+
+// Builds every figure (`render` also renders its files), `jobs` at once; the problems of
+// bad files, one line each, are thrown together as InputProblems.
+struct Built {
+    std::optional<report::Rendered> rendered;
+    std::vector<report::OutputFile> files;
+    double seconds = 0;
+};
+std::vector<Built> build_all(const std::vector<report::Experiment>& experiments, unsigned jobs,
+                             const std::optional<report::Formats>& render) {
+    std::vector<Built> results(experiments.size());
+    std::vector<std::string> problems(experiments.size());
+    parallel_for(experiments.size(), jobs, [&](std::size_t i) {
+        const auto start = std::chrono::steady_clock::now();
+        try {
+            results[i].rendered = report::build_experiment(experiments[i]);
+        } catch (const report::InputError& e) {  // a bad style sheet
+            problems[i] = e.what();
+            if (!problems[i].ends_with('\n')) problems[i] += '\n';
+            return;
+        } catch (const core::DomainError& e) {
+            problems[i] = build_problem(experiments[i], e) + "\n";
+            return;
+        }
+        if (render) results[i].files = report::render_outputs(*results[i].rendered, *render);
+        results[i].seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    });
+    std::string all;
+    for (const auto& p : problems) all += p;
+    if (!all.empty()) throw InputProblems(all);
+    return results;
+}
+
+// Each comparison beyond its tolerance, one line each; their number.
+std::size_t report_failed_comparisons(const std::vector<Built>& results,
+                                      const std::vector<std::string>& files) {
+    std::size_t failed = 0;
+    for (std::size_t i = 0; i < results.size(); ++i)
+        for (const report::Metric& m : results[i].rendered->built.metrics)
+            if (!m.passed()) {
+                ++failed;
+                say("{}: {}: {:.3g} vs tolerance {:.3g}", files[i], m.name, m.value, m.tolerance);
+            }
+    return failed;
 }
 
 void run_experiments(const RunFlags& f) {
@@ -130,31 +294,25 @@ void run_experiments(const RunFlags& f) {
     const unsigned jobs = read_jobs(f.jobs);
     check_destinations(f, dir);
     const std::vector<report::Experiment> experiments = load_all(f.files);
+    refuse_clashes(f, dir, formats, experiments);
+    report::install_interrupt_cleanup();  // before the threads start
+    std::vector<Built> results = build_all(experiments, jobs, formats);
 
-    struct Result {
-        std::optional<report::Rendered> rendered;
-        std::vector<report::OutputFile> files;
-        double seconds = 0;
-    };
-    std::vector<Result> results(experiments.size());
-    std::mutex problems_mutex;
-    std::string problems;
-    parallel_for(experiments.size(), jobs, [&](std::size_t i) {
-        const auto start = std::chrono::steady_clock::now();
-        try {
-            results[i].rendered = report::build_experiment(experiments[i]);
-        } catch (const report::InputError& e) {  // a bad style sheet
-            std::lock_guard lock(problems_mutex);
-            problems += std::string(e.what()) + "\n";
-            return;
-        }
-        results[i].files = report::render_outputs(*results[i].rendered, formats);
-        results[i].seconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    // The directories are locked while written: a concurrent run into one of them waits,
+    // and the temporaries a killed run left there are removed.
+    make_directory(dir, flag_name(f.output, "-o"));
+    std::vector<fs::path> dirs{dir};
+    if (f.paper.given()) {
+        const fs::path paper(f.paper.text);
+        const fs::path paper_dir = paper.has_parent_path() ? paper.parent_path() : fs::path(".");
+        make_directory(paper_dir, f.paper.name);
+        if (!same_file(identity(paper_dir), identity(dir))) dirs.push_back(paper_dir);
+    }
+    std::sort(dirs.begin(), dirs.end(), [](const fs::path& a, const fs::path& b) {
+        return identity(a).canonical < identity(b).canonical;
     });
-    if (!problems.empty()) throw InputProblems(problems);
+    const report::OutputDirectories locked(dirs);
 
-    make_directory(dir, f.output.given() ? f.output.name : "-o");
     std::vector<report::Rendered> rendered;
     for (std::size_t i = 0; i < results.size(); ++i) {
         report::write_files(results[i].files, dir);
@@ -162,34 +320,62 @@ void run_experiments(const RunFlags& f) {
             std::string names;
             for (const auto& file : results[i].files)
                 names += (names.empty() ? "" : ", ") + file.name;
-            fmt::print(stderr, "rendered {} -> {}/{{{}}} in {:.2f} s\n", f.files[i], dir.string(),
-                       names, results[i].seconds);
+            say("rendered {} -> {}/{{{}}} in {:.2f} s", f.files[i], dir.string(), names,
+                results[i].seconds);
         }
-        rendered.push_back(std::move(*results[i].rendered));
     }
+    const std::size_t failed = report_failed_comparisons(results, f.files);
+    for (auto& r : results) rendered.push_back(std::move(*r.rendered));
     if (f.paper.given()) {
         const fs::path paper(f.paper.text);
-        if (paper.has_parent_path()) make_directory(paper.parent_path(), f.paper.name);
         report::write_report_pdf(rendered, paper);
-        if (!f.quiet)
-            fmt::print(stderr, "assembled {} ({} figures)\n", paper.string(), rendered.size());
+        if (!f.quiet) say("assembled {} ({} figures)", paper.string(), rendered.size());
     }
+    if (failed > 0 && !f.no_fail)
+        throw ComparisonsFailed(fmt::format(
+            "{} comparison{} beyond {} tolerance (every file was written; --no-fail exits 0)",
+            failed, failed == 1 ? "" : "s", failed == 1 ? "its" : "their"));
 }
 
+// Every file is read and its figure built (the physics `run` would refuse is refused
+// here), nothing rendered or written: "FILE: ok (KIND)" for a good file, its diagnostics
+// for a bad one, in the order given.
 void check_experiments(const std::vector<std::string>& files, bool quiet) {
-    const std::vector<report::Experiment> experiments = load_all(files);
-    std::string problems;
-    for (const report::Experiment& e : experiments) {
+    std::vector<std::optional<report::Experiment>> loaded(files.size());
+    std::vector<std::string> problems(files.size());
+    for (std::size_t i = 0; i < files.size(); ++i) {
         try {
-            if (e.figure.style) (void)report::load_style(*e.figure.style);
-        } catch (const report::InputError& err) {
-            problems += std::string(err.what()) + "\n";
+            loaded[i] = report::load_experiment(files[i]);
+        } catch (const report::InputError& e) {
+            problems[i] = e.what();
         }
     }
-    if (!problems.empty()) throw InputProblems(problems);
-    if (!quiet)
-        for (const report::Experiment& e : experiments)
-            fmt::print(stderr, "{}: ok ({})\n", e.file.string(), e.kind());
+    parallel_for(files.size(), std::max(1u, std::thread::hardware_concurrency()),
+                 [&](std::size_t i) {
+                     if (!loaded[i]) return;
+                     try {
+                         (void)report::build_experiment(*loaded[i]);
+                     } catch (const report::InputError& e) {  // a bad style sheet
+                         problems[i] = e.what();
+                     } catch (const core::DomainError& e) {
+                         problems[i] = build_problem(*loaded[i], e);
+                     }
+                 });
+    bool bad = false;
+    for (std::size_t i = 0; i < files.size(); ++i) {
+        if (problems[i].empty()) {
+            if (!quiet) say("{}: ok ({})", loaded[i]->file.string(), loaded[i]->kind());
+            continue;
+        }
+        bad = true;
+        std::string_view text = problems[i];
+        while (!text.empty()) {
+            const std::size_t end = std::min(text.find('\n'), text.size());
+            print_line(text.substr(0, end));
+            text.remove_prefix(std::min(end + 1, text.size()));
+        }
+    }
+    if (bad) throw InputProblems("");
 }
 
 }  // namespace
@@ -211,8 +397,13 @@ Subcommand add_run(CLI::App& app) {
         *sub, flags->paper, "--paper", "FILE.pdf",
         "also assemble every figure into one report: a validation table, then a page per figure");
     sub->add_flag("--quiet", flags->quiet, "no progress lines");
+    sub->add_flag("--no-fail", flags->no_fail,
+                  "exit 0 when a comparison fails its tolerance (still named on stderr)");
     sub->footer(
-        "Every file is checked before anything is written; bad input writes nothing (exit 2).");
+        "Every file is checked before anything is written; bad input writes nothing (exit 2). "
+        "No input, special file or other output of the run is overwritten (exit 2). A "
+        "comparison beyond its tolerance is named on stderr and gives exit 3 once every file "
+        "is written. SIGINT/SIGTERM remove the temporaries (exit 130/143).");
     return {sub, [flags] { run_experiments(*flags); }};
 }
 

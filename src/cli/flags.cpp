@@ -25,6 +25,7 @@ std::vector<std::string> value_flag_names(const CLI::App& app) {
     for (const CLI::Option* opt : app.get_options()) {
         if (opt->get_expected_min() < 1) continue;  // a switch such as --quiet
         for (const auto& lname : opt->get_lnames()) names.push_back("--" + lname);
+        for (const auto& sname : opt->get_snames()) names.push_back("-" + sname);
     }
     return names;
 }
@@ -188,6 +189,11 @@ std::optional<double> read_dt(const TimeFlags& f) {
     if (!(dt > 0))
         throw UsageError(
             fmt::format("{}: expected a positive finite step, got '{}'", f.dt.name, f.dt.text));
+    if (dt > max_dt)
+        throw UsageError(fmt::format(
+            "{}: expected a step of at most {} (the cap of dt in experiment files: a longer "
+            "RK4 step does not follow the motion), got '{}'",
+            f.dt.name, max_dt, f.dt.text));
     return dt;
 }
 

@@ -57,12 +57,13 @@ void add_time_flags(CLI::App& app, TimeFlags& f);
 // inclusive. Empty optional when no time flag is given.
 std::optional<std::vector<double>> read_times(const TimeFlags& f);
 
-// --dt when given: a positive finite step.
+// --dt when given: a positive finite step of at most max_dt (the YAML cap of dt).
 std::optional<double> read_dt(const TimeFlags& f);
 
 // Refuses a step that would take more than max_rk4_steps to reach the latest time.
 void check_step_count(const TimeFlags& f, const std::vector<double>& times, double dt);
 inline constexpr double max_rk4_steps = 1e9;
+inline constexpr double max_dt = 0.1;
 inline constexpr long long max_samples = 1'000'000;
 
 }  // namespace quartic::cli

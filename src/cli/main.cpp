@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <exception>
+#include <iostream>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -23,6 +24,7 @@ namespace cli = quartic::cli;
 
 constexpr int exit_bad_input = 2;
 constexpr int exit_failure = 1;
+constexpr int exit_comparison_failed = 3;
 
 // CLI11 takes the argument after a value flag as its value whatever it looks like, so
 // "--sigma --gamma 0" would set σ to "--gamma" and then complain about a stray "0".
@@ -47,7 +49,7 @@ std::string one_line(std::string_view text) {
 }
 
 int fail(std::string_view where, std::string_view message, int status) {
-    fmt::print(stderr, "{}: {}\n", where, one_line(message));
+    cli::say("{}: {}", where, one_line(message));
     return status;
 }
 
@@ -76,8 +78,15 @@ int run(const cli::Subcommand& sub, const std::string& where) {
     } catch (const cli::UsageError& e) {
         return fail(where, e.what(), exit_bad_input);
     } catch (const cli::InputProblems& e) {
-        fmt::print(stderr, "{}", e.what());
+        std::string_view lines = e.what();
+        while (!lines.empty()) {
+            const std::size_t end = std::min(lines.find('\n'), lines.size());
+            cli::print_line(lines.substr(0, end));
+            lines.remove_prefix(std::min(end + 1, lines.size()));
+        }
         return exit_bad_input;
+    } catch (const cli::ComparisonsFailed& e) {
+        return fail(where, e.what(), exit_comparison_failed);
     } catch (const quartic::core::DomainError& e) {
         return fail(where, e.what(), exit_bad_input);
     } catch (const cli::OutputError& e) {
@@ -91,7 +100,7 @@ int run(const cli::Subcommand& sub, const std::string& where) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int run_main(int argc, char** argv) {
     CLI::App app{
         "Spectral taxonomy of the quartic oscillator: parameters, solutions and "
         "spacecraft rotation.",
@@ -99,7 +108,10 @@ int main(int argc, char** argv) {
     app.set_version_flag("--version", "quartic-report " QUARTIC_REPORT_VERSION,
                          "print the version and exit");
     app.require_subcommand(1);
-    app.footer("Exit status: 0 success, 2 bad input, 1 internal or I/O failure.");
+    app.footer(
+        "Exit status: 0 success, 2 bad input, 1 internal or I/O failure (a failed write to "
+        "stdout or stderr included), 3 run: every file written but a comparison failed its "
+        "tolerance (--no-fail: 0).");
 
     const std::vector<cli::Subcommand> subs{cli::add_params(app),     cli::add_solve(app),
                                             cli::add_spacecraft(app), cli::add_run(app),
@@ -125,4 +137,22 @@ int main(int argc, char** argv) {
     for (const auto& sub : subs)
         if (sub.app->parsed()) return run(sub, app.get_name() + " " + sub.app->get_name());
     return fail(app.get_name(), "a subcommand is required (see --help)", exit_bad_input);
+}
+
+// A failed write to stdout or stderr (help text included) is an I/O failure: exit 1,
+// unless the input was bad (2).
+int main(int argc, char** argv) {
+    cli::guard_standard_streams();
+    int status = exit_failure;
+    try {
+        status = run_main(argc, argv);
+    } catch (...) {
+        cli::print_line("quartic-report: internal error");
+        status = exit_failure;
+    }
+    std::cout.flush();
+    if (!std::cout) cli::note_output_failure();
+    if (std::fflush(stdout) != 0) cli::note_output_failure();
+    if (cli::output_failed() && status != exit_bad_input) status = exit_failure;
+    return status;
 }

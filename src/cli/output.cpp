@@ -1,18 +1,74 @@
 #include "cli/output.hpp"
 
+#include <fcntl.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <stdexcept>
 #include <iterator>
+#include <mutex>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
 namespace quartic::cli {
 
+namespace {
+
+std::atomic<bool> failed{false};
+std::mutex stderr_mutex;
+
+// write(2) in a loop: stdio's buffer of stderr is bypassed so that a failure is seen at
+// once and nothing is left to flush at exit.
+bool write_fd(int fd, std::string_view bytes) {
+    while (!bytes.empty()) {
+        const ssize_t n = ::write(fd, bytes.data(), bytes.size());
+        if (n < 0) {
+            if (errno == EINTR) continue;
+            return false;
+        }
+        bytes.remove_prefix(static_cast<std::size_t>(n));
+    }
+    return true;
+}
+
+}  // namespace
+
+void note_output_failure() noexcept { failed.store(true); }
+bool output_failed() noexcept { return failed.load(); }
+
 void write_stdout(std::string_view text) {
     const std::size_t written = std::fwrite(text.data(), 1, text.size(), stdout);
-    if (written != text.size() || std::fflush(stdout) != 0)
+    if (written != text.size() || std::fflush(stdout) != 0) {
+        note_output_failure();
         throw OutputError("cannot write to standard output");
+    }
+}
+
+void print_line(std::string_view line) noexcept {
+    try {
+        std::string text(line);
+        text += '\n';
+        const std::lock_guard lock(stderr_mutex);
+        if (!write_fd(STDERR_FILENO, text)) note_output_failure();
+    } catch (...) {
+        note_output_failure();
+    }
+}
+
+void guard_standard_streams() noexcept {
+    for (int fd = 0; fd <= 2; ++fd) {
+        if (::fcntl(fd, F_GETFD) != -1 || errno != EBADF) continue;
+        const int null = ::open("/dev/null", O_RDONLY);
+        if (null >= 0 && null != fd) {
+            ::dup2(null, fd);
+            ::close(null);
+        }
+    }
+    ::signal(SIGPIPE, SIG_IGN);
 }
 
 void require_finite(std::span<const double> row, std::string_view header) {

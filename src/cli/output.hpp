@@ -1,10 +1,15 @@
 #pragma once
-// Data goes to stdout only once a command has computed everything, so a failure leaves
-// stdout empty; diagnostics go to stderr.
+// Every byte the command writes goes through here (docs/design.md §3, Streams): data to
+// stdout only once a command has computed everything, so a failure leaves stdout empty;
+// diagnostics and progress to stderr, one whole line per call. A write that fails never
+// throws from a diagnostic and never aborts: it is remembered, and main() turns it into
+// exit status 1.
 #include <span>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+
+#include <fmt/format.h>
 
 namespace quartic::cli {
 
@@ -14,8 +19,31 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-// Writes and flushes; throws OutputError when that fails.
+// Writes and flushes; throws OutputError when that fails (and remembers it).
 void write_stdout(std::string_view text);
+
+// One line on stderr ('\n' added), written whole under a lock so that lines of several
+// threads never interleave. Never throws; a failure is remembered.
+void print_line(std::string_view line) noexcept;
+
+template <class... Args>
+void say(fmt::format_string<Args...> format, Args&&... args) noexcept {
+    try {
+        print_line(fmt::format(format, std::forward<Args>(args)...));
+    } catch (...) {  // formatting ran out of memory: the line is lost, and remembered
+        print_line("");
+    }
+}
+
+// Some write to stdout or stderr failed (help text included, once flushed).
+bool output_failed() noexcept;
+void note_output_failure() noexcept;
+
+// Standard descriptors that are closed at start (`2>&-`) are reopened read-only on
+// /dev/null: no file the command opens can take their place, and writes to them fail
+// (and are remembered) instead of landing in an output file. SIGPIPE is ignored, so a
+// closed pipe is a failed write too. Call first in main().
+void guard_standard_streams() noexcept;
 
 // A computed row must be finite: a NaN or infinity there is an internal failure
 // (std::runtime_error naming the column of `header` and the time), never data.

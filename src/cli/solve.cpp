@@ -78,8 +78,7 @@ void solve_and_print(const SolveFlags& f, const Equation& eq, const std::vector<
     }
     write_stdout(csv);
     if (!f.quiet)
-        fmt::print(stderr, "rk4: dt={:.6g} energy drift={:.3g} (max |E(t) - E(0)|)\n", rk4.dt,
-                   rk4.energy_drift);
+        say("rk4: dt={:.6g} energy drift={:.3g} (max |E(t) - E(0)|)", rk4.dt, rk4.energy_drift);
 }
 
 void run_solve(const SolveFlags& f) {

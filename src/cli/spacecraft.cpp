@@ -43,6 +43,11 @@ core::Vec3 read_inertia(const Flag& flag) {
     const core::Vec3 I = read_vec3(flag, expected);
     if (!std::all_of(I.begin(), I.end(), [](double x) { return x > 0; }))
         throw UsageError(fmt::format("{}: expected {}, got '{}'", flag.name, expected, flag.text));
+    if (const auto broken = core::triangle_violation(I))
+        throw UsageError(
+            fmt::format("{}: expected moments a body can have (each at most the sum "
+                        "of the other two), got '{}': {}",
+                        flag.name, flag.text, *broken));
     return I;
 }
 
@@ -85,8 +90,8 @@ void solve_and_print(const SpacecraftFlags& f, const core::Vec3& I, const core::
     const core::TrajectoryBody rk4 = core::rk4_rigid_body(I, w0, *times, dt);
     write_stdout(omega_csv(body, rk4));
     if (!f.quiet)
-        fmt::print(stderr, "rk4: dt={:.6g} energy drift={:.3g} L2 drift={:.3g} (relative)\n",
-                   rk4.dt, rk4.energy_drift, rk4.momentum_drift);
+        say("rk4: dt={:.6g} energy drift={:.3g} L2 drift={:.3g} (relative)", rk4.dt,
+            rk4.energy_drift, rk4.momentum_drift);
 }
 
 void run_spacecraft(const SpacecraftFlags& f) {

@@ -1,6 +1,7 @@
 #include "core/rigid_body.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -19,6 +20,7 @@ std::string_view to_string(Branch b) {
     case Branch::c1_greater: return "C1>C3";
     case Branch::c3_greater: return "C3>C1";
     case Branch::separatrix: return "separatrix";
+    case Branch::constant: return "constant";
     }
     return "separatrix";
 }
@@ -375,7 +377,7 @@ void TorqueFreeBody::solve_symmetric(double tol) {
         precession_ = (inertia_[a] - inertia_[s]) * omega0_[s] / inertia_[a];
     }
     const bool rotating = precession_ != 0;
-    branch_ = !rotating ? Branch::separatrix : C1 > C3 ? Branch::c1_greater : Branch::c3_greater;
+    branch_ = !rotating ? Branch::constant : C1 > C3 ? Branch::c1_greater : Branch::c3_greater;
     T_ = rotating ? 2 * std::numbers::pi / std::abs(precession_) : inf;
     Omega0_ = rotating ? std::abs(precession_) : 0.0;
 
@@ -534,3 +536,21 @@ void check_body(const char* fn, const Vec3& I, const Vec3& w) {
 }
 
 }  // namespace quartic::core::detail
+
+namespace quartic::core {
+
+std::optional<std::string> triangle_violation(const std::array<double, 3>& I) {
+    for (int i = 0; i < 3; ++i) {
+        const int a = std::min((i + 1) % 3, (i + 2) % 3), b = std::max((i + 1) % 3, (i + 2) % 3);
+        const double sum = I[a] + I[b];
+        if (I[i] > sum) {
+            char text[160];
+            std::snprintf(text, sizeof text, "I%d = %.17g > I%d + I%d = %.17g", i + 1, I[i], a + 1,
+                          b + 1, sum);
+            return std::string(text);
+        }
+    }
+    return std::nullopt;
+}
+
+}  // namespace quartic::core

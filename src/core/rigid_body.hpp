@@ -1,6 +1,8 @@
 #pragma once
 // Torque-free rigid-body rotation as three physical quartics (paper Section 4 and its
 // Method: eq:asym_euler, eq:C1C3, eq:proof_space_class, eq:Dzhanibekov_period).
+#include <string>
+#include <optional>
 #include <array>
 #include <span>
 #include <string_view>
@@ -12,8 +14,15 @@ namespace quartic::core {
 
 using Vec3 = std::array<double, 3>;
 
-enum class Branch { c1_greater, c3_greater, separatrix };  // "C1>C3", "C3>C1", "separatrix"
+// "C1>C3", "C3>C1", "separatrix", "constant" (ω constant: three equal moments, or a
+// symmetric body spinning about a principal axis).
+enum class Branch { c1_greater, c3_greater, separatrix, constant };
 std::string_view to_string(Branch b);
+
+// Principal moments of a body satisfy the triangle inequality, each at most the sum of
+// the other two (I1 = ∫(y² + z²) dm ≤ I2 + I3 = ∫(x² + y² + 2z²) dm). nullopt when
+// they do, else what fails ("I1 = 10 > I2 + I3 = 3"); the axes in the given order.
+std::optional<std::string> triangle_violation(const std::array<double, 3>& I);
 
 // One body axis, in the order the user gave the moments.
 struct BodyAxis {

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "plot/file.hpp"
 #include "report/experiment.hpp"
 #include "report/figures/built_figure.hpp"
 
@@ -40,12 +41,29 @@ struct OutputFile {
 // failure while rendering leaves no partial output.
 std::vector<OutputFile> render_outputs(const Rendered& r, Formats formats);
 
-// Writes each file into dir atomically (a temporary file renamed into place).
+// Writes the files into dir as a set: all to temporaries first, then renamed into place
+// with SIGINT/SIGTERM held off (plot::write_files_atomic), so one figure's files appear
+// together.
 void write_files(const std::vector<OutputFile>& files, const std::filesystem::path& dir);
 
 // The report: a first page with every validation metric (case, max error, energy
 // drift, pass/fail against the experiment's tolerance), then one page per figure with
 // its caption. Written atomically.
 void write_report_pdf(const std::vector<Rendered>& figures, const std::filesystem::path& file);
+
+// The output directories of a run, locked while it writes (a concurrent run into one of
+// them waits: sets never mix) and cleared of the temporaries a killed run left there.
+// Each directory must exist; give each once.
+class OutputDirectories {
+public:
+    explicit OutputDirectories(const std::vector<std::filesystem::path>& dirs);
+
+private:
+    std::vector<plot::DirectoryLock> locks_;
+};
+
+// From here SIGINT, SIGTERM and SIGHUP remove the temporaries being written and exit
+// with 128 + the signal (130, 143, 129). Call before threads start.
+void install_interrupt_cleanup();
 
 }  // namespace quartic::report

@@ -34,6 +34,45 @@ std::string written_tag(const std::string& tag) {
     return tag;
 }
 
+// A control character in a scalar's value (C0 but tab and line feed, DEL, C1), however
+// it was written: raw bytes are refused before parsing, but escapes ("\0", "\x07", "\e",
+// "\u0085") put them in the value.
+std::optional<std::string> control_character(const std::string& value) {
+    for (std::size_t i = 0; i < value.size(); ++i) {
+        const auto c = static_cast<unsigned char>(value[i]);
+        if ((c < 0x20 && c != '\t' && c != '\n') || c == 0x7F)
+            return fmt::format("U+{:04X}", static_cast<unsigned>(c));
+        if (c == 0xC2 && i + 1 < value.size()) {
+            const auto next = static_cast<unsigned char>(value[i + 1]);
+            if (next >= 0x80 && next <= 0x9F)
+                return fmt::format("U+{:04X}", static_cast<unsigned>(next));
+        }
+    }
+    // yaml-cpp decodes "\N" and "\_" to lone bytes 0x85 and 0xA0, which are not UTF-8.
+    if (const auto bad = detail::find_binary(value)) return bad->what;
+    return std::nullopt;
+}
+
+// The value as it may be shown: control characters as escapes, at most 40 characters.
+std::string describe_scalar(const std::string& value) {
+    std::string out = "'";
+    for (std::size_t i = 0; i < value.size() && out.size() < 41; ++i) {
+        const auto c = static_cast<unsigned char>(value[i]);
+        const auto next = i + 1 < value.size() ? static_cast<unsigned char>(value[i + 1]) : 0;
+        if (c < 0x20 || c == 0x7F) {
+            out += fmt::format("\\x{:02x}", static_cast<unsigned>(c));
+        } else if (c == 0xC2 && next >= 0x80 && next <= 0x9F) {
+            out += fmt::format("\\u{:04x}", static_cast<unsigned>(next));
+            ++i;
+        } else if (c >= 0x80 && detail::find_binary(value.substr(i, 4)).has_value() &&
+                   detail::find_binary(value.substr(i, 4))->offset == 0) {
+            out += fmt::format("\\x{:02x}", static_cast<unsigned>(c));
+        } else
+            out += value[i];
+    }
+    return out + (out.size() >= 41 ? "...'" : "'");
+}
+
 // Builds a YamlNode tree from yaml-cpp's parse events, reporting what the tree must
 // not contain. A stack of open containers; a mapping alternates key, value.
 class TreeBuilder final : public YAML::EventHandler {
@@ -76,6 +115,9 @@ public:
         if (tag == "!" &&
             !detail::quote_is_closed(text_, lines_.offset_of_mark(mark.line, mark.column)))
             error(mark, fmt::format("expected valid YAML, got {}", unclosed_quote));
+        if (const auto bad = control_character(value))
+            error(mark, fmt::format("expected text without control characters, got {} in {}", *bad,
+                                    describe_scalar(value)));
         add(YamlNode{YamlNode::Type::scalar, at(mark), value, tag == "?", {}, {}});
     }
     void OnSequenceStart(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t,

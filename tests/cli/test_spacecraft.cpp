@@ -140,16 +140,18 @@ TEST_CASE("spacecraft: spin near the minor axis is C3 > C1, minor axis even", "[
 TEST_CASE("spacecraft: moments in any order keep the user's axis order", "[cli][spacecraft]") {
     // User axis 2 is the major one, spinning fastest: C1 > C3 with axes[1] even.
     check_body({"1,3,2", "0.2,1,-0.3", {1, 3, 2}, {0.2, 1, -0.3}}, "C1>C3", 0);
-    // User axis 1 is the minor one.
-    check_body({"0.5,2,1", "1.5,0.1,-0.2", {0.5, 2, 1}, {1.5, 0.1, -0.2}}, "C3>C1", 2);
+    // User axis 1 is the minor one (moments a body can have: each at most the sum of the
+    // other two).
+    check_body({"1,2,1.5", "1.5,0.1,-0.2", {1, 2, 1.5}, {1.5, 0.1, -0.2}}, "C3>C1", 2);
 }
 
 TEST_CASE("spacecraft: on the Dzhanibekov separatrix E = L²/(2 I2)", "[cli][spacecraft]") {
-    // I = (9,5,1), ω = (1, 1/2, 3): L² - 2E I3 = 2E I1 - L² = 77 exactly, so C1 = C3.
-    const Body b{"9,5,1", "1,0.5,3", {9, 5, 1}, {1, 0.5, 3}};
+    // I = (6,4,3), ω = (1, 1/2, 2): L² - 2E I3 = 19 and 2E I1 - L² = 38 exactly, so
+    // C1 = (I1 - I2) 19 / (I1 I2 I3) = C3 = (I2 - I3) 38 / (I1 I2 I3).
+    const Body b{"6,4,3", "1,0.5,2", {6, 4, 3}, {1, 0.5, 2}};
     const Reference ref = reference(b);
     REQUIRE(ref.C1 == ref.C3);
-    CHECK(ref.E == Approx(ref.L2 / (2 * 5)).epsilon(1e-15));
+    CHECK(ref.E == Approx(ref.L2 / (2 * 4)).epsilon(1e-15));
     const auto j = body_json(b);
     CHECK(string(j["branch"]) == "separatrix");
     CHECK(is_null(j["T"]));

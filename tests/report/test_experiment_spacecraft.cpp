@@ -66,12 +66,12 @@ TEST_CASE("A spacecraft file with both column forms and every key", "[experiment
     const SpacecraftColumn& a = spec.columns[0];
     CHECK(a.normalized);
     CHECK(a.C1 == 2.25);
-    CHECK(a.inertia == core::Vec3{4, 2, 1});
+    CHECK(a.inertia == core::Vec3{4, 3, 2});
     CHECK(a.T == Approx(6).epsilon(1e-13));
     CHECK(a.label == "normalized");
     const SpacecraftColumn& b = spec.columns[1];
     CHECK_FALSE(b.normalized);
-    CHECK(b.inertia == core::Vec3{1.0, 5.0, 2.5});
+    CHECK(b.inertia == core::Vec3{3.0, 5.0, 2.5});
     CHECK(b.omega0 == core::Vec3{0.3, -1.2, 0.8});
     CHECK(b.T == core::TorqueFreeBody(b.inertia, b.omega0).T());
     CHECK(b.position == Position{6, 5});

@@ -45,6 +45,16 @@ std::optional<core::Vec3> read_moments(MapReader& r, std::string_view key, bool 
                                f->subject, (*I)[0], (*I)[1], (*I)[2]));
         return std::nullopt;
     }
+    if (I) {
+        if (const auto broken = core::triangle_violation(*I)) {
+            const auto f = r.field(key);
+            r.diagnostics().error(
+                f->at, fmt::format("expected {} to be moments a body can have (each at most the "
+                                   "sum of the other two), got [{}, {}, {}]: {}",
+                                   f->subject, (*I)[0], (*I)[1], (*I)[2], *broken));
+            return std::nullopt;
+        }
+    }
     return I;
 }
 

@@ -7,6 +7,8 @@
 #include <fmt/format.h>
 
 #include "core/errors.hpp"
+#include "core/motion.hpp"
+#include "core/rk4.hpp"
 #include "report/kinds/quartic_case.hpp"
 
 namespace quartic::report {
@@ -118,13 +120,49 @@ std::optional<CaseStart> read_start(MapReader& r, const CaseQuartic& q, const st
         const auto v0 = r.required_number("v0", Bounds::any());
         if (!x0 || !v0) return std::nullopt;
         const auto f = r.field("x0");
-        return CaseStart{core::energy(q.quartic, *x0, *v0), State{*x0, *v0}, f->at};
+        try {
+            return CaseStart{core::energy(q.quartic, *x0, *v0), State{*x0, *v0}, f->at};
+        } catch (const core::DomainError& e) {
+            r.diagnostics().error(f->at, fmt::format("expected {} to have a finite energy, got "
+                                                     "x0 = {}, v0 = {}: {}",
+                                                     owner, *x0, *v0, e.what()));
+            return std::nullopt;
+        }
     }
     const auto f = r.required(key, "or x0 and v0");
     if (!f) return std::nullopt;
     const auto E = read_number(*f, Bounds::any(), r.diagnostics());
     if (!E) return std::nullopt;
     return CaseStart{*E, std::nullopt, f->at};
+}
+
+// What the builder asks of the core (the series, its period, the RK4 step), asked here so
+// that `check` refuses what `run` would, at the case's position.
+bool solvable(const CaseQuartic& q, const CaseStart& start, const std::string& owner,
+              Diagnostics& diag) {
+    try {
+        const core::Motion m =
+            start.state ? core::Motion::from_state(q.quartic, start.state->x0, start.state->v0)
+                        : core::Motion::canonical(q.quartic, start.energy);
+        const core::SpectralParams& p = m.params();
+        if (!(std::isfinite(p.T) && p.T > 0))
+            throw core::DomainError(fmt::format("its period is T = {}", p.T));
+        State s{0, 0};
+        if (start.state)
+            s = *start.state;
+        else if (p.kind.spectral_class == 2)
+            s = {0, std::sqrt(2 * p.energy)};
+        else
+            s = {std::sqrt(p.A1), 0};
+        const double dt = core::default_rk4_step(q.quartic, s.x0, s.v0);
+        if (!(std::isfinite(dt) && dt > 0))
+            throw core::DomainError(fmt::format("its RK4 step is dt = {}", dt));
+    } catch (const core::DomainError& e) {
+        diag.error(start.at, fmt::format("expected {} to be a motion the core can compute, got {}",
+                                         owner, e.what()));
+        return false;
+    }
+    return true;
 }
 
 std::optional<ValidationCase> read_validation_case(const YamlNode& item, const std::string& owner,
@@ -142,6 +180,7 @@ std::optional<ValidationCase> read_validation_case(const YamlNode& item, const s
     if (!start) return std::nullopt;
     const auto kind = periodic_motion(*q, start->energy, start->state, start->at, owner, diag);
     if (!kind) return std::nullopt;
+    if (!solvable(*q, *start, owner, diag)) return std::nullopt;
     c.quartic = q->quartic;
     c.backbone = q->backbone;
     c.energy = start->energy;

@@ -2,8 +2,8 @@
 kind: spacecraft
 title: Two bodies
 columns:
-  - {C1: 2.25, T: 6, moments: [4, 2, 1], label: normalized}
-  - moments: [1.0, 5.0, 2.5]
+  - {C1: 2.25, T: 6, moments: [4, 3, 2], label: normalized}
+  - moments: [3.0, 5.0, 2.5]
     omega: [0.3, -1.2, 0.8]
 rows: [spectrum]
 envelopes: false

@@ -38,7 +38,7 @@ void run_params(const ParamsFlags& f) {
     try {
         const core::SpectralParams p = core::spectral_params(eq.u, *eq.energy);
         const auto terms = core::harmonics(p, tol);
-        write_stdout(report::dump(report::spectral_params_json(p, terms)) + "\n");
+        write_stdout(report::dump(report::spectral_params_json(p, terms, true)) + "\n");
     } catch (const core::DomainError& e) {
         // What the core refuses about the motion is reported against its energy flag.
         throw UsageError(fmt::format("{}: {}", eq.energy_flag, e.what()));

@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "core/wick.hpp"
+
 namespace quartic::report {
 
 Json Json::array(Array items) {
@@ -167,12 +169,13 @@ Json harmonics_json(const std::vector<core::Harmonic>& hs) {
     return list;
 }
 
-Json spectral_params_json(const core::SpectralParams& p, const std::vector<core::Harmonic>& hs) {
+Json spectral_params_json(const core::SpectralParams& p, const std::vector<core::Harmonic>& hs,
+                          bool tau_star) {
     const bool bound = p.kind.regime != core::Regime::unbound;
     // A value of the motion's spectrum: null where there is no motion.
     auto spectral = [bound](double x) { return bound ? Json(x) : Json(); };
     const auto& a = p.kind.archetype;
-    return Json::object({
+    Json doc = Json::object({
         {"archetype", Json::object({{"sigma", a.sigma}, {"gamma", a.gamma}})},
         {"class", bound ? Json(p.kind.spectral_class) : Json()},
         {"regime", core::to_string(p.kind.regime)},
@@ -185,9 +188,11 @@ Json spectral_params_json(const core::SpectralParams& p, const std::vector<core:
         {"T", spectral(p.T)},
         {"Omega0", spectral(p.Omega0)},
         {"kappa", spectral(p.kappa)},
-        {"dc", spectral(p.dc)},
-        {"harmonics", bound ? harmonics_json(hs) : Json()},
     });
+    if (tau_star) doc.set("tau_star", core::tau_star(p));
+    doc.set("dc", spectral(p.dc));
+    doc.set("harmonics", bound ? harmonics_json(hs) : Json());
+    return doc;
 }
 
 Json body_json(const core::TorqueFreeBody& body) {

@@ -66,13 +66,14 @@ TEST_CASE("params prints every field of docs/design.md §3, in order", "[cli][pa
     std::vector<std::string> keys;
     for (const auto& kv : j) keys.push_back(kv.first.Scalar());
     CHECK(keys == std::vector<std::string>{"archetype", "class", "regime", "A0", "A1", "A2", "zeta",
-                                           "Omega_L", "k", "T", "Omega0", "kappa", "dc",
+                                           "Omega_L", "k", "T", "Omega0", "kappa", "tau_star", "dc",
                                            "harmonics"});
     CHECK(integer(j["archetype"]["sigma"]) == 1);
     CHECK(integer(j["archetype"]["gamma"]) == 1);
     CHECK(integer(j["class"]) == 1);
     CHECK(string(j["regime"]) == "odd");
-    for (const char* key : {"A0", "A1", "A2", "zeta", "Omega_L", "k", "T", "Omega0", "kappa", "dc"})
+    for (const char* key :
+         {"A0", "A1", "A2", "zeta", "Omega_L", "k", "T", "Omega0", "kappa", "tau_star", "dc"})
         CHECK_NOTHROW(number(j[key]));
     for (const auto& h : j["harmonics"]) {
         CHECK(integer(h["n"]) >= 1);
@@ -89,6 +90,7 @@ TEST_CASE("params: harmonic archetype (0,+1)", "[cli][params]") {
     CHECK(near(number(j["Omega0"]), std::sqrt(2.0), 4e-16));
     CHECK(near(number(j["T"]), pi * std::sqrt(2.0), 4e-16));
     CHECK(number(j["dc"]) == 0);
+    CHECK(is_null(j["tau_star"]));  // cos → cosh: no singularity at finite imaginary time
     REQUIRE(j["harmonics"].size() == 1);
     CHECK(integer(j["harmonics"][0]["n"]) == 1);
     CHECK(string(j["harmonics"][0]["kind"]) == "cos");
@@ -122,6 +124,8 @@ TEST_CASE("params: (+1,0) is lemniscatic, k = 1/sqrt 2", "[cli][params]") {
     CHECK(near(number(j["T"]), T, 1e-15));
     CHECK(near(number(j["Omega0"]), Omega0, 1e-15));
     CHECK(near(number(j["kappa"]), K, 1e-15));
+    // The image sqrt(A1) nc(Ω_L τ, 1/sqrt 2) runs away at τ* = κ/Ω_L = K/sqrt 2.
+    CHECK(near(number(j["tau_star"]), K / std::sqrt(2.0), 1e-15));
     CHECK(number(j["dc"]) == 0);
 
     const auto hs = j["harmonics"];
@@ -161,6 +165,8 @@ TEST_CASE("params: the (+1,-1) separatrix at ε = 0", "[cli][params]") {
     CHECK(near(number(j["Omega_L"]), std::sqrt(2.0), 4e-16));
     CHECK(near(number(j["k"]), 1.0, 4e-16));
     CHECK(near(number(j["kappa"]), pi / 2, 4e-16));
+    // sqrt 2 sech(sqrt 2 τ) → sqrt 2 sec(sqrt 2 τ): the pole at π/(2 sqrt 2).
+    CHECK(near(number(j["tau_star"]), pi / (2 * std::sqrt(2.0)), 4e-16));
     CHECK(j["harmonics"].IsSequence());
     CHECK(j["harmonics"].size() == 0);
 }
@@ -178,7 +184,8 @@ TEST_CASE("params: unbound motion prints nulls", "[cli][params]") {
         CHECK(string(j["regime"]) == "unbound");
         CHECK(integer(j["archetype"]["sigma"]) == sigma);
         CHECK(integer(j["archetype"]["gamma"]) == gamma);
-        for (const char* key : {"class", "Omega_L", "k", "T", "Omega0", "kappa", "dc", "harmonics"})
+        for (const char* key :
+             {"class", "Omega_L", "k", "T", "Omega0", "kappa", "tau_star", "dc", "harmonics"})
             CHECK(is_null(j[key]));
     }
 }
@@ -186,6 +193,7 @@ TEST_CASE("params: unbound motion prints nulls", "[cli][params]") {
 TEST_CASE("params: the resting state at the bottom of a (+1,-1) well", "[cli][params]") {
     const auto j = backbone(1, -1, "-0.5");
     CHECK(string(j["regime"]) == "equilibrium");
+    CHECK(is_null(j["tau_star"]));
     CHECK(j["harmonics"].IsSequence());
     CHECK(j["harmonics"].size() == 0);
 }
@@ -238,6 +246,7 @@ TEST_CASE("params: physical units follow eq:nontrivial_scaling", "[cli][params]"
     CHECK(near(number(phys["Omega0"]) / lambda, number(bb["Omega0"]), 1e-15));
     CHECK(near(number(phys["A1"]) * xi * xi, number(bb["A1"]), 1e-15));
     CHECK(near(number(phys["k"]), number(bb["k"]), 1e-15));
+    CHECK(near(number(phys["tau_star"]) * lambda, number(bb["tau_star"]), 1e-15));
     CHECK(near(number(phys["zeta"]), 2.0, 4e-16));  // sqrt(2|c4|)
     REQUIRE(phys["harmonics"].size() == bb["harmonics"].size());
     for (std::size_t i = 0; i < bb["harmonics"].size(); ++i)

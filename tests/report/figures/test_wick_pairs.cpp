@@ -1,0 +1,269 @@
+// kind: wick_pairs (figures/wick_pairs.cpp): the drawn images against the real-time
+// Fourier series continued to imaginary time (Σ c_n cosh(nΩ0τ), Σ s_n sinh(nΩ0τ): the
+// spectrum's own route, not the Jacobi functions the builder draws), the RK4 dots, the
+// asymptotes at τ*, the spectra against e^{-ωτ*}, and the JSON against the mpmath table
+// tests/data/wick/wick_images.csv.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <string>
+
+#include "core/spectral.hpp"
+#include "core/wick.hpp"
+#include "figure_checks.hpp"
+#include "plot/style.hpp"
+#include "../../core/reference_table.hpp"
+
+using namespace quartic;
+using namespace quartic::report;
+using quartic::report::test::artists_of;
+using quartic::report::test::build;
+
+namespace {
+
+double number(const Json& j, const char* key) {
+    const Json* v = j.find(key);
+    REQUIRE(v);
+    return std::get<double>(v->variant());
+}
+const Json::Array& array(const Json& j, const char* key) {
+    const Json* v = j.find(key);
+    REQUIRE(v);
+    return std::get<Json::Array>(v->variant());
+}
+
+// q(iτ) (cosine series) or -i q(iτ) (sine series) from the real-time coefficients,
+// summed while the terms matter; converges for |τ| < τ*.
+double series_image(const core::SpectralParams& p, double tau) {
+    double sum = p.dc;
+    for (const core::Harmonic& h : core::harmonics(p, 0)) {
+        const double x = h.n * p.Omega0 * tau;
+        sum += h.coefficient * (h.kind == core::Kind::cos ? std::cosh(x) : std::sinh(x));
+    }
+    return sum;
+}
+
+const plot::Line& first_line(const plot::Axes& ax) {
+    const auto lines = artists_of<plot::Line>(ax);
+    REQUIRE_FALSE(lines.empty());
+    return *lines.front();
+}
+
+}  // namespace
+
+TEST_CASE("wick_pairs: one row per regime and the summary panel", "[report][wick_pairs]") {
+    const auto [e, b] = build(report::test::paper_experiment("wick-pairs"));
+    const auto& spec = std::get<WickPairsSpec>(e.spec);
+    REQUIRE(spec.rows.size() == 6);
+    REQUIRE(b.figure.rows == 7);
+    REQUIRE(b.figure.cols == 3);
+    for (int i = 0; i < 6; ++i) {
+        INFO(i);
+        CHECK(b.figure.panel(i, 0).title.find("real time") != std::string::npos);
+        CHECK(b.figure.panel(i, 1).title.find("imaginary time") != std::string::npos);
+        CHECK(b.figure.panel(i, 2).y.scale == plot::Scale::log);
+    }
+    CHECK_FALSE(b.figure.panel(6, 0).visible);
+    CHECK(b.figure.panel(6, 1).visible);
+    CHECK(b.figure.panel(6, 2).visible);  // the summary's key
+    CHECK_FALSE(b.figure.panel(6, 2).decorations);
+    // Bounce or transit, named with the image archetype and energy.
+    const auto label = [&](int row) { return first_line(b.figure.panel(row, 1)).label; };
+    CHECK(label(0).find("bounce nc on (−1, −1), <i>ε</i> = −0.5") == 0);
+    CHECK(label(1).find("bounce nc on (−1, 0)") == 0);
+    CHECK(label(2).find("bounce nc on (−1, +1), <i>ε</i> = −0.3") == 0);
+    CHECK(label(3).find("bounce dc on (−1, +1), <i>ε</i> = 0.2") == 0);
+    CHECK(label(4).find("transit sc on (−1, −1), <i>ε</i> = 0.2") == 0);
+    CHECK(label(5).find("bounce cosh on (0, −1)") == 0);
+    CHECK(artists_of<plot::Line>(b.figure.panel(5, 1))[1]->label.find("transit sinh on (0, −1)") ==
+          0);
+}
+
+TEST_CASE("wick_pairs: the images are the real-time series continued to imaginary time",
+          "[report][wick_pairs]") {
+    const auto [e, b] = build(report::test::paper_experiment("wick-pairs"));
+    const auto& spec = std::get<WickPairsSpec>(e.spec);
+    double worst = 0;
+    for (std::size_t i = 0; i < spec.rows.size(); ++i) {
+        const WickRegime& r = wick_regime(spec.rows[i].regime);
+        const core::WickImage w =
+            core::wick_image(core::backbone_quartic(r.archetype), spec.rows[i].epsilon);
+        const plot::Line& l = first_line(b.figure.panel(int(i), 1));
+        const double limit = std::isfinite(w.tau_star) ? 0.6 * w.tau_star : 3.0;
+        int compared = 0;
+        for (std::size_t j = 0; j < l.x.size(); ++j) {
+            if (!(std::abs(l.x[j]) <= limit)) continue;
+            const double want = series_image(w.real, l.x[j]);
+            const double rel = std::abs(l.y[j] - want) / std::max(std::abs(want), w.q0 + w.v0);
+            worst = std::max(worst, rel);
+            ++compared;
+        }
+        INFO(spec.rows[i].regime);
+        CHECK(compared > 100);
+    }
+    INFO("worst " << worst);
+    CHECK(worst < 1e-12);  // measured: 1.4e-15
+}
+
+TEST_CASE("wick_pairs: RK4 dots on the images up to the asymptotes at ±τ*",
+          "[report][wick_pairs]") {
+    const auto [e, b] = build(report::test::paper_experiment("wick-pairs"));
+    const auto& spec = std::get<WickPairsSpec>(e.spec);
+    for (std::size_t i = 0; i < spec.rows.size(); ++i) {
+        const WickRegime& r = wick_regime(spec.rows[i].regime);
+        INFO(r.name);
+        const core::WickImage w =
+            core::wick_image(core::backbone_quartic(r.archetype), spec.rows[i].epsilon);
+        const plot::Axes& ax = b.figure.panel(int(i), 1);
+        const auto dots = artists_of<plot::Markers>(ax);
+        REQUIRE_FALSE(dots.empty());
+        const plot::Markers& m = *dots.front();
+        REQUIRE(m.x.size() >= 10);
+        double farthest = 0;
+        for (std::size_t j = 0; j < m.x.size(); ++j) {
+            CHECK(m.y[j] == Approx(w.value(m.x[j])).epsilon(1e-9));
+            CHECK(m.y[j] <= *ax.y.max);
+            CHECK(m.y[j] >= *ax.y.min);
+            farthest = std::max(farthest, m.x[j]);
+        }
+        // Every text lies inside the box.
+        for (const auto* t : artists_of<plot::Text>(ax)) {
+            INFO(t->markup);
+            if (t->coords == plot::Coords::axes) {
+                CHECK(t->x > 0);
+                CHECK(t->x < 1);
+            } else {
+                CHECK(t->x > *ax.x.min);
+                CHECK(t->x < *ax.x.max);
+                CHECK(t->y > *ax.y.min);
+                CHECK(t->y < *ax.y.max);
+            }
+        }
+        if (!std::isfinite(w.tau_star)) {
+            CHECK(ax.ref_lines.size() == 2);  // the axes through 0, no asymptote
+            continue;
+        }
+        CHECK(farthest > 0.95 * w.tau_star);  // the dots go up near the pole
+        int asymptotes = 0;
+        for (const plot::RefLine& rl : ax.ref_lines)
+            if (rl.orientation == plot::Orientation::vertical && !rl.dash.empty()) {
+                CHECK(std::abs(rl.value) == w.tau_star);
+                ++asymptotes;
+            }
+        CHECK(asymptotes == 2);
+        const auto texts = artists_of<plot::Text>(ax);
+        REQUIRE(texts.size() == 1);
+        CHECK(texts[0]->markup.find("<i>τ</i>* = <i>κ</i>/") == 0);
+        CHECK(*ax.x.max > w.tau_star);
+    }
+}
+
+TEST_CASE("wick_pairs: the spectra fall along (4Ω0/ζ) e^{-ωτ*}", "[report][wick_pairs]") {
+    const auto [e, b] = build(report::test::paper_experiment("wick-pairs"));
+    const auto& spec = std::get<WickPairsSpec>(e.spec);
+    for (std::size_t i = 0; i < spec.rows.size(); ++i) {
+        const WickRegime& r = wick_regime(spec.rows[i].regime);
+        INFO(r.name);
+        const core::WickImage w =
+            core::wick_image(core::backbone_quartic(r.archetype), spec.rows[i].epsilon);
+        const plot::Axes& ax = b.figure.panel(int(i), 2);
+        const auto bars = artists_of<plot::Bars>(ax);
+        REQUIRE(bars.size() == 1);
+        if (!std::isfinite(w.tau_star)) {
+            CHECK(bars[0]->x.size() == 1);  // one line at Ω0
+            CHECK(artists_of<plot::Line>(ax).empty());
+            continue;
+        }
+        REQUIRE(bars[0]->x.size() >= 5);
+        const double A = 4 * w.real.Omega0 / w.real.zeta;
+        int asymptotic = 0;
+        for (std::size_t j = 0; j < bars[0]->x.size(); ++j) {
+            const double omega = bars[0]->x[j];
+            if (omega == 0) continue;  // the DC bar
+            const double line = A * std::exp(-omega * w.tau_star);
+            // cosh(x) = e^x (1 + e^{-2x})/2: the bars meet the line as e^{-2ωτ*} → 0.
+            const double second = std::exp(-2 * omega * w.tau_star);
+            if (second < 1e-8) {
+                CHECK(bars[0]->height[j] / line == Approx(1).epsilon(2e-8));
+                ++asymptotic;
+            }
+        }
+        CHECK(asymptotic >= 2);
+    }
+}
+
+TEST_CASE("wick_pairs: the summary points lie on the diagonal", "[report][wick_pairs]") {
+    const auto [e, b] = build(report::test::paper_experiment("wick-pairs"));
+    const auto& spec = std::get<WickPairsSpec>(e.spec);
+    const plot::Axes& ax = b.figure.panel(6, 1);
+    const auto sets = artists_of<plot::Markers>(ax);
+    REQUIRE(sets.size() == 5);  // every regime with a finite τ*
+    double worst = 0, lo = 1e300, hi = 0;
+    for (const auto* m : sets) {
+        REQUIRE(m->x.size() == std::size_t(spec.sweep));
+        for (std::size_t j = 0; j < m->x.size(); ++j) {
+            worst = std::max(worst, std::abs(m->y[j] - m->x[j]) / m->x[j]);
+            lo = std::min(lo, m->x[j]);
+            hi = std::max(hi, m->x[j]);
+        }
+    }
+    INFO("worst " << worst);
+    CHECK(worst < 1e-6);  // measured: 2.9e-8 (|Q| = 1e8 is 1/(ζ 1e8) short of the pole)
+    CHECK(lo < 1);        // κ ≈ ln(4k)/k → 0 toward the bottom of a (+1,-1) well
+    CHECK(hi > 4);        // κ ≈ ln(4/k) toward the (+1,+1) and (-1,+1) equilibria
+    const auto& sweep = array(b.data, "sweep");
+    CHECK(sweep.size() == 5 * std::size_t(spec.sweep));
+}
+
+TEST_CASE("wick_pairs: the JSON lists τ*, the RK4 escape and the decay rate per row",
+          "[report][wick_pairs]") {
+    const auto [e, b] = build(report::test::paper_experiment("wick-pairs"));
+    const auto& spec = std::get<WickPairsSpec>(e.spec);
+    const quartic::test::ReferenceTable tab("wick/wick_images.csv");
+    const auto& rows = array(b.data, "rows");
+    REQUIRE(rows.size() == spec.rows.size());
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        INFO(spec.rows[i].regime);
+        // The table's τ* and Ω0 τ* at this energy.
+        double ts = 0, decay = 0;
+        for (std::size_t r = 0; r < tab.size(); ++r)
+            if (tab.text(r, "regime") == spec.rows[i].regime &&
+                tab.number(r, "epsilon") == spec.rows[i].epsilon) {
+                ts = tab.text(r, "tau_star") == "inf" ? INFINITY : tab.number(r, "tau_star");
+                decay = tab.text(r, "decay") == "inf" ? INFINITY : tab.number(r, "decay");
+            }
+        REQUIRE(ts > 0);
+        if (std::isinf(ts)) {
+            // Written as null (non-finite: τ* = ∞, no rate from a single line).
+            CHECK(std::isinf(number(rows[i], "tau_star")));
+            CHECK(std::isnan(number(rows[i], "decay_rate")));
+            CHECK(dump(rows[i]).find("\"tau_star\": null") != std::string::npos);
+            continue;
+        }
+        CHECK(number(rows[i], "tau_star") == Approx(ts).epsilon(1e-15));
+        CHECK(number(rows[i], "tau_star_rk4") == Approx(ts).epsilon(1e-4));
+        CHECK(number(rows[i], "decay_rate") == Approx(decay).epsilon(1e-6));
+    }
+    for (const Metric& m : b.metrics) {
+        INFO(m.name << ": " << m.value << " (tolerance " << m.tolerance << ")");
+        CHECK(m.passed());
+    }
+    // Per row: RK4 and escape per image, the decay rate where τ* is finite; the summary.
+    CHECK(b.metrics.size() == 5 * 3 + 4 + 1);
+}
+
+TEST_CASE("wick_pairs: the PNG has the experiment's size and every panel its ink",
+          "[report][wick_pairs][raster]") {
+    const auto [e, b] = build(report::test::paper_experiment("wick-pairs"));
+    const plot::Raster r = report::test::rasterize_checked(e, b.figure);
+    const plot::Style& st = b.figure.style;
+    const plot::FigureLayout layout = plot::compute_layout(b.figure);
+    for (int i = 0; i < 6; ++i) {
+        INFO(i);
+        // The image in its branch colour, the spectrum's bars.
+        CHECK(report::test::count_colour(r, plot::pixel_box(layout, std::size_t(3 * i + 1)),
+                                         i == 4 ? st.cycle[1] : st.cycle[0]) > 100);
+        CHECK(report::test::count_colour(r, plot::pixel_box(layout, std::size_t(3 * i + 2)),
+                                         i == 4 ? st.cycle[1] : st.cycle[0], 0.6) > 50);
+    }
+}

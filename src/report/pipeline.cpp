@@ -7,6 +7,7 @@
 #include "plot/file.hpp"
 #include "plot/markup.hpp"
 #include "plot/render.hpp"
+#include "report/figures/attitude_animation.hpp"
 #include "report/figures/builders.hpp"
 #include "report/style_file.hpp"
 
@@ -117,12 +118,25 @@ std::vector<OutputFile> render_outputs(const Rendered& r, Formats formats) {
             {e.name + ".pdf",
              plot::render_pdf_bytes(r.built.figure, metadata(e.figure.title, e.figure.author))});
     files.push_back({e.name + ".json", figure_json(r)});
+    for (OutputFile& f : animation_outputs(r)) files.push_back(std::move(f));  // attitude
     return files;
 }
 
 void write_files(const std::vector<OutputFile>& files, const std::filesystem::path& dir) {
-    for (const OutputFile& f : files) plot::write_file_atomic((dir / f.name).string(), f.bytes);
+    // The set appears together: every temporary is written before the first rename.
+    std::vector<plot::FileBytes> set;
+    for (const OutputFile& f : files) set.push_back({(dir / f.name).string(), f.bytes});
+    plot::write_files_atomic(set);
 }
+
+OutputDirectories::OutputDirectories(const std::vector<std::filesystem::path>& dirs) {
+    for (const auto& d : dirs) {
+        locks_.emplace_back(d.string());
+        plot::remove_stale_temporaries(d.string());
+    }
+}
+
+void install_interrupt_cleanup() { plot::install_interrupt_cleanup(); }
 
 void write_report_pdf(const std::vector<Rendered>& figures, const std::filesystem::path& file) {
     std::vector<plot::Page> pages{metrics_page(figures)};

@@ -9,17 +9,20 @@
 #include <vector>
 
 #include "report/kinds/archetypes.hpp"
+#include "report/kinds/attitude.hpp"
 #include "report/kinds/flip_timing.hpp"
 #include "report/kinds/harmonic_map.hpp"
 #include "report/kinds/separatrix.hpp"
 #include "report/kinds/spacecraft.hpp"
 #include "report/kinds/validation.hpp"
 #include "report/kinds/wick.hpp"
+#include "report/kinds/wick_pairs.hpp"
 
 namespace quartic::report {
 
-using ExperimentSpec = std::variant<ArchetypesSpec, ValidationSpec, SeparatrixSpec, WickSpec,
-                                    SpacecraftSpec, HarmonicMapSpec, FlipTimingSpec>;
+using ExperimentSpec =
+    std::variant<ArchetypesSpec, ValidationSpec, SeparatrixSpec, WickSpec, SpacecraftSpec,
+                 HarmonicMapSpec, FlipTimingSpec, AttitudeSpec, WickPairsSpec>;
 
 // The names of the kinds, in the order of ExperimentSpec.
 const std::vector<std::string>& kind_names();

@@ -141,6 +141,8 @@ TEST_CASE("every starter loads as its kind and shows each key at its default", "
 }
 
 TEST_CASE("every kind's figure takes the experiment's size, dpi and style", "[registry]") {
+    const quartic::plot::Style paper;
+    const std::string paper_family = paper.font.family;
     for (const auto& name : kind_names()) {
         INFO(name);
         Experiment e = load_experiment(templates_dir / ("starter-" + name + ".yaml"));
@@ -151,6 +153,6 @@ TEST_CASE("every kind's figure takes the experiment's size, dpi and style", "[re
         CHECK(r.built.figure.width_in == 7.25);
         CHECK(r.built.figure.height_in == 3.5);
         CHECK(r.built.figure.dpi == 72);
-        CHECK(r.built.figure.style.font.family == quartic::plot::Style{}.font.family);
+        CHECK(r.built.figure.style.font.family == paper_family);
     }
 }

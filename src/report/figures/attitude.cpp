@@ -1,0 +1,393 @@
+// kind attitude (docs/design.md §2, "Attitude of a torque-free body"): a filmstrip of each
+// torque-free body at N instants t_i = (i + ½) span / N across `periods` periods, one 3D
+// panel per instant with the time under it. Each panel shows the body drawn from its
+// shape's solids rotated by the exact attitude R(t) (Landau & Lifshitz §37, from the
+// spectral ω), its principal axes as arrows in Fig. 2's colours (red, green, blue: major,
+// intermediate, minor), the angular momentum L fixed in space along the inertial Z axis
+// (up on screen), and a faint trail of one axis tip from t = 0; the labels are drawn by
+// Pango at the projected positions. Optionally a row of ω1, ω2, ω3(t) under the
+// filmstrip, the span cut into one piece per panel, with a marker at each panel's time.
+// Near the separatrix the intermediate (green) axis lies along +L and -L on alternate
+// plateaus: the Dzhanibekov flip every half period.
+//
+// The exact attitude is checked against RK4 (Euler's equations with the orientation
+// quaternion, core::rk4_attitude): the angle of R_exactᵀ R_rk4, the metric, and the drift
+// of L in the inertial frame along both paths.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <numeric>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "core/attitude.hpp"
+#include "plot/markup.hpp"
+#include "report/figures/attitude_animation.hpp"
+#include "report/figures/attitude_view.hpp"
+#include "report/figures/builders.hpp"
+#include "report/figures/common.hpp"
+
+namespace quartic::report {
+namespace {
+
+using detail::AttitudeSolution;
+using detail::ViewSettings;
+
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+constexpr double view_aspect = 1.0;
+
+std::string role(int rank) {
+    static const char* name[] = {"major", "intermediate", "minor"};
+    return name[rank - 1];
+}
+
+std::string short_number(double v) {
+    return plot::with_minus_signs(fmt::format("{:.4g}", std::abs(v) < 1e-12 ? 0.0 : v));
+}
+
+// "t = 3T/16" for t = (2i + 1) periods T / (2N) with whole periods, else "t = 0.19T".
+std::string time_text(int i, int n, double periods, bool markup) {
+    const std::string t = markup ? plot::italic("t") : "t", T = markup ? plot::italic("T") : "T";
+    if (periods == std::floor(periods) && periods <= 1000) {
+        long num = (2 * i + 1) * long(periods), den = 2L * n;
+        const long g = std::gcd(num, den);
+        num /= g;
+        den /= g;
+        const std::string head = num == 1 ? T : fmt::format("{}{}", num, T);
+        return den == 1 ? fmt::format("{} = {}", t, head) : fmt::format("{} = {}/{}", t, head, den);
+    }
+    return fmt::format("{} = {:.3g}{}", t, (2 * i + 1) * periods / (2.0 * n), T);
+}
+
+std::string shape_text(const AttitudeBody& b) {
+    switch (b.shape) {
+    case AttitudeShape::moments: return "moments";
+    case AttitudeShape::box: return "box";
+    case AttitudeShape::t_handle: return "T-handle";
+    case AttitudeShape::spacecraft: return "spacecraft";
+    }
+    return "";
+}
+
+// "T-handle, T = 15.54"; the markup puts the period on a line of its own.
+std::string body_title(const AttitudeBody& b, int index, bool markup) {
+    const std::string name =
+        b.label.empty() ? fmt::format("Body {} ({})", index + 1, shape_text(b)) : b.label;
+    const std::string text = markup ? plot::escape_markup(name) : name;
+    return fmt::format("{}{}{} = {}", text, markup ? "\n" : ", ", markup ? plot::italic("T") : "T",
+                       short_number(b.T));
+}
+
+Json vec_json(const core::Vec3& v) { return Json::array({v[0], v[1], v[2]}); }
+
+// The frame instants of a body: the middles of N equal steps of the span.
+std::vector<double> frame_times(const AttitudeSpec& spec, double T) {
+    std::vector<double> t;
+    for (int i = 0; i < spec.frames; ++i) t.push_back((i + 0.5) * spec.periods * T / spec.frames);
+    return t;
+}
+
+// The panel of body b: row 0 its views, row 1 its ω pieces; column i its instant.
+plot::Axes& panel_of(plot::Figure& fig, const AttitudeSpec& spec, int b, int row, int i) {
+    const int rows_per = spec.omega_row ? 2 : 1;
+    return spec.arrangement == AttitudeArrangement::rows ? fig.panel(b * rows_per + row, i)
+                                                         : fig.panel(row, b * spec.frames + i);
+}
+
+// RK4 against the exact attitude over the span.
+struct Check {
+    double dt = 0;
+    std::size_t samples = 0;
+    double max_angle = 0;      // rad, of R_exactᵀ R_rk4
+    double L_drift_exact = 0;  // max |R I ω - |L| e_Z| / |L| along the exact path
+    double L_drift_rk4 = 0;    // the same along RK4
+    double energy_drift = 0;   // RK4: max |E(t) - E(0)| / E(0)
+    double norm_drift = 0;     // RK4: max ||q| - 1|
+};
+
+double inertial_L_drift(const AttitudeSolution& s, const std::vector<double>& times) {
+    const core::Vec3& I = s.body->body.inertia;
+    const double L = s.attitude.angular_momentum();
+    double worst = 0;
+    std::vector<core::Matrix3> R(times.size());
+    s.attitude.rotations(times, R);
+    for (std::size_t k = 0; k < times.size(); ++k) {
+        const core::Vec3 w = s.attitude.body().omega(times[k]);
+        const core::Vec3 Lb{I[0] * w[0], I[1] * w[1], I[2] * w[2]};
+        const core::Vec3 Li = core::multiply(R[k], Lb);
+        worst = std::max(worst, std::hypot(Li[0], Li[1], Li[2] - L) / L);
+    }
+    return worst;
+}
+
+Check check_against_rk4(const AttitudeSolution& s, const AttitudeSpec& spec,
+                        const std::vector<double>& frames, const std::vector<double>& trail) {
+    const AttitudeBody& b = *s.body;
+    const double span = spec.periods * b.T;
+    std::vector<double> t = frames;
+    for (int i = 0; i <= 64; ++i) t.push_back(span * i / 64);
+    t = detail::merged(t, {});
+    Check c;
+    c.dt = spec.dt.value_or(core::default_rk4_step(b.body.inertia, b.omega0));
+    const core::AttitudeTrajectory rk = core::rk4_attitude(b.body.inertia, b.omega0, t, c.dt);
+    c.samples = t.size();
+    const core::Vec3& I = b.body.inertia;
+    const auto energy = [&](const core::Vec3& w) {
+        return (I[0] * w[0] * w[0] + I[1] * w[1] * w[1] + I[2] * w[2] * w[2]) / 2;
+    };
+    const double E0 = energy(b.omega0);
+    for (std::size_t k = 0; k < t.size(); ++k) {
+        c.max_angle =
+            std::max(c.max_angle, core::rotation_angle(s.attitude.rotation(rk.t[k]),
+                                                       core::rotation_matrix(rk.orientation[k])));
+        c.energy_drift = std::max(c.energy_drift, std::abs(energy(rk.omega[k]) - E0) / E0);
+    }
+    c.L_drift_rk4 = rk.momentum_drift;
+    c.norm_drift = rk.norm_drift;
+    std::vector<double> exact = detail::merged(trail, t);
+    c.L_drift_exact = inertial_L_drift(s, exact);
+    return c;
+}
+
+// One panel's piece of the ω row: the span's step around frame i, a marker at t_i.
+void draw_omega_piece(plot::Axes& ax, const AttitudeSolution& s, const AttitudeSpec& spec, int i,
+                      double t_i, double top, const plot::Style& style) {
+    const double step = spec.periods * s.body->T / spec.frames;
+    const double lo = i * step, hi = (i + 1) * step;
+    const int n = std::max(2, spec.samples / spec.frames);
+    std::vector<double> t = core::linear_grid(lo, hi, n);
+    t = detail::merged(t, {t_i});
+    std::array<std::vector<double>, 3> w;
+    for (double x : t) {
+        const core::Vec3 v = s.attitude.body().omega(x);
+        for (int a = 0; a < 3; ++a) w[std::size_t(a)].push_back(v[std::size_t(a)]);
+    }
+    const core::Vec3 wi = s.attitude.body().omega(t_i);
+    for (int r = 1; r <= 3; ++r) {
+        const int a = s.axis_of_rank[std::size_t(r - 1)];
+        auto& line = ax.line(t, w[std::size_t(a)]);
+        line.color = detail::rank_colour(r, style);
+        line.width = 0.9 * style.lines.width;
+        auto& m = ax.markers({t_i}, {wi[std::size_t(a)]});
+        m.color = detail::rank_colour(r, style);
+        m.size = 1.2 * style.lines.marker_size;
+    }
+    ax.hline(0);
+    auto& v = ax.vline(t_i);
+    v.dash = plot::dash::dotted();
+    ax.x.min = lo;
+    ax.x.max = hi;
+    ax.x.margin = 0;
+    ax.x.ticks = {t_i};
+    ax.x.tick_labels_shown = false;
+    ax.y.min = -top;
+    ax.y.max = top;
+    ax.grid = false;
+    ax.legend.show = false;
+    if (i != 0) ax.y.tick_labels_shown = false;
+}
+
+// The largest |ω_i| over the span, from the series on a grid.
+double largest_rate(const AttitudeSolution& s, double span) {
+    double m = 0;
+    for (double t : core::linear_grid(0, span, 512)) {
+        const core::Vec3 w = s.attitude.body().omega(t);
+        m = std::max({m, std::abs(w[0]), std::abs(w[1]), std::abs(w[2])});
+    }
+    return m;
+}
+
+// The legend of the colours, beside the top-right view: the arrows and the ω lines of an
+// axis share its colour.
+void add_legend(plot::Axes& ax, const AttitudeSpec& spec, const plot::Style& style) {
+    for (int r = 1; r <= 3; ++r)
+        ax.line({nan}, {nan}, fmt::format("axis {} ({})", r, role(r))).color =
+            detail::rank_colour(r, style);
+    ax.line({nan}, {nan}, plot::italic("L") + " (fixed in space)").color = style.text;
+    if (spec.trail > 0) {
+        auto& l = ax.line({nan}, {nan}, fmt::format("trail of the axis-{} tip", spec.trail));
+        const plot::Color c = detail::rank_colour(spec.trail, style);  // as the tube: 35% colour
+        l.color = plot::Color{0.35 * c.r + 0.65, 0.35 * c.g + 0.65, 0.35 * c.b + 0.65, 1};
+        l.width = 2.5 * style.lines.width;
+    }
+    ax.legend.show = true;
+    ax.legend.position = plot::LegendPos::outside_right;
+}
+
+Json solids_json(const core::ShapeBody& body) {
+    Json out = Json::array();
+    for (const core::Solid& s : body.solids)
+        out.push_back(Json::object({{"name", s.name},
+                                    {"kind", std::string(core::to_string(s.kind))},
+                                    {"mass", s.mass},
+                                    {"centre", vec_json(s.centre)},
+                                    {"size", vec_json(s.size)}}));
+    return out;
+}
+
+Json shape_json(const AttitudeBody& b) {
+    const auto cylinder = [](const core::CylinderSpec& c) {
+        return Json::object({{"mass", c.mass}, {"radius", c.radius}, {"length", c.length}});
+    };
+    switch (b.shape) {
+    case AttitudeShape::moments:
+        return Json::object({{"drawn_as", "the uniform box of unit mass with these moments"}});
+    case AttitudeShape::box: return Json::object({{"box", vec_json(b.box)}, {"mass", b.mass}});
+    case AttitudeShape::t_handle:
+        return Json::object({{"handle", cylinder(b.handle)}, {"shaft", cylinder(b.shaft)}});
+    case AttitudeShape::spacecraft:
+        return Json::object(
+            {{"bus", Json::object({{"mass", b.bus.mass}, {"size", vec_json(b.bus.size)}})},
+             {"panels", Json::object({{"mass", b.panels.mass},
+                                      {"width", b.panels.width},
+                                      {"length", b.panels.length},
+                                      {"thickness", b.panels.thickness},
+                                      {"offset", b.panels.offset},
+                                      {"axis", b.panels.axis + 1}})}});
+    }
+    return Json();
+}
+
+Json frame_json(const AttitudeSolution& s, double t, double T, const core::Matrix3& R) {
+    Json axes = Json::array(), along = Json::array();
+    for (int r = 1; r <= 3; ++r) {
+        const int a = s.axis_of_rank[std::size_t(r - 1)];
+        axes.push_back(
+            Json::array({R[0][std::size_t(a)], R[1][std::size_t(a)], R[2][std::size_t(a)]}));
+        along.push_back(R[2][std::size_t(a)]);
+    }
+    return Json::object({{"t", t},
+                         {"t_over_T", t / T},
+                         {"omega", vec_json(s.attitude.body().omega(t))},
+                         {"axes", std::move(axes)},
+                         {"along_L", std::move(along)}});
+}
+
+Json body_json(const AttitudeSolution& s, const Check& c, Json frames) {
+    const AttitudeBody& b = *s.body;
+    const core::TorqueFreeBody& body = s.attitude.body();
+    Json principal = Json::array();
+    for (int a = 0; a < 3; ++a) principal.push_back(s.rank[std::size_t(a)]);
+    return Json::object({{"label", b.label},
+                         {"shape", std::string(to_string(b.shape))},
+                         {"parameters", shape_json(b)},
+                         {"mass", b.body.mass},
+                         {"moments", vec_json(b.body.inertia)},
+                         {"principal", std::move(principal)},
+                         {"solids", solids_json(b.body)},
+                         {"omega0", vec_json(b.omega0)},
+                         {"E", body.E()},
+                         {"L", s.attitude.angular_momentum()},
+                         {"C1", body.C1()},
+                         {"C3", body.C3()},
+                         {"T", b.T},
+                         {"Omega0", body.Omega0()},
+                         {"branch", std::string(core::to_string(b.branch))},
+                         {"symmetric_top", b.symmetric_top},
+                         {"reference_axis", s.attitude.reference_axis()},
+                         {"L_drift_exact", c.L_drift_exact},
+                         {"L_drift_rk4", c.L_drift_rk4},
+                         {"rk4", Json::object({{"dt", c.dt},
+                                               {"samples", c.samples},
+                                               {"max_angle", c.max_angle},
+                                               {"energy_drift", c.energy_drift},
+                                               {"norm_drift", c.norm_drift}})},
+                         {"frames", std::move(frames)}});
+}
+
+Json camera_json(const ViewSettings& v) {
+    const render3d::Camera& c = v.camera;
+    return Json::object({{"azimuth", v.azimuth},
+                         {"elevation", v.elevation},
+                         {"fov_y_degrees", c.fov_y_degrees},
+                         {"eye", Json::array({c.eye.x, c.eye.y, c.eye.z})},
+                         {"target", Json::array({c.target.x, c.target.y, c.target.z})},
+                         {"aspect", v.aspect}});
+}
+
+}  // namespace
+
+BuiltFigure build_figure(const Experiment& e, const AttitudeSpec& spec, const plot::Style& style) {
+    const int nb = int(spec.bodies.size()), n = spec.frames, rows_per = spec.omega_row ? 2 : 1;
+    const bool by_rows = spec.arrangement == AttitudeArrangement::rows;
+    const int rows = by_rows ? nb * rows_per : rows_per, cols = by_rows ? n : nb * n;
+    BuiltFigure out;
+    out.figure = detail::make_figure(e, style, rows, cols, rows * cols);
+    Json bodies = Json::array();
+    Json cameras = Json::array();
+    for (int b = 0; b < nb; ++b) {
+        const AttitudeBody& body = spec.bodies[std::size_t(b)];
+        const AttitudeSolution s(body);
+        const double span = spec.periods * body.T;
+        const std::vector<double> t = frame_times(spec, body.T);
+        std::vector<core::Matrix3> R(t.size());
+        s.attitude.rotations(t, R);
+        ViewSettings view{spec.azimuth, spec.elevation, spec.trail, view_aspect, {}};
+        view.camera = detail::fit_camera(s, view, span, R);
+        // The trail from t = 0 to the last panel; each panel takes its start up to t_i.
+        const std::vector<double> trail_t = detail::trail_times(s, t.back());
+        const std::vector<render3d::Vec3> path = spec.trail > 0
+                                                     ? detail::tip_path(s, spec.trail, trail_t)
+                                                     : std::vector<render3d::Vec3>{};
+        const double top = 1.12 * std::max(largest_rate(s, span), 1e-300);
+        Json frames = Json::array();
+        for (int i = 0; i < n; ++i) {
+            const core::Matrix3& Ri = R[std::size_t(i)];
+            std::vector<render3d::Vec3> trail;
+            if (spec.trail > 0) {
+                for (std::size_t k = 0; k < trail_t.size() && trail_t[k] < t[std::size_t(i)]; ++k)
+                    trail.push_back(path[k]);
+                trail.push_back(s.tip(Ri, spec.trail));
+            }
+            auto scene = std::make_shared<const render3d::Scene>(
+                detail::attitude_scene(s, Ri, trail, view, style));
+            plot::Axes& ax = panel_of(out.figure, spec, b, 0, i);
+            detail::draw_view(ax, std::move(scene), detail::view_labels(s, Ri, view, style),
+                              view_aspect, style);
+            ax.x.label = time_text(i, n, spec.periods, true);
+            if (i == 0) ax.y.label = body_title(body, b, true);
+            if (spec.omega_row) {
+                plot::Axes& w = panel_of(out.figure, spec, b, 1, i);
+                draw_omega_piece(w, s, spec, i, t[std::size_t(i)], top, style);
+                if (i == 0) w.y.label = plot::italic("ω");
+            }
+            frames.push_back(frame_json(s, t[std::size_t(i)], body.T, Ri));
+        }
+        const Check c = check_against_rk4(s, spec, t, trail_t);
+        const std::string name = body_title(body, b, false);
+        out.metrics.push_back({name + ": exact vs RK4 attitude, angle of R_exactᵀ R_rk4 (rad)",
+                               c.max_angle, e.figure.tolerance, c.energy_drift});
+        bodies.push_back(body_json(s, c, std::move(frames)));
+        cameras.push_back(camera_json(view));
+    }
+    add_legend(panel_of(out.figure, spec, by_rows ? 0 : nb - 1, 0, n - 1), spec, style);
+    Json animation = Json();
+    if (!spec.animation.empty()) {
+        Json files = Json::array();
+        for (AnimationFormat f : spec.animation)
+            files.push_back(Json::object({{"name", e.name + "." + std::string(to_string(f))},
+                                          {"format", std::string(to_string(f))},
+                                          {"frames", spec.animation_frames},
+                                          {"fps", spec.animation_fps},
+                                          {"width", spec.animation_width},
+                                          {"height", spec.animation_height}}));
+        animation = Json::object({{"periods", spec.animation_periods},
+                                  {"written", detail::animation_encoders_available()},
+                                  {"files", std::move(files)}});
+    }
+    out.data = Json::object({{"frames", spec.frames},
+                             {"periods", spec.periods},
+                             {"frame_times", "t_i = (i + 1/2) periods T / frames"},
+                             {"trail", spec.trail},
+                             {"omega_row", spec.omega_row},
+                             {"arrangement", std::string(to_string(spec.arrangement))},
+                             {"tolerance", e.figure.tolerance},
+                             {"cameras", std::move(cameras)},
+                             {"bodies", std::move(bodies)},
+                             {"animation", std::move(animation)}});
+    return out;
+}
+
+}  // namespace quartic::report

@@ -1,0 +1,318 @@
+// The 3D view of a torque-free body for the attitude kind (attitude_view.hpp).
+#include "report/figures/attitude_view.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <span>
+#include <utility>
+
+#include <fmt/format.h>
+
+#include "plot/markup.hpp"
+#include "plot/raster.hpp"
+#include "render3d/renderer.hpp"
+#include "render3d/shapes.hpp"
+#include "render3d/transform.hpp"
+#include "render3d/tube.hpp"
+
+namespace quartic::report::detail {
+namespace {
+
+constexpr double fov_degrees = 28;
+// How far beyond an arrow tip its label goes, in view radii.
+constexpr double label_gap = 0.085;
+
+render3d::Vec3 vec(const core::Vec3& v) { return {v[0], v[1], v[2]}; }
+
+render3d::Mat3 mat(const core::Matrix3& R) {
+    render3d::Mat3 m;
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) m(r, c) = R[std::size_t(r)][std::size_t(c)];
+    return m;
+}
+
+render3d::Rgba rgba(const plot::Color& c, double alpha = 1) { return {c.r, c.g, c.b, alpha}; }
+
+render3d::Vec3 unit_axis(int axis) {
+    return {axis == 0 ? 1.0 : 0.0, axis == 1 ? 1.0 : 0.0, axis == 2 ? 1.0 : 0.0};
+}
+
+// The edges drawn: a flat plate (a zero edge of the equivalent box, I_i = I_j + I_k) gets
+// a thickness of 3% of its largest edge so that it shows.
+core::Vec3 drawn_size(const core::Solid& s) {
+    const double largest = std::max({s.size[0], s.size[1], s.size[2]});
+    core::Vec3 d = s.size;
+    for (double& e : d) e = std::max(e, 0.03 * largest);
+    return d;
+}
+
+// The colour of a part: metals for the T-handle, gold foil and dark cells for the
+// spacecraft, a neutral tone for a box.
+render3d::Material solid_material(const core::Solid& s) {
+    render3d::Material m;
+    m.specular = 0.35;
+    if (s.name == "handle")
+        m.color = render3d::rgba(0xa9b1ba);
+    else if (s.name == "shaft")
+        m.color = render3d::rgba(0xc9a24e);
+    else if (s.name == "bus")
+        m.color = render3d::rgba(0xd2ad52);
+    else if (s.name.rfind("panel", 0) == 0) {
+        m.color = render3d::rgba(0x2c4c86);
+        m.specular = 0.6;
+    } else
+        m.color = render3d::rgba(0xc4bcae);
+    return m;
+}
+
+render3d::Mesh solid_mesh(const core::Solid& s) {
+    const core::Vec3 d = drawn_size(s);
+    if (s.kind == core::SolidKind::cylinder) {
+        const render3d::Mesh c = render3d::cylinder(s.radius, s.length, 40);
+        const render3d::Mat3 r = render3d::rotation_between({0, 0, 1}, unit_axis(s.axis));
+        return render3d::transformed(c, render3d::trs(vec(s.centre), r));
+    }
+    return render3d::transformed(render3d::box(vec(d)), render3d::translation(vec(s.centre)));
+}
+
+}  // namespace
+
+plot::Color rank_colour(int rank, const plot::Style& style) {
+    return rank == 1 ? style.cycle[1] : rank == 2 ? style.cycle[2] : style.cycle[0];
+}
+
+AttitudeSolution::AttitudeSolution(const AttitudeBody& b)
+    : body(&b), attitude(b.body.inertia, b.omega0) {
+    for (int i = 0; i < 3; ++i) {
+        rank[std::size_t(i)] = attitude.body().axes()[std::size_t(i)].principal;
+        axis_of_rank[std::size_t(rank[std::size_t(i)] - 1)] = i;
+    }
+    core::Vec3 half{};
+    for (const core::Solid& s : b.body.solids) {
+        const core::Vec3 d = drawn_size(s);
+        double r2 = 0;
+        for (int i = 0; i < 3; ++i) {
+            const double h = std::abs(s.centre[std::size_t(i)]) + d[std::size_t(i)] / 2;
+            half[std::size_t(i)] = std::max(half[std::size_t(i)], h);
+            r2 += h * h;
+        }
+        radius = std::max(radius, std::sqrt(r2));
+    }
+    double longest = 0;
+    for (int i = 0; i < 3; ++i) {
+        arrow_length[std::size_t(i)] = half[std::size_t(i)] + 0.4 * radius;
+        longest = std::max(longest, arrow_length[std::size_t(i)]);
+    }
+    L_length = longest + 0.3 * radius;
+    view_radius = 1.1 * L_length;
+    const auto& I = b.body.inertia;
+    max_rate = std::sqrt(2 * attitude.body().E() / std::min({I[0], I[1], I[2]}));
+}
+
+render3d::Vec3 AttitudeSolution::tip(const core::Matrix3& R, int r) const {
+    const int a = axis_of_rank[std::size_t(r - 1)];
+    const double len = arrow_length[std::size_t(a)];
+    return {R[0][std::size_t(a)] * len, R[1][std::size_t(a)] * len, R[2][std::size_t(a)] * len};
+}
+
+namespace {
+
+// The points a view must show under R: the corners of every solid's box, the arrow tips,
+// L's tip and where their labels go.
+void drawn_points(const AttitudeSolution& s, const core::Matrix3& R,
+                  std::vector<render3d::Vec3>& out) {
+    const render3d::Mat3 m = mat(R);
+    for (const core::Solid& solid : s.body->body.solids) {
+        const core::Vec3 d = drawn_size(solid);
+        for (int c = 0; c < 8; ++c) {
+            const render3d::Vec3 corner{solid.centre[0] + ((c & 1) ? 0.5 : -0.5) * d[0],
+                                        solid.centre[1] + ((c & 2) ? 0.5 : -0.5) * d[1],
+                                        solid.centre[2] + ((c & 4) ? 0.5 : -0.5) * d[2]};
+            out.push_back(m * corner);
+        }
+    }
+    const double gap = label_gap * s.view_radius;
+    for (int r = 1; r <= 3; ++r) {
+        const render3d::Vec3 t = s.tip(R, r);
+        out.push_back(t + render3d::normalize(t) * gap);
+    }
+    out.push_back({0, 0, s.L_length + gap});
+}
+
+}  // namespace
+
+render3d::Camera fit_camera(const AttitudeSolution& s, const ViewSettings& v, double span,
+                            const std::vector<core::Matrix3>& extra) {
+    std::vector<double> t;
+    for (int i = 0; i <= 96; ++i) t.push_back(span * i / 96);
+    std::vector<core::Matrix3> R(t.size());
+    s.attitude.rotations(t, R);
+    R.insert(R.end(), extra.begin(), extra.end());
+    std::vector<render3d::Vec3> points;
+    for (const core::Matrix3& r : R) drawn_points(s, r, points);
+    // The camera's frame: forward f from the eye to the target, right u, up w.
+    const double az = v.azimuth * std::numbers::pi / 180, el = v.elevation * std::numbers::pi / 180;
+    const render3d::Vec3 back{std::cos(el) * std::cos(az), std::cos(el) * std::sin(az),
+                              std::sin(el)};
+    const render3d::Vec3 f = -back;
+    const render3d::Vec3 u = render3d::normalize(render3d::cross(f, {0, 0, 1}));
+    const render3d::Vec3 w = render3d::cross(u, f);
+    const double ty = std::tan(fov_degrees / 2 * std::numbers::pi / 180) * 0.95;
+    const double tx = ty * v.aspect;
+    // Aim at the middle of the points' extent across and up the view, then back off until
+    // every point is inside: x / (d - depth) <= tx, y / (d - depth) <= ty.
+    double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+    for (const auto& p : points) {
+        x0 = std::min(x0, render3d::dot(p, u));
+        x1 = std::max(x1, render3d::dot(p, u));
+        y0 = std::min(y0, render3d::dot(p, w));
+        y1 = std::max(y1, render3d::dot(p, w));
+    }
+    const render3d::Vec3 target = u * ((x0 + x1) / 2) + w * ((y0 + y1) / 2);
+    double d = 0;
+    for (const auto& p : points) {
+        const render3d::Vec3 q = p - target;
+        const double depth = render3d::dot(q, f);  // towards the far side
+        d = std::max({d, depth + std::abs(render3d::dot(q, u)) / tx,
+                      depth + std::abs(render3d::dot(q, w)) / ty});
+    }
+    render3d::Camera c = render3d::orbit_camera(target, d, v.azimuth, v.elevation);
+    c.fov_y_degrees = fov_degrees;
+    c.z_near = std::max(d - 2 * s.view_radius, 1e-3 * d);
+    c.z_far = d + 2 * s.view_radius;
+    return c;
+}
+
+std::vector<double> trail_times(const AttitudeSolution& s, double t_end) {
+    const double turn = t_end * s.max_rate;
+    const int n = std::clamp(int(std::ceil(turn / 0.06)) + 1, 2, 2000);
+    std::vector<double> t(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) t[std::size_t(i)] = t_end * i / (n - 1);
+    t.back() = t_end;
+    return t;
+}
+
+std::vector<render3d::Vec3> tip_path(const AttitudeSolution& s, int rank,
+                                     const std::vector<double>& times) {
+    std::vector<core::Matrix3> R(times.size());
+    s.attitude.rotations(times, R);
+    std::vector<render3d::Vec3> path;
+    path.reserve(times.size());
+    for (const core::Matrix3& r : R) path.push_back(s.tip(r, rank));
+    return path;
+}
+
+render3d::Scene attitude_scene(const AttitudeSolution& s, const core::Matrix3& R,
+                               const std::vector<render3d::Vec3>& trail, const ViewSettings& v,
+                               const plot::Style& style) {
+    render3d::Scene scene;
+    scene.camera = v.camera;
+    scene.background = render3d::transparent;
+    scene.ambient = {0.3, 0.3, 0.3};
+    const render3d::Mat4 place = render3d::affine(mat(R));
+    for (const core::Solid& solid : s.body->body.solids)
+        scene.add(solid_mesh(solid), place, solid_material(solid));
+    const double vr = s.view_radius;
+    render3d::ArrowStyle axis_style{0.016 * vr, 0.042 * vr, 0.13 * vr, 32};
+    for (int r = 1; r <= 3; ++r) {
+        render3d::Material m;
+        m.color = rgba(rank_colour(r, style));
+        m.specular = 0.3;
+        scene.add(render3d::arrow({0, 0, 0}, s.tip(R, r), axis_style), {}, m);
+    }
+    render3d::ArrowStyle L_style{0.011 * vr, 0.036 * vr, 0.12 * vr, 32};
+    render3d::Material Lm;
+    Lm.color = rgba(style.text);
+    Lm.specular = 0.2;
+    scene.add(render3d::arrow({0, 0, 0}, {0, 0, s.L_length}, L_style), {}, Lm);
+    // A tip that stays put (a steady spin) leaves no trail.
+    const bool moves = std::any_of(trail.begin(), trail.end(), [&](const render3d::Vec3& p) {
+        return render3d::length(p - trail.front()) > 1e-6 * vr;
+    });
+    if (v.trail > 0 && trail.size() >= 2 && moves) {
+        // Faint: the axis colour mixed 35:65 with white, opaque (a translucent tube of
+        // many overlapping loops cost most of an animation frame's rendering).
+        const plot::Color c = rank_colour(v.trail, style);
+        render3d::Material m;
+        m.color = {0.35 * c.r + 0.65, 0.35 * c.g + 0.65, 0.35 * c.b + 0.65, 1};
+        m.specular = 0;
+        scene.add(render3d::tube(trail, 0.006 * vr, 6, true), {}, m);
+    }
+    return scene;
+}
+
+std::vector<ViewLabel> view_labels(const AttitudeSolution& s, const core::Matrix3& R,
+                                   const ViewSettings& v, const plot::Style& style) {
+    const double H = 1000, W = H * v.aspect;
+    const double gap = label_gap * s.view_radius, clear = 0.08 * H, step = 0.07 * H;
+    std::vector<ViewLabel> out;
+    std::vector<std::pair<double, double>> placed;  // pixels of the W x H reference image
+    // The first of the candidate positions (pixels) inside the view and clear of every
+    // label placed; none: the label is left out.
+    const auto at = [&](render3d::Vec3 p) {
+        const render3d::ImagePoint i = render3d::project(v.camera, int(W), int(H), p);
+        return std::pair<double, double>{i.x, i.y};
+    };
+    // L's shaft, vertical on screen: an axis label is kept off it.
+    const auto centre = at({0, 0, 0}), top = at({0, 0, s.L_length});
+    const auto on_L = [&](double x, double y) {
+        return std::abs(x - centre.first) < 0.045 * W && y > top.second - 0.03 * H &&
+               y < centre.second;
+    };
+    const auto place = [&](const std::vector<std::pair<double, double>>& candidates,
+                           std::string markup, plot::Color colour) {
+        for (const auto& [x, y] : candidates) {
+            if (x < 0.05 * W || x > 0.95 * W || y < 0.05 * H || y > 0.95 * H) continue;
+            if (!placed.empty() && on_L(x, y)) continue;  // the first label is L's own
+            const bool free = std::none_of(placed.begin(), placed.end(), [&](const auto& p) {
+                return std::hypot(p.first - x, p.second - y) < clear;
+            });
+            if (!free) continue;
+            placed.emplace_back(x, y);
+            out.push_back({std::move(markup), colour, x / W, 1 - y / H});
+            return;
+        }
+    };
+    // L beside its arrow head, right or left of it.
+    const auto head = at({0, 0, s.L_length - 0.06 * s.view_radius});
+    place({{head.first + step * 0.75, head.second}, {head.first - step * 0.75, head.second}},
+          "<b><i>L</i></b>", style.text);
+    for (int r = 1; r <= 3; ++r) {
+        const render3d::Vec3 t = s.tip(R, r);
+        const auto beyond = at(t + render3d::normalize(t) * gap), tip = at(t);
+        place({beyond,
+               {tip.first + step, tip.second},
+               {tip.first - step, tip.second},
+               {tip.first, tip.second - step},
+               {tip.first, tip.second + step}},
+              fmt::format("<b>{}</b>", r), rank_colour(r, style));
+    }
+    return out;
+}
+
+void draw_view(plot::Axes& ax, std::shared_ptr<const render3d::Scene> scene,
+               const std::vector<ViewLabel>& labels, double aspect, const plot::Style& style) {
+    ax.image_source([scene](int w, int h) {
+        render3d::RenderOptions o;
+        o.width = w;
+        o.height = h;
+        o.samples = 4;
+        const render3d::Image img = render3d::render(*scene, o);
+        return plot::raster_from_gl_rgba(img.rgba, img.width, img.height);
+    });
+    ax.box_aspect = aspect;
+    ax.decorations = false;
+    ax.grid = false;
+    ax.legend.show = false;
+    ax.background = plot::rgb(0xf1f3f6);
+    for (const ViewLabel& l : labels) {
+        plot::Text& t = ax.text(l.x, l.y, l.markup, plot::Coords::axes);
+        t.halign = plot::HAlign::center;
+        t.valign = plot::VAlign::center;
+        t.color = l.color;
+        t.size = style.font.annotation;
+    }
+}
+
+}  // namespace quartic::report::detail

@@ -1,0 +1,93 @@
+#pragma once
+// The 3D view of one torque-free body (kind attitude), shared by the filmstrip
+// (figures/attitude.cpp) and the animation frames (attitude_animation.hpp): the body drawn
+// from its shape's solids, rotated by the exact attitude R(t) (core/attitude.hpp), its
+// principal axes as arrows in the colours of Fig. 2 (red, green, blue for the major,
+// intermediate and minor axis), the angular momentum L along the inertial Z axis (fixed
+// in space: up on screen), a faint tube along the path of one axis tip, and the labels
+// of the arrows drawn by the plot layer with Pango at the positions render3d::project
+// gives. Internal to the attitude builders.
+//
+//   const AttitudeSolution s(body, spec);
+//   draw_view(ax, s, t, settings, style);  // an ImageSource panel with its labels
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/attitude.hpp"
+#include "plot/figure.hpp"
+#include "render3d/camera.hpp"
+#include "render3d/scene.hpp"
+#include "report/kinds/attitude.hpp"
+
+namespace quartic::report::detail {
+
+// A body solved for drawing: its exact attitude and the sizes of what is drawn.
+struct AttitudeSolution {
+    explicit AttitudeSolution(const AttitudeBody& b);
+
+    const AttitudeBody* body;
+    core::TorqueFreeAttitude attitude;
+    std::array<int, 3> rank{};          // principal rank (1 major .. 3 minor) of body axis 0..2
+    std::array<int, 3> axis_of_rank{};  // body axis (0..2) of ranks 1, 2, 3
+    double radius = 0;  // of the smallest sphere about the centre holding the solids
+    std::array<double, 3> arrow_length{};  // per body axis: its half extent plus 0.4 radius
+    double L_length = 0;                   // longer than every axis arrow
+    double view_radius = 0;                // what the camera frames: arrows and labels
+    double max_rate = 0;                   // an upper bound of |ω(t)|: sqrt(2E / I_min)
+
+    // The arrow tip of principal axis `rank` (1..3) in the inertial frame under R.
+    render3d::Vec3 tip(const core::Matrix3& R, int rank) const;
+};
+
+struct ViewSettings {
+    double azimuth = 35, elevation = 20;  // degrees
+    int trail = 3;                        // principal axis; 0: none
+    double aspect = 1;                    // width / height of the view
+    render3d::Camera camera;              // fit_camera's, the same for every view of a body
+};
+
+// The camera of every view of a body over [0, span]: from the azimuth and elevation, L
+// up on screen, at the distance and aim that fit everything drawn (the solids, the
+// arrows, L and the labels) at 97 instants of the span and at `extra` rotations into the
+// view with a 5% margin, the centre of mass near the middle. Perspective, 28° vertical.
+render3d::Camera fit_camera(const AttitudeSolution& s, const ViewSettings& v, double span,
+                            const std::vector<core::Matrix3>& extra = {});
+
+// Times for the trail from 0 to t_end: steps short enough that a tip turns at most
+// 0.06 rad between points, at most 2000 of them, t_end the last.
+std::vector<double> trail_times(const AttitudeSolution& s, double t_end);
+
+// The scene at rotation R with the trail through `trail` (inertial points, possibly
+// empty).
+render3d::Scene attitude_scene(const AttitudeSolution& s, const core::Matrix3& R,
+                               const std::vector<render3d::Vec3>& trail, const ViewSettings& v,
+                               const plot::Style& style);
+
+// The colours of Fig. 2: principal rank 1, 2, 3 -> red, green, blue of the style's cycle
+// (as the spacecraft figure); L in the style's text colour.
+plot::Color rank_colour(int rank, const plot::Style& style);
+
+// A label drawn over a view: markup at axes fractions (0, 0 lower left to 1, 1 upper
+// right of the view).
+struct ViewLabel {
+    std::string markup;
+    plot::Color color;
+    double x = 0, y = 0;
+};
+// "L" beyond L's tip, then "1", "2", "3" beyond the axis tips, a label left out where it
+// would overlap one already placed; all kept inside the view.
+std::vector<ViewLabel> view_labels(const AttitudeSolution& s, const core::Matrix3& R,
+                                   const ViewSettings& v, const plot::Style& style);
+
+// A view in an axes: an ImageSource rendering the scene at the pixel size asked (4x
+// MSAA), box_aspect, no decorations, the labels as Text artists in axes coordinates.
+void draw_view(plot::Axes& ax, std::shared_ptr<const render3d::Scene> scene,
+               const std::vector<ViewLabel>& labels, double aspect, const plot::Style& style);
+
+// The trail of principal axis `rank` at the given times (inertial tip positions).
+std::vector<render3d::Vec3> tip_path(const AttitudeSolution& s, int rank,
+                                     const std::vector<double>& times);
+
+}  // namespace quartic::report::detail

@@ -1,0 +1,7 @@
+# expect: 6:22: expected 'mass' of the panels to be a positive number, got -20
+kind: attitude
+bodies:
+  - spacecraft:
+      bus: {mass: 500, size: [1.2, 1.5, 1.8]}
+      panels: {mass: -20, width: 1, length: 4, thickness: 0.03, offset: 3}
+    omega: [0.5, 0.03, 0.05]

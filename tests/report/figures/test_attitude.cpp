@@ -1,0 +1,370 @@
+// kind attitude: the filmstrip model (panels, colours, labels, the ω row), its JSON
+// against references the builder did not produce (the T-handle's moments in closed form
+// from L&L §32, the period from Boost's K, the orientation from an RK4 integration of
+// Euler's equations with the quaternion, the equivalent box's moments), the pixels of a
+// rendered 3D panel, reruns byte for byte, and the animation frames.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "core/attitude.hpp"
+#include "figure_checks.hpp"
+#include "render3d/camera.hpp"
+#include "report/figures/attitude_animation.hpp"
+#include "report/json.hpp"
+#include "report/pipeline.hpp"
+#include "spacecraft_checks.hpp"
+
+using namespace quartic;
+using namespace quartic::report;
+using report::test::artists_of;
+using report::test::items;
+using report::test::member;
+using report::test::number;
+using report::test::text;
+
+namespace {
+
+const plot::Style paper_style;
+const plot::Color red = paper_style.cycle[1], green = paper_style.cycle[2],
+                  blue = paper_style.cycle[0];
+
+// Dzhanibekov's wing nut spun about its handle (x), the intermediate axis: 2.3e-5 from
+// the separatrix (1 - C3/C1), T = 15.54.
+const std::string flip = R"yaml(kind: attitude
+size: [12, 4]
+frames: 8
+bodies:
+  - label: wing nut
+    t_handle:
+      handle: {mass: 0.1, radius: 0.01, length: 0.1}
+      shaft: {mass: 0.1, radius: 0.01, length: 0.06}
+    omega: [5, 0.01, 0.01]
+)yaml";
+
+std::vector<double> numbers_of(const Json& j) {
+    std::vector<double> v;
+    for (const Json& x : items(j)) v.push_back(number(x));
+    return v;
+}
+
+// The 3D panels of row 0 (rows arrangement, one body).
+std::vector<const plot::Axes*> views(const BuiltFigure& b) {
+    std::vector<const plot::Axes*> v;
+    for (int c = 0; c < b.figure.cols; ++c) v.push_back(&b.figure.panel(0, c));
+    return v;
+}
+
+// The Text artist of a view with that markup (nullptr if none).
+const plot::Text* label(const plot::Axes& ax, const std::string& markup) {
+    for (const auto* t : artists_of<plot::Text>(ax))
+        if (t->markup == markup) return t;
+    return nullptr;
+}
+
+// The T-handle's moments about its centre of mass, from L&L §32 by hand: handle (m, r,
+// ℓ) along x centred at z = 0, shaft (M, R, L) along z from z = r to r + L.
+core::Vec3 t_handle_moments(double m, double r, double l, double M, double R, double L) {
+    const double zs = r + L / 2, zc = M * zs / (m + M);  // the centre of mass on z
+    const double dh = zc, ds = zs - zc;                  // distances of the parts' centres
+    const double Ix = m * r * r / 2 + m * dh * dh + M * (3 * R * R + L * L) / 12 + M * ds * ds;
+    const double Iy =
+        m * (3 * r * r + l * l) / 12 + m * dh * dh + M * (3 * R * R + L * L) / 12 + M * ds * ds;
+    const double Iz = m * (3 * r * r + l * l) / 12 + M * R * R / 2;
+    return {Ix, Iy, Iz};
+}
+
+}  // namespace
+
+TEST_CASE("attitude: one 3D panel per instant, the time under each, the ω row below",
+          "[report][attitude]") {
+    report::test::TempDir dir;
+    const auto [e, b] = report::test::build(report::test::experiment_from_text(dir, "flip", flip));
+    const auto& spec = std::get<AttitudeSpec>(e.spec);
+    REQUIRE(b.figure.rows == 2);
+    REQUIRE(b.figure.cols == spec.frames);
+    const double T = spec.bodies[0].T;
+    const auto& frames = items(member(items(member(b.data, "bodies"))[0], "frames"));
+    REQUIRE(int(frames.size()) == spec.frames);
+    const std::vector<std::string> fractions{"<i>T</i>/16",   "3<i>T</i>/16", "5<i>T</i>/16",
+                                             "7<i>T</i>/16",  "9<i>T</i>/16", "11<i>T</i>/16",
+                                             "13<i>T</i>/16", "15<i>T</i>/16"};
+    for (int i = 0; i < spec.frames; ++i) {
+        INFO("panel " << i);
+        const plot::Axes& ax = b.figure.panel(0, i);
+        CHECK(artists_of<plot::ImageSource>(ax).size() == 1);
+        CHECK(ax.box_aspect.has_value());
+        CHECK_FALSE(ax.decorations);
+        // the time under each view
+        CHECK(ax.x.label == "<i>t</i> = " + fractions[std::size_t(i)]);
+        CHECK(number(frames[std::size_t(i)], "t") == Approx((2 * i + 1) * T / 16).epsilon(1e-15));
+        // the ω row: one piece of the span per panel, three lines, a marker at t_i
+        const plot::Axes& w = b.figure.panel(1, i);
+        const auto lines = artists_of<plot::Line>(w);
+        REQUIRE(lines.size() == 3);
+        CHECK(lines[0]->x.front() == Approx(i * T / 8).margin(1e-12));
+        CHECK(lines[0]->x.back() == Approx((i + 1) * T / 8).margin(1e-12));
+        CHECK(artists_of<plot::Markers>(w).size() == 3);
+        CHECK(artists_of<plot::Markers>(w)[0]->x[0] == number(frames[std::size_t(i)], "t"));
+    }
+    CHECK(b.figure.panel(0, 0).y.label.find("wing nut") == 0);
+}
+
+TEST_CASE("attitude: axes in the colours of Fig. 2, L labelled at one place in every panel",
+          "[report][attitude]") {
+    report::test::TempDir dir;
+    const auto [e, b] = report::test::build(report::test::experiment_from_text(dir, "flip", flip));
+    // The legend: axis 1, 2, 3 in red, green, blue (the spacecraft figure's colours).
+    const plot::Axes& last = *views(b).back();
+    const auto legend = artists_of<plot::Line>(last);
+    REQUIRE(legend.size() >= 4);
+    CHECK(legend[0]->label.find("axis 1 (major)") == 0);
+    CHECK(legend[0]->color == red);
+    CHECK(legend[1]->label.find("axis 2 (intermediate)") == 0);
+    CHECK(legend[1]->color == green);
+    CHECK(legend[2]->label.find("axis 3 (minor)") == 0);
+    CHECK(legend[2]->color == blue);
+    const plot::Text* L0 = label(*views(b).front(), "<b><i>L</i></b>");
+    REQUIRE(L0 != nullptr);
+    for (const plot::Axes* ax : views(b)) {
+        // the labels of the arrows that are shown carry their axis's colour
+        for (const auto& [name, colour] : {std::pair{"<b>1</b>", red}, std::pair{"<b>2</b>", green},
+                                           std::pair{"<b>3</b>", blue}})
+            if (const plot::Text* t = label(*ax, name)) CHECK(t->color == colour);
+        // L does not move: its label sits at the same place of every view
+        const plot::Text* L = label(*ax, "<b><i>L</i></b>");
+        REQUIRE(L != nullptr);
+        CHECK(L->x == L0->x);
+        CHECK(L->y == L0->y);
+        // every label inside the view
+        for (const auto* t : artists_of<plot::Text>(*ax)) {
+            CHECK(t->coords == plot::Coords::axes);
+            CHECK(t->x > 0.03);
+            CHECK(t->x < 0.97);
+            CHECK(t->y > 0.03);
+            CHECK(t->y < 0.97);
+        }
+    }
+    // ... and the (green) ω row line of axis 2 is the handle's ω1
+    const auto lines = artists_of<plot::Line>(b.figure.panel(1, 0));
+    CHECK(lines[1]->color == green);
+}
+
+TEST_CASE("attitude: the T-handle's moments, period and flip against independent references",
+          "[report][attitude]") {
+    report::test::TempDir dir;
+    const auto [e, b] = report::test::build(report::test::experiment_from_text(dir, "flip", flip));
+    const Json& body = items(member(b.data, "bodies"))[0];
+    const auto I = numbers_of(member(body, "moments"));
+    const core::Vec3 ref = t_handle_moments(0.1, 0.01, 0.1, 0.1, 0.01, 0.06);
+    for (int i = 0; i < 3; ++i)
+        CHECK(I[std::size_t(i)] == Approx(ref[std::size_t(i)]).epsilon(1e-14));
+    CHECK(numbers_of(member(body, "principal")) == std::vector<double>{2, 1, 3});
+    const auto clock = report::test::clock_of({ref[0], ref[1], ref[2]}, {5, 0.01, 0.01});
+    CHECK(number(body, "T") == Approx(clock.T).epsilon(1e-11));
+    CHECK(std::abs(1 - clock.C3 / clock.C1) < 1e-4);  // near the separatrix
+    CHECK(number(body, "L_drift_exact") < 1e-12);
+    CHECK(number(body, "L_drift_rk4") < 1e-10);
+    // The drawn axes against RK4 (Euler's equations with the quaternion, from the same
+    // start R(0)): the orientation agrees, and RK4 too keeps I ω along Z.
+    const double T = clock.T;
+    std::vector<double> t;
+    for (const Json& f : items(member(body, "frames"))) t.push_back(number(f, "t"));
+    const auto rk = core::rk4_attitude({I[0], I[1], I[2]}, {5, 0.01, 0.01}, t,
+                                       core::default_rk4_step({I[0], I[1], I[2]}, {5, 0.01, 0.01}));
+    std::vector<int> signs;
+    for (std::size_t k = 0; k < t.size(); ++k) {
+        const core::Matrix3 R = core::rotation_matrix(rk.orientation[k]);
+        const auto& f = items(member(body, "frames"))[k];
+        const auto& axes = items(member(f, "axes"));
+        for (int r = 0; r < 3; ++r) {
+            const int a = r == 0 ? 1 : r == 1 ? 0 : 2;  // body axis of ranks 1, 2, 3
+            const auto drawn = numbers_of(axes[std::size_t(r)]);
+            for (int i = 0; i < 3; ++i)
+                CHECK(drawn[std::size_t(i)] ==
+                      Approx(R[std::size_t(i)][std::size_t(a)]).margin(1e-8));
+        }
+        // axis 2 along L: +1 or -1 on the plateaus
+        const double along = numbers_of(member(f, "along_L"))[1];
+        if (std::abs(along) > 0.99) signs.push_back(along > 0 ? 1 : -1);
+    }
+    INFO("T = " << T);
+    // T/16, 15T/16 on the up plateau, 7T/16 and 9T/16 on the down one: the flip
+    REQUIRE(signs.size() >= 4);
+    CHECK(signs.front() == 1);
+    CHECK(std::find(signs.begin(), signs.end(), -1) != signs.end());
+    CHECK(signs.back() == 1);
+    int changes = 0;
+    for (std::size_t k = 1; k < signs.size(); ++k) changes += signs[k] != signs[k - 1];
+    CHECK(changes == 2);
+    // the metric: exact against RK4
+    REQUIRE(b.metrics.size() == 1);
+    CHECK(b.metrics[0].value < 1e-9);
+    CHECK(b.metrics[0].passed());
+}
+
+TEST_CASE("attitude: a rendered view has ink at the body's centre and background in its corners",
+          "[report][attitude][render3d]") {
+    report::test::TempDir dir;
+    const auto [e, b] = report::test::build(report::test::experiment_from_text(dir, "flip", flip));
+    const Json& cam = items(member(b.data, "cameras"))[0];
+    render3d::Camera c;
+    const auto eye = numbers_of(member(cam, "eye")), target = numbers_of(member(cam, "target"));
+    c.eye = {eye[0], eye[1], eye[2]};
+    c.target = {target[0], target[1], target[2]};
+    c.up = {0, 0, 1};
+    c.fov_y_degrees = number(cam, "fov_y_degrees");
+    const int W = 240, H = 240;
+    for (int i : {0, 3, 7}) {
+        INFO("panel " << i);
+        const auto sources = artists_of<plot::ImageSource>(b.figure.panel(0, i));
+        REQUIRE(sources.size() == 1);
+        const plot::Raster r = sources[0]->render(W, H);
+        REQUIRE(r.width == W);
+        REQUIRE(r.height == H);
+        const render3d::ImagePoint p = render3d::project(c, W, H, {0, 0, 0});
+        REQUIRE(p.in_view);
+        CHECK((r.at(int(p.x), int(p.y)) >> 24) == 255);  // the body's centre of mass: opaque
+        for (const auto& [x, y] : {std::pair{1, 1}, {W - 2, 1}, {1, H - 2}, {W - 2, H - 2}})
+            CHECK((r.at(x, y) >> 24) == 0);  // transparent: the axes background shows
+        // somewhere above the centre, the dark L shaft
+        bool dark = false;
+        for (int y = int(p.y) - 4; y > 10 && !dark; --y) {
+            const std::uint32_t px = r.at(int(p.x), y);
+            dark = (px >> 24) == 255 && ((px >> 16) & 0xff) < 80 && (px & 0xff) < 80;
+        }
+        CHECK(dark);
+    }
+}
+
+TEST_CASE("attitude: the same experiment gives the same bytes twice", "[report][attitude]") {
+    report::test::TempDir dir;
+    const auto e = report::test::experiment_from_text(dir, "flip", flip);
+    const auto one = report::test::build(e), two = report::test::build(e);
+    CHECK(dump(one.b.data) == dump(two.b.data));
+    CHECK(plot::render_png_bytes(one.b.figure) == plot::render_png_bytes(two.b.figure));
+}
+
+TEST_CASE("attitude: bare moments are drawn as the box with those moments; symmetric tops",
+          "[report][attitude]") {
+    report::test::TempDir dir;
+    const auto [e, b] =
+        report::test::build(report::test::experiment_from_text(dir, "bodies", R"yaml(kind: attitude
+frames: 3
+omega_row: false
+arrangement: columns
+bodies:
+  - {moments: [3, 2, 1.5], omega: [0.1, 1, 0.3]}
+  - {box: [1, 1, 2], mass: 2, omega: [0.3, 0, 1]}
+  - {moments: [8, 5, 3], omega: [1, 0.05, 0.6]}
+)yaml"));
+    REQUIRE(b.figure.rows == 1);
+    REQUIRE(b.figure.cols == 9);
+    const auto& bodies = items(member(b.data, "bodies"));
+    // The uniform box of unit mass: (b² + c²)/12 = I1 and cyclically.
+    for (int k : {0, 2}) {
+        const auto I = numbers_of(member(bodies[std::size_t(k)], "moments"));
+        const auto e3 =
+            numbers_of(member(items(member(bodies[std::size_t(k)], "solids"))[0], "size"));
+        for (int i = 0; i < 3; ++i) {
+            const double p = e3[std::size_t((i + 1) % 3)], q = e3[std::size_t((i + 2) % 3)];
+            CHECK((p * p + q * q) / 12 == Approx(I[std::size_t(i)]).epsilon(1e-14));
+        }
+    }
+    // [8, 5, 3]: 5 + 3 = 8, a flat plate (zero edge along x)
+    CHECK(numbers_of(member(items(member(bodies[2], "solids"))[0], "size"))[0] == 0);
+    // A square box is a symmetric top: drawn exactly, its period 2π/|Ω| with
+    // Ω = (I - I_s) ω_s / I (L&L §33): I = 2 (1 + 4)/12, I_s = 2 (1 + 1)/12.
+    const Json& top = bodies[1];
+    CHECK(dump(member(top, "symmetric_top")) == "true");
+    const double Ieq = 2 * 5.0 / 12, Is = 2 * 2.0 / 12;
+    CHECK(number(top, "T") == Approx(2 * std::numbers::pi / ((Ieq - Is) * 1 / Ieq)).epsilon(1e-13));
+    CHECK(number(top, "L_drift_exact") < 1e-12);
+    for (const Metric& m : b.metrics) CHECK(m.passed());
+}
+
+TEST_CASE("attitude: animation frames show the body and ω(t) traced up to the frame's time",
+          "[report][attitude]") {
+    report::test::TempDir dir;
+    const auto e = report::test::experiment_from_text(dir, "clip", R"yaml(kind: attitude
+bodies:
+  - {moments: [3, 2, 1], omega: [1, 0.5, -0.7]}
+animation_frames: 5
+animation_width: 320
+animation_height: 180
+)yaml");
+    const auto& spec = std::get<AttitudeSpec>(e.spec);
+    const detail::AttitudeAnimation clip(e, spec, paper_style);
+    REQUIRE(clip.frame_count() == 5);
+    const double T = spec.bodies[0].T;
+    for (int k : {0, 2, 4}) {
+        INFO("frame " << k);
+        CHECK(clip.time(0, k) == Approx(k * T / 4).margin(1e-12));
+        const plot::Figure f = clip.figure(k);
+        REQUIRE(f.rows == 1);
+        REQUIRE(f.cols == 2);
+        CHECK(artists_of<plot::ImageSource>(f.panel(0, 0)).size() == 1);
+        const auto lines = artists_of<plot::Line>(f.panel(0, 1));
+        REQUIRE(lines.size() == 3);
+        CHECK(lines[0]->x.back() == clip.time(0, k));
+        CHECK(*f.panel(0, 1).x.max == Approx(T));
+        const plot::Raster r = clip.frame(k);
+        CHECK(r.width == 320);
+        CHECK(r.height == 180);
+    }
+    CHECK(clip.frame(3).pixels == clip.frame(3).pixels);
+}
+
+TEST_CASE("attitude: NAME.gif and NAME.mp4 decode with ffprobe, as asked, byte-identical on rerun",
+          "[report][attitude][animation]") {
+    report::test::TempDir dir;
+    const auto e = report::test::experiment_from_text(dir, "clip", R"yaml(kind: attitude
+bodies:
+  - {moments: [3, 2, 1], omega: [1, 0.5, -0.7]}
+animation: [mp4, gif]
+animation_frames: 6
+animation_fps: 12
+animation_width: 160
+animation_height: 96
+)yaml");
+    const Rendered r = build_experiment(e);
+    const auto files = animation_outputs(r);
+    REQUIRE(files.size() == 2);
+    CHECK(files[0].name == "clip.mp4");
+    CHECK(files[1].name == "clip.gif");
+    const auto again = animation_outputs(build_experiment(e));
+    REQUIRE(again.size() == 2);
+    CHECK(again[0].bytes == files[0].bytes);
+    CHECK(again[1].bytes == files[1].bytes);
+    // the JSON lists them
+    const auto& listed = items(member(member(r.built.data, "animation"), "files"));
+    REQUIRE(listed.size() == 2);
+    CHECK(text(listed[0], "name") == "clip.mp4");
+    CHECK(number(listed[1], "frames") == 6);
+    if (std::system("ffprobe -version > /dev/null 2>&1") != 0) {
+        WARN("ffprobe (Debian ffmpeg) is not installed: the decode check is skipped");
+        return;
+    }
+    for (const auto& f : files) {
+        INFO(f.name);
+        const auto path = dir.path() / f.name;
+        std::ofstream(path, std::ios::binary) << f.bytes;
+        const std::string out = (dir.path() / (f.name + ".txt")).string();
+        const std::string cmd =
+            "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+            "stream=width,height,nb_read_frames -of csv=p=0 '" +
+            path.string() + "' > '" + out + "'";
+        REQUIRE(std::system(cmd.c_str()) == 0);
+        std::ifstream in(out);
+        std::string line;
+        std::getline(in, line);
+        CHECK(line == "160,96,6");
+    }
+}

@@ -45,6 +45,7 @@ struct Line {
     std::vector<double> dash;  // empty: solid
     double alpha = 1;
     std::string label;
+    std::string role;  // what it shows, for tests and tools to find it by; never drawn
 };
 
 enum class MarkerShape { circle, ring, square, diamond };
@@ -59,6 +60,7 @@ struct Markers {
     int offset = 0;
     double alpha = 1;
     std::string label;
+    std::string role;  // what it shows, for tests and tools to find it by; never drawn
 };
 
 // The region between the curve (x, y) and `baseline`, or between y and y2 when y2 is
@@ -70,6 +72,7 @@ struct Area {
     std::optional<Color> color;
     double alpha = -1;  // < 0: style.lines.area_alpha
     std::string label;
+    std::string role;  // what it shows, for tests and tools to find it by; never drawn
 };
 
 // Bars centred on x[i], from `bottom` to bottom + height[i], `width` data units wide.
@@ -83,6 +86,7 @@ struct Bars {
     std::optional<Color> edge;
     double alpha = 1;
     std::string label;
+    std::string role;  // what it shows, for tests and tools to find it by; never drawn
 };
 
 enum class Coords { data, axes };  // axes: (0, 0) lower left to (1, 1) upper right of the box

@@ -123,14 +123,16 @@ void draw_archetype(plot::Axes& ax, const ArchetypeFacts& f, const ArchetypesSpe
     if (f.bound) shade_bound_region(ax, f, spec, u, style);
     const auto q = core::linear_grid(spec.q_range.lo, spec.q_range.hi, spec.samples);
     // Unlabelled: the y axis names it.
-    ax.line(q, detail::sampled(q, [&](double x) { return core::potential(u, x); })).color =
-        style.cycle[0];
+    auto& V = ax.line(q, detail::sampled(q, [&](double x) { return core::potential(u, x); }));
+    V.color = style.cycle[0];
+    V.role = "potential";
     if (f.bound) {
         auto& range = ax.line(
             {0, 0}, {std::max(f.lowest, spec.v_range.lo), std::min(f.highest, spec.v_range.hi)},
             "oscillation energies");
         range.color = style.cycle[1];
         range.dash = plot::dash::dashed();
+        range.role = "oscillation energies";
     }
     // Text is not clipped to the box: mark only a separatrix inside it (its label sits
     // near q = 0).

@@ -133,6 +133,7 @@ void draw_line(plot::Axes& ax, const std::vector<LinePoint>& pts, const plot::St
         }
         const ChannelLook look = look_of(head.channel, style);
         auto& l = ax.line(x, y);
+        l.role = "harmonic line";
         l.color = look.color;
         l.dash = look.dash;
         l.alpha = level_alpha[head.level];
@@ -145,6 +146,7 @@ void draw_line(plot::Axes& ax, const std::vector<LinePoint>& pts, const plot::St
 plot::Line& legend_sample(plot::Axes& ax, const std::string& label, plot::Color c,
                           std::vector<double> dash, double width) {
     auto& l = ax.line({nan}, {nan}, label);
+    l.role = "legend sample";
     l.color = c;
     l.dash = std::move(dash);
     l.width = width;
@@ -195,6 +197,7 @@ void draw_modes(plot::Axes& ax, const HarmonicMapSpec& spec, int axis, const plo
         if (!couples(m, axis)) continue;
         auto& line = ax.line({r.lo, r.hi}, {m.frequency, m.frequency});
         line.dash = plot::dash::dotted();
+        line.role = "mode";
         line.width = mode_width;
         line.color = mode_colour(i, style);
     }

@@ -131,8 +131,10 @@ std::vector<int> allowed_harmonics(const SpacecraftSolution& s, int p,
 void draw_lines(plot::Axes& ax, const SpacecraftSolution& s, const std::vector<int>& shown,
                 bool labelled, const plot::Style& style) {
     const double w0 = s.body.Omega0();
-    const auto rings = [&](std::vector<double> x, std::vector<double> h, const std::string& label) {
+    const auto rings = [&](std::vector<double> x, std::vector<double> h, const std::string& label,
+                           const std::string& role) {
         auto& m = ax.markers(std::move(x), std::move(h), label);
+        m.role = role;
         m.shape = plot::MarkerShape::ring;
         m.size = 1.5 * style.lines.marker_size;
         m.color = axis_colour(2, style);
@@ -146,13 +148,14 @@ void draw_lines(plot::Axes& ax, const SpacecraftSolution& s, const std::vector<i
         // The rings go over the bars of the odd stable axis (same harmonics); an empty
         // ring after the bars of axis 1 puts the legend in the order 1, 2, 3.
         if (p == 2) {
-            rings(x, h, "");
+            rings(x, h, "", "spectral lines axis 2");
             continue;
         }
         auto& bars = ax.bars(x, h, 0.7 * w0, labelled ? axis_label(p) : "");
         bars.color = axis_colour(p, style);
+        bars.role = fmt::format("spectral lines axis {}", p);
         bars.alpha = 0.45;
-        if (p == 1 && labelled) rings({nan}, {nan}, axis_label(2));
+        if (p == 1 && labelled) rings({nan}, {nan}, axis_label(2), "legend sample");
     }
 }
 

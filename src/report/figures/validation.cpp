@@ -71,6 +71,7 @@ void mark_dc(plot::Axes& ax, const std::vector<double>& x, const std::vector<dou
              double periods, const plot::Style& style) {
     auto& line = ax.line({0, periods}, {dc, dc});
     line.dash = plot::dash::dotted();
+    line.role = "dc";
     line.color = style.text;
     line.width = 0.8 * style.lines.width;
     const auto low =

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <variant>
 #include <vector>
@@ -66,6 +67,15 @@ std::vector<const A*> artists_of(const plot::Axes& ax) {
     std::vector<const A*> out;
     for (const auto& a : ax.artists)
         if (const auto* p = std::get_if<A>(&a)) out.push_back(p);
+    return out;
+}
+
+// The artists of type A of a panel that show `role` (plot::Line::role and its kin).
+template <class A>
+std::vector<const A*> artists_with_role(const plot::Axes& ax, std::string_view role) {
+    std::vector<const A*> out;
+    for (const A* a : artists_of<A>(ax))
+        if (a->role == role) out.push_back(a);
     return out;
 }
 

@@ -49,10 +49,10 @@ report::test::Built paper_figure() {
     return report::test::build(report::test::paper_experiment("fig1-archetypes"));
 }
 
+// The segment at q = 0 spanning the oscillation energies (nullptr if none).
 const plot::Line* dashed_line(const plot::Axes& ax) {
-    for (const auto* l : artists_of<plot::Line>(ax))
-        if (!l->dash.empty()) return l;
-    return nullptr;
+    const auto lines = report::test::artists_with_role<plot::Line>(ax, "oscillation energies");
+    return lines.empty() ? nullptr : lines.front();
 }
 
 }  // namespace
@@ -82,9 +82,7 @@ TEST_CASE(
             const plot::Axes& ax = b.figure.panel(r, c);
             const int s = order[r], g = order[c];
             INFO(ax.title);
-            std::vector<const plot::Line*> solid;
-            for (const auto* l : artists_of<plot::Line>(ax))
-                if (l->dash.empty()) solid.push_back(l);
+            const auto solid = report::test::artists_with_role<plot::Line>(ax, "potential");
             REQUIRE(solid.size() == 1);
             const plot::Line& V = *solid.front();
             REQUIRE(V.x.size() == std::size_t(spec.samples));

@@ -42,14 +42,9 @@ const plot::Markers* crossing_rings(const plot::Axes& ax) {
     return found;
 }
 
-// The drawn lines of a panel: those with points (legend samples have a single NaN).
+// The lines n Ω0 of a panel (not the legend samples or the modes).
 std::vector<const plot::Line*> map_lines(const plot::Axes& ax) {
-    std::vector<const plot::Line*> out;
-    for (const auto* l : artists_of<plot::Line>(ax))
-        if (l->x.size() > 1 && l->label.empty() && l->x.size() == l->y.size() &&
-            l->dash != plot::dash::dotted())
-            out.push_back(l);
-    return out;
+    return report::test::artists_with_role<plot::Line>(ax, "harmonic line");
 }
 
 // The paper file's family: a mass 0.2 at distance d on the minor axis of (3, 2, 1), the

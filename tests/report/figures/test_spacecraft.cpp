@@ -29,24 +29,17 @@ const plot::Style paper_style;
 const plot::Color red = paper_style.cycle[1], green = paper_style.cycle[2],
                   blue = paper_style.cycle[0];
 
-std::vector<const plot::Bars*> bars_coloured(const plot::Axes& ax, plot::Color c) {
-    std::vector<const plot::Bars*> out;
-    for (const auto* b : artists_of<plot::Bars>(ax))
-        if (b->color == c) out.push_back(b);
-    return out;
+// The bars of a stable axis (1 or 3) in a spectrum panel.
+std::vector<const plot::Bars*> bars_of_axis(const plot::Axes& ax, int axis) {
+    return report::test::artists_with_role<plot::Bars>(
+        ax, "spectral lines axis " + std::to_string(axis));
 }
 
 // The rings of the intermediate axis (not the legend's empty sample).
 const plot::Markers* rings_of(const plot::Axes& ax) {
-    const plot::Markers* found = nullptr;
-    for (const auto* m : artists_of<plot::Markers>(ax))
-        if (m->shape == plot::MarkerShape::ring && m->color == green && !m->x.empty() &&
-            std::isfinite(m->x[0])) {
-            REQUIRE(found == nullptr);
-            found = m;
-        }
-    REQUIRE(found != nullptr);
-    return found;
+    const auto rings = report::test::artists_with_role<plot::Markers>(ax, "spectral lines axis 2");
+    REQUIRE(rings.size() == 1);
+    return rings.front();
 }
 
 // The harmonic numbers n = x/Ω0 of the positions, each checked to be an integer.
@@ -69,7 +62,7 @@ bool all_of_parity(const std::vector<int>& n, int parity) {
 // harmonics only, the other stable axis odd cosine harmonics only, the intermediate
 // axis (rings) odd sine harmonics only; together they fill every harmonic shown.
 void check_parity(const plot::Axes& ax, const Clock& c, double f_hi) {
-    const auto major = bars_coloured(ax, red), minor = bars_coloured(ax, blue);
+    const auto major = bars_of_axis(ax, 1), minor = bars_of_axis(ax, 3);
     REQUIRE(major.size() == 1);
     REQUIRE(minor.size() == 1);
     const bool c1_greater = c.C1 > c.C3;
@@ -109,8 +102,8 @@ void check_weights(const plot::Axes& ax, const Clock& c) {
             CHECK(h[i] == Approx(dlmf_weight(c, n[i], sine)).epsilon(1e-10));
         }
     };
-    check(bars_coloured(ax, red).front()->x, bars_coloured(ax, red).front()->height, false);
-    check(bars_coloured(ax, blue).front()->x, bars_coloured(ax, blue).front()->height, false);
+    check(bars_of_axis(ax, 1).front()->x, bars_of_axis(ax, 1).front()->height, false);
+    check(bars_of_axis(ax, 3).front()->x, bars_of_axis(ax, 3).front()->height, false);
     check(rings_of(ax)->x, rings_of(ax)->y, true);
 }
 
@@ -260,8 +253,8 @@ TEST_CASE("spacecraft: a plateau start holds T exactly and is drawn from the can
         CHECK(lines[1]->y.front() == Approx(0).margin(1e-12));
         CHECK(lines[2]->y.front() == Approx(k).epsilon(1e-12));
         // The same spectrum as the paper's start: the periods differ by 3.3e-12 at most.
-        const auto mine = bars_coloured(b.figure.panel(1, int(c)), red).front();
-        const auto theirs = bars_coloured(paper.figure.panel(1, int(c)), red).front();
+        const auto mine = bars_of_axis(b.figure.panel(1, int(c)), 1).front();
+        const auto theirs = bars_of_axis(paper.figure.panel(1, int(c)), 1).front();
         REQUIRE(mine->height.size() == theirs->height.size());
         for (std::size_t i = 0; i < mine->height.size(); ++i)
             CHECK(mine->height[i] == Approx(theirs->height[i]).epsilon(1e-10));

@@ -98,8 +98,8 @@ double period_mean(const plot::Line& l) {
 }
 
 bool has_dc_line(const plot::Axes& ax) {
-    for (const auto* l : artists_of<plot::Line>(ax))
-        if (!l->dash.empty() && l->y.size() == 2 && l->y[0] == l->y[1]) return true;
+    for (const auto* l : report::test::artists_with_role<plot::Line>(ax, "dc"))
+        if (l->y.size() == 2 && l->y[0] == l->y[1]) return true;
     return false;
 }
 

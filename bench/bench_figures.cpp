@@ -50,4 +50,21 @@ BENCHMARK(BM_PaperFigures)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
+// One figure end to end, as above: wick-pairs (PNG + PDF, target 0.3 s, issue: Wick pairs),
+// the attitude filmstrips (3D panels), and attitude-flip with its GIF and MP4.
+void BM_Figure(benchmark::State& state, const std::string& file) {
+    for (auto _ : state) benchmark::DoNotOptimize(render_one(file));
+}
+BENCHMARK_CAPTURE(BM_Figure, wick_pairs, std::string(QUARTIC_FIGURES "/wick-pairs.yaml"))
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_Figure, attitude_spacecraft,
+                  std::string(QUARTIC_FIGURES "/attitude-spacecraft.yaml"))
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_Figure, attitude_flip_with_animations,
+                  std::string(QUARTIC_FIGURES "/attitude-flip.yaml"))
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
 }  // namespace

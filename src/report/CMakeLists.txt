@@ -1,15 +1,16 @@
 # Experiments: YAML loading and validation, the figure kinds, figure builders, writers,
 # report assembly.
 
-# The starter experiments, compiled in; regenerated whenever one of them changes.
+# The starter experiments, compiled in. The script runs at every build and rewrites
+# starters.cpp only when the text differs, so an edited starter is always rebuilt into
+# the program, whatever its timestamp (a restored older file included).
 file(GLOB QUARTIC_STARTERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/templates/starter-*.yaml)
 list(SORT QUARTIC_STARTERS)
 set(QUARTIC_STARTERS_CPP ${CMAKE_CURRENT_BINARY_DIR}/starters.cpp)
-add_custom_command(
-  OUTPUT ${QUARTIC_STARTERS_CPP}
+add_custom_target(quartic_starters
   COMMAND ${CMAKE_COMMAND} "-DSTARTERS=${QUARTIC_STARTERS}" -DOUTPUT=${QUARTIC_STARTERS_CPP}
           -P ${PROJECT_SOURCE_DIR}/cmake/embed_starters.cmake
-  DEPENDS ${QUARTIC_STARTERS} ${PROJECT_SOURCE_DIR}/cmake/embed_starters.cmake
+  BYPRODUCTS ${QUARTIC_STARTERS_CPP}
   COMMENT "Embedding the starter experiments"
   VERBATIM)
 
@@ -53,6 +54,7 @@ add_library(quartic_report STATIC
   figures/attitude_animation.cpp
 )
 add_library(quartic::report ALIAS quartic_report)
+add_dependencies(quartic_report quartic_starters)
 quartic_layer(quartic_report report)
 # fmt is in public headers (kinds/readers.hpp); yaml-cpp only in sources.
 target_link_libraries(quartic_report PUBLIC quartic::core quartic::plot quartic::render3d fmt::fmt PRIVATE yaml-cpp quartic::video)

@@ -148,7 +148,7 @@ SchemaRow schema_row(const Key<Spec>& k) {
             },
         },
         k.member);
-    return SchemaRow{"`" + std::string(k.name) + "`", k.type.empty() ? row[1] : std::string(k.type),
+    return SchemaRow{fmt::format("`{}`", k.name), k.type.empty() ? row[1] : std::string(k.type),
                      k.fallback.empty() ? row[2] : std::string(k.fallback), row[3]};
 }
 

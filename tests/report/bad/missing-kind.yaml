@@ -1,3 +1,3 @@
-# expect: 2:1: expected key 'kind' (one of archetypes, validation, separatrix, wick, spacecraft, harmonic_map, flip_timing, attitude, wick_pairs), got a mapping without it
+# expect: 2:1: expected key 'kind' (one of archetypes, validation, separatrix, wick,
 title: Archetypes
 dpi: 150

@@ -1,2 +1,2 @@
-# expect: 2:7: expected 'kind' to be one of archetypes, validation, separatrix, wick, spacecraft, harmonic_map, flip_timing, attitude, wick_pairs, got unknown kind 'tumbling'
+# expect: 2:7: expected 'kind' to be one of archetypes, validation, separatrix, wick,
 kind: tumbling

@@ -47,6 +47,7 @@ pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
 # Layers, one direction of dependency: cli -> report -> {core, plot, render3d}.
 add_subdirectory(src/core)
 add_subdirectory(src/plot)
+add_subdirectory(src/plugin)
 add_subdirectory(src/render3d)
 add_subdirectory(src/video)
 add_subdirectory(src/report)

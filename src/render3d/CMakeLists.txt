@@ -36,7 +36,7 @@ add_library(quartic_render3d STATIC
 )
 add_library(quartic::render3d ALIAS quartic_render3d)
 quartic_layer(quartic_render3d render3d)
-target_link_libraries(quartic_render3d PRIVATE ${CMAKE_DL_LIBS})
+target_link_libraries(quartic_render3d PRIVATE quartic::plugin)
 set_target_properties(quartic_render3d PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # The build tree's module is the loader's last resort (after the override and the
 # executable's directory); building anything that links the loader builds the module.

@@ -37,7 +37,7 @@ add_library(quartic_video STATIC
 )
 add_library(quartic::video ALIAS quartic_video)
 quartic_video_layer(quartic_video)
-target_link_libraries(quartic_video PRIVATE ${CMAKE_DL_LIBS})
+target_link_libraries(quartic_video PRIVATE quartic::plugin)
 set_target_properties(quartic_video PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # The build tree's module is the loader's last resort (after the override and the
 # executable's directory); building anything that links the loader builds the module.

@@ -2,11 +2,8 @@
 
 #include "render3d/detail/environment.hpp"
 #include "render3d/error.hpp"
+#include "plugin/loader.hpp"
 
-#include <dlfcn.h>
-
-#include <cstdlib>
-#include <filesystem>
 #include <mutex>
 
 #ifndef QUARTIC_RENDER3D_BUILD_MODULE
@@ -16,42 +13,20 @@
 namespace quartic::render3d::detail {
 namespace {
 
-std::string executable_directory() {
-    std::error_code ec;
-    std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-    return ec ? std::string() : exe.parent_path().string();
-}
+const plugin::ModuleSpec spec{module_file_name, module_env_var, QUARTIC_RENDER3D_BUILD_MODULE,
+                              QR3D_FACTORY_SYMBOL};
 
-// Opens one candidate; on failure appends "path: reason" to why.
-const qr3d_api* try_open(const std::string& path, std::string& why) {
-    void* handle = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-    if (handle == nullptr) {
-        const char* reason = ::dlerror();
-        why += "\n  " + path + ": " + (reason ? reason : "dlopen failed");
-        return nullptr;
-    }
-    auto factory = reinterpret_cast<qr3d_factory>(::dlsym(handle, QR3D_FACTORY_SYMBOL));
-    const qr3d_api* api = factory ? factory() : nullptr;
-    if (api == nullptr || api->abi_version != QR3D_ABI_VERSION) {
-        why += "\n  " + path + ": not a quartic_render3d_gl module of ABI version " +
-               std::to_string(QR3D_ABI_VERSION);
-        ::dlclose(handle);
-        return nullptr;
-    }
-    return api;  // never closed: the thread-local contexts live inside it
+// The module's table, if its ABI is this program's.
+const void* accept(void* factory, std::string& reason) {
+    const qr3d_api* api = reinterpret_cast<qr3d_factory>(factory)();
+    if (api != nullptr && api->abi_version == QR3D_ABI_VERSION) return api;
+    reason = "not a quartic_render3d_gl module of ABI version " + std::to_string(QR3D_ABI_VERSION);
+    return nullptr;
 }
 
 }  // namespace
 
-std::vector<std::string> module_candidates() {
-    const char* override_path = std::getenv(module_env_var);
-    if (override_path != nullptr && *override_path != '\0') return {override_path};
-    std::vector<std::string> paths;
-    if (std::string dir = executable_directory(); !dir.empty())
-        paths.push_back(dir + "/" + module_file_name);
-    if (std::string built = QUARTIC_RENDER3D_BUILD_MODULE; !built.empty()) paths.push_back(built);
-    return paths;
-}
+std::vector<std::string> module_candidates() { return plugin::candidates(spec); }
 
 const LoadedModule& load_module() {
     static std::mutex mutex;
@@ -59,16 +34,11 @@ const LoadedModule& load_module() {
     std::lock_guard lock(mutex);
     if (loaded.api != nullptr) return loaded;
     sanitize_gallium_driver();
-    std::string why;
-    for (const std::string& path : module_candidates()) {
-        if (!std::filesystem::exists(path)) {
-            why += "\n  " + path + ": no such file";
-            continue;
-        }
-        if (const qr3d_api* api = try_open(path, why)) {
-            loaded = {api, path};
-            return loaded;
-        }
+    std::string path, why;
+    if (const void* api = plugin::open_first(spec, accept, path, why)) {
+        loaded = {static_cast<const qr3d_api*>(api),
+                  path};  // never closed: the thread-local contexts live inside it
+        return loaded;
     }
     throw ModuleError(std::string("render3d: cannot load the 3D module ") + module_file_name +
                       " (set " + module_env_var + " to its path); tried:" + why);

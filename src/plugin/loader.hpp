@@ -1,0 +1,27 @@
+#pragma once
+// Finding and dlopen()ing an optional module (render3d's GL module, video's MP4 module):
+// code whose libraries cost start-up and memory is linked only into a module, loaded on
+// first use. Knows nothing of what a module holds.
+#include <string>
+#include <vector>
+
+namespace quartic::plugin {
+
+struct ModuleSpec {
+    const char* file_name;       // "quartic_render3d_gl.so", looked for beside the executable
+    const char* env_var;         // an override path, tried alone when set
+    const char* build_path;      // the build tree's copy ("" for none), tried last
+    const char* factory_symbol;  // the one exported function, returning the module's table
+};
+
+// Where to look, in order: the environment override alone when set, else beside the
+// executable, then the build tree.
+std::vector<std::string> candidates(const ModuleSpec& spec);
+
+// Opens the first candidate whose factory's table `accept` takes (given the factory's
+// address; it returns the table or nullptr with a reason); the module stays loaded.
+// Returns nullptr when none does, `why` then listing each path and its reason.
+using Accept = const void* (*)(void* factory, std::string& reason);
+const void* open_first(const ModuleSpec& spec, Accept accept, std::string& path, std::string& why);
+
+}  // namespace quartic::plugin

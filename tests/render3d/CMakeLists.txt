@@ -17,7 +17,7 @@ add_executable(render3d_tests
   test_process.cpp
   test_memory.cpp
 )
-target_link_libraries(render3d_tests PRIVATE render3d_test_scenes catch_main Catch2::Catch2)
+target_link_libraries(render3d_tests PRIVATE render3d_test_scenes quartic_test_support catch_main Catch2::Catch2)
 target_compile_definitions(render3d_tests PRIVATE
   RENDER3D_PROBE="$<TARGET_FILE:render3d_probe>"
   RENDER3D_MODULE="$<TARGET_FILE:quartic_render3d_gl>")

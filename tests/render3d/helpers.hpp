@@ -6,24 +6,12 @@
 #include <string>
 #include <sys/wait.h>
 
+#include "command.hpp"
+
 namespace render3d_test {
 
-struct CommandResult {
-    int exit_code = -1;
-    std::string output;  // stdout and stderr together
-};
-
-// Runs a shell command line and collects what it printed.
-inline CommandResult run_command(const std::string& command) {
-    CommandResult r;
-    FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
-    if (pipe == nullptr) return r;
-    char buffer[512];
-    while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) r.output += buffer;
-    int status = ::pclose(pipe);
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
-}
+using quartic::test::CommandResult;  // tests/support/command.hpp
+using quartic::test::run_command;
 
 // The alpha-weighted centroid of the ink (alpha > 0) in image coordinates: x right, y down
 // from the top-left corner, pixel (i, j) centred at (i + 0.5, j + 0.5).

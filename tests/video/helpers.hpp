@@ -10,24 +10,12 @@
 #include <sys/wait.h>
 #include <vector>
 
+#include "command.hpp"
+
 namespace video_test {
 
-struct CommandResult {
-    int exit_code = -1;
-    std::string output;  // stdout and stderr together
-};
-
-// Runs a shell command line and collects what it printed.
-inline CommandResult run_command(const std::string& command) {
-    CommandResult r;
-    FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
-    if (pipe == nullptr) return r;
-    char buffer[512];
-    while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) r.output += buffer;
-    const int status = ::pclose(pipe);
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
-}
+using quartic::test::CommandResult;  // tests/support/command.hpp
+using quartic::test::run_command;
 
 // Frame i of a moving pattern: ARGB32 opaque, a diagonal gradient sliding right and a
 // square walking across, stride 4 * width.

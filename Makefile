@@ -43,7 +43,7 @@ reports: build
 	@if [ -z "$(FIGURES)" ]; then \
 	  echo "reports: figures/ holds no experiment yet; nothing to render"; \
 	else \
-	  $(QR) run $(FIGURES) -o reports --format png,pdf --paper reports/paper.pdf; \
+	  $(QR) run $(FIGURES) -o reports --paper reports/paper.pdf; \
 	fi
 
 bench: build

@@ -4,6 +4,7 @@ add_executable(quartic-report
   arguments.cpp
   flags.cpp
   output.cpp
+  progress.cpp
   params.cpp
   solve.cpp
   spacecraft.cpp

@@ -22,6 +22,7 @@
 #include "cli/commands.hpp"
 #include "cli/flags.hpp"
 #include "cli/output.hpp"
+#include "cli/progress.hpp"
 #include "core/errors.hpp"
 #include "report/diagnostics.hpp"
 #include "report/pipeline.hpp"
@@ -72,6 +73,25 @@ report::Formats read_formats(const Flag& format) {
     } catch (const std::invalid_argument& e) {
         throw UsageError(fmt::format("{}: {}", format.name, e.what()));
     }
+}
+
+// --format's animation formats replace each experiment's own; naming one when no
+// experiment animates is a mistake worth a word.
+void apply_formats(std::vector<report::Experiment>& experiments, const report::Formats& formats,
+                   const Flag& flag) {
+    try {
+        for (auto& e : experiments) report::apply_formats(e, formats);
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(fmt::format("{}: {}", flag.name, e.what()));
+    }
+    if (!formats.animation || formats.animation->empty()) return;
+    const bool any = std::any_of(experiments.begin(), experiments.end(), [](const auto& e) {
+        return report::animation_frame_count(e) > 0;
+    });
+    if (!any)
+        throw UsageError(
+            fmt::format("{}: expected an experiment that animates (kind attitude) for {}, got none",
+                        flag.name, to_string(formats.animation->front())));
 }
 
 // Runs job(i) for i in [0, n) on `threads` threads; rethrows the first failure.
@@ -185,11 +205,7 @@ void refuse_clashes(const RunFlags& f, const fs::path& dir, const report::Format
     const std::string out_flag = flag_name(f.output, "-o");
     for (std::size_t i = 0; i < experiments.size(); ++i) {
         const auto& e = experiments[i];
-        std::vector<std::string> names;
-        if (formats.png) names.push_back(e.name + ".png");
-        if (formats.pdf) names.push_back(e.name + ".pdf");
-        names.push_back(e.name + ".json");
-        for (const auto& n : names)
+        for (const auto& n : report::output_names(e, formats))
             outputs.push_back({dir / n, out_flag, fmt::format("the figure of {}", f.files[i]), {}});
     }
     if (f.paper.given())
@@ -242,7 +258,19 @@ std::string build_problem(const report::Experiment& e, const std::exception& err
         .to_string();
 }
 
-// Builds every figure (`render` also renders its files), `jobs` at once; the problems of
+// What building e's figure refuses, "" when it builds.
+std::string build_problems(const report::Experiment& e) {
+    try {
+        (void)report::build_experiment(e);
+    } catch (const report::InputError& err) {  // a bad style sheet
+        return err.what();
+    } catch (const core::DomainError& err) {
+        return build_problem(e, err);
+    }
+    return {};
+}
+
+// Builds and renders every figure, `jobs` at once, with a progress bar; the problems of
 // bad files, one line each, are thrown together as InputProblems.
 struct Built {
     std::optional<report::Rendered> rendered;
@@ -250,7 +278,10 @@ struct Built {
     double seconds = 0;
 };
 std::vector<Built> build_all(const std::vector<report::Experiment>& experiments, unsigned jobs,
-                             const std::optional<report::Formats>& render) {
+                             const report::Formats& formats, bool quiet) {
+    long frames = 0;
+    for (const auto& e : experiments) frames += report::animation_frame_count(e);
+    ProgressBar bar("run", long(experiments.size()), frames, !quiet && stderr_is_terminal());
     std::vector<Built> results(experiments.size());
     std::vector<std::string> problems(experiments.size());
     parallel_for(experiments.size(), jobs, [&](std::size_t i) {
@@ -265,7 +296,9 @@ std::vector<Built> build_all(const std::vector<report::Experiment>& experiments,
             problems[i] = build_problem(experiments[i], e) + "\n";
             return;
         }
-        if (render) results[i].files = report::render_outputs(*results[i].rendered, *render);
+        results[i].files =
+            report::render_outputs(*results[i].rendered, formats, [&bar] { bar.frame_done(); });
+        bar.figure_done();
         results[i].seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     });
@@ -293,10 +326,11 @@ void run_experiments(const RunFlags& f) {
     const report::Formats formats = read_formats(f.format);
     const unsigned jobs = read_jobs(f.jobs);
     check_destinations(f, dir);
-    const std::vector<report::Experiment> experiments = load_all(f.files);
+    std::vector<report::Experiment> experiments = load_all(f.files);
+    apply_formats(experiments, formats, f.format);
     refuse_clashes(f, dir, formats, experiments);
     report::install_interrupt_cleanup();  // before the threads start
-    std::vector<Built> results = build_all(experiments, jobs, formats);
+    std::vector<Built> results = build_all(experiments, jobs, formats, f.quiet);
 
     // The directories are locked while written: a concurrent run into one of them waits,
     // and the temporaries a killed run left there are removed.
@@ -350,17 +384,13 @@ void check_experiments(const std::vector<std::string>& files, bool quiet) {
             problems[i] = e.what();
         }
     }
+    ProgressBar bar("check", long(files.size()), 0, !quiet && stderr_is_terminal());
     parallel_for(files.size(), std::max(1u, std::thread::hardware_concurrency()),
                  [&](std::size_t i) {
-                     if (!loaded[i]) return;
-                     try {
-                         (void)report::build_experiment(*loaded[i]);
-                     } catch (const report::InputError& e) {  // a bad style sheet
-                         problems[i] = e.what();
-                     } catch (const core::DomainError& e) {
-                         problems[i] = build_problem(*loaded[i], e);
-                     }
+                     if (loaded[i]) problems[i] = build_problems(*loaded[i]);
+                     bar.figure_done();
                  });
+    bar.finish();
     bool bad = false;
     for (std::size_t i = 0; i < files.size(); ++i) {
         if (problems[i].empty()) {
@@ -389,14 +419,16 @@ Subcommand add_run(CLI::App& app) {
         ->type_name("FILE.yaml...");
     add_value_flag(*sub, flags->output, "-o", "DIR",
                    "write into DIR (default: the current directory)");
-    add_value_flag(*sub, flags->format, "--format", "png,pdf",
-                   "which figure files to write (default png,pdf)");
+    add_value_flag(*sub, flags->format, "--format", "png,pdf,gif,mp4",
+                   "the files to write, replacing the default: png,pdf and the animations "
+                   "each experiment asks for (gif, mp4: kind attitude)");
     add_value_flag(*sub, flags->jobs, "--jobs", "N",
                    "render N files at once (default: the number of cores)");
     add_value_flag(
         *sub, flags->paper, "--paper", "FILE.pdf",
         "also assemble every figure into one report: a validation table, then a page per figure");
-    sub->add_flag("--quiet", flags->quiet, "no progress lines");
+    sub->add_flag("--quiet", flags->quiet,
+                  "no progress lines, no progress bar (drawn only when stderr is a terminal)");
     sub->add_flag("--no-fail", flags->no_fail,
                   "exit 0 when a comparison fails its tolerance (still named on stderr)");
     sub->footer(

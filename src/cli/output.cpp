@@ -20,6 +20,7 @@ namespace {
 
 std::atomic<bool> failed{false};
 std::mutex stderr_mutex;
+bool status_shown = false;  // under stderr_mutex
 
 // write(2) in a loop: stdio's buffer of stderr is bypassed so that a failure is seen at
 // once and nothing is left to flush at exit.
@@ -53,6 +54,22 @@ void print_line(std::string_view line) noexcept {
         std::string text(line);
         text += '\n';
         const std::lock_guard lock(stderr_mutex);
+        if (status_shown) text.insert(0, "\r\033[K");  // clear the bar, then the line
+        status_shown = false;
+        if (!write_fd(STDERR_FILENO, text)) note_output_failure();
+    } catch (...) {
+        note_output_failure();
+    }
+}
+
+void print_status(std::string_view line) noexcept {
+    try {
+        // Carriage return, the text, erase to the end of the line (ECMA-48 EL).
+        std::string text = "\r";
+        text += line;
+        text += "\033[K";
+        const std::lock_guard lock(stderr_mutex);
+        status_shown = !line.empty();
         if (!write_fd(STDERR_FILENO, text)) note_output_failure();
     } catch (...) {
         note_output_failure();

@@ -35,6 +35,11 @@ void say(fmt::format_string<Args...> format, Args&&... args) noexcept {
     }
 }
 
+// The status line of a progress bar (progress.hpp): `text` drawn over the previous one
+// on the last line of a terminal's stderr, without '\n'; print_line clears it first, so a
+// line said meanwhile never runs into the bar. An empty text clears it.
+void print_status(std::string_view text) noexcept;
+
 // Some write to stdout or stderr failed (help text included, once flushed).
 bool output_failed() noexcept;
 void note_output_failure() noexcept;

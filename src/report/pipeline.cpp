@@ -1,5 +1,6 @@
 #include "report/pipeline.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -74,21 +75,44 @@ plot::TextPage metrics_page(const std::vector<Rendered>& figures) {
 }  // namespace
 
 Formats parse_formats(const std::string& text) {
-    Formats f{false, false};
+    Formats f{false, false, std::vector<AnimationFormat>{}};
+    const std::string expected = "a comma-separated list of png, pdf, gif and mp4";
+    std::vector<std::string> seen;
     std::size_t start = 0;
     while (start <= text.size()) {
         const std::size_t comma = std::min(text.find(',', start), text.size());
         const std::string item = text.substr(start, comma - start);
+        if (std::find(seen.begin(), seen.end(), item) != seen.end())
+            throw std::invalid_argument(fmt::format(
+                "expected {}, each once, got '{}' twice in '{}'", expected, item, text));
+        seen.push_back(item);
         if (item == "png")
             f.png = true;
         else if (item == "pdf")
             f.pdf = true;
+        else if (item == "gif")
+            f.animation->push_back(AnimationFormat::gif);
+        else if (item == "mp4")
+            f.animation->push_back(AnimationFormat::mp4);
         else
-            throw std::invalid_argument(
-                fmt::format("expected png, pdf or png,pdf, got '{}'", text));
+            throw std::invalid_argument(fmt::format("expected {}, got '{}'{}", expected, text,
+                                                    item.empty() ? " (an empty item)" : ""));
         start = comma + 1;
     }
     return f;
+}
+
+void apply_formats(Experiment& e, const Formats& formats) {
+    if (formats.animation) set_animation(e, *formats.animation);
+}
+
+std::vector<std::string> output_names(const Experiment& e, const Formats& formats) {
+    std::vector<std::string> names;
+    if (formats.png) names.push_back(e.name + ".png");
+    if (formats.pdf) names.push_back(e.name + ".pdf");
+    names.push_back(e.name + ".json");
+    for (std::string& n : animation_names(e)) names.push_back(std::move(n));
+    return names;
 }
 
 Rendered build_experiment(const Experiment& e) {
@@ -109,7 +133,8 @@ std::string figure_json(const Rendered& r) {
     return dump(doc) + "\n";
 }
 
-std::vector<OutputFile> render_outputs(const Rendered& r, Formats formats) {
+std::vector<OutputFile> render_outputs(const Rendered& r, Formats formats,
+                                       const FrameDone& frame_done) {
     const Experiment& e = r.experiment;
     std::vector<OutputFile> files;
     if (formats.png) files.push_back({e.name + ".png", plot::render_png_bytes(r.built.figure)});
@@ -118,7 +143,8 @@ std::vector<OutputFile> render_outputs(const Rendered& r, Formats formats) {
             {e.name + ".pdf",
              plot::render_pdf_bytes(r.built.figure, metadata(e.figure.title, e.figure.author))});
     files.push_back({e.name + ".json", figure_json(r)});
-    for (OutputFile& f : animation_outputs(r)) files.push_back(std::move(f));  // attitude
+    for (OutputFile& f : animation_outputs(r, frame_done))
+        files.push_back(std::move(f));  // attitude
     return files;
 }
 

@@ -3,22 +3,37 @@
 // NAME.png, NAME.pdf and NAME.json (docs/design.md §1: the report layer composes core and
 // plot), and assemble several of them into one report PDF.
 #include <filesystem>
+#include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "plot/file.hpp"
 #include "report/experiment.hpp"
 #include "report/figures/built_figure.hpp"
+#include "report/kinds/attitude.hpp"
 
 namespace quartic::report {
 
+// The files a run writes. By default NAME.png, NAME.pdf and the animations each
+// experiment's YAML asks for (`animation`); --format names the whole set instead, its
+// animation formats then written for every experiment that animates (kind attitude).
 struct Formats {
     bool png = true;
     bool pdf = true;
+    std::optional<std::vector<AnimationFormat>> animation;  // nullopt: each YAML's own
 };
 
-// Parses "png,pdf", "png" or "pdf"; throws std::invalid_argument naming what was wrong.
+// Parses a comma-separated list of png, pdf, gif and mp4, each at most once; throws
+// std::invalid_argument naming what was wrong.
 Formats parse_formats(const std::string& text);
+
+// The experiment as the run writes it: --format's animation formats replace its own.
+// Throws std::invalid_argument when they cannot apply (mp4 with an odd side).
+void apply_formats(Experiment& e, const Formats& formats);
+
+// The names of the files render_outputs will give for e (after apply_formats), in order.
+std::vector<std::string> output_names(const Experiment& e, const Formats& formats);
 
 struct Rendered {
     Experiment experiment;
@@ -37,9 +52,17 @@ struct OutputFile {
     std::string bytes;
 };
 
+// Called after each animation frame is encoded (a progress bar counts them; any thread).
+using FrameDone = std::function<void()>;
+
+// The frames render_outputs will render for e's animations (0 when it has none; defined
+// beside the animations, figures/attitude_animation.cpp).
+int animation_frame_count(const Experiment& e);
+
 // Every requested file of one figure, rendered in memory: nothing is written yet, so a
 // failure while rendering leaves no partial output.
-std::vector<OutputFile> render_outputs(const Rendered& r, Formats formats);
+std::vector<OutputFile> render_outputs(const Rendered& r, Formats formats,
+                                       const FrameDone& frame_done = {});
 
 // Writes the files into dir as a set: all to temporaries first, then renamed into place
 // with SIGINT/SIGTERM held off (plot::write_files_atomic), so one figure's files appear

@@ -141,7 +141,7 @@ plot::Raster AttitudeAnimation::frame(int k) const { return plot::render_raster(
 
 namespace quartic::report {
 
-std::vector<OutputFile> animation_outputs(const Rendered& r) {
+std::vector<OutputFile> animation_outputs(const Rendered& r, const FrameDone& frame_done) {
     const auto* spec = std::get_if<AttitudeSpec>(&r.experiment.spec);
     if (!spec || spec->animation.empty()) return {};
     const Experiment& e = r.experiment;
@@ -161,12 +161,40 @@ std::vector<OutputFile> animation_outputs(const Rendered& r) {
         const plot::Raster frame = clip.frame(k);
         if (g) g->add(frame);
         if (m) m->add(frame.pixels.data(), frame.stride());
+        if (frame_done) frame_done();
     }
     std::vector<OutputFile> files;
     for (AnimationFormat f : spec->animation)
         files.push_back({e.name + "." + std::string(to_string(f)),
                          f == AnimationFormat::gif ? g->finish() : m->finish()});
     return files;
+}
+
+std::vector<std::string> animation_names(const Experiment& e) {
+    std::vector<std::string> names;
+    if (const auto* spec = std::get_if<AttitudeSpec>(&e.spec))
+        for (AnimationFormat f : spec->animation)
+            names.push_back(e.name + "." + std::string(to_string(f)));
+    return names;
+}
+
+int animation_frame_count(const Experiment& e) {
+    const auto* spec = std::get_if<AttitudeSpec>(&e.spec);
+    return spec && !spec->animation.empty() ? spec->animation_frames : 0;
+}
+
+void set_animation(Experiment& e, const std::vector<AnimationFormat>& formats) {
+    auto* spec = std::get_if<AttitudeSpec>(&e.spec);
+    if (!spec) return;
+    // H.264 in yuv420p halves the chroma planes: an MP4's sides must be even (the reader
+    // checks the same for the YAML's own list).
+    const bool mp4 =
+        std::find(formats.begin(), formats.end(), AnimationFormat::mp4) != formats.end();
+    if (mp4 && (spec->animation_width % 2 != 0 || spec->animation_height % 2 != 0))
+        throw std::invalid_argument(
+            fmt::format("mp4 needs even animation sides, but {} asks for {} x {} pixels",
+                        e.file.string(), spec->animation_width, spec->animation_height));
+    spec->animation = formats;
 }
 
 }  // namespace quartic::report

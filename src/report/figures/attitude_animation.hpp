@@ -63,8 +63,16 @@ namespace quartic::report {
 // NAME.gif and NAME.mp4 of an attitude experiment that asks for them (`animation`), in
 // the order asked; empty for every other experiment. Each frame is rendered once and fed
 // to both encoders (plot::GifEncoder, video::Mp4Encoder: H.264 yuv420p, its libav* module
-// loaded on first use), so the clip is never held whole. The pipeline appends them to the
+// loaded on first use), so the clip is never held whole; frame_done is called after each. The pipeline appends them to the
 // outputs of render_outputs. Throws what the encoders throw.
-std::vector<OutputFile> animation_outputs(const Rendered& r);
+std::vector<OutputFile> animation_outputs(const Rendered& r, const FrameDone& frame_done = {});
+
+// The names animation_outputs will give e: NAME.gif, NAME.mp4 as asked; none for a kind
+// that does not animate.
+std::vector<std::string> animation_names(const Experiment& e);
+
+// Replaces the animation formats of an attitude experiment (--format); other kinds are
+// left as they are. Throws std::invalid_argument for mp4 with an odd side.
+void set_animation(Experiment& e, const std::vector<AnimationFormat>& formats);
 
 }  // namespace quartic::report

@@ -92,12 +92,15 @@ AttitudeSolution::AttitudeSolution(const AttitudeBody& b)
     for (const core::Solid& s : b.body.solids) {
         const core::Vec3 d = drawn_size(s);
         double r2 = 0;
+        bool holds_centre = true;
         for (int i = 0; i < 3; ++i) {
-            const double h = std::abs(s.centre[std::size_t(i)]) + d[std::size_t(i)] / 2;
+            const double c = std::abs(s.centre[std::size_t(i)]), h = c + d[std::size_t(i)] / 2;
             half[std::size_t(i)] = std::max(half[std::size_t(i)], h);
             r2 += h * h;
+            holds_centre = holds_centre && c <= d[std::size_t(i)] / 2;
         }
         radius = std::max(radius, std::sqrt(r2));
+        if (holds_centre) core_radius = std::max(core_radius, std::sqrt(r2));
     }
     double longest = 0;
     for (int i = 0; i < 3; ++i) {
@@ -260,10 +263,21 @@ std::vector<ViewLabel> view_labels(const AttitudeSolution& s, const core::Matrix
         return std::abs(x - centre.first) < 0.045 * W && y > top.second - 0.03 * H &&
                y < centre.second;
     };
+    // The solids about the centre, as a disc on screen (the largest image of core_radius
+    // along the inertial axes): an axis label pointing at the camera would land on them.
+    double core = 0;
+    for (const render3d::Vec3& e : {render3d::Vec3{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}) {
+        const auto p = at(e * s.core_radius);
+        core = std::max(core, std::hypot(p.first - centre.first, p.second - centre.second));
+    }
+    const auto on_core = [&](double x, double y) {
+        return std::hypot(x - centre.first, y - centre.second) < core + 0.02 * H;
+    };
     const auto place = [&](const std::vector<std::pair<double, double>>& candidates,
                            std::string markup, plot::Color colour) {
         for (const auto& [x, y] : candidates) {
             if (x < 0.05 * W || x > 0.95 * W || y < 0.05 * H || y > 0.95 * H) continue;
+            if (on_core(x, y)) continue;
             if (!placed.empty() && on_L(x, y)) continue;  // the first label is L's own
             const bool free = std::none_of(placed.begin(), placed.end(), [&](const auto& p) {
                 return std::hypot(p.first - x, p.second - y) < clear;
@@ -281,11 +295,20 @@ std::vector<ViewLabel> view_labels(const AttitudeSolution& s, const core::Matrix
     for (int r = 1; r <= 3; ++r) {
         const render3d::Vec3 t = s.tip(R, r);
         const auto beyond = at(t + render3d::normalize(t) * gap), tip = at(t);
+        // Past the core along the arrow's image, for an arrow seen nearly end on.
+        double dx = tip.first - centre.first, dy = tip.second - centre.second;
+        const double n = std::hypot(dx, dy);
+        dx = n > 1e-9 ? dx / n : 1;
+        dy = n > 1e-9 ? dy / n : 0;
+        const double out_of_core = core + 0.06 * H;
         place({beyond,
                {tip.first + step, tip.second},
                {tip.first - step, tip.second},
                {tip.first, tip.second - step},
-               {tip.first, tip.second + step}},
+               {tip.first, tip.second + step},
+               {centre.first + dx * out_of_core, centre.second + dy * out_of_core},
+               {centre.first + out_of_core, centre.second},
+               {centre.first - out_of_core, centre.second}},
               fmt::format("<b>{}</b>", r), rank_colour(r, style));
     }
     return out;

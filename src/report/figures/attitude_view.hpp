@@ -32,6 +32,9 @@ struct AttitudeSolution {
     std::array<int, 3> rank{};          // principal rank (1 major .. 3 minor) of body axis 0..2
     std::array<int, 3> axis_of_rank{};  // body axis (0..2) of ranks 1, 2, 3
     double radius = 0;  // of the smallest sphere about the centre holding the solids
+    // Of the sphere about the centre holding the solids that contain the centre (a bus,
+    // a box): the axis labels keep off it.
+    double core_radius = 0;
     std::array<double, 3> arrow_length{};  // per body axis: its half extent plus 0.4 radius
     double L_length = 0;                   // longer than every axis arrow
     double view_radius = 0;                // what the camera frames: arrows and labels

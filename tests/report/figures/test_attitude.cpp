@@ -18,6 +18,7 @@
 #include "figure_checks.hpp"
 #include "render3d/camera.hpp"
 #include "report/figures/attitude_animation.hpp"
+#include "report/figures/attitude_view.hpp"
 #include "report/json.hpp"
 #include "report/pipeline.hpp"
 #include "spacecraft_checks.hpp"
@@ -155,6 +156,50 @@ TEST_CASE("attitude: axes in the colours of Fig. 2, L labelled at one place in e
     // ... and the (green) ω row line of axis 2 is the handle's ω1
     const auto lines = artists_of<plot::Line>(b.figure.panel(1, 0));
     CHECK(lines[1]->color == green);
+}
+
+TEST_CASE("attitude: no axis label lands on the spacecraft's bus, even for an arrow seen end on",
+          "[report][attitude]") {
+    // figures/attitude-spacecraft.yaml's flipping body: at 7T/8 its axis-1 arrow points
+    // nearly at the camera, and its tip's image falls on the bus.
+    report::test::TempDir dir;
+    const auto e = report::test::experiment_from_text(dir, "bus", R"yaml(kind: attitude
+trail: 1
+bodies:
+  - spacecraft:
+      bus: {mass: 500, size: [1.2, 1.5, 1.8]}
+      panels: {mass: 20, width: 1.0, length: 4.0, thickness: 0.03, offset: 3.0, axis: 2}
+    omega: [0.002, 0.002, 0.5]
+)yaml");
+    const auto& spec = std::get<AttitudeSpec>(e.spec);
+    const AttitudeBody& body = spec.bodies.front();
+    const detail::AttitudeSolution s(body);
+    detail::ViewSettings v{spec.azimuth, spec.elevation, spec.trail, 1, {}};
+    v.camera = detail::fit_camera(s, v, body.T);
+    const auto bus = std::find_if(body.body.solids.begin(), body.body.solids.end(),
+                                  [](const core::Solid& p) { return p.name == "bus"; });
+    REQUIRE(bus != body.body.solids.end());
+    constexpr int H = 1000;
+    for (int k = 0; k < 32; ++k) {  // the figure's instants (2j + 1) T / 8 among them
+        const double t = k * body.T / 32;
+        const core::Matrix3 R = s.attitude.rotation(t);
+        // The bus's image: the bounding box of its 8 corners, rotated and projected.
+        double x0 = H, x1 = 0, y0 = H, y1 = 0;
+        for (int c = 0; c < 8; ++c) {
+            core::Vec3 p = bus->centre;
+            for (int i = 0; i < 3; ++i)
+                p[std::size_t(i)] += ((c >> i) & 1 ? 0.5 : -0.5) * bus->size[std::size_t(i)];
+            const core::Vec3 q = core::multiply(R, p);
+            const auto img = render3d::project(v.camera, H, H, {q[0], q[1], q[2]});
+            x0 = std::min(x0, img.x), x1 = std::max(x1, img.x);
+            y0 = std::min(y0, img.y), y1 = std::max(y1, img.y);
+        }
+        for (const detail::ViewLabel& l : detail::view_labels(s, R, v, paper_style)) {
+            INFO("t = " << t << ": label " << l.markup << " at " << l.x << ", " << l.y);
+            const double x = l.x * H, y = (1 - l.y) * H;
+            CHECK(!(x > x0 && x < x1 && y > y0 && y < y1));
+        }
+    }
 }
 
 TEST_CASE("attitude: the T-handle's moments, period and flip against independent references",

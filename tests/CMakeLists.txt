@@ -2,6 +2,13 @@
 add_library(catch_main OBJECT catch_main.cpp)
 target_link_libraries(catch_main PUBLIC Catch2::Catch2 quartic::warnings)
 
+# Each TEST_CASE becomes one ctest test, run by name. `-w NoTests` fails a name that
+# matches no test case (a ';' in a name splits it in two for CMake, and both halves would
+# otherwise pass having run nothing).
+function(quartic_discover_tests target)
+  catch_discover_tests(${target} EXTRA_ARGS -w NoTests)
+endfunction()
+
 set(QUARTIC_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
 add_subdirectory(support)

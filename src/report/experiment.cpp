@@ -103,6 +103,35 @@ const KeyTable<FigureSettings>& FigureSettings::keys() {
     return table;
 }
 
+namespace {
+
+// docs/design.md §3, "Costs": an estimate beyond a budget is refused at the first of its
+// keys the file gives (else at `kind`), naming the estimate, the budget and the key.
+void check_work(MapReader& top, const Work& w) {
+    struct Item {
+        const Cost& cost;
+        double budget;
+        std::string_view what;
+    };
+    const Item items[] = {
+        {w.rk4_steps, rk4_step_budget, "RK4 steps"},
+        {w.memory_bytes, memory_budget, "bytes held at once"},
+        {w.frame_pixels, frame_pixel_budget, "animation pixels (frames x width x height)"},
+    };
+    for (const Item& i : items) {
+        if (!(i.cost.value > i.budget)) continue;
+        const auto given = std::find_if(i.cost.keys.begin(), i.cost.keys.end(),
+                                        [&](std::string_view k) { return top.has(k); });
+        top.diagnostics().error(
+            top.key_position(given != i.cost.keys.end() ? *given : "kind"),
+            fmt::format("expected at most {:.3g} {} per experiment (about a minute and 1 GiB on "
+                        "two cores), got an estimated {:.3g} from '{}'",
+                        i.budget, i.what, i.cost.value, fmt::join(i.cost.keys, "', '")));
+    }
+}
+
+}  // namespace
+
 Experiment experiment_from_yaml(const YamlNode& root, const fs::path& file) {
     Diagnostics diag(file.string(), experiment_yaml.max_errors);
     if (!root.is_mapping()) {
@@ -120,6 +149,7 @@ Experiment experiment_from_yaml(const YamlNode& root, const fs::path& file) {
     e.figure = read_figure(top, spec, e.directory);
     if (spec) {
         read_spec(top, *spec);
+        if (diag.empty()) check_work(top, work(*spec));
         const std::string_view name = kind_name(*spec);
         top.reject_unknown(fmt::format("{} {} experiment", name[0] == 'a' ? "an" : "a", name));
         e.spec = std::move(*spec);

@@ -18,4 +18,4 @@ target_compile_definitions(cli_tests PRIVATE QUARTIC_REPORT_BIN="$<TARGET_FILE:q
   QUARTIC_REPORT_TESTS="${PROJECT_SOURCE_DIR}/tests/report"
   QUARTIC_TEMPLATES="${PROJECT_SOURCE_DIR}/templates")
 add_dependencies(cli_tests quartic-report)
-catch_discover_tests(cli_tests)
+quartic_discover_tests(cli_tests)

@@ -85,7 +85,7 @@ TEST_CASE("run --format gif,mp4: the JSON and the animations of a YAML that asks
     }
 }
 
-TEST_CASE("run --format png writes no animation; without --format the YAML's own list",
+TEST_CASE("run --format png writes no animation, and without --format the YAML's own list",
           "[run][format]") {
     TempDir in;
     const fs::path yaml = clip_file(in, "animation: [gif]\n");

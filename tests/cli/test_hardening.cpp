@@ -359,7 +359,7 @@ TEST_CASE("solve and spacecraft cap --dt as the experiment files do", "[hardenin
 
 // ---- 6. physics ----------------------------------------------------------------------
 
-TEST_CASE("spacecraft refuses moments no body has; a sphere's ω is constant",
+TEST_CASE("spacecraft refuses moments no body has, a sphere's ω is constant",
           "[hardening][physics]") {
     const auto r = run({"spacecraft", "--inertia", "10,2,1", "--omega", "1,0.5,0.2"});
     CHECK(r.status == 2);

@@ -217,7 +217,7 @@ std::vector<std::string> starter_file_kinds() {
 
 }  // namespace
 
-TEST_CASE("check passes the paper's figures; new prints starters that check accepts", "[run]") {
+TEST_CASE("check passes the paper's figures, new prints starters that check accepts", "[run]") {
     std::vector<std::string> args{"check", "--quiet"};
     args.insert(args.end(), paper_figures.begin(), paper_figures.end());
     const auto r = run(args);

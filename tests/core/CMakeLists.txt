@@ -20,4 +20,4 @@ add_executable(core_tests
 )
 target_link_libraries(core_tests PRIVATE quartic_core catch_main Catch2::Catch2)
 target_compile_definitions(core_tests PRIVATE QUARTIC_TEST_DATA="${QUARTIC_TEST_DATA}")
-catch_discover_tests(core_tests)
+quartic_discover_tests(core_tests)

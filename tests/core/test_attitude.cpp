@@ -304,7 +304,7 @@ TEST_CASE("The exact attitude agrees with mpmath's integration of the quaternion
     CHECK(weakest_detection > 10 * tol);
 }
 
-TEST_CASE("Symmetric tops and steady spins precess uniformly; the separatrix is refused",
+TEST_CASE("Symmetric tops and steady spins precess uniformly, the separatrix is refused",
           "[attitude]") {
     SECTION("symmetric top: reference on the symmetric axis, dφ/dt = |L|/I⊥ (L&L §33)") {
         const Vec3 I{2, 2, 1}, w{0.3, -0.4, 1.5};

@@ -381,7 +381,7 @@ TEST_CASE("Equal moments: the symmetric top in closed form, a sphere at rest", "
     }
 }
 
-TEST_CASE("Scaling omega by r scales time by 1/r; scaling the moments changes nothing",
+TEST_CASE("Scaling omega by r scales time by 1/r, scaling the moments changes nothing",
           "[rigid_body]") {
     // Far outside the range where squares of rates or products of moments are finite.
     const Vec3 I{3, 2, 1}, w0{1.0, 0.5, -0.7};

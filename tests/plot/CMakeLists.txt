@@ -26,7 +26,7 @@ target_compile_definitions(plot_tests PRIVATE QUARTIC_TEST_DATA="${QUARTIC_TEST_
   QUARTIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # giflib's decoder reads the GIFs back (test_gif.cpp).
 target_link_libraries(plot_tests PRIVATE PkgConfig::GIFLIB)
-catch_discover_tests(plot_tests)
+quartic_discover_tests(plot_tests)
 
 # Writes the demo figures for inspection: plot_demo DIR (not a test).
 add_executable(plot_demo plot_demo.cpp)

@@ -38,7 +38,7 @@ TEST_CASE("legend entries merge artists sharing a label, in order", "[figure]") 
     CHECK(entries[1].artists == std::vector<std::size_t>{1});
 }
 
-TEST_CASE("images take no cycle colour; a label gives them a legend entry", "[figure]") {
+TEST_CASE("images take no cycle colour, a label gives them a legend entry", "[figure]") {
     Style st;
     Axes ax;
     ax.image(Raster(2, 2)).label = "photo";

@@ -22,4 +22,4 @@ target_compile_definitions(render3d_tests PRIVATE
   RENDER3D_PROBE="$<TARGET_FILE:render3d_probe>"
   RENDER3D_MODULE="$<TARGET_FILE:quartic_render3d_gl>")
 add_dependencies(render3d_tests render3d_probe)
-catch_discover_tests(render3d_tests)
+quartic_discover_tests(render3d_tests)

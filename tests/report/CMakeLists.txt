@@ -22,4 +22,4 @@ target_compile_definitions(report_tests PRIVATE QUARTIC_TEST_DATA="${QUARTIC_TES
 target_compile_definitions(report_tests PRIVATE
   QUARTIC_REPORT_TESTS="${CMAKE_CURRENT_SOURCE_DIR}"
   QUARTIC_TEMPLATES="${PROJECT_SOURCE_DIR}/templates")
-catch_discover_tests(report_tests)
+quartic_discover_tests(report_tests)

@@ -127,7 +127,7 @@ TEST_CASE("dump: scalar-only containers inline, nested ones one member a line", 
     CHECK(dump(Json::array({Json::array({1})}), 4) == "[\n    [1]\n]");
 }
 
-TEST_CASE("objects keep insertion order; set replaces; misuse throws", "[report][json]") {
+TEST_CASE("objects keep insertion order, set replaces, misuse throws", "[report][json]") {
     Json doc = Json::object({{"b", 1}, {"a", 2}});
     doc.set("b", 3).set("c", 4);
     CHECK(dump(doc) == R"({"b": 3, "a": 2, "c": 4})");

@@ -10,4 +10,4 @@ target_compile_definitions(video_tests PRIVATE
   VIDEO_PROBE="$<TARGET_FILE:video_probe>"
   VIDEO_MODULE="$<TARGET_FILE:quartic_video_mp4>")
 add_dependencies(video_tests video_probe)
-catch_discover_tests(video_tests)
+quartic_discover_tests(video_tests)

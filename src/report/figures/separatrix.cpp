@@ -52,7 +52,7 @@ CaseOutcome draw_case(plot::Axes& ax, const SeparatrixCase& c, const SeparatrixS
     const auto closed = [&p](double t) { return core::separatrix_closed_form(p, t); };
     // The closed form's state at t = 0: (sqrt A1, 0) for sech, (0, sqrt(A1) Ω_L) for tanh.
     const double x0 = closed(0), v0 = core::separatrix_closed_form_derivative(p, 0);
-    const double dt = spec.dt.value_or(core::default_rk4_step(c.quartic, x0, v0));
+    const double dt = spec.dt.value_or(c.default_dt);
 
     const auto line_t = core::linear_grid(0, spec.t_end, spec.samples);
     const auto marker_t = core::linear_grid(0, spec.t_end, spec.markers);

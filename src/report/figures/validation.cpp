@@ -92,7 +92,7 @@ CaseOutcome draw_case(plot::Axes& ax, const ValidationCase& c, const ValidationS
     const core::SpectralParams& p = m.params();
     const State s = start_of(c, p);
     const double T = p.T, span = spec.periods * T;
-    const double dt = spec.dt.value_or(core::default_rk4_step(c.quartic, s.x0, s.v0));
+    const double dt = spec.dt.value_or(c.default_dt);
     const auto line_t = core::linear_grid(0, span, spec.samples);
     const auto marker_t = core::linear_grid(0, span, spec.markers);
     const auto position = [&m](double t) { return m.position(t); };

@@ -15,4 +15,7 @@ void read_spec(MapReader& top, ArchetypesSpec& spec) {
     read_keys(top, ArchetypesSpec::keys(), spec);
 }
 
+// Closed forms only.
+Work work(const ArchetypesSpec&) { return {}; }
+
 }  // namespace quartic::report

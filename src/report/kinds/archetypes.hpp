@@ -16,6 +16,7 @@ struct ArchetypesSpec {
 };
 
 void read_spec(MapReader& top, ArchetypesSpec& spec);
+Work work(const ArchetypesSpec& spec);
 BuiltFigure build_figure(const Experiment& e, const ArchetypesSpec& spec, const plot::Style& style);
 
 }  // namespace quartic::report

@@ -11,6 +11,7 @@
 
 #include "core/attitude.hpp"
 #include "core/errors.hpp"
+#include "core/rigid_body.hpp"
 
 namespace quartic::report {
 
@@ -371,6 +372,22 @@ void read_spec(MapReader& top, AttitudeSpec& spec) {
     spec.animation = detail::read_formats(top);
     read_keys(top, AttitudeSpec::keys(), spec);
     detail::check_even_sides(top, spec);
+}
+
+// Per body, RK4 of ω and the quaternion together (two steps' worth) over `periods` at
+// `dt` or the core's step; the animations' frames at their pixel size.
+Work work(const AttitudeSpec& spec) {
+    Work w;
+    for (const AttitudeBody& b : spec.bodies) {
+        const double dt = spec.dt.value_or(core::default_rk4_step(b.body.inertia, b.omega0));
+        w.rk4_steps.value += 2 * spec.periods * b.T / dt;
+    }
+    w.rk4_steps.keys = {"periods", "dt", "bodies"};
+    if (!spec.animation.empty())
+        w.frame_pixels = {
+            double(spec.animation_frames) * spec.animation_width * spec.animation_height,
+            {"animation_frames", "animation_width", "animation_height"}};
+    return w;
 }
 
 }  // namespace quartic::report

@@ -74,6 +74,7 @@ struct AttitudeSpec {
 };
 
 void read_spec(MapReader& top, AttitudeSpec& spec);
+Work work(const AttitudeSpec& spec);
 BuiltFigure build_figure(const Experiment& e, const AttitudeSpec& spec, const plot::Style& style);
 
 }  // namespace quartic::report

@@ -25,4 +25,16 @@ void read_spec(MapReader& top, FlipTimingSpec& spec) {
     read_keys(top, FlipTimingSpec::keys(), spec);
 }
 
+// With RK4, each distance keeps every step over 1.4 periods (core::flip_timing_curve):
+// 72 bytes a step (times, the trajectory, the samples) and about 6 times the cost of a
+// sparse-sampled step (measured: 1.4e7 steps in 4.5 s).
+Work work(const FlipTimingSpec& spec) {
+    Work w;
+    if (!spec.rk4) return w;
+    const double steps = 1.4 * double(spec.rk4_steps);
+    w.rk4_steps = {6 * steps * spec.samples, {"rk4_steps", "samples"}};
+    w.memory_bytes = {72 * steps, {"rk4_steps"}};
+    return w;
+}
+
 }  // namespace quartic::report

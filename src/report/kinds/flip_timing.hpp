@@ -21,6 +21,7 @@ struct FlipTimingSpec {
 };
 
 void read_spec(MapReader& top, FlipTimingSpec& spec);
+Work work(const FlipTimingSpec& spec);
 BuiltFigure build_figure(const Experiment& e, const FlipTimingSpec& spec, const plot::Style& style);
 
 }  // namespace quartic::report

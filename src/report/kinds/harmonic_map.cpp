@@ -231,4 +231,7 @@ void read_spec(MapReader& top, HarmonicMapSpec& spec) {
     }
 }
 
+// Spectral parameters at each grid point: no RK4, at most 10001 × 200 harmonics.
+Work work(const HarmonicMapSpec&) { return {}; }
+
 }  // namespace quartic::report

@@ -42,6 +42,7 @@ struct HarmonicMapSpec {
 };
 
 void read_spec(MapReader& top, HarmonicMapSpec& spec);
+Work work(const HarmonicMapSpec& spec);
 BuiltFigure build_figure(const Experiment& e, const HarmonicMapSpec& spec,
                          const plot::Style& style);
 

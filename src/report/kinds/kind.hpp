@@ -8,6 +8,7 @@
 //       ...members with their defaults...
 //   };
 //   void read_spec(MapReader&, WickSpec&);   // kinds/wick.cpp: keys and physics checks
+//   Work work(const WickSpec&);              // kinds/wick.cpp: the cost estimate (work.hpp)
 //   BuiltFigure build_figure(const Experiment&, const WickSpec&, const plot::Style&);
 //                                            // figures/wick.cpp
 //
@@ -17,8 +18,10 @@
 #include <array>
 #include <concepts>
 #include <string_view>
+#include <utility>
 
 #include "report/kinds/key_table.hpp"
+#include "report/kinds/work.hpp"
 
 namespace quartic::plot {
 struct Style;
@@ -38,6 +41,7 @@ concept FigureKind = std::default_initializable<Spec> && requires(MapReader& top
     { Spec::default_size } -> std::convertible_to<FigureSize>;
     { Spec::keys() } -> std::same_as<const KeyTable<Spec>&>;
     read_spec(top, spec);
+    { work(std::as_const(spec)) } -> std::same_as<Work>;
 };
 
 }  // namespace quartic::report

@@ -17,7 +17,7 @@ constexpr bool all_kinds(std::index_sequence<I...>) {
 }
 constexpr auto alternatives = std::make_index_sequence<std::variant_size_v<ExperimentSpec>>{};
 static_assert(all_kinds(alternatives),
-              "every kind of ExperimentSpec needs name, default_size, keys() and read_spec");
+              "every kind of ExperimentSpec needs name, default_size, keys(), read_spec and work");
 
 template <std::size_t... I>
 std::optional<ExperimentSpec> spec_named(std::string_view name, std::index_sequence<I...>) {
@@ -55,6 +55,10 @@ void read_spec(MapReader& top, ExperimentSpec& spec) {
             read_spec(top, s);
         },
         spec);
+}
+
+Work work(const ExperimentSpec& spec) {
+    return std::visit([](const auto& s) { return work(s); }, spec);
 }
 
 std::vector<SchemaRow> kind_schema_rows(const ExperimentSpec& spec) {

@@ -4,6 +4,10 @@
 
 #include <fmt/format.h>
 
+#include "core/errors.hpp"
+#include "core/rk4.hpp"
+#include "core/separatrix.hpp"
+#include "core/spectral.hpp"
 #include "report/kinds/quartic_case.hpp"
 
 namespace quartic::report {
@@ -33,6 +37,18 @@ std::optional<SeparatrixCase> read_separatrix_case(const YamlNode& item, const s
     c.quartic = q->quartic;
     c.backbone = q->backbone;
     c.archetype = a;
+    // The closed form's state at t = 0: (sqrt A1, 0) for sech, (0, sqrt(A1) Ω_L) for tanh.
+    try {
+        const core::SpectralParams p =
+            core::spectral_params(c.quartic, core::separatrix_energy(c.quartic));
+        c.default_dt = core::default_rk4_step(c.quartic, core::separatrix_closed_form(p, 0),
+                                              core::separatrix_closed_form_derivative(p, 0));
+    } catch (const core::DomainError& e) {
+        diag.error(item.position, fmt::format("expected {} to be a separatrix the core can "
+                                              "compute, got {}",
+                                              owner, e.what()));
+        return std::nullopt;
+    }
     return c;
 }
 
@@ -53,6 +69,15 @@ void read_spec(MapReader& top, SeparatrixSpec& spec) {
     spec.cases = detail::read_items<SeparatrixCase>(
         top, "cases", "case", 1, 8, "{sigma: 1, gamma: -1}", true, read_separatrix_case);
     read_keys(top, SeparatrixSpec::keys(), spec);
+}
+
+// Each case is integrated to `t_end` at `dt` (or its default step).
+Work work(const SeparatrixSpec& spec) {
+    Work w;
+    for (const SeparatrixCase& c : spec.cases)
+        w.rk4_steps.value += spec.t_end / spec.dt.value_or(c.default_dt);
+    w.rk4_steps.keys = {"t_end", "dt", "cases"};
+    return w;
 }
 
 }  // namespace quartic::report

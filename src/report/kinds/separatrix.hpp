@@ -16,6 +16,7 @@ struct SeparatrixCase {
     core::Quartic quartic;
     bool backbone = false;
     core::Archetype archetype;  // (+1,-1) or (-1,+1)
+    double default_dt = 0;      // the core's RK4 step from the closed form's start at t = 0
     Position position;
 };
 
@@ -32,6 +33,7 @@ struct SeparatrixSpec {
 };
 
 void read_spec(MapReader& top, SeparatrixSpec& spec);
+Work work(const SeparatrixSpec& spec);
 BuiltFigure build_figure(const Experiment& e, const SeparatrixSpec& spec, const plot::Style& style);
 
 }  // namespace quartic::report

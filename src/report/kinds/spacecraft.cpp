@@ -230,4 +230,16 @@ void read_spec(MapReader& top, SpacecraftSpec& spec) {
     detail::check_fourier_samples(top, spec);
 }
 
+// Per column: RK4 to the spectrum's epoch (under a period) and over one period for the
+// Fourier projection, and over `periods` (from the epoch) for the time row.
+Work work(const SpacecraftSpec& spec) {
+    const bool time_row =
+        std::find(spec.rows.begin(), spec.rows.end(), SpacecraftRow::time) != spec.rows.end();
+    const double periods = 2 + (time_row ? 1 + spec.periods : 0);
+    Work w;
+    w.rk4_steps = {double(spec.columns.size()) * periods * double(spec.rk4_steps),
+                   {"rk4_steps", "periods", "columns"}};
+    return w;
+}
+
 }  // namespace quartic::report

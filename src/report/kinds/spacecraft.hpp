@@ -51,6 +51,7 @@ struct SpacecraftSpec {
 };
 
 void read_spec(MapReader& top, SpacecraftSpec& spec);
+Work work(const SpacecraftSpec& spec);
 BuiltFigure build_figure(const Experiment& e, const SpacecraftSpec& spec, const plot::Style& style);
 
 }  // namespace quartic::report

@@ -139,7 +139,7 @@ std::optional<CaseStart> read_start(MapReader& r, const CaseQuartic& q, const st
 // What the builder asks of the core (the series, its period, the RK4 step), asked here so
 // that `check` refuses what `run` would, at the case's position.
 bool solvable(const CaseQuartic& q, const CaseStart& start, const std::string& owner,
-              Diagnostics& diag) {
+              Diagnostics& diag, ValidationCase& c) {
     try {
         const core::Motion m =
             start.state ? core::Motion::from_state(q.quartic, start.state->x0, start.state->v0)
@@ -157,6 +157,8 @@ bool solvable(const CaseQuartic& q, const CaseStart& start, const std::string& o
         const double dt = core::default_rk4_step(q.quartic, s.x0, s.v0);
         if (!(std::isfinite(dt) && dt > 0))
             throw core::DomainError(fmt::format("its RK4 step is dt = {}", dt));
+        c.T = p.T;
+        c.default_dt = dt;
     } catch (const core::DomainError& e) {
         diag.error(start.at, fmt::format("expected {} to be a motion the core can compute, got {}",
                                          owner, e.what()));
@@ -180,7 +182,7 @@ std::optional<ValidationCase> read_validation_case(const YamlNode& item, const s
     if (!start) return std::nullopt;
     const auto kind = periodic_motion(*q, start->energy, start->state, start->at, owner, diag);
     if (!kind) return std::nullopt;
-    if (!solvable(*q, *start, owner, diag)) return std::nullopt;
+    if (!solvable(*q, *start, owner, diag, c)) return std::nullopt;
     c.quartic = q->quartic;
     c.backbone = q->backbone;
     c.energy = start->energy;
@@ -209,6 +211,15 @@ void read_spec(MapReader& top, ValidationSpec& spec) {
                                                     "{sigma: 1, gamma: -1, epsilon: -0.25}", true,
                                                     read_validation_case);
     read_keys(top, ValidationSpec::keys(), spec);
+}
+
+// Each case is integrated over `periods` periods at `dt` (or its default step).
+Work work(const ValidationSpec& spec) {
+    Work w;
+    for (const ValidationCase& c : spec.cases)
+        w.rk4_steps.value += spec.periods * c.T / spec.dt.value_or(c.default_dt);
+    w.rk4_steps.keys = {"periods", "dt", "cases"};
+    return w;
 }
 
 }  // namespace quartic::report

@@ -23,6 +23,8 @@ struct ValidationCase {
     double energy = 0;           // E (ε for a backbone case)
     std::optional<State> start;  // absent: the paper's canonical initial condition
     core::Classification kind;   // a bound periodic regime: odd, even_dc or harmonic
+    double T = 0;                // the period
+    double default_dt = 0;       // the core's RK4 step from the start (core::default_rk4_step)
     Position position;           // of the case in the file
 };
 
@@ -40,6 +42,7 @@ struct ValidationSpec {
 };
 
 void read_spec(MapReader& top, ValidationSpec& spec);
+Work work(const ValidationSpec& spec);
 BuiltFigure build_figure(const Experiment& e, const ValidationSpec& spec, const plot::Style& style);
 
 }  // namespace quartic::report

@@ -16,4 +16,7 @@ const KeyTable<WickSpec>& WickSpec::keys() {
 
 void read_spec(MapReader& top, WickSpec& spec) { read_keys(top, WickSpec::keys(), spec); }
 
+// Closed forms only.
+Work work(const WickSpec&) { return {}; }
+
 }  // namespace quartic::report

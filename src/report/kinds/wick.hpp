@@ -18,6 +18,7 @@ struct WickSpec {
 };
 
 void read_spec(MapReader& top, WickSpec& spec);
+Work work(const WickSpec& spec);
 BuiltFigure build_figure(const Experiment& e, const WickSpec& spec, const plot::Style& style);
 
 }  // namespace quartic::report

@@ -122,4 +122,9 @@ void read_spec(MapReader& top, WickPairsSpec& spec) {
     read_keys(top, WickPairsSpec::keys(), spec);
 }
 
+// The RK4 images follow the local time scale (about 2.5e4 steps each to |Q| = 1e15, the
+// largest escape level): at most 8 rows of 201 images, 4e7 steps, far under the budget
+// whatever the keys say.
+Work work(const WickPairsSpec&) { return {}; }
+
 }  // namespace quartic::report

@@ -47,6 +47,7 @@ struct WickPairsSpec {
 };
 
 void read_spec(MapReader& top, WickPairsSpec& spec);
+Work work(const WickPairsSpec& spec);
 BuiltFigure build_figure(const Experiment& e, const WickPairsSpec& spec, const plot::Style& style);
 
 }  // namespace quartic::report

@@ -297,7 +297,7 @@ TEST_CASE("attitude: the same experiment gives the same bytes twice", "[report][
     CHECK(plot::render_png_bytes(one.b.figure) == plot::render_png_bytes(two.b.figure));
 }
 
-TEST_CASE("attitude: bare moments are drawn as the box with those moments; symmetric tops",
+TEST_CASE("attitude: bare moments are drawn as the box with those moments, symmetric tops",
           "[report][attitude]") {
     report::test::TempDir dir;
     const auto [e, b] =

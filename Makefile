@@ -1,5 +1,6 @@
 # quartic-report: one entry point for a fresh Debian 12 machine (run as root).
 #   make reports  install missing packages, build, render every figures/*.yaml into reports/
+#                 (reports/index.html shows them all, reports/paper.pdf collects them)
 #   make test     install missing packages, build, run every test
 #   make bench    install missing packages, build, run the benchmarks
 BUILD_DIR ?= build
@@ -11,7 +12,8 @@ PACKAGES := build-essential cmake pkg-config \
             libboost-dev libboost-math-dev libfmt-dev libyaml-cpp-dev libcli11-dev \
             libcairo2-dev libpango1.0-dev libpng-dev fonts-dejavu-core \
             libosmesa6-dev libgif-dev libavformat-dev libavcodec-dev libavutil-dev ffmpeg \
-            catch2 libbenchmark-dev poppler-utils python3-mpmath
+            catch2 libbenchmark-dev poppler-utils python3-mpmath \
+            chromium chromium-driver python3-selenium python3-pil tidy
 
 QR := $(BUILD_DIR)/src/cli/quartic-report
 FIGURES := $(wildcard figures/*.yaml)
@@ -43,7 +45,7 @@ reports: build
 	@if [ -z "$(FIGURES)" ]; then \
 	  echo "reports: figures/ holds no experiment yet; nothing to render"; \
 	else \
-	  $(QR) run $(FIGURES) -o reports --paper reports/paper.pdf; \
+	  $(QR) run $(FIGURES) -o reports --paper reports/paper.pdf --html reports/index.html; \
 	fi
 
 bench: build

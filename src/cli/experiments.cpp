@@ -25,7 +25,9 @@
 #include "cli/progress.hpp"
 #include "core/errors.hpp"
 #include "report/diagnostics.hpp"
+#include "report/html.hpp"
 #include "report/pipeline.hpp"
+#include "report/sha256.hpp"
 #include "report/style_file.hpp"
 
 namespace quartic::cli {
@@ -35,7 +37,7 @@ namespace fs = std::filesystem;
 
 struct RunFlags {
     std::vector<std::string> files;
-    Flag output, format, jobs, paper;
+    Flag output, format, jobs, paper, html;
     bool quiet = false;
     bool no_fail = false;
 };
@@ -141,22 +143,33 @@ std::string flag_name(const Flag& flag, const char* fallback) {
     return flag.given() ? flag.name : fallback;
 }
 
+// A flag naming one output file (--paper, --html): a name, not a directory.
+void check_file_flag(const Flag& flag, const char* expected) {
+    if (!flag.given()) return;
+    const std::string& text = flag.text;
+    if (text.empty()) throw UsageError(fmt::format("{}: expected {}, got ''", flag.name, expected));
+    const fs::path file(text);
+    std::error_code ec;
+    if (text.ends_with('/') || !file.has_filename() || file.filename() == "." ||
+        file.filename() == ".." || fs::is_directory(file, ec))
+        throw UsageError(
+            fmt::format("{}: expected {}, got the directory '{}'", flag.name, expected, text));
+    refuse_file_in_the_way(file.parent_path(), flag.name);
+}
+
 // The flags that name files, checked before any experiment is read.
 void check_destinations(const RunFlags& f, const fs::path& dir) {
     if (f.output.given() && f.output.text.empty())
         throw UsageError(fmt::format("{}: expected a directory name, got ''", f.output.name));
     refuse_file_in_the_way(dir, flag_name(f.output, "-o"));
-    if (!f.paper.given()) return;
-    const std::string& text = f.paper.text;
-    if (text.empty())
-        throw UsageError(fmt::format("{}: expected a PDF file name, got ''", f.paper.name));
-    const fs::path paper(text);
-    std::error_code ec;
-    if (text.ends_with('/') || !paper.has_filename() || paper.filename() == "." ||
-        paper.filename() == ".." || fs::is_directory(paper, ec))
-        throw UsageError(fmt::format("{}: expected a PDF file name, got the directory '{}'",
-                                     f.paper.name, text));
-    refuse_file_in_the_way(paper.parent_path(), f.paper.name);
+    check_file_flag(f.paper, "a PDF file name");
+    check_file_flag(f.html, "an HTML file name");
+}
+
+// The directory a file flag writes into.
+fs::path directory_of(const Flag& flag) {
+    const fs::path file(flag.text);
+    return file.has_parent_path() ? file.parent_path() : fs::path(".");
 }
 
 // Where a path leads: its canonical form and, when it exists, its device and inode (two
@@ -210,6 +223,8 @@ void refuse_clashes(const RunFlags& f, const fs::path& dir, const report::Format
     }
     if (f.paper.given())
         outputs.push_back({fs::path(f.paper.text), f.paper.name, "the report", {}});
+    if (f.html.given())
+        outputs.push_back({fs::path(f.html.text), f.html.name, "the HTML page", {}});
     for (auto& o : outputs) o.id = identity(o.path);
 
     std::vector<std::pair<fs::path, Identity>> inputs;
@@ -321,6 +336,21 @@ std::size_t report_failed_comparisons(const std::vector<Built>& results,
     return failed;
 }
 
+// The HTML page of the run (report/html.hpp), written atomically.
+void write_page(const RunFlags& f, const fs::path& dir, const std::vector<Built>& results,
+                const std::vector<report::Rendered>& rendered) {
+    std::vector<report::PageFigure> figures;
+    for (std::size_t i = 0; i < results.size(); ++i) {
+        report::PageFigure page{&rendered[i], {}, {}};
+        for (const auto& file : results[i].files) page.files.push_back(file.name);
+        page.experiment_sha256 = report::file_sha256(rendered[i].experiment.file);
+        figures.push_back(std::move(page));
+    }
+    const std::string html =
+        report::report_html(figures, f.html.text, {QUARTIC_REPORT_VERSION, dir});
+    report::write_files({{fs::path(f.html.text).filename().string(), html}}, directory_of(f.html));
+}
+
 void run_experiments(const RunFlags& f) {
     const fs::path dir = f.output.given() ? fs::path(f.output.text) : fs::path(".");
     const report::Formats formats = read_formats(f.format);
@@ -336,11 +366,13 @@ void run_experiments(const RunFlags& f) {
     // and the temporaries a killed run left there are removed.
     make_directory(dir, flag_name(f.output, "-o"));
     std::vector<fs::path> dirs{dir};
-    if (f.paper.given()) {
-        const fs::path paper(f.paper.text);
-        const fs::path paper_dir = paper.has_parent_path() ? paper.parent_path() : fs::path(".");
-        make_directory(paper_dir, f.paper.name);
-        if (!same_file(identity(paper_dir), identity(dir))) dirs.push_back(paper_dir);
+    for (const Flag* file : {&f.paper, &f.html}) {
+        if (!file->given()) continue;
+        const fs::path d = directory_of(*file);
+        make_directory(d, file->name);
+        if (std::none_of(dirs.begin(), dirs.end(),
+                         [&](const fs::path& o) { return same_file(identity(d), identity(o)); }))
+            dirs.push_back(d);
     }
     std::sort(dirs.begin(), dirs.end(), [](const fs::path& a, const fs::path& b) {
         return identity(a).canonical < identity(b).canonical;
@@ -364,6 +396,10 @@ void run_experiments(const RunFlags& f) {
         const fs::path paper(f.paper.text);
         report::write_report_pdf(rendered, paper);
         if (!f.quiet) say("assembled {} ({} figures)", paper.string(), rendered.size());
+    }
+    if (f.html.given()) {
+        write_page(f, dir, results, rendered);
+        if (!f.quiet) say("wrote {} ({} figures)", f.html.text, rendered.size());
     }
     if (failed > 0 && !f.no_fail)
         throw ComparisonsFailed(fmt::format(
@@ -427,6 +463,9 @@ Subcommand add_run(CLI::App& app) {
     add_value_flag(
         *sub, flags->paper, "--paper", "FILE.pdf",
         "also assemble every figure into one report: a validation table, then a page per figure");
+    add_value_flag(*sub, flags->html, "--html", "FILE.html",
+                   "also write one HTML page of the run: the validation table, then every "
+                   "figure with its files (links relative to the page)");
     sub->add_flag("--quiet", flags->quiet,
                   "no progress lines, no progress bar (drawn only when stderr is a terminal)");
     sub->add_flag("--no-fail", flags->no_fail,

@@ -24,6 +24,8 @@ add_library(quartic_report STATIC
   experiment.cpp
   style_file.cpp
   pipeline.cpp
+  html.cpp
+  sha256.cpp
   kinds/readers.cpp
   kinds/key_table.cpp
   kinds/quartic_case.cpp
@@ -58,3 +60,6 @@ add_dependencies(quartic_report quartic_starters)
 quartic_layer(quartic_report report)
 # fmt is in public headers (kinds/readers.hpp); yaml-cpp only in sources.
 target_link_libraries(quartic_report PUBLIC quartic::core quartic::plot quartic::render3d fmt::fmt PRIVATE yaml-cpp quartic::video)
+# SHA-256 (sha256.cpp) from GLib, which Pango already brings.
+pkg_check_modules(GLIB REQUIRED IMPORTED_TARGET glib-2.0)
+target_link_libraries(quartic_report PRIVATE PkgConfig::GLIB)

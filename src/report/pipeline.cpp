@@ -30,11 +30,6 @@ Json metric_json(const Metric& m) {
                          {"passed", m.passed()}});
 }
 
-// Numbers in the report's table: three significant digits, "—" where none applies.
-std::string short_number(double x) {
-    return x == 0 ? std::string("0") : plot::with_minus_signs(fmt::format("{:.3g}", x));
-}
-
 plot::TextPage metrics_page(const std::vector<Rendered>& figures) {
     plot::TextPage page;
     page.title = "quartic-report: validation";
@@ -54,9 +49,9 @@ plot::TextPage metrics_page(const std::vector<Rendered>& figures) {
         for (const Metric& m : r.built.metrics) {
             ++count;
             failed += m.passed() ? 0 : 1;
-            table.rows.push_back({m.name, short_number(m.value),
-                                  m.energy_drift == 0 ? "—" : short_number(m.energy_drift),
-                                  short_number(m.tolerance), m.passed() ? "pass" : "<b>FAIL</b>"});
+            table.rows.push_back({m.name, metric_number(m.value),
+                                  m.energy_drift == 0 ? "—" : metric_number(m.energy_drift),
+                                  metric_number(m.tolerance), m.passed() ? "pass" : "<b>FAIL</b>"});
         }
         tables.push_back(plot::Heading{plot::escape_markup(r.experiment.name)});
         tables.push_back(std::move(table));
@@ -73,6 +68,10 @@ plot::TextPage metrics_page(const std::vector<Rendered>& figures) {
 }
 
 }  // namespace
+
+std::string metric_number(double x) {
+    return x == 0 ? std::string("0") : plot::with_minus_signs(fmt::format("{:.3g}", x));
+}
 
 Formats parse_formats(const std::string& text) {
     Formats f{false, false, std::vector<AnimationFormat>{}};

@@ -55,9 +55,18 @@ struct OutputFile {
 // Called after each animation frame is encoded (a progress bar counts them; any thread).
 using FrameDone = std::function<void()>;
 
-// The frames render_outputs will render for e's animations (0 when it has none; defined
-// beside the animations, figures/attitude_animation.cpp).
-int animation_frame_count(const Experiment& e);
+// The animations render_outputs will write for e: their size, frames and rate (nullopt
+// when it has none; defined beside the animations, figures/attitude_animation.cpp).
+struct AnimationInfo {
+    int width = 0, height = 0;  // pixels
+    int frames = 0, fps = 0;
+};
+std::optional<AnimationInfo> animation_info(const Experiment& e);
+int animation_frame_count(const Experiment& e);  // 0 when it has none
+
+// A number of the validation tables (report PDF, HTML page): three significant digits
+// with true minus signs, "0" for zero.
+std::string metric_number(double x);
 
 // Every requested file of one figure, rendered in memory: nothing is written yet, so a
 // failure while rendering leaves no partial output.

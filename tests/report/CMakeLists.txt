@@ -5,6 +5,7 @@ add_executable(report_tests
   test_experiment.cpp
   test_experiment_spacecraft.cpp
   test_style_file.cpp
+  test_html.cpp
   kinds/test_registry.cpp
   figures/test_archetypes.cpp
   figures/test_validation.cpp
@@ -23,3 +24,14 @@ target_compile_definitions(report_tests PRIVATE
   QUARTIC_REPORT_TESTS="${CMAKE_CURRENT_SOURCE_DIR}"
   QUARTIC_TEMPLATES="${PROJECT_SOURCE_DIR}/templates")
 quartic_discover_tests(report_tests)
+
+# The HTML page in a real browser (headless Chromium through Selenium, Debian's python3,
+# browser/test_page.py); skipped (77) where Chromium or Selenium is missing.
+find_program(QUARTIC_DEBIAN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(QUARTIC_DEBIAN_PYTHON3)
+  add_test(NAME "html: the page of a run in headless Chromium"
+           COMMAND ${QUARTIC_DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/browser/test_page.py
+                   $<TARGET_FILE:quartic-report> ${PROJECT_SOURCE_DIR}/figures)
+  set_tests_properties("html: the page of a run in headless Chromium" PROPERTIES
+                       SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()

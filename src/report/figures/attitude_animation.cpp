@@ -178,9 +178,16 @@ std::vector<std::string> animation_names(const Experiment& e) {
     return names;
 }
 
-int animation_frame_count(const Experiment& e) {
+std::optional<AnimationInfo> animation_info(const Experiment& e) {
     const auto* spec = std::get_if<AttitudeSpec>(&e.spec);
-    return spec && !spec->animation.empty() ? spec->animation_frames : 0;
+    if (!spec || spec->animation.empty()) return std::nullopt;
+    return AnimationInfo{spec->animation_width, spec->animation_height, spec->animation_frames,
+                         spec->animation_fps};
+}
+
+int animation_frame_count(const Experiment& e) {
+    const auto info = animation_info(e);
+    return info ? info->frames : 0;
 }
 
 void set_animation(Experiment& e, const std::vector<AnimationFormat>& formats) {

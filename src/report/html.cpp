@@ -1,0 +1,211 @@
+#include "report/html.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+
+#include <fmt/format.h>
+
+#include "plot/markup.hpp"
+
+namespace quartic::report {
+namespace {
+
+namespace fs = std::filesystem;
+
+// HTML shares XML's five escapes with Pango markup.
+std::string html_escape(std::string_view text) { return plot::escape_markup(text); }
+
+// Plain, readable at a phone's width, printable; no web font (the reader's serif).
+constexpr std::string_view style_sheet = R"css(
+body { font-family: "DejaVu Serif", Georgia, serif; color: #1b1b1b; background: #fff;
+       max-width: 72rem; margin: 0 auto; padding: 1rem; line-height: 1.45; }
+h1 { font-size: 1.6rem; margin: 0.5rem 0; }
+h2 { font-size: 1.3rem; margin-top: 2rem; border-bottom: 1px solid #ccc; }
+h3 { font-size: 1.1rem; margin-bottom: 0.4rem; }
+table { border-collapse: collapse; width: 100%; font-size: 0.9rem; }
+caption { text-align: left; font-style: italic; padding-bottom: 0.3rem; }
+th, td { border: 1px solid #ccc; padding: 0.25rem 0.5rem; text-align: left;
+         vertical-align: top; }
+td.number { text-align: right; font-variant-numeric: tabular-nums; white-space: nowrap; }
+thead th { background: #f0f0f0; }
+tr.failed { background: #fde8e8; }
+tr.failed .verdict { color: #a00000; font-weight: bold; }
+.verdict { white-space: nowrap; }
+.table-scroll { overflow-x: auto; }
+figure { margin: 0; }
+figure img, figure video { max-width: 100%; height: auto; display: block;
+                           border: 1px solid #e4e4e4; }
+figcaption { margin-top: 0.4rem; font-size: 0.95rem; }
+.files { font-size: 0.9rem; }
+.files a { margin-right: 0.8rem; }
+code { font-family: "DejaVu Sans Mono", monospace; font-size: 0.85rem; word-break: break-all; }
+footer { margin-top: 3rem; font-size: 0.85rem; color: #444; }
+@media print {
+  body { max-width: none; padding: 0; }
+  article { break-inside: avoid; }
+  video, .files { display: none; }
+  a { color: inherit; text-decoration: none; }
+}
+)css";
+
+// The path of `target` relative to the page's directory, with '/' separators.
+std::string href(const fs::path& target, const fs::path& page_dir) {
+    const fs::path t = fs::weakly_canonical(fs::absolute(target));
+    const fs::path d = fs::weakly_canonical(fs::absolute(page_dir));
+    return html_escape(t.lexically_relative(d).generic_string());
+}
+
+std::string title_of(const Rendered& r) {
+    return r.experiment.figure.title.empty() ? r.experiment.name : r.experiment.figure.title;
+}
+
+// Ids from experiment names, which are file stems: letters, digits, '-', '_' and '.' kept,
+// anything else '_'.
+std::string anchor(const std::string& name) {
+    std::string id = "figure-";
+    for (char c : name) {
+        const bool keep = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||
+                          (c >= '0' && c <= '9') || c == '-' || c == '_' || c == '.';
+        id += keep ? c : '_';
+    }
+    return id;
+}
+
+bool has(const PageFigure& f, const std::string& name) {
+    return std::find(f.files.begin(), f.files.end(), name) != f.files.end();
+}
+
+void append_validation(std::string& out, const std::vector<PageFigure>& figures) {
+    struct Row {
+        const PageFigure* figure;
+        const Metric* metric;
+    };
+    std::vector<Row> rows;
+    for (const PageFigure& f : figures)
+        for (const Metric& m : f.rendered->built.metrics) rows.push_back({&f, &m});
+    // Failures first, each group in the run's order.
+    std::stable_partition(rows.begin(), rows.end(),
+                          [](const Row& r) { return !r.metric->passed(); });
+    const auto failed =
+        std::count_if(rows.begin(), rows.end(), [](const Row& r) { return !r.metric->passed(); });
+    out += "<section aria-labelledby=\"validation\">\n<h2 id=\"validation\">Validation</h2>\n";
+    if (rows.empty()) {
+        out += "<p>No figure of this run carries a validation metric.</p>\n</section>\n";
+        return;
+    }
+    out +=
+        fmt::format("<p>{} of {} comparisons within tolerance{}.</p>\n",
+                    rows.size() - std::size_t(failed), rows.size(),
+                    failed > 0 ? fmt::format("; <strong>{} failed</strong>, listed first", failed)
+                               : std::string());
+    out +=
+        "<p>Each comparison of a spectral solution with its reference: the largest "
+        "disagreement over the samples drawn, the RK4 reference's energy drift, and the "
+        "verdict against the experiment's tolerance.</p>\n"
+        "<div class=\"table-scroll\">\n<table>\n"
+        "<caption>The comparisons, failures first</caption>\n"
+        "<thead><tr><th scope=\"col\">figure</th><th scope=\"col\">case</th>"
+        "<th scope=\"col\">max error</th><th scope=\"col\">RK4 energy drift</th>"
+        "<th scope=\"col\">tolerance</th><th scope=\"col\">result</th></tr></thead>\n"
+        "<tbody>\n";
+    for (const Row& r : rows) {
+        const Metric& m = *r.metric;
+        const std::string& name = r.figure->rendered->experiment.name;
+        out += fmt::format(
+            "<tr{}><th scope=\"row\"><a href=\"#{}\">{}</a></th><td>{}</td>"
+            "<td class=\"number\">{}</td><td class=\"number\">{}</td><td class=\"number\">{}</td>"
+            "<td class=\"verdict\">{}</td></tr>\n",
+            m.passed() ? "" : " class=\"failed\"", anchor(name), html_escape(name),
+            html_escape(m.name), html_escape(metric_number(m.value)),
+            m.energy_drift == 0 ? "—" : html_escape(metric_number(m.energy_drift)),
+            html_escape(metric_number(m.tolerance)), m.passed() ? "✓ pass" : "✗ FAILED");
+    }
+    out += "</tbody>\n</table>\n</div>\n</section>\n";
+}
+
+void append_figure(std::string& out, const PageFigure& f, const fs::path& page_dir,
+                   const PageSettings& s) {
+    const Rendered& r = *f.rendered;
+    const Experiment& e = r.experiment;
+    const std::string title = html_escape(title_of(r));
+    const std::string caption = html_escape(e.figure.caption);
+    const std::string alt =
+        html_escape(title_of(r) + (e.figure.caption.empty() ? "" : ". " + e.figure.caption));
+    const auto file = [&](const std::string& name) { return href(s.dir / name, page_dir); };
+    out += fmt::format("<article id=\"{}\">\n<h3>{}</h3>\n<figure>\n", anchor(e.name), title);
+    const plot::Figure& fig = r.built.figure;
+    if (has(f, e.name + ".png"))
+        out += fmt::format("<img src=\"{}\" width=\"{}\" height=\"{}\" alt=\"{}\">\n",
+                           file(e.name + ".png"), std::lround(fig.width_in * fig.dpi),
+                           std::lround(fig.height_in * fig.dpi), alt);
+    const auto info = animation_info(e);
+    const bool mp4 = has(f, e.name + ".mp4"), gif = has(f, e.name + ".gif");
+    if (info && (mp4 || gif)) {
+        const std::string gif_img =
+            gif ? fmt::format("<img src=\"{}\" width=\"{}\" height=\"{}\" alt=\"{} (animation)\">",
+                              file(e.name + ".gif"), info->width, info->height, title)
+                : std::string();
+        if (mp4)
+            out += fmt::format(
+                "<video controls loop preload=\"metadata\" width=\"{}\" "
+                "height=\"{}\" aria-label=\"{} (animation)\">\n"
+                "<source src=\"{}\" type=\"video/mp4\">\n{}\n</video>\n",
+                info->width, info->height, title, file(e.name + ".mp4"), gif_img);
+        else
+            out += gif_img + "\n";
+    }
+    if (!caption.empty()) out += fmt::format("<figcaption>{}</figcaption>\n", caption);
+    out += "</figure>\n<p class=\"files\">";
+    for (const auto& [ext, label] : {std::pair{".pdf", "PDF"},
+                                     {".svg", "SVG"},
+                                     {".json", "JSON"},
+                                     {".mp4", "MP4"},
+                                     {".gif", "GIF"}})
+        if (has(f, e.name + ext))
+            out += fmt::format("<a href=\"{}\">{}</a>", file(e.name + ext), label);
+    out += fmt::format("<a href=\"{}\">experiment ({})</a></p>\n</article>\n",
+                       href(e.file, page_dir), html_escape(e.file.filename().string()));
+}
+
+void append_footer(std::string& out, const std::vector<PageFigure>& figures,
+                   const PageSettings& s) {
+    out += fmt::format("<footer>\n<p>Made by quartic-report {}.</p>\n", html_escape(s.version));
+    out +=
+        "<div class=\"table-scroll\">\n<table>\n<caption>The experiment files and the "
+        "SHA-256 of their bytes</caption>\n<thead><tr><th scope=\"col\">experiment</th>"
+        "<th scope=\"col\">SHA-256</th></tr></thead>\n<tbody>\n";
+    for (const PageFigure& f : figures)
+        out += fmt::format("<tr><th scope=\"row\">{}</th><td><code>{}</code></td></tr>\n",
+                           html_escape(f.rendered->experiment.file.filename().string()),
+                           html_escape(f.experiment_sha256));
+    out += "</tbody>\n</table>\n</div>\n</footer>\n";
+}
+
+}  // namespace
+
+std::string report_html(const std::vector<PageFigure>& figures, const fs::path& page_file,
+                        const PageSettings& settings) {
+    const fs::path page_dir = page_file.has_parent_path() ? page_file.parent_path() : ".";
+    std::string out =
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+        "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
+        "<title>quartic-report: figures and validation</title>\n<style>";
+    out += style_sheet;
+    out +=
+        "</style>\n</head>\n<body>\n<header>\n<h1>quartic-report: figures and "
+        "validation</h1>\n";
+    out += fmt::format(
+        "<p>{} figure{} from the spectral solutions of the quartic potential, "
+        "with the comparisons that check them.</p>\n</header>\n<main>\n",
+        figures.size(), figures.size() == 1 ? "" : "s");
+    append_validation(out, figures);
+    out += "<section aria-labelledby=\"figures\">\n<h2 id=\"figures\">Figures</h2>\n";
+    for (const PageFigure& f : figures) append_figure(out, f, page_dir, settings);
+    out += "</section>\n</main>\n";
+    append_footer(out, figures, settings);
+    out += "</body>\n</html>\n";
+    return out;
+}
+
+}  // namespace quartic::report

@@ -1,0 +1,91 @@
+// The HTML page of a run (report/html.hpp), before any browser: text escaped, failures
+// first and said in words, links relative to the page, the same bytes twice, nothing
+// fetched from the network, and HTML that Debian's tidy accepts. The browser checks are
+// tests/report/browser/test_page.py.
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "command.hpp"
+#include "figures/figure_checks.hpp"
+#include "report/html.hpp"
+#include "report/sha256.hpp"
+
+using namespace quartic::report;
+using quartic::report::test::TempDir;
+
+namespace {
+
+std::size_t count(const std::string& text, const std::string& what) {
+    std::size_t n = 0;
+    for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1))
+        ++n;
+    return n;
+}
+
+}  // namespace
+
+TEST_CASE("sha256_hex: the FIPS 180-2 examples", "[report][html]") {
+    CHECK(sha256_hex("") == "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+    CHECK(sha256_hex("abc") == "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+}
+
+TEST_CASE("html: the page of two figures, a failure first, text as typed, relative links",
+          "[report][html]") {
+    TempDir dir;
+    // A passing figure and a failing one (tolerance 1e-30), in that order.
+    const Rendered arch = build_experiment(quartic::report::test::experiment_from_text(
+        dir, "arch", "kind: archetypes\ntitle: \"Tom & Jerry's <b>bold</b> \\\"quote\\\"\"\n"));
+    const Rendered strict = build_experiment(quartic::report::test::experiment_from_text(
+        dir, "strict",
+        "kind: validation\ncaption: x < y\ntolerance: 1e-30\ncases:\n"
+        "  - {sigma: 1, gamma: 1, epsilon: 0.5}\n  - {sigma: 1, gamma: -1, epsilon: -0.25}\n"));
+    REQUIRE(strict.built.metrics.size() == 2);
+    REQUIRE(!strict.built.metrics[0].passed());
+    const std::vector<PageFigure> figures{
+        {&arch, {"arch.png", "arch.pdf", "arch.json"}, file_sha256(arch.experiment.file)},
+        {&strict, {"strict.png", "strict.json"}, file_sha256(strict.experiment.file)}};
+    const PageSettings settings{"9.9.9", dir / "out"};
+    const std::string page = report_html(figures, dir.path() / "site" / "index.html", settings);
+
+    // Escaped exactly once; never the raw markup.
+    CHECK(page.find("Tom &amp; Jerry&apos;s &lt;b&gt;bold&lt;/b&gt; &quot;quote&quot;") !=
+          std::string::npos);
+    CHECK(page.find("<b>bold</b>") == std::string::npos);
+    CHECK(page.find("x &lt; y") != std::string::npos);
+    // The failures come first and are said in words, not only in colour.
+    const auto first_row = page.find("<tbody>");
+    REQUIRE(first_row != std::string::npos);
+    CHECK(page.compare(first_row + 8, 18, "<tr class=\"failed\"") == 0);
+    CHECK(count(page, "✗ FAILED") == 2);
+    CHECK(page.find("0 of 2 comparisons within tolerance") != std::string::npos);
+    // Links relative to the page's directory; only the files that were written.
+    CHECK(page.find("src=\"../out/arch.png\"") != std::string::npos);
+    CHECK(page.find("href=\"../out/arch.pdf\"") != std::string::npos);
+    CHECK(page.find("href=\"../out/strict.pdf\"") == std::string::npos);
+    CHECK(page.find("href=\"../arch.yaml\"") != std::string::npos);
+    CHECK(page.find("width=\"1500\" height=\"900\"") != std::string::npos);  // 10 x 6 in at 150
+    // The foot: the version and each experiment's SHA-256.
+    CHECK(page.find("quartic-report 9.9.9") != std::string::npos);
+    CHECK(page.find(sha256_hex(quartic::test::read_file(arch.experiment.file))) !=
+          std::string::npos);
+    // Self-contained: nothing from the network, no script.
+    CHECK(page.find("http://") == std::string::npos);
+    CHECK(page.find("https://") == std::string::npos);
+    CHECK(page.find("<script") == std::string::npos);
+    // The same bytes twice.
+    CHECK(report_html(figures, dir.path() / "site" / "index.html", settings) == page);
+
+    if (std::system("tidy -v > /dev/null 2>&1") != 0) {
+        WARN("tidy (Debian tidy) is not installed: the validity check is skipped");
+        return;
+    }
+    const auto file = dir / "page.html";
+    std::ofstream(file) << page;
+    const auto r = quartic::test::run_command("tidy -errors -q '" + file + "'");
+    INFO(r.output);
+    CHECK(r.exit_code == 0);  // 1: warnings, 2: errors
+}

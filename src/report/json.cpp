@@ -191,7 +191,8 @@ Json spectral_params_json(const core::SpectralParams& p, const std::vector<core:
     });
     if (tau_star) doc.set("tau_star", core::tau_star(p));
     doc.set("dc", spectral(p.dc));
-    doc.set("harmonics", bound ? harmonics_json(hs) : Json());
+    // No harmonics is the empty list in every regime; the regime says why (docs/design.md §3).
+    doc.set("harmonics", harmonics_json(bound ? hs : std::vector<core::Harmonic>{}));
     return doc;
 }
 

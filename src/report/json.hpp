@@ -76,8 +76,9 @@ Json harmonics_json(const std::vector<core::Harmonic>& hs);
 
 // The object `quartic-report params` prints: archetype, class, regime, A0, A1, A2,
 // zeta, Omega_L, k, T, Omega0, kappa, dc, harmonics. In the unbound regime, where no
-// motion and so no spectrum exists, class, Omega_L, k, T, Omega0, kappa, dc and
-// harmonics are null. With `tau_star` (the params command), the blow-up time of the
+// motion and so no spectrum exists, class, Omega_L, k, T, Omega0, kappa and dc are null
+// and harmonics is [] (as for a separatrix or an equilibrium: no discrete series). With
+// `tau_star` (the params command), the blow-up time of the
 // imaginary-time image κ/Ω_L (core/wick.hpp) follows kappa: null where infinite (the
 // harmonic archetype) or undefined (equilibrium, unbound).
 Json spectral_params_json(const core::SpectralParams& p, const std::vector<core::Harmonic>& hs,

@@ -171,7 +171,7 @@ TEST_CASE("params: the (+1,-1) separatrix at ε = 0", "[cli][params]") {
     CHECK(j["harmonics"].size() == 0);
 }
 
-TEST_CASE("params: unbound motion prints nulls", "[cli][params]") {
+TEST_CASE("params: unbound motion prints nulls and no harmonics", "[cli][params]") {
     for (const auto& [sigma, gamma, eps] :
          std::vector<std::tuple<int, int, std::string>>{{-1, 1, "0.7"},
                                                         {-1, 1, "-0.1"},
@@ -184,9 +184,10 @@ TEST_CASE("params: unbound motion prints nulls", "[cli][params]") {
         CHECK(string(j["regime"]) == "unbound");
         CHECK(integer(j["archetype"]["sigma"]) == sigma);
         CHECK(integer(j["archetype"]["gamma"]) == gamma);
-        for (const char* key :
-             {"class", "Omega_L", "k", "T", "Omega0", "kappa", "tau_star", "dc", "harmonics"})
+        for (const char* key : {"class", "Omega_L", "k", "T", "Omega0", "kappa", "tau_star", "dc"})
             CHECK(is_null(j[key]));
+        CHECK(j["harmonics"].IsSequence());
+        CHECK(j["harmonics"].size() == 0);
     }
 }
 
@@ -261,4 +262,21 @@ TEST_CASE("params: numbers carry 17 significant digits", "[cli][params]") {
     CHECK(r.out.find("\"Omega_L\": 1.4142135623730951") != std::string::npos);
     CHECK(r.out.find("nan") == std::string::npos);
     CHECK(r.out.find("inf") == std::string::npos);
+}
+
+TEST_CASE("params: no harmonics is [] in every regime, the regime says why", "[cli][params]") {
+    for (const auto& [sigma, gamma, eps, regime] :
+         std::vector<std::tuple<int, int, std::string, std::string>>{{1, -1, "0", "separatrix"},
+                                                                     {-1, 1, "0.5", "separatrix"},
+                                                                     {1, -1, "-0.5", "equilibrium"},
+                                                                     {1, 0, "0", "equilibrium"},
+                                                                     {-1, 1, "0.7", "unbound"},
+                                                                     {0, -1, "1", "unbound"},
+                                                                     {0, 0, "0.5", "unbound"}}) {
+        INFO("(" << sigma << "," << gamma << ") at " << eps);
+        const auto j = backbone(sigma, gamma, eps);
+        CHECK(string(j["regime"]) == regime);
+        CHECK(j["harmonics"].IsSequence());
+        CHECK(j["harmonics"].size() == 0);
+    }
 }

@@ -219,6 +219,6 @@ TEST_CASE("spectral parameters of unbound motion: no spectrum", "[report][json]"
           "  \"Omega0\": null,\n"
           "  \"kappa\": null,\n"
           "  \"dc\": null,\n"
-          "  \"harmonics\": null\n"
+          "  \"harmonics\": []\n"
           "}");
 }

@@ -53,7 +53,10 @@ Subcommand add_params(CLI::App& app) {
         "params", "Print the spectral parameters and harmonics of one motion as JSON");
     sub->footer(
         "Give the backbone form --sigma S --gamma G --epsilon E (S, G in {-1, 0, 1}) or "
-        "the physical form --c4 A --c2 B --energy E.");
+        "the physical form --c4 A --c2 B --energy E. T is the clock of the paper's series "
+        "(Omega0 = 2 pi/T); period is the motion's own period: T/2 inside one (+1,-1) well "
+        "(regime even_dc, only even harmonics), else T. harmonics is [] where there is no "
+        "discrete series (separatrix, equilibrium, unbound).");
     add_equation_flags(*sub, flags->equation, false);
     add_value_flag(*sub, flags->tol, "--tol", "X",
                    "list harmonics down to this size relative to the largest (default 1e-16)");

@@ -32,7 +32,7 @@ SpectralParams blank(const Quartic& u, double E, Classification kind) {
     p.A0 = -2 * u.c4;
     p.zeta = std::sqrt(std::abs(p.A0));
     p.A1 = p.A2 = p.Omega_L = p.k = p.k2 = p.kp2 = nan;
-    p.T = p.Omega0 = p.kappa = p.decay = p.dc = nan;
+    p.T = p.period = p.Omega0 = p.kappa = p.decay = p.dc = nan;
     return p;
 }
 
@@ -169,6 +169,8 @@ void set_periodic(SpectralParams& q, const Quartic& u, const Units& n, const Roo
     const double K = complete_K(q.k2, q.kp2);
     q.kappa = complementary_K(u, n, q);
     q.T = 4 * quarter_period(q, r);
+    // On even_dc the clock T of eq:proof_freq_sols is twice the motion's own period.
+    q.period = q.kind.regime == Regime::even_dc ? q.T / 2 : q.T;
     q.Omega0 = 2 * pi / q.T;
     q.decay = (pi / 2) * q.kappa / K;  // κ Ω0/Ω_L without forming Ω_L/Ω0
     q.dc = q.kind.regime == Regime::even_dc ? q.Omega0 / q.zeta : 0.0;
@@ -180,7 +182,7 @@ void set_separatrix(SpectralParams& q, const Roots& R, double r) {
     q.Omega_L = frequency_scale(q, r);
     q.k = q.k2 = 1;
     q.kp2 = 0;
-    q.T = inf;
+    q.T = q.period = inf;
     q.Omega0 = 0;
     q.kappa = complete_K_prime(1.0);
     q.decay = 0;
@@ -194,7 +196,7 @@ void set_harmonic(SpectralParams& q) {
     q.Omega_L = q.Omega0 = std::sqrt(2 * c2);
     q.k = q.k2 = 0;
     q.kp2 = 1;
-    q.T = 2 * pi / q.Omega0;
+    q.T = q.period = 2 * pi / q.Omega0;
     q.kappa = q.decay = inf;
     q.dc = 0;
 }
@@ -217,6 +219,7 @@ SpectralParams to_physical(const SpectralParams& q, const std::optional<Roots>& 
     }
     p.Omega_L = n.physical_rate(q.Omega_L);
     p.T = n.physical_time(q.T);
+    p.period = n.physical_time(q.period);
     p.Omega0 = n.physical_rate(q.Omega0);
     p.dc = n.physical_position(q.dc);
     return p;

@@ -23,12 +23,12 @@ Amplitudes amplitudes(const Quartic& u, double E);
 // Values that do not apply to the regime (unbound motion, an equilibrium, T at a
 // separatrix) are NaN or +inf; callers print every non-finite value as null:
 //   odd, even_dc: all finite (k > 1 on even_dc, k'² < 0 there).
-//   separatrix: k = k² = 1, k'² = 0, T = +inf, Ω0 = 0, κ = π/2, decay = 0, dc = 0.
+//   separatrix: k = k² = 1, k'² = 0, T = period = +inf, Ω0 = 0, κ = π/2, decay = 0, dc = 0.
 //   harmonic (c4 = 0, c2 > 0): A0 = ζ = 0, A1 = E/c2 (squared amplitude), A2 = NaN,
 //     Ω_L = Ω0 = sqrt(2 c2), k = 0, k'² = 1, κ = decay = +inf, dc = 0.
 //   equilibrium: A0, ζ, and A1, A2 where c4 != 0 (A1 = A2 at a well bottom); dc = the
 //     rest position (canonical: the bottom of the right (+1,-1) well, else 0); the
-//     rest (Ω_L, k, k², k'², T, Ω0, κ, decay) NaN.
+//     rest (Ω_L, k, k², k'², T, period, Ω0, κ, decay) NaN.
 //   unbound: A0, ζ, and A1, A2 when c4 != 0 and c2² + 4 c4 E >= 0; the rest NaN.
 struct SpectralParams {
     Quartic quartic;
@@ -40,7 +40,9 @@ struct SpectralParams {
     double k = 0;        // ζ sqrt(A1)/Ω_L
     double k2 = 0;       // k², from the amplitudes
     double kp2 = 0;      // k'² = 1 - k², from the amplitudes (negative when k > 1)
-    double T = 0;        // 4 Re K(k)/Ω_L; +inf at a separatrix
+    double T = 0;        // 4 Re K(k)/Ω_L, the clock of the series; +inf at a separatrix
+    double period = 0;   // the motion's own period: T/2 on even_dc (dn repeats after
+                         // 2 Re K, eq:jacobi_sols), else T; NaN where T is
     double Omega0 = 0;   // 2π/T; 0 at a separatrix
     double kappa = 0;    // K'(k)
     double decay = 0;    // κ Ω0/Ω_L = π K'/(2 Re K): the exponent per harmonic

@@ -170,7 +170,7 @@ Json harmonics_json(const std::vector<core::Harmonic>& hs) {
 }
 
 Json spectral_params_json(const core::SpectralParams& p, const std::vector<core::Harmonic>& hs,
-                          bool tau_star) {
+                          bool command) {
     const bool bound = p.kind.regime != core::Regime::unbound;
     // A value of the motion's spectrum: null where there is no motion.
     auto spectral = [bound](double x) { return bound ? Json(x) : Json(); };
@@ -186,10 +186,11 @@ Json spectral_params_json(const core::SpectralParams& p, const std::vector<core:
         {"Omega_L", spectral(p.Omega_L)},
         {"k", spectral(p.k)},
         {"T", spectral(p.T)},
-        {"Omega0", spectral(p.Omega0)},
-        {"kappa", spectral(p.kappa)},
     });
-    if (tau_star) doc.set("tau_star", core::tau_star(p));
+    if (command) doc.set("period", spectral(p.period));
+    doc.set("Omega0", spectral(p.Omega0));
+    doc.set("kappa", spectral(p.kappa));
+    if (command) doc.set("tau_star", core::tau_star(p));
     doc.set("dc", spectral(p.dc));
     // No harmonics is the empty list in every regime; the regime says why (docs/design.md §3).
     doc.set("harmonics", harmonics_json(bound ? hs : std::vector<core::Harmonic>{}));

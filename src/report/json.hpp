@@ -78,11 +78,13 @@ Json harmonics_json(const std::vector<core::Harmonic>& hs);
 // zeta, Omega_L, k, T, Omega0, kappa, dc, harmonics. In the unbound regime, where no
 // motion and so no spectrum exists, class, Omega_L, k, T, Omega0, kappa and dc are null
 // and harmonics is [] (as for a separatrix or an equilibrium: no discrete series). With
-// `tau_star` (the params command), the blow-up time of the
-// imaginary-time image κ/Ω_L (core/wick.hpp) follows kappa: null where infinite (the
-// harmonic archetype) or undefined (equilibrium, unbound).
+// `command` (the params command), two more fields: period, the motion's own period,
+// follows T, the clock of the series (T/2 on even_dc, else T; docs/design.md §3), and
+// tau_star, the blow-up time of the imaginary-time image κ/Ω_L (core/wick.hpp), follows
+// kappa: null where infinite (the harmonic archetype) or undefined (equilibrium,
+// unbound).
 Json spectral_params_json(const core::SpectralParams& p, const std::vector<core::Harmonic>& hs,
-                          bool tau_star = false);
+                          bool command = false);
 
 // The object `quartic-report spacecraft` prints: E, L2, C1, C3, T, Omega0, branch, and
 // axes in the user's order, each {axis, class, regime, parity, dc, harmonics}.

@@ -11,6 +11,8 @@
 #include <tuple>
 #include <vector>
 
+#include <boost/math/quadrature/tanh_sinh.hpp>
+
 #include "output_reader.hpp"
 #include "run_binary.hpp"
 
@@ -66,14 +68,14 @@ TEST_CASE("params prints every field of docs/design.md §3, in order", "[cli][pa
     std::vector<std::string> keys;
     for (const auto& kv : j) keys.push_back(kv.first.Scalar());
     CHECK(keys == std::vector<std::string>{"archetype", "class", "regime", "A0", "A1", "A2", "zeta",
-                                           "Omega_L", "k", "T", "Omega0", "kappa", "tau_star", "dc",
-                                           "harmonics"});
+                                           "Omega_L", "k", "T", "period", "Omega0", "kappa",
+                                           "tau_star", "dc", "harmonics"});
     CHECK(integer(j["archetype"]["sigma"]) == 1);
     CHECK(integer(j["archetype"]["gamma"]) == 1);
     CHECK(integer(j["class"]) == 1);
     CHECK(string(j["regime"]) == "odd");
-    for (const char* key :
-         {"A0", "A1", "A2", "zeta", "Omega_L", "k", "T", "Omega0", "kappa", "tau_star", "dc"})
+    for (const char* key : {"A0", "A1", "A2", "zeta", "Omega_L", "k", "T", "period", "Omega0",
+                            "kappa", "tau_star", "dc"})
         CHECK_NOTHROW(number(j[key]));
     for (const auto& h : j["harmonics"]) {
         CHECK(integer(h["n"]) >= 1);
@@ -184,7 +186,8 @@ TEST_CASE("params: unbound motion prints nulls and no harmonics", "[cli][params]
         CHECK(string(j["regime"]) == "unbound");
         CHECK(integer(j["archetype"]["sigma"]) == sigma);
         CHECK(integer(j["archetype"]["gamma"]) == gamma);
-        for (const char* key : {"class", "Omega_L", "k", "T", "Omega0", "kappa", "tau_star", "dc"})
+        for (const char* key :
+             {"class", "Omega_L", "k", "T", "period", "Omega0", "kappa", "tau_star", "dc"})
             CHECK(is_null(j[key]));
         CHECK(j["harmonics"].IsSequence());
         CHECK(j["harmonics"].size() == 0);
@@ -262,6 +265,81 @@ TEST_CASE("params: numbers carry 17 significant digits", "[cli][params]") {
     CHECK(r.out.find("\"Omega_L\": 1.4142135623730951") != std::string::npos);
     CHECK(r.out.find("nan") == std::string::npos);
     CHECK(r.out.find("inf") == std::string::npos);
+}
+
+namespace {
+
+// ∫ dx/v from lo to hi with v² = c (x - lo)(hi - x) g(x), by tanh-sinh on [-1, 1]
+// (x = (lo + hi)/2 + half u), the distances to the singular ends taken from the rule's
+// complement argument so that no cancellation enters there: the time of flight dt = dx/v.
+template <class G>
+double flight_time(double lo, double hi, double c, G g) {
+    const double half = (hi - lo) / 2;
+    const auto f = [&](double, double uc) {
+        // uc: 1 - u on the right half (u >= 0), -(1 + u) on the left one (Boost's
+        // convention), so that x - lo = half (1 + u) and hi - x = half (1 - u) come exact.
+        const double right = uc >= 0 ? uc : 2 + uc, left = uc >= 0 ? 2 - uc : -uc;
+        const double x = uc >= 0 ? hi - half * right : lo + half * left;
+        return half / std::sqrt(c * (half * left) * (half * right) * g(x));
+    };
+    return boost::math::quadrature::tanh_sinh<double>().integrate(f, 1e-15);
+}
+
+}  // namespace
+
+TEST_CASE("params: period is the motion's own period, T the clock of the series", "[cli][params]") {
+    SECTION("(+1,-1) in one well: period = T/2 (only even harmonics)") {
+        // v² = 2E - 2U = 2 c4 (A1 - x²)(x² - A2) between sqrt A2 and sqrt A1, with
+        // A1,2 = (-c2 ± sqrt(c2² + 4 c4 E))/(2 c4) (eq:roots_physical), there and back.
+        struct Case {
+            std::string c4, c2, E;
+        };
+        for (const Case& c :
+             {Case{"0.5", "-1", "-0.3"}, Case{"0.5", "-1", "-0.49"}, Case{"0.5", "-1", "-0.001"},
+              Case{"0.25", "-1", "-0.5"}, Case{"3", "-2", "-0.1"}}) {
+            INFO("c4 = " << c.c4 << ", c2 = " << c.c2 << ", E = " << c.E);
+            const double c4 = std::stod(c.c4), c2 = std::stod(c.c2), E = std::stod(c.E);
+            const double r = std::sqrt(c2 * c2 + 4 * c4 * E);
+            const double A1 = (-c2 + r) / (2 * c4), A2 = 2 * E / (c2 - r);
+            const double a1 = std::sqrt(A1), a2 = std::sqrt(A2);
+            const double want =
+                2 * flight_time(a2, a1, 2 * c4, [&](double x) { return (x + a1) * (x + a2); });
+            const auto j = params_json({"--c4", c.c4, "--c2", c.c2, "--energy", c.E});
+            CHECK(string(j["regime"]) == "even_dc");
+            CHECK(near(number(j["period"]), want, 1e-14));
+            CHECK(number(j["T"]) == 2 * number(j["period"]));
+        }
+    }
+    SECTION("every other periodic regime: period = T") {
+        // (+1,+1), (+1,0), (+1,-1) over the barrier: v² = 2 c4 (A1 - x²)(x² - A2), A2 < 0;
+        // (-1,+1): v² = 2|c4| (A1 - x²)(A2 - x²), A2 > A1. Four quarter swings from 0.
+        for (const auto& [sigma, gamma, eps] : std::vector<std::tuple<int, int, double>>{
+                 {1, 1, 0.3}, {1, 0, 0.5}, {1, -1, 0.3}, {-1, 1, 0.3}, {-1, 1, 0.49}}) {
+            INFO("(" << sigma << "," << gamma << ") at " << eps);
+            const double g = gamma, d = std::sqrt(g * g + 2 * sigma * eps);
+            // eq:roots_backbone: A1,2 = (-γ ± d)/σ, the smaller root from A1 A2 = -2ε/σ.
+            const double A1 = sigma > 0 ? (-g + d) : (g - d), A2 = sigma > 0 ? -(g + d) : (g + d);
+            const double a1 = std::sqrt(A1);
+            const double want = 4 * flight_time(0.0, a1, 1.0, [&](double x) {
+                                    return (x + a1) * std::abs(x * x - A2) / x;
+                                });
+            const auto j = backbone(sigma, gamma, std::to_string(eps));
+            CHECK(string(j["regime"]) == "odd");
+            CHECK(near(number(j["period"]), want, 1e-14));
+            CHECK(number(j["period"]) == number(j["T"]));
+        }
+        const auto h = backbone(0, 1, "0.7");  // T = 2π/sqrt2
+        CHECK(near(number(h["period"]), pi * std::sqrt(2.0), 4e-16));
+    }
+    SECTION("no period at a separatrix, a rest or a runaway (null, as T)") {
+        for (const auto& [sigma, gamma, eps] : std::vector<std::tuple<int, int, std::string>>{
+                 {1, -1, "0"}, {-1, 1, "0.5"}, {1, -1, "-0.5"}, {1, 1, "0"}, {-1, 1, "0.7"}}) {
+            INFO("(" << sigma << "," << gamma << ") at " << eps);
+            const auto j = backbone(sigma, gamma, eps);
+            CHECK(is_null(j["period"]));
+            CHECK(is_null(j["T"]));
+        }
+    }
 }
 
 TEST_CASE("params: no harmonics is [] in every regime, the regime says why", "[cli][params]") {

@@ -4,6 +4,7 @@
 #include <limits>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include "accuracy.hpp"
 #include "core/errors.hpp"
@@ -204,4 +205,18 @@ TEST_CASE("amplitudes keep their digits near the separatrix", "[spectral]") {
     CHECK(a.A0 == -1);
     CHECK_THROWS_AS(amplitudes({0, 1}, 1.0), DomainError);
     CHECK_THROWS_AS(amplitudes(bb(-1, 1), 0.75), DomainError);
+}
+
+TEST_CASE("period is T/2 on even_dc and T elsewhere", "[spectral]") {
+    // eq:jacobi_sols: sqrt(A1) dn(k Ω_L t, 1/k) repeats after 2 Re K/Ω_L = T/2.
+    const SpectralParams e = spectral_params(bb(1, -1), -0.3);
+    CHECK(e.kind.regime == Regime::even_dc);
+    CHECK(e.period == e.T / 2);
+    for (const SpectralParams& p :
+         {spectral_params(bb(1, 1), 0.3), spectral_params(bb(-1, 1), 0.3),
+          spectral_params(bb(1, -1), 0.3), spectral_params({0, 1.7}, 0.9)})
+        CHECK(p.period == p.T);
+    CHECK(spectral_params(bb(1, -1), 0.0).period == inf);
+    CHECK(std::isnan(spectral_params(bb(-1, 1), 0.7).period));
+    CHECK(std::isnan(spectral_params(bb(1, -1), -0.5).period));
 }

@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "cli/arguments.hpp"
 #include "core/errors.hpp"
@@ -131,6 +132,19 @@ Equation read_equation(const EquationFlags& f) {
             f.with_state ? " (or --x0 X --v0 V instead of the energy)" : ""));
     }
     return eq;
+}
+
+void refuse_overflow(const Equation& eq, const core::SpectralParams& p,
+                     std::vector<std::string_view> more) {
+    std::vector<std::string_view> fields = core::overflowing_fields(p);
+    fields.insert(fields.end(), more.begin(), more.end());
+    if (fields.empty()) return;
+    const std::string coefficients = eq.backbone ? "--sigma, --gamma" : "--c4, --c2";
+    const std::string start = eq.state ? "--x0, --v0" : eq.energy_flag;
+    throw UsageError(fmt::format(
+        "{}, {}: the parameters of this bound motion overflow a double ({} not finite, with "
+        "c4 = {}, c2 = {}, E = {}); give an equation whose parameters fit",
+        coefficients, start, fmt::join(fields, ", "), p.quartic.c4, p.quartic.c2, p.energy));
 }
 
 void add_time_flags(CLI::App& app, TimeFlags& f) {

@@ -6,8 +6,10 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
+#include "core/spectral.hpp"
 #include "core/taxonomy.hpp"
 
 namespace CLI {
@@ -47,6 +49,12 @@ struct Equation {
 // Throws UsageError for a missing, mixed or malformed flag and for an energy below the
 // potential minimum.
 Equation read_equation(const EquationFlags& f);
+
+// A bound motion whose parameters leave the doubles (core::overflowing_fields, and the
+// extra fields named by the caller) is bad input: throws UsageError naming the flags of
+// the equation and the fields, never a result with null or NaN (docs/design.md §3).
+void refuse_overflow(const Equation& eq, const core::SpectralParams& p,
+                     std::vector<std::string_view> more = {});
 
 struct TimeFlags {
     Flag t, t_end, samples, dt;

@@ -1,6 +1,9 @@
 // quartic-report params: the spectral parameters of one motion as a JSON object
 // (eq:spectral_scale, eq:spectral_params, eq:spectral_osc).
+#include <cmath>
 #include <memory>
+#include <string_view>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -11,6 +14,7 @@
 #include "cli/output.hpp"
 #include "core/errors.hpp"
 #include "core/spectral.hpp"
+#include "core/wick.hpp"
 #include "report/json.hpp"
 
 namespace quartic::cli {
@@ -32,12 +36,30 @@ double read_tol(const Flag& tol) {
     return x;
 }
 
+// What params prints beyond SpectralParams that a bound motion needs finite: tau_star
+// (infinite, printed null, only for the harmonic archetype) and the coefficients.
+std::vector<std::string_view> printed_overflows(const core::SpectralParams& p,
+                                                const std::vector<core::Harmonic>& terms) {
+    std::vector<std::string_view> out;
+    const core::Regime r = p.kind.regime;
+    const bool has_tau_star =
+        r != core::Regime::unbound && r != core::Regime::equilibrium && r != core::Regime::harmonic;
+    if (has_tau_star && !std::isfinite(core::tau_star(p))) out.push_back("tau_star");
+    for (const core::Harmonic& h : terms)
+        if (!std::isfinite(h.coefficient)) {
+            out.push_back("harmonics");
+            break;
+        }
+    return out;
+}
+
 void run_params(const ParamsFlags& f) {
     const Equation eq = read_equation(f.equation);
     const double tol = read_tol(f.tol);
     try {
         const core::SpectralParams p = core::spectral_params(eq.u, *eq.energy);
         const auto terms = core::harmonics(p, tol);
+        refuse_overflow(eq, p, printed_overflows(p, terms));
         write_stdout(report::dump(report::spectral_params_json(p, terms, true)) + "\n");
     } catch (const core::DomainError& e) {
         // What the core refuses about the motion is reported against its energy flag.

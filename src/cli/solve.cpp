@@ -71,6 +71,7 @@ void solve_and_print(const SolveFlags& f, const Equation& eq, const std::vector<
     const core::Trajectory1D rk4 = core::rk4_quartic(eq.u, x0, v0, times, dt);
 
     std::string csv = "t,q_spectral,q_rk4\n";
+    refuse_overflow(eq, motion.params());
     for (std::size_t i = 0; i < times.size(); ++i) {
         const std::array row{times[i], motion.position(times[i]), rk4.x[i]};
         require_finite(row, "t,q_spectral,q_rk4");

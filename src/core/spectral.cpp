@@ -388,6 +388,32 @@ SpectralParams spectral_params(const Quartic& u, double E) {
     return detail::canonical_params(u, E).physical;
 }
 
+std::vector<std::string_view> overflowing_fields(const SpectralParams& p) {
+    std::vector<std::string_view> out;
+    const Regime r = p.kind.regime;
+    if (r == Regime::unbound) return out;
+    const auto need = [&](std::string_view name, double value) {
+        if (!std::isfinite(value)) out.push_back(name);
+    };
+    const bool quartic = p.quartic.c4 != 0;
+    need("A0", p.A0);
+    if (quartic || p.quartic.c2 > 0) need("A1", p.A1);
+    if (quartic) need("A2", p.A2);
+    need("zeta", p.zeta);
+    if (r != Regime::equilibrium) {
+        need("Omega_L", p.Omega_L);
+        need("k", p.k);
+        if (r != Regime::separatrix) {
+            need("T", p.T);
+            need("period", p.period);
+            need("Omega0", p.Omega0);
+        }
+        if (r != Regime::harmonic) need("kappa", p.kappa);
+    }
+    need("dc", p.dc);
+    return out;
+}
+
 Kind harmonic_kind(const SpectralParams& p) {
     return p.kind.spectral_class == 2 ? Kind::sin : Kind::cos;
 }

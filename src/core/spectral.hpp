@@ -1,6 +1,7 @@
 #pragma once
 // Spectral parameters and Fourier coefficients of the bound motions
 // (eq:roots_physical, eq:spectral_scale, eq:spectral_params, eq:spectral_osc).
+#include <string_view>
 #include <vector>
 
 #include "core/taxonomy.hpp"
@@ -49,6 +50,11 @@ struct SpectralParams {
     double dc = 0;       // c0/2 = Ω0/ζ on the even_dc branch, else 0
 };
 SpectralParams spectral_params(const Quartic& u, double E);
+
+// The fields that p's regime gives a value (the table above) but that are not finite:
+// the parameters of a bound motion that leave the doubles, such as A0 = -2 c4 for |c4|
+// above half the largest double. In declaration order; empty for unbound motion.
+std::vector<std::string_view> overflowing_fields(const SpectralParams& p);
 
 enum class Kind { cos, sin };
 struct Harmonic {

@@ -358,3 +358,62 @@ TEST_CASE("params: no harmonics is [] in every regime, the regime says why", "[c
         CHECK(j["harmonics"].size() == 0);
     }
 }
+
+TEST_CASE("params and solve refuse a bound motion whose parameters overflow", "[cli][params]") {
+    // c4 = 1e308: A0 = -2 c4 and ζ = sqrt(2|c4|)² leave the doubles; the motion is bound
+    // (E > 0 over the (+1,-1) barrier), so nothing may be printed as null.
+    const Args eq = {"--c4", "1e308", "--c2", "-1e308", "--energy", "1e308"};
+    for (const std::string sub : {"params", "solve"}) {
+        Args args = {sub};
+        args.insert(args.end(), eq.begin(), eq.end());
+        if (sub == "solve") args.insert(args.end(), {"--t", "0,1"});
+        const auto r = run(args);
+        INFO(sub << " stderr: " << r.err);
+        CHECK(r.status == 2);
+        CHECK(r.out.empty());
+        CHECK(lines(r.err).size() == 1);
+        CHECK(r.err.find("--c4") != std::string::npos);
+        CHECK(r.err.find("overflow") != std::string::npos);
+    }
+}
+
+TEST_CASE("params: a bound motion never prints null where its regime has a value",
+          "[cli][params]") {
+    const std::vector<Args> cases = {
+        {"--c4", "1e308", "--c2", "1", "--energy", "1"},
+        {"--c4", "1e300", "--c2", "1e300", "--energy", "1e300"},
+        {"--c4", "1e-300", "--c2", "1e-300", "--energy", "1e300"},
+        {"--c4", "8.9e307", "--c2", "-1", "--energy", "1e308"},
+        {"--c4", "1", "--c2", "-1e154", "--energy", "1"},
+        {"--c4", "-1e-300", "--c2", "1e300", "--energy", "1e300"},
+    };
+    for (const Args& eq : cases) {
+        Args args = {"params"};
+        args.insert(args.end(), eq.begin(), eq.end());
+        std::string text;
+        for (const auto& a : args) text += a + " ";
+        INFO(text);
+        const auto r = run(args);
+        INFO("stderr: " << r.err);
+        if (r.status != 0) {
+            CHECK(r.status == 2);
+            CHECK(lines(r.err).size() == 1);
+            continue;
+        }
+        const auto j = parse_json(r.out);
+        const std::string regime = string(j["regime"]);
+        INFO(regime);
+        const bool periodic = regime == "odd" || regime == "even_dc";
+        if (!periodic && regime != "separatrix") continue;
+        for (const char* key :
+             {"A0", "A1", "A2", "zeta", "Omega_L", "k", "Omega0", "kappa", "tau_star", "dc"}) {
+            INFO(key);
+            CHECK_NOTHROW(number(j[key]));
+        }
+        if (periodic) {
+            CHECK_NOTHROW(number(j["T"]));
+            CHECK_NOTHROW(number(j["period"]));
+            CHECK(j["harmonics"].size() > 0);
+        }
+    }
+}

@@ -4,6 +4,7 @@
 #include <limits>
 #include <numbers>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "accuracy.hpp"
@@ -219,4 +220,19 @@ TEST_CASE("period is T/2 on even_dc and T elsewhere", "[spectral]") {
     CHECK(spectral_params(bb(1, -1), 0.0).period == inf);
     CHECK(std::isnan(spectral_params(bb(-1, 1), 0.7).period));
     CHECK(std::isnan(spectral_params(bb(1, -1), -0.5).period));
+}
+
+TEST_CASE("overflowing_fields names the values a bound motion cannot hold", "[spectral]") {
+    for (const SpectralParams& p :
+         {spectral_params(bb(1, 1), 0.3), spectral_params(bb(1, -1), -0.3),
+          spectral_params(bb(1, -1), 0.0), spectral_params(bb(1, -1), -0.5),
+          spectral_params(bb(1, 0), 0.0), spectral_params({0, 1.7}, 0.9),
+          spectral_params(bb(-1, 1), 0.7)})
+        CHECK(overflowing_fields(p).empty());
+    // c4 = 1e308: A0 = -2 c4 and ζ = sqrt(2|c4|) overflow (eq:spectral_scale).
+    CHECK(overflowing_fields(spectral_params({1e308, -1e308}, 1e308)) ==
+          std::vector<std::string_view>{"A0", "zeta"});
+    // A2 = -c2/c4 - A1 beyond the doubles for c2/|c4| = 1e600.
+    CHECK(overflowing_fields(spectral_params({-1e-300, 1e300}, 1e300)) ==
+          std::vector<std::string_view>{"A2"});
 }

@@ -5,10 +5,12 @@
 #include <cmath>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "core/errors.hpp"
 #include "core/motion.hpp"
 #include "core/rk4.hpp"
+#include "core/spectral.hpp"
 #include "report/kinds/quartic_case.hpp"
 
 namespace quartic::report {
@@ -145,6 +147,9 @@ bool solvable(const CaseQuartic& q, const CaseStart& start, const std::string& o
             start.state ? core::Motion::from_state(q.quartic, start.state->x0, start.state->v0)
                         : core::Motion::canonical(q.quartic, start.energy);
         const core::SpectralParams& p = m.params();
+        if (const auto over = core::overflowing_fields(p); !over.empty())
+            throw core::DomainError(
+                fmt::format("its parameters {} overflow a double", fmt::join(over, ", ")));
         if (!(std::isfinite(p.T) && p.T > 0))
             throw core::DomainError(fmt::format("its period is T = {}", p.T));
         State s{0, 0};

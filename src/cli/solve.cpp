@@ -35,9 +35,12 @@ bool outside_barriers(const core::Quartic& u, double x0) {
     return u.c4 < 0 && u.c2 > 0 && x0 * x0 > -u.c2 / (2 * u.c4);
 }
 
-// solve integrates bound motions only; say so, naming the flag that set the motion.
+// solve integrates bound motions only; say so, naming the flag that set the motion. A
+// state at rest at x0 = 0 is the equilibrium x(t) = 0 in every archetype (U'(0) = 0),
+// also on top of a runaway's hill (docs/design.md §3).
 void refuse_unbound(const Equation& eq) {
     const auto [x0, v0] = eq.state.value_or(std::array<double, 2>{0, 0});
+    if (eq.state && x0 == 0 && v0 == 0) return;
     const double E = eq.energy ? *eq.energy : core::energy(eq.u, x0, v0);
     const bool unbound = core::classify(eq.u, E).regime == core::Regime::unbound ||
                          (eq.state && outside_barriers(eq.u, x0));

@@ -359,6 +359,22 @@ TEST_CASE("params: no harmonics is [] in every regime, the regime says why", "[c
     }
 }
 
+TEST_CASE("params: the pure quartic at rest is an equilibrium like every other rest state",
+          "[cli][params]") {
+    // U = c4 x^4 at E = 0 rests at x = 0; its fields are those of the (+1,+1) origin:
+    // no time scale, so Omega_L, k, T, period, Omega0, kappa, tau_star are null.
+    const auto quartic = params_json({"--c4", "1", "--c2", "0", "--energy", "0"});
+    const auto other = params_json({"--c4", "1", "--c2", "1", "--energy", "0"});
+    CHECK(string(quartic["regime"]) == "equilibrium");
+    for (const char* key : {"Omega_L", "k", "T", "period", "Omega0", "kappa", "tau_star"}) {
+        INFO(key);
+        CHECK(is_null(quartic[key]));
+        CHECK(is_null(other[key]));
+    }
+    CHECK(number(quartic["dc"]) == 0);
+    CHECK(quartic["harmonics"].size() == 0);
+}
+
 TEST_CASE("params and solve refuse a bound motion whose parameters overflow", "[cli][params]") {
     // c4 = 1e308: A0 = -2 c4 and ζ = sqrt(2|c4|)² leave the doubles; the motion is bound
     // (E > 0 over the (+1,-1) barrier), so nothing may be printed as null.

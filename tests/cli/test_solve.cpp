@@ -5,8 +5,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
+
+#include <boost/math/special_functions/jacobi_elliptic.hpp>
 
 #include "output_reader.hpp"
 #include "run_binary.hpp"
@@ -180,4 +183,61 @@ TEST_CASE("solve: a tiny amplitude is the harmonic limit", "[cli][solve]") {
     const auto csv = solve({"--sigma", "1", "--gamma", "1", "--epsilon", "1e-300", "--t", "0,2"});
     CHECK(max_error(csv, 1, [](double t) { return 1e-150 * std::cos(std::sqrt(2.0) * t); }) <
           1e-13 * 1e-150);
+}
+
+
+TEST_CASE("solve: the pure quartic at rest is x(t) = 0, as every rest at x = 0", "[cli][solve]") {
+    // U = c4 x^4 at x = 0, v = 0: U' = U'' = 0 there, no time scale, and the motion is
+    // the constant 0 like every other rest state (docs/design.md §3).
+    for (const Args& eq : {Args{"--c4", "1", "--c2", "0", "--energy", "0"},
+                           Args{"--c4", "1", "--c2", "0", "--x0", "0", "--v0", "0"},
+                           Args{"--sigma", "1", "--gamma", "0", "--epsilon", "0"},
+                           Args{"--c4", "0", "--c2", "0", "--x0", "0", "--v0", "0"},
+                           // the rest at the top of a runaway archetype's hill, U'(0) = 0
+                           Args{"--c4", "-1", "--c2", "0", "--x0", "0", "--v0", "0"},
+                           Args{"--sigma", "-1", "--gamma", "-1", "--x0", "0", "--v0", "0"}}) {
+        Args flags = eq;
+        flags.insert(flags.end(), {"--t", "0,1,-2,100"});
+        std::string text;
+        for (const auto& f : flags) text += f + " ";
+        INFO(text);
+        const auto csv = solve(flags);
+        REQUIRE(csv.rows.size() == 4);
+        for (const auto& row : csv.rows) {
+            CHECK(row[1] == 0);
+            CHECK(row[2] == 0);
+        }
+    }
+}
+
+TEST_CASE("solve: pure quartic motions far below 1e-180, in power-of-two units", "[cli][solve]") {
+    // U = c4 x^4 from (x0, 0): v² = 2 c4 (x0^4 - x^4) = -2 c4 (x² - x0²)(x² + x0²), so
+    // A1 = x0², A2 = -x0², ζ = sqrt(2 c4), Ω_L = ζ sqrt(A1 - A2) = 2 sqrt(c4) |x0| and
+    // k = ζ sqrt(A1)/Ω_L = 1/sqrt2 (eq:spectral_scale, eq:spectral_params): x(t) =
+    // x0 cn(2 sqrt(c4) |x0| t, 1/sqrt2) (eq:jacobi_sols; x'' = -4 c4 x³ by DLMF 22.13.1).
+    // x0^4 underflows here; the reference is Boost's cn.
+    struct Case {
+        std::string c4, x0;
+    };
+    for (const Case& c : {Case{"1", "1e-200"}, Case{"3e5", "-2.5e-190"}, Case{"1e300", "1e-250"},
+                          Case{"1", "4e-181"}}) {
+        INFO("c4 = " << c.c4 << ", x0 = " << c.x0);
+        const double c4 = std::stod(c.c4), x0 = std::stod(c.x0);
+        const double rate = 2 * std::sqrt(c4) * std::abs(x0);  // Ω_L
+        std::string times;
+        for (const double s : {0.0, 0.5, 1.0, 2.0, 3.7, 10.0, 25.0}) {
+            char t[32];
+            std::snprintf(t, sizeof t, "%.17g", s / rate);
+            times += (times.empty() ? "" : ",") + std::string(t);
+        }
+        const auto csv =
+            solve({"--c4", c.c4, "--c2", "0", "--x0", c.x0, "--v0", "0", "--t", times});
+        REQUIRE(csv.rows.size() == 7);
+        const auto cn = [&](double t) {
+            return x0 * boost::math::jacobi_cn(1 / std::sqrt(2.0), rate * t);
+        };
+        CHECK(max_error(csv, 1, cn) < 1e-13 * std::abs(x0));
+        CHECK(max_error(csv, 2, cn) < 1e-9 * std::abs(x0));
+        CHECK(csv.rows[2][1] != x0);  // it moves
+    }
 }

@@ -237,7 +237,10 @@ TEST_CASE("RK4 refuses bad steps, times and unbound motions", "[rk4]") {
     CHECK_THROWS_AS(default_rk4_step(Quartic{-0.5, 1.0}, 1.5, 0.0), DomainError);
     CHECK_THROWS_AS(default_rk4_step(Quartic{-0.5, -1.0}, 0.1, 0.0), DomainError);
     CHECK_THROWS_AS(default_rk4_step(Quartic{0, -1.0}, 0.1, 0.0), DomainError);
-    CHECK_THROWS_AS(default_rk4_step(Quartic{0.5, 0.0}, 0.0, 0.0), DomainError);  // no scale
+    // No time scale at the rest x = 0 of U = c4 x^4 (or anywhere on U = 0): RK4 is exact
+    // there with any step, and the default is the cap of every step.
+    CHECK(default_rk4_step(Quartic{0.5, 0.0}, 0.0, 0.0) == quartic::core::rk4_rest_step);
+    CHECK(default_rk4_step(Quartic{0, 0}, 3.0, 0.0) == quartic::core::rk4_rest_step);
     CHECK_THROWS_AS(default_rk4_step(harmonic, nan, 0.0), DomainError);
     CHECK_NOTHROW(default_rk4_step(Quartic{0.5, -1.0}, 0.0, 0.0));  // the barrier top
     // on the separatrices themselves the step stays positive and finite

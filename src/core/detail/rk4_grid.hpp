@@ -19,8 +19,11 @@
 #include <cmath>
 #include <cstddef>
 #include <functional>
+#include <limits>
 #include <numeric>
 #include <span>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 // g++ 12 at -O2 can warn -Wmaybe-uninitialized inside odeint's runge_kutta4 with a
@@ -137,49 +140,106 @@ private:
     PlainRK4<State> inner_;
 };
 
-// Throws DomainError unless every component of s is finite (an unbound motion that
-// runs off to infinity, or an overflow).
+template <class State>
+bool finite_state(const State& s) {
+    return std::all_of(s.begin(), s.end(), [](double v) { return std::isfinite(v); });
+}
+
+// The solution is not finite at t: an unbound motion that runs off to infinity, or an
+// overflow.
+[[noreturn]] inline void throw_not_finite(double t) {
+    throw DomainError("rk4: the solution is not finite at t = " + std::to_string(t) +
+                      " (an unbound motion, or beyond the range of doubles)");
+}
+
+// Throws DomainError unless every component of s is finite.
 template <class State>
 void require_finite(const State& s, double t) {
-    for (double v : s)
-        if (!std::isfinite(v))
-            throw DomainError("rk4: the solution is not finite at t = " + std::to_string(t) +
-                              " (an unbound motion, or beyond the range of doubles)");
+    if (!finite_state(s)) throw_not_finite(t);
 }
+
+// No region: sample_rk4, where only a non-finite sample ends a direction (and throws).
+struct Anywhere {
+    template <class State>
+    bool operator()(const State&) const {
+        return true;
+    }
+};
+
+// Where a run confined to a region left it, per direction of time: the first time (a
+// grid point or a sample) whose state was outside; NaN while it stayed inside.
+struct Departures {
+    double forward = std::numeric_limits<double>::quiet_NaN();
+    double backward = std::numeric_limits<double>::quiet_NaN();
+};
 
 // Integrates d(state)/dt = system(state) from `start` at t = 0 with a Stepper
 // (PlainRK4<State> or CompensatedRK4<State>) and calls visit(i, state at times[i]) once
-// per sample, in order of |t| per direction. Throws DomainError for a non-finite time,
-// start state or sample.
-template <class Stepper, class State, class System, class Visit>
-void sample_rk4(const System& system, const State& start, std::span<const double> times, double dt,
-                Visit&& visit) {
+// per sample, in order of |t| per direction. With a region `inside(state)` (anything but
+// Anywhere) every grid state and sample is checked, and a direction stops at the first
+// state outside (Anywhere: the first non-finite sample): its later samples are not
+// visited and the time is returned. Throws DomainError for a non-finite time or start.
+template <class Stepper, class State, class System, class Inside, class Visit>
+Departures sample_rk4_within(const System& system, const State& start,
+                             std::span<const double> times, double dt, const Inside& inside,
+                             Visit&& visit) {
     namespace odeint = boost::numeric::odeint;
     using Held = typename Stepper::state_type;
+    constexpr bool anywhere = std::is_same_v<Inside, Anywhere>;
     for (double t : times)
         if (!std::isfinite(t))
             throw DomainError("rk4: sample times must be finite, got t = " + std::to_string(t));
     require_finite(start, 0.0);
     auto rhs = [&system](const State& s, State& ds, double) { system(s, ds); };
+    Departures left;
     for (bool forward : {true, false}) {
         const double h = forward ? dt : -dt;
+        double& out_at = forward ? left.forward : left.backward;
+        if (!inside(start)) out_at = 0;
         Stepper stepper;
         Held s;
         assign(s, start);
         std::size_t done = 0;
         for (std::size_t i : samples_in_direction(times, forward)) {
+            if (!std::isnan(out_at)) break;
             const GridPoint g = grid_point(std::abs(times[i]), dt);
-            odeint::integrate_n_steps(std::ref(stepper), rhs, s, double(done) * h, h,
-                                      g.steps - done);
-            done = g.steps;
+            if constexpr (anywhere) {
+                odeint::integrate_n_steps(std::ref(stepper), rhs, s, double(done) * h, h,
+                                          g.steps - done);
+                done = g.steps;
+            } else {
+                // integrate_n_steps' loop, one step at a time (the same steps, the same bits).
+                for (; done < g.steps; ++done) {
+                    stepper.do_step(rhs, s, double(done) * h, h);
+                    if (!inside(value_of(s))) {
+                        out_at = double(done + 1) * h;
+                        break;
+                    }
+                }
+                if (!std::isnan(out_at)) break;
+            }
             Held out = s;
             if (g.remainder > 0)
                 stepper.do_step(rhs, out, double(done) * h, forward ? g.remainder : -g.remainder);
             const State v = value_of(out);
-            require_finite(v, times[i]);
+            if (!(anywhere ? finite_state(v) : inside(v))) {
+                out_at = times[i];
+                break;
+            }
             visit(i, v);
         }
     }
+    return left;
+}
+
+// sample_rk4_within without a region: throws DomainError for a non-finite sample.
+template <class Stepper, class State, class System, class Visit>
+void sample_rk4(const System& system, const State& start, std::span<const double> times, double dt,
+                Visit&& visit) {
+    const Departures d = sample_rk4_within<Stepper>(system, start, times, dt, Anywhere{},
+                                                    std::forward<Visit>(visit));
+    for (const double t : {d.forward, d.backward})
+        if (!std::isnan(t)) throw_not_finite(t);
 }
 
 }  // namespace quartic::core::detail

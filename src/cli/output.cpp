@@ -85,6 +85,7 @@ void require_finite(std::span<const double> row, std::string_view header) {
 void append_csv_row(std::string& out, std::span<const double> values) {
     for (std::size_t i = 0; i < values.size(); ++i) {
         if (i > 0) out += ',';
+        if (std::isnan(values[i])) continue;  // an empty cell
         fmt::format_to(std::back_inserter(out), "{:.17g}", values[i]);
     }
     out += '\n';

@@ -49,7 +49,9 @@ void guard_standard_streams() noexcept;
 // (std::runtime_error naming the column of `header` and the time), never data.
 void require_finite(std::span<const double> row, std::string_view header);
 
-// One CSV line: the values with 17 significant digits (as the JSON numbers), then '\n'.
+// One CSV line: the values with 17 significant digits (as the JSON numbers), then '\n';
+// a NaN is an empty cell (a reference column that has ended, docs/design.md §3): check
+// every other cell with require_finite first.
 void append_csv_row(std::string& out, std::span<const double> values);
 
 }  // namespace quartic::cli

@@ -62,27 +62,42 @@ std::array<double, 2> canonical_state(const core::SpectralParams& p) {
     }
 }
 
-// The series and the RK4 reference at the times, printed.
+// The series and the RK4 reference at the times, printed. The reference is kept to the
+// exact motion's region (core::rk4_quartic_within): where it leaves, its cells are empty
+// from there on and a note names the time, printed with --quiet too, since it explains
+// the data (docs/design.md §3).
 void solve_and_print(const SolveFlags& f, const Equation& eq, const std::vector<double>& times,
                      std::optional<double> step) {
     const core::Motion motion = eq.state
                                     ? core::Motion::from_state(eq.u, (*eq.state)[0], (*eq.state)[1])
                                     : core::Motion::canonical(eq.u, *eq.energy);
+    refuse_overflow(eq, motion.params());
     const auto [x0, v0] = eq.state.value_or(canonical_state(motion.params()));
     const double dt = step ? *step : core::default_rk4_step(eq.u, x0, v0);
     check_step_count(f.times, times, dt);
-    const core::Trajectory1D rk4 = core::rk4_quartic(eq.u, x0, v0, times, dt);
+    const double extent = motion.extent();
+    const core::Trajectory1D rk4 = core::rk4_quartic_within(eq.u, x0, v0, times, dt, extent);
 
     std::string csv = "t,q_spectral,q_rk4\n";
-    refuse_overflow(eq, motion.params());
     for (std::size_t i = 0; i < times.size(); ++i) {
-        const std::array row{times[i], motion.position(times[i]), rk4.x[i]};
-        require_finite(row, "t,q_spectral,q_rk4");
+        const std::array exact{times[i], motion.position(times[i])};
+        require_finite(exact, "t,q_spectral");
+        // NaN only past where the reference left (an empty cell); else a number.
+        const bool ended = times[i] >= 0
+                               ? !std::isnan(rk4.left_forward) && times[i] >= rk4.left_forward
+                               : !std::isnan(rk4.left_backward) && times[i] <= rk4.left_backward;
+        const std::array row{exact[0], exact[1], rk4.x[i]};
+        if (!ended) require_finite(row, "t,q_spectral,q_rk4");
         append_csv_row(csv, row);
     }
     write_stdout(csv);
     if (!f.quiet)
         say("rk4: dt={:.6g} energy drift={:.3g} (max |E(t) - E(0)|)", rk4.dt, rk4.energy_drift);
+    for (const double t : {rk4.left_forward, rk4.left_backward})
+        if (!std::isnan(t))
+            say("rk4: the reference left the motion's region |x| <= (1 + {:g}) X (X = {:.17g}, "
+                "the largest |x| of the exact motion) at t = {:.17g}; q_rk4 is empty from there on",
+                core::rk4_region_margin, extent, t);
 }
 
 void run_solve(const SolveFlags& f) {
@@ -110,7 +125,9 @@ Subcommand add_solve(CLI::App& app) {
         "Give the backbone form --sigma S --gamma G or the physical form --c4 A --c2 B, "
         "with the energy (--epsilon E or --energy E: the paper's canonical start) or "
         "an initial state --x0 X --v0 V, and the times --t T1,T2,... or --t-end T "
-        "--samples N. RK4 step and energy drift go to stderr.");
+        "--samples N. RK4 step and energy drift go to stderr. Where the RK4 reference "
+        "leaves the exact motion's region (|x| beyond (1 + 1e-6) times the motion's largest "
+        "|x|, or not finite) its cells are empty from there on and stderr says when.");
     add_equation_flags(*sub, flags->equation, true);
     add_time_flags(*sub, flags->times);
     sub->add_flag("--quiet", flags->quiet, "no RK4 diagnostics on stderr");

@@ -246,6 +246,11 @@ Motion Motion::from_state(const Quartic& u, double x0, double v0, double tol) {
     return m;
 }
 
+double Motion::extent() const {
+    if (regime() == Regime::equilibrium) return std::abs(rest_);
+    return std::ldexp(detail::amplitude(normalized_), es_);
+}
+
 double Motion::position(double t) const {
     switch (regime()) {
     case Regime::equilibrium: return rest_;

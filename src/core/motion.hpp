@@ -45,6 +45,10 @@ public:
     double position(double t) const;
     double velocity(double t) const;
 
+    // The largest |x(t)|: sqrt(A1) (the outer turning point on even_dc, the top of the
+    // sech, the limit of the tanh), the harmonic amplitude, |x0| for an equilibrium.
+    double extent() const;
+
     const SpectralParams& params() const { return params_; }
     Regime regime() const { return params_.kind.regime; }
     // x(t) = sign * canonical(t + time_shift).

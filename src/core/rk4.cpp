@@ -28,6 +28,14 @@ struct QuarticSystem {
     }
 };
 
+// |x| <= limit with x and v finite: the region of rk4_quartic_within (NaN fails both).
+struct Within {
+    double limit;
+    bool operator()(const std::array<double, 2>& s) const {
+        return std::abs(s[0]) <= limit && std::isfinite(s[1]);
+    }
+};
+
 // The run in the units n (v = n.quartic(u), the state and times scaled), its samples
 // and drift scaled back to physical units; a sample beyond the region is NaN.
 template <class Stepper, class Inside>
@@ -137,6 +145,16 @@ Trajectory1D rk4_quartic(const Quartic& u, double x0, double v0, std::span<const
     for (std::size_t i = 0; i < out.t.size(); ++i)
         detail::require_finite(std::array{out.x[i], out.v[i]}, out.t[i]);
     return out;
+}
+
+Trajectory1D rk4_quartic_within(const Quartic& u, double x0, double v0,
+                                std::span<const double> times, double dt, double extent) {
+    if (!(extent >= 0) || !std::isfinite(extent))
+        throw DomainError("rk4_quartic_within: the extent must be finite and >= 0, got " +
+                          std::to_string(extent));
+    return reference(u, x0, v0, times, dt, [&](const detail::Units& n) {
+        return Within{n.position(extent) * (1 + rk4_region_margin)};
+    });
 }
 
 double default_rk4_step(const Quartic& u, double x0, double v0) {

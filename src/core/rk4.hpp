@@ -34,6 +34,16 @@ struct Trajectory1D {
 Trajectory1D rk4_quartic(const Quartic& u, double x0, double v0, std::span<const double> times,
                          double dt);
 
+// The reference beside an exact motion whose largest |x(t)| is `extent`, kept to the
+// motion's region |x| <= (1 + rk4_region_margin) extent with x and v finite, checked at
+// every grid point and sample (docs/design.md §3, solve). Where it leaves (an unstable
+// separatrix or rest, a runaway, a step too long), that direction stops: its later
+// samples are NaN in x and v, the time is left_forward or left_backward, and the energy
+// drift is over the samples inside. Throws as rk4_quartic, except for leaving.
+inline constexpr double rk4_region_margin = 1e-6;
+Trajectory1D rk4_quartic_within(const Quartic& u, double x0, double v0,
+                                std::span<const double> times, double dt, double extent);
+
 // A step that keeps the RK4 global error near 1e-10 of the amplitude over ten periods
 // of the motion through (x0, v0), from the fastest local frequency on the orbit,
 // sqrt(max |U''|), shrunk like δ^(1/4) within δ < 0.2 of a separatrix (δ = |E - E_sep|

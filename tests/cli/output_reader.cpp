@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include <charconv>
+#include <limits>
 #include <stdexcept>
 
 namespace quartic::cli::test {
@@ -55,7 +56,9 @@ Csv parse_csv(const std::string& text) {
         std::size_t field = start;
         while (true) {
             const std::size_t comma = std::min(text.find(',', field), end);
-            row.push_back(read_whole<double>(text.substr(field, comma - field)));
+            // An empty cell (a reference column that ended) reads as NaN.
+            row.push_back(comma == field ? std::numeric_limits<double>::quiet_NaN()
+                                         : read_whole<double>(text.substr(field, comma - field)));
             if (comma == end) break;
             field = comma + 1;
         }

@@ -1,7 +1,7 @@
 #pragma once
 // Reading the command's output in the tests. JSON with yaml-cpp (JSON is a subset of
 // YAML 1.2), strictly: a number must be a plain scalar that std::from_chars reads whole,
-// a string a quoted scalar. CSV: a header line, then rows of numbers.
+// a string a quoted scalar. CSV: a header line, then rows of numbers (an empty cell is NaN).
 #include <string>
 #include <vector>
 

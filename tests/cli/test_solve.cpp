@@ -185,6 +185,53 @@ TEST_CASE("solve: a tiny amplitude is the harmonic limit", "[cli][solve]") {
           1e-13 * 1e-150);
 }
 
+namespace {
+
+// The time named by the note "... left the motion's region ... at t = T ..." on stderr.
+double time_left(const std::string& err) {
+    const auto at = err.find("at t = ");
+    REQUIRE(at != std::string::npos);
+    return std::stod(err.substr(at + 7));
+}
+
+}  // namespace
+
+TEST_CASE("solve: an RK4 reference that leaves the motion's region ends its column",
+          "[cli][solve]") {
+    // The (-1,+1) separatrix in physical units: E = 1 = c2²/(4|c4|), the barrier top, so
+    // x = tanh(sqrt2 t) (eq:spectral_sep: Ω_L = sqrt(c2 + r), r = 0). The RK4 reference
+    // drifts over the unstable barrier x = 1 and runs away; the exact column stays and
+    // the RK4 one is empty from where it left |x| <= (1 + 1e-6) max|x| (docs/design.md §3).
+    for (const Args& step : {Args{}, Args{"--dt", "1e-4"}}) {
+        Args args = {"solve", "--c4",    "-1", "--c2",      "2",  "--energy",
+                     "1",     "--t-end", "15", "--samples", "151"};
+        args.insert(args.end(), step.begin(), step.end());
+        const auto r = run(args);
+        INFO("stderr: " << r.err);
+        REQUIRE(r.status == 0);
+        const auto err = lines(r.err);
+        REQUIRE(err.size() == 2);
+        CHECK(err[0].starts_with("rk4: dt="));
+        CHECK(err[1].find("left the motion's region") != std::string::npos);
+        const double left = time_left(err[1]);
+        CHECK(left > 5);
+        CHECK(left < 15);
+        const Csv csv = parse_csv(r.out);
+        REQUIRE(csv.rows.size() == 151);
+        CHECK(max_error(csv, 1, [](double t) { return std::tanh(std::sqrt(2.0) * t); }) < 1e-14);
+        for (const auto& row : csv.rows) {
+            INFO("t = " << row[0]);
+            if (row[0] < left) {
+                CHECK(std::abs(row[2]) <= 1 + 1e-6);
+                if (row[0] <= 5)
+                    CHECK(std::abs(row[2] - std::tanh(std::sqrt(2.0) * row[0])) < 1e-9);
+            } else {
+                CHECK(std::isnan(row[2]));  // an empty cell
+            }
+        }
+        CHECK(r.out.find(",\n") != std::string::npos);  // the empty cells end their rows
+    }
+}
 
 TEST_CASE("solve: the pure quartic at rest is x(t) = 0, as every rest at x = 0", "[cli][solve]") {
     // U = c4 x^4 at x = 0, v = 0: U' = U'' = 0 there, no time scale, and the motion is

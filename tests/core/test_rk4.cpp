@@ -254,3 +254,49 @@ TEST_CASE("RK4 refuses bad steps, times and unbound motions", "[rk4]") {
         CHECK(std::isfinite(dt));
     }
 }
+
+TEST_CASE("rk4_quartic_within ends a reference where it leaves the motion's region", "[rk4]") {
+    // The (-1,+1) separatrix x = tanh(sqrt2 t) of U = -x^4 + 2x² (E = 1, the barrier top
+    // x = 1): RK4 from (0, sqrt2) drifts over the unstable barrier, on both sides of t = 0.
+    const Quartic u{-1, 2};
+    const double v0 = std::sqrt(2.0);
+    std::vector<double> times;
+    for (int i = -150; i <= 150; ++i) times.push_back(i / 10.0);
+    const double dt = 5e-4;  // (1e-3 happens to fall back inside, to the other barrier)
+    const auto tr = quartic::core::rk4_quartic_within(u, 0, v0, times, dt, 1.0);
+    REQUIRE(std::isfinite(tr.left_forward));
+    REQUIRE(std::isfinite(tr.left_backward));
+    CHECK(tr.left_forward > 5);
+    CHECK(tr.left_forward < 15);
+    CHECK(tr.left_backward == -tr.left_forward);  // x -> -x, t -> -t: the same run mirrored
+    // Inside, the very steps of rk4_quartic; from where it left, NaN.
+    std::vector<double> before;
+    for (const double t : times)
+        if (std::abs(t) < tr.left_forward) before.push_back(t);
+    const auto plain = rk4_quartic(u, 0, v0, before, dt);
+    std::size_t j = 0;
+    for (std::size_t i = 0; i < times.size(); ++i) {
+        INFO("t = " << times[i]);
+        if (std::abs(times[i]) < tr.left_forward) {
+            CHECK(tr.x[i] == plain.x[j]);
+            CHECK(tr.v[i] == plain.v[j]);
+            CHECK(std::abs(tr.x[i]) <= 1 + quartic::core::rk4_region_margin);
+            ++j;
+        } else {
+            CHECK(std::isnan(tr.x[i]));
+            CHECK(std::isnan(tr.v[i]));
+        }
+    }
+    CHECK(tr.energy_drift == plain.energy_drift);
+    // The time left is a grid point: the state there, stepped from the last grid point
+    // inside, is the first beyond the margin.
+    CHECK(std::remainder(tr.left_forward, dt) == Approx(0).margin(1e-9));
+
+    // A bounded reference never leaves: the same run as rk4_quartic, no departure.
+    const auto bounded = quartic::core::rk4_quartic_within(
+        Quartic{0.5, 1}, 0.3, 0.2, times, 1e-3,
+        quartic::core::Motion::from_state(Quartic{0.5, 1}, 0.3, 0.2).extent());
+    CHECK(std::isnan(bounded.left_forward));
+    CHECK(std::isnan(bounded.left_backward));
+    CHECK(bounded.x == rk4_quartic(Quartic{0.5, 1}, 0.3, 0.2, times, 1e-3).x);
+}

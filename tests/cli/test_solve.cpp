@@ -275,7 +275,8 @@ TEST_CASE("solve: pure quartic motions far below 1e-180, in power-of-two units",
         for (const double s : {0.0, 0.5, 1.0, 2.0, 3.7, 10.0, 25.0}) {
             char t[32];
             std::snprintf(t, sizeof t, "%.17g", s / rate);
-            times += (times.empty() ? "" : ",") + std::string(t);
+            if (!times.empty()) times += ',';
+            times += t;
         }
         const auto csv =
             solve({"--c4", c.c4, "--c2", "0", "--x0", c.x0, "--v0", "0", "--t", times});

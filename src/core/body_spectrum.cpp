@@ -163,20 +163,8 @@ SpectrumCheck check_body_spectrum(const Vec3& inertia, const Vec3& omega0,
 }
 
 double line_envelope(const BodyAxis& axis, double frequency) {
-    const SpectralParams& p = axis.params;
-    const Regime r = p.kind.regime;
-    const int cls = p.kind.spectral_class;
-    if ((r != Regime::odd && r != Regime::even_dc) || cls == 0 || !(p.Omega0 > 0) ||
-        axis.scale == 0)
-        return 0;
-    const double x = std::abs(p.decay * frequency / p.Omega0);  // κΩ/Ω_L
-    const double e = std::exp(-x);
-    double kernel;  // 1/cosh x = 2e/(1 + e²), 1/sinh x = 2e/(1 - e²)
-    if (cls == 1)
-        kernel = 2 * e / (1 + e * e);
-    else
-        kernel = x == 0 ? std::numeric_limits<double>::infinity() : 2 * e / -std::expm1(-2 * x);
-    return 2 * p.Omega0 / p.zeta * kernel / std::abs(axis.scale);
+    if (axis.scale == 0) return 0;
+    return line_envelope(axis.params, frequency) / std::abs(axis.scale);
 }
 
 }  // namespace quartic::core

@@ -407,6 +407,20 @@ double harmonic_coefficient(const SpectralParams& p, int n) {
     return nome_numerator(p, q, n) / (sine ? 1 - qn : 1 + qn);
 }
 
+double line_envelope(const SpectralParams& p, double frequency) {
+    const Regime r = p.kind.regime;
+    const int cls = p.kind.spectral_class;
+    if ((r != Regime::odd && r != Regime::even_dc) || cls == 0 || !(p.Omega0 > 0)) return 0;
+    const double x = std::abs(p.decay * frequency / p.Omega0);  // κΩ/Ω_L
+    const double e = std::exp(-x);
+    double kernel;  // 1/cosh x = 2e/(1 + e²), 1/sinh x = 2e/(1 - e²)
+    if (cls == 1)
+        kernel = 2 * e / (1 + e * e);
+    else
+        kernel = x == 0 ? std::numeric_limits<double>::infinity() : 2 * e / -std::expm1(-2 * x);
+    return 2 * p.Omega0 / p.zeta * kernel;
+}
+
 double tail_bound(const SpectralParams& p, int n) {
     if (p.kind.regime == Regime::harmonic) return n <= 1 ? detail::amplitude(p) : 0.0;
     if (!periodic_series(p)) return 0.0;

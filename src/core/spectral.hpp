@@ -68,6 +68,13 @@ std::vector<Harmonic> harmonics(const SpectralParams& p, double tol = 1e-16);
 // regimes without a series.
 double harmonic_coefficient(const SpectralParams& p, int n);
 
+// The continuous kernel through the lines of p, eq:spectral_sep's density times the line
+// spacing ΔΩ = 2Ω0: 2Ω0/(ζ cosh(κΩ/Ω_L)) (class 1) or 2Ω0/(ζ sinh(κΩ/Ω_L)) (class 2),
+// equal to c_n or s_n at Ω = nΩ0. Evaluated through exp(-x) (no overflow); +inf at Ω = 0
+// in class 2; 0 for a regime without a comb of lines (separatrix, harmonic, equilibrium,
+// unbound).
+double line_envelope(const SpectralParams& p, double frequency);
+
 // The kind (cos or sin) of p's harmonics: sin for class 2, cos otherwise.
 Kind harmonic_kind(const SpectralParams& p);
 

@@ -16,6 +16,7 @@ add_library(quartic_core STATIC
   flip_timing.cpp
   grid.cpp
   attitude.cpp
+  polhode.cpp
   shapes.cpp
   wick.cpp
 )

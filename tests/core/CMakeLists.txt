@@ -15,6 +15,7 @@ add_executable(core_tests
   test_flip_timing.cpp
   test_grid.cpp
   test_attitude.cpp
+  test_polhode.cpp
   test_shapes.cpp
   test_wick.cpp
 )

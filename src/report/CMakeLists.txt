@@ -52,6 +52,7 @@ add_library(quartic_report STATIC
   figures/attitude.cpp
   figures/attitude_view.cpp
   figures/attitude_animation.cpp
+  figures/view3d.cpp
 )
 add_library(quartic::report ALIAS quartic_report)
 add_dependencies(quartic_report quartic_starters)

@@ -3,15 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <span>
 #include <utility>
 
 #include <fmt/format.h>
 
 #include "plot/markup.hpp"
-#include "plot/raster.hpp"
-#include "render3d/renderer.hpp"
 #include "render3d/shapes.hpp"
 #include "render3d/transform.hpp"
 #include "render3d/tube.hpp"
@@ -19,7 +16,6 @@
 namespace quartic::report::detail {
 namespace {
 
-constexpr double fov_degrees = 28;
 // How far beyond an arrow tip its label goes, in view radii.
 constexpr double label_gap = 0.085;
 
@@ -31,8 +27,6 @@ render3d::Mat3 mat(const core::Matrix3& R) {
         for (int c = 0; c < 3; ++c) m(r, c) = R[std::size_t(r)][std::size_t(c)];
     return m;
 }
-
-render3d::Rgba rgba(const plot::Color& c, double alpha = 1) { return {c.r, c.g, c.b, alpha}; }
 
 render3d::Vec3 unit_axis(int axis) {
     return {axis == 0 ? 1.0 : 0.0, axis == 1 ? 1.0 : 0.0, axis == 2 ? 1.0 : 0.0};
@@ -77,10 +71,6 @@ render3d::Mesh solid_mesh(const core::Solid& s) {
 }
 
 }  // namespace
-
-plot::Color rank_colour(int rank, const plot::Style& style) {
-    return rank == 1 ? style.cycle[1] : rank == 2 ? style.cycle[2] : style.cycle[0];
-}
 
 AttitudeSolution::AttitudeSolution(const AttitudeBody& b)
     : body(&b), attitude(b.body.inertia, b.omega0) {
@@ -151,37 +141,7 @@ render3d::Camera fit_camera(const AttitudeSolution& s, const ViewSettings& v, do
     R.insert(R.end(), extra.begin(), extra.end());
     std::vector<render3d::Vec3> points;
     for (const core::Matrix3& r : R) drawn_points(s, r, points);
-    // The camera's frame: forward f from the eye to the target, right u, up w.
-    const double az = v.azimuth * std::numbers::pi / 180, el = v.elevation * std::numbers::pi / 180;
-    const render3d::Vec3 back{std::cos(el) * std::cos(az), std::cos(el) * std::sin(az),
-                              std::sin(el)};
-    const render3d::Vec3 f = -back;
-    const render3d::Vec3 u = render3d::normalize(render3d::cross(f, {0, 0, 1}));
-    const render3d::Vec3 w = render3d::cross(u, f);
-    const double ty = std::tan(fov_degrees / 2 * std::numbers::pi / 180) * 0.95;
-    const double tx = ty * v.aspect;
-    // Aim at the middle of the points' extent across and up the view, then back off until
-    // every point is inside: x / (d - depth) <= tx, y / (d - depth) <= ty.
-    double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
-    for (const auto& p : points) {
-        x0 = std::min(x0, render3d::dot(p, u));
-        x1 = std::max(x1, render3d::dot(p, u));
-        y0 = std::min(y0, render3d::dot(p, w));
-        y1 = std::max(y1, render3d::dot(p, w));
-    }
-    const render3d::Vec3 target = u * ((x0 + x1) / 2) + w * ((y0 + y1) / 2);
-    double d = 0;
-    for (const auto& p : points) {
-        const render3d::Vec3 q = p - target;
-        const double depth = render3d::dot(q, f);  // towards the far side
-        d = std::max({d, depth + std::abs(render3d::dot(q, u)) / tx,
-                      depth + std::abs(render3d::dot(q, w)) / ty});
-    }
-    render3d::Camera c = render3d::orbit_camera(target, d, v.azimuth, v.elevation);
-    c.fov_y_degrees = fov_degrees;
-    c.z_near = std::max(d - 2 * s.view_radius, 1e-3 * d);
-    c.z_far = d + 2 * s.view_radius;
-    return c;
+    return fit_orbit_camera(points, v.azimuth, v.elevation, v.aspect, s.view_radius);
 }
 
 std::vector<double> trail_times(const AttitudeSolution& s, double t_end) {
@@ -289,30 +249,6 @@ std::vector<ViewLabel> view_labels(const AttitudeSolution& s, const core::Matrix
               fmt::format("<b>{}</b>", r), rank_colour(r, style));
     }
     return out;
-}
-
-void draw_view(plot::Axes& ax, std::shared_ptr<const render3d::Scene> scene,
-               const std::vector<ViewLabel>& labels, double aspect, const plot::Style& style) {
-    ax.image_source([scene](int w, int h) {
-        render3d::RenderOptions o;
-        o.width = w;
-        o.height = h;
-        o.samples = 4;
-        const render3d::Image img = render3d::render(*scene, o);
-        return plot::raster_from_gl_rgba(img.rgba, img.width, img.height);
-    });
-    ax.box_aspect = aspect;
-    ax.decorations = false;
-    ax.grid = false;
-    ax.legend.show = false;
-    ax.background = plot::rgb(0xf1f3f6);
-    for (const ViewLabel& l : labels) {
-        plot::Text& t = ax.text(l.x, l.y, l.markup, plot::Coords::axes);
-        t.halign = plot::HAlign::center;
-        t.valign = plot::VAlign::center;
-        t.color = l.color;
-        t.size = style.font.annotation;
-    }
 }
 
 }  // namespace quartic::report::detail

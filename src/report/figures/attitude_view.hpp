@@ -19,6 +19,7 @@
 #include "plot/figure.hpp"
 #include "render3d/camera.hpp"
 #include "render3d/scene.hpp"
+#include "report/figures/view3d.hpp"
 #include "report/kinds/attitude.hpp"
 
 namespace quartic::report::detail {
@@ -65,26 +66,10 @@ render3d::Scene attitude_scene(const AttitudeSolution& s, const core::Matrix3& R
                                const std::vector<render3d::Vec3>& trail, const ViewSettings& v,
                                const plot::Style& style);
 
-// The colours of Fig. 2: principal rank 1, 2, 3 -> red, green, blue of the style's cycle
-// (as the spacecraft figure); L in the style's text colour.
-plot::Color rank_colour(int rank, const plot::Style& style);
-
-// A label drawn over a view: markup at axes fractions (0, 0 lower left to 1, 1 upper
-// right of the view).
-struct ViewLabel {
-    std::string markup;
-    plot::Color color;
-    double x = 0, y = 0;
-};
 // "L" beyond L's tip, then "1", "2", "3" beyond the axis tips, a label left out where it
 // would overlap one already placed; all kept inside the view.
 std::vector<ViewLabel> view_labels(const AttitudeSolution& s, const core::Matrix3& R,
                                    const ViewSettings& v, const plot::Style& style);
-
-// A view in an axes: an ImageSource rendering the scene at the pixel size asked (4x
-// MSAA), box_aspect, no decorations, the labels as Text artists in axes coordinates.
-void draw_view(plot::Axes& ax, std::shared_ptr<const render3d::Scene> scene,
-               const std::vector<ViewLabel>& labels, double aspect, const plot::Style& style);
 
 // The trail of principal axis `rank` at the given times (inertial tip positions).
 std::vector<render3d::Vec3> tip_path(const AttitudeSolution& s, int rank,

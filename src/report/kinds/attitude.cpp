@@ -242,40 +242,11 @@ std::optional<AttitudeBody> read_body(const YamlNode& item, const std::string& o
 
 // animation: a list of distinct formats, each gif or mp4.
 std::vector<AnimationFormat> read_formats(MapReader& top) {
+    const auto picked = read_choice_list(top, "animation", {"gif", "mp4"}, "format", 0, 2);
     std::vector<AnimationFormat> formats;
-    const auto f = top.field("animation");
-    if (!f) return formats;
-    const std::vector<std::string> names{"gif", "mp4"};
-    if (!f->node->is_sequence() || f->node->items.size() > 2) {
-        top.diagnostics().error(f->at, fmt::format("expected {} to be a list of 0 to 2 of gif, "
-                                                   "mp4, got {}",
-                                                   f->subject, describe(*f->node)));
-        return {};
-    }
-    for (const YamlNode& item : f->node->items) {
-        const Field element{&item, item.position, fmt::format("a format of {}", f->subject)};
-        const auto text = read_text(element, top.diagnostics());
-        if (!text) return {};
-        const auto it = std::find(names.begin(), names.end(), *text);
-        if (it == names.end()) {
-            const auto near = closest_name(*text, names);
-            top.diagnostics().error(
-                item.position,
-                fmt::format("expected {} to be gif or mp4, got '{}'{}", element.subject, *text,
-                            near ? fmt::format(" (did you mean '{}'?)", *near) : ""));
-            return {};
-        }
-        const AnimationFormat format =
-            it == names.begin() ? AnimationFormat::gif : AnimationFormat::mp4;
-        if (std::find(formats.begin(), formats.end(), format) != formats.end()) {
-            top.diagnostics().error(item.position,
-                                    fmt::format("expected {} to name each format once, got '{}' "
-                                                "twice",
-                                                f->subject, *text));
-            return {};
-        }
-        formats.push_back(format);
-    }
+    if (picked)
+        for (std::size_t i : *picked)
+            formats.push_back(i == 0 ? AnimationFormat::gif : AnimationFormat::mp4);
     return formats;
 }
 

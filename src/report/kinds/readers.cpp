@@ -73,4 +73,46 @@ std::optional<std::string> read_choice(MapReader& r, std::string_view key,
     return std::nullopt;
 }
 
+std::optional<std::vector<std::size_t>> read_choice_list(MapReader& top, std::string_view key,
+                                                         const std::vector<std::string>& names,
+                                                         std::string_view noun, std::size_t least,
+                                                         std::size_t most) {
+    const auto f = top.field(key);
+    if (!f) return std::nullopt;
+    const std::size_t n = f->node->items.size();
+    if (!f->node->is_sequence() || n < least || n > most) {
+        top.diagnostics().error(
+            f->at, fmt::format("expected {} to be a list of {} {} {} of {}, got {}", f->subject,
+                               least, most == least + 1 ? "or" : "to", most, fmt::join(names, ", "),
+                               describe(*f->node)));
+        return std::nullopt;
+    }
+    const std::string one_of = names.size() == 2 ? fmt::format("{} or {}", names[0], names[1])
+                                                 : fmt::format("one of {}", fmt::join(names, ", "));
+    std::vector<std::size_t> out;
+    for (const YamlNode& item : f->node->items) {
+        const Field element{&item, item.position, fmt::format("a {} of {}", noun, f->subject)};
+        const auto text = read_text(element, top.diagnostics());
+        if (!text) return std::nullopt;
+        const auto it = std::find(names.begin(), names.end(), *text);
+        if (it == names.end()) {
+            const auto near = closest_name(*text, names);
+            top.diagnostics().error(
+                item.position,
+                fmt::format("expected {} to be {}, got '{}'{}", element.subject, one_of, *text,
+                            near ? fmt::format(" (did you mean '{}'?)", *near) : ""));
+            return std::nullopt;
+        }
+        const auto index = std::size_t(it - names.begin());
+        if (std::find(out.begin(), out.end(), index) != out.end()) {
+            top.diagnostics().error(item.position,
+                                    fmt::format("expected {} to name each {} once, got '{}' twice",
+                                                f->subject, noun, *text));
+            return std::nullopt;
+        }
+        out.push_back(index);
+    }
+    return out;
+}
+
 }  // namespace quartic::report::detail

@@ -50,6 +50,13 @@ std::optional<core::Vec3> read_moments(MapReader& r, std::string_view key, bool 
 std::optional<std::string> read_choice(MapReader& r, std::string_view key,
                                        const std::vector<std::string>& names, bool required);
 
+// Reads `key` as a list of least..most distinct names of `names` ("a list of 1 or 2 of
+// time, spectrum"), each "a <noun> of 'key'" in messages: their indices in `names`, or
+// nullopt when the key is absent or wrong (reported).
+std::optional<std::vector<std::size_t>> read_choice_list(MapReader& top, std::string_view key,
+                                                         const std::vector<std::string>& names,
+                                                         std::string_view noun, std::size_t least,
+                                                         std::size_t most);
 // Reads `key` as a list of least..most mappings ("a list of 1 to 48 cases"), each through
 // read(item, owner, diag) with owner "<noun> <i>"; returns the items that read well. An
 // absent key is reported when `required`, else gives an empty list.

@@ -125,40 +125,11 @@ std::optional<SpacecraftColumn> read_column(const YamlNode& item, const std::str
 
 // rows: a list of 1 or 2 distinct names from {time, spectrum}.
 std::vector<SpacecraftRow> read_rows(MapReader& top, std::vector<SpacecraftRow> fallback) {
-    const auto f = top.field("rows");
-    if (!f) return fallback;
-    const std::vector<std::string> names{"time", "spectrum"};
-    const std::size_t n = f->node->items.size();
-    if (!f->node->is_sequence() || n < 1 || n > 2) {
-        top.diagnostics().error(f->at, fmt::format("expected {} to be a list of 1 or 2 of time, "
-                                                   "spectrum, got {}",
-                                                   f->subject, describe(*f->node)));
-        return fallback;
-    }
+    const auto picked = read_choice_list(top, "rows", {"time", "spectrum"}, "row", 1, 2);
+    if (!picked) return fallback;
     std::vector<SpacecraftRow> rows;
-    for (const YamlNode& item : f->node->items) {
-        const Field element{&item, item.position, fmt::format("a row of {}", f->subject)};
-        const auto text = read_text(element, top.diagnostics());
-        if (!text) return fallback;
-        const auto it = std::find(names.begin(), names.end(), *text);
-        if (it == names.end()) {
-            const auto near = closest_name(*text, names);
-            top.diagnostics().error(
-                item.position,
-                fmt::format("expected {} to be time or spectrum, got '{}'{}", element.subject,
-                            *text, near ? fmt::format(" (did you mean '{}'?)", *near) : ""));
-            return fallback;
-        }
-        const SpacecraftRow row =
-            it == names.begin() ? SpacecraftRow::time : SpacecraftRow::spectrum;
-        if (std::find(rows.begin(), rows.end(), row) != rows.end()) {
-            top.diagnostics().error(item.position,
-                                    fmt::format("expected {} to name each row once, got '{}' twice",
-                                                f->subject, *text));
-            return fallback;
-        }
-        rows.push_back(row);
-    }
+    for (std::size_t i : *picked)
+        rows.push_back(i == 0 ? SpacecraftRow::time : SpacecraftRow::spectrum);
     return rows;
 }
 

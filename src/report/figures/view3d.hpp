@@ -1,0 +1,82 @@
+#pragma once
+// Pieces shared by the figure builders that put a 3D view (render3d) in a plot::Figure:
+// the axis colours of Fig. 2, an orbit camera fitted to the points a view must show,
+// labels drawn by the plot layer with Pango at the pixels render3d::project gives, and
+// the view itself as an ImageSource rendered at draw time (docs/design.md §2). Internal
+// to src/report/figures.
+//
+//   const render3d::Camera c = fit_orbit_camera(points, 35, 20, 1.0, radius);
+//   std::vector<ViewLabel> l = anchored_labels(c, 1.0, anchors, 4.2);
+//   draw_view(ax, scene, l, 1.0, style);
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "plot/figure.hpp"
+#include "render3d/camera.hpp"
+#include "render3d/scene.hpp"
+#include "report/json.hpp"
+
+namespace quartic::report::detail {
+
+// The colours of Fig. 2: principal rank 1, 2, 3 -> red, green, blue of the style's cycle
+// (as the spacecraft figure); L in the style's text colour.
+plot::Color rank_colour(int rank, const plot::Style& style);
+
+render3d::Rgba rgba(const plot::Color& c, double alpha = 1);
+
+// The camera at `azimuth`, `elevation` (degrees, +z up on screen) that fits every point
+// into a view of width / height `aspect` with a 5% margin: aimed at the middle of the
+// points' extent across and up the view, backed off until each is inside. Perspective,
+// 28° vertical; the clipping planes 2 radius before and behind the target.
+render3d::Camera fit_orbit_camera(const std::vector<render3d::Vec3>& points, double azimuth,
+                                  double elevation, double aspect, double radius);
+
+// A label drawn over a view: markup at axes fractions (0, 0 lower left to 1, 1 upper
+// right of the view).
+struct ViewLabel {
+    std::string markup;
+    plot::Color color;
+    double x = 0, y = 0;
+    render3d::Vec3 anchor{};  // anchored_labels: the 3D point projected to (x, y)
+    int chars = 0;            // anchored_labels: as AnchoredLabel::chars
+};
+
+// A label to place at the projection of a 3D anchor, its box (for the overlap check) an
+// estimate from its text: `chars` characters of 0.62 em, 1.2 em high.
+struct AnchoredLabel {
+    std::string markup;
+    plot::Color color;
+    render3d::Vec3 anchor;
+    int chars = 1;
+};
+
+// The label's box in axes fractions [x0, x1] × [y0, y1] at (x, y), for a view of
+// view_height_pt points and width / height `aspect`, text of font_pt points.
+struct LabelBox {
+    double x0 = 0, x1 = 0, y0 = 0, y1 = 0;
+};
+LabelBox label_box(const AnchoredLabel& l, double x, double y, double aspect, double view_height_pt,
+                   double font_pt);
+bool overlap(const LabelBox& a, const LabelBox& b);
+
+// The labels in order, each exactly at the projection of its anchor under the camera;
+// a label whose box would overlap one already placed, or leave the view, is left out.
+std::vector<ViewLabel> anchored_labels(const render3d::Camera& camera, double aspect,
+                                       const std::vector<AnchoredLabel>& labels,
+                                       double view_height_pt, double font_pt);
+
+// The labels as the JSON of a figure gives them: [{markup, anchor, chars, x, y}].
+Json labels_json(const std::vector<ViewLabel>& labels);
+
+// A view in an axes: an ImageSource rendering the scene at the pixel size asked (4x
+// MSAA), box_aspect, no decorations, the labels as Text artists in axes coordinates.
+void draw_view(plot::Axes& ax, std::shared_ptr<const render3d::Scene> scene,
+               const std::vector<ViewLabel>& labels, double aspect, const plot::Style& style);
+
+// The labels as Text artists in axes coordinates, centred at their positions, in the
+// style's annotation size.
+void add_view_labels(plot::Axes& ax, const std::vector<ViewLabel>& labels,
+                     const plot::Style& style);
+
+}  // namespace quartic::report::detail

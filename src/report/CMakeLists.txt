@@ -37,6 +37,8 @@ add_library(quartic_report STATIC
   kinds/harmonic_map.cpp
   kinds/flip_timing.cpp
   kinds/attitude.cpp
+  kinds/polhodes.cpp
+  kinds/spectral_landscape.cpp
   ${QUARTIC_STARTERS_CPP}
   figures/builders.cpp
   figures/common.cpp
@@ -53,6 +55,8 @@ add_library(quartic_report STATIC
   figures/attitude_view.cpp
   figures/attitude_animation.cpp
   figures/view3d.cpp
+  figures/polhodes.cpp
+  figures/spectral_landscape.cpp
 )
 add_library(quartic::report ALIAS quartic_report)
 add_dependencies(quartic_report quartic_starters)

@@ -15,6 +15,8 @@ add_executable(report_tests
   figures/test_harmonic_map.cpp
   figures/test_flip_timing.cpp
   figures/test_attitude.cpp
+  figures/test_polhodes.cpp
+  figures/test_spectral_landscape.cpp
 )
 target_link_libraries(report_tests PRIVATE quartic_report quartic_test_support catch_main Catch2::Catch2)
 target_compile_definitions(report_tests PRIVATE QUARTIC_TEST_DATA="${QUARTIC_TEST_DATA}")

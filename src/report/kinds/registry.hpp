@@ -12,17 +12,19 @@
 #include "report/kinds/attitude.hpp"
 #include "report/kinds/flip_timing.hpp"
 #include "report/kinds/harmonic_map.hpp"
+#include "report/kinds/polhodes.hpp"
 #include "report/kinds/separatrix.hpp"
 #include "report/kinds/spacecraft.hpp"
+#include "report/kinds/spectral_landscape.hpp"
 #include "report/kinds/validation.hpp"
 #include "report/kinds/wick.hpp"
 #include "report/kinds/wick_pairs.hpp"
 
 namespace quartic::report {
 
-using ExperimentSpec =
-    std::variant<ArchetypesSpec, ValidationSpec, SeparatrixSpec, WickSpec, SpacecraftSpec,
-                 HarmonicMapSpec, FlipTimingSpec, AttitudeSpec, WickPairsSpec>;
+using ExperimentSpec = std::variant<ArchetypesSpec, ValidationSpec, SeparatrixSpec, WickSpec,
+                                    SpacecraftSpec, HarmonicMapSpec, FlipTimingSpec, AttitudeSpec,
+                                    WickPairsSpec, PolhodesSpec, SpectralLandscapeSpec>;
 
 // The names of the kinds, in the order of ExperimentSpec.
 const std::vector<std::string>& kind_names();

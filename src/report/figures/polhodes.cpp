@@ -1,0 +1,322 @@
+// kind polhodes (docs/design.md §2, "Polhodes"): the momentum sphere in the body frame cut
+// by the energy ellipsoids, each polhode the body's own L(t) over one period from the
+// spectral ω(t) (core/polhode.hpp; Landau & Lifshitz §37, Fig. 50), a lit tube in the
+// colour of the axis that carries the DC term (red axis 1, blue axis 3: Fig. 2's axis
+// colours), the separatrix E = L²/(2 I2) through ±axis 2 in black, chosen bodies thicker
+// with cones along their direction of travel, the principal axes labelled by Pango at the
+// projected tips; optionally the same curves projected on a principal plane.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <numbers>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "core/polhode.hpp"
+#include "plot/layout.hpp"
+#include "plot/markup.hpp"
+#include "render3d/shapes.hpp"
+#include "render3d/transform.hpp"
+#include "render3d/tube.hpp"
+#include "report/figures/builders.hpp"
+#include "report/figures/common.hpp"
+#include "report/figures/view3d.hpp"
+
+namespace quartic::report {
+namespace {
+
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+constexpr double view_aspect = 1.0;
+constexpr double axis_tip = 1.45, axis_tail = -1.25, label_at = 1.62;
+
+enum class CurveRole { level, separatrix, body };
+
+struct Curve {
+    core::Polhode p;
+    CurveRole role = CurveRole::level;
+    std::string label;  // bodies
+    int index = 0;      // bodies: 0, 1, 2
+};
+
+std::string_view role_name(CurveRole r) {
+    return r == CurveRole::level ? "level" : r == CurveRole::separatrix ? "separatrix" : "body";
+}
+
+// The distances drawn: the list given, else `count` levels evenly spaced in energy
+// between L²/(2 I1) and L²/(2 I3) (δ = 2 I2 E/L² − 1), any within 1e-9 of the
+// separatrix left out.
+std::vector<double> level_deltas(const PolhodesSpec& spec) {
+    if (!spec.deltas.empty()) return spec.deltas;
+    const core::PolhodeRange r = core::polhode_range(spec.moments);
+    std::vector<double> d;
+    for (int j = 1; j <= spec.count; ++j) {
+        const double x = r.lo + (r.hi - r.lo) * j / (spec.count + 1);
+        if (std::abs(x) > 1e-9) d.push_back(x);
+    }
+    return d;
+}
+
+// Levels in the colour of their axis; bodies lighter one after another (mixed with white
+// by 0, 30, 55%), so that they tell apart where they run side by side and the black
+// separatrix shows against the one that hugs it.
+plot::Color curve_colour(const Curve& c, const plot::Style& style) {
+    if (c.role == CurveRole::separatrix) return style.text;
+    const plot::Color a = detail::rank_colour(c.p.dc_axis, style);
+    static constexpr double white[] = {0, 0.3, 0.55};
+    const double w = c.role == CurveRole::body ? white[std::min(c.index, 2)] : 0;
+    return {a.r + w * (1 - a.r), a.g + w * (1 - a.g), a.b + w * (1 - a.b), 1};
+}
+
+double tube_radius(CurveRole r) {
+    return r == CurveRole::level ? 0.009 : r == CurveRole::separatrix ? 0.011 : 0.019;
+}
+
+std::vector<render3d::Vec3> points_of(const core::Polhode& p, double scale) {
+    std::vector<render3d::Vec3> v;
+    v.reserve(p.L.size());
+    for (const core::Vec3& L : p.L) v.push_back({scale * L[0], scale * L[1], scale * L[2]});
+    return v;
+}
+
+render3d::Vec3 unit(int axis) {
+    return {axis == 0 ? 1.0 : 0.0, axis == 1 ? 1.0 : 0.0, axis == 2 ? 1.0 : 0.0};
+}
+
+// Cones along a body's curve at four evenly spaced points, pointing the way L moves.
+void add_direction_cones(render3d::Scene& scene, const core::Polhode& p,
+                         const render3d::Material& m) {
+    const std::size_t n = p.L.size() - 1;
+    for (int k = 0; k < 4; ++k) {
+        const std::size_t j = std::size_t((2 * k + 1) * n / 8);
+        const core::Vec3 &a = p.L[j - 1], &b = p.L[j + 1], &c = p.L[j];
+        const render3d::Vec3 tangent =
+            render3d::normalize(render3d::Vec3{b[0] - a[0], b[1] - a[1], b[2] - a[2]});
+        const render3d::Vec3 at{c[0], c[1], c[2]};
+        const render3d::Mat3 r = render3d::rotation_between({0, 0, 1}, tangent);
+        scene.add(render3d::cone(0.05, 0.12, 24), render3d::trs(at - tangent * 0.06, r), m);
+    }
+}
+
+render3d::Scene polhode_scene(const std::vector<Curve>& curves, const render3d::Camera& camera,
+                              const plot::Style& style) {
+    render3d::Scene scene;
+    scene.camera = camera;
+    scene.background = render3d::transparent;
+    scene.ambient = {0.32, 0.32, 0.32};
+    for (const Curve& c : curves) {
+        render3d::Material m;
+        m.color = detail::rgba(curve_colour(c, style));
+        m.specular = 0.35;
+        // The separatrix rides just above the sphere, so that it shows on top of a body
+        // tube that hugs it (Fig. 2's T = 32).
+        const double lift = c.role == CurveRole::separatrix ? 1.016 : 1.0;
+        scene.add(render3d::tube(points_of(c.p, lift), tube_radius(c.role), 10, false), {}, m);
+        if (c.role == CurveRole::body) add_direction_cones(scene, c.p, m);
+    }
+    const render3d::ArrowStyle axis_style{0.011, 0.034, 0.11, 24};
+    for (int a = 0; a < 3; ++a) {
+        render3d::Material m;
+        m.color = detail::rgba(detail::rank_colour(a + 1, style));
+        m.specular = 0.3;
+        scene.add(render3d::arrow(unit(a) * axis_tail, unit(a) * axis_tip, axis_style), {}, m);
+    }
+    // The sphere |L| = 1, translucent: the curves behind it show through, dimmed.
+    render3d::Material glass;
+    glass.color = render3d::rgba(0xc9d3e3, 0.32);
+    glass.specular = 0.2;
+    scene.add(render3d::sphere(0.985, 72, 36), {}, glass);
+    return scene;
+}
+
+// What a view must show: the sphere, the axis arrows and the labels beyond their tips.
+std::vector<render3d::Vec3> view_points() {
+    std::vector<render3d::Vec3> p;
+    for (int i = 0; i < 12; ++i)
+        for (int j = -5; j <= 5; ++j) {
+            const double az = std::numbers::pi * i / 6, el = std::numbers::pi * j / 12;
+            p.push_back({std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)});
+        }
+    for (int a = 0; a < 3; ++a) {
+        p.push_back(unit(a) * axis_tail);
+        p.push_back(unit(a) * (label_at + 0.08));
+    }
+    return p;
+}
+
+std::vector<detail::AnchoredLabel> axis_labels(const plot::Style& style) {
+    std::vector<detail::AnchoredLabel> l;
+    for (int a = 0; a < 3; ++a)
+        l.push_back({fmt::format("<b>{}</b>", a + 1), detail::rank_colour(a + 1, style),
+                     unit(a) * label_at, 1});
+    return l;
+}
+
+void draw_projection(plot::Axes& ax, const std::vector<Curve>& curves, PolhodeProjection proj,
+                     const plot::Style& style) {
+    const int i = proj == PolhodeProjection::p23 ? 1 : 0;
+    const int j = proj == PolhodeProjection::p12 ? 1 : 2;
+    std::vector<double> cx, cy;
+    for (int k = 0; k <= 256; ++k) {
+        cx.push_back(std::cos(2 * std::numbers::pi * k / 256));
+        cy.push_back(std::sin(2 * std::numbers::pi * k / 256));
+    }
+    auto& rim = ax.line(cx, cy);
+    rim.color = plot::rgb(0x9aa4b4);
+    rim.width = 0.8;
+    rim.role = "sphere outline";
+    for (const Curve& c : curves) {  // the separatrix last: over the bodies beside it
+        std::vector<double> x, y;
+        for (const core::Vec3& L : c.p.L) {
+            x.push_back(L[std::size_t(i)]);
+            y.push_back(L[std::size_t(j)]);
+        }
+        auto& l = ax.line(x, y);
+        l.color = curve_colour(c, style);
+        l.width = c.role == CurveRole::level ? 0.9 : c.role == CurveRole::separatrix ? 1.0 : 2.6;
+        l.role = std::string(role_name(c.role));
+    }
+    const double font = style.font.label;
+    const std::string norm = plot::italic("L");
+    ax.x.label = fmt::format("{}/|{}|", detail::indexed("L", i + 1, true, font), norm);
+    ax.y.label = fmt::format("{}/|{}|", detail::indexed("L", j + 1, true, font), norm);
+    for (plot::Axis* a : {&ax.x, &ax.y}) {
+        a->min = -1.08;
+        a->max = 1.08;
+        a->margin = 0;
+        a->ticks = {-1, -0.5, 0, 0.5, 1};
+    }
+    ax.box_aspect = 1.0;
+    ax.grid = false;
+    ax.legend.show = false;
+    ax.title = fmt::format("projected on the {} plane", to_string(proj));
+}
+
+void add_legend(plot::Axes& ax, const std::vector<Curve>& curves, const plot::Style& style) {
+    ax.line({nan}, {nan}, "circles axis 1 (<i>C</i>₁ &gt; <i>C</i>₃)").color =
+        detail::rank_colour(1, style);
+    ax.line({nan}, {nan}, "circles axis 3 (<i>C</i>₃ &gt; <i>C</i>₁)").color =
+        detail::rank_colour(3, style);
+    auto& sep = ax.line({nan}, {nan}, "separatrix <i>E</i> = <i>L</i>²/(2<i>I</i>₂)");
+    sep.color = style.text;
+    sep.width = 1.6 * style.lines.width;
+    for (const Curve& c : curves)
+        if (c.role == CurveRole::body) {
+            auto& l = ax.line({nan}, {nan},
+                              fmt::format("{} (arrows: travel)", plot::escape_markup(c.label)));
+            l.color = curve_colour(c, style);
+            l.width = 2.6 * style.lines.width;
+        }
+    ax.legend.show = true;
+    ax.legend.position = plot::LegendPos::outside_right;
+}
+
+Json vec_json(const core::Vec3& v) { return Json::array({v[0], v[1], v[2]}); }
+
+Json curve_json(const Curve& c) {
+    const core::Polhode& p = c.p;
+    const bool sep = c.role == CurveRole::separatrix;
+    return Json::object({{"role", std::string(role_name(c.role))},
+                         {"label", c.label},
+                         {"delta", p.delta},
+                         {"energy", p.energy},
+                         {"dc_axis", p.dc_axis},
+                         {"dc_sign", p.dc_sign},
+                         {"branch", std::string(core::to_string(p.branch))},
+                         {"C1", p.C1},
+                         {"C3", p.C3},
+                         {"T", sep ? Json() : Json(p.T)},
+                         {"points", p.L.size()},
+                         {"start", vec_json(p.L.front())},
+                         {"sphere_deviation", p.sphere_deviation},
+                         {"ellipsoid_deviation", p.ellipsoid_deviation},
+                         {"closure", p.closure}});
+}
+
+Json camera_json(const PolhodeView& v, const render3d::Camera& c) {
+    return Json::object({{"azimuth", v.azimuth},
+                         {"elevation", v.elevation},
+                         {"fov_y_degrees", c.fov_y_degrees},
+                         {"eye", Json::array({c.eye.x, c.eye.y, c.eye.z})},
+                         {"target", Json::array({c.target.x, c.target.y, c.target.z})},
+                         {"up", Json::array({c.up.x, c.up.y, c.up.z})},
+                         {"aspect", view_aspect}});
+}
+
+}  // namespace
+
+BuiltFigure build_figure(const Experiment& e, const PolhodesSpec& spec, const plot::Style& style) {
+    const core::Vec3& I = spec.moments;
+    std::vector<Curve> curves;
+    for (double d : level_deltas(spec))
+        for (int sign : {1, -1})
+            curves.push_back({core::polhode_at(I, d, spec.samples, sign), CurveRole::level, ""});
+    for (std::size_t b = 0; b < spec.bodies.size(); ++b) {
+        const PolhodeBody& body = spec.bodies[b];
+        curves.push_back({core::polhode(I, body.omega0, spec.samples), CurveRole::body,
+                          body.label.empty() ? fmt::format("body {}", b + 1) : body.label, int(b)});
+    }
+    for (const core::Polhode& p : core::separatrix_polhodes(I, spec.samples))
+        curves.push_back({p, CurveRole::separatrix, ""});
+    const int nv = int(spec.views.size());
+    const bool projected = spec.projection != PolhodeProjection::none;
+    const int cols = nv + (projected ? 1 : 0);
+    BuiltFigure out;
+    out.figure = detail::make_figure(e, style, 1, cols, cols);
+    const std::vector<render3d::Vec3> points = view_points();
+    std::vector<render3d::Camera> cameras;
+    for (int v = 0; v < nv; ++v) {
+        const PolhodeView& view = spec.views[std::size_t(v)];
+        cameras.push_back(
+            detail::fit_orbit_camera(points, view.azimuth, view.elevation, view_aspect, 1.8));
+        auto scene =
+            std::make_shared<const render3d::Scene>(polhode_scene(curves, cameras.back(), style));
+        plot::Axes& ax = out.figure.panel(0, v);
+        detail::draw_view(ax, std::move(scene), {}, view_aspect, style);
+        ax.x.label = fmt::format("azimuth {}°, elevation {}°",
+                                 plot::with_minus_signs(fmt::format("{:g}", view.azimuth)),
+                                 plot::with_minus_signs(fmt::format("{:g}", view.elevation)));
+    }
+    if (projected) draw_projection(out.figure.panel(0, nv), curves, spec.projection, style);
+    add_legend(out.figure.panel(0, cols - 1), curves, style);
+    // The labels go at the projected axis tips; their boxes are sized for the views as
+    // laid out (labels in axes coordinates do not move the layout).
+    const plot::FigureLayout layout = plot::compute_layout(out.figure);
+    Json views = Json::array();
+    for (int v = 0; v < nv; ++v) {
+        const double h = layout.panels[std::size_t(v)].box.h;
+        const auto labels = detail::anchored_labels(cameras[std::size_t(v)], view_aspect,
+                                                    axis_labels(style), h, style.font.annotation);
+        detail::add_view_labels(out.figure.panel(0, v), labels, style);
+        Json view = camera_json(spec.views[std::size_t(v)], cameras[std::size_t(v)]);
+        view.set("labels", detail::labels_json(labels));
+        views.push_back(std::move(view));
+    }
+    double sphere = 0, ellipsoid = 0, closure = 0;
+    Json list = Json::array();
+    for (const Curve& c : curves) {
+        sphere = std::max(sphere, c.p.sphere_deviation);
+        ellipsoid = std::max(ellipsoid, c.p.ellipsoid_deviation);
+        closure = std::max(closure, c.p.closure);
+        list.push_back(curve_json(c));
+    }
+    const core::PolhodeRange r = core::polhode_range(I);
+    out.metrics.push_back(
+        {"polhodes: largest | |L|² − 1 | on the sphere", sphere, e.figure.tolerance, 0});
+    out.metrics.push_back({"polhodes: largest relative distance from the energy ellipsoid",
+                           ellipsoid, e.figure.tolerance, 0});
+    out.metrics.push_back(
+        {"polhodes: largest |L(T) − L(0)| after one period", closure, e.figure.tolerance, 0});
+    out.data = Json::object({{"moments", vec_json(I)},
+                             {"delta_definition", "2 I2 E / L^2 - 1"},
+                             {"delta_range", Json::array({r.lo, r.hi})},
+                             {"normalization", "|L| = 1"},
+                             {"projection", std::string(to_string(spec.projection))},
+                             {"tolerance", e.figure.tolerance},
+                             {"views", std::move(views)},
+                             {"curves", std::move(list)}});
+    return out;
+}
+
+}  // namespace quartic::report

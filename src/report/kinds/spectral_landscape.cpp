@@ -1,0 +1,91 @@
+// kind: spectral_landscape, read and checked against the taxonomy (templates/SCHEMA.md).
+#include "report/kinds/spectral_landscape.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "core/taxonomy.hpp"
+
+namespace quartic::report {
+
+std::string_view to_string(LandscapeSide s) {
+    return s == LandscapeSide::trapped ? "trapped" : "crossing";
+}
+
+namespace detail {
+namespace {
+
+std::string sign_name(int s) { return s > 0 ? "+1" : s < 0 ? "−1" : "0"; }
+
+// sides: 1 or 2 distinct of trapped, crossing.
+std::vector<LandscapeSide> read_sides(MapReader& top, std::vector<LandscapeSide> fallback) {
+    const auto picked = read_choice_list(top, "sides", {"trapped", "crossing"}, "side", 1, 2);
+    if (!picked) return fallback;
+    std::vector<LandscapeSide> sides;
+    for (std::size_t i : *picked)
+        sides.push_back(i == 0 ? LandscapeSide::trapped : LandscapeSide::crossing);
+    return sides;
+}
+
+}  // namespace
+}  // namespace detail
+
+const KeyTable<SpectralLandscapeSpec>& SpectralLandscapeSpec::keys() {
+    using S = SpectralLandscapeSpec;
+    static const KeyTable<S> table{
+        {"sigma", &S::sigma, Bounds::closed(-1, 1),
+         "σ of the backbone (eq:quartic_backbone); with γ an archetype that has a separatrix: "
+         "(+1, −1) or (−1, +1)"},
+        {"gamma", &S::gamma, Bounds::closed(-1, 1), "γ of the backbone"},
+        {"sides",
+         {},
+         Bounds::any(),
+         "`trapped` (inside a well of (+1, −1), between the barriers of (−1, +1)) and/or "
+         "`crossing` (over the barrier of (+1, −1)): one panel each",
+         "list of sides",
+         "every side the archetype has"},
+        {"distance_range", &S::distance_range, Bounds{1e-12, 0.5, false, true},
+         "the distances \\|ε − ε_sep\\| of the ridges, on a logarithmic grid"},
+        {"ridges", &S::ridges, Bounds::closed(2, 24), "energies, one ridge each"},
+        {"frequency_max", &S::frequency_max, Bounds::above_up_to(0, 100),
+         "the frequency axis runs from 0 to this (backbone units)"},
+        {"weight_floor", &S::weight_floor, Bounds::above_up_to(1e-300, 1e-2),
+         "the weight axis runs from this (log10) to the largest weight"},
+        {"azimuth", &S::azimuth, Bounds::closed(-360, 360),
+         "the camera's angle about the weight axis, in degrees from the frequency axis"},
+        {"elevation", &S::elevation, Bounds::closed(5, 85),
+         "the camera's angle above the frequency-distance plane, in degrees"},
+    };
+    return table;
+}
+
+void read_spec(MapReader& top, SpectralLandscapeSpec& spec) {
+    read_keys(top, SpectralLandscapeSpec::keys(), spec);
+    spec.sides = detail::read_sides(top, spec.sides);
+    const bool separatrix =
+        (spec.sigma == 1 && spec.gamma == -1) || (spec.sigma == -1 && spec.gamma == 1);
+    const Position at = top.has("sigma") ? top.field("sigma")->at : top.position();
+    if (!separatrix) {
+        top.diagnostics().error(
+            at, fmt::format("expected (sigma, gamma) to be an archetype with a separatrix, "
+                            "(+1, −1) or (−1, +1), got ({}, {}), which has none",
+                            detail::sign_name(spec.sigma), detail::sign_name(spec.gamma)));
+        return;
+    }
+    if (spec.sides.empty()) {
+        spec.sides = {LandscapeSide::trapped};
+        if (spec.sigma == 1) spec.sides.push_back(LandscapeSide::crossing);
+        return;
+    }
+    if (spec.sigma == -1 && std::find(spec.sides.begin(), spec.sides.end(),
+                                      LandscapeSide::crossing) != spec.sides.end()) {
+        const Position s = top.has("sides") ? top.field("sides")->at : top.position();
+        top.diagnostics().error(s,
+                                "expected 'sides' of (−1, +1) to be [trapped]: above its "
+                                "barriers the motion is unbound, got crossing");
+    }
+}
+
+}  // namespace quartic::report

@@ -1,0 +1,146 @@
+// kind spectral_landscape: the ridges against the Fourier series of the Jacobi functions
+// (DLMF 22.11.2 for cn above the (+1, −1) barrier, 22.11.3 for dn inside a well) with K
+// and K' from Boost's ellint_1, the kernel surface through every stick's top, the comb
+// spacing, the tick labels at the camera's projection of their anchors and clear of each
+// other in the laid-out figure, and reruns byte for byte.
+#include <catch2/catch.hpp>
+
+#include <boost/math/special_functions/ellint_rf.hpp>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "figure_checks.hpp"
+#include "view_checks.hpp"
+#include "plot/layout.hpp"
+#include "plot/render.hpp"
+#include "render3d/camera.hpp"
+#include "report/figures/view3d.hpp"
+#include "report/json.hpp"
+#include "spacecraft_checks.hpp"
+
+using namespace quartic;
+using namespace quartic::report;
+using boost::math::ellint_rf;
+using report::test::artists_of;
+using report::test::items;
+using report::test::member;
+using report::test::number;
+using report::test::text;
+
+namespace {
+
+const std::string yaml = R"yaml(kind: spectral_landscape
+sigma: 1
+gamma: -1
+distance_range: [1e-6, 0.3]
+ridges: 5
+frequency_max: 8
+weight_floor: 1e-8
+)yaml";
+
+double rel(double a, double b) { return std::abs(a - b) / std::abs(b); }
+
+}  // namespace
+
+TEST_CASE("spectral_landscape: ridges are the Jacobi functions' Fourier coefficients",
+          "[report][spectral_landscape]") {
+    report::test::TempDir dir;
+    const auto [e, b] = report::test::build(report::test::experiment_from_text(dir, "l", yaml));
+    const auto& panels = items(member(b.data, "panels"));
+    REQUIRE(panels.size() == 2);
+    CHECK(text(panels[0], "side") == "trapped");
+    CHECK(text(panels[1], "side") == "crossing");
+    for (const Json& panel : panels) {
+        const bool trapped = text(panel, "side") == "trapped";
+        const auto& ridges = items(member(panel, "ridges"));
+        REQUIRE(ridges.size() == 5);
+        double previous_Omega0 = 0;
+        for (const Json& r : ridges) {
+            const double d = number(r, "distance"), eps = trapped ? -d : d;
+            INFO((trapped ? "trapped" : "crossing") << ", distance " << d);
+            CHECK(number(r, "epsilon") == eps);
+            // eq:roots_backbone for (+1, −1): A1,2 = 1 ± sqrt(1 + 2ε), ζ = 1, with
+            // A2 = −2ε/(1 + s) (no cancellation beside ε = 0)
+            const double s = std::sqrt(1 + 2 * eps), A1 = 1 + s, A2 = -2 * eps / (1 + s);
+            const double OmegaL = std::sqrt(2 * s), k = std::sqrt(A1 / (2 * s));
+            // the modulus m of dn (trapped: m² = 2s/A1 = 1/k²) or cn (crossing: m = k),
+            // m² and m'² each from its own numerator; K = R_F(0, m'², 1), K' = R_F(0, m², 1)
+            // (DLMF 19.25.1)
+            const double m2 = trapped ? 2 * s / A1 : A1 / (2 * s);
+            const double mp2 = trapped ? A2 / A1 : -A2 / (2 * s);
+            const double K = ellint_rf(0.0, mp2, 1.0), Kp = ellint_rf(0.0, m2, 1.0);
+            const double m = std::sqrt(m2);
+            const double q = std::exp(-std::numbers::pi * Kp / K);
+            // T = 4 Re K(k)/Ω_L, Re K(k) = K(1/k)/k for k > 1
+            const double T = trapped ? 4 * K / (k * OmegaL) : 4 * K / OmegaL;
+            const double Omega0 = 2 * std::numbers::pi / T;
+            CHECK(rel(number(r, "Omega0"), Omega0) < 1e-13);
+            if (!trapped) CHECK(rel(number(r, "kappa"), Kp) < 1e-13);  // κ = K'(k)
+            // towards the separatrix (the first ridges) the comb tightens
+            CHECK(number(r, "Omega0") > previous_Omega0);
+            previous_Omega0 = number(r, "Omega0");
+            const auto& w = items(member(r, "weights"));
+            REQUIRE(w.size() >= 2);
+            for (std::size_t i = 0; i < w.size(); ++i) {
+                const int n = int(number(w[i], "n"));
+                INFO("n = " << n);
+                double ref;
+                if (trapped) {
+                    // x = sqrt(A1) dn(sqrt(A1) t, 1/k): DC sqrt(A1) π/(2K), then
+                    // sqrt(A1) (2π/K) q^j/(1 + q^2j) at j π sqrt(A1)/K = 2j Ω0
+                    CHECK(n % 2 == 0);
+                    const int j = n / 2;
+                    ref = j == 0 ? std::sqrt(A1) * std::numbers::pi / K  // c0 = 2 DC
+                                 : std::sqrt(A1) * 2 * std::numbers::pi / K * std::pow(q, j) /
+                                       (1 + std::pow(q, 2 * j));
+                } else {
+                    // x = sqrt(A1) cn(Ω_L t, k): sqrt(A1) 2π/(kK) q^(n/2)/(1 + q^n), n odd
+                    CHECK(n % 2 == 1);
+                    ref = std::sqrt(A1) * 2 * std::numbers::pi / (m * K) * std::pow(q, n / 2.0) /
+                          (1 + std::pow(q, n));
+                }
+                CHECK(rel(number(w[i], "weight"), ref) < 1e-11);
+                // the sticks sit at n Ω0, the comb spacing 2 Ω0
+                if (n == 0)
+                    CHECK(number(w[i], "frequency") == 0);
+                else
+                    CHECK(rel(number(w[i], "frequency"), n * Omega0) < 1e-13);
+                if (i > 0)
+                    CHECK(rel(number(w[i], "frequency") - number(w[i - 1], "frequency"),
+                              2 * Omega0) < 1e-12);
+                // the surface: the kernel 2Ω0/(ζ cosh(κΩ/Ω_L)) through the stick's top
+                CHECK(rel(number(w[i], "envelope"), number(w[i], "weight")) < 1e-12);
+                if (!trapped)
+                    CHECK(rel(number(w[i], "envelope"),
+                              2 * Omega0 / std::cosh(Kp * n * Omega0 / OmegaL)) < 1e-12);
+            }
+        }
+    }
+}
+
+TEST_CASE("spectral_landscape: tick labels at the camera's projection of their anchors",
+          "[report][spectral_landscape]") {
+    report::test::TempDir dir;
+    const auto [e, b] = report::test::build(report::test::experiment_from_text(dir, "l", yaml));
+    const auto& panels = items(member(b.data, "panels"));
+    for (std::size_t p = 0; p < panels.size(); ++p) {
+        INFO("panel " << p);
+        const Json& cam = member(panels[p], "camera");
+        // ticks of three axes and their titles
+        CHECK(report::test::check_view_labels(b.figure, p, report::test::camera_of(cam),
+                                              number(cam, "aspect"),
+                                              member(panels[p], "labels")) >= 12);
+    }
+}
+
+TEST_CASE("spectral_landscape: the same experiment gives the same bytes twice",
+          "[report][spectral_landscape]") {
+    report::test::TempDir dir;
+    const auto e = report::test::experiment_from_text(dir, "l", yaml);
+    const auto one = report::test::build(e), two = report::test::build(e);
+    CHECK(dump(one.b.data) == dump(two.b.data));
+    CHECK(plot::render_png_bytes(one.b.figure) == plot::render_png_bytes(two.b.figure));
+}

@@ -62,6 +62,15 @@ BENCHMARK_CAPTURE(BM_Figure, attitude_spacecraft,
                   std::string(QUARTIC_FIGURES "/attitude-spacecraft.yaml"))
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+// The geometry figures (issue: 3D views of the geometry behind the spectra), target 0.5 s
+// each.
+BENCHMARK_CAPTURE(BM_Figure, polhodes, std::string(QUARTIC_FIGURES "/polhodes.yaml"))
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_Figure, spectral_landscape,
+                  std::string(QUARTIC_FIGURES "/spectral-landscape.yaml"))
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK_CAPTURE(BM_Figure, attitude_flip_with_animations,
                   std::string(QUARTIC_FIGURES "/attitude-flip.yaml"))
     ->Unit(benchmark::kMillisecond)

@@ -73,10 +73,19 @@ double tube_radius(CurveRole r) {
     return r == CurveRole::level ? 0.009 : r == CurveRole::separatrix ? 0.011 : 0.019;
 }
 
+// The path of a tube: the curve's points at least 0.03 apart (a curve of the unit sphere
+// has at most ~210 of them), the first and last kept, scaled. Uniform in time, a curve
+// beside the separatrix crowds its points where it lingers near ±axis 2: they would cost
+// triangles without showing.
 std::vector<render3d::Vec3> points_of(const core::Polhode& p, double scale) {
     std::vector<render3d::Vec3> v;
-    v.reserve(p.L.size());
-    for (const core::Vec3& L : p.L) v.push_back({scale * L[0], scale * L[1], scale * L[2]});
+    const auto at = [&](const core::Vec3& L) {
+        return render3d::Vec3{scale * L[0], scale * L[1], scale * L[2]};
+    };
+    v.push_back(at(p.L.front()));
+    for (std::size_t j = 1; j + 1 < p.L.size(); ++j)
+        if (render3d::length(at(p.L[j]) - v.back()) >= 0.03 * scale) v.push_back(at(p.L[j]));
+    v.push_back(at(p.L.back()));
     return v;
 }
 
@@ -95,7 +104,7 @@ void add_direction_cones(render3d::Scene& scene, const core::Polhode& p,
             render3d::normalize(render3d::Vec3{b[0] - a[0], b[1] - a[1], b[2] - a[2]});
         const render3d::Vec3 at{c[0], c[1], c[2]};
         const render3d::Mat3 r = render3d::rotation_between({0, 0, 1}, tangent);
-        scene.add(render3d::cone(0.05, 0.12, 24), render3d::trs(at - tangent * 0.06, r), m);
+        scene.add(render3d::cone(0.05, 0.12, 16), render3d::trs(at - tangent * 0.06, r), m);
     }
 }
 
@@ -112,7 +121,7 @@ render3d::Scene polhode_scene(const std::vector<Curve>& curves, const render3d::
         // The separatrix rides just above the sphere, so that it shows on top of a body
         // tube that hugs it (Fig. 2's T = 32).
         const double lift = c.role == CurveRole::separatrix ? 1.016 : 1.0;
-        scene.add(render3d::tube(points_of(c.p, lift), tube_radius(c.role), 10, false), {}, m);
+        scene.add(render3d::tube(points_of(c.p, lift), tube_radius(c.role), 8, false), {}, m);
         if (c.role == CurveRole::body) add_direction_cones(scene, c.p, m);
     }
     const render3d::ArrowStyle axis_style{0.011, 0.034, 0.11, 24};
@@ -126,7 +135,7 @@ render3d::Scene polhode_scene(const std::vector<Curve>& curves, const render3d::
     render3d::Material glass;
     glass.color = render3d::rgba(0xc9d3e3, 0.32);
     glass.specular = 0.2;
-    scene.add(render3d::sphere(0.985, 72, 36), {}, glass);
+    scene.add(render3d::sphere(0.985, 56, 28), {}, glass);
     return scene;
 }
 
@@ -264,6 +273,7 @@ BuiltFigure build_figure(const Experiment& e, const PolhodesSpec& spec, const pl
     const int cols = nv + (projected ? 1 : 0);
     BuiltFigure out;
     out.figure = detail::make_figure(e, style, 1, cols, cols);
+    out.figure.print_dpi = detail::view_print_dpi;
     const std::vector<render3d::Vec3> points = view_points();
     std::vector<render3d::Camera> cameras;
     for (int v = 0; v < nv; ++v) {

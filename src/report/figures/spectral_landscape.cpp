@@ -209,7 +209,7 @@ render3d::Scene landscape_scene(const std::vector<Ridge>& ridges, const render3d
     render3d::Material base;
     base.color = render3d::rgba(0x8a93a3);
     base.specular = 0;
-    const render3d::Mesh top = render3d::sphere(0.017, 16, 8);
+    const render3d::Mesh top = render3d::sphere(0.017, 10, 5);
     for (const Ridge& r : ridges) {
         const double y = f.y(r.distance);
         scene.add(render3d::tube({{0, y, 0}, {X, y, 0}}, 0.004, 8, true), {}, base);
@@ -217,7 +217,7 @@ render3d::Scene landscape_scene(const std::vector<Ridge>& ridges, const render3d
             const double z = f.z(l.weight);
             if (z <= 0) continue;
             const render3d::Vec3 at{f.x(l.frequency), y, 0};
-            scene.add(render3d::cylinder(0.009, z, 12),
+            scene.add(render3d::cylinder(0.009, z, 8),
                       render3d::translation(at + render3d::Vec3{0, 0, z / 2}), stick);
             scene.add(top, render3d::translation(at + render3d::Vec3{0, 0, z}), stick);
         }
@@ -283,6 +283,7 @@ BuiltFigure build_figure(const Experiment& e, const SpectralLandscapeSpec& spec,
     const int np = int(spec.sides.size());
     BuiltFigure out;
     out.figure = detail::make_figure(e, style, 1, np, np);
+    out.figure.print_dpi = detail::view_print_dpi;
     const std::vector<double> d =
         log_grid(spec.distance_range.lo, spec.distance_range.hi, spec.ridges);
     std::vector<std::vector<Ridge>> sides;

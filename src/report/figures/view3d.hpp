@@ -69,6 +69,12 @@ std::vector<ViewLabel> anchored_labels(const render3d::Camera& camera, double as
 // The labels as the JSON of a figure gives them: [{markup, anchor, chars, x, y}].
 Json labels_json(const std::vector<ViewLabel>& labels);
 
+// The resolution of the 3D rasters in a figure's PDF (plot::Figure::print_dpi) for the
+// figures whose views fill most of the page (polhodes, spectral_landscape): 200 dpi
+// shows the lit tubes and sticks as sharply as print needs and costs half the
+// rendering of the default 300.
+inline constexpr double view_print_dpi = 200;
+
 // A view in an axes: an ImageSource rendering the scene at the pixel size asked (4x
 // MSAA), box_aspect, no decorations, the labels as Text artists in axes coordinates.
 void draw_view(plot::Axes& ax, std::shared_ptr<const render3d::Scene> scene,

@@ -190,7 +190,8 @@ Axes3 landscape_axes(const Frame& f, const SpectralLandscapeSpec& spec, const pl
         a.segments.push_back({{wx, 0, z}, {wx - 0.05, 0, z}});
         add(plot::format_log_tick(v, style.font.annotation), {wx - 0.22, 0, z});
     }
-    add(fmt::format("weight |{}{}|", plot::italic("c"),
+    // c_n in class 1 (σ = +1), s_n in class 2 (eq:spectral_osc)
+    add(fmt::format("weight |{}{}|", plot::italic(spec.sigma > 0 ? "c" : "s"),
                     plot::sub(plot::italic("n"), style.font.annotation)),
         {wx, 0, Z + 0.12});
     return a;

@@ -108,10 +108,9 @@ void add_direction_cones(render3d::Scene& scene, const core::Polhode& p,
     }
 }
 
-render3d::Scene polhode_scene(const std::vector<Curve>& curves, const render3d::Camera& camera,
-                              const plot::Style& style) {
+// The scene without its camera: the views copy it, sharing its meshes.
+render3d::Scene polhode_scene(const std::vector<Curve>& curves, const plot::Style& style) {
     render3d::Scene scene;
-    scene.camera = camera;
     scene.background = render3d::transparent;
     scene.ambient = {0.32, 0.32, 0.32};
     for (const Curve& c : curves) {
@@ -276,12 +275,13 @@ BuiltFigure build_figure(const Experiment& e, const PolhodesSpec& spec, const pl
     out.figure.print_dpi = detail::view_print_dpi;
     const std::vector<render3d::Vec3> points = view_points();
     std::vector<render3d::Camera> cameras;
+    const render3d::Scene shared = polhode_scene(curves, style);
     for (int v = 0; v < nv; ++v) {
         const PolhodeView& view = spec.views[std::size_t(v)];
         cameras.push_back(
             detail::fit_orbit_camera(points, view.azimuth, view.elevation, view_aspect, 1.8));
-        auto scene =
-            std::make_shared<const render3d::Scene>(polhode_scene(curves, cameras.back(), style));
+        auto scene = std::make_shared<render3d::Scene>(shared);
+        scene->camera = cameras.back();
         plot::Axes& ax = out.figure.panel(0, v);
         detail::draw_view(ax, std::move(scene), {}, view_aspect, style);
         ax.x.label = fmt::format("azimuth {}°, elevation {}°",

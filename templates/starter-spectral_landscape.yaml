@@ -15,6 +15,9 @@ dpi: 150
 
 sigma: 1                 # an archetype with a separatrix: (+1, -1) or (-1, +1)
 gamma: -1
+axis: 0                  # or 1, 2, 3: that principal axis of a torque-free body instead,
+# moments: [8, 5, 3]     # with its moments (then no sigma, gamma); sides: trapped C1 > C3,
+                         # crossing C3 > C1, distance delta = 1 - Cmin/Cmax
 # sides: [trapped, crossing]   # default: every side the archetype has ((-1, +1): trapped)
 distance_range: [1e-8, 0.3]    # |eps - eps_sep|, log grid, below 0.5
 ridges: 7

@@ -13,6 +13,8 @@
 
 #include <fmt/format.h>
 
+#include "core/rigid_body.hpp"
+#include "core/spacecraft_setup.hpp"
 #include "core/spectral.hpp"
 #include "core/taxonomy.hpp"
 #include "plot/layout.hpp"
@@ -38,30 +40,68 @@ struct Line {
     double frequency = 0, weight = 0, envelope = 0;
 };
 
-struct Ridge {
-    double distance = 0, energy = 0;
+// What the ridges are of: the backbone of an archetype (axis 0), or one principal axis of
+// a torque-free body, whose quartic is eq:proof_space_class's and whose coefficients are
+// in units of ω (the quartic's divided by the eq:asym_euler scaling).
+struct Source {
+    core::Quartic u;
+    core::Vec3 moments{};
+    int axis = 0;
+};
+
+// One energy of the family: the quartic's spectral parameters and the scaling of its
+// coefficients (1 for an archetype). A body is in the normalized form C1 = 1, C3 = 1 − δ
+// (trapped: L circles axis 1) or C3 = 1, C1 = 1 − δ (crossing: L circles axis 3), started
+// at y(0) = (√C1, 0, √C3).
+struct Member {
+    double energy = 0;  // ε (archetype); 2 I2 E/L² − 1 (body)
+    double C1 = 0, C3 = 0;
     core::SpectralParams p;
+    double scale = 1;
+};
+
+Member member_at(const Source& s, LandscapeSide side, double distance) {
+    Member m;
+    if (s.axis == 0) {
+        const double sep = core::separatrix_energy(s.u);
+        m.energy = side == LandscapeSide::trapped ? sep - distance : sep + distance;
+        m.p = core::spectral_params(s.u, m.energy);
+        return m;
+    }
+    m.C1 = side == LandscapeSide::trapped ? 1 : 1 - distance;
+    m.C3 = side == LandscapeSide::trapped ? 1 - distance : 1;
+    const core::Vec3 k = core::scaled_rate_factors(s.moments);
+    const core::Vec3 w0{std::sqrt(m.C1) / k[0], 0, std::sqrt(m.C3) / k[2]};
+    const core::TorqueFreeBody body(s.moments, w0);
+    const core::BodyAxis& a = body.axes()[std::size_t(s.axis - 1)];
+    m.energy = 2 * s.moments[1] * body.E() / body.L2() - 1;
+    m.p = a.params;
+    m.scale = std::abs(a.scale);
+    return m;
+}
+
+double envelope(const Member& m, double frequency) {
+    return core::line_envelope(m.p, frequency) / m.scale;
+}
+
+struct Ridge {
+    double distance = 0;
+    Member m;
     std::vector<Line> lines;
 };
 
-double side_energy(const core::Quartic& u, LandscapeSide side, double distance) {
-    const double sep = core::separatrix_energy(u);
-    return side == LandscapeSide::trapped ? sep - distance : sep + distance;
-}
-
 // The ridge at one distance: every line up to frequency_max (those below the floor too:
 // the JSON lists them; the scene leaves them out).
-Ridge make_ridge(const core::Quartic& u, LandscapeSide side, double distance, double fmax) {
+Ridge make_ridge(const Source& s, LandscapeSide side, double distance, double fmax) {
     Ridge r;
     r.distance = distance;
-    r.energy = side_energy(u, side, distance);
-    r.p = core::spectral_params(u, r.energy);
-    if (r.p.dc != 0) r.lines.push_back({0, 0, 2 * r.p.dc, core::line_envelope(r.p, 0)});
-    for (int n = 1; n * r.p.Omega0 <= fmax; ++n) {
-        const double c = core::harmonic_coefficient(r.p, n);
+    r.m = member_at(s, side, distance);
+    const core::SpectralParams& p = r.m.p;
+    if (p.dc != 0) r.lines.push_back({0, 0, 2 * p.dc / r.m.scale, envelope(r.m, 0)});
+    for (int n = 1; n * p.Omega0 <= fmax; ++n) {
+        const double c = core::harmonic_coefficient(p, n);
         if (c == 0) continue;
-        r.lines.push_back(
-            {n, n * r.p.Omega0, std::abs(c), core::line_envelope(r.p, n * r.p.Omega0)});
+        r.lines.push_back({n, n * p.Omega0, std::abs(c) / r.m.scale, envelope(r.m, n * p.Omega0)});
     }
     return r;
 }
@@ -86,17 +126,17 @@ struct Frame {
     }
 };
 
-render3d::Mesh envelope_surface(const core::Quartic& u, LandscapeSide side, const Frame& f,
+render3d::Mesh envelope_surface(const Source& s, LandscapeSide side, const Frame& f,
                                 const SpectralLandscapeSpec& spec) {
     const std::vector<double> d =
         log_grid(spec.distance_range.lo, spec.distance_range.hi, 4 * (spec.ridges - 1) + 1);
     const int nx = 97;
     std::vector<std::vector<render3d::Vec3>> p(d.size());
     for (std::size_t j = 0; j < d.size(); ++j) {
-        const core::SpectralParams sp = core::spectral_params(u, side_energy(u, side, d[j]));
+        const Member m = member_at(s, side, d[j]);
         for (int i = 0; i < nx; ++i) {
             const double om = spec.frequency_max * i / (nx - 1);
-            p[j].push_back({f.x(om), f.y(d[j]), f.z(core::line_envelope(sp, om))});
+            p[j].push_back({f.x(om), f.y(d[j]), f.z(envelope(m, om))});
         }
     }
     render3d::Mesh m;
@@ -178,7 +218,9 @@ Axes3 landscape_axes(const Frame& f, const SpectralLandscapeSpec& spec, const pl
         a.segments.push_back({{X, f.y(v), 0}, {X + 0.05, f.y(v), 0}});
         add(plot::format_log_tick(v, style.font.annotation), {X + 0.2, f.y(v), 0});
     }
-    add(fmt::format("|{0} − {0}{1}|", plot::italic("ε"), plot::sub("sep", style.font.annotation)),
+    add(spec.axis > 0 ? plot::italic("δ")
+                      : fmt::format("|{0} − {0}{1}|", plot::italic("ε"),
+                                    plot::sub("sep", style.font.annotation)),
         {X + 0.5, Y / 2, 0});
     // weight: up beside the front left corner, clear of the sticks
     constexpr double wx = -0.12;
@@ -191,7 +233,8 @@ Axes3 landscape_axes(const Frame& f, const SpectralLandscapeSpec& spec, const pl
         add(plot::format_log_tick(v, style.font.annotation), {wx - 0.22, 0, z});
     }
     // c_n in class 1 (σ = +1), s_n in class 2 (eq:spectral_osc)
-    add(fmt::format("weight |{}{}|", plot::italic(spec.sigma > 0 ? "c" : "s"),
+    add(fmt::format("weight |{}{}|",
+                    plot::italic((spec.axis == 0 ? spec.sigma > 0 : spec.axis != 2) ? "c" : "s"),
                     plot::sub(plot::italic("n"), style.font.annotation)),
         {wx, 0, Z + 0.12});
     return a;
@@ -255,20 +298,28 @@ Json ridge_json(const Ridge& r) {
                                       {"frequency", l.frequency},
                                       {"weight", l.weight},
                                       {"envelope", l.envelope}}));
+    const core::SpectralParams& p = r.m.p;
     return Json::object({{"distance", r.distance},
-                         {"epsilon", r.energy},
-                         {"regime", std::string(core::to_string(r.p.kind.regime))},
-                         {"k", r.p.k},
-                         {"Omega0", r.p.Omega0},
-                         {"Omega_L", r.p.Omega_L},
-                         {"zeta", r.p.zeta},
-                         {"kappa", r.p.kappa},
-                         {"T", r.p.T},
-                         {"dc", r.p.dc},
+                         {"epsilon", r.m.energy},
+                         {"C1", r.m.C1},
+                         {"C3", r.m.C3},
+                         {"scale", r.m.scale},
+                         {"regime", std::string(core::to_string(p.kind.regime))},
+                         {"k", p.k},
+                         {"Omega0", p.Omega0},
+                         {"Omega_L", p.Omega_L},
+                         {"zeta", p.zeta},
+                         {"kappa", p.kappa},
+                         {"T", p.T},
+                         {"dc", p.dc},
                          {"weights", std::move(lines)}});
 }
 
-std::string side_title(LandscapeSide s, core::Archetype a) {
+std::string side_title(LandscapeSide s, core::Archetype a, int axis) {
+    if (axis > 0)
+        return s == LandscapeSide::trapped
+                   ? fmt::format("axis {}, C₁ &gt; C₃: 1 − C₃/C₁ = δ (L circles axis 1)", axis)
+                   : fmt::format("axis {}, C₃ &gt; C₁: 1 − C₁/C₃ = δ (L circles axis 3)", axis);
     const std::string eps = plot::italic("ε");
     if (s == LandscapeSide::crossing) return fmt::format("crossing: {} above the barrier", eps);
     return a.sigma > 0 ? fmt::format("trapped: {} inside a well", eps)
@@ -280,7 +331,8 @@ std::string side_title(LandscapeSide s, core::Archetype a) {
 BuiltFigure build_figure(const Experiment& e, const SpectralLandscapeSpec& spec,
                          const plot::Style& style) {
     const core::Archetype a{spec.sigma, spec.gamma};
-    const core::Quartic u = core::backbone_quartic(a);
+    const Source source{spec.axis == 0 ? core::backbone_quartic(a) : core::Quartic{}, spec.moments,
+                        spec.axis};
     const int np = int(spec.sides.size());
     BuiltFigure out;
     out.figure = detail::make_figure(e, style, 1, np, np);
@@ -291,7 +343,7 @@ BuiltFigure build_figure(const Experiment& e, const SpectralLandscapeSpec& spec,
     double largest = 0;
     for (LandscapeSide s : spec.sides) {
         std::vector<Ridge> rs;
-        for (double x : d) rs.push_back(make_ridge(u, s, x, spec.frequency_max));
+        for (double x : d) rs.push_back(make_ridge(source, s, x, spec.frequency_max));
         for (const Ridge& r : rs)
             for (const Line& l : r.lines) largest = std::max(largest, l.weight);
         sides.push_back(std::move(rs));
@@ -310,11 +362,11 @@ BuiltFigure build_figure(const Experiment& e, const SpectralLandscapeSpec& spec,
         const plot::Color colour = detail::rank_colour(
             spec.sides[std::size_t(s)] == LandscapeSide::trapped ? 1 : 3, style);
         auto scene = std::make_shared<const render3d::Scene>(landscape_scene(
-            sides[std::size_t(s)], envelope_surface(u, spec.sides[std::size_t(s)], f, spec), axes,
-            f, camera, colour, style));
+            sides[std::size_t(s)], envelope_surface(source, spec.sides[std::size_t(s)], f, spec),
+            axes, f, camera, colour, style));
         plot::Axes& ax = out.figure.panel(0, s);
         detail::draw_view(ax, std::move(scene), {}, view_aspect, style);
-        ax.title = side_title(spec.sides[std::size_t(s)], a);
+        ax.title = side_title(spec.sides[std::size_t(s)], a, spec.axis);
     }
     const plot::FigureLayout layout = plot::compute_layout(out.figure);
     Json panels = Json::array();
@@ -328,7 +380,7 @@ BuiltFigure build_figure(const Experiment& e, const SpectralLandscapeSpec& spec,
         const render3d::Camera& c = camera;
         panels.push_back(Json::object(
             {{"side", std::string(to_string(spec.sides[std::size_t(s)]))},
-             {"separatrix_energy", core::separatrix_energy(u)},
+             {"separatrix_energy", spec.axis == 0 ? core::separatrix_energy(source.u) : 0.0},
              {"camera", Json::object({{"azimuth", spec.azimuth},
                                       {"elevation", spec.elevation},
                                       {"fov_y_degrees", c.fov_y_degrees},
@@ -342,6 +394,8 @@ BuiltFigure build_figure(const Experiment& e, const SpectralLandscapeSpec& spec,
     out.data = Json::object(
         {{"sigma", spec.sigma},
          {"gamma", spec.gamma},
+         {"axis", spec.axis},
+         {"moments", Json::array({spec.moments[0], spec.moments[1], spec.moments[2]})},
          {"distance_range", Json::array({spec.distance_range.lo, spec.distance_range.hi})},
          {"frequency_max", spec.frequency_max},
          {"weight_floor", spec.weight_floor},

@@ -39,6 +39,16 @@ const KeyTable<SpectralLandscapeSpec>& SpectralLandscapeSpec::keys() {
          "σ of the backbone (eq:quartic_backbone); with γ an archetype that has a separatrix: "
          "(+1, −1) or (−1, +1)"},
         {"gamma", &S::gamma, Bounds::closed(-1, 1), "γ of the backbone"},
+        {"axis", &S::axis, Bounds::closed(0, 3),
+         "0: the archetype (σ, γ); 1, 2, 3: that principal axis of the torque-free body with "
+         "`moments` instead, δ = 1 − C3/C1 (`trapped`: C1 > C3, L circling axis 1) or 1 − C1/C3 "
+         "(`crossing`: C3 > C1), the weights in units of ω (sigma and gamma not given)"},
+        {"moments",
+         {},
+         Bounds::any(),
+         "positive, decreasing: the body's moments, with `axis` 1 to 3",
+         "`[I1, I2, I3]`",
+         "`[8, 5, 3]`"},
         {"sides",
          {},
          Bounds::any(),
@@ -64,6 +74,23 @@ const KeyTable<SpectralLandscapeSpec>& SpectralLandscapeSpec::keys() {
 void read_spec(MapReader& top, SpectralLandscapeSpec& spec) {
     read_keys(top, SpectralLandscapeSpec::keys(), spec);
     spec.sides = detail::read_sides(top, spec.sides);
+    if (spec.axis > 0) {
+        if (const auto I = detail::read_moments(top, "moments", true)) spec.moments = *I;
+        for (const char* key : {"sigma", "gamma"})
+            if (top.has(key))
+                top.diagnostics().error(
+                    top.key_position(key),
+                    fmt::format("expected no '{}' with axis {} (the ridges are then the body's), "
+                                "got it",
+                                key, spec.axis));
+        if (spec.sides.empty()) spec.sides = {LandscapeSide::trapped, LandscapeSide::crossing};
+        return;
+    }
+    if (top.has("moments"))
+        top.diagnostics().error(
+            top.key_position("moments"),
+            "expected 'moments' only with an axis 1, 2 or 3, got it with axis 0 "
+            "(the archetype's ridges)");
     const bool separatrix =
         (spec.sigma == 1 && spec.gamma == -1) || (spec.sigma == -1 && spec.gamma == 1);
     const Position at = top.has("sigma") ? top.field("sigma")->at : top.position();

@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/rigid_body.hpp"
 #include "report/kinds/kind.hpp"
 
 namespace quartic::report {
@@ -24,7 +25,9 @@ struct SpectralLandscapeSpec {
     static constexpr FigureSize default_size{13, 5.5};
     static const KeyTable<SpectralLandscapeSpec>& keys();
 
-    int sigma = 1, gamma = -1;           // an archetype with a separatrix: (+1, −1) or (−1, +1)
+    int sigma = 1, gamma = -1;  // an archetype with a separatrix: (+1, −1) or (−1, +1)
+    int axis = 0;               // 1..3: a principal axis of the body with `moments` instead
+    core::Vec3 moments{8, 5, 3};
     std::vector<LandscapeSide> sides;    // empty: every side the archetype has
     Interval distance_range{1e-8, 0.3};  // |ε − ε_sep|, log grid
     int ridges = 7;

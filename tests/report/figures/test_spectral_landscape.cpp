@@ -8,6 +8,7 @@
 #include <boost/math/special_functions/ellint_rf.hpp>
 
 #include <cmath>
+#include <fmt/format.h>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -143,4 +144,58 @@ TEST_CASE("spectral_landscape: the same experiment gives the same bytes twice",
     const auto one = report::test::build(e), two = report::test::build(e);
     CHECK(dump(one.b.data) == dump(two.b.data));
     CHECK(plot::render_png_bytes(one.b.figure) == plot::render_png_bytes(two.b.figure));
+}
+
+TEST_CASE("spectral_landscape: a body's axis, its ridges the Jacobi series in units of ω",
+          "[report][spectral_landscape]") {
+    // C1 = 1 > C3 = 1 − δ: y1 = dn(t, k), y2 = √C3 sn(t, k), k² = C3 (eq:asym_euler,
+    // y = s ω); dn and sn by DLMF 22.11.3 and 22.11.1 with K = R_F(0, k'², 1),
+    // K' = R_F(0, k², 1)
+    report::test::TempDir dir;
+    const double s1 = 1, s2 = 0.5;  // |scalings| of (8, 5, 3): y = (ω1, −ω2/2, ω3/2)
+    for (int axis : {1, 2}) {
+        INFO("axis " << axis);
+        const auto [e, b] = report::test::build(report::test::experiment_from_text(
+            dir, "b",
+            fmt::format("kind: spectral_landscape\naxis: {}\nmoments: [8, 5, 3]\n"
+                        "sides: [trapped]\ndistance_range: [1e-6, 0.3]\nridges: 4\n",
+                        axis)));
+        const auto& panels = items(member(b.data, "panels"));
+        REQUIRE(panels.size() == 1);
+        for (const Json& r : items(member(panels[0], "ridges"))) {
+            const double d = number(r, "distance");
+            INFO("delta " << d);
+            CHECK(number(r, "C1") == 1);
+            CHECK(number(r, "C3") == 1 - d);
+            // The body starts at y3 = r = √C3 rounded (the scalings of (8, 5, 3) are exact),
+            // so its C3 is r² exactly: k'² = 1 − r² by one fma.
+            const double r3 = std::sqrt(number(r, "C3")), kp2 = -std::fma(r3, r3, -1.0);
+            const double K = ellint_rf(0.0, kp2, 1.0), Kp = ellint_rf(0.0, 1 - kp2, 1.0);
+            const double q = std::exp(-std::numbers::pi * Kp / K);
+            const double Omega0 = std::numbers::pi / (2 * K);  // 2π/T, T = 4K/√C1
+            CHECK(rel(number(r, "Omega0"), Omega0) < 1e-13);
+            const auto& w = items(member(r, "weights"));
+            REQUIRE(w.size() >= 2);
+            for (const Json& l : w) {
+                const int n = int(number(l, "n"));
+                INFO("n = " << n);
+                double ref;
+                if (axis == 1) {
+                    REQUIRE(n % 2 == 0);
+                    const int j = n / 2;
+                    ref = (j == 0 ? std::numbers::pi / K
+                                  : 2 * std::numbers::pi / K * std::pow(q, j) /
+                                        (1 + std::pow(q, 2 * j))) /
+                          s1;
+                } else {
+                    REQUIRE(n % 2 == 1);
+                    ref =
+                        2 * std::numbers::pi / K * std::pow(q, n / 2.0) / (1 - std::pow(q, n)) / s2;
+                }
+                CHECK(rel(number(l, "weight"), ref) < 1e-11);
+                CHECK(rel(number(l, "envelope"), number(l, "weight")) < 1e-12);
+                if (n > 0) CHECK(rel(number(l, "frequency"), n * Omega0) < 1e-13);
+            }
+        }
+    }
 }

@@ -47,8 +47,10 @@ Polhode polhode(const Vec3& I, const Vec3& omega0, int samples) {
                                    omega0[1], omega0[2]);
     // A steady spin about axis 1 or 3 (C3 = 0 or C1 = 0) has a period but stays put.
     if (!(body.C1() > 0 && body.C3() > 0))
-        throw detail::domain_error(fn, "needs a motion off the steady spins (its polhode is a "
-                                   "point), got ω(0) =", omega0[0], omega0[1], omega0[2]);
+        throw detail::domain_error(fn,
+                                   "needs a motion off the steady spins (its polhode is a "
+                                   "point), got ω(0) =",
+                                   omega0[0], omega0[1], omega0[2]);
     const double L = std::sqrt(body.L2());
     Polhode p;
     p.branch = body.branch();

@@ -150,9 +150,9 @@ TEST_CASE("polhodes of bodies given by ω(0), and what is refused", "[polhode]")
     CHECK(p.delta < 0);
     CHECK_THROWS_AS(polhode_range({5, 5, 3}), DomainError);
     CHECK_THROWS_AS(polhode_at({8, 5, 3}, 0, 10), DomainError);
-    CHECK_THROWS_AS(polhode_at({8, 5, 3}, -0.375, 10), DomainError);  // I2/I1 - 1
+    CHECK_THROWS_AS(polhode_at({8, 5, 3}, -0.375, 10), DomainError);       // I2/I1 - 1
     CHECK_THROWS_AS(polhode_at({8, 5, 3}, 5.0 / 3 - 1, 10), DomainError);  // I2/I3 - 1
-    CHECK_THROWS_AS(polhode({8, 5, 3}, {1, 0, 0}, 10), DomainError);  // steady spins: points
+    CHECK_THROWS_AS(polhode({8, 5, 3}, {1, 0, 0}, 10), DomainError);       // steady spins: points
     CHECK_THROWS_AS(polhode({8, 5, 3}, {0, 0, 2}, 10), DomainError);
     CHECK_THROWS_AS(polhode({8, 5, 3}, {1, 0, 2}, 10), DomainError);  // C1 = C3 exactly
 }

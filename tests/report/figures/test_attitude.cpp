@@ -21,6 +21,7 @@
 #include "report/json.hpp"
 #include "report/pipeline.hpp"
 #include "spacecraft_checks.hpp"
+#include "view_checks.hpp"
 
 using namespace quartic;
 using namespace quartic::report;
@@ -246,10 +247,7 @@ TEST_CASE("attitude: a rendered view has ink at the body's centre and background
 
 TEST_CASE("attitude: the same experiment gives the same bytes twice", "[report][attitude]") {
     report::test::TempDir dir;
-    const auto e = report::test::experiment_from_text(dir, "flip", flip);
-    const auto one = report::test::build(e), two = report::test::build(e);
-    CHECK(dump(one.b.data) == dump(two.b.data));
-    CHECK(plot::render_png_bytes(one.b.figure) == plot::render_png_bytes(two.b.figure));
+    report::test::check_rebuilt_bytes(report::test::experiment_from_text(dir, "flip", flip));
 }
 
 TEST_CASE("attitude: bare moments are drawn as the box with those moments; symmetric tops",

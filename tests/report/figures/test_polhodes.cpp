@@ -194,11 +194,7 @@ TEST_CASE("polhodes: the rendered view shows the separatrix crossing at +axis 2"
 
 TEST_CASE("polhodes: the same experiment gives the same bytes twice", "[report][polhodes]") {
     report::test::TempDir dir;
-    const auto e = report::test::experiment_from_text(dir, "p", yaml);
-    const auto one = report::test::build(e), two = report::test::build(e);
-    CHECK(dump(one.b.data) == dump(two.b.data));
-    CHECK(plot::render_png_bytes(one.b.figure) == plot::render_png_bytes(two.b.figure));
-    CHECK(plot::render_pdf_bytes(one.b.figure) == plot::render_pdf_bytes(two.b.figure));
+    report::test::check_rebuilt_bytes(report::test::experiment_from_text(dir, "p", yaml));
 }
 
 TEST_CASE("polhodes: the paper's figure: Fig. 2's bodies circle axis 1", "[report][polhodes]") {

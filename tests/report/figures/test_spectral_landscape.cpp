@@ -140,10 +140,7 @@ TEST_CASE("spectral_landscape: tick labels at the camera's projection of their a
 TEST_CASE("spectral_landscape: the same experiment gives the same bytes twice",
           "[report][spectral_landscape]") {
     report::test::TempDir dir;
-    const auto e = report::test::experiment_from_text(dir, "l", yaml);
-    const auto one = report::test::build(e), two = report::test::build(e);
-    CHECK(dump(one.b.data) == dump(two.b.data));
-    CHECK(plot::render_png_bytes(one.b.figure) == plot::render_png_bytes(two.b.figure));
+    report::test::check_rebuilt_bytes(report::test::experiment_from_text(dir, "l", yaml));
 }
 
 TEST_CASE("spectral_landscape: a body's axis, its ridges the Jacobi series in units of ω",

@@ -1,7 +1,8 @@
 #pragma once
-// Checks shared by the tests of figures with 3D views (kinds polhodes,
-// spectral_landscape): the camera a figure's JSON reports, and its labels against the
-// camera's projection of their 3D anchors in the laid-out figure.
+// Checks shared by the tests of figures with 3D views (kinds attitude, polhodes,
+// spectral_landscape): the camera a figure's JSON reports, its labels against the
+// camera's projection of their 3D anchors in the laid-out figure, and reruns byte for
+// byte.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -65,6 +66,14 @@ inline std::size_t check_view_labels(const plot::Figure& fig, std::size_t panel,
         for (std::size_t k = i + 1; k < boxes.size(); ++k)
             CHECK_FALSE(detail::overlap(boxes[i], boxes[k]));
     return texts.size();
+}
+
+// Built twice, the experiment gives the same JSON, PNG and PDF bytes.
+inline void check_rebuilt_bytes(const Experiment& e) {
+    const auto one = build(e), two = build(e);
+    CHECK(dump(one.b.data) == dump(two.b.data));
+    CHECK(plot::render_png_bytes(one.b.figure) == plot::render_png_bytes(two.b.figure));
+    CHECK(plot::render_pdf_bytes(one.b.figure) == plot::render_pdf_bytes(two.b.figure));
 }
 
 }  // namespace quartic::report::test

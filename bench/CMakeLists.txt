@@ -5,6 +5,7 @@ add_executable(quartic-bench
   bench_rigid_body.cpp
   bench_figures.cpp
   bench_attitude.cpp
+  bench_html.cpp
 )
 target_link_libraries(quartic-bench PRIVATE quartic::core quartic::report quartic::warnings benchmark::benchmark_main)
 target_compile_definitions(quartic-bench PRIVATE QUARTIC_FIGURES="${PROJECT_SOURCE_DIR}/figures")

@@ -13,7 +13,7 @@ PACKAGES := build-essential cmake pkg-config \
             libcairo2-dev libpango1.0-dev libpng-dev fonts-dejavu-core \
             libosmesa6-dev libgif-dev libavformat-dev libavcodec-dev libavutil-dev ffmpeg \
             catch2 libbenchmark-dev poppler-utils python3-mpmath \
-            chromium chromium-driver python3-selenium python3-pil tidy
+            chromium chromium-driver python3-selenium python3-pil tidy libxml2-utils
 
 QR := $(BUILD_DIR)/src/cli/quartic-report
 FIGURES := $(wildcard figures/*.yaml)

@@ -1,8 +1,14 @@
 #include "plot/render.hpp"
 
 #include <cairo-pdf.h>
+#include <cairo-svg.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <string_view>
+#include <utility>
+#include <vector>
 #include <fmt/format.h>
 
 #include "plot/detail/cairo_ptr.hpp"
@@ -67,6 +73,50 @@ void draw_page(cairo_t* cr, cairo_surface_t* pdf, const Page& page, detail::Text
                page);
 }
 
+// Cairo 1.16 names SVG surfaces, images and patterns by their process-wide unique ids,
+// which depend on everything drawn before in the process; renumbered here by first use
+// (in `id="X"` and `#X`), so that the same figure gives the same bytes in any run.
+std::string stable_svg_ids(const std::string& svg) {
+    static constexpr std::string_view prefixes[] = {"surface", "image", "pattern", "source"};
+    std::vector<std::pair<std::string, std::string>> renamed;  // (old, new) per prefix
+    std::string out;
+    out.reserve(svg.size());
+    std::size_t i = 0;
+    while (i < svg.size()) {
+        const bool after_ref =
+            i > 0 && (svg[i - 1] == '#' || (i >= 4 && svg.compare(i - 4, 4, "id=\"") == 0));
+        std::size_t matched = 0;
+        if (after_ref)
+            for (std::string_view p : prefixes)
+                if (svg.compare(i, p.size(), p) == 0 && i + p.size() < svg.size() &&
+                    std::isdigit(static_cast<unsigned char>(svg[i + p.size()]))) {
+                    matched = p.size();
+                    break;
+                }
+        if (matched == 0) {
+            out += svg[i++];
+            continue;
+        }
+        std::size_t end = i + matched;
+        while (end < svg.size() && std::isdigit(static_cast<unsigned char>(svg[end]))) ++end;
+        const std::string name = svg.substr(i, end - i), prefix = svg.substr(i, matched);
+        auto it = std::find_if(renamed.begin(), renamed.end(),
+                               [&](const auto& r) { return r.first == name; });
+        if (it == renamed.end()) {
+            const auto same_prefix =
+                std::count_if(renamed.begin(), renamed.end(), [&](const auto& r) {
+                    return r.second.compare(0, prefix.size(), prefix) == 0 &&
+                           std::isdigit(static_cast<unsigned char>(r.second[prefix.size()]));
+                });
+            renamed.emplace_back(name, prefix + std::to_string(same_prefix + 1));
+            it = renamed.end() - 1;
+        }
+        out += it->second;
+        i = end;
+    }
+    return out;
+}
+
 }  // namespace
 
 Raster render_raster(const Figure& fig) {
@@ -119,6 +169,29 @@ std::string render_pdf_bytes(const std::vector<Page>& pages, const PdfMetadata& 
 
 std::string render_pdf_bytes(const Figure& fig, const PdfMetadata& meta) {
     return render_pdf_bytes(std::vector<Page>{fig}, meta);
+}
+
+std::string render_svg_bytes(const Figure& fig) {
+    validate(fig);
+    std::string bytes;
+    const PageSize size = size_of(fig);
+    {
+        const detail::SurfacePtr svg(
+            cairo_svg_surface_create_for_stream(append_bytes, &bytes, size.w, size.h));
+        check_status(cairo_surface_status(svg.get()), "render_svg_bytes");
+        cairo_svg_surface_set_document_unit(svg.get(), CAIRO_SVG_UNIT_PT);
+        {
+            const detail::ContextPtr cr(cairo_create(svg.get()));
+            detail::TextEngine text(cr.get());
+            const FigureLayout layout = detail::layout_figure(fig, text, 1.0);
+            detail::draw_figure(cr.get(), fig, layout, text);
+            cairo_show_page(cr.get());
+            check_status(cairo_status(cr.get()), "render_svg_bytes");
+        }
+        cairo_surface_finish(svg.get());
+        check_status(cairo_surface_status(svg.get()), "render_svg_bytes");
+    }
+    return stable_svg_ids(bytes);
 }
 
 void write_png(const std::string& path, const Figure& fig, const PngOptions& options) {

@@ -37,6 +37,9 @@ Raster render_raster(const Figure& fig);
 
 std::string render_png_bytes(const Figure& fig, const PngOptions& options = {});
 std::string render_pdf_bytes(const Figure& fig, const PdfMetadata& meta = {});
+// SVG 1.1 in points, text as glyph outlines (Cairo's <symbol>s), ImageSource artists
+// embedded as PNG at fig.print_dpi.
+std::string render_svg_bytes(const Figure& fig);
 std::string render_pdf_bytes(const std::vector<Page>& pages, const PdfMetadata& meta = {});
 
 // The same, written with write_file_atomic (file.hpp).

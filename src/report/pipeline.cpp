@@ -74,8 +74,8 @@ std::string metric_number(double x) {
 }
 
 Formats parse_formats(const std::string& text) {
-    Formats f{false, false, std::vector<AnimationFormat>{}};
-    const std::string expected = "a comma-separated list of png, pdf, gif and mp4";
+    Formats f{false, false, false, std::vector<AnimationFormat>{}};
+    const std::string expected = "a comma-separated list of png, pdf, svg, gif and mp4";
     std::vector<std::string> seen;
     std::size_t start = 0;
     while (start <= text.size()) {
@@ -89,6 +89,8 @@ Formats parse_formats(const std::string& text) {
             f.png = true;
         else if (item == "pdf")
             f.pdf = true;
+        else if (item == "svg")
+            f.svg = true;
         else if (item == "gif")
             f.animation->push_back(AnimationFormat::gif);
         else if (item == "mp4")
@@ -109,6 +111,7 @@ std::vector<std::string> output_names(const Experiment& e, const Formats& format
     std::vector<std::string> names;
     if (formats.png) names.push_back(e.name + ".png");
     if (formats.pdf) names.push_back(e.name + ".pdf");
+    if (formats.svg) names.push_back(e.name + ".svg");
     names.push_back(e.name + ".json");
     for (std::string& n : animation_names(e)) names.push_back(std::move(n));
     return names;
@@ -141,6 +144,7 @@ std::vector<OutputFile> render_outputs(const Rendered& r, Formats formats,
         files.push_back(
             {e.name + ".pdf",
              plot::render_pdf_bytes(r.built.figure, metadata(e.figure.title, e.figure.author))});
+    if (formats.svg) files.push_back({e.name + ".svg", plot::render_svg_bytes(r.built.figure)});
     files.push_back({e.name + ".json", figure_json(r)});
     for (OutputFile& f : animation_outputs(r, frame_done))
         files.push_back(std::move(f));  // attitude

@@ -21,10 +21,11 @@ namespace quartic::report {
 struct Formats {
     bool png = true;
     bool pdf = true;
+    bool svg = false;
     std::optional<std::vector<AnimationFormat>> animation;  // nullopt: each YAML's own
 };
 
-// Parses a comma-separated list of png, pdf, gif and mp4, each at most once; throws
+// Parses a comma-separated list of png, pdf, svg, gif and mp4, each at most once; throws
 // std::invalid_argument naming what was wrong.
 Formats parse_formats(const std::string& text);
 

@@ -107,6 +107,21 @@ TEST_CASE("run --format png writes no animation, and without --format the YAML's
     }
 }
 
+TEST_CASE("run --format svg,png: NAME.svg beside the PNG, the same bytes twice", "[run][format]") {
+    TempDir in, a, b;
+    const fs::path yaml = clip_file(in, "");
+    for (const TempDir* out : {&a, &b}) {
+        const auto r =
+            run({"run", yaml.string(), "-o", out->path().string(), "--format", "svg,png"});
+        INFO(r.err);
+        REQUIRE(r.status == 0);
+    }
+    CHECK(names_in(a.path()) == std::set<std::string>{"clip.svg", "clip.png", "clip.json"});
+    const std::string svg = quartic::test::read_file(a / "clip.svg");
+    CHECK(svg.starts_with("<?xml"));
+    CHECK(svg == quartic::test::read_file(b / "clip.svg"));
+}
+
 TEST_CASE("run --format: bad lists exit 2 naming --format, and nothing is written",
           "[run][format]") {
     TempDir in;
@@ -116,7 +131,7 @@ TEST_CASE("run --format: bad lists exit 2 naming --format, and nothing is writte
         std::string file, format, phrase;
     };
     const Case cases[] = {
-        {good, "svg", "expected a comma-separated list of png, pdf, gif and mp4"},
+        {good, "tiff", "expected a comma-separated list of png, pdf, svg, gif and mp4"},
         {good, "png,,pdf", "an empty item"},
         {good, "gif,gif", "'gif' twice"},
         {good, "", "an empty item"},

@@ -13,6 +13,7 @@ add_executable(plot_tests
   test_layout.cpp
   test_png.cpp
   test_render.cpp
+  test_svg.cpp
   test_text_page.cpp
   test_file.cpp
   test_raster.cpp

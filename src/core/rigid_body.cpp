@@ -467,7 +467,10 @@ TrajectoryBody rk4_rigid_body(const Vec3& inertia, const Vec3& omega0,
     // In the normalized units of TorqueFreeBody (ω̂ = ω/r at τ = r t, exact powers of
     // two), so that products of rates cannot overflow or underflow.
     const Normalized n = normalized(inertia, omega0);
-    const auto [E0, L0] = energy_and_momentum(n.I, n.w);
+    // Named copies, not a structured binding: the lambda below captures them, which
+    // clang 14 (the fuzz build) refuses for bindings.
+    const std::array<double, 2> start = energy_and_momentum(n.I, n.w);
+    const double E0 = start[0], L0 = start[1];
     std::vector<double> scaled_times(times.begin(), times.end());
     for (double& t : scaled_times) t *= n.rate;
     TrajectoryBody out;

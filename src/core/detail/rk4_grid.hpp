@@ -27,7 +27,9 @@
 // std::array state (docs/design.md §2); the warning is false (odeint writes every element of
 // its stage arrays before reading it). Silenced here only, around odeint.
 #pragma GCC diagnostic push
+#if !defined(__clang__)  // a GCC warning, unknown to clang
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <boost/numeric/odeint/integrate/integrate_n_steps.hpp>
 #include <boost/numeric/odeint/stepper/runge_kutta4.hpp>
 

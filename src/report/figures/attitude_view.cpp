@@ -262,7 +262,8 @@ std::vector<ViewLabel> view_labels(const AttitudeSolution& s, const core::Matrix
     };
     const auto place = [&](const std::vector<std::pair<double, double>>& candidates,
                            std::string markup, plot::Color colour) {
-        for (const auto& [x, y] : candidates) {
+        for (const auto& candidate : candidates) {
+            const double x = candidate.first, y = candidate.second;  // captured below (clang 14)
             if (x < 0.05 * W || x > 0.95 * W || y < 0.05 * H || y > 0.95 * H) continue;
             if (!placed.empty() && on_L(x, y)) continue;  // the first label is L's own
             const bool free = std::none_of(placed.begin(), placed.end(), [&](const auto& p) {

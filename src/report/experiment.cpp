@@ -68,6 +68,33 @@ FigureSettings read_figure(MapReader& top, const std::optional<ExperimentSpec>& 
 
 const YamlReadOptions experiment_yaml{std::uintmax_t{1} << 20, 64, 20, "a mapping with 'kind'"};
 
+// Everything after parsing; `file` names the source and anchors relative paths.
+Experiment experiment_from_yaml(const YamlNode& root, const fs::path& file) {
+    Diagnostics diag(file.string(), experiment_yaml.max_errors);
+    if (!root.is_mapping()) {
+        diag.error(root.position, fmt::format("expected {}, got {}", experiment_yaml.expected_root,
+                                              describe(root)));
+        diag.throw_if_any();
+    }
+    Experiment e;
+    e.file = file;
+    e.name = file.stem().string();
+    e.directory = file.has_parent_path() ? file.parent_path() : fs::path(".");
+
+    MapReader top(root, diag);
+    auto spec = read_kind(top);
+    e.figure = read_figure(top, spec, e.directory);
+    if (spec) {
+        read_spec(top, *spec);
+        const std::string_view name = kind_name(*spec);
+        top.reject_unknown(fmt::format("{} {} experiment", name[0] == 'a' ? "an" : "a", name));
+        e.spec = std::move(*spec);
+    }
+    diag.sort_by_position();
+    diag.throw_if_any();
+    return e;
+}
+
 }  // namespace
 
 const KeyTable<FigureSettings>& FigureSettings::keys() {
@@ -103,34 +130,12 @@ const KeyTable<FigureSettings>& FigureSettings::keys() {
     return table;
 }
 
-Experiment experiment_from_yaml(const YamlNode& root, const fs::path& file) {
-    Diagnostics diag(file.string(), experiment_yaml.max_errors);
-    if (!root.is_mapping()) {
-        diag.error(root.position, fmt::format("expected {}, got {}", experiment_yaml.expected_root,
-                                              describe(root)));
-        diag.throw_if_any();
-    }
-    Experiment e;
-    e.file = file;
-    e.name = file.stem().string();
-    e.directory = file.has_parent_path() ? file.parent_path() : fs::path(".");
-
-    MapReader top(root, diag);
-    auto spec = read_kind(top);
-    e.figure = read_figure(top, spec, e.directory);
-    if (spec) {
-        read_spec(top, *spec);
-        const std::string_view name = kind_name(*spec);
-        top.reject_unknown(fmt::format("{} {} experiment", name[0] == 'a' ? "an" : "a", name));
-        e.spec = std::move(*spec);
-    }
-    diag.sort_by_position();
-    diag.throw_if_any();
-    return e;
-}
-
 Experiment load_experiment(const fs::path& file) {
     return experiment_from_yaml(read_yaml_file(file, experiment_yaml), file);
+}
+
+Experiment parse_experiment(std::string_view text, const fs::path& file) {
+    return experiment_from_yaml(parse_yaml(text, file.string(), experiment_yaml), file);
 }
 
 }  // namespace quartic::report

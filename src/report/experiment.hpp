@@ -16,8 +16,6 @@
 
 namespace quartic::report {
 
-struct YamlNode;
-
 // Keys every kind accepts.
 struct FigureSettings {
     std::string title;    // empty: none
@@ -47,7 +45,8 @@ struct Experiment {
 // Reads, validates and checks the physics of one experiment file.
 Experiment load_experiment(const std::filesystem::path& file);
 
-// The same from a parsed tree; `file` names the source and anchors relative paths.
-Experiment experiment_from_yaml(const YamlNode& root, const std::filesystem::path& file);
+// The same from the file's text: `file` names it in diagnostics and anchors relative
+// paths (the style sheet), and is not read.
+Experiment parse_experiment(std::string_view text, const std::filesystem::path& file);
 
 }  // namespace quartic::report

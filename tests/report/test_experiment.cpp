@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <fstream>
+#include <iterator>
+#include <optional>
 #include <regex>
 #include <sstream>
 
@@ -305,6 +307,30 @@ TEST_CASE("the good files and the starter templates load cleanly", "[experiment]
     for (const auto& f : files) {
         INFO(f.string());
         CHECK_NOTHROW(load_experiment(f));
+    }
+}
+
+TEST_CASE("parse_experiment refuses and accepts exactly what load_experiment does",
+          "[experiment][corpus]") {
+    auto files = yaml_files(tests_dir / "bad");
+    for (const auto& f : yaml_files(tests_dir / "good")) files.push_back(f);
+    for (const auto& file : files) {
+        INFO(file.string());
+        std::ifstream in(file, std::ios::binary);
+        const std::string text{std::istreambuf_iterator<char>(in), {}};
+        std::vector<Diagnostic> parsed;
+        std::optional<Experiment> e;
+        try {
+            e = parse_experiment(text, file);
+        } catch (const InputError& error) {
+            parsed = error.diagnostics();
+        }
+        CHECK(listing(parsed) == listing(diagnostics_of(file)));
+        if (e) {
+            CHECK(e->name == file.stem().string());
+            CHECK(e->directory == file.parent_path());
+            CHECK(e->kind() == load_experiment(file).kind());
+        }
     }
 }
 

@@ -35,6 +35,27 @@ function(quartic_layer target layer)
   target_link_libraries(${target} PRIVATE quartic::warnings)
 endfunction()
 
+# AddressSanitizer + UBSan over everything built here, the dlopened modules included
+# (`make sanitize`, docs/design.md §4); undefined behaviour aborts, so it fails a test.
+option(QUARTIC_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(QUARTIC_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# A libFuzzer target over experiment loading (tests/fuzz, `make fuzz`; clang only). Every
+# library is instrumented for coverage and sanitized; the normal build is unaffected.
+option(QUARTIC_FUZZ "Build the libFuzzer targets of tests/fuzz (clang)" OFF)
+if(QUARTIC_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "QUARTIC_FUZZ needs clang (CMAKE_CXX_COMPILER=clang++-14)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(Boost 1.74 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -58,6 +79,10 @@ if(BUILD_TESTING)
   find_package(Catch2 2 REQUIRED)
   include(Catch)
   add_subdirectory(tests)
+endif()
+
+if(QUARTIC_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 find_package(benchmark QUIET)

@@ -14,7 +14,11 @@ add_library(quartic_render3d_gl MODULE
 quartic_layer(quartic_render3d_gl render3d)
 # libOSMesa alone (it exports the GL entry points); never libGL.
 target_link_libraries(quartic_render3d_gl PRIVATE PkgConfig::OSMESA)
-target_link_options(quartic_render3d_gl PRIVATE -Wl,--no-undefined)
+# Not under QUARTIC_FUZZ: clang's sanitizer runtimes are linked into the executable
+# only, and the module finds them there when loaded.
+if(NOT QUARTIC_FUZZ)
+  target_link_options(quartic_render3d_gl PRIVATE -Wl,--no-undefined)
+endif()
 set_target_properties(quartic_render3d_gl PROPERTIES
   PREFIX ""
   CXX_VISIBILITY_PRESET hidden

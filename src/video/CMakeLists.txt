@@ -24,7 +24,11 @@ add_library(quartic_video_mp4 MODULE
 )
 quartic_video_layer(quartic_video_mp4)
 target_link_libraries(quartic_video_mp4 PRIVATE PkgConfig::LIBAV)
-target_link_options(quartic_video_mp4 PRIVATE -Wl,--no-undefined)
+# Not under QUARTIC_FUZZ: clang's sanitizer runtimes are linked into the executable
+# only, and the module finds them there when loaded.
+if(NOT QUARTIC_FUZZ)
+  target_link_options(quartic_video_mp4 PRIVATE -Wl,--no-undefined)
+endif()
 set_target_properties(quartic_video_mp4 PROPERTIES
   PREFIX ""
   CXX_VISIBILITY_PRESET hidden

@@ -1,0 +1,7 @@
+# libFuzzer targets, built only with QUARTIC_FUZZ (clang; `make fuzz`).
+add_executable(quartic-fuzz-experiment fuzz_experiment.cpp)
+target_link_libraries(quartic-fuzz-experiment PRIVATE quartic::report quartic::warnings)
+target_link_options(quartic-fuzz-experiment PRIVATE -fsanitize=fuzzer)
+# The inputs are named as files of the good corpus, so that their style sheets resolve.
+target_compile_definitions(quartic-fuzz-experiment PRIVATE
+  QUARTIC_FUZZ_FILE="${PROJECT_SOURCE_DIR}/tests/report/good/fuzz-input.yaml")

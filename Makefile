@@ -2,6 +2,8 @@
 #   make reports  install missing packages, build, render every figures/*.yaml into reports/
 #   make test     install missing packages, build, run every test
 #   make bench    install missing packages, build, run the benchmarks
+#   make sanitize the same with ASan + UBSan in build-asan, then every test there
+#   make fuzz     build the libFuzzer target with clang in build-fuzz, fuzz FUZZ_SECONDS
 BUILD_DIR ?= build
 JOBS      ?= $(shell nproc 2>/dev/null || echo 2)
 CMAKE_BUILD_TYPE ?= Release
@@ -12,23 +14,32 @@ PACKAGES := build-essential cmake pkg-config \
             libcairo2-dev libpango1.0-dev libpng-dev fonts-dejavu-core \
             libosmesa6-dev libgif-dev libavformat-dev libavcodec-dev libavutil-dev ffmpeg \
             catch2 libbenchmark-dev poppler-utils python3-mpmath
+# And those of `make fuzz` only (GCC's sanitizers, for `make sanitize`, come with g++).
+FUZZ_PACKAGES := clang-14 libclang-rt-14-dev
 
 QR := $(BUILD_DIR)/src/cli/quartic-report
 FIGURES := $(wildcard figures/*.yaml)
 
-.PHONY: all deps build test reports bench clean
+.PHONY: all deps deps-fuzz build test reports bench sanitize fuzz clean
 
 all: build
 
-# Installs only what is missing; silent when nothing is.
-deps:
-	@missing=$$(for p in $(PACKAGES); do \
+# Installs only what is missing of the packages $(1); silent when nothing is.
+define install_missing
+	@missing=$$(for p in $(1); do \
 	    dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q '^install ok installed' || echo $$p; \
 	  done); \
 	if [ -n "$$missing" ]; then \
 	  echo "installing:" $$missing; \
 	  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $$missing >/dev/null; \
 	fi
+endef
+
+deps:
+	$(call install_missing,$(PACKAGES))
+
+deps-fuzz: deps
+	$(call install_missing,$(FUZZ_PACKAGES))
 
 $(BUILD_DIR)/CMakeCache.txt: | deps
 	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=$(CMAKE_BUILD_TYPE)
@@ -49,6 +60,37 @@ reports: build
 bench: build
 	$(BUILD_DIR)/bench/quartic-bench
 	$(BUILD_DIR)/bench/quartic-bench-run
+
+# ASan + UBSan (docs/design.md §4): its own build directory, benchmarks left out.
+ASAN_DIR ?= build-asan
+SANITIZER_ENV := ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+                 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+                 LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitize/lsan.supp:print_suppressions=0
+
+sanitize: deps
+	cmake -S . -B $(ASAN_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DQUARTIC_SANITIZE=ON \
+	      -DCMAKE_DISABLE_FIND_PACKAGE_benchmark=ON
+	cmake --build $(ASAN_DIR) -j $(JOBS)
+	cd $(ASAN_DIR) && $(SANITIZER_ENV) ctest --output-on-failure -j $(JOBS)
+
+# libFuzzer over experiment loading (tests/fuzz): the seeds are the repository's
+# experiments; the working corpus and any crash stay in $(FUZZ_DIR)/fuzz. The slowest
+# valid refusal found takes 8 s of CPU under the fuzzer's instrumentation (an attitude
+# body whose precession rate needs 2^20 samples, tests/report/bad), hence -timeout=60.
+FUZZ_DIR ?= build-fuzz
+FUZZ_SECONDS ?= 60
+FUZZER := $(FUZZ_DIR)/tests/fuzz/quartic-fuzz-experiment
+FUZZ_SEEDS := $(wildcard figures/*.yaml tests/report/bad/* tests/report/good/*.yaml templates/starter-*.yaml)
+
+fuzz: deps-fuzz
+	cmake -S . -B $(FUZZ_DIR) -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	      -DQUARTIC_FUZZ=ON -DBUILD_TESTING=OFF -DCMAKE_DISABLE_FIND_PACKAGE_benchmark=ON
+	cmake --build $(FUZZ_DIR) --target quartic-fuzz-experiment -j $(JOBS)
+	rm -rf $(FUZZ_DIR)/fuzz/seeds && mkdir -p $(FUZZ_DIR)/fuzz/seeds $(FUZZ_DIR)/fuzz/corpus $(FUZZ_DIR)/fuzz/crashes
+	@for f in $(FUZZ_SEEDS); do cp $$f $(FUZZ_DIR)/fuzz/seeds/$$(echo $$f | tr / _); done
+	$(SANITIZER_ENV) $(FUZZER) -max_total_time=$(FUZZ_SECONDS) -timeout=60 -rss_limit_mb=2048 \
+	      -max_len=16384 -dict=tests/fuzz/experiment.dict -print_final_stats=1 \
+	      -artifact_prefix=$(FUZZ_DIR)/fuzz/crashes/ $(FUZZ_DIR)/fuzz/corpus $(FUZZ_DIR)/fuzz/seeds
 
 clean:
 	rm -rf $(BUILD_DIR)

@@ -22,4 +22,11 @@ target_compile_definitions(render3d_tests PRIVATE
   RENDER3D_PROBE="$<TARGET_FILE:render3d_probe>"
   RENDER3D_MODULE="$<TARGET_FILE:quartic_render3d_gl>")
 add_dependencies(render3d_tests render3d_probe)
-catch_discover_tests(render3d_tests)
+# Under AddressSanitizer (QUARTIC_SANITIZE) freed memory waits in its quarantine, so
+# resident memory grows (84 MB over 180 frames) whatever the code does: the
+# [resident-memory] bounds are checked in the other builds only.
+if(QUARTIC_SANITIZE)
+  catch_discover_tests(render3d_tests TEST_SPEC "~[resident-memory]")
+else()
+  catch_discover_tests(render3d_tests)
+endif()

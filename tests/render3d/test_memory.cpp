@@ -27,7 +27,8 @@ long resident_kb() {
 
 }  // namespace
 
-TEST_CASE("200 frames leave resident memory within 2 MB of the 20th", "[render3d][memory]") {
+TEST_CASE("200 frames leave resident memory within 2 MB of the 20th",
+          "[render3d][memory][resident-memory]") {
     using namespace quartic::render3d;
     Scene scene = render3d_test::sample_scene();
     RenderOptions options{800, 600, 4};

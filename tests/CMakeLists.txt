@@ -6,7 +6,7 @@ target_link_libraries(catch_main PUBLIC Catch2::Catch2 quartic::warnings)
 # matches no test case (a ';' in a name splits it in two for CMake, and both halves would
 # otherwise pass having run nothing).
 function(quartic_discover_tests target)
-  catch_discover_tests(${target} EXTRA_ARGS -w NoTests)
+  catch_discover_tests(${target} EXTRA_ARGS -w NoTests ${ARGN})
 endfunction()
 
 set(QUARTIC_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)

@@ -68,6 +68,59 @@ FigureSettings read_figure(MapReader& top, const std::optional<ExperimentSpec>& 
 
 const YamlReadOptions experiment_yaml{std::uintmax_t{1} << 20, 64, 20, "a mapping with 'kind'"};
 
+// Everything after parsing; `file` names the source and anchors relative paths.
+// docs/design.md §3, "Costs": an estimate beyond a budget is refused at the first of its
+// keys the file gives (else at `kind`), naming the estimate, the budget and the key.
+void check_work(MapReader& top, const Work& w) {
+    struct Item {
+        const Cost& cost;
+        double budget;
+        std::string_view what;
+    };
+    const Item items[] = {
+        {w.rk4_steps, rk4_step_budget, "RK4 steps"},
+        {w.memory_bytes, memory_budget, "bytes held at once"},
+        {w.frame_pixels, frame_pixel_budget, "animation pixels (frames x width x height)"},
+    };
+    for (const Item& i : items) {
+        if (!(i.cost.value > i.budget)) continue;
+        const auto given = std::find_if(i.cost.keys.begin(), i.cost.keys.end(),
+                                        [&](std::string_view k) { return top.has(k); });
+        top.diagnostics().error(
+            top.key_position(given != i.cost.keys.end() ? *given : "kind"),
+            fmt::format("expected at most {:.3g} {} per experiment (about a minute and 1 GiB on "
+                        "two cores), got an estimated {:.3g} from '{}'",
+                        i.budget, i.what, i.cost.value, fmt::join(i.cost.keys, "', '")));
+    }
+}
+
+Experiment experiment_from_yaml(const YamlNode& root, const fs::path& file) {
+    Diagnostics diag(file.string(), experiment_yaml.max_errors);
+    if (!root.is_mapping()) {
+        diag.error(root.position, fmt::format("expected {}, got {}", experiment_yaml.expected_root,
+                                              describe(root)));
+        diag.throw_if_any();
+    }
+    Experiment e;
+    e.file = file;
+    e.name = file.stem().string();
+    e.directory = file.has_parent_path() ? file.parent_path() : fs::path(".");
+
+    MapReader top(root, diag);
+    auto spec = read_kind(top);
+    e.figure = read_figure(top, spec, e.directory);
+    if (spec) {
+        read_spec(top, *spec);
+        if (diag.empty()) check_work(top, work(*spec));
+        const std::string_view name = kind_name(*spec);
+        top.reject_unknown(fmt::format("{} {} experiment", name[0] == 'a' ? "an" : "a", name));
+        e.spec = std::move(*spec);
+    }
+    diag.sort_by_position();
+    diag.throw_if_any();
+    return e;
+}
+
 }  // namespace
 
 const KeyTable<FigureSettings>& FigureSettings::keys() {
@@ -103,64 +156,12 @@ const KeyTable<FigureSettings>& FigureSettings::keys() {
     return table;
 }
 
-namespace {
-
-// docs/design.md §3, "Costs": an estimate beyond a budget is refused at the first of its
-// keys the file gives (else at `kind`), naming the estimate, the budget and the key.
-void check_work(MapReader& top, const Work& w) {
-    struct Item {
-        const Cost& cost;
-        double budget;
-        std::string_view what;
-    };
-    const Item items[] = {
-        {w.rk4_steps, rk4_step_budget, "RK4 steps"},
-        {w.memory_bytes, memory_budget, "bytes held at once"},
-        {w.frame_pixels, frame_pixel_budget, "animation pixels (frames x width x height)"},
-    };
-    for (const Item& i : items) {
-        if (!(i.cost.value > i.budget)) continue;
-        const auto given = std::find_if(i.cost.keys.begin(), i.cost.keys.end(),
-                                        [&](std::string_view k) { return top.has(k); });
-        top.diagnostics().error(
-            top.key_position(given != i.cost.keys.end() ? *given : "kind"),
-            fmt::format("expected at most {:.3g} {} per experiment (about a minute and 1 GiB on "
-                        "two cores), got an estimated {:.3g} from '{}'",
-                        i.budget, i.what, i.cost.value, fmt::join(i.cost.keys, "', '")));
-    }
-}
-
-}  // namespace
-
-Experiment experiment_from_yaml(const YamlNode& root, const fs::path& file) {
-    Diagnostics diag(file.string(), experiment_yaml.max_errors);
-    if (!root.is_mapping()) {
-        diag.error(root.position, fmt::format("expected {}, got {}", experiment_yaml.expected_root,
-                                              describe(root)));
-        diag.throw_if_any();
-    }
-    Experiment e;
-    e.file = file;
-    e.name = file.stem().string();
-    e.directory = file.has_parent_path() ? file.parent_path() : fs::path(".");
-
-    MapReader top(root, diag);
-    auto spec = read_kind(top);
-    e.figure = read_figure(top, spec, e.directory);
-    if (spec) {
-        read_spec(top, *spec);
-        if (diag.empty()) check_work(top, work(*spec));
-        const std::string_view name = kind_name(*spec);
-        top.reject_unknown(fmt::format("{} {} experiment", name[0] == 'a' ? "an" : "a", name));
-        e.spec = std::move(*spec);
-    }
-    diag.sort_by_position();
-    diag.throw_if_any();
-    return e;
-}
-
 Experiment load_experiment(const fs::path& file) {
     return experiment_from_yaml(read_yaml_file(file, experiment_yaml), file);
+}
+
+Experiment parse_experiment(std::string_view text, const fs::path& file) {
+    return experiment_from_yaml(parse_yaml(text, file.string(), experiment_yaml), file);
 }
 
 }  // namespace quartic::report

@@ -15,7 +15,6 @@ quartic_layer(quartic-report cli)
 target_link_libraries(quartic-report PRIVATE quartic::report CLI11::CLI11 fmt::fmt)
 # CLI11 is header-only and costs seconds of compile in each of its six includers.
 target_precompile_headers(quartic-report PRIVATE <CLI/CLI.hpp>)
-target_compile_definitions(quartic-report PRIVATE QUARTIC_REPORT_VERSION="${PROJECT_VERSION}")
 
 include(GNUInstallDirs)
 install(TARGETS quartic-report RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

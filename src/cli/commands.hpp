@@ -37,5 +37,6 @@ Subcommand add_spacecraft(CLI::App& app);  // spacecraft.cpp
 Subcommand add_run(CLI::App& app);         // experiments.cpp
 Subcommand add_check(CLI::App& app);       // experiments.cpp
 Subcommand add_new(CLI::App& app);         // experiments.cpp
+Subcommand add_recipe(CLI::App& app);      // experiments.cpp
 
 }  // namespace quartic::cli

@@ -27,7 +27,7 @@
 #include "report/diagnostics.hpp"
 #include "report/html.hpp"
 #include "report/pipeline.hpp"
-#include "report/sha256.hpp"
+#include "report/provenance.hpp"
 #include "report/style_file.hpp"
 
 namespace quartic::cli {
@@ -343,11 +343,11 @@ void write_page(const RunFlags& f, const fs::path& dir, const std::vector<Built>
     for (std::size_t i = 0; i < results.size(); ++i) {
         report::PageFigure page{&rendered[i], {}, {}};
         for (const auto& file : results[i].files) page.files.push_back(file.name);
-        page.experiment_sha256 = report::file_sha256(rendered[i].experiment.file);
+        page.experiment_sha256 = rendered[i].experiment.sha256;
         figures.push_back(std::move(page));
     }
     const std::string html =
-        report::report_html(figures, f.html.text, {QUARTIC_REPORT_VERSION, dir});
+        report::report_html(figures, f.html.text, {std::string(report::program_version()), dir});
     report::write_files({{fs::path(f.html.text).filename().string(), html}}, directory_of(f.html));
 }
 
@@ -503,6 +503,27 @@ Subcommand add_new(CLI::App& app) {
                 throw UsageError(fmt::format("KIND: expected one of {}, got '{}'", kinds, *kind));
             write_stdout(*text);
         }};
+}
+
+Subcommand add_recipe(CLI::App& app) {
+    auto file = std::make_shared<std::string>();
+    CLI::App* sub = app.add_subcommand(
+        "recipe", "Print the experiment that made a figure, from its NAME.png or NAME.json");
+    sub->add_option("file", *file, "a PNG or JSON file written by run")
+        ->required()
+        ->type_name("FIGURE.png|FIGURE.json");
+    sub->footer(
+        "quartic-report recipe f.png > f.yaml && quartic-report run f.yaml gives the "
+        "figure again, byte for byte.");
+    return {sub, [file] {
+                std::string text;
+                try {
+                    text = report::recipe_of(*file);
+                } catch (const std::invalid_argument& e) {
+                    throw UsageError(fmt::format("{}: {}", *file, e.what()));
+                }
+                write_stdout(text);
+            }};
 }
 
 }  // namespace quartic::cli

@@ -17,6 +17,7 @@
 #include "cli/flags.hpp"
 #include "cli/output.hpp"
 #include "core/errors.hpp"
+#include "report/provenance.hpp"
 
 namespace {
 
@@ -105,7 +106,8 @@ int run_main(int argc, char** argv) {
         "Spectral taxonomy of the quartic oscillator: parameters, solutions and "
         "spacecraft rotation.",
         "quartic-report"};
-    app.set_version_flag("--version", "quartic-report " QUARTIC_REPORT_VERSION,
+    app.set_version_flag("--version",
+                         "quartic-report " + std::string(quartic::report::program_version()),
                          "print the version and exit");
     app.require_subcommand(1);
     app.footer(
@@ -113,9 +115,9 @@ int run_main(int argc, char** argv) {
         "stdout or stderr included), 3 run: every file written but a comparison failed its "
         "tolerance (--no-fail: 0).");
 
-    const std::vector<cli::Subcommand> subs{cli::add_params(app),     cli::add_solve(app),
-                                            cli::add_spacecraft(app), cli::add_run(app),
-                                            cli::add_check(app),      cli::add_new(app)};
+    const std::vector<cli::Subcommand> subs{
+        cli::add_params(app), cli::add_solve(app), cli::add_spacecraft(app), cli::add_run(app),
+        cli::add_check(app),  cli::add_new(app),   cli::add_recipe(app)};
     std::vector<std::string> value_flags;
     for (const auto& sub : subs) {
         const auto names = cli::value_flag_names(*sub.app);

@@ -18,6 +18,7 @@
 #include "plot/detail/text_page.hpp"
 #include "plot/error.hpp"
 #include "plot/file.hpp"
+#include "plot/markup.hpp"
 
 namespace quartic::plot {
 namespace {
@@ -171,7 +172,7 @@ std::string render_pdf_bytes(const Figure& fig, const PdfMetadata& meta) {
     return render_pdf_bytes(std::vector<Page>{fig}, meta);
 }
 
-std::string render_svg_bytes(const Figure& fig) {
+std::string render_svg_bytes(const Figure& fig, std::string_view metadata) {
     validate(fig);
     std::string bytes;
     const PageSize size = size_of(fig);
@@ -191,7 +192,12 @@ std::string render_svg_bytes(const Figure& fig) {
         cairo_surface_finish(svg.get());
         check_status(cairo_surface_status(svg.get()), "render_svg_bytes");
     }
-    return stable_svg_ids(bytes);
+    std::string svg = stable_svg_ids(bytes);
+    const std::size_t open = svg.find("<svg ");
+    const std::size_t end = open == std::string::npos ? open : svg.find('>', open);
+    if (!metadata.empty() && end != std::string::npos)
+        svg.insert(end + 1, "\n<metadata>" + escape_markup(metadata) + "</metadata>");
+    return svg;
 }
 
 void write_png(const std::string& path, const Figure& fig, const PngOptions& options) {

@@ -12,6 +12,7 @@
 // when the image sources are. For benchmarks, render_raster and encode_png time the
 // drawing and the encoding apart.
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "plot/figure.hpp"
@@ -38,8 +39,9 @@ Raster render_raster(const Figure& fig);
 std::string render_png_bytes(const Figure& fig, const PngOptions& options = {});
 std::string render_pdf_bytes(const Figure& fig, const PdfMetadata& meta = {});
 // SVG 1.1 in points, text as glyph outlines (Cairo's <symbol>s), ImageSource artists
-// embedded as PNG at fig.print_dpi.
-std::string render_svg_bytes(const Figure& fig);
+// embedded as PNG at fig.print_dpi; `metadata`, when given, as the text of a <metadata>
+// element first in the document.
+std::string render_svg_bytes(const Figure& fig, std::string_view metadata = {});
 std::string render_pdf_bytes(const std::vector<Page>& pages, const PdfMetadata& meta = {});
 
 // The same, written with write_file_atomic (file.hpp).

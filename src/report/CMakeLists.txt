@@ -25,6 +25,7 @@ add_library(quartic_report STATIC
   style_file.cpp
   pipeline.cpp
   html.cpp
+  provenance.cpp
   sha256.cpp
   kinds/readers.cpp
   kinds/key_table.cpp
@@ -68,3 +69,4 @@ target_link_libraries(quartic_report PUBLIC quartic::core quartic::plot quartic:
 # SHA-256 (sha256.cpp) from GLib, which Pango already brings.
 pkg_check_modules(GLIB REQUIRED IMPORTED_TARGET glib-2.0)
 target_link_libraries(quartic_report PRIVATE PkgConfig::GLIB)
+target_compile_definitions(quartic_report PRIVATE QUARTIC_REPORT_VERSION="${PROJECT_VERSION}")

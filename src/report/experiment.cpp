@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "report/sha256.hpp"
 #include "report/yaml_tree.hpp"
 
 namespace quartic::report {
@@ -157,11 +158,14 @@ const KeyTable<FigureSettings>& FigureSettings::keys() {
 }
 
 Experiment load_experiment(const fs::path& file) {
-    return experiment_from_yaml(read_yaml_file(file, experiment_yaml), file);
+    return parse_experiment(read_yaml_text(file, experiment_yaml), file);
 }
 
 Experiment parse_experiment(std::string_view text, const fs::path& file) {
-    return experiment_from_yaml(parse_yaml(text, file.string(), experiment_yaml), file);
+    Experiment e = experiment_from_yaml(parse_yaml(text, file.string(), experiment_yaml), file);
+    e.text = std::string(text);
+    e.sha256 = sha256_hex(text);
+    return e;
 }
 
 }  // namespace quartic::report

@@ -38,6 +38,8 @@ struct Experiment {
     std::filesystem::path directory;  // the file's directory
     FigureSettings figure;
     ExperimentSpec spec;
+    std::string text;    // the file's bytes, as read (load_experiment; else empty)
+    std::string sha256;  // of text, 64 hex digits
 
     std::string_view kind() const { return kind_name(spec); }
 };

@@ -10,6 +10,7 @@
 #include "plot/render.hpp"
 #include "report/figures/attitude_animation.hpp"
 #include "report/figures/builders.hpp"
+#include "report/provenance.hpp"
 #include "report/style_file.hpp"
 
 namespace quartic::report {
@@ -19,6 +20,7 @@ plot::PdfMetadata metadata(const std::string& title, const std::string& author) 
     plot::PdfMetadata meta;
     meta.title = title;
     meta.author = author;
+    meta.creator = fmt::format("quartic-report {}", program_version());
     return meta;
 }
 
@@ -131,7 +133,8 @@ std::string figure_json(const Rendered& r) {
                              {"kind", std::string(r.experiment.kind())},
                              {"title", r.experiment.figure.title},
                              {"data", r.built.data},
-                             {"metrics", std::move(metrics)}});
+                             {"metrics", std::move(metrics)},
+                             {"provenance", json_provenance(r.experiment)}});
     return dump(doc) + "\n";
 }
 
@@ -139,12 +142,22 @@ std::vector<OutputFile> render_outputs(const Rendered& r, Formats formats,
                                        const FrameDone& frame_done) {
     const Experiment& e = r.experiment;
     std::vector<OutputFile> files;
-    if (formats.png) files.push_back({e.name + ".png", plot::render_png_bytes(r.built.figure)});
-    if (formats.pdf)
-        files.push_back(
-            {e.name + ".pdf",
-             plot::render_pdf_bytes(r.built.figure, metadata(e.figure.title, e.figure.author))});
-    if (formats.svg) files.push_back({e.name + ".svg", plot::render_svg_bytes(r.built.figure)});
+    // Each file says how it was made (provenance.hpp).
+    if (formats.png) {
+        plot::PngOptions png;
+        png.text = png_provenance(e);
+        files.push_back({e.name + ".png", plot::render_png_bytes(r.built.figure, png)});
+    }
+    if (formats.pdf) {
+        plot::PdfMetadata meta = metadata(e.figure.title, e.figure.author);
+        meta.subject = provenance_line(e);
+        files.push_back({e.name + ".pdf", plot::render_pdf_bytes(r.built.figure, meta)});
+    }
+    if (formats.svg)
+        files.push_back({e.name + ".svg",
+                         plot::render_svg_bytes(
+                             r.built.figure, fmt::format("quartic-report {}; {}", program_version(),
+                                                         provenance_line(e)))});
     files.push_back({e.name + ".json", figure_json(r)});
     for (OutputFile& f : animation_outputs(r, frame_done))
         files.push_back(std::move(f));  // attitude

@@ -2,10 +2,7 @@
 
 #include <glib.h>
 
-#include <fstream>
-#include <iterator>
 #include <memory>
-#include <stdexcept>
 
 namespace quartic::report {
 
@@ -15,13 +12,6 @@ std::string sha256_hex(std::string_view bytes) {
                                     reinterpret_cast<const guchar*>(bytes.data()), bytes.size()),
         g_free);
     return hex ? std::string(hex.get()) : std::string();
-}
-
-std::string file_sha256(const std::filesystem::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (!in.good() && !in.eof()) throw std::runtime_error("cannot read " + file.string());
-    return sha256_hex(bytes);
 }
 
 }  // namespace quartic::report

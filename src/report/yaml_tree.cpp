@@ -302,7 +302,7 @@ YamlNode parse_yaml(std::string_view text, const std::string& file,
     return std::move(*builder.root());
 }
 
-YamlNode read_yaml_file(const std::filesystem::path& path, const YamlReadOptions& options) {
+std::string read_yaml_text(const std::filesystem::path& path, const YamlReadOptions& options) {
     namespace fs = std::filesystem;
     Diagnostics diag(path.string(), options.max_errors);
     std::error_code ec;
@@ -334,7 +334,11 @@ YamlNode read_yaml_file(const std::filesystem::path& path, const YamlReadOptions
         text.append(block.data(), static_cast<std::size_t>(in.gcount()));
     if (in.bad()) diag.error("expected a readable file, got an error reading it");
     diag.throw_if_any();
-    return parse_yaml(text, path.string(), options);
+    return text;
+}
+
+YamlNode read_yaml_file(const std::filesystem::path& path, const YamlReadOptions& options) {
+    return parse_yaml(read_yaml_text(path, options), path.string(), options);
 }
 
 }  // namespace quartic::report

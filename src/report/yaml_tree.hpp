@@ -70,7 +70,10 @@ struct YamlReadOptions {
 YamlNode parse_yaml(std::string_view text, const std::string& file,
                     const YamlReadOptions& options = {});
 
-// Checks the path (exists, regular file, size), reads it and parses it.
+// Checks the path (exists, regular file, size) and reads its bytes; throws InputError.
+std::string read_yaml_text(const std::filesystem::path& path, const YamlReadOptions& options = {});
+
+// read_yaml_text, then parse_yaml.
 YamlNode read_yaml_file(const std::filesystem::path& path, const YamlReadOptions& options = {});
 
 }  // namespace quartic::report

@@ -81,3 +81,19 @@ TEST_CASE("encode_png: every compression setting decodes to the same pixels", "[
     CHECK_THROWS_AS(encode_png(r, 0, bad), Error);
     CHECK_THROWS_AS(encode_png(Raster{}), Error);
 }
+
+TEST_CASE("PNG text chunks: written in order, read back whole, bad files refused", "[png]") {
+    Raster r(7, 5);
+    for (auto& p : r.pixels) p = argb32(10, 200, 30);
+    PngOptions options;
+    options.text = {{"Software", "quartic-report 0.0"},
+                    {"long text", std::string(5000, 'x') + "\nkind: wick\n\u2212"}};
+    const std::string png = encode_png(r, 150, options);
+    CHECK(read_png_text(png) == options.text);
+    CHECK(read_png_text(encode_png(r)).empty());
+    CHECK_THROWS_AS(read_png_text(png.substr(0, png.size() - 20)), Error);
+    CHECK_THROWS_AS(read_png_text("GIF89a"), Error);
+    std::string damaged = png;
+    damaged[damaged.size() / 2] ^= 0x55;  // a CRC no longer matches
+    CHECK_THROWS_AS(read_png_text(damaged), Error);
+}

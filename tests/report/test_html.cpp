@@ -46,8 +46,8 @@ TEST_CASE("html: the page of two figures, a failure first, text as typed, relati
     REQUIRE(strict.built.metrics.size() == 2);
     REQUIRE(!strict.built.metrics[0].passed());
     const std::vector<PageFigure> figures{
-        {&arch, {"arch.png", "arch.pdf", "arch.json"}, file_sha256(arch.experiment.file)},
-        {&strict, {"strict.png", "strict.json"}, file_sha256(strict.experiment.file)}};
+        {&arch, {"arch.png", "arch.pdf", "arch.json"}, arch.experiment.sha256},
+        {&strict, {"strict.png", "strict.json"}, strict.experiment.sha256}};
     const PageSettings settings{"9.9.9", dir / "out"};
     const std::string page = report_html(figures, dir.path() / "site" / "index.html", settings);
 

@@ -41,13 +41,13 @@ bool write_all(int fd, std::string_view bytes) {
 // The temporaries being written, where a signal handler can find them: fixed slots, each
 // a path buffer and an atomic state, so that the handler touches only lock-free atomics,
 // unlink() and _exit() (async-signal-safe).
+// The states lie side by side and the paths apart: a process that writes a few files
+// touches one page of states and a path page per temporary, not the whole megabyte
+// (interleaved, the 256 states dirtied a page each: 1 MB more resident at start).
 constexpr std::size_t slot_count = 256;
 constexpr std::size_t path_capacity = 4096;
-struct Slot {
-    std::atomic<int> used{0};
-    char path[path_capacity];
-};
-Slot slots[slot_count];
+std::atomic<int> slot_used[slot_count];
+char slot_path[slot_count][path_capacity];
 static_assert(std::atomic<int>::is_always_lock_free);
 
 // 0 idle, 1 a set is being renamed, 2 the process is ending on a signal.
@@ -55,8 +55,8 @@ std::atomic<int> phase{0};
 std::atomic<int> pending_signal{0};
 
 [[noreturn]] void remove_temporaries_and_exit(int sig) {
-    for (Slot& s : slots)
-        if (s.used.load() == 1) ::unlink(s.path);
+    for (std::size_t i = 0; i < slot_count; ++i)
+        if (slot_used[i].load() == 1) ::unlink(slot_path[i]);
     ::_exit(128 + sig);
 }
 
@@ -76,18 +76,18 @@ public:
         const std::filesystem::path dir = t.has_parent_path() ? t.parent_path() : ".";
         const std::string name =
             (dir / fmt::format(".{}.tmp-XXXXXX", t.filename().string())).string();
-        for (Slot& s : slots) {
+        for (std::size_t i = 0; i < slot_count; ++i) {
             int free = 0;
-            if (name.size() < path_capacity && s.used.compare_exchange_strong(free, 3)) {
-                std::memcpy(s.path, name.c_str(), name.size() + 1);
-                s.used.store(1);  // from here a handler removes whatever s.path names
-                slot_ = &s;
+            if (name.size() < path_capacity && slot_used[i].compare_exchange_strong(free, 3)) {
+                std::memcpy(slot_path[i], name.c_str(), name.size() + 1);
+                slot_used[i].store(1);  // from here a handler removes whatever it names
+                slot_ = i;
                 break;
             }
         }
-        if (slot_ != nullptr) {
-            fd_ = ::mkstemp(slot_->path);
-            path_ = slot_->path;
+        if (slot_ != no_slot) {
+            fd_ = ::mkstemp(slot_path[slot_]);
+            path_ = slot_path[slot_];
         } else {  // more temporaries than slots at once: written unregistered
             path_ = name;
             fd_ = ::mkstemp(path_.data());
@@ -126,11 +126,12 @@ public:
 
 private:
     void release() {
-        if (slot_ != nullptr) slot_->used.store(0);
-        slot_ = nullptr;
+        if (slot_ != no_slot) slot_used[slot_].store(0);
+        slot_ = no_slot;
     }
     std::string target_, path_;
-    Slot* slot_ = nullptr;
+    static constexpr std::size_t no_slot = slot_count;
+    std::size_t slot_ = no_slot;
     int fd_ = -1;
     bool committed_ = false;
 };

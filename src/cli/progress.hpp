@@ -31,10 +31,9 @@ public:
     // Stops redrawing and clears the line (also done by the destructor).
     void finish() noexcept;
 
-    // The text of the bar after `seconds` (tests check it without a terminal).
-    std::string line(double seconds) const;
-
 private:
+    // The text of the bar after `seconds`.
+    std::string line(double seconds) const;
     void tick();
 
     std::string command_;

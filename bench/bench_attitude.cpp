@@ -5,7 +5,8 @@
 //   BM_AttitudeClip      the 120-frame, one-period, 960 x 540 animation (each frame the
 //                        3D body and the ω(t) panel, drawn and encoded) as MP4 only and as
 //                        GIF only: targets 1.5 s and 3 s on the 2-core machine.
-// `cpu_s` is the process's CPU time per iteration over all threads (x264 runs two).
+// `cpu_s` and `cpu_ms` are the process's CPU time per iteration over all threads (llvmpipe
+// rasterizes on two, x264 encodes on two): less sensitive than the time to a busy machine.
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -45,7 +46,9 @@ void BM_AttitudeFrame3D(benchmark::State& state) {
         s, R, report::detail::tip_path(s, spec.trail, times), view, style);
     const render3d::RenderOptions options{800, 600, 4};
     benchmark::DoNotOptimize(render3d::render(scene, options).rgba.data());  // warm-up
+    const double cpu0 = process_cpu_seconds();
     for (auto _ : state) benchmark::DoNotOptimize(render3d::render(scene, options).rgba.data());
+    state.counters["cpu_ms"] = 1e3 * (process_cpu_seconds() - cpu0) / double(state.iterations());
 }
 
 void BM_AttitudeClip(benchmark::State& state, report::AnimationFormat format) {

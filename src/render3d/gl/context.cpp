@@ -84,7 +84,8 @@ Context::~Context() {
         ::OSMesaDestroyContext(context_);
         return;
     }
-    release_targets();
+    release_draw_target();
+    release_read_target();
     gl_.DeleteBuffers(1, &vertex_buffer_);
     gl_.DeleteBuffers(1, &index_buffer_);
     gl_.DeleteVertexArrays(1, &vertex_array_);
@@ -123,18 +124,50 @@ void Context::make_current() {
         throw std::runtime_error("OSMesaMakeCurrent failed");
 }
 
-void Context::release_targets() {
+void Context::release_draw_target() {
     if (draw_fbo_ == 0) return;
     gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
     gl_.DeleteFramebuffers(1, &draw_fbo_);
-    gl_.DeleteFramebuffers(1, &read_fbo_);
-    GLuint buffers[] = {draw_color_, draw_depth_, read_color_};
-    gl_.DeleteRenderbuffers(3, buffers);
-    draw_fbo_ = read_fbo_ = draw_color_ = draw_depth_ = read_color_ = 0;
-    width_ = height_ = samples_ = 0;
+    GLuint buffers[] = {draw_color_, draw_depth_};
+    gl_.DeleteRenderbuffers(2, buffers);
+    draw_fbo_ = draw_color_ = draw_depth_ = 0;
+    draw_width_ = draw_height_ = samples_ = 0;
 }
 
-void Context::bind_targets(int width, int height, int samples) {
+void Context::release_read_target() {
+    if (read_fbo_ == 0) return;
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
+    gl_.DeleteFramebuffers(1, &read_fbo_);
+    gl_.DeleteRenderbuffers(1, &read_color_);
+    read_fbo_ = read_color_ = 0;
+    width_ = height_ = 0;
+}
+
+namespace {
+
+// A framebuffer of renderbuffers of the given formats (GL_NONE: no depth), bound.
+GLuint make_framebuffer(const Functions& gl, GLuint color, GLuint depth) {
+    GLuint fbo = 0;
+    gl.GenFramebuffers(1, &fbo);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
+    if (depth != 0)
+        gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
+    return fbo;
+}
+
+void storage(const Functions& gl, GLuint buffer, GLsizei samples, GLenum format, int w, int h) {
+    gl.BindRenderbuffer(GL_RENDERBUFFER, buffer);
+    gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, format, w, h);
+}
+
+// The multisampled target's side for a region's side: rounded up to llvmpipe's 64-pixel
+// tiles, so that it is reallocated only when the region crosses a tile boundary.
+int tiled(int side) { return std::max(64, (side + 63) / 64 * 64); }
+
+}  // namespace
+
+void Context::bind_targets(int width, int height, int samples, const int32_t region[4]) {
     if (samples > 1 && samples > max_samples_)
         throw std::runtime_error(std::to_string(samples) +
                                  " samples requested, the driver "
@@ -144,54 +177,55 @@ void Context::bind_targets(int width, int height, int samples) {
         throw std::runtime_error("image size " + std::to_string(width) + "x" +
                                  std::to_string(height) + " exceeds the driver's limit " +
                                  std::to_string(max_size_));
-    if (draw_fbo_ == 0 || width != width_ || height != height_ || samples != samples_) {
-        release_targets();
-        GLsizei ms = samples > 1 ? samples : 0;
-        GLuint buffers[3];
-        gl_.GenRenderbuffers(3, buffers);
-        draw_color_ = buffers[0];
-        draw_depth_ = buffers[1];
-        read_color_ = buffers[2];
-        gl_.BindRenderbuffer(GL_RENDERBUFFER, draw_color_);
-        gl_.RenderbufferStorageMultisample(GL_RENDERBUFFER, ms, GL_RGBA8, width, height);
-        gl_.BindRenderbuffer(GL_RENDERBUFFER, draw_depth_);
-        gl_.RenderbufferStorageMultisample(GL_RENDERBUFFER, ms, GL_DEPTH_COMPONENT24, width,
-                                           height);
-        gl_.BindRenderbuffer(GL_RENDERBUFFER, read_color_);
-        gl_.RenderbufferStorageMultisample(GL_RENDERBUFFER, 0, GL_RGBA8, width, height);
-        gl_.GenFramebuffers(1, &draw_fbo_);
-        gl_.BindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
-        gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
-                                    draw_color_);
-        gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
-                                    draw_depth_);
-        GLenum draw_status = gl_.CheckFramebufferStatus(GL_FRAMEBUFFER);
-        gl_.GenFramebuffers(1, &read_fbo_);
-        gl_.BindFramebuffer(GL_FRAMEBUFFER, read_fbo_);
-        gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
-                                    read_color_);
-        GLenum read_status = gl_.CheckFramebufferStatus(GL_FRAMEBUFFER);
+    if (read_fbo_ == 0 || width != width_ || height != height_) {
+        release_read_target();
+        gl_.GenRenderbuffers(1, &read_color_);
+        storage(gl_, read_color_, 0, GL_RGBA8, width, height);
+        read_fbo_ = make_framebuffer(gl_, read_color_, 0);
         width_ = width;
         height_ = height;
+        if (gl_.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+            release_read_target();
+            throw std::runtime_error("incomplete framebuffer for " + std::to_string(width) +
+                                     "x" + std::to_string(height));
+        }
+    }
+    // Clearing a whole target is llvmpipe's fast path (a clear binned per tile); a
+    // scissored clear is drawn as a quad, sample by sample. So the multisampled target
+    // is only as large as the region, and is cleared whole.
+    const int w = std::min(tiled(region[2]), max_size_), h = std::min(tiled(region[3]), max_size_);
+    if (draw_fbo_ == 0 || samples != samples_ || w != draw_width_ || h != draw_height_) {
+        release_draw_target();
+        const GLsizei ms = samples > 1 ? samples : 0;
+        GLuint buffers[2];
+        gl_.GenRenderbuffers(2, buffers);
+        draw_color_ = buffers[0];
+        draw_depth_ = buffers[1];
+        storage(gl_, draw_color_, ms, GL_RGBA8, w, h);
+        storage(gl_, draw_depth_, ms, GL_DEPTH_COMPONENT24, w, h);
+        draw_fbo_ = make_framebuffer(gl_, draw_color_, draw_depth_);
+        draw_width_ = w;
+        draw_height_ = h;
         samples_ = samples;
-        if (draw_status != GL_FRAMEBUFFER_COMPLETE || read_status != GL_FRAMEBUFFER_COMPLETE) {
-            release_targets();
-            throw std::runtime_error("incomplete framebuffer for " + std::to_string(width) + "x" +
-                                     std::to_string(height) + " with " + std::to_string(samples) +
+        if (gl_.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+            release_draw_target();
+            throw std::runtime_error("incomplete framebuffer for " + std::to_string(w) + "x" +
+                                     std::to_string(h) + " with " + std::to_string(samples) +
                                      " samples");
         }
     }
     gl_.BindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
-    gl_.Viewport(0, 0, width, height);
+    // The image's pixel (x, y) lands on the target's (x - region x, y - region y).
+    gl_.Viewport(-region[0], -region[1], width, height);
 }
 
 void Context::resolve(const int32_t region[4]) {
     gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_);
     gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, read_fbo_);
     gl_.Clear(GL_COLOR_BUFFER_BIT);
-    int x0 = region[0], y0 = region[1], x1 = x0 + region[2], y1 = y0 + region[3];
-    if (x1 > x0 && y1 > y0)
-        gl_.BlitFramebuffer(x0, y0, x1, y1, x0, y0, x1, y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    const int x = region[0], y = region[1], w = region[2], h = region[3];
+    if (w > 0 && h > 0)
+        gl_.BlitFramebuffer(0, 0, w, h, x, y, x + w, y + h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, read_fbo_);
 }
 

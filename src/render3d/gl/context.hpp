@@ -26,11 +26,14 @@ public:
     const Program& program(int light_count);
     GLint max_samples() const { return max_samples_; }
 
-    // A samples-times multisampled colour (RGBA8) + depth (24-bit) target of the size,
-    // bound for drawing, and its single-sampled resolve target; reallocated on change.
-    void bind_targets(int width, int height, int samples);
-    // Clears the resolve target (to the current clear colour), blits the region
-    // {x, y, width, height} of the multisampled target into it and binds it for reading.
+    // Binds for drawing a samples-times multisampled colour (RGBA8) + depth (24-bit)
+    // target covering only region {x, y, width, height} of a width x height image, its
+    // viewport placed so that it draws that part of the image. Its size is rounded up
+    // (see bind_targets in context.cpp), so regions that change a little from frame to
+    // frame reuse it.
+    void bind_targets(int width, int height, int samples, const int32_t region[4]);
+    // Clears the width x height single-sampled target (to the current clear colour),
+    // resolves the multisampled region into its place there and binds it for reading.
     void resolve(const int32_t region[4]);
 
     // Makes the vertex and index buffers (bound to the vertex array) hold at least the
@@ -38,7 +41,8 @@ public:
     void reserve_buffers(std::size_t vertex_bytes, std::size_t index_bytes);
 
 private:
-    void release_targets();
+    void release_draw_target();
+    void release_read_target();
     void check_clear_reaches_buffer();
 
     OSMesaContext context_ = nullptr;
@@ -49,7 +53,8 @@ private:
     GLuint vertex_array_ = 0, vertex_buffer_ = 0, index_buffer_ = 0;
     std::size_t vertex_capacity_ = 0, index_capacity_ = 0;
     GLuint draw_fbo_ = 0, draw_color_ = 0, draw_depth_ = 0, read_fbo_ = 0, read_color_ = 0;
-    int width_ = 0, height_ = 0, samples_ = 0;
+    int draw_width_ = 0, draw_height_ = 0, samples_ = 0;  // the multisampled target
+    int width_ = 0, height_ = 0;                          // the single-sampled one
 };
 
 // This thread's context, created on first use. Throws std::runtime_error if that fails

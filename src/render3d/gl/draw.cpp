@@ -57,21 +57,20 @@ void set_draw_uniforms(const Functions& gl, const Program& p, const qr3d_draw& d
 
 void draw_frame(Context& ctx, const qr3d_frame& f, std::uint8_t* rgba) {
     const Functions& gl = ctx.gl();
-    ctx.bind_targets(f.width, f.height, f.samples);
+    ctx.bind_targets(f.width, f.height, f.samples, f.region);
     upload(ctx, f);
     const Program& program = ctx.program(f.light_count);
     set_frame_uniforms(gl, program, f);
 
     // Premultiplied throughout, so that blending and the multisample resolve average
     // colours correctly over a transparent background.
-    // Clearing and resolving the multisampled target dominate a simple frame: both are
-    // limited to the region the draws can reach.
+    // Clearing and resolving the multisampled target dominate a simple frame: the target
+    // covers only the region the draws can reach (Context::bind_targets).
     const float* bg = f.background;
     gl.ClearColor(bg[0] * bg[3], bg[1] * bg[3], bg[2] * bg[3], bg[3]);
     gl.ClearDepth(1.0);
     gl.DepthMask(GL_TRUE);
-    gl.Enable(GL_SCISSOR_TEST);
-    gl.Scissor(f.region[0], f.region[1], f.region[2], f.region[3]);
+    gl.Disable(GL_SCISSOR_TEST);
     gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     gl.Enable(GL_DEPTH_TEST);
     gl.DepthFunc(GL_LESS);
@@ -110,7 +109,6 @@ void draw_frame(Context& ctx, const qr3d_frame& f, std::uint8_t* rgba) {
         index_offset += std::size_t(d.index_count) * sizeof(std::uint32_t);
     }
 
-    gl.Disable(GL_SCISSOR_TEST);
     ctx.resolve(f.region);
     gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
     gl.ReadPixels(0, 0, f.width, f.height, GL_RGBA, GL_UNSIGNED_BYTE, rgba);

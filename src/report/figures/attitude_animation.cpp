@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <optional>
+#include <thread>
 #include <variant>
 
 #include <fmt/format.h>
@@ -13,6 +14,7 @@
 #include "plot/markup.hpp"
 #include "plot/gif.hpp"
 #include "plot/render.hpp"
+#include "report/ordered_pipeline.hpp"
 #include "video/mp4.hpp"
 #include "report/figures/attitude_view.hpp"
 
@@ -141,7 +143,8 @@ plot::Raster AttitudeAnimation::frame(int k) const { return plot::render_raster(
 
 namespace quartic::report {
 
-std::vector<OutputFile> animation_outputs(const Rendered& r, const FrameDone& frame_done) {
+std::vector<OutputFile> animation_outputs(const Rendered& r, const FrameDone& frame_done,
+                                          int workers) {
     const auto* spec = std::get_if<AttitudeSpec>(&r.experiment.spec);
     if (!spec || spec->animation.empty()) return {};
     const Experiment& e = r.experiment;
@@ -157,12 +160,18 @@ std::vector<OutputFile> animation_outputs(const Rendered& r, const FrameDone& fr
     std::optional<video::Mp4Encoder> m;
     if (gif) g.emplace(clip.width(), clip.height(), delay);
     if (mp4) m.emplace(clip.width(), clip.height(), clip.fps());
-    for (int k = 0; k < clip.frame_count(); ++k) {
-        const plot::Raster frame = clip.frame(k);
-        if (g) g->add(frame);
-        if (m) m->add(frame.pixels.data(), frame.stride());
-        if (frame_done) frame_done();
-    }
+    // Frames are drawn ahead on worker threads (each with its own GL context) while this
+    // one encodes them in order: drawing is most of a frame's time, and the 3D part alone
+    // leaves a core idle. A frame depends on k alone, so the bytes do not depend on the
+    // number of workers.
+    if (workers <= 0) workers = int(std::clamp(std::thread::hardware_concurrency(), 1u, 4u));
+    ordered_pipeline(
+        clip.frame_count(), workers, 2 * workers, [&](int k) { return clip.frame(k); },
+        [&](int, const plot::Raster& frame) {
+            if (g) g->add(frame);
+            if (m) m->add(frame.pixels.data(), frame.stride());
+            if (frame_done) frame_done();
+        });
     std::vector<OutputFile> files;
     for (AnimationFormat f : spec->animation)
         files.push_back({e.name + "." + std::string(to_string(f)),

@@ -386,6 +386,13 @@ animation_height: 96
     REQUIRE(again.size() == 2);
     CHECK(again[0].bytes == files[0].bytes);
     CHECK(again[1].bytes == files[1].bytes);
+    // frames drawn on one thread or on three, in whatever order they finish: the same bytes
+    for (int workers : {1, 3}) {
+        const auto on = animation_outputs(r, {}, workers);
+        REQUIRE(on.size() == 2);
+        CHECK(on[0].bytes == files[0].bytes);
+        CHECK(on[1].bytes == files[1].bytes);
+    }
     // the JSON lists them
     const auto& listed = items(member(member(r.built.data, "animation"), "files"));
     REQUIRE(listed.size() == 2);

@@ -1,0 +1,81 @@
+#pragma once
+// Making a sequence's items on worker threads while the calling thread uses them in order
+// (an animation's frames drawn ahead while the encoders take them one by one). What each
+// item is cannot depend on the threads: make(k) must depend on k alone, so the result
+// is the same with any number of workers.
+#include <algorithm>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
+#include <optional>
+#include <thread>
+#include <type_traits>
+#include <vector>
+
+namespace quartic::report {
+
+// Calls make(k) for k in [0, n) on `workers` threads, at most `window` items ahead of the
+// one in use, and use(k, item) in order of k on the calling thread. The first exception
+// (from make or use) stops the workers and is rethrown once they have ended.
+template <class Make, class Use>
+void ordered_pipeline(int n, int workers, int window, const Make& make, const Use& use) {
+    using Item = std::invoke_result_t<const Make&, int>;
+    struct Slot {
+        std::optional<Item> item;
+        std::exception_ptr failure;
+    };
+    std::vector<Slot> slots(static_cast<std::size_t>(window));
+    std::mutex m;
+    std::condition_variable changed;
+    int next = 0, used = 0;  // the next item to make, the items used
+    bool stop = false;
+
+    auto worker = [&] {
+        for (;;) {
+            int k;
+            {
+                std::unique_lock lock(m);
+                changed.wait(lock, [&] { return stop || next >= n || next < used + window; });
+                if (stop || next >= n) return;
+                k = next++;
+            }
+            Slot done;
+            try {
+                done.item.emplace(make(k));
+            } catch (...) {
+                done.failure = std::current_exception();
+            }
+            std::lock_guard lock(m);
+            slots[static_cast<std::size_t>(k % window)] = std::move(done);
+            changed.notify_all();
+        }
+    };
+    std::vector<std::thread> pool;
+    for (int w = 0; w < std::max(workers, 1) && w < n; ++w) pool.emplace_back(worker);
+
+    std::exception_ptr failure;
+    for (int k = 0; k < n && !failure; ++k) {
+        Slot slot;
+        {
+            std::unique_lock lock(m);
+            Slot& s = slots[static_cast<std::size_t>(k % window)];
+            changed.wait(lock, [&] { return s.item || s.failure; });
+            slot = std::move(s);
+            s = Slot{};
+        }
+        failure = slot.failure;
+        if (!failure) try {
+                use(k, *slot.item);
+            } catch (...) {
+                failure = std::current_exception();
+            }
+        std::lock_guard lock(m);
+        used = k + 1;
+        if (failure) stop = true;
+        changed.notify_all();
+    }
+    for (std::thread& t : pool) t.join();
+    if (failure) std::rethrow_exception(failure);
+}
+
+}  // namespace quartic::report

@@ -1,0 +1,80 @@
+#include "report/ordered_pipeline.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <atomic>
+#include <chrono>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+using quartic::report::ordered_pipeline;
+
+namespace {
+
+// Items that take longer the smaller k is (mod 5), so that later ones finish first.
+int slow_square(int k) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2 * (4 - k % 5)));
+    return k * k;
+}
+
+}  // namespace
+
+TEST_CASE("ordered_pipeline: every item used once, in order, whatever the workers",
+          "[report][pipeline]") {
+    for (int workers : {1, 2, 5}) {
+        INFO(workers << " workers");
+        std::vector<int> order, values;
+        ordered_pipeline(23, workers, 2 * workers, slow_square, [&](int k, int v) {
+            order.push_back(k);
+            values.push_back(v);
+        });
+        REQUIRE(order.size() == 23);
+        for (int k = 0; k < 23; ++k) {
+            CHECK(order[std::size_t(k)] == k);
+            CHECK(values[std::size_t(k)] == k * k);
+        }
+    }
+}
+
+TEST_CASE("ordered_pipeline: no item is made more than `window` ahead of the one in use",
+          "[report][pipeline]") {
+    std::atomic<int> in_use{0}, furthest_ahead{0};
+    auto make = [&](int k) {
+        for (int ahead = k - in_use.load(), seen = furthest_ahead.load();
+             ahead > seen && !furthest_ahead.compare_exchange_weak(seen, ahead);) {
+        }
+        return k;
+    };
+    ordered_pipeline(40, 3, 4, make, [&](int k, int) {
+        in_use = k;
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    });
+    CHECK(furthest_ahead.load() <= 4);
+    CHECK(furthest_ahead.load() >= 1);  // the workers did run ahead
+}
+
+TEST_CASE("ordered_pipeline: a failure in make or in use stops it and is rethrown",
+          "[report][pipeline]") {
+    std::vector<int> used;
+    auto make = [](int k) {
+        if (k == 7) throw std::runtime_error("frame 7 failed");
+        return k;
+    };
+    REQUIRE_THROWS_WITH(ordered_pipeline(30, 2, 4, make, [&](int k, int) { used.push_back(k); }),
+                        "frame 7 failed");
+    CHECK(used.size() == 7);  // 0..6, none after the failure
+
+    std::atomic<int> made{0};
+    auto count = [&](int k) {
+        ++made;
+        return k;
+    };
+    REQUIRE_THROWS_WITH(ordered_pipeline(1000, 2, 4, count,
+                                         [](int k, int) {
+                                             if (k == 3) throw std::invalid_argument("use 3");
+                                         }),
+                        "use 3");
+    CHECK(made.load() <= 3 + 1 + 4);  // the workers stopped within a window of it
+}

@@ -23,7 +23,8 @@ void unpremultiply(std::uint8_t* p, std::size_t pixel_count) {
     static const auto table = std::make_unique<const UnpremultiplyTable>();
     for (std::size_t i = 0; i < pixel_count; ++i, p += 4) {
         unsigned a = p[3];
-        if (a == 255) continue;
+        // Opaque pixels and the background's transparent black (most of a view) stay.
+        if (a == 255 || (a == 0 && (p[0] | p[1] | p[2]) == 0)) continue;
         const std::uint8_t* row = table->straight[a];
         p[0] = row[p[0]];
         p[1] = row[p[1]];

@@ -1,7 +1,6 @@
-# The quartic-report command: a thin CLI11 layer over the report and core layers.
+# The quartic-report command: a thin CLI11 layer over the command layer (src/api).
 add_executable(quartic-report
   main.cpp
-  arguments.cpp
   flags.cpp
   output.cpp
   progress.cpp
@@ -12,8 +11,8 @@ add_executable(quartic-report
 )
 set_target_properties(quartic-report PROPERTIES OUTPUT_NAME quartic-report)
 quartic_layer(quartic-report cli)
-target_link_libraries(quartic-report PRIVATE quartic::report CLI11::CLI11 fmt::fmt)
-# CLI11 is header-only and costs seconds of compile in each of its six includers.
+target_link_libraries(quartic-report PRIVATE quartic::api CLI11::CLI11 fmt::fmt)
+# CLI11 is header-only and costs seconds of compile in each of its includers.
 target_precompile_headers(quartic-report PRIVATE <CLI/CLI.hpp>)
 
 include(GNUInstallDirs)

@@ -1,10 +1,9 @@
 #pragma once
 // The subcommands of quartic-report. Each add_* registers its flags on the app and
 // returns the function that runs it once the command line is parsed; main() maps what
-// it throws to an exit status (docs/design.md §3: UsageError and core::DomainError -> 2,
-// ComparisonsFailed -> 3, anything else -> 1).
+// it throws to an exit status (docs/design.md §3: api::UsageError, api::InputProblems and
+// core::DomainError -> 2, api::ComparisonsFailed -> 3, anything else -> 1).
 #include <functional>
-#include <stdexcept>
 
 namespace CLI {
 class App;
@@ -15,20 +14,6 @@ namespace quartic::cli {
 struct Subcommand {
     CLI::App* app = nullptr;
     std::function<void()> run;
-};
-
-// Diagnostics of experiment files, one per line, each naming FILE:LINE:COL: printed as
-// they are, exit status 2.
-class InputProblems : public std::runtime_error {
-public:
-    using std::runtime_error::runtime_error;
-};
-
-// run wrote every file but some comparison failed its tolerance (each already named on
-// stderr): exit status 3.
-class ComparisonsFailed : public std::runtime_error {
-public:
-    using std::runtime_error::runtime_error;
 };
 
 Subcommand add_params(CLI::App& app);      // params.cpp

@@ -1,447 +1,67 @@
-// quartic-report run | check | new: YAML experiments in, figures and reports out
-// (docs/design.md §3). Every file is read and checked before anything is written, and every
-// output is rendered in memory before it is written, so bad input leaves no output.
-#include <algorithm>
-#include <atomic>
-#include <chrono>
-#include <filesystem>
+// quartic-report run | check | new | recipe: YAML experiments in, figures and reports out
+// (api::run, api::check; docs/design.md §3). This file registers the flags, prints the
+// progress and diagnostics the command layer reports, and draws the progress bar.
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <string>
-#include <thread>
+#include <string_view>
 #include <vector>
-
-#include <sys/stat.h>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include "cli/arguments.hpp"
+#include "api/commands.hpp"
 #include "cli/commands.hpp"
 #include "cli/flags.hpp"
 #include "cli/output.hpp"
 #include "cli/progress.hpp"
-#include "core/errors.hpp"
-#include "report/diagnostics.hpp"
-#include "report/html.hpp"
-#include "report/pipeline.hpp"
+#include "report/kinds/registry.hpp"
 #include "report/provenance.hpp"
-#include "report/style_file.hpp"
 
 namespace quartic::cli {
 namespace {
 
-namespace fs = std::filesystem;
-
 struct RunFlags {
-    std::vector<std::string> files;
-    Flag output, format, jobs, paper, html;
+    api::RunArgs args{.interrupt_cleanup = true};
     bool quiet = false;
-    bool no_fail = false;
 };
 
-// The experiments, all read and checked; every file's diagnostics are printed and
-// the command stops with status 2 when any file is bad.
-std::vector<report::Experiment> load_all(const std::vector<std::string>& files) {
-    std::vector<report::Experiment> out;
-    std::string problems;
-    for (const std::string& f : files) {
-        try {
-            out.push_back(report::load_experiment(f));
-        } catch (const report::InputError& e) {
-            problems += e.what();
-            if (!problems.ends_with('\n')) problems += '\n';
-        }
+// The command's side of a run or check: progress lines unless --quiet, every failed
+// comparison, and the progress bar on a terminal.
+class Printer : public api::Events {
+public:
+    Printer(std::string command, bool quiet) : command_(std::move(command)), quiet_(quiet) {}
+    void started(long figures, long frames) override {
+        bar_.emplace(command_, figures, frames, !quiet_ && stderr_is_terminal());
     }
-    if (!problems.empty()) throw InputProblems(problems);
-    return out;
-}
-
-unsigned read_jobs(const Flag& jobs) {
-    if (!jobs.given()) return std::max(1u, std::thread::hardware_concurrency());
-    const long long n = parse_integer(jobs.name, jobs.text);
-    if (n < 1 || n > 256)
-        throw UsageError(fmt::format("{}: expected a whole number from 1 to 256, got '{}'",
-                                     jobs.name, jobs.text));
-    return static_cast<unsigned>(n);
-}
-
-report::Formats read_formats(const Flag& format) {
-    if (!format.given()) return {};
-    try {
-        return report::parse_formats(format.text);
-    } catch (const std::invalid_argument& e) {
-        throw UsageError(fmt::format("{}: {}", format.name, e.what()));
+    void figure_done() noexcept override { bar_->figure_done(); }
+    void frame_done() noexcept override { bar_->frame_done(); }
+    void finished() noexcept override { bar_.reset(); }
+    void progress(std::string_view line) override {
+        if (!quiet_) print_line(line);
     }
-}
+    void failure(std::string_view line) override { print_line(line); }
 
-// --format's animation formats replace each experiment's own; naming one when no
-// experiment animates is a mistake worth a word.
-void apply_formats(std::vector<report::Experiment>& experiments, const report::Formats& formats,
-                   const Flag& flag) {
-    try {
-        for (auto& e : experiments) report::apply_formats(e, formats);
-    } catch (const std::invalid_argument& e) {
-        throw UsageError(fmt::format("{}: {}", flag.name, e.what()));
-    }
-    if (!formats.animation || formats.animation->empty()) return;
-    const bool any = std::any_of(experiments.begin(), experiments.end(), [](const auto& e) {
-        return report::animation_frame_count(e) > 0;
-    });
-    if (!any)
-        throw UsageError(
-            fmt::format("{}: expected an experiment that animates (kind attitude) for {}, got none",
-                        flag.name, to_string(formats.animation->front())));
-}
-
-// Runs job(i) for i in [0, n) on `threads` threads; rethrows the first failure.
-template <class Job>
-void parallel_for(std::size_t n, unsigned threads, const Job& job) {
-    std::atomic<std::size_t> next{0};
-    std::exception_ptr failure;
-    std::mutex failure_mutex;
-    auto worker = [&] {
-        for (std::size_t i; (i = next++) < n;) {
-            try {
-                job(i);
-            } catch (...) {
-                std::lock_guard lock(failure_mutex);
-                if (!failure) failure = std::current_exception();
-            }
-        }
-    };
-    std::vector<std::thread> pool;
-    for (unsigned t = 1; t < std::min<std::size_t>(threads, n); ++t) pool.emplace_back(worker);
-    worker();
-    for (auto& t : pool) t.join();
-    if (failure) std::rethrow_exception(failure);
-}
-
-void make_directory(const fs::path& dir, const std::string& flag) {
-    std::error_code ec;
-    fs::create_directories(dir, ec);
-    if (ec || !fs::is_directory(dir))
-        throw OutputError(fmt::format("{}: cannot create the directory '{}': {}", flag,
-                                      dir.string(),
-                                      ec ? ec.message() : "a file of that name exists"));
-}
-
-// The nearest part of `path` that exists must be a directory, or nothing could be written
-// below it: refused with the flag before anything is rendered.
-void refuse_file_in_the_way(const fs::path& path, const std::string& flag) {
-    std::error_code ec;
-    fs::path p = path;
-    while (!p.empty() && !fs::exists(p, ec)) p = p.parent_path();
-    if (!p.empty() && !fs::is_directory(p, ec))
-        throw UsageError(
-            fmt::format("{}: expected a directory at '{}', got a file", flag, p.string()));
-}
-
-std::string flag_name(const Flag& flag, const char* fallback) {
-    return flag.given() ? flag.name : fallback;
-}
-
-// A flag naming one output file (--paper, --html): a name, not a directory.
-void check_file_flag(const Flag& flag, const char* expected) {
-    if (!flag.given()) return;
-    const std::string& text = flag.text;
-    if (text.empty()) throw UsageError(fmt::format("{}: expected {}, got ''", flag.name, expected));
-    const fs::path file(text);
-    std::error_code ec;
-    if (text.ends_with('/') || !file.has_filename() || file.filename() == "." ||
-        file.filename() == ".." || fs::is_directory(file, ec))
-        throw UsageError(
-            fmt::format("{}: expected {}, got the directory '{}'", flag.name, expected, text));
-    refuse_file_in_the_way(file.parent_path(), flag.name);
-}
-
-// The flags that name files, checked before any experiment is read.
-void check_destinations(const RunFlags& f, const fs::path& dir) {
-    if (f.output.given() && f.output.text.empty())
-        throw UsageError(fmt::format("{}: expected a directory name, got ''", f.output.name));
-    refuse_file_in_the_way(dir, flag_name(f.output, "-o"));
-    check_file_flag(f.paper, "a PDF file name");
-    check_file_flag(f.html, "an HTML file name");
-}
-
-// The directory a file flag writes into.
-fs::path directory_of(const Flag& flag) {
-    const fs::path file(flag.text);
-    return file.has_parent_path() ? file.parent_path() : fs::path(".");
-}
-
-// Where a path leads: its canonical form and, when it exists, its device and inode (two
-// names of one file, through links, are one file).
-struct Identity {
-    fs::path canonical;
-    bool exists = false;
-    dev_t device = 0;
-    ino_t inode = 0;
-    mode_t mode = 0;
+private:
+    std::string command_;
+    bool quiet_;
+    std::optional<ProgressBar> bar_;
 };
 
-Identity identity(const fs::path& p) {
-    Identity id;
-    std::error_code ec;
-    id.canonical = fs::weakly_canonical(fs::absolute(p, ec), ec);
-    if (ec) id.canonical = fs::absolute(p).lexically_normal();
-    struct stat st {};
-    if (::stat(p.c_str(), &st) == 0) {
-        id.exists = true;
-        id.device = st.st_dev;
-        id.inode = st.st_ino;
-        id.mode = st.st_mode;
-    }
-    return id;
-}
-
-bool same_file(const Identity& a, const Identity& b) {
-    if (a.exists && b.exists) return a.device == b.device && a.inode == b.inode;
-    return a.canonical == b.canonical;
-}
-
-struct Planned {
-    fs::path path;
-    std::string flag;  // the flag that placed it: -o or --paper
-    std::string from;  // "the figure of FILE" or "the report"
-    Identity id;
-};
-
-// Refuses, before anything is rendered, an output that would replace an input (an
-// experiment or its style sheet), a special file or directory, or another output of the
-// same run: one line per clash, naming both, exit 2.
-void refuse_clashes(const RunFlags& f, const fs::path& dir, const report::Formats& formats,
-                    const std::vector<report::Experiment>& experiments) {
-    std::vector<Planned> outputs;
-    const std::string out_flag = flag_name(f.output, "-o");
-    for (std::size_t i = 0; i < experiments.size(); ++i) {
-        const auto& e = experiments[i];
-        for (const auto& n : report::output_names(e, formats))
-            outputs.push_back({dir / n, out_flag, fmt::format("the figure of {}", f.files[i]), {}});
-    }
-    if (f.paper.given())
-        outputs.push_back({fs::path(f.paper.text), f.paper.name, "the report", {}});
-    if (f.html.given())
-        outputs.push_back({fs::path(f.html.text), f.html.name, "the HTML page", {}});
-    for (auto& o : outputs) o.id = identity(o.path);
-
-    std::vector<std::pair<fs::path, Identity>> inputs;
-    for (const auto& e : experiments) {
-        inputs.emplace_back(e.file, identity(e.file));
-        if (e.figure.style) inputs.emplace_back(*e.figure.style, identity(*e.figure.style));
-    }
-
-    std::string problems;
-    auto refuse = [&](const Planned& o, const std::string& what) {
-        problems += fmt::format("quartic-report run: {}: {} ({}) {}\n", o.flag, o.path.string(),
-                                o.from, what);
-    };
-    for (std::size_t i = 0; i < outputs.size(); ++i) {
-        const Planned& o = outputs[i];
-        if (o.id.exists && S_ISDIR(o.id.mode)) {
-            refuse(o, "is a directory, not a file it may replace");
-            continue;
-        }
-        if (o.id.exists && !S_ISREG(o.id.mode)) {
-            refuse(o, "is a special file (a device, FIFO or socket), not a file it may replace");
-            continue;
-        }
-        bool clash = false;
-        for (const auto& [in, in_id] : inputs)
-            if (!clash && same_file(o.id, in_id)) {
-                refuse(o, fmt::format("would overwrite the input {}", in.string()));
-                clash = true;
-            }
-        for (std::size_t j = 0; j < i && !clash; ++j)
-            if (same_file(o.id, outputs[j].id)) {
-                refuse(o, fmt::format("would overwrite {} ({}), written by the same run",
-                                      outputs[j].path.string(), outputs[j].from));
-                clash = true;
-            }
-    }
-    if (!problems.empty()) throw InputProblems(problems);
-}
-
-// A core refusal while building a figure, said against its file (the readers already
-// refuse what they can with FILE:LINE:COL; what is left is the figure as a whole).
-std::string build_problem(const report::Experiment& e, const std::exception& err) {
-    return report::Diagnostic{
-        e.file.string(), report::Position{},
-        fmt::format("expected a figure the core can compute, got {}", err.what())}
-        .to_string();
-}
-
-// What building e's figure refuses, "" when it builds.
-std::string build_problems(const report::Experiment& e) {
-    try {
-        (void)report::build_experiment(e);
-    } catch (const report::InputError& err) {  // a bad style sheet
-        return err.what();
-    } catch (const core::DomainError& err) {
-        return build_problem(e, err);
-    }
-    return {};
-}
-
-// Builds and renders every figure, `jobs` at once, with a progress bar; the problems of
-// bad files, one line each, are thrown together as InputProblems.
-struct Built {
-    std::optional<report::Rendered> rendered;
-    std::vector<report::OutputFile> files;
-    double seconds = 0;
-};
-std::vector<Built> build_all(const std::vector<report::Experiment>& experiments, unsigned jobs,
-                             const report::Formats& formats, bool quiet) {
-    long frames = 0;
-    for (const auto& e : experiments) frames += report::animation_frame_count(e);
-    ProgressBar bar("run", long(experiments.size()), frames, !quiet && stderr_is_terminal());
-    std::vector<Built> results(experiments.size());
-    std::vector<std::string> problems(experiments.size());
-    parallel_for(experiments.size(), jobs, [&](std::size_t i) {
-        const auto start = std::chrono::steady_clock::now();
-        try {
-            results[i].rendered = report::build_experiment(experiments[i]);
-        } catch (const report::InputError& e) {  // a bad style sheet
-            problems[i] = e.what();
-            if (!problems[i].ends_with('\n')) problems[i] += '\n';
-            return;
-        } catch (const core::DomainError& e) {
-            problems[i] = build_problem(experiments[i], e) + "\n";
-            return;
-        }
-        results[i].files =
-            report::render_outputs(*results[i].rendered, formats, [&bar] { bar.frame_done(); });
-        bar.figure_done();
-        results[i].seconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    });
-    std::string all;
-    for (const auto& p : problems) all += p;
-    if (!all.empty()) throw InputProblems(all);
-    return results;
-}
-
-// Each comparison beyond its tolerance, one line each; their number.
-std::size_t report_failed_comparisons(const std::vector<Built>& results,
-                                      const std::vector<std::string>& files) {
-    std::size_t failed = 0;
-    for (std::size_t i = 0; i < results.size(); ++i)
-        for (const report::Metric& m : results[i].rendered->built.metrics)
-            if (!m.passed()) {
-                ++failed;
-                say("{}: {}: {:.3g} vs tolerance {:.3g}", files[i], m.name, m.value, m.tolerance);
-            }
-    return failed;
-}
-
-// The HTML page of the run (report/html.hpp), written atomically.
-void write_page(const RunFlags& f, const fs::path& dir, const std::vector<Built>& results,
-                const std::vector<report::Rendered>& rendered) {
-    std::vector<report::PageFigure> figures;
-    for (std::size_t i = 0; i < results.size(); ++i) {
-        report::PageFigure page{&rendered[i], {}, {}};
-        for (const auto& file : results[i].files) page.files.push_back(file.name);
-        page.experiment_sha256 = rendered[i].experiment.sha256;
-        figures.push_back(std::move(page));
-    }
-    const std::string html =
-        report::report_html(figures, f.html.text, {std::string(report::program_version()), dir});
-    report::write_files({{fs::path(f.html.text).filename().string(), html}}, directory_of(f.html));
-}
-
-void run_experiments(const RunFlags& f) {
-    const fs::path dir = f.output.given() ? fs::path(f.output.text) : fs::path(".");
-    const report::Formats formats = read_formats(f.format);
-    const unsigned jobs = read_jobs(f.jobs);
-    check_destinations(f, dir);
-    std::vector<report::Experiment> experiments = load_all(f.files);
-    apply_formats(experiments, formats, f.format);
-    refuse_clashes(f, dir, formats, experiments);
-    report::install_interrupt_cleanup();  // before the threads start
-    std::vector<Built> results = build_all(experiments, jobs, formats, f.quiet);
-
-    // The directories are locked while written: a concurrent run into one of them waits,
-    // and the temporaries a killed run left there are removed.
-    make_directory(dir, flag_name(f.output, "-o"));
-    std::vector<fs::path> dirs{dir};
-    for (const Flag* file : {&f.paper, &f.html}) {
-        if (!file->given()) continue;
-        const fs::path d = directory_of(*file);
-        make_directory(d, file->name);
-        if (std::none_of(dirs.begin(), dirs.end(),
-                         [&](const fs::path& o) { return same_file(identity(d), identity(o)); }))
-            dirs.push_back(d);
-    }
-    std::sort(dirs.begin(), dirs.end(), [](const fs::path& a, const fs::path& b) {
-        return identity(a).canonical < identity(b).canonical;
-    });
-    const report::OutputDirectories locked(dirs);
-
-    std::vector<report::Rendered> rendered;
-    for (std::size_t i = 0; i < results.size(); ++i) {
-        report::write_files(results[i].files, dir);
-        if (!f.quiet) {
-            std::string names;
-            for (const auto& file : results[i].files)
-                names += (names.empty() ? "" : ", ") + file.name;
-            say("rendered {} -> {}/{{{}}} in {:.2f} s", f.files[i], dir.string(), names,
-                results[i].seconds);
-        }
-    }
-    const std::size_t failed = report_failed_comparisons(results, f.files);
-    for (auto& r : results) rendered.push_back(std::move(*r.rendered));
-    if (f.paper.given()) {
-        const fs::path paper(f.paper.text);
-        report::write_report_pdf(rendered, paper);
-        if (!f.quiet) say("assembled {} ({} figures)", paper.string(), rendered.size());
-    }
-    if (f.html.given()) {
-        write_page(f, dir, results, rendered);
-        if (!f.quiet) say("wrote {} ({} figures)", f.html.text, rendered.size());
-    }
-    if (failed > 0 && !f.no_fail)
-        throw ComparisonsFailed(fmt::format(
-            "{} comparison{} beyond {} tolerance (every file was written; --no-fail exits 0)",
-            failed, failed == 1 ? "" : "s", failed == 1 ? "its" : "their"));
-}
-
-// Every file is read and its figure built (the physics `run` would refuse is refused
-// here), nothing rendered or written: "FILE: ok (KIND)" for a good file, its diagnostics
-// for a bad one, in the order given.
+// "FILE: ok (KIND)" for a good file, its diagnostics for a bad one, in the order given.
 void check_experiments(const std::vector<std::string>& files, bool quiet) {
-    std::vector<std::optional<report::Experiment>> loaded(files.size());
-    std::vector<std::string> problems(files.size());
-    for (std::size_t i = 0; i < files.size(); ++i) {
-        try {
-            loaded[i] = report::load_experiment(files[i]);
-        } catch (const report::InputError& e) {
-            problems[i] = e.what();
-        }
-    }
-    ProgressBar bar("check", long(files.size()), 0, !quiet && stderr_is_terminal());
-    parallel_for(files.size(), std::max(1u, std::thread::hardware_concurrency()),
-                 [&](std::size_t i) {
-                     if (loaded[i]) problems[i] = build_problems(*loaded[i]);
-                     bar.figure_done();
-                 });
-    bar.finish();
+    Printer printer("check", quiet);
     bool bad = false;
-    for (std::size_t i = 0; i < files.size(); ++i) {
-        if (problems[i].empty()) {
-            if (!quiet) say("{}: ok ({})", loaded[i]->file.string(), loaded[i]->kind());
+    for (const api::Checked& c : api::check(files, printer)) {
+        if (c.problems.empty()) {
+            if (!quiet) say("{}: ok ({})", c.file, c.kind);
             continue;
         }
         bad = true;
-        std::string_view text = problems[i];
-        while (!text.empty()) {
-            const std::size_t end = std::min(text.find('\n'), text.size());
-            print_line(text.substr(0, end));
-            text.remove_prefix(std::min(end + 1, text.size()));
-        }
+        print_lines(c.problems);
     }
-    if (bad) throw InputProblems("");
+    if (bad) throw api::InputProblems("");
 }
 
 }  // namespace
@@ -450,32 +70,35 @@ Subcommand add_run(CLI::App& app) {
     auto flags = std::make_shared<RunFlags>();
     CLI::App* sub =
         app.add_subcommand("run", "Render experiment files to NAME.png, NAME.pdf and NAME.json");
-    sub->add_option("files", flags->files, "experiment files (YAML)")
+    sub->add_option("files", flags->args.files, "experiment files (YAML)")
         ->required()
         ->type_name("FILE.yaml...");
-    add_value_flag(*sub, flags->output, "-o", "DIR",
+    add_value_flag(*sub, flags->args.output, "DIR",
                    "write into DIR (default: the current directory)");
-    add_value_flag(*sub, flags->format, "--format", "png,pdf,gif,mp4",
+    add_value_flag(*sub, flags->args.format, "png,pdf,gif,mp4",
                    "the files to write, replacing the default: png,pdf and the animations "
                    "each experiment asks for (gif, mp4: kind attitude)");
-    add_value_flag(*sub, flags->jobs, "--jobs", "N",
+    add_value_flag(*sub, flags->args.jobs, "N",
                    "render N files at once (default: the number of cores)");
     add_value_flag(
-        *sub, flags->paper, "--paper", "FILE.pdf",
+        *sub, flags->args.paper, "FILE.pdf",
         "also assemble every figure into one report: a validation table, then a page per figure");
-    add_value_flag(*sub, flags->html, "--html", "FILE.html",
+    add_value_flag(*sub, flags->args.html, "FILE.html",
                    "also write one HTML page of the run: the validation table, then every "
                    "figure with its files (links relative to the page)");
     sub->add_flag("--quiet", flags->quiet,
                   "no progress lines, no progress bar (drawn only when stderr is a terminal)");
-    sub->add_flag("--no-fail", flags->no_fail,
+    sub->add_flag("--no-fail", flags->args.no_fail,
                   "exit 0 when a comparison fails its tolerance (still named on stderr)");
     sub->footer(
         "Every file is checked before anything is written; bad input writes nothing (exit 2). "
         "No input, special file or other output of the run is overwritten (exit 2). A "
         "comparison beyond its tolerance is named on stderr and gives exit 3 once every file "
         "is written. SIGINT/SIGTERM remove the temporaries (exit 130/143).");
-    return {sub, [flags] { run_experiments(*flags); }};
+    return {sub, [flags] {
+                Printer printer("run", flags->quiet);
+                (void)api::run(flags->args, printer);
+            }};
 }
 
 Subcommand add_check(CLI::App& app) {
@@ -496,13 +119,13 @@ Subcommand add_new(CLI::App& app) {
     sub->add_option("kind", *kind, "the figure kind")->required()->type_name("KIND");
     const std::string kinds = fmt::format("{}", fmt::join(report::kind_names(), ", "));
     sub->footer("Kinds: " + kinds + ".");
-    return {
-        sub, [kind, kinds] {
-            const auto text = report::starter_text(*kind);
-            if (!text)
-                throw UsageError(fmt::format("KIND: expected one of {}, got '{}'", kinds, *kind));
-            write_stdout(*text);
-        }};
+    return {sub, [kind, kinds] {
+                const auto text = report::starter_text(*kind);
+                if (!text)
+                    throw api::UsageError(
+                        fmt::format("KIND: expected one of {}, got '{}'", kinds, *kind));
+                write_stdout(*text);
+            }};
 }
 
 Subcommand add_recipe(CLI::App& app) {
@@ -520,7 +143,7 @@ Subcommand add_recipe(CLI::App& app) {
                 try {
                     text = report::recipe_of(*file);
                 } catch (const std::invalid_argument& e) {
-                    throw UsageError(fmt::format("{}: {}", *file, e.what()));
+                    throw api::UsageError(fmt::format("{}: {}", *file, e.what()));
                 }
                 write_stdout(text);
             }};

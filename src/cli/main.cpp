@@ -12,7 +12,8 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
-#include "cli/arguments.hpp"
+#include "api/arguments.hpp"
+#include "api/commands.hpp"
 #include "cli/commands.hpp"
 #include "cli/flags.hpp"
 #include "cli/output.hpp"
@@ -21,6 +22,7 @@
 
 namespace {
 
+namespace api = quartic::api;
 namespace cli = quartic::cli;
 
 constexpr int exit_bad_input = 2;
@@ -36,7 +38,7 @@ void check_values_present(const std::vector<std::string>& args,
         const bool takes_value =
             std::find(value_flags.begin(), value_flags.end(), args[i]) != value_flags.end();
         if (takes_value && args[i + 1].starts_with("--"))
-            throw cli::UsageError(
+            throw api::UsageError(
                 fmt::format("{}: expected a value, got the flag '{}'", args[i], args[i + 1]));
     }
 }
@@ -76,21 +78,16 @@ int run(const cli::Subcommand& sub, const std::string& where) {
     try {
         sub.run();
         return 0;
-    } catch (const cli::UsageError& e) {
+    } catch (const api::UsageError& e) {
         return fail(where, e.what(), exit_bad_input);
-    } catch (const cli::InputProblems& e) {
-        std::string_view lines = e.what();
-        while (!lines.empty()) {
-            const std::size_t end = std::min(lines.find('\n'), lines.size());
-            cli::print_line(lines.substr(0, end));
-            lines.remove_prefix(std::min(end + 1, lines.size()));
-        }
+    } catch (const api::InputProblems& e) {
+        cli::print_lines(e.what());
         return exit_bad_input;
-    } catch (const cli::ComparisonsFailed& e) {
+    } catch (const api::ComparisonsFailed& e) {
         return fail(where, e.what(), exit_comparison_failed);
     } catch (const quartic::core::DomainError& e) {
         return fail(where, e.what(), exit_bad_input);
-    } catch (const cli::OutputError& e) {
+    } catch (const api::OutputError& e) {
         return fail(where, e.what(), exit_failure);
     } catch (const std::exception& e) {
         return fail(where, fmt::format("internal error: {}", e.what()), exit_failure);
@@ -127,7 +124,7 @@ int run_main(int argc, char** argv) {
     std::vector<std::string> args(argv + 1, argv + argc);
     try {
         check_values_present(args, value_flags);
-    } catch (const cli::UsageError& e) {
+    } catch (const api::UsageError& e) {
         return fail(app.get_name(), e.what(), exit_bad_input);
     }
     std::reverse(args.begin(), args.end());  // CLI11 takes the arguments last first

@@ -4,6 +4,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <cmath>
@@ -45,7 +46,7 @@ void write_stdout(std::string_view text) {
     const std::size_t written = std::fwrite(text.data(), 1, text.size(), stdout);
     if (written != text.size() || std::fflush(stdout) != 0) {
         note_output_failure();
-        throw OutputError("cannot write to standard output");
+        throw api::OutputError("cannot write to standard output");
     }
 }
 
@@ -59,6 +60,14 @@ void print_line(std::string_view line) noexcept {
         if (!write_fd(STDERR_FILENO, text)) note_output_failure();
     } catch (...) {
         note_output_failure();
+    }
+}
+
+void print_lines(std::string_view text) noexcept {
+    while (!text.empty()) {
+        const std::size_t end = std::min(text.find('\n'), text.size());
+        print_line(text.substr(0, end));
+        text.remove_prefix(std::min(end + 1, text.size()));
     }
 }
 
@@ -86,17 +95,6 @@ void guard_standard_streams() noexcept {
         }
     }
     ::signal(SIGPIPE, SIG_IGN);
-}
-
-void require_finite(std::span<const double> row, std::string_view header) {
-    for (std::size_t i = 0; i < row.size(); ++i) {
-        if (std::isfinite(row[i])) continue;
-        std::string_view column = header;
-        for (std::size_t c = 0; c < i; ++c) column.remove_prefix(column.find(',') + 1);
-        column = column.substr(0, column.find(','));
-        throw std::runtime_error(
-            fmt::format("{} is {} at t = {}", column, row[i], row.empty() ? 0.0 : row[0]));
-    }
 }
 
 void append_csv_row(std::string& out, std::span<const double> values) {

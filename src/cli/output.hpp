@@ -5,26 +5,25 @@
 // throws from a diagnostic and never aborts: it is remembered, and main() turns it into
 // exit status 1.
 #include <span>
-#include <stdexcept>
 #include <string>
 #include <string_view>
 
 #include <fmt/format.h>
 
+#include "api/arguments.hpp"
+
 namespace quartic::cli {
 
-// stdout could not be written: exit status 1.
-class OutputError : public std::runtime_error {
-public:
-    using std::runtime_error::runtime_error;
-};
-
-// Writes and flushes; throws OutputError when that fails (and remembers it).
+// Writes and flushes; throws api::OutputError (exit status 1) when that fails, and
+// remembers it.
 void write_stdout(std::string_view text);
 
 // One line on stderr ('\n' added), written whole under a lock so that lines of several
 // threads never interleave. Never throws; a failure is remembered.
 void print_line(std::string_view line) noexcept;
+
+// Each line of `text` ('\n'-separated) as print_line.
+void print_lines(std::string_view text) noexcept;
 
 template <class... Args>
 void say(fmt::format_string<Args...> format, Args&&... args) noexcept {
@@ -50,13 +49,9 @@ void note_output_failure() noexcept;
 // closed pipe is a failed write too. Call first in main().
 void guard_standard_streams() noexcept;
 
-// A computed row must be finite: a NaN or infinity there is an internal failure
-// (std::runtime_error naming the column of `header` and the time), never data.
-void require_finite(std::span<const double> row, std::string_view header);
-
 // One CSV line: the values with 17 significant digits (as the JSON numbers), then '\n';
 // a NaN is an empty cell (a reference column that has ended, docs/design.md §3): check
-// every other cell with require_finite first.
+// every other cell with api::detail::require_finite first.
 void append_csv_row(std::string& out, std::span<const double> values);
 
 }  // namespace quartic::cli

@@ -1,4 +1,4 @@
-#include "cli/arguments.hpp"
+#include "api/arguments.hpp"
 
 #include <cctype>
 #include <charconv>
@@ -7,7 +7,7 @@
 
 #include <fmt/format.h>
 
-namespace quartic::cli {
+namespace quartic::api {
 
 namespace {
 
@@ -54,6 +54,14 @@ std::vector<double> parse_list(std::string_view flag, std::string_view text) {
     return values;
 }
 
+double parse_finite(const Arg& arg) { return parse_finite(arg.name, arg.text.value_or("")); }
+
+void check_list(std::string_view flag, const std::vector<double>& values) {
+    if (values.empty()) (void)parse_list(flag, "");  // refused as the empty text is
+    for (const double x : values)
+        if (!std::isfinite(x)) refuse(flag, "a finite number", fmt::format("{}", x));
+}
+
 long long parse_integer(std::string_view flag, std::string_view text) {
     const std::string_view digits = drop_plus(text);
     long long n = 0;
@@ -62,16 +70,17 @@ long long parse_integer(std::string_view flag, std::string_view text) {
     return n;
 }
 
-int parse_sign(std::string_view flag, std::string_view text) {
+int parse_sign(const Arg& arg) {
     constexpr std::string_view expected = "-1, 0 or 1";
+    const std::string_view text = arg.text.value_or("");
     double x = 0;
     try {
-        x = parse_finite(flag, text);
+        x = parse_finite(arg.name, text);
     } catch (const UsageError&) {
-        refuse(flag, expected, text);
+        refuse(arg.name, expected, text);
     }
-    if (x != -1 && x != 0 && x != 1) refuse(flag, expected, text);
+    if (x != -1 && x != 0 && x != 1) refuse(arg.name, expected, text);
     return static_cast<int>(x);
 }
 
-}  // namespace quartic::cli
+}  // namespace quartic::api

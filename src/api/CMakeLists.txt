@@ -1,0 +1,14 @@
+# The command layer (docs/design.md §3, "The command layer"): each command's argument
+# checks, computation and result, shared by the command line and the Python module.
+add_library(quartic_api STATIC
+  arguments.cpp
+  equation.cpp
+  params.cpp
+  solve.cpp
+  spacecraft.cpp
+  run.cpp
+  detail/require_finite.cpp
+)
+add_library(quartic::api ALIAS quartic_api)
+quartic_layer(quartic_api api)
+target_link_libraries(quartic_api PUBLIC quartic::report fmt::fmt)

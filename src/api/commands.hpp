@@ -1,0 +1,125 @@
+#pragma once
+// The commands of quartic-report as functions (docs/design.md §3, "The command layer"):
+// each checks its arguments, computes, and returns the result the command prints, or
+// throws UsageError / InputProblems with the message the command prints. The command
+// line (src/cli) parses flags into these arguments and prints the results; the Python
+// module (python/) fills them from keyword arguments and returns the results as dicts
+// and numpy arrays. Nothing here writes to stdout or stderr.
+//
+//   ParamsArgs a;
+//   a.equation.sigma.text = "1"; a.equation.gamma.text = "-1"; a.equation.epsilon.text = "-0.25";
+//   const report::Json doc = params(a);  // the object `quartic-report params` prints
+#include <cstddef>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "api/arguments.hpp"
+#include "api/equation.hpp"
+#include "core/rigid_body.hpp"
+#include "report/json.hpp"
+
+namespace quartic::api {
+
+// --- params ---
+
+struct ParamsArgs {
+    EquationArgs equation;
+    Arg tol{"--tol"};  // harmonics down to this size relative to the largest, in (0, 1)
+};
+report::Json params(const ParamsArgs& a);
+
+// --- solve ---
+
+struct SolveArgs {
+    EquationArgs equation{.with_state = true};
+    TimeArgs times;
+};
+
+// The series and the RK4 reference at the requested times. The reference is kept to the
+// exact motion's region |x| <= (1 + core::rk4_region_margin) extent: from the first time
+// it leaves (per direction of time, left_forward / left_backward, NaN when it stays) its
+// q_rk4 is NaN (docs/design.md §3).
+struct Solution {
+    std::vector<double> t, q_spectral, q_rk4;
+    double dt = 0, energy_drift = 0;
+    double extent = 0;
+    double left_forward = 0, left_backward = 0;
+};
+Solution solve(const SolveArgs& a);
+
+// --- spacecraft ---
+
+struct SpacecraftArgs {
+    Arg inertia{"--inertia"}, omega{"--omega"};
+    TimeArgs times;
+};
+
+// ω(t) from the series beside an RK4 integration of Euler's equations, in the user's
+// order of the axes.
+struct BodyRates {
+    std::vector<double> t;
+    std::vector<core::Vec3> spectral, rk4;
+    double dt = 0, energy_drift = 0, momentum_drift = 0;  // relative
+};
+// Without times the object `quartic-report spacecraft` prints, with them the rates.
+std::variant<report::Json, BodyRates> spacecraft(const SpacecraftArgs& a);
+
+// --- run and check ---
+
+// What a run or check reports as it goes. The command prints the lines and draws its
+// progress bar from the counts; every member has a default that does nothing.
+class Events {
+public:
+    virtual ~Events() = default;
+    // Building starts: `figures` in all, `frames` animation frames among them.
+    virtual void started(long figures, long frames) { (void)figures, (void)frames; }
+    virtual void figure_done() noexcept {}
+    virtual void frame_done() noexcept {}
+    virtual void finished() noexcept {}  // every figure built (and rendered)
+    // A line of progress ("rendered FILE -> ..."), which --quiet silences.
+    virtual void progress(std::string_view line) { (void)line; }
+    // A comparison beyond its tolerance, `FILE: CASE: VALUE vs tolerance TOL`.
+    virtual void failure(std::string_view line) { (void)line; }
+};
+
+struct RunArgs {
+    std::vector<std::string> files;
+    Arg output{"-o"}, format{"--format"}, jobs{"--jobs"}, paper{"--paper"}, html{"--html"};
+    bool no_fail = false;
+    // The command's SIGINT/SIGTERM/SIGHUP handler that removes the temporaries and exits
+    // (report::install_interrupt_cleanup); never inside Python, whose handlers stay.
+    bool interrupt_cleanup = false;
+};
+
+struct RunResult {
+    std::vector<std::filesystem::path> written;  // every file, in the order written
+    std::vector<std::string> failures;           // as given to Events::failure
+};
+
+// Some comparison failed its tolerance after every file was written (each given to
+// Events::failure): exit status 3, quartic.ComparisonsFailed in Python. Unless no_fail.
+class ComparisonsFailed : public std::runtime_error {
+public:
+    ComparisonsFailed(const std::string& message, RunResult result)
+        : std::runtime_error(message), result(std::move(result)) {}
+    RunResult result;
+};
+
+// `quartic-report run`: checks every argument and file, builds and renders every figure,
+// then writes them (docs/design.md §3, `run`).
+RunResult run(const RunArgs& a, Events& events);
+
+// `quartic-report check`: each file loaded and its figure built, nothing written; per
+// file, its kind when good, else its diagnostics (one per line).
+struct Checked {
+    std::string file;
+    std::string kind;      // when good
+    std::string problems;  // "" when good
+};
+std::vector<Checked> check(const std::vector<std::string>& files, Events& events);
+
+}  // namespace quartic::api

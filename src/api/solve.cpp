@@ -1,0 +1,107 @@
+// solve: the spectral solution next to an RK4 reference at the requested times
+// (docs/design.md §3).
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <optional>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "api/commands.hpp"
+#include "api/detail/require_finite.hpp"
+#include "core/errors.hpp"
+#include "core/motion.hpp"
+#include "core/rk4.hpp"
+
+namespace quartic::api {
+
+namespace {
+
+// Outside the two barriers of a (-1,+1) potential (c4 < 0 < c2, U largest at
+// x² = -c2/(2 c4)) every motion runs away, whatever its energy.
+bool outside_barriers(const core::Quartic& u, double x0) {
+    return u.c4 < 0 && u.c2 > 0 && x0 * x0 > -u.c2 / (2 * u.c4);
+}
+
+// solve integrates bound motions only; say so, naming the flag that set the motion. A
+// state at rest at x0 = 0 is the equilibrium x(t) = 0 in every archetype (U'(0) = 0),
+// also on top of a runaway's hill (docs/design.md §3).
+void refuse_unbound(const Equation& eq) {
+    const auto [x0, v0] = eq.state.value_or(std::array<double, 2>{0, 0});
+    if (eq.state && x0 == 0 && v0 == 0) return;
+    const double E = eq.energy ? *eq.energy : core::energy(eq.u, x0, v0);
+    const bool unbound = core::classify(eq.u, E).regime == core::Regime::unbound ||
+                         (eq.state && outside_barriers(eq.u, x0));
+    if (!unbound) return;
+    const std::string& flag = eq.state ? eq.state_flag : eq.energy_flag;
+    throw UsageError(
+        fmt::format("{}: the motion at energy {} is unbound (it runs away to "
+                    "infinity); solve needs a bound motion",
+                    flag, E));
+}
+
+// The paper's canonical initial condition (Section 3, Appendix B): class 1 (sqrt A1, 0),
+// class 2 (0, sqrt(2E)), the harmonic archetype (sqrt(E/c2), 0) (eq:simple_harmonic_sols).
+std::array<double, 2> canonical_state(const core::SpectralParams& p) {
+    switch (p.kind.spectral_class) {
+    case 1: return {std::sqrt(std::max(p.A1, 0.0)), 0};
+    case 2: return {0, std::sqrt(2 * std::max(p.energy, 0.0))};
+    default: return {p.quartic.c2 > 0 ? std::sqrt(std::max(p.energy / p.quartic.c2, 0.0)) : 0, 0};
+    }
+}
+
+// The series and the RK4 reference at the times, the reference kept to the exact
+// motion's region (core::rk4_quartic_within).
+Solution solve_motion(const TimeArgs& f, const Equation& eq, const std::vector<double>& times,
+                      std::optional<double> step) {
+    const core::Motion motion = eq.state
+                                    ? core::Motion::from_state(eq.u, (*eq.state)[0], (*eq.state)[1])
+                                    : core::Motion::canonical(eq.u, *eq.energy);
+    refuse_overflow(eq, motion.params());
+    const auto [x0, v0] = eq.state.value_or(canonical_state(motion.params()));
+    const double dt = step ? *step : core::default_rk4_step(eq.u, x0, v0);
+    check_step_count(f, times, dt);
+    const double extent = motion.extent();
+    core::Trajectory1D rk4 = core::rk4_quartic_within(eq.u, x0, v0, times, dt, extent);
+
+    Solution s{times,
+               std::vector<double>(times.size()),
+               std::move(rk4.x),
+               rk4.dt,
+               rk4.energy_drift,
+               extent,
+               rk4.left_forward,
+               rk4.left_backward};
+    for (std::size_t i = 0; i < times.size(); ++i) {
+        s.q_spectral[i] = motion.position(times[i]);
+        detail::require_finite(std::array{times[i], s.q_spectral[i]}, "t,q_spectral");
+        // NaN only past where the reference left (an empty cell); else a number.
+        const bool ended = times[i] >= 0
+                               ? !std::isnan(s.left_forward) && times[i] >= s.left_forward
+                               : !std::isnan(s.left_backward) && times[i] <= s.left_backward;
+        if (!ended)
+            detail::require_finite(std::array{times[i], s.q_spectral[i], s.q_rk4[i]},
+                                   "t,q_spectral,q_rk4");
+    }
+    return s;
+}
+
+}  // namespace
+
+Solution solve(const SolveArgs& a) {
+    const Equation eq = read_equation(a.equation);
+    const auto times = read_times(a.times);
+    if (!times) throw UsageError("--t: required: give --t T1,T2,... or --t-end T --samples N");
+    const std::optional<double> step = read_dt(a.times);
+    try {
+        refuse_unbound(eq);
+        return solve_motion(a.times, eq, *times, step);
+    } catch (const core::DomainError& e) {
+        // What the core refuses about the motion is reported against the flag that set it.
+        throw UsageError(
+            fmt::format("{}: {}", eq.state ? eq.state_flag : eq.energy_flag, e.what()));
+    }
+}
+
+}  // namespace quartic::api

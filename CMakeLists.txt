@@ -19,7 +19,7 @@ endif()
 # quartic_layer(TARGET LAYER): TARGET's headers are included as "LAYER/...", from an include
 # root holding only that layer (a link to src/LAYER in the build tree). Another layer's
 # headers are reachable only by linking its library, so the build enforces the direction
-# of dependency cli -> api -> report -> {core, plot, render3d}.
+# of dependency {cli, python} -> api -> report -> {core, plot, render3d}.
 function(quartic_layer target layer)
   set(root ${PROJECT_BINARY_DIR}/layers/${layer})
   if(NOT EXISTS ${root}/${layer})
@@ -65,7 +65,7 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-pdf cairo-png cairo
 pkg_check_modules(PANGOCAIRO REQUIRED IMPORTED_TARGET pangocairo)
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
 
-# Layers, one direction of dependency: cli -> api -> report -> {core, plot, render3d}.
+# Layers, one direction of dependency: {cli, python} -> api -> report -> {core, plot, render3d}.
 add_subdirectory(src/core)
 add_subdirectory(src/plot)
 add_subdirectory(src/plugin)
@@ -74,6 +74,7 @@ add_subdirectory(src/video)
 add_subdirectory(src/report)
 add_subdirectory(src/api)
 add_subdirectory(src/cli)
+add_subdirectory(python)
 
 include(CTest)
 if(BUILD_TESTING)

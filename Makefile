@@ -15,7 +15,8 @@ PACKAGES := build-essential cmake pkg-config \
             libcairo2-dev libpango1.0-dev libpng-dev fonts-dejavu-core \
             libosmesa6-dev libgif-dev libavformat-dev libavcodec-dev libavutil-dev ffmpeg \
             catch2 libbenchmark-dev poppler-utils python3-mpmath \
-            chromium chromium-driver python3-selenium python3-pil tidy libxml2-utils
+            chromium chromium-driver python3-selenium python3-pil tidy libxml2-utils \
+            python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib
 # And those of `make fuzz` only (GCC's sanitizers, for `make sanitize`, come with g++).
 FUZZ_PACKAGES := clang-14 libclang-rt-14-dev
 

@@ -1,0 +1,36 @@
+# The Python module `quartic` (docs/design.md §3, "The Python module"): the command layer
+# (src/api) for Debian's python3, numpy arrays in and out. Built when Python's headers and
+# pybind11 (pybind11-dev) are found, else skipped.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  # Debian's python3 (python3-numpy, python3-pytest), not another one first on PATH.
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module)
+if(Python3_FOUND)
+  find_package(pybind11 CONFIG)
+endif()
+if(NOT Python3_FOUND OR NOT pybind11_FOUND)
+  message(STATUS "quartic Python module: skipped (needs python3-dev and pybind11-dev)")
+  set(QUARTIC_PYTHON_MODULE OFF PARENT_SCOPE)
+  return()
+endif()
+set(QUARTIC_PYTHON_MODULE ON PARENT_SCOPE)
+set(QUARTIC_PYTHON ${Python3_EXECUTABLE} PARENT_SCOPE)  # the tests' interpreter
+
+# A shared object links the static layers, so they are position-independent code when
+# the module is built (the default PIE objects of Debian's GCC cannot go into a .so).
+set_target_properties(quartic_core quartic_plot quartic_report quartic_api
+                      PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# NO_EXTRAS: no LTO or stripping (minutes of link time on two cores for nothing measured).
+pybind11_add_module(quartic_python MODULE NO_EXTRAS module.cpp convert.cpp)
+set_target_properties(quartic_python PROPERTIES OUTPUT_NAME quartic
+                      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(quartic_python PRIVATE quartic::api quartic::warnings)
+target_include_directories(quartic_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+
+# Where Debian's python3 finds packages of the system (/usr/lib/python3/dist-packages
+# under the /usr prefix of the Debian package).
+set(QUARTIC_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING
+    "Install directory of the Python module, relative to the prefix")
+install(TARGETS quartic_python LIBRARY DESTINATION ${QUARTIC_PYTHON_INSTALL_DIR})

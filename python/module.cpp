@@ -1,0 +1,174 @@
+// The Python module `quartic` (docs/design.md §3, "The Python module"): params, solve,
+// spacecraft and run of the command layer (src/api). Keyword arguments mirror the
+// command's flags (--t-end is t_end) and reach the same checks as their text, so a bad
+// argument raises ValueError with the message the command prints after its
+// "quartic-report SUB: " prefix.
+#include <string>
+#include <vector>
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include "api/commands.hpp"
+#include "convert.hpp"
+#include "core/errors.hpp"
+
+namespace py = pybind11;
+namespace api = quartic::api;
+using namespace quartic::python;
+
+namespace {
+
+void set_equation(api::EquationArgs& e, const py::handle& sigma, const py::handle& gamma,
+                  const py::handle& epsilon, const py::handle& c4, const py::handle& c2,
+                  const py::handle& energy) {
+    set_text(e.sigma, sigma);
+    set_text(e.gamma, gamma);
+    set_text(e.epsilon, epsilon);
+    set_text(e.c4, c4);
+    set_text(e.c2, c2);
+    set_text(e.energy, energy);
+}
+
+py::object params(py::handle sigma, py::handle gamma, py::handle epsilon, py::handle c4,
+                  py::handle c2, py::handle energy, py::handle tol) {
+    api::ParamsArgs a;
+    set_equation(a.equation, sigma, gamma, epsilon, c4, c2, energy);
+    set_text(a.tol, tol);
+    return to_python(api::params(a));
+}
+
+py::dict solve(py::handle sigma, py::handle gamma, py::handle epsilon, py::handle c4, py::handle c2,
+               py::handle energy, py::handle x0, py::handle v0, py::handle t, py::handle t_end,
+               py::handle samples, py::handle dt) {
+    api::SolveArgs a;
+    set_equation(a.equation, sigma, gamma, epsilon, c4, c2, energy);
+    set_text(a.equation.x0, x0);
+    set_text(a.equation.v0, v0);
+    const auto shape = set_times(a.times, t);
+    set_text(a.times.t_end, t_end);
+    set_text(a.times.samples, samples);
+    set_text(a.times.dt, dt);
+    api::Solution s;
+    {
+        py::gil_scoped_release computing;
+        s = api::solve(a);
+    }
+    return to_python(s, shape);
+}
+
+py::object spacecraft(py::handle inertia, py::handle omega, py::handle t, py::handle t_end,
+                      py::handle samples, py::handle dt) {
+    api::SpacecraftArgs a;
+    set_list_text(a.inertia, inertia);
+    set_list_text(a.omega, omega);
+    const auto shape = set_times(a.times, t);
+    set_text(a.times.t_end, t_end);
+    set_text(a.times.samples, samples);
+    set_text(a.times.dt, dt);
+    std::variant<quartic::report::Json, api::BodyRates> result;
+    {
+        py::gil_scoped_release computing;
+        result = api::spacecraft(a);
+    }
+    if (const auto* doc = std::get_if<quartic::report::Json>(&result)) return to_python(*doc);
+    return to_python(std::get<api::BodyRates>(result), shape);
+}
+
+// A path or a list of them.
+std::vector<std::string> experiment_files(const py::handle& path) {
+    api::Arg file{"FILE"};
+    std::vector<std::string> files;
+    if (py::isinstance<py::str>(path) || py::hasattr(path, "__fspath__")) {
+        set_path_text(file, path);
+        return {*file.text};
+    }
+    for (const py::handle item : path) {
+        set_path_text(file, item);
+        files.push_back(*file.text);
+    }
+    return files;
+}
+
+py::list run(py::handle path, py::handle outdir, py::handle formats, py::handle jobs,
+             py::handle paper, py::handle html, bool no_fail) {
+    api::RunArgs a;
+    a.files = experiment_files(path);
+    set_path_text(a.output, outdir);
+    set_list_text(a.format, formats);
+    set_text(a.jobs, jobs);
+    set_path_text(a.paper, paper);
+    set_path_text(a.html, html);
+    a.no_fail = no_fail;
+    api::Events quiet;  // no progress lines, no bar
+    api::RunResult result;
+    {
+        py::gil_scoped_release computing;
+        result = api::run(a, quiet);
+    }
+    py::list written;
+    for (const auto& f : result.written) written.append(f.string());
+    return written;
+}
+
+// The message of an error that ends in a newline (InputProblems' lines), without it.
+std::string trimmed(std::string message) {
+    while (!message.empty() && message.back() == '\n') message.pop_back();
+    return message;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(quartic, m) {
+    m.doc() =
+        "Exact Fourier series of the quartic oscillator and the torque-free rigid body "
+        "(quartic-report's commands params, solve, spacecraft and run). Keyword arguments "
+        "mirror the command's flags; a bad one raises ValueError with the command's message.";
+
+    // run() wrote every file but a comparison failed its tolerance (the command's exit
+    // status 3); .files and .failures say which. Never destroyed: the interpreter owns it.
+    static const auto& comparisons_failed =
+        *new py::exception<api::ComparisonsFailed>(m, "ComparisonsFailed");
+    py::register_exception_translator([](std::exception_ptr p) {
+        try {
+            if (p) std::rethrow_exception(p);
+        } catch (const api::ComparisonsFailed& e) {
+            py::object error = py::handle(comparisons_failed.ptr())(e.what());  // an instance
+            py::list files, failures;
+            for (const auto& f : e.result.written) files.append(f.string());
+            for (const auto& f : e.result.failures) failures.append(f);
+            error.attr("files") = files;
+            error.attr("failures") = failures;
+            PyErr_SetObject(comparisons_failed.ptr(), error.ptr());
+        } catch (const api::UsageError& e) {
+            PyErr_SetString(PyExc_ValueError, e.what());
+        } catch (const api::InputProblems& e) {
+            PyErr_SetString(PyExc_ValueError, trimmed(e.what()).c_str());
+        } catch (const quartic::core::DomainError& e) {
+            PyErr_SetString(PyExc_ValueError, e.what());
+        } catch (const api::OutputError& e) {
+            PyErr_SetString(PyExc_OSError, e.what());
+        }
+    });
+
+    using namespace py::literals;
+    const py::none none;
+    m.def("params", &params, py::kw_only(), "sigma"_a = none, "gamma"_a = none, "epsilon"_a = none,
+          "c4"_a = none, "c2"_a = none, "energy"_a = none, "tol"_a = none,
+          "The spectral parameters and harmonics of one motion: the dict of `quartic-report "
+          "params` (backbone sigma, gamma, epsilon or physical c4, c2, energy; tol).");
+    m.def("solve", &solve, py::kw_only(), "sigma"_a = none, "gamma"_a = none, "epsilon"_a = none,
+          "c4"_a = none, "c2"_a = none, "energy"_a = none, "x0"_a = none, "v0"_a = none,
+          "t"_a = none, "t_end"_a = none, "samples"_a = none, "dt"_a = none,
+          "q(t) from the series and from RK4 at the times t (an array) or t_end/samples: "
+          "{t, q_spectral, q_rk4, dt, energy_drift, extent, left_forward, left_backward}, "
+          "as `quartic-report solve`.");
+    m.def("spacecraft", &spacecraft, py::kw_only(), "inertia"_a = none, "omega"_a = none,
+          "t"_a = none, "t_end"_a = none, "samples"_a = none, "dt"_a = none,
+          "A torque-free body: without times the dict of `quartic-report spacecraft`, with "
+          "them {t, w_spectral, w_rk4 (t's shape + (3,)), dt, energy_drift, L2_drift}.");
+    m.def("run", &run, "path"_a, "outdir"_a = none, "formats"_a = none, py::kw_only(),
+          "jobs"_a = none, "paper"_a = none, "html"_a = none, "no_fail"_a = false,
+          "Runs experiment files as `quartic-report run` (outdir is -o, formats --format, "
+          "a str or a list) and returns the paths written.");
+}

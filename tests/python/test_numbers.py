@@ -1,0 +1,119 @@
+"""The module's numbers equal the command's bit for bit (docs/design.md §3, "The Python
+module"): params against the JSON of `quartic-report params`, solve and spacecraft
+against their CSV read with float() (17 significant digits: the same double back)."""
+import json
+
+import numpy as np
+import pytest
+import quartic
+
+from conftest import assert_same_array, assert_same_json, csv_columns, flag_args
+
+# The paper's archetypes (docs/design.md §2, "Regimes") and the physical form, bound and
+# not, beside and on the separatrices.
+EQUATIONS = {
+    "harmonic (0,+1)": dict(sigma=0, gamma=1, epsilon=0.5),
+    "odd (+1,+1)": dict(sigma=1, gamma=1, epsilon=0.5),
+    "pure quartic (+1,0)": dict(sigma=1, gamma=0, epsilon=0.5),
+    "even_dc, inside one well": dict(sigma=1, gamma=-1, epsilon=-0.25),
+    "over the barrier": dict(sigma=1, gamma=-1, epsilon=0.25),
+    "just inside the separatrix": dict(sigma=1, gamma=-1, epsilon=-1e-9),
+    "just over the separatrix": dict(sigma=1, gamma=-1, epsilon=1e-9),
+    "between the barriers (-1,+1)": dict(sigma=-1, gamma=1, epsilon=0.25),
+    "near the (-1,+1) separatrix": dict(sigma=-1, gamma=1, epsilon=0.4999999),
+    "hardening, physical": dict(c4=0.3, c2=2.1, energy=1.7),
+    "softening, physical": dict(c4=-0.3, c2=2, energy=1),
+    "double well, physical": dict(c4=0.25, c2=-1, energy=-0.5),
+}
+# params only: no motion to solve, or none with a discrete series.
+STATES = {
+    "the (+1,-1) separatrix": dict(sigma=1, gamma=-1, epsilon=0),
+    "well bottom": dict(sigma=1, gamma=-1, epsilon=-0.5),
+    "unbound": dict(sigma=-1, gamma=-1, epsilon=1),
+    "coarse tolerance": dict(sigma=1, gamma=-1, epsilon=0.25, tol=1e-6),
+}
+TIMES = np.array([0.0, 0.1, 1.0, np.pi, 7.25, -2.5, 33.0])
+
+
+def command_json(cli, *args):
+    return json.loads(cli(*args).stdout, parse_int=float)
+
+
+@pytest.mark.parametrize("case", {**EQUATIONS, **STATES}.items(), ids=lambda c: c[0])
+def test_params_equal_the_command(cli, case):
+    _, kwargs = case
+    assert_same_json(quartic.params(**kwargs), command_json(cli, "params", *flag_args(**kwargs)))
+
+
+def check_solution(cli, ours, **kwargs):
+    theirs = csv_columns(cli("solve", "--quiet", *flag_args(**kwargs)).stdout)
+    for column in ("t", "q_spectral", "q_rk4"):
+        assert_same_array(ours[column], theirs[column], column)
+
+
+@pytest.mark.parametrize("case", EQUATIONS.items(), ids=lambda c: c[0])
+def test_solve_equals_the_command(cli, case):
+    _, kwargs = case
+    ours = quartic.solve(**kwargs, t=TIMES)
+    assert ours["q_spectral"].shape == TIMES.shape
+    check_solution(cli, ours, **kwargs, t=TIMES)
+
+
+@pytest.mark.parametrize(
+    "kwargs",
+    [
+        dict(c4=0.3, c2=-2.1, x0=1, v0=0.5, t_end=10, samples=5),  # from a state
+        dict(c4=1, c2=0, x0=1e-200, v0=0, t_end=3, samples=4),  # x0⁴ underflows
+        dict(sigma=1, gamma=-1, epsilon=-0.25, t_end=-4, samples=9, dt=0.01),
+        # the (-1,+1) tanh: RK4 leaves over the barrier, its cells empty (NaN) from there
+        dict(c4=-1, c2=2, energy=1, t_end=15, samples=7),
+    ],
+)
+def test_solve_from_flags_equals_the_command(cli, kwargs):
+    check_solution(cli, quartic.solve(**kwargs), **kwargs)
+
+
+def test_solve_keeps_the_shape_of_t():
+    t = TIMES[:6].reshape(2, 3)
+    ours = quartic.solve(sigma=1, gamma=1, epsilon=0.5, t=t)
+    flat = quartic.solve(sigma=1, gamma=1, epsilon=0.5, t=t.ravel())
+    assert ours["q_spectral"].shape == (2, 3)
+    assert np.array_equal(ours["q_spectral"].ravel(), flat["q_spectral"])
+
+
+def test_solve_marks_where_rk4_left():
+    ours = quartic.solve(c4=-1, c2=2, energy=1, t_end=15, samples=7)
+    assert ours["left_forward"] is not None and ours["left_backward"] is None
+    gone = ours["t"] >= ours["left_forward"]
+    assert gone.any() and np.isnan(ours["q_rk4"][gone]).all()
+    assert not np.isnan(ours["q_rk4"][~gone]).any()
+
+
+# Fig. 2's body (C1 > C3 and C3 > C1 by the spin axis) and a symmetric top.
+BODIES = {
+    "Fig. 2, C1>C3": dict(inertia=[3, 8, 5], omega=[1, 0.1, 0.2]),
+    "Fig. 2, C3>C1": dict(inertia=[3, 8, 5], omega=[0.1, 1, 0.2]),
+    "user order": dict(inertia=[8, 3, 5], omega=[0.2, 0.3, 1]),
+    "symmetric top": dict(inertia=[2, 2, 3], omega=[0.3, 0.1, 1]),
+}
+
+
+def test_bodies_take_both_branches():
+    branches = {quartic.spacecraft(**b)["branch"] for b in BODIES.values()}
+    assert {"C1>C3", "C3>C1"} <= branches
+
+
+@pytest.mark.parametrize("case", BODIES.items(), ids=lambda c: c[0])
+def test_spacecraft_equals_the_command(cli, case):
+    _, kwargs = case
+    assert_same_json(
+        quartic.spacecraft(**kwargs), command_json(cli, "spacecraft", *flag_args(**kwargs))
+    )
+    ours = quartic.spacecraft(**kwargs, t=TIMES)
+    assert ours["w_spectral"].shape == TIMES.shape + (3,)
+    theirs = csv_columns(cli("spacecraft", "--quiet", *flag_args(**kwargs, t=TIMES)).stdout)
+    assert_same_array(ours["t"], theirs["t"], "t")
+    for axis in range(3):
+        for kind in ("spectral", "rk4"):
+            name = f"w{axis + 1}_{kind}"
+            assert_same_array(ours[f"w_{kind}"][:, axis], theirs[name], name)

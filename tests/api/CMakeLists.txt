@@ -1,0 +1,4 @@
+# tests for src/api: what the command and the Python module share.
+add_executable(api_tests test_equation.cpp)
+target_link_libraries(api_tests PRIVATE quartic::api catch_main Catch2::Catch2)
+quartic_discover_tests(api_tests)

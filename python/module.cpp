@@ -30,17 +30,17 @@ void set_equation(api::EquationArgs& e, const py::handle& sigma, const py::handl
     set_text(e.energy, energy);
 }
 
-py::object params(py::handle sigma, py::handle gamma, py::handle epsilon, py::handle c4,
-                  py::handle c2, py::handle energy, py::handle tol) {
+py::object params(py::object sigma, py::object gamma, py::object epsilon, py::object c4,
+                  py::object c2, py::object energy, py::object tol) {
     api::ParamsArgs a;
     set_equation(a.equation, sigma, gamma, epsilon, c4, c2, energy);
     set_text(a.tol, tol);
     return to_python(api::params(a));
 }
 
-py::dict solve(py::handle sigma, py::handle gamma, py::handle epsilon, py::handle c4, py::handle c2,
-               py::handle energy, py::handle x0, py::handle v0, py::handle t, py::handle t_end,
-               py::handle samples, py::handle dt) {
+py::dict solve(py::object sigma, py::object gamma, py::object epsilon, py::object c4, py::object c2,
+               py::object energy, py::object x0, py::object v0, py::object t, py::object t_end,
+               py::object samples, py::object dt) {
     api::SolveArgs a;
     set_equation(a.equation, sigma, gamma, epsilon, c4, c2, energy);
     set_text(a.equation.x0, x0);
@@ -57,8 +57,8 @@ py::dict solve(py::handle sigma, py::handle gamma, py::handle epsilon, py::handl
     return to_python(s, shape);
 }
 
-py::object spacecraft(py::handle inertia, py::handle omega, py::handle t, py::handle t_end,
-                      py::handle samples, py::handle dt) {
+py::object spacecraft(py::object inertia, py::object omega, py::object t, py::object t_end,
+                      py::object samples, py::object dt) {
     api::SpacecraftArgs a;
     set_list_text(a.inertia, inertia);
     set_list_text(a.omega, omega);
@@ -90,8 +90,8 @@ std::vector<std::string> experiment_files(const py::handle& path) {
     return files;
 }
 
-py::list run(py::handle path, py::handle outdir, py::handle formats, py::handle jobs,
-             py::handle paper, py::handle html, bool no_fail) {
+py::list run(py::object path, py::object outdir, py::object formats, py::object jobs,
+             py::object paper, py::object html, bool no_fail) {
     api::RunArgs a;
     a.files = experiment_files(path);
     set_path_text(a.output, outdir);

@@ -65,6 +65,12 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-pdf cairo-png cairo
 pkg_check_modules(PANGOCAIRO REQUIRED IMPORTED_TARGET pangocairo)
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
 
+# Where `install` puts things (docs/design.md §1, "Installed files"): GNUInstallDirs' places,
+# and the dlopened modules in a directory of their own under the library directory.
+include(GNUInstallDirs)
+set(QUARTIC_INSTALL_MODULEDIR ${CMAKE_INSTALL_LIBDIR}/quartic-report)
+set(QUARTIC_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/quartic-report)
+
 # Layers, one direction of dependency: cli -> report -> {core, plot, render3d}.
 add_subdirectory(src/core)
 add_subdirectory(src/plot)
@@ -73,6 +79,17 @@ add_subdirectory(src/render3d)
 add_subdirectory(src/video)
 add_subdirectory(src/report)
 add_subdirectory(src/cli)
+
+# The style sheet, the schema reference and the starters (also compiled into `new`), the
+# man page, the documents and the library's example.
+install(DIRECTORY templates/ DESTINATION ${QUARTIC_INSTALL_DATADIR})
+configure_file(man/quartic-report.1.in quartic-report.1 @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/quartic-report.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(FILES README.md docs/design.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY examples/consumer DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples)
+
+# The Python module (issue #12, item 5) goes here, as add_subdirectory(python) when
+# Python's headers are found; whatever it installs lands in the Debian package below.
 
 include(CTest)
 if(BUILD_TESTING)
@@ -89,3 +106,6 @@ find_package(benchmark QUIET)
 if(benchmark_FOUND)
   add_subdirectory(bench)
 endif()
+
+# `make package`: the Debian package of everything installed above, every component.
+include(cmake/package.cmake)

@@ -5,24 +5,29 @@
 #   make bench    install missing packages, build, run the benchmarks
 #   make sanitize the same with ASan + UBSan in build-asan, then every test there
 #   make fuzz     build the libFuzzer target with clang in build-fuzz, fuzz FUZZ_SECONDS
+#   make install  build, then install into PREFIX (default /usr/local; DESTDIR honoured)
+#   make package  build, then the Debian package $(BUILD_DIR)/quartic-report_VERSION_ARCH.deb
 BUILD_DIR ?= build
 JOBS      ?= $(shell nproc 2>/dev/null || echo 2)
 CMAKE_BUILD_TYPE ?= Release
 
-# Debian packages the build, the tests and the reports need.
+# Debian packages the build, the tests, the reports and `make package` need.
 PACKAGES := build-essential cmake pkg-config \
             libboost-dev libboost-math-dev libfmt-dev libyaml-cpp-dev libcli11-dev \
             libcairo2-dev libpango1.0-dev libpng-dev fonts-dejavu-core \
             libosmesa6-dev libgif-dev libavformat-dev libavcodec-dev libavutil-dev ffmpeg \
             catch2 libbenchmark-dev poppler-utils python3-mpmath \
-            chromium chromium-driver python3-selenium python3-pil tidy libxml2-utils
+            chromium chromium-driver python3-selenium python3-pil tidy libxml2-utils \
+            file man-db strace
 # And those of `make fuzz` only (GCC's sanitizers, for `make sanitize`, come with g++).
 FUZZ_PACKAGES := clang-14 libclang-rt-14-dev
 
 QR := $(BUILD_DIR)/src/cli/quartic-report
 FIGURES := $(wildcard figures/*.yaml)
 
-.PHONY: all deps deps-fuzz build test reports bench sanitize fuzz clean
+PREFIX ?= /usr/local
+
+.PHONY: all deps deps-fuzz build test reports bench sanitize fuzz install package clean
 
 all: build
 
@@ -58,6 +63,13 @@ reports: build
 	else \
 	  $(QR) run $(FIGURES) -o reports --paper reports/paper.pdf --html reports/index.html; \
 	fi
+
+install: build
+	cmake --install $(BUILD_DIR) --prefix $(PREFIX)
+
+# CPack's DEB generator; dpkg-shlibdeps (dpkg-dev) computes Depends, `file` finds the ELF files.
+package: build
+	cd $(BUILD_DIR) && cpack
 
 bench: build
 	$(BUILD_DIR)/bench/quartic-bench

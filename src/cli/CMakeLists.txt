@@ -16,5 +16,4 @@ target_link_libraries(quartic-report PRIVATE quartic::report CLI11::CLI11 fmt::f
 # CLI11 is header-only and costs seconds of compile in each of its six includers.
 target_precompile_headers(quartic-report PRIVATE <CLI/CLI.hpp>)
 
-include(GNUInstallDirs)
 install(TARGETS quartic-report RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

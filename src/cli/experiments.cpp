@@ -455,7 +455,7 @@ Subcommand add_run(CLI::App& app) {
         ->type_name("FILE.yaml...");
     add_value_flag(*sub, flags->output, "-o", "DIR",
                    "write into DIR (default: the current directory)");
-    add_value_flag(*sub, flags->format, "--format", "png,pdf,gif,mp4",
+    add_value_flag(*sub, flags->format, "--format", "png,pdf,svg,gif,mp4",
                    "the files to write, replacing the default: png,pdf and the animations "
                    "each experiment asks for (gif, mp4: kind attitude)");
     add_value_flag(*sub, flags->jobs, "--jobs", "N",

@@ -1,5 +1,8 @@
-# The mathematics: Boost only (no Cairo, no YAML, no I/O).
-add_library(quartic_core STATIC
+# The mathematics: Boost only (no Cairo, no YAML, no I/O). Its objects, compiled once,
+# make two libraries (docs/design.md §1, "Installed files"): quartic_core, the static
+# archive every layer and test of this tree links, and libquartic, the shared library that
+# `install` puts beside the public headers, the CMake package and quartic.pc.
+add_library(quartic_core_objects OBJECT
   elliptic.cpp
   taxonomy.cpp
   spectral.cpp
@@ -20,6 +23,51 @@ add_library(quartic_core STATIC
   shapes.cpp
   wick.cpp
 )
+quartic_layer(quartic_core_objects core)
+target_link_libraries(quartic_core_objects PUBLIC Boost::headers)
+# PIC for the shared library; without semantic interposition g++ inlines and optimises
+# calls inside the core as it does for the executable's -fPIE code.
+set_target_properties(quartic_core_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_options(quartic_core_objects PRIVATE -fno-semantic-interposition)
+
+add_library(quartic_core STATIC $<TARGET_OBJECTS:quartic_core_objects>)
 add_library(quartic::core ALIAS quartic_core)
 quartic_layer(quartic_core core)
 target_link_libraries(quartic_core PUBLIC Boost::headers)
+
+# libquartic.so.MAJOR.MINOR.PATCH, SONAME libquartic.so.MAJOR.MINOR: before 1.0 a minor
+# release may change the ABI (the headers' structs are the interface), as the package's
+# version check (SameMinorVersion) says. The public headers include no Boost header, so
+# a consumer needs neither Boost nor the private core/detail headers.
+add_library(quartic_core_shared SHARED $<TARGET_OBJECTS:quartic_core_objects>)
+set_target_properties(quartic_core_shared PROPERTIES
+  OUTPUT_NAME quartic
+  EXPORT_NAME core
+  VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+target_include_directories(quartic_core_shared INTERFACE
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/quartic>)
+target_compile_features(quartic_core_shared INTERFACE cxx_std_20)
+
+install(TARGETS quartic_core_shared EXPORT quartic-targets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/quartic/core
+        FILES_MATCHING PATTERN "*.hpp" PATTERN detail EXCLUDE)
+
+# find_package(quartic CONFIG) -> quartic::core, relocatable (the prefix is found from
+# the package's own directory), and quartic.pc likewise through ${pcfiledir}.
+include(CMakePackageConfigHelpers)
+set(package_dir ${CMAKE_INSTALL_LIBDIR}/cmake/quartic)
+install(EXPORT quartic-targets NAMESPACE quartic:: DESTINATION ${package_dir})
+configure_package_config_file(quartic-config.cmake.in quartic-config.cmake
+                              INSTALL_DESTINATION ${package_dir})
+write_basic_package_version_file(quartic-config-version.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/quartic-config.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/quartic-config-version.cmake
+        DESTINATION ${package_dir})
+
+cmake_path(ABSOLUTE_PATH CMAKE_INSTALL_LIBDIR BASE_DIRECTORY ${CMAKE_INSTALL_PREFIX}
+           OUTPUT_VARIABLE libdir)
+file(RELATIVE_PATH QUARTIC_PC_PREFIX ${libdir}/pkgconfig ${CMAKE_INSTALL_PREFIX})
+configure_file(quartic.pc.in quartic.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/quartic.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

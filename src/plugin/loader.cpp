@@ -2,16 +2,30 @@
 
 #include <dlfcn.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+
+// QUARTIC_MODULE_DIR_FROM_BIN and QUARTIC_BUILD_TREE come from src/plugin/CMakeLists.txt.
 
 namespace quartic::plugin {
 namespace {
 
-std::string executable_directory() {
+namespace fs = std::filesystem;
+
+fs::path executable_directory() {
     std::error_code ec;
-    const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-    return ec ? std::string() : exe.parent_path().string();
+    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+    return ec ? fs::path() : exe.parent_path();
+}
+
+// Whether `path` lies in the directory `root`, both canonical (as /proc/self/exe and
+// CMake's REAL_PATH give them): compared by name, so that an installed program never
+// even looks at the build tree.
+bool is_within(const fs::path& path, const fs::path& root) {
+    if (root.empty()) return false;
+    auto [end_of_root, unused] = std::mismatch(root.begin(), root.end(), path.begin(), path.end());
+    return end_of_root == root.end();
 }
 
 }  // namespace
@@ -20,9 +34,11 @@ std::vector<std::string> candidates(const ModuleSpec& spec) {
     const char* override_path = std::getenv(spec.env_var);
     if (override_path != nullptr && *override_path != '\0') return {override_path};
     std::vector<std::string> paths;
-    if (std::string dir = executable_directory(); !dir.empty())
-        paths.push_back(dir + "/" + spec.file_name);
-    if (std::string built = spec.build_path; !built.empty()) paths.push_back(built);
+    const fs::path dir = executable_directory();
+    if (!dir.empty())
+        paths.push_back((dir / QUARTIC_MODULE_DIR_FROM_BIN / spec.file_name).lexically_normal());
+    if (*spec.build_path != '\0' && !dir.empty() && is_within(dir, QUARTIC_BUILD_TREE))
+        paths.push_back(spec.build_path);
     return paths;
 }
 

@@ -8,14 +8,17 @@
 namespace quartic::plugin {
 
 struct ModuleSpec {
-    const char* file_name;       // "quartic_render3d_gl.so", looked for beside the executable
+    const char* file_name;       // "quartic_render3d_gl.so"
     const char* env_var;         // an override path, tried alone when set
-    const char* build_path;      // the build tree's copy ("" for none), tried last
+    const char* build_path;      // the build tree's copy ("" for none)
     const char* factory_symbol;  // the one exported function, returning the module's table
 };
 
-// Where to look, in order: the environment override alone when set, else beside the
-// executable, then the build tree.
+// Where to look, in order (docs/design.md §1, "Installed files"): the environment override
+// alone when set; else the installed place relative to the executable,
+// EXE_DIR/../lib/quartic-report/ (the relative path from CMake's bindir to the module
+// directory, compiled in); then the build tree's copy, but only for an executable inside
+// the build tree, so that an installed program never depends on the build it came from.
 std::vector<std::string> candidates(const ModuleSpec& spec);
 
 // Opens the first candidate whose factory's table `accept` takes (given the factory's

@@ -42,12 +42,11 @@ add_library(quartic::render3d ALIAS quartic_render3d)
 quartic_layer(quartic_render3d render3d)
 target_link_libraries(quartic_render3d PRIVATE quartic::plugin)
 set_target_properties(quartic_render3d PROPERTIES POSITION_INDEPENDENT_CODE ON)
-# The build tree's module is the loader's last resort (after the override and the
-# executable's directory); building anything that links the loader builds the module.
+# The build tree's module is the loader's last resort for the build tree's programs (after
+# the override and the installed place); building anything that links the loader builds it.
 target_compile_definitions(quartic_render3d PRIVATE
   QUARTIC_RENDER3D_BUILD_MODULE="$<TARGET_FILE:quartic_render3d_gl>")
 add_dependencies(quartic_render3d quartic_render3d_gl)
 
-# Installed beside the executable, where the loader looks first (after the override).
-include(GNUInstallDirs)
-install(TARGETS quartic_render3d_gl LIBRARY DESTINATION ${CMAKE_INSTALL_BINDIR})
+# Installed where the loader looks first after the override (src/plugin/loader.hpp).
+install(TARGETS quartic_render3d_gl LIBRARY DESTINATION ${QUARTIC_INSTALL_MODULEDIR})

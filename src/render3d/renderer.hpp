@@ -5,8 +5,9 @@
 // first call, so programs that never render 3D do not pay libOSMesa's start-up cost
 // (~60 ms, 40 MB). The module is looked for, in order:
 //   1. $QUARTIC_RENDER3D_MODULE if set (then only there);
-//   2. next to the running executable (the directory of /proc/self/exe);
-//   3. where the build tree put it (a path compiled in).
+//   2. where `install` puts it, relative to the running executable (/proc/self/exe):
+//      EXE_DIR/../lib/quartic-report/;
+//   3. for programs of the build tree only, where the build tree put it (compiled in).
 // Before loading it, GALLIUM_DRIVER is sanitized: Mesa crashes on an unknown value, so
 // any value other than llvmpipe or softpipe is replaced by llvmpipe (unset stays unset:
 // Mesa then picks llvmpipe).

@@ -43,12 +43,11 @@ add_library(quartic::video ALIAS quartic_video)
 quartic_video_layer(quartic_video)
 target_link_libraries(quartic_video PRIVATE quartic::plugin)
 set_target_properties(quartic_video PROPERTIES POSITION_INDEPENDENT_CODE ON)
-# The build tree's module is the loader's last resort (after the override and the
-# executable's directory); building anything that links the loader builds the module.
+# The build tree's module is the loader's last resort for the build tree's programs (after
+# the override and the installed place); building anything that links the loader builds it.
 target_compile_definitions(quartic_video PRIVATE
   QUARTIC_VIDEO_BUILD_MODULE="$<TARGET_FILE:quartic_video_mp4>")
 add_dependencies(quartic_video quartic_video_mp4)
 
-# Installed beside the executable, where the loader looks first (after the override).
-include(GNUInstallDirs)
-install(TARGETS quartic_video_mp4 LIBRARY DESTINATION ${CMAKE_INSTALL_BINDIR})
+# Installed where the loader looks first after the override (src/plugin/loader.hpp).
+install(TARGETS quartic_video_mp4 LIBRARY DESTINATION ${QUARTIC_INSTALL_MODULEDIR})

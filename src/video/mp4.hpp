@@ -10,8 +10,9 @@
 // by libx264 through libavcodec as yuv420p (BT.709, limited range, tagged), High profile,
 // in an MP4 from libavformat. The libav* code is a module, quartic_video_mp4.so, loaded
 // with dlopen on the first encoder (linking libav* costs a program ~70 ms of start-up and
-// 17 MB even unused, docs/design.md §4): `$QUARTIC_VIDEO_MODULE` alone if set, else beside
-// the executable, else the build tree's copy. The same frames and options give the same
+// 17 MB even unused, docs/design.md §4): `$QUARTIC_VIDEO_MODULE` alone if set, else where
+// `install` puts it relative to the executable (EXE_DIR/../lib/quartic-report/), else (for
+// the build tree's programs) the build tree's copy. The same frames and options give the same
 // bytes: one x264 thread, bit-exact flags, no dates or version tags in the container.
 #include <cstddef>
 #include <cstdint>

@@ -20,7 +20,8 @@ add_executable(render3d_tests
 target_link_libraries(render3d_tests PRIVATE render3d_test_scenes quartic_test_support catch_main Catch2::Catch2)
 target_compile_definitions(render3d_tests PRIVATE
   RENDER3D_PROBE="$<TARGET_FILE:render3d_probe>"
-  RENDER3D_MODULE="$<TARGET_FILE:quartic_render3d_gl>")
+  RENDER3D_MODULE="$<TARGET_FILE:quartic_render3d_gl>"
+  INSTALL_BINDIR="${CMAKE_INSTALL_BINDIR}" INSTALL_MODULEDIR="${QUARTIC_INSTALL_MODULEDIR}")
 add_dependencies(render3d_tests render3d_probe)
 # Under AddressSanitizer (QUARTIC_SANITIZE) freed memory waits in its quarantine, so
 # resident memory grows (84 MB over 180 frames) whatever the code does: the

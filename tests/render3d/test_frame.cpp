@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <optional>
 #include <string>
 
@@ -133,14 +134,19 @@ TEST_CASE("GALLIUM_DRIVER: unknown values become llvmpipe, unset stays unset",
     REQUIRE(std::getenv("GALLIUM_DRIVER") == nullptr);
 }
 
-TEST_CASE("module search: the override alone, else beside the executable, then the build",
+TEST_CASE("module search: the override alone, else the installed place, then the build's",
           "[render3d][frame]") {
+    namespace fs = std::filesystem;
     SavedEnv saved(detail::module_env_var);
     ::setenv(detail::module_env_var, "/somewhere/mine.so", 1);
     REQUIRE(detail::module_candidates() == std::vector<std::string>{"/somewhere/mine.so"});
     ::unsetenv(detail::module_env_var);
     std::vector<std::string> paths = detail::module_candidates();
+    // This program lies in the build tree: where `install` would put the module relative to
+    // it, then the build's own copy.
+    const fs::path installed = fs::path(INSTALL_MODULEDIR).lexically_relative(INSTALL_BINDIR);
+    const fs::path here = fs::read_symlink("/proc/self/exe").parent_path();
     REQUIRE(paths.size() == 2);
-    REQUIRE(paths[0].ends_with("/tests/render3d/quartic_render3d_gl.so"));
+    REQUIRE(paths[0] == (here / installed / "quartic_render3d_gl.so").lexically_normal());
     REQUIRE(paths[1] == RENDER3D_MODULE);
 }

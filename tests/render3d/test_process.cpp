@@ -66,19 +66,43 @@ TEST_CASE("a missing module is a clear error", "[render3d][process]") {
     REQUIRE(junk.output.find("cannot load the 3D module") != std::string::npos);
 }
 
-TEST_CASE("the module beside the executable comes before the build tree's", "[render3d][process]") {
-    namespace fs = std::filesystem;
-    fs::path dir = fs::temp_directory_path() / ("render3d-test-" + std::to_string(::getpid()));
-    fs::create_directories(dir);
-    fs::copy_file(probe, dir / "render3d_probe", fs::copy_options::overwrite_existing);
-    fs::copy_file(RENDER3D_MODULE, dir / "quartic_render3d_gl.so",
-                  fs::copy_options::overwrite_existing);
-    auto r = run_command("env -u QUARTIC_RENDER3D_MODULE " + (dir / "render3d_probe").string() +
-                         " module");
-    fs::remove_all(dir);
+// A copy of the probe outside the build tree, laid out as `install` lays out the command
+// (PREFIX/INSTALL_BINDIR/, the module in PREFIX/INSTALL_MODULEDIR/ when `with_module`).
+struct InstalledProbe {
+    std::filesystem::path prefix =
+        std::filesystem::temp_directory_path() / ("render3d-test-" + std::to_string(::getpid()));
+    std::filesystem::path module = prefix / INSTALL_MODULEDIR / "quartic_render3d_gl.so";
+    explicit InstalledProbe(bool with_module) {
+        namespace fs = std::filesystem;
+        fs::create_directories(prefix / INSTALL_BINDIR);
+        fs::copy_file(probe, prefix / INSTALL_BINDIR / "render3d_probe");
+        if (!with_module) return;
+        fs::create_directories(module.parent_path());
+        fs::copy_file(RENDER3D_MODULE, module);
+    }
+    ~InstalledProbe() { std::filesystem::remove_all(prefix); }
+    render3d_test::CommandResult run(const std::string& args) const {
+        return run_command("env -u QUARTIC_RENDER3D_MODULE " +
+                           (prefix / INSTALL_BINDIR / "render3d_probe").string() + " " + args);
+    }
+};
+
+TEST_CASE("an installed program loads the installed module", "[render3d][process]") {
+    const InstalledProbe installed(true);
+    auto r = installed.run("module");
     INFO(r.output);
     REQUIRE(r.exit_code == 0);
-    REQUIRE(r.output == (dir / "quartic_render3d_gl.so").string() + "\n");
+    REQUIRE(r.output == installed.module.string() + "\n");
+}
+
+TEST_CASE("an installed program never falls back on the build tree's module",
+          "[render3d][process]") {
+    const InstalledProbe installed(false);
+    auto r = installed.run("module");
+    INFO(r.output);
+    REQUIRE(r.exit_code == 1);
+    REQUIRE(r.output.find(installed.module.string() + ": no such file") != std::string::npos);
+    REQUIRE(r.output.find(RENDER3D_MODULE) == std::string::npos);
 }
 
 TEST_CASE("libOSMesa is loaded only on the first render", "[render3d][process]") {

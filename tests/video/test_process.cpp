@@ -56,16 +56,27 @@ TEST_CASE("a missing module is a clear error", "[video][process]") {
     CHECK(gif.exit_code == 0);
 }
 
-TEST_CASE("the module beside the executable comes first", "[video][process]") {
+TEST_CASE("an installed program loads the installed module, and only that one",
+          "[video][process]") {
     namespace fs = std::filesystem;
-    const fs::path dir = fs::temp_directory_path() / ("video-test-" + std::to_string(::getpid()));
-    fs::create_directories(dir);
-    fs::copy_file(probe, dir / "video_probe", fs::copy_options::overwrite_existing);
-    fs::copy_file(VIDEO_MODULE, dir / "quartic_video_mp4.so", fs::copy_options::overwrite_existing);
-    const auto r =
-        run_command("env -u QUARTIC_VIDEO_MODULE " + (dir / "video_probe").string() + " module");
-    fs::remove_all(dir);
-    INFO(r.output);
-    CHECK(r.exit_code == 0);
-    CHECK(r.output == (dir / "quartic_video_mp4.so").string() + "\n");
+    // The probe laid out as `install` lays out the command, outside the build tree.
+    const fs::path prefix =
+        fs::temp_directory_path() / ("video-test-" + std::to_string(::getpid()));
+    const fs::path module = prefix / INSTALL_MODULEDIR / "quartic_video_mp4.so";
+    fs::create_directories(prefix / INSTALL_BINDIR);
+    fs::copy_file(probe, prefix / INSTALL_BINDIR / "video_probe");
+    const std::string command = "env -u QUARTIC_VIDEO_MODULE " +
+                                (prefix / INSTALL_BINDIR / "video_probe").string() + " module";
+    const auto without = run_command(command);
+    fs::create_directories(module.parent_path());
+    fs::copy_file(VIDEO_MODULE, module);
+    const auto with = run_command(command);
+    fs::remove_all(prefix);
+    INFO(without.output);
+    CHECK(without.exit_code == 1);
+    CHECK(without.output.find(module.string() + ": no such file") != std::string::npos);
+    CHECK(without.output.find(VIDEO_MODULE) == std::string::npos);
+    INFO(with.output);
+    CHECK(with.exit_code == 0);
+    CHECK(with.output == module.string() + "\n");
 }

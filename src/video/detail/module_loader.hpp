@@ -11,8 +11,9 @@ namespace quartic::video::detail {
 inline constexpr const char* module_file_name = "quartic_video_mp4.so";
 inline constexpr const char* module_env_var = "QUARTIC_VIDEO_MODULE";
 
-// Where to look, in order: the environment override alone when set, else beside the
-// executable, then the build tree.
+// Where to look, in order (plugin/loader.hpp): the environment override alone when set,
+// else the installed place relative to the executable, then (for the build tree's
+// programs) the build tree's copy.
 std::vector<std::string> module_candidates();
 
 struct LoadedModule {

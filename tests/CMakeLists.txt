@@ -18,4 +18,8 @@ add_subdirectory(render3d)
 add_subdirectory(video)
 add_subdirectory(report)
 add_subdirectory(cli)
-add_subdirectory(install)
+# The installed program and library are a normal build's: a sanitized libquartic would need
+# the sanitizer's runtime loaded first in every program linking it.
+if(NOT QUARTIC_SANITIZE)
+  add_subdirectory(install)
+endif()

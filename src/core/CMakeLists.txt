@@ -48,6 +48,11 @@ set_target_properties(quartic_core_shared PROPERTIES
 target_include_directories(quartic_core_shared INTERFACE
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/quartic>)
 target_compile_features(quartic_core_shared INTERFACE cxx_std_20)
+# Self-contained, as the modules are; not under QUARTIC_FUZZ, whose sanitizer runtimes are
+# the executable's.
+if(NOT QUARTIC_FUZZ)
+  target_link_options(quartic_core_shared PRIVATE -Wl,--no-undefined)
+endif()
 
 install(TARGETS quartic_core_shared EXPORT quartic-targets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

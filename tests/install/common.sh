@@ -1,8 +1,10 @@
 # Sourced by the install tests: `install_prefix BUILD_DIR` installs the build into a fresh
 # prefix outside the build tree (the loader's build-tree fallback then cannot apply,
 # src/plugin/loader.hpp) and sets PREFIX; WORK is a fresh directory for the test's
-# files. Both are removed on exit. `fail MESSAGE` ends the test.
+# files. Both are removed on exit. `fail MESSAGE` ends the test; any other failing
+# command (set -e) names its line. Readers of a pipe read it to its end (pipefail).
 set -euo pipefail
+trap 'echo "FAIL: $0:$LINENO: $BASH_COMMAND" >&2' ERR
 
 fail() {
     echo "FAIL: $*" >&2

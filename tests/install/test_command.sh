@@ -42,7 +42,7 @@ python3 -c 'import json, sys; json.load(open(sys.argv[1]))' out/a.json || fail "
 grep -F -e "$build" -e "$source" "$WORK/all.log" &&
     fail "the installed command touched its build or source tree (lines above)"
 for m in "$module" "$video"; do
-    grep -F "\"$m\"" "$WORK/all.log" | grep -q "openat.* = [0-9]" || fail "$m was not opened"
+    grep -F "\"$m\"" "$WORK/all.log" | grep "openat.* = [0-9]" >/dev/null || fail "$m was not opened"
 done
 
 # The same run without the installed module: no fallback, a clear error naming that path.

@@ -15,7 +15,7 @@ text=$(MANWIDTH=80 man --warnings -l "$page" 2>"$WORK/man.err") || fail "man -l 
 
 # The subcommands: the lines under "Subcommands:" of --help, up to the next blank line.
 subcommands=$("$PREFIX/$bindir/quartic-report" --help |
-    awk '/^Subcommands:/ { on = 1; next } on && /^$/ { exit } on { print $1 }')
+    awk '/^Subcommands:/ { on = 1; next } /^$/ { on = 0 } on { print $1 }')
 [ -n "$subcommands" ] || fail "--help lists no subcommand"
 section() { awk -v s="$1" '/^[A-Z]/ { on = ($0 == s); next } on' <<<"$text"; }
 commands=$(section COMMANDS)

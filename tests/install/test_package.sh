@@ -41,11 +41,11 @@ needed=0
 while read -r elf; do
     for lib in $(objdump -p "$elf" | awk '$1 == "NEEDED" { print $2 }'); do
         [ -e "$WORK/root/usr/$libdir/$lib" ] && continue  # libquartic itself
-        path=$(ldconfig -p | awk -v l="$lib" '$1 == l { print $NF; exit }')
+        path=$(ldconfig -p | awk -v l="$lib" '$1 == l && p == "" { p = $NF } END { print p }')
         [ -n "$path" ] || fail "$elf needs $lib, which this machine does not have"
         # dpkg knows a library by the path its package installed (/lib or /usr/lib).
         owner=$({ dpkg -S "$path" || dpkg -S "$(realpath "$path")"; } 2>/dev/null |
-            head -1 | cut -d: -f1)
+            awk -F: 'NR == 1 { print $1 }')
         [ -n "$owner" ] || fail "no Debian package holds $path ($lib of $elf)"
         grep -qxF "$owner" <<<"$depends" || fail "Depends lacks $owner ($lib of $elf)"
         needed=$((needed + 1))

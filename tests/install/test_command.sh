@@ -3,7 +3,7 @@
 # reach: `new` and `run` of a 2D starter (PNG, PDF, JSON) and of a 3D one with its MP4 (the
 # installed GL and MP4 modules), `--version`; strace shows that no file of the build or
 # source tree is touched and that the modules come from the prefix; without the installed
-# GL module a 3D run fails rather than fall back on the build tree's.
+# GL module a 3D run fails rather than fall back on the build tree's; a moved prefix works.
 #   test_command.sh BUILD_DIR SOURCE_DIR VERSION BINDIR MODULEDIR
 build=$(realpath "$1") source=$(realpath "$2") version=$3 bindir=$4 moduledir=$5
 . "$(dirname "$0")/common.sh"
@@ -55,4 +55,8 @@ mv "$module.away" "$module"
 [ $status -eq 1 ] || fail "without the installed module: exit $status, expected 1"
 grep -qF "$module: no such file" err.txt || fail "the error does not name $module: $(cat err.txt)"
 grep -qF "$build" err.txt && fail "the installed command looked in its build tree: $(cat err.txt)"
-echo "installed command: ok ($qr)"
+# A moved prefix still works: the modules are found relative to the executable.
+mv "$PREFIX" "$WORK/moved"
+"$WORK/moved/$bindir/quartic-report" run a.yaml -o out3 --quiet --format png,mp4 ||
+    fail "run from the moved prefix"
+echo "installed command: ok ($qr, then moved)"

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The installed man page: groff and man render it without a warning, and it names every
-# subcommand that the installed command's --help lists and the exit statuses 0, 1, 2, 3.
+# subcommand that the installed command's --help lists, every kind of `new`, and the exit
+# statuses 0, 1, 2, 3.
 #   test_man.sh BUILD_DIR BINDIR MANDIR
 build=$1 bindir=$2 mandir=$3
 . "$(dirname "$0")/common.sh"
@@ -22,6 +23,13 @@ commands=$(section COMMANDS)
 for c in $subcommands; do
     grep -qE "^ {7}$c( |$)" <<<"$commands" || fail "COMMANDS does not describe '$c'"
     grep -qE "quartic-report $c( |$)" <<<"$(section SYNOPSIS)" || fail "SYNOPSIS lacks '$c'"
+done
+# The kinds `new` knows, from its --help footer "Kinds: a, b, c."
+kinds=$("$PREFIX/$bindir/quartic-report" new --help | sed -n 's/^Kinds: //p' | tr -d ',.')
+[ -n "$kinds" ] || fail "new --help lists no kind"
+described=$(tr -s ' \n' ' ' <<<"$commands")
+for k in $kinds; do
+    grep -qE "[ ,]$k[,.]" <<<"$described" || fail "COMMANDS does not list the kind '$k' under new"
 done
 statuses=$(section "EXIT STATUS")
 for s in 0 1 2 3; do

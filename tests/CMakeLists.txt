@@ -22,3 +22,8 @@ add_subdirectory(cli)
 if(QUARTIC_PYTHON_MODULE)
   add_subdirectory(python)
 endif()
+# The installed program and library are a normal build's: a sanitized libquartic would need
+# the sanitizer's runtime loaded first in every program linking it.
+if(NOT QUARTIC_SANITIZE)
+  add_subdirectory(install)
+endif()

@@ -15,5 +15,4 @@ target_link_libraries(quartic-report PRIVATE quartic::api CLI11::CLI11 fmt::fmt)
 # CLI11 is header-only and costs seconds of compile in each of its includers.
 target_precompile_headers(quartic-report PRIVATE <CLI/CLI.hpp>)
 
-include(GNUInstallDirs)
 install(TARGETS quartic-report RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

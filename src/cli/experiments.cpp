@@ -23,7 +23,8 @@ namespace quartic::cli {
 namespace {
 
 struct RunFlags {
-    api::RunArgs args{.interrupt_cleanup = true};
+    RunFlags() { args.interrupt_cleanup = true; }
+    api::RunArgs args;
     bool quiet = false;
 };
 
@@ -75,7 +76,7 @@ Subcommand add_run(CLI::App& app) {
         ->type_name("FILE.yaml...");
     add_value_flag(*sub, flags->args.output, "DIR",
                    "write into DIR (default: the current directory)");
-    add_value_flag(*sub, flags->args.format, "png,pdf,gif,mp4",
+    add_value_flag(*sub, flags->args.format, "png,pdf,svg,gif,mp4",
                    "the files to write, replacing the default: png,pdf and the animations "
                    "each experiment asks for (gif, mp4: kind attitude)");
     add_value_flag(*sub, flags->args.jobs, "N",

@@ -26,7 +26,8 @@ set_target_properties(quartic_core quartic_plot quartic_report quartic_api
 pybind11_add_module(quartic_python MODULE NO_EXTRAS module.cpp convert.cpp)
 set_target_properties(quartic_python PROPERTIES OUTPUT_NAME quartic
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(quartic_python PRIVATE quartic::api quartic::warnings)
+target_link_libraries(quartic_python PRIVATE quartic::api quartic::plugin quartic::warnings
+                      ${CMAKE_DL_LIBS})
 target_include_directories(quartic_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 # Where Debian's python3 finds packages of the system (/usr/lib/python3/dist-packages
@@ -34,3 +35,9 @@ target_include_directories(quartic_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 set(QUARTIC_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING
     "Install directory of the Python module, relative to the prefix")
 install(TARGETS quartic_python LIBRARY DESTINATION ${QUARTIC_PYTHON_INSTALL_DIR})
+# The 3D and MP4 modules, relative to the installed module (plugin::set_home): python3 is
+# the executable, so the command's bindir-relative place does not apply.
+file(RELATIVE_PATH modules_from_python ${CMAKE_INSTALL_PREFIX}/${QUARTIC_PYTHON_INSTALL_DIR}
+     ${CMAKE_INSTALL_PREFIX}/${QUARTIC_INSTALL_MODULEDIR})
+target_compile_definitions(quartic_python PRIVATE
+  QUARTIC_MODULE_DIR_FROM_PYTHON="${modules_from_python}")

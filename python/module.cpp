@@ -3,6 +3,9 @@
 // command's flags (--t-end is t_end) and reach the same checks as their text, so a bad
 // argument raises ValueError with the message the command prints after its
 // "quartic-report SUB: " prefix.
+#include <dlfcn.h>
+
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -12,6 +15,7 @@
 #include "api/commands.hpp"
 #include "convert.hpp"
 #include "core/errors.hpp"
+#include "plugin/loader.hpp"
 
 namespace py = pybind11;
 namespace api = quartic::api;
@@ -117,9 +121,20 @@ std::string trimmed(std::string message) {
     return message;
 }
 
+// The 3D and MP4 modules are found from this file's directory, where it is installed
+// (QUARTIC_MODULE_DIR_FROM_PYTHON, python/CMakeLists.txt) or in the build tree.
+void set_module_home() {
+    Dl_info self{};
+    if (::dladdr(reinterpret_cast<void*>(&set_module_home), &self) == 0 || !self.dli_fname) return;
+    std::error_code ec;
+    const auto file = std::filesystem::canonical(self.dli_fname, ec);
+    if (!ec) quartic::plugin::set_home(file.parent_path(), QUARTIC_MODULE_DIR_FROM_PYTHON);
+}
+
 }  // namespace
 
 PYBIND11_MODULE(quartic, m) {
+    set_module_home();
     m.doc() =
         "Exact Fourier series of the quartic oscillator and the torque-free rigid body "
         "(quartic-report's commands params, solve, spacecraft and run). Keyword arguments "

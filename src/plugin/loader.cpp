@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <mutex>
 
 // QUARTIC_MODULE_DIR_FROM_BIN and QUARTIC_BUILD_TREE come from src/plugin/CMakeLists.txt.
 
@@ -28,16 +29,38 @@ bool is_within(const fs::path& path, const fs::path& root) {
     return end_of_root == root.end();
 }
 
+struct Home {
+    fs::path directory, modules;  // empty directory: the executable's
+};
+
+Home& home() {
+    static Home h;
+    return h;
+}
+
+std::mutex home_mutex;
+
 }  // namespace
+
+void set_home(const fs::path& directory, const fs::path& modules) {
+    std::lock_guard lock(home_mutex);
+    home() = {directory, modules};
+}
 
 std::vector<std::string> candidates(const ModuleSpec& spec) {
     const char* override_path = std::getenv(spec.env_var);
     if (override_path != nullptr && *override_path != '\0') return {override_path};
+    Home h;
+    {
+        std::lock_guard lock(home_mutex);
+        h = home();
+    }
+    if (h.directory.empty()) h = {executable_directory(), QUARTIC_MODULE_DIR_FROM_BIN};
     std::vector<std::string> paths;
-    const fs::path dir = executable_directory();
-    if (!dir.empty())
-        paths.push_back((dir / QUARTIC_MODULE_DIR_FROM_BIN / spec.file_name).lexically_normal());
-    if (*spec.build_path != '\0' && !dir.empty() && is_within(dir, QUARTIC_BUILD_TREE))
+    if (!h.directory.empty())
+        paths.push_back((h.directory / h.modules / spec.file_name).lexically_normal());
+    if (*spec.build_path != '\0' && !h.directory.empty() &&
+        is_within(h.directory, QUARTIC_BUILD_TREE))
         paths.push_back(spec.build_path);
     return paths;
 }

@@ -16,6 +16,14 @@ add_test(NAME "install: the Debian package's control fields and files"
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_package.sh ${PROJECT_BINARY_DIR} ${PROJECT_VERSION}
           ${CMAKE_INSTALL_BINDIR} ${QUARTIC_INSTALL_MODULEDIR} ${QUARTIC_INSTALL_DATADIR}
           ${CMAKE_INSTALL_MANDIR} ${CMAKE_INSTALL_INCLUDEDIR} ${CMAKE_INSTALL_LIBDIR})
+if(QUARTIC_PYTHON_MODULE)
+  add_test(NAME "install: the installed Python module runs a 3D experiment"
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_python.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+            ${QUARTIC_PYTHON} ${QUARTIC_PYTHON_INSTALL_DIR} ${QUARTIC_INSTALL_MODULEDIR}
+            ${CMAKE_INSTALL_BINDIR})
+  set_tests_properties("install: the installed Python module runs a 3D experiment" PROPERTIES
+                       LABELS install RESOURCE_LOCK build_tree_install TIMEOUT 600)
+endif()
 set_tests_properties(
   "install: the installed command runs from another directory"
   "install: the man page renders and names every subcommand"

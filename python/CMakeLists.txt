@@ -16,6 +16,11 @@ if(NOT Python3_FOUND OR NOT pybind11_FOUND)
 endif()
 set(QUARTIC_PYTHON_MODULE ON PARENT_SCOPE)
 set(QUARTIC_PYTHON ${Python3_EXECUTABLE} PARENT_SCOPE)  # the tests' interpreter
+# What the Debian package recommends for it (cmake/package.cmake): this python3's ABI, numpy.
+math(EXPR next_minor "${Python3_VERSION_MINOR} + 1")
+set(QUARTIC_PYTHON_DEB_RECOMMENDS
+    "python3 (>= ${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}), python3 (<< ${Python3_VERSION_MAJOR}.${next_minor}), python3-numpy"
+    PARENT_SCOPE)
 
 # A shared object links the static layers, so they are position-independent code when
 # the module is built (the default PIE objects of Debian's GCC cannot go into a .so).

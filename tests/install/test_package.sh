@@ -54,4 +54,11 @@ done < <(find "$WORK/root" -type f -exec sh -c 'head -c 4 "$1" | grep -q ELF' _ 
 for p in libosmesa6 libavcodec59 libcairo2 fonts-dejavu-core; do
     grep -qxF "$p" <<<"$depends" || fail "Depends lacks $p: $(field Depends)"
 done
+# The Python module, when built, is there for Debian's python3, with numpy recommended.
+if grep -q '^\./usr/lib/python3/dist-packages/quartic\..*\.so$' <<<"$listed"; then
+    recommends=$(field Recommends)
+    for p in python3-numpy "python3 (>= $(/usr/bin/python3 -c 'import sys; print("%d.%d" % sys.version_info[:2])'))"; do
+        grep -qF "$p" <<<"$recommends" || fail "Recommends lacks $p: $recommends"
+    done
+fi
 echo "package: ok ($deb; $needed libraries needed, Depends: $(field Depends))"

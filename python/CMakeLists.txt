@@ -1,6 +1,13 @@
 # The Python module `quartic` (docs/design.md §3, "The Python module"): the command layer
 # (src/api) for Debian's python3, numpy arrays in and out. Built when Python's headers and
 # pybind11 (pybind11-dev) are found, else skipped.
+# Not in the sanitized or fuzzing builds: python3 is not built with the sanitizers, whose
+# runtime must be the first library a process loads.
+if(QUARTIC_SANITIZE OR QUARTIC_FUZZ)
+  message(STATUS "quartic Python module: skipped in the sanitizer and fuzzing builds")
+  set(QUARTIC_PYTHON_MODULE OFF PARENT_SCOPE)
+  return()
+endif()
 if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
   # Debian's python3 (python3-numpy, python3-pytest), not another one first on PATH.
   set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")

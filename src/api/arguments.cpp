@@ -72,7 +72,7 @@ long long parse_integer(std::string_view flag, std::string_view text) {
 
 int parse_sign(const Arg& arg) {
     constexpr std::string_view expected = "-1, 0 or 1";
-    const std::string_view text = arg.text.value_or("");
+    const std::string text = arg.text.value_or("");  // a copy: value_or returns one
     double x = 0;
     try {
         x = parse_finite(arg.name, text);

@@ -86,7 +86,11 @@ add_subdirectory(python)
 # man page, the documents and the library's example.
 install(DIRECTORY templates/ DESTINATION ${QUARTIC_INSTALL_DATADIR})
 configure_file(man/quartic-report.1.in quartic-report.1 @ONLY)
-install(FILES ${PROJECT_BINARY_DIR}/quartic-report.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+# Compressed as Debian's man pages are; -n leaves out the name and time, so the bytes are
+# the same on every configure.
+execute_process(COMMAND gzip -9nkf quartic-report.1 WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
+                COMMAND_ERROR_IS_FATAL ANY)
+install(FILES ${PROJECT_BINARY_DIR}/quartic-report.1.gz DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 install(FILES README.md docs/design.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(DIRECTORY examples/consumer examples/python DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples)
 

@@ -1,15 +1,16 @@
 #!/usr/bin/env bash
-# The installed man page: groff and man render it without a warning, and it names every
+# The installed man page (gzipped): groff and man render it without a warning, and it names every
 # subcommand that the installed command's --help lists, every kind of `new`, and the exit
 # statuses 0, 1, 2, 3.
 #   test_man.sh BUILD_DIR BINDIR MANDIR
 build=$1 bindir=$2 mandir=$3
 . "$(dirname "$0")/common.sh"
 install_prefix "$build"
-page=$PREFIX/$mandir/man1/quartic-report.1
+page=$PREFIX/$mandir/man1/quartic-report.1.gz
 [ -f "$page" ] || fail "no $page"
+gzip -t "$page" || fail "$page is no gzip file"
 
-warnings=$(groff -man -Tutf8 -ww -z "$page" 2>&1) || fail "groff failed: $warnings"
+warnings=$(zcat "$page" | groff -man -Tutf8 -ww -z 2>&1) || fail "groff failed: $warnings"
 [ -z "$warnings" ] || fail "groff warns: $warnings"
 text=$(MANWIDTH=80 man --warnings -l "$page" 2>"$WORK/man.err") || fail "man -l failed"
 [ ! -s "$WORK/man.err" ] || fail "man warns: $(cat "$WORK/man.err")"

@@ -28,7 +28,7 @@ listed=$(dpkg-deb -c "$deb" | awk '$1 !~ /^d/ { print $6 }' | sort)
     fail "the package's files are not the install's: $(diff <(echo "$listed") <(echo "$expected"))"
 for f in "$bindir/quartic-report" "$moduledir/quartic_render3d_gl.so" \
          "$moduledir/quartic_video_mp4.so" "$datadir/paper-style.yaml" "$datadir/SCHEMA.md" \
-         "$datadir/README.md" "$datadir/starter-validation.yaml" "$mandir/man1/quartic-report.1" \
+         "$datadir/README.md" "$datadir/starter-validation.yaml" "$mandir/man1/quartic-report.1.gz" \
          "$includedir/quartic/core/spectral.hpp" "$libdir/libquartic.so" \
          "$libdir/cmake/quartic/quartic-config.cmake" \
          "$libdir/cmake/quartic/quartic-config-version.cmake" "$libdir/pkgconfig/quartic.pc"; do

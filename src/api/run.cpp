@@ -2,11 +2,9 @@
 // file is read and checked before anything is written, and every output is rendered in
 // memory before it is written, so bad input leaves no output.
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <exception>
 #include <filesystem>
-#include <mutex>
 #include <optional>
 #include <string>
 #include <thread>
@@ -20,6 +18,7 @@
 #include "core/errors.hpp"
 #include "report/diagnostics.hpp"
 #include "report/html.hpp"
+#include "report/parallel.hpp"
 #include "report/pipeline.hpp"
 #include "report/provenance.hpp"
 
@@ -80,29 +79,6 @@ void apply_formats(std::vector<report::Experiment>& experiments, const report::F
         throw UsageError(
             fmt::format("{}: expected an experiment that animates (kind attitude) for {}, got none",
                         flag.name, to_string(formats.animation->front())));
-}
-
-// Runs job(i) for i in [0, n) on `threads` threads; rethrows the first failure.
-template <class Job>
-void parallel_for(std::size_t n, unsigned threads, const Job& job) {
-    std::atomic<std::size_t> next{0};
-    std::exception_ptr failure;
-    std::mutex failure_mutex;
-    auto worker = [&] {
-        for (std::size_t i; (i = next++) < n;) {
-            try {
-                job(i);
-            } catch (...) {
-                std::lock_guard lock(failure_mutex);
-                if (!failure) failure = std::current_exception();
-            }
-        }
-    };
-    std::vector<std::thread> pool;
-    for (unsigned t = 1; t < std::min<std::size_t>(threads, n); ++t) pool.emplace_back(worker);
-    worker();
-    for (auto& t : pool) t.join();
-    if (failure) std::rethrow_exception(failure);
 }
 
 void make_directory(const fs::path& dir, const std::string& flag) {
@@ -292,7 +268,7 @@ std::vector<Built> build_all(const std::vector<report::Experiment>& experiments,
     const Finish finish{events};
     std::vector<Built> results(experiments.size());
     std::vector<std::string> problems(experiments.size());
-    parallel_for(experiments.size(), jobs, [&](std::size_t i) {
+    report::parallel_for(experiments.size(), jobs, [&](std::size_t i) {
         const auto start = std::chrono::steady_clock::now();
         try {
             results[i].rendered = report::build_experiment(experiments[i]);
@@ -426,7 +402,7 @@ std::vector<Checked> check(const std::vector<std::string>& files, Events& events
     }
     events.started(long(files.size()), 0);
     const Finish finish{events};
-    parallel_for(files.size(), std::max(1u, std::thread::hardware_concurrency()),
+    report::parallel_for(files.size(), std::max(1u, std::thread::hardware_concurrency()),
                  [&](std::size_t i) {
                      if (loaded[i]) out[i].problems = build_problems(*loaded[i]);
                      events.figure_done();

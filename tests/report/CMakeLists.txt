@@ -6,7 +6,7 @@ add_executable(report_tests
   test_experiment_spacecraft.cpp
   test_style_file.cpp
   test_html.cpp
-  test_ordered_pipeline.cpp
+  test_parallel.cpp
   kinds/test_registry.cpp
   figures/test_archetypes.cpp
   figures/test_validation.cpp

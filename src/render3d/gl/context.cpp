@@ -145,7 +145,7 @@ void Context::release_read_target() {
 
 namespace {
 
-// A framebuffer of renderbuffers of the given formats (GL_NONE: no depth), bound.
+// A framebuffer of the colour renderbuffer and the depth one (0: none), bound.
 GLuint make_framebuffer(const Functions& gl, GLuint color, GLuint depth) {
     GLuint fbo = 0;
     gl.GenFramebuffers(1, &fbo);
@@ -167,6 +167,43 @@ int tiled(int side) { return std::max(64, (side + 63) / 64 * 64); }
 
 }  // namespace
 
+void Context::make_read_target(int width, int height) {
+    if (read_fbo_ != 0 && width == width_ && height == height_) return;
+    release_read_target();
+    gl_.GenRenderbuffers(1, &read_color_);
+    storage(gl_, read_color_, 0, GL_RGBA8, width, height);
+    read_fbo_ = make_framebuffer(gl_, read_color_, 0);
+    width_ = width;
+    height_ = height;
+    if (gl_.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+        release_read_target();
+        throw std::runtime_error("incomplete framebuffer for " + std::to_string(width) +
+                                 "x" + std::to_string(height));
+    }
+}
+
+void Context::make_draw_target(int w, int h, int samples) {
+    if (draw_fbo_ != 0 && samples == samples_ && w == draw_width_ && h == draw_height_) return;
+    release_draw_target();
+    const GLsizei ms = samples > 1 ? samples : 0;
+    GLuint buffers[2];
+    gl_.GenRenderbuffers(2, buffers);
+    draw_color_ = buffers[0];
+    draw_depth_ = buffers[1];
+    storage(gl_, draw_color_, ms, GL_RGBA8, w, h);
+    storage(gl_, draw_depth_, ms, GL_DEPTH_COMPONENT24, w, h);
+    draw_fbo_ = make_framebuffer(gl_, draw_color_, draw_depth_);
+    draw_width_ = w;
+    draw_height_ = h;
+    samples_ = samples;
+    if (gl_.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+        release_draw_target();
+        throw std::runtime_error("incomplete framebuffer for " + std::to_string(w) + "x" +
+                                 std::to_string(h) + " with " + std::to_string(samples) +
+                                 " samples");
+    }
+}
+
 void Context::bind_targets(int width, int height, int samples, const int32_t region[4]) {
     if (samples > 1 && samples > max_samples_)
         throw std::runtime_error(std::to_string(samples) +
@@ -177,43 +214,12 @@ void Context::bind_targets(int width, int height, int samples, const int32_t reg
         throw std::runtime_error("image size " + std::to_string(width) + "x" +
                                  std::to_string(height) + " exceeds the driver's limit " +
                                  std::to_string(max_size_));
-    if (read_fbo_ == 0 || width != width_ || height != height_) {
-        release_read_target();
-        gl_.GenRenderbuffers(1, &read_color_);
-        storage(gl_, read_color_, 0, GL_RGBA8, width, height);
-        read_fbo_ = make_framebuffer(gl_, read_color_, 0);
-        width_ = width;
-        height_ = height;
-        if (gl_.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-            release_read_target();
-            throw std::runtime_error("incomplete framebuffer for " + std::to_string(width) +
-                                     "x" + std::to_string(height));
-        }
-    }
+    make_read_target(width, height);
     // Clearing a whole target is llvmpipe's fast path (a clear binned per tile); a
     // scissored clear is drawn as a quad, sample by sample. So the multisampled target
     // is only as large as the region, and is cleared whole.
-    const int w = std::min(tiled(region[2]), max_size_), h = std::min(tiled(region[3]), max_size_);
-    if (draw_fbo_ == 0 || samples != samples_ || w != draw_width_ || h != draw_height_) {
-        release_draw_target();
-        const GLsizei ms = samples > 1 ? samples : 0;
-        GLuint buffers[2];
-        gl_.GenRenderbuffers(2, buffers);
-        draw_color_ = buffers[0];
-        draw_depth_ = buffers[1];
-        storage(gl_, draw_color_, ms, GL_RGBA8, w, h);
-        storage(gl_, draw_depth_, ms, GL_DEPTH_COMPONENT24, w, h);
-        draw_fbo_ = make_framebuffer(gl_, draw_color_, draw_depth_);
-        draw_width_ = w;
-        draw_height_ = h;
-        samples_ = samples;
-        if (gl_.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-            release_draw_target();
-            throw std::runtime_error("incomplete framebuffer for " + std::to_string(w) + "x" +
-                                     std::to_string(h) + " with " + std::to_string(samples) +
-                                     " samples");
-        }
-    }
+    make_draw_target(std::min(tiled(region[2]), max_size_), std::min(tiled(region[3]), max_size_),
+                     samples);
     gl_.BindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
     // The image's pixel (x, y) lands on the target's (x - region x, y - region y).
     gl_.Viewport(-region[0], -region[1], width, height);

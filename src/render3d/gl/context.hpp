@@ -41,6 +41,10 @@ public:
     void reserve_buffers(std::size_t vertex_bytes, std::size_t index_bytes);
 
 private:
+    // The single-sampled width x height target and the multisampled w x h one, each
+    // reallocated only when its size (or sample count) changes.
+    void make_read_target(int width, int height);
+    void make_draw_target(int w, int h, int samples);
     void release_draw_target();
     void release_read_target();
     void check_clear_reaches_buffer();

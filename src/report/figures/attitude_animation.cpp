@@ -14,7 +14,7 @@
 #include "plot/markup.hpp"
 #include "plot/gif.hpp"
 #include "plot/render.hpp"
-#include "report/ordered_pipeline.hpp"
+#include "report/parallel.hpp"
 #include "video/mp4.hpp"
 #include "report/figures/attitude_view.hpp"
 

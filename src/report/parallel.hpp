@@ -1,10 +1,13 @@
 #pragma once
-// Making a sequence's items on worker threads while the calling thread uses them in order
-// (an animation's frames drawn ahead while the encoders take them one by one). What each
-// item is cannot depend on the threads: make(k) must depend on k alone, so the result
-// is the same with any number of workers.
+// Work on threads, the two ways the program needs: jobs in any order (the experiments of
+// a run, parallel_for), and a sequence's items made on workers while the calling thread
+// uses them in order (an animation's frames drawn ahead while the encoders take them one
+// by one, ordered_pipeline). What a job or item is cannot depend on the threads, so the
+// result is the same with any number of them.
 #include <algorithm>
+#include <atomic>
 #include <condition_variable>
+#include <cstddef>
 #include <exception>
 #include <mutex>
 #include <optional>
@@ -13,6 +16,30 @@
 #include <vector>
 
 namespace quartic::report {
+
+// Runs job(i) for i in [0, n) on `threads` threads, the calling one among them; every job
+// runs, and the first failure is rethrown once all have ended.
+template <class Job>
+void parallel_for(std::size_t n, unsigned threads, const Job& job) {
+    std::atomic<std::size_t> next{0};
+    std::exception_ptr failure;
+    std::mutex failure_mutex;
+    auto worker = [&] {
+        for (std::size_t i; (i = next++) < n;) {
+            try {
+                job(i);
+            } catch (...) {
+                std::lock_guard lock(failure_mutex);
+                if (!failure) failure = std::current_exception();
+            }
+        }
+    };
+    std::vector<std::thread> pool;
+    for (unsigned t = 1; t < std::min<std::size_t>(threads, n); ++t) pool.emplace_back(worker);
+    worker();
+    for (auto& t : pool) t.join();
+    if (failure) std::rethrow_exception(failure);
+}
 
 // Calls make(k) for k in [0, n) on `workers` threads, at most `window` items ahead of the
 // one in use, and use(k, item) in order of k on the calling thread. The first exception

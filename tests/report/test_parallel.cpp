@@ -1,4 +1,4 @@
-#include "report/ordered_pipeline.hpp"
+#include "report/parallel.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -77,4 +77,23 @@ TEST_CASE("ordered_pipeline: a failure in make or in use stops it and is rethrow
                                          }),
                         "use 3");
     CHECK(made.load() <= 3 + 1 + 4);  // the workers stopped within a window of it
+}
+
+TEST_CASE("parallel_for: every job runs once; the first failure is rethrown after all end",
+          "[report][pipeline]") {
+    using quartic::report::parallel_for;
+    for (unsigned threads : {1u, 2u, 7u}) {
+        INFO(threads << " threads");
+        std::vector<std::atomic<int>> runs(50);
+        parallel_for(runs.size(), threads, [&](std::size_t i) { ++runs[i]; });
+        for (const auto& r : runs) CHECK(r.load() == 1);
+    }
+    std::atomic<int> ran{0};
+    REQUIRE_THROWS_WITH(parallel_for(20, 3,
+                                     [&](std::size_t i) {
+                                         ++ran;
+                                         if (i == 4) throw std::runtime_error("job 4 failed");
+                                     }),
+                        "job 4 failed");
+    CHECK(ran.load() == 20);  // a failure does not stop the other jobs
 }

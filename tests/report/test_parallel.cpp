@@ -79,7 +79,7 @@ TEST_CASE("ordered_pipeline: a failure in make or in use stops it and is rethrow
     CHECK(made.load() <= 3 + 1 + 4);  // the workers stopped within a window of it
 }
 
-TEST_CASE("parallel_for: every job runs once; the first failure is rethrown after all end",
+TEST_CASE("parallel_for: every job runs once, and the first failure is rethrown after all end",
           "[report][pipeline]") {
     using quartic::report::parallel_for;
     for (unsigned threads : {1u, 2u, 7u}) {

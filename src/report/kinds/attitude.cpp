@@ -243,12 +243,9 @@ std::optional<AttitudeBody> read_body(const YamlNode& item, const std::string& o
 
 // animation: a list of distinct formats, each gif or mp4.
 std::vector<AnimationFormat> read_formats(MapReader& top) {
-    const auto picked = read_choice_list(top, "animation", {"gif", "mp4"}, "format", 0, 2);
-    std::vector<AnimationFormat> formats;
-    if (picked)
-        for (std::size_t i : *picked)
-            formats.push_back(i == 0 ? AnimationFormat::gif : AnimationFormat::mp4);
-    return formats;
+    return read_choice_list(top, "animation", {"gif", "mp4"},
+                            {AnimationFormat::gif, AnimationFormat::mp4}, "format", 0, 2)
+        .value_or(std::vector<AnimationFormat>{});
 }
 
 // H.264 in yuv420p subsamples chroma 2 × 2: an MP4's sides must be even.

@@ -3,6 +3,7 @@
 // flags, triples, moments, choices and lists of mappings. Each reports into the reader's
 // diagnostics where the value stands and carries on.
 #include <cstddef>
+#include <initializer_list>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -57,6 +58,18 @@ std::optional<std::vector<std::size_t>> read_choice_list(MapReader& top, std::st
                                                          const std::vector<std::string>& names,
                                                          std::string_view noun, std::size_t least,
                                                          std::size_t most);
+// The same, giving values[i] for the name names[i] (an enum's members, say).
+template <class T>
+std::optional<std::vector<T>> read_choice_list(MapReader& top, std::string_view key,
+                                               const std::vector<std::string>& names,
+                                               std::initializer_list<T> values, std::string_view noun,
+                                               std::size_t least, std::size_t most) {
+    const auto picked = read_choice_list(top, key, names, noun, least, most);
+    if (!picked) return std::nullopt;
+    std::vector<T> out;
+    for (std::size_t i : *picked) out.push_back(values.begin()[i]);
+    return out;
+}
 // Reads `key` as a list of least..most mappings ("a list of 1 to 48 cases"), each through
 // read(item, owner, diag) with owner "<noun> <i>"; returns the items that read well. An
 // absent key is reported when `required`, else gives an empty list.

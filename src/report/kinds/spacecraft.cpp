@@ -125,12 +125,9 @@ std::optional<SpacecraftColumn> read_column(const YamlNode& item, const std::str
 
 // rows: a list of 1 or 2 distinct names from {time, spectrum}.
 std::vector<SpacecraftRow> read_rows(MapReader& top, std::vector<SpacecraftRow> fallback) {
-    const auto picked = read_choice_list(top, "rows", {"time", "spectrum"}, "row", 1, 2);
-    if (!picked) return fallback;
-    std::vector<SpacecraftRow> rows;
-    for (std::size_t i : *picked)
-        rows.push_back(i == 0 ? SpacecraftRow::time : SpacecraftRow::spectrum);
-    return rows;
+    return read_choice_list(top, "rows", {"time", "spectrum"},
+                            {SpacecraftRow::time, SpacecraftRow::spectrum}, "row", 1, 2)
+        .value_or(std::move(fallback));
 }
 
 // The spectrum's overlay projects RK4 onto the harmonics in the frequency range: they

@@ -21,12 +21,9 @@ std::string sign_name(int s) { return s > 0 ? "+1" : s < 0 ? "−1" : "0"; }
 
 // sides: 1 or 2 distinct of trapped, crossing.
 std::vector<LandscapeSide> read_sides(MapReader& top, std::vector<LandscapeSide> fallback) {
-    const auto picked = read_choice_list(top, "sides", {"trapped", "crossing"}, "side", 1, 2);
-    if (!picked) return fallback;
-    std::vector<LandscapeSide> sides;
-    for (std::size_t i : *picked)
-        sides.push_back(i == 0 ? LandscapeSide::trapped : LandscapeSide::crossing);
-    return sides;
+    return read_choice_list(top, "sides", {"trapped", "crossing"},
+                            {LandscapeSide::trapped, LandscapeSide::crossing}, "side", 1, 2)
+        .value_or(std::move(fallback));
 }
 
 }  // namespace

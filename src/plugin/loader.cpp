@@ -33,18 +33,14 @@ struct Home {
     fs::path directory, modules;  // empty directory: the executable's
 };
 
-Home& home() {
-    static Home h;
-    return h;
-}
-
 std::mutex home_mutex;
+Home home;  // set_home's, guarded by home_mutex
 
 }  // namespace
 
 void set_home(const fs::path& directory, const fs::path& modules) {
     std::lock_guard lock(home_mutex);
-    home() = {directory, modules};
+    home = {directory, modules};
 }
 
 std::vector<std::string> candidates(const ModuleSpec& spec) {
@@ -53,7 +49,7 @@ std::vector<std::string> candidates(const ModuleSpec& spec) {
     Home h;
     {
         std::lock_guard lock(home_mutex);
-        h = home();
+        h = home;
     }
     if (h.directory.empty()) h = {executable_directory(), QUARTIC_MODULE_DIR_FROM_BIN};
     std::vector<std::string> paths;

@@ -6,7 +6,8 @@
 // (~60 ms, 40 MB). The module is looked for, in order:
 //   1. $QUARTIC_RENDER3D_MODULE if set (then only there);
 //   2. where `install` puts it, relative to the running executable (/proc/self/exe):
-//      EXE_DIR/../lib/quartic-report/;
+//      EXE_DIR/../lib/quartic-report/, or to the shared object that named itself the
+//      loader's home (plugin::set_home: the Python module);
 //   3. for programs of the build tree only, where the build tree put it (compiled in).
 // Before loading it, GALLIUM_DRIVER is sanitized: Mesa crashes on an unknown value, so
 // any value other than llvmpipe or softpipe is replaced by llvmpipe (unset stays unset:

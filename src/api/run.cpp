@@ -403,10 +403,10 @@ std::vector<Checked> check(const std::vector<std::string>& files, Events& events
     events.started(long(files.size()), 0);
     const Finish finish{events};
     report::parallel_for(files.size(), std::max(1u, std::thread::hardware_concurrency()),
-                 [&](std::size_t i) {
-                     if (loaded[i]) out[i].problems = build_problems(*loaded[i]);
-                     events.figure_done();
-                 });
+                         [&](std::size_t i) {
+                             if (loaded[i]) out[i].problems = build_problems(*loaded[i]);
+                             events.figure_done();
+                         });
     return out;
 }
 

@@ -43,8 +43,7 @@ TEST_CASE("ordered_pipeline: no item is made more than `window` ahead of the one
     std::atomic<int> in_use{0}, furthest_ahead{0};
     auto make = [&](int k) {
         for (int ahead = k - in_use.load(), seen = furthest_ahead.load();
-             ahead > seen && !furthest_ahead.compare_exchange_weak(seen, ahead);) {
-        }
+             ahead > seen && !furthest_ahead.compare_exchange_weak(seen, ahead);) {}
         return k;
     };
     ordered_pipeline(40, 3, 4, make, [&](int k, int) {

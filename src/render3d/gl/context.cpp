@@ -177,8 +177,8 @@ void Context::make_read_target(int width, int height) {
     height_ = height;
     if (gl_.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
         release_read_target();
-        throw std::runtime_error("incomplete framebuffer for " + std::to_string(width) +
-                                 "x" + std::to_string(height));
+        throw std::runtime_error("incomplete framebuffer for " + std::to_string(width) + "x" +
+                                 std::to_string(height));
     }
 }
 

@@ -7,25 +7,68 @@
 
 namespace quartic::render3d::gl {
 
-#define QR3D_GL_FUNCTIONS(X)                                                                      \
-    X(GetError)                                                                                   \
-    X(GetString) X(Scissor) X(GetIntegerv) X(Viewport) X(ClearColor) X(ClearDepth) X(Clear)       \
-        X(Enable) X(Disable) X(DepthMask) X(DepthFunc) X(BlendFunc) X(CullFace) X(FrontFace)      \
-            X(PixelStorei) X(ReadPixels) X(Finish) X(GenFramebuffers) X(DeleteFramebuffers) X(    \
-                BindFramebuffer) X(FramebufferRenderbuffer) X(CheckFramebufferStatus)             \
-                X(BlitFramebuffer) X(GenRenderbuffers) X(DeleteRenderbuffers) X(BindRenderbuffer) \
-                    X(RenderbufferStorageMultisample) X(CreateShader) X(ShaderSource)             \
-                        X(CompileShader) X(GetShaderiv) X(GetShaderInfoLog) X(DeleteShader)       \
-                            X(CreateProgram) X(AttachShader) X(LinkProgram) X(GetProgramiv)       \
-                                X(GetProgramInfoLog) X(UseProgram) X(DeleteProgram)               \
-                                    X(GetUniformLocation) X(Uniform1i) X(Uniform1f) X(Uniform3fv) \
-                                        X(Uniform4fv) X(UniformMatrix3fv) X(UniformMatrix4fv)     \
-                                            X(GenVertexArrays) X(BindVertexArray)                 \
-                                                X(DeleteVertexArrays) X(GenBuffers) X(BindBuffer) \
-                                                    X(BufferData) X(BufferSubData)                \
-                                                        X(DeleteBuffers) X(VertexAttribPointer)   \
-                                                            X(EnableVertexAttribArray)            \
-                                                                X(DrawElementsBaseVertex)
+// clang-format off: one entry point a line
+#define QR3D_GL_FUNCTIONS(X)          \
+    X(GetError)                       \
+    X(GetString)                      \
+    X(Scissor)                        \
+    X(GetIntegerv)                    \
+    X(Viewport)                       \
+    X(ClearColor)                     \
+    X(ClearDepth)                     \
+    X(Clear)                          \
+    X(Enable)                         \
+    X(Disable)                        \
+    X(DepthMask)                      \
+    X(DepthFunc)                      \
+    X(BlendFunc)                      \
+    X(CullFace)                       \
+    X(FrontFace)                      \
+    X(PixelStorei)                    \
+    X(ReadPixels)                     \
+    X(Finish)                         \
+    X(GenFramebuffers)                \
+    X(DeleteFramebuffers)             \
+    X(BindFramebuffer)                \
+    X(FramebufferRenderbuffer)        \
+    X(CheckFramebufferStatus)         \
+    X(BlitFramebuffer)                \
+    X(GenRenderbuffers)               \
+    X(DeleteRenderbuffers)            \
+    X(BindRenderbuffer)               \
+    X(RenderbufferStorageMultisample) \
+    X(CreateShader)                   \
+    X(ShaderSource)                   \
+    X(CompileShader)                  \
+    X(GetShaderiv)                    \
+    X(GetShaderInfoLog)               \
+    X(DeleteShader)                   \
+    X(CreateProgram)                  \
+    X(AttachShader)                   \
+    X(LinkProgram)                    \
+    X(GetProgramiv)                   \
+    X(GetProgramInfoLog)              \
+    X(UseProgram)                     \
+    X(DeleteProgram)                  \
+    X(GetUniformLocation)             \
+    X(Uniform1i)                      \
+    X(Uniform1f)                      \
+    X(Uniform3fv)                     \
+    X(Uniform4fv)                     \
+    X(UniformMatrix3fv)               \
+    X(UniformMatrix4fv)               \
+    X(GenVertexArrays)                \
+    X(BindVertexArray)                \
+    X(DeleteVertexArrays)             \
+    X(GenBuffers)                     \
+    X(BindBuffer)                     \
+    X(BufferData)                     \
+    X(BufferSubData)                  \
+    X(DeleteBuffers)                  \
+    X(VertexAttribPointer)            \
+    X(EnableVertexAttribArray)        \
+    X(DrawElementsBaseVertex)
+// clang-format on
 
 // gl.Clear(...) calls glClear of libOSMesa.
 struct Functions {

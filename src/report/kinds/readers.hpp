@@ -62,8 +62,9 @@ std::optional<std::vector<std::size_t>> read_choice_list(MapReader& top, std::st
 template <class T>
 std::optional<std::vector<T>> read_choice_list(MapReader& top, std::string_view key,
                                                const std::vector<std::string>& names,
-                                               std::initializer_list<T> values, std::string_view noun,
-                                               std::size_t least, std::size_t most) {
+                                               std::initializer_list<T> values,
+                                               std::string_view noun, std::size_t least,
+                                               std::size_t most) {
     const auto picked = read_choice_list(top, key, names, noun, least, most);
     if (!picked) return std::nullopt;
     std::vector<T> out;

@@ -7,6 +7,8 @@
 #   make fuzz     build the libFuzzer target with clang in build-fuzz, fuzz FUZZ_SECONDS
 #   make install  build, then install into PREFIX (default /usr/local; DESTDIR honoured)
 #   make package  build, then the Debian package $(BUILD_DIR)/quartic-report_VERSION_ARCH.deb
+#   make format-check  clang-format --dry-run -Werror over every C++ file in git
+#   make tidy     clang-tidy (.clang-tidy) over every source of src/, warnings as errors
 BUILD_DIR ?= build
 JOBS      ?= $(shell nproc 2>/dev/null || echo 2)
 CMAKE_BUILD_TYPE ?= Release
@@ -28,7 +30,8 @@ FIGURES := $(wildcard figures/*.yaml)
 
 PREFIX ?= /usr/local
 
-.PHONY: all deps deps-fuzz build test reports bench sanitize fuzz install package clean
+.PHONY: all deps deps-fuzz deps-lint build test reports bench sanitize fuzz install package \
+        format-check tidy clean
 
 all: build
 
@@ -75,6 +78,24 @@ package: build
 bench: build
 	$(BUILD_DIR)/bench/quartic-bench
 	$(BUILD_DIR)/bench/quartic-bench-run
+
+# The style checks CI runs (.ci/run): the formatter over every C++ file git knows, and
+# clang-tidy over src/ from a compile database of its own (no precompiled header, which
+# clang cannot read from g++).
+LINT_PACKAGES := clang-format clang-tidy git
+TIDY_DIR ?= build-tidy
+
+deps-lint:
+	$(call install_missing,$(LINT_PACKAGES))
+
+format-check: deps-lint
+	git ls-files -z '*.cpp' '*.hpp' '*.h' | xargs -0 clang-format --dry-run -Werror
+
+tidy: deps deps-lint
+	cmake -S . -B $(TIDY_DIR) -DCMAKE_BUILD_TYPE=Release -DCMAKE_EXPORT_COMPILE_COMMANDS=ON \
+	      -DCMAKE_DISABLE_PRECOMPILE_HEADERS=ON -DBUILD_TESTING=OFF \
+	      -DCMAKE_DISABLE_FIND_PACKAGE_benchmark=ON >/dev/null
+	run-clang-tidy -quiet -p $(TIDY_DIR) -j $(JOBS) $$(git ls-files 'src/*.cpp')
 
 # ASan + UBSan (docs/design.md §4): its own build directory, benchmarks left out.
 ASAN_DIR ?= build-asan

@@ -6,6 +6,8 @@
 #include <string>
 #include <variant>
 
+#include <fmt/format.h>
+
 namespace quartic::python {
 
 namespace {
@@ -28,35 +30,130 @@ py::object time_or_none(double t) { return std::isnan(t) ? py::none() : py::obje
 
 }  // namespace
 
-void set_text(api::Arg& arg, const py::handle& value) {
-    if (!value.is_none()) arg.text = py::str(value).cast<std::string>();
+namespace {
+
+const char* type_name(const py::handle& value) { return Py_TYPE(value.ptr())->tp_name; }
+
+[[noreturn]] void wrong_type(const char* keyword, const char* expected, const py::handle& value) {
+    throw py::type_error(
+        fmt::format("{}: expected {}, got {}", keyword, expected, type_name(value)));
 }
 
-void set_list_text(api::Arg& arg, const py::handle& value) {
-    if (value.is_none() || py::isinstance<py::str>(value)) return set_text(arg, value);
-    if (!py::isinstance<py::iterable>(value)) return set_text(arg, value);
-    std::string text;
-    for (const py::handle item : value) {
-        if (!text.empty()) text += ',';
-        text += py::str(item).cast<std::string>();
+// A numpy scalar or array whose dtype is not bool, int, unsigned or float: not numbers.
+bool real_dtype(const py::handle& value) {
+    if (!py::hasattr(value, "dtype")) return true;
+    const char kind = value.attr("dtype").attr("kind").cast<char>();
+    return kind == 'f' || kind == 'i' || kind == 'u';
+}
+
+bool text(const py::handle& value) {
+    return py::isinstance<py::str>(value) || py::isinstance<py::bytes>(value);
+}
+
+// The numbers of a sequence, an array or a scalar as a C-ordered float64 array.
+py::array_t<double> real_array(const char* keyword, const py::handle& value) {
+    constexpr const char* expected = "real numbers";
+    if (text(value) || PyBool_Check(value.ptr())) wrong_type(keyword, expected, value);
+    const py::array any = py::array::ensure(value);
+    if (!any || !real_dtype(any))
+        throw py::type_error(
+            fmt::format("{}: expected {}, got {}{}", keyword, expected, type_name(value),
+                        any ? " of dtype " + any.dtype().attr("name").cast<std::string>() : ""));
+    return py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(any);
+}
+
+}  // namespace
+
+api::Param<double> real(const char* keyword, const py::handle& value) {
+    api::Param<double> p{keyword};
+    if (value.is_none()) return p;
+    constexpr const char* expected = "a real number (float or int)";
+    const bool array = py::hasattr(value, "ndim") && value.attr("ndim").cast<int>() != 0;
+    if (text(value) || PyBool_Check(value.ptr()) || array || !real_dtype(value) ||
+        !PyNumber_Check(value.ptr()))
+        wrong_type(keyword, expected, value);
+    const double x = PyFloat_AsDouble(value.ptr());  // __float__, or __index__ for an int
+    if (x == -1 && PyErr_Occurred()) {
+        if (!PyErr_ExceptionMatches(PyExc_OverflowError)) {
+            PyErr_Clear();
+            wrong_type(keyword, expected, value);
+        }
+        PyErr_Clear();
+        throw py::value_error(fmt::format(
+            "{}: expected a finite number, got an int out of the range of a double", keyword));
     }
-    arg.text = text;
+    p.value = x;
+    return p;
 }
 
-void set_path_text(api::Arg& arg, const py::handle& value) {
-    if (!value.is_none())
-        arg.text = py::module_::import("os").attr("fspath")(value).cast<std::string>();
+api::Param<long long> integer(const char* keyword, const py::handle& value) {
+    api::Param<long long> p{keyword};
+    if (value.is_none()) return p;
+    if (PyBool_Check(value.ptr()) || !real_dtype(value) || !PyIndex_Check(value.ptr()))
+        wrong_type(keyword, "an int", value);
+    const auto index = py::reinterpret_steal<py::object>(PyNumber_Index(value.ptr()));
+    if (!index) throw py::error_already_set();
+    int overflow = 0;
+    p.value = PyLong_AsLongLongAndOverflow(index.ptr(), &overflow);
+    if (overflow != 0)
+        throw py::value_error(fmt::format("{}: expected an integer of at most 64 bits", keyword));
+    return p;
 }
 
-std::vector<py::ssize_t> set_times(api::TimeArgs& times, const py::handle& t) {
-    if (t.is_none() || py::isinstance<py::str>(t)) {
-        set_text(times.t, t);
-        return {};  // the shape of the times read from the text: 1-D
-    }
-    const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(t);
-    if (!a) throw py::type_error("t: expected an array of times (or their text)");
-    times.t_values.emplace(a.data(), a.data() + a.size());
+api::Param<std::vector<double>> reals(const char* keyword, const py::handle& value) {
+    api::Param<std::vector<double>> p{keyword};
+    if (value.is_none()) return p;
+    if (PyNumber_Check(value.ptr()) && !py::hasattr(value, "__len__"))
+        wrong_type(keyword, "a sequence of real numbers", value);
+    const py::array_t<double> a = real_array(keyword, value);
+    if (a.ndim() != 1)
+        throw py::value_error(
+            fmt::format("{}: expected a sequence of numbers, got an array of {} "
+                        "dimensions",
+                        keyword, a.ndim()));
+    p.value.emplace(a.data(), a.data() + a.size());
+    return p;
+}
+
+std::vector<py::ssize_t> read_times(api::Param<std::vector<double>>& t, const py::handle& value) {
+    t = {"t"};
+    if (value.is_none()) return {};
+    const py::array_t<double> a = real_array("t", value);
+    t.value.emplace(a.data(), a.data() + a.size());
     return {a.shape(), a.shape() + a.ndim()};
+}
+
+api::Param<std::filesystem::path> path(const char* keyword, const py::handle& value) {
+    api::Param<std::filesystem::path> p{keyword};
+    if (value.is_none()) return p;
+    py::object name;
+    try {
+        name = py::module_::import("os").attr("fspath")(value);
+    } catch (py::error_already_set& e) {
+        if (!e.matches(PyExc_TypeError)) throw;
+        wrong_type(keyword, "a path (str, bytes or os.PathLike)", value);
+    }
+    p.value = name.cast<std::string>();  // a str or bytes
+    return p;
+}
+
+api::Param<std::vector<std::string>> names(const char* keyword, const py::handle& value) {
+    api::Param<std::vector<std::string>> p{keyword};
+    if (value.is_none()) return p;
+    constexpr const char* expected = "a str or a sequence of str";
+    if (py::isinstance<py::str>(value)) {
+        p.value = {value.cast<std::string>()};
+        return p;
+    }
+    if (!py::isinstance<py::sequence>(value)) wrong_type(keyword, expected, value);
+    p.value.emplace();
+    for (const py::handle item : value) {
+        if (!py::isinstance<py::str>(item))
+            throw py::type_error(fmt::format("{}: expected {}, got {} holding {}", keyword,
+                                             expected, type_name(value), type_name(item)));
+        p.value->push_back(item.cast<std::string>());
+    }
+    return p;
 }
 
 py::object to_python(const report::Json& doc) {

@@ -1,6 +1,13 @@
 #pragma once
-// Between Python values and the command layer (api/): keyword arguments become the text
-// of the flags they mirror, results become dicts and numpy arrays.
+// Between Python values and the command layer (api/): keyword arguments are cast to the
+// api's typed arguments, each named by its keyword (docs/design.md §3, "The Python
+// module"); results become dicts and numpy arrays. None is an argument not given. A value
+// of the wrong type raises TypeError naming the keyword; the api refuses bad values
+// (ValueError, its message starting with the keyword).
+#include <filesystem>
+#include <string>
+#include <vector>
+
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
@@ -11,19 +18,25 @@ namespace quartic::python {
 
 namespace py = pybind11;
 
-// arg.text = str(value) (a float's str() round-trips: the same double as the CLI's text),
-// or nothing for None.
-void set_text(api::Arg& arg, const py::handle& value);
+// A real number: a float, an int, a numpy scalar of a real dtype, anything with __float__
+// (not a bool, str or bytes).
+api::Param<double> real(const char* keyword, const py::handle& value);
 
-// A list flag (--inertia, --omega): a str as it is, else the items' str() joined by ','.
-void set_list_text(api::Arg& arg, const py::handle& value);
+// An integer: an int or a numpy integer (not a bool or a float).
+api::Param<long long> integer(const char* keyword, const py::handle& value);
 
-// A path flag (-o, --paper, --html): os.fspath(value), or nothing for None.
-void set_path_text(api::Arg& arg, const py::handle& value);
+// Real numbers in a sequence or a 1-D array (--inertia, --omega).
+api::Param<std::vector<double>> reals(const char* keyword, const py::handle& value);
 
-// The times: a str is --t's text, anything else an array of float64 (any shape, read in
-// C order) into t_values; returns the shape the results take (1-D for t_end/samples).
-std::vector<py::ssize_t> set_times(api::TimeArgs& times, const py::handle& t);
+// The times t: a real number, a sequence or an array of any shape, read in C order;
+// returns the shape the results take (1-D from t_end/samples).
+std::vector<py::ssize_t> read_times(api::Param<std::vector<double>>& t, const py::handle& value);
+
+// A path: str, bytes or os.PathLike (os.fspath).
+api::Param<std::filesystem::path> path(const char* keyword, const py::handle& value);
+
+// Names: a str (one) or a sequence of str.
+api::Param<std::vector<std::string>> names(const char* keyword, const py::handle& value);
 
 // None, bool, int, float, str, list or dict, keys in their order; a non-finite number is
 // None, as the JSON writer's null.

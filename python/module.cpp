@@ -1,8 +1,9 @@
 // The Python module `quartic` (docs/design.md §3, "The Python module"): params, solve,
 // spacecraft and run of the command layer (src/api). Keyword arguments mirror the
-// command's flags (--t-end is t_end) and reach the same checks as their text, so a bad
-// argument raises ValueError with the message the command prints after its
-// "quartic-report SUB: " prefix.
+// command's flags (--t-end is t_end), cast to the api's typed arguments and named by the
+// keyword: a wrong type raises TypeError, a bad value ValueError from the same checks as
+// the command's, its message starting with the keyword ("epsilon: expected a finite
+// number, got nan").
 #include <dlfcn.h>
 
 #include <filesystem>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include <pybind11/numpy.h>
+#include <fmt/format.h>
 #include <pybind11/pybind11.h>
 
 #include "api/commands.hpp"
@@ -23,22 +25,36 @@ using namespace quartic::python;
 
 namespace {
 
-void set_equation(api::EquationArgs& e, const py::handle& sigma, const py::handle& gamma,
-                  const py::handle& epsilon, const py::handle& c4, const py::handle& c2,
-                  const py::handle& energy) {
-    set_text(e.sigma, sigma);
-    set_text(e.gamma, gamma);
-    set_text(e.epsilon, epsilon);
-    set_text(e.c4, c4);
-    set_text(e.c2, c2);
-    set_text(e.energy, energy);
+api::EquationArgs equation(const py::handle& sigma, const py::handle& gamma,
+                           const py::handle& epsilon, const py::handle& c4, const py::handle& c2,
+                           const py::handle& energy) {
+    api::EquationArgs e;
+    e.sigma = real("sigma", sigma);
+    e.gamma = real("gamma", gamma);
+    e.epsilon = real("epsilon", epsilon);
+    e.c4 = real("c4", c4);
+    e.c2 = real("c2", c2);
+    e.energy = real("energy", energy);
+    e.x0 = {"x0"};
+    e.v0 = {"v0"};
+    return e;
+}
+
+// The times' arguments; returns the shape of t (empty: 1-D).
+std::vector<py::ssize_t> set_times(api::TimeArgs& times, const py::handle& t,
+                                   const py::handle& t_end, const py::handle& samples,
+                                   const py::handle& dt) {
+    times.t_end = real("t_end", t_end);
+    times.samples = integer("samples", samples);
+    times.dt = real("dt", dt);
+    return read_times(times.t, t);
 }
 
 py::object params(py::object sigma, py::object gamma, py::object epsilon, py::object c4,
                   py::object c2, py::object energy, py::object tol) {
     api::ParamsArgs a;
-    set_equation(a.equation, sigma, gamma, epsilon, c4, c2, energy);
-    set_text(a.tol, tol);
+    a.equation = equation(sigma, gamma, epsilon, c4, c2, energy);
+    a.tol = real("tol", tol);
     return to_python(api::params(a));
 }
 
@@ -46,13 +62,11 @@ py::dict solve(py::object sigma, py::object gamma, py::object epsilon, py::objec
                py::object energy, py::object x0, py::object v0, py::object t, py::object t_end,
                py::object samples, py::object dt) {
     api::SolveArgs a;
-    set_equation(a.equation, sigma, gamma, epsilon, c4, c2, energy);
-    set_text(a.equation.x0, x0);
-    set_text(a.equation.v0, v0);
-    const auto shape = set_times(a.times, t);
-    set_text(a.times.t_end, t_end);
-    set_text(a.times.samples, samples);
-    set_text(a.times.dt, dt);
+    a.equation = equation(sigma, gamma, epsilon, c4, c2, energy);
+    a.equation.with_state = true;
+    a.equation.x0 = real("x0", x0);
+    a.equation.v0 = real("v0", v0);
+    const auto shape = set_times(a.times, t, t_end, samples, dt);
     api::Solution s;
     {
         py::gil_scoped_release computing;
@@ -64,12 +78,9 @@ py::dict solve(py::object sigma, py::object gamma, py::object epsilon, py::objec
 py::object spacecraft(py::object inertia, py::object omega, py::object t, py::object t_end,
                       py::object samples, py::object dt) {
     api::SpacecraftArgs a;
-    set_list_text(a.inertia, inertia);
-    set_list_text(a.omega, omega);
-    const auto shape = set_times(a.times, t);
-    set_text(a.times.t_end, t_end);
-    set_text(a.times.samples, samples);
-    set_text(a.times.dt, dt);
+    a.inertia = reals("inertia", inertia);
+    a.omega = reals("omega", omega);
+    const auto shape = set_times(a.times, t, t_end, samples, dt);
     std::variant<quartic::report::Json, api::BodyRates> result;
     {
         py::gil_scoped_release computing;
@@ -80,17 +91,15 @@ py::object spacecraft(py::object inertia, py::object omega, py::object t, py::ob
 }
 
 // A path or a list of them.
-std::vector<std::string> experiment_files(const py::handle& path) {
-    api::Arg file{"FILE"};
+std::vector<std::string> experiment_files(const py::handle& paths) {
+    if (py::isinstance<py::str>(paths) || py::isinstance<py::bytes>(paths) ||
+        py::hasattr(paths, "__fspath__"))
+        return {path("path", paths)->string()};
+    if (!py::isinstance<py::iterable>(paths))
+        throw py::type_error(fmt::format("path: expected a path or a list of paths, got {}",
+                                         Py_TYPE(paths.ptr())->tp_name));
     std::vector<std::string> files;
-    if (py::isinstance<py::str>(path) || py::hasattr(path, "__fspath__")) {
-        set_path_text(file, path);
-        return {*file.text};
-    }
-    for (const py::handle item : path) {
-        set_path_text(file, item);
-        files.push_back(*file.text);
-    }
+    for (const py::handle item : paths) files.push_back(path("path", item)->string());
     return files;
 }
 
@@ -98,11 +107,11 @@ py::list run(py::object path, py::object outdir, py::object formats, py::object 
              py::object paper, py::object html, bool no_fail) {
     api::RunArgs a;
     a.files = experiment_files(path);
-    set_path_text(a.output, outdir);
-    set_list_text(a.format, formats);
-    set_text(a.jobs, jobs);
-    set_path_text(a.paper, paper);
-    set_path_text(a.html, html);
+    a.output = quartic::python::path("outdir", outdir);
+    a.format = names("formats", formats);
+    a.jobs = integer("jobs", jobs);
+    a.paper = quartic::python::path("paper", paper);
+    a.html = quartic::python::path("html", html);
     a.no_fail = no_fail;
     api::Events quiet;  // no progress lines, no bar
     api::RunResult result;
@@ -131,6 +140,25 @@ void set_module_home() {
     if (!ec) quartic::plugin::set_home(file.parent_path(), QUARTIC_MODULE_DIR_FROM_PYTHON);
 }
 
+// The docstrings of the functions: their arguments' types, and what they return.
+constexpr const char* params_doc =
+    "The spectral parameters and harmonics of one motion: the dict of `quartic-report "
+    "params` (backbone sigma, gamma in {-1, 0, 1}, epsilon or physical c4, c2, energy; "
+    "tol in (0, 1); each a float or an int).";
+constexpr const char* solve_doc =
+    "q(t) from the series and from RK4 at the times t (a float, a sequence or an array of "
+    "any shape) or t_end and samples (an int): "
+    "{t, q_spectral, q_rk4, dt, energy_drift, extent, left_forward, left_backward}, "
+    "as `quartic-report solve`.";
+constexpr const char* spacecraft_doc =
+    "A torque-free body (inertia, omega: three floats each): without times the dict of "
+    "`quartic-report spacecraft`, with "
+    "them {t, w_spectral, w_rk4 (t's shape + (3,)), dt, energy_drift, L2_drift}.";
+constexpr const char* run_doc =
+    "Runs experiment files as `quartic-report run` (outdir is -o, formats --format: a "
+    "str or a list of str of png, pdf, svg, gif, mp4; jobs an int) and returns the paths "
+    "written.";
+
 }  // namespace
 
 PYBIND11_MODULE(quartic, m) {
@@ -138,7 +166,8 @@ PYBIND11_MODULE(quartic, m) {
     m.doc() =
         "Exact Fourier series of the quartic oscillator and the torque-free rigid body "
         "(quartic-report's commands params, solve, spacecraft and run). Keyword arguments "
-        "mirror the command's flags; a bad one raises ValueError with the command's message.";
+        "mirror the command's flags; a value of the wrong type raises TypeError, a bad value "
+        "ValueError naming the keyword.";
 
     // run() wrote every file but a comparison failed its tolerance (the command's exit
     // status 3); .files and .failures say which. Never destroyed: the interpreter owns it.
@@ -169,21 +198,12 @@ PYBIND11_MODULE(quartic, m) {
     using namespace py::literals;
     const py::none none;
     m.def("params", &params, py::kw_only(), "sigma"_a = none, "gamma"_a = none, "epsilon"_a = none,
-          "c4"_a = none, "c2"_a = none, "energy"_a = none, "tol"_a = none,
-          "The spectral parameters and harmonics of one motion: the dict of `quartic-report "
-          "params` (backbone sigma, gamma, epsilon or physical c4, c2, energy; tol).");
+          "c4"_a = none, "c2"_a = none, "energy"_a = none, "tol"_a = none, params_doc);
     m.def("solve", &solve, py::kw_only(), "sigma"_a = none, "gamma"_a = none, "epsilon"_a = none,
           "c4"_a = none, "c2"_a = none, "energy"_a = none, "x0"_a = none, "v0"_a = none,
-          "t"_a = none, "t_end"_a = none, "samples"_a = none, "dt"_a = none,
-          "q(t) from the series and from RK4 at the times t (an array) or t_end/samples: "
-          "{t, q_spectral, q_rk4, dt, energy_drift, extent, left_forward, left_backward}, "
-          "as `quartic-report solve`.");
+          "t"_a = none, "t_end"_a = none, "samples"_a = none, "dt"_a = none, solve_doc);
     m.def("spacecraft", &spacecraft, py::kw_only(), "inertia"_a = none, "omega"_a = none,
-          "t"_a = none, "t_end"_a = none, "samples"_a = none, "dt"_a = none,
-          "A torque-free body: without times the dict of `quartic-report spacecraft`, with "
-          "them {t, w_spectral, w_rk4 (t's shape + (3,)), dt, energy_drift, L2_drift}.");
+          "t"_a = none, "t_end"_a = none, "samples"_a = none, "dt"_a = none, spacecraft_doc);
     m.def("run", &run, "path"_a, "outdir"_a = none, "formats"_a = none, py::kw_only(),
-          "jobs"_a = none, "paper"_a = none, "html"_a = none, "no_fail"_a = false,
-          "Runs experiment files as `quartic-report run` (outdir is -o, formats --format, "
-          "a str or a list) and returns the paths written.");
+          "jobs"_a = none, "paper"_a = none, "html"_a = none, "no_fail"_a = false, run_doc);
 }

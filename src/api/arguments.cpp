@@ -1,85 +1,60 @@
 #include "api/arguments.hpp"
 
-#include <cctype>
-#include <charconv>
 #include <cmath>
-#include <system_error>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 namespace quartic::api {
 
 namespace {
 
-// std::from_chars takes no leading '+'; accept one in front of a digit or a point.
-std::string_view drop_plus(std::string_view text) {
-    if (text.size() > 1 && text[0] == '+' &&
-        (std::isdigit(static_cast<unsigned char>(text[1])) || text[1] == '.'))
-        text.remove_prefix(1);
-    return text;
-}
-
-[[noreturn]] void refuse(std::string_view flag, std::string_view expected, std::string_view text,
-                         std::string_view why = "") {
-    throw UsageError(fmt::format("{}: expected {}, got '{}'{}", flag, expected, text, why));
+template <class T>
+std::string shown_as(const Param<T>& p, std::string value) {
+    return p.text ? fmt::format("'{}'", *p.text) : value;
 }
 
 }  // namespace
 
-double parse_finite(std::string_view flag, std::string_view text) {
-    constexpr std::string_view expected = "a finite number";
-    const std::string_view digits = drop_plus(text);
-    double x = 0;
-    const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), x);
-    if (ec == std::errc::result_out_of_range)
-        refuse(flag, expected, text, " (out of the range of a double)");
-    if (ec != std::errc() || end != digits.data() + digits.size()) refuse(flag, expected, text);
-    if (!std::isfinite(x)) refuse(flag, expected, text);
-    return x;
+std::string shown(const Param<double>& p) { return shown_as(p, fmt::format("{}", *p)); }
+std::string shown(const Param<long long>& p) { return shown_as(p, fmt::format("{}", *p)); }
+std::string shown(const Param<std::vector<double>>& p) {
+    return shown_as(p, fmt::format("[{}]", fmt::join(*p, ", ")));
+}
+std::string shown(const Param<std::vector<std::string>>& p) {
+    std::string items;
+    for (const std::string& name : *p)
+        items += fmt::format("{}'{}'", items.empty() ? "" : ", ", name);
+    return shown_as(p, "[" + items + "]");  // as Python's repr: ['png', 'pdf']
 }
 
-std::vector<double> parse_list(std::string_view flag, std::string_view text) {
-    std::vector<double> values;
-    std::size_t start = 0;
-    while (true) {
-        const std::size_t comma = text.find(',', start);
-        const std::string_view item = text.substr(start, comma - start);
-        if (item.empty())
-            refuse(flag, "comma-separated finite numbers", text,
-                   fmt::format(" (item {} is empty)", values.size() + 1));
-        values.push_back(parse_finite(flag, item));
-        if (comma == std::string_view::npos) break;
-        start = comma + 1;
-    }
-    return values;
+std::string with_value(std::string_view name, std::string_view placeholder,
+                       std::string_view keyword_placeholder) {
+    if (name.starts_with('-')) return fmt::format("{} {}", name, placeholder);
+    return fmt::format("{}={}", name,
+                       keyword_placeholder.empty() ? placeholder : keyword_placeholder);
 }
 
-double parse_finite(const Arg& arg) { return parse_finite(arg.name, arg.text.value_or("")); }
-
-void check_list(std::string_view flag, const std::vector<double>& values) {
-    if (values.empty()) (void)parse_list(flag, "");  // refused as the empty text is
-    for (const double x : values)
-        if (!std::isfinite(x)) refuse(flag, "a finite number", fmt::format("{}", x));
+double finite(const Param<double>& p) {
+    if (!std::isfinite(*p))
+        throw UsageError(fmt::format("{}: expected a finite number, got {}", p.name, shown(p)));
+    return *p;
 }
 
-long long parse_integer(std::string_view flag, std::string_view text) {
-    const std::string_view digits = drop_plus(text);
-    long long n = 0;
-    const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), n);
-    if (ec != std::errc() || end != digits.data() + digits.size()) refuse(flag, "an integer", text);
-    return n;
+const std::vector<double>& finite_list(const Param<std::vector<double>>& p) {
+    if (p->empty())
+        throw UsageError(fmt::format("{}: expected at least one number, got none", p.name));
+    for (std::size_t i = 0; i < p->size(); ++i)
+        if (!std::isfinite((*p)[i]))
+            throw UsageError(fmt::format("{}: expected finite numbers, got {} (item {})", p.name,
+                                         (*p)[i], i + 1));
+    return *p;
 }
 
-int parse_sign(const Arg& arg) {
-    constexpr std::string_view expected = "-1, 0 or 1";
-    const std::string text = arg.text.value_or("");  // a copy: value_or returns one
-    double x = 0;
-    try {
-        x = parse_finite(arg.name, text);
-    } catch (const UsageError&) {
-        refuse(arg.name, expected, text);
-    }
-    if (x != -1 && x != 0 && x != 1) refuse(arg.name, expected, text);
+int sign(const Param<double>& p) {
+    const double x = *p;
+    if (x != -1 && x != 0 && x != 1)
+        throw UsageError(fmt::format("{}: expected -1, 0 or 1, got {}", p.name, shown(p)));
     return static_cast<int>(x);
 }
 

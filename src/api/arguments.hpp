@@ -1,23 +1,24 @@
 #pragma once
 // The arguments of the commands as their callers give them (docs/design.md §3, "The
-// command layer"): each one the text of a flag, read strictly here with std::from_chars,
-// and the errors the commands throw. The command line and the Python module both fill an
-// Arg with the value's text (CLI11's string; Python's str() of the keyword argument,
-// which round-trips a float exactly), so both refuse a value with the same message:
+// command layer"): typed values, each with the name its messages start with, and the
+// errors the commands throw. The command line reads its flags' text into these values
+// (src/cli) and names them by the flag ("--sigma"); the Python module casts its keyword
+// arguments and names them by the keyword ("sigma"). The api checks the values, so both
+// refuse the same ones, each in its own names:
 //
-//   Arg sigma{"--sigma", "2"};
-//   parse_sign(sigma);  // throws UsageError("--sigma: expected -1, 0 or 1, got '2'")
+//   Param<double> sigma{"sigma", 2.0};
+//   (void)sign(sigma);  // throws UsageError("sigma: expected -1, 0 or 1, got 2")
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
-#include <utility>
 #include <vector>
 
 namespace quartic::api {
 
 // A malformed argument or value, or a value outside the physics: exit status 2 (the
-// command), ValueError (Python). The message is one line that starts with the flag.
+// command), ValueError (Python). The message is one line that starts with the name of
+// the argument.
 class UsageError : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;
@@ -36,30 +37,39 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-// One argument: the flag it is given as and its text, nullopt when not given.
-struct Arg {
-    Arg(std::string name, std::optional<std::string> text = std::nullopt)
-        : name(std::move(name)), text(std::move(text)) {}
-    std::string name;  // "--sigma"
-    std::optional<std::string> text;
-    bool given() const { return text.has_value(); }
+// One argument: the name messages give it ("--epsilon" or "epsilon"), its value,
+// nullopt when not given, and, from the command line, the text it was read from, which
+// messages quote as typed ('1e-3'); without it they show the value (0.001).
+template <class T>
+struct Param {
+    std::string name;
+    std::optional<T> value = std::nullopt;
+    std::optional<std::string> text = std::nullopt;
+    bool given() const { return value.has_value(); }
+    const T& operator*() const { return *value; }
+    const T* operator->() const { return &*value; }
 };
 
-// A finite double: an optional sign, digits, optional fraction and exponent.
-double parse_finite(std::string_view flag, std::string_view text);
-double parse_finite(const Arg& arg);
+// The value of a given argument as messages show it: its text in quotes, else the value
+// ("0.5", "[1, 2, 3]", "['png', 'pdf']").
+std::string shown(const Param<double>& p);
+std::string shown(const Param<long long>& p);
+std::string shown(const Param<std::vector<double>>& p);
+std::string shown(const Param<std::vector<std::string>>& p);
 
-// A comma-separated list of finite doubles, at least one.
-std::vector<double> parse_list(std::string_view flag, std::string_view text);
+// "--t-end T" on the command line, "t_end=T" in Python: how a message asks for an
+// argument (command-line names start with '-', keywords never do), with the keyword's own
+// placeholder when it differs ("[T1, T2, ...]" for "T1,T2,...").
+std::string with_value(std::string_view name, std::string_view placeholder,
+                       std::string_view keyword_placeholder = {});
 
-// A list given as numbers rather than text (the Python module's arrays), refused as
-// parse_list refuses its text: at least one item, each finite.
-void check_list(std::string_view flag, const std::vector<double>& values);
+// The value of a given double argument, refused unless finite.
+double finite(const Param<double>& p);
 
-// A decimal integer (no fraction, no exponent).
-long long parse_integer(std::string_view flag, std::string_view text);
+// The values of a given list, refused unless there is at least one and each is finite.
+const std::vector<double>& finite_list(const Param<std::vector<double>>& p);
 
 // σ or γ of the backbone: -1, 0 or +1 (eq:quartic_backbone).
-int parse_sign(const Arg& arg);
+int sign(const Param<double>& p);
 
 }  // namespace quartic::api

@@ -1,13 +1,17 @@
 #pragma once
 // The commands of quartic-report as functions (docs/design.md §3, "The command layer"):
 // each checks its arguments, computes, and returns the result the command prints, or
-// throws UsageError / InputProblems with the message the command prints. The command
-// line (src/cli) parses flags into these arguments and prints the results; the Python
-// module (python/) fills them from keyword arguments and returns the results as dicts
-// and numpy arrays. Nothing here writes to stdout or stderr.
+// throws UsageError / InputProblems with the message the command prints. The arguments
+// are typed values named by their caller (arguments.hpp): the command line (src/cli)
+// reads its flags' text into them and prints the results; the Python module (python/)
+// casts its keyword arguments into them and returns the results as dicts and numpy
+// arrays. Nothing here parses text or writes to stdout or stderr.
 //
 //   ParamsArgs a;
-//   a.equation.sigma.text = "1"; a.equation.gamma.text = "-1"; a.equation.epsilon.text = "-0.25";
+//   a.equation.sigma = {"sigma", 1.0};
+//   a.equation.gamma = {"gamma", -1.0};
+//   a.equation.epsilon = {"epsilon", -0.25};
+//   a.tol = {"tol"};
 //   const report::Json doc = params(a);  // the object `quartic-report params` prints
 #include <cstddef>
 #include <filesystem>
@@ -28,7 +32,7 @@ namespace quartic::api {
 
 struct ParamsArgs {
     EquationArgs equation;
-    Arg tol{"--tol"};  // harmonics down to this size relative to the largest, in (0, 1)
+    Param<double> tol{};  // harmonics down to this size relative to the largest, in (0, 1)
 };
 report::Json params(const ParamsArgs& a);
 
@@ -54,7 +58,7 @@ Solution solve(const SolveArgs& a);
 // --- spacecraft ---
 
 struct SpacecraftArgs {
-    Arg inertia{"--inertia"}, omega{"--omega"};
+    Param<std::vector<double>> inertia{}, omega{};
     TimeArgs times;
 };
 
@@ -88,7 +92,10 @@ public:
 
 struct RunArgs {
     std::vector<std::string> files;
-    Arg output{"-o"}, format{"--format"}, jobs{"--jobs"}, paper{"--paper"}, html{"--html"};
+    Param<std::filesystem::path> output{};     // the directory (default: the current one)
+    Param<std::vector<std::string>> format{};  // png, pdf, svg, gif, mp4, each once
+    Param<long long> jobs{};                   // 1 to 256 (default: the cores)
+    Param<std::filesystem::path> paper{}, html{};
     bool no_fail = false;
     // The command's SIGINT/SIGTERM/SIGHUP handler that removes the temporaries and exits
     // (report::install_interrupt_cleanup); never inside Python, whose handlers stay.

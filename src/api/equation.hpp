@@ -1,11 +1,11 @@
 #pragma once
 // The arguments the numeric commands share, and how their values combine: the equation
-// in the backbone form (--sigma --gamma --epsilon, eq:quartic_backbone) or the physical
-// form (--c4 --c2 --energy, eq:quartic_physical), an initial state (--x0 --v0), and
-// the sample times (--t, or --t-end with --samples) with the RK4 step (--dt).
+// in the backbone form (sigma, gamma, epsilon: eq:quartic_backbone) or the physical form
+// (c4, c2, energy: eq:quartic_physical), an initial state (x0, v0), and the sample
+// times (t, or t_end with samples) with the RK4 step (dt).
 //
 //   EquationArgs a;
-//   a.c4.text = "1"; a.c2.text = "-1"; a.energy.text = "-0.1";
+//   a.c4 = {"--c4", 1.0}; a.c2 = {"--c2", -1.0}; a.energy = {"--energy", -0.1};
 //   const Equation eq = read_equation(a);  // eq.u = {1, -1}, *eq.energy = -0.1
 #include <array>
 #include <optional>
@@ -19,9 +19,9 @@
 
 namespace quartic::api {
 
+// Each argument named by its caller (arguments.hpp).
 struct EquationArgs {
-    Arg sigma{"--sigma"}, gamma{"--gamma"}, epsilon{"--epsilon"}, c4{"--c4"}, c2{"--c2"},
-        energy{"--energy"}, x0{"--x0"}, v0{"--v0"};
+    Param<double> sigma{}, gamma{}, epsilon{}, c4{}, c2{}, energy{}, x0{}, v0{};
     bool with_state = false;  // x0/v0 accepted (solve)
 };
 
@@ -30,23 +30,26 @@ struct Equation {
     bool backbone = false;
     std::optional<double> energy;                // E; the backbone's ε maps to E = ε
     std::optional<std::array<double, 2>> state;  // (x0, v0)
-    std::string energy_flag;                     // "--epsilon" or "--energy"
-    std::string state_flag = "--x0";
+    std::string energy_name;                     // epsilon's or energy's
+    std::string state_name;                      // x0's
+    std::string state_names;                     // x0's and v0's: "--x0, --v0"
+    std::string coefficient_names;               // "--sigma, --gamma" or "--c4, --c2"
 };
 // Throws UsageError for a missing, mixed or malformed argument and for an energy below
 // the potential minimum.
 Equation read_equation(const EquationArgs& f);
 
 // A bound motion whose parameters leave the doubles (core::overflowing_fields, and the
-// extra fields named by the caller) is bad input: throws UsageError naming the flags of
-// the equation and the fields, never a result with null or NaN (docs/design.md §3).
+// extra fields named by the caller) is bad input: throws UsageError naming the arguments
+// of the equation and the fields, never a result with null or NaN (docs/design.md §3).
 void refuse_overflow(const Equation& eq, const core::SpectralParams& p,
                      std::vector<std::string_view> more = {});
 
 struct TimeArgs {
-    Arg t{"--t"}, t_end{"--t-end"}, samples{"--samples"}, dt{"--dt"};
-    // The times as numbers instead of t's text (the Python module's array), checked alike.
-    std::optional<std::vector<double>> t_values;
+    Param<std::vector<double>> t{};
+    Param<double> t_end{};
+    Param<long long> samples{};
+    Param<double> dt{};
 };
 
 // The sample times: t as given, or `samples` points from 0 to t_end inclusive. Empty

@@ -16,12 +16,12 @@ namespace quartic::api {
 namespace {
 
 // The relative size below which harmonics are dropped: in (0, 1), default 1e-16.
-double read_tol(const Arg& tol) {
+double read_tol(const Param<double>& tol) {
     if (!tol.given()) return 1e-16;
-    const double x = parse_finite(tol);
+    const double x = finite(tol);
     if (!(x > 0 && x < 1))
         throw UsageError(
-            fmt::format("{}: expected a number in (0, 1), got '{}'", tol.name, *tol.text));
+            fmt::format("{}: expected a number in (0, 1), got {}", tol.name, shown(tol)));
     return x;
 }
 
@@ -53,8 +53,8 @@ report::Json params(const ParamsArgs& a) {
         refuse_overflow(eq, p, printed_overflows(p, terms));
         return report::spectral_params_json(p, terms, true);
     } catch (const core::DomainError& e) {
-        // What the core refuses about the motion is reported against its energy flag.
-        throw UsageError(fmt::format("{}: {}", eq.energy_flag, e.what()));
+        // What the core refuses about the motion is reported against its energy.
+        throw UsageError(fmt::format("{}: {}", eq.energy_name, e.what()));
     }
 }
 

@@ -44,32 +44,51 @@ std::vector<report::Experiment> load_all(const std::vector<std::string>& files) 
     return out;
 }
 
-unsigned read_jobs(const Arg& jobs) {
+unsigned read_jobs(const Param<long long>& jobs) {
     if (!jobs.given()) return std::max(1u, std::thread::hardware_concurrency());
-    const long long n = parse_integer(jobs.name, *jobs.text);
-    if (n < 1 || n > 256)
-        throw UsageError(fmt::format("{}: expected a whole number from 1 to 256, got '{}'",
-                                     jobs.name, *jobs.text));
-    return static_cast<unsigned>(n);
+    if (*jobs < 1 || *jobs > 256)
+        throw UsageError(fmt::format("{}: expected a whole number from 1 to 256, got {}", jobs.name,
+                                     shown(jobs)));
+    return static_cast<unsigned>(*jobs);
 }
 
-report::Formats read_formats(const Arg& format) {
+// png, pdf, svg, gif and mp4, each at most once, naming the whole set of files.
+report::Formats read_formats(const Param<std::vector<std::string>>& format) {
     if (!format.given()) return {};
-    try {
-        return report::parse_formats(*format.text);
-    } catch (const std::invalid_argument& e) {
-        throw UsageError(fmt::format("{}: {}", format.name, e.what()));
+    const auto refuse = [&format](std::string_view got) {
+        throw UsageError(fmt::format("{}: expected {} of png, pdf, svg, gif and mp4{}", format.name,
+                                     format.text ? "a comma-separated list" : "a list", got));
+    };
+    if (format->empty()) refuse(fmt::format(", got {}", shown(format)));
+    report::Formats f{false, false, false, std::vector<report::AnimationFormat>{}};
+    for (auto item = format->begin(); item != format->end(); ++item) {
+        if (std::find(format->begin(), item, *item) != item)
+            refuse(fmt::format(", each once, got '{}' twice in {}", *item, shown(format)));
+        if (*item == "png")
+            f.png = true;
+        else if (*item == "pdf")
+            f.pdf = true;
+        else if (*item == "svg")
+            f.svg = true;
+        else if (*item == "gif")
+            f.animation->push_back(report::AnimationFormat::gif);
+        else if (*item == "mp4")
+            f.animation->push_back(report::AnimationFormat::mp4);
+        else
+            refuse(
+                fmt::format(", got {}{}", shown(format), item->empty() ? " (an empty item)" : ""));
     }
+    return f;
 }
 
 // --format's animation formats replace each experiment's own; naming one when no
 // experiment animates is a mistake worth a word.
 void apply_formats(std::vector<report::Experiment>& experiments, const report::Formats& formats,
-                   const Arg& flag) {
+                   const std::string& flag) {
     try {
         for (auto& e : experiments) report::apply_formats(e, formats);
     } catch (const std::invalid_argument& e) {
-        throw UsageError(fmt::format("{}: {}", flag.name, e.what()));
+        throw UsageError(fmt::format("{}: {}", flag, e.what()));
     }
     if (!formats.animation || formats.animation->empty()) return;
     const bool any = std::any_of(experiments.begin(), experiments.end(), [](const auto& e) {
@@ -78,7 +97,7 @@ void apply_formats(std::vector<report::Experiment>& experiments, const report::F
     if (!any)
         throw UsageError(
             fmt::format("{}: expected an experiment that animates (kind attitude) for {}, got none",
-                        flag.name, to_string(formats.animation->front())));
+                        flag, to_string(formats.animation->front())));
 }
 
 void make_directory(const fs::path& dir, const std::string& flag) {
@@ -101,14 +120,10 @@ void refuse_file_in_the_way(const fs::path& path, const std::string& flag) {
             fmt::format("{}: expected a directory at '{}', got a file", flag, p.string()));
 }
 
-std::string flag_name(const Arg& flag, const char* fallback) {
-    return flag.given() ? flag.name : fallback;
-}
-
 // A flag naming one output file (--paper, --html): a name, not a directory.
-void check_file_flag(const Arg& flag, const char* expected) {
+void check_file_flag(const Param<fs::path>& flag, const char* expected) {
     if (!flag.given()) return;
-    const std::string& text = *flag.text;
+    const std::string text = flag->string();
     if (text.empty()) throw UsageError(fmt::format("{}: expected {}, got ''", flag.name, expected));
     const fs::path file(text);
     std::error_code ec;
@@ -121,16 +136,16 @@ void check_file_flag(const Arg& flag, const char* expected) {
 
 // The flags that name files, checked before any experiment is read.
 void check_destinations(const RunArgs& f, const fs::path& dir) {
-    if (f.output.given() && f.output.text->empty())
+    if (f.output.given() && f.output->empty())
         throw UsageError(fmt::format("{}: expected a directory name, got ''", f.output.name));
-    refuse_file_in_the_way(dir, flag_name(f.output, "-o"));
+    refuse_file_in_the_way(dir, f.output.name);
     check_file_flag(f.paper, "a PDF file name");
     check_file_flag(f.html, "an HTML file name");
 }
 
 // The directory a file flag writes into.
-fs::path directory_of(const Arg& flag) {
-    const fs::path file(*flag.text);
+fs::path directory_of(const Param<fs::path>& flag) {
+    const fs::path& file = *flag;
     return file.has_parent_path() ? file.parent_path() : fs::path(".");
 }
 
@@ -177,16 +192,14 @@ struct Planned {
 void refuse_clashes(const RunArgs& f, const fs::path& dir, const report::Formats& formats,
                     const std::vector<report::Experiment>& experiments) {
     std::vector<Planned> outputs;
-    const std::string out_flag = flag_name(f.output, "-o");
     for (std::size_t i = 0; i < experiments.size(); ++i) {
         const auto& e = experiments[i];
         for (const auto& n : report::output_names(e, formats))
-            outputs.push_back({dir / n, out_flag, fmt::format("the figure of {}", f.files[i]), {}});
+            outputs.push_back(
+                {dir / n, f.output.name, fmt::format("the figure of {}", f.files[i]), {}});
     }
-    if (f.paper.given())
-        outputs.push_back({fs::path(*f.paper.text), f.paper.name, "the report", {}});
-    if (f.html.given())
-        outputs.push_back({fs::path(*f.html.text), f.html.name, "the HTML page", {}});
+    if (f.paper.given()) outputs.push_back({*f.paper, f.paper.name, "the report", {}});
+    if (f.html.given()) outputs.push_back({*f.html, f.html.name, "the HTML page", {}});
     for (auto& o : outputs) o.id = identity(o.path);
 
     std::vector<std::pair<fs::path, Identity>> inputs;
@@ -317,8 +330,8 @@ fs::path write_page(const RunArgs& f, const fs::path& dir, const std::vector<Bui
         figures.push_back(std::move(page));
     }
     const std::string html =
-        report::report_html(figures, *f.html.text, {std::string(report::program_version()), dir});
-    const std::string name = fs::path(*f.html.text).filename().string();
+        report::report_html(figures, *f.html, {std::string(report::program_version()), dir});
+    const std::string name = f.html->filename().string();
     report::write_files({{name, html}}, directory_of(f.html));
     return directory_of(f.html) / name;
 }
@@ -326,21 +339,21 @@ fs::path write_page(const RunArgs& f, const fs::path& dir, const std::vector<Bui
 }  // namespace
 
 RunResult run(const RunArgs& f, Events& events) {
-    const fs::path dir = f.output.given() ? fs::path(*f.output.text) : fs::path(".");
+    const fs::path dir = f.output.given() ? *f.output : fs::path(".");
     const report::Formats formats = read_formats(f.format);
     const unsigned jobs = read_jobs(f.jobs);
     check_destinations(f, dir);
     std::vector<report::Experiment> experiments = load_all(f.files);
-    apply_formats(experiments, formats, f.format);
+    apply_formats(experiments, formats, f.format.name);
     refuse_clashes(f, dir, formats, experiments);
     if (f.interrupt_cleanup) report::install_interrupt_cleanup();  // before the threads start
     std::vector<Built> results = build_all(experiments, jobs, formats, events);
 
     // The directories are locked while written: a concurrent run into one of them waits,
     // and the temporaries a killed run left there are removed.
-    make_directory(dir, flag_name(f.output, "-o"));
+    make_directory(dir, f.output.name);
     std::vector<fs::path> dirs{dir};
-    for (const Arg* file : {&f.paper, &f.html}) {
+    for (const Param<fs::path>* file : {&f.paper, &f.html}) {
         if (!file->given()) continue;
         const fs::path d = directory_of(*file);
         make_directory(d, file->name);
@@ -368,14 +381,14 @@ RunResult run(const RunArgs& f, Events& events) {
     result.failures = failed_comparisons(results, f.files, events);
     for (auto& r : results) rendered.push_back(std::move(*r.rendered));
     if (f.paper.given()) {
-        const fs::path paper(*f.paper.text);
+        const fs::path& paper = *f.paper;
         report::write_report_pdf(rendered, paper);
         result.written.push_back(paper);
         events.progress(fmt::format("assembled {} ({} figures)", paper.string(), rendered.size()));
     }
     if (f.html.given()) {
         result.written.push_back(write_page(f, dir, results, rendered));
-        events.progress(fmt::format("wrote {} ({} figures)", *f.html.text, rendered.size()));
+        events.progress(fmt::format("wrote {} ({} figures)", f.html->string(), rendered.size()));
     }
     const std::size_t failed = result.failures.size();
     if (failed > 0 && !f.no_fail)

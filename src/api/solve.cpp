@@ -24,7 +24,7 @@ bool outside_barriers(const core::Quartic& u, double x0) {
     return u.c4 < 0 && u.c2 > 0 && x0 * x0 > -u.c2 / (2 * u.c4);
 }
 
-// solve integrates bound motions only; say so, naming the flag that set the motion. A
+// solve integrates bound motions only; say so, naming the argument that set the motion. A
 // state at rest at x0 = 0 is the equilibrium x(t) = 0 in every archetype (U'(0) = 0),
 // also on top of a runaway's hill (docs/design.md §3).
 void refuse_unbound(const Equation& eq) {
@@ -34,11 +34,10 @@ void refuse_unbound(const Equation& eq) {
     const bool unbound = core::classify(eq.u, E).regime == core::Regime::unbound ||
                          (eq.state && outside_barriers(eq.u, x0));
     if (!unbound) return;
-    const std::string& flag = eq.state ? eq.state_flag : eq.energy_flag;
     throw UsageError(
         fmt::format("{}: the motion at energy {} is unbound (it runs away to "
                     "infinity); solve needs a bound motion",
-                    flag, E));
+                    eq.state ? eq.state_name : eq.energy_name, E));
 }
 
 // The paper's canonical initial condition (Section 3, Appendix B): class 1 (sqrt A1, 0),
@@ -92,15 +91,19 @@ Solution solve_motion(const TimeArgs& f, const Equation& eq, const std::vector<d
 Solution solve(const SolveArgs& a) {
     const Equation eq = read_equation(a.equation);
     const auto times = read_times(a.times);
-    if (!times) throw UsageError("--t: required: give --t T1,T2,... or --t-end T --samples N");
+    if (!times)
+        throw UsageError(fmt::format("{}: required: give {} or {} {}", a.times.t.name,
+                                     with_value(a.times.t.name, "T1,T2,...", "[T1, T2, ...]"),
+                                     with_value(a.times.t_end.name, "T"),
+                                     with_value(a.times.samples.name, "N")));
     const std::optional<double> step = read_dt(a.times);
     try {
         refuse_unbound(eq);
         return solve_motion(a.times, eq, *times, step);
     } catch (const core::DomainError& e) {
-        // What the core refuses about the motion is reported against the flag that set it.
+        // What the core refuses about the motion is reported against what set it.
         throw UsageError(
-            fmt::format("{}: {}", eq.state ? eq.state_flag : eq.energy_flag, e.what()));
+            fmt::format("{}: {}", eq.state ? eq.state_name : eq.energy_name, e.what()));
     }
 }
 

@@ -2,6 +2,7 @@
 add_executable(quartic-report
   main.cpp
   flags.cpp
+  text.cpp
   output.cpp
   progress.cpp
   params.cpp

@@ -1,6 +1,7 @@
 // quartic-report run | check | new | recipe: YAML experiments in, figures and reports out
 // (api::run, api::check; docs/design.md §3). This file registers the flags, prints the
 // progress and diagnostics the command layer reports, and draws the progress bar.
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
@@ -16,6 +17,7 @@
 #include "cli/flags.hpp"
 #include "cli/output.hpp"
 #include "cli/progress.hpp"
+#include "cli/text.hpp"
 #include "report/kinds/registry.hpp"
 #include "report/provenance.hpp"
 
@@ -25,8 +27,13 @@ namespace {
 struct RunFlags {
     RunFlags() { args.interrupt_cleanup = true; }
     api::RunArgs args;
+    ValueFlags flags;
     bool quiet = false;
 };
+
+std::filesystem::path read_path(std::string_view, std::string_view text) {
+    return std::filesystem::path(text);
+}
 
 // The command's side of a run or check: progress lines unless --quiet, every failed
 // comparison, and the progress bar on a terminal.
@@ -74,19 +81,23 @@ Subcommand add_run(CLI::App& app) {
     sub->add_option("files", flags->args.files, "experiment files (YAML)")
         ->required()
         ->type_name("FILE.yaml...");
-    add_value_flag(*sub, flags->args.output, "DIR",
-                   "write into DIR (default: the current directory)");
-    add_value_flag(*sub, flags->args.format, "png,pdf,svg,gif,mp4",
-                   "the files to write, replacing the default: png,pdf and the animations "
-                   "each experiment asks for (gif, mp4: kind attitude)");
-    add_value_flag(*sub, flags->args.jobs, "N",
-                   "render N files at once (default: the number of cores)");
-    add_value_flag(
-        *sub, flags->args.paper, "FILE.pdf",
-        "also assemble every figure into one report: a validation table, then a page per figure");
-    add_value_flag(*sub, flags->args.html, "FILE.html",
-                   "also write one HTML page of the run: the validation table, then every "
-                   "figure with its files (links relative to the page)");
+    ValueFlags& v = flags->flags;
+    api::RunArgs& a = flags->args;
+    v.add(*sub, a.output, "-o", "DIR", "write into DIR (default: the current directory)",
+          read_path);
+    v.add(*sub, a.format, "--format", "png,pdf,svg,gif,mp4",
+          "the files to write, replacing the default: png,pdf and the animations "
+          "each experiment asks for (gif, mp4: kind attitude)",
+          read_items);
+    v.add(*sub, a.jobs, "--jobs", "N", "render N files at once (default: the number of cores)",
+          [](std::string_view flag, std::string_view text) { return read_integer(flag, text); });
+    v.add(*sub, a.paper, "--paper", "FILE.pdf",
+          "also assemble every figure into one report: a validation table, then a page per figure",
+          read_path);
+    v.add(*sub, a.html, "--html", "FILE.html",
+          "also write one HTML page of the run: the validation table, then every "
+          "figure with its files (links relative to the page)",
+          read_path);
     sub->add_flag("--quiet", flags->quiet,
                   "no progress lines, no progress bar (drawn only when stderr is a terminal)");
     sub->add_flag("--no-fail", flags->args.no_fail,
@@ -97,6 +108,7 @@ Subcommand add_run(CLI::App& app) {
         "comparison beyond its tolerance is named on stderr and gives exit 3 once every file "
         "is written. SIGINT/SIGTERM remove the temporaries (exit 130/143).");
     return {sub, [flags] {
+                flags->flags.read();
                 Printer printer("run", flags->quiet);
                 (void)api::run(flags->args, printer);
             }};

@@ -1,13 +1,28 @@
 #include "cli/flags.hpp"
 
 #include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "cli/text.hpp"
 
 namespace quartic::cli {
 
-void add_value_flag(CLI::App& app, api::Arg& arg, std::string value_name, std::string description) {
+void ValueFlags::add_text(CLI::App& app, std::string name, std::string value_name,
+                          std::string description, std::size_t slot) {
     app.add_option_function<std::string>(
-           arg.name, [&arg](const std::string& text) { arg.text = text; }, std::move(description))
+           name, [this, slot](const std::string& text) { texts_[slot] = text; },
+           std::move(description))
         ->type_name(std::move(value_name));
+}
+
+void ValueFlags::add_number(CLI::App& app, api::Param<double>& p, std::string name,
+                            std::string value_name, std::string description) {
+    add(app, p, std::move(name), std::move(value_name), std::move(description),
+        [](std::string_view flag, std::string_view text) { return read_finite(flag, text); });
+}
+
+void ValueFlags::read() const {
+    for (const auto& read : reads_) read();
 }
 
 std::vector<std::string> value_flag_names(const CLI::App& app) {
@@ -20,24 +35,37 @@ std::vector<std::string> value_flag_names(const CLI::App& app) {
     return names;
 }
 
-void add_equation_flags(CLI::App& app, api::EquationArgs& f) {
-    add_value_flag(app, f.sigma, "S", "backbone: sign of the quartic term, -1, 0 or 1");
-    add_value_flag(app, f.gamma, "G", "backbone: sign of the quadratic term, -1, 0 or 1");
-    add_value_flag(app, f.epsilon, "E", "backbone: energy epsilon");
-    add_value_flag(app, f.c4, "A", "physical: U = c4 x^4 + c2 x^2");
-    add_value_flag(app, f.c2, "B", "physical: U = c4 x^4 + c2 x^2");
-    add_value_flag(app, f.energy, "E", "physical: energy E");
+void add_equation_flags(CLI::App& app, ValueFlags& flags, api::EquationArgs& f) {
+    // σ and γ read as numbers; the api refuses any but -1, 0 and 1 with the same words.
+    const auto sign = [](std::string_view flag, std::string_view text) {
+        return read_finite(flag, text, "-1, 0 or 1");
+    };
+    flags.add(app, f.sigma, "--sigma", "S", "backbone: sign of the quartic term, -1, 0 or 1", sign);
+    flags.add(app, f.gamma, "--gamma", "G", "backbone: sign of the quadratic term, -1, 0 or 1",
+              sign);
+    flags.add_number(app, f.epsilon, "--epsilon", "E", "backbone: energy epsilon");
+    flags.add_number(app, f.c4, "--c4", "A", "physical: U = c4 x^4 + c2 x^2");
+    flags.add_number(app, f.c2, "--c2", "B", "physical: U = c4 x^4 + c2 x^2");
+    flags.add_number(app, f.energy, "--energy", "E", "physical: energy E");
+    f.x0.name = "--x0";
+    f.v0.name = "--v0";
     if (f.with_state) {
-        add_value_flag(app, f.x0, "X", "initial position (instead of the energy)");
-        add_value_flag(app, f.v0, "V", "initial velocity (with --x0)");
+        flags.add_number(app, f.x0, "--x0", "X", "initial position (instead of the energy)");
+        flags.add_number(app, f.v0, "--v0", "V", "initial velocity (with --x0)");
     }
 }
 
-void add_time_flags(CLI::App& app, api::TimeArgs& f) {
-    add_value_flag(app, f.t, "T1,T2,...", "sample times, comma-separated");
-    add_value_flag(app, f.t_end, "T", "sample from 0 to T inclusive (with --samples)");
-    add_value_flag(app, f.samples, "N", "number of samples, at least 2 (with --t-end)");
-    add_value_flag(app, f.dt, "H", "RK4 step (default: one that keeps the error near 1e-10)");
+void add_time_flags(CLI::App& app, ValueFlags& flags, api::TimeArgs& f) {
+    flags.add(app, f.t, "--t", "T1,T2,...", "sample times, comma-separated", read_list);
+    flags.add_number(app, f.t_end, "--t-end", "T", "sample from 0 to T inclusive (with --samples)");
+    flags.add(app, f.samples, "--samples", "N", "number of samples, at least 2 (with --t-end)",
+              [](std::string_view flag, std::string_view text) {
+                  // Not an integer, or one beyond 64 bits: refused as out of the range.
+                  return read_integer(flag, text,
+                                      fmt::format("an integer from 2 to {}", api::max_samples));
+              });
+    flags.add_number(app, f.dt, "--dt", "H",
+                     "RK4 step (default: one that keeps the error near 1e-10)");
 }
 
 }  // namespace quartic::cli

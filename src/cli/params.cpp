@@ -12,8 +12,17 @@
 
 namespace quartic::cli {
 
+namespace {
+
+struct ParamsFlags {
+    api::ParamsArgs args;
+    ValueFlags flags;
+};
+
+}  // namespace
+
 Subcommand add_params(CLI::App& app) {
-    auto args = std::make_shared<api::ParamsArgs>();
+    auto f = std::make_shared<ParamsFlags>();
     CLI::App* sub = app.add_subcommand(
         "params", "Print the spectral parameters and harmonics of one motion as JSON");
     sub->footer(
@@ -22,10 +31,13 @@ Subcommand add_params(CLI::App& app) {
         "(Omega0 = 2 pi/T); period is the motion's own period: T/2 inside one (+1,-1) well "
         "(regime even_dc, only even harmonics), else T. harmonics is [] where there is no "
         "discrete series (separatrix, equilibrium, unbound).");
-    add_equation_flags(*sub, args->equation);
-    add_value_flag(*sub, args->tol, "X",
-                   "list harmonics down to this size relative to the largest (default 1e-16)");
-    return {sub, [args] { write_stdout(report::dump(api::params(*args)) + "\n"); }};
+    add_equation_flags(*sub, f->flags, f->args.equation);
+    f->flags.add_number(*sub, f->args.tol, "--tol", "X",
+                        "list harmonics down to this size relative to the largest (default 1e-16)");
+    return {sub, [f] {
+                f->flags.read();
+                write_stdout(report::dump(api::params(f->args)) + "\n");
+            }};
 }
 
 }  // namespace quartic::cli

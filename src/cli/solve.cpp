@@ -19,6 +19,7 @@ namespace {
 
 struct SolveFlags {
     api::SolveArgs args;
+    ValueFlags flags;
     bool quiet = false;
 };
 
@@ -51,10 +52,13 @@ Subcommand add_solve(CLI::App& app) {
         "--samples N. RK4 step and energy drift go to stderr. Where the RK4 reference "
         "leaves the exact motion's region (|x| beyond (1 + 1e-6) times the motion's largest "
         "|x|, or not finite) its cells are empty from there on and stderr says when.");
-    add_equation_flags(*sub, flags->args.equation);
-    add_time_flags(*sub, flags->args.times);
+    add_equation_flags(*sub, flags->flags, flags->args.equation);
+    add_time_flags(*sub, flags->flags, flags->args.times);
     sub->add_flag("--quiet", flags->quiet, "no RK4 diagnostics on stderr");
-    return {sub, [flags] { print_solution(api::solve(flags->args), flags->quiet); }};
+    return {sub, [flags] {
+                flags->flags.read();
+                print_solution(api::solve(flags->args), flags->quiet);
+            }};
 }
 
 }  // namespace quartic::cli

@@ -12,6 +12,7 @@
 #include "cli/commands.hpp"
 #include "cli/flags.hpp"
 #include "cli/output.hpp"
+#include "cli/text.hpp"
 #include "report/json.hpp"
 
 namespace quartic::cli {
@@ -20,6 +21,7 @@ namespace {
 
 struct SpacecraftFlags {
     api::SpacecraftArgs args;
+    ValueFlags flags;
     bool quiet = false;
 };
 
@@ -37,6 +39,7 @@ void print_rates(const api::BodyRates& r, bool quiet) {
 }
 
 void run_spacecraft(const SpacecraftFlags& f) {
+    f.flags.read();
     const auto result = api::spacecraft(f.args);
     if (const auto* doc = std::get_if<report::Json>(&result))
         write_stdout(report::dump(*doc) + "\n");
@@ -55,9 +58,11 @@ Subcommand add_spacecraft(CLI::App& app) {
     sub->footer(
         "Without times: JSON of E, L2, C1, C3, T, Omega0, branch and the three axes. "
         "With --t or --t-end/--samples: CSV of the spectral and RK4 rates.");
-    add_value_flag(*sub, flags->args.inertia, "I1,I2,I3", "principal moments, any order");
-    add_value_flag(*sub, flags->args.omega, "W1,W2,W3", "angular velocity at t = 0");
-    add_time_flags(*sub, flags->args.times);
+    flags->flags.add(*sub, flags->args.inertia, "--inertia", "I1,I2,I3",
+                     "principal moments, any order", read_list);
+    flags->flags.add(*sub, flags->args.omega, "--omega", "W1,W2,W3", "angular velocity at t = 0",
+                     read_list);
+    add_time_flags(*sub, flags->flags, flags->args.times);
     sub->add_flag("--quiet", flags->quiet, "no RK4 diagnostics on stderr");
     return {sub, [flags] { run_spacecraft(*flags); }};
 }

@@ -75,36 +75,6 @@ std::string metric_number(double x) {
     return x == 0 ? std::string("0") : plot::with_minus_signs(fmt::format("{:.3g}", x));
 }
 
-Formats parse_formats(const std::string& text) {
-    Formats f{false, false, false, std::vector<AnimationFormat>{}};
-    const std::string expected = "a comma-separated list of png, pdf, svg, gif and mp4";
-    std::vector<std::string> seen;
-    std::size_t start = 0;
-    while (start <= text.size()) {
-        const std::size_t comma = std::min(text.find(',', start), text.size());
-        const std::string item = text.substr(start, comma - start);
-        if (std::find(seen.begin(), seen.end(), item) != seen.end())
-            throw std::invalid_argument(fmt::format(
-                "expected {}, each once, got '{}' twice in '{}'", expected, item, text));
-        seen.push_back(item);
-        if (item == "png")
-            f.png = true;
-        else if (item == "pdf")
-            f.pdf = true;
-        else if (item == "svg")
-            f.svg = true;
-        else if (item == "gif")
-            f.animation->push_back(AnimationFormat::gif);
-        else if (item == "mp4")
-            f.animation->push_back(AnimationFormat::mp4);
-        else
-            throw std::invalid_argument(fmt::format("expected {}, got '{}'{}", expected, text,
-                                                    item.empty() ? " (an empty item)" : ""));
-        start = comma + 1;
-    }
-    return f;
-}
-
 void apply_formats(Experiment& e, const Formats& formats) {
     if (formats.animation) set_animation(e, *formats.animation);
 }

@@ -25,10 +25,6 @@ struct Formats {
     std::optional<std::vector<AnimationFormat>> animation;  // nullopt: each YAML's own
 };
 
-// Parses a comma-separated list of png, pdf, svg, gif and mp4, each at most once; throws
-// std::invalid_argument naming what was wrong.
-Formats parse_formats(const std::string& text);
-
 // The experiment as the run writes it: --format's animation formats replace its own.
 // Throws std::invalid_argument when they cannot apply (mp4 with an odd side).
 void apply_formats(Experiment& e, const Formats& formats);

@@ -30,8 +30,9 @@ def cli():
 
 
 def flag_args(**kwargs):
-    """The command's flags for the module's keyword arguments, values as the module
-    gives them (str(); a list's items joined by ','; an array of times each by repr())."""
+    """The command's flags for the module's keyword arguments, each value as its text
+    (str(), whose float round-trips: the double the module is given; a list's items
+    joined by ','; an array's items in C order each by repr())."""
     args = []
     for name, value in kwargs.items():
         if isinstance(value, np.ndarray):

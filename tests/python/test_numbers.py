@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 import quartic
 
-from conftest import assert_same_array, assert_same_json, csv_columns, flag_args
+from conftest import assert_same_array, assert_same_json, bits, csv_columns, flag_args
 
 # The paper's archetypes (docs/design.md §2, "Regimes") and the physical form, bound and
 # not, beside and on the separatrices.
@@ -117,3 +117,29 @@ def test_spacecraft_equals_the_command(cli, case):
         for kind in ("spectral", "rk4"):
             name = f"w{axis + 1}_{kind}"
             assert_same_array(ours[f"w_{kind}"][:, axis], theirs[name], name)
+
+
+def test_numpy_scalars_sequences_and_arrays_are_the_same_numbers():
+    """A float, an int, a numpy scalar; a list, a tuple, an array: the same doubles."""
+    plain = quartic.params(sigma=1, gamma=-1, epsilon=-0.25)
+    assert_same_json(
+        quartic.params(sigma=np.int64(1), gamma=np.float32(-1), epsilon=np.float64(-0.25)), plain)
+    assert_same_json(quartic.params(sigma=1.0, gamma=-1, epsilon=np.array(-0.25)), plain)
+    times = TIMES.tolist()
+    array = quartic.solve(sigma=1, gamma=1, epsilon=0.5, t=TIMES)
+    for t in (times, tuple(times)):
+        ours = quartic.solve(sigma=1, gamma=1, epsilon=0.5, t=t)
+        for column in ("t", "q_spectral", "q_rk4"):
+            assert_same_array(ours[column], array[column], column)
+    single = TIMES.astype(np.float32)  # widened exactly to the doubles of its values
+    ours = quartic.solve(sigma=1, gamma=1, epsilon=0.5, t=single)
+    wide = quartic.solve(sigma=1, gamma=1, epsilon=0.5, t=single.astype(np.float64))
+    assert_same_array(ours["q_spectral"], wide["q_spectral"], "q_spectral")
+    one = quartic.solve(sigma=1, gamma=1, epsilon=0.5, t=np.pi)
+    assert one["q_spectral"].shape == (1,)  # a scalar is one time
+    assert bits(float(one["q_spectral"])) == bits(float(array["q_spectral"][3]))
+    body = quartic.spacecraft(inertia=[3, 8, 5], omega=[1, 0.1, 0.2], t=[1.0, 2.0])
+    other = quartic.spacecraft(inertia=np.array([3, 8, 5]), omega=(1, np.float64(0.1), 0.2),
+                               t=np.array([1, 2]))
+    for column in ("w_spectral", "w_rk4"):
+        assert_same_array(other[column], body[column].ravel(), column)

@@ -1,8 +1,10 @@
 """quartic.run() is `quartic-report run` (docs/design.md §3, "The Python module"): the
-same files, byte for byte, the same messages for bad files, and a failed comparison as
+same files, byte for byte, the same messages for bad files, a bad argument refused as the
+command refuses its flag but named by the keyword, and a failed comparison as
 quartic.ComparisonsFailed (the command's exit status 3)."""
 import os
 
+import numpy as np
 import pytest
 import quartic
 
@@ -60,15 +62,52 @@ def test_a_bad_file_raises_the_commands_diagnostics(cli, tmp_path, starter):
     assert not (tmp_path / "py").exists()
 
 
-@pytest.mark.parametrize("flags", [dict(format="png,png"), dict(jobs="0"), dict(html="")])
-def test_a_bad_flag_raises_the_commands_message(cli, tmp_path, starter, flags):
-    message = refused(cli, tmp_path, [starter], **flags)
-    prefix = "quartic-report run: "
-    assert message.startswith(prefix)
+@pytest.mark.parametrize(
+    "flags,kwargs,message",
+    [
+        (dict(format="png,png"), dict(formats=["png", "png"]),
+         "formats: expected a list of png, pdf, svg, gif and mp4, each once, got 'png' twice in "
+         "['png', 'png']"),
+        (dict(format="tiff"), dict(formats="tiff"),
+         "formats: expected a list of png, pdf, svg, gif and mp4, got ['tiff']"),
+        (dict(format="gif"), dict(formats="gif"),
+         "formats: expected an experiment that animates (kind attitude) for gif, got none"),
+        (dict(jobs="0"), dict(jobs=0), "jobs: expected a whole number from 1 to 256, got 0"),
+        (dict(html=""), dict(html=""), "html: expected an HTML file name, got ''"),
+    ],
+)
+def test_a_bad_argument_raises_value_error_naming_the_keyword(cli, tmp_path, starter, flags,
+                                                              kwargs, message):
+    flag = "--" + next(iter(flags))
+    assert refused(cli, tmp_path, [starter], **flags).startswith(f"quartic-report run: {flag}: ")
     with pytest.raises(ValueError) as raised:
-        quartic.run(starter, tmp_path / "py", flags.get("format"), jobs=flags.get("jobs"),
-                    html=flags.get("html"))
-    assert str(raised.value) == message[len(prefix) : -1]
+        quartic.run(starter, tmp_path / "py", **kwargs)
+    assert str(raised.value) == message
+    assert not (tmp_path / "py").exists()
+
+
+@pytest.mark.parametrize(
+    "kwargs,message",
+    [
+        (dict(formats=["png", 1]), "formats: expected a str or a sequence of str, got list holding int"),
+        (dict(jobs="2"), "jobs: expected an int, got str"),
+        (dict(jobs=2.0), "jobs: expected an int, got float"),
+        (dict(outdir=3), "outdir: expected a path (str, bytes or os.PathLike), got int"),
+        (dict(paper=1.5), "paper: expected a path (str, bytes or os.PathLike), got float"),
+    ],
+)
+def test_a_wrong_type_raises_type_error_naming_the_keyword(tmp_path, starter, kwargs, message):
+    kwargs.setdefault("outdir", tmp_path / "py")
+    with pytest.raises(TypeError) as raised:
+        quartic.run(starter, **kwargs)
+    assert str(raised.value) == message
+    assert not (tmp_path / "py").exists()
+
+
+def test_jobs_takes_an_int_and_formats_a_str(cli, tmp_path, starter):
+    cli("run", starter, "-o", tmp_path / "cli", "--quiet", "--format", "png", "--jobs", "2")
+    quartic.run(starter, tmp_path / "py", "png", jobs=np.int64(2))
+    assert files_of(tmp_path / "py") == files_of(tmp_path / "cli")
 
 
 def test_a_failed_comparison_raises_comparisons_failed(cli, tmp_path, starter):

@@ -17,7 +17,7 @@ strace -f -qq -o "$WORK/strace.log" -e trace=%file \
     env -u QUARTIC_RENDER3D_MODULE -u QUARTIC_VIDEO_MODULE PYTHONPATH="$PREFIX/$pythondir" \
     "$python" -c '
 import quartic, sys
-written = quartic.run("a.yaml", "out", "png,mp4")
+written = quartic.run("a.yaml", "out", ["png", "mp4"])
 assert sorted(written) == ["out/a.json", "out/a.mp4", "out/a.png"], written
 print("python run:", written)' || fail "quartic.run of the attitude starter"
 [ -s out/a.mp4 ] || fail "no out/a.mp4"

@@ -39,7 +39,8 @@ const char* type_name(const py::handle& value) { return Py_TYPE(value.ptr())->tp
         fmt::format("{}: expected {}, got {}", keyword, expected, type_name(value)));
 }
 
-// A numpy scalar or array whose dtype is not bool, int, unsigned or float: not numbers.
+// False for a numpy scalar or array whose dtype is not int, unsigned or float (bool,
+// complex, str, object): not real numbers. True for anything without a dtype.
 bool real_dtype(const py::handle& value) {
     if (!py::hasattr(value, "dtype")) return true;
     const char kind = value.attr("dtype").attr("kind").cast<char>();

@@ -35,6 +35,8 @@ function(quartic_layer target layer)
   target_link_libraries(${target} PRIVATE quartic::warnings)
 endfunction()
 
+include(cmake/module.cmake)
+
 # AddressSanitizer + UBSan over everything built here, the dlopened modules included
 # (`make sanitize`, docs/design.md §4); undefined behaviour aborts, so it fails a test.
 option(QUARTIC_SANITIZE "Build with -fsanitize=address,undefined" OFF)

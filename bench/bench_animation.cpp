@@ -1,6 +1,6 @@
 // Animation writers: 120 frames of 960x540 busy synthetic content (moving gradients,
 // discs, bars and lines, drawn with plain loops) encoded as MP4 (video::Mp4Encoder,
-// libx264 veryfast, CRF 20) and as GIF (plot::GifEncoder). Targets: 120 frames in at most
+// libx264 veryfast, CRF 20) and as GIF (video::GifEncoder). Targets: 120 frames in at most
 // 1.5 s as MP4 and 3 s as GIF, not counting drawing them, which BM_AnimationFrames
 // measures alone (the encoders pause the clock while a frame is drawn). The clip
 // benchmarks also report `cpu_s`, the process's CPU time per clip over all threads
@@ -14,7 +14,7 @@
 
 #include <sys/resource.h>
 
-#include "plot/gif.hpp"
+#include "video/gif.hpp"
 #include "plot/raster.hpp"
 #include "video/mp4.hpp"
 
@@ -105,7 +105,7 @@ void BM_Mp4_120Frames(benchmark::State& state) {
             s.PauseTiming();
             draw_frame(frame, t);
             s.ResumeTiming();
-            mp4.add(frame.pixels.data(), frame.stride());
+            mp4.add({frame.pixels.data(), frame.width, frame.height, frame.stride()});
         }
         return mp4.finish().size();
     });
@@ -113,12 +113,12 @@ void BM_Mp4_120Frames(benchmark::State& state) {
 
 void BM_Gif_120Frames(benchmark::State& state) {
     encode_clip(state, [](benchmark::State& s, quartic::plot::Raster& frame) {
-        quartic::plot::GifEncoder gif(W, H, 100 / fps);
+        quartic::video::GifEncoder gif(W, H, fps);
         for (int t = 0; t < frames; ++t) {
             s.PauseTiming();
             draw_frame(frame, t);
             s.ResumeTiming();
-            gif.add(frame);
+            gif.add({frame.pixels.data(), frame.width, frame.height, frame.stride()});
         }
         return gif.finish().size();
     });

@@ -13,6 +13,7 @@
 #include <pybind11/pybind11.h>
 
 #include "api/commands.hpp"
+#include "api/environment.hpp"
 #include "convert.hpp"
 #include "core/errors.hpp"
 #include "plugin/loader.hpp"
@@ -134,6 +135,7 @@ void set_module_home() {
 }  // namespace
 
 PYBIND11_MODULE(quartic, m) {
+    quartic::api::sanitize_environment();  // before this module starts any thread
     set_module_home();
     m.doc() =
         "Exact Fourier series of the quartic oscillator and the torque-free rigid body "

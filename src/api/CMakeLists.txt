@@ -7,6 +7,7 @@ add_library(quartic_api STATIC
   solve.cpp
   spacecraft.cpp
   run.cpp
+  environment.cpp
   detail/require_finite.cpp
 )
 add_library(quartic::api ALIAS quartic_api)

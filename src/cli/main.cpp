@@ -14,6 +14,7 @@
 
 #include "api/arguments.hpp"
 #include "api/commands.hpp"
+#include "api/environment.hpp"
 #include "cli/commands.hpp"
 #include "cli/flags.hpp"
 #include "cli/output.hpp"
@@ -141,6 +142,7 @@ int run_main(int argc, char** argv) {
 // A failed write to stdout or stderr (help text included) is an I/O failure: exit 1,
 // unless the input was bad (2).
 int main(int argc, char** argv) {
+    quartic::api::sanitize_environment();  // before any thread starts (setenv)
     cli::guard_standard_streams();
     int status = exit_failure;
     try {

@@ -8,9 +8,6 @@ add_library(quartic_plot STATIC
   figure.cpp
   layout.cpp
   png.cpp
-  gif.cpp
-  detail/gif_frame.cpp
-  detail/gif_palette.cpp
   raster.cpp
   file.cpp
   render.cpp
@@ -24,6 +21,3 @@ add_library(quartic_plot STATIC
 add_library(quartic::plot ALIAS quartic_plot)
 quartic_layer(quartic_plot plot)
 target_link_libraries(quartic_plot PRIVATE fmt::fmt PkgConfig::CAIRO PkgConfig::PANGOCAIRO PkgConfig::LIBPNG)
-# Animated GIF (gif.cpp): giflib 5.2, which costs a program nothing at start-up.
-pkg_check_modules(GIFLIB REQUIRED IMPORTED_TARGET GLOBAL libgif)
-target_link_libraries(quartic_plot PRIVATE PkgConfig::GIFLIB)

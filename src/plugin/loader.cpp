@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <mutex>
 
+#include <fmt/format.h>
+
 // QUARTIC_MODULE_DIR_FROM_BIN and QUARTIC_BUILD_TREE come from src/plugin/CMakeLists.txt.
 
 namespace quartic::plugin {
@@ -61,28 +63,40 @@ std::vector<std::string> candidates(const ModuleSpec& spec) {
     return paths;
 }
 
-const void* open_first(const ModuleSpec& spec, Accept accept, std::string& path, std::string& why) {
+namespace detail {
+
+Opened open_first(const ModuleSpec& spec, Call call, std::string& failure) {
+    std::string why;
     for (const std::string& candidate : candidates(spec)) {
-        if (!std::filesystem::exists(candidate)) {
+        if (!fs::exists(candidate)) {
             why += "\n  " + candidate + ": no such file";
             continue;
         }
         void* handle = ::dlopen(candidate.c_str(), RTLD_NOW | RTLD_LOCAL);
         if (handle == nullptr) {
             const char* reason = ::dlerror();
-            why += "\n  " + candidate + ": " + (reason ? reason : "dlopen failed");
+            why += "\n  " + candidate + ": " + (reason ? reason : "cannot be loaded");
             continue;
         }
-        std::string reason = "no factory " + std::string(spec.factory_symbol);
         void* factory = ::dlsym(handle, spec.factory_symbol);
-        if (const void* api = factory ? accept(factory, reason) : nullptr) {
-            path = candidate;
-            return api;  // never closed: modules keep process-wide state
-        }
-        why += "\n  " + candidate + ": " + reason;
+        if (const void* table = factory ? call(factory, spec.version) : nullptr)
+            return {table, candidate};  // never closed: modules keep process-wide state
+        why += "\n  " + candidate + ": " +
+               (factory ? fmt::format("not a {} of ABI version {}", spec.file_name, spec.version)
+                        : fmt::format("no factory {}", spec.factory_symbol));
         ::dlclose(handle);
     }
-    return nullptr;
+    failure = fmt::format("{}: cannot load the {} {} (set {} to its path){}; tried:{}", spec.layer,
+                          spec.what, spec.file_name, spec.env_var,
+                          *spec.missing == '\0'
+                              ? std::string()
+                              : fmt::format(": this build has none, {} was not found when it "
+                                            "was configured",
+                                            spec.missing),
+                          why);
+    return {};
 }
+
+}  // namespace detail
 
 }  // namespace quartic::plugin

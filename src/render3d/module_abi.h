@@ -1,6 +1,7 @@
-/* The plain C interface between quartic_render3d (the loader) and the dlopen()ed
- * quartic_render3d_gl module. Only these structs cross it; bump QR3D_ABI_VERSION on any
- * change. Matrices are column-major floats (OpenGL order). */
+/* The plain C interface between quartic_render3d (the loader) and the quartic_render3d_gl
+ * module it loads. Only these structs cross it; bump QR3D_ABI_VERSION on any change. The
+ * loader asks the factory for its version (plugin/loader.hpp), once: the calls then carry
+ * none. Matrices are column-major floats (OpenGL order). */
 #ifndef QUARTIC_RENDER3D_MODULE_ABI_H
 #define QUARTIC_RENDER3D_MODULE_ABI_H
 
@@ -11,7 +12,7 @@
 extern "C" {
 #endif
 
-#define QR3D_ABI_VERSION 1u
+#define QR3D_ABI_VERSION 2u
 #define QR3D_MAX_LIGHTS 4
 #define QR3D_FACTORY_SYMBOL "quartic_render3d_gl_api"
 
@@ -37,7 +38,6 @@ typedef struct qr3d_light {
 } qr3d_light;
 
 typedef struct qr3d_frame {
-    uint32_t abi_version; /* QR3D_ABI_VERSION */
     int32_t width, height;
     int32_t samples;      /* 1: no multisampling */
     float projection[16]; /* eye -> clip */
@@ -54,7 +54,7 @@ typedef struct qr3d_frame {
 } qr3d_frame;
 
 typedef struct qr3d_api {
-    uint32_t abi_version;
+    uint32_t abi_version; /* QR3D_ABI_VERSION */
     /* Renders into rgba (width * height * 4 bytes, rows bottom-up, PREMULTIPLIED alpha)
      * with this thread's context. 0 on success; otherwise a message in error. */
     int (*render)(const qr3d_frame* frame, uint8_t* rgba, char* error, size_t error_size);
@@ -62,8 +62,8 @@ typedef struct qr3d_api {
     int (*describe)(char* text, size_t text_size, char* error, size_t error_size);
 } qr3d_api;
 
-/* The one symbol the module exports. */
-typedef const qr3d_api* (*qr3d_factory)(void);
+/* The one symbol the module exports: its table of that version, or NULL. */
+typedef const qr3d_api* (*qr3d_factory)(uint32_t abi_version);
 
 #ifdef __cplusplus
 }

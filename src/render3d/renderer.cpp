@@ -1,38 +1,55 @@
 #include "render3d/renderer.hpp"
 
 #include "render3d/detail/frame.hpp"
-#include "render3d/detail/module_loader.hpp"
+#include "render3d/detail/module.hpp"
 #include "render3d/error.hpp"
+#include "render3d/module_abi.h"
+#include "plugin/loader.hpp"
+
+// QUARTIC_RENDER3D_BUILD_MODULE and QUARTIC_RENDER3D_MISSING come from
+// src/render3d/CMakeLists.txt.
 
 namespace quartic::render3d {
 namespace {
 
 constexpr std::size_t message_size = 1024;
 
+using GlModule = plugin::Module<qr3d_api, ModuleError>;
+
+// Never unloaded: the thread-local contexts live inside it.
+GlModule& gl_module() {
+    static GlModule module({"render3d", "3D module", detail::module_file_name,
+                            detail::module_env_var, QUARTIC_RENDER3D_BUILD_MODULE,
+                            QUARTIC_RENDER3D_MISSING, QR3D_FACTORY_SYMBOL, QR3D_ABI_VERSION});
+    return module;
+}
+
 }  // namespace
+
+std::vector<std::string> detail::module_candidates() { return gl_module().candidates(); }
 
 Image render(const Scene& scene, const RenderOptions& options) {
     detail::FrameData data = detail::build_frame(scene, options);
-    const qr3d_api* api = detail::load_module().api;
+    const qr3d_api& api = gl_module().table();
     Image image;
     image.width = options.width;
     image.height = options.height;
     image.rgba.resize(std::size_t(options.width) * options.height * 4);
     char message[message_size] = "";
-    if (api->render(&data.frame, image.rgba.data(), message, sizeof message) != 0)
+    if (api.render(&data.frame, image.rgba.data(), message, sizeof message) != 0)
         throw Error(std::string("render3d::render: ") + message);
     unpremultiply(image.rgba.data(), std::size_t(options.width) * options.height);
     return image;
 }
 
 std::string renderer_description() {
-    const qr3d_api* api = detail::load_module().api;
+    const qr3d_api& api = gl_module().table();
     char text[message_size] = "", message[message_size] = "";
-    if (api->describe(text, sizeof text, message, sizeof message) != 0)
+    if (api.describe(text, sizeof text, message, sizeof message) != 0)
         throw Error(std::string("render3d::renderer_description: ") + message);
     return text;
 }
 
-std::string module_path() { return detail::load_module().path; }
+std::string module_path() { return gl_module().path(); }
 
 }  // namespace quartic::render3d

@@ -1,17 +1,17 @@
 #pragma once
 // Off-screen rendering of a Scene with OpenGL 3.3 core on OSMesa (llvmpipe).
 //
-// The OpenGL code lives in a separate module, quartic_render3d_gl.so, dlopen()ed on the
-// first call, so programs that never render 3D do not pay libOSMesa's start-up cost
-// (~60 ms, 40 MB). The module is looked for, in order:
+// The OpenGL code lives in a separate module, quartic_render3d_gl.so, loaded on the first
+// call (plugin/loader.hpp), so programs that never render 3D do not pay libOSMesa's
+// start-up cost (~60 ms, 40 MB). The module is looked for, in order:
 //   1. $QUARTIC_RENDER3D_MODULE if set (then only there);
 //   2. where `install` puts it, relative to the running executable (/proc/self/exe):
 //      EXE_DIR/../lib/quartic-report/, or to the shared object that named itself the
 //      loader's home (plugin::set_home: the Python module);
 //   3. for programs of the build tree only, where the build tree put it (compiled in).
-// Before loading it, GALLIUM_DRIVER is sanitized: Mesa crashes on an unknown value, so
-// any value other than llvmpipe or softpipe is replaced by llvmpipe (unset stays unset:
-// Mesa then picks llvmpipe).
+// GALLIUM_DRIVER must be sanitized first, before any thread starts
+// (render3d/environment.hpp): Mesa crashes on an unknown value, so the context refuses
+// any value other than llvmpipe or softpipe.
 //
 // Each thread gets one OpenGL context, created on its first render and reused until the
 // thread ends. Output is deterministic: the same scene and options give the same bytes.

@@ -1,6 +1,7 @@
-/* The plain C interface between quartic_video (the loader) and the dlopen()ed
- * quartic_video_mp4 module, the only code linked to libavcodec/libavformat. Only these
- * types cross it; bump QVID_ABI_VERSION on any change. */
+/* The plain C interface between quartic_video (the loader) and the quartic_video_mp4
+ * module it loads, the only code linked to libavcodec/libavformat. Only these types cross
+ * it; bump QVID_ABI_VERSION on any change. The loader asks the factory for its version
+ * (plugin/loader.hpp), once: the calls then carry none. */
 #ifndef QUARTIC_VIDEO_MODULE_ABI_H
 #define QUARTIC_VIDEO_MODULE_ABI_H
 
@@ -11,11 +12,10 @@
 extern "C" {
 #endif
 
-#define QVID_ABI_VERSION 1u
+#define QVID_ABI_VERSION 2u
 #define QVID_FACTORY_SYMBOL "quartic_video_mp4_api"
 
 typedef struct qvid_params {
-    uint32_t abi_version;  /* QVID_ABI_VERSION */
     int32_t width, height; /* even, checked by the loader */
     int32_t fps;
     int32_t crf;         /* x264 constant rate factor, 0..51 */
@@ -27,7 +27,7 @@ typedef struct qvid_params {
 typedef struct qvid_encoder qvid_encoder; /* opaque, owned by the module */
 
 typedef struct qvid_api {
-    uint32_t abi_version;
+    uint32_t abi_version; /* QVID_ABI_VERSION */
     /* Each returns 0 on success; otherwise a message in error (NUL-terminated). */
     int (*open)(const qvid_params* params, qvid_encoder** encoder, char* error, size_t error_size);
     /* One frame: Cairo ARGB32 premultiplied, rows top-down, stride in bytes. */
@@ -39,8 +39,8 @@ typedef struct qvid_api {
     void (*close)(qvid_encoder* encoder); /* accepts NULL */
 } qvid_api;
 
-/* The one symbol the module exports. */
-typedef const qvid_api* (*qvid_factory)(void);
+/* The one symbol the module exports: its table of that version, or NULL. */
+typedef const qvid_api* (*qvid_factory)(uint32_t abi_version);
 
 #ifdef __cplusplus
 }

@@ -1,15 +1,28 @@
 #include "video/mp4.hpp"
 
 #include "video/detail/faststart.hpp"
-#include "video/detail/module_loader.hpp"
 #include "video/error.hpp"
+#include "video/module_abi.h"
+#include "plugin/loader.hpp"
 
 #include <string>
+
+// QUARTIC_VIDEO_BUILD_MODULE and QUARTIC_VIDEO_MISSING come from src/video/CMakeLists.txt.
 
 namespace quartic::video {
 namespace {
 
 constexpr std::size_t error_size = 1024;
+
+using Mp4Module = plugin::Module<qvid_api, ModuleError>;
+
+// Never unloaded: libav* keeps process-wide state.
+Mp4Module& mp4_module() {
+    static Mp4Module module({"video", "MP4 module", "quartic_video_mp4.so", "QUARTIC_VIDEO_MODULE",
+                             QUARTIC_VIDEO_BUILD_MODULE, QUARTIC_VIDEO_MISSING, QVID_FACTORY_SYMBOL,
+                             QVID_ABI_VERSION});
+    return module;
+}
 
 void check_range(const char* name, long value, long lo, long hi) {
     if (value < lo || value > hi)
@@ -61,12 +74,15 @@ Mp4Encoder::Mp4Encoder(int width, int height, int fps, const Mp4Options& options
     check_range("crf", options.crf, 0, 51);
     check_preset(options.preset);
     check_range("threads", options.threads, 1, 16);
-    const qvid_params params{QVID_ABI_VERSION, width,
-                             height,           fps,
-                             options.crf,      options.preset.c_str(),
-                             options.threads,  options.background & 0xffffff};
+    const qvid_params params{width,
+                             height,
+                             fps,
+                             options.crf,
+                             options.preset.c_str(),
+                             options.threads,
+                             options.background & 0xffffff};
     auto handle = std::make_unique<Handle>();
-    handle->api = detail::load_module().api;
+    handle->api = &mp4_module().table();
     handle->check(handle->api->open(&params, &handle->encoder, handle->error, error_size));
     handle_ = std::move(handle);
 }
@@ -75,14 +91,11 @@ Mp4Encoder::~Mp4Encoder() = default;
 Mp4Encoder::Mp4Encoder(Mp4Encoder&&) noexcept = default;
 Mp4Encoder& Mp4Encoder::operator=(Mp4Encoder&&) noexcept = default;
 
-void Mp4Encoder::add(const std::uint32_t* argb_pixels, std::ptrdiff_t stride) {
+void Mp4Encoder::add(const Frame& frame) {
     if (!handle_) throw Error("video::Mp4Encoder::add: the encoder has finished");
-    if (argb_pixels == nullptr) throw Error("video::Mp4Encoder::add: null pixels");
-    if (stride < 4 * std::ptrdiff_t(width_))
-        throw Error("video::Mp4Encoder::add: stride " + std::to_string(stride) +
-                    " bytes is less than 4 x width " + std::to_string(width_));
+    check_frame("video::Mp4Encoder", frame, frames_, width_, height_);
     handle_->check(
-        handle_->api->add(handle_->encoder, argb_pixels, stride, handle_->error, error_size));
+        handle_->api->add(handle_->encoder, frame.argb, frame.stride, handle_->error, error_size));
     ++frames_;
 }
 
@@ -98,6 +111,6 @@ std::string Mp4Encoder::finish() {
     return faststart_ ? detail::faststart(bytes) : bytes;
 }
 
-std::string module_path() { return detail::load_module().path; }
+std::string module_path() { return mp4_module().path(); }
 
 }  // namespace quartic::video

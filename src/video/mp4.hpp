@@ -1,23 +1,25 @@
 #pragma once
 // H.264 MP4 encoding in memory, one frame at a time:
 //
-//     video::Mp4Encoder mp4(960, 540, 30);              // even sizes, 30 frames a second
-//     for (...) mp4.add(raster.pixels.data(), raster.stride());
+//     video::Mp4Encoder mp4(960, 540, 30);       // even sizes, 30 frames a second
+//     for (...) mp4.add(frame);                  // a video::Frame of 960x540
 //     std::string bytes = mp4.finish();
 //
-// Frames are Cairo ARGB32 (premultiplied alpha, native endian, rows top-down), the layout
-// of plot::Raster; translucent pixels are composited onto an opaque background. Encoded
-// by libx264 through libavcodec as yuv420p (BT.709, limited range, tagged), High profile,
-// in an MP4 from libavformat. The libav* code is a module, quartic_video_mp4.so, loaded
-// with dlopen on the first encoder (linking libav* costs a program ~70 ms of start-up and
-// 17 MB even unused, docs/design.md §4): `$QUARTIC_VIDEO_MODULE` alone if set, else where
-// `install` puts it relative to the executable (EXE_DIR/../lib/quartic-report/), else (for
-// the build tree's programs) the build tree's copy. The same frames and options give the same
-// bytes: one x264 thread, bit-exact flags, no dates or version tags in the container.
+// Frames are Cairo ARGB32 (animation.hpp); translucent pixels are composited onto an
+// opaque background. Encoded by libx264 through libavcodec as yuv420p (BT.709, limited
+// range, tagged), High profile, in an MP4 from libavformat. The libav* code is a module,
+// quartic_video_mp4.so, loaded on the first encoder (linking libav* costs a program ~70 ms
+// of start-up and 17 MB even unused, docs/design.md §4) and found as plugin/loader.hpp
+// says: `$QUARTIC_VIDEO_MODULE` alone if set, else where `install` puts it relative to the
+// executable (EXE_DIR/../lib/quartic-report/), else (for the build tree's programs) the
+// build tree's copy. The same frames and options give the same bytes: one x264 thread,
+// bit-exact flags, no dates or version tags in the container.
 #include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <string>
+
+#include "video/animation.hpp"
 
 namespace quartic::video {
 
@@ -38,22 +40,19 @@ struct Mp4Options {
     std::uint32_t background = 0xffffffff;
 };
 
-class Mp4Encoder {
+class Mp4Encoder final : public AnimationWriter {
 public:
     // width and height even (4:2:0 chroma covers 2x2 blocks) in 2..8192; fps in 1..240.
     // Throws Error for anything else, ModuleError when the module cannot be loaded.
     Mp4Encoder(int width, int height, int fps, const Mp4Options& options = {});
-    ~Mp4Encoder();
+    ~Mp4Encoder() override;
     Mp4Encoder(Mp4Encoder&&) noexcept;
     Mp4Encoder& operator=(Mp4Encoder&&) noexcept;
 
-    // One frame of the constructor's size: height rows of width pixels, stride bytes apart
-    // (stride >= 4 * width).
-    void add(const std::uint32_t* argb_pixels, std::ptrdiff_t stride);
+    void add(const Frame& frame) override;
     // The MP4 file; throws Error when no frame was added. The encoder is spent after it.
-    std::string finish();
-
-    int frame_count() const { return frames_; }
+    std::string finish() override;
+    int frame_count() const override { return frames_; }
 
 private:
     struct Handle;

@@ -18,15 +18,12 @@ add_executable(plot_tests
   test_file.cpp
   test_raster.cpp
   test_image_source.cpp
-  test_gif.cpp
 )
 # Cairo reads PNGs back (an independent decoder); yaml-cpp reads templates/paper-style.yaml.
 target_link_libraries(plot_tests PRIVATE quartic_plot plot_demo_figures catch_main Catch2::Catch2
   PkgConfig::CAIRO PkgConfig::PANGOCAIRO yaml-cpp)
 target_compile_definitions(plot_tests PRIVATE QUARTIC_TEST_DATA="${QUARTIC_TEST_DATA}"
   QUARTIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-# giflib's decoder reads the GIFs back (test_gif.cpp).
-target_link_libraries(plot_tests PRIVATE PkgConfig::GIFLIB)
 quartic_discover_tests(plot_tests)
 
 # Writes the demo figures for inspection: plot_demo DIR (not a test).

@@ -4,9 +4,11 @@
 //                                of scene S (sample or handle)
 //   render3d_probe module        print the path of the module loaded
 //   render3d_probe maps          print whether libOSMesa is mapped before and after a render
-// Exit 1 with the exception's message on stderr on failure.
+// The environment is sanitized first (render3d/environment.hpp). Exit 1 with the
+// exception's message on stderr on failure.
 #include "sample_scene.hpp"
 
+#include "render3d/environment.hpp"
 #include "render3d/renderer.hpp"
 
 #include <algorithm>
@@ -73,6 +75,7 @@ int time_frames(int frames, const std::string& which) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    sanitize_gallium_driver();  // as the program's main does, before any thread
     std::string mode = argc > 1 ? argv[1] : "hash";
     try {
         if (mode == "hash") {

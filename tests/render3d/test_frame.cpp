@@ -1,8 +1,8 @@
 // The GL-free parts of rendering: validation, draw order, the environment, the loader's
 // search path and unpremultiplication.
-#include "render3d/detail/environment.hpp"
 #include "render3d/detail/frame.hpp"
-#include "render3d/detail/module_loader.hpp"
+#include "render3d/detail/module.hpp"
+#include "render3d/environment.hpp"
 #include "render3d/error.hpp"
 #include "render3d/image.hpp"
 #include "render3d/shapes.hpp"
@@ -58,7 +58,6 @@ TEST_CASE("draw order: opaque first, then translucent far to near", "[render3d][
     REQUIRE(data.draws[1].translucent);
     REQUIRE(data.draws[1].color[1] == 1.0f);
     REQUIRE(data.frame.width == 64);
-    REQUIRE(data.frame.abi_version == QR3D_ABI_VERSION);
 }
 
 TEST_CASE("covered_region holds the projected boxes, or everything", "[render3d][frame]") {
@@ -124,13 +123,13 @@ TEST_CASE("GALLIUM_DRIVER: unknown values become llvmpipe, unset stays unset",
           "[render3d][frame]") {
     SavedEnv saved("GALLIUM_DRIVER");
     ::setenv("GALLIUM_DRIVER", "no-such-driver", 1);
-    REQUIRE(detail::sanitize_gallium_driver() == std::optional<std::string>("no-such-driver"));
+    REQUIRE(sanitize_gallium_driver() == std::optional<std::string>("no-such-driver"));
     REQUIRE(std::string(std::getenv("GALLIUM_DRIVER")) == "llvmpipe");
     ::setenv("GALLIUM_DRIVER", "softpipe", 1);
-    REQUIRE_FALSE(detail::sanitize_gallium_driver());
+    REQUIRE_FALSE(sanitize_gallium_driver());
     REQUIRE(std::string(std::getenv("GALLIUM_DRIVER")) == "softpipe");
     ::unsetenv("GALLIUM_DRIVER");
-    REQUIRE_FALSE(detail::sanitize_gallium_driver());
+    REQUIRE_FALSE(sanitize_gallium_driver());
     REQUIRE(std::getenv("GALLIUM_DRIVER") == nullptr);
 }
 
@@ -146,7 +145,7 @@ TEST_CASE("module search: the override alone, else the installed place, then the
     // it, then the build's own copy.
     const fs::path installed = fs::path(INSTALL_MODULEDIR).lexically_relative(INSTALL_BINDIR);
     const fs::path here = fs::read_symlink("/proc/self/exe").parent_path();
-    REQUIRE(paths.size() == 2);
+    REQUIRE(paths.size() == (*RENDER3D_MODULE != '\0' ? 2 : 1));
     REQUIRE(paths[0] == (here / installed / "quartic_render3d_gl.so").lexically_normal());
-    REQUIRE(paths[1] == RENDER3D_MODULE);
+    if (paths.size() == 2) REQUIRE(paths[1] == RENDER3D_MODULE);
 }

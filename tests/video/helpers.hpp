@@ -1,6 +1,6 @@
 #pragma once
 // Test helpers: synthetic frames and clips, child processes, ffprobe, hashes.
-#include "plot/gif.hpp"
+#include "video/gif.hpp"
 #include "video/mp4.hpp"
 
 #include <cinttypes>
@@ -33,6 +33,11 @@ inline std::vector<std::uint32_t> pattern_frame(int width, int height, int i) {
     return px;
 }
 
+// The frame `pixels` holds, width x height with no padding.
+inline quartic::video::Frame view(const std::vector<std::uint32_t>& pixels, int width, int height) {
+    return {pixels.data(), width, height, 4 * std::ptrdiff_t(width)};
+}
+
 // The value of "key": N in ffprobe's JSON (first occurrence), or "" when absent.
 inline std::string json_value(const std::string& json, const std::string& key) {
     const auto at = json.find("\"" + key + "\":");
@@ -54,17 +59,13 @@ inline std::string ffprobe(const std::string& file) {
 // The clips the cross-process tests compare: 10 frames of 64x48.
 inline std::string mp4_clip() {
     quartic::video::Mp4Encoder mp4(64, 48, 25);
-    for (int i = 0; i < 10; ++i) mp4.add(pattern_frame(64, 48, i).data(), 4 * 64);
+    for (int i = 0; i < 10; ++i) mp4.add(view(pattern_frame(64, 48, i), 64, 48));
     return mp4.finish();
 }
 
 inline std::string gif_clip() {
-    quartic::plot::GifEncoder gif(64, 48, 4);
-    for (int i = 0; i < 10; ++i) {
-        quartic::plot::Raster frame(64, 48);
-        frame.pixels = pattern_frame(64, 48, i);
-        gif.add(frame);
-    }
+    quartic::video::GifEncoder gif(64, 48, 25);
+    for (int i = 0; i < 10; ++i) gif.add(view(pattern_frame(64, 48, i), 64, 48));
     return gif.finish();
 }
 

@@ -17,6 +17,7 @@
 using namespace quartic::video;
 using video_test::json_value;
 using video_test::run_command;
+using video_test::view;
 
 namespace {
 
@@ -34,7 +35,7 @@ struct TempFile {
 std::string encode(int width, int height, int frames, const Mp4Options& options = {}) {
     Mp4Encoder mp4(width, height, 25, options);
     for (int i = 0; i < frames; ++i)
-        mp4.add(video_test::pattern_frame(width, height, i).data(), 4 * width);
+        mp4.add(view(video_test::pattern_frame(width, height, i), width, height));
     return mp4.finish();
 }
 
@@ -61,8 +62,8 @@ TEST_CASE("a decoded frame keeps its colours", "[video][mp4]") {
     Mp4Encoder mp4(w, h, 25, options);
     std::vector<std::uint32_t> flat(w * h, 0xffc83c1eu);
     std::vector<std::uint32_t> half(w * h, 0x80000000u);  // black at alpha 128: grey 127
-    mp4.add(flat.data(), 4 * w);
-    mp4.add(half.data(), 4 * w);
+    mp4.add(view(flat, w, h));
+    mp4.add(view(half, w, h));
     TempFile file("colour.mp4");
     file.write(mp4.finish());
     TempFile raw("colour.rgb");
@@ -125,12 +126,13 @@ TEST_CASE("bad input is refused with a clear message", "[video][mp4]") {
     CHECK_THROWS_WITH(empty.finish(), Contains("no frames"));
     Mp4Encoder mp4(64, 48, 25);
     const auto frame = video_test::pattern_frame(64, 48, 0);
-    CHECK_THROWS_WITH(mp4.add(frame.data(), 4 * 63), Contains("stride 252 bytes"));
-    CHECK_THROWS_WITH(mp4.add(nullptr, 4 * 64), Contains("null pixels"));
-    mp4.add(frame.data(), 4 * 64);
+    CHECK_THROWS_WITH(mp4.add({frame.data(), 64, 48, 4 * 63}), Contains("stride 252 bytes"));
+    CHECK_THROWS_WITH(mp4.add(view(frame, 62, 48)), Contains("frame 0 is 62x48, expected 64x48"));
+    CHECK_THROWS_WITH(mp4.add({nullptr, 64, 48, 4 * 64}), Contains("null pixels"));
+    mp4.add(view(frame, 64, 48));
     CHECK(mp4.frame_count() == 1);
     CHECK_FALSE(mp4.finish().empty());
-    CHECK_THROWS_WITH(mp4.add(frame.data(), 4 * 64), Contains("has finished"));
+    CHECK_THROWS_WITH(mp4.add(view(frame, 64, 48)), Contains("has finished"));
     CHECK_THROWS_AS(mp4.finish(), Error);
 }
 
@@ -142,8 +144,8 @@ TEST_CASE("a padded stride is honoured", "[video][mp4]") {
         std::vector<std::uint32_t> wide(std::size_t(w + pad) * h, 0xff00ff00u);
         for (int y = 0; y < h; ++y)
             std::copy_n(&frame[std::size_t(y) * w], w, &wide[std::size_t(y) * (w + pad)]);
-        tight.add(frame.data(), 4 * w);
-        padded.add(wide.data(), 4 * (w + pad));
+        tight.add(view(frame, w, h));
+        padded.add({wide.data(), w, h, 4 * (w + pad)});
     }
     CHECK(tight.finish() == padded.finish());
 }

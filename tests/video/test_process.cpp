@@ -16,6 +16,7 @@ const std::string probe = VIDEO_PROBE;
 
 }  // namespace
 
+#ifdef VIDEO_MODULE
 TEST_CASE("two processes write the same MP4 bytes as this one", "[video][process]") {
     const auto a = run_command(probe + " mp4");
     const auto b = run_command(probe + " mp4");
@@ -24,6 +25,8 @@ TEST_CASE("two processes write the same MP4 bytes as this one", "[video][process
     CHECK(a.output == b.output);
     CHECK(a.output == video_test::hash_line(video_test::mp4_clip()));
 }
+
+#endif
 
 TEST_CASE("two processes write the same GIF bytes as this one", "[video][process]") {
     const auto a = run_command(probe + " gif");
@@ -34,12 +37,15 @@ TEST_CASE("two processes write the same GIF bytes as this one", "[video][process
     CHECK(a.output == video_test::hash_line(video_test::gif_clip()));
 }
 
+#ifdef VIDEO_MODULE
 TEST_CASE("libavcodec is mapped only once an MP4 is encoded", "[video][process]") {
     const auto r = run_command(probe + " maps");
     INFO(r.output);
     REQUIRE(r.exit_code == 0);
     CHECK(r.output == "before no after yes\n");
 }
+
+#endif
 
 TEST_CASE("a missing module is a clear error", "[video][process]") {
     const auto r = run_command("env QUARTIC_VIDEO_MODULE=/no/such/dir/x.so " + probe + " mp4");
@@ -56,6 +62,7 @@ TEST_CASE("a missing module is a clear error", "[video][process]") {
     CHECK(gif.exit_code == 0);
 }
 
+#ifdef VIDEO_MODULE
 TEST_CASE("an installed program loads the installed module, and only that one",
           "[video][process]") {
     namespace fs = std::filesystem;
@@ -80,3 +87,4 @@ TEST_CASE("an installed program loads the installed module, and only that one",
     CHECK(with.exit_code == 0);
     CHECK(with.output == module.string() + "\n");
 }
+#endif

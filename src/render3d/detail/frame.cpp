@@ -118,7 +118,6 @@ FrameData build_frame(const Scene& scene, const RenderOptions& options) {
 
     FrameData data;
     qr3d_frame& f = data.frame;
-    f.abi_version = QR3D_ABI_VERSION;
     f.width = options.width;
     f.height = options.height;
     f.samples = options.samples;

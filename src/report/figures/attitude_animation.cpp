@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <memory>
 #include <optional>
 #include <thread>
 #include <variant>
@@ -12,9 +13,9 @@
 
 #include "core/grid.hpp"
 #include "plot/markup.hpp"
-#include "plot/gif.hpp"
 #include "plot/render.hpp"
 #include "report/parallel.hpp"
+#include "video/gif.hpp"
 #include "video/mp4.hpp"
 #include "report/figures/attitude_view.hpp"
 
@@ -142,6 +143,15 @@ plot::Raster AttitudeAnimation::frame(int k) const { return plot::render_raster(
 }  // namespace quartic::report::detail
 
 namespace quartic::report {
+namespace {
+
+std::unique_ptr<video::AnimationWriter> animation_writer(AnimationFormat f, int width, int height,
+                                                         int fps) {
+    if (f == AnimationFormat::gif) return std::make_unique<video::GifEncoder>(width, height, fps);
+    return std::make_unique<video::Mp4Encoder>(width, height, fps);
+}
+
+}  // namespace
 
 std::vector<OutputFile> animation_outputs(const Rendered& r, const FrameDone& frame_done,
                                           int workers) {
@@ -149,17 +159,11 @@ std::vector<OutputFile> animation_outputs(const Rendered& r, const FrameDone& fr
     if (!spec || spec->animation.empty()) return {};
     const Experiment& e = r.experiment;
     const detail::AttitudeAnimation clip(e, *spec, r.built.figure.style);
-    const bool gif = std::find(spec->animation.begin(), spec->animation.end(),
-                               AnimationFormat::gif) != spec->animation.end();
-    const bool mp4 = std::find(spec->animation.begin(), spec->animation.end(),
-                               AnimationFormat::mp4) != spec->animation.end();
-    // Each frame rendered once and handed to both encoders: the clip is never held whole.
-    // GIF delays are whole centiseconds (at least 2): 100/fps rounded.
-    const int delay = std::max(2, int(std::lround(100.0 / clip.fps())));
-    std::optional<plot::GifEncoder> g;
-    std::optional<video::Mp4Encoder> m;
-    if (gif) g.emplace(clip.width(), clip.height(), delay);
-    if (mp4) m.emplace(clip.width(), clip.height(), clip.fps());
+    // Each frame rendered once and handed to every writer, in the order asked: the clip is
+    // never held whole.
+    std::vector<std::unique_ptr<video::AnimationWriter>> writers;
+    for (AnimationFormat f : spec->animation)
+        writers.push_back(animation_writer(f, clip.width(), clip.height(), clip.fps()));
     // Frames are drawn ahead on worker threads (each with its own GL context) while this
     // one encodes them in order: drawing is most of a frame's time, and the 3D part alone
     // leaves a core idle. A frame depends on k alone, so the bytes do not depend on the
@@ -168,14 +172,14 @@ std::vector<OutputFile> animation_outputs(const Rendered& r, const FrameDone& fr
     ordered_pipeline(
         clip.frame_count(), workers, 2 * workers, [&](int k) { return clip.frame(k); },
         [&](int, const plot::Raster& frame) {
-            if (g) g->add(frame);
-            if (m) m->add(frame.pixels.data(), frame.stride());
+            const video::Frame view{frame.pixels.data(), frame.width, frame.height, frame.stride()};
+            for (const auto& w : writers) w->add(view);
             if (frame_done) frame_done();
         });
     std::vector<OutputFile> files;
-    for (AnimationFormat f : spec->animation)
-        files.push_back({e.name + "." + std::string(to_string(f)),
-                         f == AnimationFormat::gif ? g->finish() : m->finish()});
+    for (std::size_t i = 0; i < writers.size(); ++i)
+        files.push_back(
+            {e.name + "." + std::string(to_string(spec->animation[i])), writers[i]->finish()});
     return files;
 }
 

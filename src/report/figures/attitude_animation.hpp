@@ -62,8 +62,8 @@ namespace quartic::report {
 
 // NAME.gif and NAME.mp4 of an attitude experiment that asks for them (`animation`), in
 // the order asked; empty for every other experiment. Each frame is rendered once and fed
-// to both encoders (plot::GifEncoder, video::Mp4Encoder: H.264 yuv420p, its libav* module
-// loaded on first use), so the clip is never held whole; frame_done is called after each.
+// to each writer (video::AnimationWriter: video::GifEncoder, video::Mp4Encoder with H.264
+// yuv420p, its libav* module loaded on first use), so the clip is never held whole; frame_done is called after each.
 // Frames are drawn on `workers` threads (0: one per core, at most 4), the bytes the same
 // for any count. The pipeline appends them to the outputs of render_outputs. Throws what
 // the encoders throw.

@@ -4,9 +4,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "plot/raster.hpp"
+#include "video/animation.hpp"
 
-namespace quartic::plot::detail {
+namespace quartic::video::detail {
 
 struct PixelRect {
     int x = 0, y = 0, width = 0, height = 0;
@@ -15,7 +15,7 @@ struct PixelRect {
 
 // Each pixel of frame as opaque 0x00RRGGBB: premultiplied colour plus the background's
 // share (255 - alpha) / 255, rounded to nearest. out is resized to width × height.
-void composite_opaque(const Raster& frame, std::uint32_t background,
+void composite_opaque(const Frame& frame, std::uint32_t background,
                       std::vector<std::uint32_t>& out);
 
 // The smallest rectangle holding every pixel where a and b (both width × height) differ;
@@ -23,4 +23,4 @@ void composite_opaque(const Raster& frame, std::uint32_t background,
 PixelRect changed_rect(const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b,
                        int width, int height);
 
-}  // namespace quartic::plot::detail
+}  // namespace quartic::video::detail

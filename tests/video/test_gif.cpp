@@ -4,15 +4,44 @@
 #include <gif_lib.h>
 
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 
 #include "helpers.hpp"
-#include "plot/error.hpp"
-#include "plot/gif.hpp"
+#include "video/error.hpp"
+#include "video/gif.hpp"
 
-using namespace quartic::plot;
-using namespace plot_test;
+using namespace quartic::video;
+using video_test::json_value;
+using video_test::run_command;
 
 namespace {
+
+// Premultiplied ARGB32 of straight (r, g, b, a), as Cairo stores it.
+constexpr std::uint32_t argb32(unsigned r, unsigned g, unsigned b, unsigned a = 255) {
+    return (std::uint32_t(a) << 24) | (std::uint32_t(r * a / 255) << 16) |
+           (std::uint32_t(g * a / 255) << 8) | std::uint32_t(b * a / 255);
+}
+
+// Pixels the test owns, handed to the encoder as a Frame.
+struct Raster {
+    int width, height;
+    std::vector<std::uint32_t> pixels;
+    Raster(int w, int h, std::uint32_t fill = 0)
+        : width(w), height(h), pixels(std::size_t(w) * h, fill) {}
+    std::uint32_t& at(int x, int y) { return pixels[std::size_t(y) * width + x]; }
+    std::uint32_t at(int x, int y) const { return pixels[std::size_t(y) * width + x]; }
+    operator Frame() const { return {pixels.data(), width, height, 4 * std::ptrdiff_t(width)}; }
+};
+
+// All frames through one encoder at fps frames a second.
+std::string encode_gif(const std::vector<Raster>& frames, int fps, int loop_count = 0) {
+    GifOptions options;
+    options.loop_count = loop_count;
+    GifEncoder encoder(frames.front().width, frames.front().height, fps, options);
+    for (const Raster& frame : frames) encoder.add(frame);
+    return encoder.finish();
+}
 
 // A moving scene: a horizontal gradient, a flat band, a square walking right; opaque.
 Raster scene(int width, int height, int i) {
@@ -87,18 +116,11 @@ int channel_error(std::uint32_t a, std::uint32_t b) {
     return worst;
 }
 
-std::string json_value(const std::string& json, const std::string& key) {
-    const auto at = json.find("\"" + key + "\":");
-    if (at == std::string::npos) return "";
-    const auto begin = json.find_first_not_of(" \"", at + key.size() + 3);
-    return json.substr(begin, json.find_first_of("\",\n}", begin) - begin);
-}
-
 }  // namespace
 
-TEST_CASE("encode_gif: giflib reads back the frames, delays and loop", "[gif]") {
+TEST_CASE("GifEncoder: giflib reads back the frames, delays and loop", "[gif]") {
     const std::vector<Raster> frames = clip(12);
-    const std::string bytes = encode_gif(frames, 4, 0);
+    const std::string bytes = encode_gif(frames, 25, 0);
     CHECK(bytes.substr(0, 6) == "GIF89a");
     // The Netscape extension: "NETSCAPE2.0", sub-block of 3: 1, loop count 0 (forever).
     CHECK(bytes.find(std::string("NETSCAPE2.0\x03\x01\x00\x00", 15)) != std::string::npos);
@@ -133,7 +155,7 @@ TEST_CASE("GifEncoder: only the changed rectangle is stored", "[gif]") {
     Raster a(64, 32, argb32(10, 20, 30)), b = a, c = a;
     for (int y = 5; y < 9; ++y)
         for (int x = 40; x < 50; ++x) b.at(x, y) = argb32(200, 0, 0);
-    GifEncoder enc(64, 32, 10);
+    GifEncoder enc(64, 32, 10);  // 10 frames a second
     enc.add(a);
     enc.add(b);
     enc.add(b);  // unchanged: a one-pixel frame
@@ -163,7 +185,7 @@ TEST_CASE("GifEncoder: translucent pixels are composited onto the background", "
     GifOptions options;
     options.background = argb32(0, 0, 255);
     options.loop_count = -1;
-    GifEncoder enc(4, 2, 5, options);
+    GifEncoder enc(4, 2, 20, options);
     enc.add(r);
     const std::string bytes = enc.finish();
     CHECK(bytes.find("NETSCAPE2.0") == std::string::npos);  // plays once
@@ -173,23 +195,20 @@ TEST_CASE("GifEncoder: translucent pixels are composited onto the background", "
     CHECK(channel_error(gif.canvases[0][1], 0x64327f) <= 1);
 }
 
-TEST_CASE("encode_gif: the same frames give the same bytes", "[gif]") {
+TEST_CASE("GifEncoder: the same frames give the same bytes", "[gif]") {
     const std::vector<Raster> frames = clip(6);
-    const std::string first = encode_gif(frames, 3, 2);
-    CHECK(encode_gif(frames, 3, 2) == first);
-    GifEncoder enc(80, 60, 3, {2});
-    for (const Raster& f : frames) enc.add(f);
-    CHECK(enc.finish() == first);
-    CHECK(encode_gif(frames, 4, 2) != first);
+    const std::string first = encode_gif(frames, 30, 2);
+    CHECK(encode_gif(frames, 30, 2) == first);
+    CHECK(encode_gif(frames, 25, 2) != first);
 }
 
-TEST_CASE("encode_gif: ffprobe decodes the frames and size", "[gif]") {
-    ScratchDir dir;
-    write_bytes(dir.file("a.gif"), encode_gif(clip(9), 4));
-    const std::string json =
-        run("ffprobe -v error -count_frames -show_entries "
-            "stream=nb_read_frames,width,height,codec_name -of json '" +
-            dir.file("a.gif") + "' 2>&1");
+TEST_CASE("GifEncoder: ffprobe decodes the frames and size", "[gif]") {
+    const std::string file = (std::filesystem::temp_directory_path() /
+                              ("gif-test-" + std::to_string(::getpid()) + ".gif"))
+                                 .string();
+    std::ofstream(file, std::ios::binary) << encode_gif(clip(9), 25);
+    const std::string json = video_test::ffprobe(file);
+    std::filesystem::remove(file);
     INFO(json);
     CHECK(json_value(json, "codec_name") == "gif");
     CHECK(json_value(json, "width") == "80");
@@ -199,23 +218,22 @@ TEST_CASE("encode_gif: ffprobe decodes the frames and size", "[gif]") {
 
 TEST_CASE("GifEncoder: bad input is refused with a clear message", "[gif]") {
     using Catch::Matchers::Contains;
-    CHECK_THROWS_WITH(encode_gif({}, 4), Contains("plot::encode_gif: no frames"));
     std::vector<Raster> mixed = clip(2);
     mixed.push_back(Raster(81, 60));
-    CHECK_THROWS_WITH(encode_gif(mixed, 4),
-                      Contains("frame 2 is 81x60 with 4860 pixels, expected 80x60"));
-    CHECK_THROWS_WITH(GifEncoder(0, 10, 4), Contains("width 0 is not in 1..65535"));
-    CHECK_THROWS_WITH(GifEncoder(10, 70000, 4), Contains("height 70000 is not in 1..65535"));
-    CHECK_THROWS_WITH(GifEncoder(10, 10, 1), Contains("delay 1 is not in 2..65535"));
-    CHECK_THROWS_WITH(GifEncoder(10, 10, 4, {-2}), Contains("loop count -2"));
-    GifEncoder empty(10, 10, 4);
+    CHECK_THROWS_WITH(encode_gif(mixed, 25),
+                      Contains("video::GifEncoder::add: frame 2 is 81x60, expected 80x60"));
+    CHECK_THROWS_WITH(GifEncoder(0, 10, 25), Contains("width 0 is not in 1..65535"));
+    CHECK_THROWS_WITH(GifEncoder(10, 70000, 25), Contains("height 70000 is not in 1..65535"));
+    CHECK_THROWS_WITH(GifEncoder(10, 10, 0), Contains("fps 0 is not in 1..240"));
+    CHECK_THROWS_WITH(GifEncoder(10, 10, 25, {-2}), Contains("loop count -2"));
+    GifEncoder empty(10, 10, 25);
     CHECK_THROWS_WITH(empty.finish(), Contains("no frames were added"));
-    GifEncoder done(10, 10, 4);
+    GifEncoder done(10, 10, 25);
     done.add(Raster(10, 10));
     done.finish();
     CHECK_THROWS_WITH(done.add(Raster(10, 10)), Contains("has finished"));
-    Raster broken(10, 10);
-    broken.pixels.pop_back();
-    GifEncoder enc(10, 10, 4);
-    CHECK_THROWS_AS(enc.add(broken), Error);
+    const Raster frame(10, 10);
+    GifEncoder enc(10, 10, 25);
+    CHECK_THROWS_WITH(enc.add({nullptr, 10, 10, 40}), Contains("frame 0: null pixels"));
+    CHECK_THROWS_WITH(enc.add({frame.pixels.data(), 10, 10, 36}), Contains("stride 36 bytes"));
 }

@@ -1,8 +1,8 @@
-#include "plot/detail/gif_frame.hpp"
+#include "video/detail/gif_frame.hpp"
 
 #include <algorithm>
 
-namespace quartic::plot::detail {
+namespace quartic::video::detail {
 namespace {
 
 // c + bg · (255 − a) / 255 for one 8-bit channel of a premultiplied pixel.
@@ -12,21 +12,22 @@ std::uint32_t over(std::uint32_t c, std::uint32_t bg, std::uint32_t a) {
 
 }  // namespace
 
-void composite_opaque(const Raster& frame, std::uint32_t background,
+void composite_opaque(const Frame& frame, std::uint32_t background,
                       std::vector<std::uint32_t>& out) {
-    const std::size_t n = frame.pixels.size();
-    out.resize(n);
+    out.resize(std::size_t(frame.width) * frame.height);
     const std::uint32_t br = (background >> 16) & 0xff, bg = (background >> 8) & 0xff,
                         bb = background & 0xff;
-    for (std::size_t i = 0; i < n; ++i) {
-        const std::uint32_t p = frame.pixels[i];
-        const std::uint32_t a = p >> 24;
-        if (a == 255) {
-            out[i] = p & 0xffffff;
-            continue;
+    std::uint32_t* to = out.data();
+    for (int y = 0; y < frame.height; ++y) {
+        const auto* row = reinterpret_cast<const std::uint32_t*>(
+            reinterpret_cast<const unsigned char*>(frame.argb) + y * frame.stride);
+        for (int x = 0; x < frame.width; ++x, ++to) {
+            const std::uint32_t p = row[x];
+            const std::uint32_t a = p >> 24;
+            *to = a == 255 ? p & 0xffffff
+                           : over((p >> 16) & 0xff, br, a) << 16 |
+                                 over((p >> 8) & 0xff, bg, a) << 8 | over(p & 0xff, bb, a);
         }
-        out[i] = over((p >> 16) & 0xff, br, a) << 16 | over((p >> 8) & 0xff, bg, a) << 8 |
-                 over(p & 0xff, bb, a);
     }
 }
 
@@ -50,4 +51,4 @@ PixelRect changed_rect(const std::vector<std::uint32_t>& a, const std::vector<st
     return {x0, y0, x1 - x0 + 1, y1 - y0 + 1};
 }
 
-}  // namespace quartic::plot::detail
+}  // namespace quartic::video::detail

@@ -1,16 +1,18 @@
-#include "plot/gif.hpp"
+#include "video/gif.hpp"
 
 #include <gif_lib.h>
 
+#include <algorithm>
+#include <cmath>
 #include <utility>
 
 #include <fmt/format.h>
 
-#include "plot/detail/gif_frame.hpp"
-#include "plot/detail/gif_palette.hpp"
-#include "plot/error.hpp"
+#include "video/detail/gif_frame.hpp"
+#include "video/detail/gif_palette.hpp"
+#include "video/error.hpp"
 
-namespace quartic::plot {
+namespace quartic::video {
 namespace {
 
 // giflib's output callback: append to the std::string in UserData.
@@ -20,14 +22,13 @@ int append(GifFileType* gif, const GifByteType* data, int length) {
 }
 
 [[noreturn]] void fail(const char* what, int code) {
-    throw Error(fmt::format("plot::GifEncoder: {} failed: {}", what,
+    throw Error(fmt::format("video::GifEncoder: {} failed: {}", what,
                             GifErrorString(code) ? GifErrorString(code) : "unknown giflib error"));
 }
 
-void check_range(const char* name, int value, int lo, int hi, const char* why = "") {
+void check_range(const char* name, int value, int lo, int hi) {
     if (value < lo || value > hi)
-        throw Error(
-            fmt::format("plot::GifEncoder: {} {} is not in {}..{}{}", name, value, lo, hi, why));
+        throw Error(fmt::format("video::GifEncoder: {} {} is not in {}..{}", name, value, lo, hi));
 }
 
 // A giflib colour map of the palette, padded to a power of two (GifMakeMapObject
@@ -42,7 +43,7 @@ struct ColorMap {
             colors[i] = {GifByteType(palette[i] >> 16), GifByteType(palette[i] >> 8),
                          GifByteType(palette[i])};
         map = GifMakeMapObject(size, colors.data());
-        if (map == nullptr) throw Error("plot::GifEncoder: out of memory for a colour map");
+        if (map == nullptr) throw Error("video::GifEncoder: out of memory for a colour map");
     }
     ~ColorMap() { GifFreeMapObject(map); }
     ColorMap(const ColorMap&) = delete;
@@ -51,8 +52,10 @@ struct ColorMap {
 
 }  // namespace
 
+int gif_delay(int, int fps) { return std::max(2, int(std::lround(100.0 / fps))); }
+
 struct GifEncoder::State {
-    int width, height, delay;
+    int width, height, fps;
     GifOptions options;
     std::string out;
     GifFileType* gif = nullptr;
@@ -89,7 +92,7 @@ struct GifEncoder::State {
         GraphicsControlBlock gcb{};
         gcb.DisposalMode = DISPOSE_DO_NOT;  // later frames draw over this one
         gcb.UserInputFlag = false;
-        gcb.DelayTime = delay;
+        gcb.DelayTime = gif_delay(frames, fps);
         gcb.TransparentColor = NO_TRANSPARENT_COLOR;
         GifByteType ext[4];
         const std::size_t length = EGifGCBToExtension(&gcb, ext);
@@ -106,16 +109,15 @@ struct GifEncoder::State {
     }
 };
 
-GifEncoder::GifEncoder(int width, int height, int delay_centiseconds, const GifOptions& options) {
+GifEncoder::GifEncoder(int width, int height, int fps, const GifOptions& options) {
     check_range("width", width, 1, 65535);
     check_range("height", height, 1, 65535);
-    check_range("delay", delay_centiseconds, 2, 65535,
-                " centiseconds (browsers play delays under 2 cs as 10 cs)");
+    check_range("fps", fps, 1, 240);
     check_range("loop count", options.loop_count, -1, 65535);
     state_ = std::make_unique<State>();
     state_->width = width;
     state_->height = height;
-    state_->delay = delay_centiseconds;
+    state_->fps = fps;
     state_->options = options;
     state_->open();
 }
@@ -126,14 +128,10 @@ GifEncoder& GifEncoder::operator=(GifEncoder&&) noexcept = default;
 
 int GifEncoder::frame_count() const { return state_ ? state_->frames : 0; }
 
-void GifEncoder::add(const Raster& frame) {
-    if (!state_) throw Error("plot::GifEncoder::add: the encoder has finished");
+void GifEncoder::add(const Frame& frame) {
+    if (!state_) throw Error("video::GifEncoder::add: the encoder has finished");
     State& s = *state_;
-    if (frame.width != s.width || frame.height != s.height ||
-        frame.pixels.size() != std::size_t(frame.width) * frame.height)
-        throw Error(fmt::format(
-            "plot::GifEncoder::add: frame {} is {}x{} with {} pixels, expected {}x{}", s.frames,
-            frame.width, frame.height, frame.pixels.size(), s.width, s.height));
+    check_frame("video::GifEncoder", frame, s.frames, s.width, s.height);
     detail::composite_opaque(frame, s.options.background, s.current);
     detail::PixelRect rect{0, 0, s.width, s.height};
     if (s.options.crop_unchanged && s.frames > 0) {
@@ -146,8 +144,8 @@ void GifEncoder::add(const Raster& frame) {
 }
 
 std::string GifEncoder::finish() {
-    if (!state_) throw Error("plot::GifEncoder::finish: the encoder has finished");
-    if (state_->frames == 0) throw Error("plot::GifEncoder::finish: no frames were added");
+    if (!state_) throw Error("video::GifEncoder::finish: the encoder has finished");
+    if (state_->frames == 0) throw Error("video::GifEncoder::finish: no frames were added");
     int code = 0;
     GifFileType* gif = std::exchange(state_->gif, nullptr);
     if (EGifCloseFile(gif, &code) == GIF_ERROR) fail("EGifCloseFile", code);
@@ -156,13 +154,4 @@ std::string GifEncoder::finish() {
     return out;
 }
 
-std::string encode_gif(const std::vector<Raster>& frames, int delay_centiseconds, int loop_count) {
-    if (frames.empty()) throw Error("plot::encode_gif: no frames");
-    GifOptions options;
-    options.loop_count = loop_count;
-    GifEncoder encoder(frames.front().width, frames.front().height, delay_centiseconds, options);
-    for (const Raster& frame : frames) encoder.add(frame);
-    return encoder.finish();
-}
-
-}  // namespace quartic::plot
+}  // namespace quartic::video

@@ -1,8 +1,8 @@
-#include "render3d/detail/environment.hpp"
+#include "render3d/environment.hpp"
 
 #include <cstdlib>
 
-namespace quartic::render3d::detail {
+namespace quartic::render3d {
 
 bool is_supported_gallium_driver(const std::string& value) {
     return value == "llvmpipe" || value == "softpipe";
@@ -16,4 +16,4 @@ std::optional<std::string> sanitize_gallium_driver() {
     return replaced;
 }
 
-}  // namespace quartic::render3d::detail
+}  // namespace quartic::render3d

@@ -1,10 +1,10 @@
-#include "plot/detail/gif_palette.hpp"
+#include "video/detail/gif_palette.hpp"
 
 #include <algorithm>
 #include <array>
 #include <limits>
 
-namespace quartic::plot::detail {
+namespace quartic::video::detail {
 namespace {
 
 constexpr int bins = 1 << 15;
@@ -207,4 +207,4 @@ IndexedImage quantize(const std::vector<std::uint32_t>& rgb, int width, PixelRec
     return out;
 }
 
-}  // namespace quartic::plot::detail
+}  // namespace quartic::video::detail

@@ -1,7 +1,6 @@
 #pragma once
-// Finding and dlopen()ing the GL module once per process.
-#include "render3d/module_abi.h"
-
+// The GL module, quartic_render3d_gl.so, loaded once per process on the first render
+// (plugin/loader.hpp; renderer.cpp holds it).
 #include <string>
 #include <vector>
 
@@ -14,15 +13,5 @@ inline constexpr const char* module_env_var = "QUARTIC_RENDER3D_MODULE";
 // else the installed place relative to the executable, then (for the build tree's
 // programs) the build tree's copy.
 std::vector<std::string> module_candidates();
-
-struct LoadedModule {
-    const qr3d_api* api = nullptr;
-    std::string path;
-};
-
-// Loads the module on the first call (thread-safe) and returns it thereafter; the
-// module stays loaded until exit. Throws ModuleError listing each path and why it
-// failed; a later call tries again.
-const LoadedModule& load_module();
 
 }  // namespace quartic::render3d::detail

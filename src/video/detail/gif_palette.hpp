@@ -3,9 +3,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "plot/detail/gif_frame.hpp"
+#include "video/detail/gif_frame.hpp"
 
-namespace quartic::plot::detail {
+namespace quartic::video::detail {
 
 struct IndexedImage {
     std::vector<std::uint8_t> indices;   // rect.width × rect.height, rows top to bottom
@@ -22,4 +22,4 @@ struct IndexedImage {
 // with a mean error of 13 levels a channel (its boxes keep only 5-bit corners).
 IndexedImage quantize(const std::vector<std::uint32_t>& rgb, int width, PixelRect rect);
 
-}  // namespace quartic::plot::detail
+}  // namespace quartic::video::detail

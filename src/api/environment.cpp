@@ -1,9 +1,13 @@
 #include "api/environment.hpp"
 
+#include "plot/environment.hpp"
 #include "render3d/environment.hpp"
 
 namespace quartic::api {
 
-void sanitize_environment() { render3d::sanitize_gallium_driver(); }
+void sanitize_environment() {
+    plot::sanitize_environment();
+    render3d::sanitize_environment();
+}
 
 }  // namespace quartic::api

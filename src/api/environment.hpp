@@ -1,6 +1,7 @@
 #pragma once
-// The one environment fix-up (docs/design.md §1, "The environment"): render3d's
-// GALLIUM_DRIVER. Not thread-safe (setenv): called once, in main and at the Python
+// The one environment fix-up (docs/design.md §1, "The environment"): the variables that
+// hang or crash the libraries are removed or replaced, plot's (Pango, fontconfig, GLib)
+// and render3d's (Mesa). Not thread-safe (setenv): called once, in main and at the Python
 // module's import, before any thread starts.
 namespace quartic::api {
 

@@ -12,6 +12,7 @@ add_library(quartic_plot STATIC
   file.cpp
   render.cpp
   text_page.cpp
+  environment.cpp
   detail/text.cpp
   detail/clip.cpp
   detail/draw_axes.cpp

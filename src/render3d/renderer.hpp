@@ -9,9 +9,8 @@
 //      EXE_DIR/../lib/quartic-report/, or to the shared object that named itself the
 //      loader's home (plugin::set_home: the Python module);
 //   3. for programs of the build tree only, where the build tree put it (compiled in).
-// GALLIUM_DRIVER must be sanitized first, before any thread starts
-// (render3d/environment.hpp): Mesa crashes on an unknown value, so the context refuses
-// any value other than llvmpipe or softpipe.
+// Mesa's variables must be sanitized first, before any thread starts
+// (render3d/environment.hpp): the context refuses a GALLIUM_DRIVER other than llvmpipe.
 //
 // Each thread gets one OpenGL context, created on its first render and reused until the
 // thread ends. Output is deterministic: the same scene and options give the same bytes.

@@ -75,7 +75,7 @@ int time_frames(int frames, const std::string& which) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    sanitize_gallium_driver();  // as the program's main does, before any thread
+    sanitize_environment();  // as the program's main does, before any thread
     std::string mode = argc > 1 ? argv[1] : "hash";
     try {
         if (mode == "hash") {

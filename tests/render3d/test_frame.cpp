@@ -119,18 +119,53 @@ TEST_CASE("unpremultiply restores straight alpha exactly", "[render3d][frame]") 
             std::vector<int>{255, 128, 0, 128, 10, 20, 30, 255, 0, 0, 0, 0, 128, 0, 0, 2});
 }
 
-TEST_CASE("GALLIUM_DRIVER: unknown values become llvmpipe, unset stays unset",
+TEST_CASE("GALLIUM_DRIVER: values other than llvmpipe become llvmpipe, unset stays unset",
           "[render3d][frame]") {
     SavedEnv saved("GALLIUM_DRIVER");
     ::setenv("GALLIUM_DRIVER", "no-such-driver", 1);
     REQUIRE(sanitize_gallium_driver() == std::optional<std::string>("no-such-driver"));
     REQUIRE(std::string(std::getenv("GALLIUM_DRIVER")) == "llvmpipe");
+    // softpipe cannot multisample: every 3D panel would fail.
     ::setenv("GALLIUM_DRIVER", "softpipe", 1);
+    REQUIRE(sanitize_gallium_driver() == std::optional<std::string>("softpipe"));
+    REQUIRE(std::string(std::getenv("GALLIUM_DRIVER")) == "llvmpipe");
     REQUIRE_FALSE(sanitize_gallium_driver());
-    REQUIRE(std::string(std::getenv("GALLIUM_DRIVER")) == "softpipe");
     ::unsetenv("GALLIUM_DRIVER");
     REQUIRE_FALSE(sanitize_gallium_driver());
     REQUIRE(std::getenv("GALLIUM_DRIVER") == nullptr);
+}
+
+TEST_CASE("sanitize_environment removes Mesa's variables but the thread count",
+          "[render3d][frame]") {
+    const std::vector<std::string> names = {"MESA_GLSL_VERSION_OVERRIDE",
+                                            "MESA_GL_VERSION_OVERRIDE",
+                                            "MESA_EXTENSION_OVERRIDE",
+                                            "LP_NATIVE_VECTOR_WIDTH",
+                                            "DRAW_USE_LLVM",
+                                            "GALLIUM_DDEBUG",
+                                            "GALLIUM_TRACE",
+                                            "ST_DEBUG",
+                                            "LP_NUM_THREADS",
+                                            "GALLIUM_DRIVER",
+                                            "STACK_SIZE"};
+    std::vector<SavedEnv> saved(names.begin(), names.end());
+    for (const std::string& name : names) ::setenv(name.c_str(), "120", 1);
+    std::vector<std::string> expected = {"DRAW_USE_LLVM",
+                                         "GALLIUM_DDEBUG",
+                                         "GALLIUM_DRIVER",
+                                         "GALLIUM_TRACE",
+                                         "LP_NATIVE_VECTOR_WIDTH",
+                                         "MESA_EXTENSION_OVERRIDE",
+                                         "MESA_GLSL_VERSION_OVERRIDE",
+                                         "MESA_GL_VERSION_OVERRIDE",
+                                         "ST_DEBUG"};
+    REQUIRE(sanitize_environment() == expected);
+    for (const std::string& name : expected)
+        if (name != "GALLIUM_DRIVER") REQUIRE(std::getenv(name.c_str()) == nullptr);
+    REQUIRE(std::string(std::getenv("GALLIUM_DRIVER")) == "llvmpipe");
+    REQUIRE(std::string(std::getenv("LP_NUM_THREADS")) == "120");
+    REQUIRE(std::string(std::getenv("STACK_SIZE")) == "120");  // not Mesa's
+    REQUIRE(sanitize_environment().empty());
 }
 
 TEST_CASE("module search: the override alone, else the installed place, then the build's",

@@ -8,13 +8,14 @@
 namespace quartic::render3d::gl {
 namespace {
 
-// Mesa crashes in context creation on an unknown GALLIUM_DRIVER; the loader sanitizes
-// the environment, but refuse here too in case it was changed since.
+// Mesa crashes in context creation on an unknown GALLIUM_DRIVER, and softpipe cannot
+// multisample; the program sanitizes the environment at start (render3d/environment.hpp),
+// but refuse here too in case it was changed since.
 void check_gallium_driver() {
     const char* value = std::getenv("GALLIUM_DRIVER");
-    if (value != nullptr && std::string(value) != "llvmpipe" && std::string(value) != "softpipe")
+    if (value != nullptr && std::string(value) != "llvmpipe")
         throw std::runtime_error(std::string("GALLIUM_DRIVER=") + value +
-                                 " is not llvmpipe or softpipe; refusing to create a context");
+                                 " is not llvmpipe; refusing to create a context");
 }
 
 OSMesaContext create_core_context() {

@@ -46,8 +46,11 @@ void set_home(const fs::path& directory, const fs::path& modules) {
 }
 
 std::vector<std::string> candidates(const ModuleSpec& spec) {
+    // Absolute: the loader would search the library path for a name without '/', not
+    // the current directory where it was checked.
     const char* override_path = std::getenv(spec.env_var);
-    if (override_path != nullptr && *override_path != '\0') return {override_path};
+    if (override_path != nullptr && *override_path != '\0')
+        return {fs::absolute(override_path).lexically_normal()};
     Home h;
     {
         std::lock_guard lock(home_mutex);

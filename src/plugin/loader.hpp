@@ -22,7 +22,8 @@ struct ModuleSpec {
 };
 
 // Where to look, in order (docs/design.md §1, "Installed files"): the environment override
-// alone when set; else the installed place relative to the home, by default the
+// alone when set (made absolute against the current directory, so that the file checked is
+// the file loaded); else the installed place relative to the home, by default the
 // executable's directory and EXE_DIR/../lib/quartic-report/ (the relative path from
 // CMake's bindir to the module directory, compiled in); then the build tree's copy, but
 // only for a home inside the build tree, so that an installed program never depends on

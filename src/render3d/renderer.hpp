@@ -4,7 +4,8 @@
 // The OpenGL code lives in a separate module, quartic_render3d_gl.so, loaded on the first
 // call (plugin/loader.hpp), so programs that never render 3D do not pay libOSMesa's
 // start-up cost (~60 ms, 40 MB). The module is looked for, in order:
-//   1. $QUARTIC_RENDER3D_MODULE if set (then only there);
+//   1. $QUARTIC_RENDER3D_MODULE if set (then only there; a relative path is taken from
+//      the current directory);
 //   2. where `install` puts it, relative to the running executable (/proc/self/exe):
 //      EXE_DIR/../lib/quartic-report/, or to the shared object that named itself the
 //      loader's home (plugin::set_home: the Python module);

@@ -1,7 +1,9 @@
 // Child processes: determinism across processes, the GALLIUM_DRIVER trap, module lookup,
 // and that linking the loader does not load libOSMesa.
 #include "helpers.hpp"
+#include "relative_module.hpp"
 #include "sample_scene.hpp"
+#include "temp_dir.hpp"
 
 #include "render3d/renderer.hpp"
 
@@ -64,6 +66,22 @@ TEST_CASE("a missing module is a clear error", "[render3d][process]") {
     INFO(junk.output);
     REQUIRE(junk.exit_code == 1);
     REQUIRE(junk.output.find("cannot load the 3D module") != std::string::npos);
+}
+
+TEST_CASE("a relative QUARTIC_RENDER3D_MODULE is the file in the current directory",
+          "[render3d][process]") {
+    const auto run =
+        quartic::test::run_with_relative_module(probe, RENDER3D_MODULE, "QUARTIC_RENDER3D_MODULE");
+    INFO(run.result.output);
+    REQUIRE(run.result.exit_code == 0);
+    REQUIRE(run.result.output == run.expected + "\n");
+    // A missing one: the message names the absolute path looked for.
+    const quartic::test::TempDir dir;
+    auto missing = run_command("cd '" + dir.path().string() +
+                               "' && env QUARTIC_RENDER3D_MODULE=none.so " + probe + " module");
+    INFO(missing.output);
+    REQUIRE(missing.exit_code == 1);
+    REQUIRE(missing.output.find((dir / "none.so") + ": no such file") != std::string::npos);
 }
 
 // A copy of the probe outside the build tree, laid out as `install` lays out the command

@@ -1,3 +1,4 @@
-# What every test executable shares: temporary directories, reading files back.
-add_library(quartic_test_support STATIC temp_dir.cpp)
+# What every test executable shares: temporary directories, reading files back, a
+# relative module override.
+add_library(quartic_test_support STATIC temp_dir.cpp relative_module.cpp)
 target_include_directories(quartic_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,6 +1,7 @@
 // Child processes: the same bytes in another process, module lookup, and that a program
 // linking the loader maps libavcodec only once it encodes an MP4.
 #include "helpers.hpp"
+#include "relative_module.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -63,6 +64,15 @@ TEST_CASE("a missing module is a clear error", "[video][process]") {
 }
 
 #ifdef VIDEO_MODULE
+TEST_CASE("a relative QUARTIC_VIDEO_MODULE is the file in the current directory",
+          "[video][process]") {
+    const auto run =
+        quartic::test::run_with_relative_module(probe, VIDEO_MODULE, "QUARTIC_VIDEO_MODULE");
+    INFO(run.result.output);
+    CHECK(run.result.exit_code == 0);
+    CHECK(run.result.output == run.expected + "\n");
+}
+
 TEST_CASE("an installed program loads the installed module, and only that one",
           "[video][process]") {
     namespace fs = std::filesystem;

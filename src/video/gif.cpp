@@ -2,8 +2,6 @@
 
 #include <gif_lib.h>
 
-#include <algorithm>
-#include <cmath>
 #include <utility>
 
 #include <fmt/format.h>
@@ -52,7 +50,12 @@ struct ColorMap {
 
 }  // namespace
 
-int gif_delay(int, int fps) { return std::max(2, int(std::lround(100.0 / fps))); }
+int gif_delay(int k, int fps) {
+    if (fps > 50) return 2;
+    // round(100 k / fps) cs, halves up, in integers: exact for every k.
+    auto elapsed = [fps](long long frames) { return (200 * frames + fps) / (2LL * fps); };
+    return int(elapsed(k + 1) - elapsed(k));
+}
 
 struct GifEncoder::State {
     int width, height, fps;

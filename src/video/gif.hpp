@@ -13,8 +13,11 @@
 // comment. giflib costs a program nothing at start-up, so no module. Costs at 960x540 in
 // docs/design.md §4.
 //
-// Delays are whole centiseconds: 100 / fps rounded, at least 2 (browsers play delays
-// under 2 cs as 10 cs).
+// Delays are whole centiseconds, so each frame ends at its exact time rounded: frame k
+// lasts round(100 (k + 1) / fps) - round(100 k / fps) cs, and at 30 fps the delays run
+// 3, 4, 3, 3, 4, 3, ... and the clip lasts frames / fps seconds, as the MP4 does (100 / fps
+// rounded, 3 cs, played it at 33.3 fps). Browsers play delays under 2 cs as 10 cs: above
+// 50 fps every frame lasts 2 cs.
 #include <cstdint>
 #include <memory>
 #include <string>

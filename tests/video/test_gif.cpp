@@ -151,6 +151,45 @@ TEST_CASE("GifEncoder: giflib reads back the frames, delays and loop", "[gif]") 
     }
 }
 
+TEST_CASE("GifEncoder: delays keep the clip's length at any frame rate", "[gif]") {
+    // Each frame ends at its exact time, 100 k / fps cs, rounded: 30 fps alternates 3 and
+    // 4 cs (3, 4, 3 for every 10 cs), so 90 frames last 3 s, not 2.7 s at 3 cs each.
+    for (int fps : {30, 25, 24, 7, 50, 60}) {
+        GifEncoder enc(8, 8, fps);
+        for (int i = 0; i < 90; ++i) enc.add(Raster(8, 8, argb32(i, 0, 0)));
+        const DecodedGif gif(enc.finish());
+        REQUIRE(gif.delays.size() == 90);
+        INFO(fps << " fps");
+        int elapsed = 0;
+        for (std::size_t k = 0; k < gif.delays.size(); ++k) {
+            elapsed += gif.delays[k];
+            // Browsers play delays under 2 cs as 10 cs: above 50 fps each frame is 2 cs.
+            const double exact = fps > 50 ? 2.0 * (k + 1) : 100.0 * (k + 1) / fps;
+            REQUIRE(std::abs(elapsed - exact) <= 0.5);
+            REQUIRE(gif.delays[k] >= 2);
+        }
+    }
+    const std::vector<int> expected = {3, 4, 3, 3, 4, 3};
+    GifEncoder thirty(8, 8, 30);
+    for (int i = 0; i < 6; ++i) thirty.add(Raster(8, 8, argb32(0, i, 0)));
+    CHECK(DecodedGif(thirty.finish()).delays == expected);
+}
+
+TEST_CASE("GifEncoder: ffprobe plays 120 frames at 30 fps in 4 s", "[gif]") {
+    const std::string file = (std::filesystem::temp_directory_path() /
+                              ("gif-length-" + std::to_string(::getpid()) + ".gif"))
+                                 .string();
+    std::vector<Raster> frames;
+    for (int i = 0; i < 120; ++i) frames.emplace_back(16, 12, argb32(2 * i, 0, 255 - 2 * i));
+    std::ofstream(file, std::ios::binary) << encode_gif(frames, 30);
+    const auto r =
+        run_command("ffprobe -v error -show_entries format=duration -of csv=p=0 '" + file + "'");
+    std::filesystem::remove(file);
+    INFO(r.output);
+    REQUIRE(r.exit_code == 0);
+    CHECK(std::stod(r.output) == Approx(4.0).margin(1e-9));
+}
+
 TEST_CASE("GifEncoder: only the changed rectangle is stored", "[gif]") {
     Raster a(64, 32, argb32(10, 20, 30)), b = a, c = a;
     for (int y = 5; y < 9; ++y)

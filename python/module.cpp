@@ -15,6 +15,7 @@
 #include <pybind11/pybind11.h>
 
 #include "api/commands.hpp"
+#include "api/environment.hpp"
 #include "convert.hpp"
 #include "core/errors.hpp"
 #include "plugin/loader.hpp"
@@ -162,6 +163,7 @@ constexpr const char* run_doc =
 }  // namespace
 
 PYBIND11_MODULE(quartic, m) {
+    quartic::api::sanitize_environment();  // before this module starts any thread
     set_module_home();
     m.doc() =
         "Exact Fourier series of the quartic oscillator and the torque-free rigid body "

@@ -1,6 +1,7 @@
 // Child processes: the same bytes in another process, module lookup, and that a program
 // linking the loader maps libavcodec only once it encodes an MP4.
 #include "helpers.hpp"
+#include "relative_module.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -16,6 +17,7 @@ const std::string probe = VIDEO_PROBE;
 
 }  // namespace
 
+#ifdef VIDEO_MODULE
 TEST_CASE("two processes write the same MP4 bytes as this one", "[video][process]") {
     const auto a = run_command(probe + " mp4");
     const auto b = run_command(probe + " mp4");
@@ -24,6 +26,8 @@ TEST_CASE("two processes write the same MP4 bytes as this one", "[video][process
     CHECK(a.output == b.output);
     CHECK(a.output == video_test::hash_line(video_test::mp4_clip()));
 }
+
+#endif
 
 TEST_CASE("two processes write the same GIF bytes as this one", "[video][process]") {
     const auto a = run_command(probe + " gif");
@@ -34,12 +38,15 @@ TEST_CASE("two processes write the same GIF bytes as this one", "[video][process
     CHECK(a.output == video_test::hash_line(video_test::gif_clip()));
 }
 
+#ifdef VIDEO_MODULE
 TEST_CASE("libavcodec is mapped only once an MP4 is encoded", "[video][process]") {
     const auto r = run_command(probe + " maps");
     INFO(r.output);
     REQUIRE(r.exit_code == 0);
     CHECK(r.output == "before no after yes\n");
 }
+
+#endif
 
 TEST_CASE("a missing module is a clear error", "[video][process]") {
     const auto r = run_command("env QUARTIC_VIDEO_MODULE=/no/such/dir/x.so " + probe + " mp4");
@@ -54,6 +61,16 @@ TEST_CASE("a missing module is a clear error", "[video][process]") {
     // GIFs need no module.
     const auto gif = run_command("env QUARTIC_VIDEO_MODULE=/no/such/dir/x.so " + probe + " gif");
     CHECK(gif.exit_code == 0);
+}
+
+#ifdef VIDEO_MODULE
+TEST_CASE("a relative QUARTIC_VIDEO_MODULE is the file in the current directory",
+          "[video][process]") {
+    const auto run =
+        quartic::test::run_with_relative_module(probe, VIDEO_MODULE, "QUARTIC_VIDEO_MODULE");
+    INFO(run.result.output);
+    CHECK(run.result.exit_code == 0);
+    CHECK(run.result.output == run.expected + "\n");
 }
 
 TEST_CASE("an installed program loads the installed module, and only that one",
@@ -80,3 +97,4 @@ TEST_CASE("an installed program loads the installed module, and only that one",
     CHECK(with.exit_code == 0);
     CHECK(with.output == module.string() + "\n");
 }
+#endif

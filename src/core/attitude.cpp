@@ -415,4 +415,46 @@ AttitudeTrajectory rk4_attitude(const Vec3& inertia, const Vec3& omega0,
     return rk4_attitude(inertia, omega0, exact.orientation(0), times, dt);
 }
 
+double largest_rate(const Vec3& inertia, const Vec3& omega0) {
+    detail::check_body("quartic::core::largest_rate", inertia, omega0);
+    const double m = power_of_two_below(std::max({inertia[0], inertia[1], inertia[2]}));
+    const double r = power_of_two_below(
+        std::max({std::abs(omega0[0]), std::abs(omega0[1]), std::abs(omega0[2])}));
+    const Vec3 I{inertia[0] / m, inertia[1] / m, inertia[2] / m};
+    const Vec3 w{omega0[0] / r, omega0[1] / r, omega0[2] / r};
+    double E2 = 0, L2 = 0, largest = 0;
+    for (int i = 0; i < 3; ++i) {
+        E2 += I[i] * w[i] * w[i];
+        L2 += I[i] * I[i] * w[i] * w[i];
+        largest += w[i] * w[i];
+    }
+    // Where ω_j = 0: I_a x_a + I_b x_b = 2E, I_a² x_a + I_b² x_b = L².
+    for (int j = 0; j < 3; ++j) {
+        const int a = (j + 1) % 3, b = (j + 2) % 3;
+        if (I[a] == I[b]) continue;
+        const double xa = (L2 - I[b] * E2) / (I[a] * (I[a] - I[b]));
+        const double xb = (I[a] * E2 - L2) / (I[b] * (I[a] - I[b]));
+        if (xa >= 0 && xb >= 0) largest = std::max(largest, xa + xb);
+    }
+    return r * std::sqrt(largest);
+}
+
+double default_attitude_step(const Vec3& inertia, const Vec3& omega0, double period, double span) {
+    constexpr const char* fn = "quartic::core::default_attitude_step";
+    if (!(span > 0) || !std::isfinite(span))
+        throw detail::domain_error(fn, "needs a positive finite span; got", span);
+    if (!(period > 0)) throw detail::domain_error(fn, "needs a positive period; got", period);
+    const double body = default_rk4_step(inertia, omega0);
+    // q turns at |ω| while ω turns in the body at the clock 2π/T: their sum bounds the
+    // rates in q's derivatives.
+    const double w = largest_rate(inertia, omega0) + 2 * std::numbers::pi / period;
+    // Calibrated on the symmetric top (2, 2, 1), ω(0) = (1, 0.1, 0.1), over one period
+    // (2π/T = 0.05): the largest angle of R_exactᵀ R_rk4 is 5.2e-4 (w h)⁴ w span (1.09e-8
+    // at h = 0.02, 4.27e-7 at h = 0.05); where 2π/T ≈ |ω| (the box [1e100, 1, 2]) the sum
+    // overestimates it fourfold. At most 0.1 rad a step.
+    constexpr double angle_error = 5.2e-4, goal = 1e-10;
+    const double turn = std::min(std::pow(goal / (angle_error * w * span), 0.25), 0.1);
+    return std::min(body, turn / w);
+}
+
 }  // namespace quartic::core

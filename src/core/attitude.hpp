@@ -166,4 +166,18 @@ AttitudeTrajectory rk4_attitude(const Vec3& inertia, const Vec3& omega0, const Q
 AttitudeTrajectory rk4_attitude(const Vec3& inertia, const Vec3& omega0,
                                 std::span<const double> times, double dt);
 
+// The largest |ω(t)| along the torque-free motion: Σ ω_i² is linear in the squares, which
+// the energy and |L|² confine to a segment (x_i = ω_i² >= 0), and the motion runs over the
+// whole of it; so the largest value lies where one component vanishes (|ω| is constant
+// for a symmetric top). Computed from the invariants, in power-of-two units.
+double largest_rate(const Vec3& inertia, const Vec3& omega0);
+
+// A step for rk4_attitude over [0, span] that keeps the attitude within ~1e-10 rad
+// (docs/design.md §2, "RK4 references"): the body's default_rk4_step for ω, shortened where
+// the body turns faster than ω changes (a symmetric top, a near-sphere, a thin rod), so
+// that the quaternion's phase error, about 5.2e-4 (w h)⁴ w span for w = largest_rate +
+// 2π/period (period: the body's T, +inf on the separatrix), stays below 1e-10. Throws
+// DomainError for a bad body, a non-positive period or span.
+double default_attitude_step(const Vec3& inertia, const Vec3& omega0, double period, double span);
+
 }  // namespace quartic::core

@@ -545,11 +545,16 @@ namespace quartic::core {
 std::optional<std::string> triangle_violation(const std::array<double, 3>& I) {
     for (int i = 0; i < 3; ++i) {
         const int a = std::min((i + 1) % 3, (i + 2) % 3), b = std::max((i + 1) % 3, (i + 2) % 3);
-        const double sum = I[a] + I[b];
-        if (I[i] > sum) {
+        // The excess I_i - (I_a + I_b) exactly (TwoSum; I_i - sum is exact by Sterbenz
+        // wherever it could be small), against the rounding of three moments written in
+        // decimal, 2⁻⁵³ (I_i + I_a + I_b): a flat body (I_i = I_a + I_b, a plate) is one
+        // at any scale, whichever way its moments rounded.
+        const detail::TwoTerm sum = detail::two_sum(I[a], I[b]);
+        const double excess = (I[i] - sum.hi) - sum.lo;
+        if (excess > 0x1p-53 * (I[i] + sum.hi)) {
             char text[160];
             std::snprintf(text, sizeof text, "I%d = %.17g > I%d + I%d = %.17g", i + 1, I[i], a + 1,
-                          b + 1, sum);
+                          b + 1, sum.hi);
             return std::string(text);
         }
     }

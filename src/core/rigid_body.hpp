@@ -21,7 +21,9 @@ std::string_view to_string(Branch b);
 
 // Principal moments of a body satisfy the triangle inequality, each at most the sum of
 // the other two (I1 = ∫(y² + z²) dm ≤ I2 + I3 = ∫(x² + y² + 2z²) dm). nullopt when
-// they do, else what fails ("I1 = 10 > I2 + I3 = 3"); the axes in the given order.
+// they do, else what fails ("I1 = 10 > I2 + I3 = 3"); the axes in the given order. The
+// comparison is exact and relative: an excess within the rounding of the three moments
+// (2⁻⁵³ of their sum) is a flat body, at any scale.
 std::optional<std::string> triangle_violation(const std::array<double, 3>& I);
 
 // One body axis, in the order the user gave the moments.

@@ -10,6 +10,7 @@
 #include <limits>
 #include <numbers>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "accuracy.hpp"
@@ -396,4 +397,48 @@ TEST_CASE("Moments and rates far from one: the attitude rescales exactly", "[att
     CHECK(quartic::core::rotation_angle(a.rotation(3.0),
                                         quartic::core::rotation_matrix(rk.orientation[0])) < 1e-9);
     CHECK(std::isfinite(rk.momentum_drift));
+}
+
+TEST_CASE("largest_rate is the largest |ω(t)| of the spectral motion", "[attitude][step]") {
+    // Against a dense sampling of the series' ω(t) over one period (the sampled maximum
+    // lies below the true one by at most the curvature over a step).
+    for (const auto& [I, w] :
+         std::vector<std::pair<Vec3, Vec3>>{{{3, 2, 1}, {1, 0.1, 0.1}},
+                                            {{3, 2, 1}, {0.1, 1, 0.2}},
+                                            {{8, 5, 3}, {0.05, 1, 0.05}},
+                                            {{1.000001, 1, 0.999999}, {1, 0.1, 0.1}},
+                                            {{2, 2, 1}, {1, 0.1, 0.1}},
+                                            {{3e-46, 2e-46, 1.5e-46}, {1e20, -3e19, 2e19}}}) {
+        const quartic::core::TorqueFreeBody body(I, w);
+        double sampled = 0;
+        for (int j = 0; j <= 20000; ++j) {
+            const Vec3 v = body.omega(body.T() * j / 20000);
+            sampled = std::max(sampled, std::hypot(v[0], v[1], v[2]));
+        }
+        const double got = quartic::core::largest_rate(I, w);
+        INFO(I[0] << " " << I[1] << " " << I[2] << ": " << got << " vs " << sampled);
+        CHECK(got >= sampled * (1 - 1e-12));
+        CHECK(got <= sampled * (1 + 1e-7));
+    }
+}
+
+TEST_CASE("The default attitude step keeps symmetric tops within 1e-9 rad", "[attitude][step]") {
+    // The body's step alone (calibrated on ω) left R off by 1.6e-6 and 0.03 rad here: the
+    // body turns many times per period of ω.
+    for (const auto& [I, w] : std::vector<std::pair<Vec3, Vec3>>{{{2, 2, 1}, {1, 0.1, 0.1}},
+                                                                 {{1, 1, 1e-300}, {1, 0.1, 0.1}}}) {
+        const TorqueFreeAttitude exact(I, w);
+        const double T = exact.body().T();
+        const double dt = quartic::core::default_attitude_step(I, w, T, T);
+        std::vector<double> t;
+        for (int j = 0; j <= 64; ++j) t.push_back(T * j / 64);
+        const AttitudeTrajectory rk = quartic::core::rk4_attitude(I, w, t, dt);
+        double worst = 0;
+        for (std::size_t k = 0; k < t.size(); ++k)
+            worst = std::max(worst, quartic::core::rotation_angle(
+                                        exact.rotation(t[k]),
+                                        quartic::core::rotation_matrix(rk.orientation[k])));
+        INFO("dt " << dt << ": " << worst);
+        CHECK(worst < 1e-9);
+    }
 }

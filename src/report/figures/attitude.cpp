@@ -130,7 +130,7 @@ Check check_against_rk4(const AttitudeSolution& s, const AttitudeSpec& spec,
     for (int i = 0; i <= 64; ++i) t.push_back(span * i / 64);
     t = detail::merged(t, {});
     Check c;
-    c.dt = spec.dt.value_or(core::default_rk4_step(b.body.inertia, b.omega0));
+    c.dt = spec.dt.value_or(core::default_attitude_step(b.body.inertia, b.omega0, b.T, span));
     const core::AttitudeTrajectory rk = core::rk4_attitude(b.body.inertia, b.omega0, t, c.dt);
     c.samples = t.size();
     const core::Vec3& I = b.body.inertia;
@@ -297,13 +297,15 @@ Json body_json(const AttitudeSolution& s, const Check& c, Json frames) {
                          {"frames", std::move(frames)}});
 }
 
-Json camera_json(const ViewSettings& v) {
+// In metres: the view's units times the body's unit (exact).
+Json camera_json(const ViewSettings& v, double unit) {
     const render3d::Camera& c = v.camera;
+    const render3d::Vec3 eye = c.eye * unit, target = c.target * unit;
     return Json::object({{"azimuth", v.azimuth},
                          {"elevation", v.elevation},
                          {"fov_y_degrees", c.fov_y_degrees},
-                         {"eye", Json::array({c.eye.x, c.eye.y, c.eye.z})},
-                         {"target", Json::array({c.target.x, c.target.y, c.target.z})},
+                         {"eye", Json::array({eye.x, eye.y, eye.z})},
+                         {"target", Json::array({target.x, target.y, target.z})},
                          {"aspect", v.aspect}});
 }
 
@@ -360,7 +362,7 @@ BuiltFigure build_figure(const Experiment& e, const AttitudeSpec& spec, const pl
         out.metrics.push_back({name + ": exact vs RK4 attitude, angle of R_exactᵀ R_rk4 (rad)",
                                c.max_angle, e.figure.tolerance, c.energy_drift});
         bodies.push_back(body_json(s, c, std::move(frames)));
-        cameras.push_back(camera_json(view));
+        cameras.push_back(camera_json(view, s.unit));
     }
     add_legend(panel_of(out.figure, spec, by_rows ? 0 : nb - 1, 0, n - 1), spec, style);
     Json animation = Json();

@@ -70,16 +70,41 @@ render3d::Mesh solid_mesh(const core::Solid& s) {
     return render3d::transformed(render3d::box(vec(d)), render3d::translation(vec(s.centre)));
 }
 
+// The power of two at or below the largest half extent of the solids (the body's scale),
+// and the solids divided by it: exact, so a body of the shipped sizes is drawn with the
+// same bits in any power-of-two unit.
+double body_unit(const std::vector<core::Solid>& solids) {
+    double extent = 0;
+    for (const core::Solid& s : solids)
+        for (int i = 0; i < 3; ++i)
+            extent =
+                std::max(extent, std::abs(s.centre[std::size_t(i)]) + s.size[std::size_t(i)] / 2);
+    return std::ldexp(1.0, std::ilogb(extent));
+}
+
+std::vector<core::Solid> in_unit(std::vector<core::Solid> solids, double unit) {
+    for (core::Solid& s : solids) {
+        for (double& c : s.centre) c /= unit;
+        for (double& e : s.size) e /= unit;
+        s.radius /= unit;
+        s.length /= unit;
+    }
+    return solids;
+}
+
 }  // namespace
 
 AttitudeSolution::AttitudeSolution(const AttitudeBody& b)
-    : body(&b), attitude(b.body.inertia, b.omega0) {
+    : body(&b),
+      attitude(b.body.inertia, b.omega0),
+      unit(body_unit(b.body.solids)),
+      solids(in_unit(b.body.solids, unit)) {
     for (int i = 0; i < 3; ++i) {
         rank[std::size_t(i)] = attitude.body().axes()[std::size_t(i)].principal;
         axis_of_rank[std::size_t(rank[std::size_t(i)] - 1)] = i;
     }
     core::Vec3 half{};
-    for (const core::Solid& s : b.body.solids) {
+    for (const core::Solid& s : solids) {
         const core::Vec3 d = drawn_size(s);
         double r2 = 0;
         bool holds_centre = true;
@@ -116,7 +141,7 @@ namespace {
 void drawn_points(const AttitudeSolution& s, const core::Matrix3& R,
                   std::vector<render3d::Vec3>& out) {
     const render3d::Mat3 m = mat(R);
-    for (const core::Solid& solid : s.body->body.solids) {
+    for (const core::Solid& solid : s.solids) {
         const core::Vec3 d = drawn_size(solid);
         for (int c = 0; c < 8; ++c) {
             const render3d::Vec3 corner{solid.centre[0] + ((c & 1) ? 0.5 : -0.5) * d[0],
@@ -174,7 +199,7 @@ render3d::Scene attitude_scene(const AttitudeSolution& s, const core::Matrix3& R
     scene.background = render3d::transparent;
     scene.ambient = {0.3, 0.3, 0.3};
     const render3d::Mat4 place = render3d::affine(mat(R));
-    for (const core::Solid& solid : s.body->body.solids)
+    for (const core::Solid& solid : s.solids)
         scene.add(solid_mesh(solid), place, solid_material(solid));
     const double vr = s.view_radius;
     render3d::ArrowStyle axis_style{0.016 * vr, 0.042 * vr, 0.13 * vr, 32};

@@ -32,6 +32,12 @@ struct AttitudeSolution {
     core::TorqueFreeAttitude attitude;
     std::array<int, 3> rank{};          // principal rank (1 major .. 3 minor) of body axis 0..2
     std::array<int, 3> axis_of_rank{};  // body axis (0..2) of ranks 1, 2, 3
+    // The view is drawn in units of the body's own size (docs/design.md §2, "Polhodes"):
+    // `unit` metres, the power of two at or below the solids' largest half extent, so that
+    // a molecule and a planet are meshed and framed alike and the scaling is exact.
+    // `solids` are the body's solids in those units, and so is every length below.
+    double unit = 1;
+    std::vector<core::Solid> solids;
     double radius = 0;  // of the smallest sphere about the centre holding the solids
     // Of the sphere about the centre holding the solids that contain the centre (a bus,
     // a box): the axis labels keep off it.

@@ -68,17 +68,10 @@ bool read_moments_body(MapReader& r, AttitudeBody& b) {
     if (!I) return false;
     core::Vec3 edge{};
     for (int i = 0; i < 3; ++i) {
+        // read_moments refused a body beyond the triangle inequality; within its rounding
+        // the edge is 0 (a plate).
         const double others = (*I)[(i + 1) % 3] + (*I)[(i + 2) % 3];
-        if ((*I)[i] > others) {
-            r.diagnostics().error(
-                r.field("moments")->at,
-                fmt::format("expected {} to be the moments of a body, each at most the sum of "
-                            "the other two, got I{} = {} > {} + {}",
-                            r.subject("moments"), i + 1, (*I)[i], (*I)[(i + 1) % 3],
-                            (*I)[(i + 2) % 3]));
-            return false;
-        }
-        edge[i] = std::sqrt(6 * (others - (*I)[i]));
+        edge[i] = std::sqrt(6 * std::max(others - (*I)[i], 0.0));
     }
     b.shape = AttitudeShape::moments;
     b.body.inertia = *I;
@@ -157,6 +150,23 @@ bool read_spacecraft(MapReader& r, AttitudeBody& b) {
     return true;
 }
 
+// The invariants the JSON gives (E, |L|, C1, C3 in the user's units) must be doubles, as
+// `params` and `spacecraft` require of theirs: ω = 1e200 has E = ½ Σ I ω² beyond them.
+bool body_in_doubles(const core::TorqueFreeAttitude& a, const AttitudeBody& b,
+                     const std::string& owner, Diagnostics& diag) {
+    const core::TorqueFreeBody& body = a.body();
+    const double L = a.angular_momentum();
+    if (std::isfinite(body.E()) && std::isfinite(L) && std::isfinite(body.C1()) &&
+        std::isfinite(body.C3()) && body.E() > 0 && L > 0)
+        return true;
+    diag.error(b.position,
+               fmt::format("expected {} to have its energy ½ Σ I ω², |L| and the invariants "
+                           "C1, C3 within the doubles, got ω(0) = [{}] for the moments [{}], "
+                           "for which they overflow or underflow (scale ω or the moments)",
+                           owner, fmt::join(b.omega0, ", "), fmt::join(b.body.inertia, ", ")));
+    return false;
+}
+
 // The motion must have a period (the filmstrip spans periods of it); the symmetric top
 // has one (its regular precession, drawn exactly), the separatrix and a constant ω not.
 bool check_periodic(AttitudeBody& b, const std::string& owner, Diagnostics& diag) {
@@ -165,6 +175,7 @@ bool check_periodic(AttitudeBody& b, const std::string& owner, Diagnostics& diag
         b.T = a.body().T();
         b.branch = a.body().branch();
         b.symmetric_top = a.body().symmetric_axis() >= 0;
+        if (!body_in_doubles(a, b, owner, diag)) return false;
     } catch (const core::DomainError& e) {
         diag.error(b.position,
                    fmt::format("expected {} to be a torque-free body the core can solve, got {}",
@@ -347,7 +358,8 @@ void read_spec(MapReader& top, AttitudeSpec& spec) {
 Work work(const AttitudeSpec& spec) {
     Work w;
     for (const AttitudeBody& b : spec.bodies) {
-        const double dt = spec.dt.value_or(core::default_rk4_step(b.body.inertia, b.omega0));
+        const double dt = spec.dt.value_or(
+            core::default_attitude_step(b.body.inertia, b.omega0, b.T, spec.periods * b.T));
         w.rk4_steps.value += 2 * spec.periods * b.T / dt;
     }
     w.rk4_steps.keys = {"periods", "dt", "bodies"};

@@ -41,7 +41,12 @@ Polhode polhode(const Vec3& I, const Vec3& omega0, int samples) {
     constexpr const char* fn = "quartic::core::polhode";
     check_sorted(fn, I);
     if (samples < 2) throw detail::domain_error(fn, "needs at least 2 samples, got", samples);
-    const TorqueFreeBody body(I, omega0);
+    // The curve on the unit sphere, T|L| and C/L² do not depend on |ω|: ω is divided by
+    // the power of two at or below its largest component (exact; the body's own
+    // normalization gives the same bits), so that L² = |Iω|² cannot overflow or underflow.
+    const double rate = std::max({std::abs(omega0[0]), std::abs(omega0[1]), std::abs(omega0[2])});
+    const double unit = rate > 0 && std::isfinite(rate) ? std::ldexp(1.0, std::ilogb(rate)) : 1;
+    const TorqueFreeBody body(I, {omega0[0] / unit, omega0[1] / unit, omega0[2] / unit});
     if (!(std::isfinite(body.T()) && body.T() > 0))
         throw detail::domain_error(fn, "needs a body with a finite period, got ω(0) =", omega0[0],
                                    omega0[1], omega0[2]);

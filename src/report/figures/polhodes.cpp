@@ -73,20 +73,34 @@ double tube_radius(CurveRole r) {
     return r == CurveRole::level ? 0.009 : r == CurveRole::separatrix ? 0.011 : 0.019;
 }
 
-// The path of a tube: the curve's points at least 0.03 apart (a curve of the unit sphere
-// has at most ~210 of them), the first and last kept, scaled. Uniform in time, a curve
-// beside the separatrix crowds its points where it lingers near ±axis 2: they would cost
-// triangles without showing.
-std::vector<render3d::Vec3> points_of(const core::Polhode& p, double scale) {
+// The path of a tube: the curve's points at least `gap` apart, the first and last kept,
+// scaled.
+std::vector<render3d::Vec3> spaced(const core::Polhode& p, double scale, double gap) {
     std::vector<render3d::Vec3> v;
     const auto at = [&](const core::Vec3& L) {
         return render3d::Vec3{scale * L[0], scale * L[1], scale * L[2]};
     };
     v.push_back(at(p.L.front()));
     for (std::size_t j = 1; j + 1 < p.L.size(); ++j)
-        if (render3d::length(at(p.L[j]) - v.back()) >= 0.03 * scale) v.push_back(at(p.L[j]));
+        if (render3d::length(at(p.L[j]) - v.back()) >= gap * scale) v.push_back(at(p.L[j]));
     v.push_back(at(p.L.back()));
     return v;
+}
+
+// The points at least 0.03 apart (a curve of the unit sphere has at most ~210 of them).
+// Uniform in time, a curve beside the separatrix crowds its points where it lingers near
+// ±axis 2: they would cost triangles without showing. A small loop about axis 1 or 3 (a
+// body near its steady spin, T just above 2π/√C1) keeps 16 points per length instead.
+std::vector<render3d::Vec3> points_of(const core::Polhode& p, double scale) {
+    constexpr std::size_t fewest = 16;
+    std::vector<render3d::Vec3> v = spaced(p, scale, 0.03);
+    if (v.size() >= fewest) return v;
+    double length = 0;
+    for (std::size_t j = 1; j < p.L.size(); ++j) {
+        const core::Vec3 &a = p.L[j - 1], &b = p.L[j];
+        length += std::hypot(b[0] - a[0], b[1] - a[1], b[2] - a[2]);
+    }
+    return spaced(p, scale, length / fewest);
 }
 
 render3d::Vec3 unit(int axis) {

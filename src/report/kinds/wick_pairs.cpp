@@ -67,11 +67,50 @@ std::string refusal(const WickRegime& r, double eps) {
                            over ? "double_well_over" : "double_well_inside");
     }
     try {
-        core::wick_image(u, eps);
+        const core::WickImage w = core::wick_image(u, eps);
+        // τ* is read off the spectrum from two harmonics above 1e-14 of the largest
+        // (core::spectral_decay_rate): toward the harmonic limit (k → 0, or 1/k → 0 at the
+        // well bottom) they fall like e^(−2 Ω0 τ*) and the comb keeps one line.
+        if (std::isfinite(w.tau_star) && !std::isfinite(core::spectral_decay_rate(w.real).rate))
+            return fmt::format(
+                "a spectrum of one line at epsilon = {} (the harmonics fall like "
+                "e^(-2 Omega0 tau*) = e^({:.4g}), below 1e-14 of the first: too close to the "
+                "harmonic limit to read tau* off the spectrum)",
+                eps, -2 * w.real.Omega0 * w.tau_star);
     } catch (const core::DomainError& e) {
         return e.what();
     }
     return {};
+}
+
+// The image's scale near its pole, 1/(ζ τ*) (Q ≈ 1/(ζ (τ* − τ))), or its amplitude
+// sqrt(E/c2) when τ* = ∞ (the harmonic archetype's cosh and sinh).
+double image_scale(const core::WickImage& w) {
+    if (!std::isfinite(w.tau_star)) return w.q0 > 0 ? w.q0 : w.v0 / w.real.Omega0;
+    return 1 / (w.real.zeta * w.tau_star);
+}
+
+// The RK4 image escapes at |Q| = escape_level, 1/(ζ escape_level) short of τ*, a
+// fraction scale/escape_level of τ*: the escape time measures τ* (to 1e-4 in the figure's
+// check) only where the level is far above the image's scale. Refused below 1e5 times
+// that scale (a tenth of the check's tolerance): in the single well at the default level
+// 1e8, ε above about 1e12, where the image starts at |Q| ≈ 1e3.
+void check_escape_level(MapReader& top, const WickPairsSpec& spec) {
+    constexpr double margin = 1e5;
+    for (std::size_t i = 0; i < spec.rows.size(); ++i) {
+        const WickPairsRow& row = spec.rows[i];
+        const WickRegime& r = wick_regime(row.regime);
+        const core::WickImage w =
+            core::wick_image(core::backbone_quartic(r.archetype), row.epsilon);
+        const double scale = image_scale(w);
+        if (spec.escape_level >= margin * scale) continue;
+        top.diagnostics().error(
+            row.epsilon_at,
+            fmt::format("expected row {} to have an image whose scale ({:.4g}) lies at least "
+                        "1e5 times below 'escape_level' ({}), where its RK4 escape measures "
+                        "tau*, got epsilon = {}: lower epsilon or raise 'escape_level'",
+                        i + 1, scale, spec.escape_level, row.epsilon));
+    }
 }
 
 std::optional<WickPairsRow> read_row(const YamlNode& item, const std::string& owner,
@@ -87,6 +126,7 @@ std::optional<WickPairsRow> read_row(const YamlNode& item, const std::string& ow
     if (!regime || !eps) return std::nullopt;
     row.regime = *regime;
     row.epsilon = *eps;
+    row.epsilon_at = r.field("epsilon")->at;
     const WickRegime& w = wick_regime(row.regime);
     if (const std::string why = refusal(w, row.epsilon); !why.empty()) {
         diag.error(
@@ -120,6 +160,7 @@ void read_spec(MapReader& top, WickPairsSpec& spec) {
     spec.rows = detail::read_items<WickPairsRow>(
         top, "rows", "row", 1, 8, "{regime: single_well, epsilon: 0.5}", true, read_row);
     read_keys(top, WickPairsSpec::keys(), spec);
+    check_escape_level(top, spec);
 }
 
 // The RK4 images follow the local time scale (about 2.5e4 steps each to |Q| = 1e15, the

@@ -31,6 +31,7 @@ struct WickPairsRow {
     std::string regime;  // a name of wick_regimes()
     double epsilon = 0;  // the backbone energy ε, inside the regime's bound energies
     Position position;
+    Position epsilon_at;
 };
 
 struct WickPairsSpec {

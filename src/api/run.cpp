@@ -6,6 +6,7 @@
 #include <exception>
 #include <filesystem>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
@@ -235,6 +236,12 @@ std::string build_problem(const report::Experiment& e, const std::exception& err
         .to_string();
 }
 
+// An internal failure while building or rendering e's figure, named by its file (exit 1,
+// as every other exception that is not bad input).
+[[noreturn]] void internal_failure(const report::Experiment& e, const std::exception& err) {
+    throw std::runtime_error(fmt::format("{}: {}", e.file.string(), err.what()));
+}
+
 // What building e's figure refuses, "" when it builds.
 std::string build_problems(const report::Experiment& e) {
     try {
@@ -243,6 +250,8 @@ std::string build_problems(const report::Experiment& e) {
         return err.what();
     } catch (const core::DomainError& err) {
         return build_problem(e, err);
+    } catch (const std::exception& err) {
+        internal_failure(e, err);
     }
     return {};
 }
@@ -279,9 +288,15 @@ std::vector<Built> build_all(const std::vector<report::Experiment>& experiments,
         } catch (const core::DomainError& e) {
             problems[i] = build_problem(experiments[i], e) + "\n";
             return;
+        } catch (const std::exception& e) {
+            internal_failure(experiments[i], e);
         }
-        results[i].files = report::render_outputs(*results[i].rendered, formats,
-                                                  [&events] { events.frame_done(); });
+        try {
+            results[i].files = report::render_outputs(*results[i].rendered, formats,
+                                                      [&events] { events.frame_done(); });
+        } catch (const std::exception& e) {
+            internal_failure(experiments[i], e);
+        }
         events.figure_done();
         results[i].seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -13,6 +13,7 @@ add_executable(cli_tests
   test_formats.cpp
   test_page.cpp
   test_recipe.cpp
+  test_extremes.cpp
 )
 target_link_libraries(cli_tests PRIVATE quartic_test_support catch_main Catch2::Catch2 yaml-cpp Boost::headers)
 target_compile_definitions(cli_tests PRIVATE QUARTIC_REPORT_BIN="$<TARGET_FILE:quartic-report>"

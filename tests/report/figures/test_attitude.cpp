@@ -177,9 +177,10 @@ bodies:
     const detail::AttitudeSolution s(body);
     detail::ViewSettings v{spec.azimuth, spec.elevation, spec.trail, 1, {}};
     v.camera = detail::fit_camera(s, v, body.T);
-    const auto bus = std::find_if(body.body.solids.begin(), body.body.solids.end(),
+    // The bus as the view draws it, in units of the body's size (s.unit metres).
+    const auto bus = std::find_if(s.solids.begin(), s.solids.end(),
                                   [](const core::Solid& p) { return p.name == "bus"; });
-    REQUIRE(bus != body.body.solids.end());
+    REQUIRE(bus != s.solids.end());
     constexpr int H = 1000;
     for (int k = 0; k < 32; ++k) {  // the figure's instants (2j + 1) T / 8 among them
         const double t = k * body.T / 32;
@@ -416,5 +417,38 @@ animation_height: 96
         std::string line;
         std::getline(in, line);
         CHECK(line == "160,96,6");
+    }
+}
+
+TEST_CASE("attitude: the view is drawn in units of the body's own size, exactly",
+          "[report][attitude]") {
+    // One box at three sizes 2^100 apart (moments 2^200 apart): the drawn solids, the
+    // arrows and the camera are the same bits, only `unit` differs. In SI units the
+    // small one's tube points lay within the renderer's 1e-12 of each other and the large
+    // one's vertices overflowed its floats.
+    std::vector<detail::AttitudeSolution> views;
+    std::vector<AttitudeBody> bodies(3);
+    for (int k = 0; k < 3; ++k) {
+        const double scale = std::ldexp(1.0, 100 * (k - 1));
+        AttitudeBody& b = bodies[std::size_t(k)];
+        b.body = core::box_body(2, 0.3 * scale, 0.5 * scale, 0.7 * scale);
+        b.omega0 = {0.1, 1, 0.05};
+        b.T = core::TorqueFreeBody(b.body.inertia, b.omega0).T();
+    }
+    views.reserve(bodies.size());
+    for (const AttitudeBody& b : bodies) views.emplace_back(b);
+    for (int k = 0; k < 3; ++k) {
+        const detail::AttitudeSolution& s = views[std::size_t(k)];
+        CHECK(s.unit == std::ldexp(views[1].unit, 100 * (k - 1)));
+        CHECK(s.solids.front().size == views[1].solids.front().size);
+        CHECK(s.view_radius == views[1].view_radius);
+        CHECK(s.arrow_length == views[1].arrow_length);
+        detail::ViewSettings v{35, 20, 3, 1, {}};
+        const render3d::Camera c = detail::fit_camera(s, v, bodies[std::size_t(k)].T);
+        detail::ViewSettings v1{35, 20, 3, 1, {}};
+        const render3d::Camera c1 = detail::fit_camera(views[1], v1, bodies[1].T);
+        CHECK(c.eye.x == c1.eye.x);
+        CHECK(c.eye.z == c1.eye.z);
+        CHECK(c.z_near == c1.z_near);
     }
 }

@@ -151,7 +151,7 @@ TEST_CASE("samples and the step: ranges checked on the numbers", "[api]") {
     CHECK_THROWS_WITH(api::read_dt(a), "dt: expected a finite number, got nan");
 }
 
-TEST_CASE("solve: too many RK4 steps blame t; no times ask for them", "[api]") {
+TEST_CASE("solve: too many RK4 steps blame t, and no times ask for them", "[api]") {
     api::SolveArgs a = backbone(1, 1, 0.5);
     a.times.t.value = {1e300};
     CHECK_THROWS_WITH(api::solve(a), Catch::StartsWith("t: reaching |t| = 1e+300"));

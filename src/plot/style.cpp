@@ -58,6 +58,18 @@ TickDirection parse_as<TickDirection>(std::string_view key, std::string_view val
 
 using Setter = void (*)(Style&, std::string_view key, std::string_view value);
 
+// A font size (docs/design.md §4, "Pango"): FreeType fails far above the range and text
+// below it is unreadable.
+template <auto Member>
+void set_font_size(Style& s, std::string_view key, std::string_view value) {
+    const double pt = parse_as<double>(key, value);
+    if (pt < min_font_size || pt > max_font_size)
+        bad_value(
+            key, value,
+            fmt::format("a font size from {:g} to {:g} points", min_font_size, max_font_size));
+    s.font.*Member = pt;
+}
+
 // A field inside one of the groups (font, lines, axes, legend, layout).
 template <auto Group, auto Member>
 void set_member(Style& s, std::string_view key, std::string_view value) {
@@ -80,12 +92,12 @@ struct Field {
 // One row per scalar field of Style, in declaration order.
 constexpr std::array fields{
     Field{"font.family", set_member<&Style::font, &FontStyle::family>},
-    Field{"font.suptitle", set_member<&Style::font, &FontStyle::suptitle>},
-    Field{"font.title", set_member<&Style::font, &FontStyle::title>},
-    Field{"font.label", set_member<&Style::font, &FontStyle::label>},
-    Field{"font.tick", set_member<&Style::font, &FontStyle::tick>},
-    Field{"font.legend", set_member<&Style::font, &FontStyle::legend>},
-    Field{"font.annotation", set_member<&Style::font, &FontStyle::annotation>},
+    Field{"font.suptitle", set_font_size<&FontStyle::suptitle>},
+    Field{"font.title", set_font_size<&FontStyle::title>},
+    Field{"font.label", set_font_size<&FontStyle::label>},
+    Field{"font.tick", set_font_size<&FontStyle::tick>},
+    Field{"font.legend", set_font_size<&FontStyle::legend>},
+    Field{"font.annotation", set_font_size<&FontStyle::annotation>},
     Field{"lines.width", set_member<&Style::lines, &LineStyle::width>},
     Field{"lines.marker_size", set_member<&Style::lines, &LineStyle::marker_size>},
     Field{"lines.ring_width", set_member<&Style::lines, &LineStyle::ring_width>},

@@ -14,6 +14,10 @@ namespace quartic::plot {
 
 enum class TickDirection { out, in };
 
+// The font sizes set_style_value accepts, in points.
+inline constexpr double min_font_size = 1;
+inline constexpr double max_font_size = 144;  // 2 in
+
 struct FontStyle {
     std::string family = "DejaVu Serif";  // covers Greek, ₀, −, ∂, ∫ (docs/design.md §4)
     double suptitle = 14;
@@ -90,7 +94,7 @@ struct Style {
 };
 
 // Sets the field named by a YAML key path from its scalar text: numbers for lengths and
-// sizes, true/false for switches, colours as parse_color accepts them, "in"/"out" for
+// sizes (font sizes from min_font_size to max_font_size), true/false for switches, colours as parse_color accepts them, "in"/"out" for
 // axes.tick_direction. Throws Error naming the key for an unknown key or a bad value.
 void set_style_value(Style& style, std::string_view key, std::string_view value);
 
@@ -100,8 +104,11 @@ void set_style_list(Style& style, std::string_view key, const std::vector<std::s
 // Every scalar key set_style_value accepts, in the order of the struct.
 std::vector<std::string> style_keys();
 
-// Whether fontconfig knows the family (case-insensitive). Pango silently substitutes a
-// missing family, so the report layer should check font.family with this.
+// Whether the family draws text: fontconfig knows it (case-insensitive; the generic
+// aliases Sans, Serif and Monospace included) and Pango loads a font for it that has the
+// glyphs of Latin letters and digits. Pango silently substitutes a missing family, and
+// with no font installed draws every glyph as a box, so the report layer checks
+// font.family with this before anything is drawn.
 bool font_available(std::string_view family);
 
 }  // namespace quartic::plot

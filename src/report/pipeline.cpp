@@ -8,6 +8,7 @@
 #include "plot/file.hpp"
 #include "plot/markup.hpp"
 #include "plot/render.hpp"
+#include "plot/style.hpp"
 #include "report/figures/attitude_animation.hpp"
 #include "report/figures/builders.hpp"
 #include "report/provenance.hpp"
@@ -119,9 +120,29 @@ std::vector<std::string> output_names(const Experiment& e, const Formats& format
     return names;
 }
 
+namespace {
+
+// Without a style sheet, the paper style's family must draw (docs/design.md §4, "Pango"):
+// with no font installed Pango draws every glyph as a box. A sheet's family is checked by
+// load_style.
+void check_paper_font(const Experiment& e, const plot::Style& paper) {
+    if (plot::font_available(paper.font.family)) return;
+    throw InputError({Diagnostic{
+        e.file.string(), Position{},
+        fmt::format("expected the paper style's font family '{}' installed on this machine, got "
+                    "no font of it that draws Latin letters (install it, Debian's "
+                    "fonts-dejavu-core, or name an installed family in a style sheet, 'style:')",
+                    paper.font.family)}});
+}
+
+}  // namespace
+
 Rendered build_experiment(const Experiment& e) {
     plot::Style style;  // the paper style
-    if (e.figure.style) style = load_style(*e.figure.style);
+    if (e.figure.style)
+        style = load_style(*e.figure.style);
+    else
+        check_paper_font(e, style);
     // The figure's size, dpi and style are set by the builder (detail::make_figure).
     return Rendered{e, build_figure(e, style)};
 }

@@ -69,6 +69,13 @@ TEST_CASE("bad style sheets name the file, line and column", "[style_file]") {
         {"font: {family: No Such Font Family}\n",
          ":1:16: error: expected a font family installed on this machine"},
         {"- font\n", ":1:1: error: expected a mapping of style keys"},
+        // FreeType fails on a huge size after a flood of Pango warnings (exit 1).
+        {"font: {label: 1e6}\n",
+         ":1:15: error: expected a valid value for 'font.label', got "
+         "1e6 (plot::set_style_value: font.label: bad value \"1e6\" "
+         "(want a font size from 1 to 144 points))"},
+        {"font:\n  suptitle: 145\n", ":2:13: error: expected a valid value for 'font.suptitle'"},
+        {"font: {tick: 0.5}\n", ":1:14: error: expected a valid value for 'font.tick'"},
     };
     int i = 0;
     for (const Bad& bad : cases) {

@@ -107,16 +107,41 @@ void set_source(cairo_t* cr, Color c, double alpha) {
 
 namespace quartic::plot {
 
-bool font_available(std::string_view family) {
+namespace {
+
+bool family_listed(PangoFontMap* map, const std::string& family) {
     PangoFontFamily** families = nullptr;
     int n = 0;
-    pango_font_map_list_families(pango_cairo_font_map_get_default(), &families, &n);
-    const std::string wanted(family);
+    pango_font_map_list_families(map, &families, &n);
     bool found = false;
     for (int i = 0; i < n && !found; ++i)
-        found = g_ascii_strcasecmp(pango_font_family_get_name(families[i]), wanted.c_str()) == 0;
+        found = g_ascii_strcasecmp(pango_font_family_get_name(families[i]), family.c_str()) == 0;
     g_free(families);
     return found;
+}
+
+// Whether the font Pango loads for the family has its own glyphs for Latin letters and
+// digits (with no font installed it loads none).
+bool family_has_glyphs(PangoFontMap* map, const std::string& family) {
+    PangoContext* context = pango_font_map_create_context(map);
+    PangoFontDescription* description = pango_font_description_new();
+    pango_font_description_set_family(description, family.c_str());
+    pango_font_description_set_size(description, 10 * PANGO_SCALE);
+    PangoFont* font = pango_font_map_load_font(map, context, description);
+    bool has = font != nullptr;
+    for (const char* c = "Aaz09"; has && *c; ++c) has = pango_font_has_char(font, gunichar(*c));
+    if (font) g_object_unref(font);
+    pango_font_description_free(description);
+    g_object_unref(context);
+    return has;
+}
+
+}  // namespace
+
+bool font_available(std::string_view family) {
+    PangoFontMap* map = pango_cairo_font_map_get_default();
+    const std::string wanted(family);
+    return family_listed(map, wanted) && family_has_glyphs(map, wanted);
 }
 
 }  // namespace quartic::plot

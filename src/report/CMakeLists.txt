@@ -31,6 +31,7 @@ add_library(quartic_report STATIC
   kinds/key_table.cpp
   kinds/quartic_case.cpp
   kinds/registry.cpp
+  kinds/work.cpp
   kinds/archetypes.cpp
   kinds/validation.cpp
   kinds/separatrix.cpp

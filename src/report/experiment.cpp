@@ -69,10 +69,49 @@ FigureSettings read_figure(MapReader& top, const std::optional<ExperimentSpec>& 
 
 const YamlReadOptions experiment_yaml{std::uintmax_t{1} << 20, 64, 20, "a mapping with 'kind'"};
 
+// docs/design.md §3, "Costs": the kind's buffers and the rasters the outputs hold at once:
+// the PNG's, and the 3D views one after another at the larger of dpi and print_dpi.
+Cost memory_cost(const Work& w, const FigureSettings& s) {
+    const double width = s.width_in * s.dpi, height = s.height_in * s.dpi;
+    const double scale = std::max(1.0, w.views.print_dpi / s.dpi);
+    const double rasters =
+        raster_bytes_per_pixel * width * height +
+        views_bytes(w.views.count, view_pixels(w.views, width * scale, height * scale));
+    Cost c{w.memory_bytes.value + rasters, {}};
+    std::vector<std::string_view> figure{"dpi", "size"};
+    figure.insert(figure.end(), w.views.keys.begin(), w.views.keys.end());
+    const auto& kind = w.memory_bytes.keys;
+    const bool figure_first = rasters >= w.memory_bytes.value;
+    for (const auto* part : {figure_first ? &figure : &kind, figure_first ? &kind : &figure})
+        c.keys.insert(c.keys.end(), part->begin(), part->end());
+    return c;
+}
+
+// docs/design.md §3, "Costs": the title and the kind's labels shaped in every drawing of the
+// figure (its outputs, each animation frame), the caption once (the report's page).
+Cost text_cost(const Work& w, const FigureSettings& s) {
+    const double drawings = still_drawings + w.animation_frames;
+    const double title = drawings * code_points(s.title);
+    const double labels = drawings * w.text_code_points.value;
+    const double caption = code_points(s.caption);
+    struct Part {
+        double value;
+        std::vector<std::string_view> keys;
+    };
+    std::vector<Part> parts{
+        {title, {"title"}}, {labels, w.text_code_points.keys}, {caption, {"caption"}}};
+    std::stable_sort(parts.begin(), parts.end(),
+                     [](const Part& a, const Part& b) { return a.value > b.value; });
+    Cost c{shaping_seconds_per_code_point * (title + labels + caption), {}};
+    for (const Part& p : parts) c.keys.insert(c.keys.end(), p.keys.begin(), p.keys.end());
+    if (w.animation_frames > 0) c.keys.push_back("animation_frames");
+    return c;
+}
+
 // Everything after parsing; `file` names the source and anchors relative paths.
 // docs/design.md §3, "Costs": an estimate beyond a budget is refused at the first of its
 // keys the file gives (else at `kind`), naming the estimate, the budget and the key.
-void check_work(MapReader& top, const Work& w) {
+void check_work(MapReader& top, const Work& w, const Cost& memory, const Cost& text) {
     struct Item {
         const Cost& cost;
         double budget;
@@ -80,8 +119,9 @@ void check_work(MapReader& top, const Work& w) {
     };
     const Item items[] = {
         {w.rk4_steps, rk4_step_budget, "RK4 steps"},
-        {w.memory_bytes, memory_budget, "bytes held at once"},
+        {memory, memory_budget, "bytes held at once"},
         {w.frame_pixels, frame_pixel_budget, "animation pixels (frames x width x height)"},
+        {text, text_second_budget, "seconds of text shaping"},
     };
     for (const Item& i : items) {
         if (!(i.cost.value > i.budget)) continue;
@@ -112,7 +152,10 @@ Experiment experiment_from_yaml(const YamlNode& root, const fs::path& file) {
     e.figure = read_figure(top, spec, e.directory);
     if (spec) {
         read_spec(top, *spec);
-        if (diag.empty()) check_work(top, work(*spec));
+        if (diag.empty()) {
+            const Work w = work(*spec);
+            check_work(top, w, memory_cost(w, e.figure), text_cost(w, e.figure));
+        }
         const std::string_view name = kind_name(*spec);
         top.reject_unknown(fmt::format("{} {} experiment", name[0] == 'a' ? "an" : "a", name));
         e.spec = std::move(*spec);

@@ -1,5 +1,6 @@
 #include "report/yaml_tree.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <cstring>
@@ -8,6 +9,7 @@
 #include <unordered_map>
 
 #include <fmt/format.h>
+#include <glib.h>
 #include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/exceptions.h>
@@ -51,6 +53,20 @@ std::optional<std::string> control_character(const std::string& value) {
     // yaml-cpp decodes "\N" and "\_" to lone bytes 0x85 and 0xA0, which are not UTF-8.
     if (const auto bad = detail::find_binary(value)) return bad->what;
     return std::nullopt;
+}
+
+// The longest run of combining marks (Unicode Mn, Mc, Me) in valid UTF-8: shaping one
+// cluster costs the square of its length (a title of a letter and 1e5 accents takes
+// minutes), so a scalar holds at most the stream-safe 30 in a row (UAX #15; docs/design.md
+// §3, "Costs").
+constexpr std::size_t max_mark_run = 30;
+std::size_t longest_mark_run(const std::string& value) {
+    std::size_t run = 0, longest = 0;
+    for (const char* p = value.data(); p < value.data() + value.size(); p = g_utf8_next_char(p)) {
+        run = g_unichar_ismark(g_utf8_get_char(p)) ? run + 1 : 0;
+        longest = std::max(longest, run);
+    }
+    return longest;
 }
 
 // The value as it may be shown: control characters as escapes, at most 40 characters.
@@ -118,6 +134,10 @@ public:
         if (const auto bad = control_character(value))
             error(mark, fmt::format("expected text without control characters, got {} in {}", *bad,
                                     describe_scalar(value)));
+        else if (const std::size_t marks = longest_mark_run(value); marks > max_mark_run)
+            error(mark, fmt::format("expected text with at most {} combining marks in a row "
+                                    "(stream-safe, Unicode UAX #15), got {}",
+                                    max_mark_run, marks));
         add(YamlNode{YamlNode::Type::scalar, at(mark), value, tag == "?", {}, {}});
     }
     void OnSequenceStart(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t,

@@ -140,6 +140,37 @@ TEST_CASE("huge and odd inputs generated at test time are refused", "[experiment
         check_single(dir.path() / "nowhere" / "exp.yaml", {},
                      "expected a YAML file, got no such file or directory");
     }
+    // docs/design.md §3, "Costs": text shaping. A letter and 1e5 accents rendered for
+    // minutes while check said ok in 0.18 s.
+    SECTION("a title of a letter and 100 000 combining accents") {
+        std::string accents;
+        for (int i = 0; i < 100000; ++i) accents += "\u0301";
+        check_single(dir.write("accents.yaml", "kind: archetypes\ntitle: \"a" + accents + "\"\n"),
+                     {2, 8},
+                     "expected text with at most 30 combining marks in a row (stream-safe, "
+                     "Unicode UAX #15), got 100000");
+    }
+    SECTION("thirty combining marks in a row, on every letter, are text") {
+        std::string title;
+        for (int i = 0; i < 1000; ++i) {
+            title += "a";
+            for (int m = 0; m < 30; ++m) title += "\xcc\x81";  // U+0301 in UTF-8
+        }
+        CHECK_NOTHROW(load_experiment(
+            dir.write("marks.yaml", "kind: archetypes\ntitle: \"" + title + "\"\n")));
+    }
+    SECTION("a long title drawn again by each of 2000 animation frames") {
+        const std::string animated =
+            "kind: attitude\nbodies:\n  - {moments: [3, 2, 1], omega: [1, 0.5, -0.7]}\n"
+            "animation: [gif]\nanimation_frames: 2000\nanimation_width: 64\n"
+            "animation_height: 64\ntitle: ";
+        // 4e-6 s a code point, 2004 drawings: 64 s for 8000, 32 s for 4000.
+        check_single(dir.write("long.yaml", animated + std::string(8000, 'x') + "\n"), {8, 1},
+                     "expected at most 60 seconds of text shaping per experiment (about a minute "
+                     "and 1 GiB on two cores), got an estimated 64.1 from 'title', 'bodies', "
+                     "'caption', 'animation_frames'");
+        CHECK_NOTHROW(load_experiment(dir.write("short.yaml", animated + std::string(4000, 'x'))));
+    }
     SECTION("thirty unknown keys stop at the cap") {
         std::string text = "kind: wick\n";
         for (int i = 0; i < 30; ++i) text += fmt::format("unknown{}: 1\n", i);

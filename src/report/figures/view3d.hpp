@@ -16,6 +16,7 @@
 #include "render3d/camera.hpp"
 #include "render3d/scene.hpp"
 #include "report/json.hpp"
+#include "report/kinds/work.hpp"
 
 namespace quartic::report::detail {
 
@@ -69,11 +70,9 @@ std::vector<ViewLabel> anchored_labels(const render3d::Camera& camera, double as
 // The labels as the JSON of a figure gives them: [{markup, anchor, chars, x, y}].
 Json labels_json(const std::vector<ViewLabel>& labels);
 
-// The resolution of the 3D rasters in a figure's PDF (plot::Figure::print_dpi) for the
-// figures whose views fill most of the page (polhodes, spectral_landscape): 200 dpi
-// shows the lit tubes and sticks as sharply as print needs and costs half the
-// rendering of the default 300.
-inline constexpr double view_print_dpi = 200;
+// The resolution of the 3D rasters in a figure's PDF (kinds/work.hpp, where the cost
+// estimate counts them).
+using report::view_print_dpi;
 
 // A view in an axes: an ImageSource rendering the scene at the pixel size asked (4x
 // MSAA), box_aspect, no decorations, the labels as Text artists in axes coordinates.

@@ -344,17 +344,46 @@ void read_spec(MapReader& top, AttitudeSpec& spec) {
 
 // Per body, RK4 of ω and the quaternion together (two steps' worth) over `periods` at
 // `dt` or the core's step; the animations' frames at their pixel size.
+namespace {
+
+// docs/design.md §3, "Costs": the animation's workers each hold a frame and its views
+// (figures/attitude_animation.cpp: a row per body, the view beside the ω panel), twice as
+// many frames wait for the encoders, and the encoders hold their own.
+double animation_bytes(const AttitudeSpec& spec) {
+    const double w = spec.animation_width, h = spec.animation_height;
+    const int nb = int(spec.bodies.size());
+    const double view = view_pixels({nb, nb, 2, 1, 0, {}}, w, h);
+    const double frame = raster_bytes_per_pixel * w * h;
+    double bytes =
+        animation_workers * (frame + views_bytes(nb, view)) + 2 * animation_workers * frame;
+    for (AnimationFormat f : spec.animation)
+        bytes += (f == AnimationFormat::gif ? gif_bytes_per_pixel : mp4_bytes_per_pixel) * w * h;
+    return bytes;
+}
+
+}  // namespace
+
 Work work(const AttitudeSpec& spec) {
     Work w;
     for (const AttitudeBody& b : spec.bodies) {
         const double dt = spec.dt.value_or(core::default_rk4_step(b.body.inertia, b.omega0));
         w.rk4_steps.value += 2 * spec.periods * b.T / dt;
+        w.text_code_points.value += code_points(b.label);
     }
     w.rk4_steps.keys = {"periods", "dt", "bodies"};
-    if (!spec.animation.empty())
-        w.frame_pixels = {
-            double(spec.animation_frames) * spec.animation_width * spec.animation_height,
-            {"animation_frames", "animation_width", "animation_height"}};
+    w.text_code_points.keys = {"bodies"};
+    // figures/attitude.cpp: a row of views per body (and its ω row), or all side by side.
+    const int nb = int(spec.bodies.size()), rows_per = spec.omega_row ? 2 : 1;
+    const bool by_rows = spec.arrangement == AttitudeArrangement::rows;
+    w.views.count = nb * spec.frames;
+    w.views.rows = by_rows ? nb * rows_per : rows_per;
+    w.views.cols = by_rows ? spec.frames : nb * spec.frames;
+    w.views.keys = {"frames", "bodies", "arrangement", "omega_row"};
+    if (spec.animation.empty()) return w;
+    w.frame_pixels = {double(spec.animation_frames) * spec.animation_width * spec.animation_height,
+                      {"animation_frames", "animation_width", "animation_height"}};
+    w.memory_bytes = {animation_bytes(spec), {"animation_width", "animation_height", "animation"}};
+    w.animation_frames = spec.animation_frames;
     return w;
 }
 

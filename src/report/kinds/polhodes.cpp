@@ -209,6 +209,19 @@ void read_spec(MapReader& top, PolhodesSpec& spec) {
 }
 
 // The curves come from the spectral ω: no RK4, at most 24 + 2 + 3 curves of 20000 points.
-Work work(const PolhodesSpec&) { return {}; }
+Work work(const PolhodesSpec& spec) {
+    Work w;
+    const int nv = int(spec.views.size());
+    // figures/polhodes.cpp: one row of the views, then the projection when asked for.
+    w.views = {nv,
+               1,
+               nv + (spec.projection != PolhodeProjection::none ? 1 : 0),
+               1,
+               view_print_dpi,
+               {"views", "projection"}};
+    for (const PolhodeBody& b : spec.bodies) w.text_code_points.value += code_points(b.label);
+    w.text_code_points.keys = {"bodies"};
+    return w;
+}
 
 }  // namespace quartic::report

@@ -77,6 +77,8 @@ Work work(const SeparatrixSpec& spec) {
     for (const SeparatrixCase& c : spec.cases)
         w.rk4_steps.value += spec.t_end / spec.dt.value_or(c.default_dt);
     w.rk4_steps.keys = {"t_end", "dt", "cases"};
+    for (const SeparatrixCase& c : spec.cases) w.text_code_points.value += code_points(c.label);
+    w.text_code_points.keys = {"cases"};
     return w;
 }
 

@@ -207,6 +207,8 @@ Work work(const SpacecraftSpec& spec) {
     Work w;
     w.rk4_steps = {double(spec.columns.size()) * periods * double(spec.rk4_steps),
                    {"rk4_steps", "periods", "columns"}};
+    for (const SpacecraftColumn& c : spec.columns) w.text_code_points.value += code_points(c.label);
+    w.text_code_points.keys = {"columns"};
     return w;
 }
 

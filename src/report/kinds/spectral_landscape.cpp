@@ -113,6 +113,12 @@ void read_spec(MapReader& top, SpectralLandscapeSpec& spec) {
 }
 
 // Spectral parameters and coefficients per ridge: no RK4.
-Work work(const SpectralLandscapeSpec&) { return {}; }
+Work work(const SpectralLandscapeSpec& spec) {
+    // figures/spectral_landscape.cpp: one view a side, in a row, 1.45 wide to 1 high.
+    Work w;
+    const int n = int(spec.sides.size());
+    w.views = {n, 1, n, 1.45, view_print_dpi, {"sides"}};
+    return w;
+}
 
 }  // namespace quartic::report

@@ -224,6 +224,8 @@ Work work(const ValidationSpec& spec) {
     for (const ValidationCase& c : spec.cases)
         w.rk4_steps.value += spec.periods * c.T / spec.dt.value_or(c.default_dt);
     w.rk4_steps.keys = {"periods", "dt", "cases"};
+    for (const ValidationCase& c : spec.cases) w.text_code_points.value += code_points(c.label);
+    w.text_code_points.keys = {"cases"};
     return w;
 }
 

@@ -1,0 +1,28 @@
+// The pieces of the cost estimate shared by the kinds and experiment.cpp (work.hpp).
+#include "report/kinds/work.hpp"
+
+#include <algorithm>
+
+namespace quartic::report {
+
+double view_pixels(const Views& v, double width_px, double height_px) {
+    if (v.count <= 0) return 0;
+    const double cell_w = width_px / std::max(v.cols, 1), cell_h = height_px / std::max(v.rows, 1);
+    const double w = std::min(cell_w, cell_h * v.aspect);
+    return w * (w / v.aspect);
+}
+
+double views_bytes(int count, double pixels) {
+    if (count <= 0) return 0;
+    return pixels * (view_bytes_per_pixel + further_view_bytes_per_pixel * (count - 1));
+}
+
+double code_points(std::string_view utf8) {
+    // The YAML reader hands over valid UTF-8 only (yaml_tree.cpp): each code point has
+    // one byte that is not a continuation byte 10xxxxxx.
+    return double(std::count_if(utf8.begin(), utf8.end(), [](char c) {
+        return (static_cast<unsigned char>(c) & 0xC0) != 0x80;
+    }));
+}
+
+}  // namespace quartic::report

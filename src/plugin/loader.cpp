@@ -93,8 +93,8 @@ Opened open_first(const ModuleSpec& spec, Call call, std::string& failure) {
                           spec.what, spec.file_name, spec.env_var,
                           *spec.missing == '\0'
                               ? std::string()
-                              : fmt::format(": this build has none, {} was not found when it "
-                                            "was configured",
+                              : fmt::format(": this build has none ({} not found when it "
+                                            "was configured)",
                                             spec.missing),
                           why);
     return {};

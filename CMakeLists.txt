@@ -74,6 +74,7 @@ set(QUARTIC_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/quartic-report)
 # Layers, one direction of dependency: {cli, python} -> api -> report -> {core, plot, render3d}.
 add_subdirectory(src/core)
 add_subdirectory(src/plot)
+add_subdirectory(src/io)
 add_subdirectory(src/plugin)
 add_subdirectory(src/render3d)
 add_subdirectory(src/video)

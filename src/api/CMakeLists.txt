@@ -11,4 +11,6 @@ add_library(quartic_api STATIC
 )
 add_library(quartic::api ALIAS quartic_api)
 quartic_layer(quartic_api api)
-target_link_libraries(quartic_api PUBLIC quartic::report fmt::fmt)
+target_link_libraries(quartic_api PUBLIC quartic::report fmt::fmt PRIVATE quartic::io)
+# Linked into the Python module, a shared object (docs/design.md §3, "The Python module").
+set_target_properties(quartic_api PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -84,6 +84,16 @@ public:
     virtual void progress(std::string_view line) { (void)line; }
     // A comparison beyond its tolerance, `FILE: CASE: VALUE vs tolerance TOL`.
     virtual void failure(std::string_view line) { (void)line; }
+    // True once the run should stop (the Python module's Ctrl-C; any thread may ask):
+    // `run` asks between figures, animation frames and sets of files, and while it waits
+    // for a directory, and then throws Cancelled, leaving no temporary.
+    virtual bool cancelled() const noexcept { return false; }
+};
+
+// A run stopped because its Events said cancelled(); sets already written stay.
+class Cancelled : public std::runtime_error {
+public:
+    Cancelled() : std::runtime_error("the run was cancelled") {}
 };
 
 struct RunArgs {
@@ -91,7 +101,7 @@ struct RunArgs {
     Arg output{"-o"}, format{"--format"}, jobs{"--jobs"}, paper{"--paper"}, html{"--html"};
     bool no_fail = false;
     // The command's SIGINT/SIGTERM/SIGHUP handler that removes the temporaries and exits
-    // (report::install_interrupt_cleanup); never inside Python, whose handlers stay.
+    // (io::install_interrupt_cleanup); never inside Python, whose handlers stay.
     bool interrupt_cleanup = false;
 };
 

@@ -16,6 +16,9 @@
 
 #include "api/commands.hpp"
 #include "core/errors.hpp"
+#include "io/error.hpp"
+#include "io/interrupt.hpp"
+#include "io/output_directory.hpp"
 #include "report/diagnostics.hpp"
 #include "report/html.hpp"
 #include "report/parallel.hpp"
@@ -164,6 +167,15 @@ bool same_file(const Identity& a, const Identity& b) {
     return a.canonical == b.canonical;
 }
 
+// Two outputs are one when they have one name in one directory: each is renamed into place,
+// replacing the name (a link included) and never writing through it. Their own inodes
+// would not do: another run renaming into the directory meanwhile frees inodes that the
+// next file it makes may take again.
+bool same_output(const fs::path& a, const fs::path& b) {
+    auto parent = [](const fs::path& p) { return p.has_parent_path() ? p.parent_path() : "."; };
+    return a.filename() == b.filename() && same_file(identity(parent(a)), identity(parent(b)));
+}
+
 struct Planned {
     fs::path path;
     std::string flag;  // the flag that placed it: -o or --paper
@@ -217,7 +229,7 @@ void refuse_clashes(const RunArgs& f, const fs::path& dir, const report::Formats
                 clash = true;
             }
         for (std::size_t j = 0; j < i && !clash; ++j)
-            if (same_file(o.id, outputs[j].id)) {
+            if (same_output(o.path, outputs[j].path)) {
                 refuse(o, fmt::format("would overwrite {} ({}), written by the same run",
                                       outputs[j].path.string(), outputs[j].from));
                 clash = true;
@@ -247,6 +259,11 @@ std::string build_problems(const report::Experiment& e) {
     return {};
 }
 
+// Cancelled once the events say so (Events::cancelled).
+void stop_if_cancelled(const Events& events) {
+    if (events.cancelled()) throw Cancelled();
+}
+
 // Events::finished when the scope ends, however it ends.
 struct Finish {
     Events& events;
@@ -269,6 +286,7 @@ std::vector<Built> build_all(const std::vector<report::Experiment>& experiments,
     std::vector<Built> results(experiments.size());
     std::vector<std::string> problems(experiments.size());
     report::parallel_for(experiments.size(), jobs, [&](std::size_t i) {
+        stop_if_cancelled(events);
         const auto start = std::chrono::steady_clock::now();
         try {
             results[i].rendered = report::build_experiment(experiments[i]);
@@ -280,8 +298,14 @@ std::vector<Built> build_all(const std::vector<report::Experiment>& experiments,
             problems[i] = build_problem(experiments[i], e) + "\n";
             return;
         }
-        results[i].files = report::render_outputs(*results[i].rendered, formats,
-                                                  [&events] { events.frame_done(); });
+        stop_if_cancelled(events);
+        results[i].files = report::render_outputs(
+            *results[i].rendered, formats,
+            [&events] {
+                events.frame_done();
+                stop_if_cancelled(events);
+            },
+            [&events] { stop_if_cancelled(events); });
         events.figure_done();
         results[i].seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -306,9 +330,9 @@ std::vector<std::string> failed_comparisons(const std::vector<Built>& results,
     return failures;
 }
 
-// The HTML page of the run (report/html.hpp), written atomically.
-fs::path write_page(const RunArgs& f, const fs::path& dir, const std::vector<Built>& results,
-                    const std::vector<report::Rendered>& rendered) {
+// The HTML page of the run (report/html.hpp).
+std::string page_html(const RunArgs& f, const fs::path& dir, const std::vector<Built>& results,
+                      const std::vector<report::Rendered>& rendered) {
     std::vector<report::PageFigure> figures;
     for (std::size_t i = 0; i < results.size(); ++i) {
         report::PageFigure page{&rendered[i], {}, {}};
@@ -316,47 +340,56 @@ fs::path write_page(const RunArgs& f, const fs::path& dir, const std::vector<Bui
         page.experiment_sha256 = rendered[i].experiment.sha256;
         figures.push_back(std::move(page));
     }
-    const std::string html =
-        report::report_html(figures, *f.html.text, {std::string(report::program_version()), dir});
-    const std::string name = fs::path(*f.html.text).filename().string();
-    report::write_files({{name, html}}, directory_of(f.html));
-    return directory_of(f.html) / name;
+    return report::report_html(figures, *f.html.text,
+                               {std::string(report::program_version()), dir});
 }
 
-}  // namespace
-
-RunResult run(const RunArgs& f, Events& events) {
-    const fs::path dir = f.output.given() ? fs::path(*f.output.text) : fs::path(".");
-    const report::Formats formats = read_formats(f.format);
-    const unsigned jobs = read_jobs(f.jobs);
-    check_destinations(f, dir);
-    std::vector<report::Experiment> experiments = load_all(f.files);
-    apply_formats(experiments, formats, f.format);
-    refuse_clashes(f, dir, formats, experiments);
-    if (f.interrupt_cleanup) report::install_interrupt_cleanup();  // before the threads start
-    std::vector<Built> results = build_all(experiments, jobs, formats, events);
-
-    // The directories are locked while written: a concurrent run into one of them waits,
-    // and the temporaries a killed run left there are removed.
-    make_directory(dir, flag_name(f.output, "-o"));
-    std::vector<fs::path> dirs{dir};
-    for (const Arg* file : {&f.paper, &f.html}) {
-        if (!file->given()) continue;
-        const fs::path d = directory_of(*file);
-        make_directory(d, file->name);
-        if (std::none_of(dirs.begin(), dirs.end(),
-                         [&](const fs::path& o) { return same_file(identity(d), identity(o)); }))
-            dirs.push_back(d);
+// The output directories of a run, each once (two names of one directory are one, compared
+// by identity), made and locked in the order of their canonical paths: a concurrent run
+// into one of them waits (Events::cancelled gives up), so sets never mix, and what killed
+// runs left there is removed (io::OutputDirectory).
+class Outputs {
+public:
+    Outputs(const RunArgs& f, const fs::path& dir, const Events& events) {
+        make_directory(dir, flag_name(f.output, "-o"));
+        std::vector<fs::path> dirs{dir};
+        for (const Arg* file : {&f.paper, &f.html}) {
+            if (!file->given()) continue;
+            const fs::path d = directory_of(*file);
+            make_directory(d, file->name);
+            if (std::none_of(dirs.begin(), dirs.end(), [&](const fs::path& o) {
+                    return same_file(identity(d), identity(o));
+                }))
+                dirs.push_back(d);
+        }
+        std::sort(dirs.begin(), dirs.end(), [](const fs::path& a, const fs::path& b) {
+            return identity(a).canonical < identity(b).canonical;
+        });
+        for (const fs::path& d : dirs)
+            dirs_.emplace_back(d, [&events] { stop_if_cancelled(events); });
     }
-    std::sort(dirs.begin(), dirs.end(), [](const fs::path& a, const fs::path& b) {
-        return identity(a).canonical < identity(b).canonical;
-    });
-    const report::OutputDirectories locked(dirs);
 
+    // Writes `files` into dir as a set (io::OutputDirectory::write).
+    void write(const fs::path& dir, const std::vector<report::OutputFile>& files) {
+        std::vector<io::FileBytes> set;
+        for (const auto& file : files) set.push_back({file.name, file.bytes});
+        const Identity id = identity(dir);
+        for (auto& d : dirs_)
+            if (same_file(identity(d.path()), id)) return d.write(set);
+        throw std::logic_error("api::run: an output directory not locked: " + dir.string());
+    }
+
+private:
+    std::vector<io::OutputDirectory> dirs_;
+};
+
+// Writes every figure's set into dir; the files written.
+RunResult write_figures(Outputs& outputs, const RunArgs& f, const fs::path& dir,
+                        const std::vector<Built>& results, Events& events) {
     RunResult result;
-    std::vector<report::Rendered> rendered;
     for (std::size_t i = 0; i < results.size(); ++i) {
-        report::write_files(results[i].files, dir);
+        stop_if_cancelled(events);
+        outputs.write(dir, results[i].files);
         std::string names;
         for (const auto& file : results[i].files) {
             names += (names.empty() ? "" : ", ") + file.name;
@@ -365,17 +398,52 @@ RunResult run(const RunArgs& f, Events& events) {
         events.progress(fmt::format("rendered {} -> {}/{{{}}} in {:.2f} s", f.files[i],
                                     dir.string(), names, results[i].seconds));
     }
-    result.failures = failed_comparisons(results, f.files, events);
+    return result;
+}
+
+// Writes the report PDF and the HTML page when asked for, adding them to `result`.
+void write_documents(Outputs& outputs, const RunArgs& f, const fs::path& dir,
+                     std::vector<Built>& results, Events& events, RunResult& result) {
+    std::vector<report::Rendered> rendered;
     for (auto& r : results) rendered.push_back(std::move(*r.rendered));
     if (f.paper.given()) {
+        stop_if_cancelled(events);
         const fs::path paper(*f.paper.text);
-        report::write_report_pdf(rendered, paper);
+        outputs.write(directory_of(f.paper),
+                      {{paper.filename().string(), report::report_pdf(rendered)}});
         result.written.push_back(paper);
         events.progress(fmt::format("assembled {} ({} figures)", paper.string(), rendered.size()));
     }
     if (f.html.given()) {
-        result.written.push_back(write_page(f, dir, results, rendered));
+        stop_if_cancelled(events);
+        const std::string name = fs::path(*f.html.text).filename().string();
+        outputs.write(directory_of(f.html), {{name, page_html(f, dir, results, rendered)}});
+        result.written.push_back(directory_of(f.html) / name);
         events.progress(fmt::format("wrote {} ({} figures)", *f.html.text, rendered.size()));
+    }
+}
+
+}  // namespace
+
+RunResult run(const RunArgs& f, Events& events) {
+    if (f.files.empty()) throw UsageError("FILE: expected at least one experiment file, got none");
+    const fs::path dir = f.output.given() ? fs::path(*f.output.text) : fs::path(".");
+    const report::Formats formats = read_formats(f.format);
+    const unsigned jobs = read_jobs(f.jobs);
+    check_destinations(f, dir);
+    std::vector<report::Experiment> experiments = load_all(f.files);
+    apply_formats(experiments, formats, f.format);
+    refuse_clashes(f, dir, formats, experiments);
+    if (f.interrupt_cleanup) io::install_interrupt_cleanup();  // before the threads start
+    std::vector<Built> results = build_all(experiments, jobs, formats, events);
+    RunResult result;
+    try {
+        Outputs outputs(f, dir, events);
+        result = write_figures(outputs, f, dir, results, events);
+        result.failures = failed_comparisons(results, f.files, events);
+        write_documents(outputs, f, dir, results, events, result);
+    } catch (const io::Error& e) {
+        throw OutputError(e.what());
     }
     const std::size_t failed = result.failures.size();
     if (failed > 0 && !f.no_fail)

@@ -12,7 +12,6 @@ add_library(quartic_plot STATIC
   detail/gif_frame.cpp
   detail/gif_palette.cpp
   raster.cpp
-  file.cpp
   render.cpp
   text_page.cpp
   detail/text.cpp

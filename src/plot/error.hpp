@@ -5,8 +5,8 @@
 namespace quartic::plot {
 
 // Thrown for bad figure data (mismatched lengths, empty grids, invalid markup, an
-// unusable size), for unknown style keys, and for I/O failures. The message names the
-// function and the offending value, e.g. "plot::parse_color: bad colour \"#12\"".
+// unusable size) and for unknown style keys. The message names the function and the
+// offending value, e.g. "plot::parse_color: bad colour \"#12\"".
 class Error : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;

@@ -17,7 +17,6 @@
 #include "plot/detail/overloaded.hpp"
 #include "plot/detail/text_page.hpp"
 #include "plot/error.hpp"
-#include "plot/file.hpp"
 #include "plot/markup.hpp"
 
 namespace quartic::plot {
@@ -198,18 +197,6 @@ std::string render_svg_bytes(const Figure& fig, std::string_view metadata) {
     if (!metadata.empty() && end != std::string::npos)
         svg.insert(end + 1, "\n<metadata>" + escape_markup(metadata) + "</metadata>");
     return svg;
-}
-
-void write_png(const std::string& path, const Figure& fig, const PngOptions& options) {
-    write_file_atomic(path, render_png_bytes(fig, options));
-}
-
-void write_pdf(const std::string& path, const Figure& fig, const PdfMetadata& meta) {
-    write_file_atomic(path, render_pdf_bytes(fig, meta));
-}
-
-void write_pdf(const std::string& path, const std::vector<Page>& pages, const PdfMetadata& meta) {
-    write_file_atomic(path, render_pdf_bytes(pages, meta));
 }
 
 }  // namespace quartic::plot

@@ -1,9 +1,9 @@
 #pragma once
-// Rendering figures and documents to bytes and to files.
+// Rendering figures and documents to bytes (writing them is io's, docs/design.md §1).
 //
 //   std::string png = plot::render_png_bytes(fig);          // fig.dpi, libpng zlib level 1 + SUB (png.hpp)
 //   std::string pdf = plot::render_pdf_bytes(fig);           // PdfMetadata{} dates fixed
-//   plot::write_pdf("report.pdf", pages, meta);              // several pages, atomically
+//   std::string doc = plot::render_pdf_bytes(pages, meta);   // several pages
 //
 // PNG: figure points are scaled by dpi/72; the size is round(width_in·dpi) ×
 // round(height_in·dpi) pixels. PDF: vector output, 1 pt = 1 PDF unit, fonts embedded as
@@ -43,11 +43,5 @@ std::string render_pdf_bytes(const Figure& fig, const PdfMetadata& meta = {});
 // element first in the document.
 std::string render_svg_bytes(const Figure& fig, std::string_view metadata = {});
 std::string render_pdf_bytes(const std::vector<Page>& pages, const PdfMetadata& meta = {});
-
-// The same, written with write_file_atomic (file.hpp).
-void write_png(const std::string& path, const Figure& fig, const PngOptions& options = {});
-void write_pdf(const std::string& path, const Figure& fig, const PdfMetadata& meta = {});
-void write_pdf(const std::string& path, const std::vector<Page>& pages,
-               const PdfMetadata& meta = {});
 
 }  // namespace quartic::plot

@@ -9,7 +9,7 @@
 //   std::vector<plot::Page> doc{fig1, page};
 //   plot::PdfMetadata meta;
 //   meta.title = "quartic-report";
-//   plot::write_pdf("report.pdf", doc, meta);
+//   std::string pdf = plot::render_pdf_bytes(doc, meta);
 #include <string>
 #include <variant>
 #include <vector>

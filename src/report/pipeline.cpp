@@ -5,7 +5,6 @@
 
 #include <fmt/format.h>
 
-#include "plot/file.hpp"
 #include "plot/markup.hpp"
 #include "plot/render.hpp"
 #include "report/figures/attitude_animation.hpp"
@@ -139,7 +138,7 @@ std::string figure_json(const Rendered& r) {
 }
 
 std::vector<OutputFile> render_outputs(const Rendered& r, Formats formats,
-                                       const FrameDone& frame_done) {
+                                       const FrameDone& frame_done, const FrameDone& file_done) {
     const Experiment& e = r.experiment;
     std::vector<OutputFile> files;
     // Each file says how it was made (provenance.hpp).
@@ -147,40 +146,28 @@ std::vector<OutputFile> render_outputs(const Rendered& r, Formats formats,
         plot::PngOptions png;
         png.text = png_provenance(e);
         files.push_back({e.name + ".png", plot::render_png_bytes(r.built.figure, png)});
+        if (file_done) file_done();
     }
     if (formats.pdf) {
         plot::PdfMetadata meta = metadata(e.figure.title, e.figure.author);
         meta.subject = provenance_line(e);
         files.push_back({e.name + ".pdf", plot::render_pdf_bytes(r.built.figure, meta)});
+        if (file_done) file_done();
     }
-    if (formats.svg)
+    if (formats.svg) {
         files.push_back({e.name + ".svg",
                          plot::render_svg_bytes(
                              r.built.figure, fmt::format("quartic-report {}; {}", program_version(),
                                                          provenance_line(e)))});
+        if (file_done) file_done();
+    }
     files.push_back({e.name + ".json", figure_json(r)});
     for (OutputFile& f : animation_outputs(r, frame_done))
         files.push_back(std::move(f));  // attitude
     return files;
 }
 
-void write_files(const std::vector<OutputFile>& files, const std::filesystem::path& dir) {
-    // The set appears together: every temporary is written before the first rename.
-    std::vector<plot::FileBytes> set;
-    for (const OutputFile& f : files) set.push_back({(dir / f.name).string(), f.bytes});
-    plot::write_files_atomic(set);
-}
-
-OutputDirectories::OutputDirectories(const std::vector<std::filesystem::path>& dirs) {
-    for (const auto& d : dirs) {
-        locks_.emplace_back(d.string());
-        plot::remove_stale_temporaries(d.string());
-    }
-}
-
-void install_interrupt_cleanup() { plot::install_interrupt_cleanup(); }
-
-void write_report_pdf(const std::vector<Rendered>& figures, const std::filesystem::path& file) {
+std::string report_pdf(const std::vector<Rendered>& figures) {
     std::vector<plot::Page> pages{metrics_page(figures)};
     for (const Rendered& r : figures) {
         plot::Figure fig = r.built.figure;
@@ -194,8 +181,8 @@ void write_report_pdf(const std::vector<Rendered>& figures, const std::filesyste
     }
     const std::string author =
         figures.empty() ? std::string() : figures.front().experiment.figure.author;
-    plot::write_pdf(file.string(), pages,
-                    metadata("quartic-report: figures and validation", author));
+    return plot::render_pdf_bytes(pages,
+                                  metadata("quartic-report: figures and validation", author));
 }
 
 }  // namespace quartic::report

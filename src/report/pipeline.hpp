@@ -1,14 +1,12 @@
 #pragma once
-// From an experiment file to its outputs: build the figure, render it, write
-// NAME.png, NAME.pdf and NAME.json (docs/design.md §1: the report layer composes core and
-// plot), and assemble several of them into one report PDF.
-#include <filesystem>
+// From an experiment file to its outputs: build the figure and render NAME.png, NAME.pdf
+// and NAME.json in memory (docs/design.md §1: the report layer composes core and plot;
+// io writes them), and assemble several of them into one report PDF.
 #include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "plot/file.hpp"
 #include "report/experiment.hpp"
 #include "report/figures/built_figure.hpp"
 #include "report/kinds/attitude.hpp"
@@ -70,33 +68,15 @@ int animation_frame_count(const Experiment& e);  // 0 when it has none
 std::string metric_number(double x);
 
 // Every requested file of one figure, rendered in memory: nothing is written yet, so a
-// failure while rendering leaves no partial output.
+// failure while rendering leaves no partial output. file_done is called after the PNG, the
+// PDF and the SVG (a run asks there whether it is cancelled, api::Events::cancelled).
 std::vector<OutputFile> render_outputs(const Rendered& r, Formats formats,
-                                       const FrameDone& frame_done = {});
-
-// Writes the files into dir as a set: all to temporaries first, then renamed into place
-// with SIGINT/SIGTERM held off (plot::write_files_atomic), so one figure's files appear
-// together.
-void write_files(const std::vector<OutputFile>& files, const std::filesystem::path& dir);
+                                       const FrameDone& frame_done = {},
+                                       const FrameDone& file_done = {});
 
 // The report: a first page with every validation metric (case, max error, energy
 // drift, pass/fail against the experiment's tolerance), then one page per figure with
-// its caption. Written atomically.
-void write_report_pdf(const std::vector<Rendered>& figures, const std::filesystem::path& file);
-
-// The output directories of a run, locked while it writes (a concurrent run into one of
-// them waits: sets never mix) and cleared of the temporaries a killed run left there.
-// Each directory must exist; give each once.
-class OutputDirectories {
-public:
-    explicit OutputDirectories(const std::vector<std::filesystem::path>& dirs);
-
-private:
-    std::vector<plot::DirectoryLock> locks_;
-};
-
-// From here SIGINT, SIGTERM and SIGHUP remove the temporaries being written and exit
-// with 128 + the signal (130, 143, 129). Call before threads start.
-void install_interrupt_cleanup();
+// its caption; the bytes of the PDF.
+std::string report_pdf(const std::vector<Rendered>& figures);
 
 }  // namespace quartic::report

@@ -10,6 +10,7 @@ add_executable(cli_tests
   test_spacecraft.cpp
   test_run.cpp
   test_hardening.cpp
+  test_outputs.cpp
   test_formats.cpp
   test_page.cpp
   test_recipe.cpp

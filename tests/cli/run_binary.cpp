@@ -96,6 +96,26 @@ Result run(const std::vector<std::string>& args, const std::string& stdout_path)
     return result;
 }
 
+int spawn_quiet(const std::vector<std::string>& args) {
+    std::vector<std::string> argv_text{QUARTIC_REPORT_BIN};
+    argv_text.insert(argv_text.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (auto& a : argv_text) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    for (const int fd : {1, 2})
+        posix_spawn_file_actions_addopen(&actions, fd, "/dev/null", O_WRONLY, 0);
+    pid_t pid = -1;
+    const int err = ::posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    if (err != 0) {
+        errno = err;
+        fail("posix_spawn " + argv_text[0]);
+    }
+    return pid;
+}
+
 std::vector<std::string> lines(const std::string& text) {
     std::vector<std::string> result;
     std::size_t start = 0;

@@ -15,6 +15,10 @@ struct Result {
 // With `stdout_path`, stdout goes to that file instead (Result::out stays empty).
 Result run(const std::vector<std::string>& args, const std::string& stdout_path = "");
 
+// Starts quartic-report with stdout and stderr on /dev/null and returns at once: its pid,
+// for waitpid. Throws std::system_error when it cannot start.
+int spawn_quiet(const std::vector<std::string>& args);
+
 // The lines of a text ending in '\n' (an unterminated last line counts as one).
 std::vector<std::string> lines(const std::string& text);
 

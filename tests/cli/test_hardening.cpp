@@ -205,22 +205,6 @@ TEST_CASE("run refuses to overwrite an input, a special file or another output",
 
 namespace {
 
-// Starts quartic-report with stdout and stderr on /dev/null; its pid.
-pid_t spawn(const std::vector<std::string>& args) {
-    std::vector<char*> argv{const_cast<char*>(bin.c_str())};
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    const pid_t pid = ::fork();
-    REQUIRE(pid >= 0);
-    if (pid == 0) {
-        std::freopen("/dev/null", "w", stdout);
-        std::freopen("/dev/null", "w", stderr);
-        ::execv(bin.c_str(), argv.data());
-        ::_exit(127);
-    }
-    return pid;
-}
-
 // Runs `args`, sending `sig` as soon as a temporary file appears in `dir`; the exit
 // status, -N for a signal N that killed it (no handler ran: the old behaviour).
 int interrupt_on_first_temporary(const std::vector<std::string>& args, const fs::path& dir,
@@ -228,7 +212,7 @@ int interrupt_on_first_temporary(const std::vector<std::string>& args, const fs:
     const int fd = ::inotify_init1(IN_CLOEXEC);
     REQUIRE(fd >= 0);
     REQUIRE(::inotify_add_watch(fd, dir.c_str(), IN_CREATE) >= 0);
-    const pid_t pid = spawn(args);
+    const pid_t pid = quartic::cli::test::spawn_quiet(args);
     bool sent = false;
     alignas(inotify_event) char buf[8192];
     while (!sent) {
@@ -305,18 +289,7 @@ TEST_CASE("SIGTERM or SIGINT mid-write leaves no temporary and only complete set
     CHECK(interrupted);
 }
 
-TEST_CASE("the next run into a directory removes a killed run's temporaries",
-          "[hardening][outputs][signals]") {
-    TempDir d;
-    const auto exp = d.write("exp.yaml", validation("exp", "1e-6"));
-    const fs::path out = d.path() / "out";
-    fs::create_directories(out);
-    d.write("out/.exp.png.tmp-AbC123", "partial");
-    d.write("out/.paper.pdf.tmp-zz9ZZ9", "partial");
-    d.write("out/.keep-me", "not ours");
-    REQUIRE(run({"run", exp.string(), "-o", out.string(), "--quiet"}).status == 0);
-    CHECK(names_in(out) == std::vector<std::string>{".keep-me", "exp.json", "exp.pdf", "exp.png"});
-}
+// The removal of a killed run's leftovers: test_outputs.cpp.
 
 // ---- 4. flags ------------------------------------------------------------------------
 

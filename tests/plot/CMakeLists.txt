@@ -15,7 +15,6 @@ add_executable(plot_tests
   test_render.cpp
   test_svg.cpp
   test_text_page.cpp
-  test_file.cpp
   test_raster.cpp
   test_image_source.cpp
   test_gif.cpp

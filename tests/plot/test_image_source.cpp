@@ -98,7 +98,7 @@ TEST_CASE("a PDF asks at print_dpi and carries the image at that resolution", "[
     std::vector<Request> calls;
     recording_source(fig.panel(0, 0), calls);
     CHECK(fig.print_dpi == 300);
-    write_pdf(dir.file("300.pdf"), fig);
+    write_bytes(dir.file("300.pdf"), render_pdf_bytes(fig));
     REQUIRE(calls.size() == 1);
     CHECK(calls[0].width == 1100);
     CHECK(calls[0].height == 800);
@@ -119,7 +119,7 @@ TEST_CASE("a PDF asks at print_dpi and carries the image at that resolution", "[
     CHECK(is_white(page.at(6, 108)));  // the margin left of the box
 
     fig.print_dpi = 144;
-    write_pdf(dir.file("144.pdf"), fig);
+    write_bytes(dir.file("144.pdf"), render_pdf_bytes(fig));
     REQUIRE(calls.size() == 2);
     CHECK(calls[1].width == 528);
     CHECK(calls[1].height == 384);
@@ -132,7 +132,7 @@ TEST_CASE("a PDF asks at print_dpi and carries the image at that resolution", "[
     // a copy padded out to the whole points around the box (as Cairo embeds a padded one).
     fig.style.layout.outer_pad = 12.5;
     fig.print_dpi = 300;
-    write_pdf(dir.file("off.pdf"), fig);
+    write_bytes(dir.file("off.pdf"), render_pdf_bytes(fig));
     REQUIRE(calls.size() == 3);
     CHECK(calls[2].width == 1096);
     CHECK(calls[2].height == 796);

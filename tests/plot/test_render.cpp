@@ -56,7 +56,7 @@ TEST_CASE("PNG size is round(inches x dpi)", "[render]") {
 
 TEST_CASE("a line drawn at a data coordinate lands on its pixel", "[render]") {
     ScratchDir dir;
-    write_png(dir.file("cross.png"), crosshair());
+    write_bytes(dir.file("cross.png"), render_png_bytes(crosshair()));
     const Decoded img(dir.file("cross.png"));
     REQUIRE(img.ok());
     // Find the frame from the pixels alone: walk from inside the box outwards to the
@@ -144,7 +144,7 @@ TEST_CASE("a multi-page PDF: pages, sizes, metadata and embedded DejaVu fonts", 
     meta.author = "plot_tests";
     meta.date = "2024-05-06T07:08:09Z";
     const std::string path = dir.file("doc.pdf");
-    write_pdf(path, pages, meta);
+    write_bytes(path, render_pdf_bytes(pages, meta));
     const std::string info = run("pdfinfo " + path);
     CHECK_THAT(info, Catch::Contains("Pages:           3"));
     CHECK_THAT(info, Catch::Contains("Title:           quartic test"));

@@ -54,7 +54,7 @@ TEST_CASE("the PDF text holds what the page said", "[text_page]") {
     page.blocks.push_back(Heading{"Archetype (+1, −1)"});
     page.blocks.push_back(Paragraph{"Trapped in one well: <i>k</i> &gt; 1."});
     page.blocks.push_back(Table{"Table 1", {"n", "c"}, {{"1", "0.95"}, {"3", "0.05"}}, {}});
-    write_pdf(dir.file("t.pdf"), std::vector<Page>{page});
+    write_bytes(dir.file("t.pdf"), render_pdf_bytes(std::vector<Page>{page}));
     const std::string text = run("pdftotext -layout " + dir.file("t.pdf") + " -");
     CHECK_THAT(text, Catch::Contains("Spectral parameters"));
     CHECK_THAT(text, Catch::Contains("Archetype (+1, −1)"));

@@ -43,9 +43,14 @@ void set_list_text(api::Arg& arg, const py::handle& value) {
     arg.text = text;
 }
 
-void set_path_text(api::Arg& arg, const py::handle& value) {
-    if (!value.is_none())
-        arg.text = py::module_::import("os").attr("fspath")(value).cast<std::string>();
+void set_path_text(api::Arg& arg, const py::handle& value, const char* keyword) {
+    if (value.is_none()) return;
+    const py::object path = py::module_::import("os").attr("fspath")(value);
+    std::string text = path.cast<std::string>();
+    if (text.find('\0') != std::string::npos)
+        throw py::value_error(std::string(keyword) + ": expected a path without a NUL byte, got " +
+                              py::repr(path).cast<std::string>());
+    arg.text = std::move(text);
 }
 
 std::vector<py::ssize_t> set_times(api::TimeArgs& times, const py::handle& t) {

@@ -18,8 +18,9 @@ void set_text(api::Arg& arg, const py::handle& value);
 // A list flag (--inertia, --omega): a str as it is, else the items' str() joined by ','.
 void set_list_text(api::Arg& arg, const py::handle& value);
 
-// A path flag (-o, --paper, --html): os.fspath(value), or nothing for None.
-void set_path_text(api::Arg& arg, const py::handle& value);
+// A path flag (-o, --paper, --html): os.fspath(value), or nothing for None; a path with a
+// NUL byte raises ValueError naming the keyword (the system would read it cut short).
+void set_path_text(api::Arg& arg, const py::handle& value, const char* keyword);
 
 // The times: a str is --t's text, anything else an array of float64 (any shape, read in
 // C order) into t_values; returns the shape the results take (1-D for t_end/samples).

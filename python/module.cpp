@@ -4,9 +4,16 @@
 // argument raises ValueError with the message the command prints after its
 // "quartic-report SUB: " prefix.
 #include <dlfcn.h>
+#include <signal.h>
 
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <exception>
 #include <filesystem>
+#include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <pybind11/numpy.h>
@@ -79,37 +86,93 @@ py::object spacecraft(py::object inertia, py::object omega, py::object t, py::ob
     return to_python(std::get<api::BodyRates>(result), shape);
 }
 
-// A path or a list of them.
+// A path or a list of them, at least one.
 std::vector<std::string> experiment_files(const py::handle& path) {
     api::Arg file{"FILE"};
     std::vector<std::string> files;
-    if (py::isinstance<py::str>(path) || py::hasattr(path, "__fspath__")) {
-        set_path_text(file, path);
+    if (py::isinstance<py::str>(path) || py::isinstance<py::bytes>(path) ||
+        py::hasattr(path, "__fspath__")) {
+        set_path_text(file, path, "path");
         return {*file.text};
     }
     for (const py::handle item : path) {
-        set_path_text(file, item);
+        set_path_text(file, item, "path");
         files.push_back(*file.text);
     }
+    if (files.empty())
+        throw py::value_error("path: expected an experiment file or a list of them, got " +
+                              py::repr(path).cast<std::string>());
     return files;
+}
+
+// No progress lines, no bar; cancelled once the watcher says so.
+class Quiet : public api::Events {
+public:
+    bool cancelled() const noexcept override { return stop.load(); }
+    std::atomic<bool> stop{false};
+};
+
+// api::run on a thread of its own, SIGINT, SIGTERM and SIGHUP blocked there (they go to
+// the interpreter's thread), while this one, the GIL released, looks at the interpreter's
+// signals every 20 ms: a handler that raises (Ctrl-C's KeyboardInterrupt) cancels the run,
+// which stops at its next figure, frame or set and leaves no temporary, and the exception
+// is raised here. Python runs signal handlers in the main thread only, so a run called
+// from another thread is not interrupted.
+api::RunResult run_watched(const api::RunArgs& a) {
+    Quiet events;
+    api::RunResult result;
+    std::exception_ptr failure;
+    bool interrupted = false;
+    {
+        py::gil_scoped_release computing;
+        std::mutex m;
+        std::condition_variable ended;
+        bool done = false;
+        sigset_t block, old;
+        sigemptyset(&block);
+        for (const int sig : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&block, sig);
+        pthread_sigmask(SIG_BLOCK, &block, &old);  // the worker starts with them blocked
+        std::thread worker([&] {
+            try {
+                result = api::run(a, events);
+            } catch (...) {
+                failure = std::current_exception();
+            }
+            std::lock_guard lock(m);
+            done = true;
+            ended.notify_all();
+        });
+        pthread_sigmask(SIG_SETMASK, &old, nullptr);
+        std::unique_lock lock(m);
+        while (!ended.wait_for(lock, std::chrono::milliseconds(20), [&] { return done; })) {
+            if (interrupted) continue;
+            lock.unlock();
+            {
+                py::gil_scoped_acquire watching;
+                interrupted = PyErr_CheckSignals() != 0;  // the exception stays set
+            }
+            events.stop = interrupted;
+            lock.lock();
+        }
+        lock.unlock();
+        worker.join();
+    }
+    if (interrupted) throw py::error_already_set();
+    if (failure) std::rethrow_exception(failure);
+    return result;
 }
 
 py::list run(py::object path, py::object outdir, py::object formats, py::object jobs,
              py::object paper, py::object html, bool no_fail) {
     api::RunArgs a;
     a.files = experiment_files(path);
-    set_path_text(a.output, outdir);
+    set_path_text(a.output, outdir, "outdir");
     set_list_text(a.format, formats);
     set_text(a.jobs, jobs);
-    set_path_text(a.paper, paper);
-    set_path_text(a.html, html);
+    set_path_text(a.paper, paper, "paper");
+    set_path_text(a.html, html, "html");
     a.no_fail = no_fail;
-    api::Events quiet;  // no progress lines, no bar
-    api::RunResult result;
-    {
-        py::gil_scoped_release computing;
-        result = api::run(a, quiet);
-    }
+    const api::RunResult result = run_watched(a);
     py::list written;
     for (const auto& f : result.written) written.append(f.string());
     return written;

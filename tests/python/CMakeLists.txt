@@ -1,6 +1,6 @@
 # tests for python/: pytest under Debian's python3, one ctest per file, the built module
 # on PYTHONPATH and the command in QUARTIC_REPORT_BIN to compare against.
-foreach(name numbers errors leak run notebook)
+foreach(name numbers errors leak run notebook concurrency)
   add_test(NAME python_${name}
            COMMAND ${QUARTIC_PYTHON} -m pytest -q -p no:cacheprovider
                    ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py)

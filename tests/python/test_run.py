@@ -88,3 +88,22 @@ def test_a_failed_comparison_raises_comparisons_failed(cli, tmp_path, starter):
     assert files_of(tmp_path / "py") == files_of(tmp_path / "cli")
     # --no-fail: the files, no exception
     assert len(quartic.run(strict, tmp_path / "py2", no_fail=True)) == len(raised.value.files)
+
+
+@pytest.mark.parametrize("keyword", ["path", "outdir", "paper", "html"])
+def test_a_path_with_a_nul_byte_raises_value_error(tmp_path, starter, keyword, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "a").write_text(starter.read_text())  # what a cut-short "a\0b.yaml" would read
+    args = dict(path=starter, outdir=tmp_path / "py", paper=None, html=None)
+    args[keyword] = "a\x00b.yaml" if keyword == "path" else str(tmp_path / "x\x00y")
+    with pytest.raises(ValueError, match=f"^{keyword}: expected a path without a NUL byte"):
+        quartic.run(args["path"], args["outdir"], paper=args["paper"], html=args["html"])
+    assert sorted(p.name for p in tmp_path.iterdir()) == sorted(["a", starter.name])
+
+
+def test_no_experiment_raises_value_error_and_writes_nothing(cli, tmp_path):
+    r = cli("run", "-o", tmp_path / "cli", check=False)
+    assert r.returncode == 2 and not (tmp_path / "cli").exists()
+    with pytest.raises(ValueError, match="^path: expected an experiment file"):
+        quartic.run([], tmp_path / "py")
+    assert not (tmp_path / "py").exists()

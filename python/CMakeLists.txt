@@ -29,10 +29,8 @@ set(QUARTIC_PYTHON_DEB_RECOMMENDS
     "python3 (>= ${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}), python3 (<< ${Python3_VERSION_MAJOR}.${next_minor}), python3-numpy"
     PARENT_SCOPE)
 
-# A shared object links the static layers, so they are position-independent code when
-# the module is built (the default PIE objects of Debian's GCC cannot go into a .so).
-set_target_properties(quartic_core quartic_plot quartic_report quartic_api
-                      PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# A shared object links the static layers, so each of them is position-independent code
+# (its own POSITION_INDEPENDENT_CODE: Debian GCC's default PIE objects cannot go into a .so).
 
 # NO_EXTRAS: no LTO or stripping (minutes of link time on two cores for nothing measured).
 pybind11_add_module(quartic_python MODULE NO_EXTRAS module.cpp convert.cpp)

@@ -26,3 +26,5 @@ target_link_libraries(quartic_plot PRIVATE fmt::fmt PkgConfig::CAIRO PkgConfig::
 # Animated GIF (gif.cpp): giflib 5.2, which costs a program nothing at start-up.
 pkg_check_modules(GIFLIB REQUIRED IMPORTED_TARGET GLOBAL libgif)
 target_link_libraries(quartic_plot PRIVATE PkgConfig::GIFLIB)
+# Linked into the Python module, a shared object (docs/design.md §3, "The Python module").
+set_target_properties(quartic_plot PROPERTIES POSITION_INDEPENDENT_CODE ON)

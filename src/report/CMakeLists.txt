@@ -70,3 +70,5 @@ target_link_libraries(quartic_report PUBLIC quartic::core quartic::plot quartic:
 pkg_check_modules(GLIB REQUIRED IMPORTED_TARGET glib-2.0)
 target_link_libraries(quartic_report PRIVATE PkgConfig::GLIB)
 target_compile_definitions(quartic_report PRIVATE QUARTIC_REPORT_VERSION="${PROJECT_VERSION}")
+# Linked into the Python module, a shared object (docs/design.md §3, "The Python module").
+set_target_properties(quartic_report PROPERTIES POSITION_INDEPENDENT_CODE ON)

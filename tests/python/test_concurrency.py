@@ -98,7 +98,10 @@ CHILD = textwrap.dedent("""
 
 def test_ctrl_c_interrupts_a_run_at_once_and_leaves_nothing(cli, tmp_path):
     text = cli("new", "attitude").stdout
+    # A small still figure (drawn with no check inside it), then many frames.
     text = (text.replace("animation: []", "animation: [gif, mp4]")
+                .replace("\ndpi: 150", "\ndpi: 30").replace("size: [10, 4.5]", "size: [4, 2]")
+                .replace("\nframes: 6 ", "\nframes: 2 ")
                 .replace("animation_frames: 120", "animation_frames: 2000")
                 .replace("animation_width: 960", "animation_width: 320")
                 .replace("animation_height: 540", "animation_height: 180"))

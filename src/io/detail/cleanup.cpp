@@ -4,7 +4,6 @@
 #include <unistd.h>
 
 #include <atomic>
-#include <cstring>
 
 #include <fmt/format.h>
 
@@ -15,19 +14,43 @@ namespace quartic::io {
 namespace detail {
 
 // The registered paths: a list that only grows, each entry reused once released, so that a
-// handler can walk it at any moment (entries are published whole and never freed).
+// handler can walk it at any moment (entries are published whole and never freed). An entry
+// reused while a handler reads it must not give the handler a mix of two paths: its
+// `version` is odd while its path changes, and the handler removes only a copy that the
+// same even version held before and after (a seqlock).
 constexpr std::size_t path_capacity = 4096;
 constexpr int entry_free = 0, entry_held = 1, entry_setting_up = 2;
 
 struct Entry {
     std::atomic<int> state{entry_setting_up};
-    bool directory = false;  // written before state becomes held
-    Entry* next = nullptr;   // set before it is published, never changed
+    std::atomic<unsigned> version{0};
+    std::atomic<bool> directory{false};
+    Entry* next = nullptr;  // set before it is published, never changed
     char path[path_capacity];
 };
-static_assert(std::atomic<int>::is_always_lock_free);
+static_assert(std::atomic<int>::is_always_lock_free && std::atomic<unsigned>::is_always_lock_free);
 
 namespace {
+
+// Byte by byte through atomic_ref: the handler may read while an owner writes.
+void store_path(Entry& e, const std::string& path) {
+    e.version.fetch_add(1);
+    for (std::size_t i = 0; i <= path.size(); ++i)
+        std::atomic_ref<char>(e.path[i]).store(path.c_str()[i], std::memory_order_relaxed);
+    e.version.fetch_add(1);
+}
+
+// The entry's path into `out` as one registration wrote it; false when it changed meanwhile.
+bool load_path(Entry& e, char (&out)[path_capacity]) {
+    const unsigned before = e.version.load();
+    if (before % 2 != 0) return false;
+    for (std::size_t i = 0; i < path_capacity; ++i) {
+        out[i] = std::atomic_ref<char>(e.path[i]).load(std::memory_order_relaxed);
+        if (out[i] == '\0') break;
+    }
+    std::atomic_thread_fence(std::memory_order_acquire);
+    return e.version.load() == before;
+}
 
 std::atomic<Entry*> entries{nullptr};
 
@@ -48,10 +71,12 @@ Entry* claim() {
 }
 
 [[noreturn]] void remove_registered_and_exit(int sig) {
+    static char path[path_capacity];  // one handler gets here (renaming is `ending`)
     for (const bool directories : {false, true})
         for (Entry* e = entries.load(); e != nullptr; e = e->next)
-            if (e->state.load() == entry_held && e->directory == directories)
-                directories ? ::rmdir(e->path) : ::unlink(e->path);
+            if (e->state.load() == entry_held && e->directory.load() == directories &&
+                load_path(*e, path))
+                directories ? ::rmdir(path) : ::unlink(path);
     ::_exit(128 + sig);
 }
 
@@ -68,8 +93,8 @@ Registered::Registered(const std::string& path, Kind kind) {
     if (path.size() >= path_capacity)
         throw Error(fmt::format("cannot write '{}': File name too long", path));
     entry_ = claim();
-    std::memcpy(entry_->path, path.c_str(), path.size() + 1);
-    entry_->directory = kind == Kind::directory;
+    store_path(*entry_, path);
+    entry_->directory.store(kind == Kind::directory);
     entry_->state.store(entry_held);  // from here a handler removes whatever it names
 }
 

@@ -11,7 +11,7 @@ add_executable(quartic-report
 )
 set_target_properties(quartic-report PROPERTIES OUTPUT_NAME quartic-report)
 quartic_layer(quartic-report cli)
-target_link_libraries(quartic-report PRIVATE quartic::api CLI11::CLI11 fmt::fmt)
+target_link_libraries(quartic-report PRIVATE quartic::api quartic::io CLI11::CLI11 fmt::fmt)
 # CLI11 is header-only and costs seconds of compile in each of its includers.
 target_precompile_headers(quartic-report PRIVATE <CLI/CLI.hpp>)
 

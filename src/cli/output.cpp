@@ -15,6 +15,8 @@
 
 #include <fmt/format.h>
 
+#include "io/descriptor.hpp"
+
 namespace quartic::cli {
 
 namespace {
@@ -22,20 +24,6 @@ namespace {
 std::atomic<bool> failed{false};
 std::mutex stderr_mutex;
 bool status_shown = false;  // under stderr_mutex
-
-// write(2) in a loop: stdio's buffer of stderr is bypassed so that a failure is seen at
-// once and nothing is left to flush at exit.
-bool write_fd(int fd, std::string_view bytes) {
-    while (!bytes.empty()) {
-        const ssize_t n = ::write(fd, bytes.data(), bytes.size());
-        if (n < 0) {
-            if (errno == EINTR) continue;
-            return false;
-        }
-        bytes.remove_prefix(static_cast<std::size_t>(n));
-    }
-    return true;
-}
 
 }  // namespace
 
@@ -57,7 +45,9 @@ void print_line(std::string_view line) noexcept {
         const std::lock_guard lock(stderr_mutex);
         if (status_shown) text.insert(0, "\r\033[K");  // clear the bar, then the line
         status_shown = false;
-        if (!write_fd(STDERR_FILENO, text)) note_output_failure();
+        // write(2) itself, not stdio's buffer: a failure is seen at once, nothing is left
+        // to flush at exit.
+        if (!io::write_all(STDERR_FILENO, text)) note_output_failure();
     } catch (...) {
         note_output_failure();
     }
@@ -79,7 +69,7 @@ void print_status(std::string_view line) noexcept {
         text += "\033[K";
         const std::lock_guard lock(stderr_mutex);
         status_shown = !line.empty();
-        if (!write_fd(STDERR_FILENO, text)) note_output_failure();
+        if (!io::write_all(STDERR_FILENO, text)) note_output_failure();
     } catch (...) {
         note_output_failure();
     }

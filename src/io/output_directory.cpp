@@ -17,6 +17,7 @@
 
 #include <fmt/format.h>
 
+#include "io/descriptor.hpp"
 #include "io/detail/cleanup.hpp"
 #include "io/error.hpp"
 
@@ -28,18 +29,6 @@ using detail::Registered;
 
 [[noreturn]] void fail(std::string_view what, const std::string& path, int err) {
     throw Error(fmt::format("{} '{}': {}", what, path, std::strerror(err)));
-}
-
-bool write_all(int fd, std::string_view bytes) {
-    while (!bytes.empty()) {
-        const ssize_t n = ::write(fd, bytes.data(), bytes.size());
-        if (n < 0) {
-            if (errno == EINTR) continue;
-            return false;
-        }
-        bytes.remove_prefix(std::size_t(n));
-    }
-    return true;
 }
 
 // A file written whole and fsynced; false (with errno) when that fails.
@@ -127,6 +116,18 @@ bool remove_if_staging(int parent, const char* name) {
 }
 
 }  // namespace
+
+bool write_all(int fd, std::string_view bytes) {
+    while (!bytes.empty()) {
+        const ssize_t n = ::write(fd, bytes.data(), bytes.size());
+        if (n < 0) {
+            if (errno == EINTR) continue;
+            return false;
+        }
+        bytes.remove_prefix(std::size_t(n));
+    }
+    return true;
+}
 
 std::size_t remove_stale_staging(const fs::path& dir) {
     std::size_t removed = 0;

@@ -78,7 +78,7 @@ void draw_page(cairo_t* cr, cairo_surface_t* pdf, const Page& page, detail::Text
 // (in `id="X"` and `#X`), so that the same figure gives the same bytes in any run.
 std::string stable_svg_ids(const std::string& svg) {
     static constexpr std::string_view prefixes[] = {"surface", "image", "pattern", "source"};
-    std::vector<std::pair<std::string, std::string>> renamed;  // (old, new) per prefix
+    std::vector<std::pair<std::string, std::string>> renumbered;  // (old, new) per prefix
     std::string out;
     out.reserve(svg.size());
     std::size_t i = 0;
@@ -100,16 +100,16 @@ std::string stable_svg_ids(const std::string& svg) {
         std::size_t end = i + matched;
         while (end < svg.size() && std::isdigit(static_cast<unsigned char>(svg[end]))) ++end;
         const std::string name = svg.substr(i, end - i), prefix = svg.substr(i, matched);
-        auto it = std::find_if(renamed.begin(), renamed.end(),
+        auto it = std::find_if(renumbered.begin(), renumbered.end(),
                                [&](const auto& r) { return r.first == name; });
-        if (it == renamed.end()) {
+        if (it == renumbered.end()) {
             const auto same_prefix =
-                std::count_if(renamed.begin(), renamed.end(), [&](const auto& r) {
+                std::count_if(renumbered.begin(), renumbered.end(), [&](const auto& r) {
                     return r.second.compare(0, prefix.size(), prefix) == 0 &&
                            std::isdigit(static_cast<unsigned char>(r.second[prefix.size()]));
                 });
-            renamed.emplace_back(name, prefix + std::to_string(same_prefix + 1));
-            it = renamed.end() - 1;
+            renumbered.emplace_back(name, prefix + std::to_string(same_prefix + 1));
+            it = renumbered.end() - 1;
         }
         out += it->second;
         i = end;

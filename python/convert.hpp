@@ -32,7 +32,8 @@ api::Param<std::vector<double>> reals(const char* keyword, const py::handle& val
 // returns the shape the results take (1-D from t_end/samples).
 std::vector<py::ssize_t> read_times(api::Param<std::vector<double>>& t, const py::handle& value);
 
-// A path: str, bytes or os.PathLike (os.fspath).
+// A path: str, bytes or os.PathLike (os.fspath); one with a NUL byte raises ValueError
+// naming the keyword.
 api::Param<std::filesystem::path> path(const char* keyword, const py::handle& value);
 
 // Names: a str (one) or a sequence of str.

@@ -9,7 +9,6 @@ add_library(quartic_plot STATIC
   layout.cpp
   png.cpp
   raster.cpp
-  file.cpp
   render.cpp
   text_page.cpp
   environment.cpp

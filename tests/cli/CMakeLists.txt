@@ -11,6 +11,7 @@ add_executable(cli_tests
   test_run.cpp
   test_hardening.cpp
   test_budget.cpp
+  test_outputs.cpp
   test_formats.cpp
   test_page.cpp
   test_recipe.cpp

@@ -14,7 +14,12 @@ add_custom_target(quartic_starters
   COMMENT "Embedding the starter experiments"
   VERBATIM)
 
+# A kind is a folder, kinds/KIND/ (docs/design.md §1): its sources are found, not listed.
+file(GLOB QUARTIC_KIND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/kinds/*/*.cpp)
+list(SORT QUARTIC_KIND_SOURCES)
+
 add_library(quartic_report STATIC
+  ${QUARTIC_KIND_SOURCES}
   json.cpp
   diagnostics.cpp
   yaml_text.cpp
@@ -44,7 +49,11 @@ add_library(quartic_report STATIC
   kinds/spectral_landscape.cpp
   ${QUARTIC_STARTERS_CPP}
   figures/builders.cpp
-  figures/common.cpp
+  figures/samples.cpp
+  figures/text.cpp
+  figures/frame.cpp
+  figures/rk4_check.cpp
+  figures/data_json.cpp
   figures/archetypes.cpp
   figures/validation.cpp
   figures/separatrix.cpp

@@ -1,4 +1,9 @@
+# The tests of a kind in its folder, kinds/KIND/test_KIND.cpp, are found, not listed.
+file(GLOB QUARTIC_KIND_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/kinds/*/test_*.cpp)
+list(SORT QUARTIC_KIND_TESTS)
+
 add_executable(report_tests
+  ${QUARTIC_KIND_TESTS}
   test_json.cpp
   test_yaml_tree.cpp
   test_map_reader.cpp
@@ -20,6 +25,8 @@ add_executable(report_tests
   figures/test_polhodes.cpp
   figures/test_spectral_landscape.cpp
 )
+# Kinds' tests include figures/figure_checks.hpp from here.
+target_include_directories(report_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(report_tests PRIVATE quartic_report quartic_test_support catch_main Catch2::Catch2)
 target_compile_definitions(report_tests PRIVATE QUARTIC_TEST_DATA="${QUARTIC_TEST_DATA}")
 # The bad-input corpus (bad/), good experiments (good/) and the starter templates.

@@ -1,10 +1,25 @@
 #include "report/figures/builders.hpp"
 
+#include <type_traits>
 #include <variant>
 
 namespace quartic::report {
 namespace {
 
+// A kind in its own folder: compute, then draw (kinds/kind.hpp).
+template <class Spec>
+concept ComputedKind = requires(const Experiment& e, const Spec& spec, const plot::Style& style) {
+    compute(e, spec);
+    { figure_data(e, spec, compute(e, spec)) } -> std::same_as<Json>;
+    { draw(e, spec, compute(e, spec), style) } -> std::same_as<plot::Figure>;
+};
+
+template <class Spec>
+concept HasMetrics = requires(const Experiment& e, const Spec& spec) {
+    { figure_metrics(e, spec, compute(e, spec)) } -> std::same_as<std::vector<Metric>>;
+};
+
+// A kind of the older layout: one function computes and draws (figures/KIND.cpp).
 template <class Spec>
 concept HasBuilder = requires(const Experiment& e, const Spec& spec, const plot::Style& style) {
     { build_figure(e, spec, style) } -> std::same_as<BuiltFigure>;
@@ -12,16 +27,30 @@ concept HasBuilder = requires(const Experiment& e, const Spec& spec, const plot:
 
 template <std::size_t... I>
 constexpr bool all_built(std::index_sequence<I...>) {
-    return (HasBuilder<std::variant_alternative_t<I, ExperimentSpec>> && ...);
+    using S = ExperimentSpec;
+    return ((ComputedKind<std::variant_alternative_t<I, S>> ||
+             HasBuilder<std::variant_alternative_t<I, S>>)&&...);
 }
 static_assert(all_built(std::make_index_sequence<std::variant_size_v<ExperimentSpec>>{}),
-              "every kind of ExperimentSpec needs build_figure(const Experiment&, const "
-              "KindSpec&, const plot::Style&) in figures/KIND.cpp");
+              "every kind of ExperimentSpec needs compute, figure_data and draw in "
+              "kinds/KIND/figure.cpp (kinds/kind.hpp)");
+
+template <class Spec>
+BuiltFigure build(const Experiment& e, const Spec& spec, const plot::Style& style) {
+    if constexpr (ComputedKind<Spec>) {
+        const auto result = compute(e, spec);
+        BuiltFigure out{draw(e, spec, result, style), figure_data(e, spec, result), {}};
+        if constexpr (HasMetrics<Spec>) out.metrics = figure_metrics(e, spec, result);
+        return out;
+    } else {
+        return build_figure(e, spec, style);
+    }
+}
 
 }  // namespace
 
 BuiltFigure build_figure(const Experiment& e, const plot::Style& style) {
-    return std::visit([&](const auto& spec) { return build_figure(e, spec, style); }, e.spec);
+    return std::visit([&](const auto& spec) { return build(e, spec, style); }, e.spec);
 }
 
 }  // namespace quartic::report

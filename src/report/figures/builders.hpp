@@ -1,7 +1,7 @@
 #pragma once
-// The figure of an experiment: each kind's builder (declared beside its spec in
-// report/kinds/KIND.hpp, defined in figures/KIND.cpp) takes the validated experiment and
-// the style to draw with, and returns the figure, its data and metrics.
+// The figure of an experiment: each kind computes its result from the validated spec,
+// then draws it in the given style and makes its data and metrics from it (kinds/kind.hpp;
+// the kinds not yet in a folder still build all three in one function).
 #include "plot/style.hpp"
 #include "report/experiment.hpp"
 #include "report/figures/built_figure.hpp"

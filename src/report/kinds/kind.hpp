@@ -1,20 +1,44 @@
 #pragma once
-// What every figure kind provides (its entry in the registry, registry.hpp):
+// What every figure kind provides (its entry in the registry, registry.hpp). A kind is one
+// folder, src/report/kinds/KIND/ (docs/design.md §1, "Adding a figure kind"):
 //
-//   struct WickSpec {                        // kinds/wick.hpp: the spec, defaults inline
-//       static constexpr std::string_view name = "wick";
-//       static constexpr FigureSize default_size{10, 5};
-//       static const KeyTable<WickSpec>& keys();  // kinds/wick.cpp
-//       ...members with their defaults...
-//   };
-//   void read_spec(MapReader&, WickSpec&);   // kinds/wick.cpp: keys and physics checks
-//   Work work(const WickSpec&);              // kinds/wick.cpp: the cost estimate (work.hpp)
-//   BuiltFigure build_figure(const Experiment&, const WickSpec&, const plot::Style&);
-//                                            // figures/wick.cpp
+//   spec.hpp   the spec, its result and the kind's functions:
+//     struct WickSpec {
+//         static constexpr std::string_view name = "wick";
+//         static constexpr FigureSize default_size{10, 5};
+//         static const KeyTable<WickSpec>& keys();
+//         ...members with their defaults...
+//     };
+//     struct WickResult { ...the numbers, the curves... };
+//   read.cpp   the key table, the reader and the cost estimate:
+//     void read_spec(MapReader&, WickSpec&);   // keys and physics checks
+//     Work work(const WickSpec&);              // work.hpp
+//   figure.cpp compute, then draw:
+//     WickResult compute(const Experiment&, const WickSpec&);     // no plot:: here
+//     Json figure_data(const Experiment&, const WickSpec&, const WickResult&);  // NAME.json
+//     std::vector<Metric> figure_metrics(const Experiment&, const WickSpec&,
+//                                        const WickResult&);  // optional
+//     plot::Figure draw(const Experiment&, const WickSpec&, const WickResult&,
+//                       const plot::Style&);
 //
-// plus templates/starter-wick.yaml and a section of templates/SCHEMA.md. The concept
-// below and the exhaustive dispatch of registry.cpp and figures/build.cpp make a kind
-// that lacks one of them a compile error.
+// plus templates/starter-wick.yaml and a section of templates/SCHEMA.md. FigureKind below,
+// the exhaustive dispatch of registry.cpp and ComputedKind in figures/builders.cpp make a
+// kind that lacks one of them a compile error. Kinds not yet in a folder (attitude,
+// polhodes, wick_pairs) still declare one build_figure(const Experiment&, const KindSpec&,
+// const plot::Style&) in kinds/KIND.hpp, defined in figures/KIND.cpp.
+//
+// Optional capabilities are declared the same way, as functions of the spec, and found at
+// compile time with a concept (`if constexpr (Animates<Spec>)`); a kind without one says
+// nothing. The first is an animation (docs/design.md §1, "Optional capabilities"):
+//
+//     std::optional<AnimationPlan> animation(const WickSpec&);  // nullopt: none asked for
+//     void set_animation(WickSpec&, const std::vector<AnimationFormat>&);  // --format
+//     plot::Figure animation_frame(const Experiment&, const WickSpec&, const WickResult&,
+//                                  const plot::Style&, int k);
+//
+// The registry answers animation_info and the file names from the plan, and the pipeline
+// encodes frame k = 0 .. frames - 1 into each format of the plan, so neither the pipeline
+// nor the HTML page names a kind.
 #include <array>
 #include <concepts>
 #include <string_view>
@@ -22,15 +46,18 @@
 
 #include "report/kinds/key_table.hpp"
 #include "report/kinds/work.hpp"
+#include "report/metric.hpp"
 
 namespace quartic::plot {
 struct Style;
-}
+struct Figure;
+}  // namespace quartic::plot
 
 namespace quartic::report {
 
 struct Experiment;
 struct BuiltFigure;
+class Json;
 
 // [width_in, height_in]: the size of the kind's reference figure.
 using FigureSize = std::array<double, 2>;

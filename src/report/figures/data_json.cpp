@@ -1,0 +1,16 @@
+#include "report/figures/data_json.hpp"
+
+namespace quartic::report::detail {
+
+Json cases_data(Json::Object head, int samples, int markers, double tolerance, Json cases) {
+    Json data = Json::object(std::move(head));
+    data.set("samples", samples);
+    data.set("markers", markers);
+    data.set("tolerance", tolerance);
+    data.set("cases", std::move(cases));
+    return data;
+}
+
+Json state_json(double x0, double v0) { return Json::object({{"x0", x0}, {"v0", v0}}); }
+
+}  // namespace quartic::report::detail

@@ -1,0 +1,15 @@
+#pragma once
+// Pieces of the NAME.json data shared by the kinds (docs/design.md §3, "The JSON of a
+// figure").
+#include "report/json.hpp"
+
+namespace quartic::report::detail {
+
+// The NAME.json data of a figure with cases: `head` (the kind's own settings), then
+// samples, markers, tolerance and the cases.
+Json cases_data(Json::Object head, int samples, int markers, double tolerance, Json cases);
+
+// {"x0": .., "v0": ..}.
+Json state_json(double x0, double v0);
+
+}  // namespace quartic::report::detail

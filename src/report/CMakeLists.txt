@@ -36,7 +36,6 @@ add_library(quartic_report STATIC
   kinds/key_table.cpp
   kinds/quartic_case.cpp
   kinds/registry.cpp
-  kinds/archetypes.cpp
   kinds/validation.cpp
   kinds/separatrix.cpp
   kinds/wick.cpp
@@ -54,7 +53,6 @@ add_library(quartic_report STATIC
   figures/frame.cpp
   figures/rk4_check.cpp
   figures/data_json.cpp
-  figures/archetypes.cpp
   figures/validation.cpp
   figures/separatrix.cpp
   figures/wick.cpp

@@ -8,7 +8,7 @@
 #include <variant>
 #include <vector>
 
-#include "report/kinds/archetypes.hpp"
+#include "report/kinds/archetypes/spec.hpp"
 #include "report/kinds/attitude.hpp"
 #include "report/kinds/flip_timing.hpp"
 #include "report/kinds/harmonic_map.hpp"

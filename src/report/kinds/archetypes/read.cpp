@@ -1,4 +1,4 @@
-#include "report/kinds/archetypes.hpp"
+#include "report/kinds/archetypes/spec.hpp"
 
 namespace quartic::report {
 

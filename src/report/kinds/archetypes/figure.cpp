@@ -11,8 +11,11 @@
 
 #include "core/taxonomy.hpp"
 #include "plot/markup.hpp"
-#include "report/figures/builders.hpp"
-#include "report/figures/common.hpp"
+#include "report/figures/frame.hpp"
+#include "report/json.hpp"
+#include "report/figures/samples.hpp"
+#include "report/figures/text.hpp"
+#include "report/kinds/archetypes/spec.hpp"
 
 namespace quartic::report {
 namespace {
@@ -20,19 +23,8 @@ namespace {
 constexpr double inf = std::numeric_limits<double>::infinity();
 constexpr int signs[3] = {+1, -1, 0};  // the row (σ) and column (γ) order of Fig. 1
 
-// What Section 2 says about an archetype: the energies of its oscillatory motion
-// (exclusive ends, the separatrix inside excluded), the q interval of the bound region,
-// and its separatrix.
-struct ArchetypeFacts {
-    core::Archetype archetype;
-    bool bound = false;
-    double lowest = 0, highest = 0;  // oscillation energies, lowest < ε < highest
-    double q_bound = inf;            // bound motion needs |q| < q_bound
-    std::optional<double> separatrix;
-    std::vector<double> saddles_q;  // where the separatrix leaves the barrier top
-};
-
-ArchetypeFacts facts_of(core::Archetype a) {
+ArchetypeFacts facts_of(core::Archetype a, const ArchetypesSpec& spec,
+                        const std::vector<double>& q) {
     const core::Quartic u = core::backbone_quartic(a);
     ArchetypeFacts f;
     f.archetype = a;
@@ -51,6 +43,14 @@ ArchetypeFacts facts_of(core::Archetype a) {
             f.q_bound = std::sqrt(-u.c2 / (2 * u.c4));  // the barrier tops, V'(q) = 0
             f.saddles_q = {-f.q_bound, f.q_bound};
         }
+    }
+    f.potential = detail::sampled(q, [&](double x) { return core::potential(u, x); });
+    if (f.bound) {
+        f.well_top = std::min(f.highest, spec.v_range.hi);
+        f.well_q = core::linear_grid(std::max(spec.q_range.lo, -f.q_bound),
+                                     std::min(spec.q_range.hi, f.q_bound), spec.samples);
+        f.well_v = detail::sampled(
+            f.well_q, [&](double x) { return std::min(core::potential(u, x), f.well_top); });
     }
     return f;
 }
@@ -75,14 +75,9 @@ void half_ticks(plot::Axis& axis, Interval r, bool ends) {
     }
 }
 
-void shade_bound_region(plot::Axes& ax, const ArchetypeFacts& f, const ArchetypesSpec& spec,
-                        const core::Quartic& u, const plot::Style& style) {
-    const double top = std::min(f.highest, spec.v_range.hi);
-    const auto q = core::linear_grid(std::max(spec.q_range.lo, -f.q_bound),
-                                     std::min(spec.q_range.hi, f.q_bound), spec.samples);
-    auto& area = ax.area(
-        q, detail::sampled(q, [&](double x) { return std::min(core::potential(u, x), top); }));
-    area.y2.assign(q.size(), top);
+void shade_bound_region(plot::Axes& ax, const ArchetypeFacts& f, const plot::Style& style) {
+    auto& area = ax.area(f.well_q, f.well_v);
+    area.y2.assign(f.well_q.size(), f.well_top);
     area.color = style.cycle[2];
     area.label = "potential well";
 }
@@ -116,14 +111,12 @@ Json facts_json(const ArchetypeFacts& f) {
                          {"separatrix_energies", seps}});
 }
 
-void draw_archetype(plot::Axes& ax, const ArchetypeFacts& f, const ArchetypesSpec& spec,
-                    const plot::Style& style) {
-    const core::Quartic u = core::backbone_quartic(f.archetype);
+void draw_archetype(plot::Axes& ax, const ArchetypeFacts& f, const std::vector<double>& q,
+                    const ArchetypesSpec& spec, const plot::Style& style) {
     ax.title = detail::archetype_text(f.archetype);
-    if (f.bound) shade_bound_region(ax, f, spec, u, style);
-    const auto q = core::linear_grid(spec.q_range.lo, spec.q_range.hi, spec.samples);
+    if (f.bound) shade_bound_region(ax, f, style);
     // Unlabelled: the y axis names it.
-    auto& V = ax.line(q, detail::sampled(q, [&](double x) { return core::potential(u, x); }));
+    auto& V = ax.line(q, f.potential);
     V.color = style.cycle[0];
     V.role = "potential";
     if (f.bound) {
@@ -154,26 +147,33 @@ void draw_archetype(plot::Axes& ax, const ArchetypeFacts& f, const ArchetypesSpe
 
 }  // namespace
 
-BuiltFigure build_figure(const Experiment& e, const ArchetypesSpec& spec,
-                         const plot::Style& style) {
-    BuiltFigure out;
-    out.figure = detail::make_figure(e, style, 3, 3, 9);
-    out.figure.share_x = true;
-    out.figure.share_y = true;
+ArchetypesResult compute(const Experiment&, const ArchetypesSpec& spec) {
+    ArchetypesResult r;
+    r.q = core::linear_grid(spec.q_range.lo, spec.q_range.hi, spec.samples);
+    for (int sigma : signs)
+        for (int gamma : signs) r.archetypes.push_back(facts_of({sigma, gamma}, spec, r.q));
+    return r;
+}
+
+Json figure_data(const Experiment&, const ArchetypesSpec& spec, const ArchetypesResult& r) {
     Json all = Json::array();
-    for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) {
-            const ArchetypeFacts f = facts_of({signs[r], signs[c]});
-            draw_archetype(out.figure.panel(r, c), f, spec, style);
-            all.push_back(facts_json(f));
-        }
-    plot::Axes& harmonic = out.figure.panel(2, 0);  // (0,+1): room below its well
+    for (const ArchetypeFacts& f : r.archetypes) all.push_back(facts_json(f));
+    return Json::object({{"q_range", Json::array({spec.q_range.lo, spec.q_range.hi})},
+                         {"v_range", Json::array({spec.v_range.lo, spec.v_range.hi})},
+                         {"archetypes", std::move(all)}});
+}
+
+plot::Figure draw(const Experiment& e, const ArchetypesSpec& spec, const ArchetypesResult& r,
+                  const plot::Style& style) {
+    plot::Figure fig = detail::make_figure(e, style, 3, 3, 9);
+    fig.share_x = true;
+    fig.share_y = true;
+    for (std::size_t p = 0; p < r.archetypes.size(); ++p)
+        draw_archetype(fig.panel(int(p) / 3, int(p) % 3), r.archetypes[p], r.q, spec, style);
+    plot::Axes& harmonic = fig.panel(2, 0);  // (0,+1): room below its well
     harmonic.legend.show = true;
     harmonic.legend.position = plot::LegendPos::lower_left;
-    out.data = Json::object({{"q_range", Json::array({spec.q_range.lo, spec.q_range.hi})},
-                             {"v_range", Json::array({spec.v_range.lo, spec.v_range.hi})},
-                             {"archetypes", std::move(all)}});
-    return out;
+    return fig;
 }
 
 }  // namespace quartic::report

@@ -9,7 +9,7 @@
 
 #include <fmt/format.h>
 
-#include "figure_checks.hpp"
+#include "figures/figure_checks.hpp"
 #include "plot/style.hpp"
 
 using namespace quartic;
@@ -72,72 +72,100 @@ TEST_CASE("archetypes: the 3 x 3 grid in the order of Fig. 1, titled with real m
     CHECK(b.metrics.empty());
 }
 
-TEST_CASE(
-    "archetypes: V(q) = σq⁴/2 + γq² over q_range in every panel, zero-energy line, fixed ranges",
-    "[report][archetypes]") {
+TEST_CASE("archetypes: compute gives V(q) = σq⁴/2 + γq² over q_range for every archetype",
+          "[report][archetypes]") {
+    const auto e = report::test::paper_experiment("fig1-archetypes");
+    const auto& spec = std::get<ArchetypesSpec>(e.spec);
+    const ArchetypesResult r = compute(e, spec);
+    REQUIRE(r.q.size() == std::size_t(spec.samples));
+    CHECK(r.q.front() == spec.q_range.lo);
+    CHECK(r.q.back() == spec.q_range.hi);
+    REQUIRE(r.archetypes.size() == 9);
+    for (int p = 0; p < 9; ++p) {
+        const ArchetypeFacts& f = r.archetypes[std::size_t(p)];
+        const int s = order[p / 3], g = order[p % 3];
+        INFO("(" << s << ", " << g << ")");
+        CHECK(f.archetype.sigma == s);
+        CHECK(f.archetype.gamma == g);
+        REQUIRE(f.potential.size() == r.q.size());
+        for (std::size_t i = 0; i < r.q.size(); ++i) {
+            const double q = r.q[i];
+            CHECK(f.potential[i] == Approx(s * q * q * q * q / 2 + g * q * q).margin(1e-15));
+        }
+        const Expected& x = expected.at({s, g});
+        CHECK(f.bound == x.bound);
+        if (x.bound) {
+            CHECK(f.lowest == x.lowest);
+            CHECK(f.highest == x.highest);
+        }
+        CHECK(f.separatrix == x.separatrix);
+    }
+}
+
+TEST_CASE("archetypes: each panel draws its V(q), a zero-energy line, fixed ranges",
+          "[report][archetypes]") {
     const auto [e, b] = paper_figure();
     const auto& spec = std::get<ArchetypesSpec>(e.spec);
-    for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) {
-            const plot::Axes& ax = b.figure.panel(r, c);
-            const int s = order[r], g = order[c];
-            INFO(ax.title);
-            const auto solid = report::test::artists_with_role<plot::Line>(ax, "potential");
-            REQUIRE(solid.size() == 1);
-            const plot::Line& V = *solid.front();
-            REQUIRE(V.x.size() == std::size_t(spec.samples));
-            CHECK(V.x.front() == spec.q_range.lo);
-            CHECK(V.x.back() == spec.q_range.hi);
-            for (std::size_t i = 0; i < V.x.size(); ++i) {
-                const double q = V.x[i];
-                CHECK(V.y[i] == Approx(s * q * q * q * q / 2 + g * q * q).margin(1e-15));
-            }
-            const bool zero_line =
-                std::any_of(ax.ref_lines.begin(), ax.ref_lines.end(), [](const plot::RefLine& l) {
-                    return l.orientation == plot::Orientation::horizontal && l.value == 0;
-                });
-            CHECK(zero_line);
-            CHECK(ax.x.min == spec.q_range.lo);
-            CHECK(ax.x.max == spec.q_range.hi);
-            CHECK(ax.y.min == spec.v_range.lo);
-            CHECK(ax.y.max == spec.v_range.hi);
-        }
+    const ArchetypesResult r = compute(e, spec);
+    for (int p = 0; p < 9; ++p) {
+        const plot::Axes& ax = b.figure.panel(p / 3, p % 3);
+        INFO(ax.title);
+        const auto solid = report::test::artists_with_role<plot::Line>(ax, "potential");
+        REQUIRE(solid.size() == 1);
+        CHECK(solid.front()->x == r.q);
+        CHECK(solid.front()->y == r.archetypes[std::size_t(p)].potential);
+        const bool zero_line =
+            std::any_of(ax.ref_lines.begin(), ax.ref_lines.end(), [](const plot::RefLine& l) {
+                return l.orientation == plot::Orientation::horizontal && l.value == 0;
+            });
+        CHECK(zero_line);
+        CHECK(ax.x.min == spec.q_range.lo);
+        CHECK(ax.x.max == spec.q_range.hi);
+        CHECK(ax.y.min == spec.v_range.lo);
+        CHECK(ax.y.max == spec.v_range.hi);
+    }
 }
 
 TEST_CASE(
-    "archetypes: exactly the bound archetypes are shaded, between V and the top of their energies",
+    "archetypes: exactly the bound archetypes have a well, between V and the top of their energies",
     "[report][archetypes]") {
-    const auto [e, b] = paper_figure();
+    const auto e = report::test::paper_experiment("fig1-archetypes");
     const auto& spec = std::get<ArchetypesSpec>(e.spec);
+    const ArchetypesResult r = compute(e, spec);
     int shaded = 0;
-    for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) {
-            const plot::Axes& ax = b.figure.panel(r, c);
-            const int s = order[r], g = order[c];
-            const Expected& x = expected.at({s, g});
-            INFO(ax.title);
-            const auto areas = artists_of<plot::Area>(ax);
-            CHECK(areas.size() == (x.bound ? 1u : 0u));
-            if (areas.empty()) continue;
-            ++shaded;
-            const plot::Area& a = *areas.front();
-            const double top = std::min(x.highest, spec.v_range.hi);
-            REQUIRE(a.y2.size() == a.x.size());
-            for (std::size_t i = 0; i < a.x.size(); ++i) {
-                const double q = a.x[i];
-                const double V = s * q * q * q * q / 2 + g * q * q;
-                CHECK(a.y2[i] == top);
-                CHECK(a.y[i] == Approx(std::min(V, top)).margin(1e-15));
-            }
-            if (s < 0) {  // (-1,+1): only the pocket between the barrier tops at q = ±1
-                CHECK(a.x.front() == Approx(-1));
-                CHECK(a.x.back() == Approx(1));
-            } else {
-                CHECK(a.x.front() == spec.q_range.lo);
-                CHECK(a.x.back() == spec.q_range.hi);
-            }
+    for (int p = 0; p < 9; ++p) {
+        const ArchetypeFacts& f = r.archetypes[std::size_t(p)];
+        const int s = order[p / 3], g = order[p % 3];
+        const Expected& x = expected.at({s, g});
+        INFO("(" << s << ", " << g << ")");
+        CHECK(f.well_q.empty() == !x.bound);
+        if (!x.bound) continue;
+        ++shaded;
+        const double top = std::min(x.highest, spec.v_range.hi);
+        CHECK(f.well_top == top);
+        REQUIRE(f.well_v.size() == f.well_q.size());
+        for (std::size_t i = 0; i < f.well_q.size(); ++i) {
+            const double q = f.well_q[i];
+            const double V = s * q * q * q * q / 2 + g * q * q;
+            CHECK(f.well_v[i] == Approx(std::min(V, top)).margin(1e-15));
         }
+        if (s < 0) {  // (-1,+1): only the pocket between the barrier tops at q = ±1
+            CHECK(f.well_q.front() == Approx(-1));
+            CHECK(f.well_q.back() == Approx(1));
+        } else {
+            CHECK(f.well_q.front() == spec.q_range.lo);
+            CHECK(f.well_q.back() == spec.q_range.hi);
+        }
+    }
     CHECK(shaded == 5);
+    // Drawn as one area in exactly those panels.
+    const auto [e2, b] = paper_figure();
+    for (int p = 0; p < 9; ++p) {
+        const ArchetypeFacts& f = r.archetypes[std::size_t(p)];
+        const auto areas = artists_of<plot::Area>(b.figure.panel(p / 3, p % 3));
+        REQUIRE(areas.size() == (f.bound ? 1u : 0u));
+        if (f.bound) CHECK(areas.front()->y == f.well_v);
+    }
 }
 
 TEST_CASE("archetypes: the dashed segment at q = 0 spans the oscillation energies",

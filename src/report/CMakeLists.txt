@@ -38,7 +38,6 @@ add_library(quartic_report STATIC
   kinds/registry.cpp
   kinds/validation.cpp
   kinds/separatrix.cpp
-  kinds/wick.cpp
   kinds/wick_pairs.cpp
   kinds/spacecraft.cpp
   kinds/harmonic_map.cpp
@@ -55,7 +54,6 @@ add_library(quartic_report STATIC
   figures/data_json.cpp
   figures/validation.cpp
   figures/separatrix.cpp
-  figures/wick.cpp
   figures/wick_pairs.cpp
   figures/spacecraft.cpp
   figures/spacecraft_column.cpp

@@ -15,7 +15,6 @@ add_executable(report_tests
   kinds/test_registry.cpp
   figures/test_validation.cpp
   figures/test_separatrix.cpp
-  figures/test_wick.cpp
   figures/test_wick_pairs.cpp
   figures/test_spacecraft.cpp
   figures/test_harmonic_map.cpp

@@ -17,7 +17,7 @@
 #include "report/kinds/spacecraft.hpp"
 #include "report/kinds/spectral_landscape.hpp"
 #include "report/kinds/validation.hpp"
-#include "report/kinds/wick.hpp"
+#include "report/kinds/wick/spec.hpp"
 #include "report/kinds/wick_pairs.hpp"
 
 namespace quartic::report {

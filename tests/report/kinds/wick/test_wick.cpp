@@ -3,7 +3,7 @@
 #include <cmath>
 #include <string>
 
-#include "figure_checks.hpp"
+#include "figures/figure_checks.hpp"
 #include "plot/style.hpp"
 
 using namespace quartic;
@@ -45,6 +45,46 @@ void check_values(const plot::Line& l, double (*f)(double), double amplitude) {
 }
 
 }  // namespace
+
+TEST_CASE("wick: compute gives √ε cos, sin, cosh, sinh(Ω0 τ) and RK4 on the two branches",
+          "[report][wick]") {
+    const auto e = report::test::paper_experiment("figS1-wick");
+    const auto& spec = std::get<WickSpec>(e.spec);
+    const WickResult r = compute(e, spec);
+    CHECK(r.Omega0 == Approx(root2).epsilon(1e-15));
+    CHECK(r.amplitude == std::sqrt(spec.energy));
+    REQUIRE(r.t.size() == std::size_t(spec.samples));
+    for (std::size_t i = 0; i < r.t.size(); ++i) {
+        const double u = root2 * r.t[i], a = r.amplitude;
+        CHECK(r.cos_q[i] == Approx(a * std::cos(u)).epsilon(1e-14).margin(1e-15));
+        CHECK(r.sin_q[i] == Approx(a * std::sin(u)).epsilon(1e-14).margin(1e-15));
+        CHECK(r.cosh_q[i] == Approx(a * std::cosh(u)).epsilon(1e-14).margin(1e-15));
+        CHECK(r.sinh_q[i] == Approx(a * std::sinh(u)).epsilon(1e-14).margin(1e-15));
+        CHECK(r.separatrix_q[i] == Approx(a * std::exp(u) / 2).epsilon(1e-14).margin(1e-15));
+    }
+    REQUIRE(r.branches.size() == 2);
+    CHECK(r.branches[0].energy == -spec.energy);
+    CHECK(r.branches[1].energy == spec.energy);
+    double (*branch[2])(double) = {[](double x) { return std::cosh(x); },
+                                   [](double x) { return std::sinh(x); }};
+    for (int k = 0; k < 2; ++k) {
+        const ImaginaryTimeBranch& b = r.branches[std::size_t(k)];
+        INFO(b.name);
+        REQUIRE(b.dots_t.size() > 5);
+        for (std::size_t i = 0; i < b.dots_t.size(); ++i) {
+            CHECK(b.dots_q[i] ==
+                  Approx(branch[k](root2 * b.dots_t[i])).epsilon(1e-11).margin(1e-12));
+            CHECK(b.dots_q[i] >= spec.y_range.lo);  // only the dots inside the box
+            CHECK(b.dots_q[i] <= spec.y_range.hi);
+        }
+        CHECK(b.max_relative_error < 1e-11);
+        CHECK(b.rk4_samples > 0);
+    }
+    const std::vector<Metric> metrics = figure_metrics(e, spec, r);
+    REQUIRE(metrics.size() == 2);
+    CHECK(metrics[0].value == r.branches[0].max_relative_error);
+    CHECK(metrics[1].energy_drift == r.branches[1].energy_drift);
+}
 
 TEST_CASE("wick: real-time cos/sin of (0,+1) beside their imaginary-time cosh/sinh",
           "[report][wick]") {

@@ -1,4 +1,4 @@
-#include "report/kinds/wick.hpp"
+#include "report/kinds/wick/spec.hpp"
 
 namespace quartic::report {
 

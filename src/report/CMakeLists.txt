@@ -37,7 +37,6 @@ add_library(quartic_report STATIC
   kinds/quartic_case.cpp
   kinds/registry.cpp
   kinds/validation.cpp
-  kinds/separatrix.cpp
   kinds/wick_pairs.cpp
   kinds/spacecraft.cpp
   kinds/harmonic_map.cpp
@@ -53,7 +52,6 @@ add_library(quartic_report STATIC
   figures/rk4_check.cpp
   figures/data_json.cpp
   figures/validation.cpp
-  figures/separatrix.cpp
   figures/wick_pairs.cpp
   figures/spacecraft.cpp
   figures/spacecraft_column.cpp

@@ -14,7 +14,6 @@ add_executable(report_tests
   test_parallel.cpp
   kinds/test_registry.cpp
   figures/test_validation.cpp
-  figures/test_separatrix.cpp
   figures/test_wick_pairs.cpp
   figures/test_spacecraft.cpp
   figures/test_harmonic_map.cpp

@@ -13,7 +13,7 @@
 #include "report/kinds/flip_timing.hpp"
 #include "report/kinds/harmonic_map.hpp"
 #include "report/kinds/polhodes.hpp"
-#include "report/kinds/separatrix.hpp"
+#include "report/kinds/separatrix/spec.hpp"
 #include "report/kinds/spacecraft.hpp"
 #include "report/kinds/spectral_landscape.hpp"
 #include "report/kinds/validation.hpp"

@@ -1,6 +1,6 @@
 // kind: separatrix, read and checked: only (+1,-1) and (-1,+1) have one
 // (templates/SCHEMA.md).
-#include "report/kinds/separatrix.hpp"
+#include "report/kinds/separatrix/spec.hpp"
 
 #include <fmt/format.h>
 

@@ -36,7 +36,6 @@ add_library(quartic_report STATIC
   kinds/key_table.cpp
   kinds/quartic_case.cpp
   kinds/registry.cpp
-  kinds/validation.cpp
   kinds/wick_pairs.cpp
   kinds/spacecraft.cpp
   kinds/harmonic_map.cpp
@@ -51,7 +50,6 @@ add_library(quartic_report STATIC
   figures/frame.cpp
   figures/rk4_check.cpp
   figures/data_json.cpp
-  figures/validation.cpp
   figures/wick_pairs.cpp
   figures/spacecraft.cpp
   figures/spacecraft_column.cpp

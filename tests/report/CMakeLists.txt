@@ -13,7 +13,6 @@ add_executable(report_tests
   test_html.cpp
   test_parallel.cpp
   kinds/test_registry.cpp
-  figures/test_validation.cpp
   figures/test_wick_pairs.cpp
   figures/test_spacecraft.cpp
   figures/test_harmonic_map.cpp

@@ -16,7 +16,7 @@
 #include "report/kinds/separatrix/spec.hpp"
 #include "report/kinds/spacecraft.hpp"
 #include "report/kinds/spectral_landscape.hpp"
-#include "report/kinds/validation.hpp"
+#include "report/kinds/validation/spec.hpp"
 #include "report/kinds/wick/spec.hpp"
 #include "report/kinds/wick_pairs.hpp"
 

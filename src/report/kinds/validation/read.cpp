@@ -1,6 +1,6 @@
 // kind: validation, read and checked against the physics: every case must be a bound
 // periodic motion (templates/SCHEMA.md).
-#include "report/kinds/validation.hpp"
+#include "report/kinds/validation/spec.hpp"
 
 #include <cmath>
 

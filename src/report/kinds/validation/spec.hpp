@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "core/spectral.hpp"
 #include "core/taxonomy.hpp"
 #include "report/diagnostics.hpp"
 #include "report/kinds/kind.hpp"
@@ -43,6 +44,32 @@ struct ValidationSpec {
 
 void read_spec(MapReader& top, ValidationSpec& spec);
 Work work(const ValidationSpec& spec);
-BuiltFigure build_figure(const Experiment& e, const ValidationSpec& spec, const plot::Style& style);
+
+// One case: its spectral series over `periods` periods against RK4.
+struct ValidationOutcome {
+    std::string name;  // plain text, e.g. "(+1, −1): ε = −0.25"
+    State start;
+    double time_shift = 0;
+    int sign = 1;  // x(t) = sign · canonical(t + time_shift)
+    core::SpectralParams params;
+    std::vector<core::Harmonic> terms;  // the series' harmonics (none for a closed form)
+    double dt = 0;
+    std::vector<double> x, q;          // the series at x = t/T
+    std::vector<double> rk4_x, rk4_q;  // the RK4 dots at their t/T
+    double dc = 0;                     // the drawn DC term sign · Ω0/ζ (0: none)
+    std::size_t rk4_samples = 0;
+    double max_error = 0, energy_drift = 0;
+};
+
+struct ValidationResult {
+    std::vector<ValidationOutcome> cases;
+};
+
+ValidationResult compute(const Experiment& e, const ValidationSpec& spec);
+Json figure_data(const Experiment& e, const ValidationSpec& spec, const ValidationResult& r);
+std::vector<Metric> figure_metrics(const Experiment& e, const ValidationSpec& spec,
+                                   const ValidationResult& r);
+plot::Figure draw(const Experiment& e, const ValidationSpec& spec, const ValidationResult& r,
+                  const plot::Style& style);
 
 }  // namespace quartic::report

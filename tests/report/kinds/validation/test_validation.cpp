@@ -7,7 +7,7 @@
 #include <numbers>
 #include <string>
 
-#include "figure_checks.hpp"
+#include "figures/figure_checks.hpp"
 #include "plot/markup.hpp"
 #include "plot/style.hpp"
 
@@ -81,20 +81,20 @@ struct Jacobi {
     }
 };
 
-// max |line - x| over the line's points, its x axis in units of the period T.
-double max_error(const plot::Line& line, const Jacobi& x) {
+// max |q - x| over a case's series, its x axis in units of the period T.
+double max_error(const ValidationOutcome& o, const Jacobi& x) {
     double worst = 0;
-    for (std::size_t j = 0; j < line.x.size(); ++j)
-        worst = std::max(worst, std::abs(line.y[j] - x(line.x[j] * x.T)));
+    for (std::size_t j = 0; j < o.x.size(); ++j)
+        worst = std::max(worst, std::abs(o.q[j] - x(o.x[j] * x.T)));
     return worst;
 }
 
 // The mean of a line sampled at x = 0, 1/(n-1), ..., 1 (one period, both ends): the
 // trapezoid rule, exact to round-off for a periodic function this smooth.
-double period_mean(const plot::Line& l) {
+double period_mean(const std::vector<double>& y) {
     double s = 0;
-    for (std::size_t i = 0; i + 1 < l.y.size(); ++i) s += l.y[i];
-    return s / double(l.y.size() - 1);
+    for (std::size_t i = 0; i + 1 < y.size(); ++i) s += y[i];
+    return s / double(y.size() - 1);
 }
 
 bool has_dc_line(const plot::Axes& ax) {
@@ -106,78 +106,99 @@ bool has_dc_line(const plot::Axes& ax) {
 }  // namespace
 
 TEST_CASE("validation: the paper's 12 cases pass at 1e-9 against RK4", "[report][validation]") {
-    const auto [e, b] = build(report::test::paper_experiment("validation-oscillatory"));
+    const auto e = report::test::paper_experiment("validation-oscillatory");
     const auto& spec = std::get<ValidationSpec>(e.spec);
     REQUIRE(spec.cases.size() == 12);
     CHECK(e.figure.tolerance == 1e-9);
-    CHECK(b.figure.rows == 4);
-    CHECK(b.figure.cols == 3);
-    REQUIRE(b.metrics.size() == 12);
-    for (const Metric& m : b.metrics) {
+    const ValidationResult r = compute(e, spec);
+    const std::vector<Metric> metrics = figure_metrics(e, spec, r);
+    REQUIRE(metrics.size() == 12);
+    for (const Metric& m : metrics) {
         INFO(m.name << ": " << m.value << ", drift " << m.energy_drift);
         CHECK(m.passed());
         CHECK(m.value > 0);  // a real comparison: RK4 never agrees to the last bit
         CHECK(m.tolerance == 1e-9);
         CHECK(m.energy_drift < 1e-11);
     }
-    CHECK(b.metrics[3].name ==
+    CHECK(metrics[3].name ==
           "(+1, " + minus + "1): ε = " + minus + "0.25: spectral " + minus + " RK4");
-    const auto& cases = std::get<Json::Array>(b.data.find("cases")->variant());
+    REQUIRE(r.cases.size() == 12);
+    for (const ValidationOutcome& o : r.cases) {
+        CHECK(o.max_error < 1e-9);
+        CHECK(o.terms.size() >= 1);
+        CHECK(o.dt > 0);
+    }
+    const Json data = figure_data(e, spec, r);
+    const auto& cases = std::get<Json::Array>(data.find("cases")->variant());
     REQUIRE(cases.size() == 12);
-    for (const Json& c : cases) {
-        CHECK(std::get<double>(c.find("max_error")->variant()) < 1e-9);
-        CHECK(c.find("params")->find("harmonics") != nullptr);
-        CHECK(std::get<std::int64_t>(c.find("harmonics_used")->variant()) >= 1);
-        CHECK(std::get<double>(c.find("dt")->variant()) > 0);
+    for (const Json& c : cases) CHECK(c.find("params")->find("harmonics") != nullptr);
+}
+
+TEST_CASE("validation: each series is the Jacobi solution over one period T",
+          "[report][validation]") {
+    const auto e = report::test::paper_experiment("validation-oscillatory");
+    const auto& spec = std::get<ValidationSpec>(e.spec);
+    const ValidationResult r = compute(e, spec);
+    for (std::size_t i = 0; i < r.cases.size(); ++i) {
+        const ValidationCase& c = spec.cases[i];
+        const ValidationOutcome& o = r.cases[i];
+        INFO(o.name);
+        const Jacobi x(c.quartic.c4, c.quartic.c2, c.energy);
+        REQUIRE(o.x.size() == std::size_t(spec.samples));
+        CHECK(o.x.front() == 0);
+        CHECK(o.x.back() == 1);  // the axis is t/T
+        CHECK(max_error(o, x) < 1e-12);
+        // The RK4 dots are on it too, at the markers' times.
+        CHECK(o.rk4_x.size() == std::size_t(spec.markers));
+        for (std::size_t j = 0; j < o.rk4_x.size(); ++j)
+            CHECK(o.rk4_q[j] == Approx(x(o.rk4_x[j] * x.T)).margin(1e-9));
     }
 }
 
-TEST_CASE("validation: each line is the Jacobi solution over one period T",
+TEST_CASE("validation: each panel draws its series, its area and its RK4 dots",
           "[report][validation]") {
     const auto [e, b] = build(report::test::paper_experiment("validation-oscillatory"));
     const auto& spec = std::get<ValidationSpec>(e.spec);
-    for_each_case(b, spec, [&](const plot::Axes& ax, const ValidationCase& c, std::size_t) {
-        const Jacobi x(c.quartic.c4, c.quartic.c2, c.energy);
+    CHECK(b.figure.rows == 4);
+    CHECK(b.figure.cols == 3);
+    const ValidationResult r = compute(e, spec);
+    for_each_case(b, spec, [&](const plot::Axes& ax, const ValidationCase&, std::size_t i) {
         const plot::Line* line = line_labelled(ax, "Spectral series");
         REQUIRE(line != nullptr);
-        REQUIRE(line->x.size() == std::size_t(spec.samples));
-        CHECK(line->x.front() == 0);
-        CHECK(line->x.back() == 1);  // the axis is t/T
-        CHECK(max_error(*line, x) < 1e-12);
-        // The RK4 dots are on it too, at the markers' times.
+        CHECK(line->x == r.cases[i].x);
+        CHECK(line->y == r.cases[i].q);
         const auto dots = artists_of<plot::Markers>(ax);
         REQUIRE(dots.size() == 1);
-        CHECK(dots.front()->x.size() == std::size_t(spec.markers));
-        for (std::size_t j = 0; j < dots.front()->x.size(); ++j)
-            CHECK(dots.front()->y[j] == Approx(x(dots.front()->x[j] * x.T)).margin(1e-9));
-    });
-}
-
-TEST_CASE("validation: the DC offset appears exactly on the k > 1 branch", "[report][validation]") {
-    const auto [e, b] = build(report::test::paper_experiment("validation-oscillatory"));
-    const auto& spec = std::get<ValidationSpec>(e.spec);
-    int with_dc = 0;
-    for_each_case(b, spec, [&](const plot::Axes& ax, const ValidationCase& c, std::size_t) {
-        const Jacobi x(c.quartic.c4, c.quartic.c2, c.energy);
-        const plot::Line* line = line_labelled(ax, "Spectral series");
-        REQUIRE(line != nullptr);
-        const bool trapped = x.kind == Jacobi::dn;  // (+1,-1) at ε < 0
-        CHECK(trapped == (c.kind.regime == core::Regime::even_dc));
-        CHECK(period_mean(*line) == Approx(x.dc).margin(1e-13));
-        CHECK(has_dc_line(ax) == trapped);
-        with_dc += trapped;
+        CHECK(dots.front()->y == r.cases[i].rk4_q);
         // The shaded area runs from the curve to zero, so a DC offset shows as area above.
         const auto areas = artists_of<plot::Area>(ax);
         REQUIRE(areas.size() == 1);
         CHECK(areas.front()->baseline == 0);
         CHECK(areas.front()->y == line->y);
+        CHECK(has_dc_line(ax) == (r.cases[i].dc != 0));
     });
+}
+
+TEST_CASE("validation: the DC offset appears exactly on the k > 1 branch", "[report][validation]") {
+    const auto e = report::test::paper_experiment("validation-oscillatory");
+    const auto& spec = std::get<ValidationSpec>(e.spec);
+    const ValidationResult r = compute(e, spec);
+    int with_dc = 0;
+    for (std::size_t i = 0; i < r.cases.size(); ++i) {
+        const ValidationCase& c = spec.cases[i];
+        INFO(r.cases[i].name);
+        const Jacobi x(c.quartic.c4, c.quartic.c2, c.energy);
+        const bool trapped = x.kind == Jacobi::dn;  // (+1,-1) at ε < 0
+        CHECK(trapped == (c.kind.regime == core::Regime::even_dc));
+        CHECK(period_mean(r.cases[i].q) == Approx(x.dc).margin(1e-13));
+        CHECK(r.cases[i].dc == Approx(x.dc).margin(1e-13));
+        CHECK((r.cases[i].dc != 0) == trapped);
+        with_dc += trapped;
+    }
     CHECK(with_dc == 2);  // ε = -0.25 and -0.001
     // Values: π sqrt(A1)/(2K) at ε = -0.25 and -0.001 (mpmath, 30 digits).
-    CHECK(period_mean(*line_labelled(b.figure.panels[3], "Spectral series")) ==
-          Approx(0.881899883481242294924).epsilon(1e-13));
-    CHECK(period_mean(*line_labelled(b.figure.panels[4], "Spectral series")) ==
-          Approx(0.428182880711855409925).epsilon(1e-13));
+    CHECK(period_mean(r.cases[3].q) == Approx(0.881899883481242294924).epsilon(1e-13));
+    CHECK(period_mean(r.cases[4].q) == Approx(0.428182880711855409925).epsilon(1e-13));
 }
 
 TEST_CASE("validation: physical cases, states, several periods and a ragged grid",
@@ -220,17 +241,16 @@ cases:
         CHECK(m.passed());
     }
     const auto& spec = std::get<ValidationSpec>(e.spec);
+    const ValidationResult r = compute(e, spec);
     // Canonical starts: the Jacobi forms above. Not case 5: at ε = -2.5e-8 Boost's Jacobi
     // functions, which form k' from k, lose 1e-8 of k'² and so of the period (the core's
     // series there is tested against mpmath in tests/core).
     for (std::size_t i : {0u, 1u, 3u, 4u, 6u}) {
         const ValidationCase& c = spec.cases[i];
         const Jacobi x(c.quartic.c4, c.quartic.c2, c.energy);
-        const plot::Line* line = line_labelled(b.figure.panels[i], "Spectral series");
-        REQUIRE(line != nullptr);
-        CHECK(line->x.back() == 2);
+        CHECK(r.cases[i].x.back() == 2);
         INFO(b.figure.panels[i].title);
-        CHECK(max_error(*line, x) < 1e-12);
+        CHECK(max_error(r.cases[i], x) < 1e-12);
         CHECK(has_dc_line(b.figure.panels[i]) == (i == 0));
     }
     CHECK(has_dc_line(b.figure.panels[5]));
@@ -238,12 +258,12 @@ cases:
     // its mean is minus the DC term of its energy.
     const ValidationCase& s = spec.cases[2];
     const Jacobi well(s.quartic.c4, s.quartic.c2, s.energy);
-    const plot::Line* line = line_labelled(b.figure.panels[2], "Spectral series");
-    CHECK(line->y.front() == Approx(-1.2).margin(1e-13));
+    const std::vector<double>& q = r.cases[2].q;
+    CHECK(q.front() == Approx(-1.2).margin(1e-13));
     CHECK(s.energy == Approx(0.3 * 0.3 / 2 + 0.5 * std::pow(1.2, 4) - 1.2 * 1.2).margin(1e-15));
     double mean = 0;  // two periods
-    for (std::size_t j = 0; j + 1 < line->y.size(); ++j) mean += line->y[j];
-    mean /= double(line->y.size() - 1);
+    for (std::size_t j = 0; j + 1 < q.size(); ++j) mean += q[j];
+    mean /= double(q.size() - 1);
     CHECK(mean == Approx(-well.dc).margin(1e-13));
     CHECK(has_dc_line(b.figure.panels[2]));
 }

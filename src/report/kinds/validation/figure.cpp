@@ -10,8 +10,14 @@
 #include "core/motion.hpp"
 #include "core/rk4.hpp"
 #include "plot/markup.hpp"
-#include "report/figures/builders.hpp"
-#include "report/figures/common.hpp"
+#include "report/experiment.hpp"
+#include "report/figures/data_json.hpp"
+#include "report/figures/frame.hpp"
+#include "report/figures/rk4_check.hpp"
+#include "report/figures/samples.hpp"
+#include "report/figures/text.hpp"
+#include "report/json.hpp"
+#include "report/kinds/validation/spec.hpp"
 
 namespace quartic::report {
 namespace {
@@ -81,92 +87,116 @@ void mark_dc(plot::Axes& ax, const std::vector<double>& x, const std::vector<dou
     t.valign = dc > 0 ? plot::VAlign::bottom : plot::VAlign::top;
 }
 
-struct CaseOutcome {
-    Metric metric;
-    Json json;
-};
-
-CaseOutcome draw_case(plot::Axes& ax, const ValidationCase& c, const ValidationSpec& spec,
-                      double tolerance, const plot::Style& style) {
+ValidationOutcome compute_case(const ValidationCase& c, const ValidationSpec& spec) {
     const core::Motion m = motion_of(c);
     const core::SpectralParams& p = m.params();
-    const State s = start_of(c, p);
+    ValidationOutcome o;
+    o.name = case_text(c, false, 0);
+    o.start = start_of(c, p);
+    o.time_shift = m.time_shift();
+    o.sign = m.sign();
+    o.params = p;
+    if (m.series()) o.terms = m.series()->terms();
+    o.dt = spec.dt.value_or(c.default_dt);
     const double T = p.T, span = spec.periods * T;
-    const double dt = spec.dt.value_or(c.default_dt);
     const auto line_t = core::linear_grid(0, span, spec.samples);
     const auto marker_t = core::linear_grid(0, span, spec.markers);
     const auto position = [&m](double t) { return m.position(t); };
     const detail::Comparison cmp = detail::compare_with_rk4(
-        c.quartic, s.x0, s.v0, detail::merged(line_t, marker_t), dt, position);
-
+        c.quartic, o.start.x0, o.start.v0, detail::merged(line_t, marker_t), o.dt, position);
     const auto per_period = [T](std::vector<double> t) {
         for (double& v : t) v /= T;
         return t;
     };
-    const auto x_line = per_period(line_t);
-    const auto q_line = detail::sampled(line_t, position);
+    o.x = per_period(line_t);
+    o.q = detail::sampled(line_t, position);
+    const detail::Samples rk4 = detail::rk4_at(cmp, marker_t);
+    o.rk4_x = per_period(rk4.t);
+    o.rk4_q = rk4.x;
+    if (p.dc != 0) o.dc = m.sign() * p.dc;
+    o.rk4_samples = cmp.t.size();
+    o.max_error = cmp.max_error;
+    o.energy_drift = cmp.rk4.energy_drift;
+    return o;
+}
+
+void draw_case(plot::Axes& ax, const ValidationCase& c, const ValidationOutcome& o,
+               const ValidationSpec& spec, const plot::Style& style) {
     ax.title =
         c.label.empty() ? case_text(c, true, style.font.title) : plot::escape_markup(c.label);
-    ax.area(x_line, q_line, 0).color = style.cycle[2];
-    ax.line(x_line, q_line, "Spectral series").color = style.cycle[0];
-    const detail::Samples rk4 = detail::rk4_at(cmp, marker_t);
-    auto& dots = ax.markers(per_period(rk4.t), rk4.x, "RK4");
+    ax.area(o.x, o.q, 0).color = style.cycle[2];
+    ax.line(o.x, o.q, "Spectral series").color = style.cycle[0];
+    auto& dots = ax.markers(o.rk4_x, o.rk4_q, "RK4");
     dots.color = style.cycle[3];
     dots.size = 0.8 * style.lines.marker_size;
-    if (p.dc != 0) mark_dc(ax, x_line, q_line, m.sign() * p.dc, spec.periods, style);
+    if (o.dc != 0) mark_dc(ax, o.x, o.q, o.dc, spec.periods, style);
     ax.hline(0);
     ax.x.min = 0;
     ax.x.max = spec.periods;
     ax.x.margin = 0;
     period_ticks(ax.x, spec.periods);
+}
 
-    const auto& terms = m.series() ? m.series()->terms() : std::vector<core::Harmonic>{};
-    CaseOutcome out;
-    out.metric = {case_text(c, false, 0) + ": spectral − RK4", cmp.max_error, tolerance,
-                  cmp.rk4.energy_drift};
-    out.json = Json::object({{"label", c.label},
-                             {"case", case_text(c, false, 0)},
-                             {"start", detail::state_json(s.x0, s.v0)},
-                             {"time_shift", m.time_shift()},
-                             {"sign", m.sign()},
-                             {"params", spectral_params_json(p, terms)},
-                             {"harmonics_used", terms.size()},
-                             {"dt", dt},
-                             {"rk4_samples", cmp.t.size()},
-                             {"max_error", cmp.max_error},
-                             {"energy_drift", cmp.rk4.energy_drift},
-                             {"passed", out.metric.passed()}});
-    return out;
+Json case_json(const ValidationCase& c, const ValidationOutcome& o, double tolerance) {
+    return Json::object({{"label", c.label},
+                         {"case", o.name},
+                         {"start", detail::state_json(o.start.x0, o.start.v0)},
+                         {"time_shift", o.time_shift},
+                         {"sign", o.sign},
+                         {"params", spectral_params_json(o.params, o.terms)},
+                         {"harmonics_used", o.terms.size()},
+                         {"dt", o.dt},
+                         {"rk4_samples", o.rk4_samples},
+                         {"max_error", o.max_error},
+                         {"energy_drift", o.energy_drift},
+                         {"passed", o.max_error <= tolerance}});
 }
 
 }  // namespace
 
-BuiltFigure build_figure(const Experiment& e, const ValidationSpec& spec,
-                         const plot::Style& style) {
+ValidationResult compute(const Experiment&, const ValidationSpec& spec) {
+    ValidationResult r;
+    for (const ValidationCase& c : spec.cases) r.cases.push_back(compute_case(c, spec));
+    return r;
+}
+
+Json figure_data(const Experiment& e, const ValidationSpec& spec, const ValidationResult& r) {
+    Json cases = Json::array();
+    for (std::size_t i = 0; i < r.cases.size(); ++i)
+        cases.push_back(case_json(spec.cases[i], r.cases[i], e.figure.tolerance));
+    return detail::cases_data({{"periods", spec.periods}}, spec.samples, spec.markers,
+                              e.figure.tolerance, std::move(cases));
+}
+
+std::vector<Metric> figure_metrics(const Experiment& e, const ValidationSpec&,
+                                   const ValidationResult& r) {
+    std::vector<Metric> metrics;
+    for (const ValidationOutcome& o : r.cases)
+        metrics.push_back(
+            {o.name + ": spectral − RK4", o.max_error, e.figure.tolerance, o.energy_drift});
+    return metrics;
+}
+
+plot::Figure draw(const Experiment& e, const ValidationSpec& spec, const ValidationResult& r,
+                  const plot::Style& style) {
     const int n = int(spec.cases.size());
     const detail::Grid g = detail::grid_for(n, spec.columns);
-    BuiltFigure out;
-    out.figure = detail::make_figure(e, style, g.rows, g.cols, n);
-    out.figure.share_x = true;
+    plot::Figure fig = detail::make_figure(e, style, g.rows, g.cols, n);
+    fig.share_x = true;
     // Backbone time is τ (eq:unit_scaling); one label for the shared axis.
     const bool backbone = std::all_of(spec.cases.begin(), spec.cases.end(),
                                       [](const ValidationCase& c) { return c.backbone; });
-    Json cases = Json::array();
-    for (int i = 0; i < n; ++i) {
-        plot::Axes& ax = out.figure.panels[std::size_t(i)];
+    for (std::size_t i = 0; i < spec.cases.size(); ++i) {
+        plot::Axes& ax = fig.panels[i];
         ax.x.label = symbol(backbone ? "τ" : "t", true);
-        CaseOutcome r = draw_case(ax, spec.cases[std::size_t(i)], spec, e.figure.tolerance, style);
+        draw_case(ax, spec.cases[i], r.cases[i], spec, style);
         ax.legend.show = false;
-        out.metrics.push_back(std::move(r.metric));
-        cases.push_back(std::move(r.json));
     }
     // One legend for all panels, beside the first row (no panel has room inside).
-    plot::Axes& last_in_row = out.figure.panel(0, g.cols - 1);
+    plot::Axes& last_in_row = fig.panel(0, g.cols - 1);
     last_in_row.legend.show = true;
     last_in_row.legend.position = plot::LegendPos::outside_right;
-    out.data = detail::cases_data({{"periods", spec.periods}}, spec.samples, spec.markers,
-                                  e.figure.tolerance, std::move(cases));
-    return out;
+    return fig;
 }
 
 }  // namespace quartic::report

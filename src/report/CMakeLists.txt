@@ -39,7 +39,6 @@ add_library(quartic_report STATIC
   kinds/wick_pairs.cpp
   kinds/spacecraft.cpp
   kinds/harmonic_map.cpp
-  kinds/flip_timing.cpp
   kinds/attitude.cpp
   kinds/polhodes.cpp
   kinds/spectral_landscape.cpp
@@ -54,7 +53,6 @@ add_library(quartic_report STATIC
   figures/spacecraft.cpp
   figures/spacecraft_column.cpp
   figures/harmonic_map.cpp
-  figures/flip_timing.cpp
   figures/attitude.cpp
   figures/attitude_view.cpp
   figures/attitude_animation.cpp

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <vector>
 
-#include "figure_checks.hpp"
-#include "spacecraft_checks.hpp"
+#include "figures/figure_checks.hpp"
+#include "figures/spacecraft_checks.hpp"
 
 using namespace quartic;
 using namespace quartic::report;
@@ -40,34 +40,37 @@ bool decreasing(const std::vector<double>& v) {
 }  // namespace
 
 TEST_CASE("flip timing: T/2 and the plateau against δ, spectral and RK4", "[report][flip_timing]") {
-    const auto [e, b] = report::test::build(report::test::paper_experiment("flip-timing"));
+    const auto e = report::test::paper_experiment("flip-timing");
     const auto& spec = std::get<FlipTimingSpec>(e.spec);
-    const auto& points = items(member(b.data, "points"));
-    REQUIRE(points.size() == std::size_t(spec.samples));
+    const FlipTimingResult r = compute(e, spec);
+    REQUIRE(r.points.size() == std::size_t(spec.samples));
     std::vector<double> delta, flip, fraction, flip_rk4, fraction_rk4;
-    for (std::size_t i = 0; i < points.size(); ++i) {
-        const Json& p = points[i];
-        const double d = number(p, "distance");
+    for (std::size_t i = 0; i < r.points.size(); ++i) {
+        const core::FlipTimingPoint& p = r.points[i];
+        const double d = p.distance;
         const double expected_d =
             std::pow(10.0, std::log10(spec.distance_range.lo) +
                                double(i) / double(spec.samples - 1) *
                                    std::log10(spec.distance_range.hi / spec.distance_range.lo));
         CHECK(d == Approx(expected_d).epsilon(1e-12));
         INFO("δ = " << d);
-        CHECK(number(p, "flip_interval") == Approx(half_period(d, spec.C1)).epsilon(1e-13));
-        CHECK(number(p, "T") == Approx(2 * half_period(d, spec.C1)).epsilon(1e-13));
-        CHECK(number(p, "plateau_fraction") == Approx(plateau(d, spec.level)).margin(1e-10));
-        const Json& rk4 = member(p, "rk4");
-        CHECK(number(rk4, "flip_interval") == Approx(number(p, "flip_interval")).epsilon(1e-9));
-        CHECK(number(rk4, "plateau_fraction") ==
-              Approx(number(p, "plateau_fraction")).margin(1e-9));
-        CHECK(number(rk4, "zero_crossings") >= 3);
+        CHECK(p.spectral.flip_interval == Approx(half_period(d, spec.C1)).epsilon(1e-13));
+        CHECK(p.T == Approx(2 * half_period(d, spec.C1)).epsilon(1e-13));
+        CHECK(p.spectral.plateau_fraction == Approx(plateau(d, spec.level)).margin(1e-10));
+        CHECK(p.rk4.flip_interval == Approx(p.spectral.flip_interval).epsilon(1e-9));
+        CHECK(p.rk4.plateau_fraction == Approx(p.spectral.plateau_fraction).margin(1e-9));
+        CHECK(p.rk4.zero_crossings >= 3);
         delta.push_back(d);
-        flip.push_back(number(p, "flip_interval"));
-        fraction.push_back(number(p, "plateau_fraction"));
-        flip_rk4.push_back(number(rk4, "flip_interval"));
-        fraction_rk4.push_back(number(rk4, "plateau_fraction"));
+        flip.push_back(p.spectral.flip_interval);
+        fraction.push_back(p.spectral.plateau_fraction);
+        flip_rk4.push_back(p.rk4.flip_interval);
+        fraction_rk4.push_back(p.rk4.plateau_fraction);
     }
+    // The asymptote beside the dense spectral line: 2 ln(4/√δ)/√C1.
+    REQUIRE(r.asymptote.size() == r.line.distance.size());
+    for (std::size_t i = 0; i < r.asymptote.size(); ++i)
+        CHECK(r.asymptote[i] ==
+              Approx(2 * std::log(4 / std::sqrt(r.line.distance[i])) / std::sqrt(spec.C1)));
     // Towards the separatrix (δ -> 0) the flip waits longer and the plateau takes more of
     // the period: both fall as δ grows, for RK4 as for the series.
     CHECK(decreasing(flip));
@@ -76,8 +79,11 @@ TEST_CASE("flip timing: T/2 and the plateau against δ, spectral and RK4", "[rep
     CHECK(decreasing(fraction_rk4));
     CHECK(fraction.front() > 0.85);
     CHECK(fraction.back() < 0.35);
-    REQUIRE(b.metrics.size() == 2);
-    for (const Metric& m : b.metrics) {
+    const std::vector<Metric> metrics = figure_metrics(e, spec, r);
+    REQUIRE(metrics.size() == 2);
+    CHECK(metrics[0].value == r.max_relative_flip_error);
+    CHECK(metrics[1].value == r.max_plateau_error);
+    for (const Metric& m : metrics) {
         INFO(m.name << ": " << m.value);
         CHECK(m.passed());
         CHECK(m.value > 0);

@@ -13,8 +13,12 @@
 #include "core/flip_timing.hpp"
 #include "core/harmonic_map.hpp"
 #include "plot/markup.hpp"
-#include "report/figures/builders.hpp"
-#include "report/figures/common.hpp"
+#include "report/experiment.hpp"
+#include "report/figures/frame.hpp"
+#include "report/figures/samples.hpp"
+#include "report/figures/text.hpp"
+#include "report/json.hpp"
+#include "report/kinds/flip_timing/spec.hpp"
 
 namespace quartic::report {
 namespace {
@@ -24,9 +28,7 @@ constexpr int line_density = 8;
 
 const std::string delta = plot::italic("δ");
 
-struct Curves {
-    std::vector<double> distance, flip, plateau;
-};
+using Curves = FlipTimingCurves;
 
 Curves curves_of(const std::vector<core::FlipTimingPoint>& pts, bool rk4) {
     Curves c;
@@ -47,8 +49,8 @@ void frame(plot::Axes& ax, const FlipTimingSpec& spec) {
     ax.legend.position = plot::LegendPos::upper_right;
 }
 
-void draw(plot::Axes& ax, const std::vector<double>& x, const std::vector<double>& line,
-          const Curves* rk4, const std::vector<double>& dots, const plot::Style& style) {
+void draw_curves(plot::Axes& ax, const std::vector<double>& x, const std::vector<double>& line,
+                 const Curves* rk4, const std::vector<double>& dots, const plot::Style& style) {
     ax.line(x, line, "spectral").color = style.cycle[0];
     if (!rk4) return;
     auto& m = ax.markers(rk4->distance, dots, "RK4");
@@ -56,32 +58,23 @@ void draw(plot::Axes& ax, const std::vector<double>& x, const std::vector<double
 }
 
 // 2 ln(4/√δ)/√C1, the flip interval's logarithmic growth towards the separatrix.
-void draw_asymptote(plot::Axes& ax, const std::vector<double>& x, double C1,
+void draw_asymptote(plot::Axes& ax, const std::vector<double>& x, const std::vector<double>& y,
                     const plot::Style& style) {
-    auto& l =
-        ax.line(x,
-                detail::sampled(
-                    x, [C1](double d) { return 2 * std::log(4 / std::sqrt(d)) / std::sqrt(C1); }),
-                "2 ln(4/√" + delta + ")/√" + plot::italic("C") + "₁");
+    auto& l = ax.line(x, y, "2 ln(4/√" + delta + ")/√" + plot::italic("C") + "₁");
     l.color = style.text;
     l.width = 0.8 * style.lines.width;
     l.dash = plot::dash::dashed();
 }
 
-struct Errors {
-    double flip = 0, plateau = 0, drift = 0;
-};
-
-Errors rk4_errors(const std::vector<core::FlipTimingPoint>& pts) {
-    Errors e;
-    for (const core::FlipTimingPoint& p : pts) {
-        e.flip = std::max(e.flip, std::abs(p.rk4.flip_interval - p.spectral.flip_interval) /
-                                      p.spectral.flip_interval);
-        e.plateau =
-            std::max(e.plateau, std::abs(p.rk4.plateau_fraction - p.spectral.plateau_fraction));
-        e.drift = std::max(e.drift, p.rk4.energy_drift);
+void rk4_errors(FlipTimingResult& r) {
+    for (const core::FlipTimingPoint& p : r.points) {
+        r.max_relative_flip_error = std::max(
+            r.max_relative_flip_error,
+            std::abs(p.rk4.flip_interval - p.spectral.flip_interval) / p.spectral.flip_interval);
+        r.max_plateau_error = std::max(
+            r.max_plateau_error, std::abs(p.rk4.plateau_fraction - p.spectral.plateau_fraction));
+        r.energy_drift = std::max(r.energy_drift, p.rk4.energy_drift);
     }
-    return e;
 }
 
 Json points_json(const std::vector<core::FlipTimingPoint>& pts, bool rk4) {
@@ -116,32 +109,63 @@ Json line_json(const Curves& c) {
 
 }  // namespace
 
-BuiltFigure build_figure(const Experiment& e, const FlipTimingSpec& spec,
-                         const plot::Style& style) {
+FlipTimingResult compute(const Experiment&, const FlipTimingSpec& spec) {
     core::FlipTimingOptions options;
     options.C1 = spec.C1;
     options.moments = spec.moments;
     options.level = spec.level;
-    const Interval r = spec.distance_range;
-    const Curves line =
-        curves_of(core::flip_timing_curve(
-                      core::log_grid(r.lo, r.hi, line_density * (spec.samples - 1) + 1), options),
-                  false);
+    const Interval range = spec.distance_range;
+    FlipTimingResult r;
+    r.line = curves_of(
+        core::flip_timing_curve(
+            core::log_grid(range.lo, range.hi, line_density * (spec.samples - 1) + 1), options),
+        false);
+    const double C1 = spec.C1;
+    r.asymptote = detail::sampled(
+        r.line.distance, [C1](double d) { return 2 * std::log(4 / std::sqrt(d)) / std::sqrt(C1); });
     options.steps_per_period = spec.rk4 ? spec.rk4_steps : 0;
-    const auto pts = core::flip_timing_curve(core::log_grid(r.lo, r.hi, spec.samples), options);
-    const Curves rk4 = curves_of(pts, true);
-    const Curves* dots = spec.rk4 ? &rk4 : nullptr;
+    r.points = core::flip_timing_curve(core::log_grid(range.lo, range.hi, spec.samples), options);
+    r.rk4 = curves_of(r.points, true);
+    if (spec.rk4) rk4_errors(r);
+    return r;
+}
 
-    BuiltFigure out;
-    out.figure = detail::make_figure(e, style, 1, 2, 2);
-    plot::Axes& left = out.figure.panel(0, 0);
+Json figure_data(const Experiment&, const FlipTimingSpec& spec, const FlipTimingResult& r) {
+    Json data =
+        Json::object({{"C1", spec.C1},
+                      {"moments", Json::array({spec.moments[0], spec.moments[1], spec.moments[2]})},
+                      {"plateau_level", spec.level},
+                      {"rk4_steps", spec.rk4 ? spec.rk4_steps : 0},
+                      {"points", points_json(r.points, spec.rk4)},
+                      {"spectral_line", line_json(r.line)}});
+    if (spec.rk4) {
+        data.set("max_relative_flip_error", r.max_relative_flip_error);
+        data.set("max_plateau_error", r.max_plateau_error);
+    }
+    return data;
+}
+
+std::vector<Metric> figure_metrics(const Experiment& e, const FlipTimingSpec& spec,
+                                   const FlipTimingResult& r) {
+    if (!spec.rk4) return {};
+    return {{"flip interval T/2: RK4 vs spectral, max relative", r.max_relative_flip_error,
+             e.figure.tolerance, r.energy_drift},
+            {"plateau fraction: RK4 − spectral, max", r.max_plateau_error, e.figure.tolerance,
+             r.energy_drift}};
+}
+
+plot::Figure draw(const Experiment& e, const FlipTimingSpec& spec, const FlipTimingResult& r,
+                  const plot::Style& style) {
+    const Curves* dots = spec.rk4 ? &r.rk4 : nullptr;
+    plot::Figure fig = detail::make_figure(e, style, 1, 2, 2);
+    plot::Axes& left = fig.panel(0, 0);
     frame(left, spec);
     left.title = "Flip interval";
     left.y.label = "flip interval " + plot::italic("T") + "/2";
-    draw_asymptote(left, line.distance, spec.C1, style);
-    draw(left, line.distance, line.flip, dots, rk4.flip, style);
+    draw_asymptote(left, r.line.distance, r.asymptote, style);
+    draw_curves(left, r.line.distance, r.line.flip, dots, r.rk4.flip, style);
 
-    plot::Axes& right = out.figure.panel(0, 1);
+    plot::Axes& right = fig.panel(0, 1);
     frame(right, spec);
     right.title = "Plateau of the intermediate rate";
     right.y.label =
@@ -149,26 +173,8 @@ BuiltFigure build_figure(const Experiment& e, const FlipTimingSpec& spec,
                     detail::number_text(spec.level), plot::italic("ω"));
     right.y.min = 0;
     right.y.max = 1;
-    draw(right, line.distance, line.plateau, dots, rk4.plateau, style);
-
-    Json data =
-        Json::object({{"C1", spec.C1},
-                      {"moments", Json::array({spec.moments[0], spec.moments[1], spec.moments[2]})},
-                      {"plateau_level", spec.level},
-                      {"rk4_steps", spec.rk4 ? spec.rk4_steps : 0},
-                      {"points", points_json(pts, spec.rk4)},
-                      {"spectral_line", line_json(line)}});
-    if (spec.rk4) {
-        const Errors err = rk4_errors(pts);
-        out.metrics.push_back({"flip interval T/2: RK4 vs spectral, max relative", err.flip,
-                               e.figure.tolerance, err.drift});
-        out.metrics.push_back(
-            {"plateau fraction: RK4 − spectral, max", err.plateau, e.figure.tolerance, err.drift});
-        data.set("max_relative_flip_error", err.flip);
-        data.set("max_plateau_error", err.plateau);
-    }
-    out.data = std::move(data);
-    return out;
+    draw_curves(right, r.line.distance, r.line.plateau, dots, r.rk4.plateau, style);
+    return fig;
 }
 
 }  // namespace quartic::report

@@ -1,5 +1,5 @@
 // kind: flip_timing, read and checked (templates/SCHEMA.md).
-#include "report/kinds/flip_timing.hpp"
+#include "report/kinds/flip_timing/spec.hpp"
 
 namespace quartic::report {
 

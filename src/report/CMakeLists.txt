@@ -38,7 +38,6 @@ add_library(quartic_report STATIC
   kinds/registry.cpp
   kinds/wick_pairs.cpp
   kinds/spacecraft.cpp
-  kinds/harmonic_map.cpp
   kinds/attitude.cpp
   kinds/polhodes.cpp
   kinds/spectral_landscape.cpp
@@ -52,7 +51,6 @@ add_library(quartic_report STATIC
   figures/wick_pairs.cpp
   figures/spacecraft.cpp
   figures/spacecraft_column.cpp
-  figures/harmonic_map.cpp
   figures/attitude.cpp
   figures/attitude_view.cpp
   figures/attitude_animation.cpp

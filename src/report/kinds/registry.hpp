@@ -11,7 +11,7 @@
 #include "report/kinds/archetypes/spec.hpp"
 #include "report/kinds/attitude.hpp"
 #include "report/kinds/flip_timing/spec.hpp"
-#include "report/kinds/harmonic_map.hpp"
+#include "report/kinds/harmonic_map/spec.hpp"
 #include "report/kinds/polhodes.hpp"
 #include "report/kinds/separatrix/spec.hpp"
 #include "report/kinds/spacecraft.hpp"

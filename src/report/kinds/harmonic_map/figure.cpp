@@ -17,8 +17,12 @@
 #include "core/grid.hpp"
 #include "core/harmonic_map.hpp"
 #include "plot/markup.hpp"
-#include "report/figures/builders.hpp"
-#include "report/figures/common.hpp"
+#include "report/experiment.hpp"
+#include "report/figures/frame.hpp"
+#include "report/figures/samples.hpp"
+#include "report/figures/text.hpp"
+#include "report/json.hpp"
+#include "report/kinds/harmonic_map/spec.hpp"
 
 namespace quartic::report {
 namespace {
@@ -49,13 +53,7 @@ int weight_level(double relative) { return relative >= 0.1 ? 0 : relative >= 0.0
 constexpr double level_alpha[] = {1.0, 0.6, 0.3};
 constexpr double level_width[] = {1.6, 1.1, 0.8};
 
-// Drawn points of one line (axis, n): nΩ0 at each member where the channel allows n and
-// the weight reaches the threshold, NaN elsewhere; 0 at a separatrix parameter.
-struct LinePoint {
-    double p = 0, f = nan;
-    int level = -1;  // -1: no weight (a separatrix point joins either neighbour)
-    core::Channel channel = core::Channel::odd_cosine;
-};
+using LinePoint = HarmonicLinePoint;
 
 // The members drawn: the grid's, the crossings', and a geometric refinement towards each
 // separatrix, where Ω0 falls to zero like 1/ln|p - p_s| (eq:Dzhanibekov_period).
@@ -319,93 +317,104 @@ Json modes_json(const std::vector<core::StructuralMode>& modes) {
     return out;
 }
 
-struct CrossingsOut {
-    Json json = Json::array();
-    double worst_residual = 0;
-};
-
-CrossingsOut crossings_json(const core::HarmonicMap& map, const core::BodyFamily& f,
-                            const std::vector<core::StructuralMode>& modes) {
-    CrossingsOut out;
-    for (const core::Crossing& c : map.crossings) {
-        const double r = crossing_residual(f, c);
-        out.worst_residual = std::max(out.worst_residual, r);
-        out.json.push_back(Json::object({{"parameter", c.parameter},
-                                         {"axis", c.axis},
-                                         {"n", c.n},
-                                         {"channel", core::to_string(c.channel)},
-                                         {"frequency", c.frequency},
-                                         {"weight", c.weight},
-                                         {"mode", modes[std::size_t(c.mode)].name},
-                                         {"residual", r}}));
+Json crossings_json(const HarmonicMapResult& r, const std::vector<core::StructuralMode>& modes) {
+    Json out = Json::array();
+    for (std::size_t i = 0; i < r.map.crossings.size(); ++i) {
+        const core::Crossing& c = r.map.crossings[i];
+        out.push_back(Json::object({{"parameter", c.parameter},
+                                    {"axis", c.axis},
+                                    {"n", c.n},
+                                    {"channel", core::to_string(c.channel)},
+                                    {"frequency", c.frequency},
+                                    {"weight", c.weight},
+                                    {"mode", modes[std::size_t(c.mode)].name},
+                                    {"residual", r.residuals[i]}}));
     }
     return out;
 }
 
 }  // namespace
 
-BuiltFigure build_figure(const Experiment& e, const HarmonicMapSpec& spec,
-                         const plot::Style& style) {
+HarmonicMapResult compute(const Experiment&, const HarmonicMapSpec& spec) {
     const core::BodyFamily family = spec.family.family();
     const std::vector<double> grid =
         core::linear_grid(spec.family.range.lo, spec.family.range.hi, spec.samples);
-    const core::HarmonicMap map =
-        core::harmonic_map(family, grid, spec.modes, {spec.max_harmonic, spec.threshold});
-    const std::vector<Sample> samples = samples_of(family, grid, map, spec.max_harmonic);
-
-    BuiltFigure out;
-    out.figure = detail::make_figure(e, style, 1, 3, 3);
-    out.figure.share_y = true;
-    std::vector<std::vector<LinePoint>> lines;  // per axis and n
+    HarmonicMapResult r;
+    r.map = core::harmonic_map(family, grid, spec.modes, {spec.max_harmonic, spec.threshold});
+    const std::vector<Sample> samples = samples_of(family, grid, r.map, spec.max_harmonic);
     double top = 0;
     for (int axis = 1; axis <= 3; ++axis)
         for (int n = 1; n <= spec.max_harmonic; ++n) {
-            lines.push_back(line_points(samples, axis, n, spec.threshold));
-            for (const LinePoint& q : lines.back())
+            r.lines.push_back(line_points(samples, axis, n, spec.threshold));
+            for (const LinePoint& q : r.lines.back())
                 if (std::isfinite(q.f)) top = std::max(top, q.f);
         }
-    const Interval f = spec.frequency_range.value_or(Interval{0, 1.05 * top});
-    for (int axis = 1; axis <= 3; ++axis) {
-        plot::Axes& ax = out.figure.panel(0, axis - 1);
-        ax.title = axis_title(map, axis);
-        if (axis == 3) channel_legend(ax, spec.threshold, style);  // first in the legend
-        draw_separatrix(ax, map);
-        draw_modes(ax, spec, axis, style);
-        for (int n = 1; n <= spec.max_harmonic; ++n)
-            draw_line(ax, lines[std::size_t((axis - 1) * spec.max_harmonic + n - 1)], style);
-        draw_crossings(ax, map, axis, axis == 3, style);
-        ax.x.min = spec.family.range.lo;
-        ax.x.max = spec.family.range.hi;
-        ax.x.margin = 0;
-        if (axis == 2) ax.x.label = parameter_text(spec.family);
-        ax.y.min = f.lo;
-        ax.y.max = f.hi;
-        ax.legend.show = axis == 3;
+    r.frequency = spec.frequency_range.value_or(Interval{0, 1.05 * top});
+    for (const core::Crossing& c : r.map.crossings) {
+        r.residuals.push_back(crossing_residual(family, c));
+        r.worst_residual = std::max(r.worst_residual, r.residuals.back());
     }
+    return r;
+}
+
+Json figure_data(const Experiment&, const HarmonicMapSpec& spec, const HarmonicMapResult& r) {
+    const core::BodyFamily family = spec.family.family();
+    Json separatrix = Json::array();
+    for (double s : r.map.separatrix) separatrix.push_back(s);
+    return Json::object({{"sweep", core::to_string(family.sweep())},
+                         {"parameter", family.parameter_name()},
+                         {"range", Json::array({spec.family.range.lo, spec.family.range.hi})},
+                         {"samples", spec.samples},
+                         {"max_harmonic", spec.max_harmonic},
+                         {"threshold", spec.threshold},
+                         {"modes", modes_json(spec.modes)},
+                         {"separatrix", std::move(separatrix)},
+                         {"crossings", crossings_json(r, spec.modes)},
+                         {"members", members_json(r.map, spec.max_harmonic)}});
+}
+
+std::vector<Metric> figure_metrics(const Experiment& e, const HarmonicMapSpec&,
+                                   const HarmonicMapResult& r) {
+    return {{"harmonic map: |nΩ0 − mode| / mode at the crossings", r.worst_residual,
+             e.figure.tolerance, 0}};
+}
+
+namespace {
+
+void draw_axis(plot::Axes& ax, int axis, const HarmonicMapSpec& spec, const HarmonicMapResult& r,
+               const plot::Style& style) {
+    ax.title = axis_title(r.map, axis);
+    if (axis == 3) channel_legend(ax, spec.threshold, style);  // first in the legend
+    draw_separatrix(ax, r.map);
+    draw_modes(ax, spec, axis, style);
+    for (int n = 1; n <= spec.max_harmonic; ++n)
+        draw_line(ax, r.lines[std::size_t((axis - 1) * spec.max_harmonic + n - 1)], style);
+    draw_crossings(ax, r.map, axis, axis == 3, style);
+    ax.x.min = spec.family.range.lo;
+    ax.x.max = spec.family.range.hi;
+    ax.x.margin = 0;
+    if (axis == 2) ax.x.label = parameter_text(spec.family);
+    ax.y.min = r.frequency.lo;
+    ax.y.max = r.frequency.hi;
+    ax.legend.show = axis == 3;
+}
+
+}  // namespace
+
+plot::Figure draw(const Experiment& e, const HarmonicMapSpec& spec, const HarmonicMapResult& r,
+                  const plot::Style& style) {
+    plot::Figure fig = detail::make_figure(e, style, 1, 3, 3);
+    fig.share_y = true;
+    for (int axis = 1; axis <= 3; ++axis) draw_axis(fig.panel(0, axis - 1), axis, spec, r, style);
     // One legend beside the last panel: channels, shades, crossings, the separatrix, modes.
-    plot::Axes& last = out.figure.panel(0, 2);
+    plot::Axes& last = fig.panel(0, 2);
     last.legend.position = plot::LegendPos::outside_right;
-    if (!map.separatrix.empty())
-        legend_sample(last, separatrix_text(map), style.axes.ref_color, plot::dash::dashed(),
+    if (!r.map.separatrix.empty())
+        legend_sample(last, separatrix_text(r.map), style.axes.ref_color, plot::dash::dashed(),
                       style.axes.ref_width);
     modes_legend(last, spec, style);
-    out.figure.panel(0, 0).y.label = "Frequency " + plot::italic("n") + Omega0;
-    CrossingsOut crossings = crossings_json(map, family, spec.modes);
-    out.metrics.push_back({"harmonic map: |nΩ0 − mode| / mode at the crossings",
-                           crossings.worst_residual, e.figure.tolerance, 0});
-    Json separatrix = Json::array();
-    for (double s : map.separatrix) separatrix.push_back(s);
-    out.data = Json::object({{"sweep", core::to_string(family.sweep())},
-                             {"parameter", family.parameter_name()},
-                             {"range", Json::array({spec.family.range.lo, spec.family.range.hi})},
-                             {"samples", spec.samples},
-                             {"max_harmonic", spec.max_harmonic},
-                             {"threshold", spec.threshold},
-                             {"modes", modes_json(spec.modes)},
-                             {"separatrix", std::move(separatrix)},
-                             {"crossings", std::move(crossings.json)},
-                             {"members", members_json(map, spec.max_harmonic)}});
-    return out;
+    fig.panel(0, 0).y.label = "Frequency " + plot::italic("n") + Omega0;
+    return fig;
 }
 
 }  // namespace quartic::report

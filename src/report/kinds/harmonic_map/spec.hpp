@@ -1,6 +1,7 @@
 #pragma once
 // kind: harmonic_map (sec:spacecraft, parity selection): the allowed lines nΩ0 of a body
 // family swept over one design parameter, against structural modes (a Campbell diagram).
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -43,7 +44,30 @@ struct HarmonicMapSpec {
 
 void read_spec(MapReader& top, HarmonicMapSpec& spec);
 Work work(const HarmonicMapSpec& spec);
-BuiltFigure build_figure(const Experiment& e, const HarmonicMapSpec& spec,
-                         const plot::Style& style);
+
+// A drawn point of one line (axis, n): nΩ0 at a member where the channel allows n and the
+// weight reaches the threshold, NaN elsewhere; 0 at a separatrix parameter.
+struct HarmonicLinePoint {
+    double p = 0, f = std::numeric_limits<double>::quiet_NaN();
+    int level = -1;  // weight shade 0, 1, 2 (>= 0.1, 0.01, less of the largest); -1: none
+    core::Channel channel = core::Channel::odd_cosine;
+};
+
+struct HarmonicMapResult {
+    core::HarmonicMap map;  // on the spec's grid: members, crossings, separatrix
+    // Per axis 1..3 and n = 1..max_harmonic (index (axis - 1) max_harmonic + n - 1), on
+    // the drawing grid: the map's members, its crossings, refined towards each separatrix.
+    std::vector<std::vector<HarmonicLinePoint>> lines;
+    Interval frequency;             // the frequency axis: the spec's, or up to the lines
+    std::vector<double> residuals;  // |nΩ0 − mode| / mode at each crossing
+    double worst_residual = 0;
+};
+
+HarmonicMapResult compute(const Experiment& e, const HarmonicMapSpec& spec);
+Json figure_data(const Experiment& e, const HarmonicMapSpec& spec, const HarmonicMapResult& r);
+std::vector<Metric> figure_metrics(const Experiment& e, const HarmonicMapSpec& spec,
+                                   const HarmonicMapResult& r);
+plot::Figure draw(const Experiment& e, const HarmonicMapSpec& spec, const HarmonicMapResult& r,
+                  const plot::Style& style);
 
 }  // namespace quartic::report

@@ -7,7 +7,7 @@
 #include <fmt/ranges.h>
 
 #include "core/errors.hpp"
-#include "report/kinds/harmonic_map.hpp"
+#include "report/kinds/harmonic_map/spec.hpp"
 
 namespace quartic::report {
 

@@ -6,8 +6,8 @@
 
 #include "core/grid.hpp"
 #include "core/harmonic_map.hpp"
-#include "figure_checks.hpp"
-#include "spacecraft_checks.hpp"
+#include "figures/figure_checks.hpp"
+#include "figures/spacecraft_checks.hpp"
 
 using namespace quartic;
 using namespace quartic::report;
@@ -151,6 +151,47 @@ TEST_CASE("harmonic map: each line is n Ω0 of the body, in its axis's parity ch
         }
     }
     CHECK(checked > 2500);
+}
+
+TEST_CASE("harmonic map: compute gives every line's points as n Ω0 in its parity channel",
+          "[report][harmonic_map]") {
+    const auto e = report::test::paper_experiment("harmonic-map");
+    const auto& spec = std::get<HarmonicMapSpec>(e.spec);
+    const HarmonicMapResult r = compute(e, spec);
+    REQUIRE(r.lines.size() == std::size_t(3 * spec.max_harmonic));
+    long checked = 0;
+    for (int axis = 1; axis <= 3; ++axis)
+        for (int n = 1; n <= spec.max_harmonic; ++n)
+            for (const HarmonicLinePoint& q :
+                 r.lines[std::size_t((axis - 1) * spec.max_harmonic + n - 1)]) {
+                INFO("axis " << axis << ", n = " << n << ", p = " << q.p);
+                const double gap = std::abs(q.p - separatrix_d);
+                if (q.f == 0) {  // the separatrix, where every line ends
+                    CHECK(gap < 1e-12);
+                    continue;
+                }
+                if (!std::isfinite(q.f) || gap < 1e-3) continue;  // hidden; Boost's K near k = 1
+                CHECK(q.f == Approx(n * clock_at(q.p).Omega0).epsilon(1e-9));
+                CHECK((q.channel == core::Channel::odd_sine) == (axis == 2));
+                const bool dc_axis = axis == (q.p < separatrix_d ? 1 : 3);
+                CHECK((q.channel == core::Channel::even_cosine) == dc_axis);
+                CHECK(n % 2 == (dc_axis ? 0 : 1));
+                CHECK(r.frequency.hi >= q.f);
+                ++checked;
+            }
+    CHECK(checked > 2500);
+    // Each crossing's residual |nΩ0 − mode| / mode, against the clock of its member.
+    REQUIRE(r.residuals.size() == r.map.crossings.size());
+    REQUIRE_FALSE(r.residuals.empty());
+    for (std::size_t i = 0; i < r.residuals.size(); ++i) {
+        const core::Crossing& c = r.map.crossings[i];
+        const double expected =
+            std::abs(c.n * clock_at(c.parameter).Omega0 - c.frequency) / c.frequency;
+        INFO("crossing at " << c.parameter << ": " << r.residuals[i] << " vs " << expected);
+        CHECK(std::abs(r.residuals[i] - expected) < 1e-10);  // Boost's K(k) against the core's
+        CHECK(r.residuals[i] <= r.worst_residual);
+        CHECK(r.residuals[i] <= e.figure.tolerance);
+    }
 }
 
 TEST_CASE("harmonic map: lines below the weight threshold are hidden", "[report][harmonic_map]") {

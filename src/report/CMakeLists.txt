@@ -14,7 +14,12 @@ add_custom_target(quartic_starters
   COMMENT "Embedding the starter experiments"
   VERBATIM)
 
+# A kind is a folder, kinds/KIND/ (docs/design.md §1): its sources are found, not listed.
+file(GLOB QUARTIC_KIND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/kinds/*/*.cpp)
+list(SORT QUARTIC_KIND_SOURCES)
+
 add_library(quartic_report STATIC
+  ${QUARTIC_KIND_SOURCES}
   json.cpp
   diagnostics.cpp
   yaml_text.cpp
@@ -32,29 +37,21 @@ add_library(quartic_report STATIC
   kinds/quartic_case.cpp
   kinds/registry.cpp
   kinds/work.cpp
-  kinds/archetypes.cpp
-  kinds/validation.cpp
-  kinds/separatrix.cpp
-  kinds/wick.cpp
   kinds/wick_pairs.cpp
   kinds/spacecraft.cpp
-  kinds/harmonic_map.cpp
-  kinds/flip_timing.cpp
   kinds/attitude.cpp
   kinds/polhodes.cpp
   kinds/spectral_landscape.cpp
   ${QUARTIC_STARTERS_CPP}
   figures/builders.cpp
-  figures/common.cpp
-  figures/archetypes.cpp
-  figures/validation.cpp
-  figures/separatrix.cpp
-  figures/wick.cpp
+  figures/samples.cpp
+  figures/text.cpp
+  figures/frame.cpp
+  figures/rk4_check.cpp
+  figures/data_json.cpp
   figures/wick_pairs.cpp
   figures/spacecraft.cpp
   figures/spacecraft_column.cpp
-  figures/harmonic_map.cpp
-  figures/flip_timing.cpp
   figures/attitude.cpp
   figures/attitude_view.cpp
   figures/attitude_animation.cpp

@@ -8,16 +8,16 @@
 #include <variant>
 #include <vector>
 
-#include "report/kinds/archetypes.hpp"
+#include "report/kinds/archetypes/spec.hpp"
 #include "report/kinds/attitude.hpp"
-#include "report/kinds/flip_timing.hpp"
-#include "report/kinds/harmonic_map.hpp"
+#include "report/kinds/flip_timing/spec.hpp"
+#include "report/kinds/harmonic_map/spec.hpp"
 #include "report/kinds/polhodes.hpp"
-#include "report/kinds/separatrix.hpp"
+#include "report/kinds/separatrix/spec.hpp"
 #include "report/kinds/spacecraft.hpp"
 #include "report/kinds/spectral_landscape.hpp"
-#include "report/kinds/validation.hpp"
-#include "report/kinds/wick.hpp"
+#include "report/kinds/validation/spec.hpp"
+#include "report/kinds/wick/spec.hpp"
 #include "report/kinds/wick_pairs.hpp"
 
 namespace quartic::report {

@@ -49,27 +49,45 @@ footer { margin-top: 3rem; font-size: 0.85rem; color: #444; }
 }
 )css";
 
-// The path of `target` relative to the page's directory, with '/' separators.
+bool ascii_alnum(char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9');
+}
+
+// Every byte of `text` for which keep(c) is false written as `mark` and two hex digits.
+template <class Keep>
+std::string hex_escaped(std::string_view text, char mark, Keep keep) {
+    std::string out;
+    for (const char c : text)
+        out += keep(c) ? std::string(1, c)
+                       : fmt::format("{}{:02X}", mark, unsigned(static_cast<unsigned char>(c)));
+    return out;
+}
+
+// A URL path from a relative file path: percent-encoded outside RFC 3986's unreserved
+// set (§2.3) and '/', so that nothing in a file name can end the attribute, start a
+// query or fragment, or name a scheme.
+std::string encode_path(std::string_view path) {
+    return hex_escaped(path, '%', [](char c) {
+        return ascii_alnum(c) || c == '-' || c == '.' || c == '_' || c == '~' || c == '/';
+    });
+}
+
+// The link to `target` from the page's directory, with '/' separators and encoded.
 std::string href(const fs::path& target, const fs::path& page_dir) {
     const fs::path t = fs::weakly_canonical(fs::absolute(target));
     const fs::path d = fs::weakly_canonical(fs::absolute(page_dir));
-    return html_escape(t.lexically_relative(d).generic_string());
+    return encode_path(t.lexically_relative(d).generic_string());
 }
 
 std::string title_of(const Rendered& r) {
     return r.experiment.figure.title.empty() ? r.experiment.name : r.experiment.figure.title;
 }
 
-// Ids from experiment names, which are file stems: letters, digits, '-', '_' and '.' kept,
-// anything else '_'.
+// Ids from experiment names (file stems), one to one: letters, digits, '-' and '.'
+// kept, any other byte written "_XX", so that "a b" and "a_b" differ.
 std::string anchor(const std::string& name) {
-    std::string id = "figure-";
-    for (char c : name) {
-        const bool keep = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||
-                          (c >= '0' && c <= '9') || c == '-' || c == '_' || c == '.';
-        id += keep ? c : '_';
-    }
-    return id;
+    return "figure-" +
+           hex_escaped(name, '_', [](char c) { return ascii_alnum(c) || c == '-' || c == '.'; });
 }
 
 bool has(const PageFigure& f, const std::string& name) {

@@ -4,8 +4,11 @@
 // tests/report/browser/test_page.py.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -88,4 +91,68 @@ TEST_CASE("html: the page of two figures, a failure first, text as typed, relati
     const auto r = quartic::test::run_command("tidy -errors -q '" + file + "'");
     INFO(r.output);
     CHECK(r.exit_code == 0);  // 1: warnings, 2: errors
+}
+
+TEST_CASE(
+    "html: names with ':', ' ', '_', '#', '?', '%' give encoded links to their own files "
+    "and distinct ids",
+    "[report][html]") {
+    namespace fs = std::filesystem;
+    TempDir dir;
+    const std::vector<std::string> names{
+        "javascript:alert(1)+.5", "a b", "a_b", "a#b", "a?b", "a%b", "a%20b", "é"};
+    std::vector<Rendered> rendered;
+    rendered.reserve(names.size());
+    for (const std::string& name : names)
+        rendered.push_back(build_experiment(quartic::report::test::experiment_from_text(
+            dir, name,
+            "kind: validation\nperiods: 1\nsamples: 50\ncases:\n"
+            "  - {sigma: 1, gamma: 1, epsilon: 0.5}\n")));
+    const fs::path out = dir.path() / "out", site = dir.path() / "site";
+    fs::create_directories(out);
+    fs::create_directories(site);
+    std::vector<PageFigure> figures;
+    for (const Rendered& r : rendered) {
+        PageFigure f{&r, {}, r.experiment.sha256};
+        for (const char* ext : {".png", ".pdf", ".json"}) {
+            f.files.push_back(r.experiment.name + ext);
+            std::ofstream(out / f.files.back()) << "x";
+        }
+        figures.push_back(f);
+    }
+    const std::string page = report_html(figures, site / "index.html", {"9.9.9", out});
+    std::ofstream(site / "index.html") << page;
+    CHECK(page.find("href=\"javascript:") == std::string::npos);  // in text and alt only
+    CHECK(page.find("src=\"javascript:") == std::string::npos);
+    CHECK(page.find("id=\"figure-a_20b\"") != std::string::npos);
+    CHECK(page.find("id=\"figure-a_5Fb\"") != std::string::npos);
+
+    // Resolved as a browser does, by Python's urllib against the page's file:// address.
+    if (std::system("python3 -c 'import html.parser, urllib.parse' > /dev/null 2>&1") != 0) {
+        WARN("python3 is not installed: the links are not resolved");
+        return;
+    }
+    const auto r = quartic::test::run_command("python3 '" QUARTIC_REPORT_TESTS "/html_links.py' '" +
+                                              (site / "index.html").string() + "'");
+    INFO(r.output);
+    REQUIRE(r.exit_code == 0);
+    std::vector<std::string> files, fragments, other;
+    std::istringstream lines(r.output);
+    for (std::string line; std::getline(lines, line);) {
+        const auto space = line.find(' ');
+        const std::string what = line.substr(0, space), value = line.substr(space + 1);
+        (what == "file" ? files : what == "id" ? fragments : other).push_back(value);
+    }
+    CHECK(other.empty());  // no other scheme, no duplicate or missing id
+    for (const std::string& name : names) {
+        INFO(name);
+        for (const char* ext : {".png", ".pdf", ".json"})
+            CHECK(std::count(files.begin(), files.end(),
+                             fs::weakly_canonical(out / (name + ext)).string()) == 1);
+        CHECK(std::count(files.begin(), files.end(),
+                         fs::weakly_canonical(dir.path() / (name + ".yaml")).string()) == 1);
+    }
+    std::sort(fragments.begin(), fragments.end());
+    CHECK(std::unique(fragments.begin(), fragments.end()) - fragments.begin() ==
+          std::ptrdiff_t(names.size()));
 }

@@ -5,11 +5,13 @@ through Selenium, from file://.
     test_page.py QUARTIC_REPORT_BIN FIGURES_DIR
 
 It runs quartic-report on a few experiments (one of them failing its tolerance, one with
-an MP4 and a GIF) into a temporary directory, then checks that the page loads with no
+an MP4 and a GIF, some with names that mean something in a URL: a scheme, a space, '_',
+'#', '?', '%') into a temporary directory, then checks that the page loads with no
 console error, that every image decodes, that every video is playable at its size and
-length, that every link leads to a file, that the failed comparison is at the top, and
-that screenshots at 1280 x 800 and 390 x 844 have ink where the figures are. Exit 77
-(skipped) when no browser or Selenium is installed."""
+length, that every link leads to a file, that the ids are distinct, that the failed
+comparison is at the top, that screenshots at 1280 x 800 and 390 x 844 have ink where the
+figures are, and that clicking the link of `javascript:alert(1)+.5.yaml`'s JSON opens
+that file and runs no script. Exit 77 (skipped) when no browser or Selenium is installed."""
 
 import json
 import os
@@ -44,6 +46,8 @@ if not CHROMIUM or not DRIVER:
     skip("chromium and chromium-driver are not installed")
 
 failures = []
+# Experiment names that a bare link would read as a scheme, a query, a fragment or an escape.
+URL_NAMES = ["javascript:alert(1)+.5", "a b", "a_b", "a#b", "a?b", "a%b"]
 
 
 def check(ok, what):
@@ -66,7 +70,12 @@ def make_run(binary, figures, out):
     with open(strict, "w") as f:
         lines = [l for l in text.splitlines() if not l.startswith("tolerance:")]
         f.write("\n".join(lines + ["tolerance: 1e-30", ""]))
-    files = [os.path.join(figures, "fig1-archetypes.yaml"), strict, clip]
+    named = []
+    for name in URL_NAMES:
+        named.append(os.path.join(out, name + ".yaml"))
+        with open(named[-1], "w") as f:
+            f.write("kind: archetypes\nsize: [4, 3]\ndpi: 40\n")
+    files = [os.path.join(figures, "fig1-archetypes.yaml"), strict, *named, clip]
     page = os.path.join(out, "site", "index.html")
     r = subprocess.run([binary, "run", *files, "-o", os.path.join(out, "site"),
                         "--html", page, "--quiet"], capture_output=True, text=True)
@@ -153,6 +162,9 @@ def check_page(page, width, height):
                 found = d.execute_script("return document.getElementById(arguments[0]) != null;",
                                          target)
                 check(found, f"anchor #{target} exists")
+        ids = d.execute_script("return Array.from(document.querySelectorAll('[id]'))"
+                               ".map(e => e.id);")
+        check(len(ids) == len(set(ids)), f"{width}x{height}: the ids are distinct ({len(ids)})")
         # The failed comparison is first, said in words.
         first = d.execute_script(
             "const r = document.querySelector('tbody tr');"
@@ -177,6 +189,36 @@ def check_page(page, width, height):
         d.quit()
 
 
+def check_script_link(page):
+    """The JSON link of the figure named like a javascript: URL opens its file."""
+    from selenium.common.exceptions import NoAlertPresentException
+    d = browser(1280, 800)
+    try:
+        d.get("file://" + page)
+        link = d.execute_script(
+            "const a = Array.from(document.querySelectorAll('article .files a'))"
+            ".filter(a => a.textContent == 'JSON' &&"
+            " a.closest('article').querySelector('h3').textContent == arguments[0]);"
+            "return a.length == 1 ? a[0] : null;", URL_NAMES[0])
+        check(link is not None, "the JSON link of javascript:alert(1)+.5 is there")
+        if link is None:
+            return
+        link.click()
+        time.sleep(0.5)
+        try:
+            alert = d.switch_to.alert
+            check(False, f"clicking it runs no script (an alert says {alert.text!r})")
+            alert.accept()
+            return
+        except NoAlertPresentException:
+            check(True, "clicking it runs no script")
+        opened = unquote(urlparse(d.current_url).path)
+        want = os.path.join(os.path.dirname(page), URL_NAMES[0] + ".json")
+        check(opened == want, f"clicking it opens {want} ({opened})")
+    finally:
+        d.quit()
+
+
 def main():
     binary, figures = sys.argv[1], sys.argv[2]
     keep = os.environ.get("QUARTIC_KEEP_PAGE")
@@ -186,6 +228,7 @@ def main():
         if os.path.exists(page):
             for w, h in ((1280, 800), (390, 844)):
                 check_page(page, w, h)
+            check_script_link(page)
     finally:
         if not keep:
             shutil.rmtree(out, ignore_errors=True)

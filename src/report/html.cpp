@@ -72,11 +72,12 @@ std::string encode_path(std::string_view path) {
     });
 }
 
-// The link to `target` from the page's directory, with '/' separators and encoded.
+// The link to `target` from the page's directory, with '/' separators and encoded, and
+// "./" before it: a relative path in form as well as by its encoding.
 std::string href(const fs::path& target, const fs::path& page_dir) {
     const fs::path t = fs::weakly_canonical(fs::absolute(target));
     const fs::path d = fs::weakly_canonical(fs::absolute(page_dir));
-    return encode_path(t.lexically_relative(d).generic_string());
+    return "./" + encode_path(t.lexically_relative(d).generic_string());
 }
 
 std::string title_of(const Rendered& r) {

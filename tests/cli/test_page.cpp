@@ -56,7 +56,7 @@ TEST_CASE("run --html: the page beside the figures, also when a comparison fails
     CHECK(r.status == 3);
     REQUIRE(fs::exists(out / "index.html"));
     const std::string page = quartic::test::read_file(out / "index.html");
-    CHECK(page.find("src=\"figs/strict.png\"") != std::string::npos);
+    CHECK(page.find("src=\"./figs/strict.png\"") != std::string::npos);
     CHECK(page.find("✗ FAILED") != std::string::npos);
     CHECK(r.err.find("wrote ") != std::string::npos);
 }

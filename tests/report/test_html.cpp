@@ -66,10 +66,10 @@ TEST_CASE("html: the page of two figures, a failure first, text as typed, relati
     CHECK(count(page, "✗ FAILED") == 2);
     CHECK(page.find("0 of 2 comparisons within tolerance") != std::string::npos);
     // Links relative to the page's directory; only the files that were written.
-    CHECK(page.find("src=\"../out/arch.png\"") != std::string::npos);
-    CHECK(page.find("href=\"../out/arch.pdf\"") != std::string::npos);
-    CHECK(page.find("href=\"../out/strict.pdf\"") == std::string::npos);
-    CHECK(page.find("href=\"../arch.yaml\"") != std::string::npos);
+    CHECK(page.find("src=\"./../out/arch.png\"") != std::string::npos);
+    CHECK(page.find("href=\"./../out/arch.pdf\"") != std::string::npos);
+    CHECK(page.find("href=\"./../out/strict.pdf\"") == std::string::npos);
+    CHECK(page.find("href=\"./../arch.yaml\"") != std::string::npos);
     CHECK(page.find("width=\"1500\" height=\"900\"") != std::string::npos);  // 10 x 6 in at 150
     // The foot: the version and each experiment's SHA-256.
     CHECK(page.find("quartic-report 9.9.9") != std::string::npos);
@@ -125,6 +125,7 @@ TEST_CASE(
     CHECK(page.find("href=\"javascript:") == std::string::npos);  // in text and alt only
     CHECK(page.find("src=\"javascript:") == std::string::npos);
     CHECK(page.find("id=\"figure-a_20b\"") != std::string::npos);
+    CHECK(page.find("href=\"./../javascript%3Aalert%281%29%2B.5.yaml\"") != std::string::npos);
     CHECK(page.find("id=\"figure-a_5Fb\"") != std::string::npos);
 
     // Resolved as a browser does, by Python's urllib against the page's file:// address.

@@ -19,7 +19,7 @@ PACKAGES := build-essential cmake pkg-config \
             catch2 libbenchmark-dev poppler-utils python3-mpmath \
             chromium chromium-driver python3-selenium python3-pil tidy libxml2-utils \
             python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib \
-            file man-db strace
+            file man-db strace nlohmann-json3-dev zlib1g-dev
 # And those of `make fuzz` only (GCC's sanitizers, for `make sanitize`, come with g++).
 FUZZ_PACKAGES := clang-14 libclang-rt-14-dev
 

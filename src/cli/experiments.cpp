@@ -17,7 +17,7 @@
 #include "cli/output.hpp"
 #include "cli/progress.hpp"
 #include "report/kinds/registry.hpp"
-#include "report/provenance.hpp"
+#include "report/recipe.hpp"
 
 namespace quartic::cli {
 namespace {

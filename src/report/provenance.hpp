@@ -2,8 +2,7 @@
 // What every output says of how it was made (docs/design.md §3, "Provenance"): the
 // program's version, the experiment file's name (without its directory, so the bytes do
 // not depend on where it was run from), its SHA-256 and, in PNG and JSON, its whole text,
-// from which `quartic-report recipe` gives the experiment back.
-#include <filesystem>
+// from which `quartic-report recipe` gives the experiment back (report/recipe.hpp).
 #include <string>
 #include <string_view>
 #include <vector>
@@ -13,6 +12,11 @@
 #include "report/json.hpp"
 
 namespace quartic::report {
+
+// The iTXt keywords of the experiment's text and SHA-256 (PNG's own "Software" and the
+// experiment's file name are the other two).
+inline constexpr std::string_view png_key_text = "quartic-report experiment";
+inline constexpr std::string_view png_key_sha256 = "quartic-report experiment SHA-256";
 
 // The CMake project version, e.g. "0.1.0".
 std::string_view program_version();
@@ -25,10 +29,5 @@ Json json_provenance(const Experiment& e);
 
 // One line for PDF and SVG metadata: "experiment NAME.yaml, SHA-256 HEX".
 std::string provenance_line(const Experiment& e);
-
-// The experiment text carried by a PNG or JSON file written by `run`. Throws
-// std::invalid_argument saying what is wrong: not a PNG or JSON of ours, cut short, or
-// without a recipe.
-std::string recipe_of(const std::filesystem::path& file);
 
 }  // namespace quartic::report

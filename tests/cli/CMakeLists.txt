@@ -13,8 +13,9 @@ add_executable(cli_tests
   test_formats.cpp
   test_page.cpp
   test_recipe.cpp
+  test_recipe_hostile.cpp
 )
-target_link_libraries(cli_tests PRIVATE quartic_test_support catch_main Catch2::Catch2 yaml-cpp Boost::headers)
+target_link_libraries(cli_tests PRIVATE quartic_test_support catch_main Catch2::Catch2 yaml-cpp Boost::headers ZLIB::ZLIB)
 target_compile_definitions(cli_tests PRIVATE QUARTIC_REPORT_BIN="$<TARGET_FILE:quartic-report>"
   QUARTIC_FIGURES="${PROJECT_SOURCE_DIR}/figures"
   QUARTIC_REPORT_TESTS="${PROJECT_SOURCE_DIR}/tests/report"

@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -90,9 +91,13 @@ Result run(const std::vector<std::string>& args, const std::string& stdout_path)
     Result result;
     drain(out.read, err.read, result.out, result.err);
     int wstatus = 0;
-    while (::waitpid(pid, &wstatus, 0) < 0)
-        if (errno != EINTR) fail("waitpid");
+    rusage usage{};
+    while (::wait4(pid, &wstatus, 0, &usage) < 0)
+        if (errno != EINTR) fail("wait4");
     result.status = WIFEXITED(wstatus) ? WEXITSTATUS(wstatus) : -WTERMSIG(wstatus);
+    result.peak_rss_kb = usage.ru_maxrss;
+    const auto seconds = [](timeval t) { return double(t.tv_sec) + 1e-6 * double(t.tv_usec); };
+    result.cpu_seconds = seconds(usage.ru_utime) + seconds(usage.ru_stime);
     return result;
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 // Runs the built quartic-report (QUARTIC_REPORT_BIN) with posix_spawn and captures its
-// stdout, stderr and exit status separately.
+// stdout, stderr and exit status separately, and what it cost (wait4).
 #include <string>
 #include <vector>
 
@@ -10,6 +10,8 @@ struct Result {
     int status = -1;  // exit status; -N when killed by signal N
     std::string out;
     std::string err;
+    long peak_rss_kb = 0;    // the child's largest resident set (getrusage's ru_maxrss)
+    double cpu_seconds = 0;  // its user and system time
 };
 
 // With `stdout_path`, stdout goes to that file instead (Result::out stays empty).

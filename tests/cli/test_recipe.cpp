@@ -68,10 +68,10 @@ TEST_CASE("recipe: a PNG without one, a cut PNG, a PDF, a JSON not ours: exit 2"
         std::string file, phrase;
     };
     std::vector<Case> cases{
-        {dir / "cut.png", "cut short or damaged"},
+        {dir / "cut.png", "cut short"},
         {dir / "fig1-archetypes.pdf", "expected a PNG or JSON file written by quartic-report run"},
         {dir / "other.json", "without provenance.experiment"},
-        {dir / "missing.png", "expected a readable file"},
+        {dir / "missing.png", "expected a readable file, got no such file"},
     };
     // A PNG of someone else's: poppler's rendering of the PDF.
     if (quartic::test::run_command("pdftoppm -png -r 10 -singlefile '" +

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "plot/error.hpp"
 #include "report/map_reader.hpp"
@@ -85,19 +86,45 @@ void apply_group(plot::Style& style, const YamlEntry& group, Diagnostics& diag) 
     }
 }
 
+// The top-level keys of a style sheet: the groups, then background, text and cycle.
+std::vector<std::string> top_keys() {
+    std::vector<std::string> top = known_keys(true);
+    top.insert(top.end(), {"background", "text", "cycle"});
+    return top;
+}
+
+// `style:` may name any file. One whose root is not a mapping, or whose top-level keys
+// are neither style keys nor near one (a misspelling gets its did-you-mean below), is
+// refused as a whole, quoting nothing of it: neither its text nor its keys.
+void check_is_style_sheet(const YamlNode& root, const std::vector<std::string>& top,
+                          Diagnostics& diag) {
+    const auto near_style_key = [&](const YamlEntry& e) {
+        return closest_name(e.key, top).has_value();
+    };
+    if (root.is_mapping() && std::any_of(root.entries.begin(), root.entries.end(), near_style_key))
+        return;
+    const std::size_t n = root.entries.size();
+    const std::string found =
+        !root.is_mapping()
+            ? std::string(root.is_scalar() ? "text" : describe(root))
+            : fmt::format("a mapping of {} key{}, none of them a style key", n, n == 1 ? "" : "s");
+    diag.error(root.position,
+               fmt::format("expected a style sheet (a mapping of the style keys {}), got {}",
+                           fmt::join(top, ", "), found));
+    diag.throw_if_any();
+}
+
 }  // namespace
 
 plot::Style load_style(const std::filesystem::path& file) {
     YamlReadOptions options;
     options.expected_root = "a mapping of style keys";
+    options.quote_text = false;
     const YamlNode root = read_yaml_file(file, options);
     Diagnostics diag(file.string());
     plot::Style style;
-    if (!root.is_mapping()) {
-        diag.error(root.position,
-                   fmt::format("expected a mapping of style keys, got {}", describe(root)));
-        diag.throw_if_any();
-    }
+    const std::vector<std::string> top = top_keys();
+    check_is_style_sheet(root, top, diag);
     const std::vector<std::string> groups = known_keys(true);
     for (const YamlEntry& entry : root.entries) {
         if (entry.key == "cycle")
@@ -112,8 +139,6 @@ plot::Style load_style(const std::filesystem::path& file) {
         } else if (entry.key == "background" || entry.key == "text") {
             apply_scalar(style, entry.key, entry.value, diag);
         } else {
-            std::vector<std::string> top = groups;
-            top.insert(top.end(), {"background", "text", "cycle"});
             diag.error(entry.key_position, unknown_key_message(entry.key, top));
         }
     }

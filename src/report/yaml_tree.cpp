@@ -78,8 +78,12 @@ std::string describe_scalar(const std::string& value) {
 class TreeBuilder final : public YAML::EventHandler {
 public:
     TreeBuilder(std::string_view text, const detail::LineIndex& lines, Diagnostics& diag,
-                int max_depth)
-        : text_(text), lines_(lines), diag_(diag), max_depth_(max_depth) {}
+                const YamlReadOptions& options)
+        : text_(text),
+          lines_(lines),
+          diag_(diag),
+          max_depth_(options.max_depth),
+          quote_(options.quote_text) {}
 
     int documents() const { return documents_; }
     std::optional<YamlNode>& root() { return root_; }
@@ -98,16 +102,14 @@ public:
     void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
         const std::string name =
             anchor >= 1 && anchor <= anchors_.size() ? anchors_[anchor - 1] : "?";
-        error(mark, fmt::format("expected plain values (no anchors or aliases), got "
-                                "alias '*{}'",
-                                name));
+        error(mark, fmt::format("expected plain values (no anchors or aliases), got {}",
+                                quoted("an alias", "alias '*" + name + "'")));
         add(YamlNode{YamlNode::Type::null, at(mark), {}, true, {}, {}});
     }
     void OnAnchor(const YAML::Mark& mark, const std::string& name) override {
         anchors_.push_back(name);
-        error(mark, fmt::format("expected plain values (no anchors or aliases), got "
-                                "anchor '&{}'",
-                                name));
+        error(mark, fmt::format("expected plain values (no anchors or aliases), got {}",
+                                quoted("an anchor", "anchor '&" + name + "'")));
     }
     void OnScalar(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t,
                   const std::string& value) override {
@@ -117,7 +119,7 @@ public:
             error(mark, fmt::format("expected valid YAML, got {}", unclosed_quote));
         if (const auto bad = control_character(value))
             error(mark, fmt::format("expected text without control characters, got {} in {}", *bad,
-                                    describe_scalar(value)));
+                                    quote_ ? describe_scalar(value) : "a value"));
         add(YamlNode{YamlNode::Type::scalar, at(mark), value, tag == "?", {}, {}});
     }
     void OnSequenceStart(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t,
@@ -140,6 +142,12 @@ private:
 
     Position at(const YAML::Mark& mark) const { return lines_.at_mark(mark.line, mark.column); }
 
+    // `with_text` ("alias '*a'"), or `without` ("an alias") when the file's text is not
+    // to be quoted.
+    std::string quoted(std::string_view without, std::string with_text) const {
+        return quote_ ? with_text : std::string(without);
+    }
+
     void error(const YAML::Mark& mark, std::string message) {
         diag_.error(at(mark), std::move(message));
         if (diag_.full()) throw StopParse{};
@@ -147,7 +155,8 @@ private:
 
     void check_tag(const YAML::Mark& mark, const std::string& tag) {
         if (tag != "?" && tag != "!" && !tag.empty())
-            error(mark, fmt::format("expected an untagged value, got tag '{}'", written_tag(tag)));
+            error(mark, fmt::format("expected an untagged value, got {}",
+                                    quoted("a tag", "tag '" + written_tag(tag) + "'")));
     }
 
     void open(const YAML::Mark& mark, const std::string& tag, YamlNode::Type type) {
@@ -196,9 +205,9 @@ private:
         const auto [first, fresh] = map.seen.emplace(key.text, key.position);
         if (!fresh) {
             diag_.error(key.position,
-                        fmt::format("expected each key once, got '{}' again (first given at "
+                        fmt::format("expected each key once, got {} again (first given at "
                                     "line {})",
-                                    key.text, first->second.line));
+                                    quote_ ? "'" + key.text + "'" : "a key", first->second.line));
             if (diag_.full()) throw StopParse{};
             return;
         }
@@ -209,6 +218,7 @@ private:
     const detail::LineIndex& lines_;
     Diagnostics& diag_;
     int max_depth_;
+    bool quote_;
     int documents_ = 0;
     std::vector<std::string> anchors_;
     std::vector<Open> stack_;
@@ -216,7 +226,7 @@ private:
 };
 
 // yaml-cpp's parser messages, said as what was found.
-std::string syntax_error(const std::string& msg) {
+std::string syntax_error(const std::string& msg, bool quote) {
     static const std::pair<std::string_view, std::string_view> said[] = {
         {"end of sequence flow not found", "a [ list that is not closed with ']'"},
         {"end of map flow not found", "a { mapping that is not closed with '}'"},
@@ -238,11 +248,12 @@ std::string syntax_error(const std::string& msg) {
     };
     for (const auto& [raw, text] : said)
         if (msg == raw) return fmt::format("expected valid YAML, got {}", text);
-    return fmt::format("expected valid YAML, got a syntax error ({})", msg);
+    return quote ? fmt::format("expected valid YAML, got a syntax error ({})", msg)
+                 : std::string("expected valid YAML, got a syntax error");
 }
 
 void run_parser(std::string_view text, TreeBuilder& builder, const detail::LineIndex& lines,
-                Diagnostics& diag) {
+                Diagnostics& diag, bool quote) {
     std::istringstream in{std::string(text)};
     try {
         YAML::Parser parser(in);
@@ -256,7 +267,7 @@ void run_parser(std::string_view text, TreeBuilder& builder, const detail::LineI
                                "{} levels",
                                e.depth() - 1, e.depth() - 1));
     } catch (const YAML::ParserException& e) {
-        diag.error(lines.at_mark(e.mark.line, e.mark.column), syntax_error(e.msg));
+        diag.error(lines.at_mark(e.mark.line, e.mark.column), syntax_error(e.msg, quote));
     }
 }
 
@@ -292,8 +303,8 @@ YamlNode parse_yaml(std::string_view text, const std::string& file,
     const detail::LineIndex lines(text);
     if (!check_text(text, lines, options, diag)) diag.throw_if_any();
 
-    TreeBuilder builder(text, lines, diag, options.max_depth);
-    run_parser(text, builder, lines, diag);
+    TreeBuilder builder(text, lines, diag, options);
+    run_parser(text, builder, lines, diag, options.quote_text);
     diag.throw_if_any();
     if (builder.documents() == 0)
         diag.error(fmt::format("expected {}, got only comments (no YAML document)",

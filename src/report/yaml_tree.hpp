@@ -63,6 +63,10 @@ struct YamlReadOptions {
     std::size_t max_errors = 20;                         // diagnostics per file
     // What the document must be, for the "empty file" messages.
     std::string expected_root = "a YAML mapping";
+    // false: messages say what they found without quoting the file's text (its keys,
+    // values, anchors, tags), for a file the reader was pointed to and that may not be
+    // YAML at all (a style sheet's path names any file).
+    bool quote_text = true;
 };
 
 // Parses one document from text; `file` names the source in diagnostics. Throws

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <string>
+#include <vector>
 
 #include "plot/color.hpp"
 #include "report/style_file.hpp"
@@ -68,7 +69,7 @@ TEST_CASE("bad style sheets name the file, line and column", "[style_file]") {
         {"cycle: red\n", ":1:8: error: expected a list of colours for 'cycle'"},
         {"font: {family: No Such Font Family}\n",
          ":1:16: error: expected a font family installed on this machine"},
-        {"- font\n", ":1:1: error: expected a mapping of style keys"},
+        {"- font\n", ":1:1: error: expected a style sheet (a mapping of the style keys"},
     };
     int i = 0;
     for (const Bad& bad : cases) {
@@ -78,4 +79,40 @@ TEST_CASE("bad style sheets name the file, line and column", "[style_file]") {
         CHECK(message.starts_with(file.string()));
         CHECK(message.find(bad.expect) != std::string::npos);
     }
+}
+
+TEST_CASE("a style that names a file which is not a style sheet quotes none of it",
+          "[style_file]") {
+    TempDir dir;
+    // passwd-like lines (one plain scalar), shadow-like ones (a mapping of keys ending in
+    // ':'), KEY: value lines, and YAML whose refusals would quote it (an anchor, a tag, a
+    // duplicate key, an escaped control character).
+    const std::string secret = "s3cr3t-h4sh";
+    const std::vector<std::string> texts{
+        "root:x:0:0:" + secret + ":/root:/bin/bash\ndaemon:x:1:1:daemon:/usr/sbin\n",
+        "root:$6$" + secret + ":20228:0:99999:7::\nbin:*:20228:0:99999:7::\n",
+        "PASSWORD: " + secret + "\nUSER_" + secret + ": x\n",
+        "font: &" + secret + " {}\n",
+        "font: !" + secret + " {}\n",
+        secret + ": 1\n" + secret + ": 2\n",
+        "text: \"" + secret + "\\x07\"\n",
+    };
+    int i = 0;
+    for (const std::string& text : texts) {
+        const auto file = dir.write("not-a-style" + std::to_string(i++), text);
+        INFO(text);
+        try {
+            (void)report::load_style(file);
+            FAIL("accepted");
+        } catch (const report::InputError& e) {
+            const std::string message = e.what();
+            INFO(message);
+            CHECK(message.starts_with(file.string()));
+            CHECK(message.find(secret) == std::string::npos);
+            CHECK(message.find("root") == std::string::npos);
+        }
+    }
+    CHECK(diagnostic_of(dir.write("passwd", texts[0]))
+              .find(":1:1: error: expected a style sheet (a mapping of the style keys font, ") !=
+          std::string::npos);
 }

@@ -4,7 +4,7 @@
 #   make test     install missing packages, build, run every test
 #   make bench    install missing packages, build, run the benchmarks
 #   make sanitize the same with ASan + UBSan in build-asan, then every test there
-#   make fuzz     build the libFuzzer target with clang in build-fuzz, fuzz FUZZ_SECONDS
+#   make fuzz     build the libFuzzer targets with clang in build-fuzz, fuzz FUZZ_SECONDS in all
 #   make install  build, then install into PREFIX (default /usr/local; DESTDIR honoured)
 #   make package  build, then the Debian package $(BUILD_DIR)/quartic-report_VERSION_ARCH.deb
 BUILD_DIR ?= build
@@ -88,24 +88,40 @@ sanitize: deps
 	cmake --build $(ASAN_DIR) -j $(JOBS)
 	cd $(ASAN_DIR) && $(SANITIZER_ENV) ctest --output-on-failure -j $(JOBS)
 
-# libFuzzer over experiment loading (tests/fuzz): the seeds are the repository's
-# experiments; the working corpus and any crash stay in $(FUZZ_DIR)/fuzz. The slowest
-# valid refusal found takes 8 s of CPU under the fuzzer's instrumentation (an attitude
-# body whose precession rate needs 2^20 samples, tests/report/bad), hence -timeout=60.
+# libFuzzer (tests/fuzz), two targets: experiment loading (fuzz_experiment.cpp) and
+# recipe's readers of PNG and JSON (fuzz_recipe.cpp). Each fuzzes half of FUZZ_SECONDS
+# (two minutes in all by default). The seeds of each are its committed corpus,
+# tests/fuzz/corpus/TARGET/ (small valid and invalid inputs; make_recipe_corpus.py wrote
+# recipe's), and for experiment the repository's experiments too; what the fuzzer adds and
+# any crash stay in $(FUZZ_DIR)/fuzz/TARGET/. To keep new finds, merge them into the
+# committed corpus: $(FUZZ_DIR)/tests/fuzz/quartic-fuzz-TARGET -merge=1
+# tests/fuzz/corpus/TARGET $(FUZZ_DIR)/fuzz/TARGET/corpus.
+# The slowest valid refusal found takes 8 s of CPU under the fuzzer's instrumentation (an
+# attitude body whose precession rate needs 2^20 samples, tests/report/bad), hence
+# -timeout=60 for experiment; recipe reads any input in linear time.
 FUZZ_DIR ?= build-fuzz
-FUZZ_SECONDS ?= 60
-FUZZER := $(FUZZ_DIR)/tests/fuzz/quartic-fuzz-experiment
+FUZZ_SECONDS ?= 120
 FUZZ_SEEDS := $(wildcard figures/*.yaml tests/report/bad/* tests/report/good/*.yaml templates/starter-*.yaml)
+FUZZ_FLAGS_experiment := -timeout=60 -max_len=16384 -dict=tests/fuzz/experiment.dict
+FUZZ_FLAGS_recipe := -timeout=10 -max_len=65536 -dict=tests/fuzz/recipe.dict
 
 fuzz: deps-fuzz
 	cmake -S . -B $(FUZZ_DIR) -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 	      -DQUARTIC_FUZZ=ON -DBUILD_TESTING=OFF -DCMAKE_DISABLE_FIND_PACKAGE_benchmark=ON
-	cmake --build $(FUZZ_DIR) --target quartic-fuzz-experiment -j $(JOBS)
-	rm -rf $(FUZZ_DIR)/fuzz/seeds && mkdir -p $(FUZZ_DIR)/fuzz/seeds $(FUZZ_DIR)/fuzz/corpus $(FUZZ_DIR)/fuzz/crashes
+	cmake --build $(FUZZ_DIR) --target quartic-fuzz-experiment quartic-fuzz-recipe -j $(JOBS)
+	rm -rf $(FUZZ_DIR)/fuzz/seeds && mkdir -p $(FUZZ_DIR)/fuzz/seeds
 	@for f in $(FUZZ_SEEDS); do cp $$f $(FUZZ_DIR)/fuzz/seeds/$$(echo $$f | tr / _); done
-	$(SANITIZER_ENV) $(FUZZER) -max_total_time=$(FUZZ_SECONDS) -timeout=60 -rss_limit_mb=2048 \
-	      -max_len=16384 -dict=tests/fuzz/experiment.dict -print_final_stats=1 \
-	      -artifact_prefix=$(FUZZ_DIR)/fuzz/crashes/ $(FUZZ_DIR)/fuzz/corpus $(FUZZ_DIR)/fuzz/seeds
+	$(call fuzz_target,experiment,$(FUZZ_DIR)/fuzz/seeds)
+	$(call fuzz_target,recipe,)
+
+# $(1) for FUZZ_SECONDS / 2 from its corpus, tests/fuzz/corpus/$(1) and the dirs $(2).
+define fuzz_target
+	mkdir -p $(FUZZ_DIR)/fuzz/$(1)/corpus $(FUZZ_DIR)/fuzz/$(1)/crashes
+	$(SANITIZER_ENV) $(FUZZ_DIR)/tests/fuzz/quartic-fuzz-$(1) -max_total_time=$$(( $(FUZZ_SECONDS) / 2 )) \
+	      $(FUZZ_FLAGS_$(1)) -rss_limit_mb=2048 -print_final_stats=1 \
+	      -artifact_prefix=$(FUZZ_DIR)/fuzz/$(1)/crashes/ $(FUZZ_DIR)/fuzz/$(1)/corpus \
+	      tests/fuzz/corpus/$(1) $(2)
+endef
 
 clean:
 	rm -rf $(BUILD_DIR)

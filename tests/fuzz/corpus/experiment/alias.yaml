@@ -1,0 +1,3 @@
+kind: archetypes
+title: &t x
+caption: *t

@@ -1,0 +1,3 @@
+kind: archetypes
+size: [1, 1]
+dpi: 30

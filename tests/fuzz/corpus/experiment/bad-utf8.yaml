@@ -1,0 +1,2 @@
+kind: wick
+title: "ÿ"

@@ -1,0 +1,2 @@
+"kind": "wick"
+"kind": "wick"

@@ -1,0 +1,2 @@
+kind: wick
+title: "a\x07b\e[2J"

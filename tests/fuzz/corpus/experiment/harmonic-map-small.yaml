@@ -1,0 +1,2 @@
+kind: harmonic_map
+samples: 3

@@ -1,0 +1,3 @@
+kind: separatrix
+t_end: 1
+samples: 10

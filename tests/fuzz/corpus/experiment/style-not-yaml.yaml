@@ -1,0 +1,2 @@
+kind: archetypes
+style: /etc/passwd

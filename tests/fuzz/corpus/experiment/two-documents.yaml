@@ -1,0 +1,3 @@
+kind: wick
+---
+kind: wick

@@ -19,7 +19,7 @@
 #include "cli/progress.hpp"
 #include "cli/text.hpp"
 #include "report/kinds/registry.hpp"
-#include "report/provenance.hpp"
+#include "report/recipe.hpp"
 
 namespace quartic::cli {
 namespace {

@@ -18,7 +18,8 @@ add_executable(core_tests
   test_polhode.cpp
   test_shapes.cpp
   test_wick.cpp
+  test_reference_table.cpp
 )
-target_link_libraries(core_tests PRIVATE quartic_core catch_main Catch2::Catch2)
+target_link_libraries(core_tests PRIVATE quartic_core quartic_test_support catch_main Catch2::Catch2)
 target_compile_definitions(core_tests PRIVATE QUARTIC_TEST_DATA="${QUARTIC_TEST_DATA}")
 quartic_discover_tests(core_tests)

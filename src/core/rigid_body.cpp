@@ -168,15 +168,15 @@ void fill_spectrum(BodyAxis& a, const SpectralParams& p, double omega_per_y, dou
 // the rounded c2 and ℰ cannot carry: a state-based Motion loses its digits there
 // (measured: T wrong by 1e-5 relative at C1/C3 = 1 + 2e-6).
 SpectralParams intermediate_axis_params(const AxisQuartic& q, const ScaledRates& s, double y2) {
-    const double half_gap = s.C1_minus_C3 / 2;
-    const double D = half_gap * half_gap;
+    const double half_gap = std::abs(s.C1_minus_C3) / 2;
     Classification kind{{-1, 1}, 2, Regime::odd};
     if (s.C1_minus_C3 == 0) kind.regime = Regime::separatrix;
     if (std::min(s.C1, s.C3) == 0 || (kind.regime == Regime::separatrix && s.y[0] == 0)) {
         kind.regime = Regime::equilibrium;
-        return detail::equilibrium_params(q.u, q.energy, D, kind, y2);
+        return detail::equilibrium_params(q.u, q.energy, half_gap * half_gap, kind, y2);
     }
-    return detail::spectral_params(q.u, q.energy, D, kind);
+    // √D itself: D underflows within 1e-154 of the separatrix, √D = |C1 - C3|/2 does not.
+    return detail::spectral_params_from_root(q.u, q.energy, half_gap, kind);
 }
 
 // The fastest local frequency of the motion: the largest sqrt|U''| of the three axis
@@ -213,9 +213,26 @@ Vec3 principal_omega(const Vec3& w, const std::array<int, 3>& user) {
     return {h * w[user[0]], h * w[user[1]], h * w[user[2]]};
 }
 
+// C1 - C3 at the distance δ = 2 I2 E/L² - 1 from the separatrix: eq:C1C3 gives
+// C1 - C3 = (I1 - I3)(L² - 2 I2 E)/(I1 I2 I3) = -δ L² (I1 - I3)/(I1 I2 I3) (sorted
+// moments), bounded by Cmax as in scaled_rates.
+double gap_at_distance(const Vec3& I, const Vec3& w, double delta, const ScaledRates& s) {
+    const double L2 = energy_and_momentum(I, w)[1];
+    const double d = -delta * L2 * ((I[0] - I[2]) / (I[0] * I[1] * I[2]));
+    return std::copysign(std::min(std::abs(d), std::max(s.C1, s.C3)), d);
+}
+
 }  // namespace
 
-TorqueFreeBody::TorqueFreeBody(const Vec3& inertia, const Vec3& omega0, double tol) {
+TorqueFreeBody::TorqueFreeBody(const Vec3& inertia, const Vec3& omega0, double tol)
+    : TorqueFreeBody(inertia, omega0, tol, std::numeric_limits<double>::quiet_NaN()) {}
+
+TorqueFreeBody TorqueFreeBody::at_distance(const Vec3& inertia, const Vec3& omega0, double delta,
+                                           double tol) {
+    return TorqueFreeBody(inertia, omega0, tol, delta);
+}
+
+TorqueFreeBody::TorqueFreeBody(const Vec3& inertia, const Vec3& omega0, double tol, double delta) {
     detail::check_body(body_fn, inertia, omega0);
     const auto [E, L2] = energy_and_momentum(inertia, omega0);
     E_ = E;
@@ -236,7 +253,7 @@ TorqueFreeBody::TorqueFreeBody(const Vec3& inertia, const Vec3& omega0, double t
     if (I[0] == I[1] || I[1] == I[2])
         solve_symmetric(tol);
     else
-        solve_asymmetric(tol);
+        solve_asymmetric(tol, delta);
     rescale_outputs();
 }
 
@@ -265,10 +282,12 @@ void TorqueFreeBody::rescale_outputs() {
     }
 }
 
-void TorqueFreeBody::solve_asymmetric(double tol) {
+void TorqueFreeBody::solve_asymmetric(double tol, double delta) {
     const std::array<int, 3> user = principal_axes(inertia_);
     handedness_ = handedness(user);
-    const ScaledRates s = scaled_rates(sorted(inertia_, user), principal_omega(omega0_, user));
+    const Vec3 I = sorted(inertia_, user), w = principal_omega(omega0_, user);
+    ScaledRates s = scaled_rates(I, w);
+    if (!std::isnan(delta)) s.C1_minus_C3 = gap_at_distance(I, w, delta, s);
     y0_ = s.y;
     C1_ = s.C1;
     C3_ = s.C3;
@@ -335,13 +354,23 @@ void TorqueFreeBody::solve_asymmetric(double tol) {
 // The state's own shift came with the modulus of its rounded energy. One Gauss-Newton
 // step along the accurate orbit, whose tangent in the phase plane is (v, -U'(x)), moves
 // sign · canonical(shift) onto the state (x0, v0).
+// The step is taken only where it exceeds what the series' own rounding (~64 ε of the
+// amplitude A = √A1 in x and of V = (A1 - A2)/2, max |v|, in v) puts into it: on the
+// plateau (x0 and v0 both small beside a separatrix, where the state's energy is
+// accurate anyway) the residual is that rounding, and divided by the small tangent it
+// would move the shift anywhere (by 0.09 at 1 - C1/C3 = 6e-100, by 1e134 at 1e-299).
 void TorqueFreeBody::refine_shift(const Quartic& u, double x0, double v0) {
     const Motion& m = motions_[0];
     const double x = odd_sign_ * m.position(odd_shift_);
     const double v = odd_sign_ * m.velocity(odd_shift_);
     const double a = force(u, x);
     const double norm2 = v * v + a * a;
-    if (norm2 > 0) odd_shift_ += ((x0 - x) * v + (v0 - v) * a) / norm2;
+    if (!(norm2 > 0)) return;
+    const double step = ((x0 - x) * v + (v0 - v) * a) / norm2;
+    const SpectralParams& p = m.params();
+    const double noise = 64 * std::numeric_limits<double>::epsilon() *
+                         (std::sqrt(p.A1) * std::abs(v) + (p.A1 - p.A2) / 2 * std::abs(a)) / norm2;
+    if (std::abs(step) > noise) odd_shift_ += step;
 }
 
 // C1 = C3 = C (eq:spectral_sep in the scaled rates): with u = u0 + sqrt(C) t,
@@ -410,6 +439,23 @@ Vec3 TorqueFreeBody::omega(double t) const {
 
 double TorqueFreeBody::precession_rate() const { return precession_ * rate_; }
 
+// y2 at the canonical time tau of the odd stable axis, from y_o and y_e there. Where
+// y_o² > C_o/2 (C_o = C3 or C1, y_o's squared amplitude A1), eq:asym_euler gives
+// y2 = -y_o'/y_e (y3' = -y1 y2, y1' = -y2 y3) with y_e² > C_o/2. On the plateau, where
+// y_o and y_e are both small, that ratio carries the series' absolute error of y_o'
+// divided by y_e (2.3e-10 relative at 1 - C3/C1 = 2e-12); there y2² = C_o - y_o² =
+// (√C_o - |y_o|)(√C_o + |y_o|) instead, with |y_o| <= |y2|, and the sign of -y_o'/y_e
+// from the phase: the canonical cosine falls on (0, T/2) mod T, rises on (T/2, T).
+double TorqueFreeBody::intermediate_rate(double tau, double y_odd, double y_even) const {
+    const Motion& m = motions_[0];
+    const double A = m.params().A1;
+    if (2 * y_odd * y_odd > A) return -odd_sign_ * m.velocity(tau) / y_even;
+    const double a = std::sqrt(A), x = std::abs(y_odd);
+    const double T = m.params().T;
+    const bool falling = tau - T * std::floor(tau / T) < T / 2;
+    return std::copysign(std::sqrt((a - x) * (a + x)), (falling ? odd_sign_ : -odd_sign_) * y_even);
+}
+
 Vec3 TorqueFreeBody::scaled_omega(double t) const {
     Vec3 w = omega0_;
     if (symmetric_axis_ >= 0 && precession_ != 0) {
@@ -424,12 +470,11 @@ Vec3 TorqueFreeBody::scaled_omega(double t) const {
     if (!motions_.empty()) {
         // With y_o the odd stable axis and y_e the even_dc one (o, e = 3, 1 when C1 > C3,
         // 1, 3 when C3 > C1): y_e² = |C1 - C3| + y_o² (C1 = y1² + y2², C3 = y2² + y3²),
-        // y_e keeps its sign, and y2 = -y_o'/y_e by eq:asym_euler (y3' = -y1 y2,
-        // y1' = -y2 y3); y_e² >= |C1 - C3| > 0, so nothing is divided by zero.
+        // y_e keeps its sign; y2 as intermediate_rate gives it.
         const int odd = branch_ == Branch::c1_greater ? 2 : 0, even = 2 - odd;
         y[odd] = odd_sign_ * motions_[0].position(t + odd_shift_);
         y[even] = std::copysign(std::sqrt(std::abs(C1_minus_C3_) + y[odd] * y[odd]), y0_[even]);
-        y[1] = -odd_sign_ * motions_[0].velocity(t + odd_shift_) / y[even];
+        y[1] = intermediate_rate(t + odd_shift_, y[odd], y[even]);
     } else if (branch_ == Branch::separatrix && y0_[0] != 0) {
         const double u = sep_phase_ + sep_rate_ * t;
         const double sech = 1 / std::cosh(u);

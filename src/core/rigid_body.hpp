@@ -45,7 +45,8 @@ struct BodyAxis {
 // right-handed frame only. The stable axis on the odd branch (3 when C1 > C3, 1 when
 // C3 > C1) is Motion::canonical of its quartic at the exact ℰ, placed by the sign and
 // time shift of Motion::from_state; the even_dc axis follows from
-// y_e² = |C1 - C3| + y_o² and the intermediate one from eq:asym_euler (y2 = -y_o'/y_e).
+// y_e² = |C1 - C3| + y_o² and the intermediate one from eq:asym_euler (y2 = -y_o'/y_e),
+// or on the plateau (y_o² <= C_o/2) from y2² = C_o - y_o², C_o = C3 or C1.
 // Every axis's parameters come from the exact invariants of eq:proof_space_class
 // (ℰ and D = c2² + 2ℰ from C1, C3 and C1 - C3), not from a state: the intermediate
 // axis's energy sits (C1 - C3)²/8 below its barrier top, a gap the rounded c2 and ℰ
@@ -57,6 +58,14 @@ struct BodyAxis {
 class TorqueFreeBody {
 public:
     TorqueFreeBody(const Vec3& inertia, const Vec3& omega0, double tol = 1e-16);
+    // The same body where ω(0) is the rounding of a state whose distance to the
+    // separatrix, δ = 2 I2 E/L² - 1 (I2 the intermediate moment), is known: C1 - C3 =
+    // -δ L² (I1 - I3)/(I1 I2 I3) (eq:C1C3) is taken from δ, not from the rounded ω(0),
+    // which carries δ only to ~1e-16 absolute. Every quantity that depends on the
+    // distance (branch, T, the spectra, ω(t)) then has δ's own relative accuracy. Two
+    // equal moments ignore δ.
+    static TorqueFreeBody at_distance(const Vec3& inertia, const Vec3& omega0, double delta,
+                                      double tol = 1e-16);
 
     double E() const { return E_; }    // kinetic energy ½ Σ I ω²
     double L2() const { return L2_; }  // Σ I² ω²
@@ -75,12 +84,14 @@ public:
     double precession_rate() const;
 
 private:
-    void solve_asymmetric(double tol);
+    TorqueFreeBody(const Vec3& inertia, const Vec3& omega0, double tol, double delta);
+    void solve_asymmetric(double tol, double delta);
     void solve_separatrix(double tol);
     void solve_symmetric(double tol);
     void rescale_outputs();
     void refine_shift(const Quartic& u, double x0, double v0);
     Vec3 scaled_omega(double t) const;  // ω̂ at scaled time, in the scaled units
+    double intermediate_rate(double tau, double y_odd, double y_even) const;
 
     // Moments and ω(0) divided by powers of two that bring their largest into [1, 2);
     // rate_ is the divisor of ω, so ω(t) = rate_ ω̂(rate_ t).

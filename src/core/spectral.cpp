@@ -345,6 +345,14 @@ SpectralParams spectral_params(const Quartic& u, double E, double D, Classificat
     return build_params(u, n, n.energy(E), scaled_discriminant(n, D), kind, E).physical;
 }
 
+SpectralParams spectral_params_from_root(const Quartic& u, double E, double r,
+                                         Classification kind) {
+    const Units n = units_of_energy(u, E);
+    const double root = std::ldexp(r, -2 * n.el);
+    const Discriminant d{r > 0 ? 1 : 0, root * root, root};
+    return build_params(u, n, n.energy(E), d, kind, E).physical;
+}
+
 SpectralParams equilibrium_params(const Quartic& u, double E, double D, Classification kind,
                                   double x_rest) {
     const Units n = units_of_energy(u, E);

@@ -20,6 +20,7 @@ namespace quartic::test {
 inline std::size_t expected_rows(const std::string& relative_path) {
     static const std::map<std::string, std::size_t> rows{
         {"attitude/attitude_mpmath.csv", 55},
+        {"attitude/separatrix_attitude_mpmath.csv", 22},
         {"core/ellipf.csv", 224},
         {"core/ellipf_at.csv", 44},
         {"core/elliptic.csv", 26},
@@ -29,6 +30,7 @@ inline std::size_t expected_rows(const std::string& relative_path) {
         {"core/separatrix.csv", 52},
         {"core/spectral.csv", 48},
         {"rigid_body/euler_mpmath.csv", 459},
+        {"rigid_body/separatrix_mpmath.csv", 129},
         {"rigid_body/spacecraft.csv", 3},
         {"rk4/quartic_jacobi.csv", 1000},
         {"spacecraft/flip.csv", 10},

@@ -255,21 +255,25 @@ TEST_CASE("Near the separatrix axis 2's component along L flips sign between pla
     }
 }
 
-TEST_CASE("The exact attitude agrees with mpmath's integration of the quaternion", "[attitude]") {
-    // The table's R_mp(t) starts at the identity: the attitude in our frame is
-    // R(0) R_mp(t). Measured worst angle of R_exactᵀ R(0) R_mp: 4.1e-14
-    // (near_separatrix_1e-6_C1_gt at t = 2.1 T = 89.2); the tolerance is 1e-12. A mean
-    // rate off by 1e-10 relative would show as at least 7.2e-10 in every case.
-    const quartic::test::ReferenceTable tab("attitude/attitude_mpmath.csv");
-    constexpr double tol = 1e-12;
-    WorstError worst, omega_worst;
+namespace {
+
+// The worst rotation angle between the exact attitude and a table's R_mp(t), which starts
+// at the identity (the attitude in our frame is R(0) R_mp(t)); also the worst error of
+// ω(t) against the table in units of |ω(0)|, and per case the smallest angle at which
+// the same comparison would show the mean rate off by 1e-10 relative (the attitude
+// turned by 1e-10 · mean_rate · t more about L).
+struct AttitudeErrors {
+    WorstError angle, omega;
     double weakest_detection = std::numeric_limits<double>::infinity();
+};
+AttitudeErrors compare_with_table(const std::string& table) {
+    const quartic::test::ReferenceTable tab(table);
+    AttitudeErrors e;
     for (const std::string& name : tab.distinct("case")) {
         const auto rows = tab.rows_where("case", name);
         const std::size_t r0 = rows[0];
-        const Vec3 I{tab.number(r0, "I1"), tab.number(r0, "I2"), tab.number(r0, "I3")};
-        const Vec3 w0{tab.number(r0, "w1_0"), tab.number(r0, "w2_0"), tab.number(r0, "w3_0")};
-        const TorqueFreeAttitude a(I, w0);
+        const Vec3 w0 = tab.triple(r0, "w1_0", "w2_0", "w3_0");
+        const TorqueFreeAttitude a(tab.triple(r0, "I1", "I2", "I3"), w0);
         const Matrix3 R0 = a.rotation(0);
         double case_detection = 0;
         for (std::size_t r : rows) {
@@ -281,27 +285,51 @@ TEST_CASE("The exact attitude agrees with mpmath's integration of the quaternion
                 for (int j = 0; j < 3; ++j) mp[i][j] = tab.number(r, cols[i][j]);
             const Matrix3 reference = quartic::core::multiply(R0, mp);
             const Matrix3 exact = a.rotation(t);
-            worst.update(quartic::core::rotation_angle(exact, reference),
-                         name + " t=" + tab.text(r, "t"));
+            e.angle.update(quartic::core::rotation_angle(exact, reference),
+                           name + " t=" + tab.text(r, "t"));
             const Vec3 w = a.body().omega(t);
-            omega_worst.update(norm({w[0] - tab.number(r, "w1"), w[1] - tab.number(r, "w2"),
-                                     w[2] - tab.number(r, "w3")}) /
-                                   norm(w0),
-                               name);
-            // The same comparison with the mean precession rate off by 1e-10 relative:
-            // the attitude turns by 1e-10 · mean_rate · t more about L.
+            e.omega.update(norm({w[0] - tab.number(r, "w1"), w[1] - tab.number(r, "w2"),
+                                 w[2] - tab.number(r, "w3")}) /
+                               norm(w0),
+                           name);
             const Matrix3 perturbed =
                 quartic::core::multiply(rotation_z(1e-10 * a.mean_rate() * t), exact);
             case_detection =
                 std::max(case_detection, quartic::core::rotation_angle(perturbed, reference));
         }
-        weakest_detection = std::min(weakest_detection, case_detection);
+        e.weakest_detection = std::min(e.weakest_detection, case_detection);
     }
-    INFO("attitude " << worst.describe() << "; omega " << omega_worst.describe()
-                     << "; a 1e-10 rate error shows as at least " << weakest_detection);
-    CHECK(worst.value < tol);
+    return e;
+}
+
+}  // namespace
+
+TEST_CASE("The exact attitude agrees with mpmath's integration of the quaternion", "[attitude]") {
+    // Measured worst angle of R_exactᵀ R(0) R_mp: 4.1e-14 (near_separatrix_1e-6_C1_gt at
+    // t = 2.1 T = 89.2); the tolerance is 1e-12. A mean rate off by 1e-10 relative would
+    // show as at least 7.2e-10 in every case.
+    constexpr double tol = 1e-12;
+    const AttitudeErrors e = compare_with_table("attitude/attitude_mpmath.csv");
+    INFO("attitude " << e.angle.describe() << "; omega " << e.omega.describe()
+                     << "; a 1e-10 rate error shows as at least " << e.weakest_detection);
+    CHECK(e.angle.value < tol);
     // Every case would fail with the mean rate off by 1e-10 relative.
-    CHECK(weakest_detection > 10 * tol);
+    CHECK(e.weakest_detection > 10 * tol);
+}
+
+TEST_CASE("The exact attitude holds 1e-13 rad on the plateau, to 1e-24 of the separatrix",
+          "[attitude]") {
+    // separatrix_attitude_mpmath.csv (make_separatrix_attitude_table.py): bodies started
+    // on the plateau, ω(t) from Jacobi functions and φ by quadrature at 60 digits and
+    // more. The spacecraft command's example (1 - C3/C1 = 2e-12, t = 51.46 = T/2) was off
+    // by 3.8e-11 rad with the intermediate rate formed as -y_o'/y_e on the plateau.
+    constexpr double tol = 1e-13;
+    const AttitudeErrors e = compare_with_table("attitude/separatrix_attitude_mpmath.csv");
+    INFO("attitude " << e.angle.describe() << "; omega " << e.omega.describe()
+                     << "; a 1e-10 rate error shows as at least " << e.weakest_detection);
+    CHECK(e.angle.value < tol);
+    CHECK(e.omega.value < tol);
+    CHECK(e.weakest_detection > 10 * tol);
 }
 
 TEST_CASE("Symmetric tops and steady spins precess uniformly, the separatrix is refused",

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "core/errors.hpp"
+#include "accuracy.hpp"
 #include "core/rigid_body.hpp"
 #include "reference_table.hpp"
 
@@ -25,6 +26,7 @@ using quartic::core::Kind;
 using quartic::core::Regime;
 using quartic::core::TorqueFreeBody;
 using quartic::core::Vec3;
+using quartic::test::WorstError;
 
 namespace {
 
@@ -167,6 +169,33 @@ TEST_CASE("omega(t) matches mpmath's integration of Euler's equations", "[rigid_
             CHECK(b.T() == std::numeric_limits<double>::infinity());
     }
     WARN("worst spectral omega(t) error against mpmath: " << worst << " of |omega|");
+}
+
+TEST_CASE("omega(t) holds 1e-13 of |omega| at any distance to the separatrix", "[rigid_body]") {
+    // separatrix_mpmath.csv (make_separatrix_table.py): the Jacobi-function motion at 60
+    // digits and more, for 1 - Cmin/Cmax from order one down to 1e-299, most bodies
+    // started on the plateau, where the intermediate rate is nearly constant and the
+    // other two small. Its first case is the spacecraft command's example, whose
+    // intermediate rate at T/2 was off by 2.3e-10 when formed as -y_o'/y_e there.
+    const quartic::test::ReferenceTable tab("rigid_body/separatrix_mpmath.csv");
+    WorstError worst;
+    for (const std::string& name : tab.distinct("case")) {
+        const auto rows = tab.rows_where("case", name);
+        const std::size_t r0 = rows[0];
+        const TorqueFreeBody b(tab.triple(r0, "I1", "I2", "I3"),
+                               tab.triple(r0, "w1_0", "w2_0", "w3_0"));
+        INFO(name);
+        CHECK(b.T() == Approx(tab.number(r0, "T")).epsilon(1e-14));
+        for (std::size_t r : rows) {
+            const Vec3 want = tab.triple(r, "w1", "w2", "w3");
+            const Vec3 w = b.omega(tab.number(r, "t"));
+            double err = 0;
+            for (int i = 0; i < 3; ++i) err = std::max(err, std::abs(w[i] - want[i]));
+            worst.update(err / norm(want), name + " t=" + tab.text(r, "t"));
+        }
+    }
+    INFO("omega(t): " << worst.describe() << " of |omega(t)|");
+    CHECK(worst.value < 1e-13);
 }
 
 TEST_CASE("The paper's spacecraft set-up y(0) = (1, 0, k) gives T = 8, 16, 32", "[rigid_body]") {

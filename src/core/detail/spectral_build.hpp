@@ -33,6 +33,9 @@ UnitParams canonical_params(const Quartic& u, double E);
 // Every parameter for the given classification, from the physical energy and
 // D = c2² + 4 c4 E (used when c4 != 0 and D >= 0).
 SpectralParams spectral_params(const Quartic& u, double E, double D, Classification kind);
+// The same from r = sqrt(D) >= 0 itself, for a D that would underflow (the intermediate
+// axis of a body within 1e-154 of its separatrix has D = ((C1 - C3)/2)²).
+SpectralParams spectral_params_from_root(const Quartic& u, double E, double r, Classification kind);
 
 // An equilibrium resting at x_rest (dc = x_rest; amplitudes where they exist).
 SpectralParams equilibrium_params(const Quartic& u, double E, double D, Classification kind,

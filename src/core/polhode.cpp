@@ -37,11 +37,11 @@ PolhodeRange polhode_range(const Vec3& I) {
     return {I[1] / I[0] - 1, I[1] / I[2] - 1};
 }
 
-Polhode polhode(const Vec3& I, const Vec3& omega0, int samples) {
-    constexpr const char* fn = "quartic::core::polhode";
-    check_sorted(fn, I);
-    if (samples < 2) throw detail::domain_error(fn, "needs at least 2 samples, got", samples);
-    const TorqueFreeBody body(I, omega0);
+namespace {
+
+// One period of the body's L(t)/|L| (moments sorted I1 > I2 > I3).
+Polhode trace(const char* fn, const Vec3& I, const Vec3& omega0, const TorqueFreeBody& body,
+              int samples) {
     if (!(std::isfinite(body.T()) && body.T() > 0))
         throw detail::domain_error(fn, "needs a body with a finite period, got ω(0) =", omega0[0],
                                    omega0[1], omega0[2]);
@@ -79,19 +79,37 @@ Polhode polhode(const Vec3& I, const Vec3& omega0, int samples) {
     return p;
 }
 
+void check_samples(const char* fn, int samples) {
+    if (samples < 2) throw detail::domain_error(fn, "needs at least 2 samples, got", samples);
+}
+
+}  // namespace
+
+Polhode polhode(const Vec3& I, const Vec3& omega0, int samples) {
+    constexpr const char* fn = "quartic::core::polhode";
+    check_sorted(fn, I);
+    check_samples(fn, samples);
+    return trace(fn, I, omega0, TorqueFreeBody(I, omega0), samples);
+}
+
 Polhode polhode_at(const Vec3& I, double delta, int samples, int sign) {
     constexpr const char* fn = "quartic::core::polhode_at";
     const PolhodeRange r = polhode_range(I);
     if (!(delta > r.lo && delta < r.hi) || delta == 0)
         throw detail::domain_error(fn, "needs δ = 2 I2 E/L² - 1 in (", r.lo, ",", r.hi,
                                    ") and not 0 (the separatrix), got", delta);
-    const double e = 1 + delta;  // 2 I2 E for |L| = 1
+    check_samples(fn, samples);
+    // I2 - (1 + δ) I3 and (1 + δ) I1 - I2 with δ itself: 1 + δ in doubles would move δ
+    // by up to 1.1e-16 (1.1e-4 relative at δ = -1e-12). The body takes C1 - C3 from δ
+    // too (TorqueFreeBody::at_distance), not from the rounded start.
     const double d = I[1] * (I[0] - I[2]);
-    Vec3 L{std::sqrt(I[0] * (I[1] - e * I[2]) / d), 0, std::sqrt(I[2] * (e * I[0] - I[1]) / d)};
+    Vec3 L{std::sqrt(I[0] * ((I[1] - I[2]) - delta * I[2]) / d), 0,
+           std::sqrt(I[2] * ((I[0] - I[1]) + delta * I[0]) / d)};
     L[delta < 0 ? 0 : 2] *= sign < 0 ? -1 : 1;
-    Polhode p = polhode(I, {L[0] / I[0], 0, L[2] / I[2]}, samples);
+    const Vec3 w0{L[0] / I[0], 0, L[2] / I[2]};
+    Polhode p = trace(fn, I, w0, TorqueFreeBody::at_distance(I, w0, delta), samples);
     p.delta = delta;
-    p.energy = e / (2 * I[1]);
+    p.energy = (1 + delta) / (2 * I[1]);
     p.sphere_deviation = p.ellipsoid_deviation = 0;
     deviations(I, p);
     return p;

@@ -51,7 +51,9 @@ Polhode polhode(const Vec3& inertia, const Vec3& omega0, int samples);
 // The polhode at distance δ (within polhode_range, not 0) that circles +axis (sign +1) or
 // -axis (sign -1), started where L2 = 0: L1² = I1 (I2 - (1 + δ) I3)/(I2 (I1 - I3)),
 // L3² = I3 ((1 + δ) I1 - I2)/(I2 (I1 - I3)), both components of the sign given on the
-// circled axis, positive on the other.
+// circled axis, positive on the other. Parameterised by δ itself throughout (never
+// 1 + δ; the body's C1 - C3 from δ, TorqueFreeBody::at_distance), so that δ = -1e-12
+// is that polhode and not one 1e-16 away.
 Polhode polhode_at(const Vec3& inertia, double delta, int samples, int sign = 1);
 
 // The separatrix (δ = 0): the two great circles L = (a1 cos φ, sin φ, ±a3 cos φ),

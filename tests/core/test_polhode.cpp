@@ -16,8 +16,12 @@
 #include "core/errors.hpp"
 #include "core/polhode.hpp"
 #include "core/spacecraft_setup.hpp"
+#include "accuracy.hpp"
+#include "reference_table.hpp"
 
 using namespace quartic::core;
+using quartic::test::ReferenceTable;
+using quartic::test::WorstError;
 
 namespace {
 
@@ -110,6 +114,36 @@ TEST_CASE("a polhode is one period of the Jacobi closed form of Euler's equation
             CHECK(worst < 1e-12);
         }
     }
+}
+
+TEST_CASE("polhodes at δ from 1e-300 to order one against mpmath's Jacobi functions", "[polhode]") {
+    // polhode_mpmath.csv (make_polhode_table.py): L(j T/N) of polhode_at at the exact
+    // double δ, at 60 digits and more. Formed with 1 + δ in doubles, δ = -1e-12 moved by
+    // 1.1e-16 (the period by 2e-6 relative), and the plateau of |L2| was off by 5e-10.
+    const ReferenceTable tab("polhode/polhode_mpmath.csv");
+    WorstError worst_L, worst_T;
+    std::size_t r = 0;
+    while (r < tab.size()) {
+        const Vec3 I{tab.number(r, "I1"), tab.number(r, "I2"), tab.number(r, "I3")};
+        const double delta = tab.number(r, "delta");
+        const int sign = int(tab.number(r, "sign"));
+        const int N = int(tab.number(r, "N"));
+        const std::string where = "I1 = " + tab.text(r, "I1") + " delta = " + tab.text(r, "delta") +
+                                  " sign " + tab.text(r, "sign");
+        const Polhode p = polhode_at(I, delta, N, sign);
+        REQUIRE(p.L.size() == std::size_t(N) + 1);
+        worst_T.update(std::abs(p.T - tab.number(r, "T")) / tab.number(r, "T"), where);
+        for (int j = 0; j <= N; ++j, ++r) {
+            REQUIRE(int(tab.number(r, "j")) == j);
+            const Vec3 want{tab.number(r, "L1"), tab.number(r, "L2"), tab.number(r, "L3")};
+            const Vec3& L = p.L[std::size_t(j)];
+            worst_L.update(std::hypot(L[0] - want[0], L[1] - want[1], L[2] - want[2]),
+                           where + " j = " + std::to_string(j));
+        }
+    }
+    INFO("L: " << worst_L.describe() << "; T: " << worst_T.describe());
+    CHECK(worst_L.value < 1e-13);  // |L| = 1: absolute is relative
+    CHECK(worst_T.value < 1e-14);
 }
 
 TEST_CASE("the separatrix polhodes are two great circles through ±axis 2", "[polhode]") {

@@ -148,10 +148,11 @@ TEST_CASE("wick: closed forms against mpmath's q(iτ) at the complex argument", 
         const double tau = tab.number(r, "tau");
         const double want = tab.number(r, "image");
         const double got = w.value(tau);
-        // The image's conditioning: Q is steep near the pole, d ln Q/d ln τ ≈ τ/(τ* - τ),
-        // so one rounding of τ or of τ* costs that many ulps.
-        const double steep =
-            std::isfinite(w.tau_star) ? tau / (w.tau_star - tau) : tau * w.real.Omega0;
+        // The image's conditioning, the table's |d ln Q/d ln τ|: one rounding of τ, or of
+        // the scale Ω_L of the argument, costs that many ulps. Near the pole it is
+        // τ/(τ* - τ); toward a harmonic limit it grows like Ω_L τ on the way there too
+        // (nc ≈ cosh), to 8.9 at 0.5 τ* for ε = 1e-14 in (+1,+1).
+        const double steep = tab.number(r, "conditioning");
         const double rel = std::abs(got - want) / std::abs(want);
         worst_value.update(rel / (1 + steep), where);
         CHECK(rel <= 2e-14 * (1 + steep));
@@ -173,7 +174,7 @@ TEST_CASE("wick: closed forms against mpmath's q(iτ) at the complex argument", 
     CHECK(worst_value.value < 2e-14);
     CHECK(worst_tau.value < 1e-15);
     CHECK(worst_energy.value < 1e-13);
-    CHECK(near_pole == 15);  // every case with a finite τ* has a row at 0.999 τ*
+    CHECK(near_pole == 19);  // every case with a finite τ* has a row at 0.999 τ*
 }
 
 TEST_CASE("wick: RK4 of the image equation follows the closed form and escapes at τ*",

@@ -18,7 +18,9 @@ integration) of the image equation, (-sigma, -gamma) at -eps for the even branch
 The blow-up time tau* = K'(k)/Omega_L (k > 1: K(sqrt(1 - 1/k^2))/(k Omega_L)); Omega0 =
 2 pi/T with T = 4 Re K(k)/Omega_L; decay = Omega0 tau*, the exponent per harmonic.
 Every input (eps, and each tau = fraction * tau* rounded to a double) is the exact double
-written, with 17 significant digits; the values carry 25.
+written, with 17 significant digits; the values carry 25. Column conditioning is
+|d ln Q/d ln tau| = |tau Q'(tau)/Q(tau)| (mp.diff), the factor by which one rounding of
+tau, or of the scale of the closed form's argument, is amplified in Q.
 
 Run: /usr/bin/python3 make_wick_table.py > wick_images.csv
 """
@@ -29,6 +31,11 @@ mp.mp.dps = 50
 # (regime name, sigma, gamma, energies)
 CASES = [
     ("single_well", 1, 1, [1e-6, 0.5, 20.0]),
+    # Toward the harmonic limits (k -> 0, or k -> inf in a well): the image's modulus
+    # tends to 1 and its pole recedes like ln(4/k).
+    ("single_well", 1, 1, [1e-10, 1e-14]),
+    ("barrier_well", -1, 1, [1e-10]),
+    ("double_well_inside", 1, -1, [-0.4999999999]),
     ("pure_quartic", 1, 0, [1e-6, 1.0, 100.0]),
     ("double_well_over", 1, -1, [1e-6, 0.3, 5.0]),
     ("double_well_inside", 1, -1, [-1e-6, -0.2, -0.45]),
@@ -109,7 +116,8 @@ def g17(x):
 
 def main():
     print("# Imaginary-time images q(i tau) of the canonical motions (make_wick_table.py)")
-    print("regime,sigma,gamma,epsilon,branch,tau_star,Omega0,decay,fraction,tau,image")
+    print("regime,sigma,gamma,epsilon,branch,tau_star,Omega0,decay,fraction,tau,image,"
+          "conditioning")
     for name, sigma, gamma, energies in CASES:
         for eps in energies:
             q, ts, w0, parity, q_odd = real_motion(sigma, gamma, eps)
@@ -128,9 +136,12 @@ def main():
                 cross_check(sigma, gamma, eps, par, f, start, mp.mpf(check_tau))
                 for fr, tau in points:
                     value = f(mp.mpf(tau))
+                    # d ln|Q|/d ln tau: how many ulps one rounding of tau (or of the scale
+                    # of the argument) costs.
+                    cond = abs(tau * mp.diff(f, mp.mpf(tau)) / value)
                     print(",".join([name, str(sigma), str(gamma), g17(eps), branch, ts_text,
                                     mp.nstr(w0, 25), decay_text, fr, g17(tau),
-                                    mp.nstr(value, 25)]))
+                                    mp.nstr(value, 25), mp.nstr(cond, 6)]))
 
 
 if __name__ == "__main__":

@@ -462,7 +462,7 @@ RunResult run(const RunArgs& f, Events& events) {
     const unsigned jobs = read_jobs(f.jobs);
     check_destinations(f, dir);
     std::vector<report::Experiment> experiments = load_all(f.files);
-    apply_formats(experiments, formats, f.format);
+    apply_formats(experiments, formats, f.format.name);
     refuse_clashes(f, dir, formats, experiments);
     if (f.interrupt_cleanup) io::install_interrupt_cleanup();  // before the threads start
     std::vector<Built> results = build_all(experiments, jobs, formats, events);

@@ -84,7 +84,8 @@ void guard_standard_streams() noexcept {
             ::close(null);
         }
     }
-    ::signal(SIGPIPE, SIG_IGN);
+    // A closed pipe is reported as EPIPE by the write itself (exit 1), not by a signal.
+    (void)::signal(SIGPIPE, SIG_IGN);
 }
 
 void append_csv_row(std::string& out, std::span<const double> values) {

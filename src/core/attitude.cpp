@@ -205,8 +205,9 @@ void TorqueFreeAttitude::fit_rate_series() {
                                        double(N), "points per period; T =", body_.T());
         std::vector<double> g(2 * f.size());
         for (int j = 0; j < N; ++j) {
-            g[2 * j] = f[j];
-            g[2 * j + 1] = sample(2 * j + 1, 2 * N);
+            const auto at = static_cast<std::size_t>(j);
+            g[2 * at] = f[at];
+            g[2 * at + 1] = sample(2 * j + 1, 2 * N);
         }
         f.swap(g);
     }

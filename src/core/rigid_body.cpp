@@ -598,8 +598,8 @@ std::optional<std::string> triangle_violation(const std::array<double, 3>& I) {
         const double excess = (I[i] - sum.hi) - sum.lo;
         if (excess > 0x1p-53 * (I[i] + sum.hi)) {
             char text[160];
-            std::snprintf(text, sizeof text, "I%d = %.17g > I%d + I%d = %.17g", i + 1, I[i], a + 1,
-                          b + 1, sum.hi);
+            (void)std::snprintf(text, sizeof text, "I%d = %.17g > I%d + I%d = %.17g", i + 1, I[i],
+                                a + 1, b + 1, sum.hi);
             return std::string(text);
         }
     }

@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <cstring>
 #include <optional>
+#include <system_error>
 #include <thread>
 
 #include <fmt/format.h>
@@ -28,7 +29,7 @@ namespace fs = std::filesystem;
 using detail::Registered;
 
 [[noreturn]] void fail(std::string_view what, const std::string& path, int err) {
-    throw Error(fmt::format("{} '{}': {}", what, path, std::strerror(err)));
+    throw Error(fmt::format("{} '{}': {}", what, path, std::generic_category().message(err)));
 }
 
 // A file written whole and fsynced; false (with errno) when that fails.

@@ -23,6 +23,8 @@ bool names_irregular_file(const char* path) {
 
 }  // namespace
 
+// Runs once, before any thread starts (cli/main.cpp, the Python module's import).
+// NOLINTBEGIN(concurrency-mt-unsafe)
 std::vector<std::string> sanitize_environment() {
     std::vector<std::string> changed;
     if (const char* backend = std::getenv("PANGOCAIRO_BACKEND");
@@ -42,5 +44,6 @@ std::vector<std::string> sanitize_environment() {
         changed.emplace_back("G_DEBUG");
     return changed;
 }
+// NOLINTEND(concurrency-mt-unsafe)
 
 }  // namespace quartic::plot

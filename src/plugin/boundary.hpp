@@ -18,7 +18,7 @@ const Table* table_of_version(const Table& table, std::uint32_t version) {
 
 // Copies text into out (size bytes, NUL-terminated, truncated to fit), if there is room.
 inline void write_text(char* out, std::size_t size, const std::string& text) {
-    if (out != nullptr && size > 0) std::snprintf(out, size, "%s", text.c_str());
+    if (out != nullptr && size > 0) (void)std::snprintf(out, size, "%s", text.c_str());
 }
 
 // Runs body: 0 when it returns, else 1 with the exception's message in error (`unknown`

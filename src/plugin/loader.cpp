@@ -48,7 +48,9 @@ void set_home(const fs::path& directory, const fs::path& modules) {
 std::vector<std::string> candidates(const ModuleSpec& spec) {
     // Absolute: the loader would search the library path for a name without '/', not
     // the current directory where it was checked.
-    const char* override_path = std::getenv(spec.env_var);
+    // The environment is settled before any thread starts (docs/design.md §1, "The
+    // environment"): reading it here races with no writer.
+    const char* override_path = std::getenv(spec.env_var);  // NOLINT(concurrency-mt-unsafe)
     if (override_path != nullptr && *override_path != '\0')
         return {fs::absolute(override_path).lexically_normal()};
     Home h;
@@ -77,7 +79,7 @@ Opened open_first(const ModuleSpec& spec, Call call, std::string& failure) {
         }
         void* handle = ::dlopen(candidate.c_str(), RTLD_NOW | RTLD_LOCAL);
         if (handle == nullptr) {
-            const char* reason = ::dlerror();
+            const char* reason = ::dlerror();  // NOLINT(concurrency-mt-unsafe): under the load lock
             why += "\n  " + candidate + ": " + (reason ? reason : "cannot be loaded");
             continue;
         }

@@ -25,6 +25,9 @@ bool is_mesa_variable(std::string_view name) {
 
 bool is_supported_gallium_driver(const std::string& value) { return value == "llvmpipe"; }
 
+// Both run once, before any thread starts (cli/main.cpp, the Python module's import): the
+// only writers of the environment in the process.
+// NOLINTBEGIN(concurrency-mt-unsafe)
 std::optional<std::string> sanitize_gallium_driver() {
     const char* value = std::getenv("GALLIUM_DRIVER");
     if (value == nullptr || is_supported_gallium_driver(value)) return std::nullopt;
@@ -45,5 +48,6 @@ std::vector<std::string> sanitize_environment() {
     std::sort(changed.begin(), changed.end());
     return changed;
 }
+// NOLINTEND(concurrency-mt-unsafe)
 
 }  // namespace quartic::render3d

@@ -108,13 +108,16 @@ void write_container(std::string& out, const Items& items, char open, char close
         return;
     }
     const bool inline_form = holds_only_scalars(items);
-    const std::string pad(static_cast<std::size_t>(indent * (depth + 1)), ' ');
+    const std::string pad(static_cast<std::size_t>(indent) * static_cast<std::size_t>(depth + 1),
+                          ' ');
     for (std::size_t i = 0; i < items.size(); ++i) {
         if (i > 0) out += inline_form ? ", " : ",";
         if (!inline_form) out.append(1, '\n').append(pad);
         item(items[i]);
     }
-    if (!inline_form) out.append(1, '\n').append(static_cast<std::size_t>(indent * depth), ' ');
+    if (!inline_form)
+        out.append(1, '\n').append(
+            static_cast<std::size_t>(indent) * static_cast<std::size_t>(depth), ' ');
     out += close;
 }
 

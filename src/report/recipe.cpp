@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 #include <stdexcept>
+#include <system_error>
 #include <utility>
 #include <vector>
 
@@ -111,7 +112,7 @@ private:
     }
     [[noreturn]] static void failed() {
         refuse(fmt::format("expected a readable file, got an error reading it ({})",
-                           std::strerror(errno)));
+                           std::generic_category().message(errno)));
     }
 
     int fd_;
@@ -380,11 +381,12 @@ std::string recipe_of(const std::filesystem::path& file) {
         refuse(errno == ENOENT ? "expected a readable file, got no such file"
                                : fmt::format("expected a readable file, got an error opening it "
                                              "({})",
-                                             std::strerror(errno)));
+                                             std::generic_category().message(errno)));
     FileInput in(fd);
     struct stat st {};
     if (::fstat(fd, &st) != 0)
-        refuse(fmt::format("expected a readable file, got {}", std::strerror(errno)));
+        refuse(fmt::format("expected a readable file, got {}",
+                           std::generic_category().message(errno)));
     if (!S_ISREG(st.st_mode))
         refuse(fmt::format("expected a regular file, got {}", file_type(st.st_mode)));
     return recipe_from(in, std::uint64_t(st.st_size));

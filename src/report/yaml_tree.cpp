@@ -4,6 +4,7 @@
 #include <array>
 #include <cerrno>
 #include <cstring>
+#include <system_error>
 #include <fstream>
 #include <sstream>
 #include <unordered_map>
@@ -75,13 +76,13 @@ std::string describe_scalar(const std::string& value) {
     for (std::size_t i = 0; i < value.size() && out.size() < 41; ++i) {
         const auto c = static_cast<unsigned char>(value[i]);
         const auto next = i + 1 < value.size() ? static_cast<unsigned char>(value[i + 1]) : 0;
-        if (c < 0x20 || c == 0x7F) {
-            out += fmt::format("\\x{:02x}", static_cast<unsigned>(c));
-        } else if (c == 0xC2 && next >= 0x80 && next <= 0x9F) {
+        const bool invalid_utf8 = c >= 0x80 &&
+                                  detail::find_binary(value.substr(i, 4)).has_value() &&
+                                  detail::find_binary(value.substr(i, 4))->offset == 0;
+        if (c == 0xC2 && next >= 0x80 && next <= 0x9F) {  // a C1 control
             out += fmt::format("\\u{:04x}", static_cast<unsigned>(next));
             ++i;
-        } else if (c >= 0x80 && detail::find_binary(value.substr(i, 4)).has_value() &&
-                   detail::find_binary(value.substr(i, 4))->offset == 0) {
+        } else if (c < 0x20 || c == 0x7F || invalid_utf8) {
             out += fmt::format("\\x{:02x}", static_cast<unsigned>(c));
         } else
             out += value[i];
@@ -353,7 +354,9 @@ std::string read_yaml_text(const std::filesystem::path& path, const YamlReadOpti
     diag.throw_if_any();
 
     std::ifstream in(path, std::ios::binary);
-    if (!in) diag.error(fmt::format("expected a readable file, got {}", std::strerror(errno)));
+    if (!in)
+        diag.error(fmt::format("expected a readable file, got {}",
+                               std::generic_category().message(errno)));
     diag.throw_if_any();
     // Read in blocks up to one past the limit (the file may have grown since its size
     // was checked), not into a buffer of the limit's size: zeroing 1 MiB per file costs

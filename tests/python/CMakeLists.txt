@@ -7,3 +7,6 @@ foreach(name numbers errors leak run notebook environment concurrency)
   set_tests_properties(python_${name} PROPERTIES ENVIRONMENT
     "PYTHONPATH=$<TARGET_FILE_DIR:quartic_python>;QUARTIC_REPORT_BIN=$<TARGET_FILE:quartic-report>")
 endforeach()
+# The Ctrl-C test measures how soon KeyboardInterrupt comes: alone, so that another test's
+# load does not stand between the signal and the run's next check.
+set_tests_properties(python_concurrency PROPERTIES RUN_SERIAL TRUE)

@@ -1,5 +1,7 @@
 #include "plot/detail/text.hpp"
 
+#include <cmath>
+
 #include <fmt/format.h>
 
 #include "plot/error.hpp"
@@ -58,7 +60,7 @@ PangoLayout* TextEngine::layout(const TextSpec& spec) {
 
     PangoFontDescription* font = pango_font_description_new();
     pango_font_description_set_family(font, std::string(spec.family).c_str());
-    pango_font_description_set_size(font, static_cast<int>(spec.size * PANGO_SCALE + 0.5));
+    pango_font_description_set_size(font, static_cast<int>(std::lround(spec.size * PANGO_SCALE)));
     pango_layout_set_font_description(layout, font);
     pango_font_description_free(font);
 

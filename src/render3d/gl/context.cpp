@@ -12,7 +12,8 @@ namespace {
 // multisample; the program sanitizes the environment at start (render3d/environment.hpp),
 // but refuse here too in case it was changed since.
 void check_gallium_driver() {
-    const char* value = std::getenv("GALLIUM_DRIVER");
+    // Read only: the environment is settled before any thread starts.
+    const char* value = std::getenv("GALLIUM_DRIVER");  // NOLINT(concurrency-mt-unsafe)
     if (value != nullptr && std::string(value) != "llvmpipe")
         throw std::runtime_error(std::string("GALLIUM_DRIVER=") + value +
                                  " is not llvmpipe; refusing to create a context");

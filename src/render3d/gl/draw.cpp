@@ -114,8 +114,8 @@ void draw_frame(Context& ctx, const qr3d_frame& f, std::uint8_t* rgba) {
     gl.ReadPixels(0, 0, f.width, f.height, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
     if (GLenum e = gl.GetError(); e != GL_NO_ERROR) {
         char text[64];
-        std::snprintf(text, sizeof text, "OpenGL error 0x%04x while drawing the frame",
-                      unsigned(e));
+        (void)std::snprintf(text, sizeof text, "OpenGL error 0x%04x while drawing the frame",
+                            unsigned(e));
         throw std::runtime_error(text);
     }
 }

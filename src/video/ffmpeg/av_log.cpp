@@ -16,7 +16,7 @@ thread_local std::string last_error;
 void keep_errors(void*, int level, const char* format, va_list args) {
     if (level > AV_LOG_ERROR) return;
     char line[512];
-    std::vsnprintf(line, sizeof line, format, args);
+    (void)std::vsnprintf(line, sizeof line, format, args);  // a long line is cut: enough
     last_error = line;
     while (!last_error.empty() && last_error.back() == '\n') last_error.pop_back();
 }

@@ -23,7 +23,7 @@ struct Rgb {
 // The opaque colour of a premultiplied pixel over the background.
 inline Rgb opaque(std::uint32_t p, const Rgb& bg) {
     const int a = int(p >> 24);
-    const int r = (p >> 16) & 0xff, g = (p >> 8) & 0xff, b = p & 0xff;
+    const int r = int((p >> 16) & 0xff), g = int((p >> 8) & 0xff), b = int(p & 0xff);
     if (a == 255) return {r, g, b};
     auto over = [a](int c, int k) { return std::min(255, c + (k * (255 - a) + 127) / 255); };
     return {over(r, bg.r), over(g, bg.g), over(b, bg.b)};

@@ -38,8 +38,9 @@ ArchetypeFacts facts_of(core::Archetype a, const ArchetypesSpec& spec,
     } else if (a.gamma > 0) {  // (0,+1), and (-1,+1) inside its barriers
         f.bound = true;
         f.lowest = core::potential(u, 0);
-        f.highest = a.sigma < 0 ? sep : inf;
+        f.highest = inf;
         if (a.sigma < 0) {
+            f.highest = sep;
             f.q_bound = std::sqrt(-u.c2 / (2 * u.c4));  // the barrier tops, V'(q) = 0
             f.saddles_q = {-f.q_bound, f.q_bound};
         }

@@ -100,7 +100,8 @@ bool remove_if_staging(int parent, const char* name) {
     }
     std::vector<std::string> files;
     bool only_files = true;
-    while (const dirent* e = ::readdir(d)) {
+    // readdir is safe on a stream no other thread uses (glibc).
+    while (const dirent* e = ::readdir(d)) {  // NOLINT(concurrency-mt-unsafe)
         const std::string_view n = e->d_name;
         if (n == "." || n == ".." || n == marker_name) continue;
         struct stat st {};
@@ -135,7 +136,7 @@ std::size_t remove_stale_staging(const fs::path& dir) {
     DIR* d = ::opendir(dir.c_str());
     if (d == nullptr) return 0;
     std::vector<std::string> candidates;
-    while (const dirent* e = ::readdir(d))
+    while (const dirent* e = ::readdir(d))  // NOLINT(concurrency-mt-unsafe): this stream only
         if (is_staging_name(e->d_name)) candidates.emplace_back(e->d_name);
     for (const auto& name : candidates)
         if (remove_if_staging(::dirfd(d), name.c_str())) ++removed;

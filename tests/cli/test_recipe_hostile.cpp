@@ -133,6 +133,12 @@ std::string json_string(const std::string& text) {
     return out + "\"";
 }
 
+#ifdef __SANITIZE_ADDRESS__
+constexpr const char* address_space_limit = "";
+#else
+constexpr const char* address_space_limit = "ulimit -v 2000000; ";
+#endif
+
 }  // namespace
 
 TEST_CASE("recipe: a FIFO, a directory, /dev/zero: refused at once, exit 2 naming the file",
@@ -146,9 +152,10 @@ TEST_CASE("recipe: a FIFO, a directory, /dev/zero: refused at once, exit 2 namin
     };
     for (const Case& c : {Case{fifo, "a FIFO"}, Case{dir / "figure.json", "a directory"},
                           Case{"/dev/zero", "a character device"}}) {
-        // Bounded, so that a reader that blocks or grows without end fails instead of hanging.
-        const auto r = run_command(
-            "ulimit -v 2000000; timeout 20 '" QUARTIC_REPORT_BIN "' recipe '" + c.file + "'");
+        // Bounded, so that a reader that blocks or grows without end fails instead of hanging
+        // (the address space too, except under AddressSanitizer, whose shadow needs terabytes).
+        const auto r = run_command(std::string(address_space_limit) +
+                                   "timeout 20 '" QUARTIC_REPORT_BIN "' recipe '" + c.file + "'");
         INFO(r.output);
         CHECK(r.exit_code == 2);
         CHECK(r.output.find(c.file + ": expected a regular file, got " + c.what) !=

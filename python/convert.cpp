@@ -135,9 +135,9 @@ api::Param<std::filesystem::path> path(const char* keyword, const py::handle& va
         wrong_type(keyword, "a path (str, bytes or os.PathLike)", value);
     }
     std::string text = name.cast<std::string>();  // a str or bytes
-    if (text.find('\0') != std::string::npos)  // the system would read it cut short
-        throw py::value_error(fmt::format("{}: expected a path without a NUL byte, got {}",
-                                          keyword, py::repr(name).cast<std::string>()));
+    if (text.find('\0') != std::string::npos)     // the system would read it cut short
+        throw py::value_error(fmt::format("{}: expected a path without a NUL byte, got {}", keyword,
+                                          py::repr(name).cast<std::string>()));
     p.value = std::move(text);
     return p;
 }

@@ -370,8 +370,7 @@ std::string page_html(const RunArgs& f, const fs::path& dir, const std::vector<B
         page.experiment_sha256 = rendered[i].experiment.sha256;
         figures.push_back(std::move(page));
     }
-    return report::report_html(figures, *f.html,
-                               {std::string(report::program_version()), dir});
+    return report::report_html(figures, *f.html, {std::string(report::program_version()), dir});
 }
 
 // The output directories of a run, each once (two names of one directory are one, compared

@@ -76,6 +76,7 @@ set(QUARTIC_INSTALL_MODULEDIR ${CMAKE_INSTALL_LIBDIR}/quartic-report)
 set(QUARTIC_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/quartic-report)
 
 # Layers, one direction of dependency: {cli, python} -> api -> report -> {core, plot, render3d}.
+add_subdirectory(src/util)
 add_subdirectory(src/core)
 add_subdirectory(src/plot)
 add_subdirectory(src/io)

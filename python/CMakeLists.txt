@@ -36,7 +36,7 @@ set(QUARTIC_PYTHON_DEB_RECOMMENDS
 pybind11_add_module(quartic_python MODULE NO_EXTRAS module.cpp convert.cpp)
 set_target_properties(quartic_python PROPERTIES OUTPUT_NAME quartic
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(quartic_python PRIVATE quartic::api quartic::plugin quartic::warnings
+target_link_libraries(quartic_python PRIVATE quartic::api quartic::plugin quartic::util quartic::warnings
                       ${CMAKE_DL_LIBS})
 target_include_directories(quartic_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 

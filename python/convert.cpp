@@ -8,16 +8,11 @@
 
 #include <fmt/format.h>
 
+#include "util/overloaded.hpp"
+
 namespace quartic::python {
 
 namespace {
-
-template <class... F>
-struct overloaded : F... {
-    using F::operator()...;
-};
-template <class... F>
-overloaded(F...) -> overloaded<F...>;
 
 // A float64 array of `shape` holding `values`.
 py::array_t<double> array_of(const double* values, std::vector<py::ssize_t> shape) {
@@ -162,7 +157,7 @@ api::Param<std::vector<std::string>> names(const char* keyword, const py::handle
 }
 
 py::object to_python(const report::Json& doc) {
-    return std::visit(overloaded{
+    return std::visit(util::overloaded{
                           [](std::nullptr_t) -> py::object { return py::none(); },
                           [](bool b) -> py::object { return py::bool_(b); },
                           [](std::int64_t i) -> py::object { return py::int_(i); },

@@ -24,7 +24,7 @@
 #include "api/commands.hpp"
 #include "api/environment.hpp"
 #include "convert.hpp"
-#include "core/errors.hpp"
+#include "core/error.hpp"
 #include "plugin/loader.hpp"
 
 namespace py = pybind11;

@@ -2,7 +2,7 @@
 // `quartic-report params --c4 A --c2 B --energy E` prints as JSON, one "name value" line
 // each, every number as the shortest text that reads back to the same double.
 //   quartic-consumer C4 C2 E      e.g. 0.3 -2.1 -1: inside one well of (+1,-1)
-#include <core/errors.hpp>
+#include <core/error.hpp>
 #include <core/spectral.hpp>
 #include <core/taxonomy.hpp>
 #include <core/wick.hpp>

@@ -11,7 +11,7 @@
 #include <fmt/ranges.h>
 
 #include "api/arguments.hpp"
-#include "core/errors.hpp"
+#include "core/error.hpp"
 
 namespace quartic::api {
 

@@ -7,7 +7,7 @@
 #include <fmt/format.h>
 
 #include "api/commands.hpp"
-#include "core/errors.hpp"
+#include "core/error.hpp"
 #include "core/spectral.hpp"
 #include "core/wick.hpp"
 

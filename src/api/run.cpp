@@ -16,7 +16,7 @@
 #include <fmt/format.h>
 
 #include "api/commands.hpp"
-#include "core/errors.hpp"
+#include "core/error.hpp"
 #include "io/error.hpp"
 #include "io/interrupt.hpp"
 #include "io/output_directory.hpp"

@@ -10,7 +10,7 @@
 
 #include "api/commands.hpp"
 #include "api/detail/require_finite.hpp"
-#include "core/errors.hpp"
+#include "core/error.hpp"
 #include "core/rigid_body.hpp"
 
 namespace quartic::api {

@@ -18,7 +18,7 @@
 #include "cli/commands.hpp"
 #include "cli/flags.hpp"
 #include "cli/output.hpp"
-#include "core/errors.hpp"
+#include "core/error.hpp"
 #include "report/provenance.hpp"
 
 namespace {

@@ -7,7 +7,7 @@
 #include <numbers>
 
 #include "core/detail/messages.hpp"
-#include "core/errors.hpp"
+#include "core/error.hpp"
 
 namespace quartic::core {
 namespace {

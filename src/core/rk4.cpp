@@ -6,7 +6,7 @@
 #include <limits>
 #include <string>
 
-#include "core/errors.hpp"
+#include "core/error.hpp"
 #include "core/detail/rk4_grid.hpp"
 #include "core/detail/units.hpp"
 

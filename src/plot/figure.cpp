@@ -5,7 +5,7 @@
 #include <utility>
 #include <fmt/format.h>
 
-#include "plot/detail/overloaded.hpp"
+#include "util/overloaded.hpp"
 #include "plot/error.hpp"
 #include "plot/markup.hpp"
 
@@ -103,7 +103,7 @@ struct OwnColor {
 };
 
 OwnColor own_color(const Artist& a) {
-    return std::visit(detail::overloaded{
+    return std::visit(util::overloaded{
                           [](const Line& x) {
                               return OwnColor{&x.color, true};
                           },
@@ -131,7 +131,7 @@ OwnColor own_color(const Artist& a) {
 
 // The legend label; Text has none (a type without a label field needs its own case).
 const std::string* label_of(const Artist& a) {
-    return std::visit(detail::overloaded{
+    return std::visit(util::overloaded{
                           [](const Text&) -> const std::string* { return nullptr; },
                           [](const auto& x) -> const std::string* { return &x.label; },
                       },
@@ -194,7 +194,7 @@ void check_image(std::size_t p, std::size_t i, const Raster& im) {
 
 void check_artist(std::size_t p, std::size_t i, const Artist& a) {
     std::visit(
-        detail::overloaded{
+        util::overloaded{
             [&](const Line& l) { check_lengths(p, i, "line", l.x.size(), l.y.size()); },
             [&](const Markers& m) {
                 check_lengths(p, i, "markers", m.x.size(), m.y.size());

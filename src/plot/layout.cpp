@@ -7,7 +7,7 @@
 #include "plot/detail/clip.hpp"
 #include "plot/detail/layout.hpp"
 #include "plot/detail/legend.hpp"
-#include "plot/detail/overloaded.hpp"
+#include "util/overloaded.hpp"
 #include "plot/error.hpp"
 #include "plot/ticks.hpp"
 
@@ -97,7 +97,7 @@ PanelData data_of(const Axes& a) {
     PanelData d;
     const Scale xs = a.x.scale, ys = a.y.scale;
     for (const Artist& art : a.artists)
-        std::visit(overloaded{
+        std::visit(util::overloaded{
                        [&](const Line& l) {
                            d.x.include(l.x, xs);
                            d.y.include(l.y, ys);
@@ -535,7 +535,7 @@ double legend_badness(const Axes& a, const PanelLayout& pl, const Rect& r) {
         }
     };
     for (const Artist& art : a.artists)
-        std::visit(overloaded{
+        std::visit(util::overloaded{
                        [&](const Line& l) { polyline(l.x, l.y); },
                        [&](const Markers& m) {
                            for (std::size_t i = 0; i < m.x.size(); ++i)

@@ -14,7 +14,7 @@
 #include "plot/detail/cairo_ptr.hpp"
 #include "plot/detail/draw.hpp"
 #include "plot/detail/layout.hpp"
-#include "plot/detail/overloaded.hpp"
+#include "util/overloaded.hpp"
 #include "plot/detail/text_page.hpp"
 #include "plot/error.hpp"
 #include "plot/markup.hpp"
@@ -62,7 +62,7 @@ PageSize size_of(const Page& page) {
 void draw_page(cairo_t* cr, cairo_surface_t* pdf, const Page& page, detail::TextEngine& text) {
     const PageSize size = size_of(page);
     cairo_pdf_surface_set_size(pdf, size.w, size.h);
-    std::visit(detail::overloaded{
+    std::visit(util::overloaded{
                    [&](const Figure& fig) {
                        const FigureLayout layout = detail::layout_figure(fig, text, 1.0);
                        detail::draw_figure(cr, fig, layout, text);

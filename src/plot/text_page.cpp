@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include "plot/detail/overloaded.hpp"
+#include "util/overloaded.hpp"
 #include "plot/detail/text.hpp"
 #include "plot/detail/text_page.hpp"
 #include "plot/error.hpp"
@@ -35,7 +35,7 @@ void validate(const TextPage& page) {
     for (std::size_t b = 0; b < page.blocks.size(); ++b) {
         const std::string where = fmt::format("block {}", b);
         std::visit(
-            detail::overloaded{
+            util::overloaded{
                 [&](const Heading& h) { check(where, h.markup); },
                 [&](const Paragraph& p) { check(where, p.markup); },
                 [&](const Table& t) {
@@ -273,7 +273,7 @@ int draw_text_page(cairo_t* cr, cairo_surface_t*, const TextPage& page, TextEngi
         pager.y += 0.8 * body;
     }
     for (const Block& block : page.blocks) {
-        std::visit(overloaded{
+        std::visit(util::overloaded{
                        [&](const Heading& h) {
                            PangoLayout* l = text.layout({"<b>" + h.markup + "</b>", st.font.family,
                                                          st.font.title, pager.width});

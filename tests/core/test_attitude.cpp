@@ -15,7 +15,7 @@
 
 #include "accuracy.hpp"
 #include "core/attitude.hpp"
-#include "core/errors.hpp"
+#include "core/error.hpp"
 #include "reference_table.hpp"
 
 using quartic::core::AttitudeTrajectory;

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "core/body_family.hpp"
-#include "core/errors.hpp"
+#include "core/error.hpp"
 
 using namespace quartic::core;
 

@@ -11,7 +11,7 @@
 #include <numbers>
 
 #include "core/body_spectrum.hpp"
-#include "core/errors.hpp"
+#include "core/error.hpp"
 #include "core/spacecraft_setup.hpp"
 
 using namespace quartic::core;

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "core/elliptic.hpp"
-#include "core/errors.hpp"
+#include "core/error.hpp"
 #include "accuracy.hpp"
 #include "reference_table.hpp"
 

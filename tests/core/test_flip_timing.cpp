@@ -7,7 +7,7 @@
 #include <cmath>
 #include <vector>
 
-#include "core/errors.hpp"
+#include "core/error.hpp"
 #include "core/flip_timing.hpp"
 #include "core/spacecraft_setup.hpp"
 #include "reference_table.hpp"

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <vector>
 
-#include "core/errors.hpp"
+#include "core/error.hpp"
 #include "core/grid.hpp"
 
 using namespace quartic::core;

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "core/grid.hpp"
-#include "core/errors.hpp"
+#include "core/error.hpp"
 #include "core/harmonic_map.hpp"
 
 using namespace quartic::core;

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "accuracy.hpp"
-#include "core/errors.hpp"
+#include "core/error.hpp"
 #include "core/motion.hpp"
 #include "reference_table.hpp"
 

@@ -13,7 +13,7 @@
 #include <cmath>
 #include <vector>
 
-#include "core/errors.hpp"
+#include "core/error.hpp"
 #include "core/polhode.hpp"
 #include "core/spacecraft_setup.hpp"
 #include "accuracy.hpp"

@@ -15,7 +15,7 @@
 #include <utility>
 #include <vector>
 
-#include "core/errors.hpp"
+#include "core/error.hpp"
 #include "accuracy.hpp"
 #include "core/rigid_body.hpp"
 #include "reference_table.hpp"

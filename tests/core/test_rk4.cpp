@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "core/errors.hpp"
+#include "core/error.hpp"
 #include "core/motion.hpp"
 #include "core/rk4.hpp"
 #include "reference_table.hpp"

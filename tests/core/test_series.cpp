@@ -12,7 +12,7 @@
 
 #include "accuracy.hpp"
 #include "core/detail/clenshaw.hpp"
-#include "core/errors.hpp"
+#include "core/error.hpp"
 #include "core/series.hpp"
 #include "reference_table.hpp"
 

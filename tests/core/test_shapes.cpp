@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "core/errors.hpp"
+#include "core/error.hpp"
 #include "core/rigid_body.hpp"
 #include "core/shapes.hpp"
 

@@ -9,7 +9,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/errors.hpp"
+#include "core/error.hpp"
 #include "core/rigid_body.hpp"
 #include "core/spacecraft_setup.hpp"
 #include "reference_table.hpp"

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "accuracy.hpp"
-#include "core/errors.hpp"
+#include "core/error.hpp"
 #include "core/spectral.hpp"
 #include "reference_table.hpp"
 

@@ -8,7 +8,7 @@
 #include <random>
 #include <vector>
 
-#include "core/errors.hpp"
+#include "core/error.hpp"
 #include "core/spectrum_fit.hpp"
 
 using quartic::core::compare_spectra;

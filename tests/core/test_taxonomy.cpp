@@ -5,7 +5,7 @@
 #include <string>
 
 #include "accuracy.hpp"
-#include "core/errors.hpp"
+#include "core/error.hpp"
 #include "core/taxonomy.hpp"
 #include "reference_table.hpp"
 

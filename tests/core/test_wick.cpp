@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "accuracy.hpp"
-#include "core/errors.hpp"
+#include "core/error.hpp"
 #include "core/grid.hpp"
 #include "core/wick.hpp"
 #include "reference_table.hpp"

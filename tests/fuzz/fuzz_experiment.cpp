@@ -7,7 +7,7 @@
 #include <type_traits>
 #include <variant>
 
-#include "core/errors.hpp"
+#include "core/error.hpp"
 #include "report/experiment.hpp"
 #include "report/pipeline.hpp"
 

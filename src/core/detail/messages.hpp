@@ -5,7 +5,7 @@
 #include <string>
 #include <string_view>
 
-#include "core/errors.hpp"
+#include "core/error.hpp"
 
 namespace quartic::core::detail {
 

@@ -36,7 +36,7 @@
 #include <boost/numeric/odeint/integrate/integrate_n_steps.hpp>
 #include <boost/numeric/odeint/stepper/runge_kutta4.hpp>
 
-#include "core/errors.hpp"
+#include "core/error.hpp"
 
 namespace quartic::core::detail {
 

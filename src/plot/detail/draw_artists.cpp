@@ -5,7 +5,7 @@
 #include "plot/detail/clip.hpp"
 #include "plot/detail/draw.hpp"
 #include "plot/detail/layout.hpp"
-#include "plot/detail/overloaded.hpp"
+#include "util/overloaded.hpp"
 #include "plot/error.hpp"
 
 namespace quartic::plot::detail {
@@ -274,7 +274,7 @@ void draw_artists(cairo_t* cr, const Axes& a, const PanelLayout& pl, const Style
     clip_to_box(cr, pl.box);
     for (std::size_t i = 0; i < a.artists.size(); ++i) {
         const auto color = [&] { return artist_color(a, i, st); };
-        std::visit(overloaded{
+        std::visit(util::overloaded{
                        [&](const Line& l) { draw_line(cr, l, color(), pl, st); },
                        [&](const Markers& m) {
                            // Markers centred in the box are drawn whole, also on its edge.

@@ -2,7 +2,7 @@
 
 #include "plot/detail/draw.hpp"
 #include "plot/detail/legend.hpp"
-#include "plot/detail/overloaded.hpp"
+#include "util/overloaded.hpp"
 
 namespace quartic::plot::detail {
 
@@ -74,7 +74,7 @@ void draw_swatch(cairo_t* cr, const Rect& h, Color c, const Style& st) {
 void draw_handle(cairo_t* cr, const Axes& a, std::size_t index, const Rect& h, const Style& st) {
     const Color c = artist_color(a, index, st);
     const double cy = h.y + h.h / 2;
-    std::visit(overloaded{
+    std::visit(util::overloaded{
                    [&](const Line& l) {
                        const double w = l.width > 0 ? l.width : st.lines.width;
                        cairo_move_to(cr, h.x, cy);

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "core/errors.hpp"
+#include "core/error.hpp"
 #include "report/figures/samples.hpp"
 
 namespace quartic::report::detail {

@@ -10,7 +10,7 @@
 #include <fmt/ranges.h>
 
 #include "core/attitude.hpp"
-#include "core/errors.hpp"
+#include "core/error.hpp"
 #include "core/rigid_body.hpp"
 
 namespace quartic::report {

@@ -24,7 +24,7 @@
 #include "core/rigid_body.hpp"
 #include "report/kinds/readers.hpp"
 #include "report/map_reader.hpp"
-#include "report/overloaded.hpp"
+#include "util/overloaded.hpp"
 
 namespace quartic::report {
 
@@ -62,7 +62,7 @@ void read_keys(MapReader& top, const KeyTable<Spec>& keys, Spec& spec) {
     allow_keys(top, keys);
     for (const Key<Spec>& k : keys) {
         std::visit(
-            overloaded{
+            util::overloaded{
                 [&](std::monostate) {},
                 [&](double Spec::*m) { spec.*m = top.number(k.name, spec.*m, k.bounds); },
                 [&](int Spec::*m) { spec.*m = detail::read_count(top, k.name, spec.*m, k.bounds); },
@@ -107,7 +107,7 @@ SchemaRow schema_row(const Key<Spec>& k) {
     const bool own_bounds = std::isfinite(k.bounds.lo) || std::isfinite(k.bounds.hi);
     const std::string bounds = own_bounds ? bounds_text(k.bounds) : std::string();
     const auto row = std::visit(
-        overloaded{
+        util::overloaded{
             [&](std::monostate) {
                 return SchemaRow{"", "", "", allowed_text("", k.note)};
             },

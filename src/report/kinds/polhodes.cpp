@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 
-#include "core/errors.hpp"
+#include "core/error.hpp"
 #include "core/polhode.hpp"
 #include "core/spacecraft_setup.hpp"
 

@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 
-#include "core/errors.hpp"
+#include "core/error.hpp"
 #include "core/rigid_body.hpp"
 #include "core/spacecraft_setup.hpp"
 #include "report/kinds/spacecraft.hpp"

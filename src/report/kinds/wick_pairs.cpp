@@ -7,7 +7,7 @@
 
 #include <fmt/format.h>
 
-#include "core/errors.hpp"
+#include "core/error.hpp"
 #include "core/wick.hpp"
 #include "report/kinds/quartic_case.hpp"
 

@@ -6,7 +6,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include "core/errors.hpp"
+#include "core/error.hpp"
 #include "report/kinds/harmonic_map/spec.hpp"
 
 namespace quartic::report {

@@ -4,7 +4,7 @@
 
 #include <fmt/format.h>
 
-#include "core/errors.hpp"
+#include "core/error.hpp"
 #include "core/rk4.hpp"
 #include "core/separatrix.hpp"
 #include "core/spectral.hpp"

@@ -7,7 +7,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include "core/errors.hpp"
+#include "core/error.hpp"
 #include "core/motion.hpp"
 #include "core/rk4.hpp"
 #include "core/spectral.hpp"

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # quartic-report: one entry point for a fresh Debian 12 machine (run as root).
 #   make reports  install missing packages, build, render every figures/*.yaml into reports/
 #                 (reports/index.html shows them all, reports/paper.pdf collects them)

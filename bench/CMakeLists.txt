@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Benchmarks (Google Benchmark); `make bench` runs quartic-bench and quartic-bench-run.
 add_executable(quartic-bench
   bench_series.cpp

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Animation writers: 120 frames of 960x540 busy synthetic content (moving gradients,
 // discs, bars and lines, drawn with plain loops) encoded as MP4 (video::Mp4Encoder,
 // libx264 veryfast, CRF 20) and as GIF (video::GifEncoder). Targets: 120 frames in at most

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The 3D attitude views (issue: the flip you can see), from figures/attitude-flip.yaml:
 //   BM_AttitudeFrame3D   one 800 x 600 view of the T-handle with 4x MSAA, after warm-up
 //                        (the GL module loaded and the context made by the first

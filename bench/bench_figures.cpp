@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The paper's figures end to end: read the experiment, build the figure, render PNG
 // (150 dpi) and PDF in memory, as `quartic-report run` does, with 1 or 2 threads.
 // Targets: the four figures of fig1/validation/separatrix/wick in at most 0.15 s wall

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The HTML page of `make reports` (report/html.hpp): every figures/*.yaml built once,
 // then the page made from them, as `run --html` does
 // after the figures are written. Target: at most 10 ms.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The spectral rigid body: ω(t) per time point, and building a body.
 #include <benchmark/benchmark.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // RK4 references: steps per second for the 1D quartic (plain double and, near a
 // separatrix, compensated summation) and for Euler's equations.
 #include <benchmark/benchmark.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The command users run: `quartic-report run` on the five paper figures (PNG at 150 dpi,
 // PDF and JSON written to a temporary folder), spawned as its own process so that its
 // peak resident memory is its own (counter peak_rss_MB, from wait4; target 40 MB). This

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Series evaluation (core::SpectralSeries::value, Clenshaw): time per point per harmonic.
 #include <benchmark/benchmark.h>
 

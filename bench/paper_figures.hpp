@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The paper's figures in the order the benchmarks take them: the four of the figures
 // issue, then Fig. 2.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Writes OUTPUT, a C++ source holding each starter experiment (STARTERS: a ;-list of
 # templates/starter-KIND.yaml) as a raw string literal, for report/kinds/registry.hpp's
 # starter_text. Run by src/report/CMakeLists.txt at build time, so an edited starter is

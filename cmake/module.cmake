@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # quartic_module(TARGET LAYER L LOADER T FOUND F MISSING TEXT MACRO_PREFIX P
 #                SOURCES ... LINK ...): an optional module (docs/design.md §1), a MODULE
 # library exporting one C factory, and where the loader library T (holding its

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The Debian package (`make package`, CPack's DEB generator): every install component in
 # one package quartic-report_VERSION_ARCH.deb under /usr. Its Depends are what
 # dpkg-shlibdeps finds for every ELF file installed (the command, the dlopened modules'

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The Python module `quartic` (docs/design.md §3, "The Python module"): the command layer
 # (src/api) for Debian's python3, numpy arrays in and out. Built when Python's headers and
 # pybind11 (pybind11-dev) are found, else skipped.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Between Python values and the command layer (api/): keyword arguments are cast to the
 // api's typed arguments, each named by its keyword (docs/design.md §3, "The Python

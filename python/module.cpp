@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The Python module `quartic` (docs/design.md §3, "The Python module"): params, solve,
 // spacecraft and run of the command layer (src/api). Keyword arguments mirror the
 // command's flags (--t-end is t_end), cast to the api's typed arguments and named by the

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Catch2's main, compiled once and linked into every test executable.
 add_library(catch_main OBJECT catch_main.cpp)
 target_link_libraries(catch_main PUBLIC Catch2::Catch2 quartic::warnings)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # A program built against the installed libquartic (README, "The C++ library"):
 #   cmake -S . -B build -DCMAKE_PREFIX_PATH=/usr/local && cmake --build build
 #   build/quartic-consumer 0.3 -2.1 -1

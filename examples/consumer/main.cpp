@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The spectral parameters of one motion, from the installed libquartic: what
 // `quartic-report params --c4 A --c2 B --energy E` prints as JSON, one "name value" line
 // each, every number as the shortest text that reads back to the same double.

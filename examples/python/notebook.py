@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # %% [markdown]
 # # The quartic oscillator from Python
 #

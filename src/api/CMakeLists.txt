@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The command layer (docs/design.md §3, "The command layer"): each command's argument
 # checks, computation and result, shared by the command line and the Python module.
 add_library(quartic_api STATIC

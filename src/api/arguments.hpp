@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The arguments of the commands as their callers give them (docs/design.md §3, "The
 // command layer"): typed values, each with the name its messages start with, and the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The commands of quartic-report as functions (docs/design.md §3, "The command layer"):
 // each checks its arguments, computes, and returns the result the command prints, or

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "api/environment.hpp"
 
 #include "plot/environment.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The one environment fix-up (docs/design.md §1, "The environment"): the variables that
 // hang or crash the libraries are removed or replaced, plot's (Pango, fontconfig, GLib)

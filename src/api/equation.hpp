@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The arguments the numeric commands share, and how their values combine: the equation
 // in the backbone form (sigma, gamma, epsilon: eq:quartic_backbone) or the physical form

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // params: the spectral parameters of one motion as a JSON object (eq:spectral_scale,
 // eq:spectral_params, eq:spectral_osc).
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // run and check: YAML experiments in, figures and reports out (docs/design.md §3). Every
 // file is read and checked before anything is written, and every output is rendered in
 // memory before it is written, so bad input leaves no output.

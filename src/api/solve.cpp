@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // solve: the spectral solution next to an RK4 reference at the requested times
 // (docs/design.md §3).
 #include <algorithm>

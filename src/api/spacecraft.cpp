@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // spacecraft: torque-free rotation of a rigid body (paper Section 4 and its Method): the
 // shared clock, branch and per-axis spectra, or with times the spectral ω(t) next to an
 // RK4 integration of Euler's equations.

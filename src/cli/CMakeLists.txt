@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The quartic-report command: a thin CLI11 layer over the command layer (src/api).
 add_executable(quartic-report
   main.cpp

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The subcommands of quartic-report. Each add_* registers its flags on the app and
 // returns the function that runs it once the command line is parsed; main() maps what

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // quartic-report run | check | new | recipe: YAML experiments in, figures and reports out
 // (api::run, api::check; docs/design.md §3). This file registers the flags, prints the
 // progress and diagnostics the command layer reports, and draws the progress bar.

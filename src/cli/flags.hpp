@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The command's value flags (docs/design.md §3, "The command layer"): each fills one
 // argument of the command layer (api/), named by the flag, with the value its text

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // quartic-report: the command line (docs/design.md §3). Exit status 0 on success, 2 for bad
 // input (a malformed flag or value, or values outside the physics), 1 for an internal
 // or I/O failure; diagnostics go to stderr as one line, data to stdout.

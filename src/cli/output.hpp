@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Every byte the command writes goes through here (docs/design.md §3, Streams): data to
 // stdout only once a command has computed everything, so a failure leaves stdout empty;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // quartic-report params: the spectral parameters of one motion as a JSON object
 // (api::params; eq:spectral_scale, eq:spectral_params, eq:spectral_osc).
 #include <memory>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A progress bar on stderr for runs and checks that take over a second (docs/design.md
 // §3, Streams): figures done of the total and, for animations, frames done of the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // quartic-report solve: the spectral solution next to an RK4 reference, as CSV
 // t,q_spectral,q_rk4 (api::solve; docs/design.md §3).
 #include <array>

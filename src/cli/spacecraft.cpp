@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // quartic-report spacecraft: torque-free rotation of a rigid body (api::spacecraft; paper
 // Section 4 and its Method): the shared clock, branch and per-axis spectra as JSON, or
 // with times the spectral ω(t) next to an RK4 integration of Euler's equations as CSV.

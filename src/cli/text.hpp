@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The flags' text read strictly into the values of the command layer (docs/design.md §3,
 // "Flag rules"): std::from_chars, no blanks, junk, NaN, infinities or overflow. A text

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The mathematics: Boost only (no Cairo, no YAML, no I/O). Its objects, compiled once,
 # make two libraries (docs/design.md §1, "Installed files"): quartic_core, the static
 # archive every layer and test of this tree links, and libquartic, the shared library that

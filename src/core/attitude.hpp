@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The attitude of a torque-free body (Landau & Lifshitz, Mechanics §37): the rotation
 // R(t) carrying body coordinates to inertial ones, exact from the spectral ω(t) of

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Families of rigid bodies swept over one design parameter, for the harmonic map of
 // sec:spacecraft ("Control via inertia modulation"): a point mass moved along a body

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The spectrum of a torque-free body, axis by axis, two ways: the paper's coefficients
 // (eq:spectral_osc for the three axis quartics of eq:proof_space_class, through

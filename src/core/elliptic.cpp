@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "core/elliptic.hpp"
 
 #include <boost/math/special_functions/ellint_rf.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Complete and incomplete elliptic integrals of the first kind, taken from k² and
 // k'² = 1 - k² as the caller computed them (never by forming 1 - k² here), through

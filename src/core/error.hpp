@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Errors of the core layer. Each message names the function and the offending value,
 // as Boost.Math does, so the command line can print it unchanged.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The timing of the Dzhanibekov flip (sec:spacecraft, "The intermediate component has no
 // DC bias"): the intermediate rate ω2 changes sign every half period, so the flip

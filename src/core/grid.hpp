@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Sample grids: n values from lo to hi, both ends exact.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The harmonic map of sec:spacecraft ("Resonance avoidance", "Control via inertia
 // modulation"): over a family of bodies, the lines nΩ0 each axis may carry, in its parity

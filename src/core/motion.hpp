@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A bound motion of U(x) = c4 x^4 + c2 x^2 from any initial state, built on the
 // canonical spectral solution by a time shift and an overall sign (paper Section 3,

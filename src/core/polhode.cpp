@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Polhodes on the momentum sphere (polhode.hpp; Landau & Lifshitz §37).
 #include "core/polhode.hpp"
 

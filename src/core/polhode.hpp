@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Polhodes: the path of the angular momentum L(t) in the body frame of a torque-free body
 // (Landau & Lifshitz, Mechanics §37, Fig. 50). L is fixed in space, so in the body frame

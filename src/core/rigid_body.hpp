@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Torque-free rigid-body rotation as three physical quartics (paper Section 4 and its
 // Method: eq:asym_euler, eq:C1C3, eq:proof_space_class, eq:Dzhanibekov_period).

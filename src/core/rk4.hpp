@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Numerical references: classical fourth-order Runge-Kutta with fixed steps
 // (Boost.Odeint runge_kutta4, integrate_n_steps; docs/design.md §2).

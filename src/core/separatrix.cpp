@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "core/separatrix.hpp"
 
 #include <boost/math/quadrature/exp_sinh.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The two separatrices as the continuum limit of the series (eq:spectral_sep,
 // eq:proof_sep_transform): (+1,-1) at E = 0, x = sqrt(A1) sech(Ω_L t); (-1,+1) at

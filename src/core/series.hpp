@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The Fourier series of eq:spectral_osc, summed by Clenshaw's recurrence.
 #include <span>

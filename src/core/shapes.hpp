@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Bodies from shapes: the principal moments of inertia about the centre of mass of a
 // solid box, a T-handle (Dzhanibekov's wing nut) and a spacecraft bus with two solar

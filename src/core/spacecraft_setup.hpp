@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The paper's normalized spacecraft (Fig. 2, sec:spacecraft): a body whose scaled rates
 // (eq:asym_euler) start at y(0) = (√C1, 0, √C3) with C1 > C3, C3 chosen so that the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Spectral parameters and Fourier coefficients of the bound motions
 // (eq:roots_physical, eq:spectral_scale, eq:spectral_params, eq:spectral_osc).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Fourier coefficients of sampled periodic data, for comparing a numerical trajectory
 // with the coefficients of eq:spectral_osc. The projection is the trapezoid rule on a

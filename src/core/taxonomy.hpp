@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The nine archetypes of the quartic backbone and the regimes of bound motion
 // (paper Section 2, eq:quartic_backbone, eq:quartic_physical, Appendix A).

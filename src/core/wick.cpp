@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The Wick rotation t → iτ of the bound motions (docs/design.md §2, "Wick rotation to
 // imaginary time"; DLMF 22.6(iv), Jacobi's imaginary transformation).
 #include "core/wick.hpp"

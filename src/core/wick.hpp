@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The Wick rotation t → iτ of every bound motion (Discussion; docs/design.md §2, "Wick
 // rotation to imaginary time"): the imaginary-time image of the canonical motion, its

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Output files (docs/design.md §1): atomic sets in a directory's staging directory,
 # directory locks, the signal cleanup. Knows nothing of figures; fmt only.
 add_library(quartic_io STATIC

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Writing to a descriptor (the command's stderr, an output file's temporary).
 #include <string_view>

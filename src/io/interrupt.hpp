@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The command's signal cleanup (docs/design.md §3, `run`).
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "io/output_directory.hpp"
 
 #include <dirent.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A run's files written into one directory (docs/design.md §3, `run`): a reader never sees
 // a half-written file, a set of files appears together, two runs into one directory take

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The 2D figure model and its Cairo/Pango renderer: knows nothing of physics.
 add_library(quartic_plot STATIC
   color.cpp

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Colours: straight (not premultiplied) RGBA in [0, 1].
 #include <cstdint>

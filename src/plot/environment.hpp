@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Making the process environment safe for Pango, fontconfig and GLib before the first
 // text is laid out (docs/design.md §1, "The environment"): values that hang the process

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The figure model: plain data that builders fill in and tests inspect without
 // rasterizing. A Figure is a grid of panels (Axes); each Axes holds artists drawn in

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Points and rectangles in figure coordinates: points (1/72 in) from the top-left corner
 // of the figure, y growing downwards.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Where everything goes: the axes box of every panel, its ticks and tick labels, titles,
 // axis labels and legend, all in figure points (geometry.hpp). Tick labels, titles and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Helpers for the Pango markup that every title, label, tick label and text accepts.
 // Math is written with Unicode and spans, e.g.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // PNG encoding with libpng, settings chosen for speed: the encoder is the largest cost of
 // a figure (docs/design.md §4: Cairo's own writer, zlib's default level, ~34 ms for 1500×900;

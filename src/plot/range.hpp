@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Axis ranges from data: extents, autoscale margins, sticky edges (matplotlib's
 // margins and sticky_edges): a bar's bottom or an area's baseline stays on the axis

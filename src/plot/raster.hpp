@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A pixel image in Cairo's ARGB32 layout: one native-endian 32-bit word per pixel,
 // alpha in the top byte, colour premultiplied by alpha, rows top to bottom with no

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Rendering figures and documents to bytes (writing them is io's, docs/design.md §1).
 //

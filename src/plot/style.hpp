@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The look of a figure: fonts, sizes, line widths, colours, spacing. The defaults are
 // the paper style; templates/paper-style.yaml spells the same values out, one YAML key

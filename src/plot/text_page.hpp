@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Pages of text for multi-page PDF reports: a title, headings, paragraphs and tables,
 // flowing onto as many PDF pages as they need (tables repeat their header on each).

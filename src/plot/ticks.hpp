@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Tick placement and tick labels as pure functions of a data range, after matplotlib's
 // ticker.py (MaxNLocator, AutoMinorLocator, LogLocator): no canvas, no fonts.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Loading optional modules on first use (render3d's GL module, video's MP4 module): the one
 # place that opens a shared object.
 add_library(quartic_plugin STATIC loader.cpp)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The module side of the C boundary (loader.hpp): the factory's version check, and no
 // exception crossing an extern "C" entry point. Header-only, for the modules.

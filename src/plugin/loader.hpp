@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Finding and loading an optional module (render3d's GL module, video's MP4 module) on
 // first use: code whose libraries cost start-up and memory is linked only into a module.

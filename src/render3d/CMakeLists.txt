@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The 3D layer, in two parts so that a 2D-only run never links libOSMesa:
 #   quartic_render3d     scene description, meshes, camera and projection math, and the
 #                        loader that opens the module on first render (no OpenGL);

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A look-at camera with a perspective or orthographic lens, and the projection of 3D
 // points to image pixels under it (for labels drawn over the rendered view).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Colours of the 3D layer: straight (not premultiplied) channels in [0, 1].
 namespace quartic::render3d {

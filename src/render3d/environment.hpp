@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Making the process environment safe for Mesa before the first context
 // (docs/design.md §1, "The environment"). Mesa reads its configuration from the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A rendered image exactly as glReadPixels returns it: RGBA8, 4 bytes a pixel, rows
 // BOTTOM-UP (row 0 is the bottom of the picture), no padding, straight (not

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Small linear algebra in double precision: 3-vectors, 4-vectors, 3x3 and 4x4 matrices
 // (column-major, the OpenGL convention: element (row, col) is m[col * N + row]).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "render3d/mesh.hpp"
 
 #include "render3d/error.hpp"

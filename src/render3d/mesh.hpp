@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Indexed triangle meshes with per-vertex normals, in single precision (what the GPU
 // takes). Triangles wind counter-clockwise seen from outside, normals point outward.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /* The plain C interface between quartic_render3d (the loader) and the quartic_render3d_gl
  * module it loads. Only these structs cross it; bump QR3D_ABI_VERSION on any change. The
  * loader asks the factory for its version (plugin/loader.hpp), once: the calls then carry

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Off-screen rendering of a Scene with OpenGL 3.3 core on OSMesa (llvmpipe).
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // What to render: meshes placed by transforms with a material each, directional lights,
 // a background and a camera. Plain data; render() in renderer.hpp draws it.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Closed primitive meshes, outward normals, smooth-shaded curved sides and flat faces.
 // Place them with transformed() or an Object's transform.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Affine transforms as 4x4 matrices: compose with *, the rightmost applies first,
 // e.g. translation(t) * rotation(axis, a) * scaling(s) scales, then rotates, then moves.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A tube of constant radius along a 3D polyline, framed by parallel transport so the
 // rings do not twist needlessly along the path.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Experiments: YAML loading and validation, the figure kinds, figure builders, writers,
 # report assembly.
 

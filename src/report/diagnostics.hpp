@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Diagnostics for bad input files: every message reads
 //   FILE:LINE:COL: error: <what was expected>, got <what was found>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Experiments: what one YAML file asks the report to draw, checked against the schema
 // (templates/SCHEMA.md) and the physics before anything is computed.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The HTML page of a run (`run --html FILE.html`, `make reports` → reports/index.html):
 // one self-contained page showing everything the run made, for a CI artefact or a static

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A small JSON value and writer (docs/design.md §3): numbers with 17 significant digits,
 // every non-finite number written as null (JSON has no NaN or infinity), strings

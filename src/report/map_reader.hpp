@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Typed reading of a YamlNode tree with precise diagnostics: required and optional keys
 // with defaults, numbers (finite only), integers, ranges, fixed-length lists, and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A validation metric: what a kind measured against its reference (docs/design.md §3,
 // "The report PDF").

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Work on threads, the two ways the program needs: jobs in any order (the experiments of
 // a run, parallel_for), and a sequence's items made on workers while the calling thread

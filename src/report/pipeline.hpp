@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // From an experiment file to its outputs: build the figure and render NAME.png, NAME.pdf
 // and NAME.json in memory (docs/design.md §1: the report layer composes core and plot;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // What every output says of how it was made (docs/design.md §3, "Provenance"): the
 // program's version, the experiment file's name (without its directory, so the bytes do

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // `quartic-report recipe FIGURE.png|FIGURE.json` (docs/design.md §3, "Provenance and
 // recipe"): the experiment a figure carries, read from bytes nobody vouches for. Only a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "report/sha256.hpp"
 
 #include <glib.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // SHA-256 of bytes as 64 lowercase hex digits (GLib's GChecksum, which Pango brings).
 #include <string>

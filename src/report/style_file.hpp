@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Style sheets (templates/README.md): a YAML file of `group: {key: value}` entries and a
 // `cycle` list, applied over the paper style (plot::Style's defaults).

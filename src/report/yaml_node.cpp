@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Lookups in a YamlNode and the meaning of its scalars (YAML 1.2 core schema, 10.3).
 #include <charconv>
 #include <cmath>

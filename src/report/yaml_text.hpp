@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Checks on the raw text of a YAML file before it is parsed, and the mapping from
 // yaml-cpp's marks (0-based, columns in bytes) to 1-based character positions.

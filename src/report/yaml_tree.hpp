@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A small YAML tree that keeps the position of every node and key, read with
 // yaml-cpp's event parser so that nothing it lets through unnoticed passes here:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A visitor from one lambda per alternative, for exhaustive std::visit dispatch:
 //

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Animations: GIF and MP4 writers behind one interface (animation.hpp), in two parts so
 # that a program that never writes an MP4 never links libav* (linking them costs ~70 ms of
 # start-up and 17 MB, docs/design.md §4):

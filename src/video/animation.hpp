@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // What the animation writers share (gif.hpp, mp4.hpp): a frame as they take it, and the
 // interface, add a frame and finish to the file's bytes.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Animated GIF encoding with giflib 5.2, in memory. One frame at a time:
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 /* The plain C interface between quartic_video (the loader) and the quartic_video_mp4
  * module it loads, the only code linked to libavcodec/libavformat. Only these types cross
  * it; bump QVID_ABI_VERSION on any change. The loader asks the factory for its version

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "video/mp4.hpp"
 
 #include "video/detail/faststart.hpp"

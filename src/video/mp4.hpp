@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // H.264 MP4 encoding in memory, one frame at a time:
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // tests for src/api/arguments.cpp and equation.cpp: the command layer takes typed values
 // named by its caller, and every message starts with that name (docs/design.md §3, "The
 // command layer"): the flag for the command line, the keyword for Python.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # tests for src/cli: drive the built quartic-report binary and check its exit status,
 # stdout and stderr.
 add_executable(cli_tests

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Reading the command's output in the tests. JSON with yaml-cpp (JSON is a subset of
 // YAML 1.2), strictly: a number must be a plain scalar that std::from_chars reads whole,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Runs the built quartic-report (QUARTIC_REPORT_BIN) with posix_spawn and captures its
 // stdout, stderr and exit status separately, and what it cost (wait4).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Every malformed flag or value ends with exit status 2, exactly one line on stderr
 // that names the flag, and nothing on stdout (docs/design.md §3).
 #include <catch2/catch.hpp>

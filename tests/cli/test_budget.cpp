@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // What check accepts, run renders within the budget (docs/design.md §3, "Costs"), and
 // what it refuses, run refuses alike before drawing anything, with exit 2: 3D targets
 // beyond 1 GiB, font sizes FreeType cannot draw, text without the style's fonts.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The environment cannot hang or crash the program (issue 21, item 8; docs/design.md §1,
 // "The environment"): each variable that broke Mesa, Pango, fontconfig or GLib is given
 // to a run of a 3D kind, which must end within the time limit, on its own (no signal),

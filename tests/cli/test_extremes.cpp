@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Extreme but valid bodies and rows (issue 21, items 5 and 6; docs/design.md §2): what
 // `check` accepts, `run` renders, whatever the body's size in SI units; what the program
 // cannot compute, both refuse alike with exit 2 at FILE:LINE:COL and no file written.

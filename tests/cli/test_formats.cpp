@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // quartic-report run --format and the progress bar, through the built binary: --format
 // names the whole set of files (animations included), the clash check knows the
 // animation files, and the bar appears on a terminal only.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The hardened contract of quartic-report (issue 11, docs/design.md §3): exit 3 for a
 // comparison beyond its tolerance, failed writes to stdout/stderr as exit 1 (never an
 // abort), no output that replaces an input, a special file or another output, sets of

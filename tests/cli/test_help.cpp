@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // --help and --version: text on stdout, exit status 0, nothing on stderr; and the
 // status 1 of an output failure.
 #include <catch2/catch.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // How `run` writes its files (docs/design.md §3, `run`): it removes only the staging
 // directories its own killed runs left (never a user's file of a similar name), its files
 // honour the umask, and a full disk is an I/O error that names the file.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // quartic-report run --html: the page is refused where --paper would be (a directory,
 // an input, another output of the run), and written beside the figures otherwise, also
 // when a comparison fails.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // quartic-report params against closed forms the core does not produce: the harmonic
 // archetype (eq:simple_harmonic_sols), the lemniscatic (+1,0) case where k = 1/sqrt(2)
 // and K(1/sqrt 2) = Γ(1/4)²/(4 sqrt π), the (+1,-1) separatrix, the turning points

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // quartic-report recipe: every figure of figures/ carries its experiment in its PNG and
 // its JSON, the recipe is the file's text byte for byte, and running the recipe gives the
 // same PNG and JSON; files without a recipe are refused with exit 2.

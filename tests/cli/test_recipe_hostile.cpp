@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // quartic-report recipe on files made to hurt it (report/recipe.hpp): special files
 // refused at once, lengths checked before they are allocated, image data never inflated,
 // a JSON read in one pass, and only text `run` reads given back: the SHA-256 recorded

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // quartic-report run | check | new, driven through the built binary: the paper's
 // figures render deterministically at the requested size with embedded fonts, and
 // bad experiment files write nothing and exit 2.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // quartic-report solve: CSV shape, closed forms (the harmonic oscillator, the two
 // separatrices sqrt2 sech(sqrt2 τ) and tanh τ of eq:spectral_sep) and agreement of the
 // series with the RK4 column it prints.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // quartic-report spacecraft: E, L², C1, C3 from their definitions (eq:C1C3), the clock
 // of eq:Dzhanibekov_period with Boost's K, parity per axis and branch
 // (eq:proof_space_class: the axis whose k > 1 is even, with a DC term), moments in any

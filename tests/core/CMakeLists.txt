@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 add_executable(core_tests
   test_elliptic.cpp
   test_taxonomy.cpp

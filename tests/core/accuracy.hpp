@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Accuracy bookkeeping for the core tests: the worst error over a reference table and
 // the row it happened at, so that a failing CHECK names its case.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Reads the mpmath reference tables in tests/data (CSV with a header line; lines
 // starting with '#' are comments): each row as named columns, text or number. Every

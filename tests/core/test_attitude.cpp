@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The exact attitude of a torque-free body (core/attitude.hpp, Landau & Lifshitz §37)
 // against its own invariants, an RK4 integration of Euler's equations with the
 // orientation quaternion, and the mpmath table in tests/data/attitude

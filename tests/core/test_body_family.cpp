@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Moments from geometry (core/body_family.hpp) against values worked by hand with the
 // parallel-axis theorem, and the members of the three kinds of family.
 #include <catch2/catch.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The spectrum of a torque-free body (core/body_spectrum.hpp): the analytic coefficients
 // against the Fourier series of the Jacobi functions (DLMF 22.11.1-3) for the paper's
 // Fig. 2 bodies, and against the Fourier projection of an RK4 trajectory, which must agree

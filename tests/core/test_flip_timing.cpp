@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The flip timing (core/flip_timing.hpp) against mpmath (tests/data/spacecraft/flip.csv,
 // made by make_spacecraft_tables.py): the spectral half period and plateau fraction, and
 // the RK4 measurement from the sign changes of ω2, whose error is estimated from RK4

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The harmonic map (core/harmonic_map.hpp) against a brute-force scan written here
 // independently: its own geometry (I + m d² off the mass's axis, ω = h/I), its own
 // parity channels from TorqueFreeBody, n Ω0 on a fine grid, sign changes by linear

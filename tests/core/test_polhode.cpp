@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Polhodes (core/polhode.hpp) against references the code did not produce: the
 // intersection of the sphere |L| = 1 with the energy ellipsoid Σ L_i²/I_i = 2E (each point
 // checked on both), the period 4K(k)/√Cmax from Boost's ellint_1 with C1, C3 from eq:C1C3,

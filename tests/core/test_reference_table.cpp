@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The reference tables' loader (reference_table.hpp): each table in tests/data holds the
 // row count stated for it, and a table that lost rows is refused, so that a regenerated
 // table cut short cannot pass the tests that read it.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The torque-free rigid body (core/rigid_body.hpp) against Euler's equations, eq:C1C3,
 // Boost's elliptic integrals and the mpmath tables in tests/data/rigid_body
 // (make_euler_table.py: mpmath.odefun at 30 digits, cross-checked against the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // RK4 references (core/rk4.hpp) against closed forms and the mpmath Jacobi-function
 // table tests/data/rk4/quartic_jacobi.csv (make_quartic_table.py).
 #include <catch2/catch.hpp>

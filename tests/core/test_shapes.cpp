@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Bodies from shapes (core/shapes.hpp) against closed forms and against an independent
 // numerical integration: each returned solid is triangulated from its placement and
 // dimensions, and its volume, first and second moments come from the divergence theorem

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The paper's normalized spacecraft (core/spacecraft_setup.hpp) against mpmath: the
 // modulus k with 4K(k)/sqrt(C1) = T (tests/data/spacecraft/normalized.csv, made by
 // make_spacecraft_tables.py), Boost's ellint_1 at the k found, and the body it builds.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The trapezoid projection of core/spectrum_fit.hpp against closed forms: a trigonometric
 // polynomial is recovered to round-off, a term above the Nyquist limit aliases as the
 // discrete Fourier transform says, and the agreement metric counts what it claims.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The imaginary-time images of the bound motions (core/wick.hpp) against the mpmath
 // table tests/data/wick/wick_images.csv (make_wick_table.py: q(iτ) from ellipfun at the
 // complex argument iΩ_L τ, an independent route) and against RK4 of each image's own

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # libFuzzer targets, built only with QUARTIC_FUZZ (clang; `make fuzz`).
 add_executable(quartic-fuzz-experiment fuzz_experiment.cpp)
 target_link_libraries(quartic-fuzz-experiment PRIVATE quartic::report quartic::warnings)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // libFuzzer: one experiment file from bytes through loading and validation
 // (parse_experiment, docs/design.md §1 step 1), then, when it asks for no more work than
 // its kind's defaults, its figure built without rendering, as `check` does (step 2).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // libFuzzer: the bytes of a figure file through recipe's readers (report/recipe.hpp), the
 // PNG chunk walk and the JSON events alike, as `quartic-report recipe` reads a file.
 // A refusal is std::invalid_argument; anything else escaping is a finding, and so is an

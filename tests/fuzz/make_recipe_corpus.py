@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: BSD-3-Clause
 """Writes the seed corpus of the recipe fuzzer (tests/fuzz/corpus/recipe/).
 
     make_recipe_corpus.py QUARTIC_REPORT_BIN OUT_DIR

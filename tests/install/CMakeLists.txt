@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The installed program, library and Debian package (issue #12, docs/design.md §1,
 # "Installed files"): each test installs this build into a prefix of its own under /tmp,
 # outside the build tree, or packs it with CPack. They read what the build made, so

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Sourced by the install tests: `install_prefix BUILD_DIR` installs the build into a fresh
 # prefix outside the build tree (the loader's build-tree fallback then cannot apply,
 # src/plugin/loader.hpp) and sets PREFIX; WORK is a fresh directory for the test's

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Compares the example consumer's lines with `quartic-report params`' JSON, bit for bit.
 
     compare_params.py PARAMS.json CONSUMER.txt

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # The installed command from another directory, its build and source trees out of
 # reach: `new` and `run` of a 2D starter (PNG, PDF, JSON) and of a 3D one with its MP4 (the
 # installed GL and MP4 modules), `--version`; strace shows that no file of the build or

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # libquartic from the prefix: every public header compiles on its own with the prefix's
 # include directory and no Boost header; the installed example (share/doc/.../consumer) builds
 # with find_package(quartic CONFIG) and with pkg-config, links the prefix's shared library,

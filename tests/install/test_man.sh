@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # The installed man page (gzipped): groff and man render it without a warning, and it names every
 # subcommand that the installed command's --help lists, every kind of `new`, and the exit
 # statuses 0, 1, 2, 3.

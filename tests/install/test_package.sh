@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # The Debian package made by CPack (what `make package` runs), checked without installing
 # it: its name and control fields, Depends covering the Debian package of every library
 # that an ELF file in it needs (the dlopened modules' libOSMesa and libav* included: found

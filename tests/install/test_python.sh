@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # The installed Python module, its build and source trees out of reach: imported by
 # Debian's python3 from the prefix, it runs a 3D starter with its MP4, and strace shows
 # the GL and MP4 modules opened from the prefix (found relative to the Python module,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // io::OutputDirectory (docs/design.md §3, `run`): sets written whole, the umask honoured,
 // failures that name the file, staging directories that only this program's runs remove,
 // and threads that write at once.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Shared demo figures (every artist type), used by the rasterizing tests and plot_demo.
 add_library(plot_demo_figures STATIC demo_figure.cpp)
 target_link_libraries(plot_demo_figures PUBLIC quartic_plot)

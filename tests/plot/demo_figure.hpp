@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Figures that exercise every artist, shared by the rasterizing tests and plot_demo.
 #include "plot/figure.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Test helpers: scratch files, running poppler's tools, decoding PNGs with Cairo's reader
 // (independent of our libpng writer).

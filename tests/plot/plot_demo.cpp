@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Renders the demo figures for looking at them: plot_demo DIR writes DIR/demo-3x3.png,
 // DIR/demo-3x3.pdf, DIR/demo-12.png, DIR/demo-rows.png, DIR/demo-images.png and .pdf, and
 // DIR/demo-doc.pdf (figures and a text page).

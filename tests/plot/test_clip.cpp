@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Clipping and decimation against hand-worked geometry.
 #include <catch2/catch.hpp>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // ImageSource: asked for the axes box in pixels at the output's resolution (fig.dpi for a
 // PNG, fig.print_dpi for a PDF), drawn into the box, shown in the legend as a swatch.
 #include <catch2/catch.hpp>

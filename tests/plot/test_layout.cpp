@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Layout: every decoration inside the figure, no two panels' decorations overlapping,
 // margins that grow with what they hold.
 #include <catch2/catch.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Our libpng encoder, read back by Cairo's PNG reader.
 #include <catch2/catch.hpp>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // raster_from_gl_rgba: OpenGL's bottom-up straight-alpha RGBA bytes to Cairo's top-down
 // premultiplied ARGB32 words, pixel by pixel.
 #include <catch2/catch.hpp>

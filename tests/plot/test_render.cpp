@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Rasterized and PDF output: sizes, ink where the layout puts panels, a line at the
 // pixel its data coordinate names, pages and embedded fonts as poppler sees them,
 // byte-identical repeats.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The paper style file spells out exactly the built-in defaults, and every key in it is
 // one set_style_value understands.
 #include <catch2/catch.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // SVG output: well-formed XML (xmllint, Debian libxml2-utils), the figure's size in
 // points and its viewBox, an image artist embedded at print_dpi, and the same bytes
 // whatever the process drew before (Cairo's process-wide ids renumbered).

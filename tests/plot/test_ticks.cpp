@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Tick placement and labels against values worked out by hand (each case's comment
 // shows the arithmetic): the step is the smallest m × 10^k, m ∈ {1, 2, 2.5, 5}, with at
 // most max_ticks multiples inside the range.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # tests for python/: pytest under Debian's python3, one ctest per file, the built module
 # on PYTHONPATH and the command in QUARTIC_REPORT_BIN to compare against.
 foreach(name numbers errors leak run notebook environment concurrency)

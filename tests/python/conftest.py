@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Shared helpers of the Python module's tests (docs/design.md §3, "The Python module").
 
 The module is imported from PYTHONPATH (the build's python/ directory) and the command

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """quartic.run() from many threads at once, and interrupted by Ctrl-C (docs/design.md §3,
 "The Python module"): the same bytes as the command, whatever the threads do, and a
 SIGINT that raises KeyboardInterrupt within a fraction of a second, leaving no temporary."""

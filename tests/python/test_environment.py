@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """Importing quartic sanitizes the environment as the command's main does (docs/design.md
 §1, "The environment"): under variables that crashed Mesa or hung Pango, a 3D figure
 written from Python is the command's, byte for byte, in a fresh interpreter."""

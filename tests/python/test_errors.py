@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """A bad argument raises as SciPy's functions do (docs/design.md §3, "The Python module"):
 a value of the wrong type TypeError, a bad value ValueError, each message starting with
 the keyword (`epsilon: expected a finite number, got nan`). The command refuses the same

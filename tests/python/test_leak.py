@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """No reference leak: 10^5 calls of params and of solve (small arrays in and out) leave
 the resident memory flat (docs/design.md §3, "The Python module"). One leaked 3-element
 array a call would be 10^5 × 120 bytes, 12 MB."""

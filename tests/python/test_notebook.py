@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """examples/python/notebook.py runs and writes its PNG (docs/design.md §3, "The Python
 module")."""
 import subprocess

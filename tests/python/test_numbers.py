@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """The module's numbers equal the command's bit for bit (docs/design.md §3, "The Python
 module"): params against the JSON of `quartic-report params`, solve and spacecraft
 against their CSV read with float() (17 significant digits: the same double back)."""

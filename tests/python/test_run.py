@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 """quartic.run() is `quartic-report run` (docs/design.md §3, "The Python module"): the
 same files, byte for byte, the same messages for bad files, a bad argument refused as the
 command refuses its flag but named by the keyword, and a failed comparison as

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Scenes shared by the tests and the probe.
 add_library(render3d_test_scenes STATIC sample_scene.cpp)
 target_link_libraries(render3d_test_scenes PUBLIC quartic_render3d)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Test helpers: running a command in a child process, counting ink.
 #include "render3d/image.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A helper the tests run in child processes.
 //   render3d_probe hash          render the sample scene, print "WxH HASH"
 //   render3d_probe time N [S]    800x600 4x MSAA: ms a frame after warm-up, over N frames

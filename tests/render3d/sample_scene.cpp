@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "sample_scene.hpp"
 
 #include "render3d/shapes.hpp"

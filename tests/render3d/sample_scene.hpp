@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Scenes shared by the tests and the probe, and a pixel hash.
 #include "render3d/image.hpp"

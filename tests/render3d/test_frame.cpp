@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The GL-free parts of rendering: validation, draw order, the environment, the loader's
 // search path and unpremultiplication.
 #include "render3d/detail/frame.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Rendering many frames in one process must not grow its memory.
 #include "sample_scene.hpp"
 

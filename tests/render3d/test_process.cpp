@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Child processes: determinism across processes, the GALLIUM_DRIVER trap, module lookup,
 // and that linking the loader does not load libOSMesa.
 #include "helpers.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Rendering through the GL module in this process.
 #include "helpers.hpp"
 #include "sample_scene.hpp"

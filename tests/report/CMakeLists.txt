@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The tests of a kind in its folder, kinds/KIND/test_KIND.cpp, are found, not listed.
 file(GLOB QUARTIC_KIND_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/kinds/*/test_*.cpp)
 list(SORT QUARTIC_KIND_TESTS)

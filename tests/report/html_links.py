@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: BSD-3-Clause
 """The links and ids of an HTML page, read as a browser resolves them (urllib.parse).
 
     html_links.py PAGE.html

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Helpers of the report tests: a temporary directory for generated inputs, and how
 // Catch prints a Position.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The spacecraft kinds of the experiment loader (spacecraft, harmonic_map, flip_timing):
 // the paper's Fig. 2 file, the defaults, both column forms and the families. The bad
 // inputs for their keys are in the corpus (bad/spacecraft-*, harmonic-map-*,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The HTML page of a run (report/html.hpp), before any browser: text escaped, failures
 // first and said in words, links relative to the page, the same bytes twice, nothing
 // fetched from the network, and HTML that Debian's tidy accepts. The browser checks are

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The JSON writer: 17 significant digits that read back to the same double, null for
 // every non-finite number, RFC 8259 string escapes, the layout of dump(), and the shapes
 // of the core results (docs/design.md §3).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Style sheets: the paper style file reproduces plot::Style's defaults; every mistake
 // is reported at its FILE:LINE:COL.
 #include <catch2/catch.hpp>

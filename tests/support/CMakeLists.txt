@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # What every test executable shares: temporary directories, reading files back, a
 # relative module override.
 add_library(quartic_test_support STATIC temp_dir.cpp relative_module.cpp)

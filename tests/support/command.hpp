@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Running a shell command line in a child process and collecting what it printed.
 #include <cstdio>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "relative_module.hpp"
 
 #include <filesystem>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A relative module override (plugin/loader.hpp): `PROBE module` run from a directory that
 // holds MODULE as mine.so, with ENV_VAR=mine.so, and on LD_LIBRARY_PATH (which the system's

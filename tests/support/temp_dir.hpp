@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A fresh directory under the system's temporary directory, removed with its contents
 // when the object goes: where tests write files. Shared by every test executable.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # A helper the tests run as a child process: it links quartic_plot and the video layer (the
 # GIF writer, the MP4 loader), never libav*.
 add_executable(video_probe probe.cpp)

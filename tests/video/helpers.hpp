@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Test helpers: synthetic frames and clips, child processes, ffprobe, hashes.
 #include "video/gif.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A helper the tests run in child processes; it links quartic_plot and the MP4 loader
 // (quartic_video), not libav*: a 2D program that can write MP4s.
 //   video_probe mp4       encode the test MP4, print "SIZE HASH" of its bytes

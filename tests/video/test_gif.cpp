@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Our giflib encoder, read back by giflib's decoder (DGifSlurp) and by ffprobe.
 #include <catch2/catch.hpp>
 

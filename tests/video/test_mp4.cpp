@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The MP4 writer, read back by an independent decoder (ffprobe/ffmpeg from Debian's ffmpeg).
 #include "helpers.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Child processes: the same bytes in another process, module lookup, and that a program
 // linking the loader maps libavcodec only once it encodes an MP4.
 #include "helpers.hpp"

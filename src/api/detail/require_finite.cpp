@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "api/detail/require_finite.hpp"
 
 #include <cmath>

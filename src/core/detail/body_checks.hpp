@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Input checks of a torque-free body (internal to the core layer).
 #include "core/rigid_body.hpp"

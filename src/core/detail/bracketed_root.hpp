@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Internal to the spacecraft modules: the root of f on [a, b], given f(a) and f(b) of
 // opposite signs, by Boost's TOMS 748 (Alefeld, Potra & Shi) to `bits` of relative

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Σ_{j=0}^{N} a_j cos(jφ) and Σ_{j=0}^{N} a_j sin(jφ) from one Clenshaw recurrence
 // (internal to the core layer). With b_k = a_k + 2cosφ b_{k+1} - b_{k+2}:

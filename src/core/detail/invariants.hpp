@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Exact invariants of the quartic (internal to the core layer): each is a polynomial in
 // the double inputs, evaluated exactly (detail/exact.hpp) and rounded once, so that

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Error messages of the core layer: "function: text value text value ...", numbers with
 // 17 significant digits so the offending value can be reproduced exactly.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Internal to rk4.cpp, rigid_body.cpp and attitude.cpp (not installed, not included by any public
 // header): fixed-step RK4 on the grid t = ±n·dt with an exact landing on each sample

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Building SpectralParams (internal to the core layer). Every parameter is computed in
 // the power-of-two units of detail/units.hpp, where the motion has amplitude and

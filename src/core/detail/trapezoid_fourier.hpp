@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Fourier coefficients of a periodic function from N equispaced samples (internal to the
 // core layer): the trapezoid rule over one period, a_n = (2/N) Σ f_j cos(2πnj/N),

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Power-of-two units for the quartic (internal to the core layer). With x = 2^es y and
 // t = 2^-el τ, (dx/dt)² = 2E - 2U(x) becomes (dy/dτ)² = 2E' - 2U'(y) with

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // What the signal handler of interrupt.hpp removes, and when it may (docs/design.md §3,
 // `run`). The handler touches only lock-free atomics, unlink, rmdir and _exit

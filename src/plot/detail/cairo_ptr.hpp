@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Owning handles for Cairo objects, so that an exception (bad markup, a bad figure)
 // half-way through a document leaks nothing.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Clipping in figure coordinates before anything reaches Cairo, so that a curve running
 // far off the axes (a potential, a runaway solution) never hands Cairo coordinates its

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Drawing a laid-out figure with Cairo, in figure points (the caller scales the
 // context for raster output). Internal to src/plot.

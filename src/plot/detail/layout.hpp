@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The layout computed with the renderer's own text engine (shares its layout cache).
 #include "plot/detail/text.hpp"

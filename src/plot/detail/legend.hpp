@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Legend geometry (shared by the layout, which sizes and places the box, and the
 // renderer, which draws it) and drawing.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Pango text shared by the layout (measuring) and the renderer (drawing). Internal to
 // src/plot: includes Cairo and Pango.

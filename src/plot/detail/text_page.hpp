@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Drawing a TextPage onto a PDF surface (one or more pages, each ended with show_page).
 #include <cairo.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Turning a Scene into the module's plain qr3d_frame: validation, eye-space matrices and
 // lights, and the draw order.

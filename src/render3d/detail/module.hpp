@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The GL module, quartic_render3d_gl.so, loaded once per process on the first render
 // (plugin/loader.hpp; renderer.cpp holds it).

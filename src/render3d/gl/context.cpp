@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "render3d/gl/context.hpp"
 
 #include <algorithm>

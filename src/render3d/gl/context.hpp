@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // One OSMesa OpenGL 3.3 core context per thread, with its shader program, vertex
 // buffers and render targets, created on the thread's first frame and kept until the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Drawing one qr3d_frame with a thread's context.
 #include "render3d/gl/context.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The OpenGL entry points the module uses, fetched through OSMesaGetProcAddress so they
 // always bind to libOSMesa, whatever else (a libGL) the host process has loaded.

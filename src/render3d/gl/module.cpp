@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The entry point of quartic_render3d_gl.so: the one exported symbol returns the API
 // table of the version asked; every call catches its exceptions and reports them as text
 // (plugin/boundary.hpp).

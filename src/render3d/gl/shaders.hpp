@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The shader program: Blinn-Phong in eye space, premultiplied output; one variant for
 // each number of lights.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // kind attitude (docs/design.md §2, "Attitude of a torque-free body"): a filmstrip of each
 // torque-free body at N instants t_i = (i + ½) span / N across `periods` periods, one 3D
 // panel per instant with the time under it. Each panel shows the body drawn from its

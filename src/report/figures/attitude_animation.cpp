@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Frames of the attitude animations (attitude_animation.hpp).
 #include "report/figures/attitude_animation.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The animations of an attitude experiment (issue 8, item 5): `animation_frames` frames
 // over `animation_periods` periods of each body, t_k = k span / (frames - 1). Each frame

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The 3D view of a torque-free body for the attitude kind (attitude_view.hpp).
 #include "report/figures/attitude_view.hpp"
 

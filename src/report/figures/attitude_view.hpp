@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The 3D view of one torque-free body (kind attitude), shared by the filmstrip
 // (figures/attitude.cpp) and the animation frames (attitude_animation.hpp): the body drawn

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "report/figures/builders.hpp"
 
 #include <type_traits>

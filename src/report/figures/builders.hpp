@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The figure of an experiment: each kind computes its result from the validated spec,
 // then draws it in the given style and makes its data and metrics from it (kinds/kind.hpp;

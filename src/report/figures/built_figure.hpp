@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // What a figure builder hands back: the plot model to render, the numbers it drew (the
 // NAME.json file) and its validation metrics (the first page of reports/paper.pdf).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The shared pieces of the figure builders, for the kinds still built in one function
 // (figures/KIND.cpp): each header holds one purpose (docs/design.md §1, "Adding a figure

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Pieces of the NAME.json data shared by the kinds (docs/design.md §3, "The JSON of a
 // figure").

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The figure frame an experiment asks for, and the grid of its panels.
 #include "plot/figure.hpp"

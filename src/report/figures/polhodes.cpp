@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // kind polhodes (docs/design.md §2, "Polhodes"): the momentum sphere in the body frame cut
 // by the energy ellipsoids, each polhode the body's own L(t) over one period from the
 // spectral ω(t) (core/polhode.hpp; Landau & Lifshitz §37, Fig. 50), a lit tube in the

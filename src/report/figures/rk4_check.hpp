@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A drawn solution compared with its RK4 reference at the same times.
 #include <functional>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "report/figures/samples.hpp"
 
 #include <algorithm>

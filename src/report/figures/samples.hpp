@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Sample grids of the figure builders: merged grids, a function sampled on one, the
 // largest difference of two samplings.

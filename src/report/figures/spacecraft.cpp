@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Fig. 2 (sec:spacecraft): torque-free rotation about the principal axes, one column per
 // body. Time row: the rates of the major, intermediate and minor axes (red, green, blue,
 // the paper's colours) over one period from the canonical phase, RK4 as lines and the

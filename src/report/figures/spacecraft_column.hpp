@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // One column of the spacecraft figure (Fig. 2, sec:spacecraft), solved: the torque-free
 // body, the time origin its panels start from, its analytic and RK4 spectra over one

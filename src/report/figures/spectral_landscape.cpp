@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // kind spectral_landscape (docs/design.md §2, "The spectral landscape"): the paper's
 // discrete-to-continuum transition (eq:spectral_sep, eq:proof_sep_limit) as a 3D
 // waterfall. One ridge per energy approaching the separatrix: sticks at nΩ0 with heights

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The text of titles, legends and metric names: numbers, signs, archetypes, symbols and
 // potentials.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // 3D views in a 2D figure (view3d.hpp).
 #include "report/figures/view3d.hpp"
 

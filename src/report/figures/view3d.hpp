@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Pieces shared by the figure builders that put a 3D view (render3d) in a plot::Figure:
 // the axis colours of Fig. 2, an orbit camera fitted to the points a view must show,

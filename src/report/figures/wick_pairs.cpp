@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The Wick rotation t → iτ across the taxonomy (docs/design.md §2, "Wick rotation to
 // imaginary time"): per row, the real-time motion over one period (clock), its
 // imaginary-time image, a bounce or a transit on the image archetype, running away at

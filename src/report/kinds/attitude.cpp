@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // kind: attitude, read and checked against the shapes and the physics of the torque-free
 // body (templates/SCHEMA.md).
 #include "report/kinds/attitude.hpp"

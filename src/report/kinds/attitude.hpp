@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // kind: attitude (docs/design.md §2, "Attitude of a torque-free body"): the exact attitude
 // of one to three torque-free bodies drawn in 3D. A filmstrip of each body at N instants

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "report/kinds/key_table.hpp"
 
 #include <cmath>

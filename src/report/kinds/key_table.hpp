@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The key table of a figure kind: every top-level key its experiments accept, with the
 // spec member it fills, its bounds and its note in templates/SCHEMA.md. One table reads

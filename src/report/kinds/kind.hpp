@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // What every figure kind provides (its entry in the registry, registry.hpp). A kind is one
 // folder, src/report/kinds/KIND/ (docs/design.md §1, "Adding a figure kind"):

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // kind: polhodes, read and checked against the physics of the torque-free body
 // (templates/SCHEMA.md).
 #include "report/kinds/polhodes.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // kind: polhodes (docs/design.md §2, "Polhodes"): the sphere |L| = const in the body frame
 // of a torque-free body, cut by its energy ellipsoids: each polhode is the body's own L(t)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The potential of a validation or separatrix case: backbone signs {sigma, gamma}
 // (eq:quartic_backbone) or physical coefficients {c4, c2} (eq:quartic_physical).

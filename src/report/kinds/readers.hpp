@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Readers shared by the figure kinds for values beyond single numbers: ranges, counts,
 // flags, triples, moments, choices and lists of mappings. Each reports into the reader's

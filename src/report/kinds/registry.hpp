@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The figure kinds: one entry each (kind.hpp says what an entry provides). Every list of
 // kinds (the 'kind' key's choices, `quartic-report new`, the schema, the tests) is read

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // kind: spacecraft (Fig. 2, sec:spacecraft): torque-free bodies, one column each, their
 // rates over time and their parity-selected spectra.

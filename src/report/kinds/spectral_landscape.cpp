@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // kind: spectral_landscape, read and checked against the taxonomy (templates/SCHEMA.md).
 #include "report/kinds/spectral_landscape.hpp"
 

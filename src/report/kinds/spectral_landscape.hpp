@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // kind: spectral_landscape (docs/design.md §2, "The spectral landscape"): the
 // discrete-to-continuum transition at a separatrix (eq:spectral_sep, eq:proof_sep_limit)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // kind: wick_pairs: the Wick rotation t → iτ of every bound regime (Discussion;
 // docs/design.md §2, "Wick rotation to imaginary time"): one row per chosen regime and

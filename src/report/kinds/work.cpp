@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The pieces of the cost estimate shared by the kinds and experiment.cpp (work.hpp).
 #include "report/kinds/work.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The work an experiment asks for, estimated from its spec before anything is computed
 // and held to one budget (docs/design.md §3, "Costs"), so that what `check` accepts

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // "Fast start" for an MP4 in memory: the index (moov) moved in front of the media data
 // (mdat), as `ffmpeg -movflags +faststart` does, so that a player reading the file over

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "video/detail/gif_frame.hpp"
 
 #include <algorithm>

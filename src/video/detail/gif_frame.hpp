@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Frame preparation for the GIF encoder: compositing onto an opaque background and
 // finding what changed since the previous frame.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A palette of at most 256 colours for one GIF frame.
 #include <cstdint>

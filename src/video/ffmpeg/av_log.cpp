@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "video/ffmpeg/av_log.hpp"
 
 extern "C" {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // libav* log messages: nothing is printed (libx264 reports its settings and statistics at
 // the info level on every encoder it closes); the last error-level line of this thread is

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "video/ffmpeg/mp4_writer.hpp"
 
 #include "video/ffmpeg/av_log.hpp"

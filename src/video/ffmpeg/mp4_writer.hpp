@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // H.264 (libx264 through libavcodec) in an MP4 (libavformat), written into memory.
 #include "video/module_abi.h"

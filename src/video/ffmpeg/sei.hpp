@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // x264 writes its version and every setting as text ("x264 - core 164 r3095 ... options:
 // cabac=1 ref=1 ...") into an SEI message of the first access unit, with no option to

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Cairo ARGB32 (premultiplied) to 8-bit YUV 4:2:0, BT.709 limited range ("tv": Y 16..235,
 // Cb/Cr 16..240), the colours H.264 players assume for HD video when the stream says so

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: BSD-3-Clause
 """Reference attitudes of torque-free rigid bodies (test_attitude.cpp).
 
 Euler's equations I dω/dt = (Iω) × ω (Landau & Lifshitz §36) together with the

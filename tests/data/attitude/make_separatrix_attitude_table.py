@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: BSD-3-Clause
 """Reference attitudes beside the Dzhanibekov separatrix (test_attitude.cpp).
 
 The bodies of ../rigid_body/make_separatrix_table.py started on the plateau, at

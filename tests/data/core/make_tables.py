@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: BSD-3-Clause
 """Reference tables for tests/core, computed with mpmath at 60 significant digits.
 
 Every input is a double, written with repr() so that strtod reads back the same double,

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: BSD-3-Clause
 """Reference polhodes at a distance δ = 2 I2 E/L² - 1 from the separatrix (test_polhode.cpp).
 
 The polhode of polhode_at(I, δ, N, sign): |L| = 1, started where L2 = 0 with

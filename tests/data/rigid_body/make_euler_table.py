@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: BSD-3-Clause
 """Reference angular velocities of torque-free rigid bodies (test_rigid_body.cpp).
 
 Euler's equations I_i dω_i/dt = (I_j - I_k) ω_j ω_k (cyclic i, j, k), i.e.

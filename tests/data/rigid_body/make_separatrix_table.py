@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: BSD-3-Clause
 """Reference angular velocities beside the Dzhanibekov separatrix (test_rigid_body.cpp).
 
 Bodies whose 1 - Cmin/Cmax lies between 1e-300 and order one, most of them started on the

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: BSD-3-Clause
 """Reference motions of U(x) = c4 x^4 + c2 x^2 for the RK4 tests (test_rk4.cpp).
 
 Each case starts from the paper's canonical initial condition (Appendix B): class 1

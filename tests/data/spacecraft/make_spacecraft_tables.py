@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: BSD-3-Clause
 """Reference values for the spacecraft tests (tests/core/test_spacecraft_setup.cpp,
 test_flip_timing.cpp), at 40 digits with mpmath.
 

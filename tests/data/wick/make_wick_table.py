@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: BSD-3-Clause
 """Imaginary-time images of the bound motions of the quartic backbone (test_wick.cpp).
 
 For every bound regime of V(q) = sigma q^4/2 + gamma q^2 (eq:quartic_backbone) at three

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: BSD-3-Clause
 """The HTML page of a run (run --html), checked in a real browser: headless Chromium
 through Selenium, from file://.
 

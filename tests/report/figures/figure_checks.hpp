@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Helpers of the figure-builder tests: loading the paper's experiment files, writing
 // small experiment files, finding artists in a panel, and looking at the pixels of a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Helpers of the spacecraft, harmonic-map and flip-timing tests: reading the figures'
 // JSON data, and the clock of a torque-free body from first principles.

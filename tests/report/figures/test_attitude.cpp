@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // kind attitude: the filmstrip model (panels, colours, labels, the ω row), its JSON
 // against references the builder did not produce (the T-handle's moments in closed form
 // from L&L §32, the period from Boost's K, the orientation from an RK4 integration of

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // kind polhodes: the model (views, the projection panel, the legend), the drawn curves
 // against the sphere and the energy ellipsoid they must lie on (each projected point
 // lifted back onto the sphere, E from ω(0) or from δ by hand), the circled axis against

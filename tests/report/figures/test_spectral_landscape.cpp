@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // kind spectral_landscape: the ridges against the Fourier series of the Jacobi functions
 // (DLMF 22.11.2 for cn above the (+1, −1) barrier, 22.11.3 for dn inside a well) with K
 // and K' from Boost's ellint_1, the kernel surface through every stick's top, the comb

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // kind: wick_pairs (figures/wick_pairs.cpp): the drawn images against the real-time
 // Fourier series continued to imaginary time (Σ c_n cosh(nΩ0τ), Σ s_n sinh(nΩ0τ): the
 // spectrum's own route, not the Jacobi functions the builder draws), the RK4 dots, the

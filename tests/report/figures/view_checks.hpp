@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Checks shared by the tests of figures with 3D views (kinds attitude, polhodes,
 // spectral_landscape): the camera a figure's JSON reports, its labels against the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The registry against the documents that describe it: every kind's key table against
 // templates/SCHEMA.md, every starter against the key table's defaults, and the lists of
 // kinds against the starter files.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Fig. 1 (fig:potential): the nine archetypes V(q) = σ q⁴/2 + γ q² (eq:quartic_backbone),
 // rows σ = +1, −1, 0 and columns γ = +1, −1, 0. The bound ones are shaded between V and
 // the top of their oscillation energies, which a dashed segment at q = 0 spans; the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "report/kinds/archetypes/spec.hpp"
 
 namespace quartic::report {

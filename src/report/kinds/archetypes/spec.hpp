@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // kind: archetypes: the nine archetypes (σ, γ) and their potentials V(q)
 // (eq:quartic_backbone, Fig. 1), bound regions shaded.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The timing of the Dzhanibekov flip (sec:spacecraft, "The intermediate component has no
 // DC bias") against the distance δ = 1 − C3/C1 to the separatrix, on a log axis: the flip
 // interval T/2 (eq:Dzhanibekov_period), with its separatrix asymptote

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // kind: flip_timing, read and checked (templates/SCHEMA.md).
 #include "report/kinds/flip_timing/spec.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // kind: flip_timing: the Dzhanibekov flip interval and plateau fraction against the
 // distance δ = 1 - C3/C1 to the separatrix.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The harmonic map (Campbell diagram) of sec:spacecraft, "Parity selection gives
 // engineering leverage": over a family of bodies, the lines nΩ0 each body axis may carry
 // in its parity channel (eq:proof_space_class: odd sine on the intermediate axis, odd

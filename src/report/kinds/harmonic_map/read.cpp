@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // kind: harmonic_map: a family of bodies swept over one design parameter, the structural
 // modes to avoid, read and checked against the geometry (templates/SCHEMA.md).
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // kind: harmonic_map (sec:spacecraft, parity selection): the allowed lines nΩ0 of a body
 // family swept over one design parameter, against structural modes (a Campbell diagram).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The separatrices as the continuum limit (eq:spectral_sep): the Fourier integral of the
 // density C(Ω) or S(Ω) against the closed forms sqrt(A1) sech(Ω_L t) and
 // sqrt(A1) tanh(Ω_L t) (eq:proof_sep_transform) and against RK4 started on the closed

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // kind: separatrix, read and checked: only (+1,-1) and (-1,+1) have one
 // (templates/SCHEMA.md).
 #include "report/kinds/separatrix/spec.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // kind: separatrix: a separatrix motion, (+1,-1) at ε = 0 or (-1,+1) at ε = 1/2, from the
 // continuum integral (eq:spectral_sep) against the closed form and RK4.

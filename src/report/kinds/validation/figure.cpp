@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Spectral series (eq:spectral_osc, eq:proof_freq_sols) against RK4, one panel per case
 // over `periods` periods, the area to zero shaded so that the DC term Ω0/ζ of the trapped
 // (+1,-1) branch shows.

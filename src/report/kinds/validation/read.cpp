@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // kind: validation, read and checked against the physics: every case must be a bound
 // periodic motion (templates/SCHEMA.md).
 #include "report/kinds/validation/spec.hpp"

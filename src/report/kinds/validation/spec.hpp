@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // kind: validation: the spectral series against RK4, one panel per periodic motion.
 #include <optional>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Fig. S1, the Wick rotation τ → iτ (Discussion): the real-time solutions of the harmonic
 // archetype (0,+1), sqrt(ε) cos(Ω0 τ) and sqrt(ε) sin(Ω0 τ) (eq:simple_harmonic_sols),
 // become the bounce sqrt(ε) cosh(Ω0 τ) at energy -ε and the transit sqrt(ε) sinh(Ω0 τ)

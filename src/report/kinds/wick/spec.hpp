@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // kind: wick: the Wick rotation (0,+1) -> (0,-1) (Discussion, Fig. S1): real-time
 // amplitude² ε; the imaginary-time bounce uses -ε, the transit +ε.

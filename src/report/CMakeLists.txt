@@ -42,8 +42,6 @@ add_library(quartic_report STATIC
   kinds/wick_pairs.cpp
   kinds/spacecraft.cpp
   kinds/attitude.cpp
-  kinds/polhodes.cpp
-  kinds/spectral_landscape.cpp
   ${QUARTIC_STARTERS_CPP}
   figures/builders.cpp
   figures/samples.cpp
@@ -58,8 +56,6 @@ add_library(quartic_report STATIC
   figures/attitude_view.cpp
   figures/attitude_animation.cpp
   figures/view3d.cpp
-  figures/polhodes.cpp
-  figures/spectral_landscape.cpp
 )
 add_library(quartic::report ALIAS quartic_report)
 add_dependencies(quartic_report quartic_starters)

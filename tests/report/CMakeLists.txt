@@ -17,8 +17,6 @@ add_executable(report_tests
   figures/test_wick_pairs.cpp
   figures/test_spacecraft.cpp
   figures/test_attitude.cpp
-  figures/test_polhodes.cpp
-  figures/test_spectral_landscape.cpp
 )
 # Kinds' tests include figures/figure_checks.hpp from here.
 target_include_directories(report_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

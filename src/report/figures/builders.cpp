@@ -2,6 +2,7 @@
 #include "report/figures/builders.hpp"
 
 #include <type_traits>
+#include <utility>
 #include <variant>
 
 namespace quartic::report {
@@ -18,6 +19,14 @@ concept ComputedKind = requires(const Experiment& e, const Spec& spec, const plo
 template <class Spec>
 concept HasMetrics = requires(const Experiment& e, const Spec& spec) {
     { figure_metrics(e, spec, compute(e, spec)) } -> std::same_as<std::vector<Metric>>;
+};
+
+// A kind whose data holds what the drawn layout decides, such as the labels a 3D view
+// has room for: lay_out completes its result in the style before the data and the
+// drawing are made from it (kinds/kind.hpp).
+template <class Spec>
+concept LaysOut = requires(const Experiment& e, const Spec& spec, const plot::Style& style) {
+    lay_out(e, spec, std::declval<std::remove_cvref_t<decltype(compute(e, spec))>&>(), style);
 };
 
 // A kind of the older layout: one function computes and draws (figures/KIND.cpp).
@@ -39,7 +48,8 @@ static_assert(all_built(std::make_index_sequence<std::variant_size_v<ExperimentS
 template <class Spec>
 BuiltFigure build(const Experiment& e, const Spec& spec, const plot::Style& style) {
     if constexpr (ComputedKind<Spec>) {
-        const auto result = compute(e, spec);
+        auto result = compute(e, spec);
+        if constexpr (LaysOut<Spec>) lay_out(e, spec, result, style);
         BuiltFigure out{draw(e, spec, result, style), figure_data(e, spec, result), {}};
         if constexpr (HasMetrics<Spec>) out.metrics = figure_metrics(e, spec, result);
         return out;

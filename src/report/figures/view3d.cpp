@@ -100,6 +100,16 @@ Json labels_json(const std::vector<ViewLabel>& labels) {
     return out;
 }
 
+Json camera_json(const render3d::Camera& c, double azimuth, double elevation, double aspect) {
+    return Json::object({{"azimuth", azimuth},
+                         {"elevation", elevation},
+                         {"fov_y_degrees", c.fov_y_degrees},
+                         {"eye", Json::array({c.eye.x, c.eye.y, c.eye.z})},
+                         {"target", Json::array({c.target.x, c.target.y, c.target.z})},
+                         {"up", Json::array({c.up.x, c.up.y, c.up.z})},
+                         {"aspect", aspect}});
+}
+
 void draw_view(plot::Axes& ax, std::shared_ptr<const render3d::Scene> scene,
                const std::vector<ViewLabel>& labels, double aspect, const plot::Style& style) {
     ax.image_source([scene](int w, int h) {

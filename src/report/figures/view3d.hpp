@@ -16,6 +16,7 @@
 #include "plot/figure.hpp"
 #include "render3d/camera.hpp"
 #include "render3d/scene.hpp"
+#include "report/figures/view_label.hpp"
 #include "report/json.hpp"
 #include "report/kinds/work.hpp"
 
@@ -34,25 +35,6 @@ render3d::Rgba rgba(const plot::Color& c, double alpha = 1);
 render3d::Camera fit_orbit_camera(const std::vector<render3d::Vec3>& points, double azimuth,
                                   double elevation, double aspect, double radius);
 
-// A label drawn over a view: markup at axes fractions (0, 0 lower left to 1, 1 upper
-// right of the view).
-struct ViewLabel {
-    std::string markup;
-    plot::Color color;
-    double x = 0, y = 0;
-    render3d::Vec3 anchor{};  // anchored_labels: the 3D point projected to (x, y)
-    int chars = 0;            // anchored_labels: as AnchoredLabel::chars
-};
-
-// A label to place at the projection of a 3D anchor, its box (for the overlap check) an
-// estimate from its text: `chars` characters of 0.62 em, 1.2 em high.
-struct AnchoredLabel {
-    std::string markup;
-    plot::Color color;
-    render3d::Vec3 anchor;
-    int chars = 1;
-};
-
 // The label's box in axes fractions [x0, x1] × [y0, y1] at (x, y), for a view of
 // view_height_pt points and width / height `aspect`, text of font_pt points.
 struct LabelBox {
@@ -70,6 +52,10 @@ std::vector<ViewLabel> anchored_labels(const render3d::Camera& camera, double as
 
 // The labels as the JSON of a figure gives them: [{markup, anchor, chars, x, y}].
 Json labels_json(const std::vector<ViewLabel>& labels);
+
+// A view's camera as the JSON of a figure gives it: {azimuth, elevation, fov_y_degrees,
+// eye, target, up, aspect}, the angles as asked.
+Json camera_json(const render3d::Camera& c, double azimuth, double elevation, double aspect);
 
 // The resolution of the 3D rasters in a figure's PDF (kinds/work.hpp, where the cost
 // estimate counts them).

@@ -25,7 +25,7 @@
 // plus templates/starter-wick.yaml and a section of templates/SCHEMA.md. FigureKind below,
 // the exhaustive dispatch of registry.cpp and ComputedKind in figures/builders.cpp make a
 // kind that lacks one of them a compile error. Kinds not yet in a folder (attitude,
-// polhodes, wick_pairs) still declare one build_figure(const Experiment&, const KindSpec&,
+// wick_pairs) still declare one build_figure(const Experiment&, const KindSpec&,
 // const plot::Style&) in kinds/KIND.hpp, defined in figures/KIND.cpp.
 //
 // Optional capabilities are declared the same way, as functions of the spec, and found at
@@ -40,6 +40,12 @@
 // The registry answers animation_info and the file names from the plan, and the pipeline
 // encodes frame k = 0 .. frames - 1 into each format of the plan, so neither the pipeline
 // nor the HTML page names a kind.
+//
+// A kind whose data lists what the drawn layout decides (the labels a 3D view has room
+// for: polhodes, spectral_landscape) completes its result in the style, before the data
+// and the drawing are made from it, so that both read one source:
+//
+//     void lay_out(const Experiment&, const WickSpec&, WickResult&, const plot::Style&);
 #include <array>
 #include <concepts>
 #include <string_view>

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // kind: spectral_landscape, read and checked against the taxonomy (templates/SCHEMA.md).
-#include "report/kinds/spectral_landscape.hpp"
+#include "report/kinds/spectral_landscape/spec.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -115,7 +115,7 @@ void read_spec(MapReader& top, SpectralLandscapeSpec& spec) {
 
 // Spectral parameters and coefficients per ridge: no RK4.
 Work work(const SpectralLandscapeSpec& spec) {
-    // figures/spectral_landscape.cpp: one view a side, in a row, 1.45 wide to 1 high.
+    // figure.cpp: one view a side, in a row, 1.45 wide to 1 high.
     Work w;
     const int n = int(spec.sides.size());
     w.views = {n, 1, n, 1.45, view_print_dpi, {"sides"}};

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // kind: polhodes, read and checked against the physics of the torque-free body
 // (templates/SCHEMA.md).
-#include "report/kinds/polhodes.hpp"
+#include "report/kinds/polhodes/spec.hpp"
 
 #include <cmath>
 
@@ -21,6 +21,10 @@ std::string_view to_string(PolhodeProjection p) {
     case PolhodeProjection::p23: return "2-3";
     }
     return "none";
+}
+
+std::string_view to_string(PolhodeRole r) {
+    return r == PolhodeRole::level ? "level" : r == PolhodeRole::separatrix ? "separatrix" : "body";
 }
 
 namespace detail {
@@ -213,7 +217,7 @@ void read_spec(MapReader& top, PolhodesSpec& spec) {
 Work work(const PolhodesSpec& spec) {
     Work w;
     const int nv = int(spec.views.size());
-    // figures/polhodes.cpp: one row of the views, then the projection when asked for.
+    // figure.cpp: one row of the views, then the projection when asked for.
     w.views = {nv,
                1,
                nv + (spec.projection != PolhodeProjection::none ? 1 : 0),

@@ -10,16 +10,17 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <variant>
 #include <vector>
 
-#include "figure_checks.hpp"
-#include "view_checks.hpp"
+#include "figures/figure_checks.hpp"
+#include "figures/view_checks.hpp"
 #include "plot/layout.hpp"
 #include "plot/render.hpp"
 #include "render3d/camera.hpp"
 #include "report/figures/view3d.hpp"
 #include "report/json.hpp"
-#include "spacecraft_checks.hpp"
+#include "figures/spacecraft_checks.hpp"
 
 using namespace quartic;
 using namespace quartic::report;
@@ -211,4 +212,76 @@ TEST_CASE("polhodes: the paper's figure: Fig. 2's bodies circle axis 1", "[repor
     }
     CHECK(bodies == 3);
     for (const Metric& m : b.metrics) CHECK(m.passed());
+}
+
+TEST_CASE(
+    "polhodes: the result: the curves in the order drawn, on the sphere and the "
+    "ellipsoid by hand, and the data made from it",
+    "[report][polhodes]") {
+    report::test::TempDir dir;
+    const Experiment e = report::test::experiment_from_text(dir, "p", yaml);
+    const auto& spec = std::get<PolhodesSpec>(e.spec);
+    PolhodesResult r = compute(e, spec);
+    // 6 levels about +axis and −axis, the 2 bodies, then the separatrix's 2 circles
+    REQUIRE(r.curves.size() == 16);
+    const std::vector<core::Vec3> omega{{1, 0.3, 0.4}, {0.1, 0.35, 1}};
+    for (std::size_t c = 0; c < r.curves.size(); ++c) {
+        const PolhodeCurve& curve = r.curves[c];
+        INFO("curve " << c);
+        CHECK(curve.role == (c < 12   ? PolhodeRole::level
+                             : c < 14 ? PolhodeRole::body
+                                      : PolhodeRole::separatrix));
+        // 2E/|L|² from δ = 2 I2 E/L² − 1, or by hand from the body's ω(0)
+        const double twoE = curve.role == PolhodeRole::body
+                                ? twoE_over_L2(omega[std::size_t(curve.index)])
+                                : (1 + curve.p.delta) / I[1];
+        // samples + 1 points over one period; the separatrix 2 samples + 1 over its circle
+        REQUIRE(curve.p.L.size() == (curve.role == PolhodeRole::separatrix ? 601 : 301));
+        for (const core::Vec3& L : curve.p.L) {
+            const double sq = L[0] * L[0] + L[1] * L[1] + L[2] * L[2];
+            CHECK(std::abs(sq - 1) < 1e-12);
+            CHECK(std::abs(L[0] * L[0] / I[0] + L[1] * L[1] / I[1] + L[2] * L[2] / I[2] - twoE) <
+                  1e-12 * twoE);
+        }
+        CHECK(curve.p.sphere_deviation <= r.sphere_deviation);
+        CHECK(curve.p.ellipsoid_deviation <= r.ellipsoid_deviation);
+        CHECK(curve.p.closure <= r.closure);
+    }
+    CHECK(r.curves[12].label == "about 1");
+    CHECK(r.curves[13].label == "about 3");
+    CHECK(r.curves[14].p.delta == 0);
+    // δ between I2/I1 − 1 and I2/I3 − 1
+    CHECK(r.range.lo == -0.375);
+    CHECK(std::abs(r.range.hi - 2.0 / 3) < 1e-15);
+    REQUIRE(r.cameras.size() == 2);
+    const plot::Style style;
+    lay_out(e, spec, r, style);
+    REQUIRE(r.labels.size() == 2);
+    // the data, the metrics and the figure are made from this one result
+    const Json data = figure_data(e, spec, r);
+    const auto& curves = items(member(data, "curves"));
+    REQUIRE(curves.size() == r.curves.size());
+    for (std::size_t c = 0; c < curves.size(); ++c) {
+        CHECK(text(curves[c], "role") == to_string(r.curves[c].role));
+        CHECK(number(curves[c], "delta") == r.curves[c].p.delta);
+    }
+    const auto& views = items(member(data, "views"));
+    REQUIRE(views.size() == 2);
+    for (std::size_t v = 0; v < 2; ++v) {
+        const auto& labels = items(member(views[v], "labels"));
+        REQUIRE(labels.size() == r.labels[v].size());
+        CHECK(r.labels[v].size() == 3);
+        for (std::size_t k = 0; k < labels.size(); ++k) {
+            CHECK(text(labels[k], "markup") == r.labels[v][k].markup);
+            CHECK(number(labels[k], "x") == r.labels[v][k].x);
+            CHECK(number(labels[k], "y") == r.labels[v][k].y);
+        }
+        CHECK(report::test::check_view_labels(draw(e, spec, r, style), v, r.cameras[v], 1.0,
+                                              member(views[v], "labels")) == 3);
+    }
+    const std::vector<Metric> m = figure_metrics(e, spec, r);
+    REQUIRE(m.size() == 3);
+    CHECK(m[0].value == r.sphere_deviation);
+    CHECK(m[1].value == r.ellipsoid_deviation);
+    CHECK(m[2].value == r.closure);
 }

@@ -11,8 +11,11 @@
 #include <string_view>
 #include <vector>
 
+#include "core/polhode.hpp"
 #include "core/rigid_body.hpp"
+#include "render3d/camera.hpp"
 #include "report/diagnostics.hpp"
+#include "report/figures/view_label.hpp"
 #include "report/kinds/kind.hpp"
 
 namespace quartic::report {
@@ -50,6 +53,39 @@ struct PolhodesSpec {
 
 void read_spec(MapReader& top, PolhodesSpec& spec);
 Work work(const PolhodesSpec& spec);
-BuiltFigure build_figure(const Experiment& e, const PolhodesSpec& spec, const plot::Style& style);
+
+enum class PolhodeRole { level, separatrix, body };
+std::string_view to_string(PolhodeRole r);  // "level", "separatrix", "body"
+
+// A curve drawn: its polhode and what it is.
+struct PolhodeCurve {
+    core::Polhode p;
+    PolhodeRole role = PolhodeRole::level;
+    std::string label;  // bodies: as given, else "body N"
+    int index = 0;      // bodies: 0, 1, 2
+};
+
+struct PolhodesResult {
+    // The levels (each about +axis and −axis), the bodies, then the separatrix's two
+    // circles: drawn in this order, the separatrix over the bodies beside it.
+    std::vector<PolhodeCurve> curves;
+    core::PolhodeRange range;  // of δ
+    // The largest over the curves: | |L|² − 1 |, the relative distance from the energy
+    // ellipsoid, |L(T) − L(0)|.
+    double sphere_deviation = 0, ellipsoid_deviation = 0, closure = 0;
+    std::vector<render3d::Camera> cameras;  // one a view
+    // lay_out: each view's axis labels, at the projected tips, that the drawn layout has
+    // room for.
+    std::vector<std::vector<detail::ViewLabel>> labels;
+};
+
+PolhodesResult compute(const Experiment& e, const PolhodesSpec& spec);
+void lay_out(const Experiment& e, const PolhodesSpec& spec, PolhodesResult& r,
+             const plot::Style& style);
+Json figure_data(const Experiment& e, const PolhodesSpec& spec, const PolhodesResult& r);
+std::vector<Metric> figure_metrics(const Experiment& e, const PolhodesSpec& spec,
+                                   const PolhodesResult& r);
+plot::Figure draw(const Experiment& e, const PolhodesSpec& spec, const PolhodesResult& r,
+                  const plot::Style& style);
 
 }  // namespace quartic::report

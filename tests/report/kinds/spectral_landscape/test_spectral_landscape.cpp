@@ -12,16 +12,17 @@
 #include <fmt/format.h>
 #include <numbers>
 #include <string>
+#include <variant>
 #include <vector>
 
-#include "figure_checks.hpp"
-#include "view_checks.hpp"
+#include "figures/figure_checks.hpp"
+#include "figures/view_checks.hpp"
 #include "plot/layout.hpp"
 #include "plot/render.hpp"
 #include "render3d/camera.hpp"
 #include "report/figures/view3d.hpp"
 #include "report/json.hpp"
-#include "spacecraft_checks.hpp"
+#include "figures/spacecraft_checks.hpp"
 
 using namespace quartic;
 using namespace quartic::report;
@@ -195,5 +196,79 @@ TEST_CASE("spectral_landscape: a body's axis, its ridges the Jacobi series in un
                 if (n > 0) CHECK(rel(number(l, "frequency"), n * Omega0) < 1e-13);
             }
         }
+    }
+}
+
+TEST_CASE(
+    "spectral_landscape: the result: ridges on the log grid, the weight axis, the kernel "
+    "surface through the ridges, and the data made from it",
+    "[report][spectral_landscape]") {
+    report::test::TempDir dir;
+    const Experiment e = report::test::experiment_from_text(dir, "l", yaml);
+    const auto& spec = std::get<SpectralLandscapeSpec>(e.spec);
+    SpectralLandscapeResult r = compute(e, spec);
+    CHECK(r.separatrix_energy == 0);  // (+1, −1): the barrier top V(0) = 0
+    REQUIRE(r.panels.size() == 2);
+    CHECK(r.panels[0].side == LandscapeSide::trapped);
+    CHECK(r.panels[1].side == LandscapeSide::crossing);
+    double largest = 0;
+    for (const LandscapePanel& panel : r.panels) {
+        const bool trapped = panel.side == LandscapeSide::trapped;
+        INFO((trapped ? "trapped" : "crossing"));
+        // 5 ridges from 1e-6 to 0.3, a constant ratio (0.3e6)^(1/4) apart
+        REQUIRE(panel.ridges.size() == 5);
+        CHECK(panel.ridges.front().distance == 1e-6);
+        CHECK(panel.ridges.back().distance == 0.3);
+        for (std::size_t k = 1; k < 5; ++k)
+            CHECK(rel(panel.ridges[k].distance / panel.ridges[k - 1].distance,
+                      std::pow(0.3e6, 0.25)) < 1e-13);
+        // the surface: 4 distances per ridge spacing by 97 frequencies from 0 to 8, its rows
+        // 0, 4, 8, ... at the ridges
+        REQUIRE(panel.surface_distances.size() == 17);
+        REQUIRE(panel.surface_frequencies.size() == 97);
+        CHECK(panel.surface_frequencies.front() == 0);
+        CHECK(panel.surface_frequencies.back() == 8);
+        REQUIRE(panel.surface.size() == 17);
+        for (std::size_t k = 0; k < 5; ++k) {
+            const LandscapeRidge& ridge = panel.ridges[k];
+            CHECK(rel(panel.surface_distances[4 * k], ridge.distance) < 1e-15);
+            REQUIRE(panel.surface[4 * k].size() == 97);
+            // the kernel at Ω = 0: 2 Ω0/ζ (ζ = 1 for (+1, −1)); trapped, the DC stick's top
+            CHECK(rel(panel.surface[4 * k][0], 2 * ridge.p.Omega0) < 1e-12);
+            if (trapped) {
+                REQUIRE(ridge.lines.front().n == 0);
+                CHECK(rel(panel.surface[4 * k][0], ridge.lines.front().envelope) < 1e-12);
+            }
+            CHECK(ridge.energy == (trapped ? -ridge.distance : ridge.distance));
+            for (const LandscapeLine& l : ridge.lines) largest = std::max(largest, l.weight);
+        }
+    }
+    // the weight axis from the floor 1e-8 to the largest weight's decade
+    CHECK(r.weight_log_lo == -8);
+    CHECK(std::pow(10.0, r.weight_log_hi) >= largest);
+    CHECK(std::pow(10.0, r.weight_log_hi - 1) < largest);
+    const plot::Style style;
+    lay_out(e, spec, r, style);
+    REQUIRE(r.labels.size() == 2);
+    CHECK_FALSE(r.axis_segments.empty());
+    const Json data = figure_data(e, spec, r);
+    const auto& panels = items(member(data, "panels"));
+    REQUIRE(panels.size() == 2);
+    const plot::Figure fig = draw(e, spec, r, style);
+    for (std::size_t p = 0; p < 2; ++p) {
+        INFO("panel " << p);
+        const auto& ridges = items(member(panels[p], "ridges"));
+        REQUIRE(ridges.size() == r.panels[p].ridges.size());
+        for (std::size_t k = 0; k < ridges.size(); ++k)
+            CHECK(number(ridges[k], "Omega0") == r.panels[p].ridges[k].p.Omega0);
+        const auto& labels = items(member(panels[p], "labels"));
+        REQUIRE(labels.size() == r.labels[p].size());
+        for (std::size_t k = 0; k < labels.size(); ++k) {
+            CHECK(text(labels[k], "markup") == r.labels[p][k].markup);
+            CHECK(number(labels[k], "x") == r.labels[p][k].x);
+            CHECK(number(labels[k], "y") == r.labels[p][k].y);
+        }
+        CHECK(report::test::check_view_labels(fig, p, r.camera, 1.45,
+                                              member(panels[p], "labels")) == r.labels[p].size());
     }
 }

@@ -24,9 +24,11 @@
 #include "render3d/shapes.hpp"
 #include "render3d/transform.hpp"
 #include "render3d/tube.hpp"
-#include "report/figures/builders.hpp"
-#include "report/figures/common.hpp"
+#include "report/experiment.hpp"
+#include "report/figures/frame.hpp"
 #include "report/figures/view3d.hpp"
+#include "report/json.hpp"
+#include "report/kinds/spectral_landscape/spec.hpp"
 
 namespace quartic::report {
 namespace {
@@ -35,11 +37,6 @@ constexpr double view_aspect = 1.45;
 // The box drawn: frequency along x, distance along y (largest in front, the separatrix
 // at the back), log weight up.
 constexpr double X = 2.2, Y = 1.6, Z = 1.0;
-
-struct Line {
-    int n = 0;  // 0: the DC term, drawn as c0 = 2 dc
-    double frequency = 0, weight = 0, envelope = 0;
-};
 
 // What the ridges are of: the backbone of an archetype (axis 0), or one principal axis of
 // a torque-free body, whose quartic is eq:proof_space_class's and whose coefficients are
@@ -50,19 +47,10 @@ struct Source {
     int axis = 0;
 };
 
-// One energy of the family: the quartic's spectral parameters and the scaling of its
-// coefficients (1 for an archetype). A body is in the normalized form C1 = 1, C3 = 1 − δ
-// (trapped: L circles axis 1) or C3 = 1, C1 = 1 − δ (crossing: L circles axis 3), started
-// at y(0) = (√C1, 0, √C3).
-struct Member {
-    double energy = 0;  // ε (archetype); 2 I2 E/L² − 1 (body)
-    double C1 = 0, C3 = 0;
-    core::SpectralParams p;
-    double scale = 1;
-};
-
-Member member_at(const Source& s, LandscapeSide side, double distance) {
-    Member m;
+// The energy at `distance` (LandscapeRidge), without its lines.
+LandscapeRidge member_at(const Source& s, LandscapeSide side, double distance) {
+    LandscapeRidge m;
+    m.distance = distance;
     if (s.axis == 0) {
         const double sep = core::separatrix_energy(s.u);
         m.energy = side == LandscapeSide::trapped ? sep - distance : sep + distance;
@@ -81,28 +69,20 @@ Member member_at(const Source& s, LandscapeSide side, double distance) {
     return m;
 }
 
-double envelope(const Member& m, double frequency) {
+double envelope(const LandscapeRidge& m, double frequency) {
     return core::line_envelope(m.p, frequency) / m.scale;
 }
 
-struct Ridge {
-    double distance = 0;
-    Member m;
-    std::vector<Line> lines;
-};
-
 // The ridge at one distance: every line up to frequency_max (those below the floor too:
 // the JSON lists them; the scene leaves them out).
-Ridge make_ridge(const Source& s, LandscapeSide side, double distance, double fmax) {
-    Ridge r;
-    r.distance = distance;
-    r.m = member_at(s, side, distance);
-    const core::SpectralParams& p = r.m.p;
-    if (p.dc != 0) r.lines.push_back({0, 0, 2 * p.dc / r.m.scale, envelope(r.m, 0)});
+LandscapeRidge make_ridge(const Source& s, LandscapeSide side, double distance, double fmax) {
+    LandscapeRidge r = member_at(s, side, distance);
+    const core::SpectralParams& p = r.p;
+    if (p.dc != 0) r.lines.push_back({0, 0, 2 * p.dc / r.scale, envelope(r, 0)});
     for (int n = 1; n * p.Omega0 <= fmax; ++n) {
         const double c = core::harmonic_coefficient(p, n);
         if (c == 0) continue;
-        r.lines.push_back({n, n * p.Omega0, std::abs(c) / r.m.scale, envelope(r.m, n * p.Omega0)});
+        r.lines.push_back({n, n * p.Omega0, std::abs(c) / r.scale, envelope(r, n * p.Omega0)});
     }
     return r;
 }
@@ -113,6 +93,26 @@ std::vector<double> log_grid(double lo, double hi, int n) {
         v.push_back(i == n - 1 ? hi : lo * std::pow(hi / lo, double(i) / (n - 1)));
     v.front() = lo;
     return v;
+}
+
+// A side: its ridges at `d`, and the kernel on the surface's grid, 4 distances per ridge
+// spacing by 97 frequencies.
+LandscapePanel panel_of(const Source& s, LandscapeSide side, const std::vector<double>& d,
+                        const SpectralLandscapeSpec& spec) {
+    LandscapePanel panel;
+    panel.side = side;
+    for (double x : d) panel.ridges.push_back(make_ridge(s, side, x, spec.frequency_max));
+    panel.surface_distances =
+        log_grid(spec.distance_range.lo, spec.distance_range.hi, 4 * (spec.ridges - 1) + 1);
+    const int nx = 97;
+    for (int i = 0; i < nx; ++i)
+        panel.surface_frequencies.push_back(spec.frequency_max * i / (nx - 1));
+    for (double x : panel.surface_distances) {
+        const LandscapeRidge m = member_at(s, side, x);
+        std::vector<double>& row = panel.surface.emplace_back();
+        for (double om : panel.surface_frequencies) row.push_back(envelope(m, om));
+    }
+    return panel;
 }
 
 // The map from the data to the box.
@@ -127,34 +127,37 @@ struct Frame {
     }
 };
 
-render3d::Mesh envelope_surface(const Source& s, LandscapeSide side, const Frame& f,
-                                const SpectralLandscapeSpec& spec) {
-    const std::vector<double> d =
-        log_grid(spec.distance_range.lo, spec.distance_range.hi, 4 * (spec.ridges - 1) + 1);
-    const int nx = 97;
+Frame frame_of(const SpectralLandscapeSpec& spec, const SpectralLandscapeResult& r) {
+    Frame f;
+    f.fmax = spec.frequency_max;
+    f.log_lo = std::log10(spec.distance_range.lo);
+    f.log_hi = std::log10(spec.distance_range.hi);
+    f.z_lo = r.weight_log_lo;
+    f.z_hi = r.weight_log_hi;
+    return f;
+}
+
+render3d::Mesh envelope_surface(const LandscapePanel& panel, const Frame& f) {
+    const std::vector<double>& d = panel.surface_distances;
+    const std::size_t nx = panel.surface_frequencies.size();
     std::vector<std::vector<render3d::Vec3>> p(d.size());
-    for (std::size_t j = 0; j < d.size(); ++j) {
-        const Member m = member_at(s, side, d[j]);
-        for (int i = 0; i < nx; ++i) {
-            const double om = spec.frequency_max * i / (nx - 1);
-            p[j].push_back({f.x(om), f.y(d[j]), f.z(envelope(m, om))});
-        }
-    }
+    for (std::size_t j = 0; j < d.size(); ++j)
+        for (std::size_t i = 0; i < nx; ++i)
+            p[j].push_back(
+                {f.x(panel.surface_frequencies[i]), f.y(d[j]), f.z(panel.surface[j][i])});
     render3d::Mesh m;
     for (std::size_t j = 0; j < d.size(); ++j)
-        for (int i = 0; i < nx; ++i) {
-            const auto& a = p[j][std::size_t(i)];
-            const auto& ax =
-                p[j][std::size_t(std::min(i + 1, nx - 1))] - p[j][std::size_t(std::max(i - 1, 0))];
-            const auto& ay = p[std::min(j + 1, d.size() - 1)][std::size_t(i)] -
-                             p[j > 0 ? j - 1 : 0][std::size_t(i)];
+        for (std::size_t i = 0; i < nx; ++i) {
+            const auto& a = p[j][i];
+            const auto& ax = p[j][std::min(i + 1, nx - 1)] - p[j][i > 0 ? i - 1 : 0];
+            const auto& ay = p[std::min(j + 1, d.size() - 1)][i] - p[j > 0 ? j - 1 : 0][i];
             render3d::Vec3 nrm = render3d::cross(ax, ay);
             if (nrm.z < 0) nrm = -nrm;
             m.add_vertex(a, render3d::normalize(nrm));
         }
     for (std::size_t j = 0; j + 1 < d.size(); ++j)
-        for (int i = 0; i + 1 < nx; ++i) {
-            const auto k = std::uint32_t(j * nx + std::size_t(i));
+        for (std::size_t i = 0; i + 1 < nx; ++i) {
+            const auto k = std::uint32_t(j * nx + i);
             m.add_triangle(k, k + 1, k + std::uint32_t(nx) + 1);
             m.add_triangle(k, k + std::uint32_t(nx) + 1, k + std::uint32_t(nx));
         }
@@ -241,11 +244,10 @@ Axes3 landscape_axes(const Frame& f, const SpectralLandscapeSpec& spec, const pl
     return a;
 }
 
-render3d::Scene landscape_scene(const std::vector<Ridge>& ridges, const render3d::Mesh& surface,
-                                const Axes3& axes, const Frame& f, const render3d::Camera& camera,
-                                plot::Color colour, const plot::Style& style) {
+render3d::Scene landscape_scene(const LandscapePanel& panel, const SpectralLandscapeResult& r,
+                                const Frame& f, plot::Color colour, const plot::Style& style) {
     render3d::Scene scene;
-    scene.camera = camera;
+    scene.camera = r.camera;
     scene.background = render3d::transparent;
     scene.ambient = {0.34, 0.34, 0.34};
     render3d::Material stick;
@@ -255,10 +257,10 @@ render3d::Scene landscape_scene(const std::vector<Ridge>& ridges, const render3d
     base.color = render3d::rgba(0x8a93a3);
     base.specular = 0;
     const render3d::Mesh top = render3d::sphere(0.017, 10, 5);
-    for (const Ridge& r : ridges) {
-        const double y = f.y(r.distance);
+    for (const LandscapeRidge& ridge : panel.ridges) {
+        const double y = f.y(ridge.distance);
         scene.add(render3d::tube({{0, y, 0}, {X, y, 0}}, 0.004, 8, true), {}, base);
-        for (const Line& l : r.lines) {
+        for (const LandscapeLine& l : ridge.lines) {
             const double z = f.z(l.weight);
             if (z <= 0) continue;
             const render3d::Vec3 at{f.x(l.frequency), y, 0};
@@ -270,20 +272,20 @@ render3d::Scene landscape_scene(const std::vector<Ridge>& ridges, const render3d
     render3d::Material ink;
     ink.color = detail::rgba(style.text);
     ink.specular = 0;
-    for (const auto& s : axes.segments) scene.add(render3d::tube(s, 0.005, 8, true), {}, ink);
+    for (const auto& s : r.axis_segments) scene.add(render3d::tube(s, 0.005, 8, true), {}, ink);
     render3d::Material glass;
     // the side's colour mixed 60:40 with white
     glass.color = {0.6 * colour.r + 0.4, 0.6 * colour.g + 0.4, 0.6 * colour.b + 0.4, 0.3};
     glass.specular = 0.15;
-    scene.add(surface, {}, glass);
+    scene.add(envelope_surface(panel, f), {}, glass);
     return scene;
 }
 
-std::vector<render3d::Vec3> frame_points(const Axes3& axes) {
+std::vector<render3d::Vec3> frame_points(const std::vector<detail::AnchoredLabel>& labels) {
     std::vector<render3d::Vec3> p;
     for (int c = 0; c < 8; ++c)
         p.push_back({(c & 1) ? X : 0, (c & 2) ? Y : 0, (c & 4) ? Z * 1.04 : 0});
-    for (const auto& l : axes.labels) {
+    for (const auto& l : labels) {
         // room for the text around the anchor
         for (const render3d::Vec3 d :
              {render3d::Vec3{0.12, 0, 0}, {-0.12, 0, 0}, {0, 0, 0.05}, {0, 0, -0.05}})
@@ -292,19 +294,19 @@ std::vector<render3d::Vec3> frame_points(const Axes3& axes) {
     return p;
 }
 
-Json ridge_json(const Ridge& r) {
+Json ridge_json(const LandscapeRidge& r) {
     Json lines = Json::array();
-    for (const Line& l : r.lines)
+    for (const LandscapeLine& l : r.lines)
         lines.push_back(Json::object({{"n", l.n},
                                       {"frequency", l.frequency},
                                       {"weight", l.weight},
                                       {"envelope", l.envelope}}));
-    const core::SpectralParams& p = r.m.p;
+    const core::SpectralParams& p = r.p;
     return Json::object({{"distance", r.distance},
-                         {"epsilon", r.m.energy},
-                         {"C1", r.m.C1},
-                         {"C3", r.m.C3},
-                         {"scale", r.m.scale},
+                         {"epsilon", r.energy},
+                         {"C1", r.C1},
+                         {"C3", r.C3},
+                         {"scale", r.scale},
                          {"regime", std::string(core::to_string(p.kind.regime))},
                          {"k", p.k},
                          {"Omega0", p.Omega0},
@@ -327,72 +329,78 @@ std::string side_title(LandscapeSide s, core::Archetype a, int axis) {
                        : fmt::format("trapped: {} below the barrier tops", eps);
 }
 
+// The figure without the views' labels: one view a side, in a row, each of its scene.
+plot::Figure unlabelled_figure(const Experiment& e, const SpectralLandscapeSpec& spec,
+                               const std::vector<std::shared_ptr<const render3d::Scene>>& scenes,
+                               const plot::Style& style) {
+    const int np = int(spec.sides.size());
+    plot::Figure fig = detail::make_figure(e, style, 1, np, np);
+    fig.print_dpi = detail::view_print_dpi;
+    const core::Archetype a{spec.sigma, spec.gamma};
+    for (int s = 0; s < np; ++s) {
+        plot::Axes& ax = fig.panel(0, s);
+        detail::draw_view(ax, scenes[std::size_t(s)], {}, view_aspect, style);
+        ax.title = side_title(spec.sides[std::size_t(s)], a, spec.axis);
+    }
+    return fig;
+}
+
 }  // namespace
 
-BuiltFigure build_figure(const Experiment& e, const SpectralLandscapeSpec& spec,
-                         const plot::Style& style) {
+SpectralLandscapeResult compute(const Experiment&, const SpectralLandscapeSpec& spec) {
     const core::Archetype a{spec.sigma, spec.gamma};
     const Source source{spec.axis == 0 ? core::backbone_quartic(a) : core::Quartic{}, spec.moments,
                         spec.axis};
-    const int np = int(spec.sides.size());
-    BuiltFigure out;
-    out.figure = detail::make_figure(e, style, 1, np, np);
-    out.figure.print_dpi = detail::view_print_dpi;
+    SpectralLandscapeResult r;
+    if (spec.axis == 0) r.separatrix_energy = core::separatrix_energy(source.u);
     const std::vector<double> d =
         log_grid(spec.distance_range.lo, spec.distance_range.hi, spec.ridges);
-    std::vector<std::vector<Ridge>> sides;
     double largest = 0;
     for (LandscapeSide s : spec.sides) {
-        std::vector<Ridge> rs;
-        for (double x : d) rs.push_back(make_ridge(source, s, x, spec.frequency_max));
-        for (const Ridge& r : rs)
-            for (const Line& l : r.lines) largest = std::max(largest, l.weight);
-        sides.push_back(std::move(rs));
+        r.panels.push_back(panel_of(source, s, d, spec));
+        for (const LandscapeRidge& ridge : r.panels.back().ridges)
+            for (const LandscapeLine& l : ridge.lines) largest = std::max(largest, l.weight);
     }
-    Frame f;
-    f.fmax = spec.frequency_max;
-    f.log_lo = std::log10(spec.distance_range.lo);
-    f.log_hi = std::log10(spec.distance_range.hi);
-    f.z_lo = std::log10(spec.weight_floor);
-    f.z_hi = std::ceil(std::log10(largest));
-    if (f.z_hi <= f.z_lo) f.z_hi = f.z_lo + 1;
-    const Axes3 axes = landscape_axes(f, spec, style);
-    const render3d::Camera camera = detail::fit_orbit_camera(frame_points(axes), spec.azimuth,
-                                                             spec.elevation, view_aspect, 3.5);
-    for (int s = 0; s < np; ++s) {
-        const plot::Color colour = detail::rank_colour(
-            spec.sides[std::size_t(s)] == LandscapeSide::trapped ? 1 : 3, style);
-        auto scene = std::make_shared<const render3d::Scene>(landscape_scene(
-            sides[std::size_t(s)], envelope_surface(source, spec.sides[std::size_t(s)], f, spec),
-            axes, f, camera, colour, style));
-        plot::Axes& ax = out.figure.panel(0, s);
-        detail::draw_view(ax, std::move(scene), {}, view_aspect, style);
-        ax.title = side_title(spec.sides[std::size_t(s)], a, spec.axis);
-    }
-    const plot::FigureLayout layout = plot::compute_layout(out.figure);
+    r.weight_log_lo = std::log10(spec.weight_floor);
+    r.weight_log_hi = std::ceil(std::log10(largest));
+    if (r.weight_log_hi <= r.weight_log_lo) r.weight_log_hi = r.weight_log_lo + 1;
+    return r;
+}
+
+// The axes' labels are sized in the style, the camera fitted to them, and each panel keeps
+// the labels its view as laid out has room for (labels in axes coordinates do not move the
+// layout, so the figure without them, and without its scenes, lays out as the one drawn).
+void lay_out(const Experiment& e, const SpectralLandscapeSpec& spec, SpectralLandscapeResult& r,
+             const plot::Style& style) {
+    Axes3 axes = landscape_axes(frame_of(spec, r), spec, style);
+    r.axis_segments = std::move(axes.segments);
+    r.axis_labels = std::move(axes.labels);
+    r.camera = detail::fit_orbit_camera(frame_points(r.axis_labels), spec.azimuth, spec.elevation,
+                                        view_aspect, 3.5);
+    const std::vector<std::shared_ptr<const render3d::Scene>> empty(
+        spec.sides.size(), std::make_shared<const render3d::Scene>());
+    const plot::FigureLayout layout =
+        plot::compute_layout(unlabelled_figure(e, spec, empty, style));
+    r.labels.clear();
+    for (std::size_t s = 0; s < spec.sides.size(); ++s)
+        r.labels.push_back(detail::anchored_labels(r.camera, view_aspect, r.axis_labels,
+                                                   layout.panels[s].box.h, style.font.annotation));
+}
+
+Json figure_data(const Experiment&, const SpectralLandscapeSpec& spec,
+                 const SpectralLandscapeResult& r) {
     Json panels = Json::array();
-    for (int s = 0; s < np; ++s) {
-        const auto labels =
-            detail::anchored_labels(camera, view_aspect, axes.labels,
-                                    layout.panels[std::size_t(s)].box.h, style.font.annotation);
-        detail::add_view_labels(out.figure.panel(0, s), labels, style);
+    for (std::size_t s = 0; s < r.panels.size(); ++s) {
         Json ridges = Json::array();
-        for (const Ridge& r : sides[std::size_t(s)]) ridges.push_back(ridge_json(r));
-        const render3d::Camera& c = camera;
+        for (const LandscapeRidge& ridge : r.panels[s].ridges) ridges.push_back(ridge_json(ridge));
         panels.push_back(Json::object(
-            {{"side", std::string(to_string(spec.sides[std::size_t(s)]))},
-             {"separatrix_energy", spec.axis == 0 ? core::separatrix_energy(source.u) : 0.0},
-             {"camera", Json::object({{"azimuth", spec.azimuth},
-                                      {"elevation", spec.elevation},
-                                      {"fov_y_degrees", c.fov_y_degrees},
-                                      {"eye", Json::array({c.eye.x, c.eye.y, c.eye.z})},
-                                      {"target", Json::array({c.target.x, c.target.y, c.target.z})},
-                                      {"up", Json::array({c.up.x, c.up.y, c.up.z})},
-                                      {"aspect", view_aspect}})},
-             {"labels", detail::labels_json(labels)},
+            {{"side", std::string(to_string(r.panels[s].side))},
+             {"separatrix_energy", r.separatrix_energy},
+             {"camera", detail::camera_json(r.camera, spec.azimuth, spec.elevation, view_aspect)},
+             {"labels", detail::labels_json(r.labels.at(s))},
              {"ridges", std::move(ridges)}}));
     }
-    out.data = Json::object(
+    return Json::object(
         {{"sigma", spec.sigma},
          {"gamma", spec.gamma},
          {"axis", spec.axis},
@@ -400,9 +408,25 @@ BuiltFigure build_figure(const Experiment& e, const SpectralLandscapeSpec& spec,
          {"distance_range", Json::array({spec.distance_range.lo, spec.distance_range.hi})},
          {"frequency_max", spec.frequency_max},
          {"weight_floor", spec.weight_floor},
-         {"weight_axis", Json::array({std::pow(10.0, f.z_lo), std::pow(10.0, f.z_hi)})},
+         {"weight_axis",
+          Json::array({std::pow(10.0, r.weight_log_lo), std::pow(10.0, r.weight_log_hi)})},
          {"panels", std::move(panels)}});
-    return out;
+}
+
+plot::Figure draw(const Experiment& e, const SpectralLandscapeSpec& spec,
+                  const SpectralLandscapeResult& r, const plot::Style& style) {
+    const Frame f = frame_of(spec, r);
+    std::vector<std::shared_ptr<const render3d::Scene>> scenes;
+    for (const LandscapePanel& panel : r.panels) {
+        const plot::Color colour =
+            detail::rank_colour(panel.side == LandscapeSide::trapped ? 1 : 3, style);
+        scenes.push_back(
+            std::make_shared<const render3d::Scene>(landscape_scene(panel, r, f, colour, style)));
+    }
+    plot::Figure fig = unlabelled_figure(e, spec, scenes, style);
+    for (std::size_t s = 0; s < r.labels.size(); ++s)
+        detail::add_view_labels(fig.panel(0, int(s)), r.labels[s], style);
+    return fig;
 }
 
 }  // namespace quartic::report

@@ -21,9 +21,12 @@
 #include "render3d/shapes.hpp"
 #include "render3d/transform.hpp"
 #include "render3d/tube.hpp"
-#include "report/figures/builders.hpp"
-#include "report/figures/common.hpp"
+#include "report/experiment.hpp"
+#include "report/figures/frame.hpp"
+#include "report/figures/text.hpp"
 #include "report/figures/view3d.hpp"
+#include "report/json.hpp"
+#include "report/kinds/polhodes/spec.hpp"
 
 namespace quartic::report {
 namespace {
@@ -32,18 +35,8 @@ constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 constexpr double view_aspect = 1.0;
 constexpr double axis_tip = 1.45, axis_tail = -1.25, label_at = 1.62;
 
-enum class CurveRole { level, separatrix, body };
-
-struct Curve {
-    core::Polhode p;
-    CurveRole role = CurveRole::level;
-    std::string label;  // bodies
-    int index = 0;      // bodies: 0, 1, 2
-};
-
-std::string_view role_name(CurveRole r) {
-    return r == CurveRole::level ? "level" : r == CurveRole::separatrix ? "separatrix" : "body";
-}
+using Curve = PolhodeCurve;
+using CurveRole = PolhodeRole;
 
 // The distances drawn: the list given, else `count` levels evenly spaced in energy
 // between L²/(2 I1) and L²/(2 I3) (δ = 2 I2 E/L² − 1), any within 1e-9 of the
@@ -198,7 +191,7 @@ void draw_projection(plot::Axes& ax, const std::vector<Curve>& curves, PolhodePr
         auto& l = ax.line(x, y);
         l.color = curve_colour(c, style);
         l.width = c.role == CurveRole::level ? 0.9 : c.role == CurveRole::separatrix ? 1.0 : 2.6;
-        l.role = std::string(role_name(c.role));
+        l.role = std::string(to_string(c.role));
     }
     const double font = style.font.label;
     const std::string norm = plot::italic("L");
@@ -240,7 +233,7 @@ Json vec_json(const core::Vec3& v) { return Json::array({v[0], v[1], v[2]}); }
 Json curve_json(const Curve& c) {
     const core::Polhode& p = c.p;
     const bool sep = c.role == CurveRole::separatrix;
-    return Json::object({{"role", std::string(role_name(c.role))},
+    return Json::object({{"role", std::string(to_string(c.role))},
                          {"label", c.label},
                          {"delta", p.delta},
                          {"energy", p.energy},
@@ -257,91 +250,109 @@ Json curve_json(const Curve& c) {
                          {"closure", p.closure}});
 }
 
-Json camera_json(const PolhodeView& v, const render3d::Camera& c) {
-    return Json::object({{"azimuth", v.azimuth},
-                         {"elevation", v.elevation},
-                         {"fov_y_degrees", c.fov_y_degrees},
-                         {"eye", Json::array({c.eye.x, c.eye.y, c.eye.z})},
-                         {"target", Json::array({c.target.x, c.target.y, c.target.z})},
-                         {"up", Json::array({c.up.x, c.up.y, c.up.z})},
-                         {"aspect", view_aspect}});
-}
-
-}  // namespace
-
-BuiltFigure build_figure(const Experiment& e, const PolhodesSpec& spec, const plot::Style& style) {
-    const core::Vec3& I = spec.moments;
-    std::vector<Curve> curves;
-    for (double d : level_deltas(spec))
-        for (int sign : {1, -1})
-            curves.push_back({core::polhode_at(I, d, spec.samples, sign), CurveRole::level, ""});
-    for (std::size_t b = 0; b < spec.bodies.size(); ++b) {
-        const PolhodeBody& body = spec.bodies[b];
-        curves.push_back({core::polhode(I, body.omega0, spec.samples), CurveRole::body,
-                          body.label.empty() ? fmt::format("body {}", b + 1) : body.label, int(b)});
-    }
-    for (const core::Polhode& p : core::separatrix_polhodes(I, spec.samples))
-        curves.push_back({p, CurveRole::separatrix, ""});
+// The figure without the views' labels: one row of the views, each sharing the scene's
+// meshes under its own camera, then the projection when asked for; the legend in the last
+// panel.
+plot::Figure unlabelled_figure(const Experiment& e, const PolhodesSpec& spec,
+                               const PolhodesResult& r, const render3d::Scene& shared,
+                               const plot::Style& style) {
     const int nv = int(spec.views.size());
     const bool projected = spec.projection != PolhodeProjection::none;
     const int cols = nv + (projected ? 1 : 0);
-    BuiltFigure out;
-    out.figure = detail::make_figure(e, style, 1, cols, cols);
-    out.figure.print_dpi = detail::view_print_dpi;
-    const std::vector<render3d::Vec3> points = view_points();
-    std::vector<render3d::Camera> cameras;
-    const render3d::Scene shared = polhode_scene(curves, style);
+    plot::Figure fig = detail::make_figure(e, style, 1, cols, cols);
+    fig.print_dpi = detail::view_print_dpi;
     for (int v = 0; v < nv; ++v) {
         const PolhodeView& view = spec.views[std::size_t(v)];
-        cameras.push_back(
-            detail::fit_orbit_camera(points, view.azimuth, view.elevation, view_aspect, 1.8));
         auto scene = std::make_shared<render3d::Scene>(shared);
-        scene->camera = cameras.back();
-        plot::Axes& ax = out.figure.panel(0, v);
+        scene->camera = r.cameras[std::size_t(v)];
+        plot::Axes& ax = fig.panel(0, v);
         detail::draw_view(ax, std::move(scene), {}, view_aspect, style);
         ax.x.label = fmt::format("azimuth {}°, elevation {}°",
                                  plot::with_minus_signs(fmt::format("{:g}", view.azimuth)),
                                  plot::with_minus_signs(fmt::format("{:g}", view.elevation)));
     }
-    if (projected) draw_projection(out.figure.panel(0, nv), curves, spec.projection, style);
-    add_legend(out.figure.panel(0, cols - 1), curves, style);
-    // The labels go at the projected axis tips; their boxes are sized for the views as
-    // laid out (labels in axes coordinates do not move the layout).
-    const plot::FigureLayout layout = plot::compute_layout(out.figure);
+    if (projected) draw_projection(fig.panel(0, nv), r.curves, spec.projection, style);
+    add_legend(fig.panel(0, cols - 1), r.curves, style);
+    return fig;
+}
+
+}  // namespace
+
+PolhodesResult compute(const Experiment&, const PolhodesSpec& spec) {
+    const core::Vec3& I = spec.moments;
+    PolhodesResult r;
+    for (double d : level_deltas(spec))
+        for (int sign : {1, -1})
+            r.curves.push_back({core::polhode_at(I, d, spec.samples, sign), CurveRole::level, ""});
+    for (std::size_t b = 0; b < spec.bodies.size(); ++b) {
+        const PolhodeBody& body = spec.bodies[b];
+        r.curves.push_back({core::polhode(I, body.omega0, spec.samples), CurveRole::body,
+                            body.label.empty() ? fmt::format("body {}", b + 1) : body.label,
+                            int(b)});
+    }
+    for (const core::Polhode& p : core::separatrix_polhodes(I, spec.samples))
+        r.curves.push_back({p, CurveRole::separatrix, ""});
+    for (const Curve& c : r.curves) {
+        r.sphere_deviation = std::max(r.sphere_deviation, c.p.sphere_deviation);
+        r.ellipsoid_deviation = std::max(r.ellipsoid_deviation, c.p.ellipsoid_deviation);
+        r.closure = std::max(r.closure, c.p.closure);
+    }
+    r.range = core::polhode_range(I);
+    const std::vector<render3d::Vec3> points = view_points();
+    for (const PolhodeView& view : spec.views)
+        r.cameras.push_back(
+            detail::fit_orbit_camera(points, view.azimuth, view.elevation, view_aspect, 1.8));
+    return r;
+}
+
+// The labels go at the projected axis tips; their boxes are sized for the views as laid
+// out (labels in axes coordinates do not move the layout, so the figure without them,
+// and without its scene, lays out as the one drawn).
+void lay_out(const Experiment& e, const PolhodesSpec& spec, PolhodesResult& r,
+             const plot::Style& style) {
+    const plot::FigureLayout layout =
+        plot::compute_layout(unlabelled_figure(e, spec, r, render3d::Scene{}, style));
+    r.labels.clear();
+    for (std::size_t v = 0; v < spec.views.size(); ++v)
+        r.labels.push_back(detail::anchored_labels(r.cameras[v], view_aspect, axis_labels(style),
+                                                   layout.panels[v].box.h, style.font.annotation));
+}
+
+Json figure_data(const Experiment& e, const PolhodesSpec& spec, const PolhodesResult& r) {
     Json views = Json::array();
-    for (int v = 0; v < nv; ++v) {
-        const double h = layout.panels[std::size_t(v)].box.h;
-        const auto labels = detail::anchored_labels(cameras[std::size_t(v)], view_aspect,
-                                                    axis_labels(style), h, style.font.annotation);
-        detail::add_view_labels(out.figure.panel(0, v), labels, style);
-        Json view = camera_json(spec.views[std::size_t(v)], cameras[std::size_t(v)]);
-        view.set("labels", detail::labels_json(labels));
+    for (std::size_t v = 0; v < spec.views.size(); ++v) {
+        Json view = detail::camera_json(r.cameras[v], spec.views[v].azimuth,
+                                        spec.views[v].elevation, view_aspect);
+        view.set("labels", detail::labels_json(r.labels.at(v)));
         views.push_back(std::move(view));
     }
-    double sphere = 0, ellipsoid = 0, closure = 0;
     Json list = Json::array();
-    for (const Curve& c : curves) {
-        sphere = std::max(sphere, c.p.sphere_deviation);
-        ellipsoid = std::max(ellipsoid, c.p.ellipsoid_deviation);
-        closure = std::max(closure, c.p.closure);
-        list.push_back(curve_json(c));
-    }
-    const core::PolhodeRange r = core::polhode_range(I);
-    out.metrics.push_back(
-        {"polhodes: largest | |L|² − 1 | on the sphere", sphere, e.figure.tolerance, 0});
-    out.metrics.push_back({"polhodes: largest relative distance from the energy ellipsoid",
-                           ellipsoid, e.figure.tolerance, 0});
-    out.metrics.push_back(
-        {"polhodes: largest |L(T) − L(0)| after one period", closure, e.figure.tolerance, 0});
-    out.data = Json::object({{"moments", vec_json(I)},
-                             {"delta_definition", "2 I2 E / L^2 - 1"},
-                             {"delta_range", Json::array({r.lo, r.hi})},
-                             {"normalization", "|L| = 1"},
-                             {"projection", std::string(to_string(spec.projection))},
-                             {"tolerance", e.figure.tolerance},
-                             {"views", std::move(views)},
-                             {"curves", std::move(list)}});
-    return out;
+    for (const Curve& c : r.curves) list.push_back(curve_json(c));
+    return Json::object({{"moments", vec_json(spec.moments)},
+                         {"delta_definition", "2 I2 E / L^2 - 1"},
+                         {"delta_range", Json::array({r.range.lo, r.range.hi})},
+                         {"normalization", "|L| = 1"},
+                         {"projection", std::string(to_string(spec.projection))},
+                         {"tolerance", e.figure.tolerance},
+                         {"views", std::move(views)},
+                         {"curves", std::move(list)}});
+}
+
+std::vector<Metric> figure_metrics(const Experiment& e, const PolhodesSpec&,
+                                   const PolhodesResult& r) {
+    const double tol = e.figure.tolerance;
+    return {{"polhodes: largest | |L|² − 1 | on the sphere", r.sphere_deviation, tol, 0},
+            {"polhodes: largest relative distance from the energy ellipsoid", r.ellipsoid_deviation,
+             tol, 0},
+            {"polhodes: largest |L(T) − L(0)| after one period", r.closure, tol, 0}};
+}
+
+plot::Figure draw(const Experiment& e, const PolhodesSpec& spec, const PolhodesResult& r,
+                  const plot::Style& style) {
+    plot::Figure fig = unlabelled_figure(e, spec, r, polhode_scene(r.curves, style), style);
+    for (std::size_t v = 0; v < spec.views.size(); ++v)
+        detail::add_view_labels(fig.panel(0, int(v)), r.labels.at(v), style);
+    return fig;
 }
 
 }  // namespace quartic::report

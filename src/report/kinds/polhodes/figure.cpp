@@ -35,9 +35,6 @@ constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 constexpr double view_aspect = 1.0;
 constexpr double axis_tip = 1.45, axis_tail = -1.25, label_at = 1.62;
 
-using Curve = PolhodeCurve;
-using CurveRole = PolhodeRole;
-
 // The distances drawn: the list given, else `count` levels evenly spaced in energy
 // between L²/(2 I1) and L²/(2 I3) (δ = 2 I2 E/L² − 1), any within 1e-9 of the
 // separatrix left out.
@@ -55,16 +52,16 @@ std::vector<double> level_deltas(const PolhodesSpec& spec) {
 // Levels in the colour of their axis; bodies lighter one after another (mixed with white
 // by 0, 30, 55%), so that they tell apart where they run side by side and the black
 // separatrix shows against the one that hugs it.
-plot::Color curve_colour(const Curve& c, const plot::Style& style) {
-    if (c.role == CurveRole::separatrix) return style.text;
+plot::Color curve_colour(const PolhodeCurve& c, const plot::Style& style) {
+    if (c.role == PolhodeRole::separatrix) return style.text;
     const plot::Color a = detail::rank_colour(c.p.dc_axis, style);
     static constexpr double white[] = {0, 0.3, 0.55};
-    const double w = c.role == CurveRole::body ? white[std::min(c.index, 2)] : 0;
+    const double w = c.role == PolhodeRole::body ? white[std::min(c.index, 2)] : 0;
     return {a.r + w * (1 - a.r), a.g + w * (1 - a.g), a.b + w * (1 - a.b), 1};
 }
 
-double tube_radius(CurveRole r) {
-    return r == CurveRole::level ? 0.009 : r == CurveRole::separatrix ? 0.011 : 0.019;
+double tube_radius(PolhodeRole r) {
+    return r == PolhodeRole::level ? 0.009 : r == PolhodeRole::separatrix ? 0.011 : 0.019;
 }
 
 // The path of a tube: the curve's points at least `gap` apart, the first and last kept,
@@ -117,19 +114,19 @@ void add_direction_cones(render3d::Scene& scene, const core::Polhode& p,
 }
 
 // The scene without its camera: the views copy it, sharing its meshes.
-render3d::Scene polhode_scene(const std::vector<Curve>& curves, const plot::Style& style) {
+render3d::Scene polhode_scene(const std::vector<PolhodeCurve>& curves, const plot::Style& style) {
     render3d::Scene scene;
     scene.background = render3d::transparent;
     scene.ambient = {0.32, 0.32, 0.32};
-    for (const Curve& c : curves) {
+    for (const PolhodeCurve& c : curves) {
         render3d::Material m;
         m.color = detail::rgba(curve_colour(c, style));
         m.specular = 0.35;
         // The separatrix rides just above the sphere, so that it shows on top of a body
         // tube that hugs it (Fig. 2's T = 32).
-        const double lift = c.role == CurveRole::separatrix ? 1.016 : 1.0;
+        const double lift = c.role == PolhodeRole::separatrix ? 1.016 : 1.0;
         scene.add(render3d::tube(points_of(c.p, lift), tube_radius(c.role), 8, false), {}, m);
-        if (c.role == CurveRole::body) add_direction_cones(scene, c.p, m);
+        if (c.role == PolhodeRole::body) add_direction_cones(scene, c.p, m);
     }
     const render3d::ArrowStyle axis_style{0.011, 0.034, 0.11, 24};
     for (int a = 0; a < 3; ++a) {
@@ -169,8 +166,8 @@ std::vector<detail::AnchoredLabel> axis_labels(const plot::Style& style) {
     return l;
 }
 
-void draw_projection(plot::Axes& ax, const std::vector<Curve>& curves, PolhodeProjection proj,
-                     const plot::Style& style) {
+void draw_projection(plot::Axes& ax, const std::vector<PolhodeCurve>& curves,
+                     PolhodeProjection proj, const plot::Style& style) {
     const int i = proj == PolhodeProjection::p23 ? 1 : 0;
     const int j = proj == PolhodeProjection::p12 ? 1 : 2;
     std::vector<double> cx, cy;
@@ -182,7 +179,7 @@ void draw_projection(plot::Axes& ax, const std::vector<Curve>& curves, PolhodePr
     rim.color = plot::rgb(0x9aa4b4);
     rim.width = 0.8;
     rim.role = "sphere outline";
-    for (const Curve& c : curves) {  // the separatrix last: over the bodies beside it
+    for (const PolhodeCurve& c : curves) {  // the separatrix last: over the bodies beside it
         std::vector<double> x, y;
         for (const core::Vec3& L : c.p.L) {
             x.push_back(L[std::size_t(i)]);
@@ -190,7 +187,9 @@ void draw_projection(plot::Axes& ax, const std::vector<Curve>& curves, PolhodePr
         }
         auto& l = ax.line(x, y);
         l.color = curve_colour(c, style);
-        l.width = c.role == CurveRole::level ? 0.9 : c.role == CurveRole::separatrix ? 1.0 : 2.6;
+        l.width = c.role == PolhodeRole::level        ? 0.9
+                  : c.role == PolhodeRole::separatrix ? 1.0
+                                                      : 2.6;
         l.role = std::string(to_string(c.role));
     }
     const double font = style.font.label;
@@ -209,7 +208,7 @@ void draw_projection(plot::Axes& ax, const std::vector<Curve>& curves, PolhodePr
     ax.title = fmt::format("projected on the {} plane", to_string(proj));
 }
 
-void add_legend(plot::Axes& ax, const std::vector<Curve>& curves, const plot::Style& style) {
+void add_legend(plot::Axes& ax, const std::vector<PolhodeCurve>& curves, const plot::Style& style) {
     ax.line({nan}, {nan}, "circles axis 1 (<i>C</i>₁ &gt; <i>C</i>₃)").color =
         detail::rank_colour(1, style);
     ax.line({nan}, {nan}, "circles axis 3 (<i>C</i>₃ &gt; <i>C</i>₁)").color =
@@ -217,8 +216,8 @@ void add_legend(plot::Axes& ax, const std::vector<Curve>& curves, const plot::St
     auto& sep = ax.line({nan}, {nan}, "separatrix <i>E</i> = <i>L</i>²/(2<i>I</i>₂)");
     sep.color = style.text;
     sep.width = 1.6 * style.lines.width;
-    for (const Curve& c : curves)
-        if (c.role == CurveRole::body) {
+    for (const PolhodeCurve& c : curves)
+        if (c.role == PolhodeRole::body) {
             auto& l = ax.line({nan}, {nan},
                               fmt::format("{} (arrows: travel)", plot::escape_markup(c.label)));
             l.color = curve_colour(c, style);
@@ -230,9 +229,9 @@ void add_legend(plot::Axes& ax, const std::vector<Curve>& curves, const plot::St
 
 Json vec_json(const core::Vec3& v) { return Json::array({v[0], v[1], v[2]}); }
 
-Json curve_json(const Curve& c) {
+Json curve_json(const PolhodeCurve& c) {
     const core::Polhode& p = c.p;
-    const bool sep = c.role == CurveRole::separatrix;
+    const bool sep = c.role == PolhodeRole::separatrix;
     return Json::object({{"role", std::string(to_string(c.role))},
                          {"label", c.label},
                          {"delta", p.delta},
@@ -283,16 +282,17 @@ PolhodesResult compute(const Experiment&, const PolhodesSpec& spec) {
     PolhodesResult r;
     for (double d : level_deltas(spec))
         for (int sign : {1, -1})
-            r.curves.push_back({core::polhode_at(I, d, spec.samples, sign), CurveRole::level, ""});
+            r.curves.push_back(
+                {core::polhode_at(I, d, spec.samples, sign), PolhodeRole::level, ""});
     for (std::size_t b = 0; b < spec.bodies.size(); ++b) {
         const PolhodeBody& body = spec.bodies[b];
-        r.curves.push_back({core::polhode(I, body.omega0, spec.samples), CurveRole::body,
+        r.curves.push_back({core::polhode(I, body.omega0, spec.samples), PolhodeRole::body,
                             body.label.empty() ? fmt::format("body {}", b + 1) : body.label,
                             int(b)});
     }
     for (const core::Polhode& p : core::separatrix_polhodes(I, spec.samples))
-        r.curves.push_back({p, CurveRole::separatrix, ""});
-    for (const Curve& c : r.curves) {
+        r.curves.push_back({p, PolhodeRole::separatrix, ""});
+    for (const PolhodeCurve& c : r.curves) {
         r.sphere_deviation = std::max(r.sphere_deviation, c.p.sphere_deviation);
         r.ellipsoid_deviation = std::max(r.ellipsoid_deviation, c.p.ellipsoid_deviation);
         r.closure = std::max(r.closure, c.p.closure);
@@ -327,7 +327,7 @@ Json figure_data(const Experiment& e, const PolhodesSpec& spec, const PolhodesRe
         views.push_back(std::move(view));
     }
     Json list = Json::array();
-    for (const Curve& c : r.curves) list.push_back(curve_json(c));
+    for (const PolhodeCurve& c : r.curves) list.push_back(curve_json(c));
     return Json::object({{"moments", vec_json(spec.moments)},
                          {"delta_definition", "2 I2 E / L^2 - 1"},
                          {"delta_range", Json::array({r.range.lo, r.range.hi})},

@@ -89,6 +89,9 @@ public:
     virtual void progress(std::string_view line) { (void)line; }
     // A comparison beyond its tolerance, `FILE: CASE: VALUE vs tolerance TOL`.
     virtual void failure(std::string_view line) { (void)line; }
+    // A fault of a figure's layout, `FILE: panel P: 'label' overlaps 'label'`
+    // (report/layout_warnings.hpp); the figure is still written.
+    virtual void warning(std::string_view line) { (void)line; }
     // True once the run should stop (the Python module's Ctrl-C; any thread may ask):
     // `run` asks between figures, animation frames and sets of files, and while it waits
     // for a directory, and then throws Cancelled, leaving no temporary.
@@ -116,6 +119,7 @@ struct RunArgs {
 struct RunResult {
     std::vector<std::filesystem::path> written;  // every file, in the order written
     std::vector<std::string> failures;           // as given to Events::failure
+    std::vector<std::string> warnings;           // as given to Events::warning
 };
 
 // Some comparison failed its tolerance after every file was written (each given to
@@ -135,8 +139,9 @@ RunResult run(const RunArgs& a, Events& events);
 // file, its kind when good, else its diagnostics (one per line).
 struct Checked {
     std::string file;
-    std::string kind;      // when good
-    std::string problems;  // "" when good
+    std::string kind;                   // when good
+    std::string problems;               // "" when good
+    std::vector<std::string> warnings;  // the layout's faults (Events::warning)
 };
 std::vector<Checked> check(const std::vector<std::string>& files, Events& events);
 

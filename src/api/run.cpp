@@ -23,6 +23,7 @@
 #include "io/output_directory.hpp"
 #include "report/diagnostics.hpp"
 #include "report/html.hpp"
+#include "report/layout_warnings.hpp"
 #include "report/parallel.hpp"
 #include "report/pipeline.hpp"
 #include "report/provenance.hpp"
@@ -268,18 +269,17 @@ std::string build_problem(const report::Experiment& e, const std::exception& err
     throw std::runtime_error(fmt::format("{}: {}", e.file.string(), err.what()));
 }
 
-// What building e's figure refuses, "" when it builds.
-std::string build_problems(const report::Experiment& e) {
+// What building e's figure refuses ("" when it builds), else its layout's faults.
+void build_problems(const report::Experiment& e, Checked& out) {
     try {
-        (void)report::build_experiment(e);
+        out.warnings = report::layout_warnings(report::build_experiment(e));
     } catch (const report::InputError& err) {  // a bad style sheet
-        return err.what();
+        out.problems = err.what();
     } catch (const core::DomainError& err) {
-        return build_problem(e, err);
+        out.problems = build_problem(e, err);
     } catch (const std::exception& err) {
         internal_failure(e, err);
     }
-    return {};
 }
 
 // Cancelled once the events say so (Events::cancelled).
@@ -359,6 +359,17 @@ std::vector<std::string> failed_comparisons(const std::vector<Built>& results,
                 events.failure(failures.back());
             }
     return failures;
+}
+
+// Each layout fault of the figures, one line each (report/layout_warnings.hpp).
+std::vector<std::string> layout_faults(const std::vector<Built>& results, Events& events) {
+    std::vector<std::string> warnings;
+    for (const Built& b : results)
+        for (std::string& w : report::layout_warnings(*b.rendered)) {
+            events.warning(w);
+            warnings.push_back(std::move(w));
+        }
+    return warnings;
 }
 
 // The HTML page of the run (report/html.hpp).
@@ -471,6 +482,7 @@ RunResult run(const RunArgs& f, Events& events) {
         Outputs outputs(f, dir, events);
         result = write_figures(outputs, f, dir, results, events);
         result.failures = failed_comparisons(results, f.files, events);
+        result.warnings = layout_faults(results, events);
         write_documents(outputs, f, dir, results, events, result);
     } catch (const io::Error& e) {
         throw OutputError(e.what());
@@ -502,9 +514,11 @@ std::vector<Checked> check(const std::vector<std::string>& files, Events& events
     const Finish finish{events};
     report::parallel_for(files.size(), std::max(1u, std::thread::hardware_concurrency()),
                          [&](std::size_t i) {
-                             if (loaded[i]) out[i].problems = build_problems(*loaded[i]);
+                             if (loaded[i]) build_problems(*loaded[i], out[i]);
                              events.figure_done();
                          });
+    for (const Checked& c : out)
+        for (const std::string& w : c.warnings) events.warning(w);
     return out;
 }
 

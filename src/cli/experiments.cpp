@@ -51,6 +51,7 @@ public:
         if (!quiet_) print_line(line);
     }
     void failure(std::string_view line) override { print_line(line); }
+    void warning(std::string_view line) override { print_line(line); }
 
 private:
     std::string command_;
@@ -58,13 +59,15 @@ private:
     std::optional<ProgressBar> bar_;
 };
 
-// "FILE: ok (KIND)" for a good file, its diagnostics for a bad one, in the order given.
-void check_experiments(const std::vector<std::string>& files, bool quiet) {
+// "FILE: ok (KIND)" for a good file, its diagnostics for a bad one, in the order given;
+// the layout's faults on stderr (with --strict they fail the check, exit 2).
+void check_experiments(const std::vector<std::string>& files, bool quiet, bool strict) {
     Printer printer("check", quiet);
     bool bad = false;
     for (const api::Checked& c : api::check(files, printer)) {
         if (c.problems.empty()) {
-            if (!quiet) say("{}: ok ({})", c.file, c.kind);
+            bad = bad || (strict && !c.warnings.empty());
+            if (!quiet && c.warnings.empty()) say("{}: ok ({})", c.file, c.kind);
             continue;
         }
         bad = true;
@@ -123,8 +126,12 @@ Subcommand add_check(CLI::App& app) {
     sub->add_option("files", *files, "experiment files (YAML)")
         ->required()
         ->type_name("FILE.yaml...");
+    auto strict = std::make_shared<bool>(false);
     sub->add_flag("--quiet", *quiet, "print nothing for good files");
-    return {sub, [files, quiet] { check_experiments(*files, *quiet); }};
+    sub->add_flag("--strict", *strict,
+                  "a fault of a figure's layout (text on text or on the data, off the figure, "
+                  "a sparse panel) fails the check (exit 2)");
+    return {sub, [files, quiet, strict] { check_experiments(*files, *quiet, *strict); }};
 }
 
 Subcommand add_new(CLI::App& app) {

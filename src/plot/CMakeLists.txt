@@ -8,6 +8,7 @@ add_library(quartic_plot STATIC
   range.cpp
   figure.cpp
   layout.cpp
+  layout_check.cpp
   png.cpp
   raster.cpp
   render.cpp
@@ -15,6 +16,7 @@ add_library(quartic_plot STATIC
   environment.cpp
   detail/text.cpp
   detail/clip.cpp
+  detail/annotation.cpp
   detail/draw_axes.cpp
   detail/draw_artists.cpp
   detail/draw_legend.cpp

@@ -30,6 +30,7 @@ add_library(quartic_report STATIC
   experiment.cpp
   style_file.cpp
   pipeline.cpp
+  layout_warnings.cpp
   html.cpp
   provenance.cpp
   recipe.cpp

@@ -6,6 +6,8 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "plot/layout_check.hpp"
+#include "report/kinds/readers.hpp"
 #include "report/sha256.hpp"
 #include "report/yaml_tree.hpp"
 
@@ -49,6 +51,39 @@ std::optional<fs::path> read_style(MapReader& top, const fs::path& directory) {
     return path;
 }
 
+// One text key of an accepted fault: present, a string, and (for `rule`) a rule's name.
+std::string accepted_key(MapReader& m, std::string_view key, std::string_view expected,
+                         bool is_rule) {
+    const auto f = m.required(key, expected);
+    if (!f) return {};
+    std::string value = read_text(*f, m.diagnostics()).value_or("");
+    if (value.empty() || (is_rule && !plot::rule_named(value))) {
+        m.diagnostics().error(f->at, fmt::format("expected {} to be {}, got {}", f->subject,
+                                                 expected, describe(*f->node)));
+        return {};
+    }
+    return value;
+}
+
+std::optional<AcceptedLayout> read_accepted(const YamlNode& item, const std::string& owner,
+                                            Diagnostics& diag) {
+    MapReader m(item, diag, owner);
+    AcceptedLayout a;
+    a.rule = accepted_key(m, "rule", "one of overlap, on_data, off_canvas, sparse", true);
+    a.text = accepted_key(m, "text", "the text the warning quotes", false);
+    a.reason = accepted_key(m, "reason", "why the layout is right as it is", false);
+    const bool known = m.reject_unknown(owner);
+    if (!known || a.rule.empty() || a.text.empty() || a.reason.empty()) return std::nullopt;
+    return a;
+}
+
+// `layout_accept`: the layout faults the author accepts, each with its reason.
+std::vector<AcceptedLayout> read_layout_accept(MapReader& top) {
+    return detail::read_items<AcceptedLayout>(top, "layout_accept", "accepted fault", 1, 16,
+                                              "{rule: on_data, text: 'label', reason: 'why'}",
+                                              false, read_accepted);
+}
+
 FigureSettings read_figure(MapReader& top, const std::optional<ExperimentSpec>& spec,
                            const fs::path& directory) {
     FigureSettings s;
@@ -58,6 +93,7 @@ FigureSettings read_figure(MapReader& top, const std::optional<ExperimentSpec>& 
     s.width_in = size[0];
     s.height_in = size[1];
     s.style = read_style(top, directory);
+    s.layout_accept = read_layout_accept(top);
 
     const double widest = std::max(s.width_in, s.height_in) * s.dpi;
     if (widest > max_pixels_per_side && top.has("size"))
@@ -197,6 +233,14 @@ const KeyTable<FigureSettings>& FigureSettings::keys() {
         {"tolerance", &S::tolerance, Bounds::above_up_to(0, 1),
          "the pass/fail threshold of numerical checks (series against RK4; for `spacecraft`, "
          "the largest \\|analytic − RK4\\| Fourier coefficient over the largest coefficient)"},
+        {"layout_accept",
+         {},
+         Bounds::any(),
+         "1 to 16 layout faults the figure keeps on purpose, each "
+         "`{rule: overlap \\| on_data \\| off_canvas \\| sparse, text: 'as the warning quotes it', "
+         "reason: '...'}`",
+         "list",
+         "none"},
     };
     return table;
 }

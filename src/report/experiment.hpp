@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 #include <string_view>
 
 #include "report/kinds/registry.hpp"
@@ -18,6 +19,14 @@
 namespace quartic::report {
 
 // Keys every kind accepts.
+// A layout fault the figure's author accepts (`layout_accept`, docs/design.md §4, "The
+// layout check"): the warnings of `rule` about the text `text`, for `reason`.
+struct AcceptedLayout {
+    std::string rule;  // overlap, on_data, off_canvas, sparse
+    std::string text;  // as the warning quotes it
+    std::string reason;
+};
+
 struct FigureSettings {
     std::string title;    // empty: none
     std::string caption;  // empty: none
@@ -28,6 +37,7 @@ struct FigureSettings {
     // A style sheet, resolved against the experiment file's directory.
     std::optional<std::filesystem::path> style;
     double tolerance = 1e-9;  // validation pass/fail threshold
+    std::vector<AcceptedLayout> layout_accept;
 
     // The key table of the keys every kind accepts (the first table of SCHEMA.md).
     static const KeyTable<FigureSettings>& keys();

@@ -12,6 +12,7 @@ add_executable(cli_tests
   test_run.cpp
   test_hardening.cpp
   test_budget.cpp
+  test_layout.cpp
   test_outputs.cpp
   test_formats.cpp
   test_page.cpp

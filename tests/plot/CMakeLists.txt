@@ -12,6 +12,7 @@ add_executable(plot_tests
   test_figure.cpp
   test_clip.cpp
   test_layout.cpp
+  test_layout_check.cpp
   test_png.cpp
   test_render.cpp
   test_svg.cpp

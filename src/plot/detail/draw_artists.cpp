@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <numbers>
 
+#include "plot/detail/annotation.hpp"
 #include "plot/detail/clip.hpp"
 #include "plot/detail/draw.hpp"
 #include "plot/detail/layout.hpp"
@@ -171,23 +172,15 @@ void draw_bars(cairo_t* cr, const Bars& b, Color c, const PanelLayout& pl) {
 
 void draw_text(cairo_t* cr, const Text& t, const PanelLayout& pl, const Style& st,
                TextEngine& text) {
-    const Point anchor = t.coords == Coords::data
-                             ? pl.to_figure(t.x, t.y)
-                             : Point{pl.box.x + t.x * pl.box.w, pl.box.y + (1 - t.y) * pl.box.h};
-    if (!std::isfinite(anchor.x) || !std::isfinite(anchor.y) || t.markup.empty()) return;
+    if (t.markup.empty()) return;
     PangoLayout* layout =
         text.layout({t.markup, st.font.family, t.size > 0 ? t.size : st.font.annotation});
-    const TextSize s = TextEngine::size_of(layout);
-    const double dx = t.halign == HAlign::left     ? 0
-                      : t.halign == HAlign::center ? -s.width / 2
-                                                   : -s.width;
-    const double dy = t.valign == VAlign::top      ? 0
-                      : t.valign == VAlign::center ? -s.height / 2
-                                                   : -s.height;
+    const auto placed = place_annotation(t, pl, TextEngine::size_of(layout));
+    if (!placed) return;
     cairo_save(cr);
-    cairo_translate(cr, anchor.x, anchor.y);
+    cairo_translate(cr, placed->anchor.x, placed->anchor.y);
     cairo_rotate(cr, -t.rotation * std::numbers::pi / 180);
-    TextEngine::draw(cr, layout, dx, dy, t.color.value_or(st.text));
+    TextEngine::draw(cr, layout, placed->dx, placed->dy, t.color.value_or(st.text));
     cairo_restore(cr);
 }
 

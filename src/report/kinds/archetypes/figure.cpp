@@ -90,9 +90,10 @@ void mark_separatrix(plot::Axes& ax, const ArchetypeFacts& f, const ArchetypesSp
     auto& m = ax.markers(f.saddles_q, at);
     m.color = style.text;
     m.size = 0.9 * style.lines.marker_size;
-    // Above the barrier top, or below it when it is near the top of the box.
+    // Above the barrier top (clear of the dashed segment that ends there), or below it when
+    // a line of text would not fit above.
     const double span = spec.v_range.hi - spec.v_range.lo;
-    const bool above = *f.separatrix < spec.v_range.hi - 0.25 * span;
+    const bool above = *f.separatrix < spec.v_range.hi - 0.15 * span;
     const bool right = f.saddles_q.size() == 1;  // (+1,-1): beside the dashed segment
     auto& t = ax.text(right ? 0.03 * (spec.q_range.hi - spec.q_range.lo) : 0,
                       *f.separatrix + (above ? 0.04 : -0.04) * span,

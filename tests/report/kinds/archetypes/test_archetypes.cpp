@@ -11,6 +11,8 @@
 #include <fmt/format.h>
 
 #include "figures/figure_checks.hpp"
+#include "plot/layout.hpp"
+#include "plot/layout_check.hpp"
 #include "plot/style.hpp"
 
 using namespace quartic;
@@ -303,4 +305,19 @@ TEST_CASE(
         else
             CHECK(shade == 0);
     }
+}
+
+TEST_CASE("archetypes: Fig. 1 passes the layout check (no label struck through by its line)",
+          "[report][archetypes]") {
+    const auto [e, b] = paper_figure();
+    std::vector<std::string> faults;
+    for (const plot::LayoutWarning& w :
+         plot::check_layout(b.figure, plot::compute_layout(b.figure)))
+        faults.push_back(w.message());
+    CHECK(faults.empty());
+    // The (−1, +1) label stands above its barrier tops, clear of the dashed segment below.
+    const auto texts = artists_of<plot::Text>(b.figure.panel(1, 0));
+    REQUIRE(texts.size() == 1);
+    CHECK(texts.front()->y > 0.5);
+    CHECK(texts.front()->valign == plot::VAlign::bottom);
 }

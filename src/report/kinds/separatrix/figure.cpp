@@ -92,7 +92,7 @@ void draw_case(plot::Axes& ax, const SeparatrixCase& c, const SeparatrixOutcome&
     cf.color = style.text;
     cf.width = 0.55 * style.lines.width;
     cf.dash = plot::dash::dashed();
-    auto& dots = ax.markers(o.rk4_t, o.rk4_x, "Numerical");
+    auto& dots = ax.markers(o.rk4_t, o.rk4_x, "RK4");
     dots.color = style.cycle[3];
     dots.size = 0.8 * style.lines.marker_size;
     ax.hline(0);

@@ -49,7 +49,7 @@ TEST_CASE("separatrix: the paper's two panels, titled and with their legend",
     REQUIRE(entries.size() == 3);
     CHECK(entries[0].label == "Spectral");
     CHECK(entries[1].label == "Closed form");
-    CHECK(entries[2].label == "Numerical");
+    CHECK(entries[2].label == "RK4");  // as every other figure names its reference
     const plot::Line* cf = line_labelled(b.figure.panels[0], "Closed form");
     REQUIRE(cf != nullptr);
     CHECK_FALSE(cf->dash.empty());

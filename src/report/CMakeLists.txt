@@ -39,8 +39,6 @@ add_library(quartic_report STATIC
   kinds/quartic_case.cpp
   kinds/registry.cpp
   kinds/work.cpp
-  kinds/wick_pairs.cpp
-  kinds/spacecraft.cpp
   kinds/attitude.cpp
   kinds/polhodes.cpp
   kinds/spectral_landscape.cpp
@@ -51,9 +49,6 @@ add_library(quartic_report STATIC
   figures/frame.cpp
   figures/rk4_check.cpp
   figures/data_json.cpp
-  figures/wick_pairs.cpp
-  figures/spacecraft.cpp
-  figures/spacecraft_column.cpp
   figures/attitude.cpp
   figures/attitude_view.cpp
   figures/attitude_animation.cpp

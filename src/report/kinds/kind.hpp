@@ -25,7 +25,7 @@
 // plus templates/starter-wick.yaml and a section of templates/SCHEMA.md. FigureKind below,
 // the exhaustive dispatch of registry.cpp and ComputedKind in figures/builders.cpp make a
 // kind that lacks one of them a compile error. Kinds not yet in a folder (attitude,
-// polhodes, wick_pairs) still declare one build_figure(const Experiment&, const KindSpec&,
+// polhodes) still declare one build_figure(const Experiment&, const KindSpec&,
 // const plot::Style&) in kinds/KIND.hpp, defined in figures/KIND.cpp.
 //
 // Optional capabilities are declared the same way, as functions of the spec, and found at

@@ -15,11 +15,11 @@
 #include "report/kinds/harmonic_map/spec.hpp"
 #include "report/kinds/polhodes.hpp"
 #include "report/kinds/separatrix/spec.hpp"
-#include "report/kinds/spacecraft.hpp"
+#include "report/kinds/spacecraft/spec.hpp"
 #include "report/kinds/spectral_landscape.hpp"
 #include "report/kinds/validation/spec.hpp"
 #include "report/kinds/wick/spec.hpp"
-#include "report/kinds/wick_pairs.hpp"
+#include "report/kinds/wick_pairs/spec.hpp"
 
 namespace quartic::report {
 

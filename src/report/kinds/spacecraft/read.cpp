@@ -10,7 +10,7 @@
 #include "core/error.hpp"
 #include "core/rigid_body.hpp"
 #include "core/spacecraft_setup.hpp"
-#include "report/kinds/spacecraft.hpp"
+#include "report/kinds/spacecraft/spec.hpp"
 
 namespace quartic::report {
 

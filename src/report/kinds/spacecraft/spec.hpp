@@ -2,6 +2,7 @@
 #pragma once
 // kind: spacecraft (Fig. 2, sec:spacecraft): torque-free bodies, one column each, their
 // rates over time and their parity-selected spectra.
+#include <array>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -9,6 +10,7 @@
 #include "core/rigid_body.hpp"
 #include "report/diagnostics.hpp"
 #include "report/kinds/kind.hpp"
+#include "report/kinds/spacecraft/column.hpp"
 
 namespace quartic::report {
 
@@ -53,6 +55,36 @@ struct SpacecraftSpec {
 
 void read_spec(MapReader& top, SpacecraftSpec& spec);
 Work work(const SpacecraftSpec& spec);
-BuiltFigure build_figure(const Experiment& e, const SpacecraftSpec& spec, const plot::Style& style);
+
+// A column's spectrum panel, per principal axis p (index p - 1) in the column's units
+// (column.hpp): the analytic lines the axis carries (eq:proof_space_class: its DC term as
+// c0 = 2·DC at frequency 0, and its harmonics), the continuum kernel through them, and
+// RK4's Fourier amplitudes at every harmonic of the frequency range.
+struct SpacecraftSpectrum {
+    std::vector<int> shown;  // the harmonics n >= 0 of the frequency range
+    std::array<std::vector<double>, 3> line_frequency, line_weight;
+    std::vector<double> envelope_frequency;  // empty without `envelopes`
+    std::array<std::vector<double>, 3> envelope;
+    std::vector<double> numerical_frequency;  // empty without `numerical_spectrum`
+    std::array<std::vector<double>, 3> numerical_weight;
+};
+
+struct SpacecraftColumnResult {
+    detail::SpacecraftSolution solution;
+    detail::TimeSamples time;     // empty without a time row
+    SpacecraftSpectrum spectrum;  // empty without a spectrum row
+};
+
+struct SpacecraftResult {
+    int time_row = -1, spectrum_row = -1;  // the panel rows, -1 for a row not drawn
+    std::vector<SpacecraftColumnResult> columns;
+};
+
+SpacecraftResult compute(const Experiment& e, const SpacecraftSpec& spec);
+Json figure_data(const Experiment& e, const SpacecraftSpec& spec, const SpacecraftResult& r);
+std::vector<Metric> figure_metrics(const Experiment& e, const SpacecraftSpec& spec,
+                                   const SpacecraftResult& r);
+plot::Figure draw(const Experiment& e, const SpacecraftSpec& spec, const SpacecraftResult& r,
+                  const plot::Style& style);
 
 }  // namespace quartic::report

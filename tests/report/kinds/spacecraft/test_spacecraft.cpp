@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <catch2/catch.hpp>
 
+#include <boost/math/special_functions/jacobi_elliptic.hpp>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -10,8 +12,8 @@
 
 #include "core/rigid_body.hpp"
 #include "core/spacecraft_setup.hpp"
-#include "figure_checks.hpp"
-#include "spacecraft_checks.hpp"
+#include "figures/figure_checks.hpp"
+#include "figures/spacecraft_checks.hpp"
 
 using namespace quartic;
 using namespace quartic::report;
@@ -108,6 +110,25 @@ void check_weights(const plot::Axes& ax, const Clock& c) {
     check(rings_of(ax)->x, rings_of(ax)->y, true);
 }
 
+// The kernel through DLMF's lines: weight(m) = √C1 (π/K) / cosh(m πK'/(2K)) for cn and dn,
+// / sinh for sn (the same q^(m/2)/(1 ± q^m)), continued to any frequency Ω = m Ω0.
+double dlmf_kernel(const Clock& c, double frequency, bool sine) {
+    const double K = K_of(c.k), Kp = K_of(std::sqrt((1 - c.k) * (1 + c.k)));
+    const double x = frequency / c.Omega0 * std::numbers::pi * Kp / (2 * K);
+    return std::sqrt(c.C1) * std::numbers::pi / K / (sine ? std::sinh(x) : std::cosh(x));
+}
+
+// The weights at `frequency` against DLMF 22.11 (each frequency a harmonic of Ω0).
+void check_dlmf(const std::vector<double>& frequency, const std::vector<double>& weight,
+                const Clock& c, bool sine, double epsilon, double margin) {
+    REQUIRE(frequency.size() == weight.size());
+    const auto n = harmonics_at(frequency, c.Omega0);
+    for (std::size_t i = 0; i < n.size(); ++i) {
+        INFO("harmonic " << n[i] << (sine ? " (sine)" : ""));
+        CHECK(weight[i] == Approx(dlmf_weight(c, n[i], sine)).epsilon(epsilon).margin(margin));
+    }
+}
+
 const std::string both_branches = R"yaml(kind: spacecraft
 size: [10, 5]
 columns:
@@ -118,6 +139,78 @@ frequency_range: [0, 5]
 )yaml";
 
 }  // namespace
+
+TEST_CASE("spacecraft: compute gives Fig. 2's lines, kernels, RK4 amplitudes and rates",
+          "[report][spacecraft]") {
+    const auto e = report::test::paper_experiment("fig2-spacecraft");
+    const auto& spec = std::get<SpacecraftSpec>(e.spec);
+    const SpacecraftResult r = compute(e, spec);
+    CHECK(r.time_row == 0);
+    CHECK(r.spectrum_row == 1);
+    REQUIRE(r.columns.size() == 3);
+    for (std::size_t c = 0; c < 3; ++c) {
+        const SpacecraftColumnResult& col = r.columns[c];
+        const Clock clock = clock_of(spec.columns[c].inertia, spec.columns[c].omega0);
+        INFO("T = " << clock.T);
+        const double asked[] = {8, 16, 32};
+        CHECK(std::abs(col.solution.body.T() - asked[c]) <= 1e-12 * asked[c]);
+        // C1 > C3: axis 1 (dn) the DC term and even harmonics, axis 3 (cn) the odd ones,
+        // axis 2 (sn) the odd sines.
+        const SpacecraftSpectrum& sp = col.spectrum;
+        check_dlmf(sp.line_frequency[0], sp.line_weight[0], clock, false, 1e-10, 0);
+        check_dlmf(sp.line_frequency[2], sp.line_weight[2], clock, false, 1e-10, 0);
+        check_dlmf(sp.line_frequency[1], sp.line_weight[1], clock, true, 1e-10, 0);
+        CHECK(all_of_parity(harmonics_at(sp.line_frequency[0], clock.Omega0), 0));
+        CHECK(all_of_parity(harmonics_at(sp.line_frequency[2], clock.Omega0), 1));
+        CHECK(sp.line_frequency[1] == sp.line_frequency[2]);
+        // The kernels through the lines, at every frequency of the axis.
+        REQUIRE(sp.envelope_frequency.size() == 400);
+        for (std::size_t i = 0; i < sp.envelope_frequency.size(); ++i) {
+            const double f = sp.envelope_frequency[i];
+            if (f == 0) continue;  // 1/sinh runs off
+            CHECK(sp.envelope[0][i] == Approx(dlmf_kernel(clock, f, false)).epsilon(1e-10));
+            CHECK(sp.envelope[1][i] == Approx(dlmf_kernel(clock, f, true)).epsilon(1e-10));
+            CHECK(sp.envelope[2][i] == Approx(dlmf_kernel(clock, f, false)).epsilon(1e-10));
+        }
+        // RK4's Fourier amplitudes: DLMF's where the axis carries the harmonic, zero to the
+        // tolerance elsewhere.
+        const double largest = std::sqrt(clock.C1) * std::numbers::pi / K_of(clock.k);
+        REQUIRE(sp.numerical_frequency.size() == sp.shown.size());
+        const auto shown = harmonics_at(sp.numerical_frequency, clock.Omega0);
+        for (std::size_t i = 0; i < shown.size(); ++i) {
+            const int n = shown[i];
+            INFO("harmonic " << n);
+            const double w1 = n % 2 == 0 ? dlmf_weight(clock, n, false) : 0;
+            const double w3 = n % 2 == 1 ? dlmf_weight(clock, n, false) : 0;
+            const double w2 = n % 2 == 1 ? dlmf_weight(clock, n, true) : 0;
+            CHECK(std::abs(sp.numerical_weight[0][i] - w1) <= 1e-9 * largest);
+            CHECK(std::abs(sp.numerical_weight[1][i] - w2) <= 1e-9 * largest);
+            CHECK(std::abs(sp.numerical_weight[2][i] - w3) <= 1e-9 * largest);
+        }
+        // The time row from y = (√C1, 0, √C3): √C1 dn, √C3 sn, √C3 cn at u = √C1 τ with
+        // the column's k (Boost's sn and cn; dn = sqrt((1 - k sn)(1 + k sn)), since Boost's
+        // dn is off by 1e-3 where sn = ±1, u = K), RK4 through the same.
+        const SpacecraftColumn& body = spec.columns[c];
+        const detail::TimeSamples& t = col.time;
+        REQUIRE(t.line_t.size() == std::size_t(spec.samples));
+        REQUIRE(t.dot_t.size() == std::size_t(spec.markers));
+        const double r1 = std::sqrt(body.C1), r3 = std::sqrt(body.C3);
+        // The reference's phase is that of 4K(k) with k rounded (T = 32: k' ≈ 1e-6), up to
+        // one step of K in k: a value error of at most that step times max|dy/dτ| = √C1 √C3.
+        const double step = std::abs(4 * K_of(std::nextafter(body.k, 2.0)) - 4 * K_of(body.k));
+        const double margin = 1e-12 * r1 + step * r1 * r3;
+        for (std::size_t j = 0; j < t.dot_t.size(); ++j) {
+            double cn = 0;
+            const double sn = boost::math::jacobi_elliptic(body.k, r1 * t.dot_t[j], &cn);
+            const double dn = std::sqrt((1 - body.k * sn) * (1 + body.k * sn));
+            CHECK(t.series[0][j] == Approx(r1 * dn).margin(margin));
+            CHECK(std::abs(t.series[1][j]) == Approx(r3 * std::abs(sn)).margin(margin));
+            CHECK(t.series[2][j] == Approx(r3 * cn).margin(margin));
+        }
+        CHECK(t.max_error <= e.figure.tolerance);
+        CHECK(t.max_error > 0);
+    }
+}
 
 TEST_CASE("spacecraft: parity selection on both sides of the separatrix", "[report][spacecraft]") {
     report::test::TempDir dir;

@@ -16,9 +16,12 @@
 #include <fmt/format.h>
 
 #include "plot/markup.hpp"
-#include "report/figures/builders.hpp"
-#include "report/figures/common.hpp"
-#include "report/figures/spacecraft_column.hpp"
+#include "report/experiment.hpp"
+#include "report/figures/frame.hpp"
+#include "report/figures/samples.hpp"
+#include "report/figures/text.hpp"
+#include "report/json.hpp"
+#include "report/kinds/spacecraft/spec.hpp"
 
 namespace quartic::report {
 namespace {
@@ -104,6 +107,8 @@ void draw_time(plot::Axes& ax, const TimeSamples& t, double T, const SpacecraftS
     ax.y.max = top;
 }
 
+// ---- compute: the spectrum panel -----------------------------------------------------
+
 // The harmonics n >= 0 of the frequency range, and a half spacing beyond its ends (bars
 // are Ω0 wide at most).
 std::vector<int> harmonics_in_range(double Omega0, Interval range) {
@@ -129,9 +134,41 @@ std::vector<int> allowed_harmonics(const SpacecraftSolution& s, int p,
     return n;
 }
 
-void draw_lines(plot::Axes& ax, const SpacecraftSolution& s, const std::vector<int>& shown,
-                bool labelled, const plot::Style& style) {
+// The analytic lines, the kernels ΔΩ/sinh(κΩ/Ω_L) (intermediate axis) and
+// ΔΩ/cosh(κΩ/Ω_L) (stable axes), and RK4's Fourier amplitudes at every harmonic shown,
+// whether the axis carries it or not: the forbidden ones lie far below the weight axis.
+SpacecraftSpectrum spectrum_panel(const SpacecraftSolution& s, const SpacecraftSpec& spec) {
+    SpacecraftSpectrum out;
     const double w0 = s.body.Omega0();
+    out.shown = harmonics_in_range(w0, spec.frequency_range);
+    for (int p = 1; p <= 3; ++p) {
+        const auto i = std::size_t(p - 1);
+        for (int n : allowed_harmonics(s, p, out.shown)) {
+            out.line_frequency[i].push_back(n * w0);
+            out.line_weight[i].push_back(detail::drawn_weight(s, s.analytic, p, n));
+        }
+    }
+    if (spec.envelopes) {
+        out.envelope_frequency =
+            core::linear_grid(spec.frequency_range.lo, spec.frequency_range.hi, 400);
+        for (int p = 1; p <= 3; ++p)
+            out.envelope[std::size_t(p - 1)] = detail::sampled(
+                out.envelope_frequency, [&](double v) { return detail::drawn_envelope(s, p, v); });
+    }
+    if (spec.numerical_spectrum) {
+        for (int n : out.shown) out.numerical_frequency.push_back(n * w0);
+        for (int p = 1; p <= 3; ++p)
+            for (int n : out.shown)
+                out.numerical_weight[std::size_t(p - 1)].push_back(
+                    detail::drawn_weight(s, s.numerical.spectrum, p, n));
+    }
+    return out;
+}
+
+// ---- draw ----------------------------------------------------------------------------
+
+void draw_lines(plot::Axes& ax, const SpacecraftSpectrum& sp, double w0, bool labelled,
+                const plot::Style& style) {
     const auto rings = [&](std::vector<double> x, std::vector<double> h, const std::string& label,
                            const std::string& role) {
         auto& m = ax.markers(std::move(x), std::move(h), label);
@@ -141,11 +178,8 @@ void draw_lines(plot::Axes& ax, const SpacecraftSolution& s, const std::vector<i
         m.color = axis_colour(2, style);
     };
     for (int p : {1, 3, 2}) {
-        std::vector<double> x, h;
-        for (int n : allowed_harmonics(s, p, shown)) {
-            x.push_back(n * w0);
-            h.push_back(detail::drawn_weight(s, s.analytic, p, n));
-        }
+        const auto& x = sp.line_frequency[std::size_t(p - 1)];
+        const auto& h = sp.line_weight[std::size_t(p - 1)];
         // The rings go over the bars of the odd stable axis (same harmonics); an empty
         // ring after the bars of axis 1 puts the legend in the order 1, 2, 3.
         if (p == 2) {
@@ -160,47 +194,37 @@ void draw_lines(plot::Axes& ax, const SpacecraftSolution& s, const std::vector<i
     }
 }
 
-// ΔΩ/sinh(κΩ/Ω_L) through the intermediate axis, ΔΩ/cosh(κΩ/Ω_L) through each stable axis.
-void draw_envelopes(plot::Axes& ax, const SpacecraftSolution& s, Interval range, bool labelled,
+void draw_envelopes(plot::Axes& ax, const SpacecraftSpectrum& sp, bool labelled,
                     const plot::Style& style) {
-    const auto f = core::linear_grid(range.lo, range.hi, 400);
     const auto kernel = [&](const char* name) {
         return labelled ? "Δ" + Omega + "/" + name + "(" + plot::italic("κΩ") + "/" + Omega +
                               plot::sub("L", style.font.legend) + ")"
                         : std::string();
     };
     for (int p : {2, 1, 3}) {
-        auto& l = ax.line(
-            f, detail::sampled(f, [&](double v) { return detail::drawn_envelope(s, p, v); }),
-            kernel(p == 2 ? "sinh" : "cosh"));
+        auto& l = ax.line(sp.envelope_frequency, sp.envelope[std::size_t(p - 1)],
+                          kernel(p == 2 ? "sinh" : "cosh"));
         l.color = style.text;
         l.width = 0.8 * style.lines.width;
         l.dash = p == 2 ? plot::dash::dashed() : plot::dash::dash_dot();
     }
 }
 
-// RK4's Fourier amplitudes at every harmonic shown, whether the axis carries it or not:
-// the forbidden ones lie far below the weight axis.
-void draw_numerical(plot::Axes& ax, const SpacecraftSolution& s, const std::vector<int>& shown,
-                    bool labelled, const plot::Style& style) {
+void draw_numerical(plot::Axes& ax, const SpacecraftSpectrum& sp, bool labelled,
+                    const plot::Style& style) {
     for (int p = 1; p <= 3; ++p) {
-        std::vector<double> x, y;
-        for (int n : shown) {
-            x.push_back(n * s.body.Omega0());
-            y.push_back(detail::drawn_weight(s, s.numerical.spectrum, p, n));
-        }
-        auto& dots = ax.markers(x, y, labelled ? "RK4 (Fourier)" : "");
+        auto& dots = ax.markers(sp.numerical_frequency, sp.numerical_weight[std::size_t(p - 1)],
+                                labelled ? "RK4 (Fourier)" : "");
         dots.color = style.text;
         dots.size = 0.55 * style.lines.marker_size;
     }
 }
 
-void draw_spectrum(plot::Axes& ax, const SpacecraftSolution& s, const SpacecraftSpec& spec,
+void draw_spectrum(plot::Axes& ax, const SpacecraftColumnResult& c, const SpacecraftSpec& spec,
                    bool labelled, const plot::Style& style) {
-    const std::vector<int> shown = harmonics_in_range(s.body.Omega0(), spec.frequency_range);
-    draw_lines(ax, s, shown, labelled, style);
-    if (spec.envelopes) draw_envelopes(ax, s, spec.frequency_range, labelled, style);
-    if (spec.numerical_spectrum) draw_numerical(ax, s, shown, labelled, style);
+    draw_lines(ax, c.spectrum, c.solution.body.Omega0(), labelled, style);
+    if (spec.envelopes) draw_envelopes(ax, c.spectrum, labelled, style);
+    if (spec.numerical_spectrum) draw_numerical(ax, c.spectrum, labelled, style);
     ax.x.min = spec.frequency_range.lo;
     ax.x.max = spec.frequency_range.hi;
     ax.y.scale = plot::Scale::log;
@@ -231,54 +255,33 @@ bool same_amplitudes(const SpacecraftSpec& spec) {
 
 }  // namespace
 
-BuiltFigure build_figure(const Experiment& e, const SpacecraftSpec& spec,
-                         const plot::Style& style) {
-    const int cols = int(spec.columns.size()), rows = int(spec.rows.size());
-    BuiltFigure out;
-    out.figure = detail::make_figure(e, style, rows, cols, rows * cols);
-    out.figure.share_y = same_amplitudes(spec);
+SpacecraftResult compute(const Experiment&, const SpacecraftSpec& spec) {
+    SpacecraftResult out;
     const auto row_of = [&](SpacecraftRow r) {
         const auto it = std::find(spec.rows.begin(), spec.rows.end(), r);
         return it == spec.rows.end() ? -1 : int(it - spec.rows.begin());
     };
-    const int time_row = row_of(SpacecraftRow::time),
-              spectrum_row = row_of(SpacecraftRow::spectrum);
+    out.time_row = row_of(SpacecraftRow::time);
+    out.spectrum_row = row_of(SpacecraftRow::spectrum);
+    for (const SpacecraftColumn& col : spec.columns) {
+        SpacecraftColumnResult& c = out.columns.emplace_back(
+            SpacecraftColumnResult{detail::solve_column(col, spec, significant_harmonics), {}, {}});
+        if (out.time_row >= 0) c.time = detail::time_samples(c.solution, spec);
+        if (out.spectrum_row >= 0) c.spectrum = spectrum_panel(c.solution, spec);
+    }
+    return out;
+}
+
+Json figure_data(const Experiment& e, const SpacecraftSpec& spec, const SpacecraftResult& r) {
     Json columns = Json::array();
-    for (int c = 0; c < cols; ++c) {
-        const SpacecraftColumn& col = spec.columns[std::size_t(c)];
-        const SpacecraftSolution s = detail::solve_column(col, spec, significant_harmonics);
-        TimeSamples t;
-        if (time_row >= 0) {
-            t = detail::time_samples(s, spec);
-            plot::Axes& ax = out.figure.panel(time_row, c);
-            draw_time(ax, t, s.body.T(), spec, c == cols - 1, style);
-            if (c == 0) {
-                ax.y.label = "Angular velocity";
-                ax.x.label = "Time";
-            }
-        }
-        if (spectrum_row >= 0) {
-            plot::Axes& ax = out.figure.panel(spectrum_row, c);
-            draw_spectrum(ax, s, spec, c == cols - 1, style);
-            if (c == 0) {
-                ax.y.label = "Spectral weight";
-                ax.x.label = "Frequency " + Omega;
-            }
-        }
-        out.figure.panel(0, c).title = column_title(col, true);
-        for (int r = 0; r < rows; ++r) {  // one legend per row, beside its last column
-            plot::Axes& ax = out.figure.panel(r, c);
-            ax.legend.show = c == cols - 1;
-            ax.legend.position = plot::LegendPos::outside_right;
-        }
-        const int n_shown = int(spec.frequency_range.hi / s.body.Omega0());
-        columns.push_back(detail::column_json(s, t, n_shown, spec, e.figure.tolerance));
-        for (Metric& m : column_metrics(s, time_row >= 0 ? &t : nullptr, spec, e.figure.tolerance))
-            out.metrics.push_back(std::move(m));
+    for (const SpacecraftColumnResult& c : r.columns) {
+        const int n_shown = int(spec.frequency_range.hi / c.solution.body.Omega0());
+        columns.push_back(
+            detail::column_json(c.solution, c.time, n_shown, spec, e.figure.tolerance));
     }
     Json row_names = Json::array();
-    for (SpacecraftRow r : spec.rows) row_names.push_back(to_string(r));
-    out.data = Json::object(
+    for (SpacecraftRow row : spec.rows) row_names.push_back(to_string(row));
+    return Json::object(
         {{"rows", std::move(row_names)},
          {"frequency_range", Json::array({spec.frequency_range.lo, spec.frequency_range.hi})},
          {"weight_range", Json::array({spec.weight_range.lo, spec.weight_range.hi})},
@@ -287,7 +290,50 @@ BuiltFigure build_figure(const Experiment& e, const SpacecraftSpec& spec,
          {"relative_tolerance", spec.relative_tolerance},
          {"significant", significant_harmonics},
          {"columns", std::move(columns)}});
+}
+
+std::vector<Metric> figure_metrics(const Experiment& e, const SpacecraftSpec& spec,
+                                   const SpacecraftResult& r) {
+    std::vector<Metric> out;
+    for (const SpacecraftColumnResult& c : r.columns)
+        for (Metric& m : column_metrics(c.solution, r.time_row >= 0 ? &c.time : nullptr, spec,
+                                        e.figure.tolerance))
+            out.push_back(std::move(m));
     return out;
+}
+
+plot::Figure draw(const Experiment& e, const SpacecraftSpec& spec, const SpacecraftResult& r,
+                  const plot::Style& style) {
+    const int cols = int(spec.columns.size()), rows = int(spec.rows.size());
+    plot::Figure fig = detail::make_figure(e, style, rows, cols, rows * cols);
+    fig.share_y = same_amplitudes(spec);
+    for (int c = 0; c < cols; ++c) {
+        const SpacecraftColumnResult& col = r.columns[std::size_t(c)];
+        const bool last = c == cols - 1;
+        if (r.time_row >= 0) {
+            plot::Axes& ax = fig.panel(r.time_row, c);
+            draw_time(ax, col.time, col.solution.body.T(), spec, last, style);
+            if (c == 0) {
+                ax.y.label = "Angular velocity";
+                ax.x.label = "Time";
+            }
+        }
+        if (r.spectrum_row >= 0) {
+            plot::Axes& ax = fig.panel(r.spectrum_row, c);
+            draw_spectrum(ax, col, spec, last, style);
+            if (c == 0) {
+                ax.y.label = "Spectral weight";
+                ax.x.label = "Frequency " + Omega;
+            }
+        }
+        fig.panel(0, c).title = column_title(*col.solution.column, true);
+        for (int row = 0; row < rows; ++row) {  // one legend per row, beside its last column
+            plot::Axes& ax = fig.panel(row, c);
+            ax.legend.show = last;
+            ax.legend.position = plot::LegendPos::outside_right;
+        }
+    }
+    return fig;
 }
 
 }  // namespace quartic::report

@@ -4,20 +4,24 @@
 // body, the time origin its panels start from, its analytic and RK4 spectra over one
 // period from that origin and their agreement, and the values drawn, per principal axis
 // (major, intermediate, minor) in the units of the column (the scaled rates y of
-// eq:asym_euler for the normalized form, ω otherwise). Internal to the spacecraft builder.
+// eq:asym_euler for the normalized form, ω otherwise). Part of the spacecraft kind's
+// result (spec.hpp), so it names the spec and the column without including them.
 #include <array>
 #include <vector>
 
 #include "core/body_spectrum.hpp"
 #include "core/rigid_body.hpp"
-#include "report/experiment.hpp"
-#include "report/json.hpp"
+
+namespace quartic::report {
+struct SpacecraftColumn;
+struct SpacecraftSpec;
+class Json;
+}  // namespace quartic::report
 
 namespace quartic::report::detail {
 
 struct SpacecraftSolution {
-    explicit SpacecraftSolution(const SpacecraftColumn& c)
-        : column(&c), body(c.inertia, c.omega0) {}
+    explicit SpacecraftSolution(const SpacecraftColumn& c);
 
     const SpacecraftColumn* column;
     core::TorqueFreeBody body;

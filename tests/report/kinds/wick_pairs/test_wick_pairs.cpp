@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// kind: wick_pairs (figures/wick_pairs.cpp): the drawn images against the real-time
+// kind: wick_pairs (kinds/wick_pairs/): the drawn images against the real-time
 // Fourier series continued to imaginary time (Σ c_n cosh(nΩ0τ), Σ s_n sinh(nΩ0τ): the
 // spectrum's own route, not the Jacobi functions the builder draws), the RK4 dots, the
 // asymptotes at τ*, the spectra against e^{-ωτ*}, and the JSON against the mpmath table
@@ -11,9 +11,9 @@
 
 #include "core/spectral.hpp"
 #include "core/wick.hpp"
-#include "figure_checks.hpp"
+#include "figures/figure_checks.hpp"
 #include "plot/style.hpp"
-#include "../../core/reference_table.hpp"
+#include "../../../core/reference_table.hpp"
 
 using namespace quartic;
 using namespace quartic::report;
@@ -42,6 +42,30 @@ double series_image(const core::SpectralParams& p, double tau) {
         sum += h.coefficient * (h.kind == core::Kind::cos ? std::cosh(x) : std::sinh(x));
     }
     return sum;
+}
+
+// q(t) (cosine series) or q(t) (sine series) from the same coefficients in real time.
+double series_real(const core::SpectralParams& p, double t) {
+    double sum = p.dc;
+    for (const core::Harmonic& h : core::harmonics(p, 0)) {
+        const double x = h.n * p.Omega0 * t;
+        sum += h.coefficient * (h.kind == core::Kind::cos ? std::cos(x) : std::sin(x));
+    }
+    return sum;
+}
+
+// The row of the mpmath table at (regime, ε): τ* and the decay rate Ω0 τ*.
+struct TableRow {
+    double tau_star = 0, decay = 0;
+};
+TableRow table_row(const quartic::test::ReferenceTable& tab, const WickPairsRow& row) {
+    TableRow out;
+    for (std::size_t r = 0; r < tab.size(); ++r)
+        if (tab.text(r, "regime") == row.regime && tab.number(r, "epsilon") == row.epsilon) {
+            out.tau_star = tab.text(r, "tau_star") == "inf" ? INFINITY : tab.number(r, "tau_star");
+            out.decay = tab.text(r, "decay") == "inf" ? INFINITY : tab.number(r, "decay");
+        }
+    return out;
 }
 
 const plot::Line& first_line(const plot::Axes& ax) {
@@ -78,6 +102,72 @@ TEST_CASE("wick_pairs: one row per regime and the summary panel", "[report][wick
     CHECK(label(5).find("bounce cosh on (0, −1)") == 0);
     CHECK(artists_of<plot::Line>(b.figure.panel(5, 1))[1]->label.find("transit sinh on (0, −1)") ==
           0);
+}
+
+TEST_CASE("wick_pairs: compute gives the curves, τ*, the RK4 escape and the decay per row",
+          "[report][wick_pairs]") {
+    const auto e = report::test::paper_experiment("wick-pairs");
+    const auto& spec = std::get<WickPairsSpec>(e.spec);
+    const WickPairsResult r = compute(e, spec);
+    const quartic::test::ReferenceTable tab("wick/wick_images.csv");
+    REQUIRE(r.rows.size() == spec.rows.size());
+    for (std::size_t i = 0; i < r.rows.size(); ++i) {
+        const WickPairsRowResult& row = r.rows[i];
+        INFO(spec.rows[i].regime);
+        const core::WickImage& w = row.images.front().w;
+        const TableRow want = table_row(tab, spec.rows[i]);
+        REQUIRE(want.tau_star > 0);
+        // The real-time curve against its own Fourier series.
+        REQUIRE(row.real_t.size() == std::size_t(spec.samples));
+        REQUIRE(row.real.size() == (std::isinf(want.tau_star) ? 2u : 1u));
+        const double amplitude = w.q0 + w.v0 / w.real.Omega0;
+        for (std::size_t j = 0; j < row.real_t.size(); ++j)
+            CHECK(std::abs(row.real.front().q[j] - series_real(w.real, row.real_t[j])) <
+                  1e-12 * amplitude);
+        // The image curves against the series continued to imaginary time, inside τ*.
+        REQUIRE(row.images.size() == (std::isinf(want.tau_star) ? 2u : 1u));
+        const WickImageCheck& c = row.images.front();
+        const double limit = std::isfinite(w.tau_star) ? 0.6 * w.tau_star : 3.0;
+        int compared = 0;
+        for (std::size_t j = 0; j < c.t.size(); ++j)
+            if (std::abs(c.t[j]) <= limit) {
+                const double s = series_image(w.real, c.t[j]);
+                CHECK(std::abs(c.q[j] - s) <= 1e-12 * std::max(std::abs(s), w.q0 + w.v0));
+                ++compared;
+            }
+        CHECK(compared > 100);
+        for (const WickImageCheck& k : row.images) {
+            CHECK(k.max_relative_error <= e.figure.tolerance);
+            CHECK(k.dots_t.size() >= 10);
+            for (double q : k.dots_q) CHECK(std::abs(q) <= row.y_top);
+        }
+        if (std::isinf(want.tau_star)) {
+            CHECK(std::isinf(w.tau_star));
+            CHECK(row.envelope.empty());
+            CHECK(row.frequency.size() == 1);  // one line at Ω0
+            continue;
+        }
+        CHECK(w.tau_star == Approx(want.tau_star).epsilon(1e-15));
+        CHECK(c.rk4.escape_time == Approx(want.tau_star).epsilon(1e-4));
+        CHECK(row.decay.rate == Approx(want.decay).epsilon(1e-6));
+        REQUIRE(row.envelope.size() == row.envelope_f.size());
+        CHECK(row.envelope_f.back() == row.w_max);
+    }
+    // The sweep: every regime with a finite τ*, Ω_L τ* (RK4) on κ (spectrum).
+    REQUIRE(r.sweep.size() == 5);
+    double worst = 0;
+    for (const WickSweep& s : r.sweep) {
+        INFO(s.regime->name);
+        CHECK(s.regime->archetype.sigma != 0);
+        REQUIRE(s.points.size() == std::size_t(spec.sweep));
+        for (const WickSweepPoint& p : s.points) {
+            CHECK(p.kappa_spectrum == Approx(p.kappa).epsilon(1e-6));
+            worst =
+                std::max(worst, std::abs(p.omega_tau_rk4 - p.kappa_spectrum) / p.kappa_spectrum);
+        }
+    }
+    CHECK(r.worst == worst);
+    CHECK(worst < 1e-6);
 }
 
 TEST_CASE("wick_pairs: the images are the real-time series continued to imaginary time",
@@ -226,13 +316,7 @@ TEST_CASE("wick_pairs: the JSON lists τ*, the RK4 escape and the decay rate per
     for (std::size_t i = 0; i < rows.size(); ++i) {
         INFO(spec.rows[i].regime);
         // The table's τ* and Ω0 τ* at this energy.
-        double ts = 0, decay = 0;
-        for (std::size_t r = 0; r < tab.size(); ++r)
-            if (tab.text(r, "regime") == spec.rows[i].regime &&
-                tab.number(r, "epsilon") == spec.rows[i].epsilon) {
-                ts = tab.text(r, "tau_star") == "inf" ? INFINITY : tab.number(r, "tau_star");
-                decay = tab.text(r, "decay") == "inf" ? INFINITY : tab.number(r, "decay");
-            }
+        const auto [ts, decay] = table_row(tab, spec.rows[i]);
         REQUIRE(ts > 0);
         if (std::isinf(ts)) {
             // Written as null (non-finite: τ* = ∞, no rate from a single line).

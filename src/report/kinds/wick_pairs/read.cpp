@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // kind: wick_pairs, read and checked against the physics: every row must be a bound
 // periodic motion of its regime (templates/SCHEMA.md).
-#include "report/kinds/wick_pairs.hpp"
+#include "report/kinds/wick_pairs/spec.hpp"
 
 #include <cmath>
 #include <stdexcept>

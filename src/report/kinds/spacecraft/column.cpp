@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "report/figures/spacecraft_column.hpp"
+#include "report/kinds/spacecraft/column.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include "core/spacecraft_setup.hpp"
-#include "report/figures/common.hpp"
+#include "report/figures/samples.hpp"
+#include "report/json.hpp"
+#include "report/kinds/spacecraft/spec.hpp"
 
 namespace quartic::report::detail {
 
@@ -32,6 +34,9 @@ void to_canonical_phase(SpacecraftSolution& s) {
 }
 
 }  // namespace
+
+SpacecraftSolution::SpacecraftSolution(const SpacecraftColumn& c)
+    : column(&c), body(c.inertia, c.omega0) {}
 
 double SpacecraftSolution::max_error() const {
     double m = 0;

@@ -250,43 +250,37 @@ using Stepper = boost::numeric::odeint::runge_kutta4<State, double, State, doubl
 // |Q| = 1 to 1e8 at the default factor).
 constexpr std::size_t max_steps = 100'000'000;
 
-}  // namespace
+struct ImageSample {
+    std::size_t i;
+    State s;
+};
 
-WickTrajectory rk4_wick_image(const WickImage& w, std::span<const double> times,
-                              double escape_level, double step_factor) {
-    const char* fn = "quartic::core::rk4_wick_image";
-    if (!(escape_level > 0) || !std::isfinite(escape_level))
-        throw detail::domain_error(fn, "needs a positive finite escape level; got", escape_level);
-    if (!(step_factor > 0) || !(step_factor <= 0.1))
-        throw detail::domain_error(fn, "needs a step factor in (0, 0.1]; got", step_factor);
-    for (double t : times)
-        if (!std::isfinite(t)) throw detail::domain_error(fn, "needs finite times; got", t);
-    const ImageSystem sys{w.image.c4, w.image.c2};
-    const State start{w.q0, w.v0};
-    const double e0 = sys.energy(start);
+// The indices of the times on one side of τ = 0 (τ >= 0 forward, τ < 0 backward), by
+// increasing |τ|.
+std::vector<std::size_t> side_indices(std::span<const double> times, bool forward) {
+    std::vector<std::size_t> idx;
+    for (std::size_t i = 0; i < times.size(); ++i)
+        if ((times[i] >= 0) == forward && (forward || times[i] < 0)) idx.push_back(i);
+    std::sort(idx.begin(), idx.end(), [&](std::size_t x, std::size_t y) {
+        return std::abs(times[x]) < std::abs(times[y]);
+    });
+    return idx;
+}
 
-    WickTrajectory out;
-    out.escape_level = escape_level;
-    out.step_factor = step_factor;
-    out.escape_time = inf;
-    struct Sample {
-        std::size_t i;
-        State s;
-    };
-    std::vector<Sample> taken;
-    for (bool forward : {true, false}) {
-        std::vector<std::size_t> idx;
-        for (std::size_t i = 0; i < times.size(); ++i)
-            if ((times[i] >= 0) == forward && (forward || times[i] < 0)) idx.push_back(i);
-        std::sort(idx.begin(), idx.end(), [&](std::size_t x, std::size_t y) {
-            return std::abs(times[x]) < std::abs(times[y]);
-        });
-        if (!forward && idx.empty()) break;
+// One direction of rk4_wick_image: RK4 from the start, the samples at idx below the
+// escape level into `taken` (each a partial step branched off the trajectory), and,
+// forward, the time and step count of the escape.
+struct ImageSide {
+    const ImageSystem& sys;
+    std::span<const double> times;
+    double escape_level, step_factor;
+
+    void integrate(const State& start, const std::vector<std::size_t>& idx, bool forward,
+                   WickTrajectory& out, std::vector<ImageSample>& taken) const {
         Stepper stepper;
         State s = start;
         double t = 0;
-        std::size_t next = 0;
-        std::size_t steps = 0;
+        std::size_t next = 0, steps = 0;
         const double dir = forward ? 1 : -1;
         while (true) {
             const double h = sys.step(s, step_factor);
@@ -306,26 +300,59 @@ WickTrajectory rk4_wick_image(const WickImage& w, std::span<const double> times,
             stepper.do_step(sys, b, t, dir * h);
             ++steps;
             if (!std::isfinite(b[0]) || std::abs(b[0]) >= escape_level) {
-                if (forward) {
-                    // 1/Q is linear in τ at a simple pole (Q ≈ 1/(ζ(τ* - τ))).
-                    const double ra = 1 / std::abs(s[0]);
-                    const double rb = std::isfinite(b[0]) ? 1 / std::abs(b[0]) : 0;
-                    const double r = 1 / escape_level;
-                    out.escape_time = t + h * std::clamp((ra - r) / (ra - rb), 0.0, 1.0);
-                    out.steps = steps;
-                }
+                if (forward) escaped(s, b, t, h, steps, out);
                 break;  // later samples lie past the escape
             }
             s = b;
             t += dir * h;
             if (steps > max_steps)
-                throw detail::domain_error(fn, "the image did not reach |Q| =", escape_level,
-                                           "within", double(max_steps), "steps; at tau =", t);
+                throw detail::domain_error("quartic::core::rk4_wick_image",
+                                           "the image did not reach |Q| =", escape_level, "within",
+                                           double(max_steps), "steps; at tau =", t);
         }
     }
+
+    // 1/Q is linear in τ at a simple pole (Q ≈ 1/(ζ(τ* - τ))): the escape between the
+    // states a (at t) and b (at t + h).
+    void escaped(const State& a, const State& b, double t, double h, std::size_t steps,
+                 WickTrajectory& out) const {
+        const double ra = 1 / std::abs(a[0]);
+        const double rb = std::isfinite(b[0]) ? 1 / std::abs(b[0]) : 0;
+        const double r = 1 / escape_level;
+        out.escape_time = t + h * std::clamp((ra - r) / (ra - rb), 0.0, 1.0);
+        out.steps = steps;
+    }
+};
+
+}  // namespace
+
+WickTrajectory rk4_wick_image(const WickImage& w, std::span<const double> times,
+                              double escape_level, double step_factor) {
+    const char* fn = "quartic::core::rk4_wick_image";
+    if (!(escape_level > 0) || !std::isfinite(escape_level))
+        throw detail::domain_error(fn, "needs a positive finite escape level; got", escape_level);
+    if (!(step_factor > 0) || !(step_factor <= 0.1))
+        throw detail::domain_error(fn, "needs a step factor in (0, 0.1]; got", step_factor);
+    for (double t : times)
+        if (!std::isfinite(t)) throw detail::domain_error(fn, "needs finite times; got", t);
+    const ImageSystem sys{w.image.c4, w.image.c2};
+    const State start{w.q0, w.v0};
+    const double e0 = sys.energy(start);
+
+    WickTrajectory out;
+    out.escape_level = escape_level;
+    out.step_factor = step_factor;
+    out.escape_time = inf;
+    std::vector<ImageSample> taken;
+    const ImageSide side{sys, times, escape_level, step_factor};
+    for (bool forward : {true, false}) {
+        const std::vector<std::size_t> idx = side_indices(times, forward);
+        if (!forward && idx.empty()) break;
+        side.integrate(start, idx, forward, out, taken);
+    }
     std::sort(taken.begin(), taken.end(),
-              [](const Sample& x, const Sample& y) { return x.i < y.i; });
-    for (const Sample& sm : taken) {
+              [](const ImageSample& x, const ImageSample& y) { return x.i < y.i; });
+    for (const ImageSample& sm : taken) {
         out.index.push_back(sm.i);
         out.t.push_back(times[sm.i]);
         out.q.push_back(sm.s[0]);

@@ -220,27 +220,55 @@ namespace {
 
 using State = std::array<double, 2>;
 
+// The image equation Q'' = -U'(Q), U = c4 Q⁴ + c2 Q², with the state (Q - origin, Q'):
+// about an equilibrium q_e of U (origin = q_e ≠ 0), the force -4 c4 Q y (Q + q_e) and the
+// energy above U(q_e), c4 (y (2 q_e + y))², come from y = Q - q_e without cancellation.
 struct ImageSystem {
     double c4, c2;
+    double origin = 0;  // 0, or an equilibrium of U: ±sqrt(-c2/(2 c4))
+    double position(const State& s) const { return origin == 0 ? s[0] : origin + s[0]; }
     void operator()(const State& s, State& ds, double) const {
         ds[0] = s[1];
-        ds[1] = -s[0] * (4 * c4 * s[0] * s[0] + 2 * c2);
+        if (origin == 0) {
+            ds[1] = -s[0] * (4 * c4 * s[0] * s[0] + 2 * c2);
+        } else {
+            const double y = s[0];
+            ds[1] = -4 * c4 * (origin + y) * y * (2 * origin + y);
+        }
     }
+    // The energy, above U(origin) when origin ≠ 0.
     double energy(const State& s) const {
+        if (origin != 0) {
+            const double p = s[0] * (2 * origin + s[0]);  // Q² - q_e²
+            return s[1] * s[1] / 2 + c4 * p * p;
+        }
         const double x2 = s[0] * s[0];
         return s[1] * s[1] / 2 + (c4 * x2 + c2) * x2;
     }
     // v²/2 + |U|: the size the energy's rounding is measured against.
     double scale(const State& s) const {
-        const double x2 = s[0] * s[0];
+        const double q = position(s), x2 = q * q;
         return s[1] * s[1] / 2 + std::abs((c4 * x2 + c2) * x2);
     }
     // The step: step_factor over the local frequency sqrt(12|c4| Q² + 2|c2|).
     double step(const State& s, double factor) const {
-        const double curvature = 12 * std::abs(c4) * s[0] * s[0] + 2 * std::abs(c2);
+        const double q = position(s);
+        const double curvature = 12 * std::abs(c4) * q * q + 2 * std::abs(c2);
         return curvature > 0 ? factor / std::sqrt(curvature) : factor;
     }
 };
+
+// The origin of the image's state: its barrier top ±sqrt(-c2/(2 c4)) when the start lies
+// nearer to it than to 0, else 0. An image whose energy is near the barrier's lingers
+// there, and Q itself would keep only part of the digits of Q - q_e (9 of them at
+// ε = -1/2 + 1e-13, Q ≈ 1 + 2.2e-7), which every RK4 step rounds again.
+double image_origin(const Quartic& u, double q0) {
+    if (u.c4 == 0) return 0;
+    const double e2 = -u.c2 / (2 * u.c4);
+    if (!(e2 > 0)) return 0;
+    const double e = std::copysign(std::sqrt(e2), q0);
+    return std::abs(q0 - e) < std::abs(q0) ? e : 0;
+}
 
 using Stepper = boost::numeric::odeint::runge_kutta4<State, double, State, double,
                                                      boost::numeric::odeint::array_algebra>;
@@ -289,8 +317,8 @@ struct ImageSide {
                 const double rest = times[idx[next]] - t;
                 State b = s;
                 if (rest != 0) stepper.do_step(sys, b, t, rest);
-                if (std::abs(b[0]) < escape_level && std::isfinite(b[0]))
-                    taken.push_back({idx[next], b});
+                const double q = sys.position(b);
+                if (std::abs(q) < escape_level && std::isfinite(q)) taken.push_back({idx[next], b});
                 ++next;
             }
             const bool done_samples = next == idx.size();
@@ -299,7 +327,8 @@ struct ImageSide {
             State b = s;
             stepper.do_step(sys, b, t, dir * h);
             ++steps;
-            if (!std::isfinite(b[0]) || std::abs(b[0]) >= escape_level) {
+            const double qb = sys.position(b);
+            if (!std::isfinite(qb) || std::abs(qb) >= escape_level) {
                 if (forward) escaped(s, b, t, h, steps, out);
                 break;  // later samples lie past the escape
             }
@@ -316,8 +345,9 @@ struct ImageSide {
     // states a (at t) and b (at t + h).
     void escaped(const State& a, const State& b, double t, double h, std::size_t steps,
                  WickTrajectory& out) const {
-        const double ra = 1 / std::abs(a[0]);
-        const double rb = std::isfinite(b[0]) ? 1 / std::abs(b[0]) : 0;
+        const double qa = sys.position(a), qb = sys.position(b);
+        const double ra = 1 / std::abs(qa);
+        const double rb = std::isfinite(qb) ? 1 / std::abs(qb) : 0;
         const double r = 1 / escape_level;
         out.escape_time = t + h * std::clamp((ra - r) / (ra - rb), 0.0, 1.0);
         out.steps = steps;
@@ -335,8 +365,9 @@ WickTrajectory rk4_wick_image(const WickImage& w, std::span<const double> times,
         throw detail::domain_error(fn, "needs a step factor in (0, 0.1]; got", step_factor);
     for (double t : times)
         if (!std::isfinite(t)) throw detail::domain_error(fn, "needs finite times; got", t);
-    const ImageSystem sys{w.image.c4, w.image.c2};
-    const State start{w.q0, w.v0};
+    const double origin = image_origin(w.image, w.q0);
+    const ImageSystem sys{w.image.c4, w.image.c2, origin};
+    const State start{origin == 0 ? w.q0 : w.q0 - origin, w.v0};
     const double e0 = sys.energy(start);
 
     WickTrajectory out;
@@ -355,7 +386,7 @@ WickTrajectory rk4_wick_image(const WickImage& w, std::span<const double> times,
     for (const ImageSample& sm : taken) {
         out.index.push_back(sm.i);
         out.t.push_back(times[sm.i]);
-        out.q.push_back(sm.s[0]);
+        out.q.push_back(sys.position(sm.s));
         out.v.push_back(sm.s[1]);
         const double scale = std::max(sys.scale(sm.s), std::abs(e0));
         if (scale > 0)

@@ -143,6 +143,12 @@ TEST_CASE("wick_pairs rows at the harmonic limit are refused: a spectrum of one 
     renders(wick_pairs("{regime: harmonic, epsilon: 1e-300}"));
 }
 
+TEST_CASE("wick_pairs rows 1e-13 above the well bottom render: the image lingers at its barrier",
+          "[extremes][wick_pairs]") {
+    // Exit 3 with RK4 off by 2.8e-9 while its state was Q itself (core/wick.cpp).
+    renders(wick_pairs("{regime: double_well_inside, epsilon: -0.4999999999999}"));
+}
+
 TEST_CASE("wick_pairs rows whose image starts near the escape level are refused",
           "[extremes][wick_pairs]") {
     // The escape time missed τ* by 9e-4 at 1e20 and by 100% at 1e50 (the start above the

@@ -37,6 +37,7 @@ inline std::size_t expected_rows(const std::string& relative_path) {
         {"rk4/quartic_jacobi.csv", 1000},
         {"spacecraft/flip.csv", 10},
         {"spacecraft/normalized.csv", 6},
+        {"wick/wick_barrier.csv", 7},
         {"wick/wick_images.csv", 157},
     };
     const auto it = rows.find(relative_path);

@@ -34,7 +34,7 @@ std::string joined(const std::vector<std::string>& lines, std::size_t count) {
 
 TEST_CASE("every reference table holds the rows stated for it", "[reference_table]") {
     for (const char* name : {"core/elliptic.csv", "core/motion_state.csv", "wick/wick_images.csv",
-                             "rigid_body/euler_mpmath.csv"}) {
+                             "wick/wick_barrier.csv", "rigid_body/euler_mpmath.csv"}) {
         INFO(name);
         const ReferenceTable t(name);
         CHECK(t.size() == quartic::test::expected_rows(name));

@@ -219,6 +219,28 @@ TEST_CASE("wick: RK4 of the image equation follows the closed form and escapes a
     CHECK(worst_drift.value < 2e-11);
 }
 
+TEST_CASE("wick: RK4 of an image that lingers at its barrier top keeps Q - 1 to the last digits",
+          "[core][wick]") {
+    // (+1,-1) at ε = -1/2 + 1e-13: the bounce on (-1,+1) starts 2.2e-7 beyond the barrier
+    // top Q = 1 and stays near it for half of τ*; Q itself holds that distance to 9
+    // digits only (make_wick_barrier.py).
+    const ReferenceTable tab("wick/wick_barrier.csv");
+    const core::WickImage w = image_of({"", 1, -1, tab.number(0, "epsilon")});
+    CHECK(w.tau_star == Approx(tab.number(0, "tau_star")).epsilon(1e-15));
+    std::vector<double> times;
+    for (std::size_t r = 0; r < tab.size(); ++r) times.push_back(tab.number(r, "tau"));
+    const core::WickTrajectory tr = core::rk4_wick_image(w, times);
+    REQUIRE(tr.t.size() == times.size());
+    WorstError worst;
+    for (std::size_t r = 0; r < tab.size(); ++r) {
+        const double want = tab.number(r, "image");
+        worst.update(std::abs(tr.q[r] - want) / want, tab.text(r, "fraction"));
+    }
+    INFO("RK4: " << worst.describe());
+    // Measured: 4.7e-11 at 0.9 τ* (2.8e-9 with Q as the state, above the figure's 1e-9).
+    CHECK(worst.value < 1e-10);
+}
+
 TEST_CASE("wick: RK4 samples in any order and both directions, none past the escape",
           "[core][wick]") {
     const core::WickImage w = image_of({"", 1, -1, -0.2});

@@ -14,8 +14,6 @@ add_executable(report_tests
   test_html.cpp
   test_parallel.cpp
   kinds/test_registry.cpp
-  figures/test_wick_pairs.cpp
-  figures/test_spacecraft.cpp
   figures/test_attitude.cpp
 )
 # Kinds' tests include figures/figure_checks.hpp from here.

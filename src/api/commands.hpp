@@ -26,6 +26,7 @@
 #include "api/equation.hpp"
 #include "core/rigid_body.hpp"
 #include "report/json.hpp"
+#include "report/run_events.hpp"
 
 namespace quartic::api {
 
@@ -75,31 +76,10 @@ std::variant<report::Json, BodyRates> spacecraft(const SpacecraftArgs& a);
 
 // --- run and check ---
 
-// What a run or check reports as it goes. The command prints the lines and draws its
-// progress bar from the counts; every member has a default that does nothing.
-class Events {
-public:
-    virtual ~Events() = default;
-    // Building starts: `figures` in all, `frames` animation frames among them.
-    virtual void started(long figures, long frames) { (void)figures, (void)frames; }
-    virtual void figure_done() noexcept {}
-    virtual void frame_done() noexcept {}
-    virtual void finished() noexcept {}  // every figure built (and rendered)
-    // A line of progress ("rendered FILE -> ..."), which --quiet silences.
-    virtual void progress(std::string_view line) { (void)line; }
-    // A comparison beyond its tolerance, `FILE: CASE: VALUE vs tolerance TOL`.
-    virtual void failure(std::string_view line) { (void)line; }
-    // True once the run should stop (the Python module's Ctrl-C; any thread may ask):
-    // `run` asks between figures, animation frames and sets of files, and while it waits
-    // for a directory, and then throws Cancelled, leaving no temporary.
-    virtual bool cancelled() const noexcept { return false; }
-};
-
-// A run stopped because its Events said cancelled(); sets already written stay.
-class Cancelled : public std::runtime_error {
-public:
-    Cancelled() : std::runtime_error("the run was cancelled") {}
-};
+// What a run or check reports as it goes, and how it stops when its events say so
+// (report/run_events.hpp).
+using Events = report::RunEvents;
+using Cancelled = report::Cancelled;
 
 struct RunArgs {
     std::vector<std::string> files;
@@ -113,10 +93,8 @@ struct RunArgs {
     bool interrupt_cleanup = false;
 };
 
-struct RunResult {
-    std::vector<std::filesystem::path> written;  // every file, in the order written
-    std::vector<std::string> failures;           // as given to Events::failure
-};
+// The files written, in order, and the comparisons beyond their tolerance.
+using RunResult = report::RunResult;
 
 // Some comparison failed its tolerance after every file was written (each given to
 // Events::failure): exit status 3, quartic.ComparisonsFailed in Python. Unless no_fail.
@@ -133,11 +111,7 @@ RunResult run(const RunArgs& a, Events& events);
 
 // `quartic-report check`: each file loaded and its figure built, nothing written; per
 // file, its kind when good, else its diagnostics (one per line).
-struct Checked {
-    std::string file;
-    std::string kind;      // when good
-    std::string problems;  // "" when good
-};
+using Checked = report::Checked;
 std::vector<Checked> check(const std::vector<std::string>& files, Events& events);
 
 }  // namespace quartic::api

@@ -30,6 +30,7 @@ add_library(quartic_report STATIC
   experiment.cpp
   style_file.cpp
   pipeline.cpp
+  run.cpp
   html.cpp
   provenance.cpp
   recipe.cpp
@@ -65,7 +66,7 @@ add_library(quartic::report ALIAS quartic_report)
 add_dependencies(quartic_report quartic_starters)
 quartic_layer(quartic_report report)
 # fmt is in public headers (kinds/readers.hpp); yaml-cpp only in sources.
-target_link_libraries(quartic_report PUBLIC quartic::core quartic::plot quartic::render3d quartic::util fmt::fmt PRIVATE yaml-cpp quartic::video)
+target_link_libraries(quartic_report PUBLIC quartic::core quartic::plot quartic::render3d quartic::util fmt::fmt PRIVATE yaml-cpp quartic::video quartic::io)
 # recipe.cpp: zlib's CRC-32 for PNG chunks, nlohmann's SAX parser for the JSON.
 target_link_libraries(quartic_report PRIVATE ZLIB::ZLIB nlohmann_json::nlohmann_json)
 # SHA-256 (sha256.cpp) from GLib, which Pango already brings.

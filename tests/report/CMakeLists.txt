@@ -6,6 +6,7 @@ list(SORT QUARTIC_KIND_TESTS)
 add_executable(report_tests
   ${QUARTIC_KIND_TESTS}
   test_json.cpp
+  test_run.cpp
   test_yaml_tree.cpp
   test_map_reader.cpp
   test_experiment.cpp

@@ -1,0 +1,434 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// run and check: YAML experiments in, figures and reports out (docs/design.md §3). Every
+// file is read and checked before anything is written, and every output is rendered in
+// memory before it is written, so bad input leaves no output.
+#include "report/run.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <exception>
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <utility>
+#include <vector>
+
+#include <sys/stat.h>
+
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+#include "io/error.hpp"
+#include "io/interrupt.hpp"
+#include "io/output_directory.hpp"
+#include "report/diagnostics.hpp"
+#include "report/html.hpp"
+#include "report/parallel.hpp"
+#include "report/provenance.hpp"
+
+namespace quartic::report {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The experiments, all read and checked; every file's diagnostics are gathered and the
+// run is refused when any file is bad.
+std::vector<Experiment> load_all(const std::vector<std::string>& files) {
+    std::vector<Experiment> out;
+    std::string problems;
+    for (const std::string& f : files) {
+        try {
+            out.push_back(load_experiment(f));
+        } catch (const InputError& e) {
+            problems += e.what();
+            if (!problems.ends_with('\n')) problems += '\n';
+        }
+    }
+    if (!problems.empty()) throw RunRefused(RunRefused::Cause::input, problems);
+    return out;
+}
+
+// The run's animation formats replace each experiment's own; naming one when no
+// experiment animates is a mistake worth a word.
+void apply_formats(std::vector<Experiment>& experiments, const Formats& formats,
+                   const std::string& name) {
+    const auto refuse = [&name](const std::string& what) {
+        throw RunRefused(RunRefused::Cause::argument, fmt::format("{}: {}", name, what));
+    };
+    try {
+        for (auto& e : experiments) apply_formats(e, formats);
+    } catch (const std::invalid_argument& e) {
+        refuse(e.what());
+    }
+    if (!formats.animation || formats.animation->empty()) return;
+    const bool any = std::any_of(experiments.begin(), experiments.end(),
+                                 [](const auto& e) { return animation_frame_count(e) > 0; });
+    if (!any)
+        refuse(fmt::format("expected an experiment that animates (kind attitude) for {}, got none",
+                           to_string(formats.animation->front())));
+}
+
+void make_directory(const fs::path& dir, const std::string& name) {
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec || !fs::is_directory(dir))
+        throw io::Error(fmt::format("{}: cannot create the directory '{}': {}", name, dir.string(),
+                                    ec ? ec.message() : "a file of that name exists"));
+}
+
+// The directory a file destination writes into.
+fs::path directory_of(const Destination& file) {
+    return file.path.has_parent_path() ? file.path.parent_path() : fs::path(".");
+}
+
+// Where a path leads: its canonical form and, when it exists, its device and inode (two
+// names of one file, through links, are one file).
+struct Identity {
+    fs::path canonical;
+    bool exists = false;
+    dev_t device = 0;
+    ino_t inode = 0;
+    mode_t mode = 0;
+};
+
+Identity identity(const fs::path& p) {
+    Identity id;
+    std::error_code ec;
+    id.canonical = fs::weakly_canonical(fs::absolute(p, ec), ec);
+    if (ec) id.canonical = fs::absolute(p).lexically_normal();
+    struct stat st {};
+    if (::stat(p.c_str(), &st) == 0) {
+        id.exists = true;
+        id.device = st.st_dev;
+        id.inode = st.st_ino;
+        id.mode = st.st_mode;
+    }
+    return id;
+}
+
+bool same_file(const Identity& a, const Identity& b) {
+    if (a.exists && b.exists) return a.device == b.device && a.inode == b.inode;
+    return a.canonical == b.canonical;
+}
+
+// Two outputs are one when they have one name in one directory: each is renamed into place,
+// replacing the name (a link included) and never writing through it. Their own inodes
+// would not do: another run renaming into the directory meanwhile frees inodes that the
+// next file it makes may take again.
+bool same_output(const fs::path& a, const fs::path& b) {
+    auto parent = [](const fs::path& p) { return p.has_parent_path() ? p.parent_path() : "."; };
+    return a.filename() == b.filename() && same_file(identity(parent(a)), identity(parent(b)));
+}
+
+struct Planned {
+    fs::path path;
+    std::string flag;  // the argument that placed it: -o or --paper
+    std::string from;  // "the figure of FILE" or "the report"
+    Identity id;
+};
+
+// Every file the run will write, in the order written.
+std::vector<Planned> planned_outputs(const RunSettings& s,
+                                     const std::vector<Experiment>& experiments) {
+    std::vector<Planned> outputs;
+    for (std::size_t i = 0; i < experiments.size(); ++i)
+        for (const auto& n : output_names(experiments[i], s.formats))
+            outputs.push_back({s.output.path / n,
+                               s.output.name,
+                               fmt::format("the figure of {}", s.files[i]),
+                               {}});
+    if (s.paper) outputs.push_back({s.paper->path, s.paper->name, "the report", {}});
+    if (s.html) outputs.push_back({s.html->path, s.html->name, "the HTML page", {}});
+    for (auto& o : outputs) o.id = identity(o.path);
+    return outputs;
+}
+
+using Inputs = std::vector<std::pair<fs::path, Identity>>;
+
+// The files the run reads: the experiments and their style sheets.
+Inputs inputs_of(const std::vector<Experiment>& experiments) {
+    Inputs inputs;
+    for (const auto& e : experiments) {
+        inputs.emplace_back(e.file, identity(e.file));
+        if (e.figure.style) inputs.emplace_back(*e.figure.style, identity(*e.figure.style));
+    }
+    return inputs;
+}
+
+// Why outputs[i] may not be written ("" when it may): it is a directory or a special
+// file, or it would replace an input or an earlier output of the run.
+std::string clash(const std::vector<Planned>& outputs, std::size_t i, const Inputs& inputs) {
+    const Planned& o = outputs[i];
+    if (o.id.exists && S_ISDIR(o.id.mode)) return "is a directory, not a file it may replace";
+    if (o.id.exists && !S_ISREG(o.id.mode))
+        return "is a special file (a device, FIFO or socket), not a file it may replace";
+    for (const auto& [in, in_id] : inputs)
+        if (same_file(o.id, in_id)) return fmt::format("would overwrite the input {}", in.string());
+    for (std::size_t j = 0; j < i; ++j)
+        if (same_output(o.path, outputs[j].path))
+            return fmt::format("would overwrite {} ({}), written by the same run",
+                               outputs[j].path.string(), outputs[j].from);
+    return {};
+}
+
+// Refuses, before anything is rendered, an output that would replace an input (an
+// experiment or its style sheet), a special file or directory, or another output of the
+// same run: one line per clash, naming both, exit 2.
+void refuse_clashes(const RunSettings& s, const std::vector<Experiment>& experiments) {
+    const std::vector<Planned> outputs = planned_outputs(s, experiments);
+    const Inputs inputs = inputs_of(experiments);
+    std::string problems;
+    for (std::size_t i = 0; i < outputs.size(); ++i)
+        if (const std::string what = clash(outputs, i, inputs); !what.empty())
+            problems += fmt::format("quartic-report run: {}: {} ({}) {}\n", outputs[i].flag,
+                                    outputs[i].path.string(), outputs[i].from, what);
+    if (!problems.empty()) throw RunRefused(RunRefused::Cause::input, problems);
+}
+
+// A core refusal while building a figure, said against its file (the readers already
+// refuse what they can with FILE:LINE:COL; what is left is the figure as a whole).
+std::string build_problem(const Experiment& e, const std::exception& err) {
+    return Diagnostic{e.file.string(), Position{},
+                      fmt::format("expected a figure the core can compute, got {}", err.what())}
+        .to_string();
+}
+
+// An internal failure while building or rendering e's figure, named by its file (exit 1,
+// as every other exception that is not bad input).
+[[noreturn]] void internal_failure(const Experiment& e, const std::exception& err) {
+    throw std::runtime_error(fmt::format("{}: {}", e.file.string(), err.what()));
+}
+
+// e's figure, or nullopt and in `problems` what building it refuses (a bad style sheet,
+// a figure the core cannot compute).
+std::optional<Rendered> build_or_refuse(const Experiment& e, std::string& problems) {
+    try {
+        return build_experiment(e);
+    } catch (const InputError& err) {  // a bad style sheet
+        problems = err.what();
+    } catch (const core::DomainError& err) {
+        problems = build_problem(e, err);
+    } catch (const std::exception& err) {
+        internal_failure(e, err);
+    }
+    return std::nullopt;
+}
+
+// Cancelled once the events say so (RunEvents::cancelled).
+void stop_if_cancelled(const RunEvents& events) {
+    if (events.cancelled()) throw Cancelled();
+}
+
+// RunEvents::finished when the scope ends, however it ends.
+struct Finish {
+    RunEvents& events;
+    ~Finish() { events.finished(); }
+};
+
+// One figure of the run, built and rendered in memory.
+struct Built {
+    std::optional<Rendered> rendered;
+    std::vector<OutputFile> files;
+    double seconds = 0;
+};
+
+// Renders a built figure's files, counting its frames and asking between files and
+// frames whether the run is cancelled.
+std::vector<OutputFile> render(const Rendered& r, const Formats& formats, RunEvents& events) {
+    try {
+        return render_outputs(
+            r, formats,
+            [&events] {
+                events.frame_done();
+                stop_if_cancelled(events);
+            },
+            [&events] { stop_if_cancelled(events); });
+    } catch (const Cancelled&) {
+        throw;
+    } catch (const std::exception& err) {
+        internal_failure(r.experiment, err);
+    }
+}
+
+// Builds and renders every figure, `jobs` at once, counting them on `events`; the
+// problems of bad files, one line each, are thrown together as RunRefused.
+std::vector<Built> build_all(const std::vector<Experiment>& experiments, unsigned jobs,
+                             const Formats& formats, RunEvents& events) {
+    long frames = 0;
+    for (const auto& e : experiments) frames += animation_frame_count(e);
+    events.started(long(experiments.size()), frames);
+    const Finish finish{events};
+    std::vector<Built> results(experiments.size());
+    std::vector<std::string> problems(experiments.size());
+    parallel_for(experiments.size(), jobs, [&](std::size_t i) {
+        stop_if_cancelled(events);
+        const auto start = std::chrono::steady_clock::now();
+        results[i].rendered = build_or_refuse(experiments[i], problems[i]);
+        if (!results[i].rendered) {
+            if (!problems[i].ends_with('\n')) problems[i] += '\n';
+            return;
+        }
+        stop_if_cancelled(events);
+        results[i].files = render(*results[i].rendered, formats, events);
+        events.figure_done();
+        results[i].seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    });
+    std::string all;
+    for (const auto& p : problems) all += p;
+    if (!all.empty()) throw RunRefused(RunRefused::Cause::input, all);
+    return results;
+}
+
+// Each comparison beyond its tolerance, one line each.
+std::vector<std::string> failed_comparisons(const std::vector<Built>& results,
+                                            const std::vector<std::string>& files,
+                                            RunEvents& events) {
+    std::vector<std::string> failures;
+    for (std::size_t i = 0; i < results.size(); ++i)
+        for (const Metric& m : results[i].rendered->built.metrics)
+            if (!m.passed()) {
+                failures.push_back(fmt::format("{}: {}: {:.3g} vs tolerance {:.3g}", files[i],
+                                               m.name, m.value, m.tolerance));
+                events.failure(failures.back());
+            }
+    return failures;
+}
+
+// The HTML page of the run (report/html.hpp).
+std::string page_html(const RunSettings& s, const std::vector<Built>& results,
+                      const std::vector<Rendered>& rendered) {
+    std::vector<PageFigure> figures;
+    for (std::size_t i = 0; i < results.size(); ++i) {
+        PageFigure page{&rendered[i], {}, {}};
+        for (const auto& file : results[i].files) page.files.push_back(file.name);
+        page.experiment_sha256 = rendered[i].experiment.sha256;
+        figures.push_back(std::move(page));
+    }
+    return report_html(figures, s.html->path, {std::string(program_version()), s.output.path});
+}
+
+// The output directories of a run, each once (two names of one directory are one, compared
+// by identity), made and locked in the order of their canonical paths: a concurrent run
+// into one of them waits (RunEvents::cancelled gives up), so sets never mix, and what killed
+// runs left there is removed (io::OutputDirectory).
+class Outputs {
+public:
+    Outputs(const RunSettings& s, const RunEvents& events) {
+        make_directory(s.output.path, s.output.name);
+        std::vector<fs::path> dirs{s.output.path};
+        for (const std::optional<Destination>* file : {&s.paper, &s.html}) {
+            if (!*file) continue;
+            const fs::path d = directory_of(**file);
+            make_directory(d, (*file)->name);
+            if (std::none_of(dirs.begin(), dirs.end(), [&](const fs::path& o) {
+                    return same_file(identity(d), identity(o));
+                }))
+                dirs.push_back(d);
+        }
+        std::sort(dirs.begin(), dirs.end(), [](const fs::path& a, const fs::path& b) {
+            return identity(a).canonical < identity(b).canonical;
+        });
+        for (const fs::path& d : dirs)
+            dirs_.emplace_back(d, [&events] { stop_if_cancelled(events); });
+    }
+
+    // Writes `files` into dir as a set (io::OutputDirectory::write).
+    void write(const fs::path& dir, const std::vector<OutputFile>& files) {
+        std::vector<io::FileBytes> set;
+        for (const auto& file : files) set.push_back({file.name, file.bytes});
+        const Identity id = identity(dir);
+        for (auto& d : dirs_)
+            if (same_file(identity(d.path()), id)) return d.write(set);
+        throw std::logic_error("report::Run: an output directory not locked: " + dir.string());
+    }
+
+private:
+    std::vector<io::OutputDirectory> dirs_;
+};
+
+// Writes every figure's set into the output directory; the files written.
+RunResult write_figures(Outputs& outputs, const RunSettings& s, const std::vector<Built>& results,
+                        RunEvents& events) {
+    const fs::path& dir = s.output.path;
+    RunResult result;
+    for (std::size_t i = 0; i < results.size(); ++i) {
+        stop_if_cancelled(events);
+        outputs.write(dir, results[i].files);
+        std::string names;
+        for (const auto& file : results[i].files) {
+            names += (names.empty() ? "" : ", ") + file.name;
+            result.written.push_back(dir / file.name);
+        }
+        events.progress(fmt::format("rendered {} -> {}/{{{}}} in {:.2f} s", s.files[i],
+                                    dir.string(), names, results[i].seconds));
+    }
+    return result;
+}
+
+// Writes the report PDF and the HTML page when asked for, adding them to `result`.
+void write_documents(Outputs& outputs, const RunSettings& s, std::vector<Built>& results,
+                     RunEvents& events, RunResult& result) {
+    std::vector<Rendered> rendered;
+    for (auto& r : results) rendered.push_back(std::move(*r.rendered));
+    if (s.paper) {
+        stop_if_cancelled(events);
+        const fs::path& paper = s.paper->path;
+        outputs.write(directory_of(*s.paper), {{paper.filename().string(), report_pdf(rendered)}});
+        result.written.push_back(paper);
+        events.progress(fmt::format("assembled {} ({} figures)", paper.string(), rendered.size()));
+    }
+    if (s.html) {
+        stop_if_cancelled(events);
+        const std::string name = s.html->path.filename().string();
+        outputs.write(directory_of(*s.html), {{name, page_html(s, results, rendered)}});
+        result.written.push_back(directory_of(*s.html) / name);
+        events.progress(
+            fmt::format("wrote {} ({} figures)", s.html->path.string(), rendered.size()));
+    }
+}
+
+}  // namespace
+
+Run::Run(RunSettings settings)
+    : settings_(std::move(settings)), experiments_(load_all(settings_.files)) {
+    apply_formats(experiments_, settings_.formats, settings_.formats_name);
+    refuse_clashes(settings_, experiments_);
+}
+
+RunResult Run::execute(RunEvents& events) {
+    if (settings_.interrupt_cleanup) io::install_interrupt_cleanup();  // before the threads
+    std::vector<Built> results = build_all(experiments_, settings_.jobs, settings_.formats, events);
+    Outputs outputs(settings_, events);
+    RunResult result = write_figures(outputs, settings_, results, events);
+    result.failures = failed_comparisons(results, settings_.files, events);
+    write_documents(outputs, settings_, results, events, result);
+    return result;
+}
+
+std::vector<Checked> check(const std::vector<std::string>& files, RunEvents& events) {
+    std::vector<std::optional<Experiment>> loaded(files.size());
+    std::vector<Checked> out(files.size());
+    for (std::size_t i = 0; i < files.size(); ++i) {
+        try {
+            loaded[i] = load_experiment(files[i]);
+            out[i].file = loaded[i]->file.string();
+            out[i].kind = loaded[i]->kind();
+        } catch (const InputError& e) {
+            out[i].file = files[i];
+            out[i].problems = e.what();
+        }
+    }
+    events.started(long(files.size()), 0);
+    const Finish finish{events};
+    parallel_for(files.size(), std::max(1u, std::thread::hardware_concurrency()),
+                 [&](std::size_t i) {
+                     if (loaded[i]) (void)build_or_refuse(*loaded[i], out[i].problems);
+                     events.figure_done();
+                 });
+    return out;
+}
+
+}  // namespace quartic::report

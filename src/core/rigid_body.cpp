@@ -223,6 +223,27 @@ double gap_at_distance(const Vec3& I, const Vec3& w, double delta, const ScaledR
     return std::copysign(std::min(std::abs(d), std::max(s.C1, s.C3)), d);
 }
 
+// The branch of the motion: which of C1, C3 is larger (eq:C1C3), or the separatrix.
+Branch branch_of(double C1_minus_C3) {
+    return C1_minus_C3 > 0   ? Branch::c1_greater
+           : C1_minus_C3 < 0 ? Branch::c3_greater
+                             : Branch::separatrix;
+}
+
+// Steady spin about the major or minor axis: every scaled rate is at rest, the spinning
+// one at the bottom of its (+1,-1) well (D = 0 there). The spectra of those two axes.
+void fill_steady_spin(std::array<BodyAxis, 3>& axes, const std::array<int, 3>& user,
+                      const std::array<AxisQuartic, 3>& q, const ScaledRates& s, double handedness,
+                      double tol) {
+    for (int p : {0, 2}) {
+        const Classification kind{archetype_of(q[p].u), 1, Regime::equilibrium};
+        const SpectralParams params =
+            s.y[p] == 0 ? Motion::from_state(q[p].u, 0, 0, tol).params()
+                        : detail::equilibrium_params(q[p].u, q[p].energy, 0.0, kind, s.y[p]);
+        fill_spectrum(axes[user[p]], params, handedness / s.scale[p], s.y[p], tol);
+    }
+}
+
 }  // namespace
 
 TorqueFreeBody::TorqueFreeBody(const Vec3& inertia, const Vec3& omega0, double tol)
@@ -293,9 +314,7 @@ void TorqueFreeBody::solve_asymmetric(double tol, double delta) {
     C1_ = s.C1;
     C3_ = s.C3;
     C1_minus_C3_ = s.C1_minus_C3;
-    branch_ = s.C1_minus_C3 > 0   ? Branch::c1_greater
-              : s.C1_minus_C3 < 0 ? Branch::c3_greater
-                                  : Branch::separatrix;
+    branch_ = branch_of(s.C1_minus_C3);
     T_ = dzhanibekov_period(s.C1, s.C3, s.C1_minus_C3);
     Omega0_ = std::isfinite(T_) ? 2 * std::numbers::pi / T_ : 0.0;
 
@@ -310,18 +329,8 @@ void TorqueFreeBody::solve_asymmetric(double tol, double delta) {
     fill_spectrum(middle, intermediate_axis_params(q[1], s, s.y[1]), handedness_ / s.scale[1],
                   s.y[1], tol);
     if (branch_ == Branch::separatrix) return solve_separatrix(tol);
-    if (s.y[1] == 0 && (s.y[0] == 0 || s.y[2] == 0)) {
-        // Steady spin about the major or minor axis: every scaled rate is at rest, the
-        // spinning one at the bottom of its (+1,-1) well (D = 0 there).
-        for (int p : {0, 2}) {
-            const Classification kind{archetype_of(q[p].u), 1, Regime::equilibrium};
-            const SpectralParams params =
-                s.y[p] == 0 ? Motion::from_state(q[p].u, 0, 0, tol).params()
-                            : detail::equilibrium_params(q[p].u, q[p].energy, 0.0, kind, s.y[p]);
-            fill_spectrum(axes_[user[p]], params, handedness_ / s.scale[p], s.y[p], tol);
-        }
-        return;
-    }
+    if (s.y[1] == 0 && (s.y[0] == 0 || s.y[2] == 0))
+        return fill_steady_spin(axes_, user, q, s, handedness_, tol);
 
     // The stable axis of the odd branch (3 when C1 > C3, 1 when C3 > C1) is the one
     // motion solved from its state (Appendix B: a time shift and a sign). The other

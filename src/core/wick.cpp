@@ -250,79 +250,81 @@ using Stepper = boost::numeric::odeint::runge_kutta4<State, double, State, doubl
 // |Q| = 1 to 1e8 at the default factor).
 constexpr std::size_t max_steps = 100'000'000;
 
-}  // namespace
+constexpr const char* wick_fn = "quartic::core::rk4_wick_image";
 
-WickTrajectory rk4_wick_image(const WickImage& w, std::span<const double> times,
-                              double escape_level, double step_factor) {
-    const char* fn = "quartic::core::rk4_wick_image";
-    if (!(escape_level > 0) || !std::isfinite(escape_level))
-        throw detail::domain_error(fn, "needs a positive finite escape level; got", escape_level);
-    if (!(step_factor > 0) || !(step_factor <= 0.1))
-        throw detail::domain_error(fn, "needs a step factor in (0, 0.1]; got", step_factor);
-    for (double t : times)
-        if (!std::isfinite(t)) throw detail::domain_error(fn, "needs finite times; got", t);
-    const ImageSystem sys{w.image.c4, w.image.c2};
-    const State start{w.q0, w.v0};
-    const double e0 = sys.energy(start);
+// A sample of the image: its position in `times` and the state there.
+struct Sample {
+    std::size_t i;
+    State s;
+};
 
-    WickTrajectory out;
-    out.escape_level = escape_level;
-    out.step_factor = step_factor;
-    out.escape_time = inf;
-    struct Sample {
-        std::size_t i;
-        State s;
-    };
-    std::vector<Sample> taken;
-    for (bool forward : {true, false}) {
-        std::vector<std::size_t> idx;
-        for (std::size_t i = 0; i < times.size(); ++i)
-            if ((times[i] >= 0) == forward && (forward || times[i] < 0)) idx.push_back(i);
-        std::sort(idx.begin(), idx.end(), [&](std::size_t x, std::size_t y) {
-            return std::abs(times[x]) < std::abs(times[y]);
-        });
-        if (!forward && idx.empty()) break;
-        Stepper stepper;
-        State s = start;
-        double t = 0;
-        std::size_t next = 0;
-        std::size_t steps = 0;
-        const double dir = forward ? 1 : -1;
-        while (true) {
-            const double h = sys.step(s, step_factor);
-            // Samples within this step: a partial step branched off the trajectory.
-            while (next < idx.size() && std::abs(times[idx[next]]) <= std::abs(t) + h) {
-                const double rest = times[idx[next]] - t;
-                State b = s;
-                if (rest != 0) stepper.do_step(sys, b, t, rest);
-                if (std::abs(b[0]) < escape_level && std::isfinite(b[0]))
-                    taken.push_back({idx[next], b});
-                ++next;
-            }
-            const bool done_samples = next == idx.size();
-            if (!forward && done_samples) break;
-            if (forward && done_samples && std::isfinite(out.escape_time)) break;
+// The positions in `times` of one direction of τ (τ >= 0 forward, τ < 0 backward), in
+// order of |τ|.
+std::vector<std::size_t> samples_of(std::span<const double> times, bool forward) {
+    std::vector<std::size_t> idx;
+    for (std::size_t i = 0; i < times.size(); ++i)
+        if ((times[i] >= 0) == forward && (forward || times[i] < 0)) idx.push_back(i);
+    std::sort(idx.begin(), idx.end(), [&](std::size_t x, std::size_t y) {
+        return std::abs(times[x]) < std::abs(times[y]);
+    });
+    return idx;
+}
+
+// Where between t (state a) and t + h (state b) |Q| reaches the level: 1/Q is linear in
+// τ at a simple pole (Q ≈ 1/(ζ(τ* - τ))).
+double escape_between(const State& a, const State& b, double t, double h, double level) {
+    const double ra = 1 / std::abs(a[0]);
+    const double rb = std::isfinite(b[0]) ? 1 / std::abs(b[0]) : 0;
+    const double r = 1 / level;
+    return t + h * std::clamp((ra - r) / (ra - rb), 0.0, 1.0);
+}
+
+// The image integrated in one direction of τ from `start`: the samples at times[idx]
+// before the escape go to `taken`, each by a partial step branched off the trajectory;
+// forward, the integration goes on to the escape, whose time and step count go to `out`.
+void integrate_image(const ImageSystem& sys, const State& start, std::span<const double> times,
+                     const std::vector<std::size_t>& idx, bool forward, WickTrajectory& out,
+                     std::vector<Sample>& taken) {
+    Stepper stepper;
+    State s = start;
+    double t = 0;
+    std::size_t next = 0, steps = 0;
+    const double dir = forward ? 1 : -1;
+    while (true) {
+        const double h = sys.step(s, out.step_factor);
+        while (next < idx.size() && std::abs(times[idx[next]]) <= std::abs(t) + h) {
+            const double rest = times[idx[next]] - t;
             State b = s;
-            stepper.do_step(sys, b, t, dir * h);
-            ++steps;
-            if (!std::isfinite(b[0]) || std::abs(b[0]) >= escape_level) {
-                if (forward) {
-                    // 1/Q is linear in τ at a simple pole (Q ≈ 1/(ζ(τ* - τ))).
-                    const double ra = 1 / std::abs(s[0]);
-                    const double rb = std::isfinite(b[0]) ? 1 / std::abs(b[0]) : 0;
-                    const double r = 1 / escape_level;
-                    out.escape_time = t + h * std::clamp((ra - r) / (ra - rb), 0.0, 1.0);
-                    out.steps = steps;
-                }
-                break;  // later samples lie past the escape
-            }
-            s = b;
-            t += dir * h;
-            if (steps > max_steps)
-                throw detail::domain_error(fn, "the image did not reach |Q| =", escape_level,
-                                           "within", double(max_steps), "steps; at tau =", t);
+            if (rest != 0) stepper.do_step(sys, b, t, rest);
+            if (std::abs(b[0]) < out.escape_level && std::isfinite(b[0]))
+                taken.push_back({idx[next], b});
+            ++next;
         }
+        const bool done_samples = next == idx.size();
+        if (!forward && done_samples) break;
+        if (forward && done_samples && std::isfinite(out.escape_time)) break;
+        State b = s;
+        stepper.do_step(sys, b, t, dir * h);
+        ++steps;
+        if (!std::isfinite(b[0]) || std::abs(b[0]) >= out.escape_level) {
+            if (forward) {
+                out.escape_time = escape_between(s, b, t, h, out.escape_level);
+                out.steps = steps;
+            }
+            break;  // later samples lie past the escape
+        }
+        s = b;
+        t += dir * h;
+        if (steps > max_steps)
+            throw detail::domain_error(wick_fn, "the image did not reach |Q| =", out.escape_level,
+                                       "within", double(max_steps), "steps; at tau =", t);
     }
+}
+
+// The samples in the order of `times`, and the largest energy drift among them relative
+// to v²/2 + |U| (ImageSystem::scale) or |E(0)|, whichever is larger.
+void record_samples(WickTrajectory& out, std::vector<Sample>& taken, std::span<const double> times,
+                    const ImageSystem& sys, double e0) {
     std::sort(taken.begin(), taken.end(),
               [](const Sample& x, const Sample& y) { return x.i < y.i; });
     for (const Sample& sm : taken) {
@@ -334,6 +336,33 @@ WickTrajectory rk4_wick_image(const WickImage& w, std::span<const double> times,
         if (scale > 0)
             out.energy_drift = std::max(out.energy_drift, std::abs(sys.energy(sm.s) - e0) / scale);
     }
+}
+
+}  // namespace
+
+WickTrajectory rk4_wick_image(const WickImage& w, std::span<const double> times,
+                              double escape_level, double step_factor) {
+    const char* fn = wick_fn;
+    if (!(escape_level > 0) || !std::isfinite(escape_level))
+        throw detail::domain_error(fn, "needs a positive finite escape level; got", escape_level);
+    if (!(step_factor > 0) || !(step_factor <= 0.1))
+        throw detail::domain_error(fn, "needs a step factor in (0, 0.1]; got", step_factor);
+    for (double t : times)
+        if (!std::isfinite(t)) throw detail::domain_error(fn, "needs finite times; got", t);
+    const ImageSystem sys{w.image.c4, w.image.c2};
+    const State start{w.q0, w.v0};
+
+    WickTrajectory out;
+    out.escape_level = escape_level;
+    out.step_factor = step_factor;
+    out.escape_time = inf;
+    std::vector<Sample> taken;
+    for (bool forward : {true, false}) {
+        const std::vector<std::size_t> idx = samples_of(times, forward);
+        if (!forward && idx.empty()) break;
+        integrate_image(sys, start, times, idx, forward, out, taken);
+    }
+    record_samples(out, taken, times, sys, sys.energy(start));
     return out;
 }
 

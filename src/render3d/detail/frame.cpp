@@ -97,9 +97,11 @@ std::vector<std::size_t> draw_order(const Scene& scene) {
     return opaque;
 }
 
-FrameData build_frame(const Scene& scene, const RenderOptions& options) {
-    check_options(options);
-    check_camera(scene.camera, caller);
+namespace {
+
+// Everything of the scene the options and camera do not cover: the lights' count, each
+// object's mesh, transform and material, the background and ambient colours.
+void check_scene(const Scene& scene) {
     if (scene.lights.size() > std::size_t(max_lights))
         fail(std::to_string(scene.lights.size()) + " lights, at most " +
              std::to_string(max_lights));
@@ -116,21 +118,26 @@ FrameData build_frame(const Scene& scene, const RenderOptions& options) {
         fail("background channels must be in [0, 1]");
     const Rgb& am = scene.ambient;
     if (!(unit(am.r) && unit(am.g) && unit(am.b))) fail("ambient channels must be in [0, 1]");
+}
 
-    FrameData data;
-    qr3d_frame& f = data.frame;
+// The image's size, samples, projection, background and ambient light.
+void fill_settings(qr3d_frame& f, const Scene& scene, const RenderOptions& options) {
     f.width = options.width;
     f.height = options.height;
     f.samples = options.samples;
     copy(f.projection,
          projection_matrix(scene.camera, double(options.width) / options.height).m.data(), 16);
     f.orthographic = scene.camera.projection == Projection::orthographic;
+    const Rgba& bg = scene.background;
+    const Rgb& am = scene.ambient;
     const double background[4] = {bg.r, bg.g, bg.b, bg.a};
     const double ambient[3] = {am.r, am.g, am.b};
     copy(f.background, background, 4);
     copy(f.ambient, ambient, 3);
+}
 
-    Mat4 view = view_matrix(scene.camera);
+// The lights in eye space (a light that follows the camera is given there already).
+void fill_lights(qr3d_frame& f, const Scene& scene, const Mat4& view) {
     Mat3 view_rotation = linear_part(view);
     f.light_count = int32_t(scene.lights.size());
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
@@ -144,36 +151,50 @@ FrameData build_frame(const Scene& scene, const RenderOptions& options) {
         f.lights[i] = {{float(d.x), float(d.y), float(d.z)},
                        {float(l.color.r), float(l.color.g), float(l.color.b)}};
     }
+}
 
+// The draw call of object i: its mesh, model-view and normal matrices, material.
+qr3d_draw draw_of(const Object& o, std::size_t i, const Mat4& view) {
+    Mat4 model_view = view * o.transform;
+    Mat3 normals;
+    try {
+        normals = normal_matrix(model_view);
+    } catch (const Error&) {
+        fail("object " + std::to_string(i) + ": singular transform");
+    }
+    qr3d_draw d{};
+    d.vertices = reinterpret_cast<const float*>(o.mesh->vertices.data());
+    d.vertex_count = uint32_t(o.mesh->vertices.size());
+    d.indices = o.mesh->indices.data();
+    d.index_count = uint32_t(o.mesh->indices.size());
+    copy(d.model_view, model_view.m.data(), 16);
+    copy(d.normal_matrix, normals.m.data(), 9);
+    const Rgba& c = o.material.color;
+    const double color[4] = {c.r, c.g, c.b, c.a};
+    copy(d.color, color, 4);
+    d.specular = float(o.material.specular);
+    d.shininess = float(o.material.shininess);
+    d.translucent = c.a < 1;
+    d.mirrored = determinant(linear_part(model_view)) < 0;
+    d.closed = o.mesh->closed;
+    return d;
+}
+
+}  // namespace
+
+FrameData build_frame(const Scene& scene, const RenderOptions& options) {
+    check_options(options);
+    check_camera(scene.camera, caller);
+    check_scene(scene);
+    FrameData data;
+    qr3d_frame& f = data.frame;
+    fill_settings(f, scene, options);
+    const Mat4 view = view_matrix(scene.camera);
+    fill_lights(f, scene, view);
     std::vector<std::size_t> order = draw_order(scene);
     std::array<int, 4> region = covered_region(scene, order, options.width, options.height);
     std::copy(region.begin(), region.end(), f.region);
-    for (std::size_t i : order) {
-        const Object& o = scene.objects[i];
-        Mat4 model_view = view * o.transform;
-        Mat3 normals;
-        try {
-            normals = normal_matrix(model_view);
-        } catch (const Error&) {
-            fail("object " + std::to_string(i) + ": singular transform");
-        }
-        qr3d_draw d{};
-        d.vertices = reinterpret_cast<const float*>(o.mesh->vertices.data());
-        d.vertex_count = uint32_t(o.mesh->vertices.size());
-        d.indices = o.mesh->indices.data();
-        d.index_count = uint32_t(o.mesh->indices.size());
-        copy(d.model_view, model_view.m.data(), 16);
-        copy(d.normal_matrix, normals.m.data(), 9);
-        const Rgba& c = o.material.color;
-        const double color[4] = {c.r, c.g, c.b, c.a};
-        copy(d.color, color, 4);
-        d.specular = float(o.material.specular);
-        d.shininess = float(o.material.shininess);
-        d.translucent = c.a < 1;
-        d.mirrored = determinant(linear_part(model_view)) < 0;
-        d.closed = o.mesh->closed;
-        data.draws.push_back(d);
-    }
+    for (std::size_t i : order) data.draws.push_back(draw_of(scene.objects[i], i, view));
     f.draw_count = int32_t(data.draws.size());
     f.draws = data.draws.data();
     return data;

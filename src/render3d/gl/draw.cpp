@@ -54,19 +54,12 @@ void set_draw_uniforms(const Functions& gl, const Program& p, const qr3d_draw& d
     gl.FrontFace(d.mirrored ? GL_CW : GL_CCW);
 }
 
-}  // namespace
-
-void draw_frame(Context& ctx, const qr3d_frame& f, std::uint8_t* rgba) {
-    const Functions& gl = ctx.gl();
-    ctx.bind_targets(f.width, f.height, f.samples, f.region);
-    upload(ctx, f);
-    const Program& program = ctx.program(f.light_count);
-    set_frame_uniforms(gl, program, f);
-
-    // Premultiplied throughout, so that blending and the multisample resolve average
-    // colours correctly over a transparent background.
-    // Clearing and resolving the multisampled target dominate a simple frame: the target
-    // covers only the region the draws can reach (Context::bind_targets).
+// Clears the targets to the background and sets the state every draw starts from.
+// Premultiplied throughout, so that blending and the multisample resolve average colours
+// correctly over a transparent background. Clearing and resolving the multisampled target
+// dominate a simple frame: the target covers only the region the draws can reach
+// (Context::bind_targets).
+void clear_targets(const Functions& gl, const qr3d_frame& f) {
     const float* bg = f.background;
     gl.ClearColor(bg[0] * bg[3], bg[1] * bg[3], bg[2] * bg[3], bg[3]);
     gl.ClearDepth(1.0);
@@ -78,7 +71,10 @@ void draw_frame(Context& ctx, const qr3d_frame& f, std::uint8_t* rgba) {
     gl.Disable(GL_BLEND);
     gl.Disable(GL_CULL_FACE);
     gl.BlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+}
 
+// Every draw of the frame, in its order, from the meshes uploaded one after the other.
+void draw_meshes(const Functions& gl, const Program& program, const qr3d_frame& f) {
     std::size_t base_vertex = 0, index_offset = 0;
     for (int i = 0; i < f.draw_count; ++i) {
         const qr3d_draw& d = f.draws[i];
@@ -109,6 +105,18 @@ void draw_frame(Context& ctx, const qr3d_frame& f, std::uint8_t* rgba) {
         base_vertex += d.vertex_count;
         index_offset += std::size_t(d.index_count) * sizeof(std::uint32_t);
     }
+}
+
+}  // namespace
+
+void draw_frame(Context& ctx, const qr3d_frame& f, std::uint8_t* rgba) {
+    const Functions& gl = ctx.gl();
+    ctx.bind_targets(f.width, f.height, f.samples, f.region);
+    upload(ctx, f);
+    const Program& program = ctx.program(f.light_count);
+    set_frame_uniforms(gl, program, f);
+    clear_targets(gl, f);
+    draw_meshes(gl, program, f);
 
     ctx.resolve(f.region);
     gl.PixelStorei(GL_PACK_ALIGNMENT, 1);

@@ -134,60 +134,77 @@ private:
     std::vector<Entry> by_red_;
 };
 
-}  // namespace
-
-IndexedImage quantize(const std::vector<std::uint32_t>& rgb, int width, PixelRect rect) {
-    // Counts only (128 KiB, cache-resident): the exact means come from the last pass.
+// The pixels of rect in each bin (counts only, 128 KiB, cache-resident: the exact means
+// come from the last pass, exact_means).
+Histogram histogram(const std::vector<std::uint32_t>& rgb, int width, PixelRect rect) {
     Histogram hist(bins, 0);
     for (int y = rect.y; y < rect.y + rect.height; ++y) {
         const std::uint32_t* row = rgb.data() + std::size_t(y) * width + rect.x;
         for (int x = 0; x < rect.width; ++x) ++hist[bin_of(row[x])];
     }
-    std::vector<std::uint32_t> keys;
-    for (std::uint32_t key = 0; key < bins; ++key)
-        if (hist[key] > 0) keys.push_back(key);
+    return hist;
+}
 
-    IndexedImage out;
-    std::vector<std::uint8_t> lut(bins, 0);  // bin -> palette entry
+// Heckbert's median cut over the occupied bins `keys` (reordered into the boxes' slices):
+// up to 256 boxes, each step splitting the box with the most pixels times its longest
+// side (single bins cannot split).
+std::vector<Box> median_cut(std::vector<std::uint32_t>& keys, const Histogram& hist) {
+    std::vector<Box> boxes(1, Box{0, keys.size(), 0, {}, {}});
+    measure(boxes[0], keys, hist);
+    while (boxes.size() < 256) {
+        std::size_t pick = boxes.size();
+        std::uint64_t best = 0;
+        for (std::size_t i = 0; i < boxes.size(); ++i) {
+            const int k = longest_side(boxes[i]);
+            const std::uint64_t score =
+                boxes[i].count * std::uint64_t(boxes[i].hi[k] - boxes[i].lo[k]);
+            if (score > best) best = score, pick = i;
+        }
+        if (pick == boxes.size()) break;
+        Box upper{};
+        split(boxes[pick], upper, keys, hist);
+        boxes.push_back(upper);
+    }
+    return boxes;
+}
+
+// The weighted mean of a box's bin centres.
+std::uint32_t box_mean(const Box& box, const std::vector<std::uint32_t>& keys,
+                       const Histogram& hist) {
+    Sums sums;
+    for (std::size_t i = box.begin; i < box.end; ++i) {
+        const std::uint32_t c = centre(keys[i]), n = hist[keys[i]];
+        sums.count += n;
+        sums.r += std::uint64_t(n) * (c >> 16);
+        sums.g += std::uint64_t(n) * (c >> 8 & 0xff);
+        sums.b += std::uint64_t(n) * (c & 0xff);
+    }
+    return mean_colour(sums);
+}
+
+// The palette of the occupied bins `keys` and, in lut, each bin's entry: one entry a bin
+// when there are at most 256, else the median cut's box means, each bin going to the
+// entry nearest its centre.
+std::vector<std::uint32_t> palette_of(std::vector<std::uint32_t>& keys, const Histogram& hist,
+                                      std::vector<std::uint8_t>& lut) {
+    std::vector<std::uint32_t> palette;
     if (keys.size() <= 256) {
         for (std::size_t i = 0; i < keys.size(); ++i) {
             lut[keys[i]] = std::uint8_t(i);
-            out.palette.push_back(centre(keys[i]));
+            palette.push_back(centre(keys[i]));
         }
-    } else {
-        std::vector<Box> boxes(1, Box{0, keys.size(), 0, {}, {}});
-        measure(boxes[0], keys, hist);
-        while (boxes.size() < 256) {
-            // The box with the most pixels times its longest side (single bins cannot split).
-            std::size_t pick = boxes.size();
-            std::uint64_t best = 0;
-            for (std::size_t i = 0; i < boxes.size(); ++i) {
-                const int k = longest_side(boxes[i]);
-                const std::uint64_t score =
-                    boxes[i].count * std::uint64_t(boxes[i].hi[k] - boxes[i].lo[k]);
-                if (score > best) best = score, pick = i;
-            }
-            if (pick == boxes.size()) break;
-            Box upper{};
-            split(boxes[pick], upper, keys, hist);
-            boxes.push_back(upper);
-        }
-        for (const Box& box : boxes) {  // the weighted mean of the bin centres
-            Sums sums;
-            for (std::size_t i = box.begin; i < box.end; ++i) {
-                const std::uint32_t c = centre(keys[i]), n = hist[keys[i]];
-                sums.count += n;
-                sums.r += std::uint64_t(n) * (c >> 16);
-                sums.g += std::uint64_t(n) * (c >> 8 & 0xff);
-                sums.b += std::uint64_t(n) * (c & 0xff);
-            }
-            out.palette.push_back(mean_colour(sums));
-        }
-        const NearestEntry nearest(out.palette);
-        for (std::uint32_t key : keys) lut[key] = nearest(centre(key));
+        return palette;
     }
+    for (const Box& box : median_cut(keys, hist)) palette.push_back(box_mean(box, keys, hist));
+    const NearestEntry nearest(palette);
+    for (std::uint32_t key : keys) lut[key] = nearest(centre(key));
+    return palette;
+}
 
-    // Indices, then every entry the exact mean of the pixels given to it.
+// The indices of rect's pixels through lut, then every entry of out's palette the exact
+// mean of the pixels given to it.
+void index_exact_means(IndexedImage& out, const std::vector<std::uint32_t>& rgb, int width,
+                       PixelRect rect, const std::vector<std::uint8_t>& lut) {
     out.indices.resize(std::size_t(rect.width) * rect.height);
     std::vector<Sums> used(out.palette.size());
     std::size_t i = 0;
@@ -205,6 +222,19 @@ IndexedImage quantize(const std::vector<std::uint32_t>& rgb, int width, PixelRec
     }
     for (std::size_t c = 0; c < out.palette.size(); ++c)
         if (used[c].count > 0) out.palette[c] = mean_colour(used[c]);
+}
+
+}  // namespace
+
+IndexedImage quantize(const std::vector<std::uint32_t>& rgb, int width, PixelRect rect) {
+    const Histogram hist = histogram(rgb, width, rect);
+    std::vector<std::uint32_t> keys;
+    for (std::uint32_t key = 0; key < bins; ++key)
+        if (hist[key] > 0) keys.push_back(key);
+    IndexedImage out;
+    std::vector<std::uint8_t> lut(bins, 0);  // bin -> palette entry
+    out.palette = palette_of(keys, hist, lut);
+    index_exact_means(out, rgb, width, rect, lut);
     return out;
 }
 

@@ -67,64 +67,73 @@ Mp4Writer::Mp4Writer(const qvid_params& params) : params_(params) {
               "avformat_alloc_output_context2");
         // fflags +bitexact: no "encoder" tag naming libavformat's version, zero dates.
         format_->flags |= AVFMT_FLAG_BITEXACT;
-
-        codec_ = avcodec_alloc_context3(x264);
-        if (codec_ == nullptr) throw std::runtime_error("video::Mp4Encoder: out of memory");
-        codec_->width = params.width;
-        codec_->height = params.height;
-        codec_->pix_fmt = AV_PIX_FMT_YUV420P;  // 4:2:0, what every browser decodes
-        codec_->time_base = AVRational{1, params.fps};
-        codec_->framerate = AVRational{params.fps, 1};
-        codec_->gop_size = 2 * params.fps;  // a keyframe every 2 s: seeking stays cheap
-        // A fixed count (mp4.hpp): x264's output depends on it, and libavcodec's default
-        // would follow the machine's cores.
-        codec_->thread_count = params.threads;
-        codec_->flags |= AV_CODEC_FLAG_BITEXACT;
-        if (format_->oformat->flags & AVFMT_GLOBALHEADER)
-            codec_->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;  // SPS/PPS in the avcC box
-        // The colours yuv.cpp produces, tagged so players convert back the same way.
-        codec_->color_range = AVCOL_RANGE_MPEG;
-        codec_->colorspace = AVCOL_SPC_BT709;
-        codec_->color_primaries = AVCOL_PRI_BT709;
-        codec_->color_trc = AVCOL_TRC_IEC61966_2_1;  // sRGB: what Cairo drew
-        check(av_opt_set(codec_->priv_data, "preset", params.preset, 0), "setting the preset");
-        check(av_opt_set_double(codec_->priv_data, "crf", params.crf, 0), "setting the CRF");
-        // No macroblock-tree rate control: with it and B-frames, x264 0.164 reads memory it
-        // never wrote, and the bytes changed with whatever the process had freed before
-        // (a 320x240 clip, three MALLOC_PERTURB_ values: three files; also with the ffmpeg
-        // command). Without it: identical at 64x48 to 1280x720.
-        check(av_opt_set_int(codec_->priv_data, "mbtree", 0, 0), "disabling mbtree");
-        check(avcodec_open2(codec_, x264, nullptr), "opening libx264");
-
-        stream_ = avformat_new_stream(format_, nullptr);
-        if (stream_ == nullptr) throw std::runtime_error("video::Mp4Encoder: out of memory");
-        stream_->time_base = codec_->time_base;
-        check(avcodec_parameters_from_context(stream_->codecpar, codec_),
-              "avcodec_parameters_from_context");
-
-        auto* buffer = static_cast<unsigned char*>(av_malloc(io_buffer_size));
-        if (buffer == nullptr) throw std::runtime_error("video::Mp4Encoder: out of memory");
-        format_->pb =
-            avio_alloc_context(buffer, io_buffer_size, 1, &file_, nullptr, write_bytes, seek_bytes);
-        if (format_->pb == nullptr) {
-            av_free(buffer);
-            throw std::runtime_error("video::Mp4Encoder: out of memory");
-        }
-        format_->flags |= AVFMT_FLAG_CUSTOM_IO;
-        check(avformat_write_header(format_, nullptr), "avformat_write_header");
-
-        frame_ = av_frame_alloc();
-        packet_ = av_packet_alloc();
-        if (frame_ == nullptr || packet_ == nullptr)
-            throw std::runtime_error("video::Mp4Encoder: out of memory");
-        frame_->format = AV_PIX_FMT_YUV420P;
-        frame_->width = params.width;
-        frame_->height = params.height;
-        check(av_frame_get_buffer(frame_, 0), "av_frame_get_buffer");
+        open_encoder(x264);
+        open_stream();
+        allocate_frame();
     } catch (...) {
         release();
         throw;
     }
+}
+
+void Mp4Writer::open_encoder(const AVCodec* x264) {
+    codec_ = avcodec_alloc_context3(x264);
+    if (codec_ == nullptr) throw std::runtime_error("video::Mp4Encoder: out of memory");
+    codec_->width = params_.width;
+    codec_->height = params_.height;
+    codec_->pix_fmt = AV_PIX_FMT_YUV420P;  // 4:2:0, what every browser decodes
+    codec_->time_base = AVRational{1, params_.fps};
+    codec_->framerate = AVRational{params_.fps, 1};
+    codec_->gop_size = 2 * params_.fps;  // a keyframe every 2 s: seeking stays cheap
+    // A fixed count (mp4.hpp): x264's output depends on it, and libavcodec's default
+    // would follow the machine's cores.
+    codec_->thread_count = params_.threads;
+    codec_->flags |= AV_CODEC_FLAG_BITEXACT;
+    if (format_->oformat->flags & AVFMT_GLOBALHEADER)
+        codec_->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;  // SPS/PPS in the avcC box
+    // The colours yuv.cpp produces, tagged so players convert back the same way.
+    codec_->color_range = AVCOL_RANGE_MPEG;
+    codec_->colorspace = AVCOL_SPC_BT709;
+    codec_->color_primaries = AVCOL_PRI_BT709;
+    codec_->color_trc = AVCOL_TRC_IEC61966_2_1;  // sRGB: what Cairo drew
+    check(av_opt_set(codec_->priv_data, "preset", params_.preset, 0), "setting the preset");
+    check(av_opt_set_double(codec_->priv_data, "crf", params_.crf, 0), "setting the CRF");
+    // No macroblock-tree rate control: with it and B-frames, x264 0.164 reads memory it
+    // never wrote, and the bytes changed with whatever the process had freed before
+    // (a 320x240 clip, three MALLOC_PERTURB_ values: three files; also with the ffmpeg
+    // command). Without it: identical at 64x48 to 1280x720.
+    check(av_opt_set_int(codec_->priv_data, "mbtree", 0, 0), "disabling mbtree");
+    check(avcodec_open2(codec_, x264, nullptr), "opening libx264");
+}
+
+void Mp4Writer::open_stream() {
+    stream_ = avformat_new_stream(format_, nullptr);
+    if (stream_ == nullptr) throw std::runtime_error("video::Mp4Encoder: out of memory");
+    stream_->time_base = codec_->time_base;
+    check(avcodec_parameters_from_context(stream_->codecpar, codec_),
+          "avcodec_parameters_from_context");
+
+    auto* buffer = static_cast<unsigned char*>(av_malloc(io_buffer_size));
+    if (buffer == nullptr) throw std::runtime_error("video::Mp4Encoder: out of memory");
+    format_->pb =
+        avio_alloc_context(buffer, io_buffer_size, 1, &file_, nullptr, write_bytes, seek_bytes);
+    if (format_->pb == nullptr) {
+        av_free(buffer);
+        throw std::runtime_error("video::Mp4Encoder: out of memory");
+    }
+    format_->flags |= AVFMT_FLAG_CUSTOM_IO;
+    check(avformat_write_header(format_, nullptr), "avformat_write_header");
+}
+
+void Mp4Writer::allocate_frame() {
+    frame_ = av_frame_alloc();
+    packet_ = av_packet_alloc();
+    if (frame_ == nullptr || packet_ == nullptr)
+        throw std::runtime_error("video::Mp4Encoder: out of memory");
+    frame_->format = AV_PIX_FMT_YUV420P;
+    frame_->width = params_.width;
+    frame_->height = params_.height;
+    check(av_frame_get_buffer(frame_, 0), "av_frame_get_buffer");
 }
 
 Mp4Writer::~Mp4Writer() { release(); }

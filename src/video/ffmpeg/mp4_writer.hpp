@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <string>
 
+struct AVCodec;
 struct AVCodecContext;
 struct AVFormatContext;
 struct AVFrame;
@@ -32,6 +33,11 @@ public:
     const std::string& finish();  // flushes the encoder, writes the trailer
 
 private:
+    // The steps of the constructor: libx264 configured and opened, the MP4 stream with
+    // its in-memory file and header, the frame and packet reused for every picture.
+    void open_encoder(const AVCodec* x264);
+    void open_stream();
+    void allocate_frame();
     void drain();  // writes every packet the encoder has ready
     void release() noexcept;
 

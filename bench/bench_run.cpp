@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The command users run: `quartic-report run` on the five paper figures (PNG at 150 dpi,
-// PDF and JSON written to a temporary folder), spawned as its own process so that its
-// peak resident memory is its own (counter peak_rss_MB, from wait4; target 40 MB). This
-// binary holds nothing else: wait4 also counts the parent's own peak at the spawn.
+// PDF and JSON written to a temporary folder), and on the resonance figure, spawned as its
+// own process so that its peak resident memory is its own (counter peak_rss_MB, from
+// wait4; target 40 MB). This binary holds nothing else: wait4 also counts the parent's own
+// peak at the spawn.
 #include <benchmark/benchmark.h>
 
 #include <spawn.h>
@@ -59,5 +60,21 @@ BENCHMARK(BM_RunCommand)
     ->Arg(2)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+
+// figures/resonance.yaml alone, as a process (target 0.5 s): seven drives' sweeps from the
+// exact series and their fourteen RK4 references from rest, run on the figure's own
+// threads, PNG and PDF written.
+void BM_RunResonance(benchmark::State& state) {
+    const auto out = std::filesystem::temp_directory_path() / "quartic-bench-resonance";
+    std::filesystem::create_directories(out);
+    std::vector<std::string> args{QUARTIC_CLI, "run", QUARTIC_FIGURES "/resonance.yaml"};
+    for (const char* a : {"-o", out.c_str(), "--format", "png,pdf", "--quiet"})
+        args.emplace_back(a);
+    double peak = 0;
+    for (auto _ : state) peak = std::max(peak, run_command(args));
+    std::filesystem::remove_all(out);
+    state.counters["peak_rss_MB"] = peak;
+}
+BENCHMARK(BM_RunResonance)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

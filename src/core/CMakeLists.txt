@@ -23,6 +23,7 @@ add_library(quartic_core_objects OBJECT
   polhode.cpp
   shapes.cpp
   wick.cpp
+  resonance.cpp
 )
 quartic_layer(quartic_core_objects core)
 target_link_libraries(quartic_core_objects PUBLIC Boost::headers)

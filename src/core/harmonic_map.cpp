@@ -10,16 +10,16 @@
 
 namespace quartic::core {
 
-namespace {
-
-constexpr const char* map_fn = "quartic::core::harmonic_map";
-
 Channel channel_of(const TorqueFreeBody& b, const BodyAxis& a) {
     if (b.symmetric_axis() >= 0)
         return a.axis - 1 == b.symmetric_axis() ? Channel::even_cosine : Channel::odd_cosine;
     if (a.principal == 2) return Channel::odd_sine;
     return a.odd_parity ? Channel::odd_cosine : Channel::even_cosine;
 }
+
+namespace {
+
+constexpr const char* map_fn = "quartic::core::harmonic_map";
 
 bool parity_allows(Channel c, int n) { return c == Channel::even_cosine ? n % 2 == 0 : n % 2 == 1; }
 

@@ -28,6 +28,10 @@ enum class Channel {
 };
 std::string_view to_string(Channel c);  // "odd sine", "odd cosine", "even cosine + DC"
 
+// The channel of one axis of a body (a symmetric top: its symmetric axis even, the
+// rotating pair odd cosine).
+Channel channel_of(const TorqueFreeBody& b, const BodyAxis& a);
+
 // One allowed line of one axis: the harmonic n of the shared clock, n Ω0.
 struct MapLine {
     int axis = 0;  // body axis 1..3 (the user's order)

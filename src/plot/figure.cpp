@@ -268,6 +268,16 @@ void validate(const Figure& fig) {
             invalid(p,
                     fmt::format("box_aspect {} is not a positive width / height", *ax.box_aspect));
         for (std::size_t i = 0; i < ax.artists.size(); ++i) check_artist(p, i, ax.artists[i]);
+        for (const Inset& in : ax.insets) {
+            const auto& b = in.bounds;
+            if (!(b[0] >= 0 && b[1] >= 0 && b[2] > 0 && b[3] > 0 && b[0] + b[2] <= 1 &&
+                  b[1] + b[3] <= 1))
+                invalid(p, "inset bounds outside the axes box");
+            check_axis(p, 'x', in.axes.x);
+            check_axis(p, 'y', in.axes.y);
+            for (std::size_t i = 0; i < in.axes.artists.size(); ++i)
+                check_artist(p, i, in.axes.artists[i]);
+        }
     }
 }
 

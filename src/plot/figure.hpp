@@ -181,6 +181,8 @@ struct Axis {
     bool minor_ticks = false;  // linear axes; log axes always get their minors
 };
 
+struct Inset;
+
 struct Axes {
     std::string title;
     Axis x, y;
@@ -194,6 +196,8 @@ struct Axes {
     // Width / height of the axes box: the box shrinks to it, centred in its grid cell (a
     // 3D view that must not be stretched). Unset: the box fills its cell.
     std::optional<double> box_aspect;
+    // Small axes drawn over this one's box, after its artists and legend.
+    std::vector<Inset> insets;
 
     // Add an artist and return it for further settings; the reference is valid until
     // the next artist is added.
@@ -208,6 +212,16 @@ struct Axes {
                               std::string label = {});
     RefLine& hline(double y);
     RefLine& vline(double x);
+};
+
+// A small axes inside a panel (a detail of a curve, a time-domain view): `bounds` is
+// {x, y, width, height} in the panel's axes coordinates ((0, 0) lower left, (1, 1) upper
+// right), the rectangle its box and tick labels take, painted with its background first.
+// Its title, axis labels, legend and own insets are not drawn; a Text artist in axes
+// coordinates names it. Its ranges and ticks follow its own data and axes.
+struct Inset {
+    std::array<double, 4> bounds{0.55, 0.55, 0.42, 0.4};
+    Axes axes;
 };
 
 struct Figure {

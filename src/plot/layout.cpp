@@ -612,18 +612,9 @@ AxisLayout finish_axis(const TickSet& t, Range r, Scale s, bool labels, bool lab
     return ax;
 }
 
-PanelLayout finish_panel(const Figure& fig, std::size_t p, const PanelWork& w, Rect box,
-                         const Bands& b) {
-    const Axes& a = fig.panels[p];
-    const Style& st = fig.style;
-    const int r = int(p) / fig.cols, c = int(p) % fig.cols;
-    const double out = tick_out(a, st);
-    PanelLayout pl;
-    pl.visible = a.visible;
-    pl.box = box;
-    pl.x = finish_axis(w.xt, w.range.x, w.range.xs, w.shown.x_tick_labels, w.shown.x_label);
-    pl.y = finish_axis(w.yt, w.range.y, w.range.ys, w.shown.y_tick_labels, w.shown.y_label);
-    if (!a.visible) return pl;
+// The tick labels' boxes beside pl.box; returns the box grown over them.
+Rect place_tick_labels(PanelLayout& pl, const PanelWork& w, double out, const Style& st) {
+    const Rect& box = pl.box;
     Rect extent = box;
     if (pl.x.tick_labels_shown)
         for (std::size_t i = 0; i < pl.x.major.size(); ++i) {
@@ -641,6 +632,55 @@ PanelLayout finish_panel(const Figure& fig, std::size_t p, const PanelWork& w, R
                 {box.x - out - st.axes.tick_pad - s.width, cy - s.height / 2, s.width, s.height});
             extent = bounding(extent, pl.y.label_boxes.back());
         }
+    return extent;
+}
+
+// An inset: its box inside `outer` (the bounds in the parent's box), leaving room for
+// its tick labels on the left and below; ticks made twice, the second time for the box
+// that the first labels left.
+PanelLayout inset_layout(const Inset& in, const Rect& parent, const Style& st, TextEngine& text) {
+    const auto& b = in.bounds;
+    const Rect outer{parent.x + b[0] * parent.w, parent.y + (1 - b[1] - b[3]) * parent.h,
+                     b[2] * parent.w, b[3] * parent.h};
+    const Axes& a = in.axes;
+    const PanelData data = data_of(a);
+    PanelWork w;
+    w.range = {resolve_range(a.x, data.x, st.axes.margin),
+               resolve_range(a.y, data.y, st.axes.margin), a.x.scale, a.y.scale};
+    const double out = tick_out(a, st), pad = 0.3 * st.font.tick;
+    Rect box = outer;
+    for (int round = 0; round < 2; ++round) {
+        w.xt = make_ticks(a.x, w.range.x, w.range.xs, box.w, true, st, text);
+        w.yt = make_ticks(a.y, w.range.y, w.range.ys, box.h, false, st, text);
+        double left = 0, below = 0;
+        for (const TextSize& s : w.yt.sizes) left = std::max(left, s.width);
+        for (const TextSize& s : w.xt.sizes) below = std::max(below, s.height);
+        const double l = out + st.axes.tick_pad + left, d = out + st.axes.tick_pad + below;
+        box = {outer.x + l, outer.y + pad, std::max(min_box, outer.w - l - pad),
+               std::max(min_box, outer.h - d - pad)};
+    }
+    PanelLayout pl;
+    pl.box = box;
+    pl.x = finish_axis(w.xt, w.range.x, w.range.xs, a.decorations, false);
+    pl.y = finish_axis(w.yt, w.range.y, w.range.ys, a.decorations, false);
+    place_tick_labels(pl, w, out, st);
+    pl.extent = outer;
+    return pl;
+}
+
+PanelLayout finish_panel(const Figure& fig, std::size_t p, const PanelWork& w, Rect box,
+                         const Bands& b, TextEngine& text) {
+    const Axes& a = fig.panels[p];
+    const Style& st = fig.style;
+    const int r = int(p) / fig.cols, c = int(p) % fig.cols;
+    const double out = tick_out(a, st);
+    PanelLayout pl;
+    pl.visible = a.visible;
+    pl.box = box;
+    pl.x = finish_axis(w.xt, w.range.x, w.range.xs, w.shown.x_tick_labels, w.shown.x_label);
+    pl.y = finish_axis(w.yt, w.range.y, w.range.ys, w.shown.y_tick_labels, w.shown.y_label);
+    if (!a.visible) return pl;
+    Rect extent = place_tick_labels(pl, w, out, st);
     const Decor& d = w.decor;
     pl.title_wrap = d.title_wrap;
     pl.x_label_wrap = d.x_label_wrap;
@@ -660,6 +700,7 @@ PanelLayout finish_panel(const Figure& fig, std::size_t p, const PanelWork& w, R
     for (const Rect& e : {pl.title, pl.x_label, pl.y_label, pl.legend})
         extent = bounding(extent, e);
     pl.extent = extent;
+    for (const Inset& in : a.insets) pl.insets.push_back(inset_layout(in, box, st, text));
     return pl;
 }
 
@@ -716,7 +757,7 @@ FigureLayout layout_figure(const Figure& fig, TextEngine& text, double scale) {
         boxes = place_boxes(fig, b, top, bottom);
     }
     for (std::size_t p = 0; p < work.size(); ++p)
-        out.panels.push_back(finish_panel(fig, p, work[p], boxes[p], b));
+        out.panels.push_back(finish_panel(fig, p, work[p], boxes[p], b, text));
     return out;
 }
 

@@ -39,6 +39,8 @@ struct PanelLayout {
 
     // Data coordinates to figure points.
     Point to_figure(double x, double y) const;
+
+    std::vector<PanelLayout> insets;  // parallel to Axes::insets
 };
 
 struct FigureLayout {

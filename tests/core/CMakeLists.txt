@@ -20,6 +20,7 @@ add_executable(core_tests
   test_shapes.cpp
   test_wick.cpp
   test_reference_table.cpp
+  test_resonance.cpp
 )
 target_link_libraries(core_tests PRIVATE quartic_core quartic_test_support catch_main Catch2::Catch2)
 target_compile_definitions(core_tests PRIVATE QUARTIC_TEST_DATA="${QUARTIC_TEST_DATA}")

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
-// Internal to rk4.cpp, rigid_body.cpp and attitude.cpp (not installed, not included by any public
-// header): fixed-step RK4 on the grid t = ±n·dt with an exact landing on each sample
+// Internal to rk4.cpp, rigid_body.cpp, attitude.cpp and resonance.cpp (not installed, not
+// included by any public header): fixed-step RK4 on the grid t = ±n·dt with an exact landing on each sample
 // time (docs/design.md §2, "RK4").
 //
 // The trajectory runs on the grid from t = 0 in each direction; a sample at t is taken

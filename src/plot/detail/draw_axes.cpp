@@ -201,6 +201,16 @@ void draw_figure(cairo_t* cr, const Figure& fig, const FigureLayout& layout, Tex
         draw_artists(cr, a, pl, st, text, image_scale);
         draw_axes_over(cr, a, pl, st, text);
         draw_legend(cr, a, pl, legend_geometry(a, st, text, pl.legend_columns), st);
+        for (std::size_t i = 0; i < a.insets.size(); ++i) {
+            const Axes& in = a.insets[i].axes;
+            const PanelLayout& il = pl.insets[i];
+            cairo_rectangle(cr, il.extent.x, il.extent.y, il.extent.w, il.extent.h);
+            set_source(cr, in.background.value_or(st.axes.background));
+            cairo_fill(cr);
+            draw_axes_under(cr, in, il, st);
+            draw_artists(cr, in, il, st, text, image_scale);
+            draw_axes_over(cr, in, il, st, text);
+        }
     }
 }
 

@@ -14,6 +14,7 @@
 #include "report/kinds/flip_timing/spec.hpp"
 #include "report/kinds/harmonic_map/spec.hpp"
 #include "report/kinds/polhodes.hpp"
+#include "report/kinds/resonance/spec.hpp"
 #include "report/kinds/separatrix/spec.hpp"
 #include "report/kinds/spacecraft.hpp"
 #include "report/kinds/spectral_landscape.hpp"
@@ -23,9 +24,10 @@
 
 namespace quartic::report {
 
-using ExperimentSpec = std::variant<ArchetypesSpec, ValidationSpec, SeparatrixSpec, WickSpec,
-                                    SpacecraftSpec, HarmonicMapSpec, FlipTimingSpec, AttitudeSpec,
-                                    WickPairsSpec, PolhodesSpec, SpectralLandscapeSpec>;
+using ExperimentSpec =
+    std::variant<ArchetypesSpec, ValidationSpec, SeparatrixSpec, WickSpec, SpacecraftSpec,
+                 HarmonicMapSpec, FlipTimingSpec, AttitudeSpec, WickPairsSpec, PolhodesSpec,
+                 SpectralLandscapeSpec, ResonanceSpec>;
 
 // The names of the kinds, in the order of ExperimentSpec.
 const std::vector<std::string>& kind_names();

@@ -102,6 +102,24 @@ bool check_periodic(SpacecraftColumn& c, Position at, const std::string& owner, 
     return false;
 }
 
+}  // namespace
+
+bool read_torque_free_body(MapReader& r, SpacecraftColumn& c, Position at,
+                           const std::string& owner) {
+    const bool normalized = r.has("C1") || r.has("T");
+    const bool body = r.has("omega");
+    if (normalized == body) {
+        r.diagnostics().error(at, fmt::format("expected either C1, T (the paper's normalized "
+                                              "form) or moments, omega in {}, got {}",
+                                              owner, normalized ? "both" : "neither"));
+        return false;
+    }
+    if (!(normalized ? read_normalized(r, c) : read_body(r, c))) return false;
+    return check_periodic(c, at, owner, r.diagnostics());
+}
+
+namespace {
+
 std::optional<SpacecraftColumn> read_column(const YamlNode& item, const std::string& owner,
                                             Diagnostics& diag) {
     MapReader r(item, diag, owner);
@@ -110,17 +128,7 @@ std::optional<SpacecraftColumn> read_column(const YamlNode& item, const std::str
     SpacecraftColumn c;
     c.label = r.text("label", "");
     c.position = item.position;
-    const bool normalized = r.has("C1") || r.has("T");
-    const bool body = r.has("omega");
-    if (normalized == body) {
-        diag.error(item.position,
-                   fmt::format("expected either C1, T (the paper's normalized form) or moments, "
-                               "omega in {}, got {}",
-                               owner, normalized ? "both" : "neither"));
-        return std::nullopt;
-    }
-    if (!(normalized ? read_normalized(r, c) : read_body(r, c))) return std::nullopt;
-    if (!check_periodic(c, item.position, owner, diag)) return std::nullopt;
+    if (!read_torque_free_body(r, c, item.position, owner)) return std::nullopt;
     return c;
 }
 

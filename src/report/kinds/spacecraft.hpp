@@ -51,6 +51,14 @@ struct SpacecraftSpec {
     double relative_tolerance = 1e-6;  // relative agreement of the significant harmonics
 };
 
+namespace detail {
+// A torque-free body, {C1, T, moments?} (the paper's normalized form) or {moments, omega},
+// read from r (the caller allows its other keys) into c and checked to have a period;
+// `at` is where its mapping stands and `owner` names it in messages.
+bool read_torque_free_body(MapReader& r, SpacecraftColumn& c, Position at,
+                           const std::string& owner);
+}  // namespace detail
+
 void read_spec(MapReader& top, SpacecraftSpec& spec);
 Work work(const SpacecraftSpec& spec);
 BuiltFigure build_figure(const Experiment& e, const SpacecraftSpec& spec, const plot::Style& style);

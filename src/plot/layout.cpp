@@ -652,12 +652,18 @@ PanelLayout inset_layout(const Inset& in, const Rect& parent, const Style& st, T
     for (int round = 0; round < 2; ++round) {
         w.xt = make_ticks(a.x, w.range.x, w.range.xs, box.w, true, st, text);
         w.yt = make_ticks(a.y, w.range.y, w.range.ys, box.h, false, st, text);
-        double left = 0, below = 0;
-        for (const TextSize& s : w.yt.sizes) left = std::max(left, s.width);
-        for (const TextSize& s : w.xt.sizes) below = std::max(below, s.height);
+        double left = 0, below = 0, right = pad, top = pad;  // labels centred on end ticks
+        for (const TextSize& s : w.yt.sizes) {
+            left = std::max(left, s.width);
+            top = std::max(top, s.height / 2);
+        }
+        for (const TextSize& s : w.xt.sizes) {
+            below = std::max(below, s.height);
+            right = std::max(right, s.width / 2);
+        }
         const double l = out + st.axes.tick_pad + left, d = out + st.axes.tick_pad + below;
-        box = {outer.x + l, outer.y + pad, std::max(min_box, outer.w - l - pad),
-               std::max(min_box, outer.h - d - pad)};
+        box = {outer.x + l, outer.y + top, std::max(min_box, outer.w - l - right),
+               std::max(min_box, outer.h - d - top)};
     }
     PanelLayout pl;
     pl.box = box;

@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include "demo_figure.hpp"
+#include "plot/error.hpp"
 #include "plot/layout.hpp"
 #include "plot/markup.hpp"
 
@@ -315,4 +316,37 @@ TEST_CASE("pixel_box at a dpi: the box on whole pixels at that resolution", "[la
     CHECK(pixel_box(L, 0, 300) == PixelBox{50, 50, 1100, 800});
     CHECK(pixel_box(L, 0, 100) ==
           PixelBox{17, 17, 366, 266});  // 16.7 → 17, 383.3 → 383, 283.3 → 283
+}
+
+TEST_CASE("an inset lies in its bounds of the panel's box, its tick labels inside them",
+          "[plot][layout]") {
+    Figure fig = one_panel();
+    Axes& ax = fig.panel(0, 0);
+    Inset in;
+    in.bounds = {0.5, 0.55, 0.45, 0.4};
+    in.axes.line({0, 0.5, 1}, {-3, 3, -3});
+    ax.insets.push_back(in);
+    const FigureLayout L = compute_layout(fig);
+    check_inside_figure(L);
+    const PanelLayout& pl = L.panels[0];
+    REQUIRE(pl.insets.size() == 1);
+    const PanelLayout& il = pl.insets[0];
+    const Rect outer{pl.box.x + 0.5 * pl.box.w, pl.box.y + 0.05 * pl.box.h, 0.45 * pl.box.w,
+                     0.4 * pl.box.h};
+    CHECK(il.extent.x == Approx(outer.x));
+    CHECK(il.extent.y == Approx(outer.y));
+    CHECK(il.extent.w == Approx(outer.w));
+    CHECK(il.extent.h == Approx(outer.h));
+    CHECK(il.extent.contains(il.box));
+    CHECK(il.box.w > 0.5 * outer.w);
+    CHECK(il.box.h > 0.4 * outer.h);
+    REQUIRE(!il.x.label_boxes.empty());
+    REQUIRE(!il.y.label_boxes.empty());
+    for (const Rect& r : il.x.label_boxes) CHECK(il.extent.contains(r.inflated(-0.01)));
+    for (const Rect& r : il.y.label_boxes) CHECK(il.extent.contains(r.inflated(-0.01)));
+    CHECK(il.y.range.lo <= -3);
+    CHECK(il.y.range.hi >= 3);
+    // Bounds outside the box are refused.
+    fig.panel(0, 0).insets[0].bounds = {0.7, 0.1, 0.5, 0.3};
+    CHECK_THROWS_AS(validate(fig), Error);
 }

@@ -101,7 +101,7 @@ TEST_CASE("resonance: the product of two series is their product on a grid", "[c
     }
 }
 
-TEST_CASE("resonance: odd times odd gives even harmonics; ω2 ω3 is Euler's I1/(I2 − I3) dω1/dt",
+TEST_CASE("resonance: odd times odd gives even harmonics, and ω2 ω3 is Euler's I1/(I2 − I3) dω1/dt",
           "[core][resonance]") {
     const NormalizedBody& nb = fig2_body();
     const BodySpectrum& body = fig2_series();

@@ -16,8 +16,7 @@
 
 #include "render3d/renderer.hpp"
 #include "report/experiment.hpp"
-#include "report/figures/attitude_animation.hpp"
-#include "report/figures/attitude_view.hpp"
+#include "report/kinds/attitude/view.hpp"
 #include "report/pipeline.hpp"
 
 namespace {

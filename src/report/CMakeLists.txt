@@ -41,7 +41,6 @@ add_library(quartic_report STATIC
   kinds/work.cpp
   kinds/wick_pairs.cpp
   kinds/spacecraft.cpp
-  kinds/attitude.cpp
   kinds/polhodes.cpp
   kinds/spectral_landscape.cpp
   ${QUARTIC_STARTERS_CPP}
@@ -54,9 +53,6 @@ add_library(quartic_report STATIC
   figures/wick_pairs.cpp
   figures/spacecraft.cpp
   figures/spacecraft_column.cpp
-  figures/attitude.cpp
-  figures/attitude_view.cpp
-  figures/attitude_animation.cpp
   figures/view3d.cpp
   figures/polhodes.cpp
   figures/spectral_landscape.cpp

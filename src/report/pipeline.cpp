@@ -2,17 +2,21 @@
 #include "report/pipeline.hpp"
 
 #include <algorithm>
+#include <memory>
 #include <stdexcept>
+#include <thread>
 
 #include <fmt/format.h>
 
 #include "plot/markup.hpp"
 #include "plot/render.hpp"
 #include "plot/style.hpp"
-#include "report/figures/attitude_animation.hpp"
 #include "report/figures/builders.hpp"
+#include "report/parallel.hpp"
 #include "report/provenance.hpp"
 #include "report/style_file.hpp"
+#include "video/gif.hpp"
+#include "video/mp4.hpp"
 
 namespace quartic::report {
 namespace {
@@ -154,8 +158,50 @@ std::vector<OutputFile> render_outputs(const Rendered& r, Formats formats,
         if (file_done) file_done();
     }
     files.push_back({e.name + ".json", figure_json(r)});
-    for (OutputFile& f : animation_outputs(r, frame_done))
-        files.push_back(std::move(f));  // attitude
+    for (OutputFile& f : animation_outputs(r, frame_done)) files.push_back(std::move(f));
+    return files;
+}
+
+namespace {
+
+std::unique_ptr<video::AnimationWriter> animation_writer(AnimationFormat f, int width, int height,
+                                                         int fps) {
+    if (f == AnimationFormat::gif) return std::make_unique<video::GifEncoder>(width, height, fps);
+    return std::make_unique<video::Mp4Encoder>(width, height, fps);
+}
+
+}  // namespace
+
+std::vector<OutputFile> animation_outputs(const Rendered& r, const FrameDone& frame_done,
+                                          int workers) {
+    const Experiment& e = r.experiment;
+    const auto plan = animation_info(e);
+    if (!plan) return {};
+    if (!r.built.animation)
+        throw std::logic_error(e.file.string() +
+                               ": the figure was built before its animation was asked for");
+    // Each frame rendered once and handed to every writer, in the order asked: the clip is
+    // never held whole.
+    std::vector<std::unique_ptr<video::AnimationWriter>> writers;
+    for (AnimationFormat f : plan->formats)
+        writers.push_back(animation_writer(f, plan->width, plan->height, plan->fps));
+    // Frames are drawn ahead on worker threads (each with its own GL context) while this
+    // one encodes them in order: drawing is most of a frame's time, and the 3D part alone
+    // leaves a core idle. A frame depends on k alone, so the bytes do not depend on the
+    // number of workers.
+    if (workers <= 0) workers = int(std::clamp(std::thread::hardware_concurrency(), 1u, 4u));
+    ordered_pipeline(
+        plan->frames, workers, 2 * workers,
+        [&](int k) { return plot::render_raster(r.built.animation(k)); },
+        [&](int, const plot::Raster& frame) {
+            const video::Frame view{frame.pixels.data(), frame.width, frame.height, frame.stride()};
+            for (const auto& w : writers) w->add(view);
+            if (frame_done) frame_done();
+        });
+    const std::vector<std::string> names = animation_names(e);
+    std::vector<OutputFile> files;
+    for (std::size_t i = 0; i < writers.size(); ++i)
+        files.push_back({names[i], writers[i]->finish()});
     return files;
 }
 

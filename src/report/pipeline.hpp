@@ -10,13 +10,14 @@
 
 #include "report/experiment.hpp"
 #include "report/figures/built_figure.hpp"
-#include "report/kinds/attitude.hpp"
+#include "report/kinds/animation.hpp"
 
 namespace quartic::report {
 
 // The files a run writes. By default NAME.png, NAME.pdf and the animations each
 // experiment's YAML asks for (`animation`); --format names the whole set instead, its
-// animation formats then written for every experiment that animates (kind attitude).
+// animation formats then written for every experiment that animates
+// (kinds/animation.hpp).
 struct Formats {
     bool png = true;
     bool pdf = true;
@@ -51,14 +52,16 @@ struct OutputFile {
 // Called after each animation frame is encoded (a progress bar counts them; any thread).
 using FrameDone = std::function<void()>;
 
-// The animations render_outputs will write for e: their size, frames and rate (nullopt
-// when it has none; defined beside the animations, figures/attitude_animation.cpp).
-struct AnimationInfo {
-    int width = 0, height = 0;  // pixels
-    int frames = 0, fps = 0;
-};
-std::optional<AnimationInfo> animation_info(const Experiment& e);
-int animation_frame_count(const Experiment& e);  // 0 when it has none
+// NAME.gif and NAME.mp4 of an experiment that asks for them (the registry's
+// animation_info, animation_names), in the order asked; empty for every other. Each
+// frame is drawn once (BuiltFigure::animation) and fed to each writer
+// (video::AnimationWriter: video::GifEncoder, video::Mp4Encoder with H.264 yuv420p, its
+// libav* module loaded on first use), so the clip is never held whole; frame_done is
+// called after each. Frames are drawn on `workers` threads (0: one per core, at most 4),
+// the bytes the same for any count. render_outputs appends them to its outputs. Throws
+// what the writers throw.
+std::vector<OutputFile> animation_outputs(const Rendered& r, const FrameDone& frame_done = {},
+                                          int workers = 0);
 
 // A number of the validation tables (report PDF, HTML page): three significant digits
 // with true minus signs, "0" for zero.

@@ -16,7 +16,6 @@ add_executable(report_tests
   kinds/test_registry.cpp
   figures/test_wick_pairs.cpp
   figures/test_spacecraft.cpp
-  figures/test_attitude.cpp
   figures/test_polhodes.cpp
   figures/test_spectral_landscape.cpp
 )

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "report/figures/builders.hpp"
 
+#include <memory>
 #include <type_traits>
+#include <utility>
 #include <variant>
 
 namespace quartic::report {
@@ -26,6 +28,40 @@ concept HasBuilder = requires(const Experiment& e, const Spec& spec, const plot:
     { build_figure(e, spec, style) } -> std::same_as<BuiltFigure>;
 };
 
+// A kind that animates (kinds/animation.hpp) draws its frames from the same result.
+template <class Spec>
+concept DrawsFrames = requires(const Experiment& e, const Spec& spec, const plot::Style& style) {
+    { animation_frame(e, spec, compute(e, spec), style, 0) } -> std::same_as<plot::Figure>;
+};
+
+template <std::size_t... I>
+constexpr bool all_animations_drawn(std::index_sequence<I...>) {
+    using S = ExperimentSpec;
+    return ((!Animates<std::variant_alternative_t<I, S>> ||
+             DrawsFrames<std::variant_alternative_t<I, S>>)&&...);
+}
+static_assert(all_animations_drawn(std::make_index_sequence<std::variant_size_v<ExperimentSpec>>{}),
+              "a kind with animation() and set_animation() needs animation_frame "
+              "(kinds/animation.hpp)");
+
+// The frames of e's animation, none when it asks for none: the result, the experiment and
+// the style kept together, shared by the copies of the figure.
+template <class Spec, class Result>
+std::function<plot::Figure(int)> frames_of(const Experiment& e, const Spec& spec, Result result,
+                                           const plot::Style& style) {
+    if (!animation(spec)) return {};
+    struct Clip {
+        Experiment e;
+        Result result;
+        plot::Style style;
+    };
+    const auto clip = std::make_shared<const Clip>(Clip{e, std::move(result), style});
+    return [clip](int k) {
+        return animation_frame(clip->e, std::get<Spec>(clip->e.spec), clip->result, clip->style,
+                               k);
+    };
+}
+
 template <std::size_t... I>
 constexpr bool all_built(std::index_sequence<I...>) {
     using S = ExperimentSpec;
@@ -39,9 +75,10 @@ static_assert(all_built(std::make_index_sequence<std::variant_size_v<ExperimentS
 template <class Spec>
 BuiltFigure build(const Experiment& e, const Spec& spec, const plot::Style& style) {
     if constexpr (ComputedKind<Spec>) {
-        const auto result = compute(e, spec);
-        BuiltFigure out{draw(e, spec, result, style), figure_data(e, spec, result), {}};
+        auto result = compute(e, spec);
+        BuiltFigure out{draw(e, spec, result, style), figure_data(e, spec, result), {}, {}};
         if constexpr (HasMetrics<Spec>) out.metrics = figure_metrics(e, spec, result);
+        if constexpr (Animates<Spec>) out.animation = frames_of(e, spec, std::move(result), style);
         return out;
     } else {
         return build_figure(e, spec, style);

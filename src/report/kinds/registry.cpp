@@ -1,7 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "report/kinds/registry.hpp"
 
+#include <algorithm>
+#include <stdexcept>
+#include <type_traits>
 #include <utility>
+
+#include <fmt/format.h>
+
+#include "report/experiment.hpp"
 
 namespace quartic::report {
 namespace {
@@ -64,6 +71,61 @@ Work work(const ExperimentSpec& spec) {
 
 std::vector<SchemaRow> kind_schema_rows(const ExperimentSpec& spec) {
     return std::visit([](const auto& s) { return schema_rows(s.keys()); }, spec);
+}
+
+namespace {
+
+// What any kind's plan needs of the writers: H.264 in yuv420p halves the chroma planes,
+// so an MP4's sides must be even (a kind's reader says the same of its YAML, at the key).
+void check_writable(const Experiment& e, const std::optional<AnimationPlan>& plan) {
+    if (!plan ||
+        std::find(plan->formats.begin(), plan->formats.end(), AnimationFormat::mp4) ==
+            plan->formats.end())
+        return;
+    if (plan->width % 2 != 0 || plan->height % 2 != 0)
+        throw std::invalid_argument(
+            fmt::format("mp4 needs even animation sides, but {} asks for {} x {} pixels",
+                        e.file.string(), plan->width, plan->height));
+}
+
+}  // namespace
+
+std::optional<AnimationPlan> animation_info(const Experiment& e) {
+    return std::visit(
+        [](const auto& s) -> std::optional<AnimationPlan> {
+            if constexpr (Animates<std::decay_t<decltype(s)>>)
+                return animation(s);
+            else
+                return std::nullopt;
+        },
+        e.spec);
+}
+
+int animation_frame_count(const Experiment& e) {
+    const auto plan = animation_info(e);
+    return plan ? plan->frames : 0;
+}
+
+std::vector<std::string> animation_names(const Experiment& e) {
+    std::vector<std::string> names;
+    if (const auto plan = animation_info(e))
+        for (AnimationFormat f : plan->formats)
+            names.push_back(e.name + "." + std::string(to_string(f)));
+    return names;
+}
+
+void set_animation(Experiment& e, const std::vector<AnimationFormat>& formats) {
+    std::visit(
+        [&](auto& spec) {
+            using Spec = std::decay_t<decltype(spec)>;
+            if constexpr (Animates<Spec>) {
+                Spec asked = spec;
+                set_animation(asked, formats);
+                check_writable(e, animation(std::as_const(asked)));
+                spec = std::move(asked);
+            }
+        },
+        e.spec);
 }
 
 }  // namespace quartic::report

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "report/kinds/archetypes/spec.hpp"
-#include "report/kinds/attitude.hpp"
+#include "report/kinds/attitude/spec.hpp"
 #include "report/kinds/flip_timing/spec.hpp"
 #include "report/kinds/harmonic_map/spec.hpp"
 #include "report/kinds/polhodes.hpp"
@@ -22,6 +22,8 @@
 #include "report/kinds/wick_pairs.hpp"
 
 namespace quartic::report {
+
+struct Experiment;
 
 using ExperimentSpec = std::variant<ArchetypesSpec, ValidationSpec, SeparatrixSpec, WickSpec,
                                     SpacecraftSpec, HarmonicMapSpec, FlipTimingSpec, AttitudeSpec,
@@ -49,5 +51,19 @@ std::vector<SchemaRow> kind_schema_rows(const ExperimentSpec& spec);
 
 // The text of templates/starter-NAME.yaml, compiled in; nullopt for an unknown kind.
 std::optional<std::string_view> starter_text(std::string_view name);
+
+// The optional capabilities (kind.hpp), answered for every kind; a kind without one has
+// none. The animation (kinds/animation.hpp): its plan, nullopt when none is asked for or
+// the kind does not animate.
+std::optional<AnimationPlan> animation_info(const Experiment& e);
+int animation_frame_count(const Experiment& e);  // 0 when it has none
+
+// The names of its files, NAME.gif and NAME.mp4 in the plan's order; none without one.
+std::vector<std::string> animation_names(const Experiment& e);
+
+// Replaces the animation formats of an experiment whose kind animates (--format); other
+// kinds are left as they are. Throws std::invalid_argument, e unchanged, when no writer
+// can take the plan: MP4 with an odd side (H.264 in yuv420p halves the chroma planes).
+void set_animation(Experiment& e, const std::vector<AnimationFormat>& formats);
 
 }  // namespace quartic::report

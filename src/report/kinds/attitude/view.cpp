@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The 3D view of a torque-free body for the attitude kind (attitude_view.hpp).
-#include "report/figures/attitude_view.hpp"
+// The 3D view of a torque-free body for the attitude kind (view.hpp).
+#include "report/kinds/attitude/view.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -96,7 +96,7 @@ std::vector<core::Solid> in_unit(std::vector<core::Solid> solids, double unit) {
 }  // namespace
 
 AttitudeSolution::AttitudeSolution(const AttitudeBody& b)
-    : body(&b),
+    : body(b),
       attitude(b.body.inertia, b.omega0),
       unit(body_unit(b.body.solids)),
       solids(in_unit(b.body.solids, unit)) {
@@ -160,6 +160,10 @@ void drawn_points(const AttitudeSolution& s, const core::Matrix3& R,
 }
 
 }  // namespace
+
+ViewSettings view_settings(const AttitudeSpec& spec, const render3d::Camera& camera) {
+    return {spec.azimuth, spec.elevation, spec.trail, 1.0, camera};
+}
 
 render3d::Camera fit_camera(const AttitudeSolution& s, const ViewSettings& v, double span,
                             const std::vector<core::Matrix3>& extra) {
@@ -231,74 +235,102 @@ render3d::Scene attitude_scene(const AttitudeSolution& s, const core::Matrix3& R
     return scene;
 }
 
-std::vector<ViewLabel> view_labels(const AttitudeSolution& s, const core::Matrix3& R,
-                                   const ViewSettings& v, const plot::Style& style) {
-    const double H = 1000, W = H * v.aspect;
-    const double gap = label_gap * s.view_radius, clear = 0.08 * H, step = 0.07 * H;
-    std::vector<ViewLabel> out;
-    std::vector<std::pair<double, double>> placed;  // pixels of the W x H reference image
-    // The first of the candidate positions (pixels) inside the view and clear of every
-    // label placed; none: the label is left out.
-    const auto at = [&](render3d::Vec3 p) {
-        const render3d::ImagePoint i = render3d::project(v.camera, int(W), int(H), p);
-        return std::pair<double, double>{i.x, i.y};
-    };
-    // L's shaft, vertical on screen: an axis label is kept off it.
-    const auto centre = at({0, 0, 0}), top = at({0, 0, s.L_length});
-    const auto on_L = [&](double x, double y) {
-        return std::abs(x - centre.first) < 0.045 * W && y > top.second - 0.03 * H &&
-               y < centre.second;
-    };
-    // The solids about the centre, as a disc on screen (the largest image of core_radius
-    // along the inertial axes): an axis label pointing at the camera would land on them.
-    double core = 0;
-    for (const render3d::Vec3& e : {render3d::Vec3{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}) {
-        const auto p = at(e * s.core_radius);
-        core = std::max(core, std::hypot(p.first - centre.first, p.second - centre.second));
+namespace {
+
+using Pixel = std::pair<double, double>;  // of the W x H reference image
+
+// Places labels one at a time, each at the first of its candidate positions inside the
+// view, off L's shaft (but L's own), off the solids about the centre and clear of every
+// label placed; a label without such a position is left out.
+struct LabelPlacer {
+    LabelPlacer(const AttitudeSolution& s, const ViewSettings& v)
+        : view(v), W(H * v.aspect), centre(at({0, 0, 0})), top(at({0, 0, s.L_length})) {
+        // The solids about the centre, as a disc on screen (the largest image of
+        // core_radius along the inertial axes): an axis label pointing at the camera
+        // would land on them.
+        for (const render3d::Vec3& e : {render3d::Vec3{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}) {
+            const auto p = at(e * s.core_radius);
+            core = std::max(core, std::hypot(p.first - centre.first, p.second - centre.second));
+        }
     }
-    const auto on_core = [&](double x, double y) {
-        return std::hypot(x - centre.first, y - centre.second) < core + 0.02 * H;
-    };
-    const auto place = [&](const std::vector<std::pair<double, double>>& candidates,
-                           std::string markup, plot::Color colour) {
-        for (const auto& candidate : candidates) {
-            const double x = candidate.first, y = candidate.second;  // captured below (clang 14)
+
+    Pixel at(render3d::Vec3 p) const {
+        const render3d::ImagePoint i = render3d::project(view.camera, int(W), int(H), p);
+        return {i.x, i.y};
+    }
+
+    void place(const std::vector<Pixel>& candidates, std::string markup, plot::Color colour) {
+        for (const auto& [x, y] : candidates) {
             if (x < 0.05 * W || x > 0.95 * W || y < 0.05 * H || y > 0.95 * H) continue;
             if (on_core(x, y)) continue;
             if (!placed.empty() && on_L(x, y)) continue;  // the first label is L's own
-            const bool free = std::none_of(placed.begin(), placed.end(), [&](const auto& p) {
-                return std::hypot(p.first - x, p.second - y) < clear;
-            });
-            if (!free) continue;
+            if (!clear_of_placed(x, y)) continue;
             placed.emplace_back(x, y);
-            out.push_back({std::move(markup), colour, x / W, 1 - y / H});
+            labels.push_back({std::move(markup), colour, x / W, 1 - y / H});
             return;
         }
-    };
-    // L beside its arrow head, right or left of it.
-    const auto head = at({0, 0, s.L_length - 0.06 * s.view_radius});
-    place({{head.first + step * 0.75, head.second}, {head.first - step * 0.75, head.second}},
-          "<b><i>L</i></b>", style.text);
-    for (int r = 1; r <= 3; ++r) {
-        const render3d::Vec3 t = s.tip(R, r);
-        const auto beyond = at(t + render3d::normalize(t) * gap), tip = at(t);
-        // Past the core along the arrow's image, for an arrow seen nearly end on.
-        double dx = tip.first - centre.first, dy = tip.second - centre.second;
-        const double n = std::hypot(dx, dy);
-        dx = n > 1e-9 ? dx / n : 1;
-        dy = n > 1e-9 ? dy / n : 0;
-        const double out_of_core = core + 0.06 * H;
-        place({beyond,
-               {tip.first + step, tip.second},
-               {tip.first - step, tip.second},
-               {tip.first, tip.second - step},
-               {tip.first, tip.second + step},
-               {centre.first + dx * out_of_core, centre.second + dy * out_of_core},
-               {centre.first + out_of_core, centre.second},
-               {centre.first - out_of_core, centre.second}},
-              fmt::format("<b>{}</b>", r), rank_colour(r, style));
     }
-    return out;
+
+    // L's shaft, vertical on screen: an axis label is kept off it.
+    bool on_L(double x, double y) const {
+        return std::abs(x - centre.first) < 0.045 * W && y > top.second - 0.03 * H &&
+               y < centre.second;
+    }
+    bool on_core(double x, double y) const {
+        return std::hypot(x - centre.first, y - centre.second) < core + 0.02 * H;
+    }
+    bool clear_of_placed(double x, double y) const {
+        const double clear = 0.08 * H;
+        return std::none_of(placed.begin(), placed.end(), [&](const Pixel& p) {
+            return std::hypot(p.first - x, p.second - y) < clear;
+        });
+    }
+
+    const ViewSettings& view;
+    const double H = 1000, W;
+    const Pixel centre, top;  // of the body's centre and L's tip
+    double core = 0;          // the radius of the solids' disc about the centre
+    std::vector<Pixel> placed;
+    std::vector<ViewLabel> labels;
+};
+
+// The candidates of axis `r`'s label: beyond its tip, beside the tip, and past the core
+// along the arrow's image (for an arrow seen nearly end on).
+std::vector<Pixel> axis_label_candidates(const LabelPlacer& p, const AttitudeSolution& s,
+                                         const core::Matrix3& R, int r) {
+    const double H = p.H, gap = label_gap * s.view_radius, step = 0.07 * H;
+    const render3d::Vec3 t = s.tip(R, r);
+    const auto beyond = p.at(t + render3d::normalize(t) * gap), tip = p.at(t);
+    const Pixel& centre = p.centre;
+    double dx = tip.first - centre.first, dy = tip.second - centre.second;
+    const double n = std::hypot(dx, dy);
+    dx = n > 1e-9 ? dx / n : 1;
+    dy = n > 1e-9 ? dy / n : 0;
+    const double out_of_core = p.core + 0.06 * H;
+    return {beyond,
+            {tip.first + step, tip.second},
+            {tip.first - step, tip.second},
+            {tip.first, tip.second - step},
+            {tip.first, tip.second + step},
+            {centre.first + dx * out_of_core, centre.second + dy * out_of_core},
+            {centre.first + out_of_core, centre.second},
+            {centre.first - out_of_core, centre.second}};
+}
+
+}  // namespace
+
+std::vector<ViewLabel> view_labels(const AttitudeSolution& s, const core::Matrix3& R,
+                                   const ViewSettings& v, const plot::Style& style) {
+    LabelPlacer placer(s, v);
+    const double step = 0.07 * placer.H;
+    // L beside its arrow head, right or left of it.
+    const auto head = placer.at({0, 0, s.L_length - 0.06 * s.view_radius});
+    placer.place({{head.first + step * 0.75, head.second}, {head.first - step * 0.75, head.second}},
+                 "<b><i>L</i></b>", style.text);
+    for (int r = 1; r <= 3; ++r)
+        placer.place(axis_label_candidates(placer, s, R, r), fmt::format("<b>{}</b>", r),
+                     rank_colour(r, style));
+    return std::move(placer.labels);
 }
 
 }  // namespace quartic::report::detail

@@ -24,11 +24,14 @@
 #include <fmt/format.h>
 
 #include "core/attitude.hpp"
+#include "core/grid.hpp"
 #include "plot/markup.hpp"
-#include "report/figures/attitude_animation.hpp"
-#include "report/figures/attitude_view.hpp"
-#include "report/figures/builders.hpp"
-#include "report/figures/common.hpp"
+#include "report/experiment.hpp"
+#include "report/figures/frame.hpp"
+#include "report/figures/samples.hpp"
+#include "report/json.hpp"
+#include "report/kinds/attitude/spec.hpp"
+#include "report/kinds/attitude/view.hpp"
 
 namespace quartic::report {
 namespace {
@@ -37,7 +40,6 @@ using detail::AttitudeSolution;
 using detail::ViewSettings;
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-constexpr double view_aspect = 1.0;
 
 std::string role(int rank) {
     static const char* name[] = {"major", "intermediate", "minor"};
@@ -81,8 +83,6 @@ std::string body_title(const AttitudeBody& b, int index, bool markup) {
                        short_number(b.T));
 }
 
-Json vec_json(const core::Vec3& v) { return Json::array({v[0], v[1], v[2]}); }
-
 // The frame instants of a body: the middles of N equal steps of the span.
 std::vector<double> frame_times(const AttitudeSpec& spec, double T) {
     std::vector<double> t;
@@ -97,19 +97,10 @@ plot::Axes& panel_of(plot::Figure& fig, const AttitudeSpec& spec, int b, int row
                                                          : fig.panel(row, b * spec.frames + i);
 }
 
-// RK4 against the exact attitude over the span.
-struct Check {
-    double dt = 0;
-    std::size_t samples = 0;
-    double max_angle = 0;      // rad, of R_exactᵀ R_rk4
-    double L_drift_exact = 0;  // max |R I ω - |L| e_Z| / |L| along the exact path
-    double L_drift_rk4 = 0;    // the same along RK4
-    double energy_drift = 0;   // RK4: max |E(t) - E(0)| / E(0)
-    double norm_drift = 0;     // RK4: max ||q| - 1|
-};
+// ---- compute ----
 
 double inertial_L_drift(const AttitudeSolution& s, const std::vector<double>& times) {
-    const core::Vec3& I = s.body->body.inertia;
+    const core::Vec3& I = s.body.body.inertia;
     const double L = s.attitude.angular_momentum();
     double worst = 0;
     std::vector<core::Matrix3> R(times.size());
@@ -123,14 +114,17 @@ double inertial_L_drift(const AttitudeSolution& s, const std::vector<double>& ti
     return worst;
 }
 
-Check check_against_rk4(const AttitudeSolution& s, const AttitudeSpec& spec,
-                        const std::vector<double>& frames, const std::vector<double>& trail) {
-    const AttitudeBody& b = *s.body;
+// RK4 against the exact attitude over the span, at the frames and 65 equal steps; the
+// drift of L along the exact path also at the trail's times.
+AttitudeCheck check_against_rk4(const AttitudeSolution& s, const AttitudeSpec& spec,
+                                const std::vector<double>& frames,
+                                const std::vector<double>& trail) {
+    const AttitudeBody& b = s.body;
     const double span = spec.periods * b.T;
     std::vector<double> t = frames;
     for (int i = 0; i <= 64; ++i) t.push_back(span * i / 64);
     t = detail::merged(t, {});
-    Check c;
+    AttitudeCheck c;
     c.dt = spec.dt.value_or(core::default_attitude_step(b.body.inertia, b.omega0, b.T, span));
     const core::AttitudeTrajectory rk = core::rk4_attitude(b.body.inertia, b.omega0, t, c.dt);
     c.samples = t.size();
@@ -152,42 +146,17 @@ Check check_against_rk4(const AttitudeSolution& s, const AttitudeSpec& spec,
     return c;
 }
 
-// One panel's piece of the ω row: the span's step around frame i, a marker at t_i.
-void draw_omega_piece(plot::Axes& ax, const AttitudeSolution& s, const AttitudeSpec& spec, int i,
-                      double t_i, double top, const plot::Style& style) {
-    const double step = spec.periods * s.body->T / spec.frames;
-    const double lo = i * step, hi = (i + 1) * step;
+// One panel's piece of the ω row: the span's step around frame i, t_i among its times.
+OmegaCurve omega_piece(const AttitudeSolution& s, const AttitudeSpec& spec, int i, double t_i) {
+    const double step = spec.periods * s.body.T / spec.frames;
     const int n = std::max(2, spec.samples / spec.frames);
-    std::vector<double> t = core::linear_grid(lo, hi, n);
-    t = detail::merged(t, {t_i});
-    std::array<std::vector<double>, 3> w;
-    for (double x : t) {
+    OmegaCurve piece;
+    piece.t = detail::merged(core::linear_grid(i * step, (i + 1) * step, n), {t_i});
+    for (double x : piece.t) {
         const core::Vec3 v = s.attitude.body().omega(x);
-        for (int a = 0; a < 3; ++a) w[std::size_t(a)].push_back(v[std::size_t(a)]);
+        for (int a = 0; a < 3; ++a) piece.omega[std::size_t(a)].push_back(v[std::size_t(a)]);
     }
-    const core::Vec3 wi = s.attitude.body().omega(t_i);
-    for (int r = 1; r <= 3; ++r) {
-        const int a = s.axis_of_rank[std::size_t(r - 1)];
-        auto& line = ax.line(t, w[std::size_t(a)]);
-        line.color = detail::rank_colour(r, style);
-        line.width = 0.9 * style.lines.width;
-        auto& m = ax.markers({t_i}, {wi[std::size_t(a)]});
-        m.color = detail::rank_colour(r, style);
-        m.size = 1.2 * style.lines.marker_size;
-    }
-    ax.hline(0);
-    auto& v = ax.vline(t_i);
-    v.dash = plot::dash::dotted();
-    ax.x.min = lo;
-    ax.x.max = hi;
-    ax.x.margin = 0;
-    ax.x.ticks = {t_i};
-    ax.x.tick_labels_shown = false;
-    ax.y.min = -top;
-    ax.y.max = top;
-    ax.grid = false;
-    ax.legend.show = false;
-    if (i != 0) ax.y.tick_labels_shown = false;
+    return piece;
 }
 
 // The largest |ω_i| over the span, from the series on a grid.
@@ -200,22 +169,36 @@ double largest_rate(const AttitudeSolution& s, double span) {
     return m;
 }
 
-// The legend of the colours, beside the top-right view: the arrows and the ω lines of an
-// axis share its colour.
-void add_legend(plot::Axes& ax, const AttitudeSpec& spec, const plot::Style& style) {
-    for (int r = 1; r <= 3; ++r)
-        ax.line({nan}, {nan}, fmt::format("axis {} ({})", r, role(r))).color =
-            detail::rank_colour(r, style);
-    ax.line({nan}, {nan}, plot::italic("L") + " (fixed in space)").color = style.text;
-    if (spec.trail > 0) {
-        auto& l = ax.line({nan}, {nan}, fmt::format("trail of the axis-{} tip", spec.trail));
-        const plot::Color c = detail::rank_colour(spec.trail, style);  // as the tube: 35% colour
-        l.color = plot::Color{0.35 * c.r + 0.65, 0.35 * c.g + 0.65, 0.35 * c.b + 0.65, 1};
-        l.width = 2.5 * style.lines.width;
+AttitudeBodyResult compute_body(const AttitudeSpec& spec, const AttitudeBody& body) {
+    AttitudeBodyResult out;
+    const auto solution = std::make_shared<const AttitudeSolution>(body);
+    const AttitudeSolution& s = *solution;
+    out.solution = solution;
+    out.span = spec.periods * body.T;
+    const std::vector<double> t = frame_times(spec, body.T);
+    std::vector<core::Matrix3> R(t.size());
+    s.attitude.rotations(t, R);
+    out.camera = detail::fit_camera(s, detail::view_settings(spec), out.span, R);
+    // The trail from t = 0 to the last panel; each panel takes its start up to t_i.
+    out.trail_t = detail::trail_times(s, t.back());
+    if (spec.trail > 0) out.trail = detail::tip_path(s, spec.trail, out.trail_t);
+    out.top = 1.12 * std::max(largest_rate(s, out.span), 1e-300);
+    for (std::size_t i = 0; i < t.size(); ++i) {
+        AttitudePanel p{t[i], R[i], s.attitude.body().omega(t[i]), 0, {}};
+        if (spec.trail > 0)
+            while (p.trail_points < out.trail_t.size() && out.trail_t[p.trail_points] < t[i])
+                ++p.trail_points;
+        if (spec.omega_row) p.piece = omega_piece(s, spec, int(i), t[i]);
+        out.panels.push_back(std::move(p));
     }
-    ax.legend.show = true;
-    ax.legend.position = plot::LegendPos::outside_right;
+    out.check = check_against_rk4(s, spec, t, out.trail_t);
+    if (!spec.animation.empty()) out.clip = detail::animation_clip(spec, s);
+    return out;
 }
+
+// ---- the data ----
+
+Json vec_json(const core::Vec3& v) { return Json::array({v[0], v[1], v[2]}); }
 
 Json solids_json(const core::ShapeBody& body) {
     Json out = Json::array();
@@ -251,26 +234,28 @@ Json shape_json(const AttitudeBody& b) {
     return Json();
 }
 
-Json frame_json(const AttitudeSolution& s, double t, double T, const core::Matrix3& R) {
+Json frame_json(const AttitudeSolution& s, const AttitudePanel& p, double T) {
     Json axes = Json::array(), along = Json::array();
     for (int r = 1; r <= 3; ++r) {
-        const int a = s.axis_of_rank[std::size_t(r - 1)];
-        axes.push_back(
-            Json::array({R[0][std::size_t(a)], R[1][std::size_t(a)], R[2][std::size_t(a)]}));
-        along.push_back(R[2][std::size_t(a)]);
+        const auto a = std::size_t(s.axis_of_rank[std::size_t(r - 1)]);
+        axes.push_back(Json::array({p.R[0][a], p.R[1][a], p.R[2][a]}));
+        along.push_back(p.R[2][a]);
     }
-    return Json::object({{"t", t},
-                         {"t_over_T", t / T},
-                         {"omega", vec_json(s.attitude.body().omega(t))},
+    return Json::object({{"t", p.t},
+                         {"t_over_T", p.t / T},
+                         {"omega", vec_json(p.omega)},
                          {"axes", std::move(axes)},
                          {"along_L", std::move(along)}});
 }
 
-Json body_json(const AttitudeSolution& s, const Check& c, Json frames) {
-    const AttitudeBody& b = *s.body;
+Json body_json(const AttitudeBodyResult& r) {
+    const AttitudeSolution& s = *r.solution;
+    const AttitudeBody& b = s.body;
     const core::TorqueFreeBody& body = s.attitude.body();
-    Json principal = Json::array();
+    const AttitudeCheck& c = r.check;
+    Json principal = Json::array(), frames = Json::array();
     for (int a = 0; a < 3; ++a) principal.push_back(s.rank[std::size_t(a)]);
+    for (const AttitudePanel& p : r.panels) frames.push_back(frame_json(s, p, b.T));
     return Json::object({{"label", b.label},
                          {"shape", std::string(to_string(b.shape))},
                          {"parameters", shape_json(b)},
@@ -310,87 +295,145 @@ Json camera_json(const ViewSettings& v, double unit) {
                          {"aspect", v.aspect}});
 }
 
+// The animations asked for (animation.cpp draws them): null for none. The GIF and MP4
+// writers are linked into every build (video/), so `written` is true.
+Json animation_json(const Experiment& e, const AttitudeSpec& spec) {
+    if (spec.animation.empty()) return Json();
+    Json files = Json::array();
+    for (AnimationFormat f : spec.animation)
+        files.push_back(Json::object({{"name", e.name + "." + std::string(to_string(f))},
+                                      {"format", std::string(to_string(f))},
+                                      {"frames", spec.animation_frames},
+                                      {"fps", spec.animation_fps},
+                                      {"width", spec.animation_width},
+                                      {"height", spec.animation_height}}));
+    return Json::object({{"periods", spec.animation_periods},
+                         {"written", true},
+                         {"files", std::move(files)}});
+}
+
+// ---- the drawing ----
+
+// One panel's piece of the ω row: three lines, a marker at t_i, the step's range.
+void draw_omega_piece(plot::Axes& ax, const AttitudeSolution& s, const AttitudeSpec& spec, int i,
+                      const AttitudePanel& p, double top, const plot::Style& style) {
+    const double step = spec.periods * s.body.T / spec.frames;
+    for (int r = 1; r <= 3; ++r) {
+        const auto a = std::size_t(s.axis_of_rank[std::size_t(r - 1)]);
+        auto& line = ax.line(p.piece.t, p.piece.omega[a]);
+        line.color = detail::rank_colour(r, style);
+        line.width = 0.9 * style.lines.width;
+        auto& m = ax.markers({p.t}, {p.omega[a]});
+        m.color = detail::rank_colour(r, style);
+        m.size = 1.2 * style.lines.marker_size;
+    }
+    ax.hline(0);
+    auto& v = ax.vline(p.t);
+    v.dash = plot::dash::dotted();
+    ax.x.min = i * step;
+    ax.x.max = (i + 1) * step;
+    ax.x.margin = 0;
+    ax.x.ticks = {p.t};
+    ax.x.tick_labels_shown = false;
+    ax.y.min = -top;
+    ax.y.max = top;
+    ax.grid = false;
+    ax.legend.show = false;
+    if (i != 0) ax.y.tick_labels_shown = false;
+}
+
+// The legend of the colours, beside the top-right view: the arrows and the ω lines of an
+// axis share its colour.
+void add_legend(plot::Axes& ax, const AttitudeSpec& spec, const plot::Style& style) {
+    for (int r = 1; r <= 3; ++r)
+        ax.line({nan}, {nan}, fmt::format("axis {} ({})", r, role(r))).color =
+            detail::rank_colour(r, style);
+    ax.line({nan}, {nan}, plot::italic("L") + " (fixed in space)").color = style.text;
+    if (spec.trail > 0) {
+        auto& l = ax.line({nan}, {nan}, fmt::format("trail of the axis-{} tip", spec.trail));
+        const plot::Color c = detail::rank_colour(spec.trail, style);  // as the tube: 35% colour
+        l.color = plot::Color{0.35 * c.r + 0.65, 0.35 * c.g + 0.65, 0.35 * c.b + 0.65, 1};
+        l.width = 2.5 * style.lines.width;
+    }
+    ax.legend.show = true;
+    ax.legend.position = plot::LegendPos::outside_right;
+}
+
+// Body b's filmstrip: a view per panel, the time under it, its piece of the ω row.
+void draw_body(plot::Figure& fig, const AttitudeSpec& spec, const AttitudeBodyResult& r, int b,
+               const plot::Style& style) {
+    const AttitudeSolution& s = *r.solution;
+    const ViewSettings view = detail::view_settings(spec, r.camera);
+    const int n = spec.frames;
+    for (int i = 0; i < n; ++i) {
+        const AttitudePanel& p = r.panels[std::size_t(i)];
+        std::vector<render3d::Vec3> trail;
+        if (spec.trail > 0) {
+            trail.assign(r.trail.begin(), r.trail.begin() + std::ptrdiff_t(p.trail_points));
+            trail.push_back(s.tip(p.R, spec.trail));
+        }
+        auto scene = std::make_shared<const render3d::Scene>(
+            detail::attitude_scene(s, p.R, trail, view, style));
+        plot::Axes& ax = panel_of(fig, spec, b, 0, i);
+        detail::draw_view(ax, std::move(scene), detail::view_labels(s, p.R, view, style),
+                          view.aspect, style);
+        ax.x.label = time_text(i, n, spec.periods, true);
+        if (i == 0) ax.y.label = body_title(s.body, b, true);
+        if (spec.omega_row) {
+            plot::Axes& w = panel_of(fig, spec, b, 1, i);
+            draw_omega_piece(w, s, spec, i, p, r.top, style);
+            if (i == 0) w.y.label = plot::italic("ω");
+        }
+    }
+}
+
 }  // namespace
 
-BuiltFigure build_figure(const Experiment& e, const AttitudeSpec& spec, const plot::Style& style) {
-    const int nb = int(spec.bodies.size()), n = spec.frames, rows_per = spec.omega_row ? 2 : 1;
+AttitudeResult compute(const Experiment&, const AttitudeSpec& spec) {
+    AttitudeResult r;
+    for (const AttitudeBody& body : spec.bodies) r.bodies.push_back(compute_body(spec, body));
+    return r;
+}
+
+Json figure_data(const Experiment& e, const AttitudeSpec& spec, const AttitudeResult& r) {
+    Json bodies = Json::array(), cameras = Json::array();
+    for (const AttitudeBodyResult& b : r.bodies) {
+        bodies.push_back(body_json(b));
+        cameras.push_back(camera_json(detail::view_settings(spec, b.camera), b.solution->unit));
+    }
+    return Json::object({{"frames", spec.frames},
+                         {"periods", spec.periods},
+                         {"frame_times", "t_i = (i + 1/2) periods T / frames"},
+                         {"trail", spec.trail},
+                         {"omega_row", spec.omega_row},
+                         {"arrangement", std::string(to_string(spec.arrangement))},
+                         {"tolerance", e.figure.tolerance},
+                         {"cameras", std::move(cameras)},
+                         {"bodies", std::move(bodies)},
+                         {"animation", animation_json(e, spec)}});
+}
+
+std::vector<Metric> figure_metrics(const Experiment& e, const AttitudeSpec& spec,
+                                   const AttitudeResult& r) {
+    std::vector<Metric> out;
+    for (std::size_t b = 0; b < r.bodies.size(); ++b) {
+        const AttitudeCheck& c = r.bodies[b].check;
+        const std::string name = body_title(spec.bodies[b], int(b), false);
+        out.push_back({name + ": exact vs RK4 attitude, angle of R_exactᵀ R_rk4 (rad)",
+                       c.max_angle, e.figure.tolerance, c.energy_drift});
+    }
+    return out;
+}
+
+plot::Figure draw(const Experiment& e, const AttitudeSpec& spec, const AttitudeResult& r,
+                  const plot::Style& style) {
+    const int nb = int(r.bodies.size()), n = spec.frames, rows_per = spec.omega_row ? 2 : 1;
     const bool by_rows = spec.arrangement == AttitudeArrangement::rows;
     const int rows = by_rows ? nb * rows_per : rows_per, cols = by_rows ? n : nb * n;
-    BuiltFigure out;
-    out.figure = detail::make_figure(e, style, rows, cols, rows * cols);
-    Json bodies = Json::array();
-    Json cameras = Json::array();
-    for (int b = 0; b < nb; ++b) {
-        const AttitudeBody& body = spec.bodies[std::size_t(b)];
-        const AttitudeSolution s(body);
-        const double span = spec.periods * body.T;
-        const std::vector<double> t = frame_times(spec, body.T);
-        std::vector<core::Matrix3> R(t.size());
-        s.attitude.rotations(t, R);
-        ViewSettings view{spec.azimuth, spec.elevation, spec.trail, view_aspect, {}};
-        view.camera = detail::fit_camera(s, view, span, R);
-        // The trail from t = 0 to the last panel; each panel takes its start up to t_i.
-        const std::vector<double> trail_t = detail::trail_times(s, t.back());
-        const std::vector<render3d::Vec3> path = spec.trail > 0
-                                                     ? detail::tip_path(s, spec.trail, trail_t)
-                                                     : std::vector<render3d::Vec3>{};
-        const double top = 1.12 * std::max(largest_rate(s, span), 1e-300);
-        Json frames = Json::array();
-        for (int i = 0; i < n; ++i) {
-            const core::Matrix3& Ri = R[std::size_t(i)];
-            std::vector<render3d::Vec3> trail;
-            if (spec.trail > 0) {
-                for (std::size_t k = 0; k < trail_t.size() && trail_t[k] < t[std::size_t(i)]; ++k)
-                    trail.push_back(path[k]);
-                trail.push_back(s.tip(Ri, spec.trail));
-            }
-            auto scene = std::make_shared<const render3d::Scene>(
-                detail::attitude_scene(s, Ri, trail, view, style));
-            plot::Axes& ax = panel_of(out.figure, spec, b, 0, i);
-            detail::draw_view(ax, std::move(scene), detail::view_labels(s, Ri, view, style),
-                              view_aspect, style);
-            ax.x.label = time_text(i, n, spec.periods, true);
-            if (i == 0) ax.y.label = body_title(body, b, true);
-            if (spec.omega_row) {
-                plot::Axes& w = panel_of(out.figure, spec, b, 1, i);
-                draw_omega_piece(w, s, spec, i, t[std::size_t(i)], top, style);
-                if (i == 0) w.y.label = plot::italic("ω");
-            }
-            frames.push_back(frame_json(s, t[std::size_t(i)], body.T, Ri));
-        }
-        const Check c = check_against_rk4(s, spec, t, trail_t);
-        const std::string name = body_title(body, b, false);
-        out.metrics.push_back({name + ": exact vs RK4 attitude, angle of R_exactᵀ R_rk4 (rad)",
-                               c.max_angle, e.figure.tolerance, c.energy_drift});
-        bodies.push_back(body_json(s, c, std::move(frames)));
-        cameras.push_back(camera_json(view, s.unit));
-    }
-    add_legend(panel_of(out.figure, spec, by_rows ? 0 : nb - 1, 0, n - 1), spec, style);
-    Json animation = Json();
-    if (!spec.animation.empty()) {
-        Json files = Json::array();
-        for (AnimationFormat f : spec.animation)
-            files.push_back(Json::object({{"name", e.name + "." + std::string(to_string(f))},
-                                          {"format", std::string(to_string(f))},
-                                          {"frames", spec.animation_frames},
-                                          {"fps", spec.animation_fps},
-                                          {"width", spec.animation_width},
-                                          {"height", spec.animation_height}}));
-        animation = Json::object({{"periods", spec.animation_periods},
-                                  {"written", detail::animation_encoders_available()},
-                                  {"files", std::move(files)}});
-    }
-    out.data = Json::object({{"frames", spec.frames},
-                             {"periods", spec.periods},
-                             {"frame_times", "t_i = (i + 1/2) periods T / frames"},
-                             {"trail", spec.trail},
-                             {"omega_row", spec.omega_row},
-                             {"arrangement", std::string(to_string(spec.arrangement))},
-                             {"tolerance", e.figure.tolerance},
-                             {"cameras", std::move(cameras)},
-                             {"bodies", std::move(bodies)},
-                             {"animation", std::move(animation)}});
-    return out;
+    plot::Figure fig = detail::make_figure(e, style, rows, cols, rows * cols);
+    for (int b = 0; b < nb; ++b) draw_body(fig, spec, r.bodies[std::size_t(b)], b, style);
+    add_legend(panel_of(fig, spec, by_rows ? 0 : nb - 1, 0, n - 1), spec, style);
+    return fig;
 }
 
 }  // namespace quartic::report

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // kind: attitude, read and checked against the shapes and the physics of the torque-free
 // body (templates/SCHEMA.md).
-#include "report/kinds/attitude.hpp"
+#include "report/kinds/attitude/spec.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -29,8 +29,6 @@ std::string_view to_string(AttitudeShape s) {
 std::string_view to_string(AttitudeArrangement a) {
     return a == AttitudeArrangement::rows ? "rows" : "columns";
 }
-
-std::string_view to_string(AnimationFormat f) { return f == AnimationFormat::gif ? "gif" : "mp4"; }
 
 namespace detail {
 namespace {
@@ -359,7 +357,7 @@ void read_spec(MapReader& top, AttitudeSpec& spec) {
 namespace {
 
 // docs/design.md §3, "Costs": the animation's workers each hold a frame and its views
-// (figures/attitude_animation.cpp: a row per body, the view beside the ω panel), twice as
+// (animation.cpp: a row per body, the view beside the ω panel), twice as
 // many frames wait for the encoders, and the encoders hold their own.
 double animation_bytes(const AttitudeSpec& spec) {
     const double w = spec.animation_width, h = spec.animation_height;
@@ -385,7 +383,7 @@ Work work(const AttitudeSpec& spec) {
     }
     w.rk4_steps.keys = {"periods", "dt", "bodies"};
     w.text_code_points.keys = {"bodies"};
-    // figures/attitude.cpp: a row of views per body (and its ω row), or all side by side.
+    // figure.cpp: a row of views per body (and its ω row), or all side by side.
     const int nb = int(spec.bodies.size()), rows_per = spec.omega_row ? 2 : 1;
     const bool by_rows = spec.arrangement == AttitudeArrangement::rows;
     w.views.count = nb * spec.frames;

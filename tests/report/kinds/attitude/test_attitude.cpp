@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// kind attitude: the filmstrip model (panels, colours, labels, the ω row), its JSON
-// against references the builder did not produce (the T-handle's moments in closed form
+// kind attitude: the filmstrip model (panels, colours, labels, the ω row), its result
+// against references compute did not produce (the T-handle's moments in closed form
 // from L&L §32, the period from Boost's K, the orientation from an RK4 integration of
 // Euler's equations with the quaternion, the equivalent box's moments), the pixels of a
-// rendered 3D panel, reruns byte for byte, and the animation frames.
+// rendered 3D panel, reruns byte for byte, and the animation capability (its plan, the
+// frames, the files, --format's check of the sides).
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -16,14 +17,15 @@
 #include <vector>
 
 #include "core/attitude.hpp"
-#include "figure_checks.hpp"
+#include "figures/figure_checks.hpp"
+#include "figures/spacecraft_checks.hpp"
+#include "figures/view_checks.hpp"
+#include "plot/render.hpp"
 #include "render3d/camera.hpp"
-#include "report/figures/attitude_animation.hpp"
-#include "report/figures/attitude_view.hpp"
 #include "report/json.hpp"
+#include "report/kinds/attitude/view.hpp"
+#include "report/kinds/wick/spec.hpp"
 #include "report/pipeline.hpp"
-#include "spacecraft_checks.hpp"
-#include "view_checks.hpp"
 
 using namespace quartic;
 using namespace quartic::report;
@@ -51,6 +53,11 @@ bodies:
       shaft: {mass: 0.1, radius: 0.01, length: 0.06}
     omega: [5, 0.01, 0.01]
 )yaml";
+
+// The experiment's result, as build_figure computes it.
+AttitudeResult result_of(const Experiment& e) {
+    return compute(e, std::get<AttitudeSpec>(e.spec));
+}
 
 std::vector<double> numbers_of(const Json& j) {
     std::vector<double> v;
@@ -94,8 +101,9 @@ TEST_CASE("attitude: one 3D panel per instant, the time under each, the ω row b
     REQUIRE(b.figure.rows == 2);
     REQUIRE(b.figure.cols == spec.frames);
     const double T = spec.bodies[0].T;
-    const auto& frames = items(member(items(member(b.data, "bodies"))[0], "frames"));
-    REQUIRE(int(frames.size()) == spec.frames);
+    const AttitudeResult r = result_of(e);
+    const auto& panels = r.bodies[0].panels;
+    REQUIRE(int(panels.size()) == spec.frames);
     const std::vector<std::string> fractions{"<i>T</i>/16",   "3<i>T</i>/16", "5<i>T</i>/16",
                                              "7<i>T</i>/16",  "9<i>T</i>/16", "11<i>T</i>/16",
                                              "13<i>T</i>/16", "15<i>T</i>/16"};
@@ -107,7 +115,10 @@ TEST_CASE("attitude: one 3D panel per instant, the time under each, the ω row b
         CHECK_FALSE(ax.decorations);
         // the time under each view
         CHECK(ax.x.label == "<i>t</i> = " + fractions[std::size_t(i)]);
-        CHECK(number(frames[std::size_t(i)], "t") == Approx((2 * i + 1) * T / 16).epsilon(1e-15));
+        const AttitudePanel& p = panels[std::size_t(i)];
+        CHECK(p.t == Approx((2 * i + 1) * T / 16).epsilon(1e-15));
+        CHECK(p.piece.t.front() == Approx(i * T / 8).margin(1e-12));
+        CHECK(p.piece.t.back() == Approx((i + 1) * T / 8).margin(1e-12));
         // the ω row: one piece of the span per panel, three lines, a marker at t_i
         const plot::Axes& w = b.figure.panel(1, i);
         const auto lines = artists_of<plot::Line>(w);
@@ -115,7 +126,7 @@ TEST_CASE("attitude: one 3D panel per instant, the time under each, the ω row b
         CHECK(lines[0]->x.front() == Approx(i * T / 8).margin(1e-12));
         CHECK(lines[0]->x.back() == Approx((i + 1) * T / 8).margin(1e-12));
         CHECK(artists_of<plot::Markers>(w).size() == 3);
-        CHECK(artists_of<plot::Markers>(w)[0]->x[0] == number(frames[std::size_t(i)], "t"));
+        CHECK(artists_of<plot::Markers>(w)[0]->x[0] == p.t);
     }
     CHECK(b.figure.panel(0, 0).y.label.find("wing nut") == 0);
 }
@@ -208,39 +219,40 @@ bodies:
 TEST_CASE("attitude: the T-handle's moments, period and flip against independent references",
           "[report][attitude]") {
     report::test::TempDir dir;
-    const auto [e, b] = report::test::build(report::test::experiment_from_text(dir, "flip", flip));
-    const Json& body = items(member(b.data, "bodies"))[0];
-    const auto I = numbers_of(member(body, "moments"));
+    const auto e = report::test::experiment_from_text(dir, "flip", flip);
+    const auto& spec = std::get<AttitudeSpec>(e.spec);
+    const AttitudeResult result = result_of(e);
+    const AttitudeBodyResult& body = result.bodies[0];
+    const detail::AttitudeSolution& s = *body.solution;
+    const core::Vec3 I = s.body.body.inertia;
     const core::Vec3 ref = t_handle_moments(0.1, 0.01, 0.1, 0.1, 0.01, 0.06);
     for (int i = 0; i < 3; ++i)
         CHECK(I[std::size_t(i)] == Approx(ref[std::size_t(i)]).epsilon(1e-14));
-    CHECK(numbers_of(member(body, "principal")) == std::vector<double>{2, 1, 3});
+    CHECK(s.rank == std::array<int, 3>{2, 1, 3});
     const auto clock = report::test::clock_of({ref[0], ref[1], ref[2]}, {5, 0.01, 0.01});
-    CHECK(number(body, "T") == Approx(clock.T).epsilon(1e-11));
+    CHECK(s.body.T == Approx(clock.T).epsilon(1e-11));
     CHECK(std::abs(1 - clock.C3 / clock.C1) < 1e-4);  // near the separatrix
-    CHECK(number(body, "L_drift_exact") < 1e-12);
-    CHECK(number(body, "L_drift_rk4") < 1e-10);
+    CHECK(body.check.L_drift_exact < 1e-12);
+    CHECK(body.check.L_drift_rk4 < 1e-10);
     // The drawn axes against RK4 (Euler's equations with the quaternion, from the same
     // start R(0)): the orientation agrees, and RK4 too keeps I ω along Z.
     const double T = clock.T;
     std::vector<double> t;
-    for (const Json& f : items(member(body, "frames"))) t.push_back(number(f, "t"));
+    for (const AttitudePanel& p : body.panels) t.push_back(p.t);
     const auto rk = core::rk4_attitude({I[0], I[1], I[2]}, {5, 0.01, 0.01}, t,
                                        core::default_rk4_step({I[0], I[1], I[2]}, {5, 0.01, 0.01}));
     std::vector<int> signs;
     for (std::size_t k = 0; k < t.size(); ++k) {
         const core::Matrix3 R = core::rotation_matrix(rk.orientation[k]);
-        const auto& f = items(member(body, "frames"))[k];
-        const auto& axes = items(member(f, "axes"));
+        const core::Matrix3& drawn = body.panels[k].R;
         for (int r = 0; r < 3; ++r) {
             const int a = r == 0 ? 1 : r == 1 ? 0 : 2;  // body axis of ranks 1, 2, 3
-            const auto drawn = numbers_of(axes[std::size_t(r)]);
             for (int i = 0; i < 3; ++i)
-                CHECK(drawn[std::size_t(i)] ==
+                CHECK(drawn[std::size_t(i)][std::size_t(a)] ==
                       Approx(R[std::size_t(i)][std::size_t(a)]).margin(1e-8));
         }
         // axis 2 along L: +1 or -1 on the plateaus
-        const double along = numbers_of(member(f, "along_L"))[1];
+        const double along = drawn[2][0];
         if (std::abs(along) > 0.99) signs.push_back(along > 0 ? 1 : -1);
     }
     INFO("T = " << T);
@@ -253,22 +265,40 @@ TEST_CASE("attitude: the T-handle's moments, period and flip against independent
     for (std::size_t k = 1; k < signs.size(); ++k) changes += signs[k] != signs[k - 1];
     CHECK(changes == 2);
     // the metric: exact against RK4
-    REQUIRE(b.metrics.size() == 1);
-    CHECK(b.metrics[0].value < 1e-9);
-    CHECK(b.metrics[0].passed());
+    const std::vector<Metric> metrics = figure_metrics(e, spec, result);
+    REQUIRE(metrics.size() == 1);
+    CHECK(metrics[0].value == body.check.max_angle);
+    CHECK(metrics[0].value < 1e-9);
+    CHECK(metrics[0].passed());
+    // NAME.json gives the same numbers
+    const Json data = figure_data(e, spec, result);
+    const Json& listed = items(member(data, "bodies"))[0];
+    CHECK(numbers_of(member(listed, "moments")) == std::vector<double>{I[0], I[1], I[2]});
+    CHECK(numbers_of(member(listed, "principal")) == std::vector<double>{2, 1, 3});
+    CHECK(number(listed, "T") == s.body.T);
+    CHECK(number(listed, "L_drift_exact") == body.check.L_drift_exact);
+    const Json& f3 = items(member(listed, "frames"))[3];
+    CHECK(number(f3, "t") == body.panels[3].t);
+    CHECK(numbers_of(member(f3, "along_L"))[1] == body.panels[3].R[2][0]);
+    CHECK(numbers_of(items(member(f3, "axes"))[1])[1] == body.panels[3].R[1][0]);
 }
 
 TEST_CASE("attitude: a rendered view has ink at the body's centre and background in its corners",
           "[report][attitude][render3d]") {
     report::test::TempDir dir;
     const auto [e, b] = report::test::build(report::test::experiment_from_text(dir, "flip", flip));
+    // The camera the views are drawn with (in units of the body's size), and the one
+    // NAME.json gives in metres: the same camera.
+    const AttitudeBodyResult body = result_of(e).bodies[0];
+    const render3d::Camera& c = body.camera;
     const Json& cam = items(member(b.data, "cameras"))[0];
-    render3d::Camera c;
-    const auto eye = numbers_of(member(cam, "eye")), target = numbers_of(member(cam, "target"));
-    c.eye = {eye[0], eye[1], eye[2]};
-    c.target = {target[0], target[1], target[2]};
-    c.up = {0, 0, 1};
-    c.fov_y_degrees = number(cam, "fov_y_degrees");
+    const double unit = body.solution->unit;
+    CHECK(numbers_of(member(cam, "eye")) ==
+          std::vector<double>{c.eye.x * unit, c.eye.y * unit, c.eye.z * unit});
+    CHECK(numbers_of(member(cam, "target")) ==
+          std::vector<double>{c.target.x * unit, c.target.y * unit, c.target.z * unit});
+    CHECK(c.up == render3d::Vec3{0, 0, 1});
+    CHECK(number(cam, "fov_y_degrees") == c.fov_y_degrees);
     const int W = 240, H = 240;
     for (int i : {0, 3, 7}) {
         INFO("panel " << i);
@@ -312,26 +342,32 @@ bodies:
 )yaml"));
     REQUIRE(b.figure.rows == 1);
     REQUIRE(b.figure.cols == 9);
-    const auto& bodies = items(member(b.data, "bodies"));
+    const AttitudeResult r = result_of(e);
+    REQUIRE(r.bodies.size() == 3);
     // The uniform box of unit mass: (b² + c²)/12 = I1 and cyclically.
     for (int k : {0, 2}) {
-        const auto I = numbers_of(member(bodies[std::size_t(k)], "moments"));
-        const auto e3 =
-            numbers_of(member(items(member(bodies[std::size_t(k)], "solids"))[0], "size"));
+        const AttitudeBody& body = r.bodies[std::size_t(k)].solution->body;
+        const core::Vec3& I = body.body.inertia;
+        REQUIRE(body.body.solids.size() == 1);
+        const core::Vec3& e3 = body.body.solids[0].size;
         for (int i = 0; i < 3; ++i) {
             const double p = e3[std::size_t((i + 1) % 3)], q = e3[std::size_t((i + 2) % 3)];
             CHECK((p * p + q * q) / 12 == Approx(I[std::size_t(i)]).epsilon(1e-14));
         }
     }
     // [8, 5, 3]: 5 + 3 = 8, a flat plate (zero edge along x)
-    CHECK(numbers_of(member(items(member(bodies[2], "solids"))[0], "size"))[0] == 0);
+    CHECK(r.bodies[2].solution->body.body.solids[0].size[0] == 0);
+    CHECK(numbers_of(member(items(member(items(member(b.data, "bodies"))[2], "solids"))[0],
+                            "size"))[0] == 0);
     // A square box is a symmetric top: drawn exactly, its period 2π/|Ω| with
     // Ω = (I - I_s) ω_s / I (L&L §33): I = 2 (1 + 4)/12, I_s = 2 (1 + 1)/12.
-    const Json& top = bodies[1];
-    CHECK(dump(member(top, "symmetric_top")) == "true");
+    const AttitudeBodyResult& top = r.bodies[1];
+    CHECK(top.solution->body.symmetric_top);
+    CHECK(dump(member(items(member(b.data, "bodies"))[1], "symmetric_top")) == "true");
     const double Ieq = 2 * 5.0 / 12, Is = 2 * 2.0 / 12;
-    CHECK(number(top, "T") == Approx(2 * std::numbers::pi / ((Ieq - Is) * 1 / Ieq)).epsilon(1e-13));
-    CHECK(number(top, "L_drift_exact") < 1e-12);
+    CHECK(top.solution->body.T ==
+          Approx(2 * std::numbers::pi / ((Ieq - Is) * 1 / Ieq)).epsilon(1e-13));
+    CHECK(top.check.L_drift_exact < 1e-12);
     for (const Metric& m : b.metrics) CHECK(m.passed());
 }
 
@@ -341,30 +377,87 @@ TEST_CASE("attitude: animation frames show the body and ω(t) traced up to the f
     const auto e = report::test::experiment_from_text(dir, "clip", R"yaml(kind: attitude
 bodies:
   - {moments: [3, 2, 1], omega: [1, 0.5, -0.7]}
+animation: [gif]
 animation_frames: 5
 animation_width: 320
 animation_height: 180
 )yaml");
     const auto& spec = std::get<AttitudeSpec>(e.spec);
-    const detail::AttitudeAnimation clip(e, spec, paper_style);
-    REQUIRE(clip.frame_count() == 5);
+    const auto plan = animation(spec);
+    REQUIRE(plan);
+    CHECK(plan->frames == 5);
+    CHECK(plan->width == 320);
+    CHECK(plan->height == 180);
+    CHECK(plan->formats == std::vector<AnimationFormat>{AnimationFormat::gif});
+    const AttitudeResult result = result_of(e);
+    REQUIRE(result.bodies[0].clip);
+    const AttitudeClip& clip = *result.bodies[0].clip;
+    REQUIRE(clip.t.size() == 5);
     const double T = spec.bodies[0].T;
+    const auto frame = [&](int k) { return animation_frame(e, spec, result, paper_style, k); };
     for (int k : {0, 2, 4}) {
         INFO("frame " << k);
-        CHECK(clip.time(0, k) == Approx(k * T / 4).margin(1e-12));
-        const plot::Figure f = clip.figure(k);
+        CHECK(clip.t[std::size_t(k)] == Approx(k * T / 4).margin(1e-12));
+        const plot::Figure f = frame(k);
         REQUIRE(f.rows == 1);
         REQUIRE(f.cols == 2);
         CHECK(artists_of<plot::ImageSource>(f.panel(0, 0)).size() == 1);
         const auto lines = artists_of<plot::Line>(f.panel(0, 1));
         REQUIRE(lines.size() == 3);
-        CHECK(lines[0]->x.back() == clip.time(0, k));
+        CHECK(lines[0]->x.back() == clip.t[std::size_t(k)]);
         CHECK(*f.panel(0, 1).x.max == Approx(T));
-        const plot::Raster r = clip.frame(k);
+        const plot::Raster r = plot::render_raster(f);
         CHECK(r.width == 320);
         CHECK(r.height == 180);
     }
-    CHECK(clip.frame(3).pixels == clip.frame(3).pixels);
+    CHECK(plot::render_raster(frame(3)).pixels == plot::render_raster(frame(3)).pixels);
+    // the figure built carries the same frames
+    const Rendered built = build_experiment(e);
+    REQUIRE(built.built.animation);
+    CHECK(plot::render_raster(built.built.animation(3)).pixels ==
+          plot::render_raster(frame(3)).pixels);
+}
+
+TEST_CASE("attitude: the registry finds the animation capability and answers for every kind",
+          "[report][attitude][animation]") {
+    static_assert(Animates<AttitudeSpec>);
+    static_assert(!Animates<WickSpec>);
+    report::test::TempDir dir;
+    auto e = report::test::experiment_from_text(dir, "clip", R"yaml(kind: attitude
+bodies:
+  - {moments: [3, 2, 1], omega: [1, 0.5, -0.7]}
+animation_frames: 7
+animation_width: 161
+)yaml");
+    // none asked for: no plan, no files, no frames drawn
+    CHECK_FALSE(animation_info(e));
+    CHECK(animation_frame_count(e) == 0);
+    CHECK(animation_names(e).empty());
+    CHECK_FALSE(build_experiment(e).built.animation);
+    // --format gif: the plan of the spec, the names in its order
+    set_animation(e, {AnimationFormat::gif});
+    REQUIRE(animation_info(e));
+    CHECK(animation_info(e)->width == 161);
+    CHECK(animation_frame_count(e) == 7);
+    CHECK(animation_names(e) == std::vector<std::string>{"clip.gif"});
+    CHECK(output_names(e, {}) ==
+          std::vector<std::string>{"clip.png", "clip.pdf", "clip.json", "clip.gif"});
+    // mp4 with an odd side: refused naming the file and the sides, the spec unchanged
+    try {
+        set_animation(e, {AnimationFormat::gif, AnimationFormat::mp4});
+        FAIL("an odd mp4 side was accepted");
+    } catch (const std::invalid_argument& x) {
+        CHECK(std::string(x.what()) == "mp4 needs even animation sides, but " + e.file.string() +
+                                           " asks for 161 x 540 pixels");
+    }
+    CHECK(animation_names(e) == std::vector<std::string>{"clip.gif"});
+    // a kind that does not animate is left as it is
+    auto wick = report::test::paper_experiment("figS1-wick");
+    set_animation(wick, {AnimationFormat::gif});
+    CHECK_FALSE(animation_info(wick));
+    CHECK(animation_names(wick).empty());
+    CHECK(output_names(wick, {}) == std::vector<std::string>{"figS1-wick.png", "figS1-wick.pdf",
+                                                             "figS1-wick.json"});
 }
 
 TEST_CASE("attitude: NAME.gif and NAME.mp4 decode with ffprobe, as asked, byte-identical on rerun",

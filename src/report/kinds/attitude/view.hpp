@@ -1,15 +1,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The 3D view of one torque-free body (kind attitude), shared by the filmstrip
-// (figures/attitude.cpp) and the animation frames (attitude_animation.hpp): the body drawn
-// from its shape's solids, rotated by the exact attitude R(t) (core/attitude.hpp), its
-// principal axes as arrows in the colours of Fig. 2 (red, green, blue for the major,
-// intermediate and minor axis), the angular momentum L along the inertial Z axis (fixed
-// in space: up on screen), a faint tube along the path of one axis tip, and the labels
-// of the arrows drawn by the plot layer with Pango at the positions render3d::project
-// gives. Internal to the attitude builders.
+// (figure.cpp) and the animation frames (animation.cpp): the body drawn from its shape's
+// solids, rotated by the exact attitude R(t) (core/attitude.hpp), its principal axes as
+// arrows in the colours of Fig. 2 (red, green, blue for the major, intermediate and
+// minor axis), the angular momentum L along the inertial Z axis (fixed in space: up on
+// screen), a faint tube along the path of one axis tip, and the labels of the arrows
+// drawn by the plot layer with Pango at the positions render3d::project gives. Internal
+// to the attitude kind.
 //
-//   const AttitudeSolution s(body, spec);
+//   const AttitudeSolution s(body);
 //   draw_view(ax, s, t, settings, style);  // an ImageSource panel with its labels
 #include <array>
 #include <memory>
@@ -21,7 +21,7 @@
 #include "render3d/camera.hpp"
 #include "render3d/scene.hpp"
 #include "report/figures/view3d.hpp"
-#include "report/kinds/attitude.hpp"
+#include "report/kinds/attitude/spec.hpp"
 
 namespace quartic::report::detail {
 
@@ -29,7 +29,7 @@ namespace quartic::report::detail {
 struct AttitudeSolution {
     explicit AttitudeSolution(const AttitudeBody& b);
 
-    const AttitudeBody* body;
+    AttitudeBody body;
     core::TorqueFreeAttitude attitude;
     std::array<int, 3> rank{};          // principal rank (1 major .. 3 minor) of body axis 0..2
     std::array<int, 3> axis_of_rank{};  // body axis (0..2) of ranks 1, 2, 3
@@ -59,6 +59,9 @@ struct ViewSettings {
     render3d::Camera camera;              // fit_camera's, the same for every view of a body
 };
 
+// The spec's camera angles and trail in a square view, with that camera.
+ViewSettings view_settings(const AttitudeSpec& spec, const render3d::Camera& camera = {});
+
 // The camera of every view of a body over [0, span]: from the azimuth and elevation, L
 // up on screen, at the distance and aim that fit everything drawn (the solids, the
 // arrows, L and the labels) at 97 instants of the span and at `extra` rotations into the
@@ -84,5 +87,8 @@ std::vector<ViewLabel> view_labels(const AttitudeSolution& s, const core::Matrix
 // The trail of principal axis `rank` at the given times (inertial tip positions).
 std::vector<render3d::Vec3> tip_path(const AttitudeSolution& s, int rank,
                                      const std::vector<double>& times);
+
+// The body over the animation's span (animation.cpp), sampled once for every frame.
+AttitudeClip animation_clip(const AttitudeSpec& spec, const AttitudeSolution& s);
 
 }  // namespace quartic::report::detail

@@ -1,0 +1,40 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+// The first optional capability of a kind: an animation (kind.hpp; docs/design.md §1,
+// "Optional capabilities"). A kind that animates declares, beside its required functions,
+//
+//     std::optional<AnimationPlan> animation(const KindSpec&);  // nullopt: none asked for
+//     void set_animation(KindSpec&, const std::vector<AnimationFormat>&);  // --format
+//     plot::Figure animation_frame(const Experiment&, const KindSpec&, const KindResult&,
+//                                  const plot::Style&, int k);
+//
+// and Animates<KindSpec> finds the first two (figures/builders.cpp checks the third
+// against the kind's result). A kind without them says nothing.
+#include <concepts>
+#include <optional>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace quartic::report {
+
+enum class AnimationFormat { gif, mp4 };
+inline std::string_view to_string(AnimationFormat f) {  // "gif", "mp4": the files' extensions
+    return f == AnimationFormat::gif ? "gif" : "mp4";
+}
+
+// What an experiment's animation asks for: frames k = 0 .. frames - 1 of width x height
+// pixels at fps, written in each format (NAME.gif, NAME.mp4) in the order given.
+struct AnimationPlan {
+    int width = 0, height = 0;  // pixels
+    int frames = 0, fps = 0;
+    std::vector<AnimationFormat> formats;
+};
+
+template <class Spec>
+concept Animates = requires(Spec& spec, const std::vector<AnimationFormat>& formats) {
+    { animation(std::as_const(spec)) } -> std::same_as<std::optional<AnimationPlan>>;
+    set_animation(spec, formats);
+};
+
+}  // namespace quartic::report

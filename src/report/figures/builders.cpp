@@ -57,8 +57,7 @@ std::function<plot::Figure(int)> frames_of(const Experiment& e, const Spec& spec
     };
     const auto clip = std::make_shared<const Clip>(Clip{e, std::move(result), style});
     return [clip](int k) {
-        return animation_frame(clip->e, std::get<Spec>(clip->e.spec), clip->result, clip->style,
-                               k);
+        return animation_frame(clip->e, std::get<Spec>(clip->e.spec), clip->result, clip->style, k);
     };
 }
 

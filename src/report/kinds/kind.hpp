@@ -24,22 +24,24 @@
 //
 // plus templates/starter-wick.yaml and a section of templates/SCHEMA.md. FigureKind below,
 // the exhaustive dispatch of registry.cpp and ComputedKind in figures/builders.cpp make a
-// kind that lacks one of them a compile error. Kinds not yet in a folder (attitude,
-// polhodes, wick_pairs) still declare one build_figure(const Experiment&, const KindSpec&,
+// kind that lacks one of them a compile error. Kinds not yet in a folder (polhodes,
+// wick_pairs) still declare one build_figure(const Experiment&, const KindSpec&,
 // const plot::Style&) in kinds/KIND.hpp, defined in figures/KIND.cpp.
 //
 // Optional capabilities are declared the same way, as functions of the spec, and found at
 // compile time with a concept (`if constexpr (Animates<Spec>)`); a kind without one says
-// nothing. The first is an animation (docs/design.md §1, "Optional capabilities"):
+// nothing. The first is an animation (kinds/animation.hpp; docs/design.md §1, "Optional
+// capabilities"; the attitude kind has it, kinds/attitude/animation.cpp):
 //
 //     std::optional<AnimationPlan> animation(const WickSpec&);  // nullopt: none asked for
 //     void set_animation(WickSpec&, const std::vector<AnimationFormat>&);  // --format
 //     plot::Figure animation_frame(const Experiment&, const WickSpec&, const WickResult&,
 //                                  const plot::Style&, int k);
 //
-// The registry answers animation_info and the file names from the plan, and the pipeline
-// encodes frame k = 0 .. frames - 1 into each format of the plan, so neither the pipeline
-// nor the HTML page names a kind.
+// The registry answers animation_info and the file names from the plan, figures/builders.cpp
+// keeps the result beside the figure (BuiltFigure::animation), and the pipeline encodes
+// frame k = 0 .. frames - 1 into each format of the plan, so neither the pipeline nor the
+// HTML page names a kind.
 #include <array>
 #include <concepts>
 #include <string_view>

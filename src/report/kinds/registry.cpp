@@ -78,9 +78,8 @@ namespace {
 // What any kind's plan needs of the writers: H.264 in yuv420p halves the chroma planes,
 // so an MP4's sides must be even (a kind's reader says the same of its YAML, at the key).
 void check_writable(const Experiment& e, const std::optional<AnimationPlan>& plan) {
-    if (!plan ||
-        std::find(plan->formats.begin(), plan->formats.end(), AnimationFormat::mp4) ==
-            plan->formats.end())
+    if (!plan || std::find(plan->formats.begin(), plan->formats.end(), AnimationFormat::mp4) ==
+                     plan->formats.end())
         return;
     if (plan->width % 2 != 0 || plan->height % 2 != 0)
         throw std::invalid_argument(

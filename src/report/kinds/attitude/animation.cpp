@@ -64,13 +64,12 @@ void draw_frame_view(plot::Axes& ax, const AttitudeSpec& spec, const AttitudeBod
     for (std::size_t i = 0; i < clip.trail_t.size() && clip.trail_t[i] < t; ++i)
         trail.push_back(clip.trail[i]);
     if (spec.trail > 0) trail.push_back(s.tip(R, spec.trail));
-    detail::draw_view(ax,
-                      std::make_shared<const render3d::Scene>(
-                          detail::attitude_scene(s, R, trail, view, style)),
-                      detail::view_labels(s, R, view, style), view.aspect, style);
-    ax.y.label =
-        plot::escape_markup(s.body.label.empty() ? std::string(to_string(s.body.shape))
-                                                 : s.body.label);
+    detail::draw_view(
+        ax,
+        std::make_shared<const render3d::Scene>(detail::attitude_scene(s, R, trail, view, style)),
+        detail::view_labels(s, R, view, style), view.aspect, style);
+    ax.y.label = plot::escape_markup(s.body.label.empty() ? std::string(to_string(s.body.shape))
+                                                          : s.body.label);
 }
 
 // ω(t) from 0 up to t, its samples before t and the value at t.
@@ -131,8 +130,8 @@ void set_animation(AttitudeSpec& spec, const std::vector<AnimationFormat>& forma
     spec.animation = formats;
 }
 
-plot::Figure animation_frame(const Experiment& e, const AttitudeSpec& spec,
-                             const AttitudeResult& r, const plot::Style& style, int k) {
+plot::Figure animation_frame(const Experiment& e, const AttitudeSpec& spec, const AttitudeResult& r,
+                             const plot::Style& style, int k) {
     const int nb = int(r.bodies.size());
     // 8 inches wide whatever the pixel size, so that text keeps its proportion.
     const double dpi = spec.animation_width / 8.0;

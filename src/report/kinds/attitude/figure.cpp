@@ -307,9 +307,8 @@ Json animation_json(const Experiment& e, const AttitudeSpec& spec) {
                                       {"fps", spec.animation_fps},
                                       {"width", spec.animation_width},
                                       {"height", spec.animation_height}}));
-    return Json::object({{"periods", spec.animation_periods},
-                         {"written", true},
-                         {"files", std::move(files)}});
+    return Json::object(
+        {{"periods", spec.animation_periods}, {"written", true}, {"files", std::move(files)}});
 }
 
 // ---- the drawing ----
@@ -419,8 +418,8 @@ std::vector<Metric> figure_metrics(const Experiment& e, const AttitudeSpec& spec
     for (std::size_t b = 0; b < r.bodies.size(); ++b) {
         const AttitudeCheck& c = r.bodies[b].check;
         const std::string name = body_title(spec.bodies[b], int(b), false);
-        out.push_back({name + ": exact vs RK4 attitude, angle of R_exactᵀ R_rk4 (rad)",
-                       c.max_angle, e.figure.tolerance, c.energy_drift});
+        out.push_back({name + ": exact vs RK4 attitude, angle of R_exactᵀ R_rk4 (rad)", c.max_angle,
+                       e.figure.tolerance, c.energy_drift});
     }
     return out;
 }

@@ -112,10 +112,10 @@ struct OmegaCurve {
 // One panel of a body's filmstrip: its instant t_i = (i + ½) span / frames.
 struct AttitudePanel {
     double t = 0;
-    core::Matrix3 R{};           // body -> inertial at t
-    core::Vec3 omega{};          // ω(t)
+    core::Matrix3 R{};             // body -> inertial at t
+    core::Vec3 omega{};            // ω(t)
     std::size_t trail_points = 0;  // of the body's trail before t (the tip at t follows)
-    OmegaCurve piece;            // the ω row: the span's step around t, t merged in
+    OmegaCurve piece;              // the ω row: the span's step around t, t merged in
 };
 
 // The body in the animation (animation.cpp): over animation_periods, sampled once; a
@@ -156,7 +156,7 @@ plot::Figure draw(const Experiment& e, const AttitudeSpec& spec, const AttitudeR
 // The animation capability (kinds/animation.hpp, animation.cpp).
 std::optional<AnimationPlan> animation(const AttitudeSpec& spec);
 void set_animation(AttitudeSpec& spec, const std::vector<AnimationFormat>& formats);
-plot::Figure animation_frame(const Experiment& e, const AttitudeSpec& spec,
-                             const AttitudeResult& r, const plot::Style& style, int k);
+plot::Figure animation_frame(const Experiment& e, const AttitudeSpec& spec, const AttitudeResult& r,
+                             const plot::Style& style, int k);
 
 }  // namespace quartic::report

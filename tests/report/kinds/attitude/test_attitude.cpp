@@ -55,9 +55,7 @@ bodies:
 )yaml";
 
 // The experiment's result, as build_figure computes it.
-AttitudeResult result_of(const Experiment& e) {
-    return compute(e, std::get<AttitudeSpec>(e.spec));
-}
+AttitudeResult result_of(const Experiment& e) { return compute(e, std::get<AttitudeSpec>(e.spec)); }
 
 std::vector<double> numbers_of(const Json& j) {
     std::vector<double> v;
@@ -456,8 +454,8 @@ animation_width: 161
     set_animation(wick, {AnimationFormat::gif});
     CHECK_FALSE(animation_info(wick));
     CHECK(animation_names(wick).empty());
-    CHECK(output_names(wick, {}) == std::vector<std::string>{"figS1-wick.png", "figS1-wick.pdf",
-                                                             "figS1-wick.json"});
+    CHECK(output_names(wick, {}) ==
+          std::vector<std::string>{"figS1-wick.png", "figS1-wick.pdf", "figS1-wick.json"});
 }
 
 TEST_CASE("attitude: NAME.gif and NAME.mp4 decode with ffprobe, as asked, byte-identical on rerun",

@@ -41,7 +41,6 @@ add_library(quartic_report STATIC
   kinds/quartic_case.cpp
   kinds/registry.cpp
   kinds/work.cpp
-  kinds/attitude.cpp
   ${QUARTIC_STARTERS_CPP}
   figures/builders.cpp
   figures/samples.cpp
@@ -49,9 +48,6 @@ add_library(quartic_report STATIC
   figures/frame.cpp
   figures/rk4_check.cpp
   figures/data_json.cpp
-  figures/attitude.cpp
-  figures/attitude_view.cpp
-  figures/attitude_animation.cpp
   figures/view3d.cpp
 )
 add_library(quartic::report ALIAS quartic_report)

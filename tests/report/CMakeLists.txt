@@ -15,7 +15,6 @@ add_executable(report_tests
   test_html.cpp
   test_parallel.cpp
   kinds/test_registry.cpp
-  figures/test_attitude.cpp
 )
 # Kinds' tests include figures/figure_checks.hpp from here.
 target_include_directories(report_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

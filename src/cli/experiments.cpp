@@ -67,7 +67,7 @@ void check_experiments(const std::vector<std::string>& files, bool quiet, bool s
     for (const api::Checked& c : api::check(files, printer)) {
         if (c.problems.empty()) {
             bad = bad || (strict && !c.warnings.empty());
-            if (!quiet && c.warnings.empty()) say("{}: ok ({})", c.file, c.kind);
+            if (!quiet) say("{}: ok ({})", c.file, c.kind);  // valid; its layout faults above
             continue;
         }
         bad = true;

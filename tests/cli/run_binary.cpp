@@ -10,6 +10,7 @@
 
 #include <array>
 #include <cerrno>
+#include <regex>
 #include <stdexcept>
 #include <string_view>
 #include <system_error>
@@ -135,6 +136,14 @@ std::vector<std::string> lines(const std::string& text) {
         start = end + 1;
     }
     return result;
+}
+
+std::string without_layout_warnings(const std::string& err) {
+    static const std::regex warning(R"(^.*: (panel [0-9]+|figure): '.*$)");
+    std::string out;
+    for (const std::string& line : lines(err))
+        if (!std::regex_match(line, warning)) out += line + "\n";
+    return out;
 }
 
 }  // namespace quartic::cli::test

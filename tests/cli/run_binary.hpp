@@ -25,4 +25,9 @@ int spawn_quiet(const std::vector<std::string>& args);
 // The lines of a text ending in '\n' (an unterminated last line counts as one).
 std::vector<std::string> lines(const std::string& text);
 
+// stderr without the layout check's lines (`FILE: panel P: ...`, `FILE: figure: ...`),
+// for tests about something else: a figure drawn at an extreme is still written when its
+// layout has a fault (docs/design.md §3, "The layout check").
+std::string without_layout_warnings(const std::string& err);
+
 }  // namespace quartic::cli::test

@@ -14,6 +14,7 @@
 namespace fs = std::filesystem;
 using quartic::cli::test::lines;
 using quartic::cli::test::run;
+using quartic::cli::test::without_layout_warnings;
 using quartic::test::TempDir;
 
 namespace {
@@ -47,7 +48,7 @@ void renders(const std::string& text) {
     const auto ran = run({"run", file.string(), "-o", d / "out", "--format", "png", "--quiet"});
     INFO(ran.err);
     CHECK(ran.status == 0);
-    CHECK(ran.err.empty());
+    CHECK(without_layout_warnings(ran.err).empty());  // an extreme may crowd its layout
     CHECK(fs::exists(d / "out/x.png"));
     CHECK(fs::exists(d / "out/x.json"));
 }

@@ -7,9 +7,12 @@ add_library(quartic_api STATIC
   params.cpp
   solve.cpp
   spacecraft.cpp
+  attitude.cpp
+  figure.cpp
   run.cpp
   environment.cpp
   detail/require_finite.cpp
+  detail/body.cpp
 )
 add_library(quartic::api ALIAS quartic_api)
 quartic_layer(quartic_api api)

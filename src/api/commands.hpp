@@ -42,12 +42,14 @@ report::Json params(const ParamsArgs& a);
 struct SolveArgs {
     EquationArgs equation{.with_state = true};
     TimeArgs times;
+    bool rk4 = true;  // false: the series alone (q_rk4, dt and energy_drift NaN)
 };
 
 // The series and the RK4 reference at the requested times. The reference is kept to the
 // exact motion's region |x| <= (1 + core::rk4_region_margin) extent: from the first time
 // it leaves (per direction of time, left_forward / left_backward, NaN when it stays) its
-// q_rk4 is NaN (docs/design.md §3).
+// q_rk4 is NaN (docs/design.md §3). Without the reference (SolveArgs::rk4 false) q_rk4,
+// dt, energy_drift, left_forward and left_backward are NaN.
 struct Solution {
     std::vector<double> t, q_spectral, q_rk4;
     double dt = 0, energy_drift = 0;
@@ -61,6 +63,7 @@ Solution solve(const SolveArgs& a);
 struct SpacecraftArgs {
     Param<std::vector<double>> inertia{}, omega{};
     TimeArgs times;
+    bool rk4 = true;  // false: the series alone (rk4, dt and the drifts NaN)
 };
 
 // ω(t) from the series beside an RK4 integration of Euler's equations, in the user's

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -51,35 +52,47 @@ std::array<double, 2> canonical_state(const core::SpectralParams& p) {
     }
 }
 
-// The series and the RK4 reference at the times, the reference kept to the exact
-// motion's region (core::rk4_quartic_within).
+// The RK4 reference at the times, kept to the exact motion's region
+// (core::rk4_quartic_within); without it (rk4 off) NaN throughout.
+core::Trajectory1D reference(const TimeArgs& f, const Equation& eq, const core::Motion& motion,
+                             const std::vector<double>& times, std::optional<double> step,
+                             bool rk4) {
+    constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+    if (!rk4)
+        return {.t = times,
+                .x = std::vector<double>(times.size(), nan),
+                .dt = nan,
+                .energy_drift = nan};
+    const auto [x0, v0] = eq.state.value_or(canonical_state(motion.params()));
+    const double dt = step ? *step : core::default_rk4_step(eq.u, x0, v0);
+    check_step_count(f, times, dt);
+    return core::rk4_quartic_within(eq.u, x0, v0, times, dt, motion.extent());
+}
+
+// The series and the reference at the times.
 Solution solve_motion(const TimeArgs& f, const Equation& eq, const std::vector<double>& times,
-                      std::optional<double> step) {
+                      std::optional<double> step, bool rk4) {
     const core::Motion motion = eq.state
                                     ? core::Motion::from_state(eq.u, (*eq.state)[0], (*eq.state)[1])
                                     : core::Motion::canonical(eq.u, *eq.energy);
     refuse_overflow(eq, motion.params());
-    const auto [x0, v0] = eq.state.value_or(canonical_state(motion.params()));
-    const double dt = step ? *step : core::default_rk4_step(eq.u, x0, v0);
-    check_step_count(f, times, dt);
-    const double extent = motion.extent();
-    core::Trajectory1D rk4 = core::rk4_quartic_within(eq.u, x0, v0, times, dt, extent);
+    core::Trajectory1D ref = reference(f, eq, motion, times, step, rk4);
 
     Solution s{times,
                std::vector<double>(times.size()),
-               std::move(rk4.x),
-               rk4.dt,
-               rk4.energy_drift,
-               extent,
-               rk4.left_forward,
-               rk4.left_backward};
+               std::move(ref.x),
+               ref.dt,
+               ref.energy_drift,
+               motion.extent(),
+               ref.left_forward,
+               ref.left_backward};
     for (std::size_t i = 0; i < times.size(); ++i) {
         s.q_spectral[i] = motion.position(times[i]);
         detail::require_finite(std::array{times[i], s.q_spectral[i]}, "t,q_spectral");
-        // NaN only past where the reference left (an empty cell); else a number.
-        const bool ended = times[i] >= 0
-                               ? !std::isnan(s.left_forward) && times[i] >= s.left_forward
-                               : !std::isnan(s.left_backward) && times[i] <= s.left_backward;
+        // NaN only past where the reference left (an empty cell) or without it; else a number.
+        const bool ended =
+            !rk4 || (times[i] >= 0 ? !std::isnan(s.left_forward) && times[i] >= s.left_forward
+                                   : !std::isnan(s.left_backward) && times[i] <= s.left_backward);
         if (!ended)
             detail::require_finite(std::array{times[i], s.q_spectral[i], s.q_rk4[i]},
                                    "t,q_spectral,q_rk4");
@@ -98,9 +111,12 @@ Solution solve(const SolveArgs& a) {
                                      with_value(a.times.t_end.name, "T"),
                                      with_value(a.times.samples.name, "N")));
     const std::optional<double> step = read_dt(a.times);
+    if (step && !a.rk4)
+        throw UsageError(
+            fmt::format("{}: the RK4 step has no use without the reference", a.times.dt.name));
     try {
         refuse_unbound(eq);
-        return solve_motion(a.times, eq, *times, step);
+        return solve_motion(a.times, eq, *times, step, a.rk4);
     } catch (const core::DomainError& e) {
         // What the core refuses about the motion is reported against what set it.
         throw UsageError(

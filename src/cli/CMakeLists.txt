@@ -9,6 +9,7 @@ add_executable(quartic-report
   params.cpp
   solve.cpp
   spacecraft.cpp
+  attitude.cpp
   experiments.cpp
 )
 set_target_properties(quartic-report PROPERTIES OUTPUT_NAME quartic-report)

@@ -56,7 +56,7 @@ void add_equation_flags(CLI::App& app, ValueFlags& flags, api::EquationArgs& f) 
     }
 }
 
-void add_time_flags(CLI::App& app, ValueFlags& flags, api::TimeArgs& f) {
+void add_time_flags(CLI::App& app, ValueFlags& flags, api::TimeArgs& f, bool with_step) {
     flags.add(app, f.t, "--t", "T1,T2,...", "sample times, comma-separated", read_list);
     flags.add_number(app, f.t_end, "--t-end", "T", "sample from 0 to T inclusive (with --samples)");
     flags.add(app, f.samples, "--samples", "N", "number of samples, at least 2 (with --t-end)",
@@ -65,6 +65,7 @@ void add_time_flags(CLI::App& app, ValueFlags& flags, api::TimeArgs& f) {
                   return read_integer(flag, text,
                                       fmt::format("an integer from 2 to {}", api::max_samples));
               });
+    if (!with_step) return;
     flags.add_number(app, f.dt, "--dt", "H",
                      "RK4 step (default: one that keeps the error near 1e-10)");
 }

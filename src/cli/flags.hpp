@@ -66,7 +66,7 @@ std::vector<std::string> value_flag_names(const CLI::App& app);
 // --sigma --gamma --epsilon --c4 --c2 --energy, and --x0 --v0 when f.with_state.
 void add_equation_flags(CLI::App& app, ValueFlags& flags, api::EquationArgs& f);
 
-// --t --t-end --samples --dt.
-void add_time_flags(CLI::App& app, ValueFlags& flags, api::TimeArgs& f);
+// --t --t-end --samples, and --dt when with_step.
+void add_time_flags(CLI::App& app, ValueFlags& flags, api::TimeArgs& f, bool with_step = true);
 
 }  // namespace quartic::cli

@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "api/figure.hpp"
+
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "api/arguments.hpp"
+#include "core/error.hpp"
+#include "plot/render.hpp"
+#include "report/diagnostics.hpp"
+#include "report/pipeline.hpp"
+
+namespace quartic::api {
+
+namespace {
+
+// The one file of `formats` that render_outputs gives first (NAME.png, .pdf or .svg).
+std::string render_one(const report::Rendered& r, const report::Formats& formats) {
+    return report::render_outputs(r, formats).front().bytes;
+}
+
+report::Formats only(bool png, bool pdf, bool svg) {
+    return {png, pdf, svg, std::vector<report::AnimationFormat>{}};
+}
+
+// The experiment as run reads it, with every problem in run's words.
+report::Experiment load(const FigureSource& source) {
+    try {
+        return source.text ? report::parse_experiment(*source.text, source.file)
+                           : report::load_experiment(source.file);
+    } catch (const report::InputError& e) {
+        throw InputProblems(e.what());
+    }
+}
+
+}  // namespace
+
+Figure::Figure(std::shared_ptr<const report::Rendered> rendered) : rendered_(std::move(rendered)) {}
+
+std::string Figure::name() const { return rendered_->experiment.name; }
+std::string Figure::kind() const { return std::string(rendered_->experiment.kind()); }
+std::string Figure::png() const { return render_one(*rendered_, only(true, false, false)); }
+std::string Figure::pdf() const { return render_one(*rendered_, only(false, true, false)); }
+std::string Figure::svg() const { return render_one(*rendered_, only(false, false, true)); }
+std::string Figure::json() const { return report::figure_json(*rendered_); }
+
+// The raster that the PNG encodes, its colours unpremultiplied rounding to nearest as the
+// encoder does (plot/png.cpp).
+Rgba Figure::rgba() const {
+    const plot::Raster raster = plot::render_raster(rendered_->built.figure);
+    Rgba out{raster.width, raster.height, std::vector<std::uint8_t>(raster.pixels.size() * 4)};
+    std::uint8_t* p = out.pixels.data();
+    for (const std::uint32_t px : raster.pixels) {
+        const unsigned a = px >> 24;
+        unsigned rgb[3] = {(px >> 16) & 0xff, (px >> 8) & 0xff, px & 0xff};
+        for (unsigned& c : rgb) {
+            if (a != 255 && a != 0) c = (c * 255 + a / 2) / a;
+            *p++ = std::uint8_t(c);
+        }
+        *p++ = std::uint8_t(a);
+    }
+    return out;
+}
+
+Figure figure(const FigureSource& source) {
+    const report::Experiment e = load(source);
+    try {
+        return Figure(std::make_shared<const report::Rendered>(report::build_experiment(e)));
+    } catch (const report::InputError& err) {  // a bad style sheet
+        throw InputProblems(err.what());
+    } catch (const core::DomainError& err) {
+        throw InputProblems(report::Diagnostic{e.file.string(), report::Position{},
+                                               fmt::format("expected a figure the core can "
+                                                           "compute, got {}",
+                                                           err.what())}
+                                .to_string());
+    }
+}
+
+}  // namespace quartic::api

@@ -34,7 +34,7 @@ set(QUARTIC_PYTHON_DEB_RECOMMENDS
 # (its own POSITION_INDEPENDENT_CODE: Debian GCC's default PIE objects cannot go into a .so).
 
 # NO_EXTRAS: no LTO or stripping (minutes of link time on two cores for nothing measured).
-pybind11_add_module(quartic_python MODULE NO_EXTRAS module.cpp convert.cpp)
+pybind11_add_module(quartic_python MODULE NO_EXTRAS module.cpp convert.cpp figure.cpp)
 set_target_properties(quartic_python PROPERTIES OUTPUT_NAME quartic
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(quartic_python PRIVATE quartic::api quartic::plugin quartic::util quartic::warnings
@@ -46,9 +46,23 @@ target_include_directories(quartic_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 set(QUARTIC_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING
     "Install directory of the Python module, relative to the prefix")
 install(TARGETS quartic_python LIBRARY DESTINATION ${QUARTIC_PYTHON_INSTALL_DIR})
+# Its types for mypy and editors: a stub-only package (PEP 561), beside the module in the
+# build tree too.
+configure_file(quartic-stubs/__init__.pyi quartic-stubs/__init__.pyi COPYONLY)
+install(FILES quartic-stubs/__init__.pyi DESTINATION ${QUARTIC_PYTHON_INSTALL_DIR}/quartic-stubs)
 # The 3D and MP4 modules, relative to the installed module (plugin::set_home): python3 is
 # the executable, so the command's bindir-relative place does not apply.
 file(RELATIVE_PATH modules_from_python ${CMAKE_INSTALL_PREFIX}/${QUARTIC_PYTHON_INSTALL_DIR}
      ${CMAKE_INSTALL_PREFIX}/${QUARTIC_INSTALL_MODULEDIR})
 target_compile_definitions(quartic_python PRIVATE
   QUARTIC_MODULE_DIR_FROM_PYTHON="${modules_from_python}")
+
+# What a wheel holds (setup.py, docs/design.md §3, "The Python module"): the module, then
+# the 3D and MP4 modules it loads, one path a line.
+set(wheel_files "$<TARGET_FILE:quartic_python>")
+foreach(module quartic_render3d_gl quartic_video_mp4)
+  if(TARGET ${module})
+    string(APPEND wheel_files "\n$<TARGET_FILE:${module}>")
+  endif()
+endforeach()
+file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/wheel-files.txt CONTENT "${wheel_files}\n")

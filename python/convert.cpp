@@ -15,14 +15,17 @@ namespace quartic::python {
 
 namespace {
 
-// A float64 array of `shape` holding `values`.
-py::array_t<double> array_of(const double* values, std::vector<py::ssize_t> shape) {
-    py::array_t<double> out(shape);
+// A float64 array of `shape` + `item` holding `values`; a numpy float64 scalar for a
+// scalar t and no item shape.
+py::object array_of(const double* values, const Shape& shape, std::size_t count,
+                    std::vector<py::ssize_t> item = {}) {
+    std::vector<py::ssize_t> dims = shape.value_or(std::vector{py::ssize_t(count)});
+    dims.insert(dims.end(), item.begin(), item.end());
+    py::array_t<double> out(dims);
     std::copy_n(values, out.size(), out.mutable_data());
+    if (out.ndim() == 0) return out[py::tuple()];  // numpy.float64
     return out;
 }
-
-py::object time_or_none(double t) { return std::isnan(t) ? py::none() : py::object(py::float_(t)); }
 
 }  // namespace
 
@@ -112,12 +115,20 @@ api::Param<std::vector<double>> reals(const char* keyword, const py::handle& val
     return p;
 }
 
-std::vector<py::ssize_t> read_times(api::Param<std::vector<double>>& t, const py::handle& value) {
+bool flag(const char* keyword, const py::handle& value) {
+    const bool numpy_bool = py::hasattr(value, "dtype") && py::hasattr(value, "ndim") &&
+                            value.attr("ndim").cast<int>() == 0 &&
+                            value.attr("dtype").attr("kind").cast<char>() == 'b';
+    if (!PyBool_Check(value.ptr()) && !numpy_bool) wrong_type(keyword, "a bool", value);
+    return PyObject_IsTrue(value.ptr()) == 1;
+}
+
+Shape read_times(api::Param<std::vector<double>>& t, const py::handle& value) {
     t = {"t"};
-    if (value.is_none()) return {};
+    if (value.is_none()) return std::nullopt;
     const py::array_t<double> a = real_array("t", value);
     t.value.emplace(a.data(), a.data() + a.size());
-    return {a.shape(), a.shape() + a.ndim()};
+    return std::vector<py::ssize_t>(a.shape(), a.shape() + a.ndim());
 }
 
 api::Param<std::filesystem::path> path(const char* keyword, const py::handle& value) {
@@ -159,13 +170,11 @@ api::Param<std::vector<std::string>> names(const char* keyword, const py::handle
 
 py::object to_python(const report::Json& doc) {
     return std::visit(util::overloaded{
-                          [](std::nullptr_t) -> py::object { return py::none(); },
+                          // A number that does not apply (docs/design.md §3).
+                          [](std::nullptr_t) -> py::object { return py::float_(NAN); },
                           [](bool b) -> py::object { return py::bool_(b); },
                           [](std::int64_t i) -> py::object { return py::int_(i); },
-                          // As the JSON writer: a non-finite number is null.
-                          [](double d) -> py::object {
-                              return std::isfinite(d) ? py::object(py::float_(d)) : py::none();
-                          },
+                          [](double d) -> py::object { return py::float_(d); },
                           [](const std::string& s) -> py::object { return py::str(s); },
                           [](const report::Json::Array& items) -> py::object {
                               py::list out;
@@ -182,33 +191,52 @@ py::object to_python(const report::Json& doc) {
                       doc.variant());
 }
 
-py::dict to_python(const api::Solution& s, const std::vector<py::ssize_t>& shape) {
-    const std::vector<py::ssize_t> dims =
-        shape.empty() ? std::vector<py::ssize_t>{py::ssize_t(s.t.size())} : shape;
+py::dict to_python(const api::Solution& s, const Shape& shape) {
+    const std::size_t n = s.t.size();
     py::dict out;
-    out["t"] = array_of(s.t.data(), dims);
-    out["q_spectral"] = array_of(s.q_spectral.data(), dims);
-    out["q_rk4"] = array_of(s.q_rk4.data(), dims);
+    out["t"] = array_of(s.t.data(), shape, n);
+    out["q_spectral"] = array_of(s.q_spectral.data(), shape, n);
+    out["q_rk4"] = array_of(s.q_rk4.data(), shape, n);
     out["dt"] = s.dt;
     out["energy_drift"] = s.energy_drift;
     out["extent"] = s.extent;
-    out["left_forward"] = time_or_none(s.left_forward);
-    out["left_backward"] = time_or_none(s.left_backward);
+    out["left_forward"] = s.left_forward;
+    out["left_backward"] = s.left_backward;
     return out;
 }
 
-py::dict to_python(const api::BodyRates& r, const std::vector<py::ssize_t>& shape) {
-    std::vector<py::ssize_t> dims =
-        shape.empty() ? std::vector<py::ssize_t>{py::ssize_t(r.t.size())} : shape;
+// Vectors as n × 3 and matrices as n × 3 × 3 doubles, laid out as C arrays.
+static_assert(sizeof(core::Vec3) == 3 * sizeof(double));
+static_assert(sizeof(core::Matrix3) == 9 * sizeof(double));
+namespace {
+template <class T>
+const double* doubles(const std::vector<T>& items) {
+    return reinterpret_cast<const double*>(items.data());
+}
+}  // namespace
+
+py::dict to_python(const api::BodyRates& r, const Shape& shape) {
+    const std::size_t n = r.t.size();
     py::dict out;
-    out["t"] = array_of(r.t.data(), dims);
-    dims.push_back(3);
-    static_assert(sizeof(core::Vec3) == 3 * sizeof(double));  // a vector of them: n × 3
-    out["w_spectral"] = array_of(reinterpret_cast<const double*>(r.spectral.data()), dims);
-    out["w_rk4"] = array_of(reinterpret_cast<const double*>(r.rk4.data()), dims);
+    out["t"] = array_of(r.t.data(), shape, n);
+    out["w_spectral"] = array_of(doubles(r.spectral), shape, n, {3});
+    out["w_rk4"] = array_of(doubles(r.rk4), shape, n, {3});
     out["dt"] = r.dt;
     out["energy_drift"] = r.energy_drift;
     out["L2_drift"] = r.momentum_drift;
+    return out;
+}
+
+py::dict to_python(const api::AttitudeSamples& a, const Shape& shape) {
+    const std::size_t n = a.t.size();
+    std::vector<double> q;  // scalar last, as scipy.spatial.transform.Rotation
+    q.reserve(4 * n);
+    for (const auto& x : a.quaternion) q.insert(q.end(), {x.x, x.y, x.z, x.w});
+    py::dict out;
+    out["t"] = array_of(a.t.data(), shape, n);
+    out["quaternion"] = array_of(q.data(), shape, n, {4});
+    out["rotation"] = array_of(doubles(a.rotation), shape, n, {3, 3});
+    out["omega"] = array_of(doubles(a.omega), shape, n, {3});
     return out;
 }
 

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The Python module `quartic` (docs/design.md §3, "The Python module"): params, solve,
-// spacecraft and run of the command layer (src/api). Keyword arguments mirror the
+// spacecraft, attitude, run and figure of the command layer (src/api). Keyword arguments mirror the
 // command's flags (--t-end is t_end), cast to the api's typed arguments and named by the
 // keyword: a wrong type raises TypeError, a bad value ValueError from the same checks as
 // the command's, its message starting with the keyword ("epsilon: expected a finite
@@ -16,6 +16,7 @@
 #include <mutex>
 #include <string>
 #include <thread>
+#include <variant>
 #include <vector>
 
 #include <pybind11/numpy.h>
@@ -24,9 +25,13 @@
 
 #include "api/commands.hpp"
 #include "api/environment.hpp"
+#include "api/attitude.hpp"
 #include "convert.hpp"
 #include "core/error.hpp"
+#include "docstrings.hpp"
+#include "figure.hpp"
 #include "plugin/loader.hpp"
+#include "report/provenance.hpp"
 
 namespace py = pybind11;
 namespace api = quartic::api;
@@ -49,10 +54,9 @@ api::EquationArgs equation(const py::handle& sigma, const py::handle& gamma,
     return e;
 }
 
-// The times' arguments; returns the shape of t (empty: 1-D).
-std::vector<py::ssize_t> set_times(api::TimeArgs& times, const py::handle& t,
-                                   const py::handle& t_end, const py::handle& samples,
-                                   const py::handle& dt) {
+// The times' arguments; returns the shape of the results.
+Shape set_times(api::TimeArgs& times, const py::handle& t, const py::handle& t_end,
+                const py::handle& samples, const py::handle& dt) {
     times.t_end = real("t_end", t_end);
     times.samples = integer("samples", samples);
     times.dt = real("dt", dt);
@@ -69,8 +73,9 @@ py::object params(py::object sigma, py::object gamma, py::object epsilon, py::ob
 
 py::dict solve(py::object sigma, py::object gamma, py::object epsilon, py::object c4, py::object c2,
                py::object energy, py::object x0, py::object v0, py::object t, py::object t_end,
-               py::object samples, py::object dt) {
+               py::object samples, py::object dt, py::object rk4) {
     api::SolveArgs a;
+    a.rk4 = flag("rk4", rk4);
     a.equation = equation(sigma, gamma, epsilon, c4, c2, energy);
     a.equation.with_state = true;
     a.equation.x0 = real("x0", x0);
@@ -85,8 +90,9 @@ py::dict solve(py::object sigma, py::object gamma, py::object epsilon, py::objec
 }
 
 py::object spacecraft(py::object inertia, py::object omega, py::object t, py::object t_end,
-                      py::object samples, py::object dt) {
+                      py::object samples, py::object dt, py::object rk4) {
     api::SpacecraftArgs a;
+    a.rk4 = flag("rk4", rk4);
     a.inertia = reals("inertia", inertia);
     a.omega = reals("omega", omega);
     const auto shape = set_times(a.times, t, t_end, samples, dt);
@@ -97,6 +103,21 @@ py::object spacecraft(py::object inertia, py::object omega, py::object t, py::ob
     }
     if (const auto* doc = std::get_if<quartic::report::Json>(&result)) return to_python(*doc);
     return to_python(std::get<api::BodyRates>(result), shape);
+}
+
+py::object attitude(py::object inertia, py::object omega, py::object t, py::object t_end,
+                    py::object samples) {
+    api::AttitudeArgs a;
+    a.inertia = reals("inertia", inertia);
+    a.omega = reals("omega", omega);
+    const Shape shape = set_times(a.times, t, t_end, samples, py::none());
+    std::variant<quartic::report::Json, api::AttitudeSamples> result;
+    {
+        py::gil_scoped_release computing;
+        result = api::attitude(a);
+    }
+    if (const auto* doc = std::get_if<quartic::report::Json>(&result)) return to_python(*doc);
+    return to_python(std::get<api::AttitudeSamples>(result), shape);
 }
 
 // A path or a list of them, at least one.
@@ -204,35 +225,13 @@ void set_module_home() {
     if (!ec) quartic::plugin::set_home(file.parent_path(), QUARTIC_MODULE_DIR_FROM_PYTHON);
 }
 
-// The docstrings of the functions: their arguments' types, and what they return.
-constexpr const char* params_doc =
-    "The spectral parameters and harmonics of one motion: the dict of `quartic-report "
-    "params` (backbone sigma, gamma in {-1, 0, 1}, epsilon or physical c4, c2, energy; "
-    "tol in (0, 1); each a float or an int).";
-constexpr const char* solve_doc =
-    "q(t) from the series and from RK4 at the times t (a float, a sequence or an array of "
-    "any shape) or t_end and samples (an int): "
-    "{t, q_spectral, q_rk4, dt, energy_drift, extent, left_forward, left_backward}, "
-    "as `quartic-report solve`.";
-constexpr const char* spacecraft_doc =
-    "A torque-free body (inertia, omega: three floats each): without times the dict of "
-    "`quartic-report spacecraft`, with "
-    "them {t, w_spectral, w_rk4 (t's shape + (3,)), dt, energy_drift, L2_drift}.";
-constexpr const char* run_doc =
-    "Runs experiment files as `quartic-report run` (outdir is -o, formats --format: a "
-    "str or a list of str of png, pdf, svg, gif, mp4; jobs an int) and returns the paths "
-    "written.";
-
 }  // namespace
 
 PYBIND11_MODULE(quartic, m) {
     quartic::api::sanitize_environment();  // before this module starts any thread
     set_module_home();
-    m.doc() =
-        "Exact Fourier series of the quartic oscillator and the torque-free rigid body "
-        "(quartic-report's commands params, solve, spacecraft and run). Keyword arguments "
-        "mirror the command's flags; a value of the wrong type raises TypeError, a bad value "
-        "ValueError naming the keyword.";
+    m.doc() = quartic::python::doc::module;
+    m.attr("__version__") = std::string(quartic::report::program_version());
 
     // run() wrote every file but a comparison failed its tolerance (the command's exit
     // status 3); .files and .failures say which. Never destroyed: the interpreter owns it.
@@ -261,14 +260,21 @@ PYBIND11_MODULE(quartic, m) {
     });
 
     using namespace py::literals;
+    namespace doc = quartic::python::doc;
     const py::none none;
+    const py::bool_ yes(true);
     m.def("params", &params, py::kw_only(), "sigma"_a = none, "gamma"_a = none, "epsilon"_a = none,
-          "c4"_a = none, "c2"_a = none, "energy"_a = none, "tol"_a = none, params_doc);
+          "c4"_a = none, "c2"_a = none, "energy"_a = none, "tol"_a = none, doc::params);
     m.def("solve", &solve, py::kw_only(), "sigma"_a = none, "gamma"_a = none, "epsilon"_a = none,
           "c4"_a = none, "c2"_a = none, "energy"_a = none, "x0"_a = none, "v0"_a = none,
-          "t"_a = none, "t_end"_a = none, "samples"_a = none, "dt"_a = none, solve_doc);
+          "t"_a = none, "t_end"_a = none, "samples"_a = none, "dt"_a = none, "rk4"_a = yes,
+          doc::solve);
     m.def("spacecraft", &spacecraft, py::kw_only(), "inertia"_a = none, "omega"_a = none,
-          "t"_a = none, "t_end"_a = none, "samples"_a = none, "dt"_a = none, spacecraft_doc);
+          "t"_a = none, "t_end"_a = none, "samples"_a = none, "dt"_a = none, "rk4"_a = yes,
+          doc::spacecraft);
+    m.def("attitude", &attitude, py::kw_only(), "inertia"_a = none, "omega"_a = none, "t"_a = none,
+          "t_end"_a = none, "samples"_a = none, doc::attitude);
     m.def("run", &run, "path"_a, "outdir"_a = none, "formats"_a = none, py::kw_only(),
-          "jobs"_a = none, "paper"_a = none, "html"_a = none, "no_fail"_a = false, run_doc);
+          "jobs"_a = none, "paper"_a = none, "html"_a = none, "no_fail"_a = false, doc::run);
+    bind_figure(m);
 }

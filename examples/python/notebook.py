@@ -23,10 +23,10 @@ import numpy as np
 import quartic
 
 outdir = Path(sys.argv[1] if len(sys.argv) > 1 else ".")
-motion = dict(c4=1, c2=-1, energy=-0.1)  # trapped in one well: regime even_dc
+c4, c2, energy = 1.0, -1.0, -0.1  # trapped in one well: regime even_dc
 
 # %% The spectral parameters (the dict of `quartic-report params`)
-p = quartic.params(**motion)
+p = quartic.params(c4=c4, c2=c2, energy=energy)
 print(f"regime {p['regime']}, class {p['class']}, k = {p['k']:.6f}")
 print(f"T = {p['T']:.12f} (clock), period = {p['period']:.12f}, Omega0 = {p['Omega0']:.12f}")
 print(f"dc = {p['dc']:.12f}")
@@ -35,7 +35,7 @@ for h in p["harmonics"][:6]:
 
 # %% q(t) from the series and from RK4, three periods
 t = np.linspace(0, 3 * p["period"], 600)
-q = quartic.solve(**motion, t=t)
+q = quartic.solve(c4=c4, c2=c2, energy=energy, t=t)
 error = np.abs(q["q_spectral"] - q["q_rk4"]).max()
 print(f"max |series - RK4| = {error:.3g} with dt = {q['dt']:.3g}, "
       f"energy drift {q['energy_drift']:.3g}")
@@ -47,7 +47,7 @@ top.plot(t, q["q_spectral"], lw=2, label="spectral series")
 top.plot(t[::15], q["q_rk4"][::15], "o", ms=4, mfc="none", label="RK4")
 top.axhline(p["dc"], color="0.6", lw=0.8, ls="--", label="constant term")
 top.set_ylabel("q(t)")
-top.set_title(f"c4 = {motion['c4']}, c2 = {motion['c2']}, E = {motion['energy']}: "
+top.set_title(f"c4 = {c4:g}, c2 = {c2:g}, E = {energy:g}: "
               f"{p['regime']}, period {p['period']:.4f}")
 top.margins(y=0.3)  # room for the legend above the curve
 top.legend(loc="upper center", ncol=3, frameon=False)

@@ -1,11 +1,11 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # tests for python/: pytest under Debian's python3, one ctest per file, the built module
 # on PYTHONPATH and the command in QUARTIC_REPORT_BIN to compare against.
-foreach(name numbers errors leak run notebook environment concurrency)
+foreach(name numbers errors leak run notebook environment concurrency attitude figure)
   add_test(NAME python_${name}
            COMMAND ${QUARTIC_PYTHON} -m pytest -q -p no:cacheprovider
                    ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py)
-  set_tests_properties(python_${name} PROPERTIES ENVIRONMENT
+  set_tests_properties(python_${name} PROPERTIES LABELS python ENVIRONMENT
     "PYTHONPATH=$<TARGET_FILE_DIR:quartic_python>;QUARTIC_REPORT_BIN=$<TARGET_FILE:quartic-report>")
 endforeach()
 # The Ctrl-C test measures how soon KeyboardInterrupt comes: alone, so that another test's

@@ -53,7 +53,8 @@ def bits(x):
 
 def assert_same_json(ours, theirs, where="$"):
     """ours (the module's dict) equals theirs (the command's JSON read with every number
-    a float) key for key and bit for bit, null for None."""
+    a float) key for key and bit for bit; where the JSON has null (a number infinite or
+    not applying), ours is inf or nan, never None."""
     if isinstance(theirs, dict):
         assert isinstance(ours, dict), where
         assert list(ours) == list(theirs), where
@@ -67,7 +68,7 @@ def assert_same_json(ours, theirs, where="$"):
         assert isinstance(ours, (int, float)) and not isinstance(ours, bool), where
         assert bits(float(ours)) == bits(theirs), f"{where}: {ours!r} vs {theirs!r}"
     elif theirs is None:
-        assert ours is None, where
+        assert isinstance(ours, float) and not math.isfinite(ours), f"{where}: {ours!r}"
     else:
         assert ours == theirs, where
 

@@ -3,6 +3,7 @@
 module"): params against the JSON of `quartic-report params`, solve and spacecraft
 against their CSV read with float() (17 significant digits: the same double back)."""
 import json
+import math
 
 import numpy as np
 import pytest
@@ -84,7 +85,7 @@ def test_solve_keeps_the_shape_of_t():
 
 def test_solve_marks_where_rk4_left():
     ours = quartic.solve(c4=-1, c2=2, energy=1, t_end=15, samples=7)
-    assert ours["left_forward"] is not None and ours["left_backward"] is None
+    assert math.isfinite(ours["left_forward"]) and math.isnan(ours["left_backward"])
     gone = ours["t"] >= ours["left_forward"]
     assert gone.any() and np.isnan(ours["q_rk4"][gone]).all()
     assert not np.isnan(ours["q_rk4"][~gone]).any()
@@ -137,10 +138,65 @@ def test_numpy_scalars_sequences_and_arrays_are_the_same_numbers():
     wide = quartic.solve(sigma=1, gamma=1, epsilon=0.5, t=single.astype(np.float64))
     assert_same_array(ours["q_spectral"], wide["q_spectral"], "q_spectral")
     one = quartic.solve(sigma=1, gamma=1, epsilon=0.5, t=np.pi)
-    assert one["q_spectral"].shape == (1,)  # a scalar is one time
-    assert bits(float(one["q_spectral"])) == bits(float(array["q_spectral"][3]))
+    for column in ("t", "q_spectral", "q_rk4"):  # a scalar t gives scalars
+        assert isinstance(one[column], np.float64), column
+        assert bits(one[column]) == bits(array[column][3]), column
+    zero_d = quartic.solve(sigma=1, gamma=1, epsilon=0.5, t=np.array(np.pi))
+    assert isinstance(zero_d["q_spectral"], np.float64)
+    rates = quartic.spacecraft(inertia=[3, 8, 5], omega=[1, 0.1, 0.2], t=1.0)
+    assert isinstance(rates["t"], np.float64) and rates["w_spectral"].shape == (3,)
     body = quartic.spacecraft(inertia=[3, 8, 5], omega=[1, 0.1, 0.2], t=[1.0, 2.0])
     other = quartic.spacecraft(inertia=np.array([3, 8, 5]), omega=(1, np.float64(0.1), 0.2),
                                t=np.array([1, 2]))
     for column in ("w_spectral", "w_rk4"):
         assert_same_array(other[column], body[column].ravel(), column)
+
+
+def test_infinite_is_inf_and_not_applying_is_nan():
+    """Never None in a numeric field: T and period are inf on the separatrix (the motion
+    takes forever to reach the barrier top), tau_star inf for the harmonic archetype (its
+    image never blows up), and with no motion (unbound) every spectral field is nan."""
+    sep = quartic.params(sigma=1, gamma=-1, epsilon=0)
+    assert sep["T"] == math.inf and sep["period"] == math.inf and sep["Omega0"] == 0
+    assert quartic.params(sigma=0, gamma=1, epsilon=0.5)["tau_star"] == math.inf
+    unbound = quartic.params(sigma=-1, gamma=-1, epsilon=1)
+    for key in ("class", "A1", "A2", "Omega_L", "k", "T", "period", "Omega0", "kappa",
+                "tau_star", "dc"):
+        assert isinstance(unbound[key], float) and math.isnan(unbound[key]), key
+    assert unbound["harmonics"] == []
+
+
+@pytest.mark.parametrize("case", EQUATIONS.items(), ids=lambda c: c[0])
+def test_without_rk4_the_series_alone(case):
+    _, kwargs = case
+    both = quartic.solve(**kwargs, t=TIMES)
+    alone = quartic.solve(**kwargs, t=TIMES, rk4=False)
+    assert_same_array(alone["q_spectral"], both["q_spectral"], "q_spectral")
+    assert np.isnan(alone["q_rk4"]).all() and alone["q_rk4"].shape == TIMES.shape
+    for key in ("dt", "energy_drift", "left_forward", "left_backward"):
+        assert math.isnan(alone[key]), key
+    assert bits(alone["extent"]) == bits(both["extent"])
+
+
+def test_without_rk4_no_step_count_limit():
+    """Times that RK4 would need more than 1e9 steps to reach."""
+    with pytest.raises(ValueError):
+        quartic.solve(sigma=1, gamma=1, epsilon=0.5, t=[1e7])
+    far = quartic.solve(sigma=1, gamma=1, epsilon=0.5, t=[1e7], rk4=False)
+    assert abs(far["q_spectral"][0]) <= far["extent"]
+    with pytest.raises(ValueError) as raised:
+        quartic.solve(sigma=1, gamma=1, epsilon=0.5, t=[1.0], dt=0.01, rk4=False)
+    assert str(raised.value) == "dt: the RK4 step has no use without the reference"
+    with pytest.raises(TypeError) as raised:
+        quartic.solve(sigma=1, gamma=1, epsilon=0.5, t=[1.0], rk4=0)
+    assert str(raised.value) == "rk4: expected a bool, got int"
+
+
+def test_spacecraft_without_rk4():
+    body = BODIES["Fig. 2, C1>C3"]
+    both = quartic.spacecraft(**body, t=TIMES)
+    alone = quartic.spacecraft(**body, t=TIMES, rk4=np.False_)
+    assert np.array_equal(alone["w_spectral"], both["w_spectral"])
+    assert np.isnan(alone["w_rk4"]).all() and alone["w_rk4"].shape == TIMES.shape + (3,)
+    for key in ("dt", "energy_drift", "L2_drift"):
+        assert math.isnan(alone[key]), key

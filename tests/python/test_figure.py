@@ -1,0 +1,98 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""quartic.figure: an experiment's figure in memory, the same bytes as the files
+`quartic-report run` writes for it (docs/design.md §3, "The Python module"), its pixels
+those of the PNG as Pillow decodes it, from many threads at once."""
+import io
+import json
+import threading
+
+import numpy as np
+import pytest
+import quartic
+from PIL import Image
+
+
+def small(cli, kind):
+    """A starter of `kind`, made small and quick."""
+    text = cli("new", kind).stdout
+    return (text.replace("samples: 400", "samples: 40").replace("periods: 3", "periods: 1")
+                .replace("dpi: 150", "dpi: 40"))
+
+
+@pytest.fixture
+def experiment(cli, tmp_path):
+    """figure.yaml and the files `run` writes for it (PNG, PDF, SVG, JSON)."""
+    path = tmp_path / "figure.yaml"
+    path.write_text(small(cli, "validation"))
+    cli("run", path, "-o", tmp_path / "out", "--format", "png,pdf,svg", "--quiet")
+    return path, {p.suffix: p.read_bytes() for p in (tmp_path / "out").iterdir()}
+
+
+def test_the_bytes_run_writes(experiment):
+    path, written = experiment
+    for f in (quartic.figure(path), quartic.figure(str(path))):
+        assert f.name == "figure" and f.kind == "validation"
+        assert f._repr_png_() == written[".png"]
+        assert f.png() == written[".png"]
+        assert f.pdf() == written[".pdf"]
+        assert f.svg() == written[".svg"]
+        assert f.data == json.loads(written[".json"])
+
+
+def test_yaml_text_is_figure_yaml_in_the_current_directory(experiment, monkeypatch):
+    path, written = experiment
+    monkeypatch.chdir(path.parent)
+    f = quartic.figure(path.read_text())
+    assert f.name == "figure" and f.png() == written[".png"]
+    assert f.data == json.loads(written[".json"])
+
+
+def test_to_numpy_is_the_png_decoded(experiment):
+    path, written = experiment
+    pixels = quartic.figure(path).to_numpy()
+    decoded = np.asarray(Image.open(io.BytesIO(written[".png"])).convert("RGBA"))
+    assert pixels.dtype == np.uint8 and pixels.shape == decoded.shape
+    assert pixels.shape[2] == 4 and np.array_equal(pixels, decoded)
+
+
+def test_a_3d_figure(cli, tmp_path):
+    text = (cli("new", "attitude").stdout.replace("\ndpi: 150", "\ndpi: 30")
+            .replace("size: [10, 4.5]", "size: [4, 2]"))
+    path = tmp_path / "att.yaml"
+    path.write_text(text)
+    cli("run", path, "-o", tmp_path / "out", "--format", "png", "--quiet")
+    assert quartic.figure(path).png() == (tmp_path / "out" / "att.png").read_bytes()
+
+
+def test_threads_get_the_same_bytes(experiment):
+    path, written = experiment
+    figure = quartic.figure(path)
+    results = [None] * 6
+    start = threading.Barrier(len(results))
+
+    def body(i):
+        start.wait()
+        results[i] = (figure.png() if i % 2 else quartic.figure(path).png())
+
+    threads = [threading.Thread(target=body, args=(i,)) for i in range(len(results))]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join(timeout=120)
+    assert results == [written[".png"]] * len(results)
+
+
+def test_what_run_refuses(cli, tmp_path):
+    path = tmp_path / "bad.yaml"
+    path.write_text(small(cli, "validation").replace("dpi: 40", "dpi: -3"))
+    r = cli("check", path, check=False)
+    assert r.returncode == 2
+    with pytest.raises(ValueError) as raised:
+        quartic.figure(path)
+    assert str(raised.value) == r.stderr.strip()
+    with pytest.raises(ValueError) as raised:
+        quartic.figure(tmp_path / "missing.yaml")
+    assert "missing.yaml" in str(raised.value)
+    with pytest.raises(TypeError) as raised:
+        quartic.figure(3)
+    assert str(raised.value) == "source: expected a path (str, bytes or os.PathLike), got int"

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <variant>
 
@@ -24,6 +25,19 @@ py::object array_of(const double* values, const Shape& shape, std::size_t count,
     py::array_t<double> out(dims);
     std::copy_n(values, out.size(), out.mutable_data());
     if (out.ndim() == 0) return out[py::tuple()];  // numpy.float64
+    return out;
+}
+
+// The same from a vector the array takes over, without a copy.
+py::object array_of(std::vector<double>&& values, const Shape& shape) {
+    const std::vector<py::ssize_t> dims = shape.value_or(std::vector{py::ssize_t(values.size())});
+    auto owner = std::make_unique<std::vector<double>>(std::move(values));
+    const double* data = owner->data();
+    const py::capsule free(owner.get(),
+                           [](void* p) { delete static_cast<std::vector<double>*>(p); });
+    owner.release();  // the capsule's now
+    py::array_t<double> out(dims, data, free);
+    if (out.ndim() == 0) return out[py::tuple()];
     return out;
 }
 
@@ -191,12 +205,11 @@ py::object to_python(const report::Json& doc) {
                       doc.variant());
 }
 
-py::dict to_python(const api::Solution& s, const Shape& shape) {
-    const std::size_t n = s.t.size();
+py::dict to_python(api::Solution&& s, const Shape& shape) {
     py::dict out;
-    out["t"] = array_of(s.t.data(), shape, n);
-    out["q_spectral"] = array_of(s.q_spectral.data(), shape, n);
-    out["q_rk4"] = array_of(s.q_rk4.data(), shape, n);
+    out["t"] = array_of(std::move(s.t), shape);
+    out["q_spectral"] = array_of(std::move(s.q_spectral), shape);
+    out["q_rk4"] = array_of(std::move(s.q_rk4), shape);
     out["dt"] = s.dt;
     out["energy_drift"] = s.energy_drift;
     out["extent"] = s.extent;

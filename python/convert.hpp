@@ -55,7 +55,7 @@ py::object to_python(const report::Json& doc);
 // The solution as {t, q_spectral, q_rk4 (NaN past where the reference left), dt,
 // energy_drift, extent, left_forward, left_backward (NaN when it stayed)}; the arrays
 // of t's shape.
-py::dict to_python(const api::Solution& s, const Shape& shape);
+py::dict to_python(api::Solution&& s, const Shape& shape);  // its arrays taken over
 
 // The rates as {t, w_spectral, w_rk4 (t's shape + (3,), axes in the user's order), dt,
 // energy_drift, L2_drift}.

@@ -16,6 +16,7 @@
 #include <mutex>
 #include <string>
 #include <thread>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -86,7 +87,7 @@ py::dict solve(py::object sigma, py::object gamma, py::object epsilon, py::objec
         py::gil_scoped_release computing;
         s = api::solve(a);
     }
-    return to_python(s, shape);
+    return to_python(std::move(s), shape);
 }
 
 py::object spacecraft(py::object inertia, py::object omega, py::object t, py::object t_end,

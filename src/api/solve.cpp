@@ -6,6 +6,8 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <span>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
@@ -59,8 +61,9 @@ core::Trajectory1D reference(const TimeArgs& f, const Equation& eq, const core::
                              bool rk4) {
     constexpr double nan = std::numeric_limits<double>::quiet_NaN();
     if (!rk4)
-        return {.t = times,
+        return {.t = {},
                 .x = std::vector<double>(times.size(), nan),
+                .v = {},
                 .dt = nan,
                 .energy_drift = nan};
     const auto [x0, v0] = eq.state.value_or(canonical_state(motion.params()));
@@ -69,8 +72,29 @@ core::Trajectory1D reference(const TimeArgs& f, const Equation& eq, const core::
     return core::rk4_quartic_within(eq.u, x0, v0, times, dt, motion.extent());
 }
 
+// motion.position(t[i]) into out[i]: for a periodic motion, sign · series(remainder(t, T) +
+// shift) as Motion::position sums it, the series in blocks by SpectralSeries::values (the
+// same numbers, several times per recurrence).
+void positions(const core::Motion& motion, std::span<const double> t, std::span<double> out) {
+    if (!motion.series()) {
+        for (std::size_t i = 0; i < t.size(); ++i) out[i] = motion.position(t[i]);
+        return;
+    }
+    const double T = motion.params().T, shift = motion.time_shift();
+    const double sign = motion.sign();
+    constexpr std::size_t block = 1024;
+    std::array<double, block> phase;
+    for (std::size_t start = 0; start < t.size(); start += block) {
+        const std::size_t n = std::min(block, t.size() - start);
+        for (std::size_t i = 0; i < n; ++i) phase[i] = std::remainder(t[start + i], T) + shift;
+        const std::span<double> values = out.subspan(start, n);
+        motion.series()->values(std::span(phase).first(n), values);
+        for (double& x : values) x *= sign;
+    }
+}
+
 // The series and the reference at the times.
-Solution solve_motion(const TimeArgs& f, const Equation& eq, const std::vector<double>& times,
+Solution solve_motion(const TimeArgs& f, const Equation& eq, std::vector<double> times,
                       std::optional<double> step, bool rk4) {
     const core::Motion motion = eq.state
                                     ? core::Motion::from_state(eq.u, (*eq.state)[0], (*eq.state)[1])
@@ -78,23 +102,20 @@ Solution solve_motion(const TimeArgs& f, const Equation& eq, const std::vector<d
     refuse_overflow(eq, motion.params());
     core::Trajectory1D ref = reference(f, eq, motion, times, step, rk4);
 
-    Solution s{times,
-               std::vector<double>(times.size()),
-               std::move(ref.x),
-               ref.dt,
-               ref.energy_drift,
-               motion.extent(),
-               ref.left_forward,
-               ref.left_backward};
-    for (std::size_t i = 0; i < times.size(); ++i) {
-        s.q_spectral[i] = motion.position(times[i]);
-        detail::require_finite(std::array{times[i], s.q_spectral[i]}, "t,q_spectral");
+    Solution s{std::move(times), {},
+               std::move(ref.x), ref.dt,
+               ref.energy_drift, motion.extent(),
+               ref.left_forward, ref.left_backward};
+    s.q_spectral.resize(s.t.size());
+    positions(motion, s.t, s.q_spectral);
+    for (std::size_t i = 0; i < s.t.size(); ++i) {
+        const double t = s.t[i];
+        detail::require_finite(std::array{t, s.q_spectral[i]}, "t,q_spectral");
         // NaN only past where the reference left (an empty cell) or without it; else a number.
-        const bool ended =
-            !rk4 || (times[i] >= 0 ? !std::isnan(s.left_forward) && times[i] >= s.left_forward
-                                   : !std::isnan(s.left_backward) && times[i] <= s.left_backward);
+        const bool ended = !rk4 || (t >= 0 ? !std::isnan(s.left_forward) && t >= s.left_forward
+                                           : !std::isnan(s.left_backward) && t <= s.left_backward);
         if (!ended)
-            detail::require_finite(std::array{times[i], s.q_spectral[i], s.q_rk4[i]},
+            detail::require_finite(std::array{t, s.q_spectral[i], s.q_rk4[i]},
                                    "t,q_spectral,q_rk4");
     }
     return s;
@@ -104,7 +125,7 @@ Solution solve_motion(const TimeArgs& f, const Equation& eq, const std::vector<d
 
 Solution solve(const SolveArgs& a) {
     const Equation eq = read_equation(a.equation);
-    const auto times = read_times(a.times);
+    auto times = read_times(a.times);
     if (!times)
         throw UsageError(fmt::format("{}: required: give {} or {} {}", a.times.t.name,
                                      with_value(a.times.t.name, "T1,T2,...", "[T1, T2, ...]"),
@@ -116,7 +137,7 @@ Solution solve(const SolveArgs& a) {
             fmt::format("{}: the RK4 step has no use without the reference", a.times.dt.name));
     try {
         refuse_unbound(eq);
-        return solve_motion(a.times, eq, *times, step, a.rk4);
+        return solve_motion(a.times, eq, std::move(*times), step, a.rk4);
     } catch (const core::DomainError& e) {
         // What the core refuses about the motion is reported against what set it.
         throw UsageError(

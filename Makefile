@@ -22,7 +22,10 @@ PACKAGES := build-essential cmake pkg-config \
             catch2 libbenchmark-dev poppler-utils python3-mpmath \
             chromium chromium-driver python3-selenium python3-pil tidy libxml2-utils \
             python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib \
+            python3-setuptools python3-wheel python3-build python3-pip mypy \
             file man-db strace nlohmann-json3-dev zlib1g-dev
+# And those of `make bench` only: SciPy, what the Python module is measured against.
+BENCH_PACKAGES := python3-scipy
 # And those of `make fuzz` only (GCC's sanitizers, for `make sanitize`, come with g++).
 FUZZ_PACKAGES := clang-14 libclang-rt-14-dev
 
@@ -77,8 +80,10 @@ package: build
 	cd $(BUILD_DIR) && cpack
 
 bench: build
+	$(call install_missing,$(BENCH_PACKAGES))
 	$(BUILD_DIR)/bench/quartic-bench
 	$(BUILD_DIR)/bench/quartic-bench-run
+	PYTHONPATH=$(BUILD_DIR)/python /usr/bin/python3 bench/bench_python.py
 
 # The style checks CI runs (.ci/run): the formatter over every C++ file git knows, and
 # clang-tidy over src/ from a compile database of its own (no precompiled header, which

@@ -11,3 +11,12 @@ endforeach()
 # The Ctrl-C test measures how soon KeyboardInterrupt comes: alone, so that another test's
 # load does not stand between the signal and the run's next check.
 set_tests_properties(python_concurrency PROPERTIES RUN_SERIAL TRUE)
+# pip and build from a copy of the source (a build of its own, minutes): label slow, so
+# that `ctest -LE slow` leaves it out. Its copy and build stay under this directory, where
+# ccache serves their compiles from one run to the next.
+add_test(NAME python_wheel
+         COMMAND ${QUARTIC_PYTHON} -m pytest -q -p no:cacheprovider
+                 ${CMAKE_CURRENT_SOURCE_DIR}/test_wheel.py)
+set_tests_properties(python_wheel PROPERTIES LABELS "python;slow" TIMEOUT 3600
+  RESOURCE_LOCK python_wheel ENVIRONMENT
+  "QUARTIC_WHEEL_WORK=${CMAKE_CURRENT_BINARY_DIR}/wheel;QUARTIC_REPORT_BIN=$<TARGET_FILE:quartic-report>")

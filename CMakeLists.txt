@@ -59,16 +59,36 @@ if(QUARTIC_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# What is built (docs/design.md §1, "Build options"). The core needs Boost alone; the
+# command and the Python module need the layers above it, and with them fmt, yaml-cpp,
+# Cairo, Pango, libpng, zlib and nlohmann-json. The 3D and MP4 modules are built when
+# their option is on and OSMesa (libav*) is found; without one a run that needs it exits 1
+# naming what the build lacked, and the tests that need it are not registered.
+option(QUARTIC_BUILD_CLI "The quartic-report command" ON)
+option(QUARTIC_BUILD_3D "The OSMesa module for 3D panels (when OSMesa is found)" ON)
+option(QUARTIC_BUILD_VIDEO "The libav* module for MP4 animations (when libav* is found)" ON)
+option(QUARTIC_BUILD_PYTHON "The Python module (when python3-dev and pybind11-dev are found)" ON)
+option(QUARTIC_BUILD_TESTS "The tests (Catch2, ctest)" ON)
+option(QUARTIC_BUILD_BENCHMARKS "The benchmarks (when Google Benchmark is found)" ON)
+set(QUARTIC_BUILD_LAYERS OFF)
+if(QUARTIC_BUILD_CLI OR QUARTIC_BUILD_PYTHON)
+  set(QUARTIC_BUILD_LAYERS ON)
+endif()
+
 find_package(Boost 1.74 REQUIRED)
-find_package(fmt REQUIRED)
-find_package(yaml-cpp REQUIRED)
-find_package(CLI11 REQUIRED)
-find_package(ZLIB REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-pdf cairo-png cairo-svg)
-pkg_check_modules(PANGOCAIRO REQUIRED IMPORTED_TARGET pangocairo)
-pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
+if(QUARTIC_BUILD_LAYERS)
+  find_package(fmt REQUIRED)
+  find_package(yaml-cpp REQUIRED)
+  find_package(ZLIB REQUIRED)
+  find_package(nlohmann_json 3 REQUIRED)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-pdf cairo-png cairo-svg)
+  pkg_check_modules(PANGOCAIRO REQUIRED IMPORTED_TARGET pangocairo)
+  pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
+endif()
+if(QUARTIC_BUILD_CLI)
+  find_package(CLI11 REQUIRED)
+endif()
 
 # Where `install` puts things (docs/design.md §1, "Installed files"): GNUInstallDirs' places,
 # and the dlopened modules in a directory of their own under the library directory.
@@ -77,32 +97,41 @@ set(QUARTIC_INSTALL_MODULEDIR ${CMAKE_INSTALL_LIBDIR}/quartic-report)
 set(QUARTIC_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/quartic-report)
 
 # Layers, one direction of dependency: {cli, python} -> api -> report -> {core, plot, render3d}.
-add_subdirectory(src/util)
 add_subdirectory(src/core)
-add_subdirectory(src/plot)
-add_subdirectory(src/io)
-add_subdirectory(src/plugin)
-add_subdirectory(src/render3d)
-add_subdirectory(src/video)
-add_subdirectory(src/report)
-add_subdirectory(src/api)
-add_subdirectory(src/cli)
-add_subdirectory(python)
+if(QUARTIC_BUILD_LAYERS)
+  add_subdirectory(src/util)
+  add_subdirectory(src/plot)
+  add_subdirectory(src/io)
+  add_subdirectory(src/plugin)
+  add_subdirectory(src/render3d)
+  add_subdirectory(src/video)
+  add_subdirectory(src/report)
+  add_subdirectory(src/api)
+endif()
+if(QUARTIC_BUILD_CLI)
+  add_subdirectory(src/cli)
+endif()
+set(QUARTIC_PYTHON_MODULE OFF)
+if(QUARTIC_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 # The style sheet, the schema reference and the starters (also compiled into `new`), the
 # man page, the documents and the library's example.
-install(DIRECTORY templates/ DESTINATION ${QUARTIC_INSTALL_DATADIR})
-configure_file(man/quartic-report.1.in quartic-report.1 @ONLY)
-# Compressed as Debian's man pages are; -n leaves out the name and time, so the bytes are
-# the same on every configure.
-execute_process(COMMAND gzip -9nkf quartic-report.1 WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
-                COMMAND_ERROR_IS_FATAL ANY)
-install(FILES ${PROJECT_BINARY_DIR}/quartic-report.1.gz DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+if(QUARTIC_BUILD_CLI)
+  install(DIRECTORY templates/ DESTINATION ${QUARTIC_INSTALL_DATADIR})
+  configure_file(man/quartic-report.1.in quartic-report.1 @ONLY)
+  # Compressed as Debian's man pages are; -n leaves out the name and time, so the bytes are
+  # the same on every configure.
+  execute_process(COMMAND gzip -9nkf quartic-report.1 WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
+                  COMMAND_ERROR_IS_FATAL ANY)
+  install(FILES ${PROJECT_BINARY_DIR}/quartic-report.1.gz DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+endif()
 install(FILES README.md docs/design.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(DIRECTORY examples/consumer examples/python DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples)
 
-include(CTest)
-if(BUILD_TESTING)
+if(QUARTIC_BUILD_TESTS)
+  enable_testing()
   find_package(Catch2 2 REQUIRED)
   include(Catch)
   add_subdirectory(tests)
@@ -112,9 +141,12 @@ if(QUARTIC_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
 
-find_package(benchmark QUIET)
-if(benchmark_FOUND)
-  add_subdirectory(bench)
+# quartic-bench-run times the command, so the benchmarks come with it.
+if(QUARTIC_BUILD_BENCHMARKS AND QUARTIC_BUILD_CLI)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  endif()
 endif()
 
 # `make package`: the Debian package of everything installed above, every component.

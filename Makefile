@@ -1,8 +1,11 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # quartic-report: one entry point for a fresh Debian 12 machine (run as root).
-#   make reports  install missing packages, build, render every figures/*.yaml into reports/
+#   make reports  install missing packages, build the command and its modules (no test,
+#                 no benchmark), render every figures/*.yaml into reports/
 #                 (reports/index.html shows them all, reports/paper.pdf collects them)
-#   make test     install missing packages, build, run every test
+#   make test     install missing packages, build everything, run every test
+#   make core-only  the core alone in build-core-only (Boost and Catch2, every other option
+#                 off): its tests, and no Cairo, Pango, OSMesa or libav* linked
 #   make bench    install missing packages, build, run the benchmarks
 #   make sanitize the same with ASan + UBSan in build-asan, then every test there
 #   make fuzz     build the libFuzzer targets with clang in build-fuzz, fuzz FUZZ_SECONDS in all
@@ -32,7 +35,7 @@ FIGURES := $(wildcard figures/*.yaml)
 PREFIX ?= /usr/local
 
 .PHONY: all deps deps-fuzz deps-lint build test reports bench sanitize fuzz install package \
-        format-check tidy clean
+        format-check tidy core-only clean
 
 all: build
 
@@ -62,7 +65,9 @@ build: deps $(BUILD_DIR)/CMakeCache.txt
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
 
-reports: build
+# Only what it runs: the command, which builds its 3D and MP4 modules.
+reports: deps $(BUILD_DIR)/CMakeCache.txt
+	cmake --build $(BUILD_DIR) -j $(JOBS) --target quartic-report
 	@if [ -z "$(FIGURES)" ]; then \
 	  echo "reports: figures/ holds no experiment yet; nothing to render"; \
 	else \
@@ -94,8 +99,8 @@ format-check: deps-lint
 
 tidy: deps deps-lint
 	cmake -S . -B $(TIDY_DIR) -DCMAKE_BUILD_TYPE=Release -DCMAKE_EXPORT_COMPILE_COMMANDS=ON \
-	      -DCMAKE_DISABLE_PRECOMPILE_HEADERS=ON -DBUILD_TESTING=OFF \
-	      -DCMAKE_DISABLE_FIND_PACKAGE_benchmark=ON >/dev/null
+	      -DCMAKE_DISABLE_PRECOMPILE_HEADERS=ON -DQUARTIC_BUILD_TESTS=OFF \
+	      -DQUARTIC_BUILD_BENCHMARKS=OFF >/dev/null
 	run-clang-tidy -quiet -p $(TIDY_DIR) -j $(JOBS) $$(git ls-files 'src/*.cpp')
 
 # ASan + UBSan (docs/design.md §4): its own build directory, benchmarks left out.
@@ -106,7 +111,7 @@ SANITIZER_ENV := ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
 
 sanitize: deps
 	cmake -S . -B $(ASAN_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DQUARTIC_SANITIZE=ON \
-	      -DCMAKE_DISABLE_FIND_PACKAGE_benchmark=ON
+	      -DQUARTIC_BUILD_BENCHMARKS=OFF
 	cmake --build $(ASAN_DIR) -j $(JOBS)
 	cd $(ASAN_DIR) && $(SANITIZER_ENV) ctest --output-on-failure -j $(JOBS)
 
@@ -129,7 +134,7 @@ FUZZ_FLAGS_recipe := -timeout=10 -max_len=65536 -dict=tests/fuzz/recipe.dict
 
 fuzz: deps-fuzz
 	cmake -S . -B $(FUZZ_DIR) -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-	      -DQUARTIC_FUZZ=ON -DBUILD_TESTING=OFF -DCMAKE_DISABLE_FIND_PACKAGE_benchmark=ON
+	      -DQUARTIC_FUZZ=ON -DQUARTIC_BUILD_TESTS=OFF -DQUARTIC_BUILD_BENCHMARKS=OFF
 	cmake --build $(FUZZ_DIR) --target quartic-fuzz-experiment quartic-fuzz-recipe -j $(JOBS)
 	rm -rf $(FUZZ_DIR)/fuzz/seeds && mkdir -p $(FUZZ_DIR)/fuzz/seeds
 	@for f in $(FUZZ_SEEDS); do cp $$f $(FUZZ_DIR)/fuzz/seeds/$$(echo $$f | tr / _); done
@@ -144,6 +149,13 @@ define fuzz_target
 	      -artifact_prefix=$(FUZZ_DIR)/fuzz/$(1)/crashes/ $(FUZZ_DIR)/fuzz/$(1)/corpus \
 	      tests/fuzz/corpus/$(1) $(2)
 endef
+
+# The core-only build (CMakePresets.json's core-only) from scratch in its own directory, on
+# this machine as if it had Boost and Catch2 alone (tests/core/test_core_only_build.sh).
+CORE_ONLY_DIR ?= build-core-only
+
+core-only: deps
+	tests/core/test_core_only_build.sh $(CURDIR) $(CORE_ONLY_DIR) $(JOBS)
 
 clean:
 	rm -rf $(BUILD_DIR)

@@ -12,20 +12,26 @@ endfunction()
 
 set(QUARTIC_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
+# The core's tests in every build; those of the layers above it with them, and the
+# command's, the module's and the installed files' with the command (they run it).
 add_subdirectory(support)
 add_subdirectory(core)
-add_subdirectory(plot)
-add_subdirectory(io)
-add_subdirectory(render3d)
-add_subdirectory(video)
-add_subdirectory(report)
-add_subdirectory(api)
-add_subdirectory(cli)
-if(QUARTIC_PYTHON_MODULE)
-  add_subdirectory(python)
+if(QUARTIC_BUILD_LAYERS)
+  add_subdirectory(plot)
+  add_subdirectory(io)
+  add_subdirectory(render3d)
+  add_subdirectory(video)
+  add_subdirectory(report)
+  add_subdirectory(api)
 endif()
-# The installed program and library are a normal build's: a sanitized libquartic would need
-# the sanitizer's runtime loaded first in every program linking it.
-if(NOT QUARTIC_SANITIZE)
-  add_subdirectory(install)
+if(QUARTIC_BUILD_CLI)
+  add_subdirectory(cli)
+  if(QUARTIC_PYTHON_MODULE)
+    add_subdirectory(python)
+  endif()
+  # The installed program and library are a normal build's: a sanitized libquartic would
+  # need the sanitizer's runtime loaded first in every program linking it.
+  if(NOT QUARTIC_SANITIZE)
+    add_subdirectory(install)
+  endif()
 endif()

@@ -2,6 +2,7 @@
 # A program built against the installed libquartic (README, "The C++ library"):
 #   cmake -S . -B build -DCMAKE_PREFIX_PATH=/usr/local && cmake --build build
 #   build/quartic-consumer 0.3 -2.1 -1
+# quartic::core asks for C++20 at least (compile feature cxx_std_20); a later one also works.
 cmake_minimum_required(VERSION 3.22)
 project(quartic-consumer LANGUAGES CXX)
 

@@ -1,12 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The spectral parameters of one motion, from the installed libquartic: what
 // `quartic-report params --c4 A --c2 B --energy E` prints as JSON, one "name value" line
-// each, every number as the shortest text that reads back to the same double.
+// each, every number as the shortest text that reads back to the same double. One include
+// brings the whole library (<quartic/core/spectral.hpp> and its siblings one by one also do).
 //   quartic-consumer C4 C2 E      e.g. 0.3 -2.1 -1: inside one well of (+1,-1)
-#include <core/error.hpp>
-#include <core/spectral.hpp>
-#include <core/taxonomy.hpp>
-#include <core/wick.hpp>
+#include <quartic/quartic.hpp>
 
 #include <charconv>
 #include <cmath>

@@ -16,7 +16,8 @@
 #include <span>
 #include <vector>
 
-#include "core/rigid_body.hpp"
+#include <quartic/core/rigid_body.hpp>
+#include <quartic/export.hpp>
 
 namespace quartic::core {
 
@@ -30,16 +31,16 @@ struct Quaternion {
 };
 
 // The rotation matrix of q / |q|.
-Matrix3 rotation_matrix(const Quaternion& q);
+QUARTIC_API Matrix3 rotation_matrix(const Quaternion& q);
 // The unit quaternion of a rotation matrix, w >= 0 (Shepperd's method: from the largest
 // of the four squared components, so no cancellation).
-Quaternion quaternion_of(const Matrix3& r);
-Vec3 multiply(const Matrix3& m, const Vec3& v);
-Matrix3 multiply(const Matrix3& a, const Matrix3& b);
-Matrix3 transpose(const Matrix3& m);
+QUARTIC_API Quaternion quaternion_of(const Matrix3& r);
+QUARTIC_API Vec3 multiply(const Matrix3& m, const Vec3& v);
+QUARTIC_API Matrix3 multiply(const Matrix3& a, const Matrix3& b);
+QUARTIC_API Matrix3 transpose(const Matrix3& m);
 // The angle in [0, π] of the rotation aᵀ b, as atan2(|axial vector|, (tr - 1)/2), which
 // keeps its relative accuracy for small angles (acos((tr - 1)/2) resolves only ~1e-8).
-double rotation_angle(const Matrix3& a, const Matrix3& b);
+QUARTIC_API double rotation_angle(const Matrix3& a, const Matrix3& b);
 
 // L&L §35 (z-x-z): R = R_Z(φ) R_X(θ) R_Z(ψ) in body coordinates relabelled (b, c, a),
 // a the reference axis and (b, c, a) a cyclic order of the user's axes (right-handed).
@@ -90,7 +91,7 @@ struct RateHarmonic {
 // separatrix to 1e-6 of it and on it; R(t) I ω(t) = |L| e_Z to 5.1e-13 of |L| over ten
 // periods (the spectral ω's own |L(t)|). Construction 0.05-1 ms (32-1024 samples of ω);
 // rotation(t) 0.25-3.7 µs, mostly the spectral ω(t).
-class TorqueFreeAttitude {
+class QUARTIC_API TorqueFreeAttitude {
 public:
     TorqueFreeAttitude(const Vec3& inertia, const Vec3& omega0, double tol = 1e-16);
 
@@ -161,17 +162,18 @@ struct AttitudeTrajectory {
 // O(dt⁴), the order of the method's own error), and renormalizing would hide that; the
 // orientation is reported as q/|q| (the nearest rotation). Throws DomainError for a bad
 // body (as TorqueFreeBody), a non-finite or zero q0, or a bad step.
-AttitudeTrajectory rk4_attitude(const Vec3& inertia, const Vec3& omega0, const Quaternion& q0,
-                                std::span<const double> times, double dt);
+QUARTIC_API AttitudeTrajectory rk4_attitude(const Vec3& inertia, const Vec3& omega0,
+                                            const Quaternion& q0, std::span<const double> times,
+                                            double dt);
 // The same from the exact attitude's start, R(0) with L along Z.
-AttitudeTrajectory rk4_attitude(const Vec3& inertia, const Vec3& omega0,
-                                std::span<const double> times, double dt);
+QUARTIC_API AttitudeTrajectory rk4_attitude(const Vec3& inertia, const Vec3& omega0,
+                                            std::span<const double> times, double dt);
 
 // The largest |ω(t)| along the torque-free motion: Σ ω_i² is linear in the squares, which
 // the energy and |L|² confine to a segment (x_i = ω_i² >= 0), and the motion runs over the
 // whole of it; so the largest value lies where one component vanishes (|ω| is constant
 // for a symmetric top). Computed from the invariants, in power-of-two units.
-double largest_rate(const Vec3& inertia, const Vec3& omega0);
+QUARTIC_API double largest_rate(const Vec3& inertia, const Vec3& omega0);
 
 // A step for rk4_attitude over [0, span] that keeps the attitude within ~1e-10 rad
 // (docs/design.md §2, "RK4 references"): the body's default_rk4_step for ω, shortened where
@@ -179,6 +181,7 @@ double largest_rate(const Vec3& inertia, const Vec3& omega0);
 // that the quaternion's phase error, about 5.2e-4 (w h)⁴ w span for w = largest_rate +
 // 2π/period (period: the body's T, +inf on the separatrix), stays below 1e-10. Throws
 // DomainError for a bad body, a non-positive period or span.
-double default_attitude_step(const Vec3& inertia, const Vec3& omega0, double period, double span);
+QUARTIC_API double default_attitude_step(const Vec3& inertia, const Vec3& omega0, double period,
+                                         double span);
 
 }  // namespace quartic::core

@@ -12,7 +12,8 @@
 //   const FamilyMember m = f.at(0.5);  // mass 0.1 at 0.5 on axis 3: I = (3.025, 2.025, 1)
 #include <string_view>
 
-#include "core/rigid_body.hpp"
+#include <quartic/core/rigid_body.hpp>
+#include <quartic/export.hpp>
 
 namespace quartic::core {
 
@@ -23,32 +24,32 @@ namespace quartic::core {
 // A point mass m at distance d from the centre of mass on `axis`: + m d² on the two
 // other moments. (The shift of the centre of mass, of relative order m/M, is neglected:
 // think of a balanced pair, or a mass small against the body's.)
-Vec3 with_point_mass(const Vec3& moments, int axis, double mass, double distance);
+QUARTIC_API Vec3 with_point_mass(const Vec3& moments, int axis, double mass, double distance);
 
 // A pair of thin uniform rods of mass m each along ±axis, from the hub radius r0 out to
 // r0 + L: each adds ∫ (m/L) r² dr = m (r0² + r0 L + L²/3) to the two other moments.
-Vec3 with_rod_pair(const Vec3& moments, int axis, double rod_mass, double hub_radius,
-                   double length);
+QUARTIC_API Vec3 with_rod_pair(const Vec3& moments, int axis, double rod_mass, double hub_radius,
+                               double length);
 
 // A pair of point masses m at ±(r0 + L) on `axis`: + 2 m (r0 + L)² on the two others.
-Vec3 with_tip_mass_pair(const Vec3& moments, int axis, double mass, double hub_radius,
-                        double length);
+QUARTIC_API Vec3 with_tip_mass_pair(const Vec3& moments, int axis, double mass, double hub_radius,
+                                    double length);
 
 // ω(0) in the plane of the major and minor axes (no intermediate component) with
 // |L| = momentum and the energy ratio 2 E I2 / L² = ratio, which must lie strictly
 // between I2/I1 and I2/I3; ratio = 1 is the separatrix. Moments in any order, distinct.
-Vec3 omega_for_energy_ratio(const Vec3& moments, double ratio, double momentum);
+QUARTIC_API Vec3 omega_for_energy_ratio(const Vec3& moments, double ratio, double momentum);
 
 // The energy ratio 2 E I2 / L² of a state (I2 the median moment).
-double energy_ratio(const Vec3& moments, const Vec3& omega);
+QUARTIC_API double energy_ratio(const Vec3& moments, const Vec3& omega);
 
 enum class Sweep { moving_mass, rod_pair, tip_mass_pair, energy_ratio };
-std::string_view to_string(Sweep s);
+QUARTIC_API std::string_view to_string(Sweep s);
 
 // What stays fixed while the moments change: ω itself, or the body-frame angular
 // momentum h = I ω (as when masses move slowly inside a torque-free body).
 enum class SpinHold { omega, momentum };
-std::string_view to_string(SpinHold h);
+QUARTIC_API std::string_view to_string(SpinHold h);
 
 struct FamilyMember {
     double parameter = 0;
@@ -56,7 +57,7 @@ struct FamilyMember {
     Vec3 omega0{};
 };
 
-class BodyFamily {
+class QUARTIC_API BodyFamily {
 public:
     // Parameter: the distance d of the mass on `axis`.
     static BodyFamily moving_mass(const Vec3& base, int axis, double mass, SpinHold hold,

@@ -12,7 +12,8 @@
 #include <span>
 #include <vector>
 
-#include "core/rigid_body.hpp"
+#include <quartic/core/rigid_body.hpp>
+#include <quartic/export.hpp>
 
 namespace quartic::core {
 
@@ -30,7 +31,8 @@ struct FlipTiming {
 // rises monotonically there), fraction = 1 - 4 t*/T. Throws DomainError for a body
 // without an intermediate axis (symmetric top), without a period (the separatrix), or a
 // level outside (0, 1).
-FlipTiming spectral_flip_timing(const Vec3& inertia, const Vec3& omega0, double level = 0.9);
+QUARTIC_API FlipTiming spectral_flip_timing(const Vec3& inertia, const Vec3& omega0,
+                                            double level = 0.9);
 
 // From rk4_rigid_body sampled at every step over [0, t_end]: the sign changes of ω2 and
 // the crossings of |ω2| = level · max|ω2| (max over the samples) are located by cubic
@@ -38,8 +40,8 @@ FlipTiming spectral_flip_timing(const Vec3& inertia, const Vec3& omega0, double 
 // refined by TOMS 748 on the cubic. The flip interval is the mean spacing of the sign
 // changes and the plateau fraction is measured between the first and the third of them
 // (one full period). Throws DomainError when t_end holds fewer than three sign changes.
-FlipTiming rk4_flip_timing(const Vec3& inertia, const Vec3& omega0, double dt, double t_end,
-                           double level = 0.9);
+QUARTIC_API FlipTiming rk4_flip_timing(const Vec3& inertia, const Vec3& omega0, double dt,
+                                       double t_end, double level = 0.9);
 
 // One point of the flip-timing curve: a normalized body (spacecraft_setup.hpp, started on
 // the plateau) at distance δ = 1 - C3/C1 from the separatrix.
@@ -58,7 +60,7 @@ struct FlipTimingOptions {
 };
 
 // The curve over the distances δ given (each in (0, 1)).
-std::vector<FlipTimingPoint> flip_timing_curve(std::span<const double> distances,
-                                               const FlipTimingOptions& options = {});
+QUARTIC_API std::vector<FlipTimingPoint> flip_timing_curve(std::span<const double> distances,
+                                                           const FlipTimingOptions& options = {});
 
 }  // namespace quartic::core

@@ -8,11 +8,13 @@
 //   log_grid(1e-8, 1, 9): evenly spaced in log, 1e-8 ... 1
 #include <vector>
 
+#include <quartic/export.hpp>
+
 namespace quartic::core {
 
 // Throws DomainError for n < 0 or a non-finite end.
-std::vector<double> linear_grid(double lo, double hi, int n);
+QUARTIC_API std::vector<double> linear_grid(double lo, double hi, int n);
 // The same in log: lo and hi must be positive.
-std::vector<double> log_grid(double lo, double hi, int n);
+QUARTIC_API std::vector<double> log_grid(double lo, double hi, int n);
 
 }  // namespace quartic::core

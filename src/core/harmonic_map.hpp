@@ -17,7 +17,8 @@
 #include <string_view>
 #include <vector>
 
-#include "core/body_family.hpp"
+#include <quartic/core/body_family.hpp>
+#include <quartic/export.hpp>
 
 namespace quartic::core {
 
@@ -26,7 +27,7 @@ enum class Channel {
     odd_cosine,   // class 1, k < 1 (and a symmetric top's rotating pair)
     even_cosine,  // class 1, k > 1: even harmonics and the DC term
 };
-std::string_view to_string(Channel c);  // "odd sine", "odd cosine", "even cosine + DC"
+QUARTIC_API std::string_view to_string(Channel c);  // "odd sine", "odd cosine", "even cosine + DC"
 
 // One allowed line of one axis: the harmonic n of the shared clock, n Ω0.
 struct MapLine {
@@ -85,11 +86,11 @@ struct HarmonicMap {
 // of roots closer than the grid spacing can be missed. Throws DomainError for a grid
 // that is not increasing, has fewer than 2 points, leaves the family's geometry, or a
 // mode frequency that is not positive.
-HarmonicMap harmonic_map(const BodyFamily& family, const std::vector<double>& grid,
-                         const std::vector<StructuralMode>& modes,
-                         const HarmonicMapOptions& options = {});
+QUARTIC_API HarmonicMap harmonic_map(const BodyFamily& family, const std::vector<double>& grid,
+                                     const std::vector<StructuralMode>& modes,
+                                     const HarmonicMapOptions& options = {});
 
 // The member at one parameter value (what harmonic_map samples).
-MapMember map_member(const BodyFamily& family, double parameter, int max_harmonic);
+QUARTIC_API MapMember map_member(const BodyFamily& family, double parameter, int max_harmonic);
 
 }  // namespace quartic::core

@@ -5,7 +5,8 @@
 // Appendix B: x(t) -> ±x(t - t0)).
 #include <optional>
 
-#include "core/series.hpp"
+#include <quartic/core/series.hpp>
+#include <quartic/export.hpp>
 
 namespace quartic::core {
 
@@ -13,7 +14,7 @@ namespace detail {
 struct UnitParams;
 }
 
-class Motion {
+class QUARTIC_API Motion {
 public:
     // The paper's canonical initial condition at energy E: class 1 (sqrt A1, 0),
     // class 2 (0, sqrt(2E)), harmonic (sqrt(E/c2), 0). Throws DomainError for
@@ -61,7 +62,7 @@ public:
 private:
     Motion() = default;
     // Parameters, series and checks from parameters built in power-of-two units.
-    void assemble(const detail::UnitParams& built, double tol);
+    QUARTIC_NO_EXPORT void assemble(const detail::UnitParams& built, double tol);
     SpectralParams params_;
     SpectralParams normalized_;  // the same motion in units x = 2^es_ y, t = 2^-el_ τ
     int es_ = 0;

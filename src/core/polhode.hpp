@@ -15,7 +15,8 @@
 #include <array>
 #include <vector>
 
-#include "core/rigid_body.hpp"
+#include <quartic/core/rigid_body.hpp>
+#include <quartic/export.hpp>
 
 namespace quartic::core {
 
@@ -26,7 +27,7 @@ struct PolhodeRange {
     double lo = 0, hi = 0;  // I2/I1 - 1, I2/I3 - 1
 };
 // Throws DomainError unless I1 > I2 > I3 > 0, all finite.
-PolhodeRange polhode_range(const Vec3& inertia);
+QUARTIC_API PolhodeRange polhode_range(const Vec3& inertia);
 
 struct Polhode {
     double delta = 0;   // 2 I2 E / L² - 1
@@ -47,7 +48,7 @@ struct Polhode {
 // steady spin) over one period at `samples` + 1 equal steps of time, L scaled to |L| = 1.
 // Throws DomainError for a body without a finite period (the separatrix C1 = C3) or at
 // rest in the body frame (a steady spin about axis 1 or 3: the polhode is a point).
-Polhode polhode(const Vec3& inertia, const Vec3& omega0, int samples);
+QUARTIC_API Polhode polhode(const Vec3& inertia, const Vec3& omega0, int samples);
 
 // The polhode at distance δ (within polhode_range, not 0) that circles +axis (sign +1) or
 // -axis (sign -1), started where L2 = 0: L1² = I1 (I2 - (1 + δ) I3)/(I2 (I1 - I3)),
@@ -55,7 +56,7 @@ Polhode polhode(const Vec3& inertia, const Vec3& omega0, int samples);
 // circled axis, positive on the other. Parameterised by δ itself throughout (never
 // 1 + δ; the body's C1 - C3 from δ, TorqueFreeBody::at_distance), so that δ = -1e-12
 // is that polhode and not one 1e-16 away.
-Polhode polhode_at(const Vec3& inertia, double delta, int samples, int sign = 1);
+QUARTIC_API Polhode polhode_at(const Vec3& inertia, double delta, int samples, int sign = 1);
 
 // The separatrix (δ = 0): the two great circles L = (a1 cos φ, sin φ, ±a3 cos φ),
 // a1² = I1 (I2 - I3)/(I2 (I1 - I3)), a3² = I3 (I1 - I2)/(I2 (I1 - I3)), which is the
@@ -63,6 +64,6 @@ Polhode polhode_at(const Vec3& inertia, double delta, int samples, int sign = 1)
 // scalings s) with cos φ = sech u, sin φ = tanh u; each circle from -axis 2 through
 // +axis 1 to +axis 2 and back through -axis 1, at 2 samples + 1 equal steps of φ. The
 // points at φ = ±π/2 are ±axis 2 exactly.
-std::array<Polhode, 2> separatrix_polhodes(const Vec3& inertia, int samples);
+QUARTIC_API std::array<Polhode, 2> separatrix_polhodes(const Vec3& inertia, int samples);
 
 }  // namespace quartic::core

@@ -9,7 +9,8 @@
 #include <string_view>
 #include <vector>
 
-#include "core/motion.hpp"
+#include <quartic/core/motion.hpp>
+#include <quartic/export.hpp>
 
 namespace quartic::core {
 
@@ -18,14 +19,14 @@ using Vec3 = std::array<double, 3>;
 // "C1>C3", "C3>C1", "separatrix", "constant" (ω constant: three equal moments, or a
 // symmetric body spinning about a principal axis).
 enum class Branch { c1_greater, c3_greater, separatrix, constant };
-std::string_view to_string(Branch b);
+QUARTIC_API std::string_view to_string(Branch b);
 
 // Principal moments of a body satisfy the triangle inequality, each at most the sum of
 // the other two (I1 = ∫(y² + z²) dm ≤ I2 + I3 = ∫(x² + y² + 2z²) dm). nullopt when
 // they do, else what fails ("I1 = 10 > I2 + I3 = 3"); the axes in the given order. The
 // comparison is exact and relative: an excess within the rounding of the three moments
 // (2⁻⁵³ of their sum) is a flat body, at any scale.
-std::optional<std::string> triangle_violation(const std::array<double, 3>& I);
+QUARTIC_API std::optional<std::string> triangle_violation(const std::array<double, 3>& I);
 
 // One body axis, in the order the user gave the moments.
 struct BodyAxis {
@@ -58,7 +59,7 @@ struct BodyAxis {
 // equal moments give the symmetric top, solved exactly (one harmonic at the precession
 // rate); three equal moments give a constant ω. Throws DomainError for non-positive or
 // non-finite moments, or ω(0) = 0 or not finite.
-class TorqueFreeBody {
+class QUARTIC_API TorqueFreeBody {
 public:
     TorqueFreeBody(const Vec3& inertia, const Vec3& omega0, double tol = 1e-16);
     // The same body where ω(0) is the rounding of a state whose distance to the
@@ -130,12 +131,12 @@ struct TrajectoryBody {
 // Euler's equations I ω' = (Iω) × ω with RK4 (compensated summation, rk4_grid.hpp),
 // sampled at `times` (any order, negative backwards, each hit exactly). Throws
 // DomainError for a bad body (as TorqueFreeBody) or a non-positive or non-finite dt.
-TrajectoryBody rk4_rigid_body(const Vec3& inertia, const Vec3& omega0,
-                              std::span<const double> times, double dt);
+QUARTIC_API TrajectoryBody rk4_rigid_body(const Vec3& inertia, const Vec3& omega0,
+                                          std::span<const double> times, double dt);
 // A step keeping the RK4 error near 1e-10 of |ω| over ten periods: 0.007/ν with
 // ν = sqrt(4 Cmax + Cmin) the fastest local frequency, shrunk like δ^(1/4) within
 // δ = |C1 - C3|/Cmax < 0.01 of the separatrix (δ = 1e-10 on it). For a constant ω
 // (any step is exact) 1/max|ω|.
-double default_rk4_step(const Vec3& inertia, const Vec3& omega0);
+QUARTIC_API double default_rk4_step(const Vec3& inertia, const Vec3& omega0);
 
 }  // namespace quartic::core

@@ -6,7 +6,8 @@
 #include <span>
 #include <vector>
 
-#include "core/taxonomy.hpp"
+#include <quartic/core/taxonomy.hpp>
+#include <quartic/export.hpp>
 
 namespace quartic::core {
 
@@ -32,8 +33,8 @@ struct Trajectory1D {
 // are followed too. Throws DomainError for a non-positive or non-finite dt (or one
 // beyond the doubles in those units), a non-finite time or start, or a solution that
 // leaves the doubles (an unbound motion running off to infinity).
-Trajectory1D rk4_quartic(const Quartic& u, double x0, double v0, std::span<const double> times,
-                         double dt);
+QUARTIC_API Trajectory1D rk4_quartic(const Quartic& u, double x0, double v0,
+                                     std::span<const double> times, double dt);
 
 // The reference beside an exact motion whose largest |x(t)| is `extent`, kept to the
 // motion's region |x| <= (1 + rk4_region_margin) extent with x and v finite, checked at
@@ -42,8 +43,9 @@ Trajectory1D rk4_quartic(const Quartic& u, double x0, double v0, std::span<const
 // samples are NaN in x and v, the time is left_forward or left_backward, and the energy
 // drift is over the samples inside. Throws as rk4_quartic, except for leaving.
 inline constexpr double rk4_region_margin = 1e-6;
-Trajectory1D rk4_quartic_within(const Quartic& u, double x0, double v0,
-                                std::span<const double> times, double dt, double extent);
+QUARTIC_API Trajectory1D rk4_quartic_within(const Quartic& u, double x0, double v0,
+                                            std::span<const double> times, double dt,
+                                            double extent);
 
 // A step that keeps the RK4 global error near 1e-10 of the amplitude over ten periods
 // of the motion through (x0, v0), from the fastest local frequency on the orbit,
@@ -53,6 +55,6 @@ Trajectory1D rk4_quartic_within(const Quartic& u, double x0, double v0,
 // U = c4 x^4, any point of U = 0) has no time scale and RK4 is exact there with any step:
 // rk4_rest_step. Throws DomainError for unbound motion, a non-finite state or energy.
 inline constexpr double rk4_rest_step = 0.1;  // the cap of every step (docs/design.md §3)
-double default_rk4_step(const Quartic& u, double x0, double v0);
+QUARTIC_API double default_rk4_step(const Quartic& u, double x0, double v0);
 
 }  // namespace quartic::core

@@ -5,18 +5,19 @@
 // E = c2²/(4|c4|), x = sqrt(A1) tanh(Ω_L t) (DLMF 22.5(ii)). κ = π/2 there.
 #include <memory>
 
-#include "core/spectral.hpp"
+#include <quartic/core/spectral.hpp>
+#include <quartic/export.hpp>
 
 namespace quartic::core {
 
 // The closed form. p must be a separatrix (p.kind.regime == Regime::separatrix).
-double separatrix_closed_form(const SpectralParams& p, double t);
-double separatrix_closed_form_derivative(const SpectralParams& p, double t);
+QUARTIC_API double separatrix_closed_form(const SpectralParams& p, double t);
+QUARTIC_API double separatrix_closed_form_derivative(const SpectralParams& p, double t);
 
 // x(t) = ∫0^∞ C(Ω) cos(Ωt) dΩ  or  ∫0^∞ S(Ω) sin(Ωt) dΩ, with C = 1/(ζ cosh(κΩ/Ω_L)),
 // S = 1/(ζ sinh(κΩ/Ω_L)) (eq:spectral_sep), by Boost's Ooura Fourier quadrature.
 // Holds its own integrator, whose integrate() mutates state: one object per thread.
-class ContinuumIntegral {
+class QUARTIC_API ContinuumIntegral {
 public:
     explicit ContinuumIntegral(const SpectralParams& p);
     ~ContinuumIntegral();

@@ -4,7 +4,8 @@
 #include <span>
 #include <vector>
 
-#include "core/spectral.hpp"
+#include <quartic/core/spectral.hpp>
+#include <quartic/export.hpp>
 
 namespace quartic::core {
 
@@ -14,7 +15,7 @@ namespace quartic::core {
 // amplitude, sqrt(A1), or on the even_dc branch half the swing (sqrt A1 - sqrt A2)/2
 // about the dc term. An equilibrium gives the constant series dc; a separatrix or an
 // unbound motion has no series (DomainError).
-class SpectralSeries {
+class QUARTIC_API SpectralSeries {
 public:
     SpectralSeries(const SpectralParams& p, double tol = 1e-16);
 

@@ -23,12 +23,13 @@
 #include <string_view>
 #include <vector>
 
-#include "core/rigid_body.hpp"
+#include <quartic/core/rigid_body.hpp>
+#include <quartic/export.hpp>
 
 namespace quartic::core {
 
 enum class SolidKind { box, cylinder };
-std::string_view to_string(SolidKind k);  // "box", "cylinder"
+QUARTIC_API std::string_view to_string(SolidKind k);  // "box", "cylinder"
 
 // A uniform solid placed in the body frame (axes x, y, z = 0, 1, 2; origin at the body's
 // centre of mass), aligned with the body axes.
@@ -42,7 +43,7 @@ struct Solid {
     double radius = 0, length = 0;  // cylinder
 };
 
-struct ShapeBody {
+struct QUARTIC_API ShapeBody {
     Vec3 inertia{};              // principal moments about the centre of mass, along x, y, z
     double mass = 0;             // total
     std::vector<Solid> solids;   // placements, origin at the centre of mass
@@ -50,11 +51,11 @@ struct ShapeBody {
 };
 
 // The moments of one solid about its own centre, along x, y, z.
-Vec3 solid_moments(const Solid& s);
+QUARTIC_API Vec3 solid_moments(const Solid& s);
 
 // A solid box of mass m with edges a, b, c along x, y, z, centred at the origin. Throws
 // DomainError naming the parameter unless each is positive and finite.
-ShapeBody box_body(double mass, double a, double b, double c);
+QUARTIC_API ShapeBody box_body(double mass, double a, double b, double c);
 
 struct CylinderSpec {
     double mass = 0, radius = 0, length = 0;
@@ -65,7 +66,7 @@ struct CylinderSpec {
 // do not overlap), each a uniform cylinder of its own mass. Origin at the combined centre
 // of mass, on the z axis. Throws DomainError naming the parameter for a mass or dimension
 // that is not positive and finite, or a shaft wider than the handle is long.
-ShapeBody t_handle(const CylinderSpec& handle, const CylinderSpec& shaft);
+QUARTIC_API ShapeBody t_handle(const CylinderSpec& handle, const CylinderSpec& shaft);
 
 struct BoxSpec {
     double mass = 0;
@@ -86,6 +87,6 @@ struct PanelSpec {
 // and two panels at ±offset along one axis. Throws DomainError naming the parameter for a
 // mass or dimension that is not positive and finite, an axis other than 0, 1, 2, or an
 // offset that puts the panels inside the bus.
-ShapeBody spacecraft_body(const BoxSpec& bus, const PanelSpec& panels);
+QUARTIC_API ShapeBody spacecraft_body(const BoxSpec& bus, const PanelSpec& panels);
 
 }  // namespace quartic::core

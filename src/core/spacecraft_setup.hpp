@@ -7,7 +7,8 @@
 //
 //   const NormalizedBody b = normalized_body(1.0, 32.0);  // k = 0.99999909971...
 //   TorqueFreeBody body(b.inertia, b.omega0);
-#include "core/rigid_body.hpp"
+#include <quartic/core/rigid_body.hpp>
+#include <quartic/export.hpp>
 
 namespace quartic::core {
 
@@ -36,20 +37,21 @@ struct NormalizedBody {
 // Boost's TOMS 748 on k'² ∈ (0, 1) to full relative precision. The shortest period of
 // the family is 2π/√C1 (C3 -> 0); throws DomainError for T <= 2π/√C1, C1 <= 0 or
 // non-finite input.
-double dzhanibekov_gap(double C1, double T);
+QUARTIC_API double dzhanibekov_gap(double C1, double T);
 
 // The body of period T (C3 < C1) with the moments given (sorted I1 > I2 > I3, all
 // distinct; DomainError otherwise), started at `phase`.
-NormalizedBody normalized_body(double C1, double T, const Vec3& moments = normalized_moments,
-                               StartPhase phase = StartPhase::paper);
+QUARTIC_API NormalizedBody normalized_body(double C1, double T,
+                                           const Vec3& moments = normalized_moments,
+                                           StartPhase phase = StartPhase::paper);
 
 // The same for a given distance to the separatrix δ = 1 - C3/C1 = k'² ∈ (0, 1); T follows
 // from eq:Dzhanibekov_period.
-NormalizedBody normalized_body_at_gap(double C1, double kp2,
-                                      const Vec3& moments = normalized_moments,
-                                      StartPhase phase = StartPhase::paper);
+QUARTIC_API NormalizedBody normalized_body_at_gap(double C1, double kp2,
+                                                  const Vec3& moments = normalized_moments,
+                                                  StartPhase phase = StartPhase::paper);
 
 // The scalings s of eq:asym_euler (y = s ω) for sorted moments I1 > I2 > I3.
-Vec3 scaled_rate_factors(const Vec3& moments);
+QUARTIC_API Vec3 scaled_rate_factors(const Vec3& moments);
 
 }  // namespace quartic::core

@@ -5,7 +5,8 @@
 #include <string_view>
 #include <vector>
 
-#include "core/taxonomy.hpp"
+#include <quartic/core/taxonomy.hpp>
+#include <quartic/export.hpp>
 
 namespace quartic::core {
 
@@ -19,7 +20,7 @@ struct Amplitudes {
     double A2 = 0;
     double A1_minus_A2 = 0;
 };
-Amplitudes amplitudes(const Quartic& u, double E);
+QUARTIC_API Amplitudes amplitudes(const Quartic& u, double E);
 
 // Every parameter of eq:spectral_scale and eq:spectral_params, in the units of u.
 // Values that do not apply to the regime (unbound motion, an equilibrium, T at a
@@ -50,12 +51,12 @@ struct SpectralParams {
     double decay = 0;    // κ Ω0/Ω_L = π K'/(2 Re K): the exponent per harmonic
     double dc = 0;       // c0/2 = Ω0/ζ on the even_dc branch, else 0
 };
-SpectralParams spectral_params(const Quartic& u, double E);
+QUARTIC_API SpectralParams spectral_params(const Quartic& u, double E);
 
 // The fields that p's regime gives a value (the table above) but that are not finite:
 // the parameters of a bound motion that leave the doubles, such as A0 = -2 c4 for |c4|
 // above half the largest double. In declaration order; empty for unbound motion.
-std::vector<std::string_view> overflowing_fields(const SpectralParams& p);
+QUARTIC_API std::vector<std::string_view> overflowing_fields(const SpectralParams& p);
 
 enum class Kind { cos, sin };
 struct Harmonic {
@@ -70,26 +71,26 @@ struct Harmonic {
 // tol times the largest of |dc| and the terms; empty for a separatrix, equilibrium or
 // unbound motion.
 // tol must be >= 0 (0: every term until the coefficients underflow).
-std::vector<Harmonic> harmonics(const SpectralParams& p, double tol = 1e-16);
+QUARTIC_API std::vector<Harmonic> harmonics(const SpectralParams& p, double tol = 1e-16);
 
 // The coefficient of cos(nΩ0 t) or sin(nΩ0 t), n >= 1, in the regime of p: c_n, s_n,
 // or the single harmonic amplitude; 0 for the harmonics of the other parity and for
 // regimes without a series.
-double harmonic_coefficient(const SpectralParams& p, int n);
+QUARTIC_API double harmonic_coefficient(const SpectralParams& p, int n);
 
 // The continuous kernel through the lines of p, eq:spectral_sep's density times the line
 // spacing ΔΩ = 2Ω0: 2Ω0/(ζ cosh(κΩ/Ω_L)) (class 1) or 2Ω0/(ζ sinh(κΩ/Ω_L)) (class 2),
 // equal to c_n or s_n at Ω = nΩ0. Evaluated through exp(-x) (no overflow); +inf at Ω = 0
 // in class 2; 0 for a regime without a comb of lines (separatrix, harmonic, equilibrium,
 // unbound).
-double line_envelope(const SpectralParams& p, double frequency);
+QUARTIC_API double line_envelope(const SpectralParams& p, double frequency);
 
 // The kind (cos or sin) of p's harmonics: sin for class 2, cos otherwise.
-Kind harmonic_kind(const SpectralParams& p);
+QUARTIC_API Kind harmonic_kind(const SpectralParams& p);
 
 // A bound on the sum of |coefficient| over the harmonics n, n + 2, n + 4, ... of p,
 // from 1/cosh(x) <= 2e^{-x} and the geometric decay e^{-2 decay} between them
 // (1/sinh(x) <= 2e^{-x}/(1 - e^{-2 decay}) for x >= decay); 0 past the single harmonic.
-double tail_bound(const SpectralParams& p, int n);
+QUARTIC_API double tail_bound(const SpectralParams& p, int n);
 
 }  // namespace quartic::core

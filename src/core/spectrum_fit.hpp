@@ -13,11 +13,13 @@
 #include <span>
 #include <vector>
 
+#include <quartic/export.hpp>
+
 namespace quartic::core {
 
 // x(τ) = dc + Σ_{n=1}^{n_max} [a_n cos(nΩ0 τ) + b_n sin(nΩ0 τ)], Ω0 = 2π/period, τ the
 // time since the first sample; a_n = cos_part[n], b_n = sin_part[n] (index 0 is 0).
-struct FourierCoefficients {
+struct QUARTIC_API FourierCoefficients {
     double period = 0;
     double dc = 0;
     std::vector<double> cos_part;
@@ -33,13 +35,14 @@ struct FourierCoefficients {
 };
 
 // The uniform periodic grid t_j = t0 + j·period/samples, j = 0 .. samples-1.
-std::vector<double> periodic_grid(double period, int samples, double t0 = 0);
+QUARTIC_API std::vector<double> periodic_grid(double period, int samples, double t0 = 0);
 
 // The trapezoid projection of f_j = x(t0 + j·period/N), j = 0 .. N-1:
 // dc = (1/N) Σ f_j, a_n = (2/N) Σ f_j cos(2πnj/N), b_n = (2/N) Σ f_j sin(2πnj/N), for
 // 1 <= n <= n_max. The angles are reduced exactly (nj mod N) and the sums compensated.
 // Throws DomainError unless N >= 3, 0 <= n_max < N/2 and the period is positive.
-FourierCoefficients fourier_fit(std::span<const double> samples, double period, int n_max);
+QUARTIC_API FourierCoefficients fourier_fit(std::span<const double> samples, double period,
+                                            int n_max);
 
 // How a numerical spectrum agrees with a reference, term by term (dc, every a_n, b_n up
 // to the smaller n_max):
@@ -54,7 +57,8 @@ struct SpectrumAgreement {
     int worst_relative_n = 0;  // the harmonic of max_relative
     int significant_terms = 0;
 };
-SpectrumAgreement compare_spectra(const FourierCoefficients& reference,
-                                  const FourierCoefficients& got, double significant = 1e-6);
+QUARTIC_API SpectrumAgreement compare_spectra(const FourierCoefficients& reference,
+                                              const FourierCoefficients& got,
+                                              double significant = 1e-6);
 
 }  // namespace quartic::core

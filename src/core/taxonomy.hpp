@@ -4,6 +4,8 @@
 // (paper Section 2, eq:quartic_backbone, eq:quartic_physical, Appendix A).
 #include <string_view>
 
+#include <quartic/export.hpp>
+
 namespace quartic::core {
 
 // U(x) = c4 x^4 + c2 x^2, (dx/dt)^2 = 2E - 2U(x)  (eq:quartic_physical).
@@ -26,28 +28,28 @@ struct Scaling {
     double nu = 1;
 };
 
-double potential(const Quartic& u, double x);  // U(x)
-double force(const Quartic& u, double x);      // -U'(x)
+QUARTIC_API double potential(const Quartic& u, double x);  // U(x)
+QUARTIC_API double force(const Quartic& u, double x);      // -U'(x)
 // v²/2 + U(x), rounded once (twice when it is subnormal). Throws DomainError for a
 // non-finite input and when the energy overflows a double, naming the state.
-double energy(const Quartic& u, double x, double v);
+QUARTIC_API double energy(const Quartic& u, double x, double v);
 
-Archetype archetype_of(const Quartic& u);              // (sign c4, sign c2)
-Scaling scaling_of(const Quartic& u);                  // Appendix A
-Quartic backbone_quartic(Archetype a);                 // c4 = σ/2, c2 = γ
-double backbone_energy(const Quartic& u, double E);    // ε = ν E
-double physical_energy(const Quartic& u, double eps);  // E = ε / ν
+QUARTIC_API Archetype archetype_of(const Quartic& u);              // (sign c4, sign c2)
+QUARTIC_API Scaling scaling_of(const Quartic& u);                  // Appendix A
+QUARTIC_API Quartic backbone_quartic(Archetype a);                 // c4 = σ/2, c2 = γ
+QUARTIC_API double backbone_energy(const Quartic& u, double E);    // ε = ν E
+QUARTIC_API double physical_energy(const Quartic& u, double eps);  // E = ε / ν
 
 // The lowest value of U (-inf when U is unbounded below); the well bottom of (+1,-1)
 // is -c2²/(4 c4), rounded once from the exact value.
-double potential_minimum(const Quartic& u);
+QUARTIC_API double potential_minimum(const Quartic& u);
 
 // The energy of the separatrix: 0 for (+1,-1), the barrier top c2²/(4|c4|) for (-1,+1)
 // (rounded once from the exact value); NaN for the archetypes without one.
-double separatrix_energy(const Quartic& u);
+QUARTIC_API double separatrix_energy(const Quartic& u);
 
 enum class Regime { odd, even_dc, separatrix, harmonic, equilibrium, unbound };
-std::string_view to_string(Regime r);
+QUARTIC_API std::string_view to_string(Regime r);
 
 // Spectral class of eq:spectral_osc: 1 (c4 > 0, cosine), 2 (c4 < 0, sine),
 // 0 for the harmonic archetype (c4 = 0, c2 > 0).
@@ -68,6 +70,6 @@ struct Classification {
 //           E > 0 harmonic; c2 = 0: E = 0 equilibrium, E > 0 unbound; c2 < 0 unbound.
 // The energies compared with are the doubles potential_minimum and separatrix_energy;
 // every other energy is placed by the exact sign of c2² + 4 c4 E.
-Classification classify(const Quartic& u, double E);
+QUARTIC_API Classification classify(const Quartic& u, double E);
 
 }  // namespace quartic::core

@@ -17,7 +17,8 @@
 #include <span>
 #include <vector>
 
-#include "core/spectral.hpp"
+#include <quartic/core/spectral.hpp>
+#include <quartic/export.hpp>
 
 namespace quartic::core {
 
@@ -29,9 +30,9 @@ enum class WickBranch { bounce, transit };
 // The blow-up time κ/Ω_L of the imaginary-time image of the motion p describes: finite
 // for the odd and even_dc regimes and at a separatrix (κ = π/2: √2 sech → √2 sec), +inf
 // for the harmonic archetype, NaN for an equilibrium or unbound motion.
-double tau_star(const SpectralParams& p);
+QUARTIC_API double tau_star(const SpectralParams& p);
 
-struct WickImage {
+struct QUARTIC_API WickImage {
     SpectralParams real;  // the real-time motion (canonical initial condition)
     WickBranch branch = WickBranch::bounce;
     // The image's own equation (dQ/dτ)² = 2E' - 2U'(Q): bounce U'(Q) = -U(Q) at E' = -E,
@@ -61,10 +62,10 @@ struct WickImage {
 // (bounce) by default and that of its sine with `branch` = transit. Throws DomainError for
 // a separatrix, an equilibrium or unbound motion, and for a transit asked of a class 1
 // motion or a bounce of a class 2 one (their canonical phases have the other parity).
-WickImage wick_image(const Quartic& u, double E, std::optional<WickBranch> branch = {});
+QUARTIC_API WickImage wick_image(const Quartic& u, double E, std::optional<WickBranch> branch = {});
 
 // The image archetype's sign pair: (-σ, -γ) for a bounce, (σ, -γ) for a transit.
-Archetype image_archetype(Archetype real, WickBranch branch);
+QUARTIC_API Archetype image_archetype(Archetype real, WickBranch branch);
 
 struct WickTrajectory {
     std::vector<double> t, q, v;     // at the requested times before the escape, in their order
@@ -90,8 +91,8 @@ struct WickTrajectory {
 // than 1e8 steps is a DomainError. Measured (tests/core/test_wick.cpp, every regime at
 // three energies): within 6e-12 relative of the closed form up to 0.9 τ* with the default
 // step factor, and the escape time at |Q| = 1e8 within 2.9e-8 relative of τ*.
-WickTrajectory rk4_wick_image(const WickImage& w, std::span<const double> times,
-                              double escape_level = 1e8, double step_factor = 2e-3);
+QUARTIC_API WickTrajectory rk4_wick_image(const WickImage& w, std::span<const double> times,
+                                          double escape_level = 1e8, double step_factor = 2e-3);
 
 // The decay rate per unit n of the real-time coefficients, read off them: -Δ ln|c_n| / Δn
 // between the first and last harmonic of the series (core::harmonics, above `floor` of
@@ -105,7 +106,7 @@ struct DecayReading {
     int harmonics_used = 0;
     bool strict = true;
 };
-DecayReading spectral_decay_rate(const SpectralParams& p, double floor = 1e-14,
-                                 double second = 1e-8);
+QUARTIC_API DecayReading spectral_decay_rate(const SpectralParams& p, double floor = 1e-14,
+                                             double second = 1e-8);
 
 }  // namespace quartic::core

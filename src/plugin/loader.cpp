@@ -96,9 +96,7 @@ Opened open_first(const ModuleSpec& spec, Call call, std::string& failure) {
                           spec.what, spec.file_name, spec.env_var,
                           *spec.missing == '\0'
                               ? std::string()
-                              : fmt::format(": this build has none ({} not found when it "
-                                            "was configured)",
-                                            spec.missing),
+                              : fmt::format(": this build has none ({})", spec.missing),
                           why);
     return {};
 }

@@ -17,7 +17,7 @@ struct ModuleSpec {
     const char* file_name;       // "quartic_render3d_gl.so"
     const char* env_var;         // an override path, tried alone when set
     const char* build_path;      // the build tree's copy ("" for none)
-    const char* missing;         // what the build lacked when it built no module ("" if built)
+    const char* missing;         // why the build has no module ("" if it has one)
     const char* factory_symbol;  // the one exported function, returning the module's table
     std::uint32_t version;       // the ABI version asked of the factory
 };

@@ -6,9 +6,12 @@
 #                      Mp4Encoder API and the loader that opens the module on the first
 #                      encoder (no libav*);
 #   quartic_video_mp4  libx264 through libavcodec into an MP4 from libavformat, a MODULE
-#                      exporting one C factory, built when libav* is found: without it the
-#                      program runs, and an MP4 is refused at run time with what is missing.
-pkg_check_modules(LIBAV IMPORTED_TARGET libavformat libavcodec libavutil)
+#                      exporting one C factory, built when QUARTIC_BUILD_VIDEO is on and
+#                      libav* is found: without it the program runs, and an MP4 is refused
+#                      at run time with what is missing.
+if(QUARTIC_BUILD_VIDEO)
+  pkg_check_modules(LIBAV IMPORTED_TARGET libavformat libavcodec libavutil)
+endif()
 
 add_library(quartic_video STATIC
   animation.cpp
@@ -25,7 +28,8 @@ target_link_libraries(quartic_video PRIVATE quartic::plugin fmt::fmt)
 pkg_check_modules(GIFLIB REQUIRED IMPORTED_TARGET GLOBAL libgif)
 target_link_libraries(quartic_video PRIVATE PkgConfig::GIFLIB)
 set_target_properties(quartic_video PROPERTIES POSITION_INDEPENDENT_CODE ON)
-quartic_module(quartic_video_mp4 LAYER video LOADER quartic_video FOUND ${LIBAV_FOUND}
+quartic_module(quartic_video_mp4 LAYER video LOADER quartic_video OPTION QUARTIC_BUILD_VIDEO
+  FOUND "${LIBAV_FOUND}"
   MISSING "libavformat, libavcodec, libavutil (libavformat-dev, libavcodec-dev)"
   MACRO_PREFIX QUARTIC_VIDEO
   SOURCES ffmpeg/yuv.cpp ffmpeg/sei.cpp ffmpeg/av_log.cpp ffmpeg/mp4_writer.cpp ffmpeg/module.cpp

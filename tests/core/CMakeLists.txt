@@ -20,7 +20,14 @@ add_executable(core_tests
   test_shapes.cpp
   test_wick.cpp
   test_reference_table.cpp
+  test_version.cpp
 )
 target_link_libraries(core_tests PRIVATE quartic_core quartic_test_support catch_main Catch2::Catch2)
-target_compile_definitions(core_tests PRIVATE QUARTIC_TEST_DATA="${QUARTIC_TEST_DATA}")
+target_compile_definitions(core_tests PRIVATE QUARTIC_TEST_DATA="${QUARTIC_TEST_DATA}"
+                                              QUARTIC_PROJECT_VERSION="${PROJECT_VERSION}")
 quartic_discover_tests(core_tests)
+
+# libquartic's dynamic symbols: the API the headers mark QUARTIC_API, nothing else.
+add_test(NAME "core: libquartic exports the marked API only"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_exports.sh $<TARGET_FILE:quartic_core_shared>
+                 ${PROJECT_SOURCE_DIR}/src/core)

@@ -1,18 +1,23 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: BSD-3-Clause
-# libquartic from the prefix: every public header compiles on its own with the prefix's
-# include directory and no Boost header; the installed example (share/doc/.../consumer) builds
-# with find_package(quartic CONFIG) and with pkg-config, links the prefix's shared library,
-# and prints what `quartic-report params` prints for the same motions, bit for bit.
+# libquartic from the prefix: every public header (<quartic/core/NAME.hpp>, the umbrella
+# <quartic/quartic.hpp>, <quartic/version.hpp>) compiles on its own with the prefix's include
+# directory and no Boost header; quartic.pc names no -std= (consumers choose C++20 or later);
+# the installed example (share/doc/.../consumer, #include <quartic/quartic.hpp>) builds with
+# find_package(quartic CONFIG) and with pkg-config, links the prefix's shared library, and
+# prints what `quartic-report params` prints for the same motions, bit for bit.
 #   test_library.sh BUILD_DIR BINDIR INCLUDEDIR LIBDIR DOCDIR
 build=$1 bindir=$2 includedir=$3 libdir=$4 docdir=$5
 here=$(cd "$(dirname "$0")" && pwd)
 . "$here/common.sh"
 install_prefix "$build"
-include=$PREFIX/$includedir/quartic
-[ ! -e "$include/core/detail" ] || fail "core/detail is installed"
-headers=$(cd "$include" && ls core/*.hpp)
-[ -n "$headers" ] || fail "no header in $include/core"
+include=$PREFIX/$includedir
+[ ! -e "$include/quartic/core/detail" ] || fail "quartic/core/detail is installed"
+headers=$(cd "$include" && ls quartic/core/*.hpp quartic/*.hpp)
+[ -n "$headers" ] || fail "no header in $include/quartic"
+for h in quartic/quartic.hpp quartic/version.hpp quartic/export.hpp; do
+    grep -qx "$h" <<<"$headers" || fail "$h is not installed"
+done
 for h in $headers; do
     deps=$(echo "#include <$h>" | g++ -std=c++20 -I"$include" -x c++ -M - -o -) ||
         fail "$h does not compile alone from the prefix"
@@ -24,8 +29,10 @@ cmake -S "$example" -B "$WORK/cmake" -DCMAKE_PREFIX_PATH="$PREFIX" -DCMAKE_BUILD
     >"$WORK/cmake.log" || { cat "$WORK/cmake.log" >&2; fail "configuring the example"; }
 cmake --build "$WORK/cmake" >>"$WORK/cmake.log" || { cat "$WORK/cmake.log" >&2; fail "building it"; }
 export PKG_CONFIG_PATH=$PREFIX/$libdir/pkgconfig
+cflags=$(pkg-config --cflags quartic)
+[[ $cflags != *-std=* ]] || fail "quartic.pc chooses the consumer's standard: $cflags"
 # shellcheck disable=SC2046
-g++ -O2 "$example/main.cpp" $(pkg-config --cflags --libs quartic) -o "$WORK/pc-consumer" ||
+g++ -std=c++20 -O2 "$example/main.cpp" $(pkg-config --cflags --libs quartic) -o "$WORK/pc-consumer" ||
     fail "building the example with pkg-config"
 
 library=$(realpath "$PREFIX/$libdir/libquartic.so")

@@ -10,6 +10,12 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Debug, Release, RelWithDebInfo or MinSizeRel" FORCE)
 endif()
 
+# compile_commands.json in the build directory, for clangd and clang-tidy, unless turned
+# off (the generators create the cache entry empty).
+if("${CMAKE_EXPORT_COMPILE_COMMANDS}" STREQUAL "")
+  set(CMAKE_EXPORT_COMPILE_COMMANDS ON CACHE BOOL "Write compile_commands.json" FORCE)
+endif()
+
 # The project's warnings, for its own targets only (linked PRIVATE by each).
 add_library(quartic_warnings INTERFACE)
 add_library(quartic::warnings ALIAS quartic_warnings)

@@ -92,12 +92,12 @@ Opened open_first(const ModuleSpec& spec, Call call, std::string& failure) {
                         : fmt::format("no factory {}", spec.factory_symbol));
         ::dlclose(handle);
     }
-    failure = fmt::format("{}: cannot load the {} {} (set {} to its path){}; tried:{}", spec.layer,
-                          spec.what, spec.file_name, spec.env_var,
-                          *spec.missing == '\0'
-                              ? std::string()
-                              : fmt::format(": this build has none ({})", spec.missing),
-                          why);
+    failure =
+        fmt::format("{}: cannot load the {} {} (set {} to its path){}; tried:{}", spec.layer,
+                    spec.what, spec.file_name, spec.env_var,
+                    *spec.missing == '\0' ? std::string()
+                                          : fmt::format(": this build has none ({})", spec.missing),
+                    why);
     return {};
 }
 

@@ -4,30 +4,36 @@
 # outside the build tree, or packs it with CPack. They read what the build made, so
 # they run after `cmake --build`; one at a time, as `cmake --install` writes the build
 # tree's install_manifest.txt. `ctest -L install` runs them.
-add_test(NAME "install: the installed command runs from another directory"
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_command.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
-          ${PROJECT_VERSION} ${CMAKE_INSTALL_BINDIR} ${QUARTIC_INSTALL_MODULEDIR})
 add_test(NAME "install: the man page renders and names every subcommand"
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_man.sh ${PROJECT_BINARY_DIR} ${CMAKE_INSTALL_BINDIR}
           ${CMAKE_INSTALL_MANDIR})
 add_test(NAME "install: the example builds against libquartic and matches params"
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_library.sh ${PROJECT_BINARY_DIR} ${CMAKE_INSTALL_BINDIR}
           ${CMAKE_INSTALL_INCLUDEDIR} ${CMAKE_INSTALL_LIBDIR} ${CMAKE_INSTALL_DOCDIR})
-add_test(NAME "install: the Debian package's control fields and files"
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_package.sh ${PROJECT_BINARY_DIR} ${PROJECT_VERSION}
-          ${CMAKE_INSTALL_BINDIR} ${QUARTIC_INSTALL_MODULEDIR} ${QUARTIC_INSTALL_DATADIR}
-          ${CMAKE_INSTALL_MANDIR} ${CMAKE_INSTALL_INCLUDEDIR} ${CMAKE_INSTALL_LIBDIR})
-if(QUARTIC_PYTHON_MODULE)
+# The command and the Python module run a 3D experiment into an MP4, and the package holds
+# both modules (labels 3d, mp4).
+if(quartic_render3d_gl_BUILT AND quartic_video_mp4_BUILT)
+  add_test(NAME "install: the Debian package's control fields and files"
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_package.sh ${PROJECT_BINARY_DIR} ${PROJECT_VERSION}
+            ${CMAKE_INSTALL_BINDIR} ${QUARTIC_INSTALL_MODULEDIR} ${QUARTIC_INSTALL_DATADIR}
+            ${CMAKE_INSTALL_MANDIR} ${CMAKE_INSTALL_INCLUDEDIR} ${CMAKE_INSTALL_LIBDIR})
+  set_tests_properties("install: the Debian package's control fields and files" PROPERTIES
+                       LABELS "install;3d;mp4" RESOURCE_LOCK build_tree_install TIMEOUT 600)
+  add_test(NAME "install: the installed command runs from another directory"
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_command.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+            ${PROJECT_VERSION} ${CMAKE_INSTALL_BINDIR} ${QUARTIC_INSTALL_MODULEDIR})
+  set_tests_properties("install: the installed command runs from another directory" PROPERTIES
+                       LABELS "install;3d;mp4" RESOURCE_LOCK build_tree_install TIMEOUT 600)
+endif()
+if(QUARTIC_PYTHON_MODULE AND quartic_render3d_gl_BUILT AND quartic_video_mp4_BUILT)
   add_test(NAME "install: the installed Python module runs a 3D experiment"
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_python.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
             ${QUARTIC_PYTHON} ${QUARTIC_PYTHON_INSTALL_DIR} ${QUARTIC_INSTALL_MODULEDIR}
             ${CMAKE_INSTALL_BINDIR})
   set_tests_properties("install: the installed Python module runs a 3D experiment" PROPERTIES
-                       LABELS install RESOURCE_LOCK build_tree_install TIMEOUT 600)
+                       LABELS "install;3d;mp4" RESOURCE_LOCK build_tree_install TIMEOUT 600)
 endif()
 set_tests_properties(
-  "install: the installed command runs from another directory"
   "install: the man page renders and names every subcommand"
   "install: the example builds against libquartic and matches params"
-  "install: the Debian package's control fields and files"
   PROPERTIES LABELS install RESOURCE_LOCK build_tree_install TIMEOUT 600)

@@ -41,7 +41,7 @@ Outcome run_with(const std::string& assignment, const std::string& args) {
 }  // namespace
 
 TEST_CASE("variables that crashed or hung Mesa and Pango give the clean run's figure",
-          "[environment]") {
+          "[environment][3d]") {
     TempDir dir;
     const auto yaml = dir.write("p.yaml", small_polhodes);
     const auto clean = run_command(bin + " run " + yaml.string() + " -o " + (dir / "clean") +

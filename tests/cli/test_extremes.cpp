@@ -74,7 +74,7 @@ void refused(const std::string& text, const std::string& at, const std::string& 
 }  // namespace
 
 TEST_CASE("attitude bodies of any size are drawn in units of their own size",
-          "[extremes][attitude]") {
+          "[extremes][attitude][3d]") {
     for (const std::string body :
          {"{moments: [3e80, 2e80, 1.5e80], omega: [1, 0.1, 0.1]}",
           "{moments: [3e-46, 2e-46, 1.5e-46], omega: [1, 0.1, 0.1]}",
@@ -85,7 +85,7 @@ TEST_CASE("attitude bodies of any size are drawn in units of their own size",
 }
 
 TEST_CASE("a flat body is one at any scale: the triangle check is exact and relative",
-          "[extremes][attitude]") {
+          "[extremes][attitude][3d]") {
     // 3e-20 rounds up and 2e-20 + 1e-20 down: the doubles miss I1 = I2 + I3 by an ulp.
     renders(attitude("{moments: [3e-20, 2e-20, 1e-20], omega: [1, 0.1, 0.1]}"));
     renders(attitude("{moments: [3, 2, 1], omega: [1, 0.1, 0.1]}"));
@@ -100,7 +100,7 @@ TEST_CASE("attitude invariants beyond the doubles are refused as params refuses 
             "the doubles");
 }
 
-TEST_CASE("polhodes near a steady spin and at any |ω| render", "[extremes][polhodes]") {
+TEST_CASE("polhodes near a steady spin and at any |ω| render", "[extremes][polhodes][3d]") {
     // T just above 2π/√C1: a small loop about axis 1.
     renders(polhodes("{T: 6.2832}"));
     // The polhode on the unit sphere does not depend on |ω|.
@@ -109,7 +109,7 @@ TEST_CASE("polhodes near a steady spin and at any |ω| render", "[extremes][polh
 }
 
 TEST_CASE("the default attitude step meets the default tolerance, or the budget refuses it",
-          "[extremes][attitude]") {
+          "[extremes][attitude][3d]") {
     // Symmetric tops that the body's step alone left at 1.6e-6 and 0.03 rad.
     renders(attitude("{moments: [2, 2, 1], omega: [1, 0.1, 0.1]}"));
     renders(attitude("{moments: [1, 1, 1e-300], omega: [1, 0.1, 0.1]}"));

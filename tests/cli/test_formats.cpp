@@ -63,7 +63,7 @@ std::string probe(const fs::path& file) {
 }  // namespace
 
 TEST_CASE("run --format gif,mp4: the JSON and the animations of a YAML that asks for none",
-          "[run][format]") {
+          "[run][format][3d][mp4]") {
     TempDir in, out;
     const fs::path yaml = clip_file(in, "");
     const auto r = run({"run", yaml.string(), "-o", out.path().string(), "--format", "gif,mp4"});
@@ -87,7 +87,7 @@ TEST_CASE("run --format gif,mp4: the JSON and the animations of a YAML that asks
 }
 
 TEST_CASE("run --format png writes no animation, and without --format the YAML's own list",
-          "[run][format]") {
+          "[run][format][3d]") {
     TempDir in;
     const fs::path yaml = clip_file(in, "animation: [gif]\n");
     {
@@ -108,7 +108,8 @@ TEST_CASE("run --format png writes no animation, and without --format the YAML's
     }
 }
 
-TEST_CASE("run --format svg,png: NAME.svg beside the PNG, the same bytes twice", "[run][format]") {
+TEST_CASE("run --format svg,png: NAME.svg beside the PNG, the same bytes twice",
+          "[run][format][3d]") {
     TempDir in, a, b;
     const fs::path yaml = clip_file(in, "");
     for (const TempDir* out : {&a, &b}) {
@@ -124,7 +125,7 @@ TEST_CASE("run --format svg,png: NAME.svg beside the PNG, the same bytes twice",
 }
 
 TEST_CASE("run --format: bad lists exit 2 naming --format, and nothing is written",
-          "[run][format]") {
+          "[run][format][3d]") {
     TempDir in;
     const fs::path good = clip_file(in, "");
     const fs::path odd = clip_file(in, "", 161, "odd");
@@ -165,7 +166,7 @@ TEST_CASE("run: an animation the run writes is never also the report", "[run][fo
 }
 
 TEST_CASE("run: a progress bar on a terminal's stderr only, and never with --quiet",
-          "[run][format][progress]") {
+          "[run][format][progress][3d]") {
     if (std::system("script --version > /dev/null 2>&1") != 0) {
         WARN("script (util-linux) is not installed: the terminal checks are skipped");
         return;

@@ -20,7 +20,7 @@ using quartic::test::read_file;
 using quartic::test::TempDir;
 
 TEST_CASE("recipe: each figure's PNG and JSON give its experiment back, and it remakes them",
-          "[run][recipe]") {
+          "[run][recipe][3d]") {
     std::vector<std::string> files;
     for (const auto& entry : fs::directory_iterator(QUARTIC_FIGURES))
         if (entry.path().extension() == ".yaml") files.push_back(entry.path().string());

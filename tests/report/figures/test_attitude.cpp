@@ -259,7 +259,7 @@ TEST_CASE("attitude: the T-handle's moments, period and flip against independent
 }
 
 TEST_CASE("attitude: a rendered view has ink at the body's centre and background in its corners",
-          "[report][attitude][render3d]") {
+          "[report][attitude][render3d][3d]") {
     report::test::TempDir dir;
     const auto [e, b] = report::test::build(report::test::experiment_from_text(dir, "flip", flip));
     const Json& cam = items(member(b.data, "cameras"))[0];
@@ -292,7 +292,7 @@ TEST_CASE("attitude: a rendered view has ink at the body's centre and background
     }
 }
 
-TEST_CASE("attitude: the same experiment gives the same bytes twice", "[report][attitude]") {
+TEST_CASE("attitude: the same experiment gives the same bytes twice", "[report][attitude][3d]") {
     report::test::TempDir dir;
     report::test::check_rebuilt_bytes(report::test::experiment_from_text(dir, "flip", flip));
 }
@@ -336,7 +336,7 @@ bodies:
 }
 
 TEST_CASE("attitude: animation frames show the body and ω(t) traced up to the frame's time",
-          "[report][attitude]") {
+          "[report][attitude][3d]") {
     report::test::TempDir dir;
     const auto e = report::test::experiment_from_text(dir, "clip", R"yaml(kind: attitude
 bodies:
@@ -368,7 +368,7 @@ animation_height: 180
 }
 
 TEST_CASE("attitude: NAME.gif and NAME.mp4 decode with ffprobe, as asked, byte-identical on rerun",
-          "[report][attitude][animation]") {
+          "[report][attitude][animation][3d][mp4]") {
     report::test::TempDir dir;
     const auto e = report::test::experiment_from_text(dir, "clip", R"yaml(kind: attitude
 bodies:

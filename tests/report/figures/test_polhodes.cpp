@@ -165,7 +165,7 @@ TEST_CASE("polhodes: labels at the camera's projection of their anchors, none ov
 }
 
 TEST_CASE("polhodes: the rendered view shows the separatrix crossing at +axis 2",
-          "[report][polhodes][render3d]") {
+          "[report][polhodes][render3d][3d]") {
     report::test::TempDir dir;
     const auto [e, b] = report::test::build(report::test::experiment_from_text(dir, "p", yaml));
     const render3d::Camera cam = camera_of(items(member(b.data, "views"))[0]);
@@ -193,7 +193,7 @@ TEST_CASE("polhodes: the rendered view shows the separatrix crossing at +axis 2"
     CHECK((r.at(W - 2, H - 2) >> 24) == 0);
 }
 
-TEST_CASE("polhodes: the same experiment gives the same bytes twice", "[report][polhodes]") {
+TEST_CASE("polhodes: the same experiment gives the same bytes twice", "[report][polhodes][3d]") {
     report::test::TempDir dir;
     report::test::check_rebuilt_bytes(report::test::experiment_from_text(dir, "p", yaml));
 }

@@ -139,7 +139,7 @@ TEST_CASE("spectral_landscape: tick labels at the camera's projection of their a
 }
 
 TEST_CASE("spectral_landscape: the same experiment gives the same bytes twice",
-          "[report][spectral_landscape]") {
+          "[report][spectral_landscape][3d]") {
     report::test::TempDir dir;
     report::test::check_rebuilt_bytes(report::test::experiment_from_text(dir, "l", yaml));
 }

@@ -19,15 +19,16 @@
 #include <string_view>
 #include <vector>
 
-#include "core/body_spectrum.hpp"
-#include "core/rigid_body.hpp"
-#include "core/spectrum_fit.hpp"
+#include <quartic/core/body_spectrum.hpp>
+#include <quartic/core/rigid_body.hpp>
+#include <quartic/core/spectrum_fit.hpp>
+#include <quartic/export.hpp>
 
 namespace quartic::core {
 
 // "rate", "acceleration", "centrifugal".
 enum class Drive { rate, acceleration, centrifugal };
-std::string_view to_string(Drive d);
+QUARTIC_API std::string_view to_string(Drive d);
 
 // A load on the mode: the drive and the body axes (user order, 1..3) it reads; rate and
 // acceleration read axes[0] only, centrifugal ω_a ω_b with a = axes[0], b = axes[1]
@@ -46,23 +47,23 @@ struct Mode {
 // The body's own series (analytic_spectrum) at every harmonic the rigid body keeps above
 // tol of each axis's amplitude (TorqueFreeBody's truncation): the epoch, the period and
 // per axis dc, a_n, b_n in units of ω. Throws DomainError for a motion without a period.
-BodySpectrum body_series(const Vec3& inertia, const Vec3& omega0, double tol);
+QUARTIC_API BodySpectrum body_series(const Vec3& inertia, const Vec3& omega0, double tol);
 
 // The series differentiated term by term: (a_n, b_n) → (nΩ0 b_n, −nΩ0 a_n), dc → 0.
-FourierCoefficients derivative(const FourierCoefficients& g);
+QUARTIC_API FourierCoefficients derivative(const FourierCoefficients& g);
 
 // The product of two series on one clock, by the exact convolution of their
 // coefficients (cos·cos, sin·sin and cos·sin to the sum and difference harmonics), up to
 // n_max(a) + n_max(b); the top harmonics below tol of the product's largest term are
 // dropped. Throws DomainError for series of different periods.
-FourierCoefficients product(const FourierCoefficients& a, const FourierCoefficients& b, double tol);
+QUARTIC_API FourierCoefficients product(const FourierCoefficients& a, const FourierCoefficients& b, double tol);
 
 // The load's series g(τ), τ = t − epoch: ω_a, its term-by-term derivative, or the
 // product ω_a ω_b truncated by tol. Throws DomainError for an axis outside 1..3.
-FourierCoefficients drive_series(const BodySpectrum& body, const Load& load, double tol);
+QUARTIC_API FourierCoefficients drive_series(const BodySpectrum& body, const Load& load, double tol);
 
 // H(Ω) = 1/(ω_s² − Ω² + 2iζω_sΩ), with ω_s² − Ω² formed as (ω_s − Ω)(ω_s + Ω).
-std::complex<double> mode_response(double Omega, const Mode& mode);
+QUARTIC_API std::complex<double> mode_response(double Omega, const Mode& mode);
 
 // The steady state η(τ) = η_0 + Σ Re[Z_n e^{inΩ0τ}], η_0 = a_0/ω_s², Z_n = (a_n − i b_n)
 // H(nΩ0): the periodic solution of the mode under g, τ = t − epoch.
@@ -75,9 +76,9 @@ struct SteadyState {
     // sqrt(η_0² + ½ Σ |Z_n|²): the RMS over one period (Parseval).
     double rms() const;
 };
-SteadyState steady_state(const FourierCoefficients& g, const Mode& mode);
+QUARTIC_API SteadyState steady_state(const FourierCoefficients& g, const Mode& mode);
 // steady_state(g, mode).rms() without building the state.
-double steady_rms(const FourierCoefficients& g, const Mode& mode);
+QUARTIC_API double steady_rms(const FourierCoefficients& g, const Mode& mode);
 
 // How long the RK4 reference runs: from rest at t = 0 the free transient, of amplitude
 // A = |(x0, (v0 + ζω_s x0)/ω_d)| with (x0, v0) = −(η, η') of the steady state at t = 0,
@@ -93,7 +94,7 @@ struct ReferencePlan {
     double transient = 0;  // A / rms: the start's mismatch relative to the steady state
     double steps() const { return double(steps_per_period) * double(periods); }
 };
-ReferencePlan reference_plan(const Vec3& inertia, const Vec3& omega0, double epoch,
+QUARTIC_API ReferencePlan reference_plan(const Vec3& inertia, const Vec3& omega0, double epoch,
                              const SteadyState& eta, const Mode& mode, double tol);
 
 // The RK4 reference: Euler's equations I ω' = (Iω) × ω from ω(0) = omega0 together with
@@ -108,7 +109,7 @@ struct ResonanceRK4 {
     double rms = 0;
     double energy_drift = 0;  // |E(t_end) − E(0)| / E(0) of the body
 };
-ResonanceRK4 rk4_resonance(const Vec3& inertia, const Vec3& omega0, const Load& load,
+QUARTIC_API ResonanceRK4 rk4_resonance(const Vec3& inertia, const Vec3& omega0, const Load& load,
                            const Mode& mode, const ReferencePlan& plan);
 
 }  // namespace quartic::core

@@ -32,6 +32,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// Standard input can be read once: `-` at most once among the files.
+void refuse_stdin_twice(const std::vector<std::string>& files) {
+    const auto times = std::count(files.begin(), files.end(), report::stdin_file);
+    if (times > 1)
+        throw UsageError(
+            fmt::format("FILE: expected '{}' (standard input) at most once, got it {} times",
+                        report::stdin_file, times));
+}
+
 // The experiments, all read and checked; every file's diagnostics are printed and
 // the command stops with status 2 when any file is bad.
 std::vector<report::Experiment> load_all(const std::vector<std::string>& files) {
@@ -218,7 +227,7 @@ void refuse_clashes(const RunArgs& f, const fs::path& dir, const report::Formats
 
     std::vector<std::pair<fs::path, Identity>> inputs;
     for (const auto& e : experiments) {
-        inputs.emplace_back(e.file, identity(e.file));
+        if (!report::from_stdin(e)) inputs.emplace_back(e.file, identity(e.file));
         if (e.figure.style) inputs.emplace_back(*e.figure.style, identity(*e.figure.style));
     }
 
@@ -461,6 +470,7 @@ RunResult run(const RunArgs& f, Events& events) {
     const report::Formats formats = read_formats(f.format);
     const unsigned jobs = read_jobs(f.jobs);
     check_destinations(f, dir);
+    refuse_stdin_twice(f.files);
     std::vector<report::Experiment> experiments = load_all(f.files);
     apply_formats(experiments, formats, f.format.name);
     refuse_clashes(f, dir, formats, experiments);
@@ -486,6 +496,7 @@ RunResult run(const RunArgs& f, Events& events) {
 }
 
 std::vector<Checked> check(const std::vector<std::string>& files, Events& events) {
+    refuse_stdin_twice(files);
     std::vector<std::optional<report::Experiment>> loaded(files.size());
     std::vector<Checked> out(files.size());
     for (std::size_t i = 0; i < files.size(); ++i) {

@@ -3,6 +3,7 @@
 // (api::run, api::check; docs/design.md §3). This file registers the flags, prints the
 // progress and diagnostics the command layer reports, and draws the progress bar.
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -79,12 +80,12 @@ Subcommand add_run(CLI::App& app) {
     auto flags = std::make_shared<RunFlags>();
     CLI::App* sub =
         app.add_subcommand("run", "Render experiment files to NAME.png, NAME.pdf and NAME.json");
-    sub->add_option("files", flags->args.files, "experiment files (YAML)")
+    sub->add_option("files", flags->args.files, "experiment files (YAML; - reads standard input)")
         ->required()
         ->type_name("FILE.yaml...");
     ValueFlags& v = flags->flags;
     api::RunArgs& a = flags->args;
-    v.add(*sub, a.output, "-o", "DIR", "write into DIR (default: the current directory)",
+    v.add(*sub, a.output, "-o,--output", "DIR", "write into DIR (default: the current directory)",
           read_path);
     v.add(*sub, a.format, "--format", "png,pdf,svg,gif,mp4",
           "the files to write, replacing the default: png,pdf and the animations "
@@ -120,7 +121,7 @@ Subcommand add_check(CLI::App& app) {
     auto quiet = std::make_shared<bool>(false);
     CLI::App* sub =
         app.add_subcommand("check", "Validate experiment files without writing anything");
-    sub->add_option("files", *files, "experiment files (YAML)")
+    sub->add_option("files", *files, "experiment files (YAML; - reads standard input)")
         ->required()
         ->type_name("FILE.yaml...");
     sub->add_flag("--quiet", *quiet, "print nothing for good files");
@@ -130,14 +131,16 @@ Subcommand add_check(CLI::App& app) {
 Subcommand add_new(CLI::App& app) {
     auto kind = std::make_shared<std::string>();
     CLI::App* sub = app.add_subcommand("new", "Print a commented starter experiment of one kind");
-    sub->add_option("kind", *kind, "the figure kind")->required()->type_name("KIND");
+    // Not required by CLI11, so that a missing kind is answered with the list of kinds.
+    sub->add_option("kind", *kind, "the figure kind")->type_name("KIND");
     const std::string kinds = fmt::format("{}", fmt::join(report::kind_names(), ", "));
     sub->footer("Kinds: " + kinds + ".");
     return {sub, [kind, kinds] {
                 const auto text = report::starter_text(*kind);
                 if (!text)
-                    throw api::UsageError(
-                        fmt::format("KIND: expected one of {}, got '{}'", kinds, *kind));
+                    throw api::UsageError(fmt::format(
+                        "KIND: expected one of {}, got {}", kinds,
+                        kind->empty() ? std::string("nothing") : fmt::format("'{}'", *kind)));
                 write_stdout(*text);
             }};
 }
@@ -161,6 +164,10 @@ Subcommand add_recipe(CLI::App& app) {
                 }
                 write_stdout(text);
             }};
+}
+
+std::map<std::string, std::vector<std::string>, std::less<>> completion_words() {
+    return {{"KIND", report::kind_names()}};
 }
 
 }  // namespace quartic::cli

@@ -30,11 +30,12 @@ public:
     ValueFlags& operator=(const ValueFlags&) = delete;
 
     // Registers `name` on app as a flag taking one value (shown as value_name) and names p
-    // by it; when given, read() sets p to read(name, text) and p.text to the text.
+    // by it (by the first of "-o,--output"); when given, read() sets p to read(p.name, text)
+    // and p.text to the text.
     template <class T, class Read>
     void add(CLI::App& app, api::Param<T>& p, std::string name, std::string value_name,
              std::string description, Read read) {
-        p.name = name;
+        p.name = name.substr(0, name.find(','));
         const std::size_t slot = texts_.size();
         texts_.emplace_back();
         add_text(app, std::move(name), std::move(value_name), std::move(description), slot);

@@ -12,11 +12,13 @@
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "api/arguments.hpp"
 #include "api/commands.hpp"
 #include "api/environment.hpp"
 #include "cli/commands.hpp"
+#include "cli/completion.hpp"
 #include "cli/flags.hpp"
 #include "cli/output.hpp"
 #include "core/error.hpp"
@@ -58,6 +60,16 @@ int fail(std::string_view where, std::string_view message, int status) {
     return status;
 }
 
+// "params, solve, ... or recipe": every subcommand of app, in the order of --help.
+std::string subcommand_names(const CLI::App& app) {
+    std::vector<std::string> names;
+    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+        names.push_back(sub->get_name());
+    const std::string last = names.back();
+    names.pop_back();
+    return fmt::format("{} or {}", fmt::join(names, ", "), last);
+}
+
 // CLI11's parse errors: help and version go to stdout with status 0; every other one
 // is bad input, reported on one line.
 int parse_error(CLI::App& app, const CLI::ParseError& e) {
@@ -67,11 +79,9 @@ int parse_error(CLI::App& app, const CLI::ParseError& e) {
         const std::string what =
             stray.empty() ? "a subcommand is required"
                           : fmt::format("'{}' is neither a subcommand nor a flag", stray.front());
-        return fail(
-            app.get_name(),
-            fmt::format("{}: expected params, solve, spacecraft, run, check or new (see --help)",
-                        what),
-            exit_bad_input);
+        return fail(app.get_name(),
+                    fmt::format("{}: expected {} (see --help)", what, subcommand_names(app)),
+                    exit_bad_input);
     }
     return fail(app.get_name(), e.what(), exit_bad_input);
 }
@@ -124,6 +134,15 @@ int run_main(int argc, char** argv) {
     }
 
     std::vector<std::string> args(argv + 1, argv + argc);
+    // The completion scripts, from the definitions above (cli/completion.hpp); not in --help.
+    if (args.size() == 2 && args[0] == "--completion") {
+        try {
+            cli::write_stdout(cli::completion_script(app, args[1], cli::completion_words()));
+            return 0;
+        } catch (const api::UsageError& e) {
+            return fail(app.get_name(), e.what(), exit_bad_input);
+        }
+    }
     try {
         check_values_present(args, value_flags);
     } catch (const api::UsageError& e) {

@@ -202,8 +202,15 @@ const KeyTable<FigureSettings>& FigureSettings::keys() {
 }
 
 Experiment load_experiment(const fs::path& file) {
-    return parse_experiment(read_yaml_text(file, experiment_yaml), file);
+    if (file.native() != stdin_file)
+        return parse_experiment(read_yaml_text(file, experiment_yaml), file);
+    Experiment e = parse_experiment(read_yaml_stdin(std::string(stdin_name), experiment_yaml),
+                                    fs::path(stdin_name));
+    e.name = "stdin";
+    return e;
 }
+
+bool from_stdin(const Experiment& e) { return e.file.native() == stdin_name; }
 
 Experiment parse_experiment(std::string_view text, const fs::path& file) {
     Experiment e = experiment_from_yaml(parse_yaml(text, file.string(), experiment_yaml), file);

@@ -45,8 +45,15 @@ struct Experiment {
     std::string_view kind() const { return kind_name(spec); }
 };
 
-// Reads, validates and checks the physics of one experiment file.
+// Reads, validates and checks the physics of one experiment file; the file `-` is standard
+// input (at most 1 MiB of it, as a file): its experiment is named `stdin` (stdin.png, ...),
+// its diagnostics and provenance say `<stdin>`, and a style sheet is relative to the current
+// directory.
+inline constexpr std::string_view stdin_file = "-";
+inline constexpr std::string_view stdin_name = "<stdin>";
 Experiment load_experiment(const std::filesystem::path& file);
+// Whether e was read from standard input (it has no file to link or compare).
+bool from_stdin(const Experiment& e);
 
 // The same from the file's text: `file` names it in diagnostics and anchors relative
 // paths (the style sheet), and is not read.

@@ -184,8 +184,11 @@ void append_figure(std::string& out, const PageFigure& f, const fs::path& page_d
                                      {".gif", "GIF"}})
         if (has(f, e.name + ext))
             out += fmt::format("<a href=\"{}\">{}</a>", file(e.name + ext), label);
-    out += fmt::format("<a href=\"{}\">experiment ({})</a></p>\n</article>\n",
-                       href(e.file, page_dir), html_escape(e.file.filename().string()));
+    if (from_stdin(e))  // no file to link: the name alone
+        out += fmt::format("experiment ({})</p>\n</article>\n", html_escape(e.file.string()));
+    else
+        out += fmt::format("<a href=\"{}\">experiment ({})</a></p>\n</article>\n",
+                           href(e.file, page_dir), html_escape(e.file.filename().string()));
 }
 
 void append_footer(std::string& out, const std::vector<PageFigure>& figures,

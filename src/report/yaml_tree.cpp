@@ -10,6 +10,8 @@
 #include <sstream>
 #include <unordered_map>
 
+#include <unistd.h>
+
 #include <fmt/format.h>
 #include <glib.h>
 #include <yaml-cpp/depthguard.h>
@@ -368,6 +370,31 @@ std::string read_yaml_text(const std::filesystem::path& path, const YamlReadOpti
            (in.read(block.data(), block.size()) || in.gcount() > 0))
         text.append(block.data(), static_cast<std::size_t>(in.gcount()));
     if (in.bad()) diag.error("expected a readable file, got an error reading it");
+    diag.throw_if_any();
+    return text;
+}
+
+std::string read_yaml_stdin(const std::string& name, const YamlReadOptions& options) {
+    Diagnostics diag(name, options.max_errors);
+    // Up to one byte past the limit, as read_yaml_text: a pipe has no size to check first.
+    std::string text;
+    std::array<char, 1 << 16> block;
+    while (text.size() <= options.max_bytes) {
+        const ssize_t n = ::read(STDIN_FILENO, block.data(), block.size());
+        if (n == 0) break;
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) {
+            diag.error(fmt::format("expected readable standard input, got {}",
+                                   std::generic_category().message(errno)));
+            diag.throw_if_any();
+        }
+        text.append(block.data(), static_cast<std::size_t>(n));
+    }
+    if (text.size() > options.max_bytes)
+        diag.error(
+            fmt::format("expected at most {} bytes (experiment files are at most 1 MiB), "
+                        "got more",
+                        options.max_bytes));
     diag.throw_if_any();
     return text;
 }

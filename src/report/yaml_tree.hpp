@@ -78,6 +78,10 @@ YamlNode parse_yaml(std::string_view text, const std::string& file,
 // Checks the path (exists, regular file, size) and reads its bytes; throws InputError.
 std::string read_yaml_text(const std::filesystem::path& path, const YamlReadOptions& options = {});
 
+// Reads standard input to its end, at most options.max_bytes of it; `name` names it in
+// diagnostics. Throws InputError.
+std::string read_yaml_stdin(const std::string& name, const YamlReadOptions& options = {});
+
 // read_yaml_text, then parse_yaml.
 YamlNode read_yaml_file(const std::filesystem::path& path, const YamlReadOptions& options = {});
 

@@ -61,7 +61,8 @@ void drain(int out_fd, int err_fd, std::string& out, std::string& err) {
 
 }  // namespace
 
-Result run(const std::vector<std::string>& args, const std::string& stdout_path) {
+Result run(const std::vector<std::string>& args, const std::string& stdout_path,
+           const std::string& stdin_path) {
     std::vector<std::string> argv_text{QUARTIC_REPORT_BIN};
     argv_text.insert(argv_text.end(), args.begin(), args.end());
     std::vector<char*> argv;
@@ -71,7 +72,7 @@ Result run(const std::vector<std::string>& args, const std::string& stdout_path)
     Pipe out, err;
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, stdin_path.c_str(), O_RDONLY, 0);
     if (stdout_path.empty())
         posix_spawn_file_actions_adddup2(&actions, out.write, STDOUT_FILENO);
     else

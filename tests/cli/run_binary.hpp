@@ -15,8 +15,10 @@ struct Result {
     double cpu_seconds = 0;  // its user and system time
 };
 
-// With `stdout_path`, stdout goes to that file instead (Result::out stays empty).
-Result run(const std::vector<std::string>& args, const std::string& stdout_path = "");
+// With `stdout_path`, stdout goes to that file instead (Result::out stays empty); stdin is
+// `stdin_path` (default /dev/null).
+Result run(const std::vector<std::string>& args, const std::string& stdout_path = "",
+           const std::string& stdin_path = "/dev/null");
 
 // Starts quartic-report with stdout and stderr on /dev/null and returns at once: its pid,
 // for waitpid. Throws std::system_error when it cannot start.

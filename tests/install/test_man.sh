@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: BSD-3-Clause
 # The installed man page (gzipped): groff and man render it without a warning, and it names every
-# subcommand that the installed command's --help lists, every kind of `new`, and the exit
-# statuses 0, 1, 2, 3.
+# subcommand that the installed command's --help lists, every kind of `new`, the exit
+# statuses 0, 1, 2, 3, and has AUTHORS and COPYRIGHT.
 #   test_man.sh BUILD_DIR BINDIR MANDIR
 build=$1 bindir=$2 mandir=$3
 . "$(dirname "$0")/common.sh"
@@ -33,6 +33,7 @@ described=$(tr -s ' \n' ' ' <<<"$commands")
 for k in $kinds; do
     grep -qE "[ ,]$k[,.]" <<<"$described" || fail "COMMANDS does not list the kind '$k' under new"
 done
+for s in AUTHORS COPYRIGHT; do grep -qx "$s" <<<"$text" || fail "no $s section"; done
 statuses=$(section "EXIT STATUS")
 for s in 0 1 2 3; do
     grep -qE "^ {7}$s( |$)" <<<"$statuses" || fail "EXIT STATUS does not describe $s"

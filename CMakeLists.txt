@@ -59,6 +59,16 @@ if(QUARTIC_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Hardened as Debian builds its packages (dpkg-buildflags, lintian's hardening checks): the
+# checked variants of the C library's string and memory functions, and a relocation table
+# made read-only before main (full RELRO). Not under the sanitizers, which replace those
+# functions themselves; not at -O0, where _FORTIFY_SOURCE does nothing but warn.
+option(QUARTIC_HARDEN "Build with -D_FORTIFY_SOURCE=2 and -Wl,-z,relro,-z,now" ON)
+if(QUARTIC_HARDEN AND NOT QUARTIC_SANITIZE AND NOT QUARTIC_FUZZ)
+  add_compile_definitions($<$<NOT:$<CONFIG:Debug>>:_FORTIFY_SOURCE=2>)
+  add_link_options(-Wl,-z,relro,-z,now)
+endif()
+
 find_package(Boost 1.74 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -72,9 +82,25 @@ pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
 
 # Where `install` puts things (docs/design.md §1, "Installed files"): GNUInstallDirs' places,
 # and the dlopened modules in a directory of their own under the library directory.
+# On a multiarch system (Debian) the libraries go to lib/TRIPLET under any prefix, as
+# GNUInstallDirs does for /usr: the Debian packages' place, which the loader, pkg-config and
+# CMake also search under /usr/local. Replaces GNUInstallDirs' own default, lib, in a cache
+# made before; any other choice stays.
+if(CMAKE_LIBRARY_ARCHITECTURE AND EXISTS /etc/debian_version
+   AND (NOT DEFINED CMAKE_INSTALL_LIBDIR OR CMAKE_INSTALL_LIBDIR STREQUAL "lib"))
+  set(CMAKE_INSTALL_LIBDIR lib/${CMAKE_LIBRARY_ARCHITECTURE}
+      CACHE PATH "Object code libraries (LIBDIR)" FORCE)
+endif()
 include(GNUInstallDirs)
 set(QUARTIC_INSTALL_MODULEDIR ${CMAKE_INSTALL_LIBDIR}/quartic-report)
 set(QUARTIC_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/quartic-report)
+
+# Install components, one per Debian package (cmake/package.cmake): the command's unless a
+# directory names another (src/core: libquartic0 and libquartic-dev; python: python3-quartic).
+set(CMAKE_INSTALL_DEFAULT_COMPONENT_NAME quartic-report)
+# Directories 0755 whatever the umask, so that a package's bytes do not depend on it.
+set(CMAKE_INSTALL_DEFAULT_DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ
+    GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
 
 # Layers, one direction of dependency: {cli, python} -> api -> report -> {core, plot, render3d}.
 add_subdirectory(src/util)

@@ -7,7 +7,8 @@
 #   make sanitize the same with ASan + UBSan in build-asan, then every test there
 #   make fuzz     build the libFuzzer targets with clang in build-fuzz, fuzz FUZZ_SECONDS in all
 #   make install  build, then install into PREFIX (default /usr/local; DESTDIR honoured)
-#   make package  build, then the Debian package $(BUILD_DIR)/quartic-report_VERSION_ARCH.deb
+#   make package  build, then the Debian packages $(BUILD_DIR)/PACKAGE_VERSION_ARCH.deb (libquartic0,
+#                 libquartic-dev, python3-quartic, quartic-report), reproducibly
 #   make format-check  clang-format --dry-run -Werror over every C++ file in git
 #   make tidy     clang-tidy (.clang-tidy) over every source of src/, warnings as errors
 BUILD_DIR ?= build
@@ -22,7 +23,7 @@ PACKAGES := build-essential cmake pkg-config \
             catch2 libbenchmark-dev poppler-utils python3-mpmath \
             chromium chromium-driver python3-selenium python3-pil tidy libxml2-utils \
             python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib \
-            file man-db strace nlohmann-json3-dev zlib1g-dev
+            file man-db strace nlohmann-json3-dev zlib1g-dev lintian zsh
 # And those of `make fuzz` only (GCC's sanitizers, for `make sanitize`, come with g++).
 FUZZ_PACKAGES := clang-14 libclang-rt-14-dev
 
@@ -72,9 +73,12 @@ reports: build
 install: build
 	cmake --install $(BUILD_DIR) --prefix $(PREFIX)
 
-# CPack's DEB generator; dpkg-shlibdeps (dpkg-dev) computes Depends, `file` finds the ELF files.
+# CPack's DEB generator, four packages (cmake/package.cmake); dpkg-shlibdeps (dpkg-dev)
+# computes Depends, `file` finds the ELF files. SOURCE_DATE_EPOCH, the time of the last
+# commit, stamps every file and archive member, so that two runs give the same bytes.
+SOURCE_DATE_EPOCH ?= $(shell git log -1 --format=%ct 2>/dev/null)
 package: build
-	cd $(BUILD_DIR) && cpack
+	cd $(BUILD_DIR) && SOURCE_DATE_EPOCH=$(SOURCE_DATE_EPOCH) cpack
 
 bench: build
 	$(BUILD_DIR)/bench/quartic-bench

@@ -24,9 +24,10 @@ if(NOT Python3_FOUND OR NOT pybind11_FOUND)
 endif()
 set(QUARTIC_PYTHON_MODULE ON PARENT_SCOPE)
 set(QUARTIC_PYTHON ${Python3_EXECUTABLE} PARENT_SCOPE)  # the tests' interpreter
-# What the Debian package recommends for it (cmake/package.cmake): this python3's ABI, numpy.
+# What its Debian package, python3-quartic, depends on (cmake/package.cmake): this python3's
+# ABI, numpy.
 math(EXPR next_minor "${Python3_VERSION_MINOR} + 1")
-set(QUARTIC_PYTHON_DEB_RECOMMENDS
+set(QUARTIC_PYTHON_DEB_DEPENDS
     "python3 (>= ${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}), python3 (<< ${Python3_VERSION_MAJOR}.${next_minor}), python3-numpy"
     PARENT_SCOPE)
 
@@ -41,6 +42,7 @@ target_link_libraries(quartic_python PRIVATE quartic::api quartic::plugin quarti
                       ${CMAKE_DL_LIBS})
 target_include_directories(quartic_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
+set(CMAKE_INSTALL_DEFAULT_COMPONENT_NAME python3-quartic)  # its Debian package's
 # Where Debian's python3 finds packages of the system (/usr/lib/python3/dist-packages
 # under the /usr prefix of the Debian package).
 set(QUARTIC_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING

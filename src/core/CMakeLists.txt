@@ -55,8 +55,11 @@ if(NOT QUARTIC_FUZZ)
   target_link_options(quartic_core_shared PRIVATE -Wl,--no-undefined)
 endif()
 
+# The library and its SONAME link in libquartic0, the rest in libquartic-dev (cmake/package.cmake).
+set(CMAKE_INSTALL_DEFAULT_COMPONENT_NAME libquartic-dev)
 install(TARGETS quartic_core_shared EXPORT quartic-targets
-        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT libquartic0
+                NAMELINK_COMPONENT libquartic-dev)
 install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/quartic/core
         FILES_MATCHING PATTERN "*.hpp" PATTERN detail EXCLUDE)
 

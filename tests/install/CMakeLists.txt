@@ -13,10 +13,17 @@ add_test(NAME "install: the man page renders and names every subcommand"
 add_test(NAME "install: the example builds against libquartic and matches params"
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_library.sh ${PROJECT_BINARY_DIR} ${CMAKE_INSTALL_BINDIR}
           ${CMAKE_INSTALL_INCLUDEDIR} ${CMAKE_INSTALL_LIBDIR} ${CMAKE_INSTALL_DOCDIR})
-add_test(NAME "install: the Debian package's control fields and files"
+add_test(NAME "install: the Debian packages' fields, files and lintian, reproducibly"
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_package.sh ${PROJECT_BINARY_DIR} ${PROJECT_VERSION}
           ${CMAKE_INSTALL_BINDIR} ${QUARTIC_INSTALL_MODULEDIR} ${QUARTIC_INSTALL_DATADIR}
           ${CMAKE_INSTALL_MANDIR} ${CMAKE_INSTALL_INCLUDEDIR} ${CMAKE_INSTALL_LIBDIR})
+# Installs the four packages system-wide with apt, uses them and purges them (as root only).
+add_test(NAME "install: apt installs the four Debian packages, each works, purge leaves nothing"
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_apt.sh ${PROJECT_BINARY_DIR} ${PROJECT_VERSION}
+          ${PROJECT_SOURCE_DIR})
+set_tests_properties("install: apt installs the four Debian packages, each works, purge leaves nothing"
+                     PROPERTIES LABELS install RESOURCE_LOCK "build_tree_install;system_packages"
+                     TIMEOUT 900)
 if(QUARTIC_PYTHON_MODULE)
   add_test(NAME "install: the installed Python module runs a 3D experiment"
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_python.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
@@ -29,5 +36,5 @@ set_tests_properties(
   "install: the installed command runs from another directory"
   "install: the man page renders and names every subcommand"
   "install: the example builds against libquartic and matches params"
-  "install: the Debian package's control fields and files"
+  "install: the Debian packages' fields, files and lintian, reproducibly"
   PROPERTIES LABELS install RESOURCE_LOCK build_tree_install TIMEOUT 600)

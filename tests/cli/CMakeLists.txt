@@ -19,6 +19,7 @@ add_executable(cli_tests
   test_environment.cpp
   test_extremes.cpp
   test_recipe_hostile.cpp
+  test_version.cpp
   test_conventions.cpp
 )
 target_link_libraries(cli_tests PRIVATE quartic_test_support catch_main Catch2::Catch2 yaml-cpp Boost::headers ZLIB::ZLIB)

@@ -76,7 +76,8 @@ Result run(const std::vector<std::string>& args, const std::string& stdout_path,
     if (stdout_path.empty())
         posix_spawn_file_actions_adddup2(&actions, out.write, STDOUT_FILENO);
     else
-        posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, stdout_path.c_str(), O_WRONLY, 0);
+        posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, stdout_path.c_str(),
+                                         O_WRONLY | O_CREAT | O_TRUNC, 0644);
     posix_spawn_file_actions_adddup2(&actions, err.write, STDERR_FILENO);
     pid_t pid = 0;
     const int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);

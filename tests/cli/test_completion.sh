@@ -40,7 +40,7 @@ top=$(comp quartic-report "")
 for s in $subcommands --help --version; do has "$top" "$s" "quartic-report <TAB>"; done
 for s in $subcommands; do
     offered=$(comp quartic-report "$s" --)
-    for f in $("$qr" "$s" --help | grep -oE -- '--[a-z0-9][a-z0-9-]*' | sort -u); do
+    for f in $("$qr" "$s" --help | sed -nE 's/^ +(-[a-z],)?(--[a-z0-9-]+).*/\2/p' | sort -u); do
         has "$offered" "$f" "quartic-report $s --<TAB>"
     done
 done
@@ -66,7 +66,7 @@ if command -v zsh >/dev/null; then
     zsh -n "$dir/_quartic-report" || fail "zsh cannot parse $dir/_quartic-report"
     for s in $subcommands; do
         grep -qE "^ +'$s:" "$dir/_quartic-report" || fail "the zsh script lacks '$s'"
-        for f in $("$qr" "$s" --help | grep -oE -- '--[a-z0-9][a-z0-9-]*' | sort -u); do
+        for f in $("$qr" "$s" --help | sed -nE 's/^ +(-[a-z],)?(--[a-z0-9-]+).*/\2/p' | sort -u); do
             grep -qE -- "[{' ,]$f[[,}]" "$dir/_quartic-report" || fail "the zsh script lacks $s $f"
         done
     done

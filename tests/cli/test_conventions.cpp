@@ -206,7 +206,8 @@ TEST_CASE("new: without a kind, the message lists every kind", "[cli]") {
     CHECK(r.err == "quartic-report new: KIND: expected one of " + list + ", got nothing\n");
 }
 
-TEST_CASE("man page: the solve synopsis is the README's; AUTHORS and COPYRIGHT", "[cli][man]") {
+TEST_CASE("man page: the solve synopsis is the README's, with AUTHORS and COPYRIGHT",
+          "[cli][man]") {
     const std::string page = source("man/quartic-report.1.in");
     const std::string readme = source("README.md");
     CHECK(man_synopsis(page, "solve") == readme_synopsis(readme, "solve"));

@@ -60,7 +60,9 @@ cmake -S consumer -B consumer/build >"$WORK/cmake.log" 2>&1 &&
 # shellcheck disable=SC2046
 g++ -O2 consumer/main.cpp $(pkg-config --cflags --libs quartic) -o pc-consumer || fail "the example with pkg-config"
 for consumer in consumer/build/quartic-consumer ./pc-consumer; do
-    ldd "$consumer" | grep -q "libquartic.so.* => /usr/lib/" || fail "$consumer does not link /usr's libquartic"
+    linked=$(ldd "$consumer" | awk '/libquartic/ { print $3 }')
+    [ "$(realpath "$linked")" = "$(realpath "/usr/lib/$(dpkg-architecture -qDEB_HOST_MULTIARCH)/libquartic.so.$version")" ] ||
+        fail "$consumer links '$linked', not /usr's libquartic"
     "$consumer" 0.3 -2.1 -1 >consumer.txt || fail "$consumer"
     quartic-report params --c4 0.3 --c2 -2.1 --energy -1 >params.json
     python3 "$here/compare_params.py" params.json consumer.txt || fail "$consumer differs from params"

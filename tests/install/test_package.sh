@@ -48,8 +48,8 @@ grep -qxF "libquartic0 (= $debversion)" <<<"$(field libquartic-dev Depends | tr 
     fail "libquartic-dev Depends: $(field libquartic-dev Depends)"
 [ "$(cat "$WORK/control-libquartic0/triggers")" = "activate-noawait ldconfig" ] ||
     fail "libquartic0's triggers: $(cat "$WORK/control-libquartic0/triggers")"
-soname=$(objdump -p "$WORK/root-libquartic0/usr/$libdir"/libquartic.so.* 2>/dev/null |
-    awk '$1 == "SONAME" { print $2; exit }')
+soname=$(objdump -p "$WORK/root-libquartic0/usr/$libdir/libquartic.so.$version" |
+    awk '$1 == "SONAME" && s == "" { s = $2 } END { print s }')
 [ -n "$soname" ] || fail "libquartic0 holds no library with a SONAME"
 [ -L "$WORK/root-libquartic0/usr/$libdir/$soname" ] || fail "libquartic0 lacks the link $soname"
 [ -L "$WORK/root-libquartic-dev/usr/$libdir/libquartic.so" ] || fail "libquartic-dev lacks libquartic.so"

@@ -75,10 +75,11 @@ install: build
 
 # CPack's DEB generator, four packages (cmake/package.cmake); dpkg-shlibdeps (dpkg-dev)
 # computes Depends, `file` finds the ELF files. SOURCE_DATE_EPOCH, the time of the last
-# commit, stamps every file and archive member, so that two runs give the same bytes.
+# commit, stamps every file and archive member, so that two runs give the same bytes; umask
+# 022, as CPack gives the archive's control members the umask's modes.
 SOURCE_DATE_EPOCH ?= $(shell git log -1 --format=%ct 2>/dev/null)
 package: build
-	cd $(BUILD_DIR) && SOURCE_DATE_EPOCH=$(SOURCE_DATE_EPOCH) cpack
+	cd $(BUILD_DIR) && umask 022 && SOURCE_DATE_EPOCH=$(SOURCE_DATE_EPOCH) cpack
 
 bench: build
 	$(BUILD_DIR)/bench/quartic-bench

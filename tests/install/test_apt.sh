@@ -51,7 +51,7 @@ quartic-report new attitude | quartic-report run - -o out3d --format png --quiet
 bash -c '. /usr/share/bash-completion/completions/quartic-report && complete -p quartic-report' \
     >/dev/null || fail "the bash completion"
 [ -f /usr/share/zsh/vendor-completions/_quartic-report ] || fail "the zsh completion"
-ldconfig -p | grep -q 'libquartic\.so\.' || fail "ldconfig does not know libquartic"
+ldconfig -p | grep 'libquartic\.so\.' >/dev/null || fail "ldconfig does not know libquartic"
 
 # libquartic-dev: the example against /usr, both ways, as params prints.
 cp -r /usr/share/doc/quartic-report/examples/consumer consumer
@@ -90,6 +90,6 @@ done
 left=$(while read -r f; do if [ -e "$f" ] || [ -L "$f" ]; then echo "$f"; fi; done <"$WORK/files")
 [ -z "$left" ] || fail "files left after purge: $left"
 for p in $packages; do [ ! -e "/usr/share/doc/$p" ] || fail "/usr/share/doc/$p is left"; done
-ldconfig -p | grep -q 'libquartic\.so' && fail "ldconfig still lists libquartic"
+ldconfig -p | grep 'libquartic\.so' >/dev/null && fail "ldconfig still lists libquartic"
 cmp -s "$WORK/before" "$WORK/after" || fail "the installed packages differ: $(diff "$WORK/before" "$WORK/after")"
 echo "apt: ok ($packages installed, used and purged)"

@@ -10,7 +10,8 @@
 #   make sanitize the same with ASan + UBSan in build-asan, then every test there
 #   make fuzz     build the libFuzzer targets with clang in build-fuzz, fuzz FUZZ_SECONDS in all
 #   make install  build, then install into PREFIX (default /usr/local; DESTDIR honoured)
-#   make package  build, then the Debian package $(BUILD_DIR)/quartic-report_VERSION_ARCH.deb
+#   make package  build, then the Debian packages $(BUILD_DIR)/PACKAGE_VERSION_ARCH.deb (libquartic0,
+#                 libquartic-dev, python3-quartic, quartic-report), reproducibly
 #   make format-check  clang-format --dry-run -Werror over every C++ file in git
 #   make tidy     clang-tidy (.clang-tidy) over every source of src/, warnings as errors
 BUILD_DIR ?= build
@@ -26,7 +27,7 @@ PACKAGES := build-essential cmake pkg-config \
             chromium chromium-driver python3-selenium python3-pil tidy libxml2-utils \
             python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib \
             python3-setuptools python3-wheel python3-build python3-pip mypy \
-            file man-db strace nlohmann-json3-dev zlib1g-dev
+            file man-db strace nlohmann-json3-dev zlib1g-dev lintian zsh
 # And those of `make bench` only: SciPy, what the Python module is measured against.
 BENCH_PACKAGES := python3-scipy
 # And those of `make fuzz` only (GCC's sanitizers, for `make sanitize`, come with g++).
@@ -80,9 +81,13 @@ reports: deps $(BUILD_DIR)/CMakeCache.txt
 install: build
 	cmake --install $(BUILD_DIR) --prefix $(PREFIX)
 
-# CPack's DEB generator; dpkg-shlibdeps (dpkg-dev) computes Depends, `file` finds the ELF files.
+# CPack's DEB generator, four packages (cmake/package.cmake); dpkg-shlibdeps (dpkg-dev)
+# computes Depends, `file` finds the ELF files. SOURCE_DATE_EPOCH, the time of the last
+# commit, stamps every file and archive member, so that two runs give the same bytes; umask
+# 022, as CPack gives the archive's control members the umask's modes.
+SOURCE_DATE_EPOCH ?= $(shell git log -1 --format=%ct 2>/dev/null)
 package: build
-	cd $(BUILD_DIR) && cpack
+	cd $(BUILD_DIR) && umask 022 && SOURCE_DATE_EPOCH=$(SOURCE_DATE_EPOCH) cpack
 
 bench: build
 	$(call install_missing,$(BENCH_PACKAGES))

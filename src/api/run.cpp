@@ -11,6 +11,7 @@
 
 #include "api/commands.hpp"
 #include "io/error.hpp"
+#include "report/experiment.hpp"
 #include "report/run.hpp"
 
 namespace quartic::api {
@@ -89,6 +90,15 @@ void check_destinations(const RunArgs& f, const fs::path& dir) {
     check_file_flag(f.html, "an HTML file name");
 }
 
+// Standard input can be read once: `-` at most once among the files.
+void refuse_stdin_twice(const std::vector<std::string>& files) {
+    const auto times = std::count(files.begin(), files.end(), report::stdin_file);
+    if (times > 1)
+        throw UsageError(
+            fmt::format("FILE: expected '{}' (standard input) at most once, got it {} times",
+                        report::stdin_file, times));
+}
+
 // The run the arguments ask for.
 report::RunSettings settings(const RunArgs& f) {
     report::RunSettings s;
@@ -98,6 +108,7 @@ report::RunSettings settings(const RunArgs& f) {
     s.formats_name = f.format.name;
     s.jobs = read_jobs(f.jobs);
     check_destinations(f, s.output.path);
+    refuse_stdin_twice(f.files);
     if (f.paper.given()) s.paper = report::Destination{f.paper.name, *f.paper};
     if (f.html.given()) s.html = report::Destination{f.html.name, *f.html};
     s.interrupt_cleanup = f.interrupt_cleanup;
@@ -128,6 +139,7 @@ RunResult run(const RunArgs& f, Events& events) {
 }
 
 std::vector<Checked> check(const std::vector<std::string>& files, Events& events) {
+    refuse_stdin_twice(files);
     return report::check(files, events);
 }
 

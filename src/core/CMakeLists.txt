@@ -87,8 +87,11 @@ set(version_script ${CMAKE_CURRENT_SOURCE_DIR}/libquartic.map)
 target_link_options(quartic_core_shared PRIVATE -Wl,--version-script=${version_script})
 set_target_properties(quartic_core_shared PROPERTIES LINK_DEPENDS ${version_script})
 
+# The library and its SONAME link in libquartic0, the rest in libquartic-dev (cmake/package.cmake).
+set(CMAKE_INSTALL_DEFAULT_COMPONENT_NAME libquartic-dev)
 install(TARGETS quartic_core_shared EXPORT quartic-targets
-        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT libquartic0
+                NAMELINK_COMPONENT libquartic-dev)
 install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/quartic/core
         FILES_MATCHING PATTERN "*.hpp" PATTERN detail EXCLUDE)
 install(FILES ${include_root}/quartic/quartic.hpp ${include_root}/quartic/version.hpp

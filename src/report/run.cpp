@@ -152,7 +152,7 @@ using Inputs = std::vector<std::pair<fs::path, Identity>>;
 Inputs inputs_of(const std::vector<Experiment>& experiments) {
     Inputs inputs;
     for (const auto& e : experiments) {
-        inputs.emplace_back(e.file, identity(e.file));
+        if (!from_stdin(e)) inputs.emplace_back(e.file, identity(e.file));
         if (e.figure.style) inputs.emplace_back(*e.figure.style, identity(*e.figure.style));
     }
     return inputs;

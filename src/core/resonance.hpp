@@ -56,11 +56,13 @@ QUARTIC_API FourierCoefficients derivative(const FourierCoefficients& g);
 // coefficients (cos·cos, sin·sin and cos·sin to the sum and difference harmonics), up to
 // n_max(a) + n_max(b); the top harmonics below tol of the product's largest term are
 // dropped. Throws DomainError for series of different periods.
-QUARTIC_API FourierCoefficients product(const FourierCoefficients& a, const FourierCoefficients& b, double tol);
+QUARTIC_API FourierCoefficients product(const FourierCoefficients& a, const FourierCoefficients& b,
+                                        double tol);
 
 // The load's series g(τ), τ = t − epoch: ω_a, its term-by-term derivative, or the
 // product ω_a ω_b truncated by tol. Throws DomainError for an axis outside 1..3.
-QUARTIC_API FourierCoefficients drive_series(const BodySpectrum& body, const Load& load, double tol);
+QUARTIC_API FourierCoefficients drive_series(const BodySpectrum& body, const Load& load,
+                                             double tol);
 
 // H(Ω) = 1/(ω_s² − Ω² + 2iζω_sΩ), with ω_s² − Ω² formed as (ω_s − Ω)(ω_s + Ω).
 QUARTIC_API std::complex<double> mode_response(double Omega, const Mode& mode);
@@ -95,7 +97,7 @@ struct ReferencePlan {
     double steps() const { return double(steps_per_period) * double(periods); }
 };
 QUARTIC_API ReferencePlan reference_plan(const Vec3& inertia, const Vec3& omega0, double epoch,
-                             const SteadyState& eta, const Mode& mode, double tol);
+                                         const SteadyState& eta, const Mode& mode, double tol);
 
 // The RK4 reference: Euler's equations I ω' = (Iω) × ω from ω(0) = omega0 together with
 // the mode from η = η' = 0, the load formed from the integrated ω (acceleration: Euler's
@@ -110,6 +112,6 @@ struct ResonanceRK4 {
     double energy_drift = 0;  // |E(t_end) − E(0)| / E(0) of the body
 };
 QUARTIC_API ResonanceRK4 rk4_resonance(const Vec3& inertia, const Vec3& omega0, const Load& load,
-                           const Mode& mode, const ReferencePlan& plan);
+                                       const Mode& mode, const ReferencePlan& plan);
 
 }  // namespace quartic::core

@@ -48,7 +48,7 @@ struct RunResult {
 // One file of `check`.
 struct Checked {
     std::string file;
-    std::string kind;      // when good
+    std::string kind;                   // when good
     std::string problems;               // "" when good
     std::vector<std::string> warnings;  // the layout's faults (RunEvents::warning)
 };

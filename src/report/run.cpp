@@ -18,6 +18,7 @@
 #include <sys/stat.h>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "core/error.hpp"
 #include "io/error.hpp"
@@ -67,7 +68,8 @@ void apply_formats(std::vector<Experiment>& experiments, const Formats& formats,
     const bool any = std::any_of(experiments.begin(), experiments.end(),
                                  [](const auto& e) { return animation_frame_count(e) > 0; });
     if (!any)
-        refuse(fmt::format("expected an experiment that animates (kind attitude) for {}, got none",
+        refuse(fmt::format("expected an experiment that animates (kind {}) for {}, got none",
+                           fmt::join(animated_kind_names(), ", "),
                            to_string(formats.animation->front())));
 }
 

@@ -28,6 +28,16 @@ static_assert(all_kinds(alternatives),
               "every kind of ExperimentSpec needs name, default_size, keys(), read_spec and work");
 
 template <std::size_t... I>
+std::vector<std::string> animated_names_of(std::index_sequence<I...>) {
+    std::vector<std::string> names;
+    ((Animates<std::variant_alternative_t<I, ExperimentSpec>>
+          ? void(names.emplace_back(std::variant_alternative_t<I, ExperimentSpec>::name))
+          : void()),
+     ...);
+    return names;
+}
+
+template <std::size_t... I>
 std::optional<ExperimentSpec> spec_named(std::string_view name, std::index_sequence<I...>) {
     std::optional<ExperimentSpec> spec;
     ((std::variant_alternative_t<I, ExperimentSpec>::name == name
@@ -41,6 +51,11 @@ std::optional<ExperimentSpec> spec_named(std::string_view name, std::index_seque
 
 const std::vector<std::string>& kind_names() {
     static const std::vector<std::string> names = names_of(alternatives);
+    return names;
+}
+
+const std::vector<std::string>& animated_kind_names() {
+    static const std::vector<std::string> names = animated_names_of(alternatives);
     return names;
 }
 

@@ -33,6 +33,8 @@ using ExperimentSpec =
 
 // The names of the kinds, in the order of ExperimentSpec.
 const std::vector<std::string>& kind_names();
+// Those of the kinds that animate (kinds/animation.hpp), in the same order.
+const std::vector<std::string>& animated_kind_names();
 
 // The kind of a spec: kind_name(WickSpec{}) == "wick".
 std::string_view kind_name(const ExperimentSpec& spec);

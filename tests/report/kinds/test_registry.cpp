@@ -4,6 +4,7 @@
 // kinds against the starter files.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -155,5 +156,18 @@ TEST_CASE("every kind's figure takes the experiment's size, dpi and style", "[re
         CHECK(r.built.figure.height_in == 3.5);
         CHECK(r.built.figure.dpi == 72);
         CHECK(r.built.figure.style.font.family == paper_family);
+    }
+}
+
+TEST_CASE("the kinds that animate are those that declare the capability", "[registry]") {
+    CHECK(animated_kind_names() == std::vector<std::string>{"attitude"});
+    for (const std::string& name : kind_names()) {
+        INFO(name);
+        Experiment e;
+        e.spec = *default_spec(name);
+        const bool animates = std::find(animated_kind_names().begin(), animated_kind_names().end(),
+                                        name) != animated_kind_names().end();
+        set_animation(e, {AnimationFormat::gif});
+        CHECK(animation_info(e).has_value() == animates);
     }
 }

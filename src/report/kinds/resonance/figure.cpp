@@ -387,7 +387,7 @@ void draw_drive(plot::Axes& ax, const DriveResult& d, double Omega0, const Looks
         }
     // Room below for the labels n and above for the inset.
     const double span = hi / lo;
-    lo /= std::pow(span, 0.12);
+    lo /= std::pow(span, 0.3);  // the labels n stand below the lowest response
     hi *= std::pow(span, 0.75);
     std::vector<double> x;
     for (double w : d.omega_s) x.push_back(w / Omega0);

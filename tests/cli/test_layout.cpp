@@ -19,9 +19,9 @@ using quartic::test::TempDir;
 
 namespace {
 
-// Fig. 1's archetypes as of this writing: the (−1, +1) panel's "separatrix ε = ½" sits
-// on its dashed line of energies; the panel is drawn this way by the archetypes kind.
-const std::string archetypes = "kind: archetypes\n";
+// The archetypes with no room above the (−1, +1) barrier tops: that panel's "separatrix
+// ε = ½" goes below them, onto its dashed line of energies.
+const std::string archetypes = "kind: archetypes\nv_range: [-1, 0.6]\n";
 const std::string accept =
     "layout_accept:\n"
     "  - {rule: on_data, text: \"separatrix ε = ½\", reason: \"the label names its line\"}\n";
@@ -66,10 +66,10 @@ TEST_CASE("layout_accept is refused where its entries are wrong, at their place"
     CHECK(checked.status == 2);
     const auto err = lines(checked.err);
     REQUIRE(err.size() == 3);
-    CHECK(err[0].rfind(file.string() + ":3:12: error: expected 'rule' of accepted fault 1 to be "
+    CHECK(err[0].rfind(file.string() + ":4:12: error: expected 'rule' of accepted fault 1 to be "
                                        "one of overlap, on_data, off_canvas, sparse",
                        0) == 0);
-    CHECK(err[1].rfind(file.string() + ":4:5: error: expected key 'reason'", 0) == 0);
-    CHECK(err[2].rfind(file.string() + ":5:5: error: expected accepted fault 3 to be a mapping",
+    CHECK(err[1].rfind(file.string() + ":5:5: error: expected key 'reason'", 0) == 0);
+    CHECK(err[2].rfind(file.string() + ":6:5: error: expected accepted fault 3 to be a mapping",
                        0) == 0);
 }

@@ -57,8 +57,9 @@ ldconfig -p | grep 'libquartic\.so\.' >/dev/null || fail "ldconfig does not know
 cp -r /usr/share/doc/quartic-report/examples/consumer consumer
 cmake -S consumer -B consumer/build >"$WORK/cmake.log" 2>&1 &&
     cmake --build consumer/build >>"$WORK/cmake.log" 2>&1 || { cat "$WORK/cmake.log" >&2; fail "the example with CMake"; }
+# The .pc file names no standard: the consumer chooses one, at least C++20.
 # shellcheck disable=SC2046
-g++ -O2 consumer/main.cpp $(pkg-config --cflags --libs quartic) -o pc-consumer || fail "the example with pkg-config"
+g++ -std=c++20 -O2 consumer/main.cpp $(pkg-config --cflags --libs quartic) -o pc-consumer || fail "the example with pkg-config"
 for consumer in consumer/build/quartic-consumer ./pc-consumer; do
     linked=$(ldd "$consumer" | awk '/libquartic/ { print $3 }')
     [ "$(realpath "$linked")" = "$(realpath "/usr/lib/$(dpkg-architecture -qDEB_HOST_MULTIARCH)/libquartic.so.$version")" ] ||

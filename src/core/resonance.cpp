@@ -108,7 +108,8 @@ FourierCoefficients product(const FourierCoefficients& a, const FourierCoefficie
         for (int m = 0; m <= M; ++m) {
             const double an = cos_of(a, n), bn = sin_of(a, n);
             const double cm = cos_of(b, m), dm = sin_of(b, m);
-            const std::size_t sum = std::size_t(n + m), diff = std::size_t(std::abs(n - m));
+            const std::size_t sum = std::size_t(n) + std::size_t(m),
+                              diff = std::size_t(std::abs(n - m));
             const double flip = n >= m ? 1.0 : -1.0;  // sin(n − m) = flip · sin|n − m|
             c[sum] += 0.5 * (an * cm - bn * dm);
             c[diff] += 0.5 * (an * cm + bn * dm);
@@ -169,7 +170,7 @@ SteadyState steady_state(const FourierCoefficients& g, const Mode& mode) {
     SteadyState eta;
     eta.period = g.period;
     eta.dc = g.dc / (mode.omega_s * mode.omega_s);
-    eta.Z.assign(std::size_t(g.n_max() + 1), 0.0);
+    eta.Z.assign(std::size_t(g.n_max()) + 1, 0.0);
     const double w = 2 * std::numbers::pi / g.period;
     for (int n = 1; n <= g.n_max(); ++n) {
         const std::complex<double> drive(g.cos_part[std::size_t(n)], -g.sin_part[std::size_t(n)]);

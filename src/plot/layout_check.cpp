@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <fmt/format.h>
 #include <pango/pango.h>
 
@@ -16,6 +17,9 @@
 namespace quartic::plot {
 
 namespace {
+
+constexpr double inf = std::numeric_limits<double>::infinity();
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
 constexpr std::array<std::string_view, 4> rule_names{"overlap", "on_data", "off_canvas", "sparse"};
 
@@ -88,7 +92,7 @@ bool crosses(Point a, Point b, const Rect& box, double margin) {
 
 bool polyline_crosses(const std::vector<double>& xs, const std::vector<double>& ys,
                       const PanelLayout& pl, const Rect& box, double margin) {
-    Point prev{NAN, NAN};
+    Point prev{nan, nan};
     for (std::size_t k = 0; k < xs.size() && k < ys.size(); ++k) {
         Point p = pl.to_figure(xs[k], ys[k]), a = prev, b = p;
         // Only what is drawn: the part of the segment inside the axes box.
@@ -149,7 +153,7 @@ bool on_data(const Axes& ax, const PanelLayout& pl, const Style& st, const Rect&
 // The box spanned by a panel's lines, markers, areas and bars, in figure points and
 // inside the axes box; of NaN size when the panel has no finite point.
 Rect data_extent(const Axes& ax, const PanelLayout& pl) {
-    double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+    double x0 = inf, y0 = inf, x1 = -inf, y1 = -inf;
     auto point = [&](double x, double y) {
         const Point p = pl.to_figure(x, y);
         if (!std::isfinite(p.x) || !std::isfinite(p.y)) return;
@@ -183,7 +187,7 @@ Rect data_extent(const Axes& ax, const PanelLayout& pl) {
                        [](const ImageSource&) {},
                    },
                    art);
-    if (!(x1 >= x0)) return {0, 0, NAN, NAN};
+    if (!(x1 >= x0)) return {0, 0, nan, nan};
     return {x0, y0, x1 - x0, y1 - y0};
 }
 

@@ -4,9 +4,14 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace quartic::plot::detail {
+
+namespace {
+constexpr double inf = std::numeric_limits<double>::infinity();
+}  // namespace
 
 std::optional<AnnotationPlacement> place_annotation(const Text& t, const PanelLayout& pl,
                                                     TextSize size) {
@@ -31,7 +36,7 @@ Rect annotation_box(const AnnotationPlacement& p, double rotation_deg) {
                                         {p.dx + p.size.width, p.dy},
                                         {p.dx, p.dy + p.size.height},
                                         {p.dx + p.size.width, p.dy + p.size.height}}};
-    double x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+    double x0 = inf, y0 = inf, x1 = -inf, y1 = -inf;
     for (const Point& q : corners) {
         const double x = p.anchor.x + c * q.x - s * q.y, y = p.anchor.y + s * q.x + c * q.y;
         x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);

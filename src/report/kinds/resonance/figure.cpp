@@ -448,10 +448,10 @@ plot::Figure draw(const Experiment& e, const ResonanceSpec& spec, const Resonanc
     const std::vector<Cell> cells = cells_of(spec, rows);
     plot::Figure fig = detail::make_figure(e, style, rows, 3, 0);
     const Looks k{style.cycle[0], style.cycle[3], style.text};
-    std::vector<bool> used(std::size_t(rows * 3), false);
+    std::vector<bool> used(std::size_t(rows) * 3, false);
     for (std::size_t i = 0; i < cells.size(); ++i) {
         plot::Axes& ax = fig.panel(cells[i].row, cells[i].col);
-        used[std::size_t(cells[i].row * 3 + cells[i].col)] = true;
+        used[std::size_t(cells[i].row) * 3 + std::size_t(cells[i].col)] = true;
         ax.visible = true;
         ax.title = panel_title(spec.drives[i], r, r.drives[i], style);
         ax.x.label = "<i>ω</i>" + plot::sub("s", style.font.label) + " / <i>Ω</i>₀";

@@ -6,12 +6,11 @@
 #include <cmath>
 #include <limits>
 #include <fmt/format.h>
-#include <pango/pango.h>
 
 #include "plot/detail/annotation.hpp"
 #include "plot/detail/clip.hpp"
 #include "plot/detail/text.hpp"
-#include "plot/error.hpp"
+#include "plot/markup.hpp"
 #include "util/overloaded.hpp"
 
 namespace quartic::plot {
@@ -284,28 +283,6 @@ std::vector<LayoutWarning> check_layout(const Figure& fig, const FigureLayout& l
     std::vector<LayoutWarning> out;
     for (LayoutWarning& w : found)
         if (!accepted(w, options.accepted)) out.push_back(std::move(w));
-    return out;
-}
-
-std::string plain_text(std::string_view markup) {
-    char* text = nullptr;
-    GError* error = nullptr;
-    if (!pango_parse_markup(markup.data(), static_cast<int>(markup.size()), 0, nullptr, &text,
-                            nullptr, &error)) {
-        if (error) g_error_free(error);
-        throw Error("plain_text: invalid markup");
-    }
-    // One line: runs of white space (a wrapped note's line breaks) become one space.
-    std::string out;
-    for (const char* c = text ? text : ""; *c; ++c) {
-        const bool space = *c == ' ' || *c == '\n' || *c == '\t' || *c == '\r';
-        if (!space)
-            out += *c;
-        else if (!out.empty() && out.back() != ' ')
-            out += ' ';
-    }
-    g_free(text);
-    if (!out.empty() && out.back() == ' ') out.pop_back();
     return out;
 }
 

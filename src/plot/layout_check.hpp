@@ -15,14 +15,9 @@
 
 #include "plot/figure.hpp"
 #include "plot/layout.hpp"
+#include "plot/layout_rule.hpp"
 
 namespace quartic::plot {
-
-enum class LayoutRule { overlap, on_data, off_canvas, sparse };
-
-// "overlap", "on_data", "off_canvas", "sparse"; and back (nullopt for another name).
-std::string_view rule_name(LayoutRule rule);
-std::optional<LayoutRule> rule_named(std::string_view name);
 
 struct LayoutWarning {
     LayoutRule rule = LayoutRule::overlap;
@@ -35,12 +30,6 @@ struct LayoutWarning {
     std::string message() const;
 };
 
-// A fault the figure's author accepts: every warning of `rule` whose item is `item`.
-struct LayoutAcceptance {
-    LayoutRule rule = LayoutRule::on_data;
-    std::string item;
-};
-
 struct LayoutCheckOptions {
     double margin = 1.5;    // points a line may run into a text's box
     double min_fill = 0.2;  // the share of the axes box the data of a 2D panel must span
@@ -51,8 +40,5 @@ struct LayoutCheckOptions {
 // fixed order. Throws Error for markup Pango rejects (validate first).
 std::vector<LayoutWarning> check_layout(const Figure& fig, const FigureLayout& layout,
                                         const LayoutCheckOptions& options = {});
-
-// The text of markup without its tags and with its entities resolved ("<i>ε</i>" → "ε").
-std::string plain_text(std::string_view markup);
 
 }  // namespace quartic::plot

@@ -5,6 +5,8 @@
 #include <fmt/format.h>
 #include <pango/pango.h>
 
+#include "plot/error.hpp"
+
 namespace quartic::plot {
 
 std::string escape_markup(std::string_view text) {
@@ -58,6 +60,28 @@ std::optional<std::string> markup_error(std::string_view markup) {
     std::string message = error ? error->message : "invalid markup";
     if (error) g_error_free(error);
     return message;
+}
+
+std::string plain_text(std::string_view markup) {
+    char* text = nullptr;
+    GError* error = nullptr;
+    if (!pango_parse_markup(markup.data(), static_cast<int>(markup.size()), 0, nullptr, &text,
+                            nullptr, &error)) {
+        if (error) g_error_free(error);
+        throw Error("plain_text: invalid markup");
+    }
+    // One line: runs of white space (a wrapped note's line breaks) become one space.
+    std::string out;
+    for (const char* c = text ? text : ""; *c; ++c) {
+        const bool space = *c == ' ' || *c == '\n' || *c == '\t' || *c == '\r';
+        if (!space)
+            out += *c;
+        else if (!out.empty() && out.back() != ' ')
+            out += ' ';
+    }
+    g_free(text);
+    if (!out.empty() && out.back() == ' ') out.pop_back();
+    return out;
 }
 
 }  // namespace quartic::plot

@@ -34,4 +34,9 @@ std::string with_minus_signs(std::string_view text);
 // this while validating an experiment, long before anything is drawn.
 std::optional<std::string> markup_error(std::string_view markup);
 
+// The text of markup on one line, without its tags and with its entities resolved
+// ("<i>ε</i> = &lt;½&gt;" → "ε = <½>"; runs of white space become one space). Throws
+// Error for markup Pango rejects.
+std::string plain_text(std::string_view markup);
+
 }  // namespace quartic::plot

@@ -6,7 +6,6 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include "plot/layout_check.hpp"
 #include "report/kinds/readers.hpp"
 #include "report/sha256.hpp"
 #include "report/yaml_tree.hpp"
@@ -51,37 +50,44 @@ std::optional<fs::path> read_style(MapReader& top, const fs::path& directory) {
     return path;
 }
 
-// One text key of an accepted fault: present, a string, and (for `rule`) a rule's name.
-std::string accepted_key(MapReader& m, std::string_view key, std::string_view expected,
-                         bool is_rule) {
+// One text key of an accepted fault: present and a non-empty string.
+std::optional<std::string> accepted_text(MapReader& m, std::string_view key,
+                                         std::string_view expected) {
     const auto f = m.required(key, expected);
-    if (!f) return {};
-    std::string value = read_text(*f, m.diagnostics()).value_or("");
-    if (value.empty() || (is_rule && !plot::rule_named(value))) {
-        m.diagnostics().error(f->at, fmt::format("expected {} to be {}, got {}", f->subject,
-                                                 expected, describe(*f->node)));
-        return {};
+    if (!f) return std::nullopt;
+    std::optional<std::string> value = read_text(*f, m.diagnostics());
+    if (value && value->empty()) {
+        m.diagnostics().error(f->at,
+                              fmt::format("expected {} to be {}, got ''", f->subject, expected));
+        return std::nullopt;
     }
     return value;
 }
 
-std::optional<AcceptedLayout> read_accepted(const YamlNode& item, const std::string& owner,
-                                            Diagnostics& diag) {
+std::optional<plot::LayoutAcceptance> read_accepted(const YamlNode& item, const std::string& owner,
+                                                    Diagnostics& diag) {
     MapReader m(item, diag, owner);
-    AcceptedLayout a;
-    a.rule = accepted_key(m, "rule", "one of overlap, on_data, off_canvas, sparse", true);
-    a.text = accepted_key(m, "text", "the text the warning quotes", false);
-    a.reason = accepted_key(m, "reason", "why the layout is right as it is", false);
+    constexpr std::string_view rules = "one of overlap, on_data, off_canvas, sparse";
+    std::optional<plot::LayoutRule> rule;
+    if (const auto f = m.required("rule", rules)) {
+        if (const auto name = read_text(*f, diag)) rule = plot::rule_named(*name);
+        if (!rule)
+            diag.error(f->at, fmt::format("expected {} to be {}, got {}", f->subject, rules,
+                                          describe(*f->node)));
+    }
+    const auto text = accepted_text(m, "text", "the text the warning quotes");
+    // Required, so that every accepted fault says why; the file keeps it.
+    const auto reason = accepted_text(m, "reason", "why the layout is right as it is");
     const bool known = m.reject_unknown(owner);
-    if (!known || a.rule.empty() || a.text.empty() || a.reason.empty()) return std::nullopt;
-    return a;
+    if (!known || !rule || !text || !reason) return std::nullopt;
+    return plot::LayoutAcceptance{*rule, *text};
 }
 
 // `layout_accept`: the layout faults the author accepts, each with its reason.
-std::vector<AcceptedLayout> read_layout_accept(MapReader& top) {
-    return detail::read_items<AcceptedLayout>(top, "layout_accept", "accepted fault", 1, 16,
-                                              "{rule: on_data, text: 'label', reason: 'why'}",
-                                              false, read_accepted);
+std::vector<plot::LayoutAcceptance> read_layout_accept(MapReader& top) {
+    return detail::read_items<plot::LayoutAcceptance>(
+        top, "layout_accept", "accepted fault", 1, 16,
+        "{rule: on_data, text: 'label', reason: 'why'}", false, read_accepted);
 }
 
 FigureSettings read_figure(MapReader& top, const std::optional<ExperimentSpec>& spec,

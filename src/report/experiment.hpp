@@ -14,19 +14,12 @@
 #include <vector>
 #include <string_view>
 
+#include "plot/layout_rule.hpp"
 #include "report/kinds/registry.hpp"
 
 namespace quartic::report {
 
 // Keys every kind accepts.
-// A layout fault the figure's author accepts (`layout_accept`, docs/design.md §4, "The
-// layout check"): the warnings of `rule` about the text `text`, for `reason`.
-struct AcceptedLayout {
-    std::string rule;  // overlap, on_data, off_canvas, sparse
-    std::string text;  // as the warning quotes it
-    std::string reason;
-};
-
 struct FigureSettings {
     std::string title;    // empty: none
     std::string caption;  // empty: none
@@ -37,7 +30,9 @@ struct FigureSettings {
     // A style sheet, resolved against the experiment file's directory.
     std::optional<std::filesystem::path> style;
     double tolerance = 1e-9;  // validation pass/fail threshold
-    std::vector<AcceptedLayout> layout_accept;
+    // The layout faults the author accepts (`layout_accept`, each given with its reason;
+    // docs/design.md §3, "The layout check").
+    std::vector<plot::LayoutAcceptance> layout_accept;
 
     // The key table of the keys every kind accepts (the first table of SCHEMA.md).
     static const KeyTable<FigureSettings>& keys();

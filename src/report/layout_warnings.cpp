@@ -10,8 +10,7 @@ namespace quartic::report {
 
 std::vector<std::string> layout_warnings(const Rendered& r) {
     plot::LayoutCheckOptions options;
-    for (const AcceptedLayout& a : r.experiment.figure.layout_accept)
-        if (const auto rule = plot::rule_named(a.rule)) options.accepted.push_back({*rule, a.text});
+    options.accepted = r.experiment.figure.layout_accept;
     const plot::Figure& fig = r.built.figure;
     std::vector<std::string> lines;
     for (const plot::LayoutWarning& w : plot::check_layout(fig, plot::compute_layout(fig), options))

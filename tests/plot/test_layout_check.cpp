@@ -133,12 +133,11 @@ TEST_CASE("layout check: the demo figures: the one legend laid over a curve") {
           std::vector<std::string>{"panel 1: 'legend' crosses the data"});
 }
 
-TEST_CASE("layout check: rules by name, and plain text of markup") {
+TEST_CASE("layout check: rules by name") {
     for (LayoutRule r :
          {LayoutRule::overlap, LayoutRule::on_data, LayoutRule::off_canvas, LayoutRule::sparse})
         CHECK(rule_named(rule_name(r)) == r);
     CHECK_FALSE(rule_named("nearby"));
-    CHECK(plain_text("<i>ε</i> = &lt;½&gt;") == "ε = <½>");
 }
 
 TEST_CASE("layout check: a framed legend over a reference line, a flat line, a legend panel") {
@@ -157,8 +156,4 @@ TEST_CASE("layout check: a framed legend over a reference line, a flat line, a l
     legend_only.panel(0, 0).line({NAN}, {NAN}, "an entry");
     legend_only.panel(0, 0).decorations = false;
     CHECK(messages(check(legend_only)).empty());
-}
-
-TEST_CASE("layout check: a wrapped text is quoted on one line") {
-    CHECK(plain_text("τ* = κ/Ω\n= 1.4") == "τ* = κ/Ω = 1.4");
 }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <catch2/catch.hpp>
 
+#include "plot/error.hpp"
 #include "plot/markup.hpp"
 
 using namespace quartic::plot;
@@ -35,4 +36,10 @@ TEST_CASE("markup_error explains invalid markup", "[markup]") {
     CHECK_FALSE(markup_error("<i>ε = 0.5")->empty());
     CHECK(markup_error("<span rise='0.4em'>x</span>"));  // em is not a unit Pango takes here
     CHECK(markup_error("a & b"));
+}
+
+TEST_CASE("plain_text: the text of markup on one line, entities resolved") {
+    CHECK(plain_text("<i>ε</i> = &lt;½&gt;") == "ε = <½>");
+    CHECK(plain_text("τ* = κ/Ω\n= 1.4") == "τ* = κ/Ω = 1.4");  // a wrapped note
+    CHECK_THROWS_AS(plain_text("<i>open"), Error);
 }

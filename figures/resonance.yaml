@@ -23,6 +23,8 @@ caption: >-
 size: [12, 9]
 dpi: 150
 tolerance: 1e-6
+layout_accept:
+  - {rule: on_data, text: inset, reason: "the marks at n Omega0 run on behind the insets; the curves pass below them"}
 body: {C1: 1, T: 16}
 zeta: 0.01
 range: [0.2, 8]

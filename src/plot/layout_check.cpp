@@ -30,8 +30,8 @@ struct Item {
     std::string text;
     int panel = -1;
     bool over_data = false;
-    int group = -1;  // tick labels of one axis: the layout spaces them itself
-    bool legend = false;
+    int group = -1;       // tick labels of one axis: the layout spaces them itself
+    bool opaque = false;  // a framed legend or an inset: hides the reference lines under it
 };
 
 void add(std::vector<Item>& items, const Rect& box, std::string_view markup, int panel,
@@ -75,6 +75,9 @@ std::vector<Item> texts_of(const Figure& fig, const FigureLayout& layout) {
             add_axis(items, pl.y, i, 2 * i + 1);
         }
         if (!pl.legend.empty()) items.push_back({pl.legend, "legend", i, true, -1, true});
+        // An inset is painted over its panel: an opaque box, like a framed legend.
+        for (std::size_t k = 0; k < pl.insets.size() && k < ax.insets.size(); ++k)
+            items.push_back({pl.insets[k].extent, "inset", i, true, -1, true});
         add_annotations(items, ax, pl, fig.style, text, i);
     }
     return items;
@@ -219,7 +222,7 @@ void check_data(const Figure& fig, const FigureLayout& layout, const std::vector
     for (const Item& it : items) {
         if (!it.over_data || it.panel < 0) continue;
         const auto p = static_cast<std::size_t>(it.panel);
-        const bool framed = it.legend && fig.panels[p].legend.frame;
+        const bool framed = it.opaque && (it.text != "legend" || fig.panels[p].legend.frame);
         if (on_data(fig.panels[p], layout.panels[p], fig.style, it.box, margin, framed))
             out.push_back({LayoutRule::on_data, it.panel, it.text, {}});
     }

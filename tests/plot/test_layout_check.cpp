@@ -157,3 +157,21 @@ TEST_CASE("layout check: a framed legend over a reference line, a flat line, a l
     legend_only.panel(0, 0).decorations = false;
     CHECK(messages(check(legend_only)).empty());
 }
+
+TEST_CASE("layout check: an inset is an opaque box over its panel") {
+    Figure fig = clean();
+    Inset in;
+    in.bounds = {0.05, 0.55, 0.4, 0.4};  // upper left, clear of y = x
+    in.axes.line({0, 1}, {1, 0});
+    fig.panel(0, 0).insets.push_back(in);
+    CHECK(messages(check(fig)).empty());
+
+    // Over the curve, and over a note.
+    fig.panel(0, 0).insets[0].bounds = {0.3, 0.3, 0.4, 0.4};
+    Text& note = fig.panel(0, 0).text(0.5, 0.9, "a note", Coords::axes);
+    note.halign = HAlign::center;
+    note.valign = VAlign::top;
+    fig.panel(0, 0).insets[0].bounds = {0.3, 0.3, 0.4, 0.65};
+    CHECK(messages(check(fig)) == std::vector<std::string>{"panel 1: 'inset' overlaps 'a note'",
+                                                           "panel 1: 'inset' crosses the data"});
+}

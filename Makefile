@@ -114,8 +114,11 @@ tidy: deps deps-lint
 	run-clang-tidy -quiet -p $(TIDY_DIR) -j $(JOBS) $$(git ls-files 'src/*.cpp')
 
 # ASan + UBSan (docs/design.md §4): its own build directory, benchmarks left out.
+# intercept_tls_get_addr=0: the runtimes of GCC 12 and clang 14 take a dynamic TLS block
+# that happens to start 16 bytes into a page for glibc's old TLS header, and LeakSanitizer's
+# tracer then reads through it and dies at exit (SIGSEGV, "Tracer caught signal 11").
 ASAN_DIR ?= build-asan
-SANITIZER_ENV := ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+SANITIZER_ENV := ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:intercept_tls_get_addr=0 \
                  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
                  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitize/lsan.supp:print_suppressions=0
 

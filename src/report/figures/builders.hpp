@@ -1,8 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The figure of an experiment: each kind computes its result from the validated spec,
-// then draws it in the given style and makes its data and metrics from it (kinds/kind.hpp;
-// the kinds not yet in a folder still build all three in one function).
+// then draws it in the given style and makes its data and metrics from it (kinds/kind.hpp).
 #include "plot/style.hpp"
 #include "report/experiment.hpp"
 #include "report/figures/built_figure.hpp"

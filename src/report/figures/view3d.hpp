@@ -3,8 +3,8 @@
 // Pieces shared by the figure builders that put a 3D view (render3d) in a plot::Figure:
 // the axis colours of Fig. 2, an orbit camera fitted to the points a view must show,
 // labels drawn by the plot layer with Pango at the pixels render3d::project gives, and
-// the view itself as an ImageSource rendered at draw time (docs/design.md §2). Internal
-// to src/report/figures.
+// the view itself as an ImageSource rendered at draw time (docs/design.md §2). Used by the
+// kinds that draw 3D views (kinds/attitude, polhodes, spectral_landscape).
 //
 //   const render3d::Camera c = fit_orbit_camera(points, 35, 20, 1.0, radius);
 //   std::vector<ViewLabel> l = anchored_labels(c, 1.0, anchors, 4.2);

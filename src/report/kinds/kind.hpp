@@ -63,7 +63,6 @@ struct Figure;
 namespace quartic::report {
 
 struct Experiment;
-struct BuiltFigure;
 class Json;
 
 // [width_in, height_in]: the size of the kind's reference figure.

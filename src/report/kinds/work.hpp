@@ -3,7 +3,7 @@
 // The work an experiment asks for, estimated from its spec before anything is computed
 // and held to one budget (docs/design.md §3, "Costs"), so that what `check` accepts
 // finishes in about a minute and within 1 GiB on the 2-core machine. Each kind gives
-// its estimate (`Work work(const KindSpec&)` in kinds/KIND.cpp); experiment.cpp adds the
+// its estimate (`Work work(const KindSpec&)` in kinds/KIND/read.cpp); experiment.cpp adds the
 // figure's rasters, 3D targets and text from `size`, `dpi` and `title`, and checks it
 // with the other keys, at the position of the key that drives it.
 #include <string_view>

@@ -10,7 +10,10 @@
 // to the attitude kind.
 //
 //   const AttitudeSolution s(body);
-//   draw_view(ax, s, t, settings, style);  // an ImageSource panel with its labels
+//   const ViewSettings v = view_settings(spec, fit_camera(s, view_settings(spec), span));
+//   const core::Matrix3 R = s.attitude.rotation(t);
+//   draw_view(ax, std::make_shared<const render3d::Scene>(attitude_scene(s, R, trail, v, style)),
+//             view_labels(s, R, v, style), v.aspect, style);  // figures/view3d.hpp
 #include <array>
 #include <memory>
 #include <string>

@@ -14,4 +14,6 @@ Json cases_data(Json::Object head, int samples, int markers, double tolerance, J
 
 Json state_json(double x0, double v0) { return Json::object({{"x0", x0}, {"v0", v0}}); }
 
+Json vec_json(const std::array<double, 3>& v) { return Json::array({v[0], v[1], v[2]}); }
+
 }  // namespace quartic::report::detail

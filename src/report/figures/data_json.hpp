@@ -2,6 +2,8 @@
 #pragma once
 // Pieces of the NAME.json data shared by the kinds (docs/design.md §3, "The JSON of a
 // figure").
+#include <array>
+
 #include "report/json.hpp"
 
 namespace quartic::report::detail {
@@ -12,5 +14,8 @@ Json cases_data(Json::Object head, int samples, int markers, double tolerance, J
 
 // {"x0": .., "v0": ..}.
 Json state_json(double x0, double v0);
+
+// [v0, v1, v2]: a core::Vec3 (moments, ω, a size) as the figures' JSON gives it.
+Json vec_json(const std::array<double, 3>& v);
 
 }  // namespace quartic::report::detail

@@ -27,6 +27,7 @@
 #include "core/grid.hpp"
 #include "plot/markup.hpp"
 #include "report/experiment.hpp"
+#include "report/figures/data_json.hpp"
 #include "report/figures/frame.hpp"
 #include "report/figures/samples.hpp"
 #include "report/json.hpp"
@@ -198,16 +199,14 @@ AttitudeBodyResult compute_body(const AttitudeSpec& spec, const AttitudeBody& bo
 
 // ---- the data ----
 
-Json vec_json(const core::Vec3& v) { return Json::array({v[0], v[1], v[2]}); }
-
 Json solids_json(const core::ShapeBody& body) {
     Json out = Json::array();
     for (const core::Solid& s : body.solids)
         out.push_back(Json::object({{"name", s.name},
                                     {"kind", std::string(core::to_string(s.kind))},
                                     {"mass", s.mass},
-                                    {"centre", vec_json(s.centre)},
-                                    {"size", vec_json(s.size)}}));
+                                    {"centre", detail::vec_json(s.centre)},
+                                    {"size", detail::vec_json(s.size)}}));
     return out;
 }
 
@@ -218,12 +217,13 @@ Json shape_json(const AttitudeBody& b) {
     switch (b.shape) {
     case AttitudeShape::moments:
         return Json::object({{"drawn_as", "the uniform box of unit mass with these moments"}});
-    case AttitudeShape::box: return Json::object({{"box", vec_json(b.box)}, {"mass", b.mass}});
+    case AttitudeShape::box:
+        return Json::object({{"box", detail::vec_json(b.box)}, {"mass", b.mass}});
     case AttitudeShape::t_handle:
         return Json::object({{"handle", cylinder(b.handle)}, {"shaft", cylinder(b.shaft)}});
     case AttitudeShape::spacecraft:
         return Json::object(
-            {{"bus", Json::object({{"mass", b.bus.mass}, {"size", vec_json(b.bus.size)}})},
+            {{"bus", Json::object({{"mass", b.bus.mass}, {"size", detail::vec_json(b.bus.size)}})},
              {"panels", Json::object({{"mass", b.panels.mass},
                                       {"width", b.panels.width},
                                       {"length", b.panels.length},
@@ -243,7 +243,7 @@ Json frame_json(const AttitudeSolution& s, const AttitudePanel& p, double T) {
     }
     return Json::object({{"t", p.t},
                          {"t_over_T", p.t / T},
-                         {"omega", vec_json(p.omega)},
+                         {"omega", detail::vec_json(p.omega)},
                          {"axes", std::move(axes)},
                          {"along_L", std::move(along)}});
 }
@@ -260,10 +260,10 @@ Json body_json(const AttitudeBodyResult& r) {
                          {"shape", std::string(to_string(b.shape))},
                          {"parameters", shape_json(b)},
                          {"mass", b.body.mass},
-                         {"moments", vec_json(b.body.inertia)},
+                         {"moments", detail::vec_json(b.body.inertia)},
                          {"principal", std::move(principal)},
                          {"solids", solids_json(b.body)},
-                         {"omega0", vec_json(b.omega0)},
+                         {"omega0", detail::vec_json(b.omega0)},
                          {"E", body.E()},
                          {"L", s.attitude.angular_momentum()},
                          {"C1", body.C1()},

@@ -22,6 +22,7 @@
 #include "render3d/transform.hpp"
 #include "render3d/tube.hpp"
 #include "report/experiment.hpp"
+#include "report/figures/data_json.hpp"
 #include "report/figures/frame.hpp"
 #include "report/figures/text.hpp"
 #include "report/figures/view3d.hpp"
@@ -227,8 +228,6 @@ void add_legend(plot::Axes& ax, const std::vector<PolhodeCurve>& curves, const p
     ax.legend.position = plot::LegendPos::outside_right;
 }
 
-Json vec_json(const core::Vec3& v) { return Json::array({v[0], v[1], v[2]}); }
-
 Json curve_json(const PolhodeCurve& c) {
     const core::Polhode& p = c.p;
     const bool sep = c.role == PolhodeRole::separatrix;
@@ -243,7 +242,7 @@ Json curve_json(const PolhodeCurve& c) {
                          {"C3", p.C3},
                          {"T", sep ? Json() : Json(p.T)},
                          {"points", p.L.size()},
-                         {"start", vec_json(p.L.front())},
+                         {"start", detail::vec_json(p.L.front())},
                          {"sphere_deviation", p.sphere_deviation},
                          {"ellipsoid_deviation", p.ellipsoid_deviation},
                          {"closure", p.closure}});
@@ -328,7 +327,7 @@ Json figure_data(const Experiment& e, const PolhodesSpec& spec, const PolhodesRe
     }
     Json list = Json::array();
     for (const PolhodeCurve& c : r.curves) list.push_back(curve_json(c));
-    return Json::object({{"moments", vec_json(spec.moments)},
+    return Json::object({{"moments", detail::vec_json(spec.moments)},
                          {"delta_definition", "2 I2 E / L^2 - 1"},
                          {"delta_range", Json::array({r.range.lo, r.range.hi})},
                          {"normalization", "|L| = 1"},

@@ -20,6 +20,7 @@
 #include "core/grid.hpp"
 #include "plot/markup.hpp"
 #include "report/experiment.hpp"
+#include "report/figures/data_json.hpp"
 #include "report/figures/frame.hpp"
 #include "report/figures/samples.hpp"
 #include "report/figures/text.hpp"
@@ -185,8 +186,6 @@ Json numbers(const std::vector<double>& v) {
     return a;
 }
 
-Json vec3(const core::Vec3& v) { return Json::array({v[0], v[1], v[2]}); }
-
 Json drive_json(const ResonanceSpec& spec, const ResonanceDrive& d, const DriveResult& r,
                 double Omega0) {
     Json axes = Json::array();
@@ -203,8 +202,8 @@ Json drive_json(const ResonanceSpec& spec, const ResonanceDrive& d, const DriveR
         {{"drive", core::to_string(d.load.drive)},
          {"axes", std::move(axes)},
          {"zeta", d.zeta},
-         {"body",
-          Json::object({{"inertia", vec3(spec.body.inertia)}, {"omega", vec3(spec.body.omega0)}})},
+         {"body", Json::object({{"inertia", detail::vec_json(spec.body.inertia)},
+                                {"omega", detail::vec_json(spec.body.omega0)}})},
          {"Omega0", Omega0},
          {"sweep", Json::object({{"omega_s", numbers(r.omega_s)}, {"rms", numbers(r.rms)}})},
          {"peaks", std::move(peaks)},

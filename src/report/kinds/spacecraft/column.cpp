@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/spacecraft_setup.hpp"
+#include "report/figures/data_json.hpp"
 #include "report/figures/samples.hpp"
 #include "report/json.hpp"
 #include "report/kinds/spacecraft/spec.hpp"
@@ -153,8 +154,6 @@ Json axes_json(const SpacecraftSolution& s, int n_shown) {
     return axes;
 }
 
-Json vec_json(const core::Vec3& v) { return Json::array({v[0], v[1], v[2]}); }
-
 }  // namespace
 
 Json column_json(const SpacecraftSolution& s, const TimeSamples& t, int n_shown,
@@ -168,9 +167,9 @@ Json column_json(const SpacecraftSolution& s, const TimeSamples& t, int n_shown,
         {"label", c.label},
         {"form", c.normalized ? "normalized" : "moments and omega"},
         {"units", c.normalized ? "scaled rates y (eq:asym_euler)" : "omega"},
-        {"scale", vec_json(s.unit)},
-        {"inertia", vec_json(c.inertia)},
-        {"omega0", vec_json(c.omega0)},
+        {"scale", detail::vec_json(s.unit)},
+        {"inertia", detail::vec_json(c.inertia)},
+        {"omega0", detail::vec_json(c.omega0)},
         {"E", b.E()},
         {"L2", b.L2()},
         {"C1", b.C1()},

@@ -25,6 +25,7 @@
 #include "render3d/transform.hpp"
 #include "render3d/tube.hpp"
 #include "report/experiment.hpp"
+#include "report/figures/data_json.hpp"
 #include "report/figures/frame.hpp"
 #include "report/figures/view3d.hpp"
 #include "report/json.hpp"
@@ -404,7 +405,7 @@ Json figure_data(const Experiment&, const SpectralLandscapeSpec& spec,
         {{"sigma", spec.sigma},
          {"gamma", spec.gamma},
          {"axis", spec.axis},
-         {"moments", Json::array({spec.moments[0], spec.moments[1], spec.moments[2]})},
+         {"moments", detail::vec_json(spec.moments)},
          {"distance_range", Json::array({spec.distance_range.lo, spec.distance_range.hi})},
          {"frequency_max", spec.frequency_max},
          {"weight_floor", spec.weight_floor},

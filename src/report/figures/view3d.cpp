@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "plot/layout.hpp"
 #include "plot/raster.hpp"
 #include "render3d/renderer.hpp"
 
@@ -89,6 +90,19 @@ std::vector<ViewLabel> anchored_labels(const render3d::Camera& camera, double as
     return out;
 }
 
+std::vector<std::vector<ViewLabel>> laid_out_labels(const plot::Figure& unlabelled,
+                                                    const std::vector<render3d::Camera>& cameras,
+                                                    double aspect,
+                                                    const std::vector<AnchoredLabel>& labels,
+                                                    const plot::Style& style) {
+    const plot::FigureLayout layout = plot::compute_layout(unlabelled);
+    std::vector<std::vector<ViewLabel>> out;
+    for (std::size_t v = 0; v < cameras.size(); ++v)
+        out.push_back(anchored_labels(cameras[v], aspect, labels, layout.panels.at(v).box.h,
+                                      style.font.annotation));
+    return out;
+}
+
 Json labels_json(const std::vector<ViewLabel>& labels) {
     Json out = Json::array();
     for (const ViewLabel& l : labels)
@@ -137,6 +151,12 @@ void add_view_labels(plot::Axes& ax, const std::vector<ViewLabel>& labels,
         t.color = l.color;
         t.size = style.font.annotation;
     }
+}
+
+void add_view_labels(plot::Figure& fig, const std::vector<std::vector<ViewLabel>>& labels,
+                     const plot::Style& style) {
+    for (std::size_t v = 0; v < labels.size(); ++v)
+        add_view_labels(fig.panels.at(v), labels[v], style);
 }
 
 }  // namespace quartic::report::detail

@@ -50,6 +50,17 @@ std::vector<ViewLabel> anchored_labels(const render3d::Camera& camera, double as
                                        const std::vector<AnchoredLabel>& labels,
                                        double view_height_pt, double font_pt);
 
+// The labels of the views in panels 0 .. cameras.size() - 1 of a figure (row-major: the
+// first row), each placed by anchored_labels under its camera for the height its panel
+// lays out to in `unlabelled`. Labels in axes coordinates do not move the layout, so the
+// figure without them, and without its scenes, lays out as the one drawn
+// (docs/design.md §1, lay_out).
+std::vector<std::vector<ViewLabel>> laid_out_labels(const plot::Figure& unlabelled,
+                                                    const std::vector<render3d::Camera>& cameras,
+                                                    double aspect,
+                                                    const std::vector<AnchoredLabel>& labels,
+                                                    const plot::Style& style);
+
 // The labels as the JSON of a figure gives them: [{markup, anchor, chars, x, y}].
 Json labels_json(const std::vector<ViewLabel>& labels);
 
@@ -69,6 +80,10 @@ void draw_view(plot::Axes& ax, std::shared_ptr<const render3d::Scene> scene,
 // The labels as Text artists in axes coordinates, centred at their positions, in the
 // style's annotation size.
 void add_view_labels(plot::Axes& ax, const std::vector<ViewLabel>& labels,
+                     const plot::Style& style);
+
+// labels[v] (laid_out_labels) added to panel v of the figure, as add_view_labels.
+void add_view_labels(plot::Figure& fig, const std::vector<std::vector<ViewLabel>>& labels,
                      const plot::Style& style);
 
 }  // namespace quartic::report::detail

@@ -16,7 +16,6 @@
 #include <fmt/format.h>
 
 #include "core/polhode.hpp"
-#include "plot/layout.hpp"
 #include "plot/markup.hpp"
 #include "render3d/shapes.hpp"
 #include "render3d/transform.hpp"
@@ -305,16 +304,11 @@ PolhodesResult compute(const Experiment&, const PolhodesSpec& spec) {
 }
 
 // The labels go at the projected axis tips; their boxes are sized for the views as laid
-// out (labels in axes coordinates do not move the layout, so the figure without them,
-// and without its scene, lays out as the one drawn).
+// out (figures/view3d.hpp, laid_out_labels).
 void lay_out(const Experiment& e, const PolhodesSpec& spec, PolhodesResult& r,
              const plot::Style& style) {
-    const plot::FigureLayout layout =
-        plot::compute_layout(unlabelled_figure(e, spec, r, render3d::Scene{}, style));
-    r.labels.clear();
-    for (std::size_t v = 0; v < spec.views.size(); ++v)
-        r.labels.push_back(detail::anchored_labels(r.cameras[v], view_aspect, axis_labels(style),
-                                                   layout.panels[v].box.h, style.font.annotation));
+    r.labels = detail::laid_out_labels(unlabelled_figure(e, spec, r, render3d::Scene{}, style),
+                                       r.cameras, view_aspect, axis_labels(style), style);
 }
 
 Json figure_data(const Experiment& e, const PolhodesSpec& spec, const PolhodesResult& r) {
@@ -349,8 +343,7 @@ std::vector<Metric> figure_metrics(const Experiment& e, const PolhodesSpec&,
 plot::Figure draw(const Experiment& e, const PolhodesSpec& spec, const PolhodesResult& r,
                   const plot::Style& style) {
     plot::Figure fig = unlabelled_figure(e, spec, r, polhode_scene(r.curves, style), style);
-    for (std::size_t v = 0; v < spec.views.size(); ++v)
-        detail::add_view_labels(fig.panel(0, int(v)), r.labels.at(v), style);
+    detail::add_view_labels(fig, r.labels, style);
     return fig;
 }
 

@@ -18,7 +18,6 @@
 #include "core/spacecraft_setup.hpp"
 #include "core/spectral.hpp"
 #include "core/taxonomy.hpp"
-#include "plot/layout.hpp"
 #include "plot/markup.hpp"
 #include "plot/ticks.hpp"
 #include "render3d/shapes.hpp"
@@ -369,8 +368,7 @@ SpectralLandscapeResult compute(const Experiment&, const SpectralLandscapeSpec& 
 }
 
 // The axes' labels are sized in the style, the camera fitted to them, and each panel keeps
-// the labels its view as laid out has room for (labels in axes coordinates do not move the
-// layout, so the figure without them, and without its scenes, lays out as the one drawn).
+// the labels its view as laid out has room for (figures/view3d.hpp, laid_out_labels).
 void lay_out(const Experiment& e, const SpectralLandscapeSpec& spec, SpectralLandscapeResult& r,
              const plot::Style& style) {
     Axes3 axes = landscape_axes(frame_of(spec, r), spec, style);
@@ -380,12 +378,9 @@ void lay_out(const Experiment& e, const SpectralLandscapeSpec& spec, SpectralLan
                                         view_aspect, 3.5);
     const std::vector<std::shared_ptr<const render3d::Scene>> empty(
         spec.sides.size(), std::make_shared<const render3d::Scene>());
-    const plot::FigureLayout layout =
-        plot::compute_layout(unlabelled_figure(e, spec, empty, style));
-    r.labels.clear();
-    for (std::size_t s = 0; s < spec.sides.size(); ++s)
-        r.labels.push_back(detail::anchored_labels(r.camera, view_aspect, r.axis_labels,
-                                                   layout.panels[s].box.h, style.font.annotation));
+    r.labels = detail::laid_out_labels(unlabelled_figure(e, spec, empty, style),
+                                       std::vector<render3d::Camera>(spec.sides.size(), r.camera),
+                                       view_aspect, r.axis_labels, style);
 }
 
 Json figure_data(const Experiment&, const SpectralLandscapeSpec& spec,
@@ -425,8 +420,7 @@ plot::Figure draw(const Experiment& e, const SpectralLandscapeSpec& spec,
             std::make_shared<const render3d::Scene>(landscape_scene(panel, r, f, colour, style)));
     }
     plot::Figure fig = unlabelled_figure(e, spec, scenes, style);
-    for (std::size_t s = 0; s < r.labels.size(); ++s)
-        detail::add_view_labels(fig.panel(0, int(s)), r.labels[s], style);
+    detail::add_view_labels(fig, r.labels, style);
     return fig;
 }
 

@@ -31,6 +31,20 @@ struct AnimationPlan {
     std::vector<AnimationFormat> formats;
 };
 
+// What any plan needs of the writers: H.264 in yuv420p halves the chroma planes, so an
+// MP4's sides must be even. The sides of a plan with MP4 that are odd; none without MP4.
+// The registry refuses such a plan from --format (registry.cpp), a kind's reader at the
+// YAML key of the side.
+struct OddSides {
+    bool width = false, height = false;
+    bool any() const { return width || height; }
+};
+inline OddSides odd_mp4_sides(const AnimationPlan& plan) {
+    for (AnimationFormat f : plan.formats)
+        if (f == AnimationFormat::mp4) return {plan.width % 2 != 0, plan.height % 2 != 0};
+    return {};
+}
+
 template <class Spec>
 concept Animates = requires(Spec& spec, const std::vector<AnimationFormat>& formats) {
     { animation(std::as_const(spec)) } -> std::same_as<std::optional<AnimationPlan>>;

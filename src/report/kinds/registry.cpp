@@ -90,13 +90,9 @@ std::vector<SchemaRow> kind_schema_rows(const ExperimentSpec& spec) {
 
 namespace {
 
-// What any kind's plan needs of the writers: H.264 in yuv420p halves the chroma planes,
-// so an MP4's sides must be even (a kind's reader says the same of its YAML, at the key).
+// What any kind's plan needs of the writers (animation.hpp, odd_mp4_sides).
 void check_writable(const Experiment& e, const std::optional<AnimationPlan>& plan) {
-    if (!plan || std::find(plan->formats.begin(), plan->formats.end(), AnimationFormat::mp4) ==
-                     plan->formats.end())
-        return;
-    if (plan->width % 2 != 0 || plan->height % 2 != 0)
+    if (plan && odd_mp4_sides(*plan).any())
         throw std::invalid_argument(
             fmt::format("mp4 needs even animation sides, but {} asks for {} x {} pixels",
                         e.file.string(), plan->width, plan->height));

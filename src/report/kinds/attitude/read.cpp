@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 #include <utility>
 
 #include <fmt/format.h>
@@ -258,15 +259,16 @@ std::vector<AnimationFormat> read_formats(MapReader& top) {
         .value_or(std::vector<AnimationFormat>{});
 }
 
-// H.264 in yuv420p subsamples chroma 2 × 2: an MP4's sides must be even.
+// The writers' rule for the plan (animation.hpp, odd_mp4_sides), at the key of each odd
+// side.
 void check_even_sides(MapReader& top, const AttitudeSpec& spec) {
-    if (std::find(spec.animation.begin(), spec.animation.end(), AnimationFormat::mp4) ==
-        spec.animation.end())
-        return;
-    for (const auto& [key, value] :
-         {std::pair<const char*, int>{"animation_width", spec.animation_width},
-          {"animation_height", spec.animation_height}}) {
-        if (value % 2 == 0) continue;
+    const std::optional<AnimationPlan> plan = animation(spec);
+    if (!plan) return;
+    const OddSides odd = odd_mp4_sides(*plan);
+    for (const auto& [key, value, bad] :
+         {std::tuple<const char*, int, bool>{"animation_width", plan->width, odd.width},
+          {"animation_height", plan->height, odd.height}}) {
+        if (!bad) continue;
         top.diagnostics().error(top.has(key) ? top.field(key)->at : top.position(),
                                 fmt::format("expected '{}' to be even for mp4 (H.264 in yuv420p "
                                             "halves the chroma planes), got {}",

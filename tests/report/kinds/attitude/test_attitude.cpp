@@ -14,6 +14,7 @@
 #include <fstream>
 #include <numbers>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/attitude.hpp"
@@ -456,6 +457,21 @@ animation_width: 161
     CHECK(animation_names(wick).empty());
     CHECK(output_names(wick, {}) ==
           std::vector<std::string>{"figS1-wick.png", "figS1-wick.pdf", "figS1-wick.json"});
+}
+
+TEST_CASE("animation: an MP4's sides must be even, a GIF's need not, one rule for every plan",
+          "[report][attitude][animation]") {
+    const auto odd = [](int w, int h, std::vector<AnimationFormat> f) {
+        const OddSides o = odd_mp4_sides(AnimationPlan{w, h, 10, 30, std::move(f)});
+        return std::pair{o.width, o.height};
+    };
+    CHECK(odd(161, 541, {AnimationFormat::gif}) == std::pair{false, false});
+    CHECK(odd(161, 540, {AnimationFormat::gif, AnimationFormat::mp4}) == std::pair{true, false});
+    CHECK(odd(160, 541, {AnimationFormat::mp4}) == std::pair{false, true});
+    CHECK(odd(161, 541, {AnimationFormat::mp4, AnimationFormat::gif}) == std::pair{true, true});
+    CHECK(odd(160, 540, {AnimationFormat::mp4}) == std::pair{false, false});
+    CHECK_FALSE(odd_mp4_sides(AnimationPlan{160, 541, 10, 30, {AnimationFormat::gif}}).any());
+    CHECK(odd_mp4_sides(AnimationPlan{160, 541, 10, 30, {AnimationFormat::mp4}}).any());
 }
 
 TEST_CASE("attitude: NAME.gif and NAME.mp4 decode with ffprobe, as asked, byte-identical on rerun",

@@ -19,6 +19,7 @@
 #include <limits>
 #include <memory>
 #include <numeric>
+#include <optional>
 #include <string>
 
 #include <fmt/format.h>
@@ -33,6 +34,7 @@
 #include "report/json.hpp"
 #include "report/kinds/attitude/spec.hpp"
 #include "report/kinds/attitude/view.hpp"
+#include "report/kinds/registry.hpp"
 
 namespace quartic::report {
 namespace {
@@ -295,18 +297,22 @@ Json camera_json(const ViewSettings& v, double unit) {
                          {"aspect", v.aspect}});
 }
 
-// The animations asked for (animation.cpp draws them): null for none. The GIF and MP4
-// writers are linked into every build (video/), so `written` is true.
+// The animations of the plan (animation(spec); animation.cpp draws them), the files
+// named as the pipeline names them: null for none. The files are made in memory with the
+// figure's and written together (an MP4 the build's video module cannot encode fails the
+// run, video/README.md), so a JSON written beside them says `written`: true.
 Json animation_json(const Experiment& e, const AttitudeSpec& spec) {
-    if (spec.animation.empty()) return Json();
+    const std::optional<AnimationPlan> plan = animation(spec);
+    if (!plan) return Json();
+    const std::vector<std::string> names = animation_names(e);
     Json files = Json::array();
-    for (AnimationFormat f : spec.animation)
-        files.push_back(Json::object({{"name", e.name + "." + std::string(to_string(f))},
-                                      {"format", std::string(to_string(f))},
-                                      {"frames", spec.animation_frames},
-                                      {"fps", spec.animation_fps},
-                                      {"width", spec.animation_width},
-                                      {"height", spec.animation_height}}));
+    for (std::size_t i = 0; i < plan->formats.size(); ++i)
+        files.push_back(Json::object({{"name", names.at(i)},
+                                      {"format", std::string(to_string(plan->formats[i]))},
+                                      {"frames", plan->frames},
+                                      {"fps", plan->fps},
+                                      {"width", plan->width},
+                                      {"height", plan->height}}));
     return Json::object(
         {{"periods", spec.animation_periods}, {"written", true}, {"files", std::move(files)}});
 }

@@ -33,16 +33,8 @@ AttitudeClip animation_clip(const AttitudeSpec& spec, const AttitudeSolution& s)
         clip.trail_t = trail_times(s, clip.span);
         clip.trail = tip_path(s, spec.trail, clip.trail_t);
     }
-    clip.line.t = core::linear_grid(0, clip.span, std::max(spec.samples, 2));
-    double m = 0;
-    for (double t : clip.line.t) {
-        const core::Vec3 w = s.attitude.body().omega(t);
-        for (int a = 0; a < 3; ++a) {
-            clip.line.omega[std::size_t(a)].push_back(w[std::size_t(a)]);
-            m = std::max(m, std::abs(w[std::size_t(a)]));
-        }
-    }
-    clip.top = 1.12 * std::max(m, 1e-300);
+    clip.line = omega_curve(s, core::linear_grid(0, clip.span, std::max(spec.samples, 2)));
+    clip.top = 1.12 * std::max(largest_rate(clip.line), 1e-300);
     clip.camera = fit_camera(s, view_settings(spec), clip.span);
     return clip;
 }
@@ -60,10 +52,8 @@ void draw_frame_view(plot::Axes& ax, const AttitudeSpec& spec, const AttitudeBod
     const AttitudeClip& clip = *body.clip;
     const detail::ViewSettings view = detail::view_settings(spec, clip.camera);
     const core::Matrix3 R = s.attitude.rotation(t);
-    std::vector<render3d::Vec3> trail;
-    for (std::size_t i = 0; i < clip.trail_t.size() && clip.trail_t[i] < t; ++i)
-        trail.push_back(clip.trail[i]);
-    if (spec.trail > 0) trail.push_back(s.tip(R, spec.trail));
+    const std::vector<render3d::Vec3> trail =
+        detail::trail_to(s, spec.trail, clip.trail_t, clip.trail, t, R);
     detail::draw_view(
         ax,
         std::make_shared<const render3d::Scene>(detail::attitude_scene(s, R, trail, view, style)),
@@ -72,18 +62,12 @@ void draw_frame_view(plot::Axes& ax, const AttitudeSpec& spec, const AttitudeBod
                                                           : s.body.label);
 }
 
-// ω(t) from 0 up to t, its samples before t and the value at t.
+// ω(t) from 0 up to t: at the line's times before t, then at t.
 OmegaCurve traced_to(const AttitudeSolution& s, const OmegaCurve& line, double t) {
-    OmegaCurve out;
-    for (std::size_t i = 0; i < line.t.size() && line.t[i] < t; ++i) {
-        out.t.push_back(line.t[i]);
-        for (int a = 0; a < 3; ++a)
-            out.omega[std::size_t(a)].push_back(line.omega[std::size_t(a)][i]);
-    }
-    const core::Vec3 now = s.attitude.body().omega(t);
-    out.t.push_back(t);
-    for (int a = 0; a < 3; ++a) out.omega[std::size_t(a)].push_back(now[std::size_t(a)]);
-    return out;
+    std::vector<double> times;
+    for (std::size_t i = 0; i < line.t.size() && line.t[i] < t; ++i) times.push_back(line.t[i]);
+    times.push_back(t);
+    return detail::omega_curve(s, std::move(times));
 }
 
 // Body b's ω panel at t: the lines traced so far, a marker at their ends, the legend
@@ -93,12 +77,11 @@ void draw_frame_omega(plot::Axes& w, const AttitudeBodyResult& body, int b, doub
     const AttitudeSolution& s = *body.solution;
     const AttitudeClip& clip = *body.clip;
     const OmegaCurve traced = traced_to(s, clip.line, t);
-    static const char* roles[] = {"major", "intermediate", "minor"};
     for (int r = 1; r <= 3; ++r) {
         const auto a = std::size_t(s.axis_of_rank[std::size_t(r - 1)]);
-        const std::string label =
-            fmt::format("{}{} (axis {}, {})", plot::italic("ω"),
-                        plot::sub(std::to_string(a + 1), style.font.legend), r, roles[r - 1]);
+        const std::string label = fmt::format("{}{} (axis {}, {})", plot::italic("ω"),
+                                              plot::sub(std::to_string(a + 1), style.font.legend),
+                                              r, detail::rank_role(r));
         auto& line = w.line(traced.t, traced.omega[a], b == 0 ? label : "");
         line.color = detail::rank_colour(r, style);
         auto& m = w.markers({t}, {traced.omega[a].back()}, b == 0 ? label : "");

@@ -44,11 +44,6 @@ using detail::ViewSettings;
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
-std::string role(int rank) {
-    static const char* name[] = {"major", "intermediate", "minor"};
-    return name[rank - 1];
-}
-
 std::string short_number(double v) {
     return plot::with_minus_signs(fmt::format("{:.4g}", std::abs(v) < 1e-12 ? 0.0 : v));
 }
@@ -95,7 +90,7 @@ std::vector<double> frame_times(const AttitudeSpec& spec, double T) {
 
 // The panel of body b: row 0 its views, row 1 its ω pieces; column i its instant.
 plot::Axes& panel_of(plot::Figure& fig, const AttitudeSpec& spec, int b, int row, int i) {
-    const int rows_per = spec.omega_row ? 2 : 1;
+    const int rows_per = filmstrip_grid(spec).rows_per;
     return spec.arrangement == AttitudeArrangement::rows ? fig.panel(b * rows_per + row, i)
                                                          : fig.panel(row, b * spec.frames + i);
 }
@@ -153,23 +148,8 @@ AttitudeCheck check_against_rk4(const AttitudeSolution& s, const AttitudeSpec& s
 OmegaCurve omega_piece(const AttitudeSolution& s, const AttitudeSpec& spec, int i, double t_i) {
     const double step = spec.periods * s.body.T / spec.frames;
     const int n = std::max(2, spec.samples / spec.frames);
-    OmegaCurve piece;
-    piece.t = detail::merged(core::linear_grid(i * step, (i + 1) * step, n), {t_i});
-    for (double x : piece.t) {
-        const core::Vec3 v = s.attitude.body().omega(x);
-        for (int a = 0; a < 3; ++a) piece.omega[std::size_t(a)].push_back(v[std::size_t(a)]);
-    }
-    return piece;
-}
-
-// The largest |ω_i| over the span, from the series on a grid.
-double largest_rate(const AttitudeSolution& s, double span) {
-    double m = 0;
-    for (double t : core::linear_grid(0, span, 512)) {
-        const core::Vec3 w = s.attitude.body().omega(t);
-        m = std::max({m, std::abs(w[0]), std::abs(w[1]), std::abs(w[2])});
-    }
-    return m;
+    return detail::omega_curve(
+        s, detail::merged(core::linear_grid(i * step, (i + 1) * step, n), {t_i}));
 }
 
 AttitudeBodyResult compute_body(const AttitudeSpec& spec, const AttitudeBody& body) {
@@ -185,12 +165,12 @@ AttitudeBodyResult compute_body(const AttitudeSpec& spec, const AttitudeBody& bo
     // The trail from t = 0 to the last panel; each panel takes its start up to t_i.
     out.trail_t = detail::trail_times(s, t.back());
     if (spec.trail > 0) out.trail = detail::tip_path(s, spec.trail, out.trail_t);
-    out.top = 1.12 * std::max(largest_rate(s, out.span), 1e-300);
+    // The largest |ω_i| over the span, from the series on a grid.
+    const double rate =
+        detail::largest_rate(detail::omega_curve(s, core::linear_grid(0, out.span, 512)));
+    out.top = 1.12 * std::max(rate, 1e-300);
     for (std::size_t i = 0; i < t.size(); ++i) {
-        AttitudePanel p{t[i], R[i], s.attitude.body().omega(t[i]), 0, {}};
-        if (spec.trail > 0)
-            while (p.trail_points < out.trail_t.size() && out.trail_t[p.trail_points] < t[i])
-                ++p.trail_points;
+        AttitudePanel p{t[i], R[i], s.attitude.body().omega(t[i]), {}};
         if (spec.omega_row) p.piece = omega_piece(s, spec, int(i), t[i]);
         out.panels.push_back(std::move(p));
     }
@@ -351,7 +331,7 @@ void draw_omega_piece(plot::Axes& ax, const AttitudeSolution& s, const AttitudeS
 // axis share its colour.
 void add_legend(plot::Axes& ax, const AttitudeSpec& spec, const plot::Style& style) {
     for (int r = 1; r <= 3; ++r)
-        ax.line({nan}, {nan}, fmt::format("axis {} ({})", r, role(r))).color =
+        ax.line({nan}, {nan}, fmt::format("axis {} ({})", r, detail::rank_role(r))).color =
             detail::rank_colour(r, style);
     ax.line({nan}, {nan}, plot::italic("L") + " (fixed in space)").color = style.text;
     if (spec.trail > 0) {
@@ -372,11 +352,8 @@ void draw_body(plot::Figure& fig, const AttitudeSpec& spec, const AttitudeBodyRe
     const int n = spec.frames;
     for (int i = 0; i < n; ++i) {
         const AttitudePanel& p = r.panels[std::size_t(i)];
-        std::vector<render3d::Vec3> trail;
-        if (spec.trail > 0) {
-            trail.assign(r.trail.begin(), r.trail.begin() + std::ptrdiff_t(p.trail_points));
-            trail.push_back(s.tip(p.R, spec.trail));
-        }
+        const std::vector<render3d::Vec3> trail =
+            detail::trail_to(s, spec.trail, r.trail_t, r.trail, p.t, p.R);
         auto scene = std::make_shared<const render3d::Scene>(
             detail::attitude_scene(s, p.R, trail, view, style));
         plot::Axes& ax = panel_of(fig, spec, b, 0, i);
@@ -432,10 +409,10 @@ std::vector<Metric> figure_metrics(const Experiment& e, const AttitudeSpec& spec
 
 plot::Figure draw(const Experiment& e, const AttitudeSpec& spec, const AttitudeResult& r,
                   const plot::Style& style) {
-    const int nb = int(r.bodies.size()), n = spec.frames, rows_per = spec.omega_row ? 2 : 1;
+    const int nb = int(r.bodies.size()), n = spec.frames;
     const bool by_rows = spec.arrangement == AttitudeArrangement::rows;
-    const int rows = by_rows ? nb * rows_per : rows_per, cols = by_rows ? n : nb * n;
-    plot::Figure fig = detail::make_figure(e, style, rows, cols, rows * cols);
+    const FilmstripGrid grid = filmstrip_grid(spec);
+    plot::Figure fig = detail::make_figure(e, style, grid.rows, grid.cols, grid.rows * grid.cols);
     for (int b = 0; b < nb; ++b) draw_body(fig, spec, r.bodies[std::size_t(b)], b, style);
     add_legend(panel_of(fig, spec, by_rows ? 0 : nb - 1, 0, n - 1), spec, style);
     return fig;

@@ -375,6 +375,13 @@ double animation_bytes(const AttitudeSpec& spec) {
 
 }  // namespace
 
+FilmstripGrid filmstrip_grid(const AttitudeSpec& spec) {
+    const int nb = int(spec.bodies.size()), rows_per = spec.omega_row ? 2 : 1;
+    if (spec.arrangement == AttitudeArrangement::rows)
+        return {nb * rows_per, spec.frames, rows_per};
+    return {rows_per, nb * spec.frames, rows_per};
+}
+
 Work work(const AttitudeSpec& spec) {
     Work w;
     for (const AttitudeBody& b : spec.bodies) {
@@ -385,12 +392,10 @@ Work work(const AttitudeSpec& spec) {
     }
     w.rk4_steps.keys = {"periods", "dt", "bodies"};
     w.text_code_points.keys = {"bodies"};
-    // figure.cpp: a row of views per body (and its ω row), or all side by side.
-    const int nb = int(spec.bodies.size()), rows_per = spec.omega_row ? 2 : 1;
-    const bool by_rows = spec.arrangement == AttitudeArrangement::rows;
-    w.views.count = nb * spec.frames;
-    w.views.rows = by_rows ? nb * rows_per : rows_per;
-    w.views.cols = by_rows ? spec.frames : nb * spec.frames;
+    const FilmstripGrid grid = filmstrip_grid(spec);
+    w.views.count = int(spec.bodies.size()) * spec.frames;
+    w.views.rows = grid.rows;
+    w.views.cols = grid.cols;
     w.views.keys = {"frames", "bodies", "arrangement", "omega_row"};
     if (spec.animation.empty()) return w;
     w.frame_pixels = {double(spec.animation_frames) * spec.animation_width * spec.animation_height,

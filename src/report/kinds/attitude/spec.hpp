@@ -87,6 +87,14 @@ struct AttitudeSpec {
 void read_spec(MapReader& top, AttitudeSpec& spec);
 Work work(const AttitudeSpec& spec);
 
+// The filmstrip's grid of panels (figure.cpp draws it, work counts its views): per body
+// `rows_per` rows, its views and with omega_row its ω pieces; the bodies one under
+// another (arrangement rows) or side by side (columns).
+struct FilmstripGrid {
+    int rows = 1, cols = 1, rows_per = 1;
+};
+FilmstripGrid filmstrip_grid(const AttitudeSpec& spec);
+
 namespace detail {
 struct AttitudeSolution;  // a body's exact attitude and the sizes drawn (view.hpp)
 }  // namespace detail
@@ -112,10 +120,9 @@ struct OmegaCurve {
 // One panel of a body's filmstrip: its instant t_i = (i + ½) span / frames.
 struct AttitudePanel {
     double t = 0;
-    core::Matrix3 R{};             // body -> inertial at t
-    core::Vec3 omega{};            // ω(t)
-    std::size_t trail_points = 0;  // of the body's trail before t (the tip at t follows)
-    OmegaCurve piece;              // the ω row: the span's step around t, t merged in
+    core::Matrix3 R{};   // body -> inertial at t
+    core::Vec3 omega{};  // ω(t)
+    OmegaCurve piece;    // the ω row: the span's step around t, t merged in
 };
 
 // The body in the animation (animation.cpp): over animation_periods, sampled once; a

@@ -196,6 +196,40 @@ std::vector<render3d::Vec3> tip_path(const AttitudeSolution& s, int rank,
     return path;
 }
 
+std::vector<render3d::Vec3> trail_to(const AttitudeSolution& s, int rank,
+                                     const std::vector<double>& times,
+                                     const std::vector<render3d::Vec3>& trail, double t,
+                                     const core::Matrix3& R) {
+    if (rank == 0) return {};
+    std::vector<render3d::Vec3> out;
+    for (std::size_t i = 0; i < times.size() && i < trail.size() && times[i] < t; ++i)
+        out.push_back(trail[i]);
+    out.push_back(s.tip(R, rank));
+    return out;
+}
+
+OmegaCurve omega_curve(const AttitudeSolution& s, std::vector<double> t) {
+    OmegaCurve c;
+    c.t = std::move(t);
+    for (double x : c.t) {
+        const core::Vec3 w = s.attitude.body().omega(x);
+        for (std::size_t a = 0; a < 3; ++a) c.omega[a].push_back(w[a]);
+    }
+    return c;
+}
+
+double largest_rate(const OmegaCurve& c) {
+    double m = 0;
+    for (const std::vector<double>& w : c.omega)
+        for (double x : w) m = std::max(m, std::abs(x));
+    return m;
+}
+
+std::string_view rank_role(int rank) {
+    static constexpr std::string_view name[] = {"major", "intermediate", "minor"};
+    return name[rank - 1];
+}
+
 render3d::Scene attitude_scene(const AttitudeSolution& s, const core::Matrix3& R,
                                const std::vector<render3d::Vec3>& trail, const ViewSettings& v,
                                const plot::Style& style) {

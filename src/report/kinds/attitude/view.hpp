@@ -17,6 +17,7 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/attitude.hpp"
@@ -90,6 +91,22 @@ std::vector<ViewLabel> view_labels(const AttitudeSolution& s, const core::Matrix
 // The trail of principal axis `rank` at the given times (inertial tip positions).
 std::vector<render3d::Vec3> tip_path(const AttitudeSolution& s, int rank,
                                      const std::vector<double>& times);
+
+// The trail drawn at t with the body at R: the points of `trail` (tip_path at the sorted
+// `times`) before t, then the tip of principal axis `rank` at R; none for rank 0.
+std::vector<render3d::Vec3> trail_to(const AttitudeSolution& s, int rank,
+                                     const std::vector<double>& times,
+                                     const std::vector<render3d::Vec3>& trail, double t,
+                                     const core::Matrix3& R);
+
+// ω1, ω2, ω3 (body axes x, y, z) of the exact solution at the times t.
+OmegaCurve omega_curve(const AttitudeSolution& s, std::vector<double> t);
+
+// The largest |ω_i| of a curve.
+double largest_rate(const OmegaCurve& c);
+
+// "major", "intermediate", "minor": principal rank 1, 2, 3.
+std::string_view rank_role(int rank);
 
 // The body over the animation's span (animation.cpp), sampled once for every frame.
 AttitudeClip animation_clip(const AttitudeSpec& spec, const AttitudeSolution& s);

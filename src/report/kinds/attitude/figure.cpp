@@ -157,17 +157,17 @@ AttitudeBodyResult compute_body(const AttitudeSpec& spec, const AttitudeBody& bo
     const auto solution = std::make_shared<const AttitudeSolution>(body);
     const AttitudeSolution& s = *solution;
     out.solution = solution;
-    out.span = spec.periods * body.T;
+    const double span = spec.periods * body.T;
     const std::vector<double> t = frame_times(spec, body.T);
     std::vector<core::Matrix3> R(t.size());
     s.attitude.rotations(t, R);
-    out.camera = detail::fit_camera(s, detail::view_settings(spec), out.span, R);
+    out.camera = detail::fit_camera(s, detail::view_settings(spec), span, R);
     // The trail from t = 0 to the last panel; each panel takes its start up to t_i.
     out.trail_t = detail::trail_times(s, t.back());
     if (spec.trail > 0) out.trail = detail::tip_path(s, spec.trail, out.trail_t);
     // The largest |ω_i| over the span, from the series on a grid.
     const double rate =
-        detail::largest_rate(detail::omega_curve(s, core::linear_grid(0, out.span, 512)));
+        detail::largest_rate(detail::omega_curve(s, core::linear_grid(0, span, 512)));
     out.top = 1.12 * std::max(rate, 1e-300);
     for (std::size_t i = 0; i < t.size(); ++i) {
         AttitudePanel p{t[i], R[i], s.attitude.body().omega(t[i]), {}};

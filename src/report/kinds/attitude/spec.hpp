@@ -139,7 +139,6 @@ struct AttitudeClip {
 
 struct AttitudeBodyResult {
     std::shared_ptr<const detail::AttitudeSolution> solution;
-    double span = 0;          // periods T
     render3d::Camera camera;  // of every panel of the body
     std::vector<double> trail_t;
     std::vector<render3d::Vec3> trail;  // the trail axis' tip from 0 to the last panel

@@ -290,11 +290,6 @@ PolhodesResult compute(const Experiment&, const PolhodesSpec& spec) {
     }
     for (const core::Polhode& p : core::separatrix_polhodes(I, spec.samples))
         r.curves.push_back({p, PolhodeRole::separatrix, ""});
-    for (const PolhodeCurve& c : r.curves) {
-        r.sphere_deviation = std::max(r.sphere_deviation, c.p.sphere_deviation);
-        r.ellipsoid_deviation = std::max(r.ellipsoid_deviation, c.p.ellipsoid_deviation);
-        r.closure = std::max(r.closure, c.p.closure);
-    }
     r.range = core::polhode_range(I);
     const std::vector<render3d::Vec3> points = view_points();
     for (const PolhodeView& view : spec.views)
@@ -334,10 +329,16 @@ Json figure_data(const Experiment& e, const PolhodesSpec& spec, const PolhodesRe
 std::vector<Metric> figure_metrics(const Experiment& e, const PolhodesSpec&,
                                    const PolhodesResult& r) {
     const double tol = e.figure.tolerance;
-    return {{"polhodes: largest | |L|² − 1 | on the sphere", r.sphere_deviation, tol, 0},
-            {"polhodes: largest relative distance from the energy ellipsoid", r.ellipsoid_deviation,
-             tol, 0},
-            {"polhodes: largest |L(T) − L(0)| after one period", r.closure, tol, 0}};
+    // The largest over the curves.
+    double sphere = 0, ellipsoid = 0, closure = 0;
+    for (const PolhodeCurve& c : r.curves) {
+        sphere = std::max(sphere, c.p.sphere_deviation);
+        ellipsoid = std::max(ellipsoid, c.p.ellipsoid_deviation);
+        closure = std::max(closure, c.p.closure);
+    }
+    return {{"polhodes: largest | |L|² − 1 | on the sphere", sphere, tol, 0},
+            {"polhodes: largest relative distance from the energy ellipsoid", ellipsoid, tol, 0},
+            {"polhodes: largest |L(T) − L(0)| after one period", closure, tol, 0}};
 }
 
 plot::Figure draw(const Experiment& e, const PolhodesSpec& spec, const PolhodesResult& r,

@@ -69,10 +69,7 @@ struct PolhodesResult {
     // The levels (each about +axis and −axis), the bodies, then the separatrix's two
     // circles: drawn in this order, the separatrix over the bodies beside it.
     std::vector<PolhodeCurve> curves;
-    core::PolhodeRange range;  // of δ
-    // The largest over the curves: | |L|² − 1 |, the relative distance from the energy
-    // ellipsoid, |L(T) − L(0)|.
-    double sphere_deviation = 0, ellipsoid_deviation = 0, closure = 0;
+    core::PolhodeRange range;               // of δ
     std::vector<render3d::Camera> cameras;  // one a view
     // lay_out: each view's axis labels, at the projected tips, that the drawn layout has
     // room for.

@@ -373,14 +373,13 @@ void lay_out(const Experiment& e, const SpectralLandscapeSpec& spec, SpectralLan
              const plot::Style& style) {
     Axes3 axes = landscape_axes(frame_of(spec, r), spec, style);
     r.axis_segments = std::move(axes.segments);
-    r.axis_labels = std::move(axes.labels);
-    r.camera = detail::fit_orbit_camera(frame_points(r.axis_labels), spec.azimuth, spec.elevation,
+    r.camera = detail::fit_orbit_camera(frame_points(axes.labels), spec.azimuth, spec.elevation,
                                         view_aspect, 3.5);
     const std::vector<std::shared_ptr<const render3d::Scene>> empty(
         spec.sides.size(), std::make_shared<const render3d::Scene>());
     r.labels = detail::laid_out_labels(unlabelled_figure(e, spec, empty, style),
                                        std::vector<render3d::Camera>(spec.sides.size(), r.camera),
-                                       view_aspect, r.axis_labels, style);
+                                       view_aspect, axes.labels, style);
 }
 
 Json figure_data(const Experiment&, const SpectralLandscapeSpec& spec,

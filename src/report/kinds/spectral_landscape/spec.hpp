@@ -80,10 +80,9 @@ struct SpectralLandscapeResult {
     // log10 of the weight axis: from weight_floor to the largest weight rounded up
     double weight_log_lo = 0, weight_log_hi = 1;
     std::vector<LandscapePanel> panels;  // one a side
-    // lay_out, in the style: the 3D axes' lines and tick marks, their labels, the camera
-    // fitted to both, and each panel's labels that the drawn layout has room for.
+    // lay_out, in the style: the 3D axes' lines and tick marks, the camera fitted to them
+    // and their labels, and each panel's labels that the drawn layout has room for.
     std::vector<std::vector<render3d::Vec3>> axis_segments;
-    std::vector<detail::AnchoredLabel> axis_labels;
     render3d::Camera camera;
     std::vector<std::vector<detail::ViewLabel>> labels;
 };

@@ -224,6 +224,9 @@ TEST_CASE(
     PolhodesResult r = compute(e, spec);
     // 6 levels about +axis and −axis, the 2 bodies, then the separatrix's 2 circles
     REQUIRE(r.curves.size() == 16);
+    // the metrics: the largest deviations and closure over the curves
+    const std::vector<Metric> largest = figure_metrics(e, spec, r);
+    REQUIRE(largest.size() == 3);
     const std::vector<core::Vec3> omega{{1, 0.3, 0.4}, {0.1, 0.35, 1}};
     for (std::size_t c = 0; c < r.curves.size(); ++c) {
         const PolhodeCurve& curve = r.curves[c];
@@ -243,9 +246,9 @@ TEST_CASE(
             CHECK(std::abs(L[0] * L[0] / I[0] + L[1] * L[1] / I[1] + L[2] * L[2] / I[2] - twoE) <
                   1e-12 * twoE);
         }
-        CHECK(curve.p.sphere_deviation <= r.sphere_deviation);
-        CHECK(curve.p.ellipsoid_deviation <= r.ellipsoid_deviation);
-        CHECK(curve.p.closure <= r.closure);
+        CHECK(curve.p.sphere_deviation <= largest[0].value);
+        CHECK(curve.p.ellipsoid_deviation <= largest[1].value);
+        CHECK(curve.p.closure <= largest[2].value);
     }
     CHECK(r.curves[12].label == "about 1");
     CHECK(r.curves[13].label == "about 3");
@@ -281,7 +284,14 @@ TEST_CASE(
     }
     const std::vector<Metric> m = figure_metrics(e, spec, r);
     REQUIRE(m.size() == 3);
-    CHECK(m[0].value == r.sphere_deviation);
-    CHECK(m[1].value == r.ellipsoid_deviation);
-    CHECK(m[2].value == r.closure);
+    // each the largest over the curves
+    double sphere = 0, ellipsoid = 0, closure = 0;
+    for (const PolhodeCurve& c : r.curves) {
+        sphere = std::max(sphere, c.p.sphere_deviation);
+        ellipsoid = std::max(ellipsoid, c.p.ellipsoid_deviation);
+        closure = std::max(closure, c.p.closure);
+    }
+    CHECK(m[0].value == sphere);
+    CHECK(m[1].value == ellipsoid);
+    CHECK(m[2].value == closure);
 }

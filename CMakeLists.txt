@@ -26,7 +26,8 @@ endif()
 # quartic_layer(TARGET LAYER): TARGET's headers are included as "LAYER/...", from an include
 # root holding only that layer (a link to src/LAYER in the build tree). Another layer's
 # headers are reachable only by linking its library, so the build enforces the direction
-# of dependency {cli, python} -> api -> report -> {core, plot, render3d}.
+# of dependency {cli, python} -> api -> report -> {core, plot, render3d}, with util (header
+# only, an INTERFACE library) beside them all.
 function(quartic_layer target layer)
   set(root ${PROJECT_BINARY_DIR}/layers/${layer})
   if(NOT EXISTS ${root}/${layer})
@@ -34,7 +35,10 @@ function(quartic_layer target layer)
     file(CREATE_LINK ${PROJECT_SOURCE_DIR}/src/${layer} ${root}/${layer} SYMBOLIC)
   endif()
   get_target_property(type ${target} TYPE)
-  if(type STREQUAL "EXECUTABLE" OR type STREQUAL "MODULE_LIBRARY")
+  if(type STREQUAL "INTERFACE_LIBRARY")  # no sources to warn about: only its users'
+    target_include_directories(${target} INTERFACE ${root})
+    return()
+  elseif(type STREQUAL "EXECUTABLE" OR type STREQUAL "MODULE_LIBRARY")
     target_include_directories(${target} PRIVATE ${root})
   else()
     target_include_directories(${target} PUBLIC ${root})
@@ -128,7 +132,8 @@ set(CMAKE_INSTALL_DEFAULT_COMPONENT_NAME quartic-report)
 set(CMAKE_INSTALL_DEFAULT_DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ
     GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
 
-# Layers, one direction of dependency: {cli, python} -> api -> report -> {core, plot, render3d}.
+# Layers, one direction of dependency: {cli, python} -> api -> report -> {core, plot, render3d};
+# util beside them all.
 add_subdirectory(src/core)
 if(QUARTIC_BUILD_LAYERS)
   add_subdirectory(src/util)

@@ -36,8 +36,9 @@ tests=$(sed -n 's/.*tests passed, [0-9]* tests failed out of \([0-9]*\)$/\1/p' "
 # What it built: libquartic and the core's tests, nothing of the layers above.
 [ -e "$build/src/core/libquartic.so" ] || fail "no libquartic.so in $build/src/core"
 [ -e "$build/tests/core/core_tests" ] || fail "no core_tests in $build/tests/core"
-for layer in plot io plugin render3d video report api cli; do
-    [ ! -e "$build/src/$layer" ] || fail "the core-only build configured src/$layer"
+for layer in src/util src/plot src/io src/plugin src/render3d src/video src/report src/api src/cli \
+    python; do
+    [ ! -e "$build/$layer" ] || fail "the core-only build configured $layer"
 done
 elves=$(find "$build" -type f \( -name '*.so*' -o -perm -u+x \) -exec sh -c \
     'head -c 4 "$1" | grep -q "ELF" && echo "$1"' sh {} \;)

@@ -47,7 +47,7 @@ using detail::AttitudeSolution;
 
 // Body b's view at t: the body at R(t) and the trail up to t.
 void draw_frame_view(plot::Axes& ax, const AttitudeSpec& spec, const AttitudeBodyResult& body,
-                     double t, const plot::Style& style) {
+                     int b, double t, const plot::Style& style) {
     const AttitudeSolution& s = *body.solution;
     const AttitudeClip& clip = *body.clip;
     const detail::ViewSettings view = detail::view_settings(spec, clip.camera);
@@ -58,8 +58,7 @@ void draw_frame_view(plot::Axes& ax, const AttitudeSpec& spec, const AttitudeBod
         ax,
         std::make_shared<const render3d::Scene>(detail::attitude_scene(s, R, trail, view, style)),
         detail::view_labels(s, R, view, style), view.aspect, style);
-    ax.y.label = plot::escape_markup(s.body.label.empty() ? std::string(to_string(s.body.shape))
-                                                          : s.body.label);
+    ax.y.label = plot::escape_markup(detail::body_name(s.body, b));
 }
 
 // ω(t) from 0 up to t: at the line's times before t, then at t.
@@ -127,7 +126,7 @@ plot::Figure animation_frame(const Experiment& e, const AttitudeSpec& spec, cons
     for (int b = 0; b < nb; ++b) {
         const AttitudeBodyResult& body = r.bodies[std::size_t(b)];
         const double t = body.clip->t[std::size_t(k)];
-        draw_frame_view(fig.panel(b, 0), spec, body, t, style);
+        draw_frame_view(fig.panel(b, 0), spec, body, b, t, style);
         draw_frame_omega(fig.panel(b, 1), body, b, t, style);
     }
     return fig;

@@ -44,10 +44,6 @@ using detail::ViewSettings;
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 
-std::string short_number(double v) {
-    return plot::with_minus_signs(fmt::format("{:.4g}", std::abs(v) < 1e-12 ? 0.0 : v));
-}
-
 // "t = 3T/16" for t = (2i + 1) periods T / (2N) with whole periods, else "t = 0.19T".
 std::string time_text(int i, int n, double periods, bool markup) {
     const std::string t = markup ? plot::italic("t") : "t", T = markup ? plot::italic("T") : "T";
@@ -60,25 +56,6 @@ std::string time_text(int i, int n, double periods, bool markup) {
         return den == 1 ? fmt::format("{} = {}", t, head) : fmt::format("{} = {}/{}", t, head, den);
     }
     return fmt::format("{} = {:.3g}{}", t, (2 * i + 1) * periods / (2.0 * n), T);
-}
-
-std::string shape_text(const AttitudeBody& b) {
-    switch (b.shape) {
-    case AttitudeShape::moments: return "moments";
-    case AttitudeShape::box: return "box";
-    case AttitudeShape::t_handle: return "T-handle";
-    case AttitudeShape::spacecraft: return "spacecraft";
-    }
-    return "";
-}
-
-// "T-handle, T = 15.54"; the markup puts the period on a line of its own.
-std::string body_title(const AttitudeBody& b, int index, bool markup) {
-    const std::string name =
-        b.label.empty() ? fmt::format("Body {} ({})", index + 1, shape_text(b)) : b.label;
-    const std::string text = markup ? plot::escape_markup(name) : name;
-    return fmt::format("{}{}{} = {}", text, markup ? "\n" : ", ", markup ? plot::italic("T") : "T",
-                       short_number(b.T));
 }
 
 // The frame instants of a body: the middles of N equal steps of the span.
@@ -360,7 +337,7 @@ void draw_body(plot::Figure& fig, const AttitudeSpec& spec, const AttitudeBodyRe
         detail::draw_view(ax, std::move(scene), detail::view_labels(s, p.R, view, style),
                           view.aspect, style);
         ax.x.label = time_text(i, n, spec.periods, true);
-        if (i == 0) ax.y.label = body_title(s.body, b, true);
+        if (i == 0) ax.y.label = detail::body_title(s.body, b, true);
         if (spec.omega_row) {
             plot::Axes& w = panel_of(fig, spec, b, 1, i);
             draw_omega_piece(w, s, spec, i, p, r.top, style);
@@ -400,7 +377,7 @@ std::vector<Metric> figure_metrics(const Experiment& e, const AttitudeSpec& spec
     std::vector<Metric> out;
     for (std::size_t b = 0; b < r.bodies.size(); ++b) {
         const AttitudeCheck& c = r.bodies[b].check;
-        const std::string name = body_title(spec.bodies[b], int(b), false);
+        const std::string name = detail::body_title(spec.bodies[b], int(b), false);
         out.push_back({name + ": exact vs RK4 attitude, angle of R_exactᵀ R_rk4 (rad)", c.max_angle,
                        e.figure.tolerance, c.energy_drift});
     }

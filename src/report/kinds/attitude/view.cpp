@@ -225,6 +225,30 @@ double largest_rate(const OmegaCurve& c) {
     return m;
 }
 
+namespace {
+
+// The shape in prose: its YAML key, but "T-handle".
+std::string shape_text(AttitudeShape s) {
+    return s == AttitudeShape::t_handle ? "T-handle" : std::string(to_string(s));
+}
+
+std::string short_number(double v) {
+    return plot::with_minus_signs(fmt::format("{:.4g}", std::abs(v) < 1e-12 ? 0.0 : v));
+}
+
+}  // namespace
+
+std::string body_name(const AttitudeBody& b, int index) {
+    return b.label.empty() ? fmt::format("Body {} ({})", index + 1, shape_text(b.shape)) : b.label;
+}
+
+std::string body_title(const AttitudeBody& b, int index, bool markup) {
+    const std::string name = body_name(b, index);
+    const std::string text = markup ? plot::escape_markup(name) : name;
+    return fmt::format("{}{}{} = {}", text, markup ? "\n" : ", ", markup ? plot::italic("T") : "T",
+                       short_number(b.T));
+}
+
 std::string_view rank_role(int rank) {
     static constexpr std::string_view name[] = {"major", "intermediate", "minor"};
     return name[rank - 1];

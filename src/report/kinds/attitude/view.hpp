@@ -105,6 +105,14 @@ OmegaCurve omega_curve(const AttitudeSolution& s, std::vector<double> t);
 // The largest |ω_i| of a curve.
 double largest_rate(const OmegaCurve& c);
 
+// A body as the filmstrip and the frames name it: its label, else "Body 2 (T-handle)" for
+// the body at `index` 1.
+std::string body_name(const AttitudeBody& b, int index);
+
+// The name and the period: "T-handle, T = 15.54"; the markup (escaped) puts the period on
+// a line of its own.
+std::string body_title(const AttitudeBody& b, int index, bool markup);
+
 // "major", "intermediate", "minor": principal rank 1, 2, 3.
 std::string_view rank_role(int rank);
 

@@ -417,6 +417,32 @@ animation_height: 180
           plot::render_raster(frame(3)).pixels);
 }
 
+TEST_CASE("attitude: an animation frame names each body as the filmstrip does",
+          "[report][attitude][animation]") {
+    report::test::TempDir dir;
+    const auto e = report::test::experiment_from_text(dir, "names", R"yaml(kind: attitude
+bodies:
+  - t_handle:
+      handle: {mass: 0.1, radius: 0.01, length: 0.1}
+      shaft: {mass: 0.1, radius: 0.01, length: 0.06}
+    omega: [5, 0.01, 0.01]
+  - {label: "a <b>", moments: [3, 2, 1], omega: [1, 0.5, -0.7]}
+omega_row: false
+animation: [gif]
+animation_frames: 3
+)yaml");
+    const auto& spec = std::get<AttitudeSpec>(e.spec);
+    const AttitudeResult result = result_of(e);
+    const plot::Figure strip = draw(e, spec, result, paper_style);
+    const plot::Figure frame = animation_frame(e, spec, result, paper_style, 1);
+    // the filmstrip: the name, then the period on a line of its own
+    CHECK(strip.panel(0, 0).y.label.find("Body 1 (T-handle)\n") == 0);
+    CHECK(strip.panel(1, 0).y.label.find("a &lt;b&gt;\n") == 0);
+    // the frame: the same names, the shape as the filmstrip writes it
+    CHECK(frame.panel(0, 0).y.label == "Body 1 (T-handle)");
+    CHECK(frame.panel(1, 0).y.label == "a &lt;b&gt;");
+}
+
 TEST_CASE("attitude: the registry finds the animation capability and answers for every kind",
           "[report][attitude][animation]") {
     static_assert(Animates<AttitudeSpec>);

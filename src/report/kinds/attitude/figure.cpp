@@ -19,6 +19,7 @@
 #include <limits>
 #include <memory>
 #include <numeric>
+#include <optional>
 #include <string>
 
 #include <fmt/format.h>
@@ -27,11 +28,13 @@
 #include "core/grid.hpp"
 #include "plot/markup.hpp"
 #include "report/experiment.hpp"
+#include "report/figures/data_json.hpp"
 #include "report/figures/frame.hpp"
 #include "report/figures/samples.hpp"
 #include "report/json.hpp"
 #include "report/kinds/attitude/spec.hpp"
 #include "report/kinds/attitude/view.hpp"
+#include "report/kinds/registry.hpp"
 
 namespace quartic::report {
 namespace {
@@ -40,15 +43,6 @@ using detail::AttitudeSolution;
 using detail::ViewSettings;
 
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-
-std::string role(int rank) {
-    static const char* name[] = {"major", "intermediate", "minor"};
-    return name[rank - 1];
-}
-
-std::string short_number(double v) {
-    return plot::with_minus_signs(fmt::format("{:.4g}", std::abs(v) < 1e-12 ? 0.0 : v));
-}
 
 // "t = 3T/16" for t = (2i + 1) periods T / (2N) with whole periods, else "t = 0.19T".
 std::string time_text(int i, int n, double periods, bool markup) {
@@ -64,25 +58,6 @@ std::string time_text(int i, int n, double periods, bool markup) {
     return fmt::format("{} = {:.3g}{}", t, (2 * i + 1) * periods / (2.0 * n), T);
 }
 
-std::string shape_text(const AttitudeBody& b) {
-    switch (b.shape) {
-    case AttitudeShape::moments: return "moments";
-    case AttitudeShape::box: return "box";
-    case AttitudeShape::t_handle: return "T-handle";
-    case AttitudeShape::spacecraft: return "spacecraft";
-    }
-    return "";
-}
-
-// "T-handle, T = 15.54"; the markup puts the period on a line of its own.
-std::string body_title(const AttitudeBody& b, int index, bool markup) {
-    const std::string name =
-        b.label.empty() ? fmt::format("Body {} ({})", index + 1, shape_text(b)) : b.label;
-    const std::string text = markup ? plot::escape_markup(name) : name;
-    return fmt::format("{}{}{} = {}", text, markup ? "\n" : ", ", markup ? plot::italic("T") : "T",
-                       short_number(b.T));
-}
-
 // The frame instants of a body: the middles of N equal steps of the span.
 std::vector<double> frame_times(const AttitudeSpec& spec, double T) {
     std::vector<double> t;
@@ -92,7 +67,7 @@ std::vector<double> frame_times(const AttitudeSpec& spec, double T) {
 
 // The panel of body b: row 0 its views, row 1 its ω pieces; column i its instant.
 plot::Axes& panel_of(plot::Figure& fig, const AttitudeSpec& spec, int b, int row, int i) {
-    const int rows_per = spec.omega_row ? 2 : 1;
+    const int rows_per = filmstrip_grid(spec).rows_per;
     return spec.arrangement == AttitudeArrangement::rows ? fig.panel(b * rows_per + row, i)
                                                          : fig.panel(row, b * spec.frames + i);
 }
@@ -150,23 +125,8 @@ AttitudeCheck check_against_rk4(const AttitudeSolution& s, const AttitudeSpec& s
 OmegaCurve omega_piece(const AttitudeSolution& s, const AttitudeSpec& spec, int i, double t_i) {
     const double step = spec.periods * s.body.T / spec.frames;
     const int n = std::max(2, spec.samples / spec.frames);
-    OmegaCurve piece;
-    piece.t = detail::merged(core::linear_grid(i * step, (i + 1) * step, n), {t_i});
-    for (double x : piece.t) {
-        const core::Vec3 v = s.attitude.body().omega(x);
-        for (int a = 0; a < 3; ++a) piece.omega[std::size_t(a)].push_back(v[std::size_t(a)]);
-    }
-    return piece;
-}
-
-// The largest |ω_i| over the span, from the series on a grid.
-double largest_rate(const AttitudeSolution& s, double span) {
-    double m = 0;
-    for (double t : core::linear_grid(0, span, 512)) {
-        const core::Vec3 w = s.attitude.body().omega(t);
-        m = std::max({m, std::abs(w[0]), std::abs(w[1]), std::abs(w[2])});
-    }
-    return m;
+    return detail::omega_curve(
+        s, detail::merged(core::linear_grid(i * step, (i + 1) * step, n), {t_i}));
 }
 
 AttitudeBodyResult compute_body(const AttitudeSpec& spec, const AttitudeBody& body) {
@@ -174,20 +134,20 @@ AttitudeBodyResult compute_body(const AttitudeSpec& spec, const AttitudeBody& bo
     const auto solution = std::make_shared<const AttitudeSolution>(body);
     const AttitudeSolution& s = *solution;
     out.solution = solution;
-    out.span = spec.periods * body.T;
+    const double span = spec.periods * body.T;
     const std::vector<double> t = frame_times(spec, body.T);
     std::vector<core::Matrix3> R(t.size());
     s.attitude.rotations(t, R);
-    out.camera = detail::fit_camera(s, detail::view_settings(spec), out.span, R);
+    out.camera = detail::fit_camera(s, detail::view_settings(spec), span, R);
     // The trail from t = 0 to the last panel; each panel takes its start up to t_i.
     out.trail_t = detail::trail_times(s, t.back());
     if (spec.trail > 0) out.trail = detail::tip_path(s, spec.trail, out.trail_t);
-    out.top = 1.12 * std::max(largest_rate(s, out.span), 1e-300);
+    // The largest |ω_i| over the span, from the series on a grid.
+    const double rate =
+        detail::largest_rate(detail::omega_curve(s, core::linear_grid(0, span, 512)));
+    out.top = 1.12 * std::max(rate, 1e-300);
     for (std::size_t i = 0; i < t.size(); ++i) {
-        AttitudePanel p{t[i], R[i], s.attitude.body().omega(t[i]), 0, {}};
-        if (spec.trail > 0)
-            while (p.trail_points < out.trail_t.size() && out.trail_t[p.trail_points] < t[i])
-                ++p.trail_points;
+        AttitudePanel p{t[i], R[i], s.attitude.body().omega(t[i]), {}};
         if (spec.omega_row) p.piece = omega_piece(s, spec, int(i), t[i]);
         out.panels.push_back(std::move(p));
     }
@@ -198,16 +158,14 @@ AttitudeBodyResult compute_body(const AttitudeSpec& spec, const AttitudeBody& bo
 
 // ---- the data ----
 
-Json vec_json(const core::Vec3& v) { return Json::array({v[0], v[1], v[2]}); }
-
 Json solids_json(const core::ShapeBody& body) {
     Json out = Json::array();
     for (const core::Solid& s : body.solids)
         out.push_back(Json::object({{"name", s.name},
                                     {"kind", std::string(core::to_string(s.kind))},
                                     {"mass", s.mass},
-                                    {"centre", vec_json(s.centre)},
-                                    {"size", vec_json(s.size)}}));
+                                    {"centre", detail::vec_json(s.centre)},
+                                    {"size", detail::vec_json(s.size)}}));
     return out;
 }
 
@@ -218,12 +176,13 @@ Json shape_json(const AttitudeBody& b) {
     switch (b.shape) {
     case AttitudeShape::moments:
         return Json::object({{"drawn_as", "the uniform box of unit mass with these moments"}});
-    case AttitudeShape::box: return Json::object({{"box", vec_json(b.box)}, {"mass", b.mass}});
+    case AttitudeShape::box:
+        return Json::object({{"box", detail::vec_json(b.box)}, {"mass", b.mass}});
     case AttitudeShape::t_handle:
         return Json::object({{"handle", cylinder(b.handle)}, {"shaft", cylinder(b.shaft)}});
     case AttitudeShape::spacecraft:
         return Json::object(
-            {{"bus", Json::object({{"mass", b.bus.mass}, {"size", vec_json(b.bus.size)}})},
+            {{"bus", Json::object({{"mass", b.bus.mass}, {"size", detail::vec_json(b.bus.size)}})},
              {"panels", Json::object({{"mass", b.panels.mass},
                                       {"width", b.panels.width},
                                       {"length", b.panels.length},
@@ -243,7 +202,7 @@ Json frame_json(const AttitudeSolution& s, const AttitudePanel& p, double T) {
     }
     return Json::object({{"t", p.t},
                          {"t_over_T", p.t / T},
-                         {"omega", vec_json(p.omega)},
+                         {"omega", detail::vec_json(p.omega)},
                          {"axes", std::move(axes)},
                          {"along_L", std::move(along)}});
 }
@@ -260,10 +219,10 @@ Json body_json(const AttitudeBodyResult& r) {
                          {"shape", std::string(to_string(b.shape))},
                          {"parameters", shape_json(b)},
                          {"mass", b.body.mass},
-                         {"moments", vec_json(b.body.inertia)},
+                         {"moments", detail::vec_json(b.body.inertia)},
                          {"principal", std::move(principal)},
                          {"solids", solids_json(b.body)},
-                         {"omega0", vec_json(b.omega0)},
+                         {"omega0", detail::vec_json(b.omega0)},
                          {"E", body.E()},
                          {"L", s.attitude.angular_momentum()},
                          {"C1", body.C1()},
@@ -295,18 +254,22 @@ Json camera_json(const ViewSettings& v, double unit) {
                          {"aspect", v.aspect}});
 }
 
-// The animations asked for (animation.cpp draws them): null for none. The GIF and MP4
-// writers are linked into every build (video/), so `written` is true.
+// The animations of the plan (animation(spec); animation.cpp draws them), the files
+// named as the pipeline names them: null for none. The files are made in memory with the
+// figure's and written together (an MP4 the build's video module cannot encode fails the
+// run, video/README.md), so a JSON written beside them says `written`: true.
 Json animation_json(const Experiment& e, const AttitudeSpec& spec) {
-    if (spec.animation.empty()) return Json();
+    const std::optional<AnimationPlan> plan = animation(spec);
+    if (!plan) return Json();
+    const std::vector<std::string> names = animation_names(e);
     Json files = Json::array();
-    for (AnimationFormat f : spec.animation)
-        files.push_back(Json::object({{"name", e.name + "." + std::string(to_string(f))},
-                                      {"format", std::string(to_string(f))},
-                                      {"frames", spec.animation_frames},
-                                      {"fps", spec.animation_fps},
-                                      {"width", spec.animation_width},
-                                      {"height", spec.animation_height}}));
+    for (std::size_t i = 0; i < plan->formats.size(); ++i)
+        files.push_back(Json::object({{"name", names.at(i)},
+                                      {"format", std::string(to_string(plan->formats[i]))},
+                                      {"frames", plan->frames},
+                                      {"fps", plan->fps},
+                                      {"width", plan->width},
+                                      {"height", plan->height}}));
     return Json::object(
         {{"periods", spec.animation_periods}, {"written", true}, {"files", std::move(files)}});
 }
@@ -345,7 +308,7 @@ void draw_omega_piece(plot::Axes& ax, const AttitudeSolution& s, const AttitudeS
 // axis share its colour.
 void add_legend(plot::Axes& ax, const AttitudeSpec& spec, const plot::Style& style) {
     for (int r = 1; r <= 3; ++r)
-        ax.line({nan}, {nan}, fmt::format("axis {} ({})", r, role(r))).color =
+        ax.line({nan}, {nan}, fmt::format("axis {} ({})", r, detail::rank_role(r))).color =
             detail::rank_colour(r, style);
     ax.line({nan}, {nan}, plot::italic("L") + " (fixed in space)").color = style.text;
     if (spec.trail > 0) {
@@ -366,18 +329,15 @@ void draw_body(plot::Figure& fig, const AttitudeSpec& spec, const AttitudeBodyRe
     const int n = spec.frames;
     for (int i = 0; i < n; ++i) {
         const AttitudePanel& p = r.panels[std::size_t(i)];
-        std::vector<render3d::Vec3> trail;
-        if (spec.trail > 0) {
-            trail.assign(r.trail.begin(), r.trail.begin() + std::ptrdiff_t(p.trail_points));
-            trail.push_back(s.tip(p.R, spec.trail));
-        }
+        const std::vector<render3d::Vec3> trail =
+            detail::trail_to(s, spec.trail, r.trail_t, r.trail, p.t, p.R);
         auto scene = std::make_shared<const render3d::Scene>(
             detail::attitude_scene(s, p.R, trail, view, style));
         plot::Axes& ax = panel_of(fig, spec, b, 0, i);
         detail::draw_view(ax, std::move(scene), detail::view_labels(s, p.R, view, style),
                           view.aspect, style);
         ax.x.label = time_text(i, n, spec.periods, true);
-        if (i == 0) ax.y.label = body_title(s.body, b, true);
+        if (i == 0) ax.y.label = detail::body_title(s.body, b, true);
         if (spec.omega_row) {
             plot::Axes& w = panel_of(fig, spec, b, 1, i);
             draw_omega_piece(w, s, spec, i, p, r.top, style);
@@ -417,7 +377,7 @@ std::vector<Metric> figure_metrics(const Experiment& e, const AttitudeSpec& spec
     std::vector<Metric> out;
     for (std::size_t b = 0; b < r.bodies.size(); ++b) {
         const AttitudeCheck& c = r.bodies[b].check;
-        const std::string name = body_title(spec.bodies[b], int(b), false);
+        const std::string name = detail::body_title(spec.bodies[b], int(b), false);
         out.push_back({name + ": exact vs RK4 attitude, angle of R_exactᵀ R_rk4 (rad)", c.max_angle,
                        e.figure.tolerance, c.energy_drift});
     }
@@ -426,10 +386,10 @@ std::vector<Metric> figure_metrics(const Experiment& e, const AttitudeSpec& spec
 
 plot::Figure draw(const Experiment& e, const AttitudeSpec& spec, const AttitudeResult& r,
                   const plot::Style& style) {
-    const int nb = int(r.bodies.size()), n = spec.frames, rows_per = spec.omega_row ? 2 : 1;
+    const int nb = int(r.bodies.size()), n = spec.frames;
     const bool by_rows = spec.arrangement == AttitudeArrangement::rows;
-    const int rows = by_rows ? nb * rows_per : rows_per, cols = by_rows ? n : nb * n;
-    plot::Figure fig = detail::make_figure(e, style, rows, cols, rows * cols);
+    const FilmstripGrid grid = filmstrip_grid(spec);
+    plot::Figure fig = detail::make_figure(e, style, grid.rows, grid.cols, grid.rows * grid.cols);
     for (int b = 0; b < nb; ++b) draw_body(fig, spec, r.bodies[std::size_t(b)], b, style);
     add_legend(panel_of(fig, spec, by_rows ? 0 : nb - 1, 0, n - 1), spec, style);
     return fig;

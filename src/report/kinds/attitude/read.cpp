@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 #include <utility>
 
 #include <fmt/format.h>
@@ -258,15 +259,16 @@ std::vector<AnimationFormat> read_formats(MapReader& top) {
         .value_or(std::vector<AnimationFormat>{});
 }
 
-// H.264 in yuv420p subsamples chroma 2 × 2: an MP4's sides must be even.
+// The writers' rule for the plan (animation.hpp, odd_mp4_sides), at the key of each odd
+// side.
 void check_even_sides(MapReader& top, const AttitudeSpec& spec) {
-    if (std::find(spec.animation.begin(), spec.animation.end(), AnimationFormat::mp4) ==
-        spec.animation.end())
-        return;
-    for (const auto& [key, value] :
-         {std::pair<const char*, int>{"animation_width", spec.animation_width},
-          {"animation_height", spec.animation_height}}) {
-        if (value % 2 == 0) continue;
+    const std::optional<AnimationPlan> plan = animation(spec);
+    if (!plan) return;
+    const OddSides odd = odd_mp4_sides(*plan);
+    for (const auto& [key, value, bad] :
+         {std::tuple<const char*, int, bool>{"animation_width", plan->width, odd.width},
+          {"animation_height", plan->height, odd.height}}) {
+        if (!bad) continue;
         top.diagnostics().error(top.has(key) ? top.field(key)->at : top.position(),
                                 fmt::format("expected '{}' to be even for mp4 (H.264 in yuv420p "
                                             "halves the chroma planes), got {}",
@@ -373,6 +375,13 @@ double animation_bytes(const AttitudeSpec& spec) {
 
 }  // namespace
 
+FilmstripGrid filmstrip_grid(const AttitudeSpec& spec) {
+    const int nb = int(spec.bodies.size()), rows_per = spec.omega_row ? 2 : 1;
+    if (spec.arrangement == AttitudeArrangement::rows)
+        return {nb * rows_per, spec.frames, rows_per};
+    return {rows_per, nb * spec.frames, rows_per};
+}
+
 Work work(const AttitudeSpec& spec) {
     Work w;
     for (const AttitudeBody& b : spec.bodies) {
@@ -383,12 +392,10 @@ Work work(const AttitudeSpec& spec) {
     }
     w.rk4_steps.keys = {"periods", "dt", "bodies"};
     w.text_code_points.keys = {"bodies"};
-    // figure.cpp: a row of views per body (and its ω row), or all side by side.
-    const int nb = int(spec.bodies.size()), rows_per = spec.omega_row ? 2 : 1;
-    const bool by_rows = spec.arrangement == AttitudeArrangement::rows;
-    w.views.count = nb * spec.frames;
-    w.views.rows = by_rows ? nb * rows_per : rows_per;
-    w.views.cols = by_rows ? spec.frames : nb * spec.frames;
+    const FilmstripGrid grid = filmstrip_grid(spec);
+    w.views.count = int(spec.bodies.size()) * spec.frames;
+    w.views.rows = grid.rows;
+    w.views.cols = grid.cols;
     w.views.keys = {"frames", "bodies", "arrangement", "omega_row"};
     if (spec.animation.empty()) return w;
     w.frame_pixels = {double(spec.animation_frames) * spec.animation_width * spec.animation_height,

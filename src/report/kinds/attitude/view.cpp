@@ -196,6 +196,64 @@ std::vector<render3d::Vec3> tip_path(const AttitudeSolution& s, int rank,
     return path;
 }
 
+std::vector<render3d::Vec3> trail_to(const AttitudeSolution& s, int rank,
+                                     const std::vector<double>& times,
+                                     const std::vector<render3d::Vec3>& trail, double t,
+                                     const core::Matrix3& R) {
+    if (rank == 0) return {};
+    std::vector<render3d::Vec3> out;
+    for (std::size_t i = 0; i < times.size() && i < trail.size() && times[i] < t; ++i)
+        out.push_back(trail[i]);
+    out.push_back(s.tip(R, rank));
+    return out;
+}
+
+OmegaCurve omega_curve(const AttitudeSolution& s, std::vector<double> t) {
+    OmegaCurve c;
+    c.t = std::move(t);
+    for (double x : c.t) {
+        const core::Vec3 w = s.attitude.body().omega(x);
+        for (std::size_t a = 0; a < 3; ++a) c.omega[a].push_back(w[a]);
+    }
+    return c;
+}
+
+double largest_rate(const OmegaCurve& c) {
+    double m = 0;
+    for (const std::vector<double>& w : c.omega)
+        for (double x : w) m = std::max(m, std::abs(x));
+    return m;
+}
+
+namespace {
+
+// The shape in prose: its YAML key, but "T-handle".
+std::string shape_text(AttitudeShape s) {
+    return s == AttitudeShape::t_handle ? "T-handle" : std::string(to_string(s));
+}
+
+std::string short_number(double v) {
+    return plot::with_minus_signs(fmt::format("{:.4g}", std::abs(v) < 1e-12 ? 0.0 : v));
+}
+
+}  // namespace
+
+std::string body_name(const AttitudeBody& b, int index) {
+    return b.label.empty() ? fmt::format("Body {} ({})", index + 1, shape_text(b.shape)) : b.label;
+}
+
+std::string body_title(const AttitudeBody& b, int index, bool markup) {
+    const std::string name = body_name(b, index);
+    const std::string text = markup ? plot::escape_markup(name) : name;
+    return fmt::format("{}{}{} = {}", text, markup ? "\n" : ", ", markup ? plot::italic("T") : "T",
+                       short_number(b.T));
+}
+
+std::string_view rank_role(int rank) {
+    static constexpr std::string_view name[] = {"major", "intermediate", "minor"};
+    return name[rank - 1];
+}
+
 render3d::Scene attitude_scene(const AttitudeSolution& s, const core::Matrix3& R,
                                const std::vector<render3d::Vec3>& trail, const ViewSettings& v,
                                const plot::Style& style) {

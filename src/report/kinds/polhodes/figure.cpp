@@ -16,12 +16,12 @@
 #include <fmt/format.h>
 
 #include "core/polhode.hpp"
-#include "plot/layout.hpp"
 #include "plot/markup.hpp"
 #include "render3d/shapes.hpp"
 #include "render3d/transform.hpp"
 #include "render3d/tube.hpp"
 #include "report/experiment.hpp"
+#include "report/figures/data_json.hpp"
 #include "report/figures/frame.hpp"
 #include "report/figures/text.hpp"
 #include "report/figures/view3d.hpp"
@@ -227,8 +227,6 @@ void add_legend(plot::Axes& ax, const std::vector<PolhodeCurve>& curves, const p
     ax.legend.position = plot::LegendPos::outside_right;
 }
 
-Json vec_json(const core::Vec3& v) { return Json::array({v[0], v[1], v[2]}); }
-
 Json curve_json(const PolhodeCurve& c) {
     const core::Polhode& p = c.p;
     const bool sep = c.role == PolhodeRole::separatrix;
@@ -243,7 +241,7 @@ Json curve_json(const PolhodeCurve& c) {
                          {"C3", p.C3},
                          {"T", sep ? Json() : Json(p.T)},
                          {"points", p.L.size()},
-                         {"start", vec_json(p.L.front())},
+                         {"start", detail::vec_json(p.L.front())},
                          {"sphere_deviation", p.sphere_deviation},
                          {"ellipsoid_deviation", p.ellipsoid_deviation},
                          {"closure", p.closure}});
@@ -292,11 +290,6 @@ PolhodesResult compute(const Experiment&, const PolhodesSpec& spec) {
     }
     for (const core::Polhode& p : core::separatrix_polhodes(I, spec.samples))
         r.curves.push_back({p, PolhodeRole::separatrix, ""});
-    for (const PolhodeCurve& c : r.curves) {
-        r.sphere_deviation = std::max(r.sphere_deviation, c.p.sphere_deviation);
-        r.ellipsoid_deviation = std::max(r.ellipsoid_deviation, c.p.ellipsoid_deviation);
-        r.closure = std::max(r.closure, c.p.closure);
-    }
     r.range = core::polhode_range(I);
     const std::vector<render3d::Vec3> points = view_points();
     for (const PolhodeView& view : spec.views)
@@ -306,16 +299,11 @@ PolhodesResult compute(const Experiment&, const PolhodesSpec& spec) {
 }
 
 // The labels go at the projected axis tips; their boxes are sized for the views as laid
-// out (labels in axes coordinates do not move the layout, so the figure without them,
-// and without its scene, lays out as the one drawn).
+// out (figures/view3d.hpp, laid_out_labels).
 void lay_out(const Experiment& e, const PolhodesSpec& spec, PolhodesResult& r,
              const plot::Style& style) {
-    const plot::FigureLayout layout =
-        plot::compute_layout(unlabelled_figure(e, spec, r, render3d::Scene{}, style));
-    r.labels.clear();
-    for (std::size_t v = 0; v < spec.views.size(); ++v)
-        r.labels.push_back(detail::anchored_labels(r.cameras[v], view_aspect, axis_labels(style),
-                                                   layout.panels[v].box.h, style.font.annotation));
+    r.labels = detail::laid_out_labels(unlabelled_figure(e, spec, r, render3d::Scene{}, style),
+                                       r.cameras, view_aspect, axis_labels(style), style);
 }
 
 Json figure_data(const Experiment& e, const PolhodesSpec& spec, const PolhodesResult& r) {
@@ -328,7 +316,7 @@ Json figure_data(const Experiment& e, const PolhodesSpec& spec, const PolhodesRe
     }
     Json list = Json::array();
     for (const PolhodeCurve& c : r.curves) list.push_back(curve_json(c));
-    return Json::object({{"moments", vec_json(spec.moments)},
+    return Json::object({{"moments", detail::vec_json(spec.moments)},
                          {"delta_definition", "2 I2 E / L^2 - 1"},
                          {"delta_range", Json::array({r.range.lo, r.range.hi})},
                          {"normalization", "|L| = 1"},
@@ -341,17 +329,22 @@ Json figure_data(const Experiment& e, const PolhodesSpec& spec, const PolhodesRe
 std::vector<Metric> figure_metrics(const Experiment& e, const PolhodesSpec&,
                                    const PolhodesResult& r) {
     const double tol = e.figure.tolerance;
-    return {{"polhodes: largest | |L|² − 1 | on the sphere", r.sphere_deviation, tol, 0},
-            {"polhodes: largest relative distance from the energy ellipsoid", r.ellipsoid_deviation,
-             tol, 0},
-            {"polhodes: largest |L(T) − L(0)| after one period", r.closure, tol, 0}};
+    // The largest over the curves.
+    double sphere = 0, ellipsoid = 0, closure = 0;
+    for (const PolhodeCurve& c : r.curves) {
+        sphere = std::max(sphere, c.p.sphere_deviation);
+        ellipsoid = std::max(ellipsoid, c.p.ellipsoid_deviation);
+        closure = std::max(closure, c.p.closure);
+    }
+    return {{"polhodes: largest | |L|² − 1 | on the sphere", sphere, tol, 0},
+            {"polhodes: largest relative distance from the energy ellipsoid", ellipsoid, tol, 0},
+            {"polhodes: largest |L(T) − L(0)| after one period", closure, tol, 0}};
 }
 
 plot::Figure draw(const Experiment& e, const PolhodesSpec& spec, const PolhodesResult& r,
                   const plot::Style& style) {
     plot::Figure fig = unlabelled_figure(e, spec, r, polhode_scene(r.curves, style), style);
-    for (std::size_t v = 0; v < spec.views.size(); ++v)
-        detail::add_view_labels(fig.panel(0, int(v)), r.labels.at(v), style);
+    detail::add_view_labels(fig, r.labels, style);
     return fig;
 }
 

@@ -18,13 +18,13 @@
 #include "core/spacecraft_setup.hpp"
 #include "core/spectral.hpp"
 #include "core/taxonomy.hpp"
-#include "plot/layout.hpp"
 #include "plot/markup.hpp"
 #include "plot/ticks.hpp"
 #include "render3d/shapes.hpp"
 #include "render3d/transform.hpp"
 #include "render3d/tube.hpp"
 #include "report/experiment.hpp"
+#include "report/figures/data_json.hpp"
 #include "report/figures/frame.hpp"
 #include "report/figures/view3d.hpp"
 #include "report/json.hpp"
@@ -368,23 +368,18 @@ SpectralLandscapeResult compute(const Experiment&, const SpectralLandscapeSpec& 
 }
 
 // The axes' labels are sized in the style, the camera fitted to them, and each panel keeps
-// the labels its view as laid out has room for (labels in axes coordinates do not move the
-// layout, so the figure without them, and without its scenes, lays out as the one drawn).
+// the labels its view as laid out has room for (figures/view3d.hpp, laid_out_labels).
 void lay_out(const Experiment& e, const SpectralLandscapeSpec& spec, SpectralLandscapeResult& r,
              const plot::Style& style) {
     Axes3 axes = landscape_axes(frame_of(spec, r), spec, style);
     r.axis_segments = std::move(axes.segments);
-    r.axis_labels = std::move(axes.labels);
-    r.camera = detail::fit_orbit_camera(frame_points(r.axis_labels), spec.azimuth, spec.elevation,
+    r.camera = detail::fit_orbit_camera(frame_points(axes.labels), spec.azimuth, spec.elevation,
                                         view_aspect, 3.5);
     const std::vector<std::shared_ptr<const render3d::Scene>> empty(
         spec.sides.size(), std::make_shared<const render3d::Scene>());
-    const plot::FigureLayout layout =
-        plot::compute_layout(unlabelled_figure(e, spec, empty, style));
-    r.labels.clear();
-    for (std::size_t s = 0; s < spec.sides.size(); ++s)
-        r.labels.push_back(detail::anchored_labels(r.camera, view_aspect, r.axis_labels,
-                                                   layout.panels[s].box.h, style.font.annotation));
+    r.labels = detail::laid_out_labels(unlabelled_figure(e, spec, empty, style),
+                                       std::vector<render3d::Camera>(spec.sides.size(), r.camera),
+                                       view_aspect, axes.labels, style);
 }
 
 Json figure_data(const Experiment&, const SpectralLandscapeSpec& spec,
@@ -404,7 +399,7 @@ Json figure_data(const Experiment&, const SpectralLandscapeSpec& spec,
         {{"sigma", spec.sigma},
          {"gamma", spec.gamma},
          {"axis", spec.axis},
-         {"moments", Json::array({spec.moments[0], spec.moments[1], spec.moments[2]})},
+         {"moments", detail::vec_json(spec.moments)},
          {"distance_range", Json::array({spec.distance_range.lo, spec.distance_range.hi})},
          {"frequency_max", spec.frequency_max},
          {"weight_floor", spec.weight_floor},
@@ -424,8 +419,7 @@ plot::Figure draw(const Experiment& e, const SpectralLandscapeSpec& spec,
             std::make_shared<const render3d::Scene>(landscape_scene(panel, r, f, colour, style)));
     }
     plot::Figure fig = unlabelled_figure(e, spec, scenes, style);
-    for (std::size_t s = 0; s < r.labels.size(); ++s)
-        detail::add_view_labels(fig.panel(0, int(s)), r.labels[s], style);
+    detail::add_view_labels(fig, r.labels, style);
     return fig;
 }
 

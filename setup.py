@@ -36,7 +36,10 @@ class BuildWithCMake(build_ext):
         configure = [
             "cmake", "-S", str(ROOT), "-B", str(tree),
             "-DCMAKE_BUILD_TYPE=Release",
-            "-DBUILD_TESTING=OFF",
+            # The project's switches (CMakeLists.txt): pip needs neither Catch2 nor
+            # Google Benchmark.
+            "-DQUARTIC_BUILD_TESTS=OFF",
+            "-DQUARTIC_BUILD_BENCHMARKS=OFF",
             f"-DPython3_EXECUTABLE={sys.executable}",
             # Installed layout: the modules under LIBS, relative to the Python module.
             "-DQUARTIC_PYTHON_INSTALL_DIR=site",

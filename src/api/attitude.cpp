@@ -50,8 +50,6 @@ std::variant<report::Json, AttitudeSamples> attitude(const AttitudeArgs& a) {
     detail::require_given(a.omega);
     const core::Vec3 I = detail::read_inertia(a.inertia);
     const core::Vec3 w0 = detail::read_omega(a.omega);
-    if (a.times.dt.given())
-        throw UsageError(fmt::format("{}: the exact attitude takes no RK4 step", a.times.dt.name));
     const auto times = read_times(a.times);
     try {
         const core::TorqueFreeAttitude attitude(I, w0);

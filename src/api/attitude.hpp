@@ -21,7 +21,7 @@ namespace quartic::api {
 
 struct AttitudeArgs {
     Param<std::vector<double>> inertia{}, omega{};
-    TimeArgs times;  // dt has no use here and is refused
+    TimeArgs times;
 };
 
 // At each time t[i]: the rotation R (body -> inertial, the inertial Z axis along the

@@ -15,15 +15,6 @@ namespace quartic::api {
 
 namespace {
 
-// The one file of `formats` that render_outputs gives first (NAME.png, .pdf or .svg).
-std::string render_one(const report::Rendered& r, const report::Formats& formats) {
-    return report::render_outputs(r, formats).front().bytes;
-}
-
-report::Formats only(bool png, bool pdf, bool svg) {
-    return {png, pdf, svg, std::vector<report::AnimationFormat>{}};
-}
-
 // The experiment as run reads it, with every problem in run's words.
 report::Experiment load(const FigureSource& source) {
     try {
@@ -40,9 +31,10 @@ Figure::Figure(std::shared_ptr<const report::Rendered> rendered) : rendered_(std
 
 std::string Figure::name() const { return rendered_->experiment.name; }
 std::string Figure::kind() const { return std::string(rendered_->experiment.kind()); }
-std::string Figure::png() const { return render_one(*rendered_, only(true, false, false)); }
-std::string Figure::pdf() const { return render_one(*rendered_, only(false, true, false)); }
-std::string Figure::svg() const { return render_one(*rendered_, only(false, false, true)); }
+// Each file alone: no JSON, none of the animations the experiment asks for.
+std::string Figure::png() const { return report::render_png(*rendered_).bytes; }
+std::string Figure::pdf() const { return report::render_pdf(*rendered_).bytes; }
+std::string Figure::svg() const { return report::render_svg(*rendered_).bytes; }
 std::string Figure::json() const { return report::figure_json(*rendered_); }
 
 // The raster that the PNG encodes, its colours unpremultiplied rounding to nearest as the

@@ -5,6 +5,7 @@
 #include <memory>
 #include <stdexcept>
 #include <thread>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -133,31 +134,40 @@ std::string figure_json(const Rendered& r) {
     return dump(doc) + "\n";
 }
 
+// Each file says how it was made (provenance.hpp).
+OutputFile render_png(const Rendered& r) {
+    const Experiment& e = r.experiment;
+    plot::PngOptions png;
+    png.text = png_provenance(e);
+    return {e.name + ".png", plot::render_png_bytes(r.built.figure, png)};
+}
+
+OutputFile render_pdf(const Rendered& r) {
+    const Experiment& e = r.experiment;
+    plot::PdfMetadata meta = metadata(e.figure.title, e.figure.author);
+    meta.subject = provenance_line(e);
+    return {e.name + ".pdf", plot::render_pdf_bytes(r.built.figure, meta)};
+}
+
+OutputFile render_svg(const Rendered& r) {
+    const Experiment& e = r.experiment;
+    return {
+        e.name + ".svg",
+        plot::render_svg_bytes(r.built.figure, fmt::format("quartic-report {}; {}",
+                                                           program_version(), provenance_line(e)))};
+}
+
 std::vector<OutputFile> render_outputs(const Rendered& r, Formats formats,
                                        const FrameDone& frame_done, const FrameDone& file_done) {
-    const Experiment& e = r.experiment;
     std::vector<OutputFile> files;
-    // Each file says how it was made (provenance.hpp).
-    if (formats.png) {
-        plot::PngOptions png;
-        png.text = png_provenance(e);
-        files.push_back({e.name + ".png", plot::render_png_bytes(r.built.figure, png)});
+    for (const auto& [asked, render] :
+         {std::pair{formats.png, &render_png}, std::pair{formats.pdf, &render_pdf},
+          std::pair{formats.svg, &render_svg}}) {
+        if (!asked) continue;
+        files.push_back(render(r));
         if (file_done) file_done();
     }
-    if (formats.pdf) {
-        plot::PdfMetadata meta = metadata(e.figure.title, e.figure.author);
-        meta.subject = provenance_line(e);
-        files.push_back({e.name + ".pdf", plot::render_pdf_bytes(r.built.figure, meta)});
-        if (file_done) file_done();
-    }
-    if (formats.svg) {
-        files.push_back({e.name + ".svg",
-                         plot::render_svg_bytes(
-                             r.built.figure, fmt::format("quartic-report {}; {}", program_version(),
-                                                         provenance_line(e)))});
-        if (file_done) file_done();
-    }
-    files.push_back({e.name + ".json", figure_json(r)});
+    files.push_back({r.experiment.name + ".json", figure_json(r)});
     for (OutputFile& f : animation_outputs(r, frame_done)) files.push_back(std::move(f));
     return files;
 }

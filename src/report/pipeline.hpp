@@ -67,6 +67,12 @@ std::vector<OutputFile> animation_outputs(const Rendered& r, const FrameDone& fr
 // with true minus signs, "0" for zero.
 std::string metric_number(double x);
 
+// NAME.png, NAME.pdf and NAME.svg of one figure, each alone, in memory: the bytes
+// render_outputs gives for them.
+OutputFile render_png(const Rendered& r);
+OutputFile render_pdf(const Rendered& r);
+OutputFile render_svg(const Rendered& r);
+
 // Every requested file of one figure, rendered in memory: nothing is written yet, so a
 // failure while rendering leaves no partial output. file_done is called after the PNG, the
 // PDF and the SVG (a run asks there whether it is cancelled, api::Events::cancelled).

@@ -4,6 +4,9 @@
 those of the PNG as Pillow decodes it, from many threads at once."""
 import io
 import json
+import os
+import subprocess
+import sys
 import threading
 
 import numpy as np
@@ -62,6 +65,41 @@ def test_a_3d_figure(cli, tmp_path):
     path.write_text(text)
     cli("run", path, "-o", tmp_path / "out", "--format", "png", "--quiet")
     assert quartic.figure(path).png() == (tmp_path / "out" / "att.png").read_bytes()
+
+
+def test_the_still_files_of_an_animated_experiment_draw_no_clip(cli, tmp_path):
+    """png(), pdf() and svg() of an experiment that asks for a GIF and an MP4 are the files
+    run writes and encode neither clip: with the MP4 module out of reach they still give
+    their bytes, in a process where run's MP4 is refused for want of it."""
+    text = (cli("new", "attitude").stdout.replace("\ndpi: 150", "\ndpi: 30")
+            .replace("size: [10, 4.5]", "size: [4, 2]")
+            .replace("animation: []", "animation: [gif, mp4]")
+            .replace("animation_frames: 120", "animation_frames: 2")
+            .replace("animation_width: 960", "animation_width: 64")
+            .replace("animation_height: 540", "animation_height: 64"))
+    path = tmp_path / "att.yaml"
+    path.write_text(text)
+    cli("run", path, "-o", tmp_path / "out", "--format", "png,pdf,svg", "--quiet")
+    code = """
+import sys, quartic
+f = quartic.figure(sys.argv[1])
+for ext in ("png", "pdf", "svg"):
+    with open(sys.argv[2] + "." + ext, "wb") as out:
+        out.write(getattr(f, ext)())
+try:
+    quartic.run(sys.argv[1], sys.argv[3], formats="mp4")
+except Exception as e:
+    print(type(e).__name__, e)
+"""
+    env = dict(os.environ, QUARTIC_VIDEO_MODULE=str(tmp_path / "none" / "quartic_video_mp4.so"))
+    r = subprocess.run([sys.executable, "-c", code, path, tmp_path / "mine", tmp_path / "mp4"],
+                       capture_output=True, text=True, env=env)
+    assert r.returncode == 0, r.stderr
+    assert "MP4 module" in r.stdout, r.stdout  # the module is out of reach indeed
+    for ext in ("png", "pdf", "svg"):
+        assert ((tmp_path / ("mine." + ext)).read_bytes()
+                == (tmp_path / "out" / ("att." + ext)).read_bytes()), ext
+    assert not (tmp_path / "mp4").exists() or not any((tmp_path / "mp4").iterdir())
 
 
 def test_threads_get_the_same_bytes(experiment):

@@ -1,15 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "api/figure.hpp"
 
-#include <stdexcept>
-
-#include <fmt/format.h>
+#include <optional>
+#include <utility>
 
 #include "api/arguments.hpp"
-#include "core/error.hpp"
 #include "plot/render.hpp"
 #include "report/diagnostics.hpp"
-#include "report/pipeline.hpp"
+#include "report/run.hpp"
 
 namespace quartic::api {
 
@@ -57,17 +55,10 @@ Rgba Figure::rgba() const {
 
 Figure figure(const FigureSource& source) {
     const report::Experiment e = load(source);
-    try {
-        return Figure(std::make_shared<const report::Rendered>(report::build_experiment(e)));
-    } catch (const report::InputError& err) {  // a bad style sheet
-        throw InputProblems(err.what());
-    } catch (const core::DomainError& err) {
-        throw InputProblems(report::Diagnostic{e.file.string(), report::Position{},
-                                               fmt::format("expected a figure the core can "
-                                                           "compute, got {}",
-                                                           err.what())}
-                                .to_string());
-    }
+    std::string problems;
+    std::optional<report::Rendered> built = report::build_or_refuse(e, problems);
+    if (!built) throw InputProblems(problems);
+    return Figure(std::make_shared<const report::Rendered>(std::move(*built)));
 }
 
 }  // namespace quartic::api

@@ -50,7 +50,8 @@ private:
 };
 
 // Loads, checks and builds the figure: what `run` refuses is thrown as InputProblems (one
-// diagnostic a line, FILE:LINE:COL).
+// diagnostic a line, FILE:LINE:COL; report::build_or_refuse), any other failure as
+// std::runtime_error naming the file.
 Figure figure(const FigureSource& source);
 
 }  // namespace quartic::api

@@ -190,33 +190,10 @@ void refuse_clashes(const RunSettings& s, const std::vector<Experiment>& experim
     if (!problems.empty()) throw RunRefused(RunRefused::Cause::input, problems);
 }
 
-// A core refusal while building a figure, said against its file (the readers already
-// refuse what they can with FILE:LINE:COL; what is left is the figure as a whole).
-std::string build_problem(const Experiment& e, const std::exception& err) {
-    return Diagnostic{e.file.string(), Position{},
-                      fmt::format("expected a figure the core can compute, got {}", err.what())}
-        .to_string();
-}
-
 // An internal failure while building or rendering e's figure, named by its file (exit 1,
 // as every other exception that is not bad input).
 [[noreturn]] void internal_failure(const Experiment& e, const std::exception& err) {
     throw std::runtime_error(fmt::format("{}: {}", e.file.string(), err.what()));
-}
-
-// e's figure, or nullopt and in `problems` what building it refuses (a bad style sheet,
-// a figure the core cannot compute).
-std::optional<Rendered> build_or_refuse(const Experiment& e, std::string& problems) {
-    try {
-        return build_experiment(e);
-    } catch (const InputError& err) {  // a bad style sheet
-        problems = err.what();
-    } catch (const core::DomainError& err) {
-        problems = build_problem(e, err);
-    } catch (const std::exception& err) {
-        internal_failure(e, err);
-    }
-    return std::nullopt;
 }
 
 // Cancelled once the events say so (RunEvents::cancelled).
@@ -405,6 +382,24 @@ void write_documents(Outputs& outputs, const RunSettings& s, std::vector<Built>&
 }
 
 }  // namespace
+
+// A core refusal while building a figure is said against its file (the readers already
+// refuse what they can with FILE:LINE:COL; what is left is the figure as a whole).
+std::optional<Rendered> build_or_refuse(const Experiment& e, std::string& problems) {
+    try {
+        return build_experiment(e);
+    } catch (const InputError& err) {  // a bad style sheet
+        problems = err.what();
+    } catch (const core::DomainError& err) {
+        problems =
+            Diagnostic{e.file.string(), Position{},
+                       fmt::format("expected a figure the core can compute, got {}", err.what())}
+                .to_string();
+    } catch (const std::exception& err) {
+        internal_failure(e, err);
+    }
+    return std::nullopt;
+}
 
 Run::Run(RunSettings settings)
     : settings_(std::move(settings)), experiments_(load_all(settings_.files)) {

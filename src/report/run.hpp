@@ -67,6 +67,12 @@ private:
     std::vector<Experiment> experiments_;
 };
 
+// e's figure (build_experiment), or nullopt with `problems` set to what building it
+// refuses, as run and check refuse it: a bad style sheet's diagnostics, or a figure the
+// core cannot compute ("FILE: error: expected a figure the core can compute, got ...").
+// Any other failure is internal: thrown as std::runtime_error naming the file.
+std::optional<Rendered> build_or_refuse(const Experiment& e, std::string& problems);
+
 // `check`: each file loaded and its figure built, nothing written; per file, its kind
 // when good, else its diagnostics (one per line).
 std::vector<Checked> check(const std::vector<std::string>& files, RunEvents& events);

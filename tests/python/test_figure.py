@@ -134,3 +134,29 @@ def test_what_run_refuses(cli, tmp_path):
     with pytest.raises(TypeError) as raised:
         quartic.figure(3)
     assert str(raised.value) == "source: expected a path (str, bytes or os.PathLike), got int"
+
+
+def test_bad_yaml_text_is_refused_as_check_refuses_figure_yaml(tmp_path, monkeypatch, cli):
+    monkeypatch.chdir(tmp_path)
+    text = "kind: validation\ndpi: [1,\n"
+    (tmp_path / "figure.yaml").write_text(text)
+    r = cli("check", "figure.yaml", check=False)
+    assert r.returncode == 2 and r.stderr.startswith("figure.yaml:"), r.stderr
+    with pytest.raises(ValueError) as raised:
+        quartic.figure(text)
+    assert str(raised.value) == r.stderr.strip()
+
+
+def test_a_figure_the_core_refuses_as_check_refuses_it(cli, tmp_path):
+    """The readers pass it; building it the core refuses (a distance whose moments of
+    inertia overflow): said against the file, as check says it."""
+    path = tmp_path / "map.yaml"
+    path.write_text(cli("new", "harmonic_map").stdout.replace("\n  range: [0, 3] ",
+                                                               "\n  range: [0, 1e300] ", 1))
+    r = cli("check", path, check=False)
+    assert r.returncode == 2, r.stderr
+    assert r.stderr.startswith(f"{path}: error: expected a figure the core can compute, got "), \
+        r.stderr
+    with pytest.raises(ValueError) as raised:
+        quartic.figure(path)
+    assert str(raised.value) == r.stderr.strip()

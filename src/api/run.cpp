@@ -11,7 +11,6 @@
 
 #include "api/commands.hpp"
 #include "io/error.hpp"
-#include "report/experiment.hpp"
 #include "report/run.hpp"
 
 namespace quartic::api {
@@ -90,15 +89,6 @@ void check_destinations(const RunArgs& f, const fs::path& dir) {
     check_file_flag(f.html, "an HTML file name");
 }
 
-// Standard input can be read once: `-` at most once among the files.
-void refuse_stdin_twice(const std::vector<std::string>& files) {
-    const auto times = std::count(files.begin(), files.end(), report::stdin_file);
-    if (times > 1)
-        throw UsageError(
-            fmt::format("FILE: expected '{}' (standard input) at most once, got it {} times",
-                        report::stdin_file, times));
-}
-
 // The run the arguments ask for.
 report::RunSettings settings(const RunArgs& f) {
     report::RunSettings s;
@@ -108,11 +98,16 @@ report::RunSettings settings(const RunArgs& f) {
     s.formats_name = f.format.name;
     s.jobs = read_jobs(f.jobs);
     check_destinations(f, s.output.path);
-    refuse_stdin_twice(f.files);
     if (f.paper.given()) s.paper = report::Destination{f.paper.name, *f.paper};
     if (f.html.given()) s.html = report::Destination{f.html.name, *f.html};
     s.interrupt_cleanup = f.interrupt_cleanup;
     return s;
+}
+
+// What report refuses, as the command layer's errors: a bad argument, else bad input.
+[[noreturn]] void refused(const report::RunRefused& e) {
+    if (e.cause == report::RunRefused::Cause::argument) throw UsageError(e.what());
+    throw InputProblems(e.what());
 }
 
 }  // namespace
@@ -123,8 +118,7 @@ RunResult run(const RunArgs& f, Events& events) {
     try {
         result = report::Run(settings(f)).execute(events);
     } catch (const report::RunRefused& e) {
-        if (e.cause == report::RunRefused::Cause::argument) throw UsageError(e.what());
-        throw InputProblems(e.what());
+        refused(e);
     } catch (const io::Error& e) {
         throw OutputError(e.what());
     }
@@ -139,8 +133,11 @@ RunResult run(const RunArgs& f, Events& events) {
 }
 
 std::vector<Checked> check(const std::vector<std::string>& files, Events& events) {
-    refuse_stdin_twice(files);
-    return report::check(files, events);
+    try {
+        return report::check(files, events);
+    } catch (const report::RunRefused& e) {
+        refused(e);
+    }
 }
 
 }  // namespace quartic::api

@@ -35,9 +35,21 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// Standard input can be read once: `-` at most once among the files, refused before any
+// is read.
+void refuse_stdin_twice(const std::vector<std::string>& files) {
+    const auto times = std::count(files.begin(), files.end(), stdin_file);
+    if (times > 1)
+        throw RunRefused(
+            RunRefused::Cause::argument,
+            fmt::format("FILE: expected '{}' (standard input) at most once, got it {} times",
+                        stdin_file, times));
+}
+
 // The experiments, all read and checked; every file's diagnostics are gathered and the
 // run is refused when any file is bad.
 std::vector<Experiment> load_all(const std::vector<std::string>& files) {
+    refuse_stdin_twice(files);
     std::vector<Experiment> out;
     std::string problems;
     for (const std::string& f : files) {
@@ -419,6 +431,7 @@ RunResult Run::execute(RunEvents& events) {
 }
 
 std::vector<Checked> check(const std::vector<std::string>& files, RunEvents& events) {
+    refuse_stdin_twice(files);
     std::vector<std::optional<Experiment>> loaded(files.size());
     std::vector<Checked> out(files.size());
     for (std::size_t i = 0; i < files.size(); ++i) {

@@ -50,9 +50,10 @@ struct RunSettings {
 
 class Run {
 public:
-    // Plans the run: loads and checks every file, applies the formats and refuses an
-    // output that would replace an input, a special file, a directory or another output
-    // of the run. Throws RunRefused; reads, but writes nothing.
+    // Plans the run: loads and checks every file (`-`, standard input, at most once),
+    // applies the formats and refuses an output that would replace an input, a special
+    // file, a directory or another output of the run. Throws RunRefused; reads, but
+    // writes nothing.
     explicit Run(RunSettings settings);
 
     // Builds and renders every figure, `jobs` at a time, counting them on `events`, then
@@ -74,7 +75,8 @@ private:
 std::optional<Rendered> build_or_refuse(const Experiment& e, std::string& problems);
 
 // `check`: each file loaded and its figure built, nothing written; per file, its kind
-// when good, else its diagnostics (one per line).
+// when good, else its diagnostics (one per line). Throws RunRefused (argument) for `-`
+// given more than once, before reading any file, as Run does.
 std::vector<Checked> check(const std::vector<std::string>& files, RunEvents& events);
 
 }  // namespace quartic::report

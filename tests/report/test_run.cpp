@@ -100,3 +100,25 @@ TEST_CASE("a Run refuses, by the names it was given and before writing, what can
     }
     CHECK_FALSE(fs::exists(dir.path() / "out"));
 }
+
+TEST_CASE("standard input is read once: '-' twice is refused by Run and check, unread") {
+    const std::string twice = "FILE: expected '-' (standard input) at most once, got it 2 times";
+    RunSettings s;
+    s.files = {"-", "-"};
+    try {
+        (void)Run(s);
+        FAIL("no refusal");
+    } catch (const RunRefused& e) {
+        CHECK(e.cause == RunRefused::Cause::argument);
+        CHECK(std::string(e.what()) == twice);
+    }
+    Counting events;
+    try {
+        (void)check({"-", "-"}, events);
+        FAIL("no refusal");
+    } catch (const RunRefused& e) {
+        CHECK(e.cause == RunRefused::Cause::argument);
+        CHECK(std::string(e.what()) == twice);
+    }
+    CHECK(events.figures == -1);  // refused before it started
+}

@@ -61,10 +61,7 @@ Subcommand add_attitude(CLI::App& app) {
         "(qx,qy,qz,qw, scalar last, qw >= 0), the rotation matrix r11..r33 (body to "
         "inertial, by rows; the inertial Z axis along the angular momentum L) and the body "
         "rates w1..w3.");
-    flags->flags.add(*sub, flags->args.inertia, "--inertia", "I1,I2,I3",
-                     "principal moments, any order", read_list);
-    flags->flags.add(*sub, flags->args.omega, "--omega", "W1,W2,W3", "angular velocity at t = 0",
-                     read_list);
+    add_body_flags(*sub, flags->flags, flags->args.inertia, flags->args.omega);
     add_time_flags(*sub, flags->flags, flags->args.times, false);
     return {sub, [flags] { run_attitude(*flags); }};
 }

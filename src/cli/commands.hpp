@@ -5,9 +5,8 @@
 // it throws to an exit status (docs/design.md §3: api::UsageError, api::InputProblems and
 // core::DomainError -> 2, api::ComparisonsFailed -> 3, anything else -> 1).
 #include <functional>
-#include <map>
-#include <string>
-#include <vector>
+
+#include "cli/completion.hpp"
 
 namespace CLI {
 class App;
@@ -30,6 +29,6 @@ Subcommand add_new(CLI::App& app);         // experiments.cpp
 Subcommand add_recipe(CLI::App& app);      // experiments.cpp
 
 // The word lists of the completions (cli/completion.hpp): KIND, the kinds of `new`.
-std::map<std::string, std::vector<std::string>, std::less<>> completion_words();  // experiments.cpp
+WordLists completion_words();  // experiments.cpp
 
 }  // namespace quartic::cli

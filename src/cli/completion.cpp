@@ -8,6 +8,7 @@
 #include <fmt/ranges.h>
 
 #include "api/commands.hpp"
+#include "cli/flags.hpp"
 
 namespace quartic::cli {
 namespace {
@@ -42,25 +43,6 @@ Values values_of(std::string type_name, const WordLists& words) {
     return v;
 }
 
-std::vector<const CLI::App*> subcommands(const CLI::App& app) {
-    return app.get_subcommands([](const CLI::App*) { return true; });
-}
-
-// "-o --output": every name of a flag.
-std::vector<std::string> names(const CLI::Option& opt) {
-    std::vector<std::string> out;
-    for (const auto& s : opt.get_snames()) out.push_back("-" + s);
-    for (const auto& l : opt.get_lnames()) out.push_back("--" + l);
-    return out;
-}
-
-std::vector<std::string> flag_names(const CLI::App& app) {
-    std::vector<std::string> out;
-    for (const CLI::Option* opt : app.get_options())
-        for (auto& n : names(*opt)) out.push_back(std::move(n));
-    return out;
-}
-
 // ---- bash ----
 
 std::string bash_action(const Values& v) {
@@ -83,7 +65,7 @@ std::string bash_subcommand(const CLI::App& sub, const WordLists& words) {
         if (!opt->nonpositional())
             positional = bash_action(v);
         else if (opt->get_expected_min() > 0)
-            out += fmt::format("            {}) {}; return ;;\n", fmt::join(names(*opt), "|"),
+            out += fmt::format("            {}) {}; return ;;\n", fmt::join(flag_names(*opt), "|"),
                                bash_action(v));
     }
     const std::string flags =
@@ -165,7 +147,7 @@ std::string zsh_spec(const CLI::Option& opt, const WordLists& words) {
     if (!opt.nonpositional())
         return fmt::format("'{}:{}:{}'", opt.get_items_expected_max() > 1 ? "*" : "1",
                            zsh_quoted(type), zsh_action(values_of(type, words)));
-    const auto all = names(opt);
+    const auto all = flag_names(opt);
     if (all.size() == 1) return fmt::format("'{}[{}]{}'", all[0], what, value);
     return fmt::format("'({})'{{{}}}'[{}]{}'", fmt::join(all, " "), fmt::join(all, ","), what,
                        value);
@@ -180,7 +162,7 @@ std::string zsh_script(const CLI::App& app, const WordLists& words) {
         "    local curcontext=$curcontext state line\n"
         "    _arguments -C \\\n";
     for (const CLI::Option* opt : app.get_options()) {
-        const auto all = names(*opt);
+        const auto all = flag_names(*opt);
         const std::string what = zsh_quoted(opt->get_description());
         out += all.size() == 1
                    ? fmt::format("        '(- *){}[{}]' \\\n", all[0], what)
@@ -211,10 +193,17 @@ std::string zsh_script(const CLI::App& app, const WordLists& words) {
 
 }  // namespace
 
-std::string completion_script(const CLI::App& app, std::string_view shell, const WordLists& words) {
-    if (shell == "bash") return bash_script(app, words);
-    if (shell == "zsh") return zsh_script(app, words);
-    throw api::UsageError(fmt::format("--completion: expected bash or zsh, got '{}'", shell));
+std::string completion_script(const CLI::App& app, const std::vector<std::string>& shell,
+                              const WordLists& words) {
+    if (shell.empty()) throw api::UsageError("--completion: expected bash or zsh, got nothing");
+    if (shell.size() > 1)
+        throw api::UsageError(
+            fmt::format("--completion: expected one shell, bash or zsh, got {} "
+                        "words: '{}'",
+                        shell.size(), fmt::join(shell, " ")));
+    if (shell[0] == "bash") return bash_script(app, words);
+    if (shell[0] == "zsh") return zsh_script(app, words);
+    throw api::UsageError(fmt::format("--completion: expected bash or zsh, got '{}'", shell[0]));
 }
 
 }  // namespace quartic::cli

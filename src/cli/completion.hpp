@@ -9,7 +9,6 @@
 // other (a number) nothing.
 #include <map>
 #include <string>
-#include <string_view>
 #include <vector>
 
 namespace CLI {
@@ -20,8 +19,10 @@ namespace quartic::cli {
 
 using WordLists = std::map<std::string, std::vector<std::string>, std::less<>>;
 
-// The completion script of `app` for `shell` ("bash" or "zsh"); throws api::UsageError
-// naming --completion for any other shell.
-std::string completion_script(const CLI::App& app, std::string_view shell, const WordLists& words);
+// The completion script of `app` for the shell that the words after --completion name,
+// one word, "bash" or "zsh"; throws api::UsageError naming --completion for any other
+// shell, for none and for more than one word.
+std::string completion_script(const CLI::App& app, const std::vector<std::string>& shell,
+                              const WordLists& words);
 
 }  // namespace quartic::cli

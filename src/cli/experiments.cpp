@@ -173,8 +173,6 @@ Subcommand add_recipe(CLI::App& app) {
             }};
 }
 
-std::map<std::string, std::vector<std::string>, std::less<>> completion_words() {
-    return {{"KIND", report::kind_names()}};
-}
+WordLists completion_words() { return {{"KIND", report::kind_names()}}; }
 
 }  // namespace quartic::cli

@@ -26,14 +26,24 @@ void ValueFlags::read() const {
     for (const auto& read : reads_) read();
 }
 
-std::vector<std::string> value_flag_names(const CLI::App& app) {
-    std::vector<std::string> names;
+std::vector<const CLI::App*> subcommands(const CLI::App& app) {
+    return app.get_subcommands([](const CLI::App*) { return true; });
+}
+
+std::vector<std::string> flag_names(const CLI::Option& opt) {
+    std::vector<std::string> out;
+    for (const auto& s : opt.get_snames()) out.push_back("-" + s);
+    for (const auto& l : opt.get_lnames()) out.push_back("--" + l);
+    return out;
+}
+
+std::vector<std::string> flag_names(const CLI::App& app, Flags which) {
+    std::vector<std::string> out;
     for (const CLI::Option* opt : app.get_options()) {
-        if (opt->get_expected_min() < 1) continue;  // a switch such as --quiet
-        for (const auto& lname : opt->get_lnames()) names.push_back("--" + lname);
-        for (const auto& sname : opt->get_snames()) names.push_back("-" + sname);
+        if (which == Flags::taking_values && opt->get_expected_min() < 1) continue;  // --quiet
+        for (auto& n : flag_names(*opt)) out.push_back(std::move(n));
     }
-    return names;
+    return out;
 }
 
 void add_equation_flags(CLI::App& app, ValueFlags& flags, api::EquationArgs& f) {
@@ -54,6 +64,12 @@ void add_equation_flags(CLI::App& app, ValueFlags& flags, api::EquationArgs& f) 
         flags.add_number(app, f.x0, "--x0", "X", "initial position (instead of the energy)");
         flags.add_number(app, f.v0, "--v0", "V", "initial velocity (with --x0)");
     }
+}
+
+void add_body_flags(CLI::App& app, ValueFlags& flags, api::Param<std::vector<double>>& inertia,
+                    api::Param<std::vector<double>>& omega) {
+    flags.add(app, inertia, "--inertia", "I1,I2,I3", "principal moments, any order", read_list);
+    flags.add(app, omega, "--omega", "W1,W2,W3", "angular velocity at t = 0", read_list);
 }
 
 void add_time_flags(CLI::App& app, ValueFlags& flags, api::TimeArgs& f, bool with_step) {

@@ -17,6 +17,7 @@
 
 namespace CLI {
 class App;
+class Option;
 }  // namespace CLI
 
 namespace quartic::cli {
@@ -61,11 +62,22 @@ private:
     std::vector<std::function<void()>> reads_;
 };
 
-// The names of every flag of `app` that takes a value.
-std::vector<std::string> value_flag_names(const CLI::App& app);
+// Every subcommand of `app`, in the order of --help.
+std::vector<const CLI::App*> subcommands(const CLI::App& app);
+
+// "-o --output": every name of a flag.
+std::vector<std::string> flag_names(const CLI::Option& opt);
+
+// The names of every flag of `app`, or of those alone that take a value.
+enum class Flags { all, taking_values };
+std::vector<std::string> flag_names(const CLI::App& app, Flags which = Flags::all);
 
 // --sigma --gamma --epsilon --c4 --c2 --energy, and --x0 --v0 when f.with_state.
 void add_equation_flags(CLI::App& app, ValueFlags& flags, api::EquationArgs& f);
+
+// --inertia --omega: the torque-free body of spacecraft and attitude.
+void add_body_flags(CLI::App& app, ValueFlags& flags, api::Param<std::vector<double>>& inertia,
+                    api::Param<std::vector<double>>& omega);
 
 // --t --t-end --samples, and --dt when with_step.
 void add_time_flags(CLI::App& app, ValueFlags& flags, api::TimeArgs& f, bool with_step = true);

@@ -63,8 +63,7 @@ int fail(std::string_view where, std::string_view message, int status) {
 // "params, solve, ... or recipe": every subcommand of app, in the order of --help.
 std::string subcommand_names(const CLI::App& app) {
     std::vector<std::string> names;
-    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
-        names.push_back(sub->get_name());
+    for (const CLI::App* sub : cli::subcommands(app)) names.push_back(sub->get_name());
     const std::string last = names.back();
     names.pop_back();
     return fmt::format("{} or {}", fmt::join(names, ", "), last);
@@ -129,15 +128,16 @@ int run_main(int argc, char** argv) {
         cli::add_run(app),    cli::add_check(app), cli::add_new(app),        cli::add_recipe(app)};
     std::vector<std::string> value_flags;
     for (const auto& sub : subs) {
-        const auto names = cli::value_flag_names(*sub.app);
+        const auto names = cli::flag_names(*sub.app, cli::Flags::taking_values);
         value_flags.insert(value_flags.end(), names.begin(), names.end());
     }
 
     std::vector<std::string> args(argv + 1, argv + argc);
     // The completion scripts, from the definitions above (cli/completion.hpp); not in --help.
-    if (args.size() == 2 && args[0] == "--completion") {
+    if (!args.empty() && args[0] == "--completion") {
         try {
-            cli::write_stdout(cli::completion_script(app, args[1], cli::completion_words()));
+            cli::write_stdout(cli::completion_script(app, {args.begin() + 1, args.end()},
+                                                     cli::completion_words()));
             return 0;
         } catch (const api::UsageError& e) {
             return fail(app.get_name(), e.what(), exit_bad_input);

@@ -59,10 +59,7 @@ Subcommand add_spacecraft(CLI::App& app) {
     sub->footer(
         "Without times: JSON of E, L2, C1, C3, T, Omega0, branch and the three axes. "
         "With --t or --t-end/--samples: CSV of the spectral and RK4 rates.");
-    flags->flags.add(*sub, flags->args.inertia, "--inertia", "I1,I2,I3",
-                     "principal moments, any order", read_list);
-    flags->flags.add(*sub, flags->args.omega, "--omega", "W1,W2,W3", "angular velocity at t = 0",
-                     read_list);
+    add_body_flags(*sub, flags->flags, flags->args.inertia, flags->args.omega);
     add_time_flags(*sub, flags->flags, flags->args.times);
     sub->add_flag("--quiet", flags->quiet, "no RK4 diagnostics on stderr");
     return {sub, [flags] { run_spacecraft(*flags); }};

@@ -13,13 +13,24 @@ trap 'rm -rf "$work"' EXIT
 
 cmp -s <("$qr" --completion bash) "$dir/quartic-report" || fail "$dir/quartic-report is stale"
 cmp -s <("$qr" --completion zsh) "$dir/_quartic-report" || fail "$dir/_quartic-report is stale"
-set +e
-"$qr" --completion fish >/dev/null 2>"$work/err"
-status=$?
-set -e
-[ $status -eq 2 ] || fail "--completion fish: exit $status"
-[ "$(cat "$work/err")" = "quartic-report: --completion: expected bash or zsh, got 'fish'" ] ||
-    fail "--completion fish: $(cat "$work/err")"
+# refused MESSAGE ARG...: exit 2, MESSAGE on stderr, nothing on stdout.
+refused() {
+    local message=$1 status
+    shift
+    set +e
+    "$qr" "$@" >"$work/out" 2>"$work/err"
+    status=$?
+    set -e
+    [ $status -eq 2 ] || fail "$*: exit $status"
+    [ "$(cat "$work/err")" = "quartic-report: $message" ] || fail "$*: $(cat "$work/err")"
+    [ ! -s "$work/out" ] || fail "$*: wrote to stdout"
+}
+refused "--completion: expected bash or zsh, got 'fish'" --completion fish
+refused "--completion: expected bash or zsh, got nothing" --completion
+refused "--completion: expected one shell, bash or zsh, got 2 words: 'bash zsh'" \
+    --completion bash zsh
+refused "--completion: expected one shell, bash or zsh, got 3 words: 'bash -o x'" \
+    --completion bash -o x
 
 # shellcheck disable=SC1090
 source "$dir/quartic-report"

@@ -6,11 +6,8 @@
 #include <array>
 #include <cstdint>
 
-#include <fmt/format.h>
-
 #include "api/detail/body.hpp"
 #include "api/detail/require_finite.hpp"
-#include "core/error.hpp"
 
 namespace quartic::api {
 
@@ -46,19 +43,14 @@ AttitudeSamples sample(const core::TorqueFreeAttitude& a, const std::vector<doub
 }  // namespace
 
 std::variant<report::Json, AttitudeSamples> attitude(const AttitudeArgs& a) {
-    detail::require_given(a.inertia);
-    detail::require_given(a.omega);
-    const core::Vec3 I = detail::read_inertia(a.inertia);
-    const core::Vec3 w0 = detail::read_omega(a.omega);
+    const detail::BodyArgs body = detail::read_body(a.inertia, a.omega);
     const auto times = read_times(a.times);
-    try {
-        const core::TorqueFreeAttitude attitude(I, w0);
-        if (!times) return attitude_json(attitude);
-        return sample(attitude, *times);
-    } catch (const core::DomainError& e) {
-        // What the core refuses about the body is reported against the arguments that set it.
-        throw UsageError(fmt::format("{}, {}: {}", a.inertia.name, a.omega.name, e.what()));
-    }
+    return detail::about_body(a.inertia, a.omega,
+                              [&]() -> std::variant<report::Json, AttitudeSamples> {
+                                  const core::TorqueFreeAttitude attitude(body.inertia, body.omega);
+                                  if (!times) return attitude_json(attitude);
+                                  return sample(attitude, *times);
+                              });
 }
 
 }  // namespace quartic::api

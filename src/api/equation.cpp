@@ -195,6 +195,12 @@ std::optional<double> read_dt(const TimeArgs& f) {
     return dt;
 }
 
+void refuse_unused_step(const TimeArgs& f, bool rk4) {
+    if (f.dt.given() && !rk4)
+        throw UsageError(
+            fmt::format("{}: the RK4 step has no use without the reference", f.dt.name));
+}
+
 void check_step_count(const TimeArgs& f, const std::vector<double>& times, double dt) {
     double reach = 0;
     for (const double t : times) reach = std::max(reach, std::abs(t));

@@ -60,6 +60,9 @@ std::optional<std::vector<double>> read_times(const TimeArgs& f);
 // dt when given: a positive finite step of at most max_dt (the YAML cap of dt).
 std::optional<double> read_dt(const TimeArgs& f);
 
+// Refuses dt given when there is no RK4 reference to take it (rk4 false).
+void refuse_unused_step(const TimeArgs& f, bool rk4);
+
 // Refuses a step that would take more than max_rk4_steps to reach the latest time.
 void check_step_count(const TimeArgs& f, const std::vector<double>& times, double dt);
 inline constexpr double max_rk4_steps = 1e9;

@@ -132,9 +132,7 @@ Solution solve(const SolveArgs& a) {
                                      with_value(a.times.t_end.name, "T"),
                                      with_value(a.times.samples.name, "N")));
     const std::optional<double> step = read_dt(a.times);
-    if (step && !a.rk4)
-        throw UsageError(
-            fmt::format("{}: the RK4 step has no use without the reference", a.times.dt.name));
+    refuse_unused_step(a.times, a.rk4);
     try {
         refuse_unbound(eq);
         return solve_motion(a.times, eq, std::move(*times), step, a.rk4);

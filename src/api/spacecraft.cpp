@@ -12,7 +12,6 @@
 #include "api/commands.hpp"
 #include "api/detail/body.hpp"
 #include "api/detail/require_finite.hpp"
-#include "core/error.hpp"
 #include "core/rigid_body.hpp"
 
 namespace quartic::api {
@@ -64,24 +63,16 @@ std::variant<report::Json, BodyRates> solve_body(const TimeArgs& f, const core::
 }  // namespace
 
 std::variant<report::Json, BodyRates> spacecraft(const SpacecraftArgs& a) {
-    detail::require_given(a.inertia);
-    detail::require_given(a.omega);
-    const core::Vec3 I = detail::read_inertia(a.inertia);
-    const core::Vec3 w0 = detail::read_omega(a.omega);
+    const detail::BodyArgs body = detail::read_body(a.inertia, a.omega);
     const auto times = read_times(a.times);
     const std::optional<double> step = read_dt(a.times);
     if (!times && step)
         throw UsageError(fmt::format("{}: needs sample times ({}, or {} and {})", a.times.dt.name,
                                      a.times.t.name, a.times.t_end.name, a.times.samples.name));
-    if (step && !a.rk4)
-        throw UsageError(
-            fmt::format("{}: the RK4 step has no use without the reference", a.times.dt.name));
-    try {
-        return solve_body(a.times, I, w0, times, step, a.rk4);
-    } catch (const core::DomainError& e) {
-        // What the core refuses about the body is reported against the arguments that set it.
-        throw UsageError(fmt::format("{}, {}: {}", a.inertia.name, a.omega.name, e.what()));
-    }
+    refuse_unused_step(a.times, a.rk4);
+    return detail::about_body(a.inertia, a.omega, [&] {
+        return solve_body(a.times, body.inertia, body.omega, times, step, a.rk4);
+    });
 }
 
 }  // namespace quartic::api

@@ -163,6 +163,10 @@ def test_attitude_equals_the_command(cli, case):
      "omega: expected real numbers, got list of dtype object"),
     (dict(inertia=[1, 2, 3], omega="1,1,1"), TypeError, "omega: expected real numbers, got str"),
     (dict(inertia=[1, 2, 3], omega=[1, 1, 1], t=[1.0], dt=0.1), TypeError, None),
+    # What the core refuses about a body the arguments allow: its modulus overflows.
+    (dict(inertia=[3e200, 2e200, 1e200], omega=[1e200, 1, 1]), ValueError,
+     "inertia, omega: quartic::core::complete_K: needs 0 <= k^2 and k'^2 <= 1, both finite; "
+     "got k^2 = inf and k'^2 = -inf"),
 ])
 def test_bad_arguments_name_the_keyword(kwargs, error, message):
     with pytest.raises(error) as raised:

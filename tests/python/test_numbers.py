@@ -200,3 +200,6 @@ def test_spacecraft_without_rk4():
     assert np.isnan(alone["w_rk4"]).all() and alone["w_rk4"].shape == TIMES.shape + (3,)
     for key in ("dt", "energy_drift", "L2_drift"):
         assert math.isnan(alone[key]), key
+    with pytest.raises(ValueError) as raised:
+        quartic.spacecraft(**body, t=TIMES, dt=0.01, rk4=False)
+    assert str(raised.value) == "dt: the RK4 step has no use without the reference"

@@ -48,4 +48,15 @@ core::Vec3 read_omega(const Vector& arg) {
     return w;
 }
 
+BodyArgs read_body(const Vector& inertia, const Vector& omega) {
+    require_given(inertia);
+    require_given(omega);
+    const core::Vec3 I = read_inertia(inertia);
+    return {I, read_omega(omega)};
+}
+
+void refuse_body(const Vector& inertia, const Vector& omega, const core::DomainError& e) {
+    throw UsageError(fmt::format("{}, {}: {}", inertia.name, omega.name, e.what()));
+}
+
 }  // namespace quartic::api::detail

@@ -98,7 +98,8 @@ inline constexpr const char* figure_class = R"(A figure built from an experiment
 
 png(), pdf(), svg(): the bytes `quartic-report run` writes for it, byte for byte;
 _repr_png_() is png(), so a notebook shows it. to_numpy(): the PNG's pixels as a uint8
-array of shape (height, width, 4), RGBA. data: the figure's JSON (NAME.json) as a dict.
+array of shape (height, width, 4), RGBA. data: the figure's JSON (NAME.json) as a dict,
+its numbers as the module's other dicts give them (inf and nan where the file has null).
 name: NAME of NAME.png; kind: the experiment's kind. Each call renders anew, with the
 GIL released (any thread may call at once).)";
 

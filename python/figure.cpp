@@ -46,13 +46,14 @@ py::array_t<std::uint8_t> to_numpy(const api::Figure& f) {
     return out;
 }
 
+// NAME.json as the module's other dicts are made (to_python: null is nan, never None).
 py::object data(const api::Figure& f) {
-    std::string text;
+    report::Json doc;
     {
         py::gil_scoped_release computing;
-        text = f.json();
+        doc = f.document();
     }
-    return py::module_::import("json").attr("loads")(text);
+    return to_python(doc);
 }
 
 api::Figure figure(const py::object& source) {

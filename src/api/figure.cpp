@@ -5,7 +5,6 @@
 #include <utility>
 
 #include "api/arguments.hpp"
-#include "plot/render.hpp"
 #include "report/diagnostics.hpp"
 #include "report/run.hpp"
 
@@ -34,23 +33,12 @@ std::string Figure::png() const { return report::render_png(*rendered_).bytes; }
 std::string Figure::pdf() const { return report::render_pdf(*rendered_).bytes; }
 std::string Figure::svg() const { return report::render_svg(*rendered_).bytes; }
 std::string Figure::json() const { return report::figure_json(*rendered_); }
+report::Json Figure::document() const { return report::figure_document(*rendered_); }
 
-// The raster that the PNG encodes, its colours unpremultiplied rounding to nearest as the
-// encoder does (plot/png.cpp).
+// The PNG's pixels (report::png_pixels).
 Rgba Figure::rgba() const {
-    const plot::Raster raster = plot::render_raster(rendered_->built.figure);
-    Rgba out{raster.width, raster.height, std::vector<std::uint8_t>(raster.pixels.size() * 4)};
-    std::uint8_t* p = out.pixels.data();
-    for (const std::uint32_t px : raster.pixels) {
-        const unsigned a = px >> 24;
-        unsigned rgb[3] = {(px >> 16) & 0xff, (px >> 8) & 0xff, px & 0xff};
-        for (unsigned& c : rgb) {
-            if (a != 255 && a != 0) c = (c * 255 + a / 2) / a;
-            *p++ = std::uint8_t(c);
-        }
-        *p++ = std::uint8_t(a);
-    }
-    return out;
+    report::Pixels pixels = report::png_pixels(*rendered_);
+    return {pixels.width, pixels.height, std::move(pixels.rgba)};
 }
 
 Figure figure(const FigureSource& source) {

@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "report/json.hpp"
+
 namespace quartic::report {
 struct Rendered;
 }  // namespace quartic::report
@@ -42,7 +44,8 @@ public:
     std::string png() const;
     std::string pdf() const;
     std::string svg() const;
-    std::string json() const;  // NAME.json
+    std::string json() const;       // NAME.json
+    report::Json document() const;  // NAME.json's document (json() is its text)
     Rgba rgba() const;
 
 private:

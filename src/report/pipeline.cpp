@@ -122,17 +122,18 @@ Rendered build_experiment(const Experiment& e) {
     return Rendered{e, build_figure(e, style)};
 }
 
-std::string figure_json(const Rendered& r) {
+Json figure_document(const Rendered& r) {
     Json metrics = Json::array();
     for (const Metric& m : r.built.metrics) metrics.push_back(metric_json(m));
-    Json doc = Json::object({{"name", r.experiment.name},
-                             {"kind", std::string(r.experiment.kind())},
-                             {"title", r.experiment.figure.title},
-                             {"data", r.built.data},
-                             {"metrics", std::move(metrics)},
-                             {"provenance", json_provenance(r.experiment)}});
-    return dump(doc) + "\n";
+    return Json::object({{"name", r.experiment.name},
+                         {"kind", std::string(r.experiment.kind())},
+                         {"title", r.experiment.figure.title},
+                         {"data", r.built.data},
+                         {"metrics", std::move(metrics)},
+                         {"provenance", json_provenance(r.experiment)}});
 }
+
+std::string figure_json(const Rendered& r) { return dump(figure_document(r)) + "\n"; }
 
 // Each file says how it was made (provenance.hpp).
 OutputFile render_png(const Rendered& r) {
@@ -155,6 +156,23 @@ OutputFile render_svg(const Rendered& r) {
         e.name + ".svg",
         plot::render_svg_bytes(r.built.figure, fmt::format("quartic-report {}; {}",
                                                            program_version(), provenance_line(e)))};
+}
+
+// The unpremultiplication is plot/png.cpp's (its convert_row), kept equal to it.
+Pixels png_pixels(const Rendered& r) {
+    const plot::Raster raster = plot::render_raster(r.built.figure);
+    Pixels out{raster.width, raster.height, std::vector<std::uint8_t>(raster.pixels.size() * 4)};
+    std::uint8_t* p = out.rgba.data();
+    for (const std::uint32_t px : raster.pixels) {
+        const unsigned a = px >> 24;
+        unsigned rgb[3] = {(px >> 16) & 0xff, (px >> 8) & 0xff, px & 0xff};
+        for (unsigned& c : rgb) {
+            if (a != 255 && a != 0) c = (c * 255 + a / 2) / a;
+            *p++ = std::uint8_t(c);
+        }
+        *p++ = std::uint8_t(a);
+    }
+    return out;
 }
 
 std::vector<OutputFile> render_outputs(const Rendered& r, Formats formats,

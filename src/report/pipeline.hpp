@@ -3,6 +3,7 @@
 // From an experiment file to its outputs: build the figure and render NAME.png, NAME.pdf
 // and NAME.json in memory (docs/design.md §1: the report layer composes core and plot;
 // io writes them), and assemble several of them into one report PDF.
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
@@ -41,7 +42,9 @@ struct Rendered {
 // experiment names none) at its size and dpi. Throws InputError for a bad style sheet.
 Rendered build_experiment(const Experiment& e);
 
-// NAME.json: the experiment's identity, the figure's data and its metrics.
+// NAME.json: the experiment's identity, the figure's data and its metrics; figure_json
+// is the document's text.
+Json figure_document(const Rendered& r);
 std::string figure_json(const Rendered& r);
 
 struct OutputFile {
@@ -72,6 +75,15 @@ std::string metric_number(double x);
 OutputFile render_png(const Rendered& r);
 OutputFile render_pdf(const Rendered& r);
 OutputFile render_svg(const Rendered& r);
+
+// The pixels that NAME.png encodes: 4 bytes a pixel R, G, B, A (straight alpha, the
+// colours unpremultiplied rounding to nearest as the PNG encoder does), rows top to
+// bottom.
+struct Pixels {
+    int width = 0, height = 0;
+    std::vector<std::uint8_t> rgba;
+};
+Pixels png_pixels(const Rendered& r);
 
 // Every requested file of one figure, rendered in memory: nothing is written yet, so a
 // failure while rendering leaves no partial output. file_done is called after the PNG, the

@@ -4,6 +4,7 @@
 those of the PNG as Pillow decodes it, from many threads at once."""
 import io
 import json
+import math
 import os
 import subprocess
 import sys
@@ -13,6 +14,8 @@ import numpy as np
 import pytest
 import quartic
 from PIL import Image
+
+from conftest import assert_same_json
 
 
 def small(cli, kind):
@@ -40,6 +43,19 @@ def test_the_bytes_run_writes(experiment):
         assert f.pdf() == written[".pdf"]
         assert f.svg() == written[".svg"]
         assert f.data == json.loads(written[".json"])
+
+
+def test_data_is_the_json_with_the_module_s_numbers(cli, tmp_path):
+    """data is NAME.json read as the module's other dicts are: where the file has null (a
+    number infinite or not applying) a float that is not finite, never None."""
+    path = tmp_path / "arch.yaml"
+    path.write_text(cli("new", "archetypes").stdout.replace("dpi: 150", "dpi: 30"))
+    cli("run", path, "-o", tmp_path / "out", "--format", "png", "--quiet")
+    written = json.loads((tmp_path / "out" / "arch.json").read_text())
+    assert written["data"]["archetypes"][0]["oscillation_energy"]["max"] is None
+    data = quartic.figure(path).data
+    assert_same_json(data, written)
+    assert not math.isfinite(data["data"]["archetypes"][0]["oscillation_energy"]["max"])
 
 
 def test_yaml_text_is_figure_yaml_in_the_current_directory(experiment, monkeypatch):

@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "report/json.hpp"
+
 namespace quartic::report {
 struct Rendered;
 }  // namespace quartic::report
@@ -42,7 +44,8 @@ public:
     std::string png() const;
     std::string pdf() const;
     std::string svg() const;
-    std::string json() const;  // NAME.json
+    std::string json() const;       // NAME.json
+    report::Json document() const;  // NAME.json's document (json() is its text)
     Rgba rgba() const;
 
 private:
@@ -50,7 +53,8 @@ private:
 };
 
 // Loads, checks and builds the figure: what `run` refuses is thrown as InputProblems (one
-// diagnostic a line, FILE:LINE:COL).
+// diagnostic a line, FILE:LINE:COL; report::build_or_refuse), any other failure as
+// std::runtime_error naming the file.
 Figure figure(const FigureSource& source);
 
 }  // namespace quartic::api

@@ -5,6 +5,7 @@
 #include <memory>
 #include <stdexcept>
 #include <thread>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -121,43 +122,70 @@ Rendered build_experiment(const Experiment& e) {
     return Rendered{e, build_figure(e, style)};
 }
 
-std::string figure_json(const Rendered& r) {
+Json figure_document(const Rendered& r) {
     Json metrics = Json::array();
     for (const Metric& m : r.built.metrics) metrics.push_back(metric_json(m));
-    Json doc = Json::object({{"name", r.experiment.name},
-                             {"kind", std::string(r.experiment.kind())},
-                             {"title", r.experiment.figure.title},
-                             {"data", r.built.data},
-                             {"metrics", std::move(metrics)},
-                             {"provenance", json_provenance(r.experiment)}});
-    return dump(doc) + "\n";
+    return Json::object({{"name", r.experiment.name},
+                         {"kind", std::string(r.experiment.kind())},
+                         {"title", r.experiment.figure.title},
+                         {"data", r.built.data},
+                         {"metrics", std::move(metrics)},
+                         {"provenance", json_provenance(r.experiment)}});
+}
+
+std::string figure_json(const Rendered& r) { return dump(figure_document(r)) + "\n"; }
+
+// Each file says how it was made (provenance.hpp).
+OutputFile render_png(const Rendered& r) {
+    const Experiment& e = r.experiment;
+    plot::PngOptions png;
+    png.text = png_provenance(e);
+    return {e.name + ".png", plot::render_png_bytes(r.built.figure, png)};
+}
+
+OutputFile render_pdf(const Rendered& r) {
+    const Experiment& e = r.experiment;
+    plot::PdfMetadata meta = metadata(e.figure.title, e.figure.author);
+    meta.subject = provenance_line(e);
+    return {e.name + ".pdf", plot::render_pdf_bytes(r.built.figure, meta)};
+}
+
+OutputFile render_svg(const Rendered& r) {
+    const Experiment& e = r.experiment;
+    return {
+        e.name + ".svg",
+        plot::render_svg_bytes(r.built.figure, fmt::format("quartic-report {}; {}",
+                                                           program_version(), provenance_line(e)))};
+}
+
+// The unpremultiplication is plot/png.cpp's (its convert_row), kept equal to it.
+Pixels png_pixels(const Rendered& r) {
+    const plot::Raster raster = plot::render_raster(r.built.figure);
+    Pixels out{raster.width, raster.height, std::vector<std::uint8_t>(raster.pixels.size() * 4)};
+    std::uint8_t* p = out.rgba.data();
+    for (const std::uint32_t px : raster.pixels) {
+        const unsigned a = px >> 24;
+        unsigned rgb[3] = {(px >> 16) & 0xff, (px >> 8) & 0xff, px & 0xff};
+        for (unsigned& c : rgb) {
+            if (a != 255 && a != 0) c = (c * 255 + a / 2) / a;
+            *p++ = std::uint8_t(c);
+        }
+        *p++ = std::uint8_t(a);
+    }
+    return out;
 }
 
 std::vector<OutputFile> render_outputs(const Rendered& r, Formats formats,
                                        const FrameDone& frame_done, const FrameDone& file_done) {
-    const Experiment& e = r.experiment;
     std::vector<OutputFile> files;
-    // Each file says how it was made (provenance.hpp).
-    if (formats.png) {
-        plot::PngOptions png;
-        png.text = png_provenance(e);
-        files.push_back({e.name + ".png", plot::render_png_bytes(r.built.figure, png)});
+    for (const auto& [asked, render] :
+         {std::pair{formats.png, &render_png}, std::pair{formats.pdf, &render_pdf},
+          std::pair{formats.svg, &render_svg}}) {
+        if (!asked) continue;
+        files.push_back(render(r));
         if (file_done) file_done();
     }
-    if (formats.pdf) {
-        plot::PdfMetadata meta = metadata(e.figure.title, e.figure.author);
-        meta.subject = provenance_line(e);
-        files.push_back({e.name + ".pdf", plot::render_pdf_bytes(r.built.figure, meta)});
-        if (file_done) file_done();
-    }
-    if (formats.svg) {
-        files.push_back({e.name + ".svg",
-                         plot::render_svg_bytes(
-                             r.built.figure, fmt::format("quartic-report {}; {}", program_version(),
-                                                         provenance_line(e)))});
-        if (file_done) file_done();
-    }
-    files.push_back({e.name + ".json", figure_json(r)});
+    files.push_back({r.experiment.name + ".json", figure_json(r)});
     for (OutputFile& f : animation_outputs(r, frame_done)) files.push_back(std::move(f));
     return files;
 }

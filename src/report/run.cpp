@@ -35,9 +35,21 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// Standard input can be read once: `-` at most once among the files, refused before any
+// is read.
+void refuse_stdin_twice(const std::vector<std::string>& files) {
+    const auto times = std::count(files.begin(), files.end(), stdin_file);
+    if (times > 1)
+        throw RunRefused(
+            RunRefused::Cause::argument,
+            fmt::format("FILE: expected '{}' (standard input) at most once, got it {} times",
+                        stdin_file, times));
+}
+
 // The experiments, all read and checked; every file's diagnostics are gathered and the
 // run is refused when any file is bad.
 std::vector<Experiment> load_all(const std::vector<std::string>& files) {
+    refuse_stdin_twice(files);
     std::vector<Experiment> out;
     std::string problems;
     for (const std::string& f : files) {
@@ -190,33 +202,10 @@ void refuse_clashes(const RunSettings& s, const std::vector<Experiment>& experim
     if (!problems.empty()) throw RunRefused(RunRefused::Cause::input, problems);
 }
 
-// A core refusal while building a figure, said against its file (the readers already
-// refuse what they can with FILE:LINE:COL; what is left is the figure as a whole).
-std::string build_problem(const Experiment& e, const std::exception& err) {
-    return Diagnostic{e.file.string(), Position{},
-                      fmt::format("expected a figure the core can compute, got {}", err.what())}
-        .to_string();
-}
-
 // An internal failure while building or rendering e's figure, named by its file (exit 1,
 // as every other exception that is not bad input).
 [[noreturn]] void internal_failure(const Experiment& e, const std::exception& err) {
     throw std::runtime_error(fmt::format("{}: {}", e.file.string(), err.what()));
-}
-
-// e's figure, or nullopt and in `problems` what building it refuses (a bad style sheet,
-// a figure the core cannot compute).
-std::optional<Rendered> build_or_refuse(const Experiment& e, std::string& problems) {
-    try {
-        return build_experiment(e);
-    } catch (const InputError& err) {  // a bad style sheet
-        problems = err.what();
-    } catch (const core::DomainError& err) {
-        problems = build_problem(e, err);
-    } catch (const std::exception& err) {
-        internal_failure(e, err);
-    }
-    return std::nullopt;
 }
 
 // Cancelled once the events say so (RunEvents::cancelled).
@@ -406,6 +395,24 @@ void write_documents(Outputs& outputs, const RunSettings& s, std::vector<Built>&
 
 }  // namespace
 
+// A core refusal while building a figure is said against its file (the readers already
+// refuse what they can with FILE:LINE:COL; what is left is the figure as a whole).
+std::optional<Rendered> build_or_refuse(const Experiment& e, std::string& problems) {
+    try {
+        return build_experiment(e);
+    } catch (const InputError& err) {  // a bad style sheet
+        problems = err.what();
+    } catch (const core::DomainError& err) {
+        problems =
+            Diagnostic{e.file.string(), Position{},
+                       fmt::format("expected a figure the core can compute, got {}", err.what())}
+                .to_string();
+    } catch (const std::exception& err) {
+        internal_failure(e, err);
+    }
+    return std::nullopt;
+}
+
 Run::Run(RunSettings settings)
     : settings_(std::move(settings)), experiments_(load_all(settings_.files)) {
     apply_formats(experiments_, settings_.formats, settings_.formats_name);
@@ -424,6 +431,7 @@ RunResult Run::execute(RunEvents& events) {
 }
 
 std::vector<Checked> check(const std::vector<std::string>& files, RunEvents& events) {
+    refuse_stdin_twice(files);
     std::vector<std::optional<Experiment>> loaded(files.size());
     std::vector<Checked> out(files.size());
     for (std::size_t i = 0; i < files.size(); ++i) {

@@ -32,6 +32,7 @@ bool read_drive_axes(MapReader& r, ResonanceDrive& d) {
     const std::size_t count = std::size_t(d.axis_count);
     const auto f = r.required("axes", count == 1 ? "[a]" : "[a, b]");
     if (!f) return false;
+    const YamlNode* bad = f->node;  // the node the message names
     if (f->node->is_sequence() && f->node->items.size() == count) {
         std::size_t i = 0;
         for (; i < count; ++i) {
@@ -43,12 +44,13 @@ bool read_drive_axes(MapReader& r, ResonanceDrive& d) {
             if (count == 1) d.load.axes[1] = d.load.axes[0];
             return true;
         }
+        bad = &f->node->items[i];
     }
     r.diagnostics().error(
-        f->at,
+        bad == f->node ? f->at : bad->position,
         fmt::format("expected {} to be a list of {} body axes 1, 2 or 3 ({}), got {}", f->subject,
                     count, count == 1 ? "the rate ω_a read" : "ω_a ω_b; a = b is ω_a²",
-                    describe(*f->node)));
+                    describe(*bad)));
     return false;
 }
 

@@ -14,18 +14,40 @@
 #include <optional>
 #include <thread>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace quartic::report {
 
+namespace detail {
+// The threads a job running on this thread may use itself; 0 outside any parallel_for.
+inline thread_local unsigned thread_share = 0;
+}  // namespace detail
+
+// The threads a job may start for itself: the machine's (at least 1), divided among the
+// threads of every parallel_for that runs it, so that work nested in a run's --jobs does
+// not multiply them.
+inline unsigned available_threads() {
+    return detail::thread_share > 0 ? detail::thread_share
+                                    : std::max(1u, std::thread::hardware_concurrency());
+}
+
 // Runs job(i) for i in [0, n) on `threads` threads, the calling one among them; every job
-// runs, and the first failure is rethrown once all have ended.
+// runs, and the first failure is rethrown once all have ended. Within a job,
+// available_threads() is this call's share of the threads it had.
 template <class Job>
 void parallel_for(std::size_t n, unsigned threads, const Job& job) {
     std::atomic<std::size_t> next{0};
     std::exception_ptr failure;
     std::mutex failure_mutex;
+    const auto used = unsigned(std::max<std::size_t>(1, std::min<std::size_t>(threads, n)));
+    const unsigned share = std::max(1u, available_threads() / used);
     auto worker = [&] {
+        const unsigned outer = std::exchange(detail::thread_share, share);
+        struct Restore {
+            unsigned value;
+            ~Restore() { detail::thread_share = value; }
+        } restore{outer};
         for (std::size_t i; (i = next++) < n;) {
             try {
                 job(i);

@@ -3,6 +3,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <stdexcept>
@@ -96,4 +97,29 @@ TEST_CASE("parallel_for: every job runs once, and the first failure is rethrown 
                                      }),
                         "job 4 failed");
     CHECK(ran.load() == 20);  // a failure does not stop the other jobs
+}
+
+TEST_CASE("parallel_for: a job's own threads are its share of the run's, not more",
+          "[report][parallel]") {
+    using quartic::report::available_threads;
+    using quartic::report::parallel_for;
+    const unsigned all = std::max(1u, std::thread::hardware_concurrency());
+    CHECK(available_threads() == all);
+    for (unsigned threads : {1u, 2u, all, 2 * all}) {
+        INFO(threads << " threads of " << all);
+        std::vector<unsigned> seen(8), nested(8);
+        parallel_for(8, threads, [&](std::size_t i) {
+            seen[i] = available_threads();
+            // A job that splits its work again divides its share once more.
+            parallel_for(2, 2, [&](std::size_t j) {
+                if (j == 0) nested[i] = available_threads();
+            });
+        });
+        const unsigned share = std::max(1u, all / std::min(threads, 8u));
+        for (std::size_t i = 0; i < 8; ++i) {
+            CHECK(seen[i] == share);
+            CHECK(nested[i] == std::max(1u, share / 2));
+        }
+    }
+    CHECK(available_threads() == all);  // restored on the calling thread
 }

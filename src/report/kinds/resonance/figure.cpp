@@ -13,7 +13,6 @@
 #include <limits>
 #include <numbers>
 #include <string>
-#include <thread>
 
 #include <fmt/format.h>
 
@@ -106,15 +105,16 @@ void run_job(const ResonanceSpec& spec, const core::BodySpectrum& body, const Jo
     }
 }
 
-// The RK4 references of every drive, on up to four threads (each job alone decides its
-// numbers, so the result does not depend on the threads).
+// The RK4 references of every drive, on the threads this figure's share of the run
+// leaves (parallel.hpp; each job alone decides its numbers, so the result does not
+// depend on the threads).
 void run_references(const ResonanceSpec& spec, const core::BodySpectrum& body,
                     std::vector<DriveResult>& drives) {
     const std::vector<Job> jobs = jobs_of(spec, drives);
     std::vector<ResonanceCheck> checks(jobs.size());
-    parallel_for(
-        jobs.size(), std::clamp(std::thread::hardware_concurrency(), 1u, 4u),
-        [&](std::size_t i) { run_job(spec, body, jobs[i], drives[jobs[i].drive], checks[i]); });
+    parallel_for(jobs.size(), available_threads(), [&](std::size_t i) {
+        run_job(spec, body, jobs[i], drives[jobs[i].drive], checks[i]);
+    });
     for (std::size_t i = 0; i < jobs.size(); ++i) drives[jobs[i].drive].rk4.push_back(checks[i]);
     for (DriveResult& d : drives)
         std::sort(d.rk4.begin(), d.rk4.end(), [](const ResonanceCheck& a, const ResonanceCheck& b) {

@@ -204,9 +204,9 @@ ReferencePlan reference_plan(const Vec3& inertia, const Vec3& omega0, double epo
     const double x0 = -eta.value(-epoch), v0 = -eta.rate(-epoch);
     const double wd = mode.omega_s * std::sqrt(1 - mode.zeta * mode.zeta);
     const double rms = eta.rms();
-    plan.transient = std::hypot(x0, (v0 + mode.zeta * mode.omega_s * x0) / wd) / rms;
-    const double decay =
-        std::max(0.0, std::log(plan.transient / target)) / (mode.zeta * mode.omega_s);
+    // A / rms: the start's mismatch relative to the steady state.
+    const double transient = std::hypot(x0, (v0 + mode.zeta * mode.omega_s * x0) / wd) / rms;
+    const double decay = std::max(0.0, std::log(transient / target)) / (mode.zeta * mode.omega_s);
     plan.periods = long(std::ceil(decay / eta.period)) + 1;
     return plan;
 }
@@ -228,7 +228,6 @@ ResonanceRK4 rk4_resonance(const Vec3& inertia, const Vec3& omega0, const Load& 
     const std::size_t before = M * std::size_t(plan.periods - 1);
     odeint::integrate_n_steps(std::ref(stepper), rhs, s, 0.0, plan.dt, before);
     ResonanceRK4 out;
-    out.plan = plan;
     double sum = 0;
     for (std::size_t j = 0; j < M; ++j) {
         const double t = double(before + j) * plan.dt;

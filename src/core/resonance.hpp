@@ -26,9 +26,14 @@
 
 namespace quartic::core {
 
-// "rate", "acceleration", "centrifugal".
+// "rate", "acceleration", "centrifugal": the names of the YAML and the JSON.
 enum class Drive { rate, acceleration, centrifugal };
+inline constexpr std::array<Drive, 3> all_drives{Drive::rate, Drive::acceleration,
+                                                 Drive::centrifugal};
 QUARTIC_API std::string_view to_string(Drive d);
+
+// The body axes a load reads: 2 for the centrifugal ω_a ω_b, else 1.
+inline int axis_count(Drive d) { return d == Drive::centrifugal ? 2 : 1; }
 
 // A load on the mode: the drive and the body axes (user order, 1..3) it reads; rate and
 // acceleration read axes[0] only, centrifugal ω_a ω_b with a = axes[0], b = axes[1]
@@ -93,7 +98,6 @@ struct ReferencePlan {
     long steps_per_period = 0;
     long periods = 0;  // the last one is the one measured
     double dt = 0;
-    double transient = 0;  // A / rms: the start's mismatch relative to the steady state
     double steps() const { return double(steps_per_period) * double(periods); }
 };
 QUARTIC_API ReferencePlan reference_plan(const Vec3& inertia, const Vec3& omega0, double epoch,
@@ -106,7 +110,6 @@ QUARTIC_API ReferencePlan reference_plan(const Vec3& inertia, const Vec3& omega0
 // (the periodic trapezoid rule, exact for trigonometric polynomials below half the
 // steps).
 struct ResonanceRK4 {
-    ReferencePlan plan;
     std::vector<double> t, eta;
     double rms = 0;
     double energy_drift = 0;  // |E(t_end) − E(0)| / E(0) of the body

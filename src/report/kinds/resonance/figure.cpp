@@ -93,7 +93,7 @@ void run_job(const ResonanceSpec& spec, const core::BodySpectrum& body, const Jo
                                                           body.epoch, eta, mode, spec.tolerance);
     const core::ResonanceRK4 r =
         core::rk4_resonance(spec.body.inertia, spec.body.omega0, d.load, mode, plan);
-    check = {job.omega_s, eta.rms(), r.rms, plan, r.energy_drift};
+    check = {job.omega_s, eta.rms(), r.rms, r.energy_drift};
     if (!job.inset) return;
     out.inset_omega_s = job.omega_s;
     const double t0 = r.t.front();
@@ -151,8 +151,9 @@ ReferenceFrequencies reference_frequencies(const ResonanceSpec& spec, const Reso
 
 ResonanceResult compute(const Experiment&, const ResonanceSpec& spec) {
     ResonanceResult r;
-    r.spectrum = core::body_series(spec.body.inertia, spec.body.omega0, spec.series_tolerance);
-    r.Omega0 = two_pi / r.spectrum.period;
+    const core::BodySpectrum spectrum =
+        core::body_series(spec.body.inertia, spec.body.omega0, spec.series_tolerance);
+    r.Omega0 = two_pi / spectrum.period;
     const core::TorqueFreeBody body(spec.body.inertia, spec.body.omega0);
     for (const core::BodyAxis& a : body.axes()) {
         r.channels[std::size_t(a.axis - 1)] = core::channel_of(body, a);
@@ -160,18 +161,14 @@ ResonanceResult compute(const Experiment&, const ResonanceSpec& spec) {
     }
     for (const ResonanceDrive& d : spec.drives) {
         DriveResult out;
-        out.series = core::drive_series(r.spectrum, d.load, spec.series_tolerance);
+        out.series = core::drive_series(spectrum, d.load, spec.series_tolerance);
         out.omega_s = sweep_grid(spec, d, r.Omega0);
         for (double w : out.omega_s) out.rms.push_back(core::steady_rms(out.series, {w, d.zeta}));
         out.peaks = peaks_of(spec, d, out.series);
         out.forbidden_ratio = forbidden_ratio(out.peaks);
         r.drives.push_back(std::move(out));
     }
-    run_references(spec, r.spectrum, r.drives);
-    for (const DriveResult& d : r.drives)
-        for (const ResonanceCheck& c : d.rk4)
-            r.worst_relative =
-                std::max(r.worst_relative, std::abs(c.rms_rk4 - c.rms_exact) / c.rms_exact);
+    run_references(spec, spectrum, r.drives);
     return r;
 }
 
@@ -190,7 +187,8 @@ Json vec3(const core::Vec3& v) { return Json::array({v[0], v[1], v[2]}); }
 Json drive_json(const ResonanceSpec& spec, const ResonanceDrive& d, const DriveResult& r,
                 double Omega0) {
     Json axes = Json::array();
-    for (int i = 0; i < d.axis_count; ++i) axes.push_back(d.load.axes[std::size_t(i)]);
+    for (int i = 0; i < core::axis_count(d.load.drive); ++i)
+        axes.push_back(d.load.axes[std::size_t(i)]);
     Json peaks = Json::array();
     for (const ResonancePeak& p : r.peaks)
         peaks.push_back(Json::object(

@@ -19,17 +19,19 @@ namespace detail {
 
 namespace {
 
-const std::vector<std::string> drive_names{"rate", "acceleration", "centrifugal"};
-
-core::Drive drive_of(const std::string& name) {
-    if (name == "acceleration") return core::Drive::acceleration;
-    if (name == "centrifugal") return core::Drive::centrifugal;
-    return core::Drive::rate;
+// The names of core::to_string, in the order of core::all_drives.
+const std::vector<std::string>& drive_names() {
+    static const std::vector<std::string> names = [] {
+        std::vector<std::string> v;
+        for (core::Drive d : core::all_drives) v.emplace_back(core::to_string(d));
+        return v;
+    }();
+    return names;
 }
 
 // axes: `count` body axes 1, 2, 3 (centrifugal: two, equal allowed).
 bool read_drive_axes(MapReader& r, ResonanceDrive& d) {
-    const std::size_t count = std::size_t(d.axis_count);
+    const std::size_t count = std::size_t(core::axis_count(d.load.drive));
     const auto f = r.required("axes", count == 1 ? "[a]" : "[a, b]");
     if (!f) return false;
     const YamlNode* bad = f->node;  // the node the message names
@@ -61,10 +63,10 @@ std::optional<ResonanceDrive> read_drive(const YamlNode& item, const std::string
     if (!r.reject_unknown("a drive")) return std::nullopt;
     ResonanceDrive d;
     d.position = item.position;
-    const auto name = read_choice(r, "drive", drive_names, true);
+    const auto name = read_choice(r, "drive", drive_names(), true);
     if (!name) return std::nullopt;
-    d.load.drive = drive_of(*name);
-    d.axis_count = d.load.drive == core::Drive::centrifugal ? 2 : 1;
+    const auto at = std::find(drive_names().begin(), drive_names().end(), *name);
+    d.load.drive = core::all_drives[std::size_t(at - drive_names().begin())];
     d.zeta = r.number("zeta", -1, Bounds::closed(1e-4, 0.5));
     if (!read_drive_axes(r, d)) return std::nullopt;
     return d;

@@ -18,7 +18,6 @@ namespace quartic::report {
 // One load on the mode, a panel of the figure.
 struct ResonanceDrive {
     core::Load load;
-    int axis_count = 1;  // 1: rate, acceleration; 2: centrifugal
     double zeta = 0.01;
     Position position;
 };
@@ -65,7 +64,6 @@ ReferenceFrequencies reference_frequencies(const ResonanceSpec& spec, const Reso
 struct ResonanceCheck {
     double omega_s = 0;
     double rms_exact = 0, rms_rk4 = 0;
-    core::ReferencePlan plan;
     double energy_drift = 0;
 };
 
@@ -82,12 +80,10 @@ struct DriveResult {
 };
 
 struct ResonanceResult {
-    core::BodySpectrum spectrum;
     double Omega0 = 0;
     std::array<core::Channel, 3> channels{};
     std::array<int, 3> principal{};  // 1 major .. 3 minor, per user axis
     std::vector<DriveResult> drives;
-    double worst_relative = 0;  // max |rms_rk4 − rms_exact| / rms_exact
 };
 
 ResonanceResult compute(const Experiment& e, const ResonanceSpec& spec);

@@ -14,6 +14,8 @@
 //   read.cpp   the key table, the reader and the cost estimate:
 //     void read_spec(MapReader&, WickSpec&);   // keys and physics checks
 //     Work work(const WickSpec&);              // work.hpp
+//     // or, when the cost depends on the common keys (resonance: `tolerance`):
+//     Work work(const WickSpec&, const FigureSettings&);
 //   figure.cpp compute, then draw:
 //     WickResult compute(const Experiment&, const WickSpec&);     // no plot:: here
 //     Json figure_data(const Experiment&, const WickSpec&, const WickResult&);  // NAME.json
@@ -63,6 +65,7 @@ struct Figure;
 namespace quartic::report {
 
 struct Experiment;
+struct FigureSettings;
 struct BuiltFigure;
 class Json;
 
@@ -75,7 +78,12 @@ concept FigureKind = std::default_initializable<Spec> && requires(MapReader& top
     { Spec::default_size } -> std::convertible_to<FigureSize>;
     { Spec::keys() } -> std::same_as<const KeyTable<Spec>&>;
     read_spec(top, spec);
-    { work(std::as_const(spec)) } -> std::same_as<Work>;
-};
+} &&(
+    requires(const Spec& spec) {
+        { work(spec) } -> std::same_as<Work>;
+    } ||
+    requires(const Spec& spec, const FigureSettings& figure) {
+        { work(spec, figure) } -> std::same_as<Work>;
+    });
 
 }  // namespace quartic::report

@@ -80,8 +80,15 @@ void read_spec(MapReader& top, ExperimentSpec& spec) {
         spec);
 }
 
-Work work(const ExperimentSpec& spec) {
-    return std::visit([](const auto& s) { return work(s); }, spec);
+Work work(const ExperimentSpec& spec, const FigureSettings& figure) {
+    return std::visit(
+        [&](const auto& s) {
+            if constexpr (requires { work(s, figure); })
+                return work(s, figure);
+            else
+                return work(s);
+        },
+        spec);
 }
 
 std::vector<SchemaRow> kind_schema_rows(const ExperimentSpec& spec) {

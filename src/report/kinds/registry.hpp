@@ -47,8 +47,9 @@ FigureSize default_size(const ExperimentSpec& spec);
 // Reads the kind's keys into spec (its alternative chooses the reader).
 void read_spec(MapReader& top, ExperimentSpec& spec);
 
-// The kind's estimate of the work the spec asks for (work.hpp).
-Work work(const ExperimentSpec& spec);
+// The kind's estimate of the work the spec asks for (work.hpp), given the common keys
+// for the kinds whose cost depends on them.
+Work work(const ExperimentSpec& spec, const FigureSettings& figure);
 
 // The rows of the kind's key table in templates/SCHEMA.md.
 std::vector<SchemaRow> kind_schema_rows(const ExperimentSpec& spec);

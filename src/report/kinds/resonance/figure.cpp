@@ -84,13 +84,13 @@ std::vector<Job> jobs_of(const ResonanceSpec& spec, const std::vector<DriveResul
     return jobs;
 }
 
-void run_job(const ResonanceSpec& spec, const core::BodySpectrum& body, const Job& job,
-             DriveResult& out, ResonanceCheck& check) {
+void run_job(const ResonanceSpec& spec, const core::BodySpectrum& body, double tolerance,
+             const Job& job, DriveResult& out, ResonanceCheck& check) {
     const ResonanceDrive& d = spec.drives[job.drive];
     const core::Mode mode{job.omega_s, d.zeta};
     const core::SteadyState eta = core::steady_state(out.series, mode);
-    const core::ReferencePlan plan = core::reference_plan(spec.body.inertia, spec.body.omega0,
-                                                          body.epoch, eta, mode, spec.tolerance);
+    const core::ReferencePlan plan =
+        core::reference_plan(spec.body.inertia, spec.body.omega0, body.epoch, eta, mode, tolerance);
     const core::ResonanceRK4 r =
         core::rk4_resonance(spec.body.inertia, spec.body.omega0, d.load, mode, plan);
     check = {job.omega_s, eta.rms(), r.rms, r.energy_drift};
@@ -108,12 +108,12 @@ void run_job(const ResonanceSpec& spec, const core::BodySpectrum& body, const Jo
 // The RK4 references of every drive, on the threads this figure's share of the run
 // leaves (parallel.hpp; each job alone decides its numbers, so the result does not
 // depend on the threads).
-void run_references(const ResonanceSpec& spec, const core::BodySpectrum& body,
+void run_references(const ResonanceSpec& spec, const core::BodySpectrum& body, double tolerance,
                     std::vector<DriveResult>& drives) {
     const std::vector<Job> jobs = jobs_of(spec, drives);
     std::vector<ResonanceCheck> checks(jobs.size());
     parallel_for(jobs.size(), available_threads(), [&](std::size_t i) {
-        run_job(spec, body, jobs[i], drives[jobs[i].drive], checks[i]);
+        run_job(spec, body, tolerance, jobs[i], drives[jobs[i].drive], checks[i]);
     });
     for (std::size_t i = 0; i < jobs.size(); ++i) drives[jobs[i].drive].rk4.push_back(checks[i]);
     for (DriveResult& d : drives)
@@ -149,7 +149,7 @@ ReferenceFrequencies reference_frequencies(const ResonanceSpec& spec, const Reso
     return f;
 }
 
-ResonanceResult compute(const Experiment&, const ResonanceSpec& spec) {
+ResonanceResult compute(const Experiment& e, const ResonanceSpec& spec) {
     ResonanceResult r;
     const core::BodySpectrum spectrum =
         core::body_series(spec.body.inertia, spec.body.omega0, spec.series_tolerance);
@@ -168,7 +168,8 @@ ResonanceResult compute(const Experiment&, const ResonanceSpec& spec) {
         out.forbidden_ratio = forbidden_ratio(out.peaks);
         r.drives.push_back(std::move(out));
     }
-    run_references(spec, spectrum, r.drives);
+    // The common `tolerance`, the one the JSON and the metrics report.
+    run_references(spec, spectrum, e.figure.tolerance, r.drives);
     return r;
 }
 

@@ -147,15 +147,6 @@ void check_loads(MapReader& top, const ResonanceSpec& spec) {
     }
 }
 
-// The experiment's `tolerance` (read and reported by the figure's own keys): the RK4
-// reference runs until its transient is below a tenth of it.
-double figure_tolerance(MapReader& top) {
-    const auto f = top.field("tolerance");
-    if (!f) return FigureSettings{}.tolerance;
-    Diagnostics quiet("", 1);
-    return read_number(*f, Bounds::above_up_to(0, 1), quiet).value_or(FigureSettings{}.tolerance);
-}
-
 }  // namespace
 
 }  // namespace detail
@@ -199,12 +190,11 @@ void read_spec(MapReader& top, ResonanceSpec& spec) {
     detail::check_distinct(top, spec.drives);
     detail::read_rk4(top, spec);
     if (top.diagnostics().empty()) detail::check_loads(top, spec);
-    spec.tolerance = detail::figure_tolerance(top);
 }
 
 // Per drive, the RK4 references of reference_frequencies: each plan's steps (one RK4
 // step of the body and the mode counts one).
-Work work(const ResonanceSpec& spec) {
+Work work(const ResonanceSpec& spec, const FigureSettings& figure) {
     Work w;
     if (spec.drives.empty() || !(spec.body.T > 0)) return w;
     const core::BodySpectrum body =
@@ -216,7 +206,7 @@ Work work(const ResonanceSpec& spec) {
         auto steps = [&](double ws) {
             const core::Mode mode{ws, d.zeta};
             return core::reference_plan(spec.body.inertia, spec.body.omega0, body.epoch,
-                                        core::steady_state(g, mode), mode, spec.tolerance)
+                                        core::steady_state(g, mode), mode, figure.tolerance)
                 .steps();
         };
         if (f.strongest > 0) strongest += steps(f.strongest);

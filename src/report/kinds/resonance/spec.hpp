@@ -34,11 +34,12 @@ struct ResonanceSpec {
     int samples = 801;                   // sweep points, besides those at each nΩ0
     std::vector<double> rk4;             // ω_s / Ω0 of the RK4 dots (and the inset's)
     double series_tolerance = 1e-16;     // truncation of the series and products
-    double tolerance = 1e-9;             // the experiment's: RK4 against the exact RMS
 };
 
 void read_spec(MapReader& top, ResonanceSpec& spec);
-Work work(const ResonanceSpec& spec);
+// The RK4 references run until their transients are below a tenth of the common
+// `tolerance`, so their cost depends on it.
+Work work(const ResonanceSpec& spec, const FigureSettings& figure);
 
 struct ResonancePeak {
     int n = 0;

@@ -13,7 +13,6 @@
 #include <limits>
 #include <numbers>
 #include <string>
-#include <thread>
 
 #include <fmt/format.h>
 
@@ -86,16 +85,16 @@ std::vector<Job> jobs_of(const ResonanceSpec& spec, const std::vector<DriveResul
     return jobs;
 }
 
-void run_job(const ResonanceSpec& spec, const core::BodySpectrum& body, const Job& job,
-             DriveResult& out, ResonanceCheck& check) {
+void run_job(const ResonanceSpec& spec, const core::BodySpectrum& body, double tolerance,
+             const Job& job, DriveResult& out, ResonanceCheck& check) {
     const ResonanceDrive& d = spec.drives[job.drive];
     const core::Mode mode{job.omega_s, d.zeta};
     const core::SteadyState eta = core::steady_state(out.series, mode);
-    const core::ReferencePlan plan = core::reference_plan(spec.body.inertia, spec.body.omega0,
-                                                          body.epoch, eta, mode, spec.tolerance);
+    const core::ReferencePlan plan =
+        core::reference_plan(spec.body.inertia, spec.body.omega0, body.epoch, eta, mode, tolerance);
     const core::ResonanceRK4 r =
         core::rk4_resonance(spec.body.inertia, spec.body.omega0, d.load, mode, plan);
-    check = {job.omega_s, eta.rms(), r.rms, plan, r.energy_drift};
+    check = {job.omega_s, eta.rms(), r.rms, r.energy_drift};
     if (!job.inset) return;
     out.inset_omega_s = job.omega_s;
     const double t0 = r.t.front();
@@ -107,15 +106,16 @@ void run_job(const ResonanceSpec& spec, const core::BodySpectrum& body, const Jo
     }
 }
 
-// The RK4 references of every drive, on up to four threads (each job alone decides its
-// numbers, so the result does not depend on the threads).
-void run_references(const ResonanceSpec& spec, const core::BodySpectrum& body,
+// The RK4 references of every drive, on the threads this figure's share of the run
+// leaves (parallel.hpp; each job alone decides its numbers, so the result does not
+// depend on the threads).
+void run_references(const ResonanceSpec& spec, const core::BodySpectrum& body, double tolerance,
                     std::vector<DriveResult>& drives) {
     const std::vector<Job> jobs = jobs_of(spec, drives);
     std::vector<ResonanceCheck> checks(jobs.size());
-    parallel_for(
-        jobs.size(), std::clamp(std::thread::hardware_concurrency(), 1u, 4u),
-        [&](std::size_t i) { run_job(spec, body, jobs[i], drives[jobs[i].drive], checks[i]); });
+    parallel_for(jobs.size(), available_threads(), [&](std::size_t i) {
+        run_job(spec, body, tolerance, jobs[i], drives[jobs[i].drive], checks[i]);
+    });
     for (std::size_t i = 0; i < jobs.size(); ++i) drives[jobs[i].drive].rk4.push_back(checks[i]);
     for (DriveResult& d : drives)
         std::sort(d.rk4.begin(), d.rk4.end(), [](const ResonanceCheck& a, const ResonanceCheck& b) {
@@ -150,10 +150,11 @@ ReferenceFrequencies reference_frequencies(const ResonanceSpec& spec, const Reso
     return f;
 }
 
-ResonanceResult compute(const Experiment&, const ResonanceSpec& spec) {
+ResonanceResult compute(const Experiment& e, const ResonanceSpec& spec) {
     ResonanceResult r;
-    r.spectrum = core::body_series(spec.body.inertia, spec.body.omega0, spec.series_tolerance);
-    r.Omega0 = two_pi / r.spectrum.period;
+    const core::BodySpectrum spectrum =
+        core::body_series(spec.body.inertia, spec.body.omega0, spec.series_tolerance);
+    r.Omega0 = two_pi / spectrum.period;
     const core::TorqueFreeBody body(spec.body.inertia, spec.body.omega0);
     for (const core::BodyAxis& a : body.axes()) {
         r.channels[std::size_t(a.axis - 1)] = core::channel_of(body, a);
@@ -161,18 +162,15 @@ ResonanceResult compute(const Experiment&, const ResonanceSpec& spec) {
     }
     for (const ResonanceDrive& d : spec.drives) {
         DriveResult out;
-        out.series = core::drive_series(r.spectrum, d.load, spec.series_tolerance);
+        out.series = core::drive_series(spectrum, d.load, spec.series_tolerance);
         out.omega_s = sweep_grid(spec, d, r.Omega0);
         for (double w : out.omega_s) out.rms.push_back(core::steady_rms(out.series, {w, d.zeta}));
         out.peaks = peaks_of(spec, d, out.series);
         out.forbidden_ratio = forbidden_ratio(out.peaks);
         r.drives.push_back(std::move(out));
     }
-    run_references(spec, r.spectrum, r.drives);
-    for (const DriveResult& d : r.drives)
-        for (const ResonanceCheck& c : d.rk4)
-            r.worst_relative =
-                std::max(r.worst_relative, std::abs(c.rms_rk4 - c.rms_exact) / c.rms_exact);
+    // The common `tolerance`, the one the JSON and the metrics report.
+    run_references(spec, spectrum, e.figure.tolerance, r.drives);
     return r;
 }
 
@@ -189,7 +187,8 @@ Json numbers(const std::vector<double>& v) {
 Json drive_json(const ResonanceSpec& spec, const ResonanceDrive& d, const DriveResult& r,
                 double Omega0) {
     Json axes = Json::array();
-    for (int i = 0; i < d.axis_count; ++i) axes.push_back(d.load.axes[std::size_t(i)]);
+    for (int i = 0; i < core::axis_count(d.load.drive); ++i)
+        axes.push_back(d.load.axes[std::size_t(i)]);
     Json peaks = Json::array();
     for (const ResonancePeak& p : r.peaks)
         peaks.push_back(Json::object(

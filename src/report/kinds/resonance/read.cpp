@@ -19,19 +19,22 @@ namespace detail {
 
 namespace {
 
-const std::vector<std::string> drive_names{"rate", "acceleration", "centrifugal"};
-
-core::Drive drive_of(const std::string& name) {
-    if (name == "acceleration") return core::Drive::acceleration;
-    if (name == "centrifugal") return core::Drive::centrifugal;
-    return core::Drive::rate;
+// The names of core::to_string, in the order of core::all_drives.
+const std::vector<std::string>& drive_names() {
+    static const std::vector<std::string> names = [] {
+        std::vector<std::string> v;
+        for (core::Drive d : core::all_drives) v.emplace_back(core::to_string(d));
+        return v;
+    }();
+    return names;
 }
 
 // axes: `count` body axes 1, 2, 3 (centrifugal: two, equal allowed).
 bool read_drive_axes(MapReader& r, ResonanceDrive& d) {
-    const std::size_t count = std::size_t(d.axis_count);
+    const std::size_t count = std::size_t(core::axis_count(d.load.drive));
     const auto f = r.required("axes", count == 1 ? "[a]" : "[a, b]");
     if (!f) return false;
+    const YamlNode* bad = f->node;  // the node the message names
     if (f->node->is_sequence() && f->node->items.size() == count) {
         std::size_t i = 0;
         for (; i < count; ++i) {
@@ -43,12 +46,13 @@ bool read_drive_axes(MapReader& r, ResonanceDrive& d) {
             if (count == 1) d.load.axes[1] = d.load.axes[0];
             return true;
         }
+        bad = &f->node->items[i];
     }
     r.diagnostics().error(
-        f->at,
+        bad == f->node ? f->at : bad->position,
         fmt::format("expected {} to be a list of {} body axes 1, 2 or 3 ({}), got {}", f->subject,
                     count, count == 1 ? "the rate ω_a read" : "ω_a ω_b; a = b is ω_a²",
-                    describe(*f->node)));
+                    describe(*bad)));
     return false;
 }
 
@@ -59,10 +63,10 @@ std::optional<ResonanceDrive> read_drive(const YamlNode& item, const std::string
     if (!r.reject_unknown("a drive")) return std::nullopt;
     ResonanceDrive d;
     d.position = item.position;
-    const auto name = read_choice(r, "drive", drive_names, true);
+    const auto name = read_choice(r, "drive", drive_names(), true);
     if (!name) return std::nullopt;
-    d.load.drive = drive_of(*name);
-    d.axis_count = d.load.drive == core::Drive::centrifugal ? 2 : 1;
+    const auto at = std::find(drive_names().begin(), drive_names().end(), *name);
+    d.load.drive = core::all_drives[std::size_t(at - drive_names().begin())];
     d.zeta = r.number("zeta", -1, Bounds::closed(1e-4, 0.5));
     if (!read_drive_axes(r, d)) return std::nullopt;
     return d;
@@ -143,15 +147,6 @@ void check_loads(MapReader& top, const ResonanceSpec& spec) {
     }
 }
 
-// The experiment's `tolerance` (read and reported by the figure's own keys): the RK4
-// reference runs until its transient is below a tenth of it.
-double figure_tolerance(MapReader& top) {
-    const auto f = top.field("tolerance");
-    if (!f) return FigureSettings{}.tolerance;
-    Diagnostics quiet("", 1);
-    return read_number(*f, Bounds::above_up_to(0, 1), quiet).value_or(FigureSettings{}.tolerance);
-}
-
 }  // namespace
 
 }  // namespace detail
@@ -195,12 +190,11 @@ void read_spec(MapReader& top, ResonanceSpec& spec) {
     detail::check_distinct(top, spec.drives);
     detail::read_rk4(top, spec);
     if (top.diagnostics().empty()) detail::check_loads(top, spec);
-    spec.tolerance = detail::figure_tolerance(top);
 }
 
 // Per drive, the RK4 references of reference_frequencies: each plan's steps (one RK4
 // step of the body and the mode counts one).
-Work work(const ResonanceSpec& spec) {
+Work work(const ResonanceSpec& spec, const FigureSettings& figure) {
     Work w;
     if (spec.drives.empty() || !(spec.body.T > 0)) return w;
     const core::BodySpectrum body =
@@ -212,7 +206,7 @@ Work work(const ResonanceSpec& spec) {
         auto steps = [&](double ws) {
             const core::Mode mode{ws, d.zeta};
             return core::reference_plan(spec.body.inertia, spec.body.omega0, body.epoch,
-                                        core::steady_state(g, mode), mode, spec.tolerance)
+                                        core::steady_state(g, mode), mode, figure.tolerance)
                 .steps();
         };
         if (f.strongest > 0) strongest += steps(f.strongest);

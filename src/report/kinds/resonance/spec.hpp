@@ -18,7 +18,6 @@ namespace quartic::report {
 // One load on the mode, a panel of the figure.
 struct ResonanceDrive {
     core::Load load;
-    int axis_count = 1;  // 1: rate, acceleration; 2: centrifugal
     double zeta = 0.01;
     Position position;
 };
@@ -35,11 +34,12 @@ struct ResonanceSpec {
     int samples = 801;                   // sweep points, besides those at each nΩ0
     std::vector<double> rk4;             // ω_s / Ω0 of the RK4 dots (and the inset's)
     double series_tolerance = 1e-16;     // truncation of the series and products
-    double tolerance = 1e-9;             // the experiment's: RK4 against the exact RMS
 };
 
 void read_spec(MapReader& top, ResonanceSpec& spec);
-Work work(const ResonanceSpec& spec);
+// The RK4 references run until their transients are below a tenth of the common
+// `tolerance`, so their cost depends on it.
+Work work(const ResonanceSpec& spec, const FigureSettings& figure);
 
 struct ResonancePeak {
     int n = 0;
@@ -65,7 +65,6 @@ ReferenceFrequencies reference_frequencies(const ResonanceSpec& spec, const Reso
 struct ResonanceCheck {
     double omega_s = 0;
     double rms_exact = 0, rms_rk4 = 0;
-    core::ReferencePlan plan;
     double energy_drift = 0;
 };
 
@@ -82,12 +81,10 @@ struct DriveResult {
 };
 
 struct ResonanceResult {
-    core::BodySpectrum spectrum;
     double Omega0 = 0;
     std::array<core::Channel, 3> channels{};
     std::array<int, 3> principal{};  // 1 major .. 3 minor, per user axis
     std::vector<DriveResult> drives;
-    double worst_relative = 0;  // max |rms_rk4 − rms_exact| / rms_exact
 };
 
 ResonanceResult compute(const Experiment& e, const ResonanceSpec& spec);

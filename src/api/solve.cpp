@@ -17,6 +17,7 @@
 #include "core/error.hpp"
 #include "core/motion.hpp"
 #include "core/rk4.hpp"
+#include "report/parallel.hpp"
 
 namespace quartic::api {
 
@@ -75,7 +76,8 @@ core::Trajectory1D reference(const TimeArgs& f, const Equation& eq, const core::
 // motion.position(t[i]) into out[i]: for a periodic motion, sign · series(remainder(t, T) +
 // shift) as Motion::position sums it, the series in blocks by SpectralSeries::values (the
 // same numbers, several times per recurrence).
-void positions(const core::Motion& motion, std::span<const double> t, std::span<double> out) {
+void positions_in_blocks(const core::Motion& motion, std::span<const double> t,
+                         std::span<double> out) {
     if (!motion.series()) {
         for (std::size_t i = 0; i < t.size(); ++i) out[i] = motion.position(t[i]);
         return;
@@ -91,6 +93,17 @@ void positions(const core::Motion& motion, std::span<const double> t, std::span<
         motion.series()->values(std::span(phase).first(n), values);
         for (double& x : values) x *= sign;
     }
+}
+
+// The same, in chunks spread over the threads this call may use (report/parallel.hpp):
+// each value depends on its time alone, so the numbers do not depend on the threads.
+void positions(const core::Motion& motion, std::span<const double> t, std::span<double> out) {
+    constexpr std::size_t chunk = std::size_t{1} << 16;
+    const std::size_t chunks = (t.size() + chunk - 1) / chunk;
+    report::parallel_for(chunks, report::available_threads(), [&](std::size_t c) {
+        const std::size_t start = c * chunk, n = std::min(chunk, t.size() - start);
+        positions_in_blocks(motion, t.subspan(start, n), out.subspan(start, n));
+    });
 }
 
 // The series and the reference at the times.

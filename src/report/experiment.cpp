@@ -196,7 +196,7 @@ Experiment experiment_from_yaml(const YamlNode& root, const fs::path& file) {
     if (spec) {
         read_spec(top, *spec);
         if (diag.empty()) {
-            const Work w = work(*spec, e.figure);
+            const Work w = estimate_work(*spec, e.figure);
             check_work(top, w, memory_cost(w, e.figure), text_cost(w, e.figure));
         }
         const std::string_view name = kind_name(*spec);

@@ -80,7 +80,7 @@ void read_spec(MapReader& top, ExperimentSpec& spec) {
         spec);
 }
 
-Work work(const ExperimentSpec& spec, const FigureSettings& figure) {
+Work estimate_work(const ExperimentSpec& spec, const FigureSettings& figure) {
     return std::visit(
         [&](const auto& s) {
             if constexpr (requires { work(s, figure); })

@@ -48,8 +48,9 @@ FigureSize default_size(const ExperimentSpec& spec);
 void read_spec(MapReader& top, ExperimentSpec& spec);
 
 // The kind's estimate of the work the spec asks for (work.hpp), given the common keys
-// for the kinds whose cost depends on them.
-Work work(const ExperimentSpec& spec, const FigureSettings& figure);
+// for the kinds whose cost depends on them. Not named `work`: a kind's spec converts to
+// ExperimentSpec, so a kind without work(spec, figure) would call this one back.
+Work estimate_work(const ExperimentSpec& spec, const FigureSettings& figure);
 
 // The rows of the kind's key table in templates/SCHEMA.md.
 std::vector<SchemaRow> kind_schema_rows(const ExperimentSpec& spec);

@@ -24,6 +24,7 @@ add_library(quartic_core_objects OBJECT
   shapes.cpp
   wick.cpp
   resonance.cpp
+  inertia_modulation.cpp
 )
 quartic_layer(quartic_core_objects core)
 target_link_libraries(quartic_core_objects PUBLIC Boost::headers)

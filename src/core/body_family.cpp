@@ -178,6 +178,17 @@ Vec3 BodyFamily::moments_at(double p) const {
     return base_;
 }
 
+Vec3 BodyFamily::moments_derivative(double p) const {
+    moments_at(p);  // the same checks of p
+    switch (sweep_) {
+    case Sweep::moving_mass: return add_off_axis({0, 0, 0}, axis_, 2 * mass_ * p);
+    case Sweep::rod_pair: return add_off_axis({0, 0, 0}, axis_, 2 * mass_ * (hub_ + 2 * p / 3));
+    case Sweep::tip_mass_pair: return add_off_axis({0, 0, 0}, axis_, 4 * mass_ * (hub_ + p));
+    case Sweep::energy_ratio: break;
+    }
+    return {0, 0, 0};
+}
+
 FamilyMember BodyFamily::at(double p) const {
     FamilyMember m;
     m.parameter = p;

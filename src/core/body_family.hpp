@@ -71,6 +71,8 @@ public:
     // The body at parameter p (DomainError for a p outside its geometry, e.g. a
     // negative length, or an energy ratio outside (I2/I1, I2/I3)).
     FamilyMember at(double p) const;
+    // dI/dp at p, the moments' rate per unit of the parameter (an energy sweep: zero).
+    Vec3 moments_derivative(double p) const;
 
     Sweep sweep() const { return sweep_; }
     // "distance", "length", "energy ratio".

@@ -21,6 +21,7 @@ add_executable(core_tests
   test_wick.cpp
   test_reference_table.cpp
   test_resonance.cpp
+  test_inertia_modulation.cpp
   test_version.cpp
 )
 target_link_libraries(core_tests PRIVATE quartic_core quartic_test_support catch_main Catch2::Catch2)

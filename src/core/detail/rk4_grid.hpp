@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
-// Internal to rk4.cpp, rigid_body.cpp, attitude.cpp and resonance.cpp (not installed, not
+// Internal to rk4.cpp, rigid_body.cpp, attitude.cpp, resonance.cpp and inertia_modulation.cpp (not installed, not
 // included by any public header): fixed-step RK4 on the grid t = ±n·dt with an exact landing on each sample
 // time (docs/design.md §2, "RK4").
 //

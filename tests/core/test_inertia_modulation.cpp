@@ -1,0 +1,188 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Inertia modulation (core/inertia_modulation.hpp) against laws the integrator does not
+// use: |I ω| is conserved (L fixed in space), E(t) − E(0) equals the work −½ ωᵀ İ ω
+// integrated by Simpson's rule over the samples, constant moments give the exact spectral
+// (Jacobi) motion of TorqueFreeBody, and after the last segment the spectral motion
+// started from the RK4 state follows RK4. The instantaneous taxonomy against
+// TorqueFreeBody's invariants and the symmetric top's precession.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "core/error.hpp"
+#include "core/inertia_modulation.hpp"
+
+using namespace quartic::core;
+
+namespace {
+
+double norm(const Vec3& v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
+
+Vec3 momentum(const Vec3& I, const Vec3& w) { return {I[0] * w[0], I[1] * w[1], I[2] * w[2]}; }
+
+double energy(const Vec3& I, const Vec3& w) {
+    return 0.5 * (I[0] * w[0] * w[0] + I[1] * w[1] * w[1] + I[2] * w[2] * w[2]);
+}
+
+std::vector<double> grid(double end, int n) {
+    std::vector<double> t;
+    for (int i = 0; i <= n; ++i) t.push_back(end * i / n);
+    return t;
+}
+
+// (5, 4, 2) → (5, 5.5, 3.5): tip masses 0.75 each along axis 1 out to length 1.
+ShapeSchedule toward_separatrix(Ramp ramp) {
+    return ShapeSchedule(BodyFamily::appendage(Sweep::tip_mass_pair, {5, 4, 2}, 1, 0.75, 0,
+                                               SpinHold::omega, {1, 0, 0}),
+                         {{2, 8, 0, 1, ramp}});
+}
+
+}  // namespace
+
+TEST_CASE("The family's dI/dp is the derivative of its moments", "[inertia_modulation]") {
+    for (Sweep s : {Sweep::moving_mass, Sweep::rod_pair, Sweep::tip_mass_pair}) {
+        const BodyFamily f =
+            BodyFamily::appendage(s, {3, 2, 1}, 2, 0.3, 0.4, SpinHold::omega, {1, 0, 0});
+        const double p = 0.7, h = 1e-5;
+        const Vec3 d = f.moments_derivative(p);
+        for (int i = 0; i < 3; ++i) {
+            const double fd = (f.at(p + h).inertia[i] - f.at(p - h).inertia[i]) / (2 * h);
+            CHECK(d[i] == Approx(fd).epsilon(1e-8).margin(1e-12));
+        }
+    }
+}
+
+TEST_CASE("Modulated RK4 keeps |I ω| and balances the energy against the work",
+          "[inertia_modulation]") {
+    for (Ramp ramp : {Ramp::linear, Ramp::smoothstep, Ramp::cosine}) {
+        INFO("ramp " << to_string(ramp));
+        const ShapeSchedule s = toward_separatrix(ramp);
+        const Vec3 w0{1, 0.05, 0.08};
+        const std::vector<double> t = grid(12, 12000);
+        const ModulatedTrajectory r = rk4_modulated_body(s, w0, t, 1e-3);
+        const double L0 = norm(momentum(s.moments(0), w0)), E0 = energy(s.moments(0), w0);
+        double drift = 0, balance = 0, work = 0;
+        for (std::size_t i = 0; i < t.size(); ++i) {
+            CHECK(r.moments[i] == s.moments(t[i]));
+            drift = std::max(drift, std::abs(norm(momentum(r.moments[i], r.omega[i])) - L0) / L0);
+            // Simpson's rule over pairs of intervals of −½ ωᵀ İ ω from the samples (İ at
+            // the ends taken from inside the pair: a linear ramp's İ jumps at t0 and t1).
+            if (i >= 2 && i % 2 == 0) {
+                double f[3];
+                for (int j = 0; j < 3; ++j) {
+                    const double inside = j == 0 ? 1e-12 : j == 2 ? -1e-12 : 0;
+                    const Vec3 dI = s.moments_rate(t[i - 2 + j] + inside);
+                    const Vec3& w = r.omega[i - 2 + j];
+                    f[j] = -0.5 * (dI[0] * w[0] * w[0] + dI[1] * w[1] * w[1] + dI[2] * w[2] * w[2]);
+                }
+                work += (t[i] - t[i - 2]) / 6 * (f[0] + 4 * f[1] + f[2]);
+                const double dE = energy(r.moments[i], r.omega[i]) - E0;
+                balance = std::max(balance, std::abs(dE - work) / E0);
+                CHECK(std::abs(r.work[i] - work) <= 1e-9 * E0);
+            }
+        }
+        CHECK(drift <= 1e-10);
+        CHECK(balance <= 1e-9);
+        // The deployment does work: the energy changes by much more than the tolerance.
+        CHECK(std::abs(energy(r.moments.back(), r.omega.back()) - E0) > 1e-3 * E0);
+    }
+}
+
+TEST_CASE("Constant moments give the exact spectral motion", "[inertia_modulation]") {
+    // A segment that moves nothing (p0 = p1): the body is torque-free throughout.
+    const ShapeSchedule s(BodyFamily::moving_mass({8, 5, 3}, 3, 0.1, SpinHold::omega, {1, 0, 0}),
+                          {{1, 3, 0.5, 0.5, Ramp::linear}});
+    const Vec3 I = s.moments(0);
+    for (const Vec3 w0 : {Vec3{0.2, 1, 0.1}, Vec3{1, 0.3, 0.4}, Vec3{0.05, 0.3, 1}}) {
+        const TorqueFreeBody exact(I, w0);
+        const std::vector<double> t = grid(4 * exact.T(), 400);
+        const ModulatedTrajectory r = rk4_modulated_body(s, w0, t, 1e-3);
+        double worst = 0;
+        for (std::size_t i = 0; i < t.size(); ++i) {
+            const Vec3 e = exact.omega(t[i]);
+            worst = std::max(
+                worst, norm({e[0] - r.omega[i][0], e[1] - r.omega[i][1], e[2] - r.omega[i][2]}) /
+                           norm(w0));
+            CHECK(r.work[i] == 0);
+        }
+        CHECK(worst <= 1e-10);
+    }
+}
+
+TEST_CASE("After the last segment the spectral motion from the RK4 state follows RK4",
+          "[inertia_modulation]") {
+    const ShapeSchedule s = toward_separatrix(Ramp::smoothstep);
+    const Vec3 w0{0.2, 0.3, 1};
+    std::vector<double> t{8};
+    for (int i = 1; i <= 1200; ++i) t.push_back(8 + 0.1 * i);
+    const ModulatedTrajectory r = rk4_modulated_body(s, w0, t, 1e-3);
+    const TorqueFreeBody after(s.moments(8), r.omega[0]);
+    CHECK(after.T() < 40);  // the run covers three periods at least
+    double worst = 0;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+        const Vec3 e = after.omega(t[i] - 8);
+        worst = std::max(worst,
+                         norm({e[0] - r.omega[i][0], e[1] - r.omega[i][1], e[2] - r.omega[i][2]}) /
+                             norm(r.omega[0]));
+    }
+    CHECK(worst <= 1e-9);
+}
+
+TEST_CASE("The instantaneous taxonomy is the torque-free body's", "[inertia_modulation]") {
+    for (const Vec3 I : {Vec3{8, 5, 3}, Vec3{3, 8, 5}, Vec3{2, 4.5, 6}}) {
+        for (const Vec3 w : {Vec3{1, 0.3, 0.2}, Vec3{0.2, 0.3, 1}, Vec3{0.4, 1, 0.5}}) {
+            const TorqueFreeBody b(I, w);
+            const InstantTaxonomy x = instant_taxonomy(I, w, 1e-12);
+            CHECK(x.E == Approx(b.E()).epsilon(1e-14));
+            CHECK(x.L2 == Approx(b.L2()).epsilon(1e-14));
+            CHECK(x.C1 == Approx(b.C1()).epsilon(1e-12));
+            CHECK(x.C3 == Approx(b.C3()).epsilon(1e-12));
+            CHECK(x.T == Approx(b.T()).epsilon(1e-12));
+            CHECK(x.delta == Approx(energy_ratio(I, w) - 1).margin(1e-15));
+            // The DC term: the major axis when C1 > C3, the minor one when C3 > C1.
+            const bool major = b.branch() == Branch::c1_greater;
+            CHECK(x.dc_rank == (major ? 1 : 3));
+            for (const BodyAxis& a : b.axes())
+                if (a.principal == x.dc_rank) CHECK(a.axis == x.dc_axis);
+        }
+    }
+}
+
+TEST_CASE("Equal moments are a symmetric top, without a special case", "[inertia_modulation]") {
+    // I1 = I2 > I3: ω3 is constant, the pair rotates at (I − I3) ω3 / I.
+    const Vec3 I{4, 4, 1.5}, w{0.3, 0.2, 1.1};
+    const InstantTaxonomy x = instant_taxonomy(I, w, 1e-12);
+    CHECK(x.T == Approx(2 * std::numbers::pi / ((4 - 1.5) * 1.1 / 4)).epsilon(1e-14));
+    CHECK(x.k == 0);
+    CHECK(x.dc_axis == 3);
+    CHECK(x.dc_rank == 3);
+    CHECK(x.delta > 0);
+    // The separatrix exactly when |δ| is within the tolerance.
+    const Vec3 J{5, 4, 2};
+    const Vec3 pure{0, 1, 0};
+    const InstantTaxonomy s = instant_taxonomy(J, pure, 1e-12);
+    CHECK(s.dc_axis == 0);
+    CHECK(std::isinf(s.T));
+}
+
+TEST_CASE("A schedule refuses gaps, overlaps and energy sweeps", "[inertia_modulation]") {
+    const BodyFamily f =
+        BodyFamily::appendage(Sweep::rod_pair, {3, 2, 1}, 1, 0.1, 0, SpinHold::omega, {1, 0, 0});
+    CHECK_THROWS_AS(ShapeSchedule(f, {}), DomainError);
+    CHECK_THROWS_AS(ShapeSchedule(f, {{2, 1, 0, 1, Ramp::linear}}), DomainError);
+    CHECK_THROWS_AS(ShapeSchedule(f, {{0, 2, 0, 1, Ramp::linear}, {1, 3, 1, 2, Ramp::linear}}),
+                    DomainError);
+    CHECK_THROWS_AS(ShapeSchedule(f, {{0, 1, 0, 1, Ramp::linear}, {1, 3, 2, 3, Ramp::linear}}),
+                    DomainError);
+    CHECK_THROWS_AS(ShapeSchedule(f, {{0, 1, 0, -1, Ramp::linear}}), DomainError);
+    CHECK_THROWS_AS(ShapeSchedule(BodyFamily::energy_sweep({3, 2, 1}, 1), {{0, 1, 1, 1.2}}),
+                    DomainError);
+    const ShapeSchedule s(f, {{1, 2, 0, 1, Ramp::cosine}, {4, 5, 1, 0.5, Ramp::smoothstep}});
+    CHECK(s.parameter(0) == 0);
+    CHECK(s.parameter(1.5) == Approx(0.5));
+    CHECK(s.parameter(3) == 1);
+    CHECK(s.parameter(9) == 0.5);
+    CHECK(s.parameter_rate(3) == 0);
+}

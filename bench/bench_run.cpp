@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The command users run: `quartic-report run` on the five paper figures (PNG at 150 dpi,
-// PDF and JSON written to a temporary folder), and on the resonance figure, spawned as its
-// own process so that its peak resident memory is its own (counter peak_rss_MB, from
-// wait4; target 40 MB). This binary holds nothing else: wait4 also counts the parent's own
+// PDF and JSON written to a temporary folder), and on the resonance and inertia-modulation
+// figures, each spawned as its own process so that its peak resident memory is its own
+// (counter peak_rss_MB, from wait4; target 40 MB). This binary holds nothing else: wait4 also counts the parent's own
 // peak at the spawn.
 #include <benchmark/benchmark.h>
 
@@ -61,13 +61,11 @@ BENCHMARK(BM_RunCommand)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
-// figures/resonance.yaml alone, as a process (target 0.5 s): seven drives' sweeps from the
-// exact series and their fourteen RK4 references from rest, run on the figure's own
-// threads, PNG and PDF written.
-void BM_RunResonance(benchmark::State& state) {
-    const auto out = std::filesystem::temp_directory_path() / "quartic-bench-resonance";
+// One figure of figures/ alone, as a process, PNG and PDF written (no animation).
+void run_figure_alone(benchmark::State& state, const std::string& name) {
+    const auto out = std::filesystem::temp_directory_path() / ("quartic-bench-" + name);
     std::filesystem::create_directories(out);
-    std::vector<std::string> args{QUARTIC_CLI, "run", QUARTIC_FIGURES "/resonance.yaml"};
+    std::vector<std::string> args{QUARTIC_CLI, "run", QUARTIC_FIGURES "/" + name + ".yaml"};
     for (const char* a : {"-o", out.c_str(), "--format", "png,pdf", "--quiet"})
         args.emplace_back(a);
     double peak = 0;
@@ -75,6 +73,18 @@ void BM_RunResonance(benchmark::State& state) {
     std::filesystem::remove_all(out);
     state.counters["peak_rss_MB"] = peak;
 }
+
+// figures/resonance.yaml (target 0.5 s): seven drives' sweeps from the exact series and
+// their fourteen RK4 references from rest, run on the figure's own threads.
+void BM_RunResonance(benchmark::State& state) { run_figure_alone(state, "resonance"); }
 BENCHMARK(BM_RunResonance)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// figures/inertia-modulation.yaml without its animation (target 1 s): three rows of
+// modulated RK4 with the taxonomy of every sample and RK4's flip interval after each
+// segment.
+void BM_RunInertiaModulation(benchmark::State& state) {
+    run_figure_alone(state, "inertia-modulation");
+}
+BENCHMARK(BM_RunInertiaModulation)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

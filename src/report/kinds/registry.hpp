@@ -13,6 +13,7 @@
 #include "report/kinds/attitude/spec.hpp"
 #include "report/kinds/flip_timing/spec.hpp"
 #include "report/kinds/harmonic_map/spec.hpp"
+#include "report/kinds/inertia_modulation/spec.hpp"
 #include "report/kinds/polhodes/spec.hpp"
 #include "report/kinds/resonance/spec.hpp"
 #include "report/kinds/separatrix/spec.hpp"
@@ -29,7 +30,7 @@ struct Experiment;
 using ExperimentSpec =
     std::variant<ArchetypesSpec, ValidationSpec, SeparatrixSpec, WickSpec, SpacecraftSpec,
                  HarmonicMapSpec, FlipTimingSpec, AttitudeSpec, WickPairsSpec, PolhodesSpec,
-                 SpectralLandscapeSpec, ResonanceSpec>;
+                 SpectralLandscapeSpec, ResonanceSpec, InertiaModulationSpec>;
 
 // The names of the kinds, in the order of ExperimentSpec.
 const std::vector<std::string>& kind_names();

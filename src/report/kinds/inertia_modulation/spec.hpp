@@ -1,0 +1,90 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+// kind: inertia_modulation (sec:spacecraft, "Parity selection gives engineering
+// leverage", B): a tumbling body whose masses move on a schedule, integrated by RK4 of
+// I ω' = −İ ω − ω × (I ω), with its taxonomy at every instant (core/inertia_modulation.hpp).
+#include <string>
+#include <vector>
+
+#include "core/inertia_modulation.hpp"
+#include "report/diagnostics.hpp"
+#include "report/kinds/kind.hpp"
+
+namespace quartic::report {
+
+// One body, a row of the figure: a family of body_family.hpp (its masses), ω(0) and the
+// schedule of its parameter.
+struct ModulationRow {
+    std::string label;
+    core::Sweep sweep = core::Sweep::tip_mass_pair;
+    core::Vec3 moments{};   // the base body
+    int axis = 1;           // the body axis the masses move along
+    double mass = 0;        // the point mass, or each rod / tip mass
+    double hub_radius = 0;  // rods, tip_masses
+    core::Vec3 omega{};     // ω(0)
+    std::vector<core::Deployment> schedule;
+    double t_end = 0;
+    Position position;
+
+    core::ShapeSchedule shape() const;
+};
+
+struct InertiaModulationSpec {
+    static constexpr std::string_view name = "inertia_modulation";
+    static constexpr FigureSize default_size{12, 4};
+    static const KeyTable<InertiaModulationSpec>& keys();
+
+    std::vector<ModulationRow> rows;  // 1..4
+    int samples = 2001;               // per row, over [0, t_end], besides every t0 and t1
+    double dt = 0;                    // the RK4 step; 0: from the body (read.cpp)
+    double separatrix_tolerance = 1e-12;
+};
+
+void read_spec(MapReader& top, InertiaModulationSpec& spec);
+Work work(const InertiaModulationSpec& spec);
+
+// The step a row runs with: the spec's, or the smaller of the torque-free default
+// step at the start and at each segment's end shape, halved.
+double row_step(const InertiaModulationSpec& spec, const ModulationRow& row);
+
+// The fixed tolerances of the checks (issue-given; they do not follow `tolerance`).
+inline constexpr double L_drift_tolerance = 1e-10;
+inline constexpr double energy_balance_tolerance = 1e-9;
+inline constexpr double after_error_tolerance = 1e-9;
+
+struct ModulationSegment {
+    core::Deployment deployment;
+    core::InstantTaxonomy before, after;  // at t0 and at t1
+    // After t1 until the next segment (or t_end): the mean spacing of the sign changes of
+    // the intermediate rate from RK4 (NaN with fewer than three), and T/2 of the shape
+    // and state at t1.
+    double flip_interval_rk4 = 0, flip_interval_exact = 0;
+};
+
+struct ModulationRowResult {
+    std::vector<double> t;
+    std::vector<core::Vec3> omega, moments;
+    std::vector<double> work;  // ∫ −½ ωᵀ İ ω dt from RK4
+    std::vector<core::InstantTaxonomy> taxonomy;
+    std::vector<double> flips;  // times where the rate about the intermediate axis changes sign
+    std::vector<ModulationSegment> segments;
+    double dt = 0;
+    double L_drift = 0;         // max | |Iω|(t) − |Iω|(0) | / |Iω|(0)
+    double energy_balance = 0;  // max |E(t) − E(0) − W(t)| / E(0)
+    double energy_change = 0;   // (E(t_end) − E(0)) / E(0)
+    double after_error = 0;     // max |ω_exact − ω_RK4| / |ω(t1)| after the last segment
+};
+
+struct InertiaModulationResult {
+    std::vector<ModulationRowResult> rows;
+};
+
+InertiaModulationResult compute(const Experiment& e, const InertiaModulationSpec& spec);
+Json figure_data(const Experiment& e, const InertiaModulationSpec& spec,
+                 const InertiaModulationResult& r);
+std::vector<Metric> figure_metrics(const Experiment& e, const InertiaModulationSpec& spec,
+                                   const InertiaModulationResult& r);
+plot::Figure draw(const Experiment& e, const InertiaModulationSpec& spec,
+                  const InertiaModulationResult& r, const plot::Style& style);
+
+}  // namespace quartic::report

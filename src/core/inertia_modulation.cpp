@@ -10,6 +10,7 @@
 
 #include "core/detail/messages.hpp"
 #include "core/detail/rk4_grid.hpp"
+#include "core/attitude.hpp"
 #include "core/elliptic.hpp"
 
 namespace quartic::core {
@@ -139,10 +140,12 @@ Vec3 ShapeSchedule::moments_rate(double t) const {
 
 namespace {
 
-// ω, the time τ from the piece's start and the work W, as one state.
-using State = std::array<double, 5>;
+// ω, the time τ from the piece's start, the work W and the attitude q (w, x, y, z), as
+// one state.
+using State = std::array<double, 9>;
 
 // I ω' = −İ ω − ω × (I ω); (ω × I ω)_1 = (I3 − I2) ω2 ω3 and cyclically. W' = −½ ωᵀ İ ω.
+// q' = ½ q ⊗ (0, ω), body to inertial.
 struct ModulatedSystem {
     const ShapeSchedule* schedule;
     ShapeSchedule::Piece piece;
@@ -155,6 +158,11 @@ struct ModulatedSystem {
         ds[2] = ((I[0] - I[1]) * w1 * w2 - dI[2] * w3) / I[2];
         ds[3] = 1;
         ds[4] = -0.5 * (dI[0] * w1 * w1 + dI[1] * w2 * w2 + dI[2] * w3 * w3);
+        const double qw = s[5], qx = s[6], qy = s[7], qz = s[8];
+        ds[5] = -(qx * w1 + qy * w2 + qz * w3) / 2;
+        ds[6] = (qw * w1 + qy * w3 - qz * w2) / 2;
+        ds[7] = (qw * w2 + qz * w1 - qx * w3) / 2;
+        ds[8] = (qw * w3 + qx * w2 - qy * w1) / 2;
     }
 };
 
@@ -198,6 +206,8 @@ State run_piece(const ShapeSchedule& schedule, State s, const ShapeSchedule::Pie
             out.omega[k] = {v[0], v[1], v[2]};
             out.moments[k] = schedule.moments(times[k]);
             out.work[k] = v[4];
+            const double n = std::sqrt(v[5] * v[5] + v[6] * v[6] + v[7] * v[7] + v[8] * v[8]);
+            out.orientation[k] = {v[5] / n, v[6] / n, v[7] / n, v[8] / n};
         });
     return end;
 }
@@ -212,8 +222,11 @@ ModulatedTrajectory rk4_modulated_body(const ShapeSchedule& schedule, const Vec3
     out.omega.assign(times.size(), omega0);
     out.moments.assign(times.size(), schedule.moments(0));
     out.work.assign(times.size(), 0.0);
+    // R(0) of the torque-free body at the start: L along the inertial Z axis.
+    const Quaternion q0 = TorqueFreeAttitude(schedule.moments(0), omega0).orientation(0);
+    out.orientation.assign(times.size(), q0);
     if (times.empty() || times.back() == 0) return out;
-    State s{omega0[0], omega0[1], omega0[2], 0, 0};
+    State s{omega0[0], omega0[1], omega0[2], 0, 0, q0.w, q0.x, q0.y, q0.z};
     const std::vector<ShapeSchedule::Piece> pieces = schedule.pieces(times.back());
     std::size_t next = 0;  // the first sample not yet taken
     for (std::size_t c = 0; c < pieces.size(); ++c) {

@@ -19,6 +19,7 @@
 #include <string_view>
 #include <vector>
 
+#include <quartic/core/attitude.hpp>
 #include <quartic/core/body_family.hpp>
 #include <quartic/core/rigid_body.hpp>
 #include <quartic/export.hpp>
@@ -76,10 +77,14 @@ struct ModulatedTrajectory {
     std::vector<Vec3> omega, moments;  // in the user's order
     // ∫₀ᵗ −½ ωᵀ İ ω dt', integrated with ω (the work of the internal forces).
     std::vector<double> work;
+    // Body to inertial (normalized on output), from R(0) of the torque-free body at the
+    // start (TorqueFreeAttitude: L along the inertial Z axis), so R(t) I(t) ω(t) = |L| e_Z.
+    std::vector<Quaternion> orientation;
     double dt = 0;  // the largest step used
 };
 
-// RK4 (compensated, rk4_grid.hpp) of I ω' = −İ ω − ω × (I ω) from ω(0) = omega0,
+// RK4 (compensated, rk4_grid.hpp) of I ω' = −İ ω − ω × (I ω) from ω(0) = omega0, with
+// the attitude dq/dt = ½ q ⊗ (0, ω) (not renormalized while integrating, as rk4_attitude),
 // sampled at `times` (non-negative, increasing). The run is cut at every t0 and t1 of
 // the schedule, each piece in whole steps of at most dt, so that no step straddles a
 // corner of a linear ramp. Throws DomainError for a bad dt, times or start.

@@ -3,7 +3,8 @@
 // use: |I ω| is conserved (L fixed in space), E(t) − E(0) equals the work −½ ωᵀ İ ω
 // integrated by Simpson's rule over the samples, constant moments give the exact spectral
 // (Jacobi) motion of TorqueFreeBody, and after the last segment the spectral motion
-// started from the RK4 state follows RK4. The instantaneous taxonomy against
+// started from the RK4 state follows RK4; the attitude keeps L = |L| e_Z in space and is
+// TorqueFreeAttitude's at constant moments. The instantaneous taxonomy against
 // TorqueFreeBody's invariants and the symmetric top's precession.
 #include <catch2/catch.hpp>
 
@@ -11,6 +12,7 @@
 #include <numbers>
 #include <vector>
 
+#include "core/attitude.hpp"
 #include "core/error.hpp"
 #include "core/inertia_modulation.hpp"
 
@@ -128,6 +130,35 @@ TEST_CASE("After the last segment the spectral motion from the RK4 state follows
                              norm(r.omega[0]));
     }
     CHECK(worst <= 1e-9);
+}
+
+TEST_CASE("The attitude keeps L fixed in space, and is the exact one at constant moments",
+          "[inertia_modulation]") {
+    // Modulated: R(t) I(t) ω(t) stays |L| e_Z, the law the integrator does not impose.
+    const ShapeSchedule s = toward_separatrix(Ramp::cosine);
+    const Vec3 w0{1, 0.2, 0.25};
+    const std::vector<double> t = grid(40, 400);
+    const ModulatedTrajectory r = rk4_modulated_body(s, w0, t, 2e-3);
+    const double L = norm(momentum(s.moments(0), w0));
+    double worst = 0;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+        const Vec3 Li =
+            multiply(rotation_matrix(r.orientation[i]), momentum(r.moments[i], r.omega[i]));
+        worst = std::max(worst, norm({Li[0], Li[1], Li[2] - L}) / L);
+    }
+    CHECK(worst <= 1e-10);
+    // Constant moments: the exact attitude of TorqueFreeAttitude (Landau & Lifshitz §37).
+    const ShapeSchedule fixed(
+        BodyFamily::moving_mass({8, 5, 3}, 3, 0.1, SpinHold::omega, {1, 0, 0}),
+        {{1, 3, 0.5, 0.5, Ramp::linear}});
+    const Vec3 w1{0.2, 1, 0.1};
+    const TorqueFreeAttitude exact(fixed.moments(0), w1);
+    const ModulatedTrajectory c = rk4_modulated_body(fixed, w1, t, 2e-3);
+    double angle = 0;
+    for (std::size_t i = 0; i < t.size(); ++i)
+        angle = std::max(angle,
+                         rotation_angle(exact.rotation(t[i]), rotation_matrix(c.orientation[i])));
+    CHECK(angle <= 1e-9);
 }
 
 TEST_CASE("The instantaneous taxonomy is the torque-free body's", "[inertia_modulation]") {

@@ -31,7 +31,7 @@ caption: >-
   internal forces.
 size: [12, 10]
 dpi: 150
-samples: 2001
+samples: 1001
 rows:
   - label: Toward the separatrix
     sweep: tip_masses

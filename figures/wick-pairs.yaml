@@ -9,9 +9,11 @@ caption: >-
   complementary modulus) with RK4 dots of the image equation, running away at
   τ* = κ/Ω_L (dashed); right, the real-time spectrum with the line (4Ω0/ζ) e^{−ωτ*}:
   the harmonics decay at the distance to the imaginary-time singularity. The harmonic
-  archetype has τ* = ∞ (cosh and sinh, Fig. S1). Last panel: Ω_L τ* measured by the RK4
-  escape (|Q| = 10⁸) against κ read off the real-time coefficients, for a sweep of
-  energies in each regime; π/2 is the separatrix.
+  archetype has τ* = ∞ (cosh and sinh, Fig. S1): one line, at n = 1. Last row: Ω_L τ*
+  measured by the RK4 escape (|Q| = 10⁸) against κ read off the real-time coefficients,
+  for a sweep of energies in each regime, and the square where the points crowd,
+  enlarged: the separatrices at κ = π/2 and the pure quartic, whose κ = K′(1/√2) at
+  every energy.
 size: [13, 16]
 dpi: 150
 rows:

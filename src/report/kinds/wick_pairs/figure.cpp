@@ -13,6 +13,7 @@
 
 #include <fmt/format.h>
 
+#include "core/elliptic.hpp"
 #include "core/grid.hpp"
 #include "core/motion.hpp"
 #include "core/spectral.hpp"
@@ -304,7 +305,9 @@ void draw_real(plot::Axes& ax, const WickPairsRowResult& rr, const plot::Style& 
     ax.y.min = lo - 0.12 * (hi - lo);
     ax.y.max = hi + 0.55 * (hi - lo);
     ax.hline(0);
+    // cos returns to its top at t = T under the legend: the pair's legend takes one row.
     ax.legend.position = plot::LegendPos::upper_right;
+    ax.legend.columns = harmonic ? 2 : 1;
     auto& clock = ax.text(0.03, 0.96,
                           fmt::format("{} = {}, {} = {}", plot::italic("T"), short_number(p.T),
                                       sub("Ω", "0", pt), short_number(p.Omega0)),
@@ -336,18 +339,12 @@ void draw_image_curves(plot::Axes& ax, const std::vector<WickImageCheck>& checks
     }
 }
 
-// The asymptotes at ±τ* and τ* = κ/Ω_L, or τ* = ∞ for the harmonic images.
-void draw_image_note(plot::Axes& ax, const core::WickImage& w0, bool both, double y_top,
-                     const plot::Style& style) {
+// The asymptotes at ±τ*, named in the legend (τ* = κ/Ω_L); the harmonic images have none
+// (τ* = ∞, said in the title: no place inside the box is clear of both curves and τ = 0).
+void draw_image_note(plot::Axes& ax, const core::WickImage& w0, const plot::Style& style) {
     const double pt = style.font.annotation;
     if (!std::isfinite(w0.tau_star)) {
-        // Above both harmonic images near τ = 0 (cosh and sinh stay below a fifth of the box
-        // for |Ω0 τ| < 2).
-        auto& label = ax.text(0.5, 0.96, fmt::format("{}* = ∞: exponential runaway", tau),
-                              plot::Coords::axes);
-        label.halign = plot::HAlign::center;
-        label.valign = plot::VAlign::top;
-        label.size = pt;
+        ax.title += fmt::format(", {}* = ∞", tau);
         return;
     }
     for (double s : {-w0.tau_star, w0.tau_star}) {
@@ -355,16 +352,13 @@ void draw_image_note(plot::Axes& ax, const core::WickImage& w0, bool both, doubl
         v.dash = plot::dash::dashed();
         v.color = style.text;
     }
-    // On two lines, inside the box where no curve runs: inside the bounce's U at mid
-    // height, left of its wall (Q(0.85 τ*) is below a fifth of the box) and right of
-    // τ = 0; below the transit's right branch.
-    const std::string note = fmt::format("{}* = {}/{}\n= {}", tau, plot::italic("κ"),
-                                         sub("Ω", "L", pt), short_number(w0.tau_star));
-    auto& label = both ? ax.text(0.97 * w0.tau_star, -0.55 * y_top, note)
-                       : ax.text(0.85 * w0.tau_star, 0.55 * y_top, note);
-    label.halign = plot::HAlign::right;
-    label.valign = plot::VAlign::center;
-    label.size = pt;
+    // A legend entry without data: the reference lines carry none.
+    const std::vector<double> none{nan};
+    auto& key = ax.line(none, none,
+                        fmt::format("±{}* = {}/{} = {}", tau, plot::italic("κ"), sub("Ω", "L", pt),
+                                    short_number(w0.tau_star)));
+    key.color = style.text;
+    key.dash = plot::dash::dashed();
 }
 
 // Middle: the image(s), closed form and RK4, the asymptotes at ±τ*.
@@ -385,17 +379,37 @@ void draw_image(plot::Axes& ax, const WickPairsRowResult& rr, const plot::Style&
                      tau + ")";
     ax.x.min = -reach;
     ax.x.max = reach;
-    // The harmonic pair's legend sits below its sinh (lower right), in room added there.
-    ax.y.min = checks.size() > 1 ? -1.7 * y_top : both ? -y_top : 0;
+    // The legend of a transit or the harmonic pair sits below its right half (lower right),
+    // in room added there.
+    ax.y.min = both ? -1.7 * y_top : 0;
     ax.y.max = y_top;
     ax.vline(0);
     if (both) ax.hline(0);
-    // Where the curves leave room: above the bounce's U, left of the transit's rising
-    // branch, below the harmonic pair's right half.
-    ax.legend.position = checks.size() > 1                  ? plot::LegendPos::lower_right
-                         : w0.branch == WickBranch::transit ? plot::LegendPos::upper_left
-                                                            : plot::LegendPos::upper_center;
-    draw_image_note(ax, w0, both, y_top, style);
+    // Where the curves leave room: above the bounce's U, below the right half of the
+    // transit and of the harmonic pair.
+    ax.legend.position = checks.size() > 1 || w0.branch == WickBranch::transit
+                             ? plot::LegendPos::lower_right
+                             : plot::LegendPos::upper_center;
+    draw_image_note(ax, w0, style);
+}
+
+// The one line of the harmonic archetype (eq:simple_harmonic_sols): a stem at ω = Ω0
+// (n = 1) with its weight on top, and the axis ticked in multiples of Ω0. A bar as wide as
+// the others' would span a tick interval and read as a band of frequencies.
+void draw_single_line(plot::Axes& ax, const WickPairsRowResult& rr, const std::string& label,
+                      plot::Color color, const plot::Style& style) {
+    const double f = rr.frequency.front(), h = rr.weight.front(), pt = style.font.annotation;
+    auto& stem = ax.line({f, f}, {*ax.y.min, h}, label);
+    stem.color = color;
+    stem.width = 2 * style.lines.width;
+    stem.role = "spectral line";
+    ax.markers({f}, {h}, label).color = color;
+    for (int n = 0; n * f < rr.w_max; ++n) {  // no label at the box's edge
+        ax.x.ticks.push_back(n * f);
+        ax.x.tick_labels.push_back(n == 0   ? "0"
+                                   : n == 1 ? sub("Ω", "0", pt)
+                                            : fmt::format("{}{}", n, sub("Ω", "0", pt)));
+    }
 }
 
 // Right: the real-time spectrum against (4Ω0/ζ) e^{-ω τ*}.
@@ -408,13 +422,6 @@ void draw_spectrum(plot::Axes& ax, const WickPairsRowResult& rr, const WickPairs
     const std::string name = sine ? "|" + sub("s", "n", pt) + "|" : "|" + sub("c", "n", pt) + "|";
     const double hmax = *std::max_element(rr.weight.begin(), rr.weight.end());
     const bool finite = std::isfinite(w.tau_star);
-    const std::string bar_label = finite
-                                      ? fmt::format("{}: {} per {} read off", name,
-                                                    short_number(rr.decay.rate), plot::italic("n"))
-                                      : fmt::format("{}: one line, {}* = ∞", name, tau);
-    auto& bars = ax.bars(rr.frequency, rr.weight, 0.6 * p.Omega0, bar_label);
-    bars.color = style.cycle[sine ? 1 : 0];
-    bars.alpha = 0.6;
     ax.title = "real-time spectrum";
     ax.x.label = "frequency " + plot::italic("ω") + " = " + plot::italic("n") + sub("Ω", "0", pt);
     ax.y.label = "weight";
@@ -424,7 +431,18 @@ void draw_spectrum(plot::Axes& ax, const WickPairsRowResult& rr, const WickPairs
     ax.y.min = spec.spectrum_floor * hmax / 3;
     ax.y.max = 3e4 * hmax;  // the legend above the line (4Ω0/ζ) e^{-ωτ*} <= 2.2 hmax
     ax.legend.position = plot::LegendPos::upper_right;
-    if (!finite) return;
+    const plot::Color color = style.cycle[sine ? 1 : 0];
+    if (!finite) {
+        draw_single_line(
+            ax, rr, fmt::format("{}: one line, at {} = 1; {}* = ∞", name, plot::italic("n"), tau),
+            color, style);
+        return;
+    }
+    auto& bars = ax.bars(rr.frequency, rr.weight, 0.6 * p.Omega0,
+                         fmt::format("{}: {} per {} read off", name, short_number(rr.decay.rate),
+                                     plot::italic("n")));
+    bars.color = color;
+    bars.alpha = 0.6;
     auto& l = ax.line(rr.envelope_f, rr.envelope,
                       fmt::format("(4{}/{}) e{}, {}{}* = {}", sub("Ω", "0", pt), plot::italic("ζ"),
                                   plot::sup(plot::minus_sign + plot::italic("ω") + tau + "*", pt),
@@ -433,9 +451,9 @@ void draw_spectrum(plot::Axes& ax, const WickPairsRowResult& rr, const WickPairs
     l.dash = plot::dash::dashed();
 }
 
-// The summary: every regime's sweep, Ω_L τ* against κ, on the diagonal.
-void draw_summary(plot::Axes& ax, const WickPairsResult& r, const plot::Style& style) {
-    const double pt = style.font.annotation;
+// The summary's points: every regime's sweep, Ω_L τ* against κ, with the paper's name of
+// the regime; returns the largest value.
+double draw_sweep(plot::Axes& ax, const WickPairsResult& r, const plot::Style& style) {
     double top = 0;
     int colour = 0;
     for (const WickSweep& s : r.sweep) {
@@ -446,28 +464,61 @@ void draw_summary(plot::Axes& ax, const WickPairsResult& r, const plot::Style& s
             top = std::max({top, p.kappa_spectrum, p.omega_tau_rk4});
         }
         auto& m = ax.markers(
-            x, y, fmt::format("{} {}", archetype_text(s.regime->archetype), s.regime->name));
+            x, y, fmt::format("{} {}", archetype_text(s.regime->archetype), s.regime->words));
         m.color = style.cycle[std::size_t(colour++) % style.cycle.size()];
         m.shape = colour % 2 ? plot::MarkerShape::circle : plot::MarkerShape::ring;
     }
-    top *= 1.08;
-    auto& diag = ax.line({0, top}, {0, top}, "diagonal");
+    return top;
+}
+
+// The diagonal over [lo, hi] and both axes on that range, labelled.
+void summary_axes(plot::Axes& ax, double lo, double hi, const plot::Style& style) {
+    const double pt = style.font.annotation;
+    auto& diag = ax.line({lo, hi}, {lo, hi}, "diagonal");
     diag.color = style.text;
     diag.dash = plot::dash::dashed();
     diag.width = 0.8 * style.lines.width;
-    ax.x.min = 0;
-    ax.x.max = top;
-    ax.y.min = 0;
-    ax.y.max = top;
-    ax.title = "summary: every regime";
+    ax.x.min = ax.y.min = lo;
+    ax.x.max = ax.y.max = hi;
     ax.x.label = plot::italic("κ") + " (spectrum: rate × " + sub("Ω", "L", pt) + "/" +
                  sub("Ω", "0", pt) + ")";
     ax.y.label = sub("Ω", "L", pt) + tau + "* (RK4 escape)";
     ax.legend.show = false;  // drawn beside it, in the key panel
-    auto& note = ax.text(std::numbers::pi / 2, std::numbers::pi / 2 - 0.12 * top,
-                         fmt::format("separatrices: {} = π/2", plot::italic("κ")));
-    note.valign = plot::VAlign::top;
-    note.size = pt;
+}
+
+// Where the sweeps crowd: the separatrices (κ → π/2) and the pure quartic, whose κ =
+// K'(1/√2) is the same at every energy.
+constexpr double zoom_lo = 1.54, zoom_hi = 1.96;
+
+// The summary: every regime's sweep on the diagonal, the crowded square outlined.
+void draw_summary(plot::Axes& ax, const WickPairsResult& r, const plot::Style& style) {
+    const double top = 1.08 * draw_sweep(ax, r, style);
+    summary_axes(ax, 0, top, style);
+    auto& box = ax.line({zoom_lo, zoom_hi, zoom_hi, zoom_lo, zoom_lo},
+                        {zoom_lo, zoom_lo, zoom_hi, zoom_hi, zoom_lo});
+    box.color = style.text;
+    box.width = 0.6 * style.lines.width;
+    box.role = "zoom";
+    ax.title = "summary: every regime";
+}
+
+// The outlined square, enlarged: the points near π/2 and K'(1/√2) apart, both named.
+void draw_zoom(plot::Axes& ax, const WickPairsResult& r, const plot::Style& style) {
+    draw_sweep(ax, r, style);
+    summary_axes(ax, zoom_lo, zoom_hi, style);
+    ax.title = fmt::format("summary, {} from {} to {}", plot::italic("κ"), number_text(zoom_lo),
+                           number_text(zoom_hi));
+    const double pt = style.font.annotation, quartic = core::complete_K_prime(0.5);
+    // Beside the points, below the diagonal: right of π/2, under K'(1/√2).
+    auto& sep = ax.text(std::numbers::pi / 2 + 0.05, std::numbers::pi / 2,
+                        fmt::format("← separatrices: {} → π/2", plot::italic("κ")));
+    sep.valign = plot::VAlign::center;
+    sep.size = pt;
+    auto& pure = ax.text(quartic + 0.016, quartic - 0.054,
+                         fmt::format("pure quartic,\nany {}: K′(1/√2)", plot::italic("ε")));
+    pure.halign = plot::HAlign::center;
+    pure.valign = plot::VAlign::top;
+    pure.size = pt;
 }
 
 // The summary's key, in the cell right of it: every marker set and line of `summary`, with
@@ -561,10 +612,10 @@ plot::Figure draw(const Experiment& e, const WickPairsSpec& spec, const WickPair
         draw_image(fig.panel(i, 1), rr, style, head);
         draw_spectrum(fig.panel(i, 2), rr, spec, style);
     }
-    // The summary in the middle of the last row.
-    fig.panel(n, 0).visible = false;
-    draw_summary(fig.panel(n, 1), r, style);
-    draw_key(fig.panel(n, 2), fig.panel(n, 1));
+    // The last row: the summary, the square where its points crowd, and their key.
+    draw_summary(fig.panel(n, 0), r, style);
+    draw_zoom(fig.panel(n, 1), r, style);
+    draw_key(fig.panel(n, 2), fig.panel(n, 0));
     return fig;
 }
 

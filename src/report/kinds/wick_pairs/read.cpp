@@ -17,12 +17,27 @@ namespace quartic::report {
 const std::vector<WickRegime>& wick_regimes() {
     const double inf = std::numeric_limits<double>::infinity();
     static const std::vector<WickRegime> regimes{
-        {"single_well", {1, 1}, "epsilon > 0", 0, inf},
-        {"pure_quartic", {1, 0}, "epsilon > 0", 0, inf},
-        {"double_well_over", {1, -1}, "epsilon > 0 (over the barrier)", 0, inf},
-        {"double_well_inside", {1, -1}, "-1/2 < epsilon < 0 (inside one well)", -0.5, 0},
-        {"barrier_well", {-1, 1}, "0 < epsilon < 1/2 (between the barriers)", 0, 0.5},
-        {"harmonic", {0, 1}, "epsilon > 0", 0, inf},
+        {"single_well", {1, 1}, "epsilon > 0", 0, inf, "single well"},
+        {"pure_quartic", {1, 0}, "epsilon > 0", 0, inf, "pure quartic"},
+        {"double_well_over",
+         {1, -1},
+         "epsilon > 0 (over the barrier)",
+         0,
+         inf,
+         "double well, over the barrier"},
+        {"double_well_inside",
+         {1, -1},
+         "-1/2 < epsilon < 0 (inside one well)",
+         -0.5,
+         0,
+         "double well, inside one well"},
+        {"barrier_well",
+         {-1, 1},
+         "0 < epsilon < 1/2 (between the barriers)",
+         0,
+         0.5,
+         "middle pocket, between the barriers"},
+        {"harmonic", {0, 1}, "epsilon > 0", 0, inf, "simple harmonic"},
     };
     return regimes;
 }

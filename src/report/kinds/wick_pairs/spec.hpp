@@ -22,6 +22,7 @@ struct WickRegime {
     core::Archetype archetype;
     std::string_view energies;  // the bound periodic energies, as messages say them
     double lo = 0, hi = 0;      // those energies: lo < ε < hi
+    std::string_view words;     // the paper's name of the regime, as figures print it
 };
 // single_well (+1,+1), pure_quartic (+1,0), double_well_over (+1,-1) ε > 0,
 // double_well_inside (+1,-1) -1/2 < ε < 0, barrier_well (-1,+1), harmonic (0,+1).

@@ -7,11 +7,14 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <numbers>
 #include <string>
 
 #include "core/spectral.hpp"
 #include "core/wick.hpp"
 #include "figures/figure_checks.hpp"
+#include "plot/layout_check.hpp"
+#include "plot/markup.hpp"
 #include "plot/style.hpp"
 #include "../../../core/reference_table.hpp"
 
@@ -88,8 +91,8 @@ TEST_CASE("wick_pairs: one row per regime and the summary panel", "[report][wick
         CHECK(b.figure.panel(i, 1).title.find("imaginary time") != std::string::npos);
         CHECK(b.figure.panel(i, 2).y.scale == plot::Scale::log);
     }
-    CHECK_FALSE(b.figure.panel(6, 0).visible);
-    CHECK(b.figure.panel(6, 1).visible);
+    CHECK(b.figure.panel(6, 0).visible);  // the summary
+    CHECK(b.figure.panel(6, 1).visible);  // the square where its points crowd
     CHECK(b.figure.panel(6, 2).visible);  // the summary's key
     CHECK_FALSE(b.figure.panel(6, 2).decorations);
     // Bounce or transit, named with the image archetype and energy.
@@ -232,6 +235,7 @@ TEST_CASE("wick_pairs: RK4 dots on the images up to the asymptotes at ±τ*",
         }
         if (!std::isfinite(w.tau_star)) {
             CHECK(ax.ref_lines.size() == 2);  // the axes through 0, no asymptote
+            CHECK(ax.title.find("<i>τ</i>* = ∞") != std::string::npos);
             continue;
         }
         CHECK(farthest > 0.95 * w.tau_star);  // the dots go up near the pole
@@ -242,9 +246,17 @@ TEST_CASE("wick_pairs: RK4 dots on the images up to the asymptotes at ±τ*",
                 ++asymptotes;
             }
         CHECK(asymptotes == 2);
-        const auto texts = artists_of<plot::Text>(ax);
-        REQUIRE(texts.size() == 1);
-        CHECK(texts[0]->markup.find("<i>τ</i>* = <i>κ</i>/") == 0);
+        // Named in the legend, by an entry drawn as they are (the box has no room for a
+        // note clear of the legend and the curve).
+        int named = 0;
+        for (const auto* l : artists_of<plot::Line>(ax))
+            if (l->label.find("±<i>τ</i>* = <i>κ</i>/") == 0) {
+                CHECK_FALSE(l->dash.empty());
+                CHECK(std::isnan(l->x.front()));  // no data of its own
+                ++named;
+            }
+        CHECK(named == 1);
+        CHECK(artists_of<plot::Text>(ax).empty());
         CHECK(*ax.x.max > w.tau_star);
     }
 }
@@ -258,13 +270,9 @@ TEST_CASE("wick_pairs: the spectra fall along (4Ω0/ζ) e^{-ωτ*}", "[report][w
         const core::WickImage w =
             core::wick_image(core::backbone_quartic(r.archetype), spec.rows[i].epsilon);
         const plot::Axes& ax = b.figure.panel(int(i), 2);
+        if (!std::isfinite(w.tau_star)) continue;  // one line: the next test
         const auto bars = artists_of<plot::Bars>(ax);
         REQUIRE(bars.size() == 1);
-        if (!std::isfinite(w.tau_star)) {
-            CHECK(bars[0]->x.size() == 1);  // one line at Ω0
-            CHECK(artists_of<plot::Line>(ax).empty());
-            continue;
-        }
         REQUIRE(bars[0]->x.size() >= 5);
         const double A = 4 * w.real.Omega0 / w.real.zeta;
         int asymptotic = 0;
@@ -283,10 +291,79 @@ TEST_CASE("wick_pairs: the spectra fall along (4Ω0/ζ) e^{-ωτ*}", "[report][w
     }
 }
 
+TEST_CASE("wick_pairs: the harmonic spectrum is one line at ω = Ω0 = √2, n = 1",
+          "[report][wick_pairs]") {
+    const auto [e, b] = build(report::test::paper_experiment("wick-pairs"));
+    const auto& spec = std::get<WickPairsSpec>(e.spec);
+    REQUIRE(spec.rows[5].regime == "harmonic");
+    // (0, +1): q = √ε cos(√2 t) (eq:simple_harmonic_sols), Ω0 = √2 at every energy.
+    const double omega0 = std::sqrt(2.0);
+    const plot::Axes& ax = b.figure.panel(5, 2);
+    CHECK(artists_of<plot::Bars>(ax).empty());  // no bar spanning a tick interval
+    const auto stems = report::test::artists_with_role<plot::Line>(ax, "spectral line");
+    REQUIRE(stems.size() == 1);
+    REQUIRE(stems[0]->x.size() == 2);
+    for (double x : stems[0]->x) CHECK(x == Approx(omega0).epsilon(1e-14));
+    CHECK(stems[0]->y[0] == Approx(*ax.y.min));           // from the floor
+    CHECK(stems[0]->y[1] == Approx(1.0).epsilon(1e-14));  // |c1| = √ε = 1
+    // The axis is ticked at multiples of Ω0, the line's tick named Ω0.
+    REQUIRE(ax.x.ticks.size() >= 2);
+    CHECK(ax.x.ticks[1] == Approx(omega0).epsilon(1e-14));
+    CHECK(plot::plain_text(ax.x.tick_labels[1]) == "Ω0");
+}
+
+TEST_CASE("wick_pairs: the summary's key names the regimes in the paper's words",
+          "[report][wick_pairs]") {
+    const auto [e, b] = build(report::test::paper_experiment("wick-pairs"));
+    std::vector<std::string> labels;
+    for (const auto& entry : plot::legend_entries(b.figure.panel(6, 2)))
+        labels.push_back(plot::plain_text(entry.label));
+    const std::vector<std::string> expected{"(+1, +1) single well",
+                                            "(+1, 0) pure quartic",
+                                            "(+1, −1) double well, over the barrier",
+                                            "(+1, −1) double well, inside one well",
+                                            "(−1, +1) middle pocket, between the barriers",
+                                            "diagonal"};
+    CHECK(labels == expected);
+}
+
+TEST_CASE("wick_pairs: the crowded points near κ = π/2 and K'(1/√2) are spread in a zoom",
+          "[report][wick_pairs]") {
+    const auto [e, b] = build(report::test::paper_experiment("wick-pairs"));
+    const plot::Axes &all = b.figure.panel(6, 0), &zoom = b.figure.panel(6, 1);
+    // K'(1/√2) = Γ(1/4)²/(4√π) (DLMF 19.20.2 with 23.17: the lemniscatic case).
+    const double pure = std::pow(std::tgamma(0.25), 2) / (4 * std::sqrt(std::numbers::pi));
+    REQUIRE(zoom.x.min);
+    REQUIRE(zoom.x.max);
+    CHECK(*zoom.x.min < std::numbers::pi / 2);
+    CHECK(*zoom.x.max > pure);
+    // Magnified ten times or more against the whole summary.
+    CHECK((*all.x.max - *all.x.min) / (*zoom.x.max - *zoom.x.min) > 10);
+    // The same points, every set of the summary, in the same order.
+    const auto a = artists_of<plot::Markers>(all), z = artists_of<plot::Markers>(zoom);
+    REQUIRE(a.size() == z.size());
+    for (std::size_t i = 0; i < a.size(); ++i) CHECK(a[i]->x == z[i]->x);
+    // Both crowding places are named.
+    std::string notes;
+    for (const auto* t : artists_of<plot::Text>(zoom)) notes += plot::plain_text(t->markup) + "|";
+    CHECK(notes.find("separatrices") != std::string::npos);
+    CHECK(notes.find("pure quartic") != std::string::npos);
+}
+
+TEST_CASE("wick_pairs: the layout check finds no fault (notes and legends clear of the data)",
+          "[report][wick_pairs]") {
+    const auto [e, b] = build(report::test::paper_experiment("wick-pairs"));
+    std::vector<std::string> faults;
+    for (const plot::LayoutWarning& w :
+         plot::check_layout(b.figure, plot::compute_layout(b.figure)))
+        faults.push_back(w.message());
+    CHECK(faults.empty());
+}
+
 TEST_CASE("wick_pairs: the summary points lie on the diagonal", "[report][wick_pairs]") {
     const auto [e, b] = build(report::test::paper_experiment("wick-pairs"));
     const auto& spec = std::get<WickPairsSpec>(e.spec);
-    const plot::Axes& ax = b.figure.panel(6, 1);
+    const plot::Axes& ax = b.figure.panel(6, 0);
     const auto sets = artists_of<plot::Markers>(ax);
     REQUIRE(sets.size() == 5);  // every regime with a finite τ*
     double worst = 0, lo = 1e300, hi = 0;
@@ -348,7 +425,9 @@ TEST_CASE("wick_pairs: the PNG has the experiment's size and every panel its ink
         // The image in its branch colour, the spectrum's bars.
         CHECK(report::test::count_colour(r, plot::pixel_box(layout, std::size_t(3 * i + 1)),
                                          i == 4 ? st.cycle[1] : st.cycle[0]) > 100);
+        // (the harmonic row's one line is drawn opaque)
         CHECK(report::test::count_colour(r, plot::pixel_box(layout, std::size_t(3 * i + 2)),
-                                         i == 4 ? st.cycle[1] : st.cycle[0], 0.6) > 50);
+                                         i == 4 ? st.cycle[1] : st.cycle[0],
+                                         i == 5 ? 1 : 0.6) > 50);
     }
 }

@@ -8,10 +8,11 @@ caption: >-
   A T-handle (handle 0.1 kg, radius 1 cm, length 10 cm along x; shaft 0.1 kg, radius
   1 cm, length 6 cm along z) spun at 5 rad/s about the handle with a small
   perturbation: the handle is the intermediate principal axis and the motion lies close
-  to the separatrix. Eight instants across one period, each drawn from the exact
+  to the separatrix. Of the YAML's axes, y is axis 1 (major), x axis 2 (intermediate)
+  and z axis 3 (minor), as the arrows, the legend and ω(t) name them. Eight instants across one period, each drawn from the exact
   attitude (Landau & Lifshitz §37 from the spectral ω); the handle's axis (green) points
-  up along L, then down, then up again. Under the filmstrip, ω(t) cut into one piece per
-  panel.
+  up along L, then down, then up again. Under the filmstrip, ω(t) in rad/s cut into one
+  piece per panel, each on its own time axis in seconds.
 size: [14, 4.6]
 frames: 8
 periods: 1

@@ -6,8 +6,9 @@ kind: attitude
 title: "A spacecraft: a stable spin about the major axis, a near-separatrix spin about the intermediate axis"
 caption: >-
   Bus 500 kg, 1.2 × 1.5 × 1.8 m; two panels of 20 kg, 1 m × 4 m × 3 cm, centred at
-  ±3 m along y. The moments (642, 198, 570 kg m²) make x the major, z the intermediate and
-  y (the panels' axis) the minor axis. Left: a spin of 0.5 rad/s about x with a small
+  ±3 m along y. The moments (642, 198, 570 kg m²) make, of the YAML's axes, x axis 1
+  (major), z axis 2 (intermediate) and y (the panels' axis) axis 3 (minor), as the
+  arrows, the legend and ω(t) name them. Left: a spin of 0.5 rad/s about x with a small
   wobble; right: 0.5 rad/s about z with a small perturbation, close to the separatrix.
   Four instants across one period of each; L fixed in space (black), the trail of the
   major-axis tip.

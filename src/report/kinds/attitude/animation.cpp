@@ -69,18 +69,17 @@ OmegaCurve traced_to(const AttitudeSolution& s, const OmegaCurve& line, double t
     return detail::omega_curve(s, std::move(times));
 }
 
-// Body b's ω panel at t: the lines traced so far, a marker at their ends, the legend
-// beside the first body's.
-void draw_frame_omega(plot::Axes& w, const AttitudeBodyResult& body, int b, double t,
-                      const plot::Style& style) {
+// Body b's ω panel at t: the lines traced so far, a marker at their ends, the first
+// body's legend below them in room no curve enters (|ω_i| <= top), so that the panel keeps
+// the frame's width; the frame's time, in periods, as its title.
+void draw_frame_omega(plot::Axes& w, const AttitudeSpec& spec, const AttitudeBodyResult& body,
+                      int b, double t, const std::string& time, const plot::Style& style) {
     const AttitudeSolution& s = *body.solution;
     const AttitudeClip& clip = *body.clip;
     const OmegaCurve traced = traced_to(s, clip.line, t);
     for (int r = 1; r <= 3; ++r) {
         const auto a = std::size_t(s.axis_of_rank[std::size_t(r - 1)]);
-        const std::string label = fmt::format("{}{} (axis {}, {})", plot::italic("ω"),
-                                              plot::sub(std::to_string(a + 1), style.font.legend),
-                                              r, detail::rank_role(r));
+        const std::string label = detail::axis_name(r);
         auto& line = w.line(traced.t, traced.omega[a], b == 0 ? label : "");
         line.color = detail::rank_colour(r, style);
         auto& m = w.markers({t}, {traced.omega[a].back()}, b == 0 ? label : "");
@@ -91,12 +90,13 @@ void draw_frame_omega(plot::Axes& w, const AttitudeBodyResult& body, int b, doub
     w.x.min = 0;
     w.x.max = clip.span;
     w.x.margin = 0;
-    w.y.min = -clip.top;
+    w.y.min = b == 0 ? -1.6 * clip.top : -clip.top;
     w.y.max = clip.top;
-    w.x.label = plot::italic("t");
-    w.y.label = plot::italic("ω");
+    w.x.label = detail::unit_label(plot::italic("t"), spec, "s");
+    w.y.label = detail::unit_label(plot::italic("ω"), spec, "rad/s");
+    w.title = time;
     w.legend.show = b == 0;
-    w.legend.position = plot::LegendPos::outside_right;
+    w.legend.position = plot::LegendPos::lower_right;
 }
 
 }  // namespace
@@ -121,13 +121,13 @@ plot::Figure animation_frame(const Experiment& e, const AttitudeSpec& spec, cons
     fig.dpi = dpi;
     fig.style = style;
     const double f = double(k) / (spec.animation_frames - 1) * spec.animation_periods;
-    fig.suptitle = plot::escape_markup(e.figure.title.empty() ? e.name : e.figure.title) +
-                   fmt::format("   {} = {:.3f} {}", plot::italic("t"), f, plot::italic("T"));
+    fig.suptitle = plot::escape_markup(e.figure.title.empty() ? e.name : e.figure.title);
+    const std::string time = fmt::format("{} = {:.3f} {}", plot::italic("t"), f, plot::italic("T"));
     for (int b = 0; b < nb; ++b) {
         const AttitudeBodyResult& body = r.bodies[std::size_t(b)];
         const double t = body.clip->t[std::size_t(k)];
         draw_frame_view(fig.panel(b, 0), spec, body, b, t, style);
-        draw_frame_omega(fig.panel(b, 1), body, b, t, style);
+        draw_frame_omega(fig.panel(b, 1), spec, body, b, t, time, style);
     }
     return fig;
 }

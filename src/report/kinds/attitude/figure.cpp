@@ -276,7 +276,8 @@ Json animation_json(const Experiment& e, const AttitudeSpec& spec) {
 
 // ---- the drawing ----
 
-// One panel's piece of the ω row: three lines, a marker at t_i, the step's range.
+// One panel's piece of the ω row: three lines, a marker at t_i, the step's range on a
+// time axis of its own.
 void draw_omega_piece(plot::Axes& ax, const AttitudeSolution& s, const AttitudeSpec& spec, int i,
                       const AttitudePanel& p, double top, const plot::Style& style) {
     const double step = spec.periods * s.body.T / spec.frames;
@@ -295,8 +296,6 @@ void draw_omega_piece(plot::Axes& ax, const AttitudeSolution& s, const AttitudeS
     ax.x.min = i * step;
     ax.x.max = (i + 1) * step;
     ax.x.margin = 0;
-    ax.x.ticks = {p.t};
-    ax.x.tick_labels_shown = false;
     ax.y.min = -top;
     ax.y.max = top;
     ax.grid = false;
@@ -308,8 +307,7 @@ void draw_omega_piece(plot::Axes& ax, const AttitudeSolution& s, const AttitudeS
 // axis share its colour.
 void add_legend(plot::Axes& ax, const AttitudeSpec& spec, const plot::Style& style) {
     for (int r = 1; r <= 3; ++r)
-        ax.line({nan}, {nan}, fmt::format("axis {} ({})", r, detail::rank_role(r))).color =
-            detail::rank_colour(r, style);
+        ax.line({nan}, {nan}, detail::axis_name(r)).color = detail::rank_colour(r, style);
     ax.line({nan}, {nan}, plot::italic("L") + " (fixed in space)").color = style.text;
     if (spec.trail > 0) {
         auto& l = ax.line({nan}, {nan}, fmt::format("trail of the axis-{} tip", spec.trail));
@@ -341,7 +339,10 @@ void draw_body(plot::Figure& fig, const AttitudeSpec& spec, const AttitudeBodyRe
         if (spec.omega_row) {
             plot::Axes& w = panel_of(fig, spec, b, 1, i);
             draw_omega_piece(w, s, spec, i, p, r.top, style);
-            if (i == 0) w.y.label = plot::italic("ω");
+            if (i == 0) {
+                w.y.label = detail::unit_label(plot::italic("ω"), spec, "rad/s");
+                w.x.label = detail::unit_label(plot::italic("t"), spec, "s");
+            }
         }
     }
 }

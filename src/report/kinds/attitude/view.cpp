@@ -245,13 +245,28 @@ std::string body_name(const AttitudeBody& b, int index) {
 std::string body_title(const AttitudeBody& b, int index, bool markup) {
     const std::string name = body_name(b, index);
     const std::string text = markup ? plot::escape_markup(name) : name;
-    return fmt::format("{}{}{} = {}", text, markup ? "\n" : ", ", markup ? plot::italic("T") : "T",
-                       short_number(b.T));
+    return fmt::format("{}{}{} = {}{}", text, markup ? "\n" : ", ",
+                       markup ? plot::italic("T") : "T", short_number(b.T),
+                       si_units(b) ? " s" : "");
 }
 
 std::string_view rank_role(int rank) {
     static constexpr std::string_view name[] = {"major", "intermediate", "minor"};
     return name[rank - 1];
+}
+
+std::string axis_name(int rank) { return fmt::format("axis {} ({})", rank, rank_role(rank)); }
+
+bool si_units(const AttitudeBody& b) { return b.shape != AttitudeShape::moments; }
+
+bool si_units(const AttitudeSpec& spec) {
+    return std::all_of(spec.bodies.begin(), spec.bodies.end(),
+                       [](const AttitudeBody& b) { return si_units(b); });
+}
+
+std::string unit_label(const std::string& quantity, const AttitudeSpec& spec,
+                       std::string_view unit) {
+    return si_units(spec) ? fmt::format("{} ({})", quantity, unit) : quantity;
 }
 
 render3d::Scene attitude_scene(const AttitudeSolution& s, const core::Matrix3& R,
@@ -337,10 +352,12 @@ struct LabelPlacer {
     bool on_core(double x, double y) const {
         return std::hypot(x - centre.first, y - centre.second) < core + 0.02 * H;
     }
+    // A box, as labels are: two clash when close both across and up (at a filmstrip's size
+    // a digit is about 0.045 H wide and 0.08 H tall; a circle of 0.08 H let 'L' and '2'
+    // overlap one above the other's corner).
     bool clear_of_placed(double x, double y) const {
-        const double clear = 0.08 * H;
         return std::none_of(placed.begin(), placed.end(), [&](const Pixel& p) {
-            return std::hypot(p.first - x, p.second - y) < clear;
+            return std::abs(p.first - x) < 0.075 * H && std::abs(p.second - y) < 0.11 * H;
         });
     }
 
@@ -352,8 +369,10 @@ struct LabelPlacer {
     std::vector<ViewLabel> labels;
 };
 
-// The candidates of axis `r`'s label: beyond its tip, beside the tip, and past the core
-// along the arrow's image (for an arrow seen nearly end on).
+// The candidates of axis `r`'s label: beyond its tip, beside the tip (then farther across,
+// clear of a label just beside it, before above and below, which lie on an arrow upright
+// on screen), and past the core along the arrow's image (for an
+// arrow seen nearly end on).
 std::vector<Pixel> axis_label_candidates(const LabelPlacer& p, const AttitudeSolution& s,
                                          const core::Matrix3& R, int r) {
     const double H = p.H, gap = label_gap * s.view_radius, step = 0.07 * H;
@@ -368,6 +387,8 @@ std::vector<Pixel> axis_label_candidates(const LabelPlacer& p, const AttitudeSol
     return {beyond,
             {tip.first + step, tip.second},
             {tip.first - step, tip.second},
+            {tip.first + 1.6 * step, tip.second},
+            {tip.first - 1.6 * step, tip.second},
             {tip.first, tip.second - step},
             {tip.first, tip.second + step},
             {centre.first + dx * out_of_core, centre.second + dy * out_of_core},

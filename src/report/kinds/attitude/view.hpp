@@ -109,12 +109,25 @@ double largest_rate(const OmegaCurve& c);
 // the body at `index` 1.
 std::string body_name(const AttitudeBody& b, int index);
 
-// The name and the period: "T-handle, T = 15.54"; the markup (escaped) puts the period on
+// The name and the period: "T-handle, T = 15.54 s" (the unit for SI bodies); the markup (escaped) puts the period on
 // a line of its own.
 std::string body_title(const AttitudeBody& b, int index, bool markup);
 
 // "major", "intermediate", "minor": principal rank 1, 2, 3.
 std::string_view rank_role(int rank);
+
+// "axis 2 (intermediate)": how every attitude figure names principal axis `rank`, its
+// arrow and its ω curve alike (the YAML's x, y, z are mapped to them in the caption).
+std::string axis_name(int rank);
+
+// Whether a body is given in SI units: by its solids (kg, m; ω in rad/s, t in s), not by
+// bare moments of no stated unit; a spec when every body is.
+bool si_units(const AttitudeBody& b);
+bool si_units(const AttitudeSpec& spec);
+
+// "ω (rad/s)" for a spec in SI units, else the quantity alone.
+std::string unit_label(const std::string& quantity, const AttitudeSpec& spec,
+                       std::string_view unit);
 
 // The body over the animation's span (animation.cpp), sampled once for every frame.
 AttitudeClip animation_clip(const AttitudeSpec& spec, const AttitudeSolution& s);

@@ -21,6 +21,7 @@
 #include "figures/figure_checks.hpp"
 #include "figures/spacecraft_checks.hpp"
 #include "figures/view_checks.hpp"
+#include "plot/layout_check.hpp"
 #include "plot/render.hpp"
 #include "render3d/camera.hpp"
 #include "report/json.hpp"
@@ -584,5 +585,91 @@ TEST_CASE("attitude: the view is drawn in units of the body's own size, exactly"
         CHECK(c.eye.x == c1.eye.x);
         CHECK(c.eye.z == c1.eye.z);
         CHECK(c.z_near == c1.z_near);
+    }
+}
+
+namespace {
+
+std::vector<std::string> layout_faults(const plot::Figure& f) {
+    std::vector<std::string> out;
+    for (const plot::LayoutWarning& w : plot::check_layout(f, plot::compute_layout(f)))
+        out.push_back(w.message());
+    return out;
+}
+
+const std::vector<std::string> axis_names{"axis 1 (major)", "axis 2 (intermediate)",
+                                          "axis 3 (minor)"};
+
+}  // namespace
+
+TEST_CASE("attitude: the paper's attitude figures pass the layout check (no label on another)",
+          "[report][attitude]") {
+    for (const char* name : {"attitude-flip", "attitude-spacecraft"}) {
+        INFO(name);
+        const auto [e, b] = report::test::build(report::test::paper_experiment(name));
+        CHECK(layout_faults(b.figure) == std::vector<std::string>{});
+    }
+}
+
+TEST_CASE("attitude: the ω strips have a time axis, with units for a body of SI solids",
+          "[report][attitude]") {
+    report::test::TempDir dir;
+    const auto [e, b] = report::test::build(report::test::experiment_from_text(dir, "flip", flip));
+    const auto& spec = std::get<AttitudeSpec>(e.spec);
+    for (int i = 0; i < spec.frames; ++i) {
+        INFO("strip " << i);
+        const plot::Axes& w = b.figure.panel(1, i);
+        CHECK(w.x.tick_labels_shown);  // each strip's own times
+        CHECK(w.x.ticks.empty());      // automatic, not one unlabelled mark
+    }
+    CHECK(b.figure.panel(1, 0).x.label == "<i>t</i> (s)");
+    CHECK(b.figure.panel(1, 0).y.label == "<i>ω</i> (rad/s)");
+    CHECK(b.figure.panel(0, 0).y.label.find("<i>T</i> = 15.5") != std::string::npos);
+    CHECK(b.figure.panel(0, 0).y.label.substr(b.figure.panel(0, 0).y.label.size() - 2) == " s");
+    // Bare moments carry no unit: none is drawn.
+    const auto [e2, b2] = report::test::build(report::test::experiment_from_text(
+        dir, "bare", "kind: attitude\nbodies:\n  - {moments: [3, 2, 1], omega: [1, 0.5, -0.7]}\n"));
+    CHECK(b2.figure.panel(1, 0).x.label == "<i>t</i>");
+    CHECK(b2.figure.panel(1, 0).y.label == "<i>ω</i>");
+}
+
+TEST_CASE("attitude: the filmstrip and the animation name each axis one way, by principal rank",
+          "[report][attitude]") {
+    const Experiment e = report::test::paper_experiment("attitude-flip");
+    const auto& spec = std::get<AttitudeSpec>(e.spec);
+    const AttitudeResult result = result_of(e);
+    const plot::Figure strip = draw(e, spec, result, paper_style);
+    const plot::Figure frame = animation_frame(e, spec, result, paper_style, 40);
+    const auto names = [](const plot::Axes& ax) {
+        std::vector<std::string> out;
+        for (const auto& entry : plot::legend_entries(ax)) out.push_back(entry.label);
+        return out;
+    };
+    const auto in_strip = names(strip.panel(0, spec.frames - 1));
+    REQUIRE(in_strip.size() >= 3);
+    CHECK(std::vector<std::string>(in_strip.begin(), in_strip.begin() + 3) == axis_names);
+    CHECK(names(frame.panel(0, 1)) == axis_names);
+    // The caption says which of the YAML's x, y, z each is (the T-handle: y, x, z).
+    const std::string caption = e.figure.caption;
+    for (const char* s : {"y is axis 1 (major)", "x axis 2 (intermediate)", "z axis 3 (minor)"})
+        CHECK(caption.find(s) != std::string::npos);
+}
+
+TEST_CASE("attitude: an animation frame's ω panel is wide, its legend inside, its time clear",
+          "[report][attitude]") {
+    const Experiment e = report::test::paper_experiment("attitude-flip");
+    const auto& spec = std::get<AttitudeSpec>(e.spec);
+    const AttitudeResult result = result_of(e);
+    for (int k : {0, 40, spec.animation_frames - 1}) {
+        INFO("frame " << k);
+        const plot::Figure f = animation_frame(e, spec, result, paper_style, k);
+        const plot::FigureLayout layout = plot::compute_layout(f);
+        // As wide as the view's cell: no legend beside it taking a quarter of the frame.
+        CHECK(layout.panels[1].box.w > 0.38 * layout.width);
+        CHECK(f.panel(0, 1).legend.position != plot::LegendPos::outside_right);
+        // The time is the ω panel's title, the suptitle the figure's alone.
+        CHECK(f.panel(0, 1).title.find("<i>t</i> = ") == 0);
+        CHECK(f.suptitle.find("<i>t</i> = ") == std::string::npos);
+        CHECK(layout_faults(f) == std::vector<std::string>{});
     }
 }

@@ -5,6 +5,7 @@
 // other key.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -72,4 +73,17 @@ TEST_CASE("layout_accept is refused where its entries are wrong, at their place"
     CHECK(err[1].rfind(file.string() + ":5:5: error: expected key 'reason'", 0) == 0);
     CHECK(err[2].rfind(file.string() + ":6:5: error: expected accepted fault 3 to be a mapping",
                        0) == 0);
+}
+
+// The gate .ci/run applies (docs/design.md §3, "The layout check"): the committed figures
+// have no layout fault, so that `make test` fails as CI does when one comes back.
+TEST_CASE("every experiment of figures/ passes check --strict", "[layout][3d]") {
+    std::vector<std::string> args{"check", "--strict", "--quiet"};
+    for (const auto& entry : fs::directory_iterator(QUARTIC_FIGURES))
+        if (entry.path().extension() == ".yaml") args.push_back(entry.path().string());
+    std::sort(args.begin() + 3, args.end());
+    REQUIRE(args.size() >= 13);
+    const auto checked = run(args);
+    CHECK(lines(checked.err) == std::vector<std::string>{});
+    CHECK(checked.status == 0);
 }

@@ -317,7 +317,8 @@ const KeyTable<AttitudeSpec>& AttitudeSpec::keys() {
          {},
          Bounds::any(),
          "`gif`, `mp4`, both or none: NAME.gif, NAME.mp4 beside the figure, each frame the 3D "
-         "bodies on the left and ω(t) traced up to that time on the right",
+         "bodies on the left and ω(t) traced up to that time on the right, the time t = … T "
+         "as its title and the legend inside it, below the curves",
          "list of formats",
          "`[]`"},
         {"animation_frames", &S::animation_frames, Bounds::closed(2, 2000),

@@ -16,6 +16,7 @@
 #include <fmt/format.h>
 
 #include "core/grid.hpp"
+#include "plot/layout.hpp"
 #include "plot/markup.hpp"
 #include "report/experiment.hpp"
 #include "report/kinds/attitude/spec.hpp"
@@ -90,13 +91,24 @@ void draw_frame_omega(plot::Axes& w, const AttitudeSpec& spec, const AttitudeBod
     w.x.min = 0;
     w.x.max = clip.span;
     w.x.margin = 0;
-    w.y.min = b == 0 ? -1.6 * clip.top : -clip.top;
+    w.y.min = -clip.top;  // for the first body, lowered by legend_room
     w.y.max = clip.top;
     w.x.label = detail::unit_label(plot::italic("t"), spec, "s");
     w.y.label = detail::unit_label(plot::italic("ω"), spec, "rad/s");
     w.title = time;
     w.legend.show = b == 0;
     w.legend.position = plot::LegendPos::lower_right;
+}
+
+// Room for the first body's legend below its curves: the axis lowered so that y = -top
+// lies above the legend's box (its height from the frame's layout, which the y range does
+// not change), so that no curve runs under it, whatever the frame's size and bodies.
+void legend_room(plot::Figure& fig, double top) {
+    const plot::FigureLayout layout = plot::compute_layout(fig);
+    const plot::PanelLayout& pl = layout.panels.at(1);  // panel (0, 1)
+    if (pl.legend.empty() || !(pl.box.h > 0)) return;
+    const double g = std::min(0.6, (pl.legend.h + 6) / pl.box.h);  // its share, 6 pt clear
+    fig.panel(0, 1).y.min = -top * (1 + g) / (1 - g);
 }
 
 }  // namespace
@@ -129,6 +141,7 @@ plot::Figure animation_frame(const Experiment& e, const AttitudeSpec& spec, cons
         draw_frame_view(fig.panel(b, 0), spec, body, b, t, style);
         draw_frame_omega(fig.panel(b, 1), spec, body, b, t, time, style);
     }
+    legend_room(fig, r.bodies.front().clip->top);
     return fig;
 }
 

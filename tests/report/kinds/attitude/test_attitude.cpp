@@ -590,9 +590,12 @@ TEST_CASE("attitude: the view is drawn in units of the body's own size, exactly"
 
 namespace {
 
-std::vector<std::string> layout_faults(const plot::Figure& f) {
+// The faults of f; min_fill 0 leaves out `sparse` (an animation's curves grow from none).
+std::vector<std::string> layout_faults(const plot::Figure& f, double min_fill = 0.2) {
+    plot::LayoutCheckOptions options;
+    options.min_fill = min_fill;
     std::vector<std::string> out;
-    for (const plot::LayoutWarning& w : plot::check_layout(f, plot::compute_layout(f)))
+    for (const plot::LayoutWarning& w : plot::check_layout(f, plot::compute_layout(f), options))
         out.push_back(w.message());
     return out;
 }
@@ -657,19 +660,23 @@ TEST_CASE("attitude: the filmstrip and the animation name each axis one way, by 
 
 TEST_CASE("attitude: an animation frame's ω panel is wide, its legend inside, its time clear",
           "[report][attitude]") {
-    const Experiment e = report::test::paper_experiment("attitude-flip");
-    const auto& spec = std::get<AttitudeSpec>(e.spec);
-    const AttitudeResult result = result_of(e);
-    for (int k : {0, 40, spec.animation_frames - 1}) {
-        INFO("frame " << k);
-        const plot::Figure f = animation_frame(e, spec, result, paper_style, k);
-        const plot::FigureLayout layout = plot::compute_layout(f);
-        // As wide as the view's cell: no legend beside it taking a quarter of the frame.
-        CHECK(layout.panels[1].box.w > 0.38 * layout.width);
-        CHECK(f.panel(0, 1).legend.position != plot::LegendPos::outside_right);
-        // The time is the ω panel's title, the suptitle the figure's alone.
-        CHECK(f.panel(0, 1).title.find("<i>t</i> = ") == 0);
-        CHECK(f.suptitle.find("<i>t</i> = ") == std::string::npos);
-        CHECK(layout_faults(f) == std::vector<std::string>{});
+    for (const char* name : {"attitude-flip", "attitude-spacecraft"}) {
+        // As --format gif asks of an experiment without `animation` (the spacecraft).
+        Experiment e = report::test::paper_experiment(name);
+        set_animation(std::get<AttitudeSpec>(e.spec), {AnimationFormat::gif});
+        const auto& spec = std::get<AttitudeSpec>(e.spec);
+        const AttitudeResult result = result_of(e);
+        for (int k : {0, 40, spec.animation_frames - 1}) {
+            INFO(name << ", frame " << k);
+            const plot::Figure f = animation_frame(e, spec, result, paper_style, k);
+            const plot::FigureLayout layout = plot::compute_layout(f);
+            // As wide as the view's cell: no legend beside it taking a quarter of the frame.
+            CHECK(layout.panels[1].box.w > 0.38 * layout.width);
+            CHECK(f.panel(0, 1).legend.position != plot::LegendPos::outside_right);
+            // The time is the ω panel's title, the suptitle the figure's alone.
+            CHECK(f.panel(0, 1).title.find("<i>t</i> = ") == 0);
+            CHECK(f.suptitle.find("<i>t</i> = ") == std::string::npos);
+            CHECK(layout_faults(f, 0) == std::vector<std::string>{});
+        }
     }
 }

@@ -10,6 +10,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace quartic::plot {
 
@@ -38,5 +39,20 @@ std::optional<std::string> markup_error(std::string_view markup);
 // ("<i>ε</i> = &lt;½&gt;" → "ε = <½>"; runs of white space become one space). Throws
 // Error for markup Pango rejects.
 std::string plain_text(std::string_view markup);
+
+// Plain text (a caption, a metric's name) with sub- and superscripts written as TeX writes
+// them, cut into runs on the line, below it and above it:
+//   "Ω_L τ*", "|c_n|", "R_exactᵀ R_rk4"   a `_` after a lone letter: the letters and
+//                                         digits that follow, lowered
+//   "x_{n+1}", "e^{Ω0 τ}", "x^2"          braces: all they hold; `^` after any character
+// A `_` inside a word ("single_well", a YAML name) or before nothing of the kind, an
+// unclosed brace, and everything else are text as written; a script holds no script.
+enum class Script { none, sub, sup };
+struct ScriptRun {
+    std::string text;
+    Script script = Script::none;
+    bool operator==(const ScriptRun&) const = default;
+};
+std::vector<ScriptRun> script_runs(std::string_view text);
 
 }  // namespace quartic::plot

@@ -3,7 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <iterator>
+#include <optional>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -17,6 +20,73 @@ namespace fs = std::filesystem;
 // HTML shares XML's five escapes with Pango markup.
 std::string html_escape(std::string_view text) { return plot::escape_markup(text); }
 
+// The paper's numbers of its labelled equations (in the order of its equation
+// environments; the appendix's are left out), for the captions' `eq. (spectral_sep)` and
+// `eq:spectral_sep`.
+constexpr std::pair<std::string_view, int> paper_equations[] = {
+    {"quartic_physical", 1},      {"unit_scaling", 2},
+    {"quartic_backbone", 3},      {"roots_backbone", 5},
+    {"spectral_osc", 6},          {"spectral_sep", 7},
+    {"spectral_scale", 9},        {"spectral_params", 10},
+    {"Dzhanibekov_period", 11},   {"C1C3", 12},
+    {"jacobi_sols", 28},          {"proof_freq_sols", 34},
+    {"proof_sep_transform", 35},  {"proof_sep_limit", 36},
+    {"asym_euler", 37},           {"proof_space_class", 41},
+    {"proof_space_modulus", 42},  {"simple_harmonic_sols", 45},
+    {"unbound_harmonic_sols", 48}};
+
+bool ascii_alnum(char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9');
+}
+
+bool label_char(char c) { return ascii_alnum(c) || c == '_'; }
+
+// The equation at text[i] written `eq. (LABEL)` or `eq:LABEL` (either case of the e) as
+// the paper names it, "Eq. (7)", and its length; nullopt for anything else.
+std::optional<std::pair<std::string, std::size_t>> equation_at(std::string_view text,
+                                                               std::size_t i) {
+    const std::string_view rest = text.substr(i);
+    if (!rest.starts_with("eq") && !rest.starts_with("Eq")) return std::nullopt;
+    const bool paren = rest.substr(2).starts_with(". (");
+    if (!paren && !rest.substr(2).starts_with(":")) return std::nullopt;
+    const std::size_t start = paren ? 5 : 3;
+    std::size_t end = start;
+    while (end < rest.size() && label_char(rest[end])) ++end;
+    if (paren && (end >= rest.size() || rest[end] != ')')) return std::nullopt;
+    const std::string_view label = rest.substr(start, end - start);
+    for (const auto& [name, number] : paper_equations)
+        if (name == label) return std::pair{fmt::format("Eq. ({})", number), end + (paren ? 1 : 0)};
+    return std::nullopt;
+}
+
+// `text` with each equation label the paper numbers named by its number.
+std::string named_equations(std::string_view text) {
+    std::string out;
+    for (std::size_t i = 0; i < text.size();) {
+        const bool word_start = i == 0 || !label_char(text[i - 1]);
+        if (const auto eq = word_start ? equation_at(text, i) : std::nullopt) {
+            out += eq->first;
+            i += eq->second;
+        } else {
+            out += text[i++];
+        }
+    }
+    return out;
+}
+
+// Plain text with TeX's scripts (a caption, a title, a metric's name) as HTML: each run
+// escaped, the scripts in <sub> and <sup> (plot::script_runs), the equations named.
+std::string rich_text(std::string_view text) {
+    std::string out;
+    for (const plot::ScriptRun& run : plot::script_runs(named_equations(text))) {
+        const std::string t = html_escape(run.text);
+        out += run.script == plot::Script::sub   ? "<sub>" + t + "</sub>"
+               : run.script == plot::Script::sup ? "<sup>" + t + "</sup>"
+                                                 : t;
+    }
+    return out;
+}
+
 // Plain, readable at a phone's width, printable; no web font (the reader's serif).
 constexpr std::string_view style_sheet = R"css(
 body { font-family: "DejaVu Serif", Georgia, serif; color: #1b1b1b; background: #fff;
@@ -28,6 +98,7 @@ table { border-collapse: collapse; width: 100%; font-size: 0.9rem; }
 caption { text-align: left; font-style: italic; padding-bottom: 0.3rem; }
 th, td { border: 1px solid #ccc; padding: 0.25rem 0.5rem; text-align: left;
          vertical-align: top; }
+td.case { min-width: 14rem; }
 td.number { text-align: right; font-variant-numeric: tabular-nums; white-space: nowrap; }
 thead th { background: #f0f0f0; }
 tr.failed { background: #fde8e8; }
@@ -36,7 +107,13 @@ tr.failed .verdict { color: #a00000; font-weight: bold; }
 .table-scroll { overflow-x: auto; }
 figure { margin: 0; }
 figure img, figure video { max-width: 100%; height: auto; display: block;
-                           border: 1px solid #e4e4e4; }
+                           border: 1px solid #e4e4e4; box-sizing: border-box; }
+sub, sup { line-height: 0; }
+details > summary { cursor: pointer; margin: 0.5rem 0; }
+@media (max-width: 48rem) {
+  .strip { overflow-x: auto; }
+  .strip img { max-width: none; width: auto; height: 24rem; }
+}
 figcaption { margin-top: 0.4rem; font-size: 0.95rem; }
 .files { font-size: 0.9rem; }
 .files a { margin-right: 0.8rem; }
@@ -49,10 +126,6 @@ footer { margin-top: 3rem; font-size: 0.85rem; color: #444; }
   a { color: inherit; text-decoration: none; }
 }
 )css";
-
-bool ascii_alnum(char c) {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9');
-}
 
 // Every byte of `text` for which keep(c) is false written as `mark` and two hex digits.
 template <class Keep>
@@ -96,99 +169,155 @@ bool has(const PageFigure& f, const std::string& name) {
     return std::find(f.files.begin(), f.files.end(), name) != f.files.end();
 }
 
-void append_validation(std::string& out, const std::vector<PageFigure>& figures) {
-    struct Row {
-        const PageFigure* figure;
-        const Metric* metric;
-    };
-    std::vector<Row> rows;
-    for (const PageFigure& f : figures)
-        for (const Metric& m : f.rendered->built.metrics) rows.push_back({&f, &m});
-    // Failures first, each group in the run's order.
-    std::stable_partition(rows.begin(), rows.end(),
-                          [](const Row& r) { return !r.metric->passed(); });
-    const auto failed =
-        std::count_if(rows.begin(), rows.end(), [](const Row& r) { return !r.metric->passed(); });
-    out += "<section aria-labelledby=\"validation\">\n<h2 id=\"validation\">Validation</h2>\n";
-    if (rows.empty()) {
-        out += "<p>No figure of this run carries a validation metric.</p>\n</section>\n";
-        return;
-    }
-    out +=
-        fmt::format("<p>{} of {} comparisons within tolerance{}.</p>\n",
-                    rows.size() - std::size_t(failed), rows.size(),
-                    failed > 0 ? fmt::format("; <strong>{} failed</strong>, listed first", failed)
-                               : std::string());
-    out +=
-        "<p>Each comparison of a spectral solution with its reference: the largest "
-        "disagreement over the samples drawn, the RK4 reference's energy drift, and the "
-        "verdict against the experiment's tolerance.</p>\n"
-        "<div class=\"table-scroll\">\n<table>\n"
-        "<caption>The comparisons, failures first</caption>\n"
+struct Row {
+    const PageFigure* figure;
+    const Metric* metric;
+};
+
+// One table of comparisons.
+void append_rows(std::string& out, const std::vector<Row>& rows, std::string_view caption) {
+    out += fmt::format(
+        "<div class=\"table-scroll\">\n<table>\n<caption>{}</caption>\n"
         "<thead><tr><th scope=\"col\">figure</th><th scope=\"col\">case</th>"
         "<th scope=\"col\">max error</th><th scope=\"col\">RK4 energy drift</th>"
         "<th scope=\"col\">tolerance</th><th scope=\"col\">result</th></tr></thead>\n"
-        "<tbody>\n";
+        "<tbody>\n",
+        caption);
     for (const Row& r : rows) {
         const Metric& m = *r.metric;
         const std::string& name = r.figure->rendered->experiment.name;
         out += fmt::format(
-            "<tr{}><th scope=\"row\"><a href=\"#{}\">{}</a></th><td>{}</td>"
+            "<tr{}><th scope=\"row\"><a href=\"#{}\">{}</a></th><td class=\"case\">{}</td>"
             "<td class=\"number\">{}</td><td class=\"number\">{}</td><td class=\"number\">{}</td>"
             "<td class=\"verdict\">{}</td></tr>\n",
             m.passed() ? "" : " class=\"failed\"", anchor(name), html_escape(name),
-            html_escape(m.name), html_escape(metric_number(m.value)),
+            rich_text(m.name), html_escape(metric_number(m.value)),
             m.energy_drift == 0 ? "—" : html_escape(metric_number(m.energy_drift)),
             html_escape(metric_number(m.tolerance)), m.passed() ? "✓ pass" : "✗ FAILED");
     }
-    out += "</tbody>\n</table>\n</div>\n</section>\n";
+    out += "</tbody>\n</table>\n</div>\n";
 }
 
-void append_figure(std::string& out, const PageFigure& f, const fs::path& page_dir,
-                   const PageSettings& s) {
-    const Rendered& r = *f.rendered;
-    const Experiment& e = r.experiment;
-    const std::string title = html_escape(title_of(r));
-    const std::string caption = html_escape(e.figure.caption);
-    const std::string alt =
-        html_escape(title_of(r) + (e.figure.caption.empty() ? "" : ". " + e.figure.caption));
-    const auto file = [&](const std::string& name) { return href(s.dir / name, page_dir); };
-    out += fmt::format("<article id=\"{}\">\n<h3>{}</h3>\n<figure>\n", anchor(e.name), title);
-    const plot::Figure& fig = r.built.figure;
-    if (has(f, e.name + ".png"))
-        out += fmt::format("<img src=\"{}\" width=\"{}\" height=\"{}\" alt=\"{}\">\n",
-                           file(e.name + ".png"), std::lround(fig.width_in * fig.dpi),
-                           std::lround(fig.height_in * fig.dpi), alt);
-    const auto info = animation_info(e);
-    const bool mp4 = has(f, e.name + ".mp4"), gif = has(f, e.name + ".gif");
-    if (info && (mp4 || gif)) {
-        const std::string gif_img =
-            gif ? fmt::format("<img src=\"{}\" width=\"{}\" height=\"{}\" alt=\"{} (animation)\">",
-                              file(e.name + ".gif"), info->width, info->height, title)
-                : std::string();
-        if (mp4)
-            out += fmt::format(
-                "<video controls loop preload=\"metadata\" width=\"{}\" "
-                "height=\"{}\" aria-label=\"{} (animation)\">\n"
-                "<source src=\"{}\" type=\"video/mp4\">\n{}\n</video>\n",
-                info->width, info->height, title, file(e.name + ".mp4"), gif_img);
-        else
-            out += gif_img + "\n";
+// The comparisons: the failures open at the top, those within tolerance folded under
+// their one-line summary.
+void append_validation(std::string& out, const std::vector<PageFigure>& figures) {
+    std::vector<Row> failed, passed;
+    for (const PageFigure& f : figures)
+        for (const Metric& m : f.rendered->built.metrics)
+            (m.passed() ? passed : failed).push_back({&f, &m});
+    const std::size_t total = failed.size() + passed.size();
+    out += "<section aria-labelledby=\"validation\">\n<h2 id=\"validation\">Validation</h2>\n";
+    if (total == 0) {
+        out += "<p>No figure of this run carries a validation metric.</p>\n</section>\n";
+        return;
     }
-    if (!caption.empty()) out += fmt::format("<figcaption>{}</figcaption>\n", caption);
-    out += "</figure>\n<p class=\"files\">";
-    for (const auto& [ext, label] : {std::pair{".pdf", "PDF"},
+    const std::string summary = fmt::format(
+        "{} of {} comparisons within tolerance{}.", passed.size(), total,
+        failed.empty() ? std::string()
+                       : fmt::format("; <strong>{} failed</strong>, listed first", failed.size()));
+    const std::string about =
+        "<p>Each comparison of a spectral solution with its reference: the largest "
+        "disagreement over the samples drawn, the RK4 reference's energy drift, and the "
+        "verdict against the experiment's tolerance.</p>\n";
+    if (!failed.empty()) {
+        out += "<p class=\"summary\">" + summary + "</p>\n" + about;
+        append_rows(out, failed, "The comparisons that failed");
+    }
+    if (!passed.empty()) {
+        out +=
+            "<details>\n<summary>" +
+            (failed.empty() ? summary
+                            : fmt::format("The {} comparisons within tolerance", passed.size())) +
+            "</summary>\n" + (failed.empty() ? about : std::string());
+        append_rows(out, passed, "The comparisons within tolerance");
+        out += "</details>\n";
+    }
+    out += "</section>\n";
+}
+
+// The figure's PNG, linked to itself at full size. A row of panels (a filmstrip: at least
+// twice as wide as tall) keeps a readable height on a narrow screen and scrolls sideways
+// instead of shrinking (the style sheet's `.strip`).
+void append_image(std::string& out, const Rendered& r, const std::string& url,
+                  const std::string& alt) {
+    const plot::Figure& fig = r.built.figure;
+    const long width = std::lround(fig.width_in * fig.dpi);
+    const long height = std::lround(fig.height_in * fig.dpi);
+    out += fmt::format(
+        "<div class=\"image{}\"><a href=\"{}\"><img src=\"{}\" width=\"{}\" height=\"{}\" "
+        "alt=\"{}\"></a></div>\n",
+        width >= 2 * height ? " strip" : "", url, url, width, height, alt);
+}
+
+// The animation: the MP4 as a video whose poster is its first frame, nothing fetched
+// before it plays but the MP4's header; the GIF is a link (append_links), never loaded
+// beside it. The GIF alone is an image.
+void append_animation(std::string& out, const PageFigure& f, const std::string& label,
+                      const std::function<std::string(const std::string&)>& file) {
+    const Experiment& e = f.rendered->experiment;
+    const auto info = animation_info(e);
+    if (!info) return;
+    if (has(f, e.name + ".mp4")) {
+        // Shown by a browser without <video>: a link, fetched only when followed.
+        const std::string fallback = e.name + (has(f, e.name + ".gif") ? ".gif" : ".mp4");
+        const std::string poster = has(f, poster_name(e))
+                                       ? fmt::format(" poster=\"{}\"", file(poster_name(e)))
+                                       : std::string();
+        out += fmt::format(
+            "<video controls loop preload=\"metadata\"{} width=\"{}\" height=\"{}\" "
+            "aria-label=\"{} (animation)\">\n<source src=\"{}\" type=\"video/mp4\">\n"
+            "<p>The animation as <a href=\"{}\">{}</a>.</p>\n</video>\n",
+            poster, info->width, info->height, label, file(e.name + ".mp4"), file(fallback),
+            fallback.ends_with(".gif") ? "GIF" : "MP4");
+    } else if (has(f, e.name + ".gif")) {
+        out += fmt::format("<img src=\"{}\" width=\"{}\" height=\"{}\" alt=\"{} (animation)\">\n",
+                           file(e.name + ".gif"), info->width, info->height, label);
+    }
+}
+
+// The links to the figure's files and to its experiment: the copy beside the figure
+// when the run wrote one, else the file read (none for standard input).
+void append_links(std::string& out, const PageFigure& f, const fs::path& page_dir,
+                  const std::function<std::string(const std::string&)>& file) {
+    const Experiment& e = f.rendered->experiment;
+    out += "<p class=\"files\">";
+    for (const auto& [ext, label] : {std::pair{".png", "PNG"},
+                                     {".pdf", "PDF"},
                                      {".svg", "SVG"},
                                      {".json", "JSON"},
                                      {".mp4", "MP4"},
                                      {".gif", "GIF"}})
         if (has(f, e.name + ext))
             out += fmt::format("<a href=\"{}\">{}</a>", file(e.name + ext), label);
-    if (from_stdin(e))  // no file to link: the name alone
-        out += fmt::format("experiment ({})</p>\n</article>\n", html_escape(e.file.string()));
+    if (has(f, experiment_copy_name(e)))
+        out += fmt::format("<a href=\"{}\">experiment ({})</a>", file(experiment_copy_name(e)),
+                           html_escape(experiment_copy_name(e)));
+    else if (from_stdin(e))  // no file to link: the name alone
+        out += fmt::format("experiment ({})", html_escape(e.file.string()));
     else
-        out += fmt::format("<a href=\"{}\">experiment ({})</a></p>\n</article>\n",
-                           href(e.file, page_dir), html_escape(e.file.filename().string()));
+        out += fmt::format("<a href=\"{}\">experiment ({})</a>", href(e.file, page_dir),
+                           html_escape(e.file.filename().string()));
+    out += "</p>\n";
+}
+
+void append_figure(std::string& out, const PageFigure& f, const fs::path& page_dir,
+                   const PageSettings& s) {
+    const Rendered& r = *f.rendered;
+    const Experiment& e = r.experiment;
+    // Attributes take the text with its equations named and its scripts as written.
+    const std::string label = html_escape(named_equations(title_of(r)));
+    const std::string alt = html_escape(
+        named_equations(title_of(r) + (e.figure.caption.empty() ? "" : ". " + e.figure.caption)));
+    const auto file = [&](const std::string& name) { return href(s.dir / name, page_dir); };
+    out += fmt::format("<article id=\"{}\">\n<h3>{}</h3>\n<figure>\n", anchor(e.name),
+                       e.figure.title.empty() ? html_escape(e.name) : rich_text(e.figure.title));
+    if (has(f, e.name + ".png")) append_image(out, r, file(e.name + ".png"), alt);
+    append_animation(out, f, label, file);
+    if (!e.figure.caption.empty())
+        out += fmt::format("<figcaption>{}</figcaption>\n", rich_text(e.figure.caption));
+    out += "</figure>\n";
+    append_links(out, f, page_dir, file);
+    out += "</article>\n";
 }
 
 void append_footer(std::string& out, const std::vector<PageFigure>& figures,

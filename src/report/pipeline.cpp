@@ -162,6 +162,37 @@ std::vector<OutputFile> render_outputs(const Rendered& r, Formats formats,
     return files;
 }
 
+std::string experiment_copy_name(const Experiment& e) { return e.name + ".yaml"; }
+
+std::string poster_name(const Experiment& e) { return e.name + ".poster.png"; }
+
+bool writes_mp4(const Experiment& e) {
+    const auto plan = animation_info(e);
+    return plan && std::find(plan->formats.begin(), plan->formats.end(), AnimationFormat::mp4) !=
+                       plan->formats.end();
+}
+
+std::vector<std::string> page_output_names(const Experiment& e, PageFiles files) {
+    std::vector<std::string> names;
+    if (files.experiment) names.push_back(experiment_copy_name(e));
+    if (files.poster) names.push_back(poster_name(e));
+    return names;
+}
+
+std::vector<OutputFile> page_outputs(const Rendered& r, PageFiles files) {
+    const Experiment& e = r.experiment;
+    std::vector<OutputFile> out;
+    if (files.experiment) out.push_back({experiment_copy_name(e), e.text});
+    if (files.poster) {
+        if (!r.built.animation)
+            throw std::logic_error(e.file.string() + ": a poster asked for without an animation");
+        plot::PngOptions png;
+        png.text = png_provenance(e);
+        out.push_back({poster_name(e), plot::render_png_bytes(r.built.animation(0), png)});
+    }
+    return out;
+}
+
 namespace {
 
 std::unique_ptr<video::AnimationWriter> animation_writer(AnimationFormat f, int width, int height,

@@ -74,6 +74,22 @@ std::vector<OutputFile> render_outputs(const Rendered& r, Formats formats,
                                        const FrameDone& frame_done = {},
                                        const FrameDone& file_done = {});
 
+// The files a run's HTML page adds to a figure's (docs/design.md §3, "The HTML page"), in
+// the figure's directory: NAME.yaml, the experiment's bytes as read (at most 1 MiB), so
+// that the folder holds every file the page links; NAME.poster.png, the animation's first
+// frame with the PNG's provenance, the poster of its video, when it is written as MP4.
+struct PageFiles {
+    bool experiment = false;
+    bool poster = false;
+};
+std::string experiment_copy_name(const Experiment& e);
+std::string poster_name(const Experiment& e);
+// Whether e (after apply_formats) has an MP4 to give a poster.
+bool writes_mp4(const Experiment& e);
+std::vector<std::string> page_output_names(const Experiment& e, PageFiles files);
+// Throws what drawing the frame throws.
+std::vector<OutputFile> page_outputs(const Rendered& r, PageFiles files);
+
 // The report: a first page with every validation metric (case, max error, energy
 // drift, pass/fail against the experiment's tolerance), then one page per figure with
 // its caption; the bytes of the PDF.

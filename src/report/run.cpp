@@ -132,16 +132,37 @@ struct Planned {
     Identity id;
 };
 
+// What the HTML page adds to each figure's set (pipeline.hpp, PageFiles): the experiment's
+// copy, unless the experiment is that very file (read from the figures' directory), and
+// the poster of its MP4.
+std::vector<PageFiles> page_files(const RunSettings& s,
+                                  const std::vector<Experiment>& experiments) {
+    std::vector<PageFiles> out(experiments.size());
+    if (!s.html) return out;
+    for (std::size_t i = 0; i < experiments.size(); ++i) {
+        const Experiment& e = experiments[i];
+        out[i].experiment =
+            from_stdin(e) ||
+            !same_file(identity(e.file), identity(s.output.path / experiment_copy_name(e)));
+        out[i].poster = writes_mp4(e);
+    }
+    return out;
+}
+
 // Every file the run will write, in the order written.
 std::vector<Planned> planned_outputs(const RunSettings& s,
-                                     const std::vector<Experiment>& experiments) {
+                                     const std::vector<Experiment>& experiments,
+                                     const std::vector<PageFiles>& page) {
     std::vector<Planned> outputs;
-    for (std::size_t i = 0; i < experiments.size(); ++i)
-        for (const auto& n : output_names(experiments[i], s.formats))
+    for (std::size_t i = 0; i < experiments.size(); ++i) {
+        std::vector<std::string> names = output_names(experiments[i], s.formats);
+        for (std::string& n : page_output_names(experiments[i], page[i])) names.push_back(n);
+        for (const auto& n : names)
             outputs.push_back({s.output.path / n,
                                s.output.name,
                                fmt::format("the figure of {}", s.files[i]),
                                {}});
+    }
     if (s.paper) outputs.push_back({s.paper->path, s.paper->name, "the report", {}});
     if (s.html) outputs.push_back({s.html->path, s.html->name, "the HTML page", {}});
     for (auto& o : outputs) o.id = identity(o.path);
@@ -179,8 +200,9 @@ std::string clash(const std::vector<Planned>& outputs, std::size_t i, const Inpu
 // Refuses, before anything is rendered, an output that would replace an input (an
 // experiment or its style sheet), a special file or directory, or another output of the
 // same run: one line per clash, naming both, exit 2.
-void refuse_clashes(const RunSettings& s, const std::vector<Experiment>& experiments) {
-    const std::vector<Planned> outputs = planned_outputs(s, experiments);
+void refuse_clashes(const RunSettings& s, const std::vector<Experiment>& experiments,
+                    const std::vector<PageFiles>& page) {
+    const std::vector<Planned> outputs = planned_outputs(s, experiments, page);
     const Inputs inputs = inputs_of(experiments);
     std::string problems;
     for (std::size_t i = 0; i < outputs.size(); ++i)
@@ -237,17 +259,20 @@ struct Built {
     double seconds = 0;
 };
 
-// Renders a built figure's files, counting its frames and asking between files and
-// frames whether the run is cancelled.
-std::vector<OutputFile> render(const Rendered& r, const Formats& formats, RunEvents& events) {
+// Renders a built figure's files and those its page adds, counting its frames and asking
+// between files and frames whether the run is cancelled.
+std::vector<OutputFile> render(const Rendered& r, const Formats& formats, PageFiles page,
+                               RunEvents& events) {
     try {
-        return render_outputs(
+        std::vector<OutputFile> files = render_outputs(
             r, formats,
             [&events] {
                 events.frame_done();
                 stop_if_cancelled(events);
             },
             [&events] { stop_if_cancelled(events); });
+        for (OutputFile& f : page_outputs(r, page)) files.push_back(std::move(f));
+        return files;
     } catch (const Cancelled&) {
         throw;
     } catch (const std::exception& err) {
@@ -258,7 +283,8 @@ std::vector<OutputFile> render(const Rendered& r, const Formats& formats, RunEve
 // Builds and renders every figure, `jobs` at once, counting them on `events`; the
 // problems of bad files, one line each, are thrown together as RunRefused.
 std::vector<Built> build_all(const std::vector<Experiment>& experiments, unsigned jobs,
-                             const Formats& formats, RunEvents& events) {
+                             const Formats& formats, const std::vector<PageFiles>& page,
+                             RunEvents& events) {
     long frames = 0;
     for (const auto& e : experiments) frames += animation_frame_count(e);
     events.started(long(experiments.size()), frames);
@@ -274,7 +300,7 @@ std::vector<Built> build_all(const std::vector<Experiment>& experiments, unsigne
             return;
         }
         stop_if_cancelled(events);
-        results[i].files = render(*results[i].rendered, formats, events);
+        results[i].files = render(*results[i].rendered, formats, page[i], events);
         events.figure_done();
         results[i].seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -409,12 +435,14 @@ void write_documents(Outputs& outputs, const RunSettings& s, std::vector<Built>&
 Run::Run(RunSettings settings)
     : settings_(std::move(settings)), experiments_(load_all(settings_.files)) {
     apply_formats(experiments_, settings_.formats, settings_.formats_name);
-    refuse_clashes(settings_, experiments_);
+    page_files_ = page_files(settings_, experiments_);
+    refuse_clashes(settings_, experiments_, page_files_);
 }
 
 RunResult Run::execute(RunEvents& events) {
     if (settings_.interrupt_cleanup) io::install_interrupt_cleanup();  // before the threads
-    std::vector<Built> results = build_all(experiments_, settings_.jobs, settings_.formats, events);
+    std::vector<Built> results =
+        build_all(experiments_, settings_.jobs, settings_.formats, page_files_, events);
     Outputs outputs(settings_, events);
     RunResult result = write_figures(outputs, settings_, results, events);
     result.failures = failed_comparisons(results, settings_.files, events);

@@ -65,6 +65,7 @@ public:
 private:
     RunSettings settings_;
     std::vector<Experiment> experiments_;
+    std::vector<PageFiles> page_files_;  // what the HTML page adds to each figure's set
 };
 
 // `check`: each file loaded and its figure built, nothing written; per file, its kind

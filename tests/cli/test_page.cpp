@@ -61,3 +61,42 @@ TEST_CASE("run --html: the page beside the figures, also when a comparison fails
     CHECK(page.find("✗ FAILED") != std::string::npos);
     CHECK(r.err.find("wrote ") != std::string::npos);
 }
+
+TEST_CASE(
+    "run --html: each experiment copied beside its figure and linked there, the same "
+    "bytes every run; an experiment read from there is linked as it is",
+    "[run][html]") {
+    TempDir in, out;
+    const std::string yaml = in / "arch.yaml";
+    const std::string text = "# an experiment\nkind: archetypes\nsize: [4, 3]\ndpi: 40\n";
+    std::ofstream(yaml) << text;
+    const std::string page = out / "site/index.html";
+    const std::vector<std::string> args{"run", yaml, "-o", out / "figs", "--html", page, "--quiet"};
+    auto r = run(args);
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    CHECK(quartic::test::read_file(out / "figs/arch.yaml") == text);
+    const std::string html = quartic::test::read_file(page);
+    CHECK(html.find("<a href=\"./../figs/arch.yaml\">experiment (arch.yaml)</a>") !=
+          std::string::npos);
+    CHECK(html.find(in.path().filename().string()) == std::string::npos);  // nothing outside
+    r = run(args);
+    REQUIRE(r.status == 0);
+    CHECK(quartic::test::read_file(page) == html);
+    CHECK(quartic::test::read_file(out / "figs/arch.yaml") == text);
+    // Without --html, no copy.
+    TempDir plain;
+    REQUIRE(run({"run", yaml, "-o", plain.path().string(), "--quiet"}).status == 0);
+    CHECK(!fs::exists(plain / "arch.yaml"));
+
+    // The experiment read from the figures' directory is its own copy: not refused as an
+    // output over an input, left as it is and linked.
+    const std::string inside = out / "figs/inside.yaml";
+    std::ofstream(inside) << text;
+    r = run({"run", inside, "-o", out / "figs", "--html", out / "figs/index.html", "--quiet"});
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    CHECK(quartic::test::read_file(inside) == text);
+    CHECK(quartic::test::read_file(out / "figs/index.html")
+              .find("<a href=\"./inside.yaml\">experiment (inside.yaml)</a>") != std::string::npos);
+}

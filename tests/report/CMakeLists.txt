@@ -27,14 +27,16 @@ target_compile_definitions(report_tests PRIVATE
 quartic_discover_tests(report_tests)
 
 # The HTML page in a real browser (headless Chromium through Selenium, Debian's python3,
-# browser/test_page.py); skipped (77) where Chromium or Selenium is missing.
+# browser/test_page.py); skipped (77) where Chromium or Selenium is missing. Its screenshots
+# at 1280 and 390 px go to screenshots/ here, to be looked at.
 find_program(QUARTIC_DEBIAN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
 # It runs every figure of figures/, 3D panels and MP4s among them (label 3d-mp4).
 if(QUARTIC_DEBIAN_PYTHON3 AND TARGET quartic-report AND quartic_render3d_gl_BUILT
    AND quartic_video_mp4_BUILT)
   add_test(NAME "html: the page of a run in headless Chromium"
            COMMAND ${QUARTIC_DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/browser/test_page.py
-                   $<TARGET_FILE:quartic-report> ${PROJECT_SOURCE_DIR}/figures)
+                   $<TARGET_FILE:quartic-report> ${PROJECT_SOURCE_DIR}/figures
+                   ${CMAKE_CURRENT_BINARY_DIR}/screenshots)
   set_tests_properties("html: the page of a run in headless Chromium" PROPERTIES
                        SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS 3d-mp4)
 endif()

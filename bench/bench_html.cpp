@@ -29,6 +29,8 @@ void BM_ReportHtml(benchmark::State& state) {
         std::vector<PageFigure> figures;
         for (const Rendered& r : rendered) {
             PageFigure p{&r, output_names(r.experiment, {}), r.experiment.sha256};
+            for (std::string& n : page_output_names(r.experiment, {true, writes_mp4(r.experiment)}))
+                p.files.push_back(std::move(n));
             figures.push_back(std::move(p));
         }
         bytes = report_html(figures, "reports/index.html", {"bench", "reports"}).size();

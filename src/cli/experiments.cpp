@@ -101,7 +101,8 @@ Subcommand add_run(CLI::App& app) {
           read_path);
     v.add(*sub, a.html, "--html", "FILE.html",
           "also write one HTML page of the run: the validation table, then every "
-          "figure with its files (links relative to the page)",
+          "figure with its files (links relative to the page; each experiment copied "
+          "beside its figure as NAME.yaml)",
           read_path);
     sub->add_flag("--quiet", flags->quiet,
                   "no progress lines, no progress bar (drawn only when stderr is a terminal)");

@@ -64,7 +64,7 @@ TEST_CASE("run --html: the page beside the figures, also when a comparison fails
 
 TEST_CASE(
     "run --html: each experiment copied beside its figure and linked there, the same "
-    "bytes every run; an experiment read from there is linked as it is",
+    "bytes every run, and one read from there linked as it is",
     "[run][html]") {
     TempDir in, out;
     const std::string yaml = in / "arch.yaml";

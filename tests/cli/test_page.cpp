@@ -99,4 +99,14 @@ TEST_CASE(
     CHECK(quartic::test::read_file(inside) == text);
     CHECK(quartic::test::read_file(out / "figs/index.html")
               .find("<a href=\"./inside.yaml\">experiment (inside.yaml)</a>") != std::string::npos);
+
+    // Standard input's copy is stdin.yaml, linked as any other.
+    TempDir piped;
+    r = run({"run", "-", "-o", piped.path().string(), "--html", piped / "index.html", "--quiet"},
+            "", yaml);
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    CHECK(quartic::test::read_file(piped / "stdin.yaml") == text);
+    CHECK(quartic::test::read_file(piped / "index.html")
+              .find("<a href=\"./stdin.yaml\">experiment (stdin.yaml)</a>") != std::string::npos);
 }

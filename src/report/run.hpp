@@ -66,6 +66,7 @@ public:
 private:
     RunSettings settings_;
     std::vector<Experiment> experiments_;
+    std::vector<PageFiles> page_files_;  // what the HTML page adds to each figure's set
 };
 
 // e's figure (build_experiment), or nullopt with `problems` set to what building it

@@ -33,6 +33,7 @@ add_library(quartic_report STATIC
   layout_warnings.cpp
   run.cpp
   html.cpp
+  rich_text.cpp
   provenance.cpp
   recipe.cpp
   sha256.cpp

@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "plot/markup.hpp"
+#include "report/rich_text.hpp"
 
 namespace quartic::report {
 namespace {
@@ -20,71 +21,8 @@ namespace fs = std::filesystem;
 // HTML shares XML's five escapes with Pango markup.
 std::string html_escape(std::string_view text) { return plot::escape_markup(text); }
 
-// The paper's numbers of its labelled equations (in the order of its equation
-// environments; the appendix's are left out), for the captions' `eq. (spectral_sep)` and
-// `eq:spectral_sep`.
-constexpr std::pair<std::string_view, int> paper_equations[] = {
-    {"quartic_physical", 1},      {"unit_scaling", 2},
-    {"quartic_backbone", 3},      {"roots_backbone", 5},
-    {"spectral_osc", 6},          {"spectral_sep", 7},
-    {"spectral_scale", 9},        {"spectral_params", 10},
-    {"Dzhanibekov_period", 11},   {"C1C3", 12},
-    {"jacobi_sols", 28},          {"proof_freq_sols", 34},
-    {"proof_sep_transform", 35},  {"proof_sep_limit", 36},
-    {"asym_euler", 37},           {"proof_space_class", 41},
-    {"proof_space_modulus", 42},  {"simple_harmonic_sols", 45},
-    {"unbound_harmonic_sols", 48}};
-
 bool ascii_alnum(char c) {
     return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9');
-}
-
-bool label_char(char c) { return ascii_alnum(c) || c == '_'; }
-
-// The equation at text[i] written `eq. (LABEL)` or `eq:LABEL` (either case of the e) as
-// the paper names it, "Eq. (7)", and its length; nullopt for anything else.
-std::optional<std::pair<std::string, std::size_t>> equation_at(std::string_view text,
-                                                               std::size_t i) {
-    const std::string_view rest = text.substr(i);
-    if (!rest.starts_with("eq") && !rest.starts_with("Eq")) return std::nullopt;
-    const bool paren = rest.substr(2).starts_with(". (");
-    if (!paren && !rest.substr(2).starts_with(":")) return std::nullopt;
-    const std::size_t start = paren ? 5 : 3;
-    std::size_t end = start;
-    while (end < rest.size() && label_char(rest[end])) ++end;
-    if (paren && (end >= rest.size() || rest[end] != ')')) return std::nullopt;
-    const std::string_view label = rest.substr(start, end - start);
-    for (const auto& [name, number] : paper_equations)
-        if (name == label) return std::pair{fmt::format("Eq. ({})", number), end + (paren ? 1 : 0)};
-    return std::nullopt;
-}
-
-// `text` with each equation label the paper numbers named by its number.
-std::string named_equations(std::string_view text) {
-    std::string out;
-    for (std::size_t i = 0; i < text.size();) {
-        const bool word_start = i == 0 || !label_char(text[i - 1]);
-        if (const auto eq = word_start ? equation_at(text, i) : std::nullopt) {
-            out += eq->first;
-            i += eq->second;
-        } else {
-            out += text[i++];
-        }
-    }
-    return out;
-}
-
-// Plain text with TeX's scripts (a caption, a title, a metric's name) as HTML: each run
-// escaped, the scripts in <sub> and <sup> (plot::script_runs), the equations named.
-std::string rich_text(std::string_view text) {
-    std::string out;
-    for (const plot::ScriptRun& run : plot::script_runs(named_equations(text))) {
-        const std::string t = html_escape(run.text);
-        out += run.script == plot::Script::sub   ? "<sub>" + t + "</sub>"
-               : run.script == plot::Script::sup ? "<sup>" + t + "</sup>"
-                                                 : t;
-    }
-    return out;
 }
 
 // Plain, readable at a phone's width, printable; no web font (the reader's serif).
@@ -191,7 +129,7 @@ void append_rows(std::string& out, const std::vector<Row>& rows, std::string_vie
             "<td class=\"number\">{}</td><td class=\"number\">{}</td><td class=\"number\">{}</td>"
             "<td class=\"verdict\">{}</td></tr>\n",
             m.passed() ? "" : " class=\"failed\"", anchor(name), html_escape(name),
-            rich_text(m.name), html_escape(metric_number(m.value)),
+            html_rich_text(m.name), html_escape(metric_number(m.value)),
             m.energy_drift == 0 ? "—" : html_escape(metric_number(m.energy_drift)),
             html_escape(metric_number(m.tolerance)), m.passed() ? "✓ pass" : "✗ FAILED");
     }
@@ -309,12 +247,13 @@ void append_figure(std::string& out, const PageFigure& f, const fs::path& page_d
     const std::string alt = html_escape(
         named_equations(title_of(r) + (e.figure.caption.empty() ? "" : ". " + e.figure.caption)));
     const auto file = [&](const std::string& name) { return href(s.dir / name, page_dir); };
-    out += fmt::format("<article id=\"{}\">\n<h3>{}</h3>\n<figure>\n", anchor(e.name),
-                       e.figure.title.empty() ? html_escape(e.name) : rich_text(e.figure.title));
+    out +=
+        fmt::format("<article id=\"{}\">\n<h3>{}</h3>\n<figure>\n", anchor(e.name),
+                    e.figure.title.empty() ? html_escape(e.name) : html_rich_text(e.figure.title));
     if (has(f, e.name + ".png")) append_image(out, r, file(e.name + ".png"), alt);
     append_animation(out, f, label, file);
     if (!e.figure.caption.empty())
-        out += fmt::format("<figcaption>{}</figcaption>\n", rich_text(e.figure.caption));
+        out += fmt::format("<figcaption>{}</figcaption>\n", html_rich_text(e.figure.caption));
     out += "</figure>\n";
     append_links(out, f, page_dir, file);
     out += "</article>\n";

@@ -15,6 +15,7 @@
 #include "report/figures/builders.hpp"
 #include "report/parallel.hpp"
 #include "report/provenance.hpp"
+#include "report/rich_text.hpp"
 #include "report/style_file.hpp"
 #include "video/gif.hpp"
 #include "video/mp4.hpp"
@@ -57,7 +58,8 @@ plot::TextPage metrics_page(const std::vector<Rendered>& figures) {
         for (const Metric& m : r.built.metrics) {
             ++count;
             failed += m.passed() ? 0 : 1;
-            table.rows.push_back({m.name, metric_number(m.value),
+            table.rows.push_back({pango_rich_text(m.name, page.style.font.label),
+                                  metric_number(m.value),
                                   m.energy_drift == 0 ? "—" : metric_number(m.energy_drift),
                                   metric_number(m.tolerance), m.passed() ? "pass" : "<b>FAIL</b>"});
         }
@@ -271,7 +273,8 @@ std::string report_pdf(const std::vector<Rendered>& figures) {
         const FigureSettings& s = r.experiment.figure;
         // The title is the figure's suptitle already; the caption goes below the panels.
         if (!s.caption.empty()) {
-            fig.caption = plot::escape_markup(s.caption);
+            // Its scripts and equation labels set as the HTML page sets them (rich_text.hpp).
+            fig.caption = pango_rich_text(s.caption, fig.style.font.label);
             fig.height_in += 0.9;  // room for the caption below the panels
         }
         pages.push_back(std::move(fig));

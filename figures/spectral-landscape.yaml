@@ -23,4 +23,4 @@ ridges: 7
 frequency_max: 8
 weight_floor: 1e-6
 azimuth: -68
-elevation: 26
+elevation: 40

@@ -24,4 +24,4 @@ ridges: 7
 frequency_max: 8         # the frequency axis, backbone units
 weight_floor: 1e-6       # the bottom of the log weight axis
 azimuth: -68             # camera, degrees
-elevation: 26
+elevation: 40

@@ -21,10 +21,6 @@ namespace fs = std::filesystem;
 // HTML shares XML's five escapes with Pango markup.
 std::string html_escape(std::string_view text) { return plot::escape_markup(text); }
 
-bool ascii_alnum(char c) {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9');
-}
-
 // Plain, readable at a phone's width, printable; no web font (the reader's serif).
 constexpr std::string_view style_sheet = R"css(
 body { font-family: "DejaVu Serif", Georgia, serif; color: #1b1b1b; background: #fff;

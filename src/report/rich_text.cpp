@@ -27,10 +27,6 @@ constexpr std::pair<std::string_view, int> paper_equations[] = {
     {"proof_space_modulus", 42},  {"simple_harmonic_sols", 45},
     {"unbound_harmonic_sols", 48}};
 
-bool ascii_alnum(char c) {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9');
-}
-
 bool label_char(char c) { return ascii_alnum(c) || c == '_'; }
 
 // The equation at text[i] written `eq. (LABEL)` or `eq:LABEL` (either case of the e) as
@@ -61,6 +57,10 @@ std::string rich_text(std::string_view text, const Wrap& wrap) {
 }
 
 }  // namespace
+
+bool ascii_alnum(char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9');
+}
 
 std::string named_equations(std::string_view text) {
     std::string out;

@@ -9,6 +9,9 @@
 
 namespace quartic::report {
 
+// A letter or digit of ASCII (what an equation label and a name safe in a URL are made of).
+bool ascii_alnum(char c);
+
 // `text` with each equation label the paper numbers named by its number, "Eq. (7)".
 std::string named_equations(std::string_view text);
 

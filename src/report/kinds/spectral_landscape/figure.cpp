@@ -281,16 +281,25 @@ render3d::Scene landscape_scene(const LandscapePanel& panel, const SpectralLands
     return scene;
 }
 
-std::vector<render3d::Vec3> frame_points(const std::vector<detail::AnchoredLabel>& labels) {
+// What the camera must show: the floor, the axes with their labels, and every panel's
+// envelope surface (the sticks' tops lie on it), not the empty top of the box above the
+// surface's fall with frequency.
+std::vector<render3d::Vec3> frame_points(const Axes3& axes, const SpectralLandscapeResult& r,
+                                         const Frame& f) {
     std::vector<render3d::Vec3> p;
-    for (int c = 0; c < 8; ++c)
-        p.push_back({(c & 1) ? X : 0, (c & 2) ? Y : 0, (c & 4) ? Z * 1.04 : 0});
-    for (const auto& l : labels) {
+    for (int c = 0; c < 4; ++c) p.push_back({(c & 1) ? X : 0, (c & 2) ? Y : 0, 0});
+    for (const auto& segment : axes.segments) p.insert(p.end(), segment.begin(), segment.end());
+    for (const auto& l : axes.labels) {
         // room for the text around the anchor
         for (const render3d::Vec3 d :
              {render3d::Vec3{0.12, 0, 0}, {-0.12, 0, 0}, {0, 0, 0.05}, {0, 0, -0.05}})
             p.push_back(l.anchor + d * std::max(1.0, l.chars / 3.0));
     }
+    for (const LandscapePanel& panel : r.panels)
+        for (std::size_t j = 0; j < panel.surface_distances.size(); ++j)
+            for (std::size_t i = 0; i < panel.surface_frequencies.size(); ++i)
+                p.push_back({f.x(panel.surface_frequencies[i]), f.y(panel.surface_distances[j]),
+                             f.z(panel.surface[j][i])});
     return p;
 }
 
@@ -371,10 +380,11 @@ SpectralLandscapeResult compute(const Experiment&, const SpectralLandscapeSpec& 
 // the labels its view as laid out has room for (figures/view3d.hpp, laid_out_labels).
 void lay_out(const Experiment& e, const SpectralLandscapeSpec& spec, SpectralLandscapeResult& r,
              const plot::Style& style) {
-    Axes3 axes = landscape_axes(frame_of(spec, r), spec, style);
-    r.axis_segments = std::move(axes.segments);
-    r.camera = detail::fit_orbit_camera(frame_points(axes.labels), spec.azimuth, spec.elevation,
+    const Frame f = frame_of(spec, r);
+    Axes3 axes = landscape_axes(f, spec, style);
+    r.camera = detail::fit_orbit_camera(frame_points(axes, r, f), spec.azimuth, spec.elevation,
                                         view_aspect, 3.5);
+    r.axis_segments = std::move(axes.segments);
     const std::vector<std::shared_ptr<const render3d::Scene>> empty(
         spec.sides.size(), std::make_shared<const render3d::Scene>());
     r.labels = detail::laid_out_labels(unlabelled_figure(e, spec, empty, style),

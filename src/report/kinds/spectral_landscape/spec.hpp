@@ -38,7 +38,7 @@ struct SpectralLandscapeSpec {
     double frequency_max = 8;  // Ω in backbone units
     double weight_floor = 1e-6;
     double azimuth = -68;   // degrees about the weight axis from the frequency axis
-    double elevation = 26;  // degrees above the frequency-distance plane
+    double elevation = 40;  // degrees above the frequency-distance plane
 };
 
 void read_spec(MapReader& top, SpectralLandscapeSpec& spec);

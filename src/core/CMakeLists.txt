@@ -23,6 +23,8 @@ add_library(quartic_core_objects OBJECT
   polhode.cpp
   shapes.cpp
   wick.cpp
+  jacobi.cpp
+  pendulum.cpp
   resonance.cpp
   inertia_modulation.cpp
 )

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
+#include <utility>
 #include <stdexcept>
 #include <string>
 
@@ -35,10 +37,6 @@ SpectralSeries::SpectralSeries(const SpectralParams& p, double tol) {
     period_ = p.T;
     odd_ = r != Regime::even_dc;
     sine_ = harmonic_kind(p) == Kind::sin;
-    if (!odd_) {
-        a_.push_back(dc_);
-        da_.push_back(0.0);
-    }
     // Keep harmonics until the bound on everything left falls below tol x amplitude:
     // sqrt(A1), or on the even_dc branch half the swing sqrt(A1) - sqrt(A2) about dc
     // (A1 - A2 = A1/k², free of cancellation near a well bottom).
@@ -46,11 +44,49 @@ SpectralSeries::SpectralSeries(const SpectralParams& p, double tol) {
         odd_ ? detail::amplitude(p) : p.A1 / p.k2 / (2 * (std::sqrt(p.A1) + std::sqrt(p.A2)));
     for (int n = odd_ ? 1 : 2; tail_bound(p, n) >= tol * amplitude && tail_bound(p, n) > 0;
          n += 2) {
-        const double c = harmonic_coefficient(p, n);
-        terms_.push_back({n, harmonic_kind(p), c});
-        a_.push_back(c);
-        da_.push_back(n * omega0_ * c);
+        terms_.push_back({n, harmonic_kind(p), harmonic_coefficient(p, n)});
     }
+    lay_out();
+}
+
+void SpectralSeries::lay_out() {
+    a_.clear();
+    da_.clear();
+    if (!odd_) {
+        a_.push_back(dc_);
+        da_.push_back(0.0);
+    }
+    for (const Harmonic& h : terms_) {
+        a_.push_back(h.coefficient);
+        da_.push_back(h.n * omega0_ * h.coefficient);
+    }
+}
+
+SpectralSeries SpectralSeries::from_lines(double Omega0, double dc, std::vector<Harmonic> terms) {
+    constexpr const char* fn = "quartic::core::SpectralSeries::from_lines";
+    if (!(Omega0 > 0) || !std::isfinite(Omega0) || !std::isfinite(dc))
+        throw detail::domain_error(fn, "needs a finite Omega0 > 0 and dc; got", Omega0, dc);
+    SpectralSeries s;
+    s.omega0_ = Omega0;
+    s.period_ = 2 * std::numbers::pi / Omega0;
+    s.dc_ = dc;
+    s.odd_ = terms.empty() ? dc == 0 : terms.front().n % 2 == 1;
+    s.sine_ = !terms.empty() && terms.front().kind == Kind::sin;
+    if (s.odd_ && dc != 0) throw detail::domain_error(fn, "an odd comb has no dc; got", dc);
+    for (std::size_t i = 0; i < terms.size(); ++i) {
+        const Harmonic& h = terms[i];
+        const bool in_place = h.n == int(2 * i) + (s.odd_ ? 1 : 2) &&
+                              h.kind == (s.sine_ ? Kind::sin : Kind::cos) &&
+                              std::isfinite(h.coefficient) && (s.odd_ || !s.sine_);
+        if (!in_place)
+            throw detail::domain_error(fn,
+                                       "the lines must be n = 1, 3, ... of one kind or cosines "
+                                       "n = 2, 4, ...; got n =",
+                                       double(h.n));
+    }
+    s.terms_ = std::move(terms);
+    s.lay_out();
+    return s;
 }
 
 SpectralSeries SpectralSeries::rescaled(int ex, int et) const {

@@ -19,6 +19,12 @@ class QUARTIC_API SpectralSeries {
 public:
     SpectralSeries(const SpectralParams& p, double tol = 1e-16);
 
+    // A comb given by its lines at Ω0 > 0: either odd n = 1, 3, 5, ... all cos or all sin
+    // (dc = 0), or even n = 2, 4, 6, ... cosines about dc; in order, without gaps (a
+    // coefficient may be 0). Other systems' exact series (core/pendulum.hpp) are summed
+    // by the same recurrence. Throws DomainError for any other layout.
+    static SpectralSeries from_lines(double Omega0, double dc, std::vector<Harmonic> terms);
+
     double value(double t) const;       // q(t)
     double derivative(double t) const;  // dq/dt
 
@@ -36,6 +42,9 @@ public:
     SpectralSeries rescaled(int ex, int et) const;
 
 private:
+    SpectralSeries() = default;
+    void lay_out();  // a_ and da_ from terms_, odd_ and dc_
+
     double omega0_ = 0;
     double period_ = 0;
     double dc_ = 0;

@@ -19,6 +19,7 @@ add_executable(core_tests
   test_polhode.cpp
   test_shapes.cpp
   test_wick.cpp
+  test_pendulum.cpp
   test_reference_table.cpp
   test_resonance.cpp
   test_inertia_modulation.cpp

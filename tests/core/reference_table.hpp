@@ -32,6 +32,7 @@ inline std::size_t expected_rows(const std::string& relative_path) {
         {"core/spectral.csv", 48},
         {"rigid_body/euler_mpmath.csv", 459},
         {"rigid_body/separatrix_mpmath.csv", 129},
+        {"pendulum/pendulum.csv", 282},
         {"polhode/polhode_mpmath.csv", 594},
         {"rigid_body/spacecraft.csv", 3},
         {"rk4/quartic_jacobi.csv", 1000},

@@ -8,6 +8,7 @@ add_library(quartic_api STATIC
   solve.cpp
   spacecraft.cpp
   attitude.cpp
+  pendulum.cpp
   figure.cpp
   run.cpp
   environment.cpp

@@ -10,6 +10,7 @@ add_executable(quartic-report
   solve.cpp
   spacecraft.cpp
   attitude.cpp
+  pendulum.cpp
   experiments.cpp
   completion.cpp
 )

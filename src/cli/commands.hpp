@@ -23,6 +23,7 @@ Subcommand add_params(CLI::App& app);      // params.cpp
 Subcommand add_solve(CLI::App& app);       // solve.cpp
 Subcommand add_spacecraft(CLI::App& app);  // spacecraft.cpp
 Subcommand add_attitude(CLI::App& app);    // attitude.cpp
+Subcommand add_pendulum(CLI::App& app);    // pendulum.cpp
 Subcommand add_run(CLI::App& app);         // experiments.cpp
 Subcommand add_check(CLI::App& app);       // experiments.cpp
 Subcommand add_new(CLI::App& app);         // experiments.cpp

@@ -124,8 +124,9 @@ int run_main(int argc, char** argv) {
         "tolerance (--no-fail: 0).");
 
     const std::vector<cli::Subcommand> subs{
-        cli::add_params(app), cli::add_solve(app), cli::add_spacecraft(app), cli::add_attitude(app),
-        cli::add_run(app),    cli::add_check(app), cli::add_new(app),        cli::add_recipe(app)};
+        cli::add_params(app),   cli::add_solve(app),    cli::add_spacecraft(app),
+        cli::add_attitude(app), cli::add_pendulum(app), cli::add_run(app),
+        cli::add_check(app),    cli::add_new(app),      cli::add_recipe(app)};
     std::vector<std::string> value_flags;
     for (const auto& sub : subs) {
         const auto names = cli::flag_names(*sub.app, cli::Flags::taking_values);

@@ -8,6 +8,7 @@ add_executable(cli_tests
   test_bad_input.cpp
   test_params.cpp
   test_solve.cpp
+  test_pendulum.cpp
   test_spacecraft.cpp
   test_run.cpp
   test_hardening.cpp

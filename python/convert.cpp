@@ -218,6 +218,18 @@ py::dict to_python(api::Solution&& s, const Shape& shape) {
     return out;
 }
 
+py::dict to_python(api::PendulumSamples&& s, const Shape& shape) {
+    py::dict out;
+    out["t"] = array_of(std::move(s.t), shape);
+    out["theta"] = array_of(std::move(s.theta), shape);
+    out["dtheta"] = array_of(std::move(s.dtheta), shape);
+    out["theta_rk4"] = array_of(std::move(s.theta_rk4), shape);
+    out["dtheta_rk4"] = array_of(std::move(s.dtheta_rk4), shape);
+    out["dt"] = s.dt;
+    out["energy_drift"] = s.energy_drift;
+    return out;
+}
+
 // Vectors as n × 3 and matrices as n × 3 × 3 doubles, laid out as C arrays.
 static_assert(sizeof(core::Vec3) == 3 * sizeof(double));
 static_assert(sizeof(core::Matrix3) == 9 * sizeof(double));

@@ -14,6 +14,7 @@
 #include <pybind11/pybind11.h>
 
 #include "api/attitude.hpp"
+#include "api/pendulum.hpp"
 #include "api/commands.hpp"
 #include "report/json.hpp"
 
@@ -64,5 +65,7 @@ py::dict to_python(const api::BodyRates& r, const Shape& shape);
 // The attitude as {t, quaternion (t's shape + (4,), x, y, z, w), rotation (+ (3, 3)),
 // omega (+ (3,))}.
 py::dict to_python(const api::AttitudeSamples& a, const Shape& shape);
+// The pendulum's samples: t, theta, dtheta, theta_rk4, dtheta_rk4 of t's shape, dt, energy_drift.
+py::dict to_python(api::PendulumSamples&& s, const Shape& shape);
 
 }  // namespace quartic::python

@@ -9,11 +9,11 @@ namespace quartic::python::doc {
 inline constexpr const char* module =
     R"(Exact Fourier series of the quartic oscillator and the torque-free rigid body.
 
-The commands of quartic-report as functions: params, solve, spacecraft, attitude, run,
-and figure. Keyword arguments are the command's flags (--t-end is t_end). Numbers are
-floats or ints (numpy scalars too), lists of them sequences or numpy arrays; a value of
-the wrong type (a str such as '-0.25', a bool) raises TypeError, a bad value ValueError,
-each message starting with the keyword ("epsilon: expected a finite number, got nan").
+The commands of quartic-report as functions: params, solve, spacecraft, attitude,
+pendulum, run and figure. Keyword arguments are the command's flags (--t-end is t_end).
+Numbers are floats or ints (numpy scalars too), lists of them sequences or numpy arrays;
+a value of the wrong type (a str such as '-0.25', a bool) raises TypeError, a bad value
+ValueError, each message starting with the keyword ("epsilon: expected a finite number, got nan").
 A number that is infinite is inf, one that does not apply nan (never None).)";
 
 inline constexpr const char* params =
@@ -47,6 +47,24 @@ throughout without it); dt (float, time); energy_drift (float, max |E(t) - E(0)|
 extent (float, length: the largest |q| of the motion); left_forward, left_backward
 (float, time: where the reference left the motion's region, nan when it stayed).
 Without rk4, dt, energy_drift, left_forward and left_backward are nan.)";
+
+inline constexpr const char* pendulum =
+    R"(The plane pendulum theta'' + omega0^2 sin(theta) = 0 (`quartic-report pendulum`).
+
+Arguments (keyword only): omega0 (float > 0, rad per time unit) with energy (float >= 0;
+the start theta = 0, theta' >= 0) or an initial state theta0, dtheta0 (floats); tol
+(float in (0, 1), default 1e-16: the lines kept); the times t, or t_end and samples, and
+dt and rk4 as for solve.
+
+Without times returns a dict: omega0, energy, regime ('rest', 'libration', 'separatrix'
+or 'rotation'), k, k2, kp2, K, K_prime, T (the clock of the series: 4K/omega0 in
+libration, 4Kk/omega0 in rotation), period (the motion's own: T, or T/2 in rotation),
+Omega0 = 2 pi / T, decay (the exponent per line), theta_max, rate_dc (2 Omega0 in
+rotation, else 0), shift (the state on the canonical motion), rate_harmonics and
+angle_harmonics (lists of {n: int, kind: 'cos' or 'sin', coefficient: float}); a field
+that does not apply is nan (T and period inf at the separatrix). With times: t, theta,
+dtheta, theta_rk4, dtheta_rk4 (float64 arrays of t's shape), dt and energy_drift (float;
+nan without rk4).)";
 
 inline constexpr const char* spacecraft = R"(A torque-free rigid body (`quartic-report spacecraft`).
 

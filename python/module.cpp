@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The Python module `quartic` (docs/design.md §3, "The Python module"): params, solve,
-// spacecraft, attitude, run and figure of the command layer (src/api). Keyword arguments mirror the
+// spacecraft, attitude, pendulum, run and figure of the command layer (src/api). Keyword arguments mirror the
 // command's flags (--t-end is t_end), cast to the api's typed arguments and named by the
 // keyword: a wrong type raises TypeError, a bad value ValueError from the same checks as
 // the command's, its message starting with the keyword ("epsilon: expected a finite
@@ -27,6 +27,7 @@
 #include "api/commands.hpp"
 #include "api/environment.hpp"
 #include "api/attitude.hpp"
+#include "api/pendulum.hpp"
 #include "convert.hpp"
 #include "core/error.hpp"
 #include "docstrings.hpp"
@@ -64,6 +65,18 @@ Shape set_times(api::TimeArgs& times, const py::handle& t, const py::handle& t_e
     return read_times(times.t, t);
 }
 
+// A command that returns its JSON or, with times, its samples, run with the GIL released.
+template <class Samples, class Command, class Args>
+py::object json_or_samples(Command command, const Args& a, const Shape& shape) {
+    std::variant<quartic::report::Json, Samples> result;
+    {
+        py::gil_scoped_release computing;
+        result = command(a);
+    }
+    if (const auto* doc = std::get_if<quartic::report::Json>(&result)) return to_python(*doc);
+    return to_python(std::move(std::get<Samples>(result)), shape);
+}
+
 py::object params(py::object sigma, py::object gamma, py::object epsilon, py::object c4,
                   py::object c2, py::object energy, py::object tol) {
     api::ParamsArgs a;
@@ -97,13 +110,7 @@ py::object spacecraft(py::object inertia, py::object omega, py::object t, py::ob
     a.inertia = reals("inertia", inertia);
     a.omega = reals("omega", omega);
     const auto shape = set_times(a.times, t, t_end, samples, dt);
-    std::variant<quartic::report::Json, api::BodyRates> result;
-    {
-        py::gil_scoped_release computing;
-        result = api::spacecraft(a);
-    }
-    if (const auto* doc = std::get_if<quartic::report::Json>(&result)) return to_python(*doc);
-    return to_python(std::get<api::BodyRates>(result), shape);
+    return json_or_samples<api::BodyRates>(api::spacecraft, a, shape);
 }
 
 py::object attitude(py::object inertia, py::object omega, py::object t, py::object t_end,
@@ -112,13 +119,21 @@ py::object attitude(py::object inertia, py::object omega, py::object t, py::obje
     a.inertia = reals("inertia", inertia);
     a.omega = reals("omega", omega);
     const Shape shape = set_times(a.times, t, t_end, samples, py::none());
-    std::variant<quartic::report::Json, api::AttitudeSamples> result;
-    {
-        py::gil_scoped_release computing;
-        result = api::attitude(a);
-    }
-    if (const auto* doc = std::get_if<quartic::report::Json>(&result)) return to_python(*doc);
-    return to_python(std::get<api::AttitudeSamples>(result), shape);
+    return json_or_samples<api::AttitudeSamples>(api::attitude, a, shape);
+}
+
+py::object pendulum(py::object omega0, py::object energy, py::object theta0, py::object dtheta0,
+                    py::object tol, py::object t, py::object t_end, py::object samples,
+                    py::object dt, py::object rk4) {
+    api::PendulumArgs a;
+    a.rk4 = flag("rk4", rk4);
+    a.omega0 = real("omega0", omega0);
+    a.energy = real("energy", energy);
+    a.theta0 = real("theta0", theta0);
+    a.dtheta0 = real("dtheta0", dtheta0);
+    a.tol = real("tol", tol);
+    const Shape shape = set_times(a.times, t, t_end, samples, dt);
+    return json_or_samples<api::PendulumSamples>(api::pendulum, a, shape);
 }
 
 // A path or a list of them, at least one.
@@ -275,6 +290,9 @@ PYBIND11_MODULE(quartic, m) {
           doc::spacecraft);
     m.def("attitude", &attitude, py::kw_only(), "inertia"_a = none, "omega"_a = none, "t"_a = none,
           "t_end"_a = none, "samples"_a = none, doc::attitude);
+    m.def("pendulum", &pendulum, py::kw_only(), "omega0"_a = none, "energy"_a = none,
+          "theta0"_a = none, "dtheta0"_a = none, "tol"_a = none, "t"_a = none, "t_end"_a = none,
+          "samples"_a = none, "dt"_a = none, "rk4"_a = true, doc::pendulum);
     m.def("run", &run, "path"_a, "outdir"_a = none, "formats"_a = none, py::kw_only(),
           "jobs"_a = none, "paper"_a = none, "html"_a = none, "no_fail"_a = false, doc::run);
     bind_figure(m);

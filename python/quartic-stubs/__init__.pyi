@@ -231,6 +231,19 @@ def attitude(
 def attitude(
     *, inertia: _Reals, omega: _Reals, t: None = ..., t_end: None = ..., samples: None = ...
 ) -> _Precession: ...
+def pendulum(
+    *,
+    omega0: _Real,
+    energy: _Real | None = ...,
+    theta0: _Real | None = ...,
+    dtheta0: _Real | None = ...,
+    tol: _Real | None = ...,
+    t: _Real | _Reals | None = ...,
+    t_end: _Real | None = ...,
+    samples: _Integer | None = ...,
+    dt: _Real | None = ...,
+    rk4: bool = ...,
+) -> dict[str, Any]: ...
 def run(
     path: _Path | Sequence[_Path],
     outdir: _Path | None = ...,

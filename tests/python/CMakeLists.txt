@@ -6,7 +6,7 @@
 set(python_needs_environment 3d)
 set(python_needs_concurrency 3d-mp4)
 set(python_needs_figure 3d)
-foreach(name numbers errors leak run notebook environment concurrency attitude figure setup)
+foreach(name numbers errors leak run notebook environment concurrency attitude pendulum figure setup)
   set(label ${python_needs_${name}})
   if((label MATCHES "3d" AND NOT quartic_render3d_gl_BUILT) OR
      (label MATCHES "mp4" AND NOT quartic_video_mp4_BUILT))

@@ -24,9 +24,10 @@ namespace {
 core::PendulumMotion read_motion(const PendulumArgs& a) {
     if (!a.omega0.given()) throw UsageError(fmt::format("{}: required", a.omega0.name));
     const double w = finite(a.omega0);
-    if (!(w > 0))
+    if (!(w > 0 && std::isfinite(2 * w * w) && 2 * w * w >= 0x1p-1022))
         throw UsageError(
-            fmt::format("{}: expected a number > 0, got {}", a.omega0.name, shown(a.omega0)));
+            fmt::format("{}: expected a number > 0 with 2 omega0^2 a normal double, got {}",
+                        a.omega0.name, shown(a.omega0)));
     const bool state = a.theta0.given() || a.dtheta0.given();
     if (state && a.energy.given())
         throw UsageError(

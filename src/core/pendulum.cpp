@@ -29,9 +29,12 @@ struct Reduced {
     double gap = 0;  // 1 - e
 };
 
+// ω0 > 0 with the separatrix energy 2ω0² a normal double.
 void require_omega0(double omega0, const char* fn) {
-    if (!(omega0 > 0) || !std::isfinite(omega0))
-        throw detail::domain_error(fn, "needs a finite omega0 > 0; got", omega0);
+    const double sep = 2 * omega0 * omega0;
+    if (!(omega0 > 0) || !std::isfinite(sep) || !(sep >= std::numeric_limits<double>::min()))
+        throw detail::domain_error(fn, "needs omega0 > 0 with 2 omega0² within the doubles; got",
+                                   omega0);
 }
 
 PendulumParams params_from(double omega0, double energy, Reduced r) {
@@ -120,9 +123,6 @@ PendulumParams pendulum_params(double omega0, double energy) {
         throw detail::domain_error("quartic::core::pendulum_params",
                                    "needs a finite energy >= 0; got", energy);
     const double sep = 2 * omega0 * omega0;
-    if (!std::isfinite(sep) || !(sep >= std::numeric_limits<double>::min()))
-        throw detail::domain_error("quartic::core::pendulum_params",
-                                   "2 omega0² leaves the doubles; omega0 =", omega0);
     // 1 - E/(2ω0²) from 2ω0² - E with one rounding (fma).
     return params_from(omega0, energy, {energy / sep, std::fma(2 * omega0, omega0, -energy) / sep});
 }

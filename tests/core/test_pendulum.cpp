@@ -128,6 +128,8 @@ TEST_CASE("pendulum: parameters, clock and parity", "[pendulum]") {
     SECTION("bad input") {
         CHECK_THROWS_AS(core::pendulum_params(0, 1), core::DomainError);
         CHECK_THROWS_AS(core::pendulum_params(-1, 1), core::DomainError);
+        CHECK_THROWS_AS(core::pendulum_params(1e160, 1), core::DomainError);  // 2ω0² overflows
+        CHECK_THROWS_AS(PendulumMotion::from_state(1e-160, 0, 1), core::DomainError);
         CHECK_THROWS_AS(core::pendulum_params(1, -1e-300), core::DomainError);
         CHECK_THROWS_AS(core::pendulum_params(1, std::nan("")), core::DomainError);
         CHECK_THROWS_AS(PendulumMotion::from_state(1, INFINITY, 0), core::DomainError);

@@ -42,6 +42,15 @@ double finite(const Param<double>& p) {
     return *p;
 }
 
+double read_tol(const Param<double>& tol) {
+    if (!tol.given()) return 1e-16;
+    const double x = finite(tol);
+    if (!(x > 0 && x < 1))
+        throw UsageError(
+            fmt::format("{}: expected a number in (0, 1), got {}", tol.name, shown(tol)));
+    return x;
+}
+
 const std::vector<double>& finite_list(const Param<std::vector<double>>& p) {
     if (p->empty())
         throw UsageError(fmt::format("{}: expected at least one number, got none", p.name));

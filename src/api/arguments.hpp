@@ -67,6 +67,10 @@ std::string with_value(std::string_view name, std::string_view placeholder,
 // The value of a given double argument, refused unless finite.
 double finite(const Param<double>& p);
 
+// The relative size below which harmonics are dropped (params, pendulum): in (0, 1),
+// 1e-16 when not given.
+double read_tol(const Param<double>& tol);
+
 // The values of a given list, refused unless there is at least one and each is finite.
 const std::vector<double>& finite_list(const Param<std::vector<double>>& p);
 

@@ -16,16 +16,6 @@ namespace quartic::api {
 
 namespace {
 
-// The relative size below which harmonics are dropped: in (0, 1), default 1e-16.
-double read_tol(const Param<double>& tol) {
-    if (!tol.given()) return 1e-16;
-    const double x = finite(tol);
-    if (!(x > 0 && x < 1))
-        throw UsageError(
-            fmt::format("{}: expected a number in (0, 1), got {}", tol.name, shown(tol)));
-    return x;
-}
-
 // What params prints beyond SpectralParams that a bound motion needs finite: tau_star
 // (infinite, printed null, only for the harmonic archetype) and the coefficients.
 std::vector<std::string_view> printed_overflows(const core::SpectralParams& p,

@@ -58,15 +58,6 @@ core::PendulumMotion read_motion(const PendulumArgs& a) {
     }
 }
 
-double read_tol(const Param<double>& tol) {
-    if (!tol.given()) return 1e-16;
-    const double x = finite(tol);
-    if (!(x > 0 && x < 1))
-        throw UsageError(
-            fmt::format("{}: expected a number in (0, 1), got {}", tol.name, shown(tol)));
-    return x;
-}
-
 // The lines of a series as [{n, kind, coefficient}], [] where there is none.
 report::Json lines_json(const core::PendulumParams& p, bool angle, double tol) {
     report::Json out = report::Json::array();

@@ -198,8 +198,7 @@ std::string poster_name(const Experiment& e) { return e.name + ".poster.png"; }
 
 bool writes_mp4(const Experiment& e) {
     const auto plan = animation_info(e);
-    return plan && std::find(plan->formats.begin(), plan->formats.end(), AnimationFormat::mp4) !=
-                       plan->formats.end();
+    return plan && plan->writes(AnimationFormat::mp4);
 }
 
 std::vector<std::string> page_output_names(const Experiment& e, PageFiles files) {

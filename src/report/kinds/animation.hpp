@@ -10,6 +10,7 @@
 //
 // and Animates<KindSpec> finds the first two (figures/builders.cpp checks the third
 // against the kind's result). A kind without them says nothing.
+#include <algorithm>
 #include <concepts>
 #include <optional>
 #include <string_view>
@@ -29,6 +30,9 @@ struct AnimationPlan {
     int width = 0, height = 0;  // pixels
     int frames = 0, fps = 0;
     std::vector<AnimationFormat> formats;
+    bool writes(AnimationFormat f) const {
+        return std::find(formats.begin(), formats.end(), f) != formats.end();
+    }
 };
 
 // What any plan needs of the writers: H.264 in yuv420p halves the chroma planes, so an
@@ -40,9 +44,8 @@ struct OddSides {
     bool any() const { return width || height; }
 };
 inline OddSides odd_mp4_sides(const AnimationPlan& plan) {
-    for (AnimationFormat f : plan.formats)
-        if (f == AnimationFormat::mp4) return {plan.width % 2 != 0, plan.height % 2 != 0};
-    return {};
+    if (!plan.writes(AnimationFormat::mp4)) return {};
+    return {plan.width % 2 != 0, plan.height % 2 != 0};
 }
 
 template <class Spec>

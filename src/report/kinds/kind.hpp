@@ -13,9 +13,8 @@
 //     struct WickResult { ...the numbers, the curves... };
 //   read.cpp   the key table, the reader and the cost estimate:
 //     void read_spec(MapReader&, WickSpec&);   // keys and physics checks
-//     Work work(const WickSpec&);              // work.hpp
-//     // or, when the cost depends on the common keys (resonance: `tolerance`):
-//     Work work(const WickSpec&, const FigureSettings&);
+//     Work work(const WickSpec&, const FigureSettings&);  // work.hpp; the common keys
+//                                                         // too (resonance: `tolerance`)
 //   figure.cpp compute, then draw:
 //     WickResult compute(const Experiment&, const WickSpec&);     // no plot:: here
 //     Json figure_data(const Experiment&, const WickSpec&, const WickResult&);  // NAME.json
@@ -77,12 +76,8 @@ concept FigureKind = std::default_initializable<Spec> && requires(MapReader& top
     { Spec::default_size } -> std::convertible_to<FigureSize>;
     { Spec::keys() } -> std::same_as<const KeyTable<Spec>&>;
     read_spec(top, spec);
-} &&(
-    requires(const Spec& spec) {
-        { work(spec) } -> std::same_as<Work>;
-    } ||
-    requires(const Spec& spec, const FigureSettings& figure) {
-        { work(spec, figure) } -> std::same_as<Work>;
-    });
+} && requires(const Spec& spec, const FigureSettings& figure) {
+    { work(spec, figure) } -> std::same_as<Work>;
+};
 
 }  // namespace quartic::report

@@ -81,14 +81,7 @@ void read_spec(MapReader& top, ExperimentSpec& spec) {
 }
 
 Work estimate_work(const ExperimentSpec& spec, const FigureSettings& figure) {
-    return std::visit(
-        [&](const auto& s) {
-            if constexpr (requires { work(s, figure); })
-                return work(s, figure);
-            else
-                return work(s);
-        },
-        spec);
+    return std::visit([&](const auto& s) { return work(s, figure); }, spec);
 }
 
 std::vector<SchemaRow> kind_schema_rows(const ExperimentSpec& spec) {

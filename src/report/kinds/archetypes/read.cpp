@@ -17,6 +17,6 @@ void read_spec(MapReader& top, ArchetypesSpec& spec) {
 }
 
 // Closed forms only.
-Work work(const ArchetypesSpec&) { return {}; }
+Work work(const ArchetypesSpec&, const FigureSettings&) { return {}; }
 
 }  // namespace quartic::report

@@ -22,7 +22,7 @@ struct ArchetypesSpec {
 };
 
 void read_spec(MapReader& top, ArchetypesSpec& spec);
-Work work(const ArchetypesSpec& spec);
+Work work(const ArchetypesSpec& spec, const FigureSettings& figure);
 
 // What Section 2 says about an archetype: the energies of its oscillatory motion
 // (exclusive ends, the separatrix inside excluded), the q interval of the bound region,

@@ -383,7 +383,7 @@ FilmstripGrid filmstrip_grid(const AttitudeSpec& spec) {
     return {rows_per, nb * spec.frames, rows_per};
 }
 
-Work work(const AttitudeSpec& spec) {
+Work work(const AttitudeSpec& spec, const FigureSettings&) {
     Work w;
     for (const AttitudeBody& b : spec.bodies) {
         const double dt = spec.dt.value_or(

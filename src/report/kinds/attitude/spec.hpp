@@ -85,7 +85,7 @@ struct AttitudeSpec {
 };
 
 void read_spec(MapReader& top, AttitudeSpec& spec);
-Work work(const AttitudeSpec& spec);
+Work work(const AttitudeSpec& spec, const FigureSettings& figure);
 
 // The filmstrip's grid of panels (figure.cpp draws it, work counts its views): per body
 // `rows_per` rows, its views and with omega_row its ω pieces; the bodies one under

@@ -29,7 +29,7 @@ void read_spec(MapReader& top, FlipTimingSpec& spec) {
 // With RK4, each distance keeps every step over 1.4 periods (core::flip_timing_curve):
 // 72 bytes a step (times, the trajectory, the samples) and about 6 times the cost of a
 // sparse-sampled step (measured: 1.4e7 steps in 4.5 s).
-Work work(const FlipTimingSpec& spec) {
+Work work(const FlipTimingSpec& spec, const FigureSettings&) {
     Work w;
     if (!spec.rk4) return w;
     const double steps = 1.4 * double(spec.rk4_steps);

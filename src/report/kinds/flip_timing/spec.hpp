@@ -25,7 +25,7 @@ struct FlipTimingSpec {
 };
 
 void read_spec(MapReader& top, FlipTimingSpec& spec);
-Work work(const FlipTimingSpec& spec);
+Work work(const FlipTimingSpec& spec, const FigureSettings& figure);
 
 // The flip interval T/2 and the plateau fraction at each distance δ.
 struct FlipTimingCurves {

@@ -233,6 +233,6 @@ void read_spec(MapReader& top, HarmonicMapSpec& spec) {
 }
 
 // Spectral parameters at each grid point: no RK4, at most 10001 × 200 harmonics.
-Work work(const HarmonicMapSpec&) { return {}; }
+Work work(const HarmonicMapSpec&, const FigureSettings&) { return {}; }
 
 }  // namespace quartic::report

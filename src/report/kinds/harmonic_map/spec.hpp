@@ -44,7 +44,7 @@ struct HarmonicMapSpec {
 };
 
 void read_spec(MapReader& top, HarmonicMapSpec& spec);
-Work work(const HarmonicMapSpec& spec);
+Work work(const HarmonicMapSpec& spec, const FigureSettings& figure);
 
 // A drawn point of one line (axis, n): nΩ0 at a member where the channel allows n and the
 // weight reaches the threshold, NaN elsewhere; 0 at a separatrix parameter.

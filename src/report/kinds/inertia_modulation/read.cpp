@@ -181,7 +181,7 @@ double row_step(const InertiaModulationSpec& spec, const ModulationRow& row) {
 }
 
 // Each row's RK4 steps, and its flip timing after each segment (every step kept: 6).
-Work work(const InertiaModulationSpec& spec) {
+Work work(const InertiaModulationSpec& spec, const FigureSettings&) {
     Work w;
     double steps = 0;
     for (const ModulationRow& row : spec.rows) {

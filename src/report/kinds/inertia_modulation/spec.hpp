@@ -41,7 +41,7 @@ struct InertiaModulationSpec {
 };
 
 void read_spec(MapReader& top, InertiaModulationSpec& spec);
-Work work(const InertiaModulationSpec& spec);
+Work work(const InertiaModulationSpec& spec, const FigureSettings& figure);
 
 // The step a row runs with: the spec's, or the smaller of the torque-free default
 // step at the start and at each segment's end shape, halved.

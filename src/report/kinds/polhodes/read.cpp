@@ -214,7 +214,7 @@ void read_spec(MapReader& top, PolhodesSpec& spec) {
 }
 
 // The curves come from the spectral ω: no RK4, at most 24 + 2 + 3 curves of 20000 points.
-Work work(const PolhodesSpec& spec) {
+Work work(const PolhodesSpec& spec, const FigureSettings&) {
     Work w;
     const int nv = int(spec.views.size());
     // figure.cpp: one row of the views, then the projection when asked for.

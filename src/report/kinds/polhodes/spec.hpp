@@ -52,7 +52,7 @@ struct PolhodesSpec {
 };
 
 void read_spec(MapReader& top, PolhodesSpec& spec);
-Work work(const PolhodesSpec& spec);
+Work work(const PolhodesSpec& spec, const FigureSettings& figure);
 
 enum class PolhodeRole { level, separatrix, body };
 std::string_view to_string(PolhodeRole r);  // "level", "separatrix", "body"

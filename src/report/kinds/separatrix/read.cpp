@@ -73,7 +73,7 @@ void read_spec(MapReader& top, SeparatrixSpec& spec) {
 }
 
 // Each case is integrated to `t_end` at `dt` (or its default step).
-Work work(const SeparatrixSpec& spec) {
+Work work(const SeparatrixSpec& spec, const FigureSettings&) {
     Work w;
     for (const SeparatrixCase& c : spec.cases)
         w.rk4_steps.value += spec.t_end / spec.dt.value_or(c.default_dt);

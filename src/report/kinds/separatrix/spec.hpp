@@ -35,7 +35,7 @@ struct SeparatrixSpec {
 };
 
 void read_spec(MapReader& top, SeparatrixSpec& spec);
-Work work(const SeparatrixSpec& spec);
+Work work(const SeparatrixSpec& spec, const FigureSettings& figure);
 
 // One case: the continuum integral and RK4 against the closed form, on [0, t_end].
 struct SeparatrixOutcome {

@@ -209,7 +209,7 @@ void read_spec(MapReader& top, SpacecraftSpec& spec) {
 
 // Per column: RK4 to the spectrum's epoch (under a period) and over one period for the
 // Fourier projection, and over `periods` (from the epoch) for the time row.
-Work work(const SpacecraftSpec& spec) {
+Work work(const SpacecraftSpec& spec, const FigureSettings&) {
     const bool time_row =
         std::find(spec.rows.begin(), spec.rows.end(), SpacecraftRow::time) != spec.rows.end();
     const double periods = 2 + (time_row ? 1 + spec.periods : 0);

@@ -62,7 +62,7 @@ bool read_torque_free_body(MapReader& r, SpacecraftColumn& c, Position at,
 }  // namespace detail
 
 void read_spec(MapReader& top, SpacecraftSpec& spec);
-Work work(const SpacecraftSpec& spec);
+Work work(const SpacecraftSpec& spec, const FigureSettings& figure);
 
 // A column's spectrum panel, per principal axis p (index p - 1) in the column's units
 // (column.hpp): the analytic lines the axis carries (eq:proof_space_class: its DC term as

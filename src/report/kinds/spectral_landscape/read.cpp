@@ -114,7 +114,7 @@ void read_spec(MapReader& top, SpectralLandscapeSpec& spec) {
 }
 
 // Spectral parameters and coefficients per ridge: no RK4.
-Work work(const SpectralLandscapeSpec& spec) {
+Work work(const SpectralLandscapeSpec& spec, const FigureSettings&) {
     // figure.cpp: one view a side, in a row, 1.45 wide to 1 high.
     Work w;
     const int n = int(spec.sides.size());

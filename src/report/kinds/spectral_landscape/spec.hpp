@@ -42,7 +42,7 @@ struct SpectralLandscapeSpec {
 };
 
 void read_spec(MapReader& top, SpectralLandscapeSpec& spec);
-Work work(const SpectralLandscapeSpec& spec);
+Work work(const SpectralLandscapeSpec& spec, const FigureSettings& figure);
 
 // A line of a ridge: the harmonic n at n Ω0 (n = 0: the DC term, drawn as c0 = 2 dc), its
 // weight |c_n| or |s_n| and the continuum kernel at its frequency, both divided by the

@@ -220,7 +220,7 @@ void read_spec(MapReader& top, ValidationSpec& spec) {
 }
 
 // Each case is integrated over `periods` periods at `dt` (or its default step).
-Work work(const ValidationSpec& spec) {
+Work work(const ValidationSpec& spec, const FigureSettings&) {
     Work w;
     for (const ValidationCase& c : spec.cases)
         w.rk4_steps.value += spec.periods * c.T / spec.dt.value_or(c.default_dt);

@@ -44,7 +44,7 @@ struct ValidationSpec {
 };
 
 void read_spec(MapReader& top, ValidationSpec& spec);
-Work work(const ValidationSpec& spec);
+Work work(const ValidationSpec& spec, const FigureSettings& figure);
 
 // One case: its spectral series over `periods` periods against RK4.
 struct ValidationOutcome {

@@ -18,6 +18,6 @@ const KeyTable<WickSpec>& WickSpec::keys() {
 void read_spec(MapReader& top, WickSpec& spec) { read_keys(top, WickSpec::keys(), spec); }
 
 // Closed forms only.
-Work work(const WickSpec&) { return {}; }
+Work work(const WickSpec&, const FigureSettings&) { return {}; }
 
 }  // namespace quartic::report

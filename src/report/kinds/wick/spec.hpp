@@ -22,7 +22,7 @@ struct WickSpec {
 };
 
 void read_spec(MapReader& top, WickSpec& spec);
-Work work(const WickSpec& spec);
+Work work(const WickSpec& spec, const FigureSettings& figure);
 
 // One imaginary-time branch of (0,-1) against RK4 on U = -x².
 struct ImaginaryTimeBranch {

@@ -182,7 +182,7 @@ void read_spec(MapReader& top, WickPairsSpec& spec) {
 // The RK4 images follow the local time scale (about 2.5e4 steps each to |Q| = 1e15, the
 // largest escape level): at most 8 rows of 201 images, 4e7 steps, far under the budget
 // whatever the keys say.
-Work work(const WickPairsSpec& spec) {
+Work work(const WickPairsSpec& spec, const FigureSettings&) {
     Work w;
     for (const WickPairsRow& r : spec.rows) w.text_code_points.value += code_points(r.label);
     w.text_code_points.keys = {"rows"};

@@ -51,7 +51,7 @@ struct WickPairsSpec {
 };
 
 void read_spec(MapReader& top, WickPairsSpec& spec);
-Work work(const WickPairsSpec& spec);
+Work work(const WickPairsSpec& spec, const FigureSettings& figure);
 
 // One image (a bounce or a transit) against its RK4 reference, and its drawn curve.
 struct WickImageCheck {

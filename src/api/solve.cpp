@@ -106,6 +106,23 @@ void positions(const core::Motion& motion, std::span<const double> t, std::span<
     });
 }
 
+// Every computed value is a number (the times are, by read_times): a NaN or infinity is
+// an internal failure, named by detail::require_finite. q_rk4 is NaN only past where the
+// reference left (an empty cell) or without it. The test per row is inline, the naming
+// only at a failure: this loop runs once per time.
+void require_finite_rows(const Solution& s, bool rk4) {
+    const auto ended = [&](double t) {
+        return !rk4 || (t >= 0 ? !std::isnan(s.left_forward) && t >= s.left_forward
+                               : !std::isnan(s.left_backward) && t <= s.left_backward);
+    };
+    for (std::size_t i = 0; i < s.t.size(); ++i) {
+        const double t = s.t[i];
+        if (std::isfinite(s.q_spectral[i]) && (ended(t) || std::isfinite(s.q_rk4[i]))) continue;
+        detail::require_finite(std::array{t, s.q_spectral[i]}, "t,q_spectral");
+        detail::require_finite(std::array{t, s.q_spectral[i], s.q_rk4[i]}, "t,q_spectral,q_rk4");
+    }
+}
+
 // The series and the reference at the times.
 Solution solve_motion(const TimeArgs& f, const Equation& eq, std::vector<double> times,
                       std::optional<double> step, bool rk4) {
@@ -121,16 +138,7 @@ Solution solve_motion(const TimeArgs& f, const Equation& eq, std::vector<double>
                ref.left_forward, ref.left_backward};
     s.q_spectral.resize(s.t.size());
     positions(motion, s.t, s.q_spectral);
-    for (std::size_t i = 0; i < s.t.size(); ++i) {
-        const double t = s.t[i];
-        detail::require_finite(std::array{t, s.q_spectral[i]}, "t,q_spectral");
-        // NaN only past where the reference left (an empty cell) or without it; else a number.
-        const bool ended = !rk4 || (t >= 0 ? !std::isnan(s.left_forward) && t >= s.left_forward
-                                           : !std::isnan(s.left_backward) && t <= s.left_backward);
-        if (!ended)
-            detail::require_finite(std::array{t, s.q_spectral[i], s.q_rk4[i]},
-                                   "t,q_spectral,q_rk4");
-    }
+    require_finite_rows(s, rk4);
     return s;
 }
 

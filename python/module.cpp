@@ -98,7 +98,7 @@ py::dict solve(py::object sigma, py::object gamma, py::object epsilon, py::objec
     api::Solution s;
     {
         py::gil_scoped_release computing;
-        s = api::solve(a);
+        s = api::solve(std::move(a));
     }
     return to_python(std::move(s), shape);
 }

@@ -57,7 +57,7 @@ struct Solution {
     double extent = 0;
     double left_forward = 0, left_backward = 0;
 };
-Solution solve(const SolveArgs& a);
+Solution solve(SolveArgs a);  // a.times's list is taken
 
 // --- spacecraft ---
 

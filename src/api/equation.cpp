@@ -181,6 +181,12 @@ std::optional<std::vector<double>> read_times(const TimeArgs& f) {
     return evenly_spaced(t_end, read_samples(f.samples));
 }
 
+std::optional<std::vector<double>> read_times(TimeArgs&& f) {
+    if (!f.t.given() || f.t_end.given() || f.samples.given()) return read_times(std::as_const(f));
+    finite_list(f.t);  // the checks of the list, as above
+    return std::move(f.t.value);
+}
+
 std::optional<double> read_dt(const TimeArgs& f) {
     if (!f.dt.given()) return std::nullopt;
     const double dt = finite(f.dt);

@@ -56,6 +56,9 @@ struct TimeArgs {
 // The sample times: t as given, or `samples` points from 0 to t_end inclusive. Empty
 // optional when no time is given.
 std::optional<std::vector<double>> read_times(const TimeArgs& f);
+// The same, t's list moved out rather than copied (a million times from Python are 8 MB);
+// f.t keeps its name, and its value is left empty.
+std::optional<std::vector<double>> read_times(TimeArgs&& f);
 
 // dt when given: a positive finite step of at most max_dt (the YAML cap of dt).
 std::optional<double> read_dt(const TimeArgs& f);

@@ -73,8 +73,7 @@ core::Trajectory1D reference(const TimeArgs& f, const Equation& eq, const core::
     return core::rk4_quartic_within(eq.u, x0, v0, times, dt, motion.extent());
 }
 
-// motion.position(t[i]) into out[i]: for a periodic motion, sign · series(remainder(t, T) +
-// shift) as Motion::position sums it, the series in blocks by SpectralSeries::values (the
+// motion.position(t[i]) into out[i]: for a periodic motion, sign · series(series_time(t)) as Motion::position sums it, the series in blocks by SpectralSeries::values (the
 // same numbers, several times per recurrence).
 void positions_in_blocks(const core::Motion& motion, std::span<const double> t,
                          std::span<double> out) {
@@ -82,13 +81,12 @@ void positions_in_blocks(const core::Motion& motion, std::span<const double> t,
         for (std::size_t i = 0; i < t.size(); ++i) out[i] = motion.position(t[i]);
         return;
     }
-    const double T = motion.params().T, shift = motion.time_shift();
     const double sign = motion.sign();
     constexpr std::size_t block = 1024;
     std::array<double, block> phase;
     for (std::size_t start = 0; start < t.size(); start += block) {
         const std::size_t n = std::min(block, t.size() - start);
-        for (std::size_t i = 0; i < n; ++i) phase[i] = std::remainder(t[start + i], T) + shift;
+        for (std::size_t i = 0; i < n; ++i) phase[i] = motion.series_time(t[start + i]);
         const std::span<double> values = out.subspan(start, n);
         motion.series()->values(std::span(phase).first(n), values);
         for (double& x : values) x *= sign;
@@ -144,9 +142,9 @@ Solution solve_motion(const TimeArgs& f, const Equation& eq, std::vector<double>
 
 }  // namespace
 
-Solution solve(const SolveArgs& a) {
+Solution solve(SolveArgs a) {
     const Equation eq = read_equation(a.equation);
-    auto times = read_times(a.times);
+    auto times = read_times(std::move(a.times));
     if (!times)
         throw UsageError(fmt::format("{}: required: give {} or {} {}", a.times.t.name,
                                      with_value(a.times.t.name, "T1,T2,...", "[T1, T2, ...]"),

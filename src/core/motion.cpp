@@ -6,6 +6,7 @@
 
 #include "core/detail/invariants.hpp"
 #include "core/detail/messages.hpp"
+#include "core/detail/period.hpp"
 #include "core/detail/spectral_build.hpp"
 #include "core/elliptic.hpp"
 #include "core/separatrix.hpp"
@@ -252,6 +253,8 @@ double Motion::extent() const {
     return std::ldexp(detail::amplitude(normalized_), es_);
 }
 
+double Motion::series_time(double t) const { return detail::reduced_time(t, params_.T) + shift_; }
+
 double Motion::position(double t) const {
     switch (regime()) {
     case Regime::equilibrium: return rest_;
@@ -260,7 +263,7 @@ double Motion::position(double t) const {
         const double tau = std::ldexp(t + shift_, el_);
         return sign_ * std::ldexp(separatrix_closed_form(normalized_, tau), es_);
     }
-    default: return sign_ * series_->value(std::remainder(t, params_.T) + shift_);
+    default: return sign_ * series_->value(series_time(t));
     }
 }
 
@@ -271,7 +274,7 @@ double Motion::velocity(double t) const {
         const double tau = std::ldexp(t + shift_, el_);
         return sign_ * std::ldexp(separatrix_closed_form_derivative(normalized_, tau), es_ + el_);
     }
-    default: return sign_ * series_->derivative(std::remainder(t, params_.T) + shift_);
+    default: return sign_ * series_->derivative(series_time(t));
     }
 }
 

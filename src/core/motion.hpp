@@ -58,6 +58,9 @@ public:
     int sign() const { return sign_; }
     // The series behind a periodic motion (absent for separatrix and equilibrium).
     const std::optional<SpectralSeries>& series() const { return series_; }
+    // The time the series reads for t: t reduced by whole periods, plus time_shift, so
+    // that x(t) = sign · series()->value(series_time(t)) (periodic motions).
+    double series_time(double t) const;
 
 private:
     Motion() = default;

@@ -10,6 +10,7 @@
 
 #include "core/detail/clenshaw.hpp"
 #include "core/detail/messages.hpp"
+#include "core/detail/period.hpp"
 #include "core/detail/spectral_build.hpp"
 
 namespace quartic::core {
@@ -106,12 +107,9 @@ struct Phase {
     detail::HalfAngle h;  // θ = Ω0 t reduced to [-π, π]
 };
 
-// t reduced by whole periods: t - nT with one rounding (fma), the exact remainder
-// wherever n is the nearest integer to t/T, within an ulp of T/2 at the ties. Three
-// times faster than std::remainder, which is the per-point cost of short series.
+// θ = Ω0 t with t reduced by whole periods (detail::reduced_time).
 Phase phase(double t, double period, double omega0) {
-    const double n = std::nearbyint(t / period);
-    const double theta = omega0 * std::fma(-n, period, t);
+    const double theta = omega0 * detail::reduced_time(t, period);
     return {{std::sin(theta), std::cos(theta)}};
 }
 

@@ -8,6 +8,7 @@
 
 #include <boost/math/special_functions/ellint_rf.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 #include <numbers>
@@ -270,5 +271,55 @@ TEST_CASE(
         }
         CHECK(report::test::check_view_labels(fig, p, r.camera, 1.45,
                                               member(panels[p], "labels")) == r.labels[p].size());
+    }
+}
+
+TEST_CASE("spectral_landscape: what is drawn fills each panel of the paper's figure, inside it",
+          "[report][spectral_landscape][3d]") {
+    // The ink of the rendered view (the floor, the axes, every ridge and the surface) and
+    // the boxes of the labels over it: together across most of the panel and up most of
+    // it, no ink on its border, no label leaving it.
+    const auto [e, b] = report::test::build(report::test::paper_experiment("spectral-landscape"));
+    const plot::FigureLayout layout = plot::compute_layout(b.figure);
+    const auto& panels = items(member(b.data, "panels"));
+    REQUIRE(panels.size() == 2);
+    for (std::size_t p = 0; p < panels.size(); ++p) {
+        INFO("panel " << p);
+        const plot::Axes& ax = b.figure.panels.at(p);
+        const double aspect = number(member(panels[p], "camera"), "aspect");
+        const int H = 400, W = int(std::lround(H * aspect));
+        const auto sources = artists_of<plot::ImageSource>(ax);
+        REQUIRE(sources.size() == 1);
+        const plot::Raster r = sources[0]->render(W, H);
+        double x0 = 1, x1 = 0, y0 = 1, y1 = 0;
+        bool on_border = false;
+        for (int y = 0; y < H; ++y)
+            for (int x = 0; x < W; ++x)
+                if ((r.at(x, y) >> 24) != 0) {
+                    on_border = on_border || x == 0 || y == 0 || x == W - 1 || y == H - 1;
+                    x0 = std::min(x0, double(x) / W);
+                    x1 = std::max(x1, double(x + 1) / W);
+                    y0 = std::min(y0, 1 - double(y + 1) / H);  // axes fractions, y up
+                    y1 = std::max(y1, 1 - double(y) / H);
+                }
+        CHECK_FALSE(on_border);
+        for (const Json& l : items(member(panels[p], "labels"))) {
+            INFO(text(l, "markup"));
+            detail::AnchoredLabel a;
+            a.chars = int(number(l, "chars"));
+            const detail::LabelBox box =
+                detail::label_box(a, number(l, "x"), number(l, "y"), aspect, layout.panels[p].box.h,
+                                  plot::Style{}.font.annotation);
+            CHECK(box.x0 >= 0);
+            CHECK(box.x1 <= 1);
+            CHECK(box.y0 >= 0);
+            CHECK(box.y1 <= 1);
+            x0 = std::min(x0, box.x0);
+            x1 = std::max(x1, box.x1);
+            y0 = std::min(y0, box.y0);
+            y1 = std::max(y1, box.y1);
+        }
+        CHECK(x1 - x0 >= 0.9);
+        CHECK(y1 - y0 >= 0.8);  // 0.71 with the camera of elevation 26° fitted to the whole box
     }
 }

@@ -14,6 +14,7 @@ add_executable(report_tests
   test_style_file.cpp
   test_html.cpp
   test_rich_text.cpp
+  test_metric.cpp
   test_parallel.cpp
   kinds/test_registry.cpp
 )

@@ -215,11 +215,11 @@ std::vector<Metric> figure_metrics(const Experiment&, const InertiaModulationSpe
     for (std::size_t i = 0; i < r.rows.size(); ++i) {
         const std::string name = row_name(spec.rows[i], i);
         const ModulationRowResult& x = r.rows[i];
-        out.push_back({name + ": L_drift, |I ω| change / |I ω|", x.L_drift, L_drift_tolerance, 0});
-        out.push_back({name + ": energy_balance, |E − E(0) − ∫ −½ ωᵀ İ ω dt| / E(0)",
+        out.push_back({name + ": drift of |I ω|, change / |I ω|", x.L_drift, L_drift_tolerance, 0});
+        out.push_back({name + ": energy balance, |E − E(0) − ∫ −½ ωᵀ İ ω dt| / E(0)",
                        x.energy_balance, energy_balance_tolerance, 0});
-        out.push_back({name + ": after_error, |ω spectral − RK4| / |ω| after the last segment",
-                       x.after_error, after_error_tolerance, x.L_drift});
+        out.push_back({name + ": after the last segment, |ω spectral − RK4| / |ω|", x.after_error,
+                       after_error_tolerance, x.L_drift});
     }
     return out;
 }

@@ -245,10 +245,12 @@ Json row_json(const WickPairsRow& row, const WickPairsRowResult& rr, double leve
     });
 }
 
-// A row's name in metrics: "label: regime (σ, γ), ε = ...".
+// A row's name in metrics, the regime in the paper's words as the summary's key names it:
+// "label: (+1, +1) single well, ε = ...".
 std::string row_name(const WickPairsRow& row) {
-    return fmt::format("{}{} {}, ε = {}", row.label.empty() ? "" : row.label + ": ", row.regime,
-                       archetype_text(wick_regime(row.regime).archetype), number_text(row.epsilon));
+    const WickRegime& regime = wick_regime(row.regime);
+    return fmt::format("{}{} {}, ε = {}", row.label.empty() ? "" : row.label + ": ",
+                       archetype_text(regime.archetype), regime.words, number_text(row.epsilon));
 }
 
 void row_metrics(std::vector<Metric>& out, const WickPairsRow& row, const WickPairsRowResult& rr,

@@ -36,7 +36,9 @@ AttitudeClip animation_clip(const AttitudeSpec& spec, const AttitudeSolution& s)
     }
     clip.line = omega_curve(s, core::linear_grid(0, clip.span, std::max(spec.samples, 2)));
     clip.top = 1.12 * std::max(largest_rate(clip.line), 1e-300);
-    clip.camera = fit_camera(s, view_settings(spec), clip.span);
+    std::vector<core::Matrix3> R(clip.t.size());
+    s.attitude.rotations(clip.t, R);
+    clip.camera = fit_camera(s, view_settings(spec), R, clip.trail);
     return clip;
 }
 

@@ -138,10 +138,10 @@ AttitudeBodyResult compute_body(const AttitudeSpec& spec, const AttitudeBody& bo
     const std::vector<double> t = frame_times(spec, body.T);
     std::vector<core::Matrix3> R(t.size());
     s.attitude.rotations(t, R);
-    out.camera = detail::fit_camera(s, detail::view_settings(spec), span, R);
     // The trail from t = 0 to the last panel; each panel takes its start up to t_i.
     out.trail_t = detail::trail_times(s, t.back());
     if (spec.trail > 0) out.trail = detail::tip_path(s, spec.trail, out.trail_t);
+    out.camera = detail::fit_camera(s, detail::view_settings(spec), R, out.trail);
     // The largest |ω_i| over the span, from the series on a grid.
     const double rate =
         detail::largest_rate(detail::omega_curve(s, core::linear_grid(0, span, 512)));

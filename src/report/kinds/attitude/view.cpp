@@ -118,12 +118,14 @@ AttitudeSolution::AttitudeSolution(const AttitudeBody& b)
         radius = std::max(radius, std::sqrt(r2));
         if (holds_centre) core_radius = std::max(core_radius, std::sqrt(r2));
     }
+    // The arrows end just beyond the solids (a head's length), L beyond them all: what the
+    // camera frames past the body is little, so the body fills its panel (docs/design.md §2).
     double longest = 0;
     for (int i = 0; i < 3; ++i) {
-        arrow_length[std::size_t(i)] = half[std::size_t(i)] + 0.4 * radius;
+        arrow_length[std::size_t(i)] = half[std::size_t(i)] + 0.2 * radius;
         longest = std::max(longest, arrow_length[std::size_t(i)]);
     }
-    L_length = longest + 0.3 * radius;
+    L_length = longest + 0.15 * radius;
     view_radius = 1.1 * L_length;
     const auto& I = b.body.inertia;
     max_rate = std::sqrt(2 * attitude.body().E() / std::min({I[0], I[1], I[2]}));
@@ -165,16 +167,20 @@ ViewSettings view_settings(const AttitudeSpec& spec, const render3d::Camera& cam
     return {spec.azimuth, spec.elevation, spec.trail, 1.0, camera};
 }
 
-render3d::Camera fit_camera(const AttitudeSolution& s, const ViewSettings& v, double span,
-                            const std::vector<core::Matrix3>& extra) {
+render3d::Camera fit_camera(const AttitudeSolution& s, const ViewSettings& v,
+                            const std::vector<core::Matrix3>& rotations,
+                            const std::vector<render3d::Vec3>& trail) {
+    std::vector<render3d::Vec3> points = trail;
+    for (const core::Matrix3& r : rotations) drawn_points(s, r, points);
+    return fit_orbit_camera(points, v.azimuth, v.elevation, v.aspect, s.view_radius);
+}
+
+render3d::Camera fit_camera(const AttitudeSolution& s, const ViewSettings& v, double span) {
     std::vector<double> t;
     for (int i = 0; i <= 96; ++i) t.push_back(span * i / 96);
     std::vector<core::Matrix3> R(t.size());
     s.attitude.rotations(t, R);
-    R.insert(R.end(), extra.begin(), extra.end());
-    std::vector<render3d::Vec3> points;
-    for (const core::Matrix3& r : R) drawn_points(s, r, points);
-    return fit_orbit_camera(points, v.azimuth, v.elevation, v.aspect, s.view_radius);
+    return fit_camera(s, v, R, {});
 }
 
 std::vector<double> trail_times(const AttitudeSolution& s, double t_end) {

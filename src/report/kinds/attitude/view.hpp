@@ -10,7 +10,7 @@
 // to the attitude kind.
 //
 //   const AttitudeSolution s(body);
-//   const ViewSettings v = view_settings(spec, fit_camera(s, view_settings(spec), span));
+//   const ViewSettings v = view_settings(spec, fit_camera(s, view_settings(spec), Rs, trail));
 //   const core::Matrix3 R = s.attitude.rotation(t);
 //   draw_view(ax, std::make_shared<const render3d::Scene>(attitude_scene(s, R, trail, v, style)),
 //             view_labels(s, R, v, style), v.aspect, style);  // figures/view3d.hpp
@@ -47,7 +47,7 @@ struct AttitudeSolution {
     // Of the sphere about the centre holding the solids that contain the centre (a bus,
     // a box): the axis labels keep off it.
     double core_radius = 0;
-    std::array<double, 3> arrow_length{};  // per body axis: its half extent plus 0.4 radius
+    std::array<double, 3> arrow_length{};  // per body axis: its half extent plus 0.2 radius
     double L_length = 0;                   // longer than every axis arrow
     double view_radius = 0;                // what the camera frames: arrows and labels
     double max_rate = 0;                   // an upper bound of |ω(t)|: sqrt(2E / I_min)
@@ -66,12 +66,16 @@ struct ViewSettings {
 // The spec's camera angles and trail in a square view, with that camera.
 ViewSettings view_settings(const AttitudeSpec& spec, const render3d::Camera& camera = {});
 
-// The camera of every view of a body over [0, span]: from the azimuth and elevation, L
-// up on screen, at the distance and aim that fit everything drawn (the solids, the
-// arrows, L and the labels) at 97 instants of the span and at `extra` rotations into the
-// view with a 5% margin, the centre of mass near the middle. Perspective, 28° vertical.
-render3d::Camera fit_camera(const AttitudeSolution& s, const ViewSettings& v, double span,
-                            const std::vector<core::Matrix3>& extra = {});
+// The camera of every view of a body: from the azimuth and elevation, L up on screen, at
+// the distance and aim that fit everything drawn (the solids, the arrows, L and the
+// labels) at each of the rotations shown (a filmstrip's frames, an animation's) and the
+// `trail` drawn through them, with a 5% margin: the body as large as its panel allows
+// without leaving it at any of them. Perspective, 28° vertical.
+render3d::Camera fit_camera(const AttitudeSolution& s, const ViewSettings& v,
+                            const std::vector<core::Matrix3>& rotations,
+                            const std::vector<render3d::Vec3>& trail);
+// The same at 97 instants of [0, span], no trail: every orientation the body takes there.
+render3d::Camera fit_camera(const AttitudeSolution& s, const ViewSettings& v, double span);
 
 // Times for the trail from 0 to t_end: steps short enough that a tip turns at most
 // 0.06 rad between points, at most 2000 of them, t_end the last.

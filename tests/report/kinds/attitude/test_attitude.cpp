@@ -680,3 +680,63 @@ TEST_CASE("attitude: an animation frame's ω panel is wide, its legend inside, i
         }
     }
 }
+
+namespace {
+
+constexpr int view_px = 1000;  // the side of the square view the shares are measured in
+
+// Whether every corner of every solid's box (in the view's units) lies inside the view
+// under R and the camera.
+bool body_inside(const detail::AttitudeSolution& s, const core::Matrix3& R,
+                 const render3d::Camera& camera) {
+    for (const core::Solid& solid : s.solids)
+        for (int c = 0; c < 8; ++c) {
+            core::Vec3 p = solid.centre;
+            for (int i = 0; i < 3; ++i)
+                p[std::size_t(i)] += ((c >> i) & 1 ? 0.5 : -0.5) * solid.size[std::size_t(i)];
+            const core::Vec3 q = core::multiply(R, p);
+            if (!render3d::project(camera, view_px, view_px, {q[0], q[1], q[2]}).in_view)
+                return false;
+        }
+    return true;
+}
+
+// The share of the view's width the body's bounding sphere spans (its radius about the
+// centre of mass, measured across the screen at the centre's depth).
+double sphere_share(const detail::AttitudeSolution& s, const render3d::Camera& camera) {
+    const render3d::Vec3 right =
+        render3d::normalize(render3d::cross(camera.target - camera.eye, camera.up));
+    const auto centre = render3d::project(camera, view_px, view_px, {0, 0, 0});
+    const auto edge = render3d::project(camera, view_px, view_px, right * s.radius);
+    return 2 * std::abs(edge.x - centre.x) / view_px;
+}
+
+}  // namespace
+
+TEST_CASE("attitude: each body fills its 3D panels and never leaves them, in stills and frames",
+          "[report][attitude]") {
+    for (const char* name : {"attitude-flip", "attitude-spacecraft"}) {
+        Experiment e = report::test::paper_experiment(name);
+        set_animation(std::get<AttitudeSpec>(e.spec), {AnimationFormat::gif});
+        const AttitudeResult result = result_of(e);
+        for (std::size_t b = 0; b < result.bodies.size(); ++b) {
+            INFO(name << ", body " << b);
+            const AttitudeBodyResult& body = result.bodies[b];
+            const detail::AttitudeSolution& s = *body.solution;
+            CHECK(sphere_share(s, body.camera) >= 0.7);
+            for (std::size_t i = 0; i < body.panels.size(); ++i) {
+                INFO("panel " << i);
+                CHECK(body_inside(s, body.panels[i].R, body.camera));
+            }
+            // The animation: framed alike, the body inside the view at every frame.
+            REQUIRE(body.clip);
+            CHECK(sphere_share(s, body.clip->camera) >= 0.7);
+            std::vector<core::Matrix3> R(body.clip->t.size());
+            s.attitude.rotations(body.clip->t, R);
+            for (std::size_t k = 0; k < R.size(); ++k) {
+                INFO("frame " << k);
+                CHECK(body_inside(s, R[k], body.clip->camera));
+            }
+        }
+    }
+}

@@ -132,6 +132,15 @@ double pendulum_rate_line(const PendulumParams& p, int n) {
     return 4 * p.Omega0 * sech_line(p, n);  // DLMF 22.11.2 (cn), 22.11.3 (dn)
 }
 
+double pendulum_line_envelope(const PendulumParams& p, double frequency) {
+    if (!(frequency >= 0))
+        throw detail::domain_error("quartic::core::pendulum_line_envelope",
+                                   "needs a frequency >= 0; got", frequency);
+    if (!has_comb(p)) return 0;
+    const double e = std::exp(-p.decay * frequency / p.Omega0);
+    return 8 * p.Omega0 * e / (1 + e * e);  // 4Ω0 sech(decay ω/Ω0)
+}
+
 double pendulum_angle_line(const PendulumParams& p, int n) {
     if (n < 1 || p.regime != PendulumRegime::libration || n % 2 == 0) return 0;
     return 4 * sech_line(p, n) / n;

@@ -54,6 +54,11 @@ QUARTIC_API double pendulum_rate_line(const PendulumParams& p, int n);
 // line over nΩ0 (DLMF 22.16.9 for am); 0 otherwise.
 QUARTIC_API double pendulum_angle_line(const PendulumParams& p, int n);
 
+// The envelope through the lines of θ': 4Ω0 sech(decay ω/Ω0), equal to line n at
+// ω = nΩ0 (its DC 2Ω0 in rotation is half of it at ω = 0, as the quartic's dc is half of
+// its envelope's); 0 without a comb (rest, separatrix). ω >= 0.
+QUARTIC_API double pendulum_line_envelope(const PendulumParams& p, double frequency);
+
 // The series of the canonical motion (θ(0) = 0, θ'(0) >= 0), truncated as the quartic's
 // are: lines are kept while a bound on the rest is at least tol times the amplitude
 // (θ: θmax; θ' in libration: 2kω0; in rotation its half swing ω0 k/(1 + k')).

@@ -25,6 +25,12 @@ double sech(double x) {
     return 2 * e / (1 + e * e);
 }
 
+// C or S at x = κΩ/Ω_L (eq:spectral_sep), through e^{-x} so that neither overflows.
+double density_at(bool cosine, double zeta, double x) {
+    const double e = std::exp(-x);
+    return cosine ? 2 * e / (zeta * (1 + e * e)) : 2 * e / (zeta * -std::expm1(-2 * x));
+}
+
 }  // namespace
 
 // (+1,-1): x = sqrt(A1) sech(Ω_L t); (-1,+1): x = sqrt(A1) tanh(Ω_L t)
@@ -44,6 +50,14 @@ double separatrix_closed_form_derivative(const SpectralParams& p, double t) {
     return p.kind.spectral_class == 1 ? -scale * s * std::tanh(x) : scale * s * s;
 }
 
+double continuum_density(const SpectralParams& p, double frequency) {
+    require_separatrix("quartic::core::continuum_density", p);
+    if (!(frequency >= 0))
+        throw detail::domain_error("quartic::core::continuum_density",
+                                   "needs a frequency >= 0; got", frequency);
+    return density_at(p.kind.spectral_class == 1, p.zeta, p.kappa / p.Omega_L * frequency);
+}
+
 struct ContinuumIntegral::Impl {
     bool cosine = true;  // class 1: C(Ω) cos(Ωt); class 2: S(Ω) sin(Ωt)
     double zeta = 1;
@@ -52,13 +66,7 @@ struct ContinuumIntegral::Impl {
     std::optional<boost::math::quadrature::ooura_fourier_sin<double>> sin_rule;
     std::optional<boost::math::quadrature::exp_sinh<double>> plain_rule;  // t = 0
 
-    // C(Ω) = 1/(ζ cosh(κΩ/Ω_L)), S(Ω) = 1/(ζ sinh(κΩ/Ω_L)) (eq:spectral_sep), through
-    // e^{-x} so that neither overflows.
-    double density(double omega) const {
-        const double x = rate * omega;
-        const double e = std::exp(-x);
-        return cosine ? 2 * e / (zeta * (1 + e * e)) : 2 * e / (zeta * -std::expm1(-2 * x));
-    }
+    double density(double omega) const { return density_at(cosine, zeta, rate * omega); }
 };
 
 namespace {

@@ -14,6 +14,11 @@ namespace quartic::core {
 QUARTIC_API double separatrix_closed_form(const SpectralParams& p, double t);
 QUARTIC_API double separatrix_closed_form_derivative(const SpectralParams& p, double t);
 
+// The continuum density of eq:spectral_sep at frequency Ω >= 0: C(Ω) = 1/(ζ cosh(κΩ/Ω_L))
+// (class 1, (+1,-1)) or S(Ω) = 1/(ζ sinh(κΩ/Ω_L)) (class 2, (-1,+1); +inf at Ω = 0),
+// through e^{-x} so that neither overflows. p must be a separatrix.
+QUARTIC_API double continuum_density(const SpectralParams& p, double frequency);
+
 // x(t) = ∫0^∞ C(Ω) cos(Ωt) dΩ  or  ∫0^∞ S(Ω) sin(Ωt) dΩ, with C = 1/(ζ cosh(κΩ/Ω_L)),
 // S = 1/(ζ sinh(κΩ/Ω_L)) (eq:spectral_sep), by Boost's Ooura Fourier quadrature.
 // Holds its own integrator, whose integrate() mutates state: one object per thread.

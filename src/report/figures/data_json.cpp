@@ -16,4 +16,10 @@ Json state_json(double x0, double v0) { return Json::object({{"x0", x0}, {"v0", 
 
 Json vec_json(const std::array<double, 3>& v) { return Json::array({v[0], v[1], v[2]}); }
 
+Json numbers_json(const std::vector<double>& v) {
+    Json a = Json::array();
+    for (double x : v) a.push_back(x);
+    return a;
+}
+
 }  // namespace quartic::report::detail

@@ -14,6 +14,7 @@
 #include "report/kinds/flip_timing/spec.hpp"
 #include "report/kinds/harmonic_map/spec.hpp"
 #include "report/kinds/inertia_modulation/spec.hpp"
+#include "report/kinds/motifs/spec.hpp"
 #include "report/kinds/polhodes/spec.hpp"
 #include "report/kinds/resonance/spec.hpp"
 #include "report/kinds/separatrix/spec.hpp"
@@ -30,7 +31,7 @@ struct Experiment;
 using ExperimentSpec =
     std::variant<ArchetypesSpec, ValidationSpec, SeparatrixSpec, WickSpec, SpacecraftSpec,
                  HarmonicMapSpec, FlipTimingSpec, AttitudeSpec, WickPairsSpec, PolhodesSpec,
-                 SpectralLandscapeSpec, ResonanceSpec, InertiaModulationSpec>;
+                 SpectralLandscapeSpec, ResonanceSpec, InertiaModulationSpec, MotifsSpec>;
 
 // The names of the kinds, in the order of ExperimentSpec.
 const std::vector<std::string>& kind_names();

@@ -178,12 +178,6 @@ ResonanceResult compute(const Experiment& e, const ResonanceSpec& spec) {
 
 namespace {
 
-Json numbers(const std::vector<double>& v) {
-    Json a = Json::array();
-    for (double x : v) a.push_back(x);
-    return a;
-}
-
 Json drive_json(const ResonanceSpec& spec, const ResonanceDrive& d, const DriveResult& r,
                 double Omega0) {
     Json axes = Json::array();
@@ -197,17 +191,17 @@ Json drive_json(const ResonanceSpec& spec, const ResonanceDrive& d, const DriveR
     for (const ResonanceCheck& c : r.rk4)
         rk4.push_back(Json::object(
             {{"omega_s", c.omega_s}, {"rms_exact", c.rms_exact}, {"rms_rk4", c.rms_rk4}}));
-    return Json::object(
-        {{"drive", core::to_string(d.load.drive)},
-         {"axes", std::move(axes)},
-         {"zeta", d.zeta},
-         {"body", Json::object({{"inertia", detail::vec_json(spec.body.inertia)},
-                                {"omega", detail::vec_json(spec.body.omega0)}})},
-         {"Omega0", Omega0},
-         {"sweep", Json::object({{"omega_s", numbers(r.omega_s)}, {"rms", numbers(r.rms)}})},
-         {"peaks", std::move(peaks)},
-         {"forbidden_ratio", r.forbidden_ratio},
-         {"rk4", std::move(rk4)}});
+    return Json::object({{"drive", core::to_string(d.load.drive)},
+                         {"axes", std::move(axes)},
+                         {"zeta", d.zeta},
+                         {"body", Json::object({{"inertia", detail::vec_json(spec.body.inertia)},
+                                                {"omega", detail::vec_json(spec.body.omega0)}})},
+                         {"Omega0", Omega0},
+                         {"sweep", Json::object({{"omega_s", detail::numbers_json(r.omega_s)},
+                                                 {"rms", detail::numbers_json(r.rms)}})},
+                         {"peaks", std::move(peaks)},
+                         {"forbidden_ratio", r.forbidden_ratio},
+                         {"rk4", std::move(rk4)}});
 }
 
 // "rate ω₁", "centrifugal ω₃ω₃" (plain) for metric names.

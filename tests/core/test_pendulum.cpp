@@ -217,6 +217,25 @@ TEST_CASE("pendulum: the continuum kernel is the Fourier transform of 2ω0 sech(
     }
 }
 
+TEST_CASE("pendulum: the line envelope 4Ω0 sech(decay ω/Ω0) passes through every line",
+          "[pendulum]") {
+    for (const double e : {0.3, 0.999, 1.001, 5.0}) {
+        const PendulumParams p = core::pendulum_params(1.7, 2 * 1.7 * 1.7 * e);
+        INFO("e = " << e);
+        for (int n = 1; n <= 30; ++n) {
+            const double line = core::pendulum_rate_line(p, n);
+            if (line == 0) continue;
+            CHECK(core::pendulum_line_envelope(p, n * p.Omega0) == Approx(line).epsilon(1e-13));
+        }
+        // At ω = 0, 4Ω0: twice the rotation's DC 2Ω0, as the quartic's c0 = 2 dc.
+        CHECK(core::pendulum_line_envelope(p, 0) == Approx(4 * p.Omega0).epsilon(1e-15));
+        CHECK(core::pendulum_line_envelope(p, 1e6) == 0);  // underflows, never NaN
+    }
+    CHECK(core::pendulum_line_envelope(core::pendulum_params(1, 2), 1) == 0);  // separatrix
+    CHECK_THROWS_AS(core::pendulum_line_envelope(core::pendulum_params(1, 1), -1),
+                    core::DomainError);
+}
+
 TEST_CASE("pendulum: RK4 follows the exact motion and reports its energy drift", "[pendulum]") {
     struct Case {
         double w, theta0, dtheta0;

@@ -74,3 +74,25 @@ TEST_CASE("continuum integrals: parity, t = 0, moves and refusals", "[separatrix
     CHECK_THROWS_AS(ContinuumIntegral(spectral_params({0.5, -1.0}, 0.1)), DomainError);
     CHECK_THROWS_AS(separatrix_closed_form(spectral_params({0.5, -1.0}, -0.1), 0.0), DomainError);
 }
+
+TEST_CASE("continuum_density is 1/(ζ cosh(πΩ/(2Ω_L))) or 1/(ζ sinh(πΩ/(2Ω_L)))", "[separatrix]") {
+    // eq:spectral_sep at κ = π/2, for the backbones and for physical quartics (ζ = sqrt(2c4)
+    // or sqrt(2|c4|), Ω_L = sqrt(-2c2) or sqrt(c2): the closed forms' rates).
+    for (const Quartic u : {Quartic{0.5, -1}, Quartic{-0.5, 1}, Quartic{2, -0.3}, Quartic{-3, 5}}) {
+        const SpectralParams p = separatrix_of(u);
+        const bool cosh_kernel = u.c4 > 0;
+        const double zeta = std::sqrt(2 * std::abs(u.c4));
+        const double rate = cosh_kernel ? std::sqrt(-2 * u.c2) : std::sqrt(u.c2);
+        for (const double w : {0.01, 0.3, 1.0, 2.5, 7.0, 40.0}) {
+            const double x = M_PI * w / (2 * rate);
+            const double want = 1 / (zeta * (cosh_kernel ? std::cosh(x) : std::sinh(x)));
+            INFO("c4 = " << u.c4 << ", c2 = " << u.c2 << ", Ω = " << w);
+            CHECK(continuum_density(p, w) == Approx(want).epsilon(1e-14));
+        }
+        CHECK(continuum_density(p, 1e4) >= 0);  // no overflow far out
+    }
+    CHECK(std::isinf(continuum_density(separatrix_of({-0.5, 1}), 0)));
+    CHECK(continuum_density(separatrix_of({0.5, -1}), 0) == Approx(1 / std::sqrt(1.0)));
+    CHECK_THROWS_AS(continuum_density(spectral_params({0.5, -1}, 0.2), 1), DomainError);
+    CHECK_THROWS_AS(continuum_density(separatrix_of({0.5, -1}), -1), DomainError);
+}

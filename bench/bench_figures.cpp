@@ -72,6 +72,11 @@ BENCHMARK_CAPTURE(BM_Figure, spectral_landscape,
                   std::string(QUARTIC_FIGURES "/spectral-landscape.yaml"))
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+// Two motifs, one structure (issue: the second motif): six series against RK4, two of
+// them beside their separatrix.
+BENCHMARK_CAPTURE(BM_Figure, motifs, std::string(QUARTIC_FIGURES "/motifs.yaml"))
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK_CAPTURE(BM_Figure, attitude_flip_with_animations,
                   std::string(QUARTIC_FIGURES "/attitude-flip.yaml"))
     ->Unit(benchmark::kMillisecond)

@@ -158,6 +158,8 @@ TEST_CASE("motifs: the parity of every row", "[report][motifs]") {
 }
 
 TEST_CASE("motifs: near the separatrix the lines read the kernel", "[report][motifs]") {
+    // At e − 1 = ε = 1e-4, κ = K' is π/2 to k'²/4: mpmath gives the largest distance of the
+    // lines from sech(πu/2) for u <= 4 as 1.42e-5 (pendulum) and 6.8e-6 (double well).
     const MotifsResult r = paper_result();
     for (const auto& row : r.rows) {
         const MotifCase& c = row[1];
@@ -165,7 +167,7 @@ TEST_CASE("motifs: near the separatrix the lines read the kernel", "[report][mot
         for (std::size_t j = 0; j < c.line_u.size(); ++j) {
             const double u = c.line_u[j];
             if (u > 4) break;
-            CHECK(std::abs(c.reading_w[j] - 1 / std::cosh(pi * u / 2)) < 2e-3);
+            CHECK(std::abs(c.reading_w[j] - 1 / std::cosh(pi * u / 2)) < 3e-5);
         }
     }
 }

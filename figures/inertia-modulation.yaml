@@ -29,7 +29,7 @@ caption: >-
   bring a flipping body toward the separatrix on the same side; its flip interval doubles,
   8.34 to 16.72. |Iω| is kept to 1e-10 and E changes by the work −½ ωᵀ İ ω of the
   internal forces.
-size: [12, 10]
+size: [12, 16]
 dpi: 150
 samples: 1001
 rows:
@@ -45,9 +45,9 @@ rows:
     sweep: rods
     moments: [5, 4, 2]
     axis: 2
-    mass: 1.5
-    omega: [0.3, 1, 0.35]
-    schedule: [{t0: 30, t1: 40, p0: 0, p1: 1, ramp: cosine}]
+    mass: 2.7
+    omega: [0.3, 1, 0.55]
+    schedule: [{t0: 24, t1: 32, p0: 0, p1: 1, ramp: smoothstep}]
     t_end: 100
   - label: Tuning the flip interval
     sweep: tip_masses

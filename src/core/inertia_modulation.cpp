@@ -278,4 +278,69 @@ InstantTaxonomy instant_taxonomy(const Vec3& inertia, const Vec3& omega,
     return x;
 }
 
+namespace {
+
+// The user axis (0..2) of the median moment.
+std::size_t median_axis(const Vec3& I) {
+    std::array<std::size_t, 3> idx{0, 1, 2};
+    std::stable_sort(idx.begin(), idx.end(),
+                     [&](std::size_t a, std::size_t b) { return I[a] > I[b]; });
+    return idx[1];
+}
+
+}  // namespace
+
+double flip_amplitude(const Vec3& inertia, const Vec3& omega) {
+    const InstantTaxonomy x = instant_taxonomy(inertia, omega, 0);
+    const double I1 = inertia[std::size_t(x.by_rank[0] - 1)],
+                 I2 = inertia[std::size_t(x.by_rank[1] - 1)],
+                 I3 = inertia[std::size_t(x.by_rank[2] - 1)];
+    // 2 E I1 − L² = Σ I_i ω_i² (I1 − I_i) and L² − 2 E I3 = Σ I_i ω_i² (I_i − I3), without
+    // cancellation (as instant_taxonomy).
+    double a1 = 0, a3 = 0;
+    for (std::size_t i = 0; i < 3; ++i) {
+        const double q = inertia[i] * omega[i] * omega[i];
+        a1 += q * (I1 - inertia[i]);
+        a3 += q * (inertia[i] - I3);
+    }
+    double m2 = 1;
+    if (I1 > I2) m2 = std::min(m2, a1 * I2 / (I1 - I2) / x.L2);
+    if (I2 > I3) m2 = std::min(m2, a3 * I2 / (I2 - I3) / x.L2);
+    return std::sqrt(std::max(m2, 0.0));
+}
+
+std::vector<double> flip_times(std::span<const double> t, std::span<const Vec3> moments,
+                               std::span<const Vec3> omega, double level) {
+    constexpr const char* fn = "quartic::core::flip_times";
+    if (moments.size() != t.size() || omega.size() != t.size())
+        throw detail::domain_error(fn, "needs as many moments and rates as times; got", t.size(),
+                                   moments.size(), omega.size());
+    if (!(level > 0 && level < 1))
+        throw detail::domain_error(fn, "needs a level in (0, 1); got", level);
+    // L_mid / |L| at each sample, and its sign changes with the largest |L_mid| / |L| of the
+    // stretch before each.
+    std::vector<double> m(t.size());
+    for (std::size_t i = 0; i < t.size(); ++i) {
+        const Vec3& I = moments[i];
+        const Vec3& w = omega[i];
+        const double L = std::hypot(I[0] * w[0], I[1] * w[1], I[2] * w[2]);
+        const std::size_t a = median_axis(I);
+        m[i] = I[a] * w[a] / L;
+    }
+    std::vector<double> at, before;  // the sign changes, the extreme of the stretch before
+    double extreme = 0;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+        extreme = std::max(extreme, std::abs(m[i]));
+        if (i + 1 == t.size() || m[i] == 0 || (m[i] < 0) == (m[i + 1] < 0)) continue;
+        at.push_back(t[i] + (t[i + 1] - t[i]) * m[i] / (m[i] - m[i + 1]));
+        before.push_back(extreme);
+        extreme = 0;
+    }
+    before.push_back(extreme);  // the stretch after the last sign change
+    std::vector<double> out;
+    for (std::size_t k = 0; k < at.size(); ++k)
+        if (before[k] >= level && before[k + 1] >= level) out.push_back(at[k]);
+    return out;
+}
+
 }  // namespace quartic::core

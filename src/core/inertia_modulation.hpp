@@ -110,4 +110,23 @@ struct InstantTaxonomy {
 QUARTIC_API InstantTaxonomy instant_taxonomy(const Vec3& inertia, const Vec3& omega,
                                              double separatrix_tolerance);
 
+// The largest |L_mid| / |L| on the torque-free orbit of (I, ω), L_mid = I_mid ω_mid about
+// the median moment: where the other non-DC component vanishes, L_mid² = (2 E I_max − L²)
+// I_mid / (I_max − I_mid) or (L² − 2 E I_min) I_mid / (I_mid − I_min), the smaller one
+// (the orbit reaches that one); 1 on the separatrix. Squared it is 1 − f, f ∈ [0, 1] the
+// state's place between the separatrix (0) and the pure spin about its stable axis (1):
+// f = |δ| I_max / (I_max − I_mid) for δ < 0, δ I_min / (I_mid − I_min) for δ > 0.
+QUARTIC_API double flip_amplitude(const Vec3& inertia, const Vec3& omega);
+
+// The Dzhanibekov flips of a sampled motion (docs/design.md §2, "Inertia modulation"): the
+// sign changes of L_mid = I_mid ω_mid (the intermediate axis of each sample's moments),
+// placed by linear interpolation between samples, that lie between two extremes of
+// |L_mid| / |L| of at least `level`: the largest since the sign change before (or the
+// start) and the largest until the next (or the end). The intermediate axis swings from
+// near +L to near −L; a wobble about a stable axis whose flip_amplitude is below the
+// level has none. Throws DomainError for spans of different lengths or a level outside
+// (0, 1).
+QUARTIC_API std::vector<double> flip_times(std::span<const double> t, std::span<const Vec3> moments,
+                                           std::span<const Vec3> omega, double level);
+
 }  // namespace quartic::core

@@ -8,6 +8,7 @@
 // TorqueFreeBody's invariants and the symmetric top's precession.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -216,4 +217,88 @@ TEST_CASE("A schedule refuses gaps, overlaps and energy sweeps", "[inertia_modul
     CHECK(s.parameter(3) == 1);
     CHECK(s.parameter(9) == 0.5);
     CHECK(s.parameter_rate(3) == 0);
+}
+
+namespace {
+
+// The largest |L_mid| / |L| of the exact motion over one period, on a fine grid.
+double sampled_amplitude(const Vec3& I, const Vec3& w0) {
+    const TorqueFreeBody b(I, w0);
+    const int mid = b.axes()[0].principal == 2 ? 0 : b.axes()[1].principal == 2 ? 1 : 2;
+    const double L = std::sqrt(b.L2());
+    double m = 0;
+    for (int i = 0; i <= 20000; ++i) {
+        const Vec3 w = b.omega(b.T() * i / 20000);
+        m = std::max(m, std::abs(I[std::size_t(mid)] * w[std::size_t(mid)]) / L);
+    }
+    return m;
+}
+
+}  // namespace
+
+TEST_CASE("flip_amplitude is the largest |L_mid|/|L| of the torque-free motion",
+          "[inertia_modulation][flips]") {
+    for (const Vec3 I : {Vec3{8, 5, 3}, Vec3{3, 8, 5}, Vec3{5, 4, 2}}) {
+        for (const Vec3 w :
+             {Vec3{1, 0.3, 0.2}, Vec3{0.2, 0.3, 1}, Vec3{0.4, 1, 0.5}, Vec3{0.05, 1, 0.04}}) {
+            INFO("I = " << I[0] << "," << I[1] << "," << I[2] << " w = " << w[0] << "," << w[1]
+                        << "," << w[2]);
+            CHECK(flip_amplitude(I, w) == Approx(sampled_amplitude(I, w)).epsilon(1e-6));
+        }
+    }
+}
+
+TEST_CASE("Near the separatrix the flips come every T/2 of the exact solution",
+          "[inertia_modulation][flips]") {
+    // Constant moments (a segment that moves nothing): the torque-free body, whose rate
+    // about the intermediate axis changes sign every T/2 (eq:Dzhanibekov_period).
+    const ShapeSchedule s(BodyFamily::moving_mass({8, 5, 3}, 3, 0.1, SpinHold::omega, {1, 0, 0}),
+                          {{1, 3, 0.5, 0.5, Ramp::linear}});
+    const Vec3 I = s.moments(0), w0{0.06, 1, 0.05};
+    const TorqueFreeBody exact(I, w0);
+    REQUIRE(flip_amplitude(I, w0) > 0.99);
+    const std::vector<double> t = grid(5 * exact.T(), 50000);
+    const ModulatedTrajectory r = rk4_modulated_body(s, w0, t, 1e-3);
+    const std::vector<double> f = flip_times(r.t, r.moments, r.omega, std::sqrt(0.5));
+    REQUIRE(f.size() >= 9);
+    for (std::size_t i = 0; i + 1 < f.size(); ++i)
+        CHECK(f[i + 1] - f[i] == Approx(exact.T() / 2).epsilon(1e-6));
+}
+
+TEST_CASE("A wobble about a stable axis has no flips, though its L_mid changes sign",
+          "[inertia_modulation][flips]") {
+    // Far from the separatrix about the major axis: |L_mid|/|L| stays below 1/√2.
+    const Vec3 I{5, 4, 2}, w0{1, 0.2, 0.25};
+    const ShapeSchedule s(BodyFamily::moving_mass(I, 3, 0.1, SpinHold::omega, {1, 0, 0}),
+                          {{1, 3, 0, 0, Ramp::linear}});
+    REQUIRE(flip_amplitude(I, w0) < std::sqrt(0.5));
+    const TorqueFreeBody exact(I, w0);
+    const std::vector<double> t = grid(4 * exact.T(), 4000);
+    const ModulatedTrajectory r = rk4_modulated_body(s, w0, t, 1e-3);
+    int sign_changes = 0;
+    for (std::size_t i = 0; i + 1 < t.size(); ++i)
+        sign_changes += (r.omega[i][1] < 0) != (r.omega[i + 1][1] < 0);
+    CHECK(sign_changes >= 7);
+    CHECK(flip_times(r.t, r.moments, r.omega, std::sqrt(0.5)).empty());
+    // A level above the amplitude is met by none, one below it by every sign change.
+    CHECK(flip_times(r.t, r.moments, r.omega, 0.5 * flip_amplitude(I, w0)).size() ==
+          std::size_t(sign_changes));
+}
+
+TEST_CASE("A deployment that carries a flipping body across the separatrix stops its flips",
+          "[inertia_modulation][flips]") {
+    // Rods along axis 2 extended while the state crosses the 1-3 plane: energy taken out,
+    // the state carried across δ = 0 to a wobble about the major axis 1.
+    const ShapeSchedule s(
+        BodyFamily::appendage(Sweep::rod_pair, {5, 4, 2}, 2, 1.5, 0, SpinHold::omega, {1, 0, 0}),
+        {{20, 70, 0, 1, Ramp::smoothstep}});
+    const Vec3 w0{0.3, 1, 0.35};
+    const std::vector<double> t = grid(140, 14000);
+    const ModulatedTrajectory r = rk4_modulated_body(s, w0, t, 2e-3);
+    const std::vector<double> f = flip_times(r.t, r.moments, r.omega, std::sqrt(0.5));
+    CHECK(std::count_if(f.begin(), f.end(), [](double x) { return x < 20; }) >= 1);
+    CHECK(std::count_if(f.begin(), f.end(), [](double x) { return x > 70; }) == 0);
+    CHECK(flip_amplitude(r.moments.back(), r.omega.back()) < std::sqrt(0.5));
+    CHECK(instant_taxonomy(r.moments.front(), r.omega.front(), 1e-12).dc_axis == 3);
+    CHECK(instant_taxonomy(r.moments.back(), r.omega.back(), 1e-12).dc_axis == 1);
 }

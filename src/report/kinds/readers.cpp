@@ -2,6 +2,7 @@
 #include "report/kinds/readers.hpp"
 
 #include <algorithm>
+#include <tuple>
 
 #include <fmt/ranges.h>
 
@@ -114,6 +115,26 @@ std::optional<std::vector<std::size_t>> read_choice_list(MapReader& top, std::st
         out.push_back(index);
     }
     return out;
+}
+
+std::vector<AnimationFormat> read_animation_formats(MapReader& top) {
+    return read_choice_list(top, "animation", {"gif", "mp4"},
+                            {AnimationFormat::gif, AnimationFormat::mp4}, "format", 0, 2)
+        .value_or(std::vector<AnimationFormat>{});
+}
+
+void check_animation_sides(MapReader& top, const std::optional<AnimationPlan>& plan) {
+    if (!plan) return;
+    const OddSides odd = odd_mp4_sides(*plan);
+    for (const auto& [key, value, bad] :
+         {std::tuple<const char*, int, bool>{"animation_width", plan->width, odd.width},
+          {"animation_height", plan->height, odd.height}}) {
+        if (!bad) continue;
+        top.diagnostics().error(top.has(key) ? top.field(key)->at : top.position(),
+                                fmt::format("expected '{}' to be even for mp4 (H.264 in yuv420p "
+                                            "halves the chroma planes), got {}",
+                                            key, value));
+    }
 }
 
 }  // namespace quartic::report::detail

@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 
 #include "core/rigid_body.hpp"
+#include "report/kinds/animation.hpp"
 #include "report/map_reader.hpp"
 
 namespace quartic::report {
@@ -72,6 +73,13 @@ std::optional<std::vector<T>> read_choice_list(MapReader& top, std::string_view 
     for (std::size_t i : *picked) out.push_back(values.begin()[i]);
     return out;
 }
+// `animation`: a list of distinct formats, each gif or mp4; none when absent or wrong.
+std::vector<AnimationFormat> read_animation_formats(MapReader& top);
+
+// The writers' rule for a plan (animation.hpp, odd_mp4_sides), reported at the key of
+// each odd side, `animation_width` or `animation_height`.
+void check_animation_sides(MapReader& top, const std::optional<AnimationPlan>& plan);
+
 // Reads `key` as a list of least..most mappings ("a list of 1 to 48 cases"), each through
 // read(item, owner, diag) with owner "<noun> <i>"; returns the items that read well. An
 // absent key is reported when `required`, else gives an empty list.

@@ -272,12 +272,22 @@ std::string unit_label(const std::string& quantity, const AttitudeSpec& spec,
 render3d::Scene attitude_scene(const AttitudeSolution& s, const core::Matrix3& R,
                                const std::vector<render3d::Vec3>& trail, const ViewSettings& v,
                                const plot::Style& style) {
+    return attitude_scene(s, s.solids, R, trail, v, style);
+}
+
+std::vector<core::Solid> in_view_units(const AttitudeSolution& s, std::vector<core::Solid> solids) {
+    return in_unit(std::move(solids), s.unit);
+}
+
+render3d::Scene attitude_scene(const AttitudeSolution& s, const std::vector<core::Solid>& solids,
+                               const core::Matrix3& R, const std::vector<render3d::Vec3>& trail,
+                               const ViewSettings& v, const plot::Style& style) {
     render3d::Scene scene;
     scene.camera = v.camera;
     scene.background = render3d::transparent;
     scene.ambient = {0.3, 0.3, 0.3};
     const render3d::Mat4 place = render3d::affine(mat(R));
-    for (const core::Solid& solid : s.solids)
+    for (const core::Solid& solid : solids)
         scene.add(solid_mesh(solid), place, solid_material(solid));
     const double vr = s.view_radius;
     render3d::ArrowStyle axis_style{0.016 * vr, 0.042 * vr, 0.13 * vr, 32};

@@ -83,6 +83,16 @@ render3d::Scene attitude_scene(const AttitudeSolution& s, const core::Matrix3& R
                                const std::vector<render3d::Vec3>& trail, const ViewSettings& v,
                                const plot::Style& style);
 
+// The same scene with `solids` drawn in place of s.solids: a body whose parts move in its
+// frame (the masses of kind inertia_modulation at their positions of the instant), each
+// solid in the view's units (in_view_units). The sizes that frame the view stay s's.
+render3d::Scene attitude_scene(const AttitudeSolution& s, const std::vector<core::Solid>& solids,
+                               const core::Matrix3& R, const std::vector<render3d::Vec3>& trail,
+                               const ViewSettings& v, const plot::Style& style);
+
+// Solids of the body's frame (metres, as AttitudeBody's) in the units s is drawn in.
+std::vector<core::Solid> in_view_units(const AttitudeSolution& s, std::vector<core::Solid> solids);
+
 // "L" beyond L's tip, then "1", "2", "3" beyond the axis tips, a label left out where it
 // would overlap one already placed; all kept inside the view.
 std::vector<ViewLabel> view_labels(const AttitudeSolution& s, const core::Matrix3& R,

@@ -16,6 +16,7 @@
 #include "report/figures/frame.hpp"
 #include "report/figures/text.hpp"
 #include "report/kinds/inertia_modulation/spec.hpp"
+#include "report/kinds/inertia_modulation/view.hpp"
 
 namespace quartic::report {
 namespace {
@@ -127,26 +128,37 @@ void draw_flip_spacing(plot::Axes& ax, const ModulationRowResult& r, const plot:
     m.role = "flip spacing";
 }
 
+// The note of one segment: RK4's interval against T/2, or why there is none.
+std::string segment_note(const ModulationSegment& g, double level, const plot::Style& style) {
+    const std::string Lmid = "|<i>L</i>" + plot::sub("mid", style.font.annotation) + "|/|<i>L</i>|";
+    if (!std::isfinite(g.flip_interval_exact))
+        return fmt::format("after t = {:g}: no flips, max {} = {:.2f} &lt; {:.2f}", g.deployment.t1,
+                           Lmid, g.flip_amplitude, level);
+    const std::string rk4 = std::isfinite(g.flip_interval_rk4)
+                                ? fmt::format("{:.6g}", g.flip_interval_rk4)
+                                : std::string("too few flips");
+    return fmt::format("after t = {:g}: RK4 {}, <i>T</i>/2 = {:.6g}", g.deployment.t1, rk4,
+                       g.flip_interval_exact);
+}
+
 // After each segment: T/2 of the shape there, dashed to the next segment, and RK4's
 // measured interval against it, written in the lower right corner.
-void draw_segment_intervals(plot::Axes& ax, const ModulationRow& row, const ModulationRowResult& r,
+void draw_segment_intervals(plot::Axes& ax, const InertiaModulationSpec& spec,
+                            const ModulationRow& row, const ModulationRowResult& r,
                             const plot::Style& style) {
     std::string notes;
+    bool first = true;
     for (std::size_t s = 0; s < r.segments.size(); ++s) {
         const ModulationSegment& g = r.segments[s];
-        const double until = s + 1 < row.schedule.size() ? row.schedule[s + 1].t0 : row.t_end;
+        notes += (notes.empty() ? "" : "\n") + segment_note(g, spec.flip_level, style);
         if (!std::isfinite(g.flip_interval_exact)) continue;
+        const double until = s + 1 < row.schedule.size() ? row.schedule[s + 1].t0 : row.t_end;
         auto& l = ax.line({g.deployment.t1, until}, {g.flip_interval_exact, g.flip_interval_exact},
-                          s == 0 ? "<i>T</i>/2 after a segment" : "");
+                          first ? "<i>T</i>/2 after a segment" : "");
+        first = false;
         l.color = style.text;
         l.dash = plot::dash::dashed();
         l.role = "half period after";
-        const std::string rk4 = std::isfinite(g.flip_interval_rk4)
-                                    ? fmt::format("{:.6g}", g.flip_interval_rk4)
-                                    : std::string("too few flips");
-        notes +=
-            fmt::format("{}after t = {:g}: RK4 {}, <i>T</i>/2 = {:.6g}", notes.empty() ? "" : "\n",
-                        g.deployment.t1, rk4, g.flip_interval_exact);
     }
     auto& t = ax.text(0.98, 0.04, notes, plot::Coords::axes);
     t.halign = plot::HAlign::right;
@@ -180,8 +192,8 @@ Periods periods_of(const ModulationRowResult& r) {
     return p;
 }
 
-void draw_period(plot::Axes& ax, const ModulationRow& row, const ModulationRowResult& r,
-                 const plot::Style& style) {
+void draw_period(plot::Axes& ax, const InertiaModulationSpec& spec, const ModulationRow& row,
+                 const ModulationRowResult& r, const plot::Style& style) {
     const Periods p = periods_of(r);
     ax.y.scale = plot::Scale::log;
     shade_deployments(ax, row, p.lo / 4, p.hi * 8, style);
@@ -193,7 +205,7 @@ void draw_period(plot::Axes& ax, const ModulationRow& row, const ModulationRowRe
     h.alpha = 0.5;
     h.role = "half period";
     draw_flip_spacing(ax, r, style);
-    draw_segment_intervals(ax, row, r, style);
+    draw_segment_intervals(ax, spec, row, r, style);
     ax.legend.position = plot::LegendPos::upper_right;
     ax.legend.columns = 2;
     ax.y.label = "<i>T</i>, flip interval";
@@ -209,32 +221,46 @@ std::string handover_title(const ModulationRowResult& r) {
                   : fmt::format("<i>δ</i>(<i>t</i>): DC on {} → {}", a, b);
 }
 
+// The row's filmstrip: a view at each of its instants, the time under it.
+void draw_filmstrip(plot::Figure& fig, int grid_row, const ModulationRow& row,
+                    const ModulationRowResult& r, const plot::Style& style) {
+    for (int c = 0; c < views_per_row; ++c) {
+        const std::size_t i = r.view_samples[std::size_t(c)];
+        plot::Axes& ax = fig.panel(grid_row, c);
+        detail::draw_modulation_view(ax, row, r, i, style);
+        const double p = row.shape().parameter(r.t[i]);
+        ax.x.label = fmt::format("<i>t</i> = {:.4g}, <i>p</i> = {:.3g}", r.t[i], p);
+        if (c == 0) ax.y.label = "body, <b><i>L</i></b> up";
+    }
+}
+
 }  // namespace
 
 plot::Figure draw(const Experiment& e, const InertiaModulationSpec& spec,
                   const InertiaModulationResult& r, const plot::Style& style) {
-    const int rows = int(spec.rows.size());
-    plot::Figure fig = detail::make_figure(e, style, rows, 3, rows * 3);
+    const int rows = int(spec.rows.size()), per = spec.filmstrip ? 2 : 1;
+    plot::Figure fig = detail::make_figure(e, style, rows * per, 3, rows * per * 3);
     for (int i = 0; i < rows; ++i) {
         const ModulationRow& row = spec.rows[std::size_t(i)];
         const ModulationRowResult& x = r.rows[std::size_t(i)];
-        plot::Axes& w = fig.panel(i, 0);
+        plot::Axes& w = fig.panel(i * per, 0);
         w.title = row.label.empty() ? fmt::format("Row {}", i + 1) : row.label;
         draw_rates(w, row, x, style);
-        plot::Axes& d = fig.panel(i, 1);
+        plot::Axes& d = fig.panel(i * per, 1);
         d.title = handover_title(x);
         draw_delta(d, row, x, style);
-        plot::Axes& p = fig.panel(i, 2);
+        plot::Axes& p = fig.panel(i * per, 2);
         p.title = "clock <i>T</i>(<i>t</i>) and flip interval";
-        draw_period(p, row, x, style);
+        draw_period(p, spec, row, x, style);
         p.legend.show = i == 0;  // the same entries in every row
         w.legend.show = i == 0;
         for (plot::Axes* a : {&w, &d, &p}) {
             a->x.min = 0;
             a->x.max = row.t_end;
             a->x.margin = 0;
-            if (i + 1 == rows) a->x.label = "<i>t</i>";
+            if (i + 1 == rows || spec.filmstrip) a->x.label = "<i>t</i>";
         }
+        if (spec.filmstrip) draw_filmstrip(fig, i * per + 1, row, x, style);
     }
     return fig;
 }

@@ -23,6 +23,7 @@
 #include "report/figures/text.hpp"
 #include "report/json.hpp"
 #include "report/kinds/inertia_modulation/spec.hpp"
+#include "report/kinds/inertia_modulation/view.hpp"
 
 namespace quartic::report {
 namespace {
@@ -43,19 +44,6 @@ std::size_t index_of(const std::vector<double>& t, double x) {
     return std::size_t(std::lower_bound(t.begin(), t.end(), x) - t.begin());
 }
 
-// Sign changes of the rate about the intermediate axis of each instant, by linear
-// interpolation between samples.
-std::vector<double> flips_of(const ModulationRowResult& r) {
-    std::vector<double> out;
-    for (std::size_t i = 0; i + 1 < r.t.size(); ++i) {
-        const std::size_t m = std::size_t(r.taxonomy[i].by_rank[1] - 1);
-        const double a = r.omega[i][m], b = r.omega[i + 1][m];
-        if (a == 0 || (a < 0) == (b < 0)) continue;
-        out.push_back(r.t[i] + (r.t[i + 1] - r.t[i]) * a / (a - b));
-    }
-    return out;
-}
-
 void measure_checks(ModulationRowResult& r) {
     const double L0 = momentum(r.moments[0], r.omega[0]);
     const double E0 = energy(r.moments[0], r.omega[0]);
@@ -69,19 +57,23 @@ void measure_checks(ModulationRowResult& r) {
 
 // After each segment until the next (or the end): RK4's flip interval from the state at
 // t1 with the moments of t1, against T/2 there.
-void measure_segments(const ModulationRow& row, ModulationRowResult& r) {
+void measure_segments(const InertiaModulationSpec& spec, const ModulationRow& row,
+                      ModulationRowResult& r) {
     for (std::size_t s = 0; s < row.schedule.size(); ++s) {
         const core::Deployment& d = row.schedule[s];
         const double until = s + 1 < row.schedule.size() ? row.schedule[s + 1].t0 : row.t_end;
         const std::size_t a = index_of(r.t, d.t0), b = index_of(r.t, d.t1);
-        ModulationSegment seg{d, r.taxonomy[a], r.taxonomy[b], nan, r.taxonomy[b].T / 2};
+        const double amplitude = core::flip_amplitude(r.moments[b], r.omega[b]);
+        ModulationSegment seg{d, r.taxonomy[a], r.taxonomy[b], amplitude, nan, nan};
+        r.segments.push_back(seg);
+        if (amplitude < spec.flip_level) continue;  // a wobble: no flips to time
+        r.segments.back().flip_interval_exact = r.taxonomy[b].T / 2;
         try {
-            seg.flip_interval_rk4 =
+            r.segments.back().flip_interval_rk4 =
                 core::rk4_flip_timing(r.moments[b], r.omega[b], r.dt, until - d.t1).flip_interval;
         } catch (const core::DomainError&) {
             // fewer than three sign changes before the next segment, or a symmetric top
         }
-        r.segments.push_back(seg);
     }
 }
 
@@ -104,6 +96,8 @@ ModulationRowResult compute_row(const InertiaModulationSpec& spec, const Modulat
         cuts.push_back(d.t0);
         cuts.push_back(d.t1);
     }
+    const std::vector<double> views = view_times_of(row);
+    cuts.insert(cuts.end(), views.begin(), views.end());
     const std::vector<double> times =
         detail::merged(core::linear_grid(0, row.t_end, spec.samples), cuts);
     const core::ModulatedTrajectory m =
@@ -113,13 +107,21 @@ ModulationRowResult compute_row(const InertiaModulationSpec& spec, const Modulat
     r.omega = m.omega;
     r.moments = m.moments;
     r.work = m.work;
+    r.orientation = m.orientation;
     r.dt = m.dt;
+    for (double v : views) r.view_samples.push_back(index_of(r.t, v));
+    if (spec.filmstrip || !spec.animation.empty()) {
+        r.view = detail::modulation_view_body(row);
+        std::vector<core::Matrix3> R;
+        for (const core::Quaternion& q : r.orientation) R.push_back(core::rotation_matrix(q));
+        r.camera = detail::modulation_camera(*r.view, R);
+    }
     for (std::size_t i = 0; i < r.t.size(); ++i)
         r.taxonomy.push_back(
             core::instant_taxonomy(r.moments[i], r.omega[i], spec.separatrix_tolerance));
-    r.flips = flips_of(r);
+    r.flips = core::flip_times(r.t, r.moments, r.omega, spec.flip_level);
     measure_checks(r);
-    measure_segments(row, r);
+    measure_segments(spec, row, r);
     measure_after(row, r);
     return r;
 }
@@ -143,11 +145,18 @@ Json branch_json(const core::InstantTaxonomy& x) {
     return Json::object({{"axis", x.dc_axis}, {"rank", rank_name[x.dc_rank - 1]}});
 }
 
+// x, y, z, w (scalar last, w >= 0), as the attitude command and quartic.attitude give it.
+Json quaternion_json(core::Quaternion q) {
+    if (q.w < 0) q = {-q.w, -q.x, -q.y, -q.z};
+    return Json::array({q.x, q.y, q.z, q.w});
+}
+
 Json samples_json(const ModulationRowResult& r) {
     Json t = Json::array(), w = Json::array(), I = Json::array(), delta = Json::array(),
-         T = Json::array(), branch = Json::array();
+         T = Json::array(), branch = Json::array(), q = Json::array();
     for (std::size_t i = 0; i < r.t.size(); ++i) {
         t.push_back(r.t[i]);
+        q.push_back(quaternion_json(r.orientation[i]));
         w.push_back(detail::vec_json(r.omega[i]));
         I.push_back(detail::vec_json(r.moments[i]));
         delta.push_back(r.taxonomy[i].delta);
@@ -159,7 +168,38 @@ Json samples_json(const ModulationRowResult& r) {
                          {"moments", std::move(I)},
                          {"delta", std::move(delta)},
                          {"T", std::move(T)},
-                         {"branch", std::move(branch)}});
+                         {"branch", std::move(branch)},
+                         {"quaternion", std::move(q)}});
+}
+
+// The filmstrip's instants as the attitude kind gives its panels: the time, ω, the body
+// axes 1, 2, 3 in the inertial frame (columns of R, user order) and their components
+// along L, with the principal rank of each axis at that instant.
+Json frames_json(const ModulationRowResult& r) {
+    Json out = Json::array();
+    for (std::size_t i : r.view_samples) {
+        const core::Matrix3 R = core::rotation_matrix(r.orientation[i]);
+        Json axes = Json::array(), along = Json::array(), principal = Json::array();
+        const std::array<int, 3>& by_rank = r.taxonomy[i].by_rank;
+        for (std::size_t a = 0; a < 3; ++a) {
+            axes.push_back(Json::array({R[0][a], R[1][a], R[2][a]}));
+            along.push_back(R[2][a]);
+            principal.push_back(
+                int(std::find(by_rank.begin(), by_rank.end(), int(a) + 1) - by_rank.begin()) + 1);
+        }
+        out.push_back(Json::object({{"t", r.t[i]},
+                                    {"omega", detail::vec_json(r.omega[i])},
+                                    {"axes", std::move(axes)},
+                                    {"along_L", std::move(along)},
+                                    {"principal", std::move(principal)}}));
+    }
+    return out;
+}
+
+Json numbers_json(const std::vector<double>& v) {
+    Json out = Json::array();
+    for (double x : v) out.push_back(x);
+    return out;
 }
 
 Json segments_json(const ModulationRowResult& r) {
@@ -172,6 +212,7 @@ Json segments_json(const ModulationRowResult& r) {
                                     {"ramp", core::to_string(s.deployment.ramp)},
                                     {"branch_before", branch_json(s.before)},
                                     {"branch_after", branch_json(s.after)},
+                                    {"flip_amplitude", s.flip_amplitude},
                                     {"flip_interval_rk4", s.flip_interval_rk4},
                                     {"flip_interval_exact", s.flip_interval_exact}}));
     return out;
@@ -188,6 +229,8 @@ Json row_json(const ModulationRow& row, const ModulationRowResult& r) {
                          {"dt", r.dt},
                          {"samples", samples_json(r)},
                          {"segments", segments_json(r)},
+                         {"flips", numbers_json(r.flips)},
+                         {"frames", frames_json(r)},
                          {"L_drift", r.L_drift},
                          {"energy_balance", r.energy_balance},
                          {"energy_change", r.energy_change},
@@ -205,8 +248,9 @@ Json figure_data(const Experiment&, const InertiaModulationSpec& spec,
     Json rows = Json::array();
     for (std::size_t i = 0; i < r.rows.size(); ++i)
         rows.push_back(row_json(spec.rows[i], r.rows[i]));
-    return Json::object(
-        {{"separatrix_tolerance", spec.separatrix_tolerance}, {"rows", std::move(rows)}});
+    return Json::object({{"separatrix_tolerance", spec.separatrix_tolerance},
+                         {"flip_level", spec.flip_level},
+                         {"rows", std::move(rows)}});
 }
 
 std::vector<Metric> figure_metrics(const Experiment&, const InertiaModulationSpec& spec,

@@ -94,6 +94,17 @@ bool check_row(MapReader& r, ModulationRow& row) {
     return true;
 }
 
+// view_times: three increasing instants within [0, t_end].
+bool read_view_times(MapReader& r, ModulationRow& row) {
+    const auto f = r.field("view_times");
+    if (!f) return true;
+    const auto v = read_numbers(*f, {"t_a", "t_b", "t_c"}, Bounds::closed(0, row.t_end), true,
+                                r.diagnostics());
+    if (!v) return false;
+    row.view_times = *v;
+    return true;
+}
+
 bool read_geometry(MapReader& r, ModulationRow& row) {
     const auto name = read_choice(r, "sweep", sweep_names, true);
     r.required("moments", "a list of 3 positive numbers [I1, I2, I3]");
@@ -122,8 +133,8 @@ bool read_geometry(MapReader& r, ModulationRow& row) {
 std::optional<ModulationRow> read_row(const YamlNode& item, const std::string& owner,
                                       Diagnostics& diag) {
     MapReader r(item, diag, owner);
-    for (const char* key :
-         {"label", "sweep", "moments", "axis", "mass", "hub_radius", "omega", "schedule", "t_end"})
+    for (const char* key : {"label", "sweep", "moments", "axis", "mass", "hub_radius", "omega",
+                            "schedule", "t_end", "view_times"})
         r.allow(key);
     if (!r.reject_unknown("a row")) return std::nullopt;
     ModulationRow row;
@@ -135,7 +146,7 @@ std::optional<ModulationRow> read_row(const YamlNode& item, const std::string& o
     const auto t_end = r.required_number("t_end", Bounds::above_up_to(0, 1e6));
     if (!geometry || row.schedule.empty() || !t_end || !diag.empty()) return std::nullopt;
     row.t_end = *t_end;
-    if (!check_row(r, row)) return std::nullopt;
+    if (!check_row(r, row) || !read_view_times(r, row)) return std::nullopt;
     return row;
 }
 
@@ -154,6 +165,25 @@ const KeyTable<InertiaModulationSpec>& InertiaModulationSpec::keys() {
          "segment's end shape"},
         {"separatrix_tolerance", &S::separatrix_tolerance, Bounds::closed(0, 1e-3),
          "a sample is on the separatrix when \\|δ\\| is at most this"},
+        {"flip_level", &S::flip_level, Bounds::closed(0.05, 0.99),
+         "a flip is a sign change of L_mid = I_mid ω_mid between extremes of \\|L_mid\\|/\\|L\\| "
+         "at least this; default 1/√2, the intermediate axis within 45° of ±L"},
+        {"filmstrip", &S::filmstrip, Bounds::any(),
+         "a row of three 3D views of the body under each row's panels, its masses at their "
+         "positions"},
+        {"animation",
+         {},
+         Bounds::any(),
+         "`gif`, `mp4`, both or none: NAME.gif, NAME.mp4 beside the figure, each frame per row "
+         "the 3D body and ω(t) traced up to that time over [0, t_end]",
+         "list of formats",
+         "`[]`"},
+        {"animation_frames", &S::animation_frames, Bounds::closed(2, 2000),
+         "frames of each animation"},
+        {"animation_fps", &S::animation_fps, Bounds::closed(1, 60), "frames per second"},
+        {"animation_width", &S::animation_width, Bounds::closed(64, 3840), "pixels; even for mp4"},
+        {"animation_height", &S::animation_height, Bounds::closed(64, 2160),
+         "pixels; even for mp4"},
     };
     return table;
 }
@@ -162,7 +192,15 @@ void read_spec(MapReader& top, InertiaModulationSpec& spec) {
     spec.rows = detail::read_items<ModulationRow>(top, "rows", "row", 1, 4,
                                                   "{sweep: tip_masses, moments: [5, 4, 2], ...}",
                                                   true, detail::read_row);
+    spec.animation = detail::read_animation_formats(top);
     read_keys(top, InertiaModulationSpec::keys(), spec);
+    detail::check_animation_sides(top, animation(spec));
+}
+
+std::vector<double> view_times_of(const ModulationRow& row) {
+    if (!row.view_times.empty()) return row.view_times;
+    const double t0 = row.schedule.front().t0, t1 = row.schedule.back().t1;
+    return {t0 / 2, (t0 + t1) / 2, (t1 + row.t_end) / 2};
 }
 
 double row_step(const InertiaModulationSpec& spec, const ModulationRow& row) {
@@ -180,9 +218,39 @@ double row_step(const InertiaModulationSpec& spec, const ModulationRow& row) {
     return dt / 2;
 }
 
-// Each row's RK4 steps, and its flip timing after each segment (every step kept: 6).
+namespace {
+
+// docs/design.md §3, "Costs": as the attitude kind's, a 3D view per row beside its ω panel.
+double animation_bytes(const InertiaModulationSpec& spec) {
+    const double w = spec.animation_width, h = spec.animation_height;
+    const int n = int(spec.rows.size());
+    const double view = view_pixels({n, n, 2, 1, 0, {}}, w, h);
+    const double frame = raster_bytes_per_pixel * w * h;
+    double bytes =
+        animation_workers * (frame + views_bytes(n, view)) + 2 * animation_workers * frame;
+    for (AnimationFormat f : spec.animation)
+        bytes += (f == AnimationFormat::gif ? gif_bytes_per_pixel : mp4_bytes_per_pixel) * w * h;
+    return bytes;
+}
+
+}  // namespace
+
+// Each row's RK4 steps, and its flip timing after each segment (every step kept: 6); the
+// filmstrip's views; the animation's frames at their pixel size.
 Work work(const InertiaModulationSpec& spec, const FigureSettings&) {
     Work w;
+    if (spec.filmstrip) {
+        const int n = int(spec.rows.size());
+        w.views = {n * views_per_row, 2 * n, views_per_row, 1, 300, {"rows", "filmstrip"}};
+    }
+    if (!spec.animation.empty()) {
+        w.frame_pixels = {
+            double(spec.animation_frames) * spec.animation_width * spec.animation_height,
+            {"animation_frames", "animation_width", "animation_height"}};
+        w.memory_bytes = {animation_bytes(spec),
+                          {"animation_width", "animation_height", "animation"}};
+        w.animation_frames = spec.animation_frames;
+    }
     double steps = 0;
     for (const ModulationRow& row : spec.rows) {
         const double dt = row_step(spec, row);

@@ -79,9 +79,10 @@ void run_figure_alone(benchmark::State& state, const std::string& name) {
 void BM_RunResonance(benchmark::State& state) { run_figure_alone(state, "resonance"); }
 BENCHMARK(BM_RunResonance)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// figures/inertia-modulation.yaml without its animation (target 1 s): three rows of
-// modulated RK4 with the taxonomy of every sample and RK4's flip interval after each
-// segment.
+// figures/inertia-modulation.yaml without its animation (target 1 s; --format png,pdf
+// writes none): three rows of modulated RK4 with the attitude, the taxonomy of every
+// sample, RK4's flip interval after each segment that still flips, and the filmstrip's
+// nine 3D views (the PDF's at its print resolution).
 void BM_RunInertiaModulation(benchmark::State& state) {
     run_figure_alone(state, "inertia-modulation");
 }

@@ -287,17 +287,26 @@ TEST_CASE("A wobble about a stable axis has no flips, though its L_mid changes s
 
 TEST_CASE("A deployment that carries a flipping body across the separatrix stops its flips",
           "[inertia_modulation][flips]") {
-    // Rods along axis 2 extended while the state crosses the 1-3 plane: energy taken out,
-    // the state carried across δ = 0 to a wobble about the major axis 1.
+    // Rods along axis 2 extended while the state crosses the 1-3 plane (a flip): energy
+    // taken out, the state carried across δ = 0 to a wobble about the major axis 1. Before,
+    // flips every T/2 of the start; after, the rate about axis 2 still changes sign every
+    // T/2 of the end shape, but there are no flips.
     const ShapeSchedule s(
-        BodyFamily::appendage(Sweep::rod_pair, {5, 4, 2}, 2, 1.5, 0, SpinHold::omega, {1, 0, 0}),
-        {{20, 70, 0, 1, Ramp::smoothstep}});
-    const Vec3 w0{0.3, 1, 0.35};
-    const std::vector<double> t = grid(140, 14000);
+        BodyFamily::appendage(Sweep::rod_pair, {5, 4, 2}, 2, 2.7, 0, SpinHold::omega, {1, 0, 0}),
+        {{24, 32, 0, 1, Ramp::smoothstep}});
+    const Vec3 w0{0.3, 1, 0.55};
+    const std::vector<double> t = grid(100, 20000);
     const ModulatedTrajectory r = rk4_modulated_body(s, w0, t, 2e-3);
     const std::vector<double> f = flip_times(r.t, r.moments, r.omega, std::sqrt(0.5));
-    CHECK(std::count_if(f.begin(), f.end(), [](double x) { return x < 20; }) >= 1);
-    CHECK(std::count_if(f.begin(), f.end(), [](double x) { return x > 70; }) == 0);
+    const double T0 = TorqueFreeBody(s.moments(0), w0).T();
+    REQUIRE(f.size() >= 2);
+    for (std::size_t i = 0; i + 1 < f.size(); ++i)
+        CHECK(f[i + 1] - f[i] == Approx(T0 / 2).epsilon(1e-5));
+    CHECK(f.back() < 24);
+    int changes_after = 0;
+    for (std::size_t i = 0; i + 1 < t.size(); ++i)
+        changes_after += t[i] > 32 && (r.omega[i][1] < 0) != (r.omega[i + 1][1] < 0);
+    CHECK(changes_after >= 6);
     CHECK(flip_amplitude(r.moments.back(), r.omega.back()) < std::sqrt(0.5));
     CHECK(instant_taxonomy(r.moments.front(), r.omega.front(), 1e-12).dc_axis == 3);
     CHECK(instant_taxonomy(r.moments.back(), r.omega.back(), 1e-12).dc_axis == 1);

@@ -38,7 +38,7 @@ struct ModulationRow {
 
 struct InertiaModulationSpec {
     static constexpr std::string_view name = "inertia_modulation";
-    static constexpr FigureSize default_size{12, 4};
+    static constexpr FigureSize default_size{12, 7.5};
     static const KeyTable<InertiaModulationSpec>& keys();
 
     std::vector<ModulationRow> rows;  // 1..4

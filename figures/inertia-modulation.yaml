@@ -37,6 +37,7 @@ size: [12, 16]
 dpi: 150
 samples: 1001
 animation: [gif, mp4]
+animation_height: 900
 rows:
   - label: Toward the separatrix
     sweep: tip_masses

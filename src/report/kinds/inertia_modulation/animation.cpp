@@ -13,7 +13,6 @@
 
 #include "plot/markup.hpp"
 #include "report/experiment.hpp"
-#include "report/figures/text.hpp"
 #include "report/kinds/inertia_modulation/spec.hpp"
 #include "report/kinds/inertia_modulation/view.hpp"
 
@@ -28,9 +27,10 @@ std::size_t nearest(const std::vector<double>& t, double x) {
     return x - t[i - 1] <= t[i] - x ? i - 1 : i;
 }
 
-// ω traced up to sample i, a marker at its end, the deployments shaded.
+// ω traced up to sample i, a marker at its end, the deployments shaded; no legend (the
+// colours are the figure's).
 void draw_traced(plot::Axes& w, const ModulationRow& row, const ModulationRowResult& r,
-                 std::size_t i, bool legend, const plot::Style& style) {
+                 std::size_t i, const plot::Style& style) {
     double top = 0;
     for (const core::Vec3& v : r.omega)
         for (double c : v) top = std::max(top, std::abs(c));
@@ -46,9 +46,7 @@ void draw_traced(plot::Axes& w, const ModulationRow& row, const ModulationRowRes
         std::vector<double> y;
         for (std::size_t k = 0; k <= i; ++k) y.push_back(r.omega[k][a]);
         const plot::Color c = style.cycle[cycle_index[a] % style.cycle.size()];
-        const std::string label =
-            legend ? detail::indexed("ω", int(a) + 1, true, style.font.legend) : "";
-        w.line(t, y, label).color = c;
+        w.line(t, y).color = c;
         auto& m = w.markers({t.back()}, {y.back()});
         m.color = c;
         m.size = 1.4 * style.lines.marker_size;
@@ -60,9 +58,7 @@ void draw_traced(plot::Axes& w, const ModulationRow& row, const ModulationRowRes
     w.y.min = -1.15 * top;
     w.y.max = 1.15 * top;
     w.y.label = plot::italic("ω");
-    w.legend.show = legend;
-    w.legend.position = plot::LegendPos::upper_right;
-    w.legend.columns = 3;
+    w.legend.show = false;
 }
 
 }  // namespace
@@ -91,13 +87,12 @@ plot::Figure animation_frame(const Experiment& e, const InertiaModulationSpec& s
         const ModulationRow& row = spec.rows[std::size_t(b)];
         const ModulationRowResult& x = r.rows[std::size_t(b)];
         const std::size_t i = nearest(x.t, f * row.t_end);
-        plot::Axes& v = fig.panel(b, 0);
-        detail::draw_modulation_view(v, row, x, i, style);
-        v.y.label =
-            plot::escape_markup(row.label.empty() ? fmt::format("Row {}", b + 1) : row.label);
+        detail::draw_modulation_view(fig.panel(b, 0), row, x, i, style);
         plot::Axes& w = fig.panel(b, 1);
-        draw_traced(w, row, x, i, b == 0, style);
-        w.title = fmt::format("{} = {:.2f}", plot::italic("t"), x.t[i]);
+        draw_traced(w, row, x, i, style);  // ω1, ω2, ω3 in the figure's colours
+        const std::string name =
+            plot::escape_markup(row.label.empty() ? fmt::format("Row {}", b + 1) : row.label);
+        w.title = fmt::format("{}, {} = {:.2f}", name, plot::italic("t"), x.t[i]);
         if (b + 1 == n) w.x.label = plot::italic("t");
     }
     return fig;

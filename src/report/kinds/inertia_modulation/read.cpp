@@ -241,7 +241,8 @@ Work work(const InertiaModulationSpec& spec, const FigureSettings&) {
     Work w;
     if (spec.filmstrip) {
         const int n = int(spec.rows.size());
-        w.views = {n * views_per_row, 2 * n, views_per_row, 1, 300, {"rows", "filmstrip"}};
+        w.views = {n * views_per_row,    2 * n, views_per_row, 1, view_print_dpi,
+                   {"rows", "filmstrip"}};
     }
     if (!spec.animation.empty()) {
         w.frame_pixels = {

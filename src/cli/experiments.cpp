@@ -92,7 +92,7 @@ Subcommand add_run(CLI::App& app) {
           read_path);
     v.add(*sub, a.format, "--format", "png,pdf,svg,gif,mp4",
           "the files to write, replacing the default: png,pdf and the animations "
-          "each experiment asks for (gif, mp4: kind attitude)",
+          "each experiment asks for (gif, mp4: kinds attitude, inertia_modulation)",
           read_items);
     v.add(*sub, a.jobs, "--jobs", "N", "render N files at once (default: the number of cores)",
           [](std::string_view flag, std::string_view text) { return read_integer(flag, text); });

@@ -72,7 +72,7 @@ def test_a_bad_file_raises_the_commands_diagnostics(cli, tmp_path, starter):
         (dict(format="tiff"), dict(formats="tiff"),
          "formats: expected a list of png, pdf, svg, gif and mp4, got ['tiff']"),
         (dict(format="gif"), dict(formats="gif"),
-         "formats: expected an experiment that animates (kind attitude) for gif, got none"),
+         "formats: expected an experiment that animates (kind attitude, inertia_modulation) for gif, got none"),
         (dict(jobs="0"), dict(jobs=0), "jobs: expected a whole number from 1 to 256, got 0"),
         (dict(html=""), dict(html=""), "html: expected an HTML file name, got ''"),
     ],

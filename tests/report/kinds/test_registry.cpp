@@ -160,7 +160,7 @@ TEST_CASE("every kind's figure takes the experiment's size, dpi and style", "[re
 }
 
 TEST_CASE("the kinds that animate are those that declare the capability", "[registry]") {
-    CHECK(animated_kind_names() == std::vector<std::string>{"attitude"});
+    CHECK(animated_kind_names() == std::vector<std::string>{"attitude", "inertia_modulation"});
     for (const std::string& name : kind_names()) {
         INFO(name);
         Experiment e;

@@ -61,12 +61,14 @@ BENCHMARK(BM_RunCommand)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
-// One figure of figures/ alone, as a process, PNG and PDF written (no animation).
-void run_figure_alone(benchmark::State& state, const std::string& name) {
+// One figure of figures/ alone, as a process, PNG and PDF (or `formats`) written (no
+// animation).
+void run_figure_alone(benchmark::State& state, const std::string& name,
+                      const char* formats = "png,pdf") {
     const auto out = std::filesystem::temp_directory_path() / ("quartic-bench-" + name);
     std::filesystem::create_directories(out);
     std::vector<std::string> args{QUARTIC_CLI, "run", QUARTIC_FIGURES "/" + name + ".yaml"};
-    for (const char* a : {"-o", out.c_str(), "--format", "png,pdf", "--quiet"})
+    for (const char* a : {"-o", out.c_str(), "--format", formats, "--quiet", "--jobs", "2"})
         args.emplace_back(a);
     double peak = 0;
     for (auto _ : state) peak = std::max(peak, run_command(args));
@@ -87,5 +89,41 @@ void BM_RunInertiaModulation(benchmark::State& state) {
     run_figure_alone(state, "inertia-modulation");
 }
 BENCHMARK(BM_RunInertiaModulation)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The two 3D figures as processes, PNG and PDF (target 0.3 s each): two views each, drawn
+// at 150 dpi for the PNG and 200 for the PDF by llvmpipe.
+void BM_RunPolhodes(benchmark::State& state) { run_figure_alone(state, "polhodes"); }
+BENCHMARK(BM_RunPolhodes)->Unit(benchmark::kMillisecond)->UseRealTime();
+void BM_RunSpectralLandscape(benchmark::State& state) {
+    run_figure_alone(state, "spectral-landscape");
+}
+BENCHMARK(BM_RunSpectralLandscape)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// One small 2D figure, its PNG alone (target 30 ms): mostly the program's start-up
+// (dynamic linking, fontconfig, Pango).
+void BM_RunSmallFigure(benchmark::State& state) { run_figure_alone(state, "figS1-wick", "png"); }
+BENCHMARK(BM_RunSmallFigure)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Every figure of figures/ with the report PDF and the HTML page, as `make reports`
+// makes them (target 1.5 s).
+void BM_RunAllFigures(benchmark::State& state) {
+    const auto out = std::filesystem::temp_directory_path() / "quartic-bench-all";
+    std::filesystem::create_directories(out);
+    std::vector<std::string> args{QUARTIC_CLI, "run"};
+    for (const auto& f : std::filesystem::directory_iterator(QUARTIC_FIGURES))
+        if (f.path().extension() == ".yaml") args.push_back(f.path().string());
+    std::sort(args.begin() + 2, args.end());
+    const std::vector<std::string> options{"-o",      out.string(),
+                                           "--paper", (out / "paper.pdf").string(),
+                                           "--html",  (out / "index.html").string(),
+                                           "--quiet", "--jobs",
+                                           "2"};
+    args.insert(args.end(), options.begin(), options.end());
+    double peak = 0;
+    for (auto _ : state) peak = std::max(peak, run_command(args));
+    std::filesystem::remove_all(out);
+    state.counters["peak_rss_MB"] = peak;
+}
+BENCHMARK(BM_RunAllFigures)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

@@ -252,30 +252,6 @@ std::optional<AttitudeBody> read_body(const YamlNode& item, const std::string& o
     return b;
 }
 
-// animation: a list of distinct formats, each gif or mp4.
-std::vector<AnimationFormat> read_formats(MapReader& top) {
-    return read_choice_list(top, "animation", {"gif", "mp4"},
-                            {AnimationFormat::gif, AnimationFormat::mp4}, "format", 0, 2)
-        .value_or(std::vector<AnimationFormat>{});
-}
-
-// The writers' rule for the plan (animation.hpp, odd_mp4_sides), at the key of each odd
-// side.
-void check_even_sides(MapReader& top, const AttitudeSpec& spec) {
-    const std::optional<AnimationPlan> plan = animation(spec);
-    if (!plan) return;
-    const OddSides odd = odd_mp4_sides(*plan);
-    for (const auto& [key, value, bad] :
-         {std::tuple<const char*, int, bool>{"animation_width", plan->width, odd.width},
-          {"animation_height", plan->height, odd.height}}) {
-        if (!bad) continue;
-        top.diagnostics().error(top.has(key) ? top.field(key)->at : top.position(),
-                                fmt::format("expected '{}' to be even for mp4 (H.264 in yuv420p "
-                                            "halves the chroma planes), got {}",
-                                            key, value));
-    }
-}
-
 }  // namespace
 }  // namespace detail
 
@@ -350,9 +326,9 @@ void read_spec(MapReader& top, AttitudeSpec& spec) {
                                                    true, detail::read_body);
     if (const auto a = detail::read_choice(top, "arrangement", {"rows", "columns"}, false))
         spec.arrangement = *a == "rows" ? AttitudeArrangement::rows : AttitudeArrangement::columns;
-    spec.animation = detail::read_formats(top);
+    spec.animation = detail::read_animation_formats(top);
     read_keys(top, AttitudeSpec::keys(), spec);
-    detail::check_even_sides(top, spec);
+    detail::check_animation_sides(top, animation(spec));
 }
 
 // Per body, RK4 of ω and the quaternion together (two steps' worth) over `periods` at

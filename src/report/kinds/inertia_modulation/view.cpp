@@ -93,9 +93,8 @@ std::shared_ptr<const AttitudeSolution> modulation_view_body(const ModulationRow
 
 render3d::Camera modulation_camera(const AttitudeSolution& s,
                                    const std::vector<core::Matrix3>& rotations) {
-    // The span 0: the attitude kind's own instants all at R(0), the start of the RK4
-    // attitude too (core::rk4_modulated_body); the body then at every rotation given.
-    return fit_camera(s, view_settings(AttitudeSpec{}), 0, rotations);
+    // Fitted to the instants drawn, as the attitude kind's views are (no trail here).
+    return fit_camera(s, view_settings(AttitudeSpec{}), rotations, {});
 }
 
 void draw_modulation_view(plot::Axes& ax, const ModulationRow& row, const ModulationRowResult& r,

@@ -13,6 +13,7 @@
 
 #include "plot/markup.hpp"
 #include "report/experiment.hpp"
+#include "report/kinds/inertia_modulation/draw.hpp"
 #include "report/kinds/inertia_modulation/spec.hpp"
 #include "report/kinds/inertia_modulation/view.hpp"
 
@@ -34,18 +35,12 @@ void draw_traced(plot::Axes& w, const ModulationRow& row, const ModulationRowRes
     double top = 0;
     for (const core::Vec3& v : r.omega)
         for (double c : v) top = std::max(top, std::abs(c));
-    for (const core::Deployment& d : row.schedule) {
-        auto& a = w.area({d.t0, d.t1}, {-1.15 * top, -1.15 * top});
-        a.y2 = {1.15 * top, 1.15 * top};
-        a.color = style.text;
-        a.alpha = 0.08;
-    }
-    static const std::size_t cycle_index[] = {1, 2, 0};  // as draw.cpp: Fig. 2's colours
+    detail::shade_deployments(w, row, -1.15 * top, 1.15 * top, style);
     const std::vector<double> t(r.t.begin(), r.t.begin() + std::ptrdiff_t(i + 1));
     for (std::size_t a = 0; a < 3; ++a) {
         std::vector<double> y;
         for (std::size_t k = 0; k <= i; ++k) y.push_back(r.omega[k][a]);
-        const plot::Color c = style.cycle[cycle_index[a] % style.cycle.size()];
+        const plot::Color c = detail::axis_colour(int(a) + 1, style);
         w.line(t, y).color = c;
         auto& m = w.markers({t.back()}, {y.back()});
         m.color = c;
@@ -55,8 +50,6 @@ void draw_traced(plot::Axes& w, const ModulationRow& row, const ModulationRowRes
     w.x.min = 0;
     w.x.max = row.t_end;
     w.x.margin = 0;
-    w.y.min = -1.15 * top;
-    w.y.max = 1.15 * top;
     w.y.label = plot::italic("ω");
     w.legend.show = false;
 }

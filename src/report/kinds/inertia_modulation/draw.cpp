@@ -15,16 +15,13 @@
 #include "report/experiment.hpp"
 #include "report/figures/frame.hpp"
 #include "report/figures/text.hpp"
+#include "report/kinds/inertia_modulation/draw.hpp"
 #include "report/kinds/inertia_modulation/spec.hpp"
 #include "report/kinds/inertia_modulation/view.hpp"
 
 namespace quartic::report {
-namespace {
+namespace detail {
 
-constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-const char* const rank_name[] = {"major", "intermediate", "minor"};
-
-// Body axis 1, 2, 3 in Fig. 2's colours of the start's ranks (red, green, blue).
 plot::Color axis_colour(int axis, const plot::Style& style) {
     static const std::size_t cycle_index[] = {1, 2, 0};
     return style.cycle[cycle_index[axis - 1] % style.cycle.size()];
@@ -42,6 +39,16 @@ void shade_deployments(plot::Axes& ax, const ModulationRow& row, double lo, doub
     ax.y.min = lo;
     ax.y.max = hi;
 }
+
+}  // namespace detail
+
+namespace {
+
+using detail::axis_colour;
+using detail::shade_deployments;
+
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+const char* const rank_name[] = {"major", "intermediate", "minor"};
 
 void draw_rates(plot::Axes& ax, const ModulationRow& row, const ModulationRowResult& r,
                 const plot::Style& style) {

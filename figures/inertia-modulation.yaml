@@ -21,7 +21,7 @@ caption: >-
   body axis, grey: the deployment). Left: ω1, ω2, ω3 from RK4 of I ω' = −İ ω − ω × (I ω),
   diamonds at the flips, where the intermediate axis swings from near +L to near −L (L_mid
   = I_mid ω_mid changes sign between extremes of |L_mid|/|L| ≥ 1/√2). Middle: the distance
-  δ = 2EI_mid/L² − 1 to the separatrix; below 0 the major axis carries the DC term, above 0
+  δ = 2E I_mid/L² − 1 to the separatrix; below 0 the major axis carries the DC term, above 0
   the minor one. Right: the clock T(t), T/2, the spacing of successive flips, and RK4's
   flip interval after the deployment against T/2 of the final shape. Under each row, the
   body before, during and after the deployment, its masses where they are and L up (the

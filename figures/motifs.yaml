@@ -10,7 +10,7 @@ author: quartic-report
 caption: >-
   Both motifs have one clock Ω0 = 2π/T, lines selected by parity (odd n inside the
   pendulum's separatrix and over the double well's barrier, DC + even n in rotation and
-  inside one well) and, at the separatrix, the continuum kernel 1/cosh(πω/(2Ω_L)) that
+  inside one well) and, at the separatrix, the continuum kernel 1/cosh(πω/(2 Ω_L)) that
   the near-separatrix lines read; they differ in what carries the comb (the pendulum's
   rate θ′, the quartic's position q) and in the quartic's second kernel 1/sinh of
   (−1, +1), which the pendulum, without a class 2, lacks.

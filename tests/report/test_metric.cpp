@@ -12,6 +12,7 @@
 
 #include "figures/figure_checks.hpp"
 #include "plot/markup.hpp"
+#include "report/rich_text.hpp"
 
 namespace fs = std::filesystem;
 using namespace quartic;
@@ -53,4 +54,23 @@ TEST_CASE("metric names: no figure under figures/ names a metric by a code name"
         }
     }
     CHECK(named >= 40);
+}
+
+TEST_CASE("captions and titles: no figure under figures/ shows a bare `_`",
+          "[report][metric][rich_text]") {
+    // What the report PDF and the HTML page set from them (report/rich_text.hpp: equation
+    // labels named, then scripts): a `_` after a letter inside a word ("2EI_mid",
+    // "2Ω_L") is not a subscript there.
+    std::size_t texts = 0;
+    for (const auto& entry :
+         fs::directory_iterator(fs::path(QUARTIC_TEMPLATES) / ".." / "figures")) {
+        if (entry.path().extension() != ".yaml") continue;
+        const report::Experiment e = report::load_experiment(entry.path());
+        for (const std::string& text : {e.figure.title, e.figure.caption}) {
+            INFO(entry.path().filename().string() << ": " << text);
+            CHECK(unscripted(report::named_equations(text)).find('_') == std::string::npos);
+            ++texts;
+        }
+    }
+    CHECK(texts >= 26);
 }

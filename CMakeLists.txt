@@ -71,7 +71,7 @@ endif()
 
 # What is built (docs/design.md §1, "Build options"). The core needs Boost alone; the
 # command and the Python module need the layers above it, and with them fmt, yaml-cpp,
-# Cairo, Pango, libpng, zlib and nlohmann-json. The 3D and MP4 modules are built when
+# Cairo, Pango, libpng, libdeflate, zlib and nlohmann-json. The 3D and MP4 modules are built when
 # their option is on and OSMesa (libav*) is found; without one a run that needs it exits 1
 # naming what the build lacked, and the tests that need it are not registered.
 option(QUARTIC_BUILD_CLI "The quartic-report command" ON)
@@ -105,6 +105,7 @@ if(QUARTIC_BUILD_LAYERS)
   pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-pdf cairo-png cairo-svg)
   pkg_check_modules(PANGOCAIRO REQUIRED IMPORTED_TARGET pangocairo)
   pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
+  pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 endif()
 if(QUARTIC_BUILD_CLI)
   find_package(CLI11 REQUIRED)

@@ -21,7 +21,7 @@ CMAKE_BUILD_TYPE ?= Release
 # Debian packages the build, the tests, the reports and `make package` need.
 PACKAGES := build-essential cmake pkg-config \
             libboost-dev libboost-math-dev libfmt-dev libyaml-cpp-dev libcli11-dev \
-            libcairo2-dev libpango1.0-dev libpng-dev fonts-dejavu-core \
+            libcairo2-dev libpango1.0-dev libpng-dev libdeflate-dev fonts-dejavu-core \
             libosmesa6-dev libgif-dev libavformat-dev libavcodec-dev libavutil-dev ffmpeg \
             catch2 libbenchmark-dev poppler-utils python3-mpmath \
             chromium chromium-driver python3-selenium python3-pil tidy libxml2-utils \

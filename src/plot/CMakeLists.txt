@@ -23,6 +23,6 @@ add_library(quartic_plot STATIC
 )
 add_library(quartic::plot ALIAS quartic_plot)
 quartic_layer(quartic_plot plot)
-target_link_libraries(quartic_plot PRIVATE quartic::util fmt::fmt PkgConfig::CAIRO PkgConfig::PANGOCAIRO PkgConfig::LIBPNG)
+target_link_libraries(quartic_plot PRIVATE quartic::util fmt::fmt PkgConfig::CAIRO PkgConfig::PANGOCAIRO PkgConfig::LIBPNG PkgConfig::LIBDEFLATE)
 # Linked into the Python module, a shared object (docs/design.md §3, "The Python module").
 set_target_properties(quartic_plot PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "plot/png.hpp"
 
+#include <libdeflate.h>
 #include <png.h>
 
 #include <algorithm>
 #include <cmath>
 #include <csetjmp>
+#include <memory>
 #include <fmt/format.h>
 
 #include "plot/error.hpp"
@@ -37,54 +39,100 @@ void convert_row(const std::uint32_t* in, int width, bool alpha, png_byte* out) 
     }
 }
 
-void append(png_structp png, png_bytep data, png_size_t length) {
-    auto* out = static_cast<std::string*>(png_get_io_ptr(png));
-    out->append(reinterpret_cast<const char*>(data), length);
+// Filters one row of `bpp`-byte pixels (PNG 1.2 §6): the filter type byte, then the
+// residuals against the pixel to the left (SUB), above (UP) or none.
+void filter_row(const png_byte* row, const png_byte* above, std::size_t n, int bpp, PngFilter f,
+                png_byte* out) {
+    *out++ = png_byte(f);
+    switch (f) {
+    case PngFilter::none: std::copy_n(row, n, out); return;
+    case PngFilter::sub:
+        std::copy_n(row, std::min<std::size_t>(bpp, n), out);
+        for (std::size_t i = bpp; i < n; ++i) out[i] = png_byte(row[i] - row[i - bpp]);
+        return;
+    case PngFilter::up:
+        for (std::size_t i = 0; i < n; ++i) out[i] = png_byte(row[i] - (above ? above[i] : 0));
+        return;
+    }
 }
 
-void no_flush(png_structp) {}
+void put_u32(std::string& out, std::uint32_t v) {
+    const char b[4] = {char(v >> 24), char(v >> 16), char(v >> 8), char(v)};
+    out.append(b, 4);
+}
 
-struct Job {
-    const Raster* raster;
-    double dpi;
-    PngOptions options;
-    bool alpha;
-    std::vector<png_byte>* row;
-    std::string* out;
-};
+// A chunk: length, type, data, the CRC of type and data (PNG 1.2 §3.2).
+void put_chunk(std::string& out, const char (&type)[5], std::string_view data) {
+    put_u32(out, std::uint32_t(data.size()));
+    const std::size_t at = out.size();
+    out.append(type, 4);
+    out.append(data);
+    put_u32(out, libdeflate_crc32(0, out.data() + at, 4 + data.size()));
+}
 
-// All libpng calls live here, behind setjmp: no object with a destructor is created
-// between the setjmp and a possible longjmp.
-bool encode(png_structp png, png_infop info, const Job& job) {
-    if (setjmp(png_jmpbuf(png))) return false;
-    const Raster& r = *job.raster;
-    png_set_write_fn(png, job.out, append, no_flush);
-    png_set_IHDR(png, info, png_uint_32(r.width), png_uint_32(r.height), 8,
-                 job.alpha ? PNG_COLOR_TYPE_RGB_ALPHA : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
-                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-    if (job.dpi > 0) {
-        const auto ppm = png_uint_32(std::lround(job.dpi / 0.0254));
-        png_set_pHYs(png, info, ppm, ppm, PNG_RESOLUTION_METER);
+std::string ihdr(const Raster& r, bool alpha) {
+    std::string d;
+    put_u32(d, std::uint32_t(r.width));
+    put_u32(d, std::uint32_t(r.height));
+    d += char(8);              // bits per channel
+    d += char(alpha ? 6 : 2);  // RGBA or RGB
+    d.append(3, char(0));      // deflate, adaptive filtering, no interlace
+    return d;
+}
+
+// iTXt, uncompressed, no language tag (the text as UTF-8).
+std::string itxt(const PngText& t) {
+    std::string d = t.key;
+    d.append(3, char(0));  // keyword end, compression flag, compression method
+    d.append(2, char(0));  // empty language tag and translated keyword
+    return d + t.value;
+}
+
+// libdeflate's compressor of `level`, one per thread, kept for the next image.
+libdeflate_compressor* compressor(int level) {
+    thread_local std::unique_ptr<libdeflate_compressor, decltype(&libdeflate_free_compressor)> kept{
+        nullptr, libdeflate_free_compressor};
+    thread_local int kept_level = -1;
+    if (!kept || kept_level != level) {
+        kept.reset(libdeflate_alloc_compressor(level));
+        kept_level = level;
+        if (!kept) throw Error("plot::encode_png: libdeflate could not start");
     }
-    std::vector<png_text> text(job.options.text.size());
-    for (std::size_t i = 0; i < text.size(); ++i) {
-        text[i] = png_text{};
-        text[i].compression = PNG_ITXT_COMPRESSION_NONE;
-        text[i].key = const_cast<char*>(job.options.text[i].key.c_str());
-        text[i].text = const_cast<char*>(job.options.text[i].value.c_str());
-        text[i].itxt_length = job.options.text[i].value.size();
-    }
-    if (!text.empty()) png_set_text(png, info, text.data(), int(text.size()));
-    png_set_compression_level(png, job.options.compression);
-    png_set_filter(png, PNG_FILTER_TYPE_BASE,
-                   job.options.sub_filter ? PNG_FILTER_SUB : PNG_ALL_FILTERS);
-    png_write_info(png, info);
+    return kept.get();
+}
+
+// The image's rows filtered and compressed as one zlib stream. With `storage` (the
+// raster's own pixels, given up by the caller), RGB rows without a filter are written over
+// them: row y's 3w + 1 bytes start at y(3w + 1) <= 4wy, and each pixel is read before
+// any byte over it is written.
+std::string image_data(const Raster& r, bool alpha, const PngOptions& o, png_byte* storage) {
+    const int bpp = alpha ? 4 : 3;
+    const std::size_t n = std::size_t(r.width) * bpp, line = n + 1;
+    if (alpha || o.filter != PngFilter::none) storage = nullptr;
+    std::unique_ptr<png_byte[]> own(storage ? nullptr : new png_byte[line * r.height]);
+    png_byte* filtered = storage ? storage : own.get();
+    std::vector<png_byte> rows(o.filter == PngFilter::none ? 0 : 2 * n);
+    png_byte *row = rows.data(), *above = nullptr;
     for (int y = 0; y < r.height; ++y) {
-        convert_row(&r.pixels[std::size_t(y) * r.width], r.width, job.alpha, job.row->data());
-        png_write_row(png, job.row->data());
+        png_byte* out = filtered + line * y;
+        const std::uint32_t* in = &r.pixels[std::size_t(y) * r.width];
+        if (o.filter == PngFilter::none) {  // straight into the stream
+            convert_row(in, r.width, alpha, out + 1);
+            out[0] = 0;
+            continue;
+        }
+        convert_row(in, r.width, alpha, row);
+        filter_row(row, above, n, bpp, o.filter, out);
+        above = row;
+        row = rows.data() + (row == rows.data() ? n : 0);
     }
-    png_write_end(png, info);
-    return true;
+    libdeflate_compressor* deflate = compressor(o.compression);
+    const std::size_t in = line * r.height;
+    const std::size_t bound = libdeflate_zlib_compress_bound(deflate, in);
+    std::unique_ptr<char[]> z(new char[bound]);
+    const std::size_t size = libdeflate_zlib_compress(deflate, filtered, in, z.get(), bound);
+    if (size == 0) throw Error("plot::encode_png: libdeflate failed");
+    return std::string(z.get(), size);
 }
 
 // libpng's default handlers print to stderr; the caller says what went wrong instead.
@@ -103,7 +151,9 @@ void read_bytes(png_structp png, png_bytep data, png_size_t length) {
     s->at += length;
 }
 
-// Behind setjmp as encode(): the text chunks of the whole file, the image read through.
+// All libpng calls live here, behind setjmp: no object with a destructor is created
+// between the setjmp and a possible longjmp. The text chunks of the whole file, the
+// image read through.
 bool read_text(png_structp png, png_infop info, Source* source, std::vector<PngText>* out,
                std::vector<png_byte>* row) {
     if (setjmp(png_jmpbuf(png))) return false;
@@ -149,28 +199,48 @@ std::vector<PngText> read_png_text(std::string_view bytes) {
     return out;
 }
 
-std::string encode_png(const Raster& raster, double dpi, const PngOptions& options) {
+namespace {
+
+std::string encode(const Raster& raster, double dpi, const PngOptions& options, png_byte* storage) {
     if (raster.width < 1 || raster.height < 1 ||
         raster.pixels.size() != std::size_t(raster.width) * raster.height)
         throw Error(fmt::format("plot::encode_png: bad raster {}x{} with {} pixels", raster.width,
                                 raster.height, raster.pixels.size()));
-    if (options.compression < 0 || options.compression > 9)
-        throw Error(
-            fmt::format("plot::encode_png: zlib level {} is not in 0..9", options.compression));
+    if (options.compression < 0 || options.compression > 12)
+        throw Error(fmt::format("plot::encode_png: libdeflate level {} is not in 0..12",
+                                options.compression));
+    for (const PngText& t : options.text)
+        if (t.key.empty() || t.key.size() > 79)
+            throw Error(fmt::format("plot::encode_png: text keyword of {} bytes, not 1 to 79",
+                                    t.key.size()));
     const bool alpha = !opaque(raster);
-    std::vector<png_byte> row(std::size_t(raster.width) * (alpha ? 4 : 3));
-    std::string out;
-    out.reserve(raster.pixels.size());
-    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-    png_infop info = png ? png_create_info_struct(png) : nullptr;
-    if (!info) {
-        png_destroy_write_struct(&png, nullptr);
-        throw Error("plot::encode_png: libpng could not start");
+    const std::string z = image_data(raster, alpha, options, storage);
+    std::string out("\x89PNG\r\n\x1a\n", 8);
+    put_chunk(out, "IHDR", ihdr(raster, alpha));
+    if (dpi > 0) {
+        const auto ppm = std::uint32_t(std::lround(dpi / 0.0254));
+        std::string phys;
+        put_u32(phys, ppm);
+        put_u32(phys, ppm);
+        phys += char(1);  // the unit is the metre
+        put_chunk(out, "pHYs", phys);
     }
-    const bool ok = encode(png, info, Job{&raster, dpi, options, alpha, &row, &out});
-    png_destroy_write_struct(&png, &info);
-    if (!ok) throw Error("plot::encode_png: libpng failed");
+    for (const PngText& t : options.text) put_chunk(out, "iTXt", itxt(t));
+    constexpr std::size_t most = std::size_t{1} << 30;  // a chunk's length is below 2^31
+    for (std::size_t at = 0; at < z.size(); at += most)
+        put_chunk(out, "IDAT", std::string_view(z).substr(at, most));
+    put_chunk(out, "IEND", {});
     return out;
+}
+
+}  // namespace
+
+std::string encode_png(const Raster& raster, double dpi, const PngOptions& options) {
+    return encode(raster, dpi, options, nullptr);
+}
+
+std::string encode_png(Raster&& raster, double dpi, const PngOptions& options) {
+    return encode(raster, dpi, options, reinterpret_cast<png_byte*>(raster.pixels.data()));
 }
 
 }  // namespace quartic::plot

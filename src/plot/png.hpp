@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
-// PNG encoding with libpng, settings chosen for speed: the encoder is the largest cost of
-// a figure (docs/design.md §4: Cairo's own writer, zlib's default level, ~34 ms for 1500×900;
-// level 3 with the SUB filter ~9 ms, 26 % larger). Output is deterministic: no time chunk.
+// PNG encoding: the rows filtered by one filter for the whole image and compressed as one
+// zlib stream by libdeflate (docs/design.md §4); the chunks written here, read back by
+// libpng. Output is deterministic: no time chunk, and the same bytes on any thread.
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -17,17 +18,25 @@ struct PngText {
     friend bool operator==(const PngText&, const PngText&) = default;
 };
 
+// The PNG filter of every row (PNG 1.2 §6; the value is the filter type byte).
+enum class PngFilter : unsigned char { none = 0, sub = 1, up = 2 };
+
 struct PngOptions {
-    // zlib level 0..9: on the paper figures level 1 writes files 3% larger than level 3
-    // and takes a tenth off `quartic-report run` (measured with bench/bench_run.cpp).
-    int compression = 1;
-    bool sub_filter = true;     // PNG_FILTER_SUB only; false: libpng's adaptive choice of all five
+    // libdeflate level 0..12, the same filter on every row. On the fourteen figures level 3
+    // with no filter writes 20% fewer bytes than zlib's level 1 with SUB (what libpng wrote
+    // before) and is the fastest setting of libdeflate's levels 1 to 6 with any of the three
+    // filters (flat colours repeat whole runs of bytes, which SUB turns into noise).
+    int compression = 3;
+    PngFilter filter = PngFilter::none;
     std::vector<PngText> text;  // written before the image data, in order
 };
 
 // Unpremultiplies the ARGB32 raster into 8-bit RGB (when every pixel is opaque) or RGBA
 // and encodes it; dpi > 0 adds a pHYs chunk so viewers know the physical size.
 std::string encode_png(const Raster& raster, double dpi = 0, const PngOptions& options = {});
+// The same bytes, written through the raster's own storage where they fit (an opaque
+// image, no filter), which leaves its pixels unspecified: no second image-sized buffer.
+std::string encode_png(Raster&& raster, double dpi = 0, const PngOptions& options = {});
 
 // The text chunks (tEXt, zTXt, iTXt) of a whole PNG, in order, read by libpng (every
 // chunk's CRC checked and the image decoded to its end). Throws Error naming what is

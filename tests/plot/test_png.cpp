@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Our libpng encoder, read back by Cairo's PNG reader.
+// Our PNG encoder (libdeflate), read back by Cairo's PNG reader.
 #include <catch2/catch.hpp>
 
 #include "helpers.hpp"
@@ -62,11 +62,11 @@ TEST_CASE("encode_png: translucent pixels are unpremultiplied into RGBA", "[png]
 TEST_CASE("encode_png: every compression setting decodes to the same pixels", "[png]") {
     ScratchDir dir;
     const Raster r = test_pattern(true);
-    for (int level : {0, 1, 3, 9})
-        for (bool sub : {true, false}) {
+    for (int level : {0, 1, 3, 9, 12})
+        for (PngFilter filter : {PngFilter::none, PngFilter::sub, PngFilter::up}) {
             PngOptions o;
             o.compression = level;
-            o.sub_filter = sub;
+            o.filter = filter;
             write_bytes(dir.file("c.png"), encode_png(r, 0, o));
             const Decoded d(dir.file("c.png"));
             REQUIRE(d.ok());
@@ -78,9 +78,27 @@ TEST_CASE("encode_png: every compression setting decodes to the same pixels", "[
                 }
         }
     PngOptions bad;
-    bad.compression = 10;
+    bad.compression = 13;
+    CHECK_THROWS_AS(encode_png(r, 0, bad), Error);
+    bad.compression = -1;
+    CHECK_THROWS_AS(encode_png(r, 0, bad), Error);
+    bad.compression = 1;
+    bad.text = {{"", "no keyword"}};
+    CHECK_THROWS_AS(encode_png(r, 0, bad), Error);
+    bad.text = {{std::string(80, 'k'), "a keyword of 80 bytes"}};
     CHECK_THROWS_AS(encode_png(r, 0, bad), Error);
     CHECK_THROWS_AS(encode_png(Raster{}), Error);
+}
+
+TEST_CASE("encode_png of a raster given up writes the bytes of its copy", "[png]") {
+    for (bool translucent : {false, true})
+        for (PngFilter filter : {PngFilter::none, PngFilter::sub, PngFilter::up}) {
+            const Raster r = test_pattern(translucent);
+            PngOptions o;
+            o.filter = filter;
+            Raster given = r;
+            CHECK(encode_png(std::move(given), 150, o) == encode_png(r, 150, o));
+        }
 }
 
 TEST_CASE("PNG text chunks: written in order, read back whole, bad files refused", "[png]") {

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <fmt/format.h>
 
 #include "plot/error.hpp"
@@ -31,11 +32,19 @@ std::uint32_t premultiply(std::uint32_t c, std::uint32_t a) { return (c * a + 12
 
 }  // namespace
 
-Raster::Raster(int w, int h, std::uint32_t fill) : width(w), height(h) {
+Raster::Raster(int w, int h, std::uint32_t fill) : Raster(w, h, std::vector<std::uint32_t>{}) {
+    if (fill != 0) pixels.assign(pixels.size(), fill);
+}
+
+Raster::Raster(int w, int h, std::vector<std::uint32_t>&& storage)
+    : width(w), height(h), pixels(std::move(storage)) {
     const std::size_t n = std::size_t(w) * std::size_t(h);
-    pixels.reserve(n);
-    advise_huge_pages(pixels.data(), n * sizeof(std::uint32_t));
-    pixels.assign(n, fill);
+    if (pixels.capacity() < n) {
+        pixels = {};
+        pixels.reserve(n);
+        advise_huge_pages(pixels.data(), n * sizeof(std::uint32_t));
+    }
+    pixels.assign(n, 0);
 }
 
 Raster raster_from_gl_rgba(std::span<const std::uint8_t> rgba, int width, int height) {

@@ -118,15 +118,14 @@ std::string stable_svg_ids(const std::string& svg) {
     return out;
 }
 
-}  // namespace
-
-Raster render_raster(const Figure& fig) {
+// The figure drawn at fig.dpi into `storage` (docs/design.md §4).
+Raster draw_raster(const Figure& fig, std::vector<std::uint32_t>&& storage) {
     validate(fig);
     const int w = static_cast<int>(std::lround(fig.width_in * fig.dpi));
     const int h = static_cast<int>(std::lround(fig.height_in * fig.dpi));
     if (w < 1 || h < 1)
         throw Error(fmt::format("plot::render_raster: figure of {}x{} pixels", w, h));
-    Raster raster(w, h);
+    Raster raster(w, h, std::move(storage));
     const detail::SurfacePtr surface(
         cairo_image_surface_create_for_data(reinterpret_cast<unsigned char*>(raster.pixels.data()),
                                             CAIRO_FORMAT_ARGB32, w, h, raster.stride()));
@@ -144,8 +143,25 @@ Raster render_raster(const Figure& fig) {
     return raster;
 }
 
+}  // namespace
+
+Raster render_raster(const Figure& fig) { return draw_raster(fig, {}); }
+
+// Each thread draws its PNGs into one raster's storage, kept from figure to figure: a new
+// one of a few MB costs more in first-touch page faults than drawing it. The encoder
+// writes its stream over the pixels it has read (encode_png of a Raster&&).
 std::string render_png_bytes(const Figure& fig, const PngOptions& options) {
-    return encode_png(render_raster(fig), fig.dpi, options);
+    thread_local std::vector<std::uint32_t> kept;
+    Raster raster = draw_raster(fig, std::move(kept));
+    std::string png;
+    try {
+        png = encode_png(std::move(raster), fig.dpi, options);
+    } catch (...) {
+        kept = std::move(raster.pixels);
+        throw;
+    }
+    kept = std::move(raster.pixels);
+    return png;
 }
 
 std::string render_pdf_bytes(const std::vector<Page>& pages, const PdfMetadata& meta) {

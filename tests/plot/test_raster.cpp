@@ -73,3 +73,15 @@ TEST_CASE("raster_from_gl_rgba refuses a buffer of the wrong length", "[raster]"
     CHECK_THROWS_AS(raster_from_gl_rgba({}, -1, 0), Error);
     CHECK(raster_from_gl_rgba({}, 0, 0).pixels.empty());
 }
+
+TEST_CASE("a raster in given-up storage keeps it when it is large enough, zeroed", "[raster]") {
+    Raster big(40, 30, argb32(1, 2, 3));
+    const std::uint32_t* storage = big.pixels.data();
+    const Raster reused(20, 10, std::move(big.pixels));
+    CHECK(reused.pixels.data() == storage);
+    REQUIRE(reused.pixels.size() == 200);
+    for (std::uint32_t p : reused.pixels) REQUIRE(p == 0);
+    const Raster grown(50, 50, std::vector<std::uint32_t>(7, 9));
+    REQUIRE(grown.pixels.size() == 2500);
+    for (std::uint32_t p : grown.pixels) REQUIRE(p == 0);
+}

@@ -133,6 +133,21 @@ TEST_CASE("rendering twice gives identical bytes, also from two threads", "[rend
     CHECK(pdf2 == pdf);
 }
 
+TEST_CASE("a PNG drawn after a larger and a translucent one has its own bytes", "[render]") {
+    // Each thread draws into one kept raster: what an earlier figure left must not show.
+    const Figure small = demo::grid_3x3();
+    const std::string alone = render_png_bytes(small);
+    Figure large = demo::grid_3x3();
+    large.width_in *= 2;
+    large.dpi = 200;
+    (void)render_png_bytes(large);
+    CHECK(render_png_bytes(small) == alone);
+    Figure clear = demo::grid_3x3();
+    clear.style.background = Color{1, 1, 1, 0.25};
+    (void)render_png_bytes(clear);
+    CHECK(render_png_bytes(small) == alone);
+}
+
 TEST_CASE("a multi-page PDF: pages, sizes, metadata and embedded DejaVu fonts", "[render]") {
     ScratchDir dir;
     TextPage page;

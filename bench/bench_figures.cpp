@@ -14,6 +14,8 @@
 
 #include "paper_figures.hpp"
 
+#include "plot/png.hpp"
+#include "plot/render.hpp"
 #include "report/experiment.hpp"
 #include "report/pipeline.hpp"
 
@@ -50,6 +52,23 @@ BENCHMARK(BM_PaperFigures)
     ->ArgNames({"threads", "figures"})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+
+// The PNG encoder alone on the five paper figures' rasters (drawn once, outside the
+// timing): the libdeflate stream and the chunks, as render_png_bytes writes them.
+void BM_EncodePng(benchmark::State& state) {
+    std::vector<quartic::plot::Raster> rasters;
+    for (const std::string& file : paper_figures) {
+        const auto rendered =
+            quartic::report::build_experiment(quartic::report::load_experiment(file));
+        rasters.push_back(quartic::plot::render_raster(rendered.built.figure));
+    }
+    std::size_t bytes = 0;
+    for (auto _ : state)
+        for (const auto& r : rasters) bytes += quartic::plot::encode_png(r, 150).size();
+    benchmark::DoNotOptimize(bytes);
+    state.counters["figures"] = double(rasters.size());
+}
+BENCHMARK(BM_EncodePng)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // One figure end to end, as above: wick-pairs (PNG + PDF, target 0.3 s, issue: Wick pairs),
 // the attitude filmstrips (3D panels), and attitude-flip with its GIF and MP4.

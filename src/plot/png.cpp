@@ -39,55 +39,6 @@ void convert_row(const std::uint32_t* in, int width, bool alpha, png_byte* out) 
     }
 }
 
-// Filters one row of `bpp`-byte pixels (PNG 1.2 §6): the filter type byte, then the
-// residuals against the pixel to the left (SUB), above (UP) or none.
-void filter_row(const png_byte* row, const png_byte* above, std::size_t n, int bpp, PngFilter f,
-                png_byte* out) {
-    *out++ = png_byte(f);
-    switch (f) {
-    case PngFilter::none: std::copy_n(row, n, out); return;
-    case PngFilter::sub:
-        std::copy_n(row, std::min<std::size_t>(bpp, n), out);
-        for (std::size_t i = bpp; i < n; ++i) out[i] = png_byte(row[i] - row[i - bpp]);
-        return;
-    case PngFilter::up:
-        for (std::size_t i = 0; i < n; ++i) out[i] = png_byte(row[i] - (above ? above[i] : 0));
-        return;
-    }
-}
-
-void put_u32(std::string& out, std::uint32_t v) {
-    const char b[4] = {char(v >> 24), char(v >> 16), char(v >> 8), char(v)};
-    out.append(b, 4);
-}
-
-// A chunk: length, type, data, the CRC of type and data (PNG 1.2 §3.2).
-void put_chunk(std::string& out, const char (&type)[5], std::string_view data) {
-    put_u32(out, std::uint32_t(data.size()));
-    const std::size_t at = out.size();
-    out.append(type, 4);
-    out.append(data);
-    put_u32(out, libdeflate_crc32(0, out.data() + at, 4 + data.size()));
-}
-
-std::string ihdr(const Raster& r, bool alpha) {
-    std::string d;
-    put_u32(d, std::uint32_t(r.width));
-    put_u32(d, std::uint32_t(r.height));
-    d += char(8);              // bits per channel
-    d += char(alpha ? 6 : 2);  // RGBA or RGB
-    d.append(3, char(0));      // deflate, adaptive filtering, no interlace
-    return d;
-}
-
-// iTXt, uncompressed, no language tag (the text as UTF-8).
-std::string itxt(const PngText& t) {
-    std::string d = t.key;
-    d.append(3, char(0));  // keyword end, compression flag, compression method
-    d.append(2, char(0));  // empty language tag and translated keyword
-    return d + t.value;
-}
-
 // libdeflate's compressor of `level`, one per thread, kept for the next image.
 libdeflate_compressor* compressor(int level) {
     thread_local std::unique_ptr<libdeflate_compressor, decltype(&libdeflate_free_compressor)> kept{
@@ -101,38 +52,76 @@ libdeflate_compressor* compressor(int level) {
     return kept.get();
 }
 
-// The image's rows filtered and compressed as one zlib stream. With `storage` (the
-// raster's own pixels, given up by the caller), RGB rows without a filter are written over
-// them: row y's 3w + 1 bytes start at y(3w + 1) <= 4wy, and each pixel is read before
-// any byte over it is written.
-std::string image_data(const Raster& r, bool alpha, const PngOptions& o, png_byte* storage) {
-    const int bpp = alpha ? 4 : 3;
-    const std::size_t n = std::size_t(r.width) * bpp, line = n + 1;
-    if (alpha || o.filter != PngFilter::none) storage = nullptr;
+// The image's rows, each after its filter-type byte 0 (no filter: flat colours repeat
+// whole runs of bytes, which a SUB or UP filter would turn into noise), compressed as one
+// zlib stream. With `storage` (the raster's own pixels, given up by the caller), RGB rows
+// are written over them: row y's 3w + 1 bytes start at y(3w + 1) <= 4wy, and each pixel
+// is read before any byte over it is written.
+std::vector<png_byte> image_data(const Raster& r, bool alpha, int level, png_byte* storage) {
+    const std::size_t line = std::size_t(r.width) * (alpha ? 4 : 3) + 1;
+    if (alpha) storage = nullptr;
     std::unique_ptr<png_byte[]> own(storage ? nullptr : new png_byte[line * r.height]);
-    png_byte* filtered = storage ? storage : own.get();
-    std::vector<png_byte> rows(o.filter == PngFilter::none ? 0 : 2 * n);
-    png_byte *row = rows.data(), *above = nullptr;
+    png_byte* rows = storage ? storage : own.get();
     for (int y = 0; y < r.height; ++y) {
-        png_byte* out = filtered + line * y;
-        const std::uint32_t* in = &r.pixels[std::size_t(y) * r.width];
-        if (o.filter == PngFilter::none) {  // straight into the stream
-            convert_row(in, r.width, alpha, out + 1);
-            out[0] = 0;
-            continue;
-        }
-        convert_row(in, r.width, alpha, row);
-        filter_row(row, above, n, bpp, o.filter, out);
-        above = row;
-        row = rows.data() + (row == rows.data() ? n : 0);
+        png_byte* out = rows + line * y;
+        convert_row(&r.pixels[std::size_t(y) * r.width], r.width, alpha, out + 1);
+        out[0] = 0;
     }
-    libdeflate_compressor* deflate = compressor(o.compression);
+    libdeflate_compressor* deflate = compressor(level);
     const std::size_t in = line * r.height;
-    const std::size_t bound = libdeflate_zlib_compress_bound(deflate, in);
-    std::unique_ptr<char[]> z(new char[bound]);
-    const std::size_t size = libdeflate_zlib_compress(deflate, filtered, in, z.get(), bound);
-    if (size == 0) throw Error("plot::encode_png: libdeflate failed");
-    return std::string(z.get(), size);
+    std::vector<png_byte> z(libdeflate_zlib_compress_bound(deflate, in));
+    z.resize(libdeflate_zlib_compress(deflate, rows, in, z.data(), z.size()));
+    if (z.empty()) throw Error("plot::encode_png: libdeflate failed");
+    return z;
+}
+
+void append(png_structp png, png_bytep data, png_size_t length) {
+    auto* out = static_cast<std::string*>(png_get_io_ptr(png));
+    out->append(reinterpret_cast<const char*>(data), length);
+}
+
+void no_flush(png_structp) {}
+
+struct Job {
+    const Raster* raster;
+    double dpi;
+    const PngOptions* options;
+    bool alpha;
+    const std::vector<png_byte>* z;  // the compressed image
+    std::string* out;
+};
+
+// All libpng calls of the writer live here, behind setjmp: no object with a destructor
+// is created between the setjmp and a possible longjmp. libpng writes every chunk; the
+// image data it is given compressed, as IDAT chunks of at most 2^31 - 1 bytes (PNG 1.2
+// §3.2), then IEND.
+bool write_chunks(png_structp png, png_infop info, const Job& job, png_text* text) {
+    if (setjmp(png_jmpbuf(png))) return false;
+    const Raster& r = *job.raster;
+    png_set_write_fn(png, job.out, append, no_flush);
+    png_set_IHDR(png, info, png_uint_32(r.width), png_uint_32(r.height), 8,
+                 job.alpha ? PNG_COLOR_TYPE_RGB_ALPHA : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    if (job.dpi > 0) {
+        const auto ppm = png_uint_32(std::lround(job.dpi / 0.0254));
+        png_set_pHYs(png, info, ppm, ppm, PNG_RESOLUTION_METER);
+    }
+    const auto& texts = job.options->text;
+    for (std::size_t i = 0; i < texts.size(); ++i) {
+        text[i] = png_text{};
+        text[i].compression = PNG_ITXT_COMPRESSION_NONE;
+        text[i].key = const_cast<char*>(texts[i].key.c_str());
+        text[i].text = const_cast<char*>(texts[i].value.c_str());
+        text[i].itxt_length = texts[i].value.size();
+    }
+    if (!texts.empty()) png_set_text(png, info, text, int(texts.size()));
+    png_write_info(png, info);
+    constexpr std::size_t most = PNG_UINT_31_MAX;
+    for (std::size_t at = 0; at < job.z->size(); at += most)
+        png_write_chunk(png, reinterpret_cast<png_const_bytep>("IDAT"), job.z->data() + at,
+                        std::min(most, job.z->size() - at));
+    png_write_chunk(png, reinterpret_cast<png_const_bytep>("IEND"), nullptr, 0);
+    return true;
 }
 
 // libpng's default handlers print to stderr; the caller says what went wrong instead.
@@ -209,27 +198,26 @@ std::string encode(const Raster& raster, double dpi, const PngOptions& options, 
     if (options.compression < 0 || options.compression > 12)
         throw Error(fmt::format("plot::encode_png: libdeflate level {} is not in 0..12",
                                 options.compression));
-    for (const PngText& t : options.text)
+    for (const PngText& t : options.text)  // libpng would truncate a longer one
         if (t.key.empty() || t.key.size() > 79)
             throw Error(fmt::format("plot::encode_png: text keyword of {} bytes, not 1 to 79",
                                     t.key.size()));
     const bool alpha = !opaque(raster);
-    const std::string z = image_data(raster, alpha, options, storage);
-    std::string out("\x89PNG\r\n\x1a\n", 8);
-    put_chunk(out, "IHDR", ihdr(raster, alpha));
-    if (dpi > 0) {
-        const auto ppm = std::uint32_t(std::lround(dpi / 0.0254));
-        std::string phys;
-        put_u32(phys, ppm);
-        put_u32(phys, ppm);
-        phys += char(1);  // the unit is the metre
-        put_chunk(out, "pHYs", phys);
+    const std::vector<png_byte> z = image_data(raster, alpha, options.compression, storage);
+    std::string out;
+    out.reserve(z.size() + 1024);
+    std::vector<png_text> text(options.text.size());
+    png_structp png =
+        png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, quiet_error, quiet_warning);
+    png_infop info = png ? png_create_info_struct(png) : nullptr;
+    if (!info) {
+        png_destroy_write_struct(&png, nullptr);
+        throw Error("plot::encode_png: libpng could not start");
     }
-    for (const PngText& t : options.text) put_chunk(out, "iTXt", itxt(t));
-    constexpr std::size_t most = std::size_t{1} << 30;  // a chunk's length is below 2^31
-    for (std::size_t at = 0; at < z.size(); at += most)
-        put_chunk(out, "IDAT", std::string_view(z).substr(at, most));
-    put_chunk(out, "IEND", {});
+    const bool ok =
+        write_chunks(png, info, Job{&raster, dpi, &options, alpha, &z, &out}, text.data());
+    png_destroy_write_struct(&png, &info);
+    if (!ok) throw Error("plot::encode_png: libpng failed");
     return out;
 }
 

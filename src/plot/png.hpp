@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
-// PNG encoding: the rows filtered by one filter for the whole image and compressed as one
-// zlib stream by libdeflate (docs/design.md §4); the chunks written here, read back by
-// libpng. Output is deterministic: no time chunk, and the same bytes on any thread.
+// PNG encoding: the rows, unfiltered, compressed as one zlib stream by libdeflate and
+// written into their chunks by libpng (docs/design.md §4). Output is deterministic: no
+// time chunk, and the same bytes on any thread.
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -18,16 +18,11 @@ struct PngText {
     friend bool operator==(const PngText&, const PngText&) = default;
 };
 
-// The PNG filter of every row (PNG 1.2 §6; the value is the filter type byte).
-enum class PngFilter : unsigned char { none = 0, sub = 1, up = 2 };
-
 struct PngOptions {
-    // libdeflate level 0..12, the same filter on every row. On the fourteen figures level 3
-    // with no filter writes 20% fewer bytes than zlib's level 1 with SUB (what libpng wrote
-    // before) and is the fastest setting of libdeflate's levels 1 to 6 with any of the three
-    // filters (flat colours repeat whole runs of bytes, which SUB turns into noise).
+    // libdeflate level 0..12. On the fourteen figures level 3 without a filter writes 20%
+    // fewer bytes than zlib's level 1 with SUB (what libpng wrote before) and is the
+    // fastest of libdeflate's levels 1 to 6 with any of the filters NONE, SUB and UP.
     int compression = 3;
-    PngFilter filter = PngFilter::none;
     std::vector<PngText> text;  // written before the image data, in order
 };
 
@@ -35,7 +30,7 @@ struct PngOptions {
 // and encodes it; dpi > 0 adds a pHYs chunk so viewers know the physical size.
 std::string encode_png(const Raster& raster, double dpi = 0, const PngOptions& options = {});
 // The same bytes, written through the raster's own storage where they fit (an opaque
-// image, no filter), which leaves its pixels unspecified: no second image-sized buffer.
+// image), which leaves its pixels unspecified: no second image-sized buffer.
 std::string encode_png(Raster&& raster, double dpi = 0, const PngOptions& options = {});
 
 // The text chunks (tEXt, zTXt, iTXt) of a whole PNG, in order, read by libpng (every

@@ -62,21 +62,19 @@ TEST_CASE("encode_png: translucent pixels are unpremultiplied into RGBA", "[png]
 TEST_CASE("encode_png: every compression setting decodes to the same pixels", "[png]") {
     ScratchDir dir;
     const Raster r = test_pattern(true);
-    for (int level : {0, 1, 3, 9, 12})
-        for (PngFilter filter : {PngFilter::none, PngFilter::sub, PngFilter::up}) {
-            PngOptions o;
-            o.compression = level;
-            o.filter = filter;
-            write_bytes(dir.file("c.png"), encode_png(r, 0, o));
-            const Decoded d(dir.file("c.png"));
-            REQUIRE(d.ok());
-            for (int y = 0; y < r.height; ++y)
-                for (int x = 0; x < r.width; ++x) {
-                    const std::uint32_t a = r.at(x, y), b = d.at(x, y);
-                    REQUIRE((a >> 24) == (b >> 24));
-                    REQUIRE(std::abs(red(a) - red(b)) <= 1);
-                }
-        }
+    for (int level : {0, 1, 3, 9, 12}) {
+        PngOptions o;
+        o.compression = level;
+        write_bytes(dir.file("c.png"), encode_png(r, 0, o));
+        const Decoded d(dir.file("c.png"));
+        REQUIRE(d.ok());
+        for (int y = 0; y < r.height; ++y)
+            for (int x = 0; x < r.width; ++x) {
+                const std::uint32_t a = r.at(x, y), b = d.at(x, y);
+                REQUIRE((a >> 24) == (b >> 24));
+                REQUIRE(std::abs(red(a) - red(b)) <= 1);
+            }
+    }
     PngOptions bad;
     bad.compression = 13;
     CHECK_THROWS_AS(encode_png(r, 0, bad), Error);
@@ -92,10 +90,10 @@ TEST_CASE("encode_png: every compression setting decodes to the same pixels", "[
 
 TEST_CASE("encode_png of a raster given up writes the bytes of its copy", "[png]") {
     for (bool translucent : {false, true})
-        for (PngFilter filter : {PngFilter::none, PngFilter::sub, PngFilter::up}) {
+        for (int level : {1, 3, 9}) {
             const Raster r = test_pattern(translucent);
             PngOptions o;
-            o.filter = filter;
+            o.compression = level;
             Raster given = r;
             CHECK(encode_png(std::move(given), 150, o) == encode_png(r, 150, o));
         }

@@ -57,7 +57,14 @@ libdeflate_compressor* compressor(int level) {
 // zlib stream. With `storage` (the raster's own pixels, given up by the caller), RGB rows
 // are written over them: row y's 3w + 1 bytes start at y(3w + 1) <= 4wy, and each pixel
 // is read before any byte over it is written.
-std::vector<png_byte> image_data(const Raster& r, bool alpha, int level, png_byte* storage) {
+// The compressed stream, in a buffer of its bound of which only the bytes written are
+// touched (no image-sized zeroing).
+struct Compressed {
+    std::unique_ptr<png_byte[]> bytes;
+    std::size_t size = 0;
+};
+
+Compressed image_data(const Raster& r, bool alpha, int level, png_byte* storage) {
     const std::size_t line = std::size_t(r.width) * (alpha ? 4 : 3) + 1;
     if (alpha) storage = nullptr;
     std::unique_ptr<png_byte[]> own(storage ? nullptr : new png_byte[line * r.height]);
@@ -69,9 +76,10 @@ std::vector<png_byte> image_data(const Raster& r, bool alpha, int level, png_byt
     }
     libdeflate_compressor* deflate = compressor(level);
     const std::size_t in = line * r.height;
-    std::vector<png_byte> z(libdeflate_zlib_compress_bound(deflate, in));
-    z.resize(libdeflate_zlib_compress(deflate, rows, in, z.data(), z.size()));
-    if (z.empty()) throw Error("plot::encode_png: libdeflate failed");
+    const std::size_t bound = libdeflate_zlib_compress_bound(deflate, in);
+    Compressed z{std::unique_ptr<png_byte[]>(new png_byte[bound])};
+    z.size = libdeflate_zlib_compress(deflate, rows, in, z.bytes.get(), bound);
+    if (z.size == 0) throw Error("plot::encode_png: libdeflate failed");
     return z;
 }
 
@@ -87,7 +95,7 @@ struct Job {
     double dpi;
     const PngOptions* options;
     bool alpha;
-    const std::vector<png_byte>* z;  // the compressed image
+    const Compressed* z;  // the image data
     std::string* out;
 };
 
@@ -117,9 +125,9 @@ bool write_chunks(png_structp png, png_infop info, const Job& job, png_text* tex
     if (!texts.empty()) png_set_text(png, info, text, int(texts.size()));
     png_write_info(png, info);
     constexpr std::size_t most = PNG_UINT_31_MAX;
-    for (std::size_t at = 0; at < job.z->size(); at += most)
-        png_write_chunk(png, reinterpret_cast<png_const_bytep>("IDAT"), job.z->data() + at,
-                        std::min(most, job.z->size() - at));
+    for (std::size_t at = 0; at < job.z->size; at += most)
+        png_write_chunk(png, reinterpret_cast<png_const_bytep>("IDAT"), job.z->bytes.get() + at,
+                        std::min(most, job.z->size - at));
     png_write_chunk(png, reinterpret_cast<png_const_bytep>("IEND"), nullptr, 0);
     return true;
 }
@@ -203,9 +211,9 @@ std::string encode(const Raster& raster, double dpi, const PngOptions& options, 
             throw Error(fmt::format("plot::encode_png: text keyword of {} bytes, not 1 to 79",
                                     t.key.size()));
     const bool alpha = !opaque(raster);
-    const std::vector<png_byte> z = image_data(raster, alpha, options.compression, storage);
+    const Compressed z = image_data(raster, alpha, options.compression, storage);
     std::string out;
-    out.reserve(z.size() + 1024);
+    out.reserve(z.size + 1024);
     std::vector<png_text> text(options.text.size());
     png_structp png =
         png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, quiet_error, quiet_warning);

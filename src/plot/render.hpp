@@ -2,7 +2,7 @@
 #pragma once
 // Rendering figures and documents to bytes (writing them is io's, docs/design.md §1).
 //
-//   std::string png = plot::render_png_bytes(fig);          // fig.dpi, libpng zlib level 1 + SUB (png.hpp)
+//   std::string png = plot::render_png_bytes(fig);          // fig.dpi, libdeflate level 3 (png.hpp)
 //   std::string pdf = plot::render_pdf_bytes(fig);           // PdfMetadata{} dates fixed
 //   std::string doc = plot::render_pdf_bytes(pages, meta);   // several pages
 //

@@ -29,8 +29,8 @@ namespace quartic::report {
 
 // The experiment is at most YamlReadOptions' 1 MiB; its iTXt chunk adds the keyword and
 // five bytes. The largest PNG `run` writes holds 16384² RGBA pixels (1 GiB and a filter
-// byte a row before compression; zlib's stored blocks and libpng's 8 KiB IDAT chunks add
-// under 0.2 %) and its text chunks: 1.25 GiB leaves room. A figure's JSON holds its data
+// byte a row before compression; libdeflate's stored blocks and the IDAT chunks' headers
+// add under 0.2 %) and its text chunks: 1.25 GiB leaves room. A figure's JSON holds its data
 // (summaries of tens of kilobytes for the paper's figures) and the experiment escaped
 // (at most 6 bytes a byte, \u001f, though run refuses those: 2 bytes a byte for '"').
 const RecipeLimits recipe_limits{std::uint64_t{5} << 28, (std::uint64_t{1} << 20) + 1024,

@@ -1,15 +1,17 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
-// Work on threads, the two ways the program needs: jobs in any order (the experiments of
-// a run, parallel_for), and a sequence's items made on workers while the calling thread
-// uses them in order (an animation's frames drawn ahead while the encoders take them one
-// by one, ordered_pipeline). What a job or item is cannot depend on the threads, so the
-// result is the same with any number of them.
+// Work on threads, the ways the program needs: jobs in any order (parallel_for), jobs that
+// add jobs (a run's figures, each built and then its files rendered, run_tasks), and a
+// sequence's items made on workers while the calling thread uses them in order (an
+// animation's frames drawn ahead while the encoders take them one by one,
+// ordered_pipeline). What a job or item is cannot depend on the threads, so the result is
+// the same with any number of them.
 #include <algorithm>
 #include <atomic>
 #include <condition_variable>
 #include <cstddef>
 #include <exception>
+#include <iterator>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -59,6 +61,61 @@ void parallel_for(std::size_t n, unsigned threads, const Job& job) {
     };
     std::vector<std::thread> pool;
     for (unsigned t = 1; t < std::min<std::size_t>(threads, n); ++t) pool.emplace_back(worker);
+    worker();
+    for (auto& t : pool) t.join();
+    if (failure) std::rethrow_exception(failure);
+}
+
+// Runs run(task, spawn) for each of `tasks` and for each task a run adds by spawn(task), on
+// `threads` threads, the calling one among them, until none is left. The last task added
+// runs first, so that a figure's files are rendered soon after it is built and the run
+// holds few built figures at once. Every task runs; the first failure is rethrown once
+// all have ended. Within a task, available_threads() is as in parallel_for.
+template <class Task, class Run>
+void run_tasks(std::vector<Task> tasks, unsigned threads, const Run& run) {
+    std::vector<Task> stack(std::make_move_iterator(tasks.rbegin()),
+                            std::make_move_iterator(tasks.rend()));
+    std::mutex m;
+    std::condition_variable changed;
+    unsigned busy = 0;  // tasks running
+    std::exception_ptr failure;
+    const auto spawn = [&](Task t) {
+        {
+            std::lock_guard lock(m);
+            stack.push_back(std::move(t));
+        }
+        changed.notify_one();
+    };
+    threads = std::max(1u, threads);
+    const unsigned share = std::max(1u, available_threads() / threads);
+    auto worker = [&] {
+        const unsigned outer = std::exchange(detail::thread_share, share);
+        struct Restore {
+            unsigned value;
+            ~Restore() { detail::thread_share = value; }
+        } restore{outer};
+        std::unique_lock lock(m);
+        for (;;) {
+            changed.wait(lock, [&] { return !stack.empty() || busy == 0; });
+            if (stack.empty()) break;  // and nothing running can add more
+            Task t = std::move(stack.back());
+            stack.pop_back();
+            ++busy;
+            lock.unlock();
+            try {
+                run(t, spawn);
+            } catch (...) {
+                lock.lock();
+                if (!failure) failure = std::current_exception();
+                lock.unlock();
+            }
+            lock.lock();
+            --busy;
+        }
+        changed.notify_all();
+    };
+    std::vector<std::thread> pool;
+    for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
     worker();
     for (auto& t : pool) t.join();
     if (failure) std::rethrow_exception(failure);

@@ -177,18 +177,28 @@ Pixels png_pixels(const Rendered& r) {
     return out;
 }
 
+std::vector<OutputJob> output_jobs(const Rendered& r, Formats formats,
+                                   const FrameDone& frame_done) {
+    std::vector<OutputJob> jobs;
+    for (const auto& [asked, render] :
+         {std::pair{formats.png, &render_png}, std::pair{formats.pdf, &render_pdf},
+          std::pair{formats.svg, &render_svg}})
+        if (asked) jobs.emplace_back([&r, render] { return std::vector{render(r)}; });
+    jobs.emplace_back([&r] {
+        return std::vector{OutputFile{r.experiment.name + ".json", figure_json(r)}};
+    });
+    if (animation_info(r.experiment))
+        jobs.emplace_back([&r, frame_done] { return animation_outputs(r, frame_done); });
+    return jobs;
+}
+
 std::vector<OutputFile> render_outputs(const Rendered& r, Formats formats,
                                        const FrameDone& frame_done, const FrameDone& file_done) {
     std::vector<OutputFile> files;
-    for (const auto& [asked, render] :
-         {std::pair{formats.png, &render_png}, std::pair{formats.pdf, &render_pdf},
-          std::pair{formats.svg, &render_svg}}) {
-        if (!asked) continue;
-        files.push_back(render(r));
+    for (const OutputJob& job : output_jobs(r, formats, frame_done)) {
+        for (OutputFile& f : job()) files.push_back(std::move(f));
         if (file_done) file_done();
     }
-    files.push_back({r.experiment.name + ".json", figure_json(r)});
-    for (OutputFile& f : animation_outputs(r, frame_done)) files.push_back(std::move(f));
     return files;
 }
 

@@ -85,9 +85,18 @@ struct Pixels {
 };
 Pixels png_pixels(const Rendered& r);
 
-// Every requested file of one figure, rendered in memory: nothing is written yet, so a
-// failure while rendering leaves no partial output. file_done is called after the PNG, the
-// PDF and the SVG (a run asks there whether it is cancelled, api::Events::cancelled).
+// The requested files of one figure as separate jobs, in the order of output_names: the
+// PNG, the PDF, the SVG, the JSON, then the animations together (their frames drawn once
+// for every format). Each job renders in memory and may run on any thread, beside the
+// others (they only read r, which must outlive them).
+using OutputJob = std::function<std::vector<OutputFile>()>;
+std::vector<OutputJob> output_jobs(const Rendered& r, Formats formats,
+                                   const FrameDone& frame_done = {});
+
+// Every requested file of one figure, rendered in memory, one job after another: nothing
+// is written yet, so a failure while rendering leaves no partial output. file_done is
+// called after each job (a run asks there whether it is cancelled,
+// api::Events::cancelled).
 std::vector<OutputFile> render_outputs(const Rendered& r, Formats formats,
                                        const FrameDone& frame_done = {},
                                        const FrameDone& file_done = {});

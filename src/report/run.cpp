@@ -5,6 +5,7 @@
 #include "report/run.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <exception>
 #include <filesystem>
@@ -248,29 +249,66 @@ struct Built {
     double seconds = 0;
 };
 
-// Renders a built figure's files and those its page adds, counting its frames and asking
-// between files and frames whether the run is cancelled.
-std::vector<OutputFile> render(const Rendered& r, const Formats& formats, PageFiles page,
-                               RunEvents& events) {
+// A figure on its way: its output jobs (output_jobs, then the page's files) and their
+// files, each in its own place so that the order does not depend on the threads.
+struct Progress {
+    std::chrono::steady_clock::time_point start;
+    std::vector<OutputJob> jobs;
+    std::vector<std::vector<OutputFile>> parts;
+    std::atomic<std::size_t> left{0};
+};
+
+// One step of a run: build figure `figure` (job < 0), or render its output job `job`.
+struct Step {
+    std::size_t figure;
+    int job = -1;
+};
+
+// Builds figure i and spawns the renderings of its files.
+template <class Spawn>
+void build_step(std::size_t i, const Experiment& e, const Formats& formats, PageFiles page,
+                RunEvents& events, Built& built, Progress& p, std::string& problems,
+                const Spawn& spawn) {
+    p.start = std::chrono::steady_clock::now();
+    built.rendered = build_or_refuse(e, problems);
+    if (!built.rendered) {
+        if (!problems.ends_with('\n')) problems += '\n';
+        return;
+    }
+    const Rendered& r = *built.rendered;
+    p.jobs = output_jobs(r, formats, [&events] {
+        events.frame_done();
+        stop_if_cancelled(events);
+    });
+    if (page.experiment || page.poster)
+        p.jobs.emplace_back([&r, page] { return page_outputs(r, page); });
+    p.parts.resize(p.jobs.size());
+    p.left = p.jobs.size();
+    for (std::size_t k = p.jobs.size(); k-- > 0;) spawn(Step{i, int(k)});
+}
+
+// Renders output job k of a built figure; the last of them hands the figure's files over
+// in order and counts it done.
+void render_step(int k, const Experiment& e, RunEvents& events, Built& built, Progress& p) {
     try {
-        std::vector<OutputFile> files = render_outputs(
-            r, formats,
-            [&events] {
-                events.frame_done();
-                stop_if_cancelled(events);
-            },
-            [&events] { stop_if_cancelled(events); });
-        for (OutputFile& f : page_outputs(r, page)) files.push_back(std::move(f));
-        return files;
+        p.parts[std::size_t(k)] = p.jobs[std::size_t(k)]();
     } catch (const Cancelled&) {
         throw;
     } catch (const std::exception& err) {
-        internal_failure(r.experiment, err);
+        internal_failure(e, err);
     }
+    if (--p.left > 0) return;
+    for (auto& part : p.parts)
+        for (OutputFile& f : part) built.files.push_back(std::move(f));
+    events.figure_done();
+    built.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - p.start).count();
 }
 
-// Builds and renders every figure, `jobs` at once, counting them on `events`; the
-// problems of bad files, one line each, are thrown together as RunRefused.
+// Builds and renders every figure on `jobs` threads, each of its files a job of its own
+// (run_tasks: a figure's files are rendered once it is built, beside the other figures'
+// work), counting them on `events`; the problems of bad files, one line each, are thrown
+// together as RunRefused.
 std::vector<Built> build_all(const std::vector<Experiment>& experiments, unsigned jobs,
                              const Formats& formats, const std::vector<PageFiles>& page,
                              RunEvents& events) {
@@ -279,20 +317,18 @@ std::vector<Built> build_all(const std::vector<Experiment>& experiments, unsigne
     events.started(long(experiments.size()), frames);
     const Finish finish{events};
     std::vector<Built> results(experiments.size());
+    std::vector<Progress> progress(experiments.size());
     std::vector<std::string> problems(experiments.size());
-    parallel_for(experiments.size(), jobs, [&](std::size_t i) {
+    std::vector<Step> builds;
+    for (std::size_t i = 0; i < experiments.size(); ++i) builds.push_back({i});
+    run_tasks(std::move(builds), jobs, [&](const Step& s, const auto& spawn) {
         stop_if_cancelled(events);
-        const auto start = std::chrono::steady_clock::now();
-        results[i].rendered = build_or_refuse(experiments[i], problems[i]);
-        if (!results[i].rendered) {
-            if (!problems[i].ends_with('\n')) problems[i] += '\n';
-            return;
-        }
-        stop_if_cancelled(events);
-        results[i].files = render(*results[i].rendered, formats, page[i], events);
-        events.figure_done();
-        results[i].seconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const std::size_t i = s.figure;
+        if (s.job < 0)
+            build_step(i, experiments[i], formats, page[i], events, results[i], progress[i],
+                       problems[i], spawn);
+        else
+            render_step(s.job, experiments[i], events, results[i], progress[i]);
     });
     std::string all;
     for (const auto& p : problems) all += p;

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <numeric>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -122,4 +123,49 @@ TEST_CASE("parallel_for: a job's own threads are its share of the run's, not mor
         }
     }
     CHECK(available_threads() == all);  // restored on the calling thread
+}
+
+TEST_CASE("run_tasks: every task and every task it adds runs once, whatever the threads",
+          "[report][parallel]") {
+    using quartic::report::run_tasks;
+    for (unsigned threads : {1u, 2u, 7u}) {
+        INFO(threads << " threads");
+        // Tasks 0..9 each add 10 + 10k and 11 + 10k after a pause, while the other threads
+        // have nothing left but must wait for them.
+        std::vector<std::atomic<int>> runs(120);
+        std::vector<int> first(10);
+        std::iota(first.begin(), first.end(), 0);
+        run_tasks(first, threads, [&](int t, const auto& spawn) {
+            ++runs[std::size_t(t)];
+            if (t >= 10) return;
+            std::this_thread::sleep_for(std::chrono::milliseconds(2));
+            spawn(10 + 10 * t);
+            spawn(11 + 10 * t);
+        });
+        for (std::size_t t = 0; t < runs.size(); ++t)
+            CHECK(runs[t].load() == (t < 10 || (t < 102 && t % 10 <= 1) ? 1 : 0));
+    }
+}
+
+TEST_CASE("run_tasks: the task added last runs first, and a failure is rethrown after all end",
+          "[report][parallel]") {
+    using quartic::report::run_tasks;
+    std::vector<int> order;
+    run_tasks(std::vector<int>{0, 1}, 1, [&](int t, const auto& spawn) {
+        order.push_back(t);
+        if (t == 0) {
+            spawn(10);
+            spawn(11);
+        }
+    });
+    CHECK(order == std::vector<int>{0, 11, 10, 1});
+    std::atomic<int> ran{0};
+    REQUIRE_THROWS_WITH(run_tasks(std::vector<int>{0, 1, 2, 3}, 2,
+                                  [&](int t, const auto& spawn) {
+                                      ++ran;
+                                      if (t == 1) spawn(4);
+                                      if (t == 2) throw std::runtime_error("task 2 failed");
+                                  }),
+                        "task 2 failed");
+    CHECK(ran.load() == 5);
 }

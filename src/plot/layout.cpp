@@ -46,8 +46,7 @@ Rect fit_aspect(const Rect& cell, double aspect) {
 
 FigureLayout compute_layout(const Figure& fig) {
     const double scale = fig.dpi / 72;
-    detail::TextEngine text(scale);
-    return detail::layout_figure(fig, text, scale);
+    return detail::layout_figure(fig, detail::TextEngine::kept(scale), scale);
 }
 
 namespace detail {

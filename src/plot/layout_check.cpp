@@ -59,7 +59,7 @@ void add_annotations(std::vector<Item>& items, const Axes& ax, const PanelLayout
 
 std::vector<Item> texts_of(const Figure& fig, const FigureLayout& layout) {
     std::vector<Item> items;
-    detail::TextEngine text(layout.scale);
+    detail::TextEngine& text = detail::TextEngine::kept(layout.scale);
     add(items, layout.suptitle, fig.suptitle, -1);
     add(items, layout.caption, fig.caption, -1);
     for (std::size_t p = 0; p < fig.panels.size() && p < layout.panels.size(); ++p) {

@@ -134,7 +134,7 @@ Raster draw_raster(const Figure& fig, std::vector<std::uint32_t>&& storage) {
         const detail::ContextPtr cr(cairo_create(surface.get()));
         const double scale = fig.dpi / 72;
         cairo_scale(cr.get(), scale, scale);
-        detail::TextEngine text(cr.get());
+        detail::TextEngine& text = detail::TextEngine::kept(cr.get());
         const FigureLayout layout = detail::layout_figure(fig, text, scale);
         detail::draw_figure(cr.get(), fig, layout, text);
         check_status(cairo_status(cr.get()), "render_raster");
@@ -175,7 +175,7 @@ std::string render_pdf_bytes(const std::vector<Page>& pages, const PdfMetadata& 
     set_metadata(pdf.get(), meta);
     {
         const detail::ContextPtr cr(cairo_create(pdf.get()));
-        detail::TextEngine text(cr.get());
+        detail::TextEngine& text = detail::TextEngine::kept(cr.get());
         for (const Page& page : pages) draw_page(cr.get(), pdf.get(), page, text);
         check_status(cairo_status(cr.get()), "render_pdf_bytes");
     }
@@ -199,7 +199,7 @@ std::string render_svg_bytes(const Figure& fig, std::string_view metadata) {
         cairo_svg_surface_set_document_unit(svg.get(), CAIRO_SVG_UNIT_PT);
         {
             const detail::ContextPtr cr(cairo_create(svg.get()));
-            detail::TextEngine text(cr.get());
+            detail::TextEngine& text = detail::TextEngine::kept(cr.get());
             const FigureLayout layout = detail::layout_figure(fig, text, 1.0);
             detail::draw_figure(cr.get(), fig, layout, text);
             cairo_show_page(cr.get());

@@ -148,6 +148,39 @@ TEST_CASE("a PNG drawn after a larger and a translucent one has its own bytes", 
     CHECK(render_png_bytes(small) == alone);
 }
 
+TEST_CASE("a figure drawn after others on a thread has the bytes it has on a fresh one",
+          "[render]") {
+    // Each thread keeps its text engines (one per target and scale) and their layouts.
+    const Figure fig = demo::grid_3x3();
+    struct Bytes {
+        std::string png, pdf, svg;
+        Rect suptitle;
+    };
+    const auto draw = [&] {
+        return Bytes{render_png_bytes(fig), render_pdf_bytes(fig), render_svg_bytes(fig),
+                     compute_layout(fig).suptitle};
+    };
+    Bytes fresh, after;
+    std::thread([&] { fresh = draw(); }).join();
+    std::thread([&] {
+        for (double dpi : {100.0, 200.0, 72.0}) {
+            Figure other = demo::two_rows();
+            other.dpi = dpi;
+            other.suptitle = "<i>Another</i> title, wrapped over the width of the figure";
+            (void)render_png_bytes(other);
+            (void)render_pdf_bytes(other);
+            (void)compute_layout(other);
+        }
+        (void)render_svg_bytes(demo::grid_12(50));
+        after = draw();
+    }).join();
+    CHECK(after.png == fresh.png);
+    CHECK(after.pdf == fresh.pdf);
+    CHECK(after.svg == fresh.svg);
+    CHECK(after.suptitle.w == fresh.suptitle.w);
+    CHECK(after.suptitle.h == fresh.suptitle.h);
+}
+
 TEST_CASE("a multi-page PDF: pages, sizes, metadata and embedded DejaVu fonts", "[render]") {
     ScratchDir dir;
     TextPage page;

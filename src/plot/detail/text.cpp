@@ -2,6 +2,8 @@
 #include "plot/detail/text.hpp"
 
 #include <cmath>
+#include <memory>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -31,8 +33,55 @@ void TextEngine::init(cairo_t* cr) {
     pango_context_set_round_glyph_positions(context_, FALSE);
 }
 
-TextEngine::~TextEngine() {
+void TextEngine::drop_layouts() {
     for (auto& [key, layout] : cache_) g_object_unref(layout);
+    cache_.clear();
+}
+
+namespace {
+
+// A thread's kept engines, by the target's surface type and device scale.
+struct KeptKey {
+    int surface_type;
+    double xx, yy;
+    friend bool operator==(const KeptKey&, const KeptKey&) = default;
+};
+
+struct Kept {
+    KeptKey key;
+    std::unique_ptr<TextEngine> engine;
+};
+
+template <class Make>
+TextEngine& kept_engine(const KeptKey& key, const Make& make) {
+    thread_local std::vector<Kept> kept;
+    for (Kept& k : kept)
+        if (k.key == key) return *k.engine;
+    if (kept.size() >= 8) kept.clear();  // a thread drawing at many scales keeps the last few
+    kept.push_back({key, make()});
+    return *kept.back().engine;
+}
+
+}  // namespace
+
+TextEngine& TextEngine::kept(cairo_t* cr) {
+    cairo_matrix_t m;
+    cairo_get_matrix(cr, &m);
+    TextEngine& e = kept_engine({int(cairo_surface_get_type(cairo_get_target(cr))), m.xx, m.yy},
+                                [cr] { return std::make_unique<TextEngine>(cr); });
+    if (e.cache_.size() > max_kept_layouts) e.drop_layouts();
+    return e;
+}
+
+TextEngine& TextEngine::kept(double scale) {
+    TextEngine& e = kept_engine({int(CAIRO_SURFACE_TYPE_IMAGE), scale, scale},
+                                [scale] { return std::make_unique<TextEngine>(scale); });
+    if (e.cache_.size() > max_kept_layouts) e.drop_layouts();
+    return e;
+}
+
+TextEngine::~TextEngine() {
+    drop_layouts();
     if (context_) g_object_unref(context_);
     if (own_cr_) cairo_destroy(own_cr_);
     if (own_surface_) cairo_surface_destroy(own_surface_);

@@ -43,6 +43,16 @@ public:
     TextEngine(const TextEngine&) = delete;
     TextEngine& operator=(const TextEngine&) = delete;
 
+    // This thread's engine for drawing on cr's kind of target (raster, PDF, SVG) at cr's
+    // current scale, made from cr on first use and kept: one PangoContext per thread and
+    // target, its layouts kept from drawing to drawing and figure to figure, dropped when
+    // the next drawing starts beyond max_kept_layouts (docs/design.md §4). A layout drawn
+    // on another target of that kind and scale is the one a new engine would make.
+    static TextEngine& kept(cairo_t* cr);
+    // The same for measuring only, as for a raster at `scale` (TextEngine(double)).
+    static TextEngine& kept(double scale);
+    static constexpr std::size_t max_kept_layouts = 4096;
+
     // Throws Error for invalid markup.
     PangoLayout* layout(const TextSpec& spec);
     TextSize measure(const TextSpec& spec);
@@ -55,6 +65,7 @@ public:
 
 private:
     void init(cairo_t* cr);
+    void drop_layouts();
 
     cairo_surface_t* own_surface_ = nullptr;
     cairo_t* own_cr_ = nullptr;

@@ -112,4 +112,10 @@ std::vector<std::string> style_keys();
 // font.family with this before anything is drawn.
 bool font_available(std::string_view family);
 
+// Starts loading fontconfig's configuration and font list (Pango does it on a thread of
+// its own once the first font map exists) and returns at once, so that a run reads its
+// files and computes while the fonts load; the first text laid out waits for them as
+// before. Call it after sanitize_environment (plot/environment.hpp).
+void start_loading_fonts();
+
 }  // namespace quartic::plot

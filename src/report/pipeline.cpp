@@ -116,12 +116,12 @@ void check_paper_font(const Experiment& e, const plot::Style& paper) {
 
 Rendered build_experiment(const Experiment& e) {
     plot::Style style;  // the paper style
-    if (e.figure.style)
-        style = load_style(*e.figure.style);
-    else
-        check_paper_font(e, style);
-    // The figure's size, dpi and style are set by the builder (detail::make_figure).
-    return Rendered{e, build_figure(e, style)};
+    if (e.figure.style) style = load_style(*e.figure.style);
+    // The figure's size, dpi and style are set by the builder (detail::make_figure). The
+    // font is checked after: computing needs none, so it overlaps the fonts' loading.
+    Rendered r{e, build_figure(e, style)};
+    if (!e.figure.style) check_paper_font(e, style);
+    return r;
 }
 
 Json figure_document(const Rendered& r) {

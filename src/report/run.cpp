@@ -25,6 +25,7 @@
 #include "io/error.hpp"
 #include "io/interrupt.hpp"
 #include "io/output_directory.hpp"
+#include "plot/style.hpp"
 #include "report/diagnostics.hpp"
 #include "report/html.hpp"
 #include "report/layout_warnings.hpp"
@@ -475,8 +476,9 @@ std::optional<Rendered> build_or_refuse(const Experiment& e, std::string& proble
     return std::nullopt;
 }
 
-Run::Run(RunSettings settings)
-    : settings_(std::move(settings)), experiments_(load_all(settings_.files)) {
+Run::Run(RunSettings settings) : settings_(std::move(settings)) {
+    plot::start_loading_fonts();  // while the files are read and the figures computed
+    experiments_ = load_all(settings_.files);
     apply_formats(experiments_, settings_.formats, settings_.formats_name);
     page_files_ = page_files(settings_, experiments_);
     refuse_clashes(settings_, experiments_, page_files_);

@@ -190,6 +190,8 @@ bool family_has_glyphs(PangoFontMap* map, const std::string& family) {
 
 }  // namespace
 
+void start_loading_fonts() { (void)pango_cairo_font_map_get_default(); }
+
 bool font_available(std::string_view family) {
     PangoFontMap* map = pango_cairo_font_map_get_default();
     const std::string wanted(family);

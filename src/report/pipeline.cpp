@@ -39,7 +39,7 @@ Json metric_json(const Metric& m) {
                          {"passed", m.passed()}});
 }
 
-plot::TextPage metrics_page(const std::vector<Rendered>& figures) {
+plot::TextPage metrics_page(const std::vector<const Rendered*>& figures) {
     plot::TextPage page;
     page.title = "quartic-report: validation";
     page.blocks.push_back(plot::Paragraph{
@@ -49,7 +49,8 @@ plot::TextPage metrics_page(const std::vector<Rendered>& figures) {
         "experiment file states. The figures follow, one per page."});
     std::size_t count = 0, failed = 0;
     std::vector<plot::Block> tables;
-    for (const Rendered& r : figures) {
+    for (const Rendered* f : figures) {
+        const Rendered& r = *f;
         if (r.built.metrics.empty()) continue;
         plot::Table table;
         table.header = {"case", "max error", "RK4 energy drift", "tolerance", "result"};
@@ -275,9 +276,10 @@ std::vector<OutputFile> animation_outputs(const Rendered& r, const FrameDone& fr
     return files;
 }
 
-std::string report_pdf(const std::vector<Rendered>& figures) {
+std::string report_pdf(const std::vector<const Rendered*>& figures) {
     std::vector<plot::Page> pages{metrics_page(figures)};
-    for (const Rendered& r : figures) {
+    for (const Rendered* f : figures) {
+        const Rendered& r = *f;
         plot::Figure fig = r.built.figure;
         const FigureSettings& s = r.experiment.figure;
         // The title is the figure's suptitle already; the caption goes below the panels.
@@ -289,7 +291,7 @@ std::string report_pdf(const std::vector<Rendered>& figures) {
         pages.push_back(std::move(fig));
     }
     const std::string author =
-        figures.empty() ? std::string() : figures.front().experiment.figure.author;
+        figures.empty() ? std::string() : figures.front()->experiment.figure.author;
     return plot::render_pdf_bytes(pages,
                                   metadata("quartic-report: figures and validation", author));
 }

@@ -120,6 +120,6 @@ std::vector<OutputFile> page_outputs(const Rendered& r, PageFiles files);
 // The report: a first page with every validation metric (case, max error, energy
 // drift, pass/fail against the experiment's tolerance), then one page per figure with
 // its caption; the bytes of the PDF.
-std::string report_pdf(const std::vector<Rendered>& figures);
+std::string report_pdf(const std::vector<const Rendered*>& figures);
 
 }  // namespace quartic::report

@@ -247,7 +247,14 @@ struct Finish {
 struct Built {
     std::optional<Rendered> rendered;
     std::vector<OutputFile> files;
+    std::vector<std::string> warnings;  // its layout faults (report/layout_warnings.hpp)
     double seconds = 0;
+};
+
+// What build_all makes: every figure, and the report PDF when the run asks for one.
+struct BuiltRun {
+    std::vector<Built> figures;
+    std::optional<std::string> paper;
 };
 
 // A figure on its way: its output jobs (output_jobs, then the page's files) and their
@@ -259,7 +266,8 @@ struct Progress {
     std::atomic<std::size_t> left{0};
 };
 
-// One step of a run: build figure `figure` (job < 0), or render its output job `job`.
+// One step of a run: build figure `figure` (job < 0), render its output job `job`, or
+// assemble the report PDF (figure past the last), once every figure is built.
 struct Step {
     std::size_t figure;
     int job = -1;
@@ -277,6 +285,7 @@ void build_step(std::size_t i, const Experiment& e, const Formats& formats, Page
         return;
     }
     const Rendered& r = *built.rendered;
+    built.warnings = layout_warnings(r);
     p.jobs = output_jobs(r, formats, [&events] {
         events.frame_done();
         stop_if_cancelled(events);
@@ -306,35 +315,49 @@ void render_step(int k, const Experiment& e, RunEvents& events, Built& built, Pr
         std::chrono::duration<double>(std::chrono::steady_clock::now() - p.start).count();
 }
 
+// The report PDF of every figure, in the order of the files (report_pdf).
+std::string assemble_paper(const std::vector<Built>& figures) {
+    std::vector<const Rendered*> rendered;
+    for (const Built& b : figures) rendered.push_back(&*b.rendered);
+    return report_pdf(rendered);
+}
+
 // Builds and renders every figure on `jobs` threads, each of its files a job of its own
 // (run_tasks: a figure's files are rendered once it is built, beside the other figures'
-// work), counting them on `events`; the problems of bad files, one line each, are thrown
-// together as RunRefused.
-std::vector<Built> build_all(const std::vector<Experiment>& experiments, unsigned jobs,
-                             const Formats& formats, const std::vector<PageFiles>& page,
-                             RunEvents& events) {
+// work), and the report PDF when `paper`, once every figure is built; counts them on
+// `events`. The problems of bad files, one line each, are thrown together as RunRefused.
+BuiltRun build_all(const std::vector<Experiment>& experiments, unsigned jobs,
+                   const Formats& formats, const std::vector<PageFiles>& page, bool paper,
+                   RunEvents& events) {
     long frames = 0;
     for (const auto& e : experiments) frames += animation_frame_count(e);
     events.started(long(experiments.size()), frames);
     const Finish finish{events};
-    std::vector<Built> results(experiments.size());
-    std::vector<Progress> progress(experiments.size());
-    std::vector<std::string> problems(experiments.size());
+    const std::size_t n = experiments.size();
+    BuiltRun run{std::vector<Built>(n), std::nullopt};
+    std::vector<Progress> progress(n);
+    std::vector<std::string> problems(n);
+    std::atomic<std::size_t> unbuilt{n}, refused{0};
     std::vector<Step> builds;
-    for (std::size_t i = 0; i < experiments.size(); ++i) builds.push_back({i});
+    for (std::size_t i = 0; i < n; ++i) builds.push_back({i});
     run_tasks(std::move(builds), jobs, [&](const Step& s, const auto& spawn) {
         stop_if_cancelled(events);
         const std::size_t i = s.figure;
-        if (s.job < 0)
-            build_step(i, experiments[i], formats, page[i], events, results[i], progress[i],
+        if (i == n) {
+            run.paper = assemble_paper(run.figures);
+        } else if (s.job >= 0) {
+            render_step(s.job, experiments[i], events, run.figures[i], progress[i]);
+        } else {
+            build_step(i, experiments[i], formats, page[i], events, run.figures[i], progress[i],
                        problems[i], spawn);
-        else
-            render_step(s.job, experiments[i], events, results[i], progress[i]);
+            if (!run.figures[i].rendered) ++refused;
+            if (--unbuilt == 0 && paper && refused == 0) spawn(Step{n});
+        }
     });
     std::string all;
     for (const auto& p : problems) all += p;
     if (!all.empty()) throw RunRefused(RunRefused::Cause::input, all);
-    return results;
+    return run;
 }
 
 // Each comparison beyond its tolerance, one line each.
@@ -356,9 +379,9 @@ std::vector<std::string> failed_comparisons(const std::vector<Built>& results,
 std::vector<std::string> layout_faults(const std::vector<Built>& results, RunEvents& events) {
     std::vector<std::string> warnings;
     for (const Built& b : results)
-        for (std::string& w : layout_warnings(*b.rendered)) {
+        for (const std::string& w : b.warnings) {
             events.warning(w);
-            warnings.push_back(std::move(w));
+            warnings.push_back(w);
         }
     return warnings;
 }
@@ -435,14 +458,15 @@ RunResult write_figures(Outputs& outputs, const RunSettings& s, const std::vecto
 }
 
 // Writes the report PDF and the HTML page when asked for, adding them to `result`.
-void write_documents(Outputs& outputs, const RunSettings& s, std::vector<Built>& results,
-                     RunEvents& events, RunResult& result) {
+void write_documents(Outputs& outputs, const RunSettings& s, BuiltRun& run, RunEvents& events,
+                     RunResult& result) {
+    std::vector<Built>& results = run.figures;
     std::vector<Rendered> rendered;
     for (auto& r : results) rendered.push_back(std::move(*r.rendered));
     if (s.paper) {
         stop_if_cancelled(events);
         const fs::path& paper = s.paper->path;
-        outputs.write(directory_of(*s.paper), {{paper.filename().string(), report_pdf(rendered)}});
+        outputs.write(directory_of(*s.paper), {{paper.filename().string(), *run.paper}});
         result.written.push_back(paper);
         events.progress(fmt::format("assembled {} ({} figures)", paper.string(), rendered.size()));
     }
@@ -486,13 +510,13 @@ Run::Run(RunSettings settings) : settings_(std::move(settings)) {
 
 RunResult Run::execute(RunEvents& events) {
     if (settings_.interrupt_cleanup) io::install_interrupt_cleanup();  // before the threads
-    std::vector<Built> results =
-        build_all(experiments_, settings_.jobs, settings_.formats, page_files_, events);
+    BuiltRun run = build_all(experiments_, settings_.jobs, settings_.formats, page_files_,
+                             settings_.paper.has_value(), events);
     Outputs outputs(settings_, events);
-    RunResult result = write_figures(outputs, settings_, results, events);
-    result.failures = failed_comparisons(results, settings_.files, events);
-    result.warnings = layout_faults(results, events);
-    write_documents(outputs, settings_, results, events, result);
+    RunResult result = write_figures(outputs, settings_, run.figures, events);
+    result.failures = failed_comparisons(run.figures, settings_.files, events);
+    result.warnings = layout_faults(run.figures, events);
+    write_documents(outputs, settings_, run, events, result);
     return result;
 }
 

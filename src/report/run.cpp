@@ -28,6 +28,7 @@
 #include "plot/style.hpp"
 #include "report/diagnostics.hpp"
 #include "report/html.hpp"
+#include "report/kinds/registry.hpp"
 #include "report/layout_warnings.hpp"
 #include "report/parallel.hpp"
 #include "report/provenance.hpp"
@@ -322,6 +323,14 @@ std::string assemble_paper(const std::vector<Built>& figures) {
     return report_pdf(rendered);
 }
 
+// A rough figure of a figure's cost in seconds on the 2-core machine, from its work
+// estimate at the rates of kinds/work.hpp (a 3D view about 0.1 s), only to start the
+// longest figures first: a run then does not end waiting for a long one begun last.
+double expected_seconds(const Experiment& e) {
+    const Work w = estimate_work(e.spec, e.figure);
+    return w.rk4_steps.value * 5e-8 + w.frame_pixels.value * 3.7e-8 + 0.1 * w.views.count;
+}
+
 // Builds and renders every figure on `jobs` threads, each of its files a job of its own
 // (run_tasks: a figure's files are rendered once it is built, beside the other figures'
 // work), and the report PDF when `paper`, once every figure is built; counts them on
@@ -340,6 +349,10 @@ BuiltRun build_all(const std::vector<Experiment>& experiments, unsigned jobs,
     std::atomic<std::size_t> unbuilt{n}, refused{0};
     std::vector<Step> builds;
     for (std::size_t i = 0; i < n; ++i) builds.push_back({i});
+    std::vector<double> cost;
+    for (const Experiment& e : experiments) cost.push_back(expected_seconds(e));
+    std::stable_sort(builds.begin(), builds.end(),
+                     [&](const Step& a, const Step& b) { return cost[a.figure] > cost[b.figure]; });
     run_tasks(std::move(builds), jobs, [&](const Step& s, const auto& spawn) {
         stop_if_cancelled(events);
         const std::size_t i = s.figure;

@@ -13,18 +13,27 @@
 namespace quartic::plot {
 namespace {
 
-// madvise(MADV_HUGEPAGE) on the 2 MiB-aligned part of [p, p + bytes): transparent huge
-// pages where the kernel offers them on request; a hint only, ignored where it fails.
-void advise_huge_pages(void* p, std::size_t bytes) {
+// [p, p + bytes) made ready before its first touch: madvise(MADV_HUGEPAGE) on its
+// 2 MiB-aligned part (transparent huge pages where the kernel offers them on request),
+// then MADV_POPULATE_WRITE on its whole pages (Linux 5.14: every page mapped in one call
+// rather than one fault each, which in a virtual machine costs more than the drawing).
+// Hints only, ignored where they fail.
+void prepare_pages(void* p, std::size_t bytes) {
+    const auto at = reinterpret_cast<std::uintptr_t>(p);
 #ifdef MADV_HUGEPAGE
     constexpr std::uintptr_t huge = std::uintptr_t{1} << 21;
-    const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(p) + huge - 1) & ~(huge - 1);
-    const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(p) + bytes) & ~(huge - 1);
+    const std::uintptr_t begin = (at + huge - 1) & ~(huge - 1);
+    const std::uintptr_t end = (at + bytes) & ~(huge - 1);
     if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
-#else
-    (void)p;
-    (void)bytes;
 #endif
+#ifdef MADV_POPULATE_WRITE
+    constexpr std::uintptr_t page = 4096;
+    const std::uintptr_t first = (at + page - 1) & ~(page - 1);
+    const std::uintptr_t last = (at + bytes) & ~(page - 1);
+    if (last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_POPULATE_WRITE);
+#endif
+    (void)at;
+    (void)bytes;
 }
 
 // round(c · a / 255) (a·c/255 is never halfway: 255 is odd).
@@ -42,7 +51,7 @@ Raster::Raster(int w, int h, std::vector<std::uint32_t>&& storage)
     if (pixels.capacity() < n) {
         pixels = {};
         pixels.reserve(n);
-        advise_huge_pages(pixels.data(), n * sizeof(std::uint32_t));
+        prepare_pages(pixels.data(), n * sizeof(std::uint32_t));
     }
     pixels.assign(n, 0);
 }

@@ -16,8 +16,8 @@ struct Raster {
     std::vector<std::uint32_t> pixels;  // width × height
 
     Raster() = default;
-    // The storage is asked for huge pages before its first touch (a figure at 150 dpi
-    // is a few MB: with 4 KiB pages its first-touch faults cost more than drawing it).
+    // The storage is asked for huge pages and mapped whole before its first touch (a
+    // figure at 150 dpi is a few MB: a fault per 4 KiB page costs more than drawing it).
     Raster(int w, int h, std::uint32_t fill = 0);
     // The same in `storage` (a raster's pixels given back), reused where it holds w × h.
     Raster(int w, int h, std::vector<std::uint32_t>&& storage);

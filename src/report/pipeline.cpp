@@ -247,15 +247,24 @@ std::vector<OutputFile> animation_outputs(const Rendered& r, const FrameDone& fr
         writers.push_back(animation_writer(f, plan->width, plan->height, plan->fps));
     // Frames are drawn ahead on worker threads (each with its own GL context) while this
     // one encodes them in order: drawing is most of a frame's time, and the 3D part alone
-    // leaves a core idle. A frame depends on k alone, so the bytes do not depend on the
-    // number of workers.
+    // leaves a core idle. The worker that drew a frame also prepares it for each writer
+    // (the GIF's compositing and palette, the MP4's YUV planes: docs/design.md §4), so
+    // that this thread keeps only what depends on the frames before. A frame depends on k
+    // alone, so the bytes do not depend on the number of workers.
     if (workers <= 0) workers = int(std::clamp(std::thread::hardware_concurrency(), 1u, 4u));
+    using Prepared = std::vector<std::unique_ptr<video::PreparedFrame>>;
     ordered_pipeline(
         plan->frames, workers, 2 * workers,
-        [&](int k) { return plot::render_raster(r.built.animation(k)); },
-        [&](int, const plot::Raster& frame) {
+        [&](int k) {
+            const plot::Raster frame = plot::render_raster(r.built.animation(k));
             const video::Frame view{frame.pixels.data(), frame.width, frame.height, frame.stride()};
-            for (const auto& w : writers) w->add(view);
+            Prepared prepared;
+            for (const auto& w : writers) prepared.push_back(w->prepare(view, k));
+            return prepared;
+        },
+        [&](int, Prepared& prepared) {
+            for (std::size_t i = 0; i < writers.size(); ++i)
+                writers[i]->add(std::move(prepared[i]));
             if (frame_done) frame_done();
         });
     const std::vector<std::string> names = animation_names(e);

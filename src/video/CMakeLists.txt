@@ -20,6 +20,7 @@ add_library(quartic_video STATIC
   detail/gif_palette.cpp
   mp4.cpp
   detail/faststart.cpp
+  detail/yuv.cpp
 )
 add_library(quartic::video ALIAS quartic_video)
 quartic_layer(quartic_video video)
@@ -32,6 +33,6 @@ quartic_module(quartic_video_mp4 LAYER video LOADER quartic_video OPTION QUARTIC
   FOUND "${LIBAV_FOUND}"
   MISSING "libavformat, libavcodec, libavutil (libavformat-dev, libavcodec-dev)"
   MACRO_PREFIX QUARTIC_VIDEO
-  SOURCES ffmpeg/yuv.cpp ffmpeg/sei.cpp ffmpeg/av_log.cpp ffmpeg/mp4_writer.cpp ffmpeg/module.cpp
+  SOURCES ffmpeg/sei.cpp ffmpeg/av_log.cpp ffmpeg/mp4_writer.cpp ffmpeg/module.cpp
   LINK PkgConfig::LIBAV)
 set(quartic_video_mp4_BUILT ${quartic_video_mp4_BUILT} PARENT_SCOPE)

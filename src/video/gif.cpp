@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "video/detail/frame_pool.hpp"
 #include "video/detail/gif_frame.hpp"
 #include "video/detail/gif_palette.hpp"
 #include "video/error.hpp"
@@ -49,6 +50,13 @@ struct ColorMap {
     ColorMap& operator=(const ColorMap&) = delete;
 };
 
+// A frame composited onto the background and its palette, made of the whole frame: what
+// depends on the frame alone (the rectangle stored depends on the frame before it).
+struct GifFrame final : PreparedFrame {
+    std::vector<std::uint32_t> rgb;  // opaque 0x00RRGGBB
+    detail::FramePalette palette;
+};
+
 }  // namespace
 
 int gif_delay(int k, int fps) {
@@ -64,7 +72,9 @@ struct GifEncoder::State {
     std::string out;
     GifFileType* gif = nullptr;
     int frames = 0;
-    std::vector<std::uint32_t> previous, current;  // composited opaque pixels
+    std::unique_ptr<GifFrame> previous;  // the frame last added
+    detail::IndexedImage image;          // the rectangle stored, its buffers reused
+    detail::FramePool<GifFrame> pool;
 
     ~State() {
         if (gif != nullptr) EGifCloseFile(gif, nullptr);  // frees it whatever happens
@@ -132,18 +142,31 @@ GifEncoder& GifEncoder::operator=(GifEncoder&&) noexcept = default;
 
 int GifEncoder::frame_count() const { return state_ ? state_->frames : 0; }
 
-void GifEncoder::add(const Frame& frame) {
+std::unique_ptr<PreparedFrame> GifEncoder::prepare(const Frame& frame, int k) const {
+    if (!state_) throw Error("video::GifEncoder::prepare: the encoder has finished");
+    const State& s = *state_;
+    check_frame("video::GifEncoder", frame, k, s.width, s.height);
+    std::unique_ptr<GifFrame> p = s.pool.take();
+    p->k = k;
+    detail::composite_opaque(frame, s.options.background, p->rgb);
+    detail::make_palette(p->rgb, s.width, {0, 0, s.width, s.height}, p->palette);
+    return p;
+}
+
+void GifEncoder::add(std::unique_ptr<PreparedFrame> prepared) {
     if (!state_) throw Error("video::GifEncoder::add: the encoder has finished");
     State& s = *state_;
-    check_frame("video::GifEncoder", frame, s.frames, s.width, s.height);
-    detail::composite_opaque(frame, s.options.background, s.current);
+    std::unique_ptr<GifFrame> frame =
+        detail::take_prepared<GifFrame>(std::move(prepared), s.frames, "video::GifEncoder");
     detail::PixelRect rect{0, 0, s.width, s.height};
     if (s.options.crop_unchanged && s.frames > 0) {
-        rect = detail::changed_rect(s.previous, s.current, s.width, s.height);
+        rect = detail::changed_rect(s.previous->rgb, frame->rgb, s.width, s.height);
         if (rect.empty()) rect = {0, 0, 1, 1};  // a GIF frame holds at least one pixel
     }
-    s.put(detail::quantize(s.current, s.width, rect), rect);
-    std::swap(s.previous, s.current);
+    detail::index_pixels(frame->palette, frame->rgb, s.width, rect, s.image);
+    s.put(s.image, rect);
+    if (s.previous) s.pool.give(std::move(s.previous));
+    s.previous = std::move(frame);
     ++s.frames;
 }
 

@@ -13,7 +13,7 @@
 extern "C" {
 #endif
 
-#define QVID_ABI_VERSION 2u
+#define QVID_ABI_VERSION 3u
 #define QVID_FACTORY_SYMBOL "quartic_video_mp4_api"
 
 typedef struct qvid_params {
@@ -22,7 +22,6 @@ typedef struct qvid_params {
     int32_t crf;         /* x264 constant rate factor, 0..51 */
     const char* preset;  /* x264 preset name, e.g. "veryfast" */
     int32_t threads;     /* x264 threads, 1..16 */
-    uint32_t background; /* 0x..RRGGBB: translucent pixels are composited onto it */
 } qvid_params;
 
 typedef struct qvid_encoder qvid_encoder; /* opaque, owned by the module */
@@ -31,9 +30,10 @@ typedef struct qvid_api {
     uint32_t abi_version; /* QVID_ABI_VERSION */
     /* Each returns 0 on success; otherwise a message in error (NUL-terminated). */
     int (*open)(const qvid_params* params, qvid_encoder** encoder, char* error, size_t error_size);
-    /* One frame: Cairo ARGB32 premultiplied, rows top-down, stride in bytes. */
-    int (*add)(qvid_encoder* encoder, const uint32_t* argb, ptrdiff_t stride, char* error,
-               size_t error_size);
+    /* One frame as 8-bit yuv420p (BT.709, limited range): planes Y, U, V, rows top-down,
+     * strides in bytes; the loader converts from ARGB32 (detail/yuv.hpp). */
+    int (*add)(qvid_encoder* encoder, const uint8_t* const planes[3], const int32_t strides[3],
+               char* error, size_t error_size);
     /* Flushes and writes the file; *data, *size stay valid until close. */
     int (*finish)(qvid_encoder* encoder, const uint8_t** data, size_t* size, char* error,
                   size_t error_size);

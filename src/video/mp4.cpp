@@ -2,11 +2,14 @@
 #include "video/mp4.hpp"
 
 #include "video/detail/faststart.hpp"
+#include "video/detail/frame_pool.hpp"
+#include "video/detail/yuv.hpp"
 #include "video/error.hpp"
 #include "video/module_abi.h"
 #include "plugin/loader.hpp"
 
 #include <string>
+#include <vector>
 
 // QUARTIC_VIDEO_BUILD_MODULE and QUARTIC_VIDEO_MISSING come from src/video/CMakeLists.txt.
 
@@ -50,12 +53,19 @@ void check_preset(const std::string& preset) {
                 "slower, veryslow, placebo");
 }
 
+// A frame in yuv420p, the three planes one after another, rows `width` (Y) and
+// width / 2 (U, V) bytes apart.
+struct YuvFrame final : PreparedFrame {
+    std::vector<std::uint8_t> planes;
+};
+
 }  // namespace
 
 struct Mp4Encoder::Handle {
     const qvid_api* api = nullptr;
     qvid_encoder* encoder = nullptr;
     char error[error_size] = {};
+    detail::FramePool<YuvFrame> pool;
     ~Handle() {
         if (api != nullptr) api->close(encoder);
     }
@@ -66,7 +76,10 @@ struct Mp4Encoder::Handle {
 };
 
 Mp4Encoder::Mp4Encoder(int width, int height, int fps, const Mp4Options& options)
-    : width_(width), height_(height), faststart_(options.faststart) {
+    : width_(width),
+      height_(height),
+      background_(options.background & 0xffffff),
+      faststart_(options.faststart) {
     check_range("width", width, 2, 8192);
     check_range("height", height, 2, 8192);
     check_even("width", width);
@@ -75,13 +88,8 @@ Mp4Encoder::Mp4Encoder(int width, int height, int fps, const Mp4Options& options
     check_range("crf", options.crf, 0, 51);
     check_preset(options.preset);
     check_range("threads", options.threads, 1, 16);
-    const qvid_params params{width,
-                             height,
-                             fps,
-                             options.crf,
-                             options.preset.c_str(),
-                             options.threads,
-                             options.background & 0xffffff};
+    const qvid_params params{width,          height, fps, options.crf, options.preset.c_str(),
+                             options.threads};
     auto handle = std::make_unique<Handle>();
     handle->api = &mp4_module().table();
     handle->check(handle->api->open(&params, &handle->encoder, handle->error, error_size));
@@ -92,11 +100,30 @@ Mp4Encoder::~Mp4Encoder() = default;
 Mp4Encoder::Mp4Encoder(Mp4Encoder&&) noexcept = default;
 Mp4Encoder& Mp4Encoder::operator=(Mp4Encoder&&) noexcept = default;
 
-void Mp4Encoder::add(const Frame& frame) {
+std::unique_ptr<PreparedFrame> Mp4Encoder::prepare(const Frame& frame, int k) const {
+    if (!handle_) throw Error("video::Mp4Encoder::prepare: the encoder has finished");
+    check_frame("video::Mp4Encoder", frame, k, width_, height_);
+    std::unique_ptr<YuvFrame> p = handle_->pool.take();
+    p->k = k;
+    const std::size_t luma = std::size_t(width_) * std::size_t(height_);
+    p->planes.resize(luma + luma / 2);
+    std::uint8_t* y = p->planes.data();
+    detail::argb_to_yuv420(frame.argb, frame.stride, width_, height_, background_,
+                           {y, y + luma, y + luma + luma / 4, width_, width_ / 2, width_ / 2});
+    return p;
+}
+
+void Mp4Encoder::add(std::unique_ptr<PreparedFrame> prepared) {
     if (!handle_) throw Error("video::Mp4Encoder::add: the encoder has finished");
-    check_frame("video::Mp4Encoder", frame, frames_, width_, height_);
+    std::unique_ptr<YuvFrame> frame =
+        detail::take_prepared<YuvFrame>(std::move(prepared), frames_, "video::Mp4Encoder");
+    const std::size_t luma = std::size_t(width_) * std::size_t(height_);
+    const std::uint8_t* const planes[3] = {frame->planes.data(), frame->planes.data() + luma,
+                                           frame->planes.data() + luma + luma / 4};
+    const std::int32_t strides[3] = {width_, width_ / 2, width_ / 2};
     handle_->check(
-        handle_->api->add(handle_->encoder, frame.argb, frame.stride, handle_->error, error_size));
+        handle_->api->add(handle_->encoder, planes, strides, handle_->error, error_size));
+    handle_->pool.give(std::move(frame));
     ++frames_;
 }
 

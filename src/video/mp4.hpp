@@ -50,7 +50,10 @@ public:
     Mp4Encoder(Mp4Encoder&&) noexcept;
     Mp4Encoder& operator=(Mp4Encoder&&) noexcept;
 
-    void add(const Frame& frame) override;
+    using AnimationWriter::add;
+    // Converts the frame to yuv420p (composited onto the background, BT.709 limited range).
+    std::unique_ptr<PreparedFrame> prepare(const Frame& frame, int k) const override;
+    void add(std::unique_ptr<PreparedFrame> frame) override;
     // The MP4 file; throws Error when no frame was added. The encoder is spent after it.
     std::string finish() override;
     int frame_count() const override { return frames_; }
@@ -59,6 +62,7 @@ private:
     struct Handle;
     std::unique_ptr<Handle> handle_;  // the module's encoder; null once finished
     int width_ = 0, height_ = 0, frames_ = 0;
+    std::uint32_t background_ = 0xffffff;
     bool faststart_ = true;
 };
 

@@ -7,8 +7,10 @@
 #include <cinttypes>
 #include <cstdint>
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <sys/wait.h>
+#include <thread>
 #include <vector>
 
 #include "command.hpp"
@@ -77,6 +79,24 @@ inline std::string hash_line(const std::string& bytes) {
     char text[64];
     std::snprintf(text, sizeof text, "%zu %016" PRIx64 "\n", bytes.size(), h);
     return text;
+}
+
+// The clip's frames through writer as a pipeline takes them: each prepared on one of
+// `threads` threads at once, the last frames first, then added in order; the file.
+inline std::string prepared_on_threads(quartic::video::AnimationWriter& writer,
+                                       const std::vector<quartic::video::Frame>& frames,
+                                       int threads) {
+    const int n = int(frames.size());
+    std::vector<std::unique_ptr<quartic::video::PreparedFrame>> prepared(frames.size());
+    std::vector<std::thread> pool;
+    for (int t = 0; t < threads; ++t)
+        pool.emplace_back([&, t] {
+            for (int k = n - 1 - t; k >= 0; k -= threads)
+                prepared[std::size_t(k)] = writer.prepare(frames[std::size_t(k)], k);
+        });
+    for (std::thread& t : pool) t.join();
+    for (auto& p : prepared) writer.add(std::move(p));
+    return writer.finish();
 }
 
 }  // namespace video_test

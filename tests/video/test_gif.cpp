@@ -242,6 +242,33 @@ TEST_CASE("GifEncoder: the same frames give the same bytes", "[gif]") {
     CHECK(encode_gif(frames, 25, 2) != first);
 }
 
+TEST_CASE("GifEncoder: frames prepared on several threads at once give the bytes of add", "[gif]") {
+    const std::vector<Raster> frames = clip(9);
+    std::vector<Frame> views;
+    for (const Raster& r : frames) views.push_back(r);
+    const std::string serial = encode_gif(frames, 30);
+    for (int threads : {1, 2, 4}) {
+        INFO(threads << " threads");
+        GifEncoder gif(80, 60, 30);
+        CHECK(video_test::prepared_on_threads(gif, views, threads) == serial);
+    }
+}
+
+TEST_CASE("GifEncoder: add takes frames in order, as this encoder prepared them", "[gif]") {
+    using Catch::Matchers::Contains;
+    const std::vector<Raster> frames = clip(2);
+    GifEncoder gif(80, 60, 30), other(80, 60, 30);
+    auto second = gif.prepare(frames[1], 1);
+    CHECK_THROWS_WITH(gif.add(std::move(second)),
+                      Contains("video::GifEncoder::add: expected frame 0"));
+    CHECK_THROWS_WITH(gif.add(other.prepare(frames[0], 1)), Contains("expected frame 0"));
+    CHECK_THROWS_WITH(gif.add(nullptr), Contains("expected frame 0"));
+    gif.add(gif.prepare(frames[0], 0));
+    CHECK(gif.frame_count() == 1);
+    CHECK_THROWS_WITH(gif.prepare(Raster(81, 60), 1),
+                      Contains("video::GifEncoder::add: frame 1 is 81x60"));
+}
+
 TEST_CASE("GifEncoder: ffprobe decodes the frames and size", "[gif]") {
     const std::string file = (std::filesystem::temp_directory_path() /
                               ("gif-test-" + std::to_string(::getpid()) + ".gif"))

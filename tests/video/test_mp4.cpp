@@ -91,6 +91,31 @@ TEST_CASE("the same frames give the same bytes in one process", "[video][mp4]") 
     CHECK(first.find("x264") == std::string::npos);  // nor x264's version SEI (sei.hpp)
 }
 
+TEST_CASE("frames prepared on several threads at once give the bytes of add", "[video][mp4]") {
+    std::vector<std::vector<std::uint32_t>> pixels;
+    std::vector<Frame> frames;
+    for (int i = 0; i < 12; ++i) pixels.push_back(video_test::pattern_frame(64, 48, i));
+    for (const auto& p : pixels) frames.push_back(view(p, 64, 48));
+    const std::string serial = encode(64, 48, 12);
+    for (int threads : {1, 3}) {
+        INFO(threads << " threads");
+        Mp4Encoder mp4(64, 48, 25);
+        CHECK(video_test::prepared_on_threads(mp4, frames, threads) == serial);
+    }
+}
+
+TEST_CASE("add takes frames in order, as this encoder prepared them", "[video][mp4]") {
+    using Catch::Matchers::Contains;
+    const std::vector<std::uint32_t> pixels = video_test::pattern_frame(64, 48, 0);
+    Mp4Encoder mp4(64, 48, 25);
+    GifEncoder gif(64, 48, 25);
+    CHECK_THROWS_WITH(mp4.add(mp4.prepare(view(pixels, 64, 48), 1)),
+                      Contains("video::Mp4Encoder::add: expected frame 0"));
+    CHECK_THROWS_WITH(mp4.add(gif.prepare(view(pixels, 64, 48), 0)), Contains("expected frame 0"));
+    mp4.add(mp4.prepare(view(pixels, 64, 48), 0));
+    CHECK(mp4.frame_count() == 1);
+}
+
 TEST_CASE("faststart puts the index first and changes no frame", "[video][mp4]") {
     Mp4Options late;
     late.faststart = false;

@@ -185,33 +185,43 @@ std::uint32_t box_mean(const Box& box, const std::vector<std::uint32_t>& keys,
 // The palette of the occupied bins `keys` and, in lut, each bin's entry: one entry a bin
 // when there are at most 256, else the median cut's box means, each bin going to the
 // entry nearest its centre.
-std::vector<std::uint32_t> palette_of(std::vector<std::uint32_t>& keys, const Histogram& hist,
-                                      std::vector<std::uint8_t>& lut) {
-    std::vector<std::uint32_t> palette;
+void palette_of(std::vector<std::uint32_t>& keys, const Histogram& hist, FramePalette& out) {
+    out.palette.clear();
+    out.lut.assign(bins, 0);
     if (keys.size() <= 256) {
         for (std::size_t i = 0; i < keys.size(); ++i) {
-            lut[keys[i]] = std::uint8_t(i);
-            palette.push_back(centre(keys[i]));
+            out.lut[keys[i]] = std::uint8_t(i);
+            out.palette.push_back(centre(keys[i]));
         }
-        return palette;
+        return;
     }
-    for (const Box& box : median_cut(keys, hist)) palette.push_back(box_mean(box, keys, hist));
-    const NearestEntry nearest(palette);
-    for (std::uint32_t key : keys) lut[key] = nearest(centre(key));
-    return palette;
+    for (const Box& box : median_cut(keys, hist)) out.palette.push_back(box_mean(box, keys, hist));
+    const NearestEntry nearest(out.palette);
+    for (std::uint32_t key : keys) out.lut[key] = nearest(centre(key));
 }
 
-// The indices of rect's pixels through lut, then every entry of out's palette the exact
-// mean of the pixels given to it.
-void index_exact_means(IndexedImage& out, const std::vector<std::uint32_t>& rgb, int width,
-                       PixelRect rect, const std::vector<std::uint8_t>& lut) {
+}  // namespace
+
+void make_palette(const std::vector<std::uint32_t>& rgb, int width, PixelRect rect,
+                  FramePalette& out) {
+    const Histogram hist = histogram(rgb, width, rect);
+    std::vector<std::uint32_t> keys;
+    for (std::uint32_t key = 0; key < bins; ++key)
+        if (hist[key] > 0) keys.push_back(key);
+    palette_of(keys, hist, out);
+}
+
+// Every entry the exact mean of the pixels given to it, in one pass with the indices.
+void index_pixels(const FramePalette& palette, const std::vector<std::uint32_t>& rgb, int width,
+                  PixelRect rect, IndexedImage& out) {
+    out.palette = palette.palette;
     out.indices.resize(std::size_t(rect.width) * rect.height);
     std::vector<Sums> used(out.palette.size());
     std::size_t i = 0;
     for (int y = rect.y; y < rect.y + rect.height; ++y) {
         const std::uint32_t* row = rgb.data() + std::size_t(y) * width + rect.x;
         for (int x = 0; x < rect.width; ++x, ++i) {
-            const std::uint8_t index = lut[bin_of(row[x])];
+            const std::uint8_t index = palette.lut[bin_of(row[x])];
             out.indices[i] = index;
             Sums& u = used[index];
             ++u.count;
@@ -222,20 +232,6 @@ void index_exact_means(IndexedImage& out, const std::vector<std::uint32_t>& rgb,
     }
     for (std::size_t c = 0; c < out.palette.size(); ++c)
         if (used[c].count > 0) out.palette[c] = mean_colour(used[c]);
-}
-
-}  // namespace
-
-IndexedImage quantize(const std::vector<std::uint32_t>& rgb, int width, PixelRect rect) {
-    const Histogram hist = histogram(rgb, width, rect);
-    std::vector<std::uint32_t> keys;
-    for (std::uint32_t key = 0; key < bins; ++key)
-        if (hist[key] > 0) keys.push_back(key);
-    IndexedImage out;
-    std::vector<std::uint8_t> lut(bins, 0);  // bin -> palette entry
-    out.palette = palette_of(keys, hist, lut);
-    index_exact_means(out, rgb, width, rect, lut);
-    return out;
 }
 
 }  // namespace quartic::video::detail

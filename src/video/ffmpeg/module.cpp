@@ -25,9 +25,10 @@ int open(const qvid_params* params, qvid_encoder** encoder, char* error, size_t 
     });
 }
 
-int add(qvid_encoder* encoder, const uint32_t* argb, ptrdiff_t stride, char* error,
-        size_t error_size) {
-    return plugin::guarded(error, error_size, unknown, [&] { encoder->writer.add(argb, stride); });
+int add(qvid_encoder* encoder, const uint8_t* const planes[3], const int32_t strides[3],
+        char* error, size_t error_size) {
+    return plugin::guarded(error, error_size, unknown,
+                           [&] { encoder->writer.add(planes, strides); });
 }
 
 int finish(qvid_encoder* encoder, const uint8_t** data, size_t* size, char* error,

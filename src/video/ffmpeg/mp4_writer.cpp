@@ -3,11 +3,11 @@
 
 #include "video/ffmpeg/av_log.hpp"
 #include "video/ffmpeg/sei.hpp"
-#include "video/ffmpeg/yuv.hpp"
 
 extern "C" {
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>
+#include <libavutil/imgutils.h>
 #include <libavutil/opt.h>
 }
 
@@ -91,7 +91,7 @@ void Mp4Writer::open_encoder(const AVCodec* x264) {
     codec_->flags |= AV_CODEC_FLAG_BITEXACT;
     if (format_->oformat->flags & AVFMT_GLOBALHEADER)
         codec_->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;  // SPS/PPS in the avcC box
-    // The colours yuv.cpp produces, tagged so players convert back the same way.
+    // The colours detail/yuv.cpp produces, tagged so players convert back the same way.
     codec_->color_range = AVCOL_RANGE_MPEG;
     codec_->colorspace = AVCOL_SPC_BT709;
     codec_->color_primaries = AVCOL_PRI_BT709;
@@ -152,11 +152,12 @@ void Mp4Writer::release() noexcept {
     }
 }
 
-void Mp4Writer::add(const std::uint32_t* argb, std::ptrdiff_t stride) {
+void Mp4Writer::add(const std::uint8_t* const planes[3], const std::int32_t strides[3]) {
     check(av_frame_make_writable(frame_), "av_frame_make_writable");
-    argb_to_yuv420(argb, stride, params_.width, params_.height, params_.background,
-                   {frame_->data[0], frame_->data[1], frame_->data[2], frame_->linesize[0],
-                    frame_->linesize[1], frame_->linesize[2]});
+    const int linesizes[4] = {strides[0], strides[1], strides[2], 0};
+    const std::uint8_t* sources[4] = {planes[0], planes[1], planes[2], nullptr};
+    av_image_copy(frame_->data, frame_->linesize, sources, linesizes, AV_PIX_FMT_YUV420P,
+                  params_.width, params_.height);
     frame_->pts = frames_++;
     check(avcodec_send_frame(codec_, frame_), "avcodec_send_frame");
     drain();

@@ -29,7 +29,7 @@ public:
     Mp4Writer(const Mp4Writer&) = delete;
     Mp4Writer& operator=(const Mp4Writer&) = delete;
 
-    void add(const std::uint32_t* argb, std::ptrdiff_t stride);
+    void add(const std::uint8_t* const planes[3], const std::int32_t strides[3]);  // yuv420p
     const std::string& finish();  // flushes the encoder, writes the trailer
 
 private:

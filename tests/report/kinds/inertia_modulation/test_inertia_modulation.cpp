@@ -284,9 +284,13 @@ rows:
     const auto one = animation_outputs(r, {}, 1);
     REQUIRE(one.size() == 1);
     CHECK(one[0].name == "clip.gif");
-    const auto two = animation_outputs(r, {}, 2);
-    REQUIRE(two.size() == 1);
-    CHECK(two[0].bytes == one[0].bytes);
+    // each frame drawn and prepared (composited, its palette made) on whichever worker
+    for (int workers : {2, 4}) {
+        INFO(workers << " workers");
+        const auto on = animation_outputs(r, {}, workers);
+        REQUIRE(on.size() == 1);
+        CHECK(on[0].bytes == one[0].bytes);
+    }
     // A frame shows the body in 3D beside ω traced up to its time.
     const plot::Figure f = r.built.animation(2);
     REQUIRE(f.rows == 1);

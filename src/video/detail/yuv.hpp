@@ -7,7 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 
-namespace quartic::video::ffmpeg {
+namespace quartic::video::detail {
 
 struct YuvPlanes {
     std::uint8_t* y;
@@ -21,4 +21,4 @@ struct YuvPlanes {
 void argb_to_yuv420(const std::uint32_t* argb, std::ptrdiff_t stride, int width, int height,
                     std::uint32_t background, const YuvPlanes& out);
 
-}  // namespace quartic::video::ffmpeg
+}  // namespace quartic::video::detail

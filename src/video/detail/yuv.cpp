@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "video/ffmpeg/yuv.hpp"
+#include "video/detail/yuv.hpp"
 
 #include <algorithm>
 
-namespace quartic::video::ffmpeg {
+namespace quartic::video::detail {
 namespace {
 
 // BT.709 (ITU-R BT.709-6 §3: Kr = 0.2126, Kb = 0.0722), scaled to limited range
@@ -64,4 +64,4 @@ void argb_to_yuv420(const std::uint32_t* argb, std::ptrdiff_t stride, int width,
     }
 }
 
-}  // namespace quartic::video::ffmpeg
+}  // namespace quartic::video::detail

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Animation writers: 120 frames of 960x540 busy synthetic content (moving gradients,
 // discs, bars and lines, drawn with plain loops) encoded as MP4 (video::Mp4Encoder,
-// libx264 veryfast, CRF 20) and as GIF (video::GifEncoder). Targets: 120 frames in at most
+// libx264 ultrafast, CRF 20) and as GIF (video::GifEncoder). Targets: 120 frames in at most
 // 1.5 s as MP4 and 3 s as GIF, not counting drawing them, which BM_AnimationFrames
 // measures alone (the encoders pause the clock while a frame is drawn). The clip
 // benchmarks also report `cpu_s`, the process's CPU time per clip over all threads
@@ -99,16 +99,36 @@ void encode_clip(benchmark::State& state, Encode encode) {
     state.counters["MB"] = double(bytes) / 1e6;
 }
 
+// The clip as MP4 with these options; the file's size.
+std::size_t mp4_clip(benchmark::State& s, quartic::plot::Raster& frame,
+                     const quartic::video::Mp4Options& options) {
+    quartic::video::Mp4Encoder mp4(W, H, fps, options);
+    for (int t = 0; t < frames; ++t) {
+        s.PauseTiming();
+        draw_frame(frame, t);
+        s.ResumeTiming();
+        mp4.add({frame.pixels.data(), frame.width, frame.height, frame.stride()});
+    }
+    return mp4.finish().size();
+}
+
 void BM_Mp4_120Frames(benchmark::State& state) {
     encode_clip(state, [](benchmark::State& s, quartic::plot::Raster& frame) {
-        quartic::video::Mp4Encoder mp4(W, H, fps);
-        for (int t = 0; t < frames; ++t) {
-            s.PauseTiming();
-            draw_frame(frame, t);
-            s.ResumeTiming();
-            mp4.add({frame.pixels.data(), frame.width, frame.height, frame.stride()});
-        }
-        return mp4.finish().size();
+        return mp4_clip(s, frame, {});
+    });
+}
+
+// The size/time curve behind Mp4Options' preset and CRF (docs/design.md §4): the same
+// clip at each x264 preset (argument 0: veryfast, superfast, ultrafast) and CRF
+// (argument 1).
+void BM_Mp4_Preset(benchmark::State& state) {
+    static const char* const presets[] = {"veryfast", "superfast", "ultrafast"};
+    quartic::video::Mp4Options options;
+    options.preset = presets[state.range(0)];
+    options.crf = int(state.range(1));
+    state.SetLabel(options.preset);
+    encode_clip(state, [&options](benchmark::State& s, quartic::plot::Raster& frame) {
+        return mp4_clip(s, frame, options);
     });
 }
 
@@ -129,4 +149,10 @@ void BM_Gif_120Frames(benchmark::State& state) {
 
 BENCHMARK(BM_AnimationFrames)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Mp4_120Frames)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK(BM_Mp4_Preset)
+    ->ArgNames({"preset", "crf"})
+    ->ArgsProduct({{0, 1, 2}, {18, 20, 23}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(2);
 BENCHMARK(BM_Gif_120Frames)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);

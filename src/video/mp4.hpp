@@ -27,9 +27,10 @@ namespace quartic::video {
 struct Mp4Options {
     // x264 constant rate factor, 0 (lossless) .. 51; ~18 is visually lossless for plots.
     int crf = 20;
-    // An x264 preset, "ultrafast" .. "placebo". veryfast: 120 busy 960x540 frames in about
-    // half the time of medium at a similar size (docs/design.md §4).
-    std::string preset = "veryfast";
+    // An x264 preset, "ultrafast" .. "placebo". ultrafast: the 120 frames of
+    // attitude-flip in 0.17 s of CPU against veryfast's 0.40, as close to the drawn frames
+    // (mean SSIM), 1.8 times the bytes (the measured curve: docs/design.md §4).
+    std::string preset = "ultrafast";
     // x264 threads, 1..16: a fixed number, never the machine's core count, because x264's
     // output depends on it (each count is deterministic). 2: 120 busy 960x540 frames take
     // about 0.6 of the time of 1 on two cores (docs/design.md §4).

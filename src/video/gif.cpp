@@ -50,11 +50,12 @@ struct ColorMap {
     ColorMap& operator=(const ColorMap&) = delete;
 };
 
-// A frame composited onto the background and its palette, made of the whole frame: what
-// depends on the frame alone (the rectangle stored depends on the frame before it).
+// A frame composited onto the background, and indexed through a palette made of the whole
+// frame: what depends on the frame alone (the rectangle stored depends on the frame before).
 struct GifFrame final : PreparedFrame {
     std::vector<std::uint32_t> rgb;  // opaque 0x00RRGGBB
     detail::FramePalette palette;
+    detail::IndexedImage indexed;  // the whole frame
 };
 
 }  // namespace
@@ -149,7 +150,9 @@ std::unique_ptr<PreparedFrame> GifEncoder::prepare(const Frame& frame, int k) co
     std::unique_ptr<GifFrame> p = s.pool.take();
     p->k = k;
     detail::composite_opaque(frame, s.options.background, p->rgb);
-    detail::make_palette(p->rgb, s.width, {0, 0, s.width, s.height}, p->palette);
+    const detail::PixelRect whole{0, 0, s.width, s.height};
+    detail::make_palette(p->rgb, s.width, whole, p->palette);
+    detail::index_pixels(p->palette, p->rgb, s.width, whole, p->indexed);
     return p;
 }
 
@@ -163,7 +166,7 @@ void GifEncoder::add(std::unique_ptr<PreparedFrame> prepared) {
         rect = detail::changed_rect(s.previous->rgb, frame->rgb, s.width, s.height);
         if (rect.empty()) rect = {0, 0, 1, 1};  // a GIF frame holds at least one pixel
     }
-    detail::index_pixels(frame->palette, frame->rgb, s.width, rect, s.image);
+    detail::crop(frame->indexed, s.width, rect, s.image);
     s.put(s.image, rect);
     if (s.previous) s.pool.give(std::move(s.previous));
     s.previous = std::move(frame);

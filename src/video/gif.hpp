@@ -6,10 +6,10 @@
 //     for (...) gif.add(frame);                 // a video::Frame of 960x540
 //     std::string bytes = gif.finish();
 //
-// Each frame gets its own 256-colour palette, made of the whole frame on the thread that
-// prepares it (detail/gif_palette.hpp: a median cut, each entry then set to the exact mean
-// of the pixels it stands for in the rectangle stored, so a plot's flat colours come out
-// unchanged); only the rectangle that changed since the previous frame is stored.
+// Each frame gets its own 256-colour palette, made of the whole frame and the frame indexed
+// through it on the thread that prepares it (detail/gif_palette.hpp: a median cut, each
+// entry then set to the exact mean of the pixels it stands for, so a plot's flat colours
+// come out unchanged); only the rectangle that changed since the previous frame is stored.
 // Translucent pixels are composited onto an opaque background first (GIF has 1-bit
 // transparency only). The bytes depend only on the frames and options: no time, no
 // comment. giflib costs a program nothing at start-up, so no module. Costs at 960x540 in
@@ -52,8 +52,8 @@ public:
     GifEncoder& operator=(GifEncoder&&) noexcept;
 
     using AnimationWriter::add;
-    // Composites the frame and makes its palette, of the whole frame (the rectangle stored
-    // depends on the frame before, so add finds it and indexes it with this palette).
+    // Composites the frame, makes its palette and indexes it, the whole frame (the
+    // rectangle stored depends on the frame before: add finds it and crops to it).
     std::unique_ptr<PreparedFrame> prepare(const Frame& frame, int k) const override;
     void add(std::unique_ptr<PreparedFrame> frame) override;
     std::string finish() override;

@@ -234,4 +234,12 @@ void index_pixels(const FramePalette& palette, const std::vector<std::uint32_t>&
         if (used[c].count > 0) out.palette[c] = mean_colour(used[c]);
 }
 
+void crop(const IndexedImage& image, int width, PixelRect rect, IndexedImage& out) {
+    out.palette = image.palette;
+    out.indices.resize(std::size_t(rect.width) * rect.height);
+    for (int y = 0; y < rect.height; ++y)
+        std::copy_n(image.indices.begin() + std::ptrdiff_t(rect.y + y) * width + rect.x, rect.width,
+                    out.indices.begin() + std::ptrdiff_t(y) * rect.width);
+}
+
 }  // namespace quartic::video::detail

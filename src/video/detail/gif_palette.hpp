@@ -35,4 +35,7 @@ void make_palette(const std::vector<std::uint32_t>& rgb, int width, PixelRect re
 void index_pixels(const FramePalette& palette, const std::vector<std::uint32_t>& rgb, int width,
                   PixelRect rect, IndexedImage& out);
 
+// The rectangle rect of image (rows of `width`), with image's palette, into out.
+void crop(const IndexedImage& image, int width, PixelRect rect, IndexedImage& out);
+
 }  // namespace quartic::video::detail

@@ -140,7 +140,11 @@ Histogram histogram(const std::vector<std::uint32_t>& rgb, int width, PixelRect 
     Histogram hist(bins, 0);
     for (int y = rect.y; y < rect.y + rect.height; ++y) {
         const std::uint32_t* row = rgb.data() + std::size_t(y) * width + rect.x;
-        for (int x = 0; x < rect.width; ++x) ++hist[bin_of(row[x])];
+        for (int x = 0, n; x < rect.width; x += n) {  // a run of one colour at a time
+            n = 1;
+            while (x + n < rect.width && row[x + n] == row[x]) ++n;
+            hist[bin_of(row[x])] += std::uint32_t(n);
+        }
     }
     return hist;
 }
@@ -220,14 +224,18 @@ void index_pixels(const FramePalette& palette, const std::vector<std::uint32_t>&
     std::size_t i = 0;
     for (int y = rect.y; y < rect.y + rect.height; ++y) {
         const std::uint32_t* row = rgb.data() + std::size_t(y) * width + rect.x;
-        for (int x = 0; x < rect.width; ++x, ++i) {
-            const std::uint8_t index = palette.lut[bin_of(row[x])];
-            out.indices[i] = index;
+        // A run of one colour at a time: plots are mostly flat.
+        for (int x = 0, n; x < rect.width; x += n, i += std::size_t(n)) {
+            const std::uint32_t c = row[x];
+            n = 1;
+            while (x + n < rect.width && row[x + n] == c) ++n;
+            const std::uint8_t index = palette.lut[bin_of(c)];
+            std::fill_n(out.indices.begin() + std::ptrdiff_t(i), n, index);
             Sums& u = used[index];
-            ++u.count;
-            u.r += row[x] >> 16;
-            u.g += row[x] >> 8 & 0xff;
-            u.b += row[x] & 0xff;
+            u.count += std::uint64_t(n);
+            u.r += std::uint64_t(n) * (c >> 16);
+            u.g += std::uint64_t(n) * (c >> 8 & 0xff);
+            u.b += std::uint64_t(n) * (c & 0xff);
         }
     }
     for (std::size_t c = 0; c < out.palette.size(); ++c)

@@ -34,6 +34,53 @@ inline std::uint8_t luma(const Rgb& c) {
     return std::uint8_t(16 + ((YR * c.r + YG * c.g + YB * c.b + half) >> 16));
 }
 
+// The luma of an opaque pixel, as luma(opaque(p, bg)).
+inline std::uint8_t opaque_luma(std::uint32_t p) {
+    return std::uint8_t(
+        16 +
+        ((YR * int(p >> 16 & 0xff) + YG * int(p >> 8 & 0xff) + YB * int(p & 0xff) + half) >> 16));
+}
+
+// Cb and Cr of four colours' sums (the coefficients carry two more fractional bits).
+inline void chroma(int r, int g, int b, std::uint8_t& u, std::uint8_t& v) {
+    u = std::uint8_t(128 + ((UR * r + UG * g + UB * b + (half << 2)) >> 18));
+    v = std::uint8_t(128 + ((VR * r + VG * g + VB * b + (half << 2)) >> 18));
+}
+
+bool all_opaque(const std::uint32_t* row0, const std::uint32_t* row1, int width) {
+    std::uint32_t alpha = 0xff000000u;
+    for (int x = 0; x < width; ++x) alpha &= row0[x] & row1[x];
+    return alpha == 0xff000000u;
+}
+
+// Rows row0 and row1 when every pixel is opaque (most rows of a plot): the arithmetic of
+// the general case without compositing, in loops the compiler vectorizes.
+void opaque_rows(const std::uint32_t* __restrict row0, const std::uint32_t* __restrict row1,
+                 int width, std::uint8_t* __restrict y0, std::uint8_t* __restrict y1,
+                 std::uint8_t* __restrict u, std::uint8_t* __restrict v) {
+    for (int x = 0; x < width; ++x) y0[x] = opaque_luma(row0[x]);
+    for (int x = 0; x < width; ++x) y1[x] = opaque_luma(row1[x]);
+    auto sum = [&](int x, int shift) {
+        return int(row0[x] >> shift & 0xff) + int(row0[x + 1] >> shift & 0xff) +
+               int(row1[x] >> shift & 0xff) + int(row1[x + 1] >> shift & 0xff);
+    };
+    for (int x = 0; x < width; x += 2) chroma(sum(x, 16), sum(x, 8), sum(x, 0), u[x / 2], v[x / 2]);
+}
+
+void mixed_rows(const std::uint32_t* row0, const std::uint32_t* row1, int width, const Rgb& bg,
+                std::uint8_t* y0, std::uint8_t* y1, std::uint8_t* u, std::uint8_t* v) {
+    for (int x = 0; x < width; x += 2) {
+        const Rgb a = opaque(row0[x], bg), b = opaque(row0[x + 1], bg), c = opaque(row1[x], bg),
+                  d = opaque(row1[x + 1], bg);
+        y0[x] = luma(a);
+        y0[x + 1] = luma(b);
+        y1[x] = luma(c);
+        y1[x + 1] = luma(d);
+        chroma(a.r + b.r + c.r + d.r, a.g + b.g + c.g + d.g, a.b + b.b + c.b + d.b, u[x / 2],
+               v[x / 2]);
+    }
+}
+
 }  // namespace
 
 void argb_to_yuv420(const std::uint32_t* argb, std::ptrdiff_t stride, int width, int height,
@@ -48,19 +95,10 @@ void argb_to_yuv420(const std::uint32_t* argb, std::ptrdiff_t stride, int width,
         std::uint8_t* y1 = y0 + out.y_stride;
         std::uint8_t* u = out.u + std::ptrdiff_t(out.u_stride) * (y / 2);
         std::uint8_t* v = out.v + std::ptrdiff_t(out.v_stride) * (y / 2);
-        for (int x = 0; x < width; x += 2) {
-            const Rgb a = opaque(row0[x], bg), b = opaque(row0[x + 1], bg), c = opaque(row1[x], bg),
-                      d = opaque(row1[x + 1], bg);
-            y0[x] = luma(a);
-            y0[x + 1] = luma(b);
-            y1[x] = luma(c);
-            y1[x + 1] = luma(d);
-            // Sums of four: the coefficients carry two more fractional bits.
-            const int r = a.r + b.r + c.r + d.r, g = a.g + b.g + c.g + d.g,
-                      bl = a.b + b.b + c.b + d.b;
-            u[x / 2] = std::uint8_t(128 + ((UR * r + UG * g + UB * bl + (half << 2)) >> 18));
-            v[x / 2] = std::uint8_t(128 + ((VR * r + VG * g + VB * bl + (half << 2)) >> 18));
-        }
+        if (all_opaque(row0, row1, width))
+            opaque_rows(row0, row1, width, y0, y1, u, v);
+        else
+            mixed_rows(row0, row1, width, bg, y0, y1, u, v);
     }
 }
 

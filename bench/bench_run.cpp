@@ -24,8 +24,9 @@ namespace {
 
 using quartic::bench::paper_figures;
 
-// Runs the command and returns its peak resident set in MB.
-double run_command(std::vector<std::string> args) {
+// Runs the command and returns its peak resident set in MB; adds its CPU time (user + sys,
+// every thread) in seconds to *cpu if given.
+double run_command(std::vector<std::string> args, double* cpu = nullptr) {
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
@@ -37,6 +38,8 @@ double run_command(std::vector<std::string> args) {
     wait4(pid, &status, 0, &usage);
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
         throw std::runtime_error(args[0] + " failed");
+    auto seconds = [](timeval t) { return double(t.tv_sec) + double(t.tv_usec) / 1e6; };
+    if (cpu != nullptr) *cpu += seconds(usage.ru_utime) + seconds(usage.ru_stime);
     return usage.ru_maxrss / 1024.0;  // KiB on Linux
 }
 
@@ -62,7 +65,7 @@ BENCHMARK(BM_RunCommand)
     ->UseRealTime();
 
 // One figure of figures/ alone, as a process, PNG and PDF (or `formats`) written (no
-// animation).
+// animation unless `formats` names one).
 void run_figure_alone(benchmark::State& state, const std::string& name,
                       const char* formats = "png,pdf") {
     const auto out = std::filesystem::temp_directory_path() / ("quartic-bench-" + name);
@@ -70,10 +73,11 @@ void run_figure_alone(benchmark::State& state, const std::string& name,
     std::vector<std::string> args{QUARTIC_CLI, "run", QUARTIC_FIGURES "/" + name + ".yaml"};
     for (const char* a : {"-o", out.c_str(), "--format", formats, "--quiet", "--jobs", "2"})
         args.emplace_back(a);
-    double peak = 0;
-    for (auto _ : state) peak = std::max(peak, run_command(args));
+    double peak = 0, cpu = 0;
+    for (auto _ : state) peak = std::max(peak, run_command(args, &cpu));
     std::filesystem::remove_all(out);
     state.counters["peak_rss_MB"] = peak;
+    state.counters["cpu_s"] = cpu / double(state.iterations());  // steadier than wall when busy
 }
 
 // figures/resonance.yaml (target 0.5 s): seven drives' sweeps from the exact series and
@@ -98,6 +102,15 @@ void BM_RunSpectralLandscape(benchmark::State& state) {
     run_figure_alone(state, "spectral-landscape");
 }
 BENCHMARK(BM_RunSpectralLandscape)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// figures/attitude-flip.yaml's animation alone, GIF + MP4 (target 1.25 s, 1.5 times
+// faster than 6568639's 1.9 s; issue's ratio against the mplot3d peer: 15x): 120 frames of
+// 960 x 540 drawn on the frame workers, each prepared for both writers there, and encoded
+// in order. Peak memory at most 250 MB.
+void BM_RunAttitudeFlipAnimation(benchmark::State& state) {
+    run_figure_alone(state, "attitude-flip", "gif,mp4");
+}
+BENCHMARK(BM_RunAttitudeFlipAnimation)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // One small 2D figure, its PNG alone (target 30 ms): mostly the program's start-up
 // (dynamic linking, fontconfig, Pango).

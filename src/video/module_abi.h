@@ -19,9 +19,9 @@ extern "C" {
 typedef struct qvid_params {
     int32_t width, height; /* even, checked by the loader */
     int32_t fps;
-    int32_t crf;         /* x264 constant rate factor, 0..51 */
-    const char* preset;  /* x264 preset name, e.g. "veryfast" */
-    int32_t threads;     /* x264 threads, 1..16 */
+    int32_t crf;        /* x264 constant rate factor, 0..51 */
+    const char* preset; /* x264 preset name, e.g. "ultrafast" */
+    int32_t threads;    /* x264 threads, 1..16 */
 } qvid_params;
 
 typedef struct qvid_encoder qvid_encoder; /* opaque, owned by the module */

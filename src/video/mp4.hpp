@@ -27,9 +27,10 @@ namespace quartic::video {
 struct Mp4Options {
     // x264 constant rate factor, 0 (lossless) .. 51; ~18 is visually lossless for plots.
     int crf = 20;
-    // An x264 preset, "ultrafast" .. "placebo". veryfast: 120 busy 960x540 frames in about
-    // half the time of medium at a similar size (docs/design.md §4).
-    std::string preset = "veryfast";
+    // An x264 preset, "ultrafast" .. "placebo". ultrafast: the 120 frames of
+    // attitude-flip in 0.17 s of CPU against veryfast's 0.40, as close to the drawn frames
+    // (mean SSIM), 1.8 times the bytes (the measured curve: docs/design.md §4).
+    std::string preset = "ultrafast";
     // x264 threads, 1..16: a fixed number, never the machine's core count, because x264's
     // output depends on it (each count is deterministic). 2: 120 busy 960x540 frames take
     // about 0.6 of the time of 1 on two cores (docs/design.md §4).
@@ -50,7 +51,10 @@ public:
     Mp4Encoder(Mp4Encoder&&) noexcept;
     Mp4Encoder& operator=(Mp4Encoder&&) noexcept;
 
-    void add(const Frame& frame) override;
+    using AnimationWriter::add;
+    // Converts the frame to yuv420p (composited onto the background, BT.709 limited range).
+    std::unique_ptr<PreparedFrame> prepare(const Frame& frame, int k) const override;
+    void add(std::unique_ptr<PreparedFrame> frame) override;
     // The MP4 file; throws Error when no frame was added. The encoder is spent after it.
     std::string finish() override;
     int frame_count() const override { return frames_; }
@@ -59,6 +63,7 @@ private:
     struct Handle;
     std::unique_ptr<Handle> handle_;  // the module's encoder; null once finished
     int width_ = 0, height_ = 0, frames_ = 0;
+    std::uint32_t background_ = 0xffffff;
     bool faststart_ = true;
 };
 

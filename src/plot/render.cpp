@@ -147,20 +147,22 @@ Raster draw_raster(const Figure& fig, std::vector<std::uint32_t>&& storage) {
 
 Raster render_raster(const Figure& fig) { return draw_raster(fig, {}); }
 
-// Each thread draws its PNGs into one raster's storage, kept from figure to figure: a new
-// one of a few MB costs more in first-touch page faults than drawing it. The encoder
-// writes its stream over the pixels it has read (encode_png of a Raster&&).
-std::string render_png_bytes(const Figure& fig, const PngOptions& options) {
+// Each thread draws its PNGs and frames into one raster's storage, kept from figure to
+// figure: a new one of a few MB costs more in first-touch page faults than drawing it.
+void draw_in_kept_raster(const Figure& fig, const std::function<void(Raster&)>& use) {
     thread_local std::vector<std::uint32_t> kept;
     Raster raster = draw_raster(fig, std::move(kept));
+    struct GiveBack {
+        Raster& raster;
+        ~GiveBack() { kept = std::move(raster.pixels); }
+    } give_back{raster};
+    use(raster);
+}
+
+// The encoder writes its stream over the pixels it has read (encode_png of a Raster&&).
+std::string render_png_bytes(const Figure& fig, const PngOptions& options) {
     std::string png;
-    try {
-        png = encode_png(std::move(raster), fig.dpi, options);
-    } catch (...) {
-        kept = std::move(raster.pixels);
-        throw;
-    }
-    kept = std::move(raster.pixels);
+    draw_in_kept_raster(fig, [&](Raster& r) { png = encode_png(std::move(r), fig.dpi, options); });
     return png;
 }
 

@@ -12,6 +12,7 @@
 // byte-identical from run to run (the PDF dates come from the metadata, never the clock)
 // when the image sources are. For benchmarks, render_raster and encode_png time the
 // drawing and the encoding apart.
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -36,6 +37,10 @@ struct PdfMetadata {
 
 // Draws the figure at fig.dpi into a new ARGB32 raster.
 Raster render_raster(const Figure& fig);
+// Draws it into this thread's kept raster (the storage render_png_bytes draws into) and
+// hands that to use, which may overwrite it; the storage is kept for the thread's next
+// drawing, so that drawing frame after frame meets no new raster's page faults.
+void draw_in_kept_raster(const Figure& fig, const std::function<void(Raster&)>& use);
 
 std::string render_png_bytes(const Figure& fig, const PngOptions& options = {});
 std::string render_pdf_bytes(const Figure& fig, const PdfMetadata& meta = {});

@@ -267,10 +267,12 @@ std::vector<OutputFile> animation_outputs(const Rendered& r, const FrameDone& fr
     ordered_pipeline(
         plan->frames, workers, 2 * workers,
         [&](int k) {
-            const plot::Raster frame = plot::render_raster(r.built.animation(k));
-            const video::Frame view{frame.pixels.data(), frame.width, frame.height, frame.stride()};
             Prepared prepared;
-            for (const auto& w : writers) prepared.push_back(w->prepare(view, k));
+            plot::draw_in_kept_raster(r.built.animation(k), [&](const plot::Raster& frame) {
+                const video::Frame view{frame.pixels.data(), frame.width, frame.height,
+                                        frame.stride()};
+                for (const auto& w : writers) prepared.push_back(w->prepare(view, k));
+            });
             return prepared;
         },
         [&](int, Prepared& prepared) {

@@ -60,14 +60,23 @@ Raster raster_from_gl_rgba(std::span<const std::uint8_t> rgba, int width, int he
     if (width < 0 || height < 0 || rgba.size() != 4 * std::size_t(width) * std::size_t(height))
         throw Error(fmt::format("plot::raster_from_gl_rgba: {} bytes for {}x{} pixels", rgba.size(),
                                 width, height));
-    Raster r(width, height);
+    // Filled pixel by pixel in order, never zeroed first.
+    Raster r;
+    r.width = width;
+    r.height = height;
+    const std::size_t n = std::size_t(width) * std::size_t(height);
+    r.pixels.reserve(n);
+    prepare_pages(r.pixels.data(), n * sizeof(std::uint32_t));
     for (int y = 0; y < height; ++y) {
         const std::uint8_t* src =
             rgba.data() + 4 * std::size_t(height - 1 - y) * std::size_t(width);
         for (int x = 0; x < width; ++x, src += 4) {
             const std::uint32_t a = src[3];
-            r.at(x, y) = (a << 24) | (premultiply(src[0], a) << 16) |
-                         (premultiply(src[1], a) << 8) | premultiply(src[2], a);
+            const std::uint32_t rgb =
+                a == 255 ? (std::uint32_t(src[0]) << 16) | (std::uint32_t(src[1]) << 8) | src[2]
+                         : (premultiply(src[0], a) << 16) | (premultiply(src[1], a) << 8) |
+                               premultiply(src[2], a);
+            r.pixels.push_back((a << 24) | rgb);
         }
     }
     return r;

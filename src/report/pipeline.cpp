@@ -181,10 +181,11 @@ Pixels png_pixels(const Rendered& r) {
 std::vector<OutputJob> output_jobs(const Rendered& r, Formats formats,
                                    const FrameDone& frame_done) {
     std::vector<OutputJob> jobs;
-    for (const auto& [asked, render] :
+    for (const auto& format :
          {std::pair{formats.png, &render_png}, std::pair{formats.pdf, &render_pdf},
           std::pair{formats.svg, &render_svg}})
-        if (asked) jobs.emplace_back([&r, render] { return std::vector{render(r)}; });
+        if (format.first)
+            jobs.emplace_back([&r, render = format.second] { return std::vector{render(r)}; });
     jobs.emplace_back([&r] {
         return std::vector{OutputFile{r.experiment.name + ".json", figure_json(r)}};
     });

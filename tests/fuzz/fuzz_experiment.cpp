@@ -2,6 +2,10 @@
 // libFuzzer: one experiment file from bytes through loading and validation
 // (parse_experiment, docs/design.md §1 step 1), then, when it asks for no more work than
 // its kind's defaults, its figure built without rendering, as `check` does (step 2).
+// "No more work" is both: every scalar that scales it at most its default, and the RK4
+// steps the kind estimates (kinds/work.hpp) at most the default spec's, which also bounds
+// lists such as resonance's `rk4` drive frequencies (twelve references took 80 s under
+// the sanitizers, 1.4 s of CPU in a release build).
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
@@ -10,6 +14,7 @@
 
 #include "core/error.hpp"
 #include "report/experiment.hpp"
+#include "report/kinds/registry.hpp"
 #include "report/pipeline.hpp"
 
 namespace {
@@ -38,6 +43,13 @@ bool within_defaults(const S& s) {
     return ok;
 }
 
+bool within_default_work(const quartic::report::Experiment& e) {
+    using quartic::report::estimate_work;
+    const auto d = quartic::report::default_spec(e.kind());
+    return d && estimate_work(e.spec, e.figure).rk4_steps.value <=
+                    estimate_work(*d, e.figure).rk4_steps.value;
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -45,7 +57,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::string_view text(reinterpret_cast<const char*>(data), size);
     try {
         const report::Experiment e = report::parse_experiment(text, QUARTIC_FUZZ_FILE);
-        if (std::visit([](const auto& spec) { return within_defaults(spec); }, e.spec))
+        if (std::visit([](const auto& spec) { return within_defaults(spec); }, e.spec) &&
+            within_default_work(e))
             (void)report::build_experiment(e);
     } catch (const report::InputError&) {  // bad input, refused with its diagnostics
     } catch (const core::DomainError&) {   // a physics refusal `check` reports as bad input

@@ -195,12 +195,10 @@ std::vector<OutputJob> output_jobs(const Rendered& r, Formats formats,
 }
 
 std::vector<OutputFile> render_outputs(const Rendered& r, Formats formats,
-                                       const FrameDone& frame_done, const FrameDone& file_done) {
+                                       const FrameDone& frame_done) {
     std::vector<OutputFile> files;
-    for (const OutputJob& job : output_jobs(r, formats, frame_done)) {
+    for (const OutputJob& job : output_jobs(r, formats, frame_done))
         for (OutputFile& f : job()) files.push_back(std::move(f));
-        if (file_done) file_done();
-    }
     return files;
 }
 

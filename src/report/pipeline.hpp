@@ -94,12 +94,9 @@ std::vector<OutputJob> output_jobs(const Rendered& r, Formats formats,
                                    const FrameDone& frame_done = {});
 
 // Every requested file of one figure, rendered in memory, one job after another: nothing
-// is written yet, so a failure while rendering leaves no partial output. file_done is
-// called after each job (a run asks there whether it is cancelled,
-// api::Events::cancelled).
+// is written yet, so a failure while rendering leaves no partial output.
 std::vector<OutputFile> render_outputs(const Rendered& r, Formats formats,
-                                       const FrameDone& frame_done = {},
-                                       const FrameDone& file_done = {});
+                                       const FrameDone& frame_done = {});
 
 // The files a run's HTML page adds to a figure's (docs/design.md §3, "The HTML page"), in
 // the figure's directory: NAME.yaml, the experiment's bytes as read (at most 1 MiB), so

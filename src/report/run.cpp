@@ -323,12 +323,13 @@ std::string assemble_paper(const std::vector<Built>& figures) {
     return report_pdf(rendered);
 }
 
-// A rough figure of a figure's cost in seconds on the 2-core machine, from its work
-// estimate at the rates of kinds/work.hpp (a 3D view about 0.1 s), only to start the
-// longest figures first: a run then does not end waiting for a long one begun last.
-double expected_seconds(const Experiment& e) {
+// A figure's work as a share of the budgets (kinds/work.hpp: each about a minute on the
+// 2-core machine; a 3D view about 0.1 s, 1/600 of one), only to start the longest first:
+// a run then does not end waiting for a long one begun last.
+double budget_share(const Experiment& e) {
     const Work w = estimate_work(e.spec, e.figure);
-    return w.rk4_steps.value * 5e-8 + w.frame_pixels.value * 3.7e-8 + 0.1 * w.views.count;
+    return w.rk4_steps.value / rk4_step_budget + w.frame_pixels.value / frame_pixel_budget +
+           w.views.count / 600.0;
 }
 
 // Builds and renders every figure on `jobs` threads, each of its files a job of its own
@@ -350,7 +351,7 @@ BuiltRun build_all(const std::vector<Experiment>& experiments, unsigned jobs,
     std::vector<Step> builds;
     for (std::size_t i = 0; i < n; ++i) builds.push_back({i});
     std::vector<double> cost;
-    for (const Experiment& e : experiments) cost.push_back(expected_seconds(e));
+    for (const Experiment& e : experiments) cost.push_back(budget_share(e));
     std::stable_sort(builds.begin(), builds.end(),
                      [&](const Step& a, const Step& b) { return cost[a.figure] > cost[b.figure]; });
     run_tasks(std::move(builds), jobs, [&](const Step& s, const auto& spawn) {

@@ -8,8 +8,10 @@
 #include <cmath>
 #include <csetjmp>
 #include <memory>
+#include <optional>
 #include <fmt/format.h>
 
+#include "plot/detail/kept.hpp"
 #include "plot/error.hpp"
 
 namespace quartic::plot {
@@ -39,17 +41,26 @@ void convert_row(const std::uint32_t* in, int width, bool alpha, png_byte* out) 
     }
 }
 
-// libdeflate's compressor of `level`, one per thread, kept for the next image.
-libdeflate_compressor* compressor(int level) {
-    thread_local std::unique_ptr<libdeflate_compressor, decltype(&libdeflate_free_compressor)> kept{
+// A libdeflate compressor of its level, kept for the next image (detail::Kept).
+struct Compressor {
+    int level = -1;
+    std::unique_ptr<libdeflate_compressor, decltype(&libdeflate_free_compressor)> state{
         nullptr, libdeflate_free_compressor};
-    thread_local int kept_level = -1;
-    if (!kept || kept_level != level) {
-        kept.reset(libdeflate_alloc_compressor(level));
-        kept_level = level;
-        if (!kept) throw Error("plot::encode_png: libdeflate could not start");
-    }
-    return kept.get();
+};
+
+detail::Kept<Compressor>& kept_compressors() {
+    static detail::Kept<Compressor> kept;
+    return kept;
+}
+
+Compressor take_compressor(int level) {
+    std::optional<Compressor> c =
+        kept_compressors().take([level](const Compressor& k) { return k.level == level ? 1 : 0; });
+    if (c) return std::move(*c);
+    Compressor made{level};
+    made.state.reset(libdeflate_alloc_compressor(level));
+    if (!made.state) throw Error("plot::encode_png: libdeflate could not start");
+    return made;
 }
 
 // The image's rows, each after its filter-type byte 0 (no filter: flat colours repeat
@@ -74,11 +85,12 @@ Compressed image_data(const Raster& r, bool alpha, int level, png_byte* storage)
         convert_row(&r.pixels[std::size_t(y) * r.width], r.width, alpha, out + 1);
         out[0] = 0;
     }
-    libdeflate_compressor* deflate = compressor(level);
+    Compressor deflate = take_compressor(level);
     const std::size_t in = line * r.height;
-    const std::size_t bound = libdeflate_zlib_compress_bound(deflate, in);
+    const std::size_t bound = libdeflate_zlib_compress_bound(deflate.state.get(), in);
     Compressed z{std::unique_ptr<png_byte[]>(new png_byte[bound])};
-    z.size = libdeflate_zlib_compress(deflate, rows, in, z.bytes.get(), bound);
+    z.size = libdeflate_zlib_compress(deflate.state.get(), rows, in, z.bytes.get(), bound);
+    kept_compressors().give_back(std::move(deflate));
     if (z.size == 0) throw Error("plot::encode_png: libdeflate failed");
     return z;
 }

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <optional>
 #include <string_view>
 #include <utility>
 #include <vector>
@@ -14,6 +15,7 @@
 
 #include "plot/detail/cairo_ptr.hpp"
 #include "plot/detail/draw.hpp"
+#include "plot/detail/kept.hpp"
 #include "plot/detail/layout.hpp"
 #include "util/overloaded.hpp"
 #include "plot/detail/text_page.hpp"
@@ -147,14 +149,21 @@ Raster draw_raster(const Figure& fig, std::vector<std::uint32_t>&& storage) {
 
 Raster render_raster(const Figure& fig) { return draw_raster(fig, {}); }
 
-// Each thread draws its PNGs and frames into one raster's storage, kept from figure to
-// figure: a new one of a few MB costs more in first-touch page faults than drawing it.
+// PNGs and frames are drawn into kept storage (detail::Kept): the smallest that holds the
+// figure, else the largest, which the raster then replaces.
 void draw_in_kept_raster(const Figure& fig, const std::function<void(Raster&)>& use) {
-    thread_local std::vector<std::uint32_t> kept;
-    Raster raster = draw_raster(fig, std::move(kept));
+    static detail::Kept<std::vector<std::uint32_t>> kept;
+    const auto n = static_cast<double>(std::lround(fig.width_in * fig.dpi)) *
+                   static_cast<double>(std::lround(fig.height_in * fig.dpi));
+    std::optional<std::vector<std::uint32_t>> storage =
+        kept.take([n](const std::vector<std::uint32_t>& v) {
+            const auto c = static_cast<double>(v.capacity());
+            return c >= n ? 1e30 - c : c;
+        });
+    Raster raster = draw_raster(fig, storage ? std::move(*storage) : std::vector<std::uint32_t>{});
     struct GiveBack {
         Raster& raster;
-        ~GiveBack() { kept = std::move(raster.pixels); }
+        ~GiveBack() { kept.give_back(std::move(raster.pixels)); }
     } give_back{raster};
     use(raster);
 }

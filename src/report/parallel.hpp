@@ -69,15 +69,18 @@ void parallel_for(std::size_t n, unsigned threads, const Job& job) {
 // Runs run(task, spawn) for each of `tasks` and for each task a run adds by spawn(task), on
 // `threads` threads, the calling one among them, until none is left. The last task added
 // runs first, so that a figure's files are rendered soon after it is built and the run
-// holds few built figures at once. Every task runs; the first failure is rethrown once
-// all have ended. Within a task, available_threads() is as in parallel_for.
-template <class Task, class Run>
-void run_tasks(std::vector<Task> tasks, unsigned threads, const Run& run) {
+// holds few built figures at once; a task for which alone(task) holds never runs beside
+// another such (a run draws one raster at a time), and a thread then takes the last task
+// added that may run, or waits. Every task runs; the first failure is rethrown once all
+// have ended. Within a task, available_threads() is as in parallel_for.
+template <class Task, class Run, class Alone>
+void run_tasks(std::vector<Task> tasks, unsigned threads, const Run& run, const Alone& alone) {
     std::vector<Task> stack(std::make_move_iterator(tasks.rbegin()),
                             std::make_move_iterator(tasks.rend()));
     std::mutex m;
     std::condition_variable changed;
-    unsigned busy = 0;  // tasks running
+    unsigned busy = 0;        // tasks running
+    bool alone_busy = false;  // one of them is a task that runs alone
     std::exception_ptr failure;
     const auto spawn = [&](Task t) {
         {
@@ -85,6 +88,12 @@ void run_tasks(std::vector<Task> tasks, unsigned threads, const Run& run) {
             stack.push_back(std::move(t));
         }
         changed.notify_one();
+    };
+    // The last task added that may run now, or stack.end().
+    const auto runnable = [&] {
+        for (auto it = stack.end(); it != stack.begin();)
+            if (--it; !alone_busy || !alone(std::as_const(*it))) return it;
+        return stack.end();
     };
     threads = std::max(1u, threads);
     const unsigned share = std::max(1u, available_threads() / threads);
@@ -96,11 +105,17 @@ void run_tasks(std::vector<Task> tasks, unsigned threads, const Run& run) {
         } restore{outer};
         std::unique_lock lock(m);
         for (;;) {
-            changed.wait(lock, [&] { return !stack.empty() || busy == 0; });
-            if (stack.empty()) break;  // and nothing running can add more
-            Task t = std::move(stack.back());
-            stack.pop_back();
+            auto next = stack.end();
+            changed.wait(lock, [&] {
+                next = runnable();
+                return next != stack.end() || (stack.empty() && busy == 0);
+            });
+            if (next == stack.end()) break;  // nothing left, and nothing running can add more
+            Task t = std::move(*next);
+            stack.erase(next);
+            const bool by_itself = alone(std::as_const(t));
             ++busy;
+            alone_busy = alone_busy || by_itself;
             lock.unlock();
             try {
                 run(t, spawn);
@@ -111,6 +126,10 @@ void run_tasks(std::vector<Task> tasks, unsigned threads, const Run& run) {
             }
             lock.lock();
             --busy;
+            if (by_itself) {
+                alone_busy = false;
+                changed.notify_all();
+            }
         }
         changed.notify_all();
     };
@@ -119,6 +138,12 @@ void run_tasks(std::vector<Task> tasks, unsigned threads, const Run& run) {
     worker();
     for (auto& t : pool) t.join();
     if (failure) std::rethrow_exception(failure);
+}
+
+// The same with no task that runs alone.
+template <class Task, class Run>
+void run_tasks(std::vector<Task> tasks, unsigned threads, const Run& run) {
+    run_tasks(std::move(tasks), threads, run, [](const Task&) { return false; });
 }
 
 // Calls make(k) for k in [0, n) on `workers` threads, at most `window` items ahead of the

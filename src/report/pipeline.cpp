@@ -5,6 +5,7 @@
 #include <memory>
 #include <stdexcept>
 #include <thread>
+#include <tuple>
 #include <utility>
 
 #include <fmt/format.h>
@@ -181,16 +182,16 @@ Pixels png_pixels(const Rendered& r) {
 std::vector<OutputJob> output_jobs(const Rendered& r, Formats formats,
                                    const FrameDone& frame_done) {
     std::vector<OutputJob> jobs;
-    for (const auto& format :
-         {std::pair{formats.png, &render_png}, std::pair{formats.pdf, &render_pdf},
-          std::pair{formats.svg, &render_svg}})
-        if (format.first)
-            jobs.emplace_back([&r, render = format.second] { return std::vector{render(r)}; });
-    jobs.emplace_back([&r] {
+    for (const auto& [wanted, render, raster] :
+         {std::tuple{formats.png, &render_png, true}, std::tuple{formats.pdf, &render_pdf, false},
+          std::tuple{formats.svg, &render_svg, false}})
+        if (wanted)
+            jobs.push_back({[&r, render = render] { return std::vector{render(r)}; }, raster});
+    jobs.push_back({[&r] {
         return std::vector{OutputFile{r.experiment.name + ".json", figure_json(r)}};
-    });
+    }});
     if (animation_info(r.experiment))
-        jobs.emplace_back([&r, frame_done] { return animation_outputs(r, frame_done); });
+        jobs.push_back({[&r, frame_done] { return animation_outputs(r, frame_done); }});
     return jobs;
 }
 
@@ -198,7 +199,7 @@ std::vector<OutputFile> render_outputs(const Rendered& r, Formats formats,
                                        const FrameDone& frame_done) {
     std::vector<OutputFile> files;
     for (const OutputJob& job : output_jobs(r, formats, frame_done))
-        for (OutputFile& f : job()) files.push_back(std::move(f));
+        for (OutputFile& f : job.render()) files.push_back(std::move(f));
     return files;
 }
 

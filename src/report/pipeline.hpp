@@ -88,8 +88,13 @@ Pixels png_pixels(const Rendered& r);
 // The requested files of one figure as separate jobs, in the order of output_names: the
 // PNG, the PDF, the SVG, the JSON, then the animations together (their frames drawn once
 // for every format). Each job renders in memory and may run on any thread, beside the
-// others (they only read r, which must outlive them).
-using OutputJob = std::function<std::vector<OutputFile>()>;
+// others (they only read r, which must outlive them). A job that draws the figure into a
+// raster (the PNG, the poster) says so: a run draws one raster at a time, into one kept
+// storage (docs/design.md §4).
+struct OutputJob {
+    std::function<std::vector<OutputFile>()> render;
+    bool draws_raster = false;
+};
 std::vector<OutputJob> output_jobs(const Rendered& r, Formats formats,
                                    const FrameDone& frame_done = {});
 

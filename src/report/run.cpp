@@ -292,7 +292,7 @@ void build_step(std::size_t i, const Experiment& e, const Formats& formats, Page
         stop_if_cancelled(events);
     });
     if (page.experiment || page.poster)
-        p.jobs.emplace_back([&r, page] { return page_outputs(r, page); });
+        p.jobs.push_back({[&r, page] { return page_outputs(r, page); }, page.poster});
     p.parts.resize(p.jobs.size());
     p.left = p.jobs.size();
     for (std::size_t k = p.jobs.size(); k-- > 0;) spawn(Step{i, int(k)});
@@ -302,7 +302,7 @@ void build_step(std::size_t i, const Experiment& e, const Formats& formats, Page
 // in order and counts it done.
 void render_step(int k, const Experiment& e, RunEvents& events, Built& built, Progress& p) {
     try {
-        p.parts[std::size_t(k)] = p.jobs[std::size_t(k)]();
+        p.parts[std::size_t(k)] = p.jobs[std::size_t(k)].render();
     } catch (const Cancelled&) {
         throw;
     } catch (const std::exception& err) {
@@ -334,8 +334,8 @@ double budget_share(const Experiment& e) {
 
 // Builds and renders every figure on `jobs` threads, each of its files a job of its own
 // (run_tasks: a figure's files are rendered once it is built, beside the other figures'
-// work), and the report PDF when `paper`, once every figure is built; counts them on
-// `events`. The problems of bad files, one line each, are thrown together as RunRefused.
+// work; its rasters one at a time, so that the run keeps one), and the report PDF when
+// `paper`, once every figure is built; counts them on `events`. The problems of bad files, one line each, are thrown together as RunRefused.
 BuiltRun build_all(const std::vector<Experiment>& experiments, unsigned jobs,
                    const Formats& formats, const std::vector<PageFiles>& page, bool paper,
                    RunEvents& events) {
@@ -354,20 +354,25 @@ BuiltRun build_all(const std::vector<Experiment>& experiments, unsigned jobs,
     for (const Experiment& e : experiments) cost.push_back(budget_share(e));
     std::stable_sort(builds.begin(), builds.end(),
                      [&](const Step& a, const Step& b) { return cost[a.figure] > cost[b.figure]; });
-    run_tasks(std::move(builds), jobs, [&](const Step& s, const auto& spawn) {
-        stop_if_cancelled(events);
-        const std::size_t i = s.figure;
-        if (i == n) {
-            run.paper = assemble_paper(run.figures);
-        } else if (s.job >= 0) {
-            render_step(s.job, experiments[i], events, run.figures[i], progress[i]);
-        } else {
-            build_step(i, experiments[i], formats, page[i], events, run.figures[i], progress[i],
-                       problems[i], spawn);
-            if (!run.figures[i].rendered) ++refused;
-            if (--unbuilt == 0 && paper && refused == 0) spawn(Step{n});
-        }
-    });
+    run_tasks(
+        std::move(builds), jobs,
+        [&](const Step& s, const auto& spawn) {
+            stop_if_cancelled(events);
+            const std::size_t i = s.figure;
+            if (i == n) {
+                run.paper = assemble_paper(run.figures);
+            } else if (s.job >= 0) {
+                render_step(s.job, experiments[i], events, run.figures[i], progress[i]);
+            } else {
+                build_step(i, experiments[i], formats, page[i], events, run.figures[i], progress[i],
+                           problems[i], spawn);
+                if (!run.figures[i].rendered) ++refused;
+                if (--unbuilt == 0 && paper && refused == 0) spawn(Step{n});
+            }
+        },
+        [&](const Step& s) {
+            return s.job >= 0 && progress[s.figure].jobs[std::size_t(s.job)].draws_raster;
+        });
     std::string all;
     for (const auto& p : problems) all += p;
     if (!all.empty()) throw RunRefused(RunRefused::Cause::input, all);

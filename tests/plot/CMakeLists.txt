@@ -19,6 +19,7 @@ add_executable(plot_tests
   test_text_page.cpp
   test_raster.cpp
   test_image_source.cpp
+  test_kept.cpp
 )
 # Cairo reads PNGs back (an independent decoder); yaml-cpp reads templates/paper-style.yaml.
 target_link_libraries(plot_tests PRIVATE quartic_plot plot_demo_figures catch_main Catch2::Catch2

@@ -134,13 +134,16 @@ TEST_CASE("rendering twice gives identical bytes, also from two threads", "[rend
 }
 
 TEST_CASE("a PNG drawn after a larger and a translucent one has its own bytes", "[render]") {
-    // Each thread draws into one kept raster: what an earlier figure left must not show.
+    // Rasters are drawn into kept storage, which any thread takes again: what an earlier
+    // figure left, on this thread or another, must not show.
     const Figure small = demo::grid_3x3();
     const std::string alone = render_png_bytes(small);
     Figure large = demo::grid_3x3();
     large.width_in *= 2;
     large.dpi = 200;
     (void)render_png_bytes(large);
+    CHECK(render_png_bytes(small) == alone);
+    std::thread([&] { (void)render_png_bytes(large); }).join();
     CHECK(render_png_bytes(small) == alone);
     Figure clear = demo::grid_3x3();
     clear.style.background = Color{1, 1, 1, 0.25};

@@ -16,6 +16,7 @@ add_executable(report_tests
   test_rich_text.cpp
   test_metric.cpp
   test_parallel.cpp
+  test_pipeline.cpp
   kinds/test_registry.cpp
 )
 # Kinds' tests include figures/figure_checks.hpp from here.

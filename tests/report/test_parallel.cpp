@@ -169,3 +169,49 @@ TEST_CASE("run_tasks: the task added last runs first, and a failure is rethrown 
                         "task 2 failed");
     CHECK(ran.load() == 5);
 }
+
+TEST_CASE(
+    "run_tasks: a task that runs alone never runs beside another such, and the others "
+    "go on beside it",
+    "[report][parallel]") {
+    using quartic::report::run_tasks;
+    for (unsigned threads : {1u, 2u, 4u}) {
+        INFO(threads << " threads");
+        // Tasks 0..7 each add an alone task 100 + t and a shared one 200 + t.
+        std::atomic<int> alone_now{0}, most_alone{0}, shared_beside_alone{0};
+        std::vector<std::atomic<int>> runs(208);
+        std::vector<int> first(8);
+        std::iota(first.begin(), first.end(), 0);
+        const auto alone = [](int t) { return t >= 100 && t < 200; };
+        const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+        run_tasks(
+            first, threads,
+            [&](int t, const auto& spawn) {
+                ++runs[std::size_t(t)];
+                if (t < 8) {
+                    spawn(100 + t);
+                    spawn(200 + t);
+                    return;
+                }
+                if (alone(t)) {
+                    const int now = ++alone_now;
+                    int seen = most_alone.load();
+                    while (now > seen && !most_alone.compare_exchange_weak(seen, now)) {}
+                    // With another thread, a shared task must start while this one runs
+                    // (bounded, so that a scheduler that holds them back fails, not hangs).
+                    do std::this_thread::sleep_for(std::chrono::milliseconds(1));
+                    while (threads > 1 && shared_beside_alone.load() == 0 &&
+                           std::chrono::steady_clock::now() < until);
+                    --alone_now;
+                } else {
+                    if (alone_now.load() > 0) ++shared_beside_alone;
+                    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+                }
+            },
+            alone);
+        for (std::size_t t = 0; t < runs.size(); ++t)
+            CHECK(runs[t].load() == (t < 8 || (t >= 100 && t < 108) || t >= 200 ? 1 : 0));
+        CHECK(most_alone.load() == 1);
+        if (threads > 1) CHECK(shared_beside_alone.load() > 0);
+    }
+}

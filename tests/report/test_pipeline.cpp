@@ -1,0 +1,29 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// report/pipeline.hpp: a figure's files as output jobs.
+#include <catch2/catch.hpp>
+
+#include <string>
+#include <vector>
+
+#include "report/experiment.hpp"
+#include "report/kinds/registry.hpp"
+#include "report/pipeline.hpp"
+
+using namespace quartic::report;
+
+TEST_CASE("output jobs: exactly the PNG's says it draws a raster, in the files' order",
+          "[pipeline]") {
+    Experiment e;
+    e.name = "arch";
+    e.spec = *default_spec("archetypes");
+    const Rendered r = build_experiment(e);
+    const std::vector<OutputJob> jobs = output_jobs(r, Formats{true, true, true});
+    std::vector<std::string> names;
+    std::vector<bool> rasters;
+    for (const OutputJob& job : jobs) {
+        for (const OutputFile& f : job.render()) names.push_back(f.name);
+        rasters.push_back(job.draws_raster);
+    }
+    CHECK(names == std::vector<std::string>{"arch.png", "arch.pdf", "arch.svg", "arch.json"});
+    CHECK(rasters == std::vector<bool>{true, false, false, false});
+}

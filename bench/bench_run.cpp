@@ -2,8 +2,9 @@
 // The command users run: `quartic-report run` on the five paper figures (PNG at 150 dpi,
 // PDF and JSON written to a temporary folder), and on the resonance and inertia-modulation
 // figures, each spawned as its own process so that its peak resident memory is its own
-// (counter peak_rss_MB, from wait4; target 40 MB). This binary holds nothing else: wait4 also counts the parent's own
-// peak at the spawn.
+// (counter peak_rss_MB, in MiB from wait4; target 30 MB for the five paper figures, 28.6
+// MiB). This binary holds nothing else: wait4 also counts the parent's own peak at the
+// spawn.
 #include <benchmark/benchmark.h>
 
 #include <spawn.h>

@@ -47,15 +47,15 @@ struct KeptKey {
     friend bool operator==(const KeptKey&, const KeptKey&) = default;
 };
 
-struct Kept {
+struct KeptEngine {
     KeptKey key;
     std::unique_ptr<TextEngine> engine;
 };
 
 template <class Make>
 TextEngine& kept_engine(const KeptKey& key, const Make& make) {
-    thread_local std::vector<Kept> kept;
-    for (Kept& k : kept)
+    thread_local std::vector<KeptEngine> kept;
+    for (KeptEngine& k : kept)
         if (k.key == key) return *k.engine;
     if (kept.size() >= 8) kept.clear();  // a thread drawing at many scales keeps the last few
     kept.push_back({key, make()});

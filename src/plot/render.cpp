@@ -163,7 +163,9 @@ void draw_in_kept_raster(const Figure& fig, const std::function<void(Raster&)>& 
     Raster raster = draw_raster(fig, storage ? std::move(*storage) : std::vector<std::uint32_t>{});
     struct GiveBack {
         Raster& raster;
-        ~GiveBack() { kept.give_back(std::move(raster.pixels)); }
+        ~GiveBack() {
+            if (raster.pixels.capacity() > 0) kept.give_back(std::move(raster.pixels));
+        }
     } give_back{raster};
     use(raster);
 }

@@ -37,9 +37,9 @@ struct PdfMetadata {
 
 // Draws the figure at fig.dpi into a new ARGB32 raster.
 Raster render_raster(const Figure& fig);
-// Draws it into this thread's kept raster (the storage render_png_bytes draws into) and
-// hands that to use, which may overwrite it; the storage is kept for the thread's next
-// drawing, so that drawing frame after frame meets no new raster's page faults.
+// Draws it into kept storage (the storage render_png_bytes draws into, which any thread
+// takes again) and hands that to use, which may overwrite it; the storage is kept for the
+// next drawing, so that drawing frame after frame meets no new raster's page faults.
 void draw_in_kept_raster(const Figure& fig, const std::function<void(Raster&)>& use);
 
 std::string render_png_bytes(const Figure& fig, const PngOptions& options = {});

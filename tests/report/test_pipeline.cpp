@@ -17,7 +17,9 @@ TEST_CASE("output jobs: exactly the PNG's says it draws a raster, in the files' 
     e.name = "arch";
     e.spec = *default_spec("archetypes");
     const Rendered r = build_experiment(e);
-    const std::vector<OutputJob> jobs = output_jobs(r, Formats{true, true, true});
+    Formats formats;  // PNG and PDF
+    formats.svg = true;
+    const std::vector<OutputJob> jobs = output_jobs(r, formats);
     std::vector<std::string> names;
     std::vector<bool> rasters;
     for (const OutputJob& job : jobs) {

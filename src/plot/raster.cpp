@@ -36,24 +36,29 @@ void prepare_pages(void* p, std::size_t bytes) {
     (void)bytes;
 }
 
+// Storage for n pixels, reserved and its pages prepared, none written yet.
+std::vector<std::uint32_t> fresh_storage(std::size_t n) {
+    std::vector<std::uint32_t> v;
+    v.reserve(n);
+    prepare_pages(v.data(), n * sizeof(std::uint32_t));
+    return v;
+}
+
 // round(c · a / 255) (a·c/255 is never halfway: 255 is odd).
 std::uint32_t premultiply(std::uint32_t c, std::uint32_t a) { return (c * a + 127) / 255; }
 
 }  // namespace
 
-Raster::Raster(int w, int h, std::uint32_t fill) : Raster(w, h, std::vector<std::uint32_t>{}) {
-    if (fill != 0) pixels.assign(pixels.size(), fill);
-}
+Raster::Raster(int w, int h, std::uint32_t fill) : Raster(w, h, {}, fill) {}
 
-Raster::Raster(int w, int h, std::vector<std::uint32_t>&& storage)
+Raster::Raster(int w, int h, std::vector<std::uint32_t>&& storage, std::uint32_t fill)
     : width(w), height(h), pixels(std::move(storage)) {
     const std::size_t n = std::size_t(w) * std::size_t(h);
     if (pixels.capacity() < n) {
-        pixels = {};
-        pixels.reserve(n);
-        prepare_pages(pixels.data(), n * sizeof(std::uint32_t));
+        pixels = {};  // freed before the new storage is taken
+        pixels = fresh_storage(n);
     }
-    pixels.assign(n, 0);
+    pixels.assign(n, fill);
 }
 
 Raster raster_from_gl_rgba(std::span<const std::uint8_t> rgba, int width, int height) {
@@ -64,9 +69,7 @@ Raster raster_from_gl_rgba(std::span<const std::uint8_t> rgba, int width, int he
     Raster r;
     r.width = width;
     r.height = height;
-    const std::size_t n = std::size_t(width) * std::size_t(height);
-    r.pixels.reserve(n);
-    prepare_pages(r.pixels.data(), n * sizeof(std::uint32_t));
+    r.pixels = fresh_storage(std::size_t(width) * std::size_t(height));
     for (int y = 0; y < height; ++y) {
         const std::uint8_t* src =
             rgba.data() + 4 * std::size_t(height - 1 - y) * std::size_t(width);

@@ -20,7 +20,7 @@ struct Raster {
     // figure at 150 dpi is a few MB: a fault per 4 KiB page costs more than drawing it).
     Raster(int w, int h, std::uint32_t fill = 0);
     // The same in `storage` (a raster's pixels given back), reused where it holds w × h.
-    Raster(int w, int h, std::vector<std::uint32_t>&& storage);
+    Raster(int w, int h, std::vector<std::uint32_t>&& storage, std::uint32_t fill = 0);
 
     std::uint32_t at(int x, int y) const { return pixels[std::size_t(y) * width + x]; }
     std::uint32_t& at(int x, int y) { return pixels[std::size_t(y) * width + x]; }

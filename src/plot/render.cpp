@@ -120,11 +120,20 @@ std::string stable_svg_ids(const std::string& svg) {
     return out;
 }
 
+// The figure's size in pixels at fig.dpi.
+struct PixelSize {
+    int w, h;
+};
+
+PixelSize pixel_size(const Figure& fig) {
+    return {static_cast<int>(std::lround(fig.width_in * fig.dpi)),
+            static_cast<int>(std::lround(fig.height_in * fig.dpi))};
+}
+
 // The figure drawn at fig.dpi into `storage` (docs/design.md §4).
 Raster draw_raster(const Figure& fig, std::vector<std::uint32_t>&& storage) {
     validate(fig);
-    const int w = static_cast<int>(std::lround(fig.width_in * fig.dpi));
-    const int h = static_cast<int>(std::lround(fig.height_in * fig.dpi));
+    const auto [w, h] = pixel_size(fig);
     if (w < 1 || h < 1)
         throw Error(fmt::format("plot::render_raster: figure of {}x{} pixels", w, h));
     Raster raster(w, h, std::move(storage));
@@ -153,8 +162,8 @@ Raster render_raster(const Figure& fig) { return draw_raster(fig, {}); }
 // figure, else the largest, which the raster then replaces.
 void draw_in_kept_raster(const Figure& fig, const std::function<void(Raster&)>& use) {
     static detail::Kept<std::vector<std::uint32_t>> kept;
-    const auto n = static_cast<double>(std::lround(fig.width_in * fig.dpi)) *
-                   static_cast<double>(std::lround(fig.height_in * fig.dpi));
+    const PixelSize size = pixel_size(fig);
+    const double n = double(size.w) * double(size.h);
     std::optional<std::vector<std::uint32_t>> storage =
         kept.take([n](const std::vector<std::uint32_t>& v) {
             const auto c = static_cast<double>(v.capacity());

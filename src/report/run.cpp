@@ -335,7 +335,8 @@ double budget_share(const Experiment& e) {
 // Builds and renders every figure on `jobs` threads, each of its files a job of its own
 // (run_tasks: a figure's files are rendered once it is built, beside the other figures'
 // work; its rasters one at a time, so that the run keeps one), and the report PDF when
-// `paper`, once every figure is built; counts them on `events`. The problems of bad files, one line each, are thrown together as RunRefused.
+// `paper`, once every figure is built; counts them on `events`. The problems of bad
+// files, one line each, are thrown together as RunRefused.
 BuiltRun build_all(const std::vector<Experiment>& experiments, unsigned jobs,
                    const Formats& formats, const std::vector<PageFiles>& page, bool paper,
                    RunEvents& events) {

@@ -67,17 +67,20 @@ TextEngine& kept_engine(const KeptKey& key, const Make& make) {
 TextEngine& TextEngine::kept(cairo_t* cr) {
     cairo_matrix_t m;
     cairo_get_matrix(cr, &m);
-    TextEngine& e = kept_engine({int(cairo_surface_get_type(cairo_get_target(cr))), m.xx, m.yy},
-                                [cr] { return std::make_unique<TextEngine>(cr); });
-    if (e.cache_.size() > max_kept_layouts) e.drop_layouts();
-    return e;
+    return kept_engine({int(cairo_surface_get_type(cairo_get_target(cr))), m.xx, m.yy},
+                       [cr] { return std::make_unique<TextEngine>(cr); })
+        .trimmed();
 }
 
 TextEngine& TextEngine::kept(double scale) {
-    TextEngine& e = kept_engine({int(CAIRO_SURFACE_TYPE_IMAGE), scale, scale},
-                                [scale] { return std::make_unique<TextEngine>(scale); });
-    if (e.cache_.size() > max_kept_layouts) e.drop_layouts();
-    return e;
+    return kept_engine({int(CAIRO_SURFACE_TYPE_IMAGE), scale, scale},
+                       [scale] { return std::make_unique<TextEngine>(scale); })
+        .trimmed();
+}
+
+TextEngine& TextEngine::trimmed() {
+    if (cache_.size() > max_kept_layouts) drop_layouts();
+    return *this;
 }
 
 TextEngine::~TextEngine() {

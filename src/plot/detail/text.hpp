@@ -66,6 +66,7 @@ public:
 private:
     void init(cairo_t* cr);
     void drop_layouts();
+    TextEngine& trimmed();  // its layouts dropped when beyond max_kept_layouts
 
     cairo_surface_t* own_surface_ = nullptr;
     cairo_t* own_cr_ = nullptr;

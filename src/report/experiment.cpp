@@ -113,13 +113,11 @@ FigureSettings read_figure(MapReader& top, const std::optional<ExperimentSpec>& 
 const YamlReadOptions experiment_yaml{std::uintmax_t{1} << 20, 64, 20, "a mapping with 'kind'"};
 
 // docs/design.md §3, "Costs": the kind's buffers and the rasters the outputs hold at once:
-// the PNG's, and the 3D views one after another at the larger of dpi and print_dpi.
+// the PNG's, and the 3D views one after another at its dpi (the PDF embeds the same).
 Cost memory_cost(const Work& w, const FigureSettings& s) {
     const double width = s.width_in * s.dpi, height = s.height_in * s.dpi;
-    const double scale = std::max(1.0, w.views.print_dpi / s.dpi);
-    const double rasters =
-        raster_bytes_per_pixel * width * height +
-        views_bytes(w.views.count, view_pixels(w.views, width * scale, height * scale));
+    const double rasters = raster_bytes_per_pixel * width * height +
+                           views_bytes(w.views.count, view_pixels(w.views, width, height));
     Cost c{w.memory_bytes.value + rasters, {}};
     std::vector<std::string_view> figure{"dpi", "size"};
     figure.insert(figure.end(), w.views.keys.begin(), w.views.keys.end());

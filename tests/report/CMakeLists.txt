@@ -17,6 +17,7 @@ add_executable(report_tests
   test_metric.cpp
   test_parallel.cpp
   test_pipeline.cpp
+  figures/test_view3d.cpp
   kinds/test_registry.cpp
 )
 # Kinds' tests include figures/figure_checks.hpp from here.

@@ -11,6 +11,7 @@ plot::Figure make_figure(const Experiment& e, const plot::Style& style, int rows
                          int used) {
     plot::Figure fig(rows, cols, e.figure.width_in, e.figure.height_in);
     fig.dpi = e.figure.dpi;
+    fig.print_dpi = fig.dpi;  // a PDF embeds the PNG's 3D views (view3d.hpp, draw_view)
     fig.style = style;
     fig.suptitle = plot::escape_markup(e.figure.title);
     for (std::size_t p = std::size_t(std::max(used, 0)); p < fig.panels.size(); ++p)

@@ -7,7 +7,8 @@
 
 namespace quartic::report::detail {
 
-// The figure of an experiment: its size, dpi, style, and its title above the panels.
+// The figure of an experiment: its size, dpi (also the resolution of its 3D views in a
+// PDF, the PNG's), style, and its title above the panels.
 // Panels past `used` (of rows × cols) are hidden.
 plot::Figure make_figure(const Experiment& e, const plot::Style& style, int rows, int cols,
                          int used);

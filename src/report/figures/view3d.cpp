@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 #include <numbers>
 
 #include "plot/layout.hpp"
@@ -124,16 +125,32 @@ Json camera_json(const render3d::Camera& c, double azimuth, double elevation, do
                          {"aspect", aspect}});
 }
 
+ImageMaker keeping_last(ImageMaker make) {
+    struct Kept {
+        ImageMaker make;
+        std::mutex mutex;
+        plot::Raster last;
+    };
+    auto kept = std::make_shared<Kept>();
+    kept->make = std::move(make);
+    return [kept](int w, int h) {
+        const std::lock_guard lock(kept->mutex);
+        if (kept->last.pixels.empty() || kept->last.width != w || kept->last.height != h)
+            kept->last = kept->make(w, h);
+        return kept->last;
+    };
+}
+
 void draw_view(plot::Axes& ax, std::shared_ptr<const render3d::Scene> scene,
                const std::vector<ViewLabel>& labels, double aspect, const plot::Style& style) {
-    ax.image_source([scene](int w, int h) {
+    ax.image_source(keeping_last([scene = std::move(scene)](int w, int h) {
         render3d::RenderOptions o;
         o.width = w;
         o.height = h;
         o.samples = 4;
         const render3d::Image img = render3d::render(*scene, o);
         return plot::raster_from_gl_rgba(img.rgba, img.width, img.height);
-    });
+    }));
     ax.box_aspect = aspect;
     ax.decorations = false;
     ax.grid = false;

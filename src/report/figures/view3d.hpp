@@ -9,6 +9,7 @@
 //   const render3d::Camera c = fit_orbit_camera(points, 35, 20, 1.0, radius);
 //   std::vector<ViewLabel> l = anchored_labels(c, 1.0, anchors, 4.2);
 //   draw_view(ax, scene, l, 1.0, style);
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -68,12 +69,16 @@ Json labels_json(const std::vector<ViewLabel>& labels);
 // eye, target, up, aspect}, the angles as asked.
 Json camera_json(const render3d::Camera& c, double azimuth, double elevation, double aspect);
 
-// The resolution of the 3D rasters in a figure's PDF (kinds/work.hpp, where the cost
-// estimate counts them).
-using report::view_print_dpi;
+// An image source that keeps its last image: asked again for the same pixels (the PDF
+// after the PNG, the report's page), from any thread, it gives that back without making
+// it again; while one caller makes it, the others wait (docs/design.md §2).
+using ImageMaker = std::function<plot::Raster(int width_px, int height_px)>;
+ImageMaker keeping_last(ImageMaker make);
 
 // A view in an axes: an ImageSource rendering the scene at the pixel size asked (4x
-// MSAA), box_aspect, no decorations, the labels as Text artists in axes coordinates.
+// MSAA), box_aspect, no decorations, the labels as Text artists in axes coordinates. The
+// render is kept (keeping_last): a figure's PDF asks at the PNG's dpi (make_figure), so
+// that the view is rendered once for both.
 void draw_view(plot::Axes& ax, std::shared_ptr<const render3d::Scene> scene,
                const std::vector<ViewLabel>& labels, double aspect, const plot::Style& style);
 

@@ -19,13 +19,12 @@ struct Cost {
 };
 
 // The 3D views (render3d) of the still figure: `count` views, each in its own cell of a
-// grid of rows x cols panels over the figure, a box of width / height `aspect`; a PDF
-// renders them at print_dpi (plot::Figure::print_dpi) when that exceeds the figure's dpi.
+// grid of rows x cols panels over the figure, a box of width / height `aspect`, rendered
+// at the figure's dpi (once for the PNG and the PDF).
 struct Views {
     int count = 0;
     int rows = 1, cols = 1;
     double aspect = 1;
-    double print_dpi = 300;              // plot::Figure's default
     std::vector<std::string_view> keys;  // the keys that set count, rows and cols
 };
 
@@ -68,12 +67,6 @@ inline constexpr double mp4_bytes_per_pixel = 72;  // x264's lookahead at 4K: me
 // grows as its square, is bounded in every scalar by the YAML reader (yaml_tree.cpp).
 inline constexpr double shaping_seconds_per_code_point = 4e-6;
 inline constexpr int still_drawings = 4;
-
-// The resolution of the 3D rasters in a figure's PDF (plot::Figure::print_dpi) for the
-// figures whose views fill most of the page (polhodes, spectral_landscape): 200 dpi
-// shows the lit tubes and sticks as sharply as print needs and costs half the
-// rendering of the default 300.
-inline constexpr double view_print_dpi = 200;
 
 // The pixels of the largest view of a grid on a canvas of width_px × height_px: a box of
 // the view's aspect filling its cell (an upper bound: the layout's margins only shrink it).

@@ -341,7 +341,7 @@ namespace {
 double animation_bytes(const AttitudeSpec& spec) {
     const double w = spec.animation_width, h = spec.animation_height;
     const int nb = int(spec.bodies.size());
-    const double view = view_pixels({nb, nb, 2, 1, 0, {}}, w, h);
+    const double view = view_pixels({nb, nb, 2, 1, {}}, w, h);
     const double frame = raster_bytes_per_pixel * w * h;
     double bytes =
         animation_workers * (frame + views_bytes(nb, view)) + 2 * animation_workers * frame;

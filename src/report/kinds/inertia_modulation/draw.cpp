@@ -247,7 +247,6 @@ plot::Figure draw(const Experiment& e, const InertiaModulationSpec& spec,
                   const InertiaModulationResult& r, const plot::Style& style) {
     const int rows = int(spec.rows.size()), per = spec.filmstrip ? 2 : 1;
     plot::Figure fig = detail::make_figure(e, style, rows * per, 3, rows * per * 3);
-    if (spec.filmstrip) fig.print_dpi = detail::view_print_dpi;  // as polhodes' views
     for (int i = 0; i < rows; ++i) {
         const ModulationRow& row = spec.rows[std::size_t(i)];
         const ModulationRowResult& x = r.rows[std::size_t(i)];

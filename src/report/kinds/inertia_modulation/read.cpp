@@ -224,7 +224,7 @@ namespace {
 double animation_bytes(const InertiaModulationSpec& spec) {
     const double w = spec.animation_width, h = spec.animation_height;
     const int n = int(spec.rows.size());
-    const double view = view_pixels({n, n, 2, 1, 0, {}}, w, h);
+    const double view = view_pixels({n, n, 2, 1, {}}, w, h);
     const double frame = raster_bytes_per_pixel * w * h;
     double bytes =
         animation_workers * (frame + views_bytes(n, view)) + 2 * animation_workers * frame;
@@ -241,8 +241,7 @@ Work work(const InertiaModulationSpec& spec, const FigureSettings&) {
     Work w;
     if (spec.filmstrip) {
         const int n = int(spec.rows.size());
-        w.views = {n * views_per_row,    2 * n, views_per_row, 1, view_print_dpi,
-                   {"rows", "filmstrip"}};
+        w.views = {n * views_per_row, 2 * n, views_per_row, 1, {"rows", "filmstrip"}};
     }
     if (!spec.animation.empty()) {
         w.frame_pixels = {

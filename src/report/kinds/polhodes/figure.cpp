@@ -257,7 +257,6 @@ plot::Figure unlabelled_figure(const Experiment& e, const PolhodesSpec& spec,
     const bool projected = spec.projection != PolhodeProjection::none;
     const int cols = nv + (projected ? 1 : 0);
     plot::Figure fig = detail::make_figure(e, style, 1, cols, cols);
-    fig.print_dpi = detail::view_print_dpi;
     for (int v = 0; v < nv; ++v) {
         const PolhodeView& view = spec.views[std::size_t(v)];
         auto scene = std::make_shared<render3d::Scene>(shared);

@@ -222,7 +222,6 @@ Work work(const PolhodesSpec& spec, const FigureSettings&) {
                1,
                nv + (spec.projection != PolhodeProjection::none ? 1 : 0),
                1,
-               view_print_dpi,
                {"views", "projection"}};
     for (const PolhodeBody& b : spec.bodies) w.text_code_points.value += code_points(b.label);
     w.text_code_points.keys = {"bodies"};

@@ -344,7 +344,6 @@ plot::Figure unlabelled_figure(const Experiment& e, const SpectralLandscapeSpec&
                                const plot::Style& style) {
     const int np = int(spec.sides.size());
     plot::Figure fig = detail::make_figure(e, style, 1, np, np);
-    fig.print_dpi = detail::view_print_dpi;
     const core::Archetype a{spec.sigma, spec.gamma};
     for (int s = 0; s < np; ++s) {
         plot::Axes& ax = fig.panel(0, s);

@@ -118,7 +118,7 @@ Work work(const SpectralLandscapeSpec& spec, const FigureSettings&) {
     // figure.cpp: one view a side, in a row, 1.45 wide to 1 high.
     Work w;
     const int n = int(spec.sides.size());
-    w.views = {n, 1, n, 1.45, view_print_dpi, {"sides"}};
+    w.views = {n, 1, n, 1.45, {"sides"}};
     return w;
 }
 

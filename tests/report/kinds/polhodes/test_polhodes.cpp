@@ -9,10 +9,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <string>
 #include <variant>
 #include <vector>
 
+#include "command.hpp"
 #include "figures/figure_checks.hpp"
 #include "figures/view_checks.hpp"
 #include "plot/layout.hpp"
@@ -192,6 +194,36 @@ TEST_CASE("polhodes: the rendered view shows the separatrix crossing at +axis 2"
     // the corners are the axes background
     CHECK((r.at(1, 1) >> 24) == 0);
     CHECK((r.at(W - 2, H - 2) >> 24) == 0);
+}
+
+TEST_CASE("polhodes: the PDF embeds each view at the PNG's pixels, at the figure's dpi",
+          "[report][polhodes][render3d][3d]") {
+    report::test::TempDir dir;
+    const auto [e, b] = report::test::build(report::test::experiment_from_text(dir, "p", yaml));
+    CHECK(b.figure.print_dpi == b.figure.dpi);
+    const plot::FigureLayout L = plot::compute_layout(b.figure);
+    const auto pdf = dir.write("p.pdf", plot::render_pdf_bytes(b.figure));
+    // pdfimages -list: page num type width height color comp bpc enc interp object ID
+    // x-ppi y-ppi ...; each view is an image with its soft mask.
+    const auto listed = quartic::test::run_command("pdfimages -list '" + pdf.string() + "'");
+    REQUIRE(listed.exit_code == 0);
+    std::istringstream lines(listed.output);
+    std::string line;
+    std::vector<std::vector<std::string>> images;
+    while (std::getline(lines, line)) {
+        std::istringstream fields(line);
+        std::vector<std::string> f;
+        for (std::string w; fields >> w;) f.push_back(w);
+        if (f.size() > 13 && f[2] == "image") images.push_back(f);
+    }
+    REQUIRE(images.size() == 2);  // the two views
+    for (std::size_t v = 0; v < images.size(); ++v) {
+        INFO("view " << v);
+        const plot::PixelBox px = plot::pixel_box(L, v);
+        CHECK(std::stoi(images[v][3]) == px.width);
+        CHECK(std::stoi(images[v][4]) == px.height);
+        CHECK(std::stoi(images[v][12]) == int(b.figure.dpi));  // x-ppi
+    }
 }
 
 TEST_CASE("polhodes: the same experiment gives the same bytes twice", "[report][polhodes][3d]") {

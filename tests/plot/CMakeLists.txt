@@ -22,7 +22,7 @@ add_executable(plot_tests
   test_kept.cpp
 )
 # Cairo reads PNGs back (an independent decoder); yaml-cpp reads templates/paper-style.yaml.
-target_link_libraries(plot_tests PRIVATE quartic_plot plot_demo_figures catch_main Catch2::Catch2
+target_link_libraries(plot_tests PRIVATE quartic_plot plot_demo_figures quartic_test_support catch_main Catch2::Catch2
   PkgConfig::CAIRO PkgConfig::PANGOCAIRO yaml-cpp)
 target_compile_definitions(plot_tests PRIVATE QUARTIC_TEST_DATA="${QUARTIC_TEST_DATA}"
   QUARTIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

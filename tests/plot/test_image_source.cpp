@@ -3,10 +3,10 @@
 // PNG, fig.print_dpi for a PDF), drawn into the box, shown in the legend as a swatch.
 #include <catch2/catch.hpp>
 
-#include <sstream>
 #include <vector>
 
 #include "helpers.hpp"
+#include "pdf_images.hpp"
 #include "plot/error.hpp"
 #include "plot/layout.hpp"
 #include "plot/render.hpp"
@@ -45,20 +45,11 @@ ImageSource& recording_source(Axes& ax, std::vector<Request>& calls) {
     });
 }
 
-// The sizes of the images embedded in a PDF, as pdfimages -list reports them.
+// The sizes of the images embedded in a PDF.
 std::vector<Request> pdf_image_sizes(const std::string& path) {
-    std::istringstream list(run("pdfimages -list " + path));
-    std::string line;
-    std::getline(list, line);
-    std::getline(list, line);
     std::vector<Request> sizes;
-    while (std::getline(list, line)) {
-        std::istringstream fields(line);
-        std::string page, num, type;
-        int w = 0, h = 0;
-        fields >> page >> num >> type >> w >> h;
-        if (type == "image") sizes.push_back({w, h});
-    }
+    for (const quartic::test::PdfImage& image : quartic::test::pdf_images(path))
+        sizes.push_back({image.width, image.height});
     return sizes;
 }
 

@@ -9,14 +9,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <string>
 #include <variant>
 #include <vector>
 
-#include "command.hpp"
 #include "figures/figure_checks.hpp"
 #include "figures/view_checks.hpp"
+#include "pdf_images.hpp"
 #include "plot/layout.hpp"
 #include "plot/render.hpp"
 #include "render3d/camera.hpp"
@@ -203,26 +202,14 @@ TEST_CASE("polhodes: the PDF embeds each view at the PNG's pixels, at the figure
     CHECK(b.figure.print_dpi == b.figure.dpi);
     const plot::FigureLayout L = plot::compute_layout(b.figure);
     const auto pdf = dir.write("p.pdf", plot::render_pdf_bytes(b.figure));
-    // pdfimages -list: page num type width height color comp bpc enc interp object ID
-    // x-ppi y-ppi ...; each view is an image with its soft mask.
-    const auto listed = quartic::test::run_command("pdfimages -list '" + pdf.string() + "'");
-    REQUIRE(listed.exit_code == 0);
-    std::istringstream lines(listed.output);
-    std::string line;
-    std::vector<std::vector<std::string>> images;
-    while (std::getline(lines, line)) {
-        std::istringstream fields(line);
-        std::vector<std::string> f;
-        for (std::string w; fields >> w;) f.push_back(w);
-        if (f.size() > 13 && f[2] == "image") images.push_back(f);
-    }
+    const std::vector<quartic::test::PdfImage> images = quartic::test::pdf_images(pdf.string());
     REQUIRE(images.size() == 2);  // the two views
     for (std::size_t v = 0; v < images.size(); ++v) {
         INFO("view " << v);
         const plot::PixelBox px = plot::pixel_box(L, v);
-        CHECK(std::stoi(images[v][3]) == px.width);
-        CHECK(std::stoi(images[v][4]) == px.height);
-        CHECK(std::stoi(images[v][12]) == int(b.figure.dpi));  // x-ppi
+        CHECK(images[v].width == px.width);
+        CHECK(images[v].height == px.height);
+        CHECK(images[v].x_ppi == int(b.figure.dpi));
     }
 }
 

@@ -43,6 +43,7 @@ public:
             things_.push_back(std::move(thing));
     }
 
+    // How many are kept (for tests).
     std::size_t size() {
         std::lock_guard lock(mutex_);
         return things_.size();

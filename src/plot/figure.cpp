@@ -61,7 +61,7 @@ RasterImage& Axes::image(Raster image) {
     return std::get<RasterImage>(artists.emplace_back(std::move(r)));
 }
 
-ImageSource& Axes::image_source(std::function<Raster(int, int)> render, std::string label) {
+ImageSource& Axes::image_source(ImageRender render, std::string label) {
     ImageSource src;
     src.render = std::move(render);
     src.label = std::move(label);

@@ -126,8 +126,9 @@ struct RasterImage {
 // never by compute_layout. This is the seam for a 3D view; Axes::box_aspect keeps its shape.
 //
 //   ax.image_source([&](int w, int h) { return view.render(w, h); }, "body");
+using ImageRender = std::function<Raster(int width_px, int height_px)>;
 struct ImageSource {
-    std::function<Raster(int width_px, int height_px)> render;
+    ImageRender render;
     bool smooth = true;           // bilinear filtering when scaled (into a PDF)
     std::string label;            // a legend entry with a swatch of this colour:
     std::optional<Color> swatch;  // unset: style.text
@@ -208,8 +209,7 @@ struct Axes {
                std::string label = {});
     Text& text(double x, double y, std::string markup, Coords coords = Coords::data);
     RasterImage& image(Raster image);
-    ImageSource& image_source(std::function<Raster(int width_px, int height_px)> render,
-                              std::string label = {});
+    ImageSource& image_source(ImageRender render, std::string label = {});
     RefLine& hline(double y);
     RefLine& vline(double x);
 };

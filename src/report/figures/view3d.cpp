@@ -125,9 +125,9 @@ Json camera_json(const render3d::Camera& c, double azimuth, double elevation, do
                          {"aspect", aspect}});
 }
 
-ImageMaker keeping_last(ImageMaker make) {
+plot::ImageRender keeping_last(plot::ImageRender make) {
     struct Kept {
-        ImageMaker make;
+        plot::ImageRender make;
         std::mutex mutex;
         plot::Raster last;
     };

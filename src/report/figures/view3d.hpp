@@ -9,7 +9,6 @@
 //   const render3d::Camera c = fit_orbit_camera(points, 35, 20, 1.0, radius);
 //   std::vector<ViewLabel> l = anchored_labels(c, 1.0, anchors, 4.2);
 //   draw_view(ax, scene, l, 1.0, style);
-#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -19,7 +18,6 @@
 #include "render3d/scene.hpp"
 #include "report/figures/view_label.hpp"
 #include "report/json.hpp"
-#include "report/kinds/work.hpp"
 
 namespace quartic::report::detail {
 
@@ -72,8 +70,7 @@ Json camera_json(const render3d::Camera& c, double azimuth, double elevation, do
 // An image source that keeps its last image: asked again for the same pixels (the PDF
 // after the PNG, the report's page), from any thread, it gives that back without making
 // it again; while one caller makes it, the others wait (docs/design.md §2).
-using ImageMaker = std::function<plot::Raster(int width_px, int height_px)>;
-ImageMaker keeping_last(ImageMaker make);
+plot::ImageRender keeping_last(plot::ImageRender make);
 
 // A view in an axes: an ImageSource rendering the scene at the pixel size asked (4x
 // MSAA), box_aspect, no decorations, the labels as Text artists in axes coordinates. The

@@ -16,7 +16,7 @@ using report::detail::keeping_last;
 namespace {
 
 // A maker that counts its calls and answers with w × h pixels of the value w + h.
-report::detail::ImageMaker counting(std::atomic<int>& made) {
+plot::ImageRender counting(std::atomic<int>& made) {
     return [&made](int w, int h) {
         ++made;
         std::this_thread::sleep_for(std::chrono::milliseconds(20));  // others arrive meanwhile

@@ -21,6 +21,7 @@ add_library(quartic_render3d STATIC
   renderer.cpp
   environment.cpp
   detail/frame.cpp
+  detail/heap.cpp
 )
 add_library(quartic::render3d ALIAS quartic_render3d)
 quartic_layer(quartic_render3d render3d)

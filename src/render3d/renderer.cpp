@@ -2,6 +2,7 @@
 #include "render3d/renderer.hpp"
 
 #include "render3d/detail/frame.hpp"
+#include "render3d/detail/heap.hpp"
 #include "render3d/detail/module.hpp"
 #include "render3d/error.hpp"
 #include "render3d/module_abi.h"
@@ -32,6 +33,7 @@ std::vector<std::string> detail::module_candidates() { return gl_module().candid
 Image render(const Scene& scene, const RenderOptions& options) {
     detail::FrameData data = detail::build_frame(scene, options);
     const qr3d_api& api = gl_module().table();
+    detail::reserve_huge_page_heap();
     Image image;
     image.width = options.width;
     image.height = options.height;

@@ -10,7 +10,7 @@ target_link_libraries(render3d_probe PRIVATE render3d_test_scenes)
 
 # The GL-free tests always; those that render only when the GL module is built.
 set(render3d_test_sources test_linalg.cpp test_shapes.cpp test_tube.cpp test_camera.cpp
-    test_frame.cpp)
+    test_frame.cpp test_heap.cpp)
 if(quartic_render3d_gl_BUILT)
   list(APPEND render3d_test_sources test_render.cpp test_process.cpp test_memory.cpp)
   set(render3d_module $<TARGET_FILE:quartic_render3d_gl>)
@@ -24,9 +24,10 @@ target_compile_definitions(render3d_tests PRIVATE
 add_dependencies(render3d_tests render3d_probe)
 # Under AddressSanitizer (QUARTIC_SANITIZE) freed memory waits in its quarantine, so
 # resident memory grows (84 MB over 180 frames) whatever the code does: the
-# [resident-memory] bounds are checked in the other builds only.
+# [resident-memory] bounds are checked in the other builds only; so is [allocator] (glibc's
+# malloc settings, which the sanitizer's allocator ignores).
 if(QUARTIC_SANITIZE)
-  quartic_discover_tests(render3d_tests TEST_SPEC "~[resident-memory]")
+  quartic_discover_tests(render3d_tests TEST_SPEC "~[resident-memory]~[allocator]")
 else()
   quartic_discover_tests(render3d_tests)
 endif()

@@ -18,6 +18,18 @@ double views_bytes(int count, double pixels) {
     return pixels * (view_bytes_per_pixel + further_view_bytes_per_pixel * (count - 1));
 }
 
+double row_views_animation_bytes(int rows, double width_px, double height_px,
+                                 const std::vector<AnimationFormat>& formats) {
+    const double view = view_pixels({rows, rows, 2, 1, {}}, width_px, height_px);
+    const double frame = raster_bytes_per_pixel * width_px * height_px;
+    double bytes =
+        animation_workers * (frame + views_bytes(rows, view)) + 2 * animation_workers * frame;
+    for (AnimationFormat f : formats)
+        bytes += (f == AnimationFormat::gif ? gif_bytes_per_pixel : mp4_bytes_per_pixel) *
+                 width_px * height_px;
+    return bytes;
+}
+
 double code_points(std::string_view utf8) {
     // The YAML reader hands over valid UTF-8 only (yaml_tree.cpp): each code point has
     // one byte that is not a continuation byte 10xxxxxx.

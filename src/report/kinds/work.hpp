@@ -6,6 +6,8 @@
 // its estimate (`Work work(const KindSpec&)` in kinds/KIND/read.cpp); experiment.cpp adds the
 // figure's rasters, 3D targets and text from `size`, `dpi` and `title`, and checks it
 // with the other keys, at the position of the key that drives it.
+#include "report/kinds/animation.hpp"
+
 #include <string_view>
 #include <vector>
 
@@ -74,6 +76,13 @@ double view_pixels(const Views& v, double width_px, double height_px);
 
 // Bytes of `count` views of `pixels` each drawn one after the other.
 double views_bytes(int count, double pixels);
+
+// Bytes held by an animation of width_px × height_px frames whose `rows` rows are each a
+// 3D view beside its ω panel (the attitude and inertia-modulation kinds): every worker's
+// frame and views, twice as many finished frames queued for the encoders, and each
+// encoder's own.
+double row_views_animation_bytes(int rows, double width_px, double height_px,
+                                 const std::vector<AnimationFormat>& formats);
 
 // Code points of UTF-8 text (what the shaping estimate counts).
 double code_points(std::string_view utf8);

@@ -331,27 +331,6 @@ void read_spec(MapReader& top, AttitudeSpec& spec) {
     detail::check_animation_sides(top, animation(spec));
 }
 
-// Per body, RK4 of ω and the quaternion together (two steps' worth) over `periods` at
-// `dt` or the core's step; the animations' frames at their pixel size.
-namespace {
-
-// docs/design.md §3, "Costs": the animation's workers each hold a frame and its views
-// (animation.cpp: a row per body, the view beside the ω panel), twice as
-// many frames wait for the encoders, and the encoders hold their own.
-double animation_bytes(const AttitudeSpec& spec) {
-    const double w = spec.animation_width, h = spec.animation_height;
-    const int nb = int(spec.bodies.size());
-    const double view = view_pixels({nb, nb, 2, 1, {}}, w, h);
-    const double frame = raster_bytes_per_pixel * w * h;
-    double bytes =
-        animation_workers * (frame + views_bytes(nb, view)) + 2 * animation_workers * frame;
-    for (AnimationFormat f : spec.animation)
-        bytes += (f == AnimationFormat::gif ? gif_bytes_per_pixel : mp4_bytes_per_pixel) * w * h;
-    return bytes;
-}
-
-}  // namespace
-
 FilmstripGrid filmstrip_grid(const AttitudeSpec& spec) {
     const int nb = int(spec.bodies.size()), rows_per = spec.omega_row ? 2 : 1;
     if (spec.arrangement == AttitudeArrangement::rows)
@@ -359,6 +338,9 @@ FilmstripGrid filmstrip_grid(const AttitudeSpec& spec) {
     return {rows_per, nb * spec.frames, rows_per};
 }
 
+// Per body, RK4 of ω and the quaternion together (two steps' worth) over `periods` at
+// `dt` or the core's step; the animations' frames at their pixel size (a row per body,
+// its view beside the ω panel: animation.cpp).
 Work work(const AttitudeSpec& spec, const FigureSettings&) {
     Work w;
     for (const AttitudeBody& b : spec.bodies) {
@@ -377,7 +359,9 @@ Work work(const AttitudeSpec& spec, const FigureSettings&) {
     if (spec.animation.empty()) return w;
     w.frame_pixels = {double(spec.animation_frames) * spec.animation_width * spec.animation_height,
                       {"animation_frames", "animation_width", "animation_height"}};
-    w.memory_bytes = {animation_bytes(spec), {"animation_width", "animation_height", "animation"}};
+    w.memory_bytes = {row_views_animation_bytes(int(spec.bodies.size()), spec.animation_width,
+                                                spec.animation_height, spec.animation),
+                      {"animation_width", "animation_height", "animation"}};
     w.animation_frames = spec.animation_frames;
     return w;
 }

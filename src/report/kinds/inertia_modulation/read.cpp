@@ -218,23 +218,6 @@ double row_step(const InertiaModulationSpec& spec, const ModulationRow& row) {
     return dt / 2;
 }
 
-namespace {
-
-// docs/design.md §3, "Costs": as the attitude kind's, a 3D view per row beside its ω panel.
-double animation_bytes(const InertiaModulationSpec& spec) {
-    const double w = spec.animation_width, h = spec.animation_height;
-    const int n = int(spec.rows.size());
-    const double view = view_pixels({n, n, 2, 1, {}}, w, h);
-    const double frame = raster_bytes_per_pixel * w * h;
-    double bytes =
-        animation_workers * (frame + views_bytes(n, view)) + 2 * animation_workers * frame;
-    for (AnimationFormat f : spec.animation)
-        bytes += (f == AnimationFormat::gif ? gif_bytes_per_pixel : mp4_bytes_per_pixel) * w * h;
-    return bytes;
-}
-
-}  // namespace
-
 // Each row's RK4 steps, and its flip timing after each segment (every step kept: 6); the
 // filmstrip's views; the animation's frames at their pixel size.
 Work work(const InertiaModulationSpec& spec, const FigureSettings&) {
@@ -247,7 +230,9 @@ Work work(const InertiaModulationSpec& spec, const FigureSettings&) {
         w.frame_pixels = {
             double(spec.animation_frames) * spec.animation_width * spec.animation_height,
             {"animation_frames", "animation_width", "animation_height"}};
-        w.memory_bytes = {animation_bytes(spec),
+        // As the attitude kind's: a 3D view per row beside its ω panel.
+        w.memory_bytes = {row_views_animation_bytes(int(spec.rows.size()), spec.animation_width,
+                                                    spec.animation_height, spec.animation),
                           {"animation_width", "animation_height", "animation"}};
         w.animation_frames = spec.animation_frames;
     }

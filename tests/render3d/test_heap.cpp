@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // detail::reserve_huge_page_heap: after it, a frame-sized allocation of the thread lies in
-// memory the kernel may back with huge pages (smaps' THPeligible), which without it
-// comes from a fresh mapping that may not be.
+// memory the kernel may back with huge pages (smaps' THPeligible). Without the madvise, or
+// without the 32 MiB threshold (the block would be a fresh mapping), it is not.
 #include "render3d/detail/heap.hpp"
 
 #include <catch2/catch.hpp>
@@ -43,13 +43,14 @@ bool transparent_huge_pages_offered() {
     return !text.empty() && text.find("[never]") == std::string::npos;
 }
 
-// On a new thread (a heap of its own): a 16 MiB block after the reservation or without it.
-int eligible_after(bool reserve) {
+// On a new thread (a heap of its own): a 16 MiB block after the reservation (-2 if none was
+// given; Catch's assertions stay on the test's thread).
+int eligible_after_reserving() {
     int eligible = -2;
     std::thread([&] {
-        if (reserve) quartic::render3d::detail::reserve_huge_page_heap();
+        quartic::render3d::detail::reserve_huge_page_heap();
         void* block = std::malloc(16 << 20);
-        REQUIRE(block != nullptr);
+        if (block == nullptr) return;
         std::memset(block, 1, 16 << 20);
         // Its middle: the first page may share a page with the heap's own bookkeeping.
         eligible = huge_page_eligible(static_cast<char*>(block) + (8 << 20));
@@ -67,13 +68,10 @@ TEST_CASE("a thread's reserved heap gives frame buffers memory eligible for huge
         WARN("transparent huge pages are off on this machine: nothing to check");
         return;
     }
-    // Before any reservation (mallopt is process-wide) a 16 MiB block is a fresh mapping,
-    // eligible only where the kernel makes every mapping so ("always").
-    std::ifstream mode("/sys/kernel/mm/transparent_hugepage/enabled");
-    std::string text;
-    std::getline(mode, text);
-    if (text.find("[madvise]") != std::string::npos) CHECK(eligible_after(false) == 0);
-    CHECK(eligible_after(true) == 1);
+    // Without the reservation the block would be a fresh mapping, eligible only where the
+    // kernel makes every mapping so ("always"); that is not checked here, since mallopt is
+    // process-wide and an earlier test of this process may have rendered.
+    CHECK(eligible_after_reserving() == 1);
 }
 
 TEST_CASE("reserving twice on a thread, and on many threads, is harmless", "[render3d][heap]") {

@@ -20,12 +20,14 @@ cd "$WORK"
 mkdir run && cd run
 [ "$("$qr" --version)" = "quartic-report $version" ] || fail "--version: $("$qr" --version)"
 
-# Every file the commands open or execute, and every module search, in one log.
+# Every file the commands open or execute, and every module search, in one log. A log a
+# thread (-ff), so that no call is split over two lines when threads overlap.
 traced() {
     local status=0
-    strace -f -qq -o "$WORK/strace.log" -e trace=%file env -u QUARTIC_RENDER3D_MODULE \
+    rm -f "$WORK"/strace.*
+    strace -ff -qq -o "$WORK/strace" -e trace=%file env -u QUARTIC_RENDER3D_MODULE \
         -u QUARTIC_VIDEO_MODULE "$@" || status=$?
-    cat "$WORK/strace.log" >>"$WORK/all.log"
+    cat "$WORK"/strace.* >>"$WORK/all.log"
     return $status
 }
 : >"$WORK/all.log"

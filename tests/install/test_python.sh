@@ -14,7 +14,8 @@ video=$PREFIX/$moduledir/quartic_video_mp4.so
 
 cd "$WORK"
 "$PREFIX/$bindir/quartic-report" new attitude >a.yaml
-strace -f -qq -o "$WORK/strace.log" -e trace=%file \
+# A log a thread (-ff), so that no call is split over two lines when threads overlap.
+strace -ff -qq -o "$WORK/strace" -e trace=%file \
     env -u QUARTIC_RENDER3D_MODULE -u QUARTIC_VIDEO_MODULE PYTHONPATH="$PREFIX/$pythondir" \
     "$python" -c '
 import quartic, sys
@@ -22,9 +23,10 @@ written = quartic.run("a.yaml", "out", ["png", "mp4"])
 assert sorted(written) == ["out/a.json", "out/a.mp4", "out/a.png"], written
 print("python run:", written)' || fail "quartic.run of the attitude starter"
 [ -s out/a.mp4 ] || fail "no out/a.mp4"
-grep -F -e "$build" -e "$source" "$WORK/strace.log" &&
+cat "$WORK"/strace.* >"$WORK/all.log"
+grep -F -e "$build" -e "$source" "$WORK/all.log" &&
     fail "the installed module touched its build or source tree (lines above)"
 for m in "$module" "$video"; do
-    grep -F "\"$m\"" "$WORK/strace.log" | grep "openat.* = [0-9]" >/dev/null || fail "$m was not opened"
+    grep -F "\"$m\"" "$WORK/all.log" | grep "openat.* = [0-9]" >/dev/null || fail "$m was not opened"
 done
 echo "installed Python module: ok ($PREFIX/$pythondir)"

@@ -4,11 +4,18 @@
 #include <malloc.h>
 #include <sys/mman.h>
 
+#include <cstddef>
 #include <cstdint>
 #include <cstdlib>
 #include <mutex>
 
 namespace quartic::render3d::detail {
+namespace {
+
+// Under the 32 MiB that glibc allows for M_MMAP_THRESHOLD, so that it comes from the heap.
+constexpr std::size_t huge_heap_bytes = std::size_t{30} << 20;
+
+}  // namespace
 
 void reserve_huge_page_heap() {
     thread_local bool reserved = false;
@@ -27,7 +34,7 @@ void reserve_huge_page_heap() {
     constexpr std::uintptr_t page = 4096;
     const auto at = reinterpret_cast<std::uintptr_t>(block);
     const std::uintptr_t begin = (at + page - 1) & ~(page - 1);
-    const std::uintptr_t end = (at + std::uintptr_t(huge_heap_bytes)) & ~(page - 1);
+    const std::uintptr_t end = (at + huge_heap_bytes) & ~(page - 1);
     ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
     std::free(block);
 #endif

@@ -7,17 +7,12 @@
 
 namespace quartic::render3d::detail {
 
-// The bytes of this thread's heap advised onto huge pages: under the 32 MiB that glibc
-// allows for M_MMAP_THRESHOLD, so that a frame's buffers come from the heap.
-inline constexpr long huge_heap_bytes = 30L << 20;
-
 // On a thread's first call (later calls do nothing): once per process, malloc takes
 // blocks up to 32 MiB from its heaps rather than from fresh mappings and keeps up to
-// 64 MiB free at a heap's top (M_MMAP_THRESHOLD, M_TRIM_THRESHOLD); then a block of
-// huge_heap_bytes of this thread's heap is advised MADV_HUGEPAGE and freed, so that
-// the allocations that reuse it are mapped 2 MiB at a time. Hints only: where the
-// kernel or the allocator ignores them (no THP, a sanitizer's allocator), nothing
-// changes but the speed.
+// 64 MiB free at a heap's top (M_MMAP_THRESHOLD, M_TRIM_THRESHOLD); then 30 MiB of this
+// thread's heap is advised MADV_HUGEPAGE and freed, so that the allocations that reuse
+// it are mapped 2 MiB at a time. Hints only: where the kernel or the allocator ignores
+// them (no THP, a sanitizer's allocator), nothing changes but the speed.
 void reserve_huge_page_heap();
 
 }  // namespace quartic::render3d::detail

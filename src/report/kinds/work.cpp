@@ -2,6 +2,8 @@
 // The pieces of the cost estimate shared by the kinds and experiment.cpp (work.hpp).
 #include "report/kinds/work.hpp"
 
+#include "report/kinds/animation.hpp"
+
 #include <algorithm>
 
 namespace quartic::report {

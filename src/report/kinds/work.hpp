@@ -6,12 +6,13 @@
 // its estimate (`Work work(const KindSpec&)` in kinds/KIND/read.cpp); experiment.cpp adds the
 // figure's rasters, 3D targets and text from `size`, `dpi` and `title`, and checks it
 // with the other keys, at the position of the key that drives it.
-#include "report/kinds/animation.hpp"
-
 #include <string_view>
 #include <vector>
 
 namespace quartic::report {
+
+enum class AnimationFormat;  // kinds/animation.hpp: declared here, so that every kind
+                             // including this one does not take that header
 
 // One estimate and the keys that set it, most telling first: a refusal points at the
 // first the file gives (else at `kind`) and names them all.

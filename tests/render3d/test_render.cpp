@@ -163,6 +163,47 @@ TEST_CASE("resolving part of the image changes no pixel of it", "[render3d][gl]"
     REQUIRE(differing > 0);
 }
 
+// A matte square seen face-on through an orthographic lens has one colour inside; a pixel
+// its slanted edge crosses covers k of its 4 samples, so its resolved bytes are the mean
+// k/4 of the square's and (4 - k)/4 of the background's, to half a level.
+TEST_CASE("an edge pixel is the mean of its four samples", "[render3d][gl]") {
+    Scene s;
+    s.background = {1, 1, 1, 1};
+    s.camera.eye = {0, 0, 5};
+    s.camera.projection = Projection::orthographic;
+    s.camera.ortho_height = 3;
+    s.add(box({1.6, 1.6, 0.2}), rotation({0, 0, 1}, 0.3), {rgba(0x1f77b4), 0, 32});
+    auto means = [](int inside, int outside) {
+        std::vector<double> m;
+        for (int k = 0; k <= 4; ++k) m.push_back((k * inside + (4 - k) * outside) / 4.0);
+        return m;
+    };
+    for (int samples : {1, 4}) {
+        Image image = render(s, {120, 120, samples});
+        const Pixel inside = image.pixel(60, 60), outside = image.pixel(0, 0);
+        REQUIRE(outside == Pixel{255, 255, 255, 255});
+        int blended = 0;
+        for (int y = 0; y < 120; ++y)
+            for (int x = 0; x < 120; ++x) {
+                const Pixel p = image.pixel(x, y);
+                if (p == inside || p == outside) continue;
+                INFO(samples << " samples, pixel " << x << ", " << y);
+                REQUIRE(samples == 4);
+                const std::vector<double> r = means(inside[0], 255), g = means(inside[1], 255),
+                                          b = means(inside[2], 255);
+                bool some_k = false;
+                for (int k = 1; k < 4; ++k)
+                    some_k =
+                        some_k || (std::abs(p[0] - r[k]) <= 0.5 && std::abs(p[1] - g[k]) <= 0.5 &&
+                                   std::abs(p[2] - b[k]) <= 0.5);
+                REQUIRE(some_k);
+                REQUIRE(p[3] == 255);
+                ++blended;
+            }
+        if (samples == 4) REQUIRE(blended > 100);  // the four edges, about 170 pixels
+    }
+}
+
 TEST_CASE("the same scene gives the same bytes twice, on other threads too", "[render3d][gl]") {
     Scene s = render3d_test::sample_scene();
     Image a = render(s, {320, 240, 4});

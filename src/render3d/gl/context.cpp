@@ -61,6 +61,7 @@ Context::Context() {
         check_clear_reaches_buffer();
         gl_.GetIntegerv(GL_MAX_SAMPLES, &max_samples_);
         gl_.GetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size_);
+        gl_.GenVertexArrays(1, &resolve_vertex_array_);  // no attributes
         gl_.GenVertexArrays(1, &vertex_array_);
         gl_.GenBuffers(1, &vertex_buffer_);
         gl_.GenBuffers(1, &index_buffer_);
@@ -92,8 +93,10 @@ Context::~Context() {
     gl_.DeleteBuffers(1, &vertex_buffer_);
     gl_.DeleteBuffers(1, &index_buffer_);
     gl_.DeleteVertexArrays(1, &vertex_array_);
+    gl_.DeleteVertexArrays(1, &resolve_vertex_array_);
     for (const Program& p : programs_)
         if (p.id != 0) gl_.DeleteProgram(p.id);
+    if (resolve_.id != 0) gl_.DeleteProgram(resolve_.id);
     ::OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
     ::OSMesaDestroyContext(context_);
 }
@@ -131,8 +134,11 @@ void Context::release_draw_target() {
     if (draw_fbo_ == 0) return;
     gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
     gl_.DeleteFramebuffers(1, &draw_fbo_);
-    GLuint buffers[] = {draw_color_, draw_depth_};
-    gl_.DeleteRenderbuffers(2, buffers);
+    if (samples_ > 1)
+        gl_.DeleteTextures(1, &draw_color_);
+    else
+        gl_.DeleteRenderbuffers(1, &draw_color_);
+    gl_.DeleteRenderbuffers(1, &draw_depth_);
     draw_fbo_ = draw_color_ = draw_depth_ = 0;
     draw_width_ = draw_height_ = samples_ = 0;
 }
@@ -148,12 +154,17 @@ void Context::release_read_target() {
 
 namespace {
 
-// A framebuffer of the colour renderbuffer and the depth one (0: none), bound.
-GLuint make_framebuffer(const Functions& gl, GLuint color, GLuint depth) {
+// A framebuffer of the colour renderbuffer (or multisampled texture) and the depth
+// renderbuffer (0: none), bound.
+GLuint make_framebuffer(const Functions& gl, GLuint color, bool color_is_texture, GLuint depth) {
     GLuint fbo = 0;
     gl.GenFramebuffers(1, &fbo);
     gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
-    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
+    if (color_is_texture)
+        gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D_MULTISAMPLE,
+                                color, 0);
+    else
+        gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
     if (depth != 0)
         gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
     return fbo;
@@ -162,6 +173,17 @@ GLuint make_framebuffer(const Functions& gl, GLuint color, GLuint depth) {
 void storage(const Functions& gl, GLuint buffer, GLsizei samples, GLenum format, int w, int h) {
     gl.BindRenderbuffer(GL_RENDERBUFFER, buffer);
     gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, format, w, h);
+}
+
+// A multisampled RGBA8 texture, bound; its sample count is the driver's choice (llvmpipe
+// gives 4 for 2). Fixed sample locations, as a framebuffer that mixes it with a
+// renderbuffer must have.
+GLuint multisampled_texture(const Functions& gl, GLsizei samples, int w, int h) {
+    GLuint texture = 0;
+    gl.GenTextures(1, &texture);
+    gl.BindTexture(GL_TEXTURE_2D_MULTISAMPLE, texture);
+    gl.TexImage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, samples, GL_RGBA8, w, h, GL_TRUE);
+    return texture;
 }
 
 // The multisampled target's side for a region's side: rounded up to llvmpipe's 64-pixel
@@ -175,7 +197,7 @@ void Context::make_read_target(int width, int height) {
     release_read_target();
     gl_.GenRenderbuffers(1, &read_color_);
     storage(gl_, read_color_, 0, GL_RGBA8, width, height);
-    read_fbo_ = make_framebuffer(gl_, read_color_, 0);
+    read_fbo_ = make_framebuffer(gl_, read_color_, false, 0);
     width_ = width;
     height_ = height;
     if (gl_.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
@@ -188,14 +210,19 @@ void Context::make_read_target(int width, int height) {
 void Context::make_draw_target(int w, int h, int samples) {
     if (draw_fbo_ != 0 && samples == samples_ && w == draw_width_ && h == draw_height_) return;
     release_draw_target();
-    const GLsizei ms = samples > 1 ? samples : 0;
-    GLuint buffers[2];
-    gl_.GenRenderbuffers(2, buffers);
-    draw_color_ = buffers[0];
-    draw_depth_ = buffers[1];
-    storage(gl_, draw_color_, ms, GL_RGBA8, w, h);
+    // Multisampled colour is a texture, which the resolve's shader reads; single-sampled
+    // colour is a renderbuffer, copied by a blit.
+    const bool multisampled = samples > 1;
+    const GLsizei ms = multisampled ? samples : 0;
+    if (multisampled) {
+        draw_color_ = multisampled_texture(gl_, ms, w, h);
+    } else {
+        gl_.GenRenderbuffers(1, &draw_color_);
+        storage(gl_, draw_color_, 0, GL_RGBA8, w, h);
+    }
+    gl_.GenRenderbuffers(1, &draw_depth_);
     storage(gl_, draw_depth_, ms, GL_DEPTH_COMPONENT24, w, h);
-    draw_fbo_ = make_framebuffer(gl_, draw_color_, draw_depth_);
+    draw_fbo_ = make_framebuffer(gl_, draw_color_, multisampled, draw_depth_);
     draw_width_ = w;
     draw_height_ = h;
     samples_ = samples;
@@ -205,6 +232,18 @@ void Context::make_draw_target(int w, int h, int samples) {
                                  std::to_string(h) + " with " + std::to_string(samples) +
                                  " samples");
     }
+    if (multisampled) {
+        GLint actual = 0;
+        gl_.GetTexLevelParameteriv(GL_TEXTURE_2D_MULTISAMPLE, 0, GL_TEXTURE_SAMPLES, &actual);
+        use_resolve_program(actual);
+    }
+}
+
+void Context::use_resolve_program(int samples) {
+    if (resolve_.samples == samples) return;
+    if (resolve_.id != 0) gl_.DeleteProgram(resolve_.id);
+    resolve_ = {};
+    resolve_ = build_resolve_program(gl_, samples);
 }
 
 void Context::bind_targets(int width, int height, int samples, const int32_t region[4]) {
@@ -229,13 +268,30 @@ void Context::bind_targets(int width, int height, int samples, const int32_t reg
 }
 
 void Context::resolve(const int32_t region[4]) {
-    gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_);
-    gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, read_fbo_);
-    gl_.Clear(GL_COLOR_BUFFER_BIT);
     const int x = region[0], y = region[1], w = region[2], h = region[3];
-    if (w > 0 && h > 0)
-        gl_.BlitFramebuffer(0, 0, w, h, x, y, x + w, y + h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, read_fbo_);
+    if (samples_ <= 1) {
+        gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_);
+        gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, read_fbo_);
+        gl_.Clear(GL_COLOR_BUFFER_BIT);
+        if (w > 0 && h > 0)
+            gl_.BlitFramebuffer(0, 0, w, h, x, y, x + w, y + h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, read_fbo_);
+        return;
+    }
+    // The shader's resolve, not a blit: Mesa's blit compiles its own shader in every
+    // process, about 27 ms of LLVM on a thread's first frame (docs/design.md §4).
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, read_fbo_);
+    gl_.Clear(GL_COLOR_BUFFER_BIT);
+    if (w <= 0 || h <= 0) return;
+    gl_.Viewport(x, y, w, h);
+    gl_.Disable(GL_DEPTH_TEST);
+    gl_.Disable(GL_BLEND);
+    gl_.Disable(GL_CULL_FACE);
+    gl_.UseProgram(resolve_.id);
+    gl_.Uniform2i(resolve_.origin, x, y);
+    gl_.BindTexture(GL_TEXTURE_2D_MULTISAMPLE, draw_color_);
+    gl_.BindVertexArray(resolve_vertex_array_);
+    gl_.DrawArrays(GL_TRIANGLE_STRIP, 0, 4);
 }
 
 void Context::reserve_buffers(std::size_t vertex_bytes, std::size_t index_bytes) {

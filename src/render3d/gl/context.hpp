@@ -35,6 +35,8 @@ public:
     void bind_targets(int width, int height, int samples, const int32_t region[4]);
     // Clears the width x height single-sampled target (to the current clear colour),
     // resolves the multisampled region into its place there and binds it for reading.
+    // Leaves the viewport, program, vertex array and enables changed: a frame sets them
+    // all again.
     void resolve(const int32_t region[4]);
 
     // Makes the vertex and index buffers (bound to the vertex array) hold at least the
@@ -48,15 +50,20 @@ private:
     void make_draw_target(int w, int h, int samples);
     void release_draw_target();
     void release_read_target();
+    // Makes resolve_ average that many samples.
+    void use_resolve_program(int samples);
     void check_clear_reaches_buffer();
 
     OSMesaContext context_ = nullptr;
     unsigned char dummy_buffer_[4 * 4 * 4] = {};  // OSMesa needs one; we draw to FBOs
     Functions gl_;
     Program programs_[QR3D_MAX_LIGHTS + 1];
+    ResolveProgram resolve_;
+    GLuint resolve_vertex_array_ = 0;
     GLint max_samples_ = 0, max_size_ = 0;
     GLuint vertex_array_ = 0, vertex_buffer_ = 0, index_buffer_ = 0;
     std::size_t vertex_capacity_ = 0, index_capacity_ = 0;
+    // draw_color_ is a texture when samples_ > 1, else a renderbuffer.
     GLuint draw_fbo_ = 0, draw_color_ = 0, draw_depth_ = 0, read_fbo_ = 0, read_color_ = 0;
     int draw_width_ = 0, draw_height_ = 0, samples_ = 0;  // the multisampled target
     int width_ = 0, height_ = 0;                          // the single-sampled one

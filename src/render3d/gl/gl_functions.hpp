@@ -38,6 +38,12 @@ namespace quartic::render3d::gl {
     X(DeleteRenderbuffers)            \
     X(BindRenderbuffer)               \
     X(RenderbufferStorageMultisample) \
+    X(GenTextures)                    \
+    X(DeleteTextures)                 \
+    X(BindTexture)                    \
+    X(TexImage2DMultisample)          \
+    X(GetTexLevelParameteriv)         \
+    X(FramebufferTexture2D)           \
     X(CreateShader)                   \
     X(ShaderSource)                   \
     X(CompileShader)                  \
@@ -54,6 +60,7 @@ namespace quartic::render3d::gl {
     X(GetUniformLocation)             \
     X(Uniform1i)                      \
     X(Uniform1f)                      \
+    X(Uniform2i)                      \
     X(Uniform3fv)                     \
     X(Uniform4fv)                     \
     X(UniformMatrix3fv)               \
@@ -68,6 +75,7 @@ namespace quartic::render3d::gl {
     X(DeleteBuffers)                  \
     X(VertexAttribPointer)            \
     X(EnableVertexAttribArray)        \
+    X(DrawArrays)                     \
     X(DrawElementsBaseVertex)
 // clang-format on
 

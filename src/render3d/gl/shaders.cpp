@@ -52,6 +52,30 @@ void main() {
 }
 )";
 
+// The resolve draws a quad over the viewport (a strip of four vertices made from
+// gl_VertexID, no buffers) and averages the samples as Mesa's own resolve blit does:
+// 0 + s0 + s1 + ... in sample order, times 1 / SAMPLES, so its pixels are the blit's.
+// Unlike the blit's shader, which llvmpipe compiles anew in every process, this one is
+// GLSL and so comes from Mesa's shader cache after the first run (docs/design.md §4).
+const char* resolve_vertex_source = R"(#version 330 core
+void main() {
+    vec2 corner = vec2(float(gl_VertexID & 1), float((gl_VertexID >> 1) & 1));
+    gl_Position = vec4(2.0 * corner - 1.0, 0.0, 1.0);
+}
+)";
+
+const char* resolve_fragment_source = R"(
+uniform sampler2DMS u_samples;
+uniform ivec2 u_origin;
+out vec4 frag_color;
+void main() {
+    ivec2 texel = ivec2(gl_FragCoord.xy) - u_origin;
+    vec4 sum = vec4(0.0);
+    for (int i = 0; i < SAMPLES; ++i) sum += texelFetch(u_samples, texel, i);
+    frag_color = sum * (1.0 / float(SAMPLES));
+}
+)";
+
 GLuint compile(const Functions& gl, GLenum kind, const std::string& source) {
     GLuint shader = gl.CreateShader(kind);
     const char* text = source.c_str();
@@ -68,28 +92,34 @@ GLuint compile(const Functions& gl, GLenum kind, const std::string& source) {
     return shader;
 }
 
-}  // namespace
-
-Program build_program(const Functions& gl, int light_count) {
-    GLuint vs = compile(gl, GL_VERTEX_SHADER, vertex_source);
-    // The +1 keeps the arrays non-empty when there are no lights.
-    std::string header = "#version 330 core\n#define LIGHT_COUNT " + std::to_string(light_count);
-    GLuint fs = compile(gl, GL_FRAGMENT_SHADER, header + fragment_source);
-    Program p;
-    p.id = gl.CreateProgram();
-    gl.AttachShader(p.id, vs);
-    gl.AttachShader(p.id, fs);
-    gl.LinkProgram(p.id);
+// The linked program of the two sources; deletes the shaders.
+GLuint link(const Functions& gl, const std::string& vertex, const std::string& fragment) {
+    GLuint vs = compile(gl, GL_VERTEX_SHADER, vertex);
+    GLuint fs = compile(gl, GL_FRAGMENT_SHADER, fragment);
+    GLuint id = gl.CreateProgram();
+    gl.AttachShader(id, vs);
+    gl.AttachShader(id, fs);
+    gl.LinkProgram(id);
     gl.DeleteShader(vs);
     gl.DeleteShader(fs);
     GLint ok = 0;
-    gl.GetProgramiv(p.id, GL_LINK_STATUS, &ok);
+    gl.GetProgramiv(id, GL_LINK_STATUS, &ok);
     if (!ok) {
         char log[2048] = "";
-        gl.GetProgramInfoLog(p.id, sizeof log, nullptr, log);
-        gl.DeleteProgram(p.id);
+        gl.GetProgramInfoLog(id, sizeof log, nullptr, log);
+        gl.DeleteProgram(id);
         throw std::runtime_error(std::string("shader link failed: ") + log);
     }
+    return id;
+}
+
+}  // namespace
+
+Program build_program(const Functions& gl, int light_count) {
+    // The +1 keeps the arrays non-empty when there are no lights.
+    std::string header = "#version 330 core\n#define LIGHT_COUNT " + std::to_string(light_count);
+    Program p;
+    p.id = link(gl, vertex_source, header + fragment_source);
     auto at = [&](const char* name) { return gl.GetUniformLocation(p.id, name); };
     p.model_view = at("u_model_view");
     p.normal_matrix = at("u_normal_matrix");
@@ -101,6 +131,15 @@ Program build_program(const Functions& gl, int light_count) {
     p.light_direction = at("u_light_direction");
     p.light_color = at("u_light_color");
     p.orthographic = at("u_orthographic");
+    return p;
+}
+
+ResolveProgram build_resolve_program(const Functions& gl, int samples) {
+    std::string header = "#version 330 core\n#define SAMPLES " + std::to_string(samples);
+    ResolveProgram p;
+    p.id = link(gl, resolve_vertex_source, header + resolve_fragment_source);
+    p.origin = gl.GetUniformLocation(p.id, "u_origin");
+    p.samples = samples;
     return p;
 }
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
-// The shader program: Blinn-Phong in eye space, premultiplied output; one variant for
-// each number of lights.
+// The shader programs: Blinn-Phong in eye space, premultiplied output, one variant for
+// each number of lights; and the multisample resolve.
 #include "render3d/gl/gl_functions.hpp"
 
 namespace quartic::render3d::gl {
@@ -14,5 +14,16 @@ struct Program {
 
 // Compiles and links; throws std::runtime_error with the GLSL log on failure.
 Program build_program(const Functions& gl, int light_count);
+
+// The multisample resolve: a quad over the viewport whose pixel (x, y) is the mean of
+// the samples of texel (x, y) - origin of the multisampled texture on unit 0.
+struct ResolveProgram {
+    GLuint id = 0;
+    GLint origin = -1;
+    int samples = 0;  // the texture's sample count it averages
+};
+
+// Compiles and links the resolve for that many samples; throws like build_program.
+ResolveProgram build_resolve_program(const Functions& gl, int samples);
 
 }  // namespace quartic::render3d::gl

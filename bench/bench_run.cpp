@@ -96,7 +96,7 @@ void BM_RunInertiaModulation(benchmark::State& state) {
 BENCHMARK(BM_RunInertiaModulation)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The two 3D figures as processes, PNG and PDF (target 0.3 s each): two views each, drawn
-// at 150 dpi for the PNG and 200 for the PDF by llvmpipe.
+// once by llvmpipe at the PNG's 150 dpi, the PDF embedding the same pixels.
 void BM_RunPolhodes(benchmark::State& state) { run_figure_alone(state, "polhodes"); }
 BENCHMARK(BM_RunPolhodes)->Unit(benchmark::kMillisecond)->UseRealTime();
 void BM_RunSpectralLandscape(benchmark::State& state) {

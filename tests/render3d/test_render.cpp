@@ -165,7 +165,8 @@ TEST_CASE("resolving part of the image changes no pixel of it", "[render3d][gl]"
 
 // A matte square seen face-on through an orthographic lens has one colour inside; a pixel
 // its slanted edge crosses covers k of its 4 samples, so its resolved bytes are the mean
-// k/4 of the square's and (4 - k)/4 of the background's, to half a level.
+// k/4 of the square's and (4 - k)/4 of the background's, to half a level. Two samples
+// asked for are four in llvmpipe (and k/2 would be among the k/4 if they were two).
 TEST_CASE("an edge pixel is the mean of its four samples", "[render3d][gl]") {
     Scene s;
     s.background = {1, 1, 1, 1};
@@ -178,7 +179,7 @@ TEST_CASE("an edge pixel is the mean of its four samples", "[render3d][gl]") {
         for (int k = 0; k <= 4; ++k) m.push_back((k * inside + (4 - k) * outside) / 4.0);
         return m;
     };
-    for (int samples : {1, 4}) {
+    for (int samples : {1, 2, 4}) {
         Image image = render(s, {120, 120, samples});
         const Pixel inside = image.pixel(60, 60), outside = image.pixel(0, 0);
         REQUIRE(outside == Pixel{255, 255, 255, 255});
@@ -188,7 +189,7 @@ TEST_CASE("an edge pixel is the mean of its four samples", "[render3d][gl]") {
                 const Pixel p = image.pixel(x, y);
                 if (p == inside || p == outside) continue;
                 INFO(samples << " samples, pixel " << x << ", " << y);
-                REQUIRE(samples == 4);
+                REQUIRE(samples > 1);
                 const std::vector<double> r = means(inside[0], 255), g = means(inside[1], 255),
                                           b = means(inside[2], 255);
                 bool some_k = false;
@@ -200,7 +201,7 @@ TEST_CASE("an edge pixel is the mean of its four samples", "[render3d][gl]") {
                 REQUIRE(p[3] == 255);
                 ++blended;
             }
-        if (samples == 4) REQUIRE(blended > 100);  // the four edges, about 170 pixels
+        if (samples > 1) REQUIRE(blended > 100);  // the four edges, about 170 pixels
     }
 }
 

@@ -174,15 +174,17 @@ TEST_CASE("an edge pixel is the mean of its four samples", "[render3d][gl]") {
     s.camera.projection = Projection::orthographic;
     s.camera.ortho_height = 3;
     s.add(box({1.6, 1.6, 0.2}), rotation({0, 0, 1}, 0.3), {rgba(0x1f77b4), 0, 32});
-    auto means = [](int inside, int outside) {
-        std::vector<double> m;
-        for (int k = 0; k <= 4; ++k) m.push_back((k * inside + (4 - k) * outside) / 4.0);
-        return m;
-    };
     for (int samples : {1, 2, 4}) {
         Image image = render(s, {120, 120, samples});
         const Pixel inside = image.pixel(60, 60), outside = image.pixel(0, 0);
         REQUIRE(outside == Pixel{255, 255, 255, 255});
+        // Whether p is, channel by channel, k/4 of inside and (4 - k)/4 of outside.
+        auto mean_of = [&](const Pixel& p, int k) {
+            for (int c = 0; c < 3; ++c)
+                if (std::abs(p[c] - (k * inside[c] + (4 - k) * outside[c]) / 4.0) > 0.5)
+                    return false;
+            return true;
+        };
         int blended = 0;
         for (int y = 0; y < 120; ++y)
             for (int x = 0; x < 120; ++x) {
@@ -190,14 +192,7 @@ TEST_CASE("an edge pixel is the mean of its four samples", "[render3d][gl]") {
                 if (p == inside || p == outside) continue;
                 INFO(samples << " samples, pixel " << x << ", " << y);
                 REQUIRE(samples > 1);
-                const std::vector<double> r = means(inside[0], 255), g = means(inside[1], 255),
-                                          b = means(inside[2], 255);
-                bool some_k = false;
-                for (int k = 1; k < 4; ++k)
-                    some_k =
-                        some_k || (std::abs(p[0] - r[k]) <= 0.5 && std::abs(p[1] - g[k]) <= 0.5 &&
-                                   std::abs(p[2] - b[k]) <= 0.5);
-                REQUIRE(some_k);
+                REQUIRE((mean_of(p, 1) || mean_of(p, 2) || mean_of(p, 3)));
                 REQUIRE(p[3] == 255);
                 ++blended;
             }

@@ -242,7 +242,7 @@ void Context::make_draw_target(int w, int h, int samples) {
 void Context::use_resolve_program(int samples) {
     if (resolve_.samples == samples) return;
     if (resolve_.id != 0) gl_.DeleteProgram(resolve_.id);
-    resolve_ = {};
+    resolve_ = {};  // a build that throws leaves no deleted program here
     resolve_ = build_resolve_program(gl_, samples);
 }
 

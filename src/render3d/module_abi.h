@@ -13,7 +13,7 @@
 extern "C" {
 #endif
 
-#define QR3D_ABI_VERSION 2u
+#define QR3D_ABI_VERSION 3u
 #define QR3D_MAX_LIGHTS 4
 #define QR3D_FACTORY_SYMBOL "quartic_render3d_gl_api"
 
@@ -40,7 +40,7 @@ typedef struct qr3d_light {
 
 typedef struct qr3d_frame {
     int32_t width, height;
-    int32_t samples;      /* 1: no multisampling */
+    int32_t samples;      /* 1: no multisampling; 2: two passes at 1x (see gl/draw.cpp) */
     float projection[16]; /* eye -> clip */
     int32_t orthographic; /* the view direction is constant */
     float background[4];  /* straight RGBA */

@@ -54,7 +54,10 @@ struct Scene {
 struct RenderOptions {
     int width = 800;  // pixels, 1..16384
     int height = 600;
-    int samples = 4;  // multisampling: 1 (off), 2, 4 or 8, within what the driver offers
+    // Samples a pixel: 1 (no anti-aliasing); 2, drawn as two passes at 1x sampling at
+    // (-1/4, -1/4) and (+1/4, +1/4) of a pixel, as common 2x multisampling does (llvmpipe
+    // has 4x only); 4 or 8, the driver's multisampling, within what it offers.
+    int samples = 4;
 };
 
 }  // namespace quartic::render3d

@@ -150,38 +150,41 @@ TEST_CASE("resolving part of the image changes no pixel of it", "[render3d][gl]"
     alone.add(sphere(0.7), {}, {rgba(0x9467bd)});
     Scene wide = alone;
     wide.add(sphere(0.01), translation({-2, 1.5, 0}), {rgba(0x000000)});
-    Image a = render(alone, {200, 150, 4}), b = render(wide, {200, 150, 4});
-    ImagePoint speck = project(wide.camera, 200, 150, {-2, 1.5, 0});
-    int differing = 0;
-    for (int y = 0; y < 150; ++y)
-        for (int x = 0; x < 200; ++x)
-            if (a.pixel(x, y) != b.pixel(x, y)) {
-                ++differing;
-                REQUIRE(std::abs(x + 0.5 - speck.x) < 3);
-                REQUIRE(std::abs(y + 0.5 - speck.y) < 3);
-            }
-    REQUIRE(differing > 0);
+    for (int n : {2, 4}) {
+        Image a = render(alone, {200, 150, n}), b = render(wide, {200, 150, n});
+        ImagePoint speck = project(wide.camera, 200, 150, {-2, 1.5, 0});
+        int differing = 0;
+        for (int y = 0; y < 150; ++y)
+            for (int x = 0; x < 200; ++x)
+                if (a.pixel(x, y) != b.pixel(x, y)) {
+                    ++differing;
+                    INFO(n << " samples, pixel " << x << ", " << y);
+                    REQUIRE(std::abs(x + 0.5 - speck.x) < 3);
+                    REQUIRE(std::abs(y + 0.5 - speck.y) < 3);
+                }
+        REQUIRE(differing > 0);
+    }
 }
 
 // A matte square seen face-on through an orthographic lens has one colour inside; a pixel
-// its slanted edge crosses covers k of its 4 samples, so its resolved bytes are the mean
-// k/4 of the square's and (4 - k)/4 of the background's, to half a level. Two samples
-// asked for are four in llvmpipe (and k/2 would be among the k/4 if they were two).
-TEST_CASE("an edge pixel is the mean of its four samples", "[render3d][gl]") {
+// its slanted edge crosses covers k of its n samples, so its resolved bytes are the mean
+// k/n of the square's and (n - k)/n of the background's, to half a level. Four samples are
+// llvmpipe's multisampling; two are two passes at 1x, averaged.
+TEST_CASE("an edge pixel is the mean of its samples", "[render3d][gl]") {
     Scene s;
     s.background = {1, 1, 1, 1};
     s.camera.eye = {0, 0, 5};
     s.camera.projection = Projection::orthographic;
     s.camera.ortho_height = 3;
     s.add(box({1.6, 1.6, 0.2}), rotation({0, 0, 1}, 0.3), {rgba(0x1f77b4), 0, 32});
-    for (int samples : {1, 2, 4}) {
-        Image image = render(s, {120, 120, samples});
+    for (int n : {1, 2, 4}) {
+        Image image = render(s, {120, 120, n});
         const Pixel inside = image.pixel(60, 60), outside = image.pixel(0, 0);
         REQUIRE(outside == Pixel{255, 255, 255, 255});
-        // Whether p is, channel by channel, k/4 of inside and (4 - k)/4 of outside.
+        // Whether p is, channel by channel, k/n of inside and (n - k)/n of outside.
         auto mean_of = [&](const Pixel& p, int k) {
             for (int c = 0; c < 3; ++c)
-                if (std::abs(p[c] - (k * inside[c] + (4 - k) * outside[c]) / 4.0) > 0.5)
+                if (std::abs(p[c] - (k * inside[c] + (n - k) * outside[c]) / double(n)) > 0.5)
                     return false;
             return true;
         };
@@ -190,14 +193,56 @@ TEST_CASE("an edge pixel is the mean of its four samples", "[render3d][gl]") {
             for (int x = 0; x < 120; ++x) {
                 const Pixel p = image.pixel(x, y);
                 if (p == inside || p == outside) continue;
-                INFO(samples << " samples, pixel " << x << ", " << y);
-                REQUIRE(samples > 1);
-                REQUIRE((mean_of(p, 1) || mean_of(p, 2) || mean_of(p, 3)));
+                INFO(n << " samples, pixel " << x << ", " << y);
+                bool some_k = false;
+                for (int k = 1; k < n; ++k) some_k = some_k || mean_of(p, k);
+                REQUIRE(some_k);
                 REQUIRE(p[3] == 255);
                 ++blended;
             }
-        if (samples > 1) REQUIRE(blended > 100);  // the four edges, about 170 pixels
+        if (n > 1) REQUIRE(blended > 100);  // the four edges, about 170 pixels
+        if (n == 1) REQUIRE(blended == 0);
     }
+}
+
+// 40 pixels a unit: a square of half side 10.3 / 40 about the centre has its edges 0.3
+// pixel into pixels 70 and 49 (right, top; left, bottom: 49.7). Two samples at (-1/4,
+// -1/4) and (+1/4, +1/4) from a pixel's centre see one inside and one outside there, so
+// those pixels are the half-and-half mean; an offset of 0 or 1/2 would fill or empty them.
+TEST_CASE("two samples sit a quarter pixel either way of the centre, on the diagonal",
+          "[render3d][gl]") {
+    Scene s;
+    s.background = {1, 1, 1, 1};
+    s.camera.eye = {0, 0, 5};
+    s.camera.projection = Projection::orthographic;
+    s.camera.ortho_height = 3;
+    const double side = 2 * 10.3 / 40;
+    s.add(box({side, side, 0.2}), {}, {rgba(0x1f77b4), 0, 32});
+    const Image image = render(s, {120, 120, 2});
+    const Pixel inside = image.pixel(60, 60), outside = image.pixel(0, 0);
+    REQUIRE(inside != outside);
+    auto half_and_half = [&](int x, int y) {
+        const Pixel p = image.pixel(x, y);
+        INFO("pixel " << x << ", " << y);
+        for (int c = 0; c < 4; ++c) REQUIRE(std::abs(p[c] - (inside[c] + outside[c]) / 2.0) <= 0.5);
+    };
+    for (int along : {52, 60, 67}) {
+        half_and_half(70, along);  // right edge
+        half_and_half(49, along);  // left edge
+        half_and_half(along, 70);  // top or bottom edge
+        half_and_half(along, 49);
+        REQUIRE(image.pixel(69, along) == inside);
+        REQUIRE(image.pixel(71, along) == outside);
+        REQUIRE(image.pixel(50, along) == inside);
+        REQUIRE(image.pixel(48, along) == outside);
+    }
+    // The corners, with y upwards (pixel() counts rows from the top: row 119 - y): at
+    // (70, 70) the sample (70.25, 70.25) is in, (70.75, 70.75) out; at (70, 49) both
+    // (70.25, 49.25) and (70.75, 49.75) are out.
+    half_and_half(70, 119 - 70);
+    half_and_half(49, 119 - 49);
+    REQUIRE(image.pixel(70, 119 - 49) == outside);
+    REQUIRE(image.pixel(49, 119 - 70) == outside);
 }
 
 TEST_CASE("the same scene gives the same bytes twice, on other threads too", "[render3d][gl]") {
@@ -207,6 +252,10 @@ TEST_CASE("the same scene gives the same bytes twice, on other threads too", "[r
     REQUIRE(a.rgba == b.rgba);
     Image other_size = render(s, {100, 80, 1});  // reallocates the targets
     REQUIRE(render(s, {320, 240, 4}).rgba == a.rgba);
+    const Image two = render(s, {320, 240, 2});  // two passes side by side, and back
+    REQUIRE(two.rgba != a.rgba);
+    REQUIRE(render(s, {320, 240, 4}).rgba == a.rgba);
+    REQUIRE(render(s, {320, 240, 2}).rgba == two.rgba);
     Image c, d;
     std::thread t1([&] { c = render(s, {320, 240, 4}); });
     std::thread t2([&] { d = render(s, {320, 240, 4}); });

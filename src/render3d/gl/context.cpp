@@ -141,6 +141,7 @@ void Context::release_draw_target() {
     gl_.DeleteRenderbuffers(1, &draw_depth_);
     draw_fbo_ = draw_color_ = draw_depth_ = 0;
     draw_width_ = draw_height_ = samples_ = 0;
+    passes_ = 1;
 }
 
 void Context::release_read_target() {
@@ -154,15 +155,14 @@ void Context::release_read_target() {
 
 namespace {
 
-// A framebuffer of the colour renderbuffer (or multisampled texture) and the depth
-// renderbuffer (0: none), bound.
-GLuint make_framebuffer(const Functions& gl, GLuint color, bool color_is_texture, GLuint depth) {
+// A framebuffer of the colour renderbuffer (or texture of that target, when not 0) and
+// the depth renderbuffer (0: none), bound.
+GLuint make_framebuffer(const Functions& gl, GLuint color, GLenum texture_target, GLuint depth) {
     GLuint fbo = 0;
     gl.GenFramebuffers(1, &fbo);
     gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
-    if (color_is_texture)
-        gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D_MULTISAMPLE,
-                                color, 0);
+    if (texture_target != 0)
+        gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, texture_target, color, 0);
     else
         gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
     if (depth != 0)
@@ -186,6 +186,16 @@ GLuint multisampled_texture(const Functions& gl, GLsizei samples, int w, int h) 
     return texture;
 }
 
+// A single-sampled RGBA8 texture of one level, bound, read by texelFetch.
+GLuint single_sampled_texture(const Functions& gl, int w, int h) {
+    GLuint texture = 0;
+    gl.GenTextures(1, &texture);
+    gl.BindTexture(GL_TEXTURE_2D, texture);
+    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);  // complete without mipmaps
+    return texture;
+}
+
 // The multisampled target's side for a region's side: rounded up to llvmpipe's 64-pixel
 // tiles, so that it is reallocated only when the region crosses a tile boundary.
 int tiled(int side) { return std::max(64, (side + 63) / 64 * 64); }
@@ -197,7 +207,7 @@ void Context::make_read_target(int width, int height) {
     release_read_target();
     gl_.GenRenderbuffers(1, &read_color_);
     storage(gl_, read_color_, 0, GL_RGBA8, width, height);
-    read_fbo_ = make_framebuffer(gl_, read_color_, false, 0);
+    read_fbo_ = make_framebuffer(gl_, read_color_, 0, 0);
     width_ = width;
     height_ = height;
     if (gl_.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
@@ -207,25 +217,33 @@ void Context::make_read_target(int width, int height) {
     }
 }
 
-void Context::make_draw_target(int w, int h, int samples) {
-    if (draw_fbo_ != 0 && samples == samples_ && w == draw_width_ && h == draw_height_) return;
+void Context::make_draw_target(int w, int h, int samples, int passes) {
+    if (draw_fbo_ != 0 && samples == samples_ && passes == passes_ && w == draw_width_ &&
+        h == draw_height_)
+        return;
     release_draw_target();
-    // Multisampled colour is a texture, which the resolve's shader reads; single-sampled
-    // colour is a renderbuffer, copied by a blit.
-    const bool multisampled = samples > 1;
+    // Multisampled colour, and passes side by side, are a texture, which the resolve's
+    // shader reads; single-sampled colour is a renderbuffer, copied by a blit.
+    const bool multisampled = samples > 1 && passes == 1;
     const GLsizei ms = multisampled ? samples : 0;
-    if (multisampled) {
+    GLenum texture_target = 0;
+    if (passes > 1) {
+        draw_color_ = single_sampled_texture(gl_, passes * w, h);
+        texture_target = GL_TEXTURE_2D;
+    } else if (multisampled) {
         draw_color_ = multisampled_texture(gl_, ms, w, h);
+        texture_target = GL_TEXTURE_2D_MULTISAMPLE;
     } else {
         gl_.GenRenderbuffers(1, &draw_color_);
         storage(gl_, draw_color_, 0, GL_RGBA8, w, h);
     }
     gl_.GenRenderbuffers(1, &draw_depth_);
-    storage(gl_, draw_depth_, ms, GL_DEPTH_COMPONENT24, w, h);
-    draw_fbo_ = make_framebuffer(gl_, draw_color_, multisampled, draw_depth_);
+    storage(gl_, draw_depth_, ms, GL_DEPTH_COMPONENT24, passes * w, h);
+    draw_fbo_ = make_framebuffer(gl_, draw_color_, texture_target, draw_depth_);
     draw_width_ = w;
     draw_height_ = h;
     samples_ = samples;
+    passes_ = passes;
     if (gl_.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
         release_draw_target();
         throw std::runtime_error("incomplete framebuffer for " + std::to_string(w) + "x" +
@@ -235,19 +253,25 @@ void Context::make_draw_target(int w, int h, int samples) {
     if (multisampled) {
         GLint actual = 0;
         gl_.GetTexLevelParameteriv(GL_TEXTURE_2D_MULTISAMPLE, 0, GL_TEXTURE_SAMPLES, &actual);
-        use_resolve_program(actual);
+        use_resolve_program(actual, false);
+    } else if (passes > 1) {
+        use_resolve_program(passes, true);
     }
 }
 
-void Context::use_resolve_program(int samples) {
-    if (resolve_.samples == samples) return;
+void Context::use_resolve_program(int samples, bool side_by_side) {
+    if (resolve_.samples == samples && resolve_.side_by_side == side_by_side) return;
     if (resolve_.id != 0) gl_.DeleteProgram(resolve_.id);
     resolve_ = {};  // a build that throws leaves no deleted program here
-    resolve_ = build_resolve_program(gl_, samples);
+    resolve_ = build_resolve_program(gl_, samples, side_by_side);
 }
 
 void Context::bind_targets(int width, int height, int samples, const int32_t region[4]) {
-    if (samples > 1 && samples > max_samples_)
+    // Two samples are two passes at 1x, one beside the other in a target twice as wide
+    // (where that fits the driver's limit; else its multisampling, which rounds 2 up).
+    const int w = std::min(tiled(region[2]), max_size_), h = std::min(tiled(region[3]), max_size_);
+    const int passes = samples == 2 && 2 * w <= max_size_ ? 2 : 1;
+    if (passes == 1 && samples > 1 && samples > max_samples_)
         throw std::runtime_error(std::to_string(samples) +
                                  " samples requested, the driver "
                                  "offers at most " +
@@ -260,11 +284,22 @@ void Context::bind_targets(int width, int height, int samples, const int32_t reg
     // Clearing a whole target is llvmpipe's fast path (a clear binned per tile); a
     // scissored clear is drawn as a quad, sample by sample. So the multisampled target
     // is only as large as the region, and is cleared whole.
-    make_draw_target(std::min(tiled(region[2]), max_size_), std::min(tiled(region[3]), max_size_),
-                     samples);
+    make_draw_target(w, h, samples, passes);
     gl_.BindFramebuffer(GL_FRAMEBUFFER, draw_fbo_);
-    // The image's pixel (x, y) lands on the target's (x - region x, y - region y).
-    gl_.Viewport(-region[0], -region[1], width, height);
+    region_x_ = region[0];
+    region_y_ = region[1];
+    begin_pass(0);
+}
+
+void Context::begin_pass(int pass) {
+    // The image's pixel (x, y) lands on the target's (x - region x + pass * pass width,
+    // y - region y); the scissor keeps a pass to its part (the region's margin already
+    // does: docs/design.md §4).
+    const int x = pass * draw_width_;
+    gl_.Viewport(x - region_x_, -region_y_, width_, height_);
+    if (passes_ == 1) return;
+    gl_.Enable(GL_SCISSOR_TEST);
+    gl_.Scissor(x, 0, draw_width_, draw_height_);
 }
 
 void Context::resolve(const int32_t region[4]) {
@@ -281,6 +316,7 @@ void Context::resolve(const int32_t region[4]) {
     // The shader's resolve, not a blit: Mesa's blit compiles its own shader in every
     // process, about 27 ms of LLVM on a thread's first frame (docs/design.md §4).
     gl_.BindFramebuffer(GL_FRAMEBUFFER, read_fbo_);
+    gl_.Disable(GL_SCISSOR_TEST);
     gl_.Clear(GL_COLOR_BUFFER_BIT);
     if (w <= 0 || h <= 0) return;
     gl_.Viewport(x, y, w, h);
@@ -289,7 +325,8 @@ void Context::resolve(const int32_t region[4]) {
     gl_.Disable(GL_CULL_FACE);
     gl_.UseProgram(resolve_.id);
     gl_.Uniform2i(resolve_.origin, x, y);
-    gl_.BindTexture(GL_TEXTURE_2D_MULTISAMPLE, draw_color_);
+    if (resolve_.side_by_side) gl_.Uniform1i(resolve_.pass_width, draw_width_);
+    gl_.BindTexture(resolve_.side_by_side ? GL_TEXTURE_2D : GL_TEXTURE_2D_MULTISAMPLE, draw_color_);
     gl_.BindVertexArray(resolve_vertex_array_);
     gl_.DrawArrays(GL_TRIANGLE_STRIP, 0, 4);
 }

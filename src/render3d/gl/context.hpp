@@ -28,11 +28,16 @@ public:
     GLint max_samples() const { return max_samples_; }
 
     // Binds for drawing a samples-times multisampled colour (RGBA8) + depth (24-bit)
-    // target covering only region {x, y, width, height} of a width x height image, its
-    // viewport placed so that it draws that part of the image. Its size is rounded up
-    // (see bind_targets in context.cpp), so regions that change a little from frame to
-    // frame reuse it.
+    // target covering only region {x, y, width, height} of a width x height image. Its
+    // size is rounded up (see bind_targets in context.cpp), so regions that change a
+    // little from frame to frame reuse it. Two samples are two single-sampled passes side
+    // by side in one target, since llvmpipe multisamples 4x only (docs/design.md §4).
     void bind_targets(int width, int height, int samples, const int32_t region[4]);
+    // How many passes the frame is drawn in: 2 for two samples, else 1.
+    int passes() const { return passes_; }
+    // Places the viewport (and for two passes the scissor) so that pass `pass` draws the
+    // region into its part of the target.
+    void begin_pass(int pass);
     // Clears the width x height single-sampled target (to the current clear colour),
     // resolves the multisampled region into its place there and binds it for reading.
     // Leaves the viewport, program, vertex array and enables changed: a frame sets them
@@ -44,14 +49,14 @@ public:
     void reserve_buffers(std::size_t vertex_bytes, std::size_t index_bytes);
 
 private:
-    // The single-sampled width x height target and the multisampled w x h one, each
-    // reallocated only when its size (or sample count) changes.
+    // The single-sampled width x height target and the multisampled w x h one (w x h a
+    // pass), each reallocated only when its size (or sample count) changes.
     void make_read_target(int width, int height);
-    void make_draw_target(int w, int h, int samples);
+    void make_draw_target(int w, int h, int samples, int passes);
     void release_draw_target();
     void release_read_target();
-    // Makes resolve_ average that many samples.
-    void use_resolve_program(int samples);
+    // Makes resolve_ average that many samples (of passes side by side).
+    void use_resolve_program(int samples, bool side_by_side);
     void check_clear_reaches_buffer();
 
     OSMesaContext context_ = nullptr;
@@ -65,8 +70,10 @@ private:
     std::size_t vertex_capacity_ = 0, index_capacity_ = 0;
     // draw_color_ is a texture when samples_ > 1, else a renderbuffer.
     GLuint draw_fbo_ = 0, draw_color_ = 0, draw_depth_ = 0, read_fbo_ = 0, read_color_ = 0;
-    int draw_width_ = 0, draw_height_ = 0, samples_ = 0;  // the multisampled target
-    int width_ = 0, height_ = 0;                          // the single-sampled one
+    int draw_width_ = 0, draw_height_ = 0, samples_ = 0;  // the multisampled target, a pass
+    int passes_ = 1;
+    int width_ = 0, height_ = 0;       // the single-sampled one
+    int region_x_ = 0, region_y_ = 0;  // where the frame's region starts in the image
 };
 
 // This thread's context, created on first use. Throws std::runtime_error if that fails

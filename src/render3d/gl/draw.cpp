@@ -107,6 +107,41 @@ void draw_meshes(const Functions& gl, const Program& program, const qr3d_frame& 
     }
 }
 
+// The projection that samples the image at (x + dx, y + dy) pixels where `projection`
+// samples it at (x, y): NDC shifted by -2 dx / width, -2 dy / height, i.e. that much of
+// clip w added to clip x and y (row 3 of the column-major matrix).
+void shifted_projection(const float projection[16], double dx, double dy, int width, int height,
+                        float out[16]) {
+    const auto sx = float(-2 * dx / width), sy = float(-2 * dy / height);
+    for (int c = 0; c < 4; ++c) {
+        const float w = projection[4 * c + 3];
+        out[4 * c + 0] = projection[4 * c + 0] + sx * w;
+        out[4 * c + 1] = projection[4 * c + 1] + sy * w;
+        out[4 * c + 2] = projection[4 * c + 2];
+        out[4 * c + 3] = w;
+    }
+}
+
+// Draws the meshes once per pass of the target. Two passes sample each pixel at the
+// offsets of common 2x multisampling, (-1/4, -1/4) and (+1/4, +1/4) from its centre,
+// which the resolve then averages.
+void draw_passes(Context& ctx, const Program& program, const qr3d_frame& f) {
+    const Functions& gl = ctx.gl();
+    if (ctx.passes() == 1) {
+        draw_meshes(gl, program, f);
+        return;
+    }
+    constexpr double offsets[2] = {-0.25, 0.25};
+    for (int pass = 0; pass < ctx.passes(); ++pass) {
+        ctx.begin_pass(pass);
+        float projection[16];
+        shifted_projection(f.projection, offsets[pass], offsets[pass], f.width, f.height,
+                           projection);
+        gl.UniformMatrix4fv(program.projection, 1, GL_FALSE, projection);
+        draw_meshes(gl, program, f);
+    }
+}
+
 }  // namespace
 
 void draw_frame(Context& ctx, const qr3d_frame& f, std::uint8_t* rgba) {
@@ -116,7 +151,7 @@ void draw_frame(Context& ctx, const qr3d_frame& f, std::uint8_t* rgba) {
     const Program& program = ctx.program(f.light_count);
     set_frame_uniforms(gl, program, f);
     clear_targets(gl, f);
-    draw_meshes(gl, program, f);
+    draw_passes(ctx, program, f);
 
     ctx.resolve(f.region);
     gl.PixelStorei(GL_PACK_ALIGNMENT, 1);

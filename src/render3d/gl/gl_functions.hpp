@@ -41,7 +41,9 @@ namespace quartic::render3d::gl {
     X(GenTextures)                    \
     X(DeleteTextures)                 \
     X(BindTexture)                    \
+    X(TexImage2D)                     \
     X(TexImage2DMultisample)          \
+    X(TexParameteri)                  \
     X(GetTexLevelParameteriv)         \
     X(FramebufferTexture2D)           \
     X(CreateShader)                   \

@@ -57,6 +57,8 @@ void main() {
 // 0 + s0 + s1 + ... in sample order, times 1 / SAMPLES, so its pixels are the blit's.
 // Unlike the blit's shader, which llvmpipe compiles anew in every process, this one is
 // GLSL and so comes from Mesa's shader cache after the first run (docs/design.md §4).
+// SIDE_BY_SIDE averages single-sampled passes drawn side by side instead (two samples:
+// llvmpipe multisamples 4x only).
 const char* resolve_vertex_source = R"(#version 330 core
 void main() {
     vec2 corner = vec2(float(gl_VertexID & 1), float((gl_VertexID >> 1) & 1));
@@ -65,13 +67,20 @@ void main() {
 )";
 
 const char* resolve_fragment_source = R"(
+#ifdef SIDE_BY_SIDE
+uniform sampler2D u_samples;
+uniform int u_pass_width;
+#define SAMPLE(i) texelFetch(u_samples, texel + ivec2((i) * u_pass_width, 0), 0)
+#else
 uniform sampler2DMS u_samples;
+#define SAMPLE(i) texelFetch(u_samples, texel, (i))
+#endif
 uniform ivec2 u_origin;
 out vec4 frag_color;
 void main() {
     ivec2 texel = ivec2(gl_FragCoord.xy) - u_origin;
     vec4 sum = vec4(0.0);
-    for (int i = 0; i < SAMPLES; ++i) sum += texelFetch(u_samples, texel, i);
+    for (int i = 0; i < SAMPLES; ++i) sum += SAMPLE(i);
     frag_color = sum * (1.0 / float(SAMPLES));
 }
 )";
@@ -134,12 +143,15 @@ Program build_program(const Functions& gl, int light_count) {
     return p;
 }
 
-ResolveProgram build_resolve_program(const Functions& gl, int samples) {
-    std::string header = "#version 330 core\n#define SAMPLES " + std::to_string(samples);
+ResolveProgram build_resolve_program(const Functions& gl, int samples, bool side_by_side) {
+    std::string header = "#version 330 core\n#define SAMPLES " + std::to_string(samples) +
+                         (side_by_side ? "\n#define SIDE_BY_SIDE 1\n" : "\n");
     ResolveProgram p;
     p.id = link(gl, resolve_vertex_source, header + resolve_fragment_source);
     p.origin = gl.GetUniformLocation(p.id, "u_origin");
+    p.pass_width = gl.GetUniformLocation(p.id, "u_pass_width");
     p.samples = samples;
+    p.side_by_side = side_by_side;
     return p;
 }
 

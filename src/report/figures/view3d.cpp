@@ -142,12 +142,13 @@ plot::ImageRender keeping_last(plot::ImageRender make) {
 }
 
 void draw_view(plot::Axes& ax, std::shared_ptr<const render3d::Scene> scene,
-               const std::vector<ViewLabel>& labels, double aspect, const plot::Style& style) {
-    ax.image_source(keeping_last([scene = std::move(scene)](int w, int h) {
+               const std::vector<ViewLabel>& labels, double aspect, const plot::Style& style,
+               int samples) {
+    ax.image_source(keeping_last([scene = std::move(scene), samples](int w, int h) {
         render3d::RenderOptions o;
         o.width = w;
         o.height = h;
-        o.samples = 4;
+        o.samples = samples;
         const render3d::Image img = render3d::render(*scene, o);
         return plot::raster_from_gl_rgba(img.rgba, img.width, img.height);
     }));

@@ -72,12 +72,15 @@ Json camera_json(const render3d::Camera& c, double azimuth, double elevation, do
 // it again; while one caller makes it, the others wait (docs/design.md §2).
 plot::ImageRender keeping_last(plot::ImageRender make);
 
-// A view in an axes: an ImageSource rendering the scene at the pixel size asked (4x
-// MSAA), box_aspect, no decorations, the labels as Text artists in axes coordinates. The
-// render is kept (keeping_last): a figure's PDF asks at the PNG's dpi (make_figure), so
-// that the view is rendered once for both.
+// A view in an axes: an ImageSource rendering the scene at the pixel size asked with
+// `samples` a pixel (render3d::RenderOptions), box_aspect, no decorations, the labels as
+// Text artists in axes coordinates. The render is kept (keeping_last): a figure's PDF asks
+// at the PNG's dpi (make_figure), so that the view is rendered once for both. Stills take
+// 4 samples; an animation's frames take `frame_samples` (docs/design.md §4).
+inline constexpr int still_samples = 4, frame_samples = 2;
 void draw_view(plot::Axes& ax, std::shared_ptr<const render3d::Scene> scene,
-               const std::vector<ViewLabel>& labels, double aspect, const plot::Style& style);
+               const std::vector<ViewLabel>& labels, double aspect, const plot::Style& style,
+               int samples = still_samples);
 
 // The labels as Text artists in axes coordinates, centred at their positions, in the
 // style's annotation size.

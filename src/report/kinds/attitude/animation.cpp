@@ -60,7 +60,7 @@ void draw_frame_view(plot::Axes& ax, const AttitudeSpec& spec, const AttitudeBod
     detail::draw_view(
         ax,
         std::make_shared<const render3d::Scene>(detail::attitude_scene(s, R, trail, view, style)),
-        detail::view_labels(s, R, view, style), view.aspect, style);
+        detail::view_labels(s, R, view, style), view.aspect, style, detail::frame_samples);
     ax.y.label = plot::escape_markup(detail::body_name(s.body, b));
 }
 

@@ -80,7 +80,7 @@ plot::Figure animation_frame(const Experiment& e, const InertiaModulationSpec& s
         const ModulationRow& row = spec.rows[std::size_t(b)];
         const ModulationRowResult& x = r.rows[std::size_t(b)];
         const std::size_t i = nearest(x.t, f * row.t_end);
-        detail::draw_modulation_view(fig.panel(b, 0), row, x, i, style);
+        detail::draw_modulation_view(fig.panel(b, 0), row, x, i, style, detail::frame_samples);
         plot::Axes& w = fig.panel(b, 1);
         draw_traced(w, row, x, i, style);  // ω1, ω2, ω3 in the figure's colours
         const std::string name =

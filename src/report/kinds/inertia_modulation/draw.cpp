@@ -234,7 +234,7 @@ void draw_filmstrip(plot::Figure& fig, int grid_row, const ModulationRow& row,
     for (int c = 0; c < views_per_row; ++c) {
         const std::size_t i = r.view_samples[std::size_t(c)];
         plot::Axes& ax = fig.panel(grid_row, c);
-        detail::draw_modulation_view(ax, row, r, i, style);
+        detail::draw_modulation_view(ax, row, r, i, style, detail::still_samples);
         const double p = row.shape().parameter(r.t[i]);
         ax.x.label = fmt::format("<i>t</i> = {:.4g}, <i>p</i> = {:.3g}", r.t[i], p);
         if (c == 0) ax.y.label = "body, <b><i>L</i></b> up";

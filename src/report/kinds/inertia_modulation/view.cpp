@@ -98,7 +98,7 @@ render3d::Camera modulation_camera(const AttitudeSolution& s,
 }
 
 void draw_modulation_view(plot::Axes& ax, const ModulationRow& row, const ModulationRowResult& r,
-                          std::size_t i, const plot::Style& style) {
+                          std::size_t i, const plot::Style& style, int samples) {
     const AttitudeSolution& s = *r.view;
     const ViewSettings v = view_settings(AttitudeSpec{}, r.camera);
     const core::Matrix3 R = core::rotation_matrix(r.orientation[i]);
@@ -106,7 +106,7 @@ void draw_modulation_view(plot::Axes& ax, const ModulationRow& row, const Modula
         in_view_units(s, modulation_solids(row, row.shape().parameter(r.t[i])));
     draw_view(ax,
               std::make_shared<const render3d::Scene>(attitude_scene(s, solids, R, {}, v, style)),
-              view_labels(s, R, v, style), v.aspect, style);
+              view_labels(s, R, v, style), v.aspect, style, samples);
 }
 
 }  // namespace quartic::report::detail

@@ -30,8 +30,9 @@ std::shared_ptr<const AttitudeSolution> modulation_view_body(const ModulationRow
 render3d::Camera modulation_camera(const AttitudeSolution& s,
                                    const std::vector<core::Matrix3>& rotations);
 
-// The view of the row's body at sample i: the masses at p(t_i), rotated by R(t_i).
+// The view of the row's body at sample i: the masses at p(t_i), rotated by R(t_i), with
+// `samples` a pixel (draw_view).
 void draw_modulation_view(plot::Axes& ax, const ModulationRow& row, const ModulationRowResult& r,
-                          std::size_t i, const plot::Style& style);
+                          std::size_t i, const plot::Style& style, int samples);
 
 }  // namespace quartic::report::detail

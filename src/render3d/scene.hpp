@@ -56,7 +56,9 @@ struct RenderOptions {
     int height = 600;
     // Samples a pixel: 1 (no anti-aliasing); 2, drawn as two passes at 1x sampling at
     // (-1/4, -1/4) and (+1/4, +1/4) of a pixel, as common 2x multisampling does (llvmpipe
-    // has 4x only); 4 or 8, the driver's multisampling, within what it offers.
+    // has 4x only), where twice the drawn region's width fits the driver's limit (else
+    // the driver's multisampling); 4 or 8, the driver's multisampling, within what it
+    // offers.
     int samples = 4;
 };
 

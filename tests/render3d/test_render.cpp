@@ -245,6 +245,24 @@ TEST_CASE("two samples sit a quarter pixel either way of the centre, on the diag
     REQUIRE(image.pixel(49, 119 - 70) == outside);
 }
 
+// Two passes side by side need twice the region's width; past the driver's limit (16384
+// in llvmpipe) two samples are the driver's multisampling, which gives four.
+TEST_CASE("two samples too wide for two passes are the driver's multisampling", "[render3d][gl]") {
+    // A long bar across the whole strip, its slightly slanted edges crossing it.
+    Scene s;
+    s.camera.eye = {0, 0, 5};
+    s.camera.projection = Projection::orthographic;
+    s.camera.ortho_height = 0.01;
+    s.add(box({100, 0.006, 0.2}), rotation({0, 0, 1}, 0.0004), {rgba(0x1f77b4), 0, 32});
+    const Image wide = render(s, {9000, 8, 2});
+    int partly = 0;
+    for (int x = 0; x < 9000; ++x)
+        for (int y = 0; y < 8; ++y) partly += wide.pixel(x, y)[3] % 255 != 0;
+    REQUIRE(partly > 100);
+    REQUIRE(wide.rgba == render(s, {9000, 8, 4}).rgba);
+    REQUIRE(wide.rgba != render(s, {9000, 8, 1}).rgba);
+}
+
 TEST_CASE("the same scene gives the same bytes twice, on other threads too", "[render3d][gl]") {
     Scene s = render3d_test::sample_scene();
     Image a = render(s, {320, 240, 4});

@@ -85,7 +85,8 @@ plot::Figure animation_frame(const Experiment& e, const InertiaModulationSpec& s
         draw_traced(w, row, x, i, style);  // ω1, ω2, ω3 in the figure's colours
         const std::string name =
             plot::escape_markup(row.label.empty() ? fmt::format("Row {}", b + 1) : row.label);
-        w.title = fmt::format("{}, {} = {:.2f}", name, plot::italic("t"), x.t[i]);
+        // No-break spaces: a title that wraps keeps "t = 50.40" on one line.
+        w.title = fmt::format("{}, {}\u00a0=\u00a0{:.2f}", name, plot::italic("t"), x.t[i]);
         if (b + 1 == n) w.x.label = plot::italic("t");
     }
     return fig;

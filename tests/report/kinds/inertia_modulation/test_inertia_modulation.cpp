@@ -296,6 +296,8 @@ rows:
     REQUIRE(f.rows == 1);
     REQUIRE(f.cols == 2);
     CHECK(report::test::artists_of<plot::ImageSource>(f.panel(0, 0)).size() == 1);
+    // Its time in the ω panel's title, held together by no-break spaces where it wraps.
+    CHECK(f.panel(0, 1).title.find("<i>t</i>\u00a0=\u00a0") != std::string::npos);
 }
 
 TEST_CASE("inertia_modulation: the caption's numbers are the computed ones",

@@ -293,8 +293,8 @@ void Context::bind_targets(int width, int height, int samples, const int32_t reg
 
 void Context::begin_pass(int pass) {
     // The image's pixel (x, y) lands on the target's (x - region x + pass * pass width,
-    // y - region y); the scissor keeps a pass to its part (the region's margin already
-    // does: docs/design.md §4).
+    // y - region y); the scissor keeps a pass to its part, as the region's margin of 2
+    // pixels around the draws (covered_region, render3d/detail/frame.cpp) already does.
     const int x = pass * draw_width_;
     gl_.Viewport(x - region_x_, -region_y_, width_, height_);
     if (passes_ == 1) return;

@@ -289,6 +289,8 @@ TEST_CASE("render errors are exceptions, not blank images", "[render3d][gl]") {
     REQUIRE_THROWS_WITH(render(s, {10, 10, 8}), Catch::Contains("the driver offers at most 4"));
     REQUIRE_THROWS_WITH(render(s, {20000, 10, 4}), Catch::Contains("not in 1..16384"));
     Scene empty;
-    Image blank = render(empty, {8, 8, 4});  // no objects is a valid, empty picture
-    REQUIRE(blank.pixel(4, 4) == Pixel{0, 0, 0, 0});
+    for (int n : {1, 2, 4}) {
+        Image blank = render(empty, {8, 8, n});  // no objects is a valid, empty picture
+        REQUIRE(blank.pixel(4, 4) == Pixel{0, 0, 0, 0});
+    }
 }

@@ -29,6 +29,17 @@ Scene single(Mesh mesh, Vec3 at, Rgba color, Rgba background) {
     return s;
 }
 
+// A matte blue box seen face-on from +z through an orthographic lens ortho_height tall.
+Scene face_on(Mesh mesh, const Mat4& place, double ortho_height, Rgba background) {
+    Scene s;
+    s.background = background;
+    s.camera.eye = {0, 0, 5};
+    s.camera.projection = Projection::orthographic;
+    s.camera.ortho_height = ortho_height;
+    s.add(std::move(mesh), place, {rgba(0x1f77b4), 0, 32});
+    return s;
+}
+
 }  // namespace
 
 TEST_CASE("the module reports llvmpipe with OpenGL 3.3 core or later", "[render3d][gl]") {
@@ -171,12 +182,7 @@ TEST_CASE("resolving part of the image changes no pixel of it", "[render3d][gl]"
 // k/n of the square's and (n - k)/n of the background's, to half a level. Four samples are
 // llvmpipe's multisampling; two are two passes at 1x, averaged.
 TEST_CASE("an edge pixel is the mean of its samples", "[render3d][gl]") {
-    Scene s;
-    s.background = {1, 1, 1, 1};
-    s.camera.eye = {0, 0, 5};
-    s.camera.projection = Projection::orthographic;
-    s.camera.ortho_height = 3;
-    s.add(box({1.6, 1.6, 0.2}), rotation({0, 0, 1}, 0.3), {rgba(0x1f77b4), 0, 32});
+    const Scene s = face_on(box({1.6, 1.6, 0.2}), rotation({0, 0, 1}, 0.3), 3, {1, 1, 1, 1});
     for (int n : {1, 2, 4}) {
         Image image = render(s, {120, 120, n});
         const Pixel inside = image.pixel(60, 60), outside = image.pixel(0, 0);
@@ -211,13 +217,8 @@ TEST_CASE("an edge pixel is the mean of its samples", "[render3d][gl]") {
 // those pixels are the half-and-half mean; an offset of 0 or 1/2 would fill or empty them.
 TEST_CASE("two samples sit a quarter pixel either way of the centre, on the diagonal",
           "[render3d][gl]") {
-    Scene s;
-    s.background = {1, 1, 1, 1};
-    s.camera.eye = {0, 0, 5};
-    s.camera.projection = Projection::orthographic;
-    s.camera.ortho_height = 3;
     const double side = 2 * 10.3 / 40;
-    s.add(box({side, side, 0.2}), {}, {rgba(0x1f77b4), 0, 32});
+    const Scene s = face_on(box({side, side, 0.2}), {}, 3, {1, 1, 1, 1});
     const Image image = render(s, {120, 120, 2});
     const Pixel inside = image.pixel(60, 60), outside = image.pixel(0, 0);
     REQUIRE(inside != outside);
@@ -249,11 +250,7 @@ TEST_CASE("two samples sit a quarter pixel either way of the centre, on the diag
 // in llvmpipe) two samples are the driver's multisampling, which gives four.
 TEST_CASE("two samples too wide for two passes are the driver's multisampling", "[render3d][gl]") {
     // A long bar across the whole strip, its slightly slanted edges crossing it.
-    Scene s;
-    s.camera.eye = {0, 0, 5};
-    s.camera.projection = Projection::orthographic;
-    s.camera.ortho_height = 0.01;
-    s.add(box({100, 0.006, 0.2}), rotation({0, 0, 1}, 0.0004), {rgba(0x1f77b4), 0, 32});
+    const Scene s = face_on(box({100, 0.006, 0.2}), rotation({0, 0, 1}, 0.0004), 0.01, transparent);
     const Image wide = render(s, {9000, 8, 2});
     int partly = 0;
     for (int x = 0; x < 9000; ++x)

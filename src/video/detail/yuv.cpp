@@ -53,16 +53,21 @@ bool all_opaque(const std::uint32_t* row0, const std::uint32_t* row1, int width)
     return alpha == 0xff000000u;
 }
 
+// On x86-64 also compiled for AVX2, chosen when the processor has it (8 lanes of 32-bit
+// products instead of 4): integer arithmetic, so both give the same bytes
+// (docs/design.md §4). Other processors build the one version: multiversioning is x86's.
+#if defined(__x86_64__)
+#define QUARTIC_AVX2_CLONE [[gnu::target_clones("avx2", "default")]]
+#else
+#define QUARTIC_AVX2_CLONE
+#endif
+
 // Rows row0 and row1 when every pixel is opaque (most rows of a plot): the arithmetic of
-// the general case without compositing, in loops the compiler vectorizes. Also compiled
-// for AVX2 (chosen when the processor has it; 8 lanes of 32-bit products instead of 4):
-// integer arithmetic, so both give the same bytes (docs/design.md §4).
-[[gnu::target_clones("avx2", "default")]] void opaque_rows(const std::uint32_t* __restrict row0,
-                                                           const std::uint32_t* __restrict row1,
-                                                           int width, std::uint8_t* __restrict y0,
-                                                           std::uint8_t* __restrict y1,
-                                                           std::uint8_t* __restrict u,
-                                                           std::uint8_t* __restrict v) {
+// the general case without compositing, in loops the compiler vectorizes.
+QUARTIC_AVX2_CLONE void opaque_rows(const std::uint32_t* __restrict row0,
+                                    const std::uint32_t* __restrict row1, int width,
+                                    std::uint8_t* __restrict y0, std::uint8_t* __restrict y1,
+                                    std::uint8_t* __restrict u, std::uint8_t* __restrict v) {
     for (int x = 0; x < width; ++x) y0[x] = opaque_luma(row0[x]);
     for (int x = 0; x < width; ++x) y1[x] = opaque_luma(row1[x]);
     auto sum = [&](int x, int shift) {

@@ -29,7 +29,7 @@ target_link_libraries(quartic_render3d PRIVATE quartic::plugin)
 set_target_properties(quartic_render3d PROPERTIES POSITION_INDEPENDENT_CODE ON)
 quartic_module(quartic_render3d_gl LAYER render3d LOADER quartic_render3d OPTION QUARTIC_BUILD_3D
   FOUND "${OSMESA_FOUND}" MISSING "OSMesa (libosmesa6-dev)" MACRO_PREFIX QUARTIC_RENDER3D
-  SOURCES gl/gl_functions.cpp gl/shaders.cpp gl/context.cpp gl/draw.cpp gl/module.cpp
+  SOURCES gl/gl_functions.cpp gl/shaders.cpp gl/context.cpp gl/pool.cpp gl/draw.cpp gl/module.cpp
   # libOSMesa alone (it exports the GL entry points); never libGL.
   LINK PkgConfig::OSMESA)
 set(quartic_render3d_gl_BUILT ${quartic_render3d_gl_BUILT} PARENT_SCOPE)

@@ -191,7 +191,7 @@ std::vector<OutputJob> output_jobs(const Rendered& r, Formats formats,
         return std::vector{OutputFile{r.experiment.name + ".json", figure_json(r)}};
     }});
     if (animation_info(r.experiment))
-        jobs.push_back({[&r, frame_done] { return animation_outputs(r, frame_done); }});
+        jobs.push_back({[&r, frame_done] { return animation_outputs(r, frame_done); }, true});
     return jobs;
 }
 
@@ -256,13 +256,15 @@ std::vector<OutputFile> animation_outputs(const Rendered& r, const FrameDone& fr
     std::vector<std::unique_ptr<video::AnimationWriter>> writers;
     for (AnimationFormat f : plan->formats)
         writers.push_back(animation_writer(f, plan->width, plan->height, plan->fps));
-    // Frames are drawn ahead on worker threads (each with its own GL context) while this
-    // one encodes them in order: drawing is most of a frame's time, and the 3D part alone
-    // leaves a core idle. The worker that drew a frame also prepares it for each writer
-    // (the GIF's compositing and palette, the MP4's YUV planes: docs/design.md §4), so
-    // that this thread keeps only what depends on the frames before. A frame depends on k
-    // alone, so the bytes do not depend on the number of workers.
-    if (workers <= 0) workers = int(std::clamp(std::thread::hardware_concurrency(), 1u, 4u));
+    // Frames are drawn ahead on worker threads while this one encodes them in order. A
+    // frame's 3D view waits on llvmpipe's rasterizer, one for the process, and render3d's
+    // module lends its GL contexts (one a core) to the threads that draw; so there is one
+    // worker more than the cores, which draws a frame's 2D part while the others wait
+    // (docs/design.md §4). The worker that drew a frame also prepares it for each writer
+    // (the GIF's compositing and palette, the MP4's YUV planes), so that this thread keeps
+    // only what depends on the frames before. A frame depends on k alone, so the bytes do
+    // not depend on the number of workers.
+    if (workers <= 0) workers = int(std::clamp(std::thread::hardware_concurrency(), 1u, 4u)) + 1;
     using Prepared = std::vector<std::unique_ptr<video::PreparedFrame>>;
     ordered_pipeline(
         plan->frames, workers, 2 * workers,

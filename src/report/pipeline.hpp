@@ -60,8 +60,8 @@ using FrameDone = std::function<void()>;
 // frame is drawn once (BuiltFigure::animation) and fed to each writer
 // (video::AnimationWriter: video::GifEncoder, video::Mp4Encoder with H.264 yuv420p, its
 // libav* module loaded on first use), so the clip is never held whole; frame_done is
-// called after each. Frames are drawn on `workers` threads (0: one per core, at most 4),
-// the bytes the same for any count. render_outputs appends them to its outputs. Throws
+// called after each. Frames are drawn on `workers` threads (0: one more than the cores,
+// counting at most 4), the bytes the same for any count. render_outputs appends them to its outputs. Throws
 // what the writers throw.
 std::vector<OutputFile> animation_outputs(const Rendered& r, const FrameDone& frame_done = {},
                                           int workers = 0);
@@ -89,8 +89,9 @@ Pixels png_pixels(const Rendered& r);
 // PNG, the PDF, the SVG, the JSON, then the animations together (their frames drawn once
 // for every format). Each job renders in memory and may run on any thread, beside the
 // others (they only read r, which must outlive them). A job that draws the figure into a
-// raster (the PNG, the poster) says so: a run draws one raster at a time, into one kept
-// storage (docs/design.md §4).
+// raster (the PNG, the poster, the animation's frames) says so: a run draws one raster at
+// a time, into one kept storage, and one animation at a time, whose frame workers fill
+// the cores alone and share the GL contexts kept for its frames (docs/design.md §4).
 struct OutputJob {
     std::function<std::vector<OutputFile>()> render;
     bool draws_raster = false;

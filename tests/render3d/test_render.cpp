@@ -11,6 +11,7 @@
 #include <catch2/catch.hpp>
 
 #include <thread>
+#include <vector>
 
 using namespace quartic::render3d;
 using render3d_test::ink_centroid;
@@ -278,6 +279,27 @@ TEST_CASE("the same scene gives the same bytes twice, on other threads too", "[r
     t2.join();
     REQUIRE(c.rgba == a.rgba);
     REQUIRE(d.rgba == a.rgba);
+}
+
+TEST_CASE("more threads than contexts draw the same bytes as one", "[render3d][gl]") {
+    // The module lends its contexts (one a core) to the threads that render: a context
+    // drawn on one thread at one size and sample count draws the next frame on another.
+    const Scene s = render3d_test::sample_scene();
+    const RenderOptions sizes[3] = {{320, 240, 4}, {200, 150, 2}, {96, 64, 1}};
+    std::vector<Image> expected;
+    for (const RenderOptions& o : sizes) expected.push_back(render(s, o));
+    constexpr int threads = 8, frames = 6;
+    std::vector<int> wrong(threads, 0);
+    std::vector<std::thread> pool;
+    for (int t = 0; t < threads; ++t)
+        pool.emplace_back([&, t] {
+            for (int k = 0; k < frames; ++k) {
+                const int which = (t + k) % 3;
+                wrong[t] += render(s, sizes[which]).rgba != expected[which].rgba;
+            }
+        });
+    for (std::thread& t : pool) t.join();
+    for (int t = 0; t < threads; ++t) REQUIRE(wrong[t] == 0);
 }
 
 TEST_CASE("render errors are exceptions, not blank images", "[render3d][gl]") {

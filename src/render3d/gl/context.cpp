@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 
@@ -44,6 +45,12 @@ OSMesaContext create_core_context() {
     return c;
 }
 
+// Held while a context is made current: see check_clear_reaches_buffer.
+std::mutex& binding_mutex() {
+    static std::mutex m;
+    return m;
+}
+
 }  // namespace
 
 Context::Context() {
@@ -82,25 +89,6 @@ Context::Context() {
     }
 }
 
-Context::~Context() {
-    // At thread exit: free the GL objects if the context can still be made current.
-    if (!::OSMesaMakeCurrent(context_, dummy_buffer_, GL_UNSIGNED_BYTE, 4, 4)) {
-        ::OSMesaDestroyContext(context_);
-        return;
-    }
-    release_draw_target();
-    release_read_target();
-    gl_.DeleteBuffers(1, &vertex_buffer_);
-    gl_.DeleteBuffers(1, &index_buffer_);
-    gl_.DeleteVertexArrays(1, &vertex_array_);
-    gl_.DeleteVertexArrays(1, &resolve_vertex_array_);
-    for (const Program& p : programs_)
-        if (p.id != 0) gl_.DeleteProgram(p.id);
-    if (resolve_.id != 0) gl_.DeleteProgram(resolve_.id);
-    ::OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
-    ::OSMesaDestroyContext(context_);
-}
-
 const Program& Context::program(int light_count) {
     if (light_count < 0 || light_count > QR3D_MAX_LIGHTS)
         throw std::runtime_error(std::to_string(light_count) + " lights, at most " +
@@ -112,7 +100,11 @@ const Program& Context::program(int light_count) {
 
 // GL calls that reach some other library (a libGL loaded first) draw nothing and
 // return blank images; clearing OSMesa's own buffer and reading it back catches that.
+// OSMesaMakeCurrent points the buffer at the caller's memory, so no other context is made
+// current until the clear has been read.
 void Context::check_clear_reaches_buffer() {
+    const std::lock_guard lock(binding_mutex());
+    bind();
     gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
     gl_.ClearColor(0.0f, 1.0f, 0.0f, 1.0f);
     gl_.Clear(GL_COLOR_BUFFER_BIT);
@@ -124,11 +116,17 @@ void Context::check_clear_reaches_buffer() {
             "buffer (is another GL library interposing?)");
 }
 
-void Context::make_current() {
-    if (::OSMesaGetCurrentContext() == context_) return;
+void Context::bind() {
     if (!::OSMesaMakeCurrent(context_, dummy_buffer_, GL_UNSIGNED_BYTE, 4, 4))
         throw std::runtime_error("OSMesaMakeCurrent failed");
 }
+
+void Context::make_current() {
+    const std::lock_guard lock(binding_mutex());
+    bind();
+}
+
+void Context::release() { ::OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0); }
 
 void Context::release_draw_target() {
     if (draw_fbo_ == 0) return;
@@ -341,13 +339,6 @@ void Context::reserve_buffers(std::size_t vertex_bytes, std::size_t index_bytes)
     gl_.BindBuffer(GL_ARRAY_BUFFER, vertex_buffer_);
     grow(GL_ARRAY_BUFFER, vertex_bytes, vertex_capacity_);
     grow(GL_ELEMENT_ARRAY_BUFFER, index_bytes, index_capacity_);
-}
-
-Context& thread_context() {
-    thread_local std::unique_ptr<Context> context;
-    if (!context) context = std::make_unique<Context>();
-    context->make_current();
-    return *context;
 }
 
 }  // namespace quartic::render3d::gl

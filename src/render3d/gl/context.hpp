@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
-// One OSMesa OpenGL 3.3 core context per thread, with its shader program, vertex
-// buffers and render targets, created on the thread's first frame and kept until the
-// thread ends (creating and destroying contexts leaks inside Mesa).
+// An OSMesa OpenGL 3.3 core context, with its shader programs, vertex buffers and render
+// targets. The module's contexts are lent to the threads that render (pool.hpp) and kept
+// until the process ends (creating and destroying contexts leaks inside Mesa).
 #include "render3d/gl/gl_functions.hpp"
 #include "render3d/gl/shaders.hpp"
 #include "render3d/module_abi.h"
@@ -16,12 +16,14 @@ class Context {
 public:
     // Throws std::runtime_error if OSMesa cannot give a 3.3 core context.
     Context();
-    ~Context();
+    ~Context() = delete;  // kept until the process ends
     Context(const Context&) = delete;
     Context& operator=(const Context&) = delete;
 
-    // Makes this context current again if something else took the thread.
+    // Makes this context current on this thread, which no other thread may have it
+    // current; release() leaves this thread with no context current.
     void make_current();
+    static void release();
     const Functions& gl() const { return gl_; }
     // The program for that many lights (0..QR3D_MAX_LIGHTS), compiled on first use.
     const Program& program(int light_count);
@@ -58,6 +60,7 @@ private:
     // Makes resolve_ average that many samples (of passes side by side).
     void use_resolve_program(int samples, bool side_by_side);
     void check_clear_reaches_buffer();
+    void bind();  // OSMesaMakeCurrent, under the caller's lock
 
     OSMesaContext context_ = nullptr;
     unsigned char dummy_buffer_[4 * 4 * 4] = {};  // OSMesa needs one; we draw to FBOs
@@ -75,9 +78,5 @@ private:
     int width_ = 0, height_ = 0;       // the single-sampled one
     int region_x_ = 0, region_y_ = 0;  // where the frame's region starts in the image
 };
-
-// This thread's context, created on first use. Throws std::runtime_error if that fails
-// (and tries again on the next call).
-Context& thread_context();
 
 }  // namespace quartic::render3d::gl

@@ -3,6 +3,7 @@
 // table of the version asked; every call catches its exceptions and reports them as text
 // (plugin/boundary.hpp).
 #include "render3d/gl/context.hpp"
+#include "render3d/gl/pool.hpp"
 #include "render3d/gl/draw.hpp"
 #include "render3d/module_abi.h"
 #include "plugin/boundary.hpp"
@@ -14,17 +15,21 @@ namespace quartic::render3d::gl {
 namespace {
 
 constexpr const char* unknown = "unknown failure in the GL module";
+// describe lends a context kept for four samples, as stills take: one used again.
+constexpr int describe_samples = 4;
 
 int render(const qr3d_frame* frame, uint8_t* rgba, char* error, size_t error_size) {
     return plugin::guarded(error, error_size, unknown, [&] {
         if (frame == nullptr || rgba == nullptr) throw std::runtime_error("null argument");
-        draw_frame(thread_context(), *frame, rgba);
+        const LeasedContext context(frame->samples);
+        draw_frame(*context, *frame, rgba);
     });
 }
 
 int describe(char* text, size_t text_size, char* error, size_t error_size) {
     return plugin::guarded(error, error_size, unknown, [&] {
-        const Functions& gl = thread_context().gl();
+        const LeasedContext context(describe_samples);
+        const Functions& gl = context->gl();
         auto str = [&](GLenum name) {
             const GLubyte* s = gl.GetString(name);
             return s ? std::string(reinterpret_cast<const char*>(s)) : std::string("?");

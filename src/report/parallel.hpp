@@ -147,10 +147,13 @@ void run_tasks(std::vector<Task> tasks, unsigned threads, const Run& run) {
 }
 
 // Calls make(k) for k in [0, n) on `workers` threads, at most `window` items ahead of the
-// one in use, and use(k, item) in order of k on the calling thread. The first exception
-// (from make or use) stops the workers and is rethrown once they have ended.
-template <class Make, class Use>
-void ordered_pipeline(int n, int workers, int window, const Make& make, const Use& use) {
+// one in use, and use(k, item) in order of k on the calling thread, after start() there
+// once the workers have started (what use needs and the items do not, readied while the
+// first items are made). The first exception (from start, make or use) stops the workers
+// and is rethrown once they have ended.
+template <class Make, class Use, class Start>
+void ordered_pipeline(int n, int workers, int window, const Make& make, const Use& use,
+                      const Start& start) {
     using Item = std::invoke_result_t<const Make&, int>;
     struct Slot {
         std::optional<Item> item;
@@ -186,6 +189,14 @@ void ordered_pipeline(int n, int workers, int window, const Make& make, const Us
     for (int w = 0; w < std::max(workers, 1) && w < n; ++w) pool.emplace_back(worker);
 
     std::exception_ptr failure;
+    try {
+        start();
+    } catch (...) {
+        failure = std::current_exception();
+        std::lock_guard lock(m);
+        stop = true;
+        changed.notify_all();
+    }
     for (int k = 0; k < n && !failure; ++k) {
         Slot slot;
         {
@@ -208,6 +219,12 @@ void ordered_pipeline(int n, int workers, int window, const Make& make, const Us
     }
     for (std::thread& t : pool) t.join();
     if (failure) std::rethrow_exception(failure);
+}
+
+// The same with nothing to ready.
+template <class Make, class Use>
+void ordered_pipeline(int n, int workers, int window, const Make& make, const Use& use) {
+    ordered_pipeline(n, workers, window, make, use, [] {});
 }
 
 }  // namespace quartic::report

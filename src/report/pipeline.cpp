@@ -259,12 +259,12 @@ std::vector<OutputFile> animation_outputs(const Rendered& r, const FrameDone& fr
     // Frames are drawn ahead on worker threads while this one encodes them in order. A
     // frame's 3D view waits on llvmpipe's rasterizer, one for the process, and render3d's
     // module lends its GL contexts (one a core) to the threads that draw; so there is one
-    // worker more than the cores, which draws a frame's 2D part while the others wait
-    // (docs/design.md §4). The worker that drew a frame also prepares it for each writer
+    // worker more than the cores (at most 4, as kinds/work.hpp counts them), which draws a
+    // frame's 2D part while the others wait (docs/design.md §4). The worker that drew a frame also prepares it for each writer
     // (the GIF's compositing and palette, the MP4's YUV planes), so that this thread keeps
     // only what depends on the frames before. A frame depends on k alone, so the bytes do
     // not depend on the number of workers.
-    if (workers <= 0) workers = int(std::clamp(std::thread::hardware_concurrency(), 1u, 4u)) + 1;
+    if (workers <= 0) workers = int(std::min(std::thread::hardware_concurrency(), 3u)) + 1;
     using Prepared = std::vector<std::unique_ptr<video::PreparedFrame>>;
     ordered_pipeline(
         plan->frames, workers, 2 * workers,
@@ -281,6 +281,10 @@ std::vector<OutputFile> animation_outputs(const Rendered& r, const FrameDone& fr
             for (std::size_t i = 0; i < writers.size(); ++i)
                 writers[i]->add(std::move(prepared[i]));
             if (frame_done) frame_done();
+        },
+        // The MP4 writer's libav loads while the first frames are drawn, not before them.
+        [&] {
+            for (const auto& w : writers) w->open();
         });
     const std::vector<std::string> names = animation_names(e);
     std::vector<OutputFile> files;

@@ -61,7 +61,7 @@ using FrameDone = std::function<void()>;
 // (video::AnimationWriter: video::GifEncoder, video::Mp4Encoder with H.264 yuv420p, its
 // libav* module loaded on first use), so the clip is never held whole; frame_done is
 // called after each. Frames are drawn on `workers` threads (0: one more than the cores,
-// counting at most 4), the bytes the same for any count. render_outputs appends them to its outputs. Throws
+// at most 4), the bytes the same for any count. render_outputs appends them to its outputs. Throws
 // what the writers throw.
 std::vector<OutputFile> animation_outputs(const Rendered& r, const FrameDone& frame_done = {},
                                           int workers = 0);

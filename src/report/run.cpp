@@ -26,6 +26,7 @@
 #include "io/interrupt.hpp"
 #include "io/output_directory.hpp"
 #include "plot/style.hpp"
+#include "render3d/renderer.hpp"
 #include "report/diagnostics.hpp"
 #include "report/html.hpp"
 #include "report/kinds/registry.hpp"
@@ -332,6 +333,28 @@ double budget_share(const Experiment& e) {
            w.views.count / 600.0;
 }
 
+// Whether a figure draws both 3D views and an animation: its frames wait for the GL
+// module, and its build (the motion, the meshes) shapes little text, so the module can
+// load beside it. Loaded that early, the stills' builds, whose text starts Pango's
+// threads, would wait on the load instead (docs/design.md §4).
+bool animates_views(const std::vector<Experiment>& experiments) {
+    return std::any_of(experiments.begin(), experiments.end(), [](const Experiment& e) {
+        const Work w = estimate_work(e.spec, e.figure);
+        return w.views.count > 0 && w.frame_pixels.value > 0;
+    });
+}
+
+// Loads the GL module on a thread of its own; a failure is left to the first view that
+// needs the module, which reports it.
+std::jthread load_gl_module() {
+    return std::jthread([] {
+        try {
+            (void)render3d::module_path();
+        } catch (const std::exception&) {  // reported again where it matters
+        }
+    });
+}
+
 // Builds and renders every figure on `jobs` threads, each of its files a job of its own
 // (run_tasks: a figure's files are rendered once it is built, beside the other figures'
 // work; its rasters one at a time, so that the run keeps one), and the report PDF when
@@ -530,6 +553,7 @@ Run::Run(RunSettings settings) : settings_(std::move(settings)) {
 
 RunResult Run::execute(RunEvents& events) {
     if (settings_.interrupt_cleanup) io::install_interrupt_cleanup();  // before the threads
+    const std::jthread gl_loader = animates_views(experiments_) ? load_gl_module() : std::jthread();
     BuiltRun run = build_all(experiments_, settings_.jobs, settings_.formats, page_files_,
                              settings_.paper.has_value(), events);
     Outputs outputs(settings_, events);

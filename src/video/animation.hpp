@@ -35,6 +35,10 @@ struct PreparedFrame {
 class AnimationWriter {
 public:
     virtual ~AnimationWriter() = default;
+    // Readies what the encoding needs beyond the writer itself (the MP4 writer: its libav
+    // module and x264), so that a caller can do it while the first frames are drawn; the
+    // first add does it otherwise. Throws what that throws (ModuleError, Error).
+    virtual void open() {}
     // What of frame k's encoding depends on the frame alone. Thread-safe: any number at
     // once, on any thread, while add runs. Throws Error for a frame of another size, null
     // pixels or a short stride, naming frame k.

@@ -62,12 +62,14 @@ struct YuvFrame final : PreparedFrame {
 }  // namespace
 
 struct Mp4Encoder::Handle {
+    qvid_params params{};
+    std::string preset;  // params.preset points into it once open
     const qvid_api* api = nullptr;
-    qvid_encoder* encoder = nullptr;
+    qvid_encoder* encoder = nullptr;  // null until open
     char error[error_size] = {};
     detail::FramePool<YuvFrame> pool;
     ~Handle() {
-        if (api != nullptr) api->close(encoder);
+        if (encoder != nullptr) api->close(encoder);
     }
 
     void check(int code) {
@@ -88,12 +90,18 @@ Mp4Encoder::Mp4Encoder(int width, int height, int fps, const Mp4Options& options
     check_range("crf", options.crf, 0, 51);
     check_preset(options.preset);
     check_range("threads", options.threads, 1, 16);
-    const qvid_params params{width,          height, fps, options.crf, options.preset.c_str(),
-                             options.threads};
-    auto handle = std::make_unique<Handle>();
-    handle->api = &mp4_module().table();
-    handle->check(handle->api->open(&params, &handle->encoder, handle->error, error_size));
-    handle_ = std::move(handle);
+    handle_ = std::make_unique<Handle>();
+    handle_->params = {width, height, fps, options.crf, nullptr, options.threads};
+    handle_->preset = options.preset;
+}
+
+void Mp4Encoder::open() {
+    if (!handle_) throw Error("video::Mp4Encoder::open: the encoder has finished");
+    if (handle_->encoder != nullptr) return;
+    handle_->api = &mp4_module().table();
+    handle_->params.preset = handle_->preset.c_str();
+    handle_->check(
+        handle_->api->open(&handle_->params, &handle_->encoder, handle_->error, error_size));
 }
 
 Mp4Encoder::~Mp4Encoder() = default;
@@ -115,6 +123,7 @@ std::unique_ptr<PreparedFrame> Mp4Encoder::prepare(const Frame& frame, int k) co
 
 void Mp4Encoder::add(std::unique_ptr<PreparedFrame> prepared) {
     if (!handle_) throw Error("video::Mp4Encoder::add: the encoder has finished");
+    open();
     std::unique_ptr<YuvFrame> frame =
         detail::take_prepared<YuvFrame>(std::move(prepared), frames_, "video::Mp4Encoder");
     const std::size_t luma = std::size_t(width_) * std::size_t(height_);

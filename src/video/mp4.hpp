@@ -9,8 +9,9 @@
 // Frames are Cairo ARGB32 (animation.hpp); translucent pixels are composited onto an
 // opaque background. Encoded by libx264 through libavcodec as yuv420p (BT.709, limited
 // range, tagged), High profile, in an MP4 from libavformat. The libav* code is a module,
-// quartic_video_mp4.so, loaded on the first encoder (linking libav* costs a program ~70 ms
-// of start-up and 17 MB even unused, docs/design.md §4) and found as plugin/loader.hpp
+// quartic_video_mp4.so, loaded when the first encoder opens (open, or its first frame:
+// linking libav* costs a program ~70 ms of start-up and 17 MB even unused, docs/design.md
+// §4) and found as plugin/loader.hpp
 // says: `$QUARTIC_VIDEO_MODULE` alone if set, else where `install` puts it relative to the
 // executable (EXE_DIR/../lib/quartic-report/), else (for the build tree's programs) the
 // build tree's copy. The same frames and options give the same bytes: one x264 thread,
@@ -45,12 +46,15 @@ struct Mp4Options {
 class Mp4Encoder final : public AnimationWriter {
 public:
     // width and height even (4:2:0 chroma covers 2x2 blocks) in 2..8192; fps in 1..240.
-    // Throws Error for anything else, ModuleError when the module cannot be loaded.
+    // Throws Error for anything else. The module is loaded by open (or the first add),
+    // which throws ModuleError when it cannot be.
     Mp4Encoder(int width, int height, int fps, const Mp4Options& options = {});
     ~Mp4Encoder() override;
     Mp4Encoder(Mp4Encoder&&) noexcept;
     Mp4Encoder& operator=(Mp4Encoder&&) noexcept;
 
+    // Loads the module and opens x264 with the options, once.
+    void open() override;
     using AnimationWriter::add;
     // Converts the frame to yuv420p (composited onto the background, BT.709 limited range).
     std::unique_ptr<PreparedFrame> prepare(const Frame& frame, int k) const override;

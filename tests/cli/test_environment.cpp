@@ -5,6 +5,7 @@
 // with the figure a clean environment gives, or with a clear refusal.
 #include <catch2/catch.hpp>
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -96,4 +97,27 @@ TEST_CASE("G_DEBUG cannot turn a library's warning into a crash", "[environment]
         INFO("G_DEBUG=" << debug << ": exit " << r.status << ", stderr: " << r.errors);
         CHECK((r.status == 0 || r.status == 1 || r.status == 2));
     }
+}
+
+TEST_CASE("an animated 3D run without its GL module fails clearly and writes nothing",
+          "[environment][3d]") {
+    // Such a run loads the module on a thread of its own while the figure builds; that
+    // load's failure is reported by the first view, once, as any other run's.
+    TempDir dir;
+    const auto yaml =
+        dir.write("a.yaml",
+                  "kind: attitude\nsize: [4, 2]\ndpi: 60\nframes: 2\nanimation: [gif]\n"
+                  "animation_frames: 3\nanimation_width: 160\nanimation_height: 90\n"
+                  "bodies:\n  - label: T\n    t_handle:\n"
+                  "      handle: {mass: 0.1, radius: 0.01, length: 0.1}\n"
+                  "      shaft: {mass: 0.1, radius: 0.01, length: 0.06}\n"
+                  "    omega: [5, 0.01, 0.01]\n");
+    const Outcome r = run_with("QUARTIC_RENDER3D_MODULE=/no/such/dir/x.so",
+                               "run " + yaml.string() + " -o " + (dir / "out") + " --quiet");
+    INFO("exit " << r.status << ", stderr: " << r.errors);
+    CHECK(r.status == 1);
+    CHECK(r.errors.find("cannot load the 3D module") != std::string::npos);
+    CHECK(r.errors.find("/no/such/dir/x.so: no such file") != std::string::npos);
+    CHECK_FALSE(std::filesystem::exists(dir / "out/a.gif"));
+    CHECK_FALSE(std::filesystem::exists(dir / "out/a.png"));
 }

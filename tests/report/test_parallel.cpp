@@ -57,6 +57,36 @@ TEST_CASE("ordered_pipeline: no item is made more than `window` ahead of the one
     CHECK(furthest_ahead.load() >= 1);  // the workers did run ahead
 }
 
+TEST_CASE("ordered_pipeline: start runs once on the calling thread, before the first use",
+          "[report][pipeline]") {
+    const std::thread::id caller = std::this_thread::get_id();
+    std::atomic<int> made{0};
+    int starts = 0, used_before_start = 0;
+    std::thread::id start_thread;
+    ordered_pipeline(
+        12, 2, 4,
+        [&](int k) {
+            ++made;
+            return k;
+        },
+        [&](int, int) { used_before_start += starts == 0; },
+        [&] {
+            ++starts;
+            start_thread = std::this_thread::get_id();
+        });
+    CHECK(starts == 1);
+    CHECK(start_thread == caller);
+    CHECK(used_before_start == 0);
+    CHECK(made.load() == 12);
+    // A start that fails stops the workers; nothing is used.
+    int used = 0;
+    CHECK_THROWS_WITH(ordered_pipeline(
+                          50, 2, 4, slow_square, [&](int, int) { ++used; },
+                          [] { throw std::runtime_error("no module"); }),
+                      "no module");
+    CHECK(used == 0);
+}
+
 TEST_CASE("ordered_pipeline: a failure in make or in use stops it and is rethrown",
           "[report][pipeline]") {
     std::vector<int> used;

@@ -5,6 +5,8 @@
 //   video_probe gif       the same for the test GIF
 //   video_probe maps      print whether libavcodec is mapped before and after an MP4
 //                         (a GIF is encoded first: it must not load libav*)
+//   video_probe open      print whether libavcodec is mapped once an MP4 encoder is
+//                         made, and once it is opened
 //   video_probe module    print the path of the module loaded
 // Exit 1 with the exception's message on stderr on failure.
 #include "helpers.hpp"
@@ -37,6 +39,12 @@ int main(int argc, char** argv) {
             const bool before = libavcodec_mapped();
             video_test::mp4_clip();
             std::printf("before %s after %s\n", before ? "yes" : "no",
+                        libavcodec_mapped() ? "yes" : "no");
+        } else if (mode == "open") {
+            quartic::video::Mp4Encoder mp4(64, 48, 10);
+            const bool made = libavcodec_mapped();
+            mp4.open();
+            std::printf("made %s opened %s\n", made ? "yes" : "no",
                         libavcodec_mapped() ? "yes" : "no");
         } else if (mode == "module") {
             std::printf("%s\n", quartic::video::module_path().c_str());

@@ -47,6 +47,14 @@ TEST_CASE("libavcodec is mapped only once an MP4 is encoded", "[video][process]"
     CHECK(r.output == "before no after yes\n");
 }
 
+TEST_CASE("an MP4 encoder loads libav when it opens, not when it is made", "[video][process]") {
+    // So that a caller opens it while the first frames are drawn (AnimationWriter::open).
+    const auto r = run_command(probe + " open");
+    INFO(r.output);
+    REQUIRE(r.exit_code == 0);
+    CHECK(r.output == "made no opened yes\n");
+}
+
 #endif
 
 TEST_CASE("a missing module is a clear error", "[video][process]") {

@@ -20,8 +20,8 @@ public:
     Context(const Context&) = delete;
     Context& operator=(const Context&) = delete;
 
-    // Makes this context current on this thread, which no other thread may have it
-    // current; release() leaves this thread with no context current.
+    // Makes this context current on this thread (no other thread may have it current
+    // then); release() leaves this thread with no context current.
     void make_current();
     static void release();
     const Functions& gl() const { return gl_; }

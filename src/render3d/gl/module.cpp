@@ -3,8 +3,8 @@
 // table of the version asked; every call catches its exceptions and reports them as text
 // (plugin/boundary.hpp).
 #include "render3d/gl/context.hpp"
-#include "render3d/gl/pool.hpp"
 #include "render3d/gl/draw.hpp"
+#include "render3d/gl/pool.hpp"
 #include "render3d/module_abi.h"
 #include "plugin/boundary.hpp"
 
@@ -21,7 +21,11 @@ constexpr int describe_samples = 4;
 int render(const qr3d_frame* frame, uint8_t* rgba, char* error, size_t error_size) {
     return plugin::guarded(error, error_size, unknown, [&] {
         if (frame == nullptr || rgba == nullptr) throw std::runtime_error("null argument");
-        const LeasedContext context(frame->samples);
+        // The contexts are kept by sample count (pool.hpp): only counts the loader passes.
+        const int n = frame->samples;
+        if (n != 1 && n != 2 && n != 4 && n != 8)
+            throw std::runtime_error("samples " + std::to_string(n) + " is not 1, 2, 4 or 8");
+        const LeasedContext context(n);
         draw_frame(*context, *frame, rgba);
     });
 }

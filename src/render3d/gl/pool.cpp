@@ -11,7 +11,8 @@
 namespace quartic::render3d::gl {
 namespace {
 
-struct Kept {
+// The contexts kept for one sample count.
+struct ForSamples {
     std::vector<Context*> idle;
     unsigned made = 0;
 };
@@ -19,7 +20,7 @@ struct Kept {
 struct Pool {
     std::mutex mutex;
     std::condition_variable returned;
-    std::map<int, Kept> by_samples;
+    std::map<int, ForSamples> by_samples;
     const unsigned limit = std::clamp(std::thread::hardware_concurrency(), 1u, 4u);
 };
 
@@ -32,7 +33,7 @@ Pool& pool() {
 Context* take(int samples) {
     Pool& p = pool();
     std::unique_lock lock(p.mutex);
-    Kept& kept = p.by_samples[samples];
+    ForSamples& kept = p.by_samples[samples];
     p.returned.wait(lock, [&] { return !kept.idle.empty() || kept.made < p.limit; });
     if (!kept.idle.empty()) {
         Context* c = kept.idle.back();

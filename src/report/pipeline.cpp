@@ -14,6 +14,7 @@
 #include "plot/render.hpp"
 #include "plot/style.hpp"
 #include "report/figures/builders.hpp"
+#include "report/kinds/work.hpp"
 #include "report/parallel.hpp"
 #include "report/provenance.hpp"
 #include "report/rich_text.hpp"
@@ -259,12 +260,14 @@ std::vector<OutputFile> animation_outputs(const Rendered& r, const FrameDone& fr
     // Frames are drawn ahead on worker threads while this one encodes them in order. A
     // frame's 3D view waits on llvmpipe's rasterizer, one for the process, and render3d's
     // module lends its GL contexts (one a core) to the threads that draw; so there is one
-    // worker more than the cores (at most 4, as kinds/work.hpp counts them), which draws a
-    // frame's 2D part while the others wait (docs/design.md §4). The worker that drew a frame also prepares it for each writer
+    // worker more than the cores, at most the animation_workers the memory estimate counts
+    // (kinds/work.hpp), and it draws a frame's 2D part while the others wait
+    // (docs/design.md §4). The worker that drew a frame also prepares it for each writer
     // (the GIF's compositing and palette, the MP4's YUV planes), so that this thread keeps
     // only what depends on the frames before. A frame depends on k alone, so the bytes do
     // not depend on the number of workers.
-    if (workers <= 0) workers = int(std::min(std::thread::hardware_concurrency(), 3u)) + 1;
+    if (workers <= 0)
+        workers = std::min(int(std::thread::hardware_concurrency()) + 1, animation_workers);
     using Prepared = std::vector<std::unique_ptr<video::PreparedFrame>>;
     ordered_pipeline(
         plan->frames, workers, 2 * workers,

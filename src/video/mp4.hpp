@@ -11,8 +11,7 @@
 // range, tagged), High profile, in an MP4 from libavformat. The libav* code is a module,
 // quartic_video_mp4.so, loaded when the first encoder opens (open, or its first frame:
 // linking libav* costs a program ~70 ms of start-up and 17 MB even unused, docs/design.md
-// §4) and found as plugin/loader.hpp
-// says: `$QUARTIC_VIDEO_MODULE` alone if set, else where `install` puts it relative to the
+// §4) and found as plugin/loader.hpp says: `$QUARTIC_VIDEO_MODULE` alone if set, else where `install` puts it relative to the
 // executable (EXE_DIR/../lib/quartic-report/), else (for the build tree's programs) the
 // build tree's copy. The same frames and options give the same bytes: one x264 thread,
 // bit-exact flags, no dates or version tags in the container.

@@ -61,7 +61,7 @@ inline constexpr double text_second_budget = 60;
 inline constexpr double raster_bytes_per_pixel = 4;
 inline constexpr double view_bytes_per_pixel = 40;
 inline constexpr double further_view_bytes_per_pixel = 12;
-inline constexpr int animation_workers = 4;  // pipeline.cpp animation_outputs: at most 4
+inline constexpr int animation_workers = 4;  // the most animation_outputs starts (pipeline.cpp)
 inline constexpr double gif_bytes_per_pixel = 2;
 inline constexpr double mp4_bytes_per_pixel = 72;  // x264's lookahead at 4K: measured
 // Text shaping (Pango, HarfBuzz): seconds per code point per drawing of the figure, the

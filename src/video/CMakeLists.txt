@@ -17,6 +17,7 @@ add_library(quartic_video STATIC
   animation.cpp
   gif.cpp
   detail/gif_frame.cpp
+  detail/gif_lzw.cpp
   detail/gif_palette.cpp
   mp4.cpp
   detail/faststart.cpp

@@ -3,12 +3,14 @@
 
 #include <gif_lib.h>
 
+#include <algorithm>
 #include <utility>
 
 #include <fmt/format.h>
 
 #include "video/detail/frame_pool.hpp"
 #include "video/detail/gif_frame.hpp"
+#include "video/detail/gif_lzw.hpp"
 #include "video/detail/gif_palette.hpp"
 #include "video/error.hpp"
 
@@ -75,6 +77,8 @@ struct GifEncoder::State {
     int frames = 0;
     std::unique_ptr<GifFrame> previous;  // the frame last added
     detail::IndexedImage image;          // the rectangle stored, its buffers reused
+    detail::GifLzw lzw;
+    std::string blocks;  // the rectangle's image data
     detail::FramePool<GifFrame> pool;
 
     ~State() {
@@ -117,10 +121,22 @@ struct GifEncoder::State {
         if (EGifPutImageDesc(gif, rect.x, rect.y, rect.width, rect.height, false, map.map) ==
             GIF_ERROR)
             fail("EGifPutImageDesc", gif->Error);
-        // One call for the whole rectangle: giflib counts pixels, not rows.
-        auto* pixels = const_cast<GifPixelType*>(image.indices.data());
-        if (EGifPutLine(gif, pixels, int(image.indices.size())) == GIF_ERROR)
-            fail("EGifPutLine", gif->Error);
+        // giflib's own coding would be EGifPutLine: the same codes (detail/gif_lzw.hpp).
+        blocks.clear();
+        lzw.encode(image.indices.data(), image.indices.size(), std::max(2, map.map->BitsPerPixel),
+                   blocks);
+        put_data(blocks);
+    }
+
+    // The image's data sub-blocks, then the empty one. giflib wrote the minimum code size
+    // with the image descriptor.
+    void put_data(const std::string& data) {
+        const auto* at = reinterpret_cast<const GifByteType*>(data.data());
+        const auto* stop = at + data.size();
+        if (EGifPutCode(gif, 0, at) == GIF_ERROR) fail("EGifPutCode", gif->Error);
+        for (at += at[0] + 1; at < stop; at += at[0] + 1)
+            if (EGifPutCodeNext(gif, at) == GIF_ERROR) fail("EGifPutCodeNext", gif->Error);
+        if (EGifPutCodeNext(gif, nullptr) == GIF_ERROR) fail("EGifPutCodeNext", gif->Error);
     }
 };
 

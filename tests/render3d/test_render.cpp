@@ -3,6 +3,7 @@
 #include "helpers.hpp"
 #include "sample_scene.hpp"
 
+#include "render3d/detail/frame.hpp"
 #include "render3d/error.hpp"
 #include "render3d/renderer.hpp"
 #include "render3d/shapes.hpp"
@@ -279,6 +280,31 @@ TEST_CASE("the same scene gives the same bytes twice, on other threads too", "[r
     t2.join();
     REQUIRE(c.rgba == a.rgba);
     REQUIRE(d.rgba == a.rgba);
+}
+
+TEST_CASE("a frame drawn into a kept larger target has the bytes of one drawn alone",
+          "[render3d][gl]") {
+    // A context keeps its target for regions a little smaller (gl/context.cpp). With two
+    // samples the frame is two passes side by side, so the second pass must start where
+    // the frame's own region ends, not where the kept target does.
+    const Scene s = render3d_test::sample_scene();
+    Scene wider = s;  // a small box to the right widens the region by a quarter
+    wider.add(box({0.1, 0.1, 0.1}), translation({3, 2, 0.4}), {rgba(0x222222)});
+    Scene small;  // the small box alone: a region far smaller, inside the others
+    small.camera = s.camera;
+    small.add(box({0.1, 0.1, 0.1}), translation({0, 0, 0.3}), {rgba(0x222222)});
+    const RenderOptions o{320, 240, 2};
+    auto region = [&](const Scene& scene) {
+        return detail::covered_region(scene, detail::draw_order(scene), o.width, o.height);
+    };
+    const auto own = region(s), wide = region(wider);
+    REQUIRE((wide[2] + 63) / 64 > (own[2] + 63) / 64);  // another 64-pixel tile wider
+    REQUIRE(wide[2] * wide[3] <= 2 * own[2] * own[3]);  // close enough to be kept
+    REQUIRE(region(small)[2] * region(small)[3] * 4 < own[2] * own[3]);  // not kept for s
+    render(small, o);                                                    // a small target
+    const Image alone = render(s, o);                                    // one of s's own size
+    render(wider, o);  // a wider one, kept for s next
+    REQUIRE(render(s, o).rgba == alone.rgba);
 }
 
 TEST_CASE("more threads than contexts draw the same bytes as one", "[render3d][gl]") {

@@ -198,6 +198,16 @@ GLuint single_sampled_texture(const Functions& gl, int w, int h) {
 // tiles, so that it is reallocated only when the region crosses a tile boundary.
 int tiled(int side) { return std::max(64, (side + 63) / 64 * 64); }
 
+// A target is kept for a smaller region, and a new one covers the old one too, while it
+// is at most this many times the region's area: a turning body's region crosses tile
+// boundaries back and forth, and each new target is memory the process faults in afresh
+// (docs/design.md §4), while a whole clear of a few more tiles costs little.
+constexpr long kept_area_factor = 4;
+
+bool within_area(int w, int h, int need_w, int need_h) {
+    return long(w) * h <= kept_area_factor * long(need_w) * need_h;
+}
+
 }  // namespace
 
 void Context::make_read_target(int width, int height) {
@@ -216,9 +226,18 @@ void Context::make_read_target(int width, int height) {
 }
 
 void Context::make_draw_target(int w, int h, int samples, int passes) {
-    if (draw_fbo_ != 0 && samples == samples_ && passes == passes_ && w == draw_width_ &&
-        h == draw_height_)
-        return;
+    // A pass's part starts where the frame's own region would end, not at the kept
+    // target's width: the viewport's origin, and so every pixel, is then the same for
+    // any target that holds the frame.
+    pass_width_ = w;
+    pass_height_ = h;
+    if (draw_fbo_ != 0 && samples == samples_ && passes == passes_) {
+        if (w <= draw_width_ && h <= draw_height_ && within_area(draw_width_, draw_height_, w, h))
+            return;
+        const int both_w = std::max(w, draw_width_), both_h = std::max(h, draw_height_);
+        if (passes * both_w <= max_size_ && within_area(both_w, both_h, w, h))
+            w = both_w, h = both_h;
+    }
     release_draw_target();
     // Multisampled colour, and passes side by side, are a texture, which the resolve's
     // shader reads; single-sampled colour is a renderbuffer, copied by a blit.
@@ -293,11 +312,11 @@ void Context::begin_pass(int pass) {
     // The image's pixel (x, y) lands on the target's (x - region x + pass * pass width,
     // y - region y); the scissor keeps a pass to its part, as the region's margin of 2
     // pixels around the draws (covered_region, render3d/detail/frame.cpp) already does.
-    const int x = pass * draw_width_;
+    const int x = pass * pass_width_;
     gl_.Viewport(x - region_x_, -region_y_, width_, height_);
     if (passes_ == 1) return;
     gl_.Enable(GL_SCISSOR_TEST);
-    gl_.Scissor(x, 0, draw_width_, draw_height_);
+    gl_.Scissor(x, 0, pass_width_, pass_height_);
 }
 
 void Context::resolve(const int32_t region[4]) {
@@ -323,7 +342,7 @@ void Context::resolve(const int32_t region[4]) {
     gl_.Disable(GL_CULL_FACE);
     gl_.UseProgram(resolve_.id);
     gl_.Uniform2i(resolve_.origin, x, y);
-    if (resolve_.side_by_side) gl_.Uniform1i(resolve_.pass_width, draw_width_);
+    if (resolve_.side_by_side) gl_.Uniform1i(resolve_.pass_width, pass_width_);
     gl_.BindTexture(resolve_.side_by_side ? GL_TEXTURE_2D : GL_TEXTURE_2D_MULTISAMPLE, draw_color_);
     gl_.BindVertexArray(resolve_vertex_array_);
     gl_.DrawArrays(GL_TRIANGLE_STRIP, 0, 4);

@@ -51,8 +51,9 @@ public:
     void reserve_buffers(std::size_t vertex_bytes, std::size_t index_bytes);
 
 private:
-    // The single-sampled width x height target and the multisampled w x h one (w x h a
-    // pass), each reallocated only when its size (or sample count) changes.
+    // The single-sampled width x height target, reallocated when its size changes, and
+    // the multisampled one of at least w x h a pass, kept while it is not too much larger
+    // (context.cpp) and its sample count stays.
     void make_read_target(int width, int height);
     void make_draw_target(int w, int h, int samples, int passes);
     void release_draw_target();
@@ -74,6 +75,7 @@ private:
     // draw_color_ is a texture when samples_ > 1, else a renderbuffer.
     GLuint draw_fbo_ = 0, draw_color_ = 0, draw_depth_ = 0, read_fbo_ = 0, read_color_ = 0;
     int draw_width_ = 0, draw_height_ = 0, samples_ = 0;  // the multisampled target, a pass
+    int pass_width_ = 0, pass_height_ = 0;                // the part of it a pass draws
     int passes_ = 1;
     int width_ = 0, height_ = 0;       // the single-sampled one
     int region_x_ = 0, region_y_ = 0;  // where the frame's region starts in the image

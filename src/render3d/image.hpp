@@ -26,4 +26,10 @@ struct Image {
 // a = 0. Exact and deterministic (integer arithmetic).
 void unpremultiply(std::uint8_t* rgba, std::size_t pixel_count);
 
+// Premultiplied RGBA8 pixels, rows bottom-up, to premultiplied 0xAARRGGBB words, rows top
+// to bottom, in place (words holds them as bytes): each colour clamped to min(c, a). For
+// every c and a that is round(round(255 c / a) a / 255), unpremultiply's colour premultiplied
+// again (tested for every pair).
+void rgba_to_argb32_rows(std::uint32_t* words, int width, int height);
+
 }  // namespace quartic::render3d

@@ -30,19 +30,37 @@ GlModule& gl_module() {
 
 std::vector<std::string> detail::module_candidates() { return gl_module().candidates(); }
 
-Image render(const Scene& scene, const RenderOptions& options) {
-    detail::FrameData data = detail::build_frame(scene, options);
+namespace {
+
+// The module's picture of a built frame into out (its width × height RGBA8 pixels): rows
+// bottom-up, premultiplied.
+void draw(detail::FrameData& data, std::uint8_t* out) {
     const qr3d_api& api = gl_module().table();
     detail::reserve_huge_page_heap();
+    char message[message_size] = "";
+    if (api.render(&data.frame, out, message, sizeof message) != 0)
+        throw Error(std::string("render3d::render: ") + message);
+}
+
+}  // namespace
+
+Image render(const Scene& scene, const RenderOptions& options) {
+    detail::FrameData data = detail::build_frame(scene, options);  // checks the options
     Image image;
     image.width = options.width;
     image.height = options.height;
     image.rgba.resize(std::size_t(options.width) * options.height * 4);
-    char message[message_size] = "";
-    if (api.render(&data.frame, image.rgba.data(), message, sizeof message) != 0)
-        throw Error(std::string("render3d::render: ") + message);
+    draw(data, image.rgba.data());
     unpremultiply(image.rgba.data(), std::size_t(options.width) * options.height);
     return image;
+}
+
+std::vector<std::uint32_t> render_argb32(const Scene& scene, const RenderOptions& options) {
+    detail::FrameData data = detail::build_frame(scene, options);  // checks the options
+    std::vector<std::uint32_t> words(std::size_t(options.width) * options.height);
+    draw(data, reinterpret_cast<std::uint8_t*>(words.data()));
+    rgba_to_argb32_rows(words.data(), options.width, options.height);
+    return words;
 }
 
 std::string renderer_description() {

@@ -14,12 +14,15 @@
 // Mesa's variables must be sanitized first, before any thread starts
 // (render3d/environment.hpp): the context refuses a GALLIUM_DRIVER other than llvmpipe.
 //
-// Each thread gets one OpenGL context, created on its first render and reused until the
-// thread ends. Output is deterministic: the same scene and options give the same bytes.
+// The module keeps its OpenGL contexts, a few for each sample count, and lends one to the
+// thread that renders for the call (gl/pool.hpp). Output is deterministic: the same scene
+// and options give the same bytes, on any thread.
 #include "render3d/image.hpp"
 #include "render3d/scene.hpp"
 
+#include <cstdint>
 #include <string>
+#include <vector>
 
 namespace quartic::render3d {
 
@@ -27,6 +30,12 @@ namespace quartic::render3d {
 // image.hpp). Throws Error for a bad scene or a GL failure, ModuleError when the module
 // cannot be loaded; never returns a blank image for a failure.
 Image render(const Scene& scene, const RenderOptions& options = {});
+
+// The same picture as premultiplied 0xAARRGGBB words, top row first (the layout of
+// plot::Raster and Cairo's ARGB32): each colour min(c, a) of the premultiplied c the GL
+// drew, which is what premultiplying render's straight colours again gives, by
+// round(s a / 255), without the round trip (image.hpp). Throws as render does.
+std::vector<std::uint32_t> render_argb32(const Scene& scene, const RenderOptions& options = {});
 
 // The GL renderer and version strings of this thread's context, e.g.
 // "llvmpipe (LLVM 15.0.6, 256 bits); 4.5 (Core Profile) Mesa 22.3.6".

@@ -11,6 +11,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <cstring>
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -118,6 +120,37 @@ TEST_CASE("unpremultiply restores straight alpha exactly", "[render3d][frame]") 
     unpremultiply(px, 4);
     REQUIRE(std::vector<int>(px, px + 16) ==
             std::vector<int>{255, 128, 0, 128, 10, 20, 30, 255, 0, 0, 0, 0, 128, 0, 0, 2});
+}
+
+TEST_CASE("rgba_to_argb32_rows is unpremultiply premultiplied again, rows flipped",
+          "[render3d][frame]") {
+    // Every (c, a), c in both orders of the channels, rows of odd and even counts: the
+    // words must be those of unpremultiply followed by round(s a / 255), the premultiply
+    // of plot::raster_from_gl_rgba, with the bottom row first.
+    for (const int height : {1, 2, 3}) {
+        const int width = 256 * 256 / height + 1;
+        std::vector<std::uint8_t> rgba;
+        for (int i = 0; i < width * height; ++i) {
+            const auto c = std::uint8_t(i % 256), a = std::uint8_t(i / 256 % 256);
+            rgba.insert(rgba.end(), {c, std::uint8_t(255 - c), std::uint8_t(c / 2), a});
+        }
+        std::vector<std::uint8_t> straight = rgba;
+        unpremultiply(straight.data(), straight.size() / 4);
+        std::vector<std::uint32_t> words(rgba.size() / 4);
+        std::memcpy(words.data(), rgba.data(), rgba.size());
+        rgba_to_argb32_rows(words.data(), width, height);
+        int wrong = 0;
+        for (int y = 0; y < height; ++y)
+            for (int x = 0; x < width; ++x) {
+                const std::uint8_t* s = &straight[4 * (std::size_t(height - 1 - y) * width + x)];
+                const unsigned a = s[3];
+                auto pm = [a](unsigned v) { return (v * a + 127) / 255; };
+                const std::uint32_t want = a << 24 | pm(s[0]) << 16 | pm(s[1]) << 8 | pm(s[2]);
+                wrong += words[std::size_t(y) * width + x] != want;
+            }
+        CAPTURE(height);
+        REQUIRE(wrong == 0);
+    }
 }
 
 TEST_CASE("GALLIUM_DRIVER: values other than llvmpipe become llvmpipe, unset stays unset",

@@ -282,6 +282,31 @@ TEST_CASE("the same scene gives the same bytes twice, on other threads too", "[r
     REQUIRE(d.rgba == a.rgba);
 }
 
+TEST_CASE("render_argb32 is render's picture premultiplied, top row first", "[render3d][gl]") {
+    Scene s = render3d_test::sample_scene();
+    s.background = {0, 0, 0, 0};  // a translucent sphere, and edges: partial alpha
+    for (const int samples : {1, 2, 4}) {
+        const RenderOptions o{160, 121, samples};
+        const Image straight = render(s, o);
+        const std::vector<std::uint32_t> words = render_argb32(s, o);
+        REQUIRE(words.size() == 160u * 121u);
+        int wrong = 0, partial = 0;
+        for (int y = 0; y < o.height; ++y)
+            for (int x = 0; x < o.width; ++x) {
+                const Pixel p = straight.pixel(x, y);
+                const unsigned a = p[3];
+                auto pm = [a](unsigned v) { return (v * a + 127) / 255; };
+                const std::uint32_t want = a << 24 | pm(p[0]) << 16 | pm(p[1]) << 8 | pm(p[2]);
+                wrong += words[std::size_t(y) * o.width + x] != want;
+                partial += a % 255 != 0;
+            }
+        CAPTURE(samples);
+        REQUIRE(partial > 100);
+        REQUIRE(wrong == 0);
+    }
+    REQUIRE_THROWS_AS(render_argb32(s, {0, 10, 4}), Error);
+}
+
 TEST_CASE("a frame drawn into a kept larger target has the bytes of one drawn alone",
           "[render3d][gl]") {
     // A context keeps its target for regions a little smaller (gl/context.cpp). With two

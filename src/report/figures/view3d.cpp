@@ -149,8 +149,11 @@ void draw_view(plot::Axes& ax, std::shared_ptr<const render3d::Scene> scene,
         o.width = w;
         o.height = h;
         o.samples = samples;
-        const render3d::Image img = render3d::render(*scene, o);
-        return plot::raster_from_gl_rgba(img.rgba, img.width, img.height);
+        plot::Raster view;
+        view.width = w;
+        view.height = h;
+        view.pixels = render3d::render_argb32(*scene, o);
+        return view;
     }));
     ax.box_aspect = aspect;
     ax.decorations = false;

@@ -2,6 +2,7 @@
 #include "video/detail/gif_frame.hpp"
 
 #include <algorithm>
+#include <cstring>
 
 namespace quartic::video::detail {
 namespace {
@@ -32,17 +33,35 @@ void composite_opaque(const Frame& frame, std::uint32_t background,
     }
 }
 
+namespace {
+
+// Where rows a and b of n pixels first differ, or n; 16 pixels at a time while they agree.
+int first_difference(const std::uint32_t* a, const std::uint32_t* b, int n) {
+    int i = 0;
+    while (i + 16 <= n && std::memcmp(a + i, b + i, 16 * sizeof *a) == 0) i += 16;
+    while (i < n && a[i] == b[i]) ++i;
+    return i;
+}
+
+// Where they last differ, given that they do somewhere.
+int last_difference(const std::uint32_t* a, const std::uint32_t* b, int n) {
+    int end = n;
+    while (end >= 16 && std::memcmp(a + end - 16, b + end - 16, 16 * sizeof *a) == 0) end -= 16;
+    while (a[end - 1] == b[end - 1]) --end;
+    return end - 1;
+}
+
+}  // namespace
+
 PixelRect changed_rect(const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b,
                        int width, int height) {
     int x0 = width, x1 = -1, y0 = height, y1 = -1;
     for (int y = 0; y < height; ++y) {
         const std::uint32_t* ra = a.data() + std::size_t(y) * width;
         const std::uint32_t* rb = b.data() + std::size_t(y) * width;
-        int first = 0;
-        while (first < width && ra[first] == rb[first]) ++first;
+        const int first = first_difference(ra, rb, width);
         if (first == width) continue;
-        int last = width - 1;
-        while (ra[last] == rb[last]) --last;
+        const int last = last_difference(ra, rb, width);
         x0 = std::min(x0, first);
         x1 = std::max(x1, last);
         y0 = std::min(y0, y);

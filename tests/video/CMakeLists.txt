@@ -7,7 +7,7 @@ target_link_libraries(video_probe PRIVATE quartic_plot quartic_video quartic_tes
 # Independent readers: giflib's decoder, ffprobe and ffmpeg (Debian's ffmpeg package) as
 # child processes. The MP4 tests only when the MP4 module is built (test_process.cpp: those
 # that need VIDEO_MODULE).
-set(video_test_sources test_gif.cpp test_gif_lzw.cpp test_process.cpp test_yuv.cpp)
+set(video_test_sources test_gif.cpp test_gif_frame.cpp test_gif_lzw.cpp test_process.cpp test_yuv.cpp)
 if(quartic_video_mp4_BUILT)
   list(APPEND video_test_sources test_mp4.cpp)
 endif()

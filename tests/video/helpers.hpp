@@ -20,6 +20,12 @@ namespace video_test {
 using quartic::test::CommandResult;  // tests/support/command.hpp
 using quartic::test::run_command;
 
+// The next value of a linear congruential sequence (Numerical Recipes' constants), 24 bits.
+inline std::uint32_t next_random(std::uint32_t& state) {
+    state = state * 1664525u + 1013904223u;
+    return state >> 8;
+}
+
 // Frame i of a moving pattern: ARGB32 opaque, a diagonal gradient sliding right and a
 // square walking across, stride 4 * width.
 inline std::vector<std::uint32_t> pattern_frame(int width, int height, int i) {

@@ -10,10 +10,12 @@
 #include <string>
 #include <vector>
 
-#include "video/detail/gif_frame.hpp"
+#include "helpers.hpp"
 #include "video/detail/gif_lzw.hpp"
 
 using quartic::video::detail::GifLzw;
+
+using video_test::next_random;
 
 namespace {
 
@@ -51,11 +53,6 @@ std::string our_data(const std::vector<std::uint8_t>& pixels, int bits) {
     std::string out;
     lzw.encode(pixels.data(), pixels.size(), std::max(2, bits), out);
     return out;
-}
-
-std::uint32_t next_random(std::uint32_t& state) {
-    state = state * 1664525u + 1013904223u;
-    return state >> 8;
 }
 
 }  // namespace
@@ -107,38 +104,4 @@ TEST_CASE("GifLzw: no pixels, or a width outside 2..8 bits, is refused", "[video
     CHECK_THROWS_AS(lzw.encode(&pixel, 0, 8, out), std::invalid_argument);
     CHECK_THROWS_AS(lzw.encode(&pixel, 1, 1, out), std::invalid_argument);
     CHECK_THROWS_AS(lzw.encode(&pixel, 1, 9, out), std::invalid_argument);
-}
-
-TEST_CASE("changed_rect: the bounds of the pixels that differ, against a scan of every pixel",
-          "[video][gif]") {
-    using quartic::video::detail::changed_rect;
-    using quartic::video::detail::PixelRect;
-    std::uint32_t state = 11;
-    for (const int width : {1, 15, 16, 17, 33, 200}) {
-        const int height = 9;
-        for (int trial = 0; trial < 40; ++trial) {
-            std::vector<std::uint32_t> a(std::size_t(width) * height), b;
-            for (auto& p : a) p = next_random(state) % 3;
-            b = a;
-            const int changes = int(next_random(state) % 4);  // none to three pixels
-            int x0 = width, x1 = -1, y0 = height, y1 = -1;
-            for (int k = 0; k < changes; ++k) {
-                const int x = int(next_random(state) % unsigned(width)),
-                          y = int(next_random(state) % unsigned(height));
-                b[std::size_t(y) * width + x] = a[std::size_t(y) * width + x] + 0x10000u;
-                x0 = std::min(x0, x), x1 = std::max(x1, x);
-                y0 = std::min(y0, y), y1 = std::max(y1, y);
-            }
-            const PixelRect r = changed_rect(a, b, width, height);
-            CAPTURE(width, trial, changes);
-            if (changes == 0) {
-                CHECK(r.empty());
-                continue;
-            }
-            CHECK(r.x == x0);
-            CHECK(r.y == y0);
-            CHECK(r.width == x1 - x0 + 1);
-            CHECK(r.height == y1 - y0 + 1);
-        }
-    }
 }

@@ -77,17 +77,15 @@ std::size_t GifLzw::follow_run(const std::uint8_t* pixels, std::size_t i, std::s
     return i + (reach - run.length);
 }
 
-bool GifLzw::find(std::uint32_t key, std::uint32_t& code) {
-    std::uint32_t slot = slot_of(key), entry;
-    while ((entry = table_[slot]) != empty && entry >> 12 != key)
+std::uint32_t GifLzw::slot_for(std::uint32_t key) const {
+    std::uint32_t slot = slot_of(key);
+    while (table_[slot] != empty && table_[slot] >> 12 != key)
         slot = (slot + 1) & ((1u << table_bits) - 1);
-    missed_slot_ = slot;
-    code = entry & 0xfff;
-    return entry != empty;
+    return slot;
 }
 
-void GifLzw::add(std::uint32_t key, std::uint32_t code) {
-    table_[missed_slot_] = key << 12 | code;
+void GifLzw::add(std::uint32_t slot, std::uint32_t key, std::uint32_t code) {
+    table_[slot] = key << 12 | code;
     const Run run = runs_[key >> 8];
     const auto pixel = std::uint8_t(key);
     if (run.length > 0 && run.pixel == pixel) {
@@ -126,11 +124,15 @@ void GifLzw::encode(const std::uint8_t* pixels, std::size_t count, int bits_per_
             if (i == count || (pixels[i] & mask) != run.pixel) continue;
         }
         const std::uint32_t key = prefix << 8 | (pixels[i++] & mask);
-        if (find(key, prefix)) continue;  // the string goes on
+        const std::uint32_t slot = slot_for(key);
+        if (table_[slot] != empty) {  // the string goes on
+            prefix = table_[slot] & 0xfff;
+            continue;
+        }
         put(key >> 8);
         prefix = key & 0xff;
         if (next < last_code) {
-            add(key, next++);
+            add(slot, key, next++);
         } else {  // the table is full: start again, as the decoder will
             put(clear);
             restart();

@@ -34,12 +34,10 @@ private:
     // on with its pixel value, as far as the run's codes reach; returns the next pixel.
     std::size_t follow_run(const std::uint8_t* pixels, std::size_t i, std::size_t count,
                            std::uint8_t mask, std::uint32_t& prefix) const;
-    // The code of the string prefix + pixel (key = prefix << 8 | pixel), or none: then
-    // add() makes it the next code.
-    bool find(std::uint32_t key, std::uint32_t& code);
-    void add(std::uint32_t key, std::uint32_t code);
-
-    std::uint32_t missed_slot_ = 0;  // where find() found no key
+    // The table's slot of the string prefix + pixel (key = prefix << 8 | pixel), or the
+    // empty slot where add() makes it a code.
+    std::uint32_t slot_for(std::uint32_t key) const;
+    void add(std::uint32_t slot, std::uint32_t key, std::uint32_t code);
 
     std::vector<std::uint32_t> table_;  // (prefix << 8 | pixel) << 12 | code, or empty
     std::vector<Run> runs_;             // a code's run, if it is one
